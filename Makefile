@@ -1,0 +1,65 @@
+# gbcore and its book.  `make book` and `make test` do all the set-up on a fresh machine.
+SHELL := /bin/bash
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed-stamp
+VENDOR := _vendor/.stamp
+NBVAL  := --nbval --nbval-sanitize-with notebooks/nbval-sanitize.cfg --nbval-current-env
+export MPLBACKEND := Agg
+export PYDEVD_DISABLE_FILE_VALIDATION := 1
+
+.PHONY: book test pytest nbval notebooks live clean env vendor bench browser-test
+
+env: $(STAMP)
+vendor: $(VENDOR)
+
+# The virtual environment: created if missing, reinstalled when the pins or the package change.
+$(STAMP): environment.txt pyproject.toml
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r environment.txt
+	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
+	$(BIN)/python -m ipykernel install --sys-prefix --name python3 >/dev/null
+	@touch $@
+
+# JavaScript for the static pages, from the npm registry (exact pins in js/package-lock.json),
+# copied into _vendor/ so that the HTML needs no CDN.
+$(VENDOR): js/package.json js/package-lock.json
+	cd js && npm ci --no-audit --no-fund --silent
+	rm -rf _vendor && mkdir -p _vendor/widgets _vendor/mathjax
+	cp js/node_modules/requirejs/require.js _vendor/widgets/
+	cp -r js/node_modules/@jupyter-widgets/html-manager/dist/. _vendor/widgets/
+	cp -r js/node_modules/mathjax/es5/. _vendor/mathjax/
+	@touch $@
+
+# Execute every notebook and build the HTML into _build/html; -W turns a warning or a
+# notebook error into a failed build.
+book: $(STAMP) $(VENDOR)
+	$(BIN)/jupyter-book build . -W -n --keep-going
+
+test: pytest nbval
+
+pytest: $(STAMP)
+	$(BIN)/python -m pytest -q tests
+
+nbval: $(STAMP)
+	$(BIN)/python -m pytest -q -p no:cacheprovider $(NBVAL) notebooks
+
+# Re-execute the notebooks in place, storing outputs and widget state (what nbval and the book read).
+notebooks: $(STAMP)
+	cd notebooks && for nb in *.ipynb; do \
+	  $(CURDIR)/$(BIN)/jupyter nbconvert --to notebook --execute --inplace \
+	    --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.store_widget_state=True "$$nb" || exit 1; \
+	done
+
+# Live widgets: Voila on the loopback interface only.
+live: $(STAMP)
+	$(BIN)/voila notebooks --no-browser --Voila.ip=127.0.0.1 --port=8866
+
+bench: $(STAMP)
+	for b in benchmarks/*.py; do $(BIN)/python "$$b" || exit 1; done
+
+clean:
+	rm -rf _build _vendor js/node_modules .pytest_cache
+	find . -name __pycache__ -prune -exec rm -rf {} +
