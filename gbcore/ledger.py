@@ -249,3 +249,35 @@ def format_table(entries: list[Entry]) -> str:
             if e.note:
                 lines.append(f"  {'':<{w}}           {e.note}")
     return "\n".join(lines)
+
+
+def html_table(entries: list[Entry]) -> str:
+    """HTML tables of ledger entries, one per chapter, for the book's ledger page."""
+    import html
+
+    def esc(v: Any) -> str:
+        return html.escape(format_value(v))
+
+    parts = []
+    for chap, title in CHAPTERS.items():
+        rows = [e for e in entries if e.chapter == chap]
+        if not rows:
+            continue
+        n_ok = sum(e.status == "agrees" for e in rows)
+        parts.append(f"<h3>{html.escape(title)}</h3><p>{len(rows)} entries: {n_ok} agree, "
+                     f"{len(rows) - n_ok} differ.</p>")
+        parts.append("<table class='ledger'><thead><tr><th>id</th><th>source</th><th>thesis</th>"
+                     "<th>book</th><th>unit</th><th>tolerance</th><th>status</th><th>note</th>"
+                     "</tr></thead><tbody>")
+        for e in rows:
+            tol = "" if e.tolerance is None else (
+                f"±{e.tolerance:g}" + ("" if e.tolerance_kind == "absolute" else " (rel.)"))
+            colour = "#1a7f37" if e.status == "agrees" else "#b35900"
+            parts.append(
+                f"<tr><td><code>{html.escape(e.id)}</code></td><td>{html.escape(e.source)}</td>"
+                f"<td>{esc(e.thesis)}</td><td>{esc(e.book)}</td><td>{html.escape(e.unit)}</td>"
+                f"<td title='{html.escape(e.why)}'>{tol}</td>"
+                f"<td style='color:{colour};font-weight:bold'>{e.status}</td>"
+                f"<td>{html.escape(e.note)}</td></tr>")
+        parts.append("</tbody></table>")
+    return "\n".join(parts)
