@@ -40,6 +40,10 @@ import numpy as np
 
 from .feeding import FeedPlaneSolution
 
+#: largest growth of the homogeneous solution over 0..δ that the shooting scheme accepts
+#: (about that many parts in 1e16 of precision are lost)
+_MAX_GROWTH = 1e10
+
 #: value of the time unit j in the forward (+) and backward (−) channels, in that order
 CHANNEL_J = np.array([-1j, 1j])
 
@@ -116,6 +120,9 @@ def march(e, f, a, a1, step: float, u_end):
 
     carrying u_n = α_n + β_n u(0) with u(0) unknown; the end condition
     u_m = u_end fixes u(0) and the profile follows by back-substitution.
+    Like any shooting method it loses precision as β_m grows (about
+    e^{δ Re√E}); it raises ValueError beyond a growth of 1e10, which only very
+    long bearings (L/D of order 20) or very large Λ reach.
 
     Parameters
     ----------
@@ -156,6 +163,12 @@ def march(e, f, a, a1, step: float, u_end):
         dal = dal + 0.5 * h * (ha + ha_new)
         dbe = dbe + 0.5 * h * (hb + hb_new)
         ha, hb = ha_new, hb_new
+    growth = np.max(np.abs(be[..., m]), initial=0.0)
+    if not np.isfinite(growth) or growth > _MAX_GROWTH:
+        raise ValueError(
+            f"the step-by-step (shooting) scheme is ill-conditioned here: the homogeneous solution grows "
+            f"by {growth:.3g} over the bearing half-length (limit {_MAX_GROWTH:.0e}); this happens for very "
+            "long bearings (large L/D) or very large Λ")
     u0 = (u_end - al[..., m]) / be[..., m]
     return al + be * u0[..., None]
 
