@@ -876,3 +876,19 @@ def reduction_error_study(support: SupportModel, apparatus: LeverApparatus = THE
         raise ValueError(f"reduction_error_study: only {len(cb)} of {n_curves} curves could be reduced")
     return ReductionStudy(fn, float(support.stiffness(np.asarray(fn))), float(support.damping(np.asarray(fn))),
                           np.array(cb), np.array(ce), np.array(kk), int(n_curves), failed)
+
+
+def reduce_model(support: SupportModel, apparatus: LeverApparatus = THESIS_APPARATUS,
+                 n_points: int = 801, span: float = 0.6) -> ResonanceReduction:
+    """Reduce the noise-free resonance curve of a support model (inch-lbf-s).
+
+    The curve is sampled at ``n_points`` frequencies over f_n(1 ± span), f_n from
+    :func:`resonance_frequency`; comparing the result with ``support.damping(f_n)``
+    and ``support.stiffness(f_n)`` shows the intrinsic bias of eqs 5.1.1-5.1.3 for
+    that model.  Raises :class:`ResonanceCurveError` if the curve has no clear peak.
+    """
+    if not 0.0 < span < 1.0:
+        raise ValueError(f"span must be in (0, 1); got {span!r}")
+    fn = resonance_frequency(support, apparatus.equivalent_mass())
+    f = fn * np.linspace(1.0 - span, 1.0 + span, int(n_points))
+    return reduce_resonance_curve(f, apparatus_response(f, support, apparatus).amplitude_in, apparatus)

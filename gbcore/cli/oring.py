@@ -1,0 +1,147 @@
+"""``python -m gbcore oring``: O-ring properties (sections 6.1, 6.3) and the reduction of a
+resonance curve (section 5.1.1), in inch-lbf-s units.
+
+* ``python -m gbcore oring --material "nitrile 60" [--json]`` (or ``oring show ...``):
+  the tabulated k, c of one O-ring and the K̄p, C̄p of the two O-rings of a rig bearing;
+  without ``--material``, every material.
+* ``python -m gbcore oring reduce --csv FILE [--json]``: a measured resonance curve
+  (columns frequency in c/s and amplitude in in) reduced to k and c by the bandwidth
+  (5.1.1) and energy (5.1.2) methods and eq. 5.1.3.  A curve with fewer than 5 points or
+  no clear peak is reported as such (``status``), not reduced to a number.
+"""
+from __future__ import annotations
+
+import csv
+import math
+
+from .. import orings
+from ..cases import RIG_BEARING
+from . import add_json_flag
+
+
+def register(sub) -> None:
+    a = orings.THESIS_APPARATUS
+    p = sub.add_parser(
+        "oring", help="O-ring properties (sections 6.1, 6.3) or 'reduce' a resonance curve (section 5.1)",
+        description="show: tabulated O-ring properties and K̄p, C̄p (two O-rings per rig bearing). "
+                    "reduce: a resonance curve (CSV: frequency c/s, amplitude in) to k and c.")
+    p.add_argument("action", nargs="?", choices=["show", "reduce"], default="show",
+                   help="show (default) or reduce")
+    p.add_argument("--material", help="show: one material, e.g. 'nitrile 60' (default: all)")
+    p.add_argument("--csv", help="reduce: CSV file with columns frequency (c/s) and amplitude (in); "
+                                 "a header row and '#' comment lines are allowed")
+    p.add_argument("--peak-to-peak", action="store_true",
+                   help="reduce: the amplitude column is the peak-to-peak reading (Wayne-Kerr meter)")
+    p.add_argument("--weight", type=float, default=a.loading_weight_lbf, help="loading weight, lbf")
+    p.add_argument("--added-weight", type=float, default=a.added_weight_lbf,
+                   help="allowance for beam and drive inertia at the mass arm, lbf")
+    p.add_argument("--force", type=float, default=a.force_lbf, help="drive force amplitude P0, lbf")
+    p.add_argument("--oring-arm", type=float, default=a.oring_arm_in, help="hinge to O-ring a, in")
+    p.add_argument("--mass-arm", type=float, default=a.mass_arm_in, help="hinge to loading mass, in")
+    p.add_argument("--drive-arm", type=float, default=a.drive_arm_in, help="hinge to drive force, in")
+    p.add_argument("--pickup-arm", type=float, default=a.pickup_arm_in, help="hinge to pickup, in")
+    add_json_flag(p)
+    p.set_defaults(func=run, format=fmt)
+
+
+def _show(material: str | None) -> dict:
+    names = [orings.oring(material).material] if material else [r["material"] for r in orings.oring_table_rows()]
+    rows = []
+    for name in names:
+        p = orings.oring(name)
+        kp, cp = orings.support_parameters(p.stiffness_lbf_in, p.damping_lbf_s_in, RIG_BEARING)
+        rows.append({"material": p.material, "frequency_hz": p.frequency_hz,
+                     "stiffness_lbf_in": p.stiffness_lbf_in, "damping_lbf_s_in": p.damping_lbf_s_in,
+                     "kp": kp, "cp": cp, "thesis_kp": p.thesis_kp, "thesis_cp": p.thesis_cp,
+                     "loss_factor": p.loss_factor(), "source": p.source})
+    return {"action": "show", "n_rings_per_bearing": orings.ORINGS_PER_BEARING,
+            "clearance_in": RIG_BEARING.clearance_in, "viscosity_reyn": RIG_BEARING.viscosity_reyn,
+            "orings": rows}
+
+
+def read_curve_csv(path: str) -> tuple[list[float], list[float]]:
+    """Frequency and amplitude columns of a CSV (header optional; columns named frequency/amplitude
+    are used if present, else the first two)."""
+    try:
+        with open(path, newline="") as fh:
+            lines = [ln for ln in fh if ln.strip() and not ln.lstrip().startswith("#")]
+    except OSError as exc:
+        raise ValueError(f"--csv: cannot read {path!r}: {exc.strerror}") from None
+    rows = [r for r in csv.reader(lines) if r]
+    if not rows:
+        raise ValueError(f"--csv: {path!r} has no data rows")
+    fi, ai = 0, 1
+    try:
+        float(rows[0][0])
+    except (ValueError, IndexError):
+        head = [h.strip().lower() for h in rows[0]]
+        fi = next((i for i, h in enumerate(head) if h.startswith("freq")), 0)
+        ai = next((i for i, h in enumerate(head) if h.startswith("amp")), 1)
+        rows = rows[1:]
+    f, a = [], []
+    for n, r in enumerate(rows, 1):
+        try:
+            fv, av = float(r[fi]), float(r[ai])
+        except (ValueError, IndexError):
+            raise ValueError(f"--csv: data row {n} of {path!r} is not two numbers: {r!r}") from None
+        if not (math.isfinite(fv) and math.isfinite(av)):
+            raise ValueError(f"--csv: data row {n} of {path!r} is not finite: {r!r}")
+        f.append(fv)
+        a.append(av)
+    return f, a
+
+
+def _reduce(args) -> dict:
+    if not args.csv:
+        raise ValueError("reduce needs --csv FILE (columns frequency in c/s, amplitude in in)")
+    app = orings.LeverApparatus(args.oring_arm, args.mass_arm, args.drive_arm, args.pickup_arm,
+                                args.weight, args.added_weight, args.force)
+    f, a = read_curve_csv(args.csv)
+    out = {"action": "reduce", "csv": args.csv, "n_points": len(f),
+           "amplitude_kind": "peak_to_peak" if args.peak_to_peak else "peak",
+           "equivalent_mass_lbf_s2_in": app.equivalent_mass(), "equivalent_force_lbf": app.equivalent_force()}
+    try:
+        r = orings.reduce_resonance_curve(f, a, app, "peak_to_peak" if args.peak_to_peak else "peak")
+    except orings.ResonanceCurveError as exc:
+        out.update({"status": exc.reason, "reason": str(exc)})
+        return out
+    out.update(r.as_dict())
+    kp, cp = orings.support_parameters(r.stiffness_lbf_in, r.damping_bandwidth_lbf_s_in)
+    out.update({"kp_two_rings": kp, "cp_two_rings_bandwidth": cp})
+    return out
+
+
+def run(args) -> dict:
+    if args.action == "reduce":
+        if args.material:
+            raise ValueError("--material belongs to 'oring show', not 'oring reduce'")
+        return _reduce(args)
+    if args.csv:
+        raise ValueError("--csv belongs to 'oring reduce'")
+    return _show(args.material)
+
+
+def fmt(out: dict) -> str:
+    if out["action"] == "show":
+        lines = [f"{'material':<12} {'f c/s':>6} {'k lbf/in':>9} {'c lbf s/in':>10} "
+                 f"{'Kp':>6} {'Cp':>7} {'thesis Kp':>9} {'thesis Cp':>9} {'eta':>6}  source"]
+        for r in out["orings"]:
+            lines.append(f"{r['material']:<12} {r['frequency_hz']:>6.0f} {r['stiffness_lbf_in']:>9.0f} "
+                         f"{r['damping_lbf_s_in']:>10.2f} {r['kp']:>6.3f} {r['cp']:>7.2f} "
+                         f"{r['thesis_kp']:>9.2f} {r['thesis_cp']:>9.1f} {r['loss_factor']:>6.3f}  {r['source']}")
+        lines.append(f"Kp, Cp: {out['n_rings_per_bearing']} O-rings per bearing, C = {out['clearance_in']} in, "
+                     f"mu = {out['viscosity_reyn']:.3g} reyn")
+        return "\n".join(lines)
+    if out["status"] != "reduced":
+        return f"{out['csv']}: {out['n_points']} points: not reduced ({out['status']}): {out['reason']}"
+    return "\n".join([
+        f"{out['csv']}: {out['n_points']} points",
+        f"  resonance f0           = {out['resonance_hz']:.4g} c/s",
+        f"  half-power band        = {out['lower_hz']:.4g} - {out['upper_hz']:.4g} c/s "
+        f"(bandwidth {out['bandwidth_hz']:.4g} c/s)",
+        f"  k  (eq. 5.1.3)         = {out['stiffness_lbf_in']:.4g} lbf/in",
+        f"  c  bandwidth (5.1.1)   = {out['damping_bandwidth_lbf_s_in']:.4g} lbf s/in",
+        f"  c  energy    (5.1.2)   = {out['damping_energy_lbf_s_in']:.4g} lbf s/in "
+        f"(ratio {out['energy_to_bandwidth']:.3f})",
+        f"  Kp, Cp (two O-rings, bandwidth c) = {out['kp_two_rings']:.4g}, {out['cp_two_rings_bandwidth']:.4g}",
+    ])

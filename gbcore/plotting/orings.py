@@ -1,0 +1,84 @@
+"""Figures of chapter 5.1: resonance curves (Fig. 5.1.2), the frequency trend (Fig. 5.1.3)
+and the energy-versus-bandwidth study.  Inch-lbf-s units, as :mod:`gbcore.orings`."""
+from __future__ import annotations
+
+import numpy as np
+
+from . import new_axes
+
+
+def plot_resonance_curves(curves, ax=None, phase_ax=None):
+    """Amplitude (and optionally phase) against frequency.
+
+    ``curves`` is a list of ``(label, ForcedResponse)``; amplitudes are drawn in
+    units of 10⁻⁴ in, phase lags in degrees on ``phase_ax`` if given.
+    """
+    if ax is None:
+        fig, (ax, phase_ax) = new_axes(ncols=2, width=5.6)
+    fig = ax.figure
+    for label, r in curves:
+        line, = ax.plot(r.frequency_hz, r.amplitude_in * 1e4, label=label)
+        if phase_ax is not None:
+            phase_ax.plot(r.frequency_hz, np.degrees(r.phase_rad), color=line.get_color(), label=label)
+    ax.set_xlabel("frequency, c/s")
+    ax.set_ylabel("amplitude at the pickup, 10⁻⁴ in")
+    ax.set_title("Resonance curves (cf. Fig. 5.1.2)")
+    ax.legend(fontsize="small")
+    if phase_ax is not None:
+        phase_ax.set_xlabel("frequency, c/s")
+        phase_ax.set_ylabel("phase lag of displacement, deg")
+        phase_ax.axhline(90.0, color="0.5", lw=0.8, ls=":")
+        phase_ax.set_title("Phase")
+    return fig
+
+
+def plot_frequency_trend(points, laws=None, ax=None):
+    """Stiffness and damping against frequency (cf. Fig. 5.1.3).
+
+    ``points``: :class:`gbcore.orings.TrendPoint` list; ``laws``: optional
+    ``(k_law, c_law)`` :class:`gbcore.orings.PowerLaw` pair drawn over 50-300 c/s.
+    Returns the figure (two panels: k and c, log-log).
+    """
+    fig, (axk, axc) = new_axes(ncols=2, width=5.4) if ax is None else (ax[0].figure, ax)
+    markers = {"nitrile 60": "o", "nitrile 75": "s", "nitrile 90": "^", "silicon 75": "D", "viton 60": "v"}
+    for p in points:
+        m = markers.get(p.material, "x")
+        if p.stiffness_lbf_in is not None:
+            axk.loglog(p.frequency_hz, p.stiffness_lbf_in, m, label=f"{p.material} ({p.source})")
+        if p.damping_lbf_s_in is not None:
+            axc.loglog(p.frequency_hz, p.damping_lbf_s_in, m, label=f"{p.material} ({p.source})")
+    if laws is not None:
+        f = np.geomspace(50.0, 300.0, 100)
+        klaw, claw = laws
+        axk.loglog(f, klaw(f), "k--", lw=1, label=f"60° nitrile: k ∝ f^{klaw.exponent:.2f}")
+        axc.loglog(f, claw(f), "k--", lw=1, label=f"60° nitrile: c ∝ f^{claw.exponent:.2f}")
+    axk.set_xlabel("frequency, c/s")
+    axk.set_ylabel("stiffness of one O-ring, lbf/in")
+    axc.set_xlabel("frequency, c/s")
+    axc.set_ylabel("equivalent viscous damping, lbf s/in")
+    axk.set_title("Stiffness (cf. Fig. 5.1.3)")
+    axc.set_title("Damping (cf. Fig. 5.1.3)")
+    axk.legend(fontsize="x-small")
+    axc.legend(fontsize="x-small")
+    return fig
+
+
+def plot_reduction_study(studies, ax=None):
+    """Energy-method against bandwidth-method damping for each study, relative to the true c.
+
+    ``studies`` is a list of ``(label, ReductionStudy)``; the diagonal is where the two
+    methods agree.
+    """
+    fig, ax = new_axes(width=5.6, height=5.0) if ax is None else (ax.figure, ax)
+    lo, hi = np.inf, -np.inf
+    for label, s in studies:
+        x = s.damping_bandwidth / s.true_damping_lbf_s_in
+        y = s.damping_energy / s.true_damping_lbf_s_in
+        ax.plot(x, y, ".", ms=3, alpha=0.6, label=label)
+        lo, hi = min(lo, x.min(), y.min()), max(hi, x.max(), y.max())
+    ax.plot([lo, hi], [lo, hi], "k-", lw=0.8, label="energy = bandwidth")
+    ax.set_xlabel("c by bandwidth (5.1.1) / true c")
+    ax.set_ylabel("c by energy (5.1.2) / true c")
+    ax.set_title("Two reductions of the same noisy curves")
+    ax.legend(fontsize="x-small")
+    return fig
