@@ -1,0 +1,67 @@
+"""``python -m gbcore reynolds``: load and attitude of the full nonlinear Reynolds equation (dimensionless)."""
+from __future__ import annotations
+
+import math
+
+from .. import reynolds as _rey
+from . import add_json_flag
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "reynolds",
+        help="steady load and attitude from the full nonlinear Reynolds equation (central line feed; "
+             "dimensionless thesis groups), optionally against the linearized ph theory")
+    p.add_argument("--ld", type=float, default=1.0, help="L/D (δ), > 0 (default 1)")
+    p.add_argument("--ps", type=float, default=1.0,
+                   help="supply pressure ratio P̄s = p_s/p_a, >= 1 (default 1: hydrodynamic)")
+    p.add_argument("--lambda-s", dest="lambda_s", type=float, default=1.0,
+                   help="feeding parameter Λs, >= 0 (default 1; ignored when P̄s = 1)")
+    p.add_argument("--feed", choices=["orifice", "inherent"], default="orifice", help="restrictor type")
+    p.add_argument("--line-feed-factor", type=float, default=1.0, help="λ of eq. 2.3.25a, > 0 (default 1)")
+    p.add_argument("--cd", type=float, default=1.0, help="discharge coefficient C_D, 0 < C_D <= 1")
+    p.add_argument("--lam", type=float, required=True, help="compressibility number Λ, >= 0")
+    p.add_argument("--eps", type=float, required=True, help="eccentricity ratio ε, 0 <= ε < 1")
+    p.add_argument("--n-theta", type=int, default=_rey.COMPARISON_GRID.n_theta,
+                   help="circumferential nodes, >= 24")
+    p.add_argument("--n-zeta", type=int, default=_rey.COMPARISON_GRID.n_zeta,
+                   help="axial intervals over 0 <= ζ <= L/D, >= 6")
+    p.add_argument("--linearized", action="store_true",
+                   help="also print the linearized ph load and attitude (gbcore.film, m = 100)")
+    add_json_flag(p)
+    p.set_defaults(func=run, format=fmt)
+
+
+def run(args) -> dict:
+    ps = args.ps
+    lam_s = args.lambda_s if ps != 1.0 else 0.0
+    bearing = _rey.ReynoldsBearing(args.ld, ps, lam_s, args.feed, args.cd, args.line_feed_factor)
+    grid = _rey.ReynoldsGrid(args.n_theta, args.n_zeta)
+    s = _rey.solve_reynolds(bearing, args.lam, args.eps, grid)
+    att = s.attitude_angle
+    out = {"ld": args.ld, "ps": ps, "lambda_s": lam_s, "feed": args.feed,
+           "line_feed_factor": args.line_feed_factor, "lam": args.lam, "eps": args.eps,
+           "load": s.load, "attitude_deg": None if math.isnan(att) else math.degrees(att),
+           "radial_force": s.radial_force, "tangential_force": s.tangential_force,
+           "feed_flow": s.feed_flow, "end_flow": s.end_flow,
+           "grid": [grid.n_theta, grid.n_zeta], "newton_residual": s.residual_norm}
+    if args.linearized:
+        if args.eps <= 0.0:
+            raise ValueError("--linearized needs --eps > 0 (valid range: 0 < ε < 1)")
+        c = _rey.compare_with_linearized(bearing, args.lam, [args.eps], grid)
+        out["load_linearized"] = float(c.load_linearized[0])
+        out["attitude_linearized_deg"] = float(c.attitude_linearized_deg[0])
+        out["load_gap_percent"] = float(c.load_gap_percent[0])
+    return out
+
+
+def fmt(out: dict) -> str:
+    lines = [f"full Reynolds equation, L/D = {out['ld']:g}, P̄s = {out['ps']:g}, Λs = {out['lambda_s']:g} "
+             f"({out['feed']}, λ = {out['line_feed_factor']:g}), Λ = {out['lam']:g}, ε = {out['eps']:g}",
+             f"  load W̄          = {out['load']:.5f}",
+             "  attitude φ0     = " + ("—" if out["attitude_deg"] is None else f"{out['attitude_deg']:.3f} deg"),
+             f"  feed/end flow   = {out['feed_flow']:.6f} / {out['end_flow']:.6f}"]
+    if "load_linearized" in out:
+        lines += [f"  linearized ph   : W̄ = {out['load_linearized']:.5f}, "
+                  f"φ0 = {out['attitude_linearized_deg']:.3f} deg, load gap {out['load_gap_percent']:+.2f} %"]
+    return "\n".join(lines)
