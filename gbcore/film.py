@@ -41,11 +41,7 @@ from functools import lru_cache
 import numpy as np
 
 from .feeding import FEED_TYPES, FeedPlaneSolution, feed_plane_solution
-from .gfunctions import bicomplex_parts, g_functions
-
-#: γ used in place of γ = 0 when the damping C̄ = (j part of Z̄)/γ is evaluated (its γ → 0 limit)
-_GAMMA_FOR_ZERO = 1e-7
-
+from .gfunctions import bicomplex_parts, g_functions, march, ode_coefficients
 
 # --------------------------------------------------------------------------- model variants
 
@@ -372,15 +368,15 @@ def eccentricity_for_load(params: FilmParameters, compressibility, load) -> Stea
 # --------------------------------------------------------------------------- dynamic coefficients
 
 def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
-    """Real and j parts of Z̄ (..., 2, 2), and the broadcast γ."""
+    """Real part K̄ and (j part)/γ = C̄ of Z̄ (..., 2, 2), and the broadcast γ."""
     lam = _array("compressibility Λ", compressibility)
     eps = _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
     gam = _array("gamma γ (frequency ratio)", gamma)
     lam_g, gam_g = np.broadcast_arrays(lam, gam)
-    gam_eval = np.where(gam_g == 0.0, _GAMMA_FOR_ZERO, gam_g)
     delta = p.length_to_diameter
     v = p.variant
-    g = g_functions(p.feed_solution(), delta, lam_g, gam_eval, p.increments, v.squeeze_factor)
+    feed = p.feed_solution()
+    g = g_functions(feed, delta, lam_g, gam_g, p.increments, v.squeeze_factor)
     ip0 = g.integral(g.p0)
     ig0 = g.integral(g.g0)
     g0r, g0i = ig0.real, ig0.imag
@@ -389,8 +385,21 @@ def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
     b0, b1, b2, b3 = bicomplex_parts(g.integral(g.g2))
     g1r, g1r_j, g1i, g1i_j = a0, a2, a1, a3
     g2r, g2r_j, g2i, g2i_j = b0, b2, b1, b3
+    # j parts divided by γ; at γ = 0 their limit, from the exact γ-derivative of the G equations:
+    # dG_1/dγ = jκΛY, dG_2/dγ = −ijκΛY with (P_0 Y)'' = E_0 (P_0 Y) + G_0, (P_0Y)(δ) = 0, same feed-plane a_1
+    zero = gam_g == 0.0
+    safe = np.where(zero, 1.0, gam_g)
+    g1r_j, g1i_j, g2r_j, g2i_j = (x / safe for x in (g1r_j, g1i_j, g2r_j, g2i_j))
+    if np.any(zero):
+        _, a1c = feed.boundary_constants()
+        e0, _ = ode_coefficients(0, g.p0, lam_g[..., None], 0.0)
+        y = g.integral(march(e0, g.g0, 0.0, a1c, g.step, 0.0) / g.p0) * (v.squeeze_factor * lam_g)
+        g1r_j = np.where(zero, y.real, g1r_j)
+        g1i_j = np.where(zero, y.imag, g1i_j)
+        g2r_j = np.where(zero, y.imag, g2r_j)
+        g2i_j = np.where(zero, -y.real, g2i_j)
 
-    e = np.zeros(1) if v.concentric_coefficients else eps
+    e = np.zeros_like(eps) if v.concentric_coefficients else eps
     shape = np.broadcast_shapes(lam_g.shape, np.shape(e))
     e = np.broadcast_to(e, shape)
     eta = np.sqrt(1.0 - e**2)
@@ -412,8 +421,7 @@ def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
     jp[..., 1, 0] = c_t * g1i_j
     re[..., 1, 1] = c_t * (g2i + (ip0 - g0r) / eta)                # 2.3.36
     jp[..., 1, 1] = c_t * g2i_j
-    gam_b = np.broadcast_to(gam_eval, shape)
-    return re, jp, np.broadcast_to(gam_g, shape), gam_b
+    return re, jp, np.broadcast_to(gam_g, shape)
 
 
 def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma):
@@ -429,7 +437,8 @@ def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma):
     where G^r, G^i are the i-real and i-imaginary parts (each j-complex).  At
     γ = 0 they reduce exactly to the derivatives of the steady force
     (Z̄_xx = ∂f_r0/∂ε_0, Z̄_yx = ∂f_t0/∂ε_0, Z̄_xy = −f_t0/ε_0, Z̄_yy = f_r0/ε_0); at
-    ε_0 → 0 they are isotropic.  At γ = 0 the damping is the γ → 0 limit.
+    ε_0 → 0 they are isotropic.  At γ = 0 the damping is the exact γ → 0 limit
+    (from the γ-derivative of the G equations, no small-γ differencing).
 
     Axes: x along the steady line of centres (towards the journal
     displacement), y 90° ahead in the sense of rotation (module docstring).
@@ -451,8 +460,8 @@ def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma):
         and columns (x, y): K[..., 0, 1] is K̄_xy.
     """
     p = _check_params(params)
-    re, jp, _, gam_eval = _impedance_parts(p, compressibility, eps0, gamma)
-    return re, jp / gam_eval[..., None, None]
+    re, c, _ = _impedance_parts(p, compressibility, eps0, gamma)
+    return re, c
 
 
 def film_impedance(params: FilmParameters, compressibility, eps0, gamma):
