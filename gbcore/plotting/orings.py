@@ -14,7 +14,8 @@ def plot_resonance_curves(curves, ax=None, phase_ax=None):
     units of 10⁻⁴ in, phase lags in degrees on ``phase_ax`` if given.
     """
     if ax is None:
-        fig, (ax, phase_ax) = new_axes(ncols=2, width=5.6)
+        fig, axs = new_axes(ncols=2, width=5.6)
+        ax, phase_ax = axs.flat
     fig = ax.figure
     for label, r in curves:
         line, = ax.plot(r.frequency_hz, r.amplitude_in * 1e4, label=label)
@@ -39,7 +40,12 @@ def plot_frequency_trend(points, laws=None, ax=None):
     ``(k_law, c_law)`` :class:`gbcore.orings.PowerLaw` pair drawn over 50-300 c/s.
     Returns the figure (two panels: k and c, log-log).
     """
-    fig, (axk, axc) = new_axes(ncols=2, width=5.4) if ax is None else (ax[0].figure, ax)
+    if ax is None:
+        fig, axs = new_axes(ncols=2, width=5.4)
+        axk, axc = axs.flat
+    else:
+        axk, axc = ax
+        fig = axk.figure
     markers = {"nitrile 60": "o", "nitrile 75": "s", "nitrile 90": "^", "silicon 75": "D", "viton 60": "v"}
     for p in points:
         m = markers.get(p.material, "x")
@@ -82,3 +88,13 @@ def plot_reduction_study(studies, ax=None):
     ax.set_title("Two reductions of the same noisy curves")
     ax.legend(fontsize="x-small")
     return fig
+
+
+def show(fig) -> None:
+    """Display ``fig`` once in a notebook and close it, whatever the matplotlib backend
+    (so stored outputs are the same under ``inline`` and ``Agg``)."""
+    import matplotlib.pyplot as plt
+    from IPython.display import display
+
+    display(fig)
+    plt.close(fig)
