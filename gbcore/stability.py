@@ -176,8 +176,15 @@ def system_matrix(Z, compressibility, gamma, rotor: SupportedRotor) -> np.ndarra
     """The 4×4 matrix of eq. 3.2.4 acting on (X₁, Y₁, X₂, Y₂), shape (..., 4, 4)."""
     Z = np.asarray(Z)
     M = rotor_inertia(compressibility, gamma, rotor.rotor_mass)
-    S = support_impedance(compressibility, gamma, rotor) - rotor.mass_ratio * M
     eye = np.eye(2)
+    if rotor.rigid:
+        # X₁ = Y₁ = 0: the sleeve rows reduce to the identity, the journal rows to (Z̄ − 𝓜 I)
+        M = np.asarray(M)[..., None, None]
+        zero = np.zeros_like(Z)
+        top = np.concatenate([np.broadcast_to(eye, Z.shape) + zero, zero], axis=-1)
+        bottom = np.concatenate([zero, -M * eye + Z], axis=-1)
+        return np.concatenate([top, bottom], axis=-2)
+    S = support_impedance(compressibility, gamma, rotor) - rotor.mass_ratio * M
     S = np.asarray(S)[..., None, None]
     M = np.asarray(M)[..., None, None]
     top = np.concatenate([S * eye + Z, -Z], axis=-1)
