@@ -952,10 +952,9 @@ class StabilityMap:
     def boundaries(self, i: int):
         """Onset and cessation H of every zone at ``damping[i]`` as arrays over stiffness.
 
-        Returns ``(lower_onset, lower_cessation, upper_onset, upper_cessation)``: the zone with
-        the lowest onset, and the zone whose critical mode has the largest sleeve energy share
-        among the others (the bearing mode); NaN where a zone does not exist or its end lies
-        outside the range.
+        Returns ``(lower_onset, lower_cessation, upper_onset, upper_cessation)`` of the rotor-mode
+        and bearing-mode zones of :func:`classify_zones`; NaN where a zone does not exist or its
+        end lies outside the range.
         """
         out = np.full((4, len(self.stiffness)), np.nan)
         for j, zs in enumerate(self.zones[i]):
@@ -968,25 +967,20 @@ class StabilityMap:
 
 
 def classify_zones(zones: list[WhirlZone]):
-    """Split a list of zones into (lower, upper) as in the paper's Fig. 4.
+    """Split a list of zones into (lower, upper) as in the paper's Fig. 4, by the critical mode.
 
-    *lower* is the zone with the lowest onset; *upper* is, among the others, the one whose
-    critical mode carries the largest sleeve energy share at onset (the bearing mode, notes
-    §11), provided that share exceeds one half; otherwise None.  With sleeve shares missing
-    (``energy=False`` or rigid support) the second zone by onset is taken as *upper*.
+    *lower* is the earliest zone whose critical mode is a rotor mode (sleeve energy share at
+    onset below one half), *upper* the earliest whose mode is a bearing mode (share of one half
+    or more); either may be None (notes §11).  Without sleeve shares (``energy=False`` or a
+    rigid support) the zones are taken in order of onset.
     """
     if not zones:
         return None, None
-    lower = zones[0]
-    rest = zones[1:]
-    if not rest:
-        return lower, None
-    if all(z.sleeve_share_onset is None for z in rest):
-        return lower, rest[0]
-    cand = max(rest, key=lambda z: -1.0 if z.sleeve_share_onset is None else z.sleeve_share_onset)
-    if cand.sleeve_share_onset is None or cand.sleeve_share_onset < 0.5:
-        return lower, None
-    return lower, cand
+    if all(z.sleeve_share_onset is None for z in zones):
+        return zones[0], (zones[1] if len(zones) > 1 else None)
+    rotor = [z for z in zones if z.sleeve_share_onset is not None and z.sleeve_share_onset < 0.5]
+    bearing = [z for z in zones if z.sleeve_share_onset is not None and z.sleeve_share_onset >= 0.5]
+    return (rotor[0] if rotor else None), (bearing[0] if bearing else None)
 
 
 def stability_map(base: WhirlSystem, stiffness_values, damping_values, h_range=DEFAULT_H_RANGE,

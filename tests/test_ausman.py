@@ -279,3 +279,15 @@ def test_cli_zones_json_translatory():
 def test_cli_bad_input_exit_2(args):
     p = _cli(*args)
     assert p.returncode == 2 and "error" in p.stderr and "Traceback" not in p.stderr
+
+
+# --------------------------------------------------------------------------- ledger
+
+def test_ledger_statuses_are_the_declared_ones():
+    from gbcore import ledger
+    entries = ledger.ledger("ausman")
+    assert len(entries) >= 20
+    for e in entries:
+        assert e.status == e.expect, (e.id, e.book, e.note)
+        if e.status == "differs":
+            assert e.note
