@@ -105,9 +105,9 @@ def thin_film_momentum() -> dict:
 
     The compressible Navier-Stokes equations with constant viscosity and Stokes'
     hypothesis are written in the scaled variables x = RX, z = RZ, y = CY,
-    t = (R/U)T, u = Uū, w = Uw̄, v = (C/R)Uv̄, p = (μUR/C²)p̄, ρ = ρ_r ρ̄, and divided by
-    μU/C² (x) and μU/(CR)·(R/C)² ... i.e. by the viscous scale of each equation.  Two
-    small groups appear: the clearance ratio c = C/R and the reduced Reynolds number
+    t = (R/U)T, u = Uū, w = Uw̄, v = (C/R)Uv̄, p = (μUR/C²)p̄, ρ = ρ_r ρ̄; the x equation
+    is divided by μU/C² and the y equation by μUR/C³ (the scale of its pressure gradient).
+    Two small groups appear: the clearance ratio c = C/R and the reduced Reynolds number
     Re* = ρ_r U C²/(μR).
 
     Returns

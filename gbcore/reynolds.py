@@ -670,12 +670,12 @@ def validity_limit(bearing: ReynoldsBearing, compressibility: float, threshold_p
         return abs(float(c.load_gap_percent[0])) - thr
 
     scan = np.arange(0.05, emax + 1e-12, 0.05)
-    prev_e, prev_f = None, None
+    prev_e = None
     for e in scan:
         f = excess(float(e))
         if f >= 0.0:
             if prev_e is None:
                 return float(e)
             return float(brentq(excess, prev_e, float(e), xtol=1e-4))
-        prev_e, prev_f = float(e), f
+        prev_e = float(e)
     return math.inf
