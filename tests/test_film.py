@@ -320,3 +320,24 @@ def test_cli_bad_input_exits_2_without_traceback(args, needle):
     r = _cli(*args)
     assert r.returncode == 2
     assert needle in r.stderr and "Traceback" not in r.stderr
+
+
+def test_long_bearing_impedance_matches_ausman_small_eccentricity_form():
+    # notes ausman §9: as ε0 -> 0 the long self-acting film gives W_x + iW_y = -Z_A (ε_x + iε_y) with
+    # Z_A = (π/2)(2Hσ − iH)/(1 + 2Hσ − iH) (force ÷ p_aLD), σ = jγ.  With our isotropic Z̄ = [[A, B], [−B, A]]
+    # the same product is A − iB; compare in both channels (j -> ∓i).  Z̄ is linear in the ζ integrals, hence
+    # linear in 1/δ up to e^{-2δ}: extrapolate from δ = 8 and 12.
+    lam, gam = 1.3, np.array([0.0, 0.3, 0.5, 0.8, 1.0])
+    ks, cs = [], []
+    for delta in (8.0, 12.0):
+        k, c = film.dynamic_coefficients(FilmParameters(1.0, delta, 0.0, increments=int(400 * delta)), lam, 0.0, gam)
+        ks.append(k)
+        cs.append(c)
+    k = (12 * ks[1] - 8 * ks[0]) / 4
+    c = (12 * cs[1] - 8 * cs[0]) / 4
+    for jv in (-1j, 1j):
+        a = k[:, 0, 0] + jv * gam * c[:, 0, 0]
+        b = k[:, 0, 1] + jv * gam * c[:, 0, 1]
+        ausman = np.pi / 2 * (2 * lam * jv * gam - 1j * lam) / (1 + 2 * lam * jv * gam - 1j * lam)
+        np.testing.assert_allclose(a - 1j * b, ausman, atol=1e-6)
+    assert c[0, 0, 0] < 0 < c[2, 0, 0]   # negative direct damping at low γ is part of the theory

@@ -127,6 +127,7 @@ def coefficient_rows(abscissa, stiffness, damping, name: str = "Λ", digits: int
         " ".join(f"{'C' + lab:>9}" for lab in ENTRY_LABELS.values())
     lines = [head]
     for x, k, c in zip(np.atleast_1d(abscissa), stiffness, damping):
-        vals = [k[i] for i in ENTRY_LABELS] + [c[i] for i in ENTRY_LABELS]
+        vals = [float(np.round(k[i], digits)) + 0.0 for i in ENTRY_LABELS] + \
+            [float(np.round(c[i], digits)) + 0.0 for i in ENTRY_LABELS]   # + 0.0: no "-0.0000"
         lines.append(f"{x:6.2f} " + " ".join(f"{v:9.{digits}f}" for v in vals))
     return "\n".join(lines)
