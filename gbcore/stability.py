@@ -945,3 +945,36 @@ def _make_curve(film, q, mb, cp, k, pts, jacs, ends) -> BoundaryCurve:
         modes.append(mode_shape(null_vector(Z, y[0], y[1], rotor), mb).mode)
     return BoundaryCurve(cp, WHIRL_SENSES[k], 10.0 ** pts[:, 2], pts[:, 0], pts[:, 1],
                          np.array(kinds), np.array(modes), tuple(ends))
+
+
+# --------------------------------------------------------------------------- rigid-support check (Lund)
+
+def rigid_critical_mass(film: LoadedFilm, compressibility, gamma_range=(0.02, 1.5), n_gamma: int = 300):
+    """Critical rotor inertia on a rigid support at each Λ: (γ, 𝓜_c) with 𝓜_c = Λ²Q_c/72 (Fig. 3.3.3).
+
+    On a rigid support the threshold is z_f(γ) = 𝓜 for the forward
+    eigen-impedance: Im z_f(γ) = 0 fixes γ (zero effective damping) and
+    𝓜_c = Re z_f there; a heavier rotor is unstable.  Lund's threshold
+    parameter M C ω²/((p_s − p_a)LD) equals 𝓜_c/(γ²(P̄_s − 1)), since
+    m C ω²/(p_a LD) = Q Λ²/72.  The lowest such γ with Re z_f > 0 is taken;
+    NaN where there is none (the film is then unstable for any mass, or stable
+    for every mass), which a plot must show as a gap.
+    """
+    from scipy.optimize import brentq
+
+    lam = np.atleast_1d(np.asarray(compressibility, float))
+    glo, ghi = _check_range("gamma_range", gamma_range)
+    gam = np.linspace(glo, ghi, n_gamma)
+    out_g = np.full(lam.shape, np.nan)
+    out_m = np.full(lam.shape, np.nan)
+    zf = mode_impedances(film.impedance(lam[:, None], gam[None, :]))[..., 0]
+    for i, L in enumerate(lam):
+        im = zf[i].imag
+        idx = np.nonzero((np.sign(im[:-1]) != np.sign(im[1:])) & (zf[i, :-1].real > 0))[0]
+        if len(idx) == 0:
+            continue
+        j = idx[0]
+        g = brentq(lambda x: mode_impedances(film.impedance(L, x))[0].imag, gam[j], gam[j + 1], xtol=1e-13)
+        out_g[i] = g
+        out_m[i] = mode_impedances(film.impedance(L, g))[0].real
+    return out_g, out_m

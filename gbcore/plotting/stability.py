@@ -1,0 +1,105 @@
+"""Figures of chapter 3's stability analysis (Figs 3.3.1, 3.3.3, 3.4.6-3.4.16)."""
+from __future__ import annotations
+
+import numpy as np
+
+from . import new_axes
+
+_CP_COLOURS = {0.0: "#1f77b4", 0.1: "#ff7f0e", 1.0: "#2ca02c", 10.0: "#d62728", 100.0: "#9467bd"}
+
+
+def _colour(cp):
+    return _CP_COLOURS.get(float(cp), None)
+
+
+def plot_stability_map(curves_by_cp: dict, ax=None, synchronous=None, title: str = "",
+                       quantity: str = "compressibility"):
+    """Threshold Λ (or γ, with ``quantity="gamma"``) against K̄_p for several C̄_p (Figs 3.4.6-3.4.14).
+
+    ``curves_by_cp`` maps C̄_p to a sequence of :class:`gbcore.stability.BoundaryCurve`.
+    Lower (rotor-mode) boundaries are solid, upper (bearing-mode) ones dashed.
+    ``synchronous`` (a :class:`gbcore.design_study.SynchronousCurves`) adds twice
+    the rigid-body synchronous whirl speeds in grey (the thesis' correlation).
+    """
+    if ax is None:
+        fig, ax = new_axes()
+    else:
+        fig = ax.figure
+    for cp, curves in curves_by_cp.items():
+        first = True
+        for c in curves:
+            y = c.compressibility if quantity == "compressibility" else c.gamma
+            line = "-" if c.label == "lower" else "--"
+            ax.plot(c.support_stiffness, y, line, color=_colour(cp), lw=1.6,
+                    label=f"C̄p = {cp:g}" if first else None)
+            first = False
+            for end, idx in zip(c.ends, (0, -1)):
+                if end == "gap":
+                    ax.plot(c.support_stiffness[idx], y[idx], "x", color=_colour(cp), ms=8, mew=2)
+    if synchronous is not None and quantity == "compressibility":
+        ax.plot(synchronous.support_stiffness, 2 * synchronous.lower, ":", color="0.4", lw=1.4,
+                label="2 × synchronous (lower, upper)")
+        ax.plot(synchronous.support_stiffness, 2 * synchronous.upper, ":", color="0.4", lw=1.4)
+    ax.set_xscale("log")
+    ax.set_xlabel("support stiffness K̄p")
+    ax.set_ylabel("threshold compressibility number Λ" if quantity == "compressibility"
+                  else "threshold frequency ratio γ")
+    if title:
+        ax.set_title(title)
+    ax.legend(fontsize=8, loc="best")
+    return fig
+
+
+def plot_printout(comparisons, ax=None):
+    """ERROR = Re Δ against Λ: the printout's rows and each model's, both support stiffnesses (Fig. 3.3.1)."""
+    if ax is None:
+        fig, ax = new_axes()
+    else:
+        fig = ax.figure
+    markers = {10.0: "o", 4.0: "s"}
+    done = set()
+    for comp in comparisons:
+        b = comp.block
+        if b.support_stiffness not in done:
+            ax.plot(b.compressibility, b.error, markers[b.support_stiffness], color="k", mfc="none",
+                    label=f"printout, K̄p = {b.support_stiffness:g}")
+            done.add(b.support_stiffness)
+        ax.plot(b.compressibility, comp.error, "-", lw=1.2,
+                label=f"{comp.variant.name}, K̄p = {b.support_stiffness:g}")
+    ax.axhline(0.0, color="0.5", lw=0.8)
+    ax.set_xlabel("compressibility number Λ")
+    ax.set_ylabel("ERROR = Re Δ (negative: stable)")
+    ax.legend(fontsize=7)
+    return fig
+
+
+def plot_lund_check(cases, ax=None):
+    """Lund's threshold parameter M C ω²/((p_s − p_a)LD) against Λ (Fig. 3.3.3); NaN points are gaps."""
+    if ax is None:
+        fig, ax = new_axes()
+    else:
+        fig = ax.figure
+    for label, (lam, _g, par) in cases.items():
+        ax.plot(lam, par, "-", label=label)
+    ax.set_yscale("log")
+    ax.set_xlabel("compressibility number Λ")
+    ax.set_ylabel("M C ω² / ((p_s − p_a) L D)")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def plot_synchronous(curves_by_label: dict, ax=None):
+    """Rigid-body synchronous whirl speeds Λ against K̄_p (Figs 3.4.15-3.4.16)."""
+    if ax is None:
+        fig, ax = new_axes()
+    else:
+        fig = ax.figure
+    for label, sc in curves_by_label.items():
+        line, = ax.plot(sc.support_stiffness, sc.lower, "-", label=f"{label}: lower")
+        ax.plot(sc.support_stiffness, sc.upper, "--", color=line.get_color(), label=f"{label}: upper")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("support stiffness K̄p")
+    ax.set_ylabel("synchronous whirl speed Λ")
+    ax.legend(fontsize=8)
+    return fig
