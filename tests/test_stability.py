@@ -213,3 +213,46 @@ def test_bad_ranges(design_film):
         st.thresholds(design_film, r, (0.0, 1.0))
     with pytest.raises(ValueError, match="exactly one"):
         st.LoadedFilm(DESIGN)
+
+
+def _cli(*args):
+    import subprocess
+    import sys
+    return subprocess.run([sys.executable, "-m", "gbcore", *args], capture_output=True, text=True)
+
+
+def test_cli_threshold_json_matches_library(design_film):
+    import json
+    r = _cli("threshold", "--kp", "10", "--cp", "10", "--lambda-range", "0.5", "2", "--json")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    lib = st.thresholds(design_film, st.SupportedRotor(Q, 0.1, 10.0, 10.0), (0.5, 2.0))
+    assert [t["lambda"] for t in out["thresholds"]] == pytest.approx([t.compressibility for t in lib], rel=1e-9)
+    assert out["thresholds"][0]["mode"] == "rotor/lower"
+    r = _cli("threshold", "--kp", "inf", "--cp", "0", "--json")
+    assert r.returncode == 0 and json.loads(r.stdout)["kp"] == "inf"
+
+
+@pytest.mark.parametrize("args, name", [
+    (("threshold", "--kp", "-1"), "--kp"),
+    (("threshold", "--cp", "-2"), "--cp"),
+    (("threshold", "--Q", "0"), "--Q"),
+    (("threshold", "--mass-ratio", "-0.1"), "--mass-ratio"),
+    (("threshold", "--lambda-range", "2", "1"), "--lambda-range"),
+    (("map", "--kp-range", "5", "5"), "--kp-range"),
+    (("threshold", "--ps", "0.5"), "--ps"),
+])
+def test_cli_bad_input_exit_2(args, name):
+    r = _cli(*args)
+    assert r.returncode == 2 and name in r.stderr and "Traceback" not in r.stderr
+
+
+def test_cli_map_writes_csv(tmp_path):
+    import csv
+    out = tmp_path / "map.csv"
+    r = _cli("map", "--cp", "10", "--kp-range", "1", "30", "--lambda-range", "0.3", "5", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader(out.open()))
+    assert len(rows) > 20 and {"kp", "lambda", "gamma", "kind", "segment"} <= set(rows[0])
+    kinds = {row["kind"] for row in rows}
+    assert kinds == {"onset", "cessation"}   # the fold at C̄p = 10

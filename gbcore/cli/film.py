@@ -18,6 +18,19 @@ from . import add_json_flag
 def register(sub) -> None:
     p = sub.add_parser("film", help="gas-film load, attitude angle and stiffness/damping matrices "
                                     "(dimensionless; defaults: design bearing, section 3.4)")
+    add_film_arguments(p)
+    p.add_argument("--lambda", dest="compressibility", type=float, default=1.0,
+                   help="compressibility number Λ (>= 0); default 1.0")
+    p.add_argument("--gamma", type=float, default=1.0, help="frequency ratio γ = ν/ω (>= 0); default 1.0")
+    g = p.add_mutually_exclusive_group(required=True)
+    g.add_argument("--eps", type=float, help="steady eccentricity ratio ε0, in [0, 1)")
+    g.add_argument("--load", type=float, help="load W̄ = W/(pa L D) (>= 0): solve for ε0")
+    add_json_flag(p)
+    p.set_defaults(func=run, format=fmt)
+
+
+def add_film_arguments(p) -> None:
+    """The options that describe one bearing film (shared by ``film``, ``threshold`` and ``map``)."""
     p.add_argument("--ps", type=float, default=5.0,
                    help="supply pressure ratio P̄s = ps/pa, absolute (>= 1; 1 = hydrodynamic); default 5")
     p.add_argument("--ld", type=float, default=1.0, help="length-to-diameter ratio L/D (> 0); default 1")
@@ -28,19 +41,28 @@ def register(sub) -> None:
                    help="line-feed correction factor λ (> 0; 1 = none); default 1.5")
     p.add_argument("--cd", type=float, default=DESIGN_DISCHARGE_COEFFICIENT,
                    help="orifice discharge coefficient CD (> 0); default 1.0")
-    p.add_argument("--lambda", dest="compressibility", type=float, default=1.0,
-                   help="compressibility number Λ (>= 0); default 1.0")
-    p.add_argument("--gamma", type=float, default=1.0, help="frequency ratio γ = ν/ω (>= 0); default 1.0")
     p.add_argument("--increments", type=int, default=DESIGN_AXIAL_INCREMENTS,
                    help="axial increments m of the G-function integration (>= 1); default 10")
     p.add_argument("--variant", default="reference",
                    help="model variant: reference (default), choked-without-sqrt-k, concentric, "
                         "frozen-film, printout")
-    g = p.add_mutually_exclusive_group(required=True)
-    g.add_argument("--eps", type=float, help="steady eccentricity ratio ε0, in [0, 1)")
-    g.add_argument("--load", type=float, help="load W̄ = W/(pa L D) (>= 0): solve for ε0")
-    add_json_flag(p)
-    p.set_defaults(func=run, format=fmt)
+
+
+def film_parameters(args):
+    """Validate the film options of :func:`add_film_arguments` and build the FilmParameters."""
+    from .. import film
+
+    _finite("--ps (supply pressure ratio P̄s)", args.ps, ">= 1", args.ps >= 1.0)
+    _finite("--ld (L/D)", args.ld, "> 0", args.ld > 0.0)
+    _finite("--feed-param (feeding parameter Λs)", args.feed_param, ">= 0", args.feed_param >= 0.0)
+    _finite("--line-feed (line-feed factor λ)", args.line_feed, "> 0", args.line_feed > 0.0)
+    _finite("--cd (discharge coefficient CD)", args.cd, "> 0", args.cd > 0.0)
+    if args.increments < 1:
+        raise ValueError(f"--increments must be an integer >= 1; got {args.increments!r}")
+    if args.variant not in film.VARIANTS:
+        raise ValueError(f"--variant must be one of {sorted(film.VARIANTS)}; got {args.variant!r}")
+    return film.FilmParameters(args.ps, args.ld, args.feed_param, args.feed, args.line_feed, args.cd,
+                               increments=args.increments, variant=film.VARIANTS[args.variant])
 
 
 def _finite(name: str, v: float, rng: str, ok: bool) -> None:
@@ -51,24 +73,13 @@ def _finite(name: str, v: float, rng: str, ok: bool) -> None:
 def run(args) -> dict:
     from .. import film
 
-    _finite("--ps (supply pressure ratio P̄s)", args.ps, ">= 1", args.ps >= 1.0)
-    _finite("--ld (L/D)", args.ld, "> 0", args.ld > 0.0)
-    _finite("--feed-param (feeding parameter Λs)", args.feed_param, ">= 0", args.feed_param >= 0.0)
-    _finite("--line-feed (line-feed factor λ)", args.line_feed, "> 0", args.line_feed > 0.0)
-    _finite("--cd (discharge coefficient CD)", args.cd, "> 0", args.cd > 0.0)
+    params = film_parameters(args)
     _finite("--lambda (compressibility number Λ)", args.compressibility, ">= 0", args.compressibility >= 0.0)
     _finite("--gamma (frequency ratio γ)", args.gamma, ">= 0", args.gamma >= 0.0)
-    if args.increments < 1:
-        raise ValueError(f"--increments must be an integer >= 1; got {args.increments!r}")
-    if args.variant not in film.VARIANTS:
-        raise ValueError(f"--variant must be one of {sorted(film.VARIANTS)}; got {args.variant!r}")
     if args.eps is not None:
         _finite("--eps (eccentricity ratio ε0)", args.eps, "in [0, 1)", 0.0 <= args.eps < 1.0)
     else:
         _finite("--load (load W̄)", args.load, ">= 0", args.load >= 0.0)
-
-    params = film.FilmParameters(args.ps, args.ld, args.feed_param, args.feed, args.line_feed, args.cd,
-                                 increments=args.increments, variant=film.VARIANTS[args.variant])
     lam = args.compressibility
     if args.eps is not None:
         st = film.steady_state(params, lam, args.eps)
