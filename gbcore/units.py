@@ -248,6 +248,107 @@ def support_damping_fraction_of_critical(kp: float, cp: float, rotor_mass_param:
     return (c / 12.0) / (2.0 * math.sqrt(k * q / 72.0))
 
 
+# --------------------------------------------------------------------------- inverse groups, film coefficients, SI (ROSS cross-check)
+
+def _finite(name: str, value):
+    """Return ``value`` (a real number, or an array of them) unchanged, or raise ValueError unless finite."""
+    if isinstance(value, bool):
+        raise ValueError(f"{name} must be a real number or an array of them, got {value!r}")
+    if isinstance(value, Real):
+        if not math.isfinite(float(value)):
+            raise ValueError(f"{name} must be finite; got {value!r} (valid range: any finite real)")
+        return float(value)
+    flat = getattr(value, "flat", None)
+    if flat is None or not all(math.isfinite(float(v)) for v in flat):
+        raise ValueError(f"{name} must be a finite real number or array of them; got {value!r}")
+    return value
+
+
+def angular_speed_from_compressibility(compressibility: float, radius_in: float, clearance_in: float,
+                                       viscosity_reyn: float = AIR_VISCOSITY_REYN,
+                                       ambient_psi: float = AMBIENT_PSI) -> float:
+    """Journal angular speed ω in rad/s at compressibility number Λ: ω = Λ p_a C² / (6 μ R²).
+
+    The inverse of :func:`compressibility_number` in rad/s (not rpm).  This is the
+    time scale of Λ: the dimensionless time of eq. 3.2.4 is τ = ωt.  Lengths in in,
+    viscosity in reyn, p_a in psi.
+    """
+    lam = _non_negative("compressibility", compressibility)
+    R = _positive("radius_in", radius_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return lam * pa * C**2 / (6.0 * mu * R**2)
+
+
+def rotor_mass_from_parameter(rotor_mass_param: float, length_in: float, diameter_in: float,
+                              clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN,
+                              ambient_psi: float = AMBIENT_PSI) -> float:
+    """Rotor mass per bearing m_r in lbf s²/in from Q; inverse of :func:`rotor_mass_parameter`.
+
+    m_r = Q μ² R⁴ L D / (2 p_a C⁵)  (section 3.4).  Lengths in in, viscosity in
+    reyn, p_a in psi.
+    """
+    q = _positive("rotor_mass_param", rotor_mass_param)
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return q * mu**2 * (D / 2.0) ** 4 * L * D / (2.0 * pa * C**5)
+
+
+def film_stiffness_from_coefficient(stiffness_coefficient, length_in: float, diameter_in: float,
+                                    clearance_in: float, ambient_psi: float = AMBIENT_PSI):
+    """Film stiffness k in lbf/in from the dimensionless K̄ = k C/(p_a L D) (eqs 2.3.29-2.3.36).
+
+    Any sign (cross-coupled terms are negative as often as not); a float or a
+    numpy array (e.g. the 2×2 matrix of :func:`gbcore.film.dynamic_coefficients`).
+    Lengths in in, p_a in psi.
+    """
+    k = _finite("stiffness_coefficient", stiffness_coefficient)
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return k * (pa * L * D / C)
+
+
+def film_damping_from_coefficient(damping_coefficient, compressibility: float, length_in: float,
+                                  diameter_in: float, clearance_in: float,
+                                  viscosity_reyn: float = AIR_VISCOSITY_REYN):
+    """Film damping c in lbf s/in from the dimensionless C̄ = c C ω/(p_a L D) at compressibility number Λ.
+
+    With ω from :func:`angular_speed_from_compressibility`,
+    c = C̄ p_a L D/(C ω) = 6 μ R² L D C̄ / (Λ C³): the same C̄ means less damping
+    at a higher speed.  (The support's C̄_p is normalised without ω; a film C̄
+    acts like a support C̄_p = 12 C̄/Λ, cf. eq. 3.2.4.)  Any sign; a float or a
+    numpy array.  Lengths in in, viscosity in reyn; Λ > 0.
+    """
+    c = _finite("damping_coefficient", damping_coefficient)
+    lam = _positive("compressibility", compressibility)
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    return c * (6.0 * mu * (D / 2.0) ** 2 * L * D / (lam * C**3))
+
+
+def si_from_lbf_per_in(stiffness_lbf_in):
+    """Stiffness in N/m from lbf/in (float or array); inverse of :func:`lbf_per_in_from_si`."""
+    return _finite("stiffness_lbf_in", stiffness_lbf_in) * (NEWTON_PER_LBF / METRE_PER_INCH)
+
+
+def si_from_lbf_s_per_in(damping_lbf_s_in):
+    """Damping in N s/m from lbf s/in (float or array); inverse of :func:`lbf_s_per_in_from_si`."""
+    return _finite("damping_lbf_s_in", damping_lbf_s_in) * (NEWTON_PER_LBF / METRE_PER_INCH)
+
+
+def kg_from_lbf_s2_per_in(mass_lbf_s2_in: float) -> float:
+    """Mass in kg from lbf s²/in (1 lbf s²/in = 175.1 kg)."""
+    return _positive("mass_lbf_s2_in", mass_lbf_s2_in, "lbf s²/in") * (NEWTON_PER_LBF / METRE_PER_INCH)
+
+
 # --------------------------------------------------------------------------- pressures and feeding
 
 def supply_pressure_ratio(gauge_psi: float, ambient_psi: float = AMBIENT_PSI) -> float:
@@ -338,3 +439,64 @@ def lbf_s_per_in_from_si(damping_n_s_m: float) -> float:
 def weight_lbf_from_kg(mass_kg: float) -> float:
     """Weight in lbf of a mass in kg under standard gravity."""
     return float(mass_kg) * 9.80665 / NEWTON_PER_LBF
+
+
+# --------------------------------------------------------------------------- added for chapters 4 and 6 (rig, design)
+
+#: Sutherland's law for air: reference viscosity (Pa s) at the reference temperature (K), and Sutherland's constant (K)
+SUTHERLAND_AIR_REFERENCE_PA_S = 1.716e-5
+SUTHERLAND_AIR_REFERENCE_K = 273.15
+SUTHERLAND_AIR_CONSTANT_K = 110.4
+#: cubic inches per cubic foot
+CUBIC_INCH_PER_CUBIC_FOOT = 1728.0
+#: watts per in lbf/s
+WATT_PER_IN_LBF_PER_S = NEWTON_PER_LBF * METRE_PER_INCH
+
+
+def air_viscosity_reyn(temperature_c: float) -> float:
+    """Viscosity of air in reyn (lbf s/in²) at ``temperature_c`` °C, by Sutherland's law.
+
+    μ = μ_ref (T/T_ref)^{3/2} (T_ref + S)/(T + S) with μ_ref = 1.716e-5 Pa s at
+    T_ref = 273.15 K and S = 110.4 K.  At 20 °C this gives 2.63e-9 reyn, within
+    0.4 % of :data:`AIR_VISCOSITY_REYN`, the value the thesis' own numbers imply.
+    """
+    t = float(temperature_c) + 273.15
+    _positive("absolute temperature", t, "K")
+    tr, s = SUTHERLAND_AIR_REFERENCE_K, SUTHERLAND_AIR_CONSTANT_K
+    mu = SUTHERLAND_AIR_REFERENCE_PA_S * (t / tr) ** 1.5 * (tr + s) / (t + s)
+    return reyn_from_pascal_second(mu)
+
+
+def frequency_hz_from_rpm(speed_rpm: float) -> float:
+    """Frequency in Hz (c/s) of a speed in rev/min (>= 0)."""
+    return _non_negative("speed_rpm", speed_rpm, "rpm") / 60.0
+
+
+def gauge_psi_from_bar(gauge_bar: float) -> float:
+    """Gauge pressure in psig from a gauge pressure in bar (>= 0)."""
+    return _non_negative("gauge_bar", gauge_bar, "bar") * PASCAL_PER_BAR / PASCAL_PER_PSI
+
+
+def cubic_in_per_s_from_cfm(flow_cfm: float) -> float:
+    """Volumetric flow in in³/s from cubic feet per minute (>= 0)."""
+    return _non_negative("flow_cfm", flow_cfm, "ft³/min") * CUBIC_INCH_PER_CUBIC_FOOT / 60.0
+
+
+def watt_from_in_lbf_per_s(power_in_lbf_s: float) -> float:
+    """Power in W from in lbf/s."""
+    return float(power_in_lbf_s) * WATT_PER_IN_LBF_PER_S
+
+
+def gas_density(pressure_psi: float, temperature_c: float = 20.0,
+                gas_constant_si: float = AIR_GAS_CONSTANT_SI) -> float:
+    """Density ρ = p/(ℜT) of a perfect gas, in lbf s²/in⁴ (the inch-lbf-s mass unit per in³).
+
+    ``pressure_psi`` absolute; ℜT from :func:`sqrt_gas_constant_temperature` (in²/s²).
+    """
+    p = _positive("pressure_psi", pressure_psi, "psi")
+    return p / sqrt_gas_constant_temperature(temperature_c, gas_constant_si) ** 2
+
+
+def mass_lbf_s2_in_from_kg(mass_kg: float) -> float:
+    """Mass in lbf s²/in from kg (1 lbf s²/in = 175.1 kg)."""
+    return float(mass_kg) * METRE_PER_INCH / NEWTON_PER_LBF
