@@ -7,9 +7,17 @@ parts:
       - file: book/nomenclature
       - file: book/checks
       - file: book/how-to-reproduce
+  - caption: The thesis, chapter by chapter
+    chapters:
+      - file: notebooks/ch2_reynolds
+      - file: notebooks/ch3a_gas_film
+      - file: notebooks/ch3b_stability
+      - file: notebooks/ch5_orings
+      - file: notebooks/appendix2_ausman
   - caption: The reproducibility ledger
     chapters:
       - file: notebooks/ledger
   - caption: Back matter
     chapters:
+      - file: book/performance
       - file: book/references

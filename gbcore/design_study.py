@@ -24,7 +24,15 @@ MAP_DAMPINGS = (0.0, 0.1, 1.0, 10.0, 100.0)
 #: the windows of the maps
 KP_RANGE = (0.1, 100.0)
 LAMBDA_RANGE = (0.1, 10.0)
+#: the hydrodynamic bearing carries W̄ = 0.2 only at ε0 > 0.95 below Λ ≈ 0.3, where the linearized theory
+#: means nothing and the coefficients diverge like η⁻³: its map starts there
+LAMBDA_RANGE_HYDRODYNAMIC = (0.3, 10.0)
 GAMMA_RANGE = (0.02, 1.5)
+
+
+def lambda_window(supply_pressure: float) -> tuple:
+    """The Λ window of a map at this supply pressure."""
+    return LAMBDA_RANGE_HYDRODYNAMIC if supply_pressure == 1.0 else LAMBDA_RANGE
 
 
 @lru_cache(maxsize=16)
@@ -36,7 +44,8 @@ def loaded_film(supply_pressure: float, variant: _film.ModelVariant = _film.REFE
 @lru_cache(maxsize=16)
 def impedance_grid(supply_pressure: float, variant: _film.ModelVariant = _film.REFERENCE) -> _st.ImpedanceGrid:
     """The film impedance on the map's (Λ, γ) grid, computed once per pressure."""
-    return _st.ImpedanceGrid.build(loaded_film(supply_pressure, variant), LAMBDA_RANGE, GAMMA_RANGE)
+    return _st.ImpedanceGrid.build(loaded_film(supply_pressure, variant), lambda_window(supply_pressure),
+                                   GAMMA_RANGE)
 
 
 def rotor(kp: float, cp: float, mass_ratio: float = PRINTOUT_MASS_RATIO) -> _st.SupportedRotor:
@@ -46,11 +55,12 @@ def rotor(kp: float, cp: float, mass_ratio: float = PRINTOUT_MASS_RATIO) -> _st.
 
 @lru_cache(maxsize=128)
 def boundaries(supply_pressure: float, support_damping: float, mass_ratio: float = PRINTOUT_MASS_RATIO,
-               variant: _film.ModelVariant = _film.REFERENCE) -> tuple:
-    """Traced stability boundaries at one C̄_p (one curve family of Figs 3.4.6-3.4.10)."""
+               variant: _film.ModelVariant = _film.REFERENCE) -> _st.BoundaryMap:
+    """Traced stability boundaries at one C̄_p (one curve family of Figs 3.4.6-3.4.10), with any unresolved places."""
     lf = loaded_film(supply_pressure, variant)
-    return tuple(_st.trace_boundaries(lf, PRINTOUT_ROTOR_MASS, mass_ratio, support_damping, KP_RANGE,
-                                      LAMBDA_RANGE, GAMMA_RANGE, grid=impedance_grid(supply_pressure, variant)))
+    return _st.trace_boundaries(lf, PRINTOUT_ROTOR_MASS, mass_ratio, support_damping, KP_RANGE,
+                                lambda_window(supply_pressure), GAMMA_RANGE,
+                                grid=impedance_grid(supply_pressure, variant))
 
 
 @lru_cache(maxsize=256)
@@ -58,7 +68,7 @@ def speed_line(supply_pressure: float, kp: float, cp: float, mass_ratio: float =
                variant: _film.ModelVariant = _film.REFERENCE) -> tuple:
     """Every threshold on the speed line of one support, Λ in the map window."""
     lf = loaded_film(supply_pressure, variant)
-    return tuple(_st.thresholds(lf, rotor(kp, cp, mass_ratio), LAMBDA_RANGE, GAMMA_RANGE,
+    return tuple(_st.thresholds(lf, rotor(kp, cp, mass_ratio), lambda_window(supply_pressure), GAMMA_RANGE,
                                 grid=impedance_grid(supply_pressure, variant)))
 
 
@@ -99,7 +109,8 @@ def synchronous_curves(supply_pressure: float, mass_ratio: float = PRINTOUT_MASS
     kps = np.geomspace(*KP_RANGE, n)
     lo, up = [], []
     for kp in kps:
-        sw = _st.synchronous_whirl_speeds(lf, rotor(float(kp), 0.0, mass_ratio), (LAMBDA_RANGE[0], 40.0), n=60)
+        sw = _st.synchronous_whirl_speeds(lf, rotor(float(kp), 0.0, mass_ratio),
+                                          (lambda_window(supply_pressure)[0], 40.0), n=60)
         lo.append(np.nan if sw["lower"] is None else sw["lower"])
         up.append(np.nan if sw["upper"] is None else sw["upper"])
     return SynchronousCurves(kps, np.array(lo), np.array(up))

@@ -485,6 +485,16 @@ def _root_cells(h, lam, gam):
     return out
 
 
+class ThresholdSearchError(ValueError):
+    """Newton could not converge from a located root: says where, and carries the roots found elsewhere."""
+
+    def __init__(self, message, compressibility, gamma, found=()):
+        super().__init__(message)
+        self.compressibility = compressibility
+        self.gamma = gamma
+        self.found = list(found)
+
+
 def _resolve_cell(film, rotor, k, lam_cell, gam_cell, guess, lam_range, gam_range, depth: int = 2):
     """Polish the root marked in one grid cell; if Newton fails, look again on a finer grid of the cell.
 
@@ -500,9 +510,10 @@ def _resolve_cell(film, rotor, k, lam_cell, gam_cell, guess, lam_range, gam_rang
     if res is not None:
         return [res]
     if depth == 0:
-        raise ValueError(f"threshold solver: Newton did not converge from the {WHIRL_SENSES[k]}-whirl root "
-                         f"located in the cell Λ in [{lam_cell[0]:.6g}, {lam_cell[1]:.6g}], "
-                         f"γ in [{gam_cell[0]:.6g}, {gam_cell[1]:.6g}] even on a refined grid")
+        raise ThresholdSearchError(
+            f"threshold solver: Newton did not converge from the {WHIRL_SENSES[k]}-whirl root located in the "
+            f"cell Λ in [{lam_cell[0]:.6g}, {lam_cell[1]:.6g}], γ in [{gam_cell[0]:.6g}, {gam_cell[1]:.6g}] "
+            f"even on a refined grid", 0.5 * (lam_cell[0] + lam_cell[1]), 0.5 * (gam_cell[0] + gam_cell[1]))
     lam = np.linspace(*lam_cell, 7)
     gam = np.linspace(*gam_cell, 7)
     L, G = np.meshgrid(lam, gam, indexing="ij")
@@ -532,8 +543,11 @@ def thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_rang
     Raises
     ------
     ValueError
-        For an empty range, or when Newton does not converge from a located
-        root (the message names the cell).
+        For an empty range.
+    ThresholdSearchError
+        (a ValueError) when Newton does not converge from a located root even
+        on a refined grid: the message names the cell, and ``.found`` holds
+        the thresholds that were resolved.
     """
     lo, hi = _check_range("lambda_range", lambda_range)
     glo, ghi = _check_range("gamma_range", gamma_range)
@@ -547,10 +561,16 @@ def thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_rang
     L, G = np.meshgrid(lam, gam, indexing="ij")
     h = mode_functions(Z, L, G, rotor)
     found = []
+    failure = None
     for k in range(2):
         for (ci, cj), guess in _root_cells(h[..., k], lam, gam):
-            for res in _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), guess,
-                                     (lo, hi), (glo, ghi)):
+            try:
+                resolved = _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), guess,
+                                         (lo, hi), (glo, ghi))
+            except ThresholdSearchError as exc:
+                failure = failure or exc
+                continue
+            for res in resolved:
                 lr, gr, J = res
                 if not (lo - 1e-9 <= lr <= hi + 1e-9 and glo - 1e-9 <= gr <= ghi + 1e-9):
                     continue
@@ -566,6 +586,9 @@ def thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_rang
         kind = "onset" if np.linalg.det(J) < 0 else "cessation"
         out.append(Threshold(lr, gr, kind, WHIRL_SENSES[k], shape.mode, shape.branch,
                              shape.sleeve_energy_share, float(film.eccentricity(lr)), float(abs(hr))))
+    if failure is not None:
+        failure.found = out
+        raise failure
     return out
 
 
@@ -673,25 +696,26 @@ def synchronous_whirl_speeds(film: LoadedFilm, rotor: SupportedRotor, lambda_ran
 
     def kf(lam):
         Z = film.impedance(lam, 1.0)
-        return float(np.real(Z[..., 0, 0] + Z[..., 1, 1]) / 2.0)
+        return np.real(Z[..., 0, 0] + Z[..., 1, 1]) / 2.0
 
-    def modes(lam):
-        k = kf(lam)
+    def modes(k):
+        k = np.asarray(k, float)
         if rotor.rigid:
-            return k, math.inf
+            return k, np.full(k.shape, math.inf)
         mb, kp = rotor.mass_ratio, rotor.support_stiffness
         if mb == 0.0:
-            return k * kp / (k + kp), math.inf
+            return k * kp / (k + kp), np.full(k.shape, math.inf)
         b = k * (1 + mb) + kp
-        disc = math.sqrt(max(b * b - 4 * mb * k * kp, 0.0))
+        disc = np.sqrt(np.maximum(b * b - 4 * mb * k * kp, 0.0))
         return (b - disc) / (2 * mb), (b + disc) / (2 * mb)
 
     out = {}
     lams = np.geomspace(lo, hi, n)
+    k_scan = kf(lams)                       # one vectorised film evaluation for the scan
     for name, idx in (("lower", 0), ("upper", 1)):
         def f(lam, idx=idx):
-            return lam**2 * rotor.rotor_mass / 72.0 - modes(lam)[idx]
-        vals = [f(x) for x in lams]
+            return lam**2 * rotor.rotor_mass / 72.0 - float(modes(kf(lam))[idx])
+        vals = lams**2 * rotor.rotor_mass / 72.0 - modes(k_scan)[idx]
         root = None
         for a, b, fa, fb in zip(lams[:-1], lams[1:], vals[:-1], vals[1:]):
             if np.isfinite(fa) and np.isfinite(fb) and fa * fb < 0:
@@ -791,6 +815,36 @@ class BoundaryCurve:
                  "kind": str(t), "mode": str(m), "whirl": self.whirl, "boundary": self.label}
                 for k, l, g, t, m in zip(self.support_stiffness, self.compressibility, self.gamma,
                                          self.kind, self.mode)]
+
+
+@dataclass(frozen=True)
+class Unresolved:
+    """A place where the threshold search could not converge (a map marks it, never draws through it)."""
+
+    support_stiffness: float
+    compressibility: float
+    gamma: float
+    message: str
+
+
+@dataclass(frozen=True)
+class BoundaryMap:
+    """The traced boundaries at one C̄_p, and the places the search could not resolve.
+
+    Iterating over it (or indexing it) gives the :class:`BoundaryCurve` objects.
+    """
+
+    curves: tuple
+    unresolved: tuple = ()
+
+    def __iter__(self):
+        return iter(self.curves)
+
+    def __len__(self):
+        return len(self.curves)
+
+    def __getitem__(self, i):
+        return self.curves[i]
 
 
 class _Tracer:
@@ -895,7 +949,10 @@ def trace_boundaries(film: LoadedFilm, rotor_mass: float, mass_ratio: float, sup
 
     Returns
     -------
-    list of BoundaryCurve
+    BoundaryMap
+        Iterable over the :class:`BoundaryCurve` objects; ``.unresolved``
+        lists the speed lines whose threshold search did not converge
+        somewhere (where, and why), which a plot must mark.
     """
     cp = _check("support_damping C̄p", support_damping)
     klo, khi = _check_range("kp_range", kp_range)
@@ -905,11 +962,17 @@ def trace_boundaries(film: LoadedFilm, rotor_mass: float, mass_ratio: float, sup
         grid = ImpedanceGrid.build(film, (lo, hi), (glo, ghi))
     box = [[lo, hi], [glo, ghi], [math.log10(klo), math.log10(khi)]]
     curves = []
+    unresolved = []
     traced: list[tuple[int, np.ndarray]] = []
     w = 1.0 / (np.array(box)[:, 1] - np.array(box)[:, 0])
     for kp in np.geomspace(klo, khi, n_seeds):
         rotor = SupportedRotor(rotor_mass, mass_ratio, float(kp), cp)
-        for th in thresholds(film, rotor, (lo, hi), (glo, ghi), grid=grid):
+        try:
+            seeds = thresholds(film, rotor, (lo, hi), (glo, ghi), grid=grid)
+        except ThresholdSearchError as exc:
+            unresolved.append(Unresolved(float(kp), exc.compressibility, exc.gamma, str(exc)))
+            seeds = exc.found
+        for th in seeds:
             k = WHIRL_SENSES.index(th.whirl)
             y0 = np.array([th.compressibility, th.gamma, math.log10(kp)])
             if any(kk == k and _distance_to_polyline(y0, pts, w) < 2e-3 for kk, pts in traced):
@@ -921,7 +984,7 @@ def trace_boundaries(film: LoadedFilm, rotor_mass: float, mass_ratio: float, sup
             jacs = jb[::-1] + jf[1:]
             traced.append((k, pts))
             curves.append(_make_curve(film, rotor_mass, mass_ratio, cp, k, pts, jacs, (end_b, end_f)))
-    return curves
+    return BoundaryMap(tuple(curves), tuple(unresolved))
 
 
 def _distance_to_polyline(y, pts, w) -> float:

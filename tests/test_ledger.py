@@ -69,16 +69,24 @@ def test_failed_computation_is_reported_not_hidden():
     assert e.status == "differs" and "ZeroDivisionError" in e.note
 
 
-def test_cli_json_has_required_keys():
-    out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--json"], capture_output=True,
-                         text=True, check=True)
-    rows = json.loads(out.stdout)
+def test_cli_json_has_required_keys(capsys):
+    # in-process, so the cached computations of ENTRIES are reused
+    from gbcore.cli import main
+    assert main(["ledger", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
     assert len(rows) == len(ENTRIES)
     for r in rows:
         assert {"id", "source", "thesis", "book", "unit", "tolerance", "status", "note"} <= set(r)
         assert r["status"] in ("agrees", "differs")
     by_id = {r["id"]: r for r in rows}
     assert by_id["design.Q"]["thesis"] == 524.9
+
+
+def test_cli_json_subprocess_one_chapter():
+    out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--chapter", "design", "--json"],
+                         capture_output=True, text=True, check=True)
+    rows = json.loads(out.stdout)
+    assert {r["chapter"] for r in rows} == {"design"}
 
 
 def test_cli_table():

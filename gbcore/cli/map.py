@@ -54,7 +54,9 @@ def run(args) -> dict:
                         "kp_min": float(c.support_stiffness.min()), "kp_max": float(c.support_stiffness.max()),
                         "lambda_min": float(c.compressibility.min()),
                         "lambda_max": float(c.compressibility.max())} for i, c in enumerate(curves)],
-            "points": rows}
+            "points": rows,
+            "unresolved": [{"kp": u.support_stiffness, "lambda": u.compressibility, "gamma": u.gamma,
+                            "message": u.message} for u in getattr(curves, "unresolved", ())]}
 
 
 def fmt(out: dict) -> str:
@@ -63,6 +65,8 @@ def fmt(out: dict) -> str:
         gap = " — GAP at an end (continuation failed)" if "gap" in c["ends"] else ""
         lines.append(f"  [{c['segment']}] {c['boundary']:<5} {c['whirl']:<8} {c['n_points']:>4} points, "
                      f"K̄p {c['kp_min']:.4g}-{c['kp_max']:.4g}, Λ {c['lambda_min']:.4g}-{c['lambda_max']:.4g}{gap}")
+    for u in out["unresolved"]:
+        lines.append(f"  UNRESOLVED near K̄p = {u['kp']:.4g}, Λ = {u['lambda']:.4g}: {u['message']}")
     if out["out"]:
         lines.append(f"  points written to {out['out']}")
     return "\n".join(lines)

@@ -17,7 +17,9 @@ def plot_stability_map(curves_by_cp: dict, ax=None, synchronous=None, title: str
     """Threshold Λ (or γ, with ``quantity="gamma"``) against K̄_p for several C̄_p (Figs 3.4.6-3.4.14).
 
     ``curves_by_cp`` maps C̄_p to a sequence of :class:`gbcore.stability.BoundaryCurve`.
-    Lower (rotor-mode) boundaries are solid, upper (bearing-mode) ones dashed.
+    Lower (rotor-mode) boundaries are solid, upper (bearing-mode) ones dashed; a
+    cross marks a traced curve that ended in a gap, a filled X a place where the
+    threshold search did not converge (``BoundaryMap.unresolved``).
     ``synchronous`` (a :class:`gbcore.design_study.SynchronousCurves`) adds twice
     the rigid-body synchronous whirl speeds in grey (the thesis' correlation).
     """
@@ -36,6 +38,10 @@ def plot_stability_map(curves_by_cp: dict, ax=None, synchronous=None, title: str
             for end, idx in zip(c.ends, (0, -1)):
                 if end == "gap":
                     ax.plot(c.support_stiffness[idx], y[idx], "x", color=_colour(cp), ms=8, mew=2)
+        for u in getattr(curves, "unresolved", ()):
+            y = u.compressibility if quantity == "compressibility" else u.gamma
+            ax.plot(u.support_stiffness, y, "X", color=_colour(cp), ms=9, mec="k",
+                    label="unresolved (search did not converge)")
     if synchronous is not None and quantity == "compressibility":
         ax.plot(synchronous.support_stiffness, 2 * synchronous.lower, ":", color="0.4", lw=1.4,
                 label="2 × synchronous (lower, upper)")
