@@ -427,7 +427,10 @@ def support(material: str, values: str = "thesis", table: RigTable = TABLE_I,
         raise ValueError(f"values must be 'thesis' or 'computed'; got {values!r}")
     if " ".join(str(material).lower().split()) == "rigid":
         return RIGID
-    p = oring(material)
+    try:
+        p = oring(material)
+    except ValueError as exc:
+        raise ValueError(f"{exc} (or 'rigid')") from None
     if values == "thesis":
         return RigSupport(p.material, p.thesis_kp, p.thesis_cp, p.source)
     b = table.bearing(gas)

@@ -1,0 +1,42 @@
+"""``python -m gbcore design FILE.toml [--speed RPM] [--json]``: whirl thresholds of a bearing in physical units.
+
+The file describes one bearing of a symmetric two-bearing rotor in inch-lbf or
+SI units (see :mod:`gbcore.design` for the format; ``examples/rig.toml`` and
+``examples/turbocharger.toml`` are worked examples).  The output gives every
+threshold speed in rpm with its whirl frequency in Hz, the synchronous whirl
+speeds and, for an operating speed, whether the bearing is stable there and
+the margin to the nearest threshold.  A missing or negative value, an unknown
+unit, material or key is one error line naming the field, exit status 2.
+"""
+from __future__ import annotations
+
+import math
+
+from . import add_json_flag
+
+
+def register(sub) -> None:
+    p = sub.add_parser("design", help="threshold speeds (rpm), whirl frequencies (Hz) and stability margin of a "
+                                      "bearing described in a TOML file (inch-lbf or SI)",
+                       description="Read a bearing from FILE.toml (see gbcore.design for the format) and report "
+                                   "its thresholds of translatory whirl, synchronous whirl speeds and, for an "
+                                   "operating speed, stability with the margin.")
+    p.add_argument("file", metavar="FILE.toml", help="the design file (examples/rig.toml, examples/turbocharger.toml)")
+    p.add_argument("--speed", type=float, help="operating speed, rpm (> 0); overrides [operation] speed")
+    add_json_flag(p)
+    p.set_defaults(func=run, format=fmt)
+
+
+def run(args) -> dict:
+    from .. import design
+
+    if args.speed is not None and (not math.isfinite(args.speed) or args.speed <= 0):
+        raise ValueError(f"--speed must be a positive speed in rpm; got {args.speed!r}")
+    d = design.load_design(args.file)
+    return design.analyse(d, speed_rpm=args.speed).as_dict()
+
+
+def fmt(out: dict) -> str:
+    from ..design import format_result
+
+    return format_result(out)
