@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 VENDOR := _vendor/.stamp
-NBVAL  := --nbval --nbval-sanitize-with notebooks/nbval-sanitize.cfg --nbval-current-env
+NBVAL  := --nbval --nbval-sanitize-with notebooks/nbval-sanitize.cfg --nbval-current-env -n 2 --dist loadfile
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: book test pytest nbval notebooks live clean env vendor bench browser-test
