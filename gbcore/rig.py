@@ -38,8 +38,9 @@ defaults to :data:`gbcore.film.REFERENCE`, the clean theory: isentropic
 choked flow with √k, the ε_0-dependent coefficients 2.3.33-2.3.36 and the
 Reynolds squeeze term 2γΛ, with **inherent** compensation (curtain area
 π d h ∝ H, so the source term S cancels from the first-order feed
-condition) and C_D = 0.6 (section 6.2).  The rig is choked over the whole
-range 30-80 psig, so the line-feed factor λ has no effect on any result here.
+condition) and C_D = 0.6 (section 6.2).  With the thesis' λ = 1.46 the
+restrictors are choked over the whole range 30-80 psig, so λ has no effect on
+the chapter-6 results (the source/sink λ = 1.556 just unchokes them at 30 psig).
 """
 from __future__ import annotations
 

@@ -45,7 +45,8 @@ def _load() -> float:
 @claim("rig.line_feed_factor", chapter="rig", source="section 6.1 (λ = 1.46)", thesis=1.46,
        tolerance=0.005, tolerance_kind="absolute", why="printed to 2 decimals", expect="differs",
        note="the source/sink formula 2.3.25a with N = 8, a = d/2 = 0.00675 in, L/D = 1 gives 1.556; 1.46 needs "
-            "d = 0.0198 in; no effect on any rig result, the restrictors are choked from 30 to 80 psig")
+            "d = 0.0198 in; with either value the restrictors are choked from 35 to 80 psig, where λ has no effect "
+            "(with 1.556 they just unchoke at 30 psig)")
 def _line_feed() -> float:
     return _groups().line_feed_factor
 
@@ -146,7 +147,7 @@ for _material, _hz in (("silicon 75", 128.0), ("nitrile 60", 158.0), ("nitrile 7
           why="read by the thesis off its measured points of Fig. 5.4.1 at 65 psig, taken as ±2.5 %",
           expect="differs",
           note="the book's translational synchronous whirl is 3-5 % below the measured one for every material; "
-               "raising C_D from 0.6 to 0.65 recovers less than 2 %")(
+               "raising C_D from 0.6 to 0.65 raises them by only 1-2 %")(
         lambda m=_material: rig.synchronous_speeds(m, 65.0)["translational_lower"] / 60.0)
 
 
