@@ -32,7 +32,7 @@ from typing import Any, Callable
 #: chapters in book order, with the modules that declare their claims
 CHAPTERS: dict[str, str] = {
     "design": "Design bearing and support groups (sections 3.4, 4.1, 6.1)",
-    "film": "Chapter 2-3: the gas film (Figs 3.3.2, 3.4.1-3.4.5)",
+    "film": "Chapter 3, part 1: the gas film of a hybrid bearing (Figs 3.3.2, 3.4.1-3.4.5)",
     "reynolds": "Chapter 2: linearized ph against the full Reynolds equation",
     "stability": "Chapter 3: stability of translatory whirl (Figs 3.3.1, 3.3.3, 3.4.6-3.4.16)",
     "orings": "Chapter 5: O-ring dynamic tests",
@@ -252,13 +252,21 @@ def format_table(entries: list[Entry]) -> str:
 
 
 def html_table(entries: list[Entry]) -> str:
-    """HTML tables of ledger entries, one per chapter, for the book's ledger page."""
+    """HTML tables of ledger entries, one per chapter, for the book's ledger page.
+
+    Each entry is one row (id, source, thesis, book, tolerance, status) and a
+    second, full-width row with its note; hovering over a tolerance shows why.
+    """
     import html
 
     def esc(v: Any) -> str:
         return html.escape(format_value(v))
 
-    parts = []
+    style = ("<style>table.ledger{font-size:0.78em;border-collapse:collapse;width:100%}"
+             "table.ledger td,table.ledger th{padding:2px 6px;vertical-align:top}"
+             "table.ledger tr.note td{color:#555;border-bottom:1px solid #ddd;padding-bottom:6px}"
+             "table.ledger code{font-size:0.95em}</style>")
+    parts = [style]
     for chap, title in CHAPTERS.items():
         rows = [e for e in entries if e.chapter == chap]
         if not rows:
@@ -267,17 +275,18 @@ def html_table(entries: list[Entry]) -> str:
         parts.append(f"<h3>{html.escape(title)}</h3><p>{len(rows)} entries: {n_ok} agree, "
                      f"{len(rows) - n_ok} differ.</p>")
         parts.append("<table class='ledger'><thead><tr><th>id</th><th>source</th><th>thesis</th>"
-                     "<th>book</th><th>unit</th><th>tolerance</th><th>status</th><th>note</th>"
-                     "</tr></thead><tbody>")
+                     "<th>book</th><th>tolerance</th><th>status</th></tr></thead><tbody>")
         for e in rows:
             tol = "" if e.tolerance is None else (
-                f"±{e.tolerance:g}" + ("" if e.tolerance_kind == "absolute" else " (rel.)"))
+                f"±{e.tolerance:g}" + ("" if e.tolerance_kind == "absolute" else " rel."))
+            unit = f" {html.escape(e.unit)}" if e.unit else ""
             colour = "#1a7f37" if e.status == "agrees" else "#b35900"
             parts.append(
                 f"<tr><td><code>{html.escape(e.id)}</code></td><td>{html.escape(e.source)}</td>"
-                f"<td>{esc(e.thesis)}</td><td>{esc(e.book)}</td><td>{html.escape(e.unit)}</td>"
+                f"<td>{esc(e.thesis)}{unit}</td><td>{esc(e.book)}{unit}</td>"
                 f"<td title='{html.escape(e.why)}'>{tol}</td>"
-                f"<td style='color:{colour};font-weight:bold'>{e.status}</td>"
-                f"<td>{html.escape(e.note)}</td></tr>")
+                f"<td style='color:{colour};font-weight:bold'>{e.status}</td></tr>"
+                f"<tr class='note'><td colspan='6'>{html.escape(e.note)}"
+                f"{' — tolerance: ' + html.escape(e.why) if e.why else ''}</td></tr>")
         parts.append("</tbody></table>")
     return "\n".join(parts)
