@@ -114,14 +114,16 @@ def plot_turbine_balance(speeds_rpm, turbine_powers: dict, friction_w, marks=(),
     return fig
 
 
-def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = None, ax=None, title: str = ""):
+def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = None, ax=None, title: str = "",
+                      logx: bool = False, label: str = ""):
     """Every threshold speed of a family of designs against one varied quantity (the design page).
 
     ``results`` is a list of :class:`gbcore.design.DesignResult`, one per ``x``.
     Onsets are filled markers, cessations open; the lower synchronous whirl
     speed is dotted; the operating speed a horizontal line.  Where a design
     has no threshold in its window the window's top is marked with an upward
-    arrow (stable at least up to there).
+    arrow (stable at least up to there).  ``logx`` puts x on a log scale (x must
+    then be > 0); ``label`` prefixes the legend entries (to draw two families on one axes).
     """
     if ax is None:
         fig, ax = new_axes(width=6.8)
@@ -135,14 +137,18 @@ def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = Non
             (xs_on if t.kind == "onset" else xs_off).append(xv)
             (ys_on if t.kind == "onset" else ys_off).append(t.speed_rpm / 1e3)
     first = [np.nan if r.first_onset_rpm is None else r.first_onset_rpm / 1e3 for r in results]
-    ax.plot(x, first, "-", color="tab:red", lw=1.5, label="first onset of whirl")
-    ax.plot(xs_on, ys_on, "o", color="tab:red", ms=5, label="onset")
+    pre = f"{label}: " if label else ""
+    line, = ax.plot(x, first, "-", lw=1.5, color=None if label else "tab:red", label=f"{pre}first onset of whirl")
+    c = line.get_color()
+    ax.plot(xs_on, ys_on, "o", color=c, ms=5, ls="none", label=f"{pre}onset")
     if xs_off:
-        ax.plot(xs_off, ys_off, "o", mfc="none", color="tab:blue", ms=6, label="cessation")
+        ax.plot(xs_off, ys_off, "o", mfc="none", color=c, ms=7, ls="none", label=f"{pre}cessation")
     if xs_up:
-        ax.plot(xs_up, ys_up, "^", color="tab:green", ms=7, ls="none", label="stable up to the search limit")
+        ax.plot(xs_up, ys_up, "^", color=c, ms=7, ls="none", label=f"{pre}stable up to the search limit")
     sync = [np.nan if r.synchronous.get("lower") is None else r.synchronous["lower"] / 1e3 for r in results]
-    ax.plot(x, sync, ":", color="0.3", label="synchronous whirl (lower)")
+    ax.plot(x, sync, ":", color=c, label=f"{pre}synchronous whirl (lower)")
+    if logx:
+        ax.set_xscale("log")
     if operating_rpm is not None:
         ax.axhline(operating_rpm / 1e3, color="k", lw=1, ls="--", label="operating speed")
     ax.set_xlabel(xlabel)
