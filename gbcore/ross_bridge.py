@@ -513,8 +513,8 @@ class RossThreshold:
         shaft speed at γ = 1, ROSS's default use).
     mode : str
         "rotor" or "bearing": which forward mode (:func:`select_mode`).
-    log_dec_slope : float
-        d(log decrement)/dΛ at the threshold (finite difference).
+    log_dec : float
+        ROSS's log decrement of the mode at the returned Λ (zero to the solver's precision).
     """
 
     compressibility: float
@@ -524,7 +524,7 @@ class RossThreshold:
     kind: str
     keyed: str
     mode: str
-    log_dec_slope: float
+    log_dec: float
 
     def as_dict(self) -> dict:
         return {"lambda": self.compressibility, "gamma": self.gamma, "omega_rad_s": self.angular_speed,
@@ -538,12 +538,14 @@ def _bracket(name, rng):
 
 def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_bracket, gamma_guess: float = 0.5,
                    mode: str = "rotor", bearing: BearingData = DESIGN_BEARING,
-                   xtol: float = 1e-11) -> RossThreshold:
+                   xtol: float = 1e-10) -> RossThreshold:
     """The threshold in ROSS with frequency-keyed film coefficients (the right model), in a Λ bracket.
 
-    At each Λ, :func:`whirl_mode` settles the forward ``mode`` at its
-    own whirl frequency; :func:`scipy.optimize.brentq` then finds the Λ where
-    its ROSS log decrement is zero.  γ is warm-started from the last Λ.
+    At each Λ, :func:`whirl_mode` settles the forward ``mode`` at its own whirl
+    frequency; :func:`scipy.optimize.brentq` then finds the Λ where its ROSS log
+    decrement is zero (to ``xtol`` relative).  γ is warm-started from the last
+    Λ.  The kind follows from the signs at the ends of the bracket: positive
+    (stable) below and negative above is an onset.
 
     Parameters
     ----------
@@ -562,12 +564,16 @@ def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_brack
     from scipy.optimize import brentq
 
     lo, hi = _bracket("lambda_bracket", lambda_bracket)
+    _check_mode(mode)
     state = {"gamma": _st._check("gamma_guess γ", gamma_guess, low_open=True)}
+    settled: dict[float, RossMode] = {}
 
     def log_dec(lam: float) -> float:
-        m = whirl_mode(film, rotor, lam, state["gamma"], mode, bearing)
-        state["gamma"] = m.gamma
-        return m.log_dec
+        lam = float(lam)
+        if lam not in settled:
+            settled[lam] = whirl_mode(film, rotor, lam, state["gamma"], mode, bearing, tol=1e-11)
+            state["gamma"] = settled[lam].gamma
+        return settled[lam].log_dec
 
     f_lo = log_dec(lo)
     g_lo = state["gamma"]
@@ -576,14 +582,11 @@ def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_brack
         raise ValueError(f"ross_threshold: the forward {mode} mode's log decrement does not change sign in "
                          f"lambda_bracket ({lo:g}, {hi:g}): {f_lo:.4g} and {f_hi:.4g}")
     state["gamma"] = g_lo
-    root = brentq(log_dec, lo, hi, xtol=xtol * max(1.0, lo), rtol=4 * np.finfo(float).eps)
-    m = whirl_mode(film, rotor, root, state["gamma"], mode, bearing)
-    h = 1e-5 * root
-    slope = (log_dec(root + h) - log_dec(root - h)) / (2 * h)
-    system = physical_system(rotor, bearing)
-    omega = system.angular_speed(root)
-    return RossThreshold(float(root), m.gamma, omega, omega * 60.0 / (2.0 * math.pi),
-                         "onset" if slope < 0 else "cessation", "frequency", mode, float(slope))
+    root = float(brentq(log_dec, lo, hi, xtol=xtol * lo, rtol=4 * np.finfo(float).eps))
+    m = settled[root] if root in settled else whirl_mode(film, rotor, root, state["gamma"], mode, bearing)
+    omega = physical_system(rotor, bearing).angular_speed(root)
+    return RossThreshold(root, m.gamma, omega, omega * 60.0 / (2.0 * math.pi),
+                         "onset" if f_lo > 0 else "cessation", "frequency", mode, m.log_dec)
 
 
 # --------------------------------------------------------------------------- speed-keyed: the ROSS default
@@ -660,10 +663,9 @@ def speed_keyed_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lamb
         root = brentq(lambda x: mode_at(x).log_dec, lam[i], lam[i + 1], xtol=xtol * max(1.0, lam[i]),
                       rtol=4 * np.finfo(float).eps)
         omega = system.angular_speed(root)
-        h = 1e-5 * root
-        slope = (mode_at(root + h).log_dec - mode_at(root - h).log_dec) / (2 * h)
-        out.append(RossThreshold(float(root), mode_at(root).gamma, omega, omega * 60.0 / (2.0 * math.pi),
-                                 "onset" if ld[i] > 0 else "cessation", "speed", mode, float(slope)))
+        m = mode_at(root)
+        out.append(RossThreshold(float(root), m.gamma, omega, omega * 60.0 / (2.0 * math.pi),
+                                 "onset" if ld[i] > 0 else "cessation", "speed", mode, m.log_dec))
     return out
 
 
@@ -707,4 +709,99 @@ def fixed_gamma_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lamb
     for i in np.nonzero(np.sign(re[:-1]) != np.sign(re[1:]))[0]:
         root = brentq(lambda x: eigenvalue(x).real, lam[i], lam[i + 1], xtol=1e-13, rtol=4 * np.finfo(float).eps)
         out.append((float(root), float(eigenvalue(root).imag), "onset" if re[i] < 0 else "cessation"))
+    return out
+
+
+# --------------------------------------------------------------------------- why the keying matters
+
+@dataclass(frozen=True)
+class KeyingComparison:
+    """What the forward mode's film looks like at its own whirl frequency and when keyed to γ = 1.
+
+    The forward eigen-impedance z_f of the film (:func:`gbcore.stability.mode_impedances`)
+    at the mode's γ is the film as the whirling journal meets it: Re z_f its
+    effective stiffness, Im z_f/γ its effective damping (negative: it feeds the
+    whirl).  With the coefficients keyed to shaft speed the mode meets
+    K̄(1) + jγC̄(1) instead.  Dimensionless (thesis groups).
+
+    Attributes
+    ----------
+    compressibility, gamma : float
+        Λ and the mode's γ.
+    stiffness_own, damping_own, stiffness_synchronous, damping_synchronous : ndarray (2, 2)
+        K̄, C̄ at γ and at γ = 1.
+    forward_impedance_own, forward_impedance_keyed : complex
+        z_f of K̄(γ) + jγC̄(γ) and of K̄(1) + jγC̄(1) (1j = time unit j).
+    """
+
+    compressibility: float
+    gamma: float
+    stiffness_own: np.ndarray
+    damping_own: np.ndarray
+    stiffness_synchronous: np.ndarray
+    damping_synchronous: np.ndarray
+    forward_impedance_own: complex
+    forward_impedance_keyed: complex
+
+    @property
+    def effective_damping_own(self) -> float:
+        """Im z_f/γ with the film at the mode's own frequency."""
+        return self.forward_impedance_own.imag / self.gamma
+
+    @property
+    def effective_damping_keyed(self) -> float:
+        """Im z_f/γ with the film keyed to γ = 1."""
+        return self.forward_impedance_keyed.imag / self.gamma
+
+
+def keying_comparison(film: _st.LoadedFilm, compressibility: float, gamma: float) -> KeyingComparison:
+    """The film a forward whirl at (Λ, γ) meets, evaluated at γ and keyed to γ = 1 (see :class:`KeyingComparison`)."""
+    _check_film(film)
+    lam = _st._check("compressibility Λ", compressibility, low_open=True)
+    gam = _st._check("gamma γ", gamma, low_open=True)
+    eps = film.eccentricity(lam)
+    K, C = _film.dynamic_coefficients(film.params, lam, eps, gam)
+    K1, C1 = _film.dynamic_coefficients(film.params, lam, eps, 1.0)
+    z_own = _st.mode_impedances(K + 1j * gam * C)[0]
+    z_key = _st.mode_impedances(K1 + 1j * gam * C1)[0]
+    return KeyingComparison(lam, gam, K, C, K1, C1, complex(z_own), complex(z_key))
+
+
+# --------------------------------------------------------------------------- speed-keyed stability maps
+
+@dataclass(frozen=True)
+class MapPoint:
+    """One threshold of a speed-keyed stability map at fixed C̄_p (dimensionless)."""
+
+    support_stiffness: float   #: K̄_p
+    compressibility: float     #: Λ at the threshold
+    gamma: float               #: the mode's γ there
+    kind: str                  #: "onset" or "cessation"
+
+
+def speed_keyed_map(film: _st.LoadedFilm, rotor_mass: float, mass_ratio: float, support_damping: float,
+                    kp_grid, lambda_grid, solver: str = "ross", mode: str = "rotor",
+                    bearing: BearingData = DESIGN_BEARING) -> list[MapPoint]:
+    """The stability map at fixed C̄_p that the film keyed to shaft speed (γ = 1) predicts.
+
+    For each K̄_p of ``kp_grid``, every threshold of the forward ``mode`` on the
+    speed line ``lambda_grid``: by ROSS with the tabulated coefficients
+    (``solver="ross"``, :func:`speed_keyed_thresholds`, the ROSS default use) or
+    by gbcore's state matrix with the coefficients frozen at γ = 1
+    (``solver="gbcore"``, :func:`fixed_gamma_thresholds`, no interpolation).
+    """
+    if solver not in ("ross", "gbcore"):
+        raise ValueError(f"solver must be 'ross' or 'gbcore'; got {solver!r}")
+    kps = np.asarray(kp_grid, float)
+    if kps.ndim != 1 or len(kps) < 1 or np.any(kps <= 0) or not np.all(np.isfinite(kps)):
+        raise ValueError(f"kp_grid must be a 1-D array of finite K̄p > 0; got {kp_grid!r}")
+    out = []
+    for kp in kps:
+        rotor = _st.SupportedRotor(rotor_mass, mass_ratio, float(kp), support_damping)
+        if solver == "ross":
+            rows = [(t.compressibility, t.gamma, t.kind)
+                    for t in speed_keyed_thresholds(film, rotor, lambda_grid, mode, bearing)]
+        else:
+            rows = fixed_gamma_thresholds(film, rotor, lambda_grid, 1.0, mode)
+        out += [MapPoint(float(kp), lam, gam, kind) for lam, gam, kind in rows]
     return out
