@@ -69,7 +69,7 @@ from __future__ import annotations
 
 import math
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from numbers import Real
 from pathlib import Path
@@ -599,7 +599,6 @@ def analyse(design: BearingDesign, speed_rpm: float | None = None) -> DesignResu
         if design.max_speed_rpm is not None and design.max_speed_rpm <= speed_rpm:
             raise ValueError(f"speed_rpm ({speed_rpm:g}) must be below operation.max_speed "
                              f"({design.max_speed_rpm:g} rpm)")
-        from dataclasses import replace
         design = replace(design, speed_rpm=float(speed_rpm))
     b = design.bearing_data()
     groups = design.groups()
