@@ -13,6 +13,8 @@ parts:
       - file: notebooks/ch3a_gas_film
       - file: notebooks/ch3b_stability
       - file: notebooks/ch5_orings
+      - file: notebooks/ch6_rig
+      - file: notebooks/design
       - file: notebooks/appendix2_ausman
   - caption: The reproducibility ledger
     chapters:
