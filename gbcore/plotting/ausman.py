@@ -83,3 +83,48 @@ def plot_argand(system, h_grid, branches, ax=None, marks=(0.53, 1.0, 2.0, 3.7, 6
     ax.legend(fontsize=8, title="labels: H", title_fontsize=8)
     ax.set_title("Fig. 5: critical roots in the Argand plane")
     return fig
+
+
+def plot_zones_explorer(view):
+    """The Appendix II explorer's figure: growth rates against H with the zones shaded, and the zone map.
+
+    ``view`` is a :class:`gbcore.explore.ZonesView`.  Left: Re σ of every root branch
+    (unstable where > 0), the lower (rotor-mode) zone shaded blue, the upper
+    (bearing-mode) zone orange.  Right: the zone ends against τ' at the same ν'
+    and I', the chosen τ' as a vertical line.
+    """
+    fig, axs = new_axes(ncols=2, width=5.0, height=4.2)
+    ax, axm = axs[0, 0], axs[0, 1]
+    lo, hi = a.DEFAULT_H_RANGE
+    for j in range(view.growth.shape[1]):
+        ax.plot(view.h_grid, view.growth[:, j], "-", lw=1.0, color="0.35")
+    for z, colour, name in ((view.lower, "tab:blue", "lower (rotor mode)"),
+                            (view.upper, "tab:orange", "upper (bearing mode)")):
+        if z is not None:
+            ax.axvspan(lo if z.onset is None else z.onset, hi if z.cessation is None else z.cessation,
+                       color=colour, alpha=0.25, label=f"{name} zone")
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_xlim(lo, hi)
+    g = view.growth
+    top = float(np.nanmax(np.abs(g))) if g.size else 1.0
+    ax.set_ylim(-min(top, 0.3), max(0.02, min(top, 0.3)))
+    ax.set_xlabel("compressibility number H")
+    ax.set_ylabel("Re σ (growth rate / ω)")
+    ax.legend(fontsize=7, loc="lower left")
+    s = view.system
+    ax.set_title(f"τ' = {s.stiffness:.4g}, ν' = {s.damping:.4g}, I' = {s.mass_ratio:g}", fontsize=9)
+    lo_on, lo_ce, up_on, up_ce = view.map_boundaries
+    axm.plot(view.map_stiffness, lo_on, "-", color="tab:blue", label="lower zone")
+    axm.plot(view.map_stiffness, lo_ce, "-", color="tab:blue")
+    axm.plot(view.map_stiffness, up_on, "--", color="tab:orange", label="upper zone")
+    axm.plot(view.map_stiffness, up_ce, "--", color="tab:orange")
+    axm.axvline(s.stiffness, color="0.4", lw=1, ls=":", label="chosen τ'")
+    axm.set_xscale("log")
+    axm.set_yscale("log")
+    axm.set_ylim(lo, hi)
+    axm.set_xlabel("stiffness ratio τ'")
+    axm.set_ylabel("compressibility number H")
+    axm.legend(fontsize=7)
+    axm.set_title(f"zone ends against τ' (ν' = {s.damping:.4g}, I' = {s.mass_ratio:g})", fontsize=9)
+    return fig

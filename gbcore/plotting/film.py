@@ -131,3 +131,24 @@ def coefficient_rows(abscissa, stiffness, damping, name: str = "Λ", digits: int
             [float(np.round(c[i], digits)) + 0.0 for i in ENTRY_LABELS]   # + 0.0: no "-0.0000"
         lines.append(f"{x:6.2f} " + " ".join(f"{v:9.{digits}f}" for v in vals))
     return "\n".join(lines)
+
+
+def plot_film_explorer(view, fig=None):
+    """The gas-film explorer's figure: K̄, C̄ against Λ (γ = 1) above, against γ (at the view's Λ) below.
+
+    ``view`` is a :class:`gbcore.explore.FilmView`; grey lines mark the point whose values it prints.
+    """
+    fig, axs = new_axes(ncols=2, nrows=2, width=4.6, height=3.3)
+    p = view.params
+    lam = f"{view.compressibility:.2f}"
+    plot_coefficients(view.lambda_grid, view.stiffness_lambda, view.damping_lambda,
+                      "compressibility number Λ (γ = 1)", "", axes=(axs[0, 0], axs[0, 1]))
+    plot_coefficients(view.gamma_grid, view.stiffness_gamma, view.damping_gamma,
+                      f"frequency ratio γ (Λ = {lam})", "", axes=(axs[1, 0], axs[1, 1]))
+    for ax in axs[0]:
+        ax.axvline(view.compressibility, color="0.5", lw=0.8, ls=":")
+    for ax in axs[1]:
+        ax.axvline(1.0, color="0.5", lw=0.8, ls=":")
+    kind = "self-acting" if p.hydrodynamic else f"P̄s = {p.supply_pressure:g}, Λs = {p.feeding_parameter:g}"
+    fig.suptitle(f"Gas-film coefficients: {kind}, L/D = {p.length_to_diameter:g}, ε0 = {view.eccentricity:g}")
+    return fig

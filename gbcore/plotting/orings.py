@@ -98,3 +98,35 @@ def show(fig) -> None:
 
     display(fig)
     plt.close(fig)
+
+
+def plot_oring_test(view, ax=None):
+    """The O-ring explorer's figure: readings, the model's curve, and both reductions marked.
+
+    ``view`` is a :class:`gbcore.explore.ORingTestView` (inch-lbf-s; amplitudes drawn
+    in 10⁻⁴ in).  The half-power level and band of the bandwidth method (5.1.1) are
+    drawn when the readings could be reduced.
+    """
+    fig, ax = new_axes(width=7.0, height=4.6) if ax is None else (ax.figure, ax)
+    ax.plot(view.curve_frequency_hz, view.curve_in * 1e4, "-", color="0.45", lw=1.2, label="model response")
+    ax.plot(view.frequency_hz, view.readings_in * 1e4, "o", color="tab:blue", ms=5,
+            label=f"readings (noise {100 * view.noise:.0f} %)")
+    ax.axvline(view.natural_frequency_hz, color="0.6", ls=":", lw=1, label="natural frequency f_n")
+    r = view.reduction
+    if r is not None:
+        level = r.peak_amplitude_in / np.sqrt(2.0) * 1e4
+        ax.plot([r.resonance_hz], [r.peak_amplitude_in * 1e4], "*", color="tab:red", ms=12, label="peak f0")
+        ax.hlines(level, r.lower_hz, r.upper_hz, color="tab:red", lw=2,
+                  label=f"half-power band Δf = {r.bandwidth_hz:.2f} c/s")
+        ax.text(0.02, 0.96, f"k (5.1.3) = {r.stiffness_lbf_in:,.0f} lbf/in\n"
+                f"c (5.1.1, bandwidth) = {r.damping_bandwidth_lbf_s_in:.2f} lbf s/in\n"
+                f"c (5.1.2, energy) = {r.damping_energy_lbf_s_in:.2f} lbf s/in",
+                transform=ax.transAxes, va="top", fontsize=8, family="monospace")
+    else:
+        ax.text(0.02, 0.96, "no clear peak: not reduced", transform=ax.transAxes, va="top", color="tab:red")
+    ax.set_xlabel("frequency, c/s")
+    ax.set_ylabel("amplitude at the pickup, 10⁻⁴ in")
+    ax.set_ylim(bottom=0.0)
+    ax.set_title(f"Resonance test: {view.material}, {view.loading_weight_lbf:g} lbf loading weight")
+    ax.legend(fontsize="x-small", loc="upper right")
+    return fig

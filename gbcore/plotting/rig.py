@@ -163,3 +163,34 @@ def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = Non
 def finite_or_nan(v):
     """``v`` as a float, or NaN for None/inf (for tables and plots)."""
     return math.nan if v is None or (isinstance(v, float) and math.isinf(v)) else float(v)
+
+
+def plot_rig_explorer(view, ax=None):
+    """The rig explorer's figure: threshold speed against supply pressure for one support, the rigid bearing
+    for comparison, and the operating pressure marked (rpm, psig; ``view`` a :class:`gbcore.explore.RigView`)."""
+    if ax is None:
+        fig, ax = new_axes(width=7.0, height=4.8)
+    fig = ax.figure
+    colour, marker = _STYLE.get(view.support.name, ("tab:blue", "o"))
+    for pts, name, c, m, ls in ((view.curve, view.support.name, colour, marker, "-"),
+                                (view.rigid_curve, "rigid (Araldite)", "k", "x", "--")):
+        p = [t.gauge_psi for t in pts]
+        n = [np.nan if t.speed_rpm is None else t.speed_rpm / 1e3 for t in pts]
+        ax.plot(p, n, ls=ls, marker=m, ms=4, color=c, label=f"{name}: threshold")
+        ax.plot(p, [finite_or_nan(t.synchronous_rpm.get("lower")) / 1e3 for t in pts], ls=":", lw=0.9, color=c,
+                label=f"{name}: synchronous (lower)")
+        top = [t.max_speed_rpm / 1e3 for t, v in zip(pts, n) if np.isnan(v)]
+        if top:
+            ax.plot([t.gauge_psi for t, v in zip(pts, n) if np.isnan(v)], top, "^", color=c, ls="none",
+                    label=f"{name}: stable up to the search limit")
+    t = view.point
+    ax.axvline(view.gauge_psi, color="0.6", lw=0.8, ls="-.")
+    if t.speed_rpm is not None:
+        ax.plot([view.gauge_psi], [t.speed_rpm / 1e3], "o", ms=10, mfc="none", mec="tab:red", mew=2,
+                label=f"{view.gauge_psi:.0f} psig: {t.speed_rpm:,.0f} rpm")
+    ax.set_xlabel("bearing supply pressure, psig")
+    ax.set_ylabel("speed, 10³ rpm")
+    ax.set_ylim(bottom=0)
+    ax.set_title(f"Rig threshold of whirl on {view.support.name} (reference theory, C_D = 0.6)")
+    ax.legend(fontsize="x-small")
+    return fig

@@ -109,3 +109,30 @@ def plot_synchronous(curves_by_label: dict, ax=None):
     ax.set_ylabel("synchronous whirl speed Λ")
     ax.legend(fontsize=8)
     return fig
+
+
+def plot_stability_explorer(view, ax=None):
+    """The stability explorer's figure: the map at one C̄p, 2 × synchronous speeds and the operating point.
+
+    ``view`` is a :class:`gbcore.explore.StabilityView`.  The operating point is a
+    filled circle (green: stable, red: unstable), the first onset on its speed line
+    a diamond on the vertical line of its support.
+    """
+    if ax is None:
+        fig, ax = new_axes(width=7.0, height=4.8)
+    fig = ax.figure
+    plot_stability_map({view.support_damping: view.boundaries}, ax=ax, synchronous=view.synchronous,
+                       title=(f"P̄s = {view.supply_pressure:g}, C̄p = {view.support_damping:g}, "
+                              f"m̄ = {view.mass_ratio:g}, Q = {view.rotor_mass:g}"))
+    ax.axvline(view.support_stiffness, color="0.6", lw=0.8, ls="-.")
+    if view.onset is not None:
+        ax.plot(view.support_stiffness, view.onset.compressibility, "D", color="k", ms=7,
+                label=f"first onset at K̄p = {view.support_stiffness:.3g}")
+    colour = "0.5" if view.stable is None else ("tab:green" if view.stable else "tab:red")
+    ax.plot(view.support_stiffness, view.compressibility, "o", color=colour, ms=10, mec="k",
+            label="operating point (" + ("unknown" if view.stable is None else
+                                         "stable" if view.stable else "unstable") + ")")
+    ax.set_xlim(0.1, 100.0)
+    ax.set_ylim(0.0, view.lambda_window[1])
+    ax.legend(fontsize=8, loc="best")
+    return fig
