@@ -208,3 +208,32 @@ def test_ledger_entries_agree_and_fail_loudly_without_ross():
             "assert e.status == 'differs', e\n"
             "assert 'computation failed: ImportError' in e.note and 'ross-rotordynamics' in e.note, e.note\n")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_unit_helpers_for_the_bridge():
+    b = B
+    omega = units.angular_speed_from_compressibility(1.7, b.radius_in, b.clearance_in)
+    assert units.compressibility_number(omega * 60 / (2 * math.pi), b.radius_in, b.clearance_in) == \
+        pytest.approx(1.7, rel=1e-13)
+    m = units.rotor_mass_from_parameter(524.9, b.length_in, b.diameter_in, b.clearance_in)
+    assert units.rotor_mass_parameter(m * units.GRAVITY_IN_S2, b.length_in, b.diameter_in, b.clearance_in) == \
+        pytest.approx(524.9, rel=1e-13)
+    # film damping: C̄ = c C ω/(p_a L D), and it acts like a support C̄p = 12 C̄/Λ (eq. 3.2.4)
+    c = units.film_damping_from_coefficient(0.3, 2.0, b.length_in, b.diameter_in, b.clearance_in)
+    w2 = units.angular_speed_from_compressibility(2.0, b.radius_in, b.clearance_in)
+    assert c * b.clearance_in * w2 / (b.ambient_psi * b.length_in * b.diameter_in) == pytest.approx(0.3, rel=1e-13)
+    assert units.support_damping_parameter(c, b.length_in, b.diameter_in, b.clearance_in) == \
+        pytest.approx(12 * 0.3 / 2.0, rel=1e-13)
+    assert units.film_stiffness_from_coefficient(np.array([[1.0, -2.0]]), 1.0, 1.0, 0.001) == \
+        pytest.approx(np.array([[14700.0, -29400.0]]), rel=1e-14)
+    assert units.si_from_lbf_per_in(units.lbf_per_in_from_si(3.0e6)) == pytest.approx(3.0e6, rel=1e-14)
+    assert units.si_from_lbf_s_per_in(units.lbf_s_per_in_from_si(250.0)) == pytest.approx(250.0, rel=1e-14)
+    assert units.kg_from_lbf_s2_per_in(units.mass_lbf_s2_in_from_kg(1.3)) == pytest.approx(1.3, rel=1e-14)
+    with pytest.raises(ValueError, match="compressibility"):
+        units.film_damping_from_coefficient(0.3, 0.0, 1.0, 1.0, 0.001)
+    with pytest.raises(ValueError, match="stiffness_coefficient"):
+        units.film_stiffness_from_coefficient(float("nan"), 1.0, 1.0, 0.001)
+    with pytest.raises(ValueError, match="damping_coefficient"):
+        units.film_damping_from_coefficient(np.array([1.0, np.inf]), 1.0, 1.0, 1.0, 0.001)
+    with pytest.raises(ValueError, match="rotor_mass_param"):
+        units.rotor_mass_from_parameter(-1.0, 1.0, 1.0, 0.001)
