@@ -12,6 +12,7 @@ parts:
       - file: notebooks/ch2_reynolds
       - file: notebooks/ch3a_gas_film
       - file: notebooks/ch3b_stability
+      - file: notebooks/ch3c_ross
       - file: notebooks/ch5_orings
       - file: notebooks/ch6_rig
       - file: notebooks/design
