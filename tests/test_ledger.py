@@ -1,4 +1,5 @@
 """The ledger is the book's spine: its declared verdicts must hold live."""
+import functools
 import json
 import subprocess
 import sys
@@ -7,18 +8,26 @@ import pytest
 
 from gbcore import ledger
 
-ENTRIES = ledger.ledger()
+#: the declared claims (cheap: nothing is computed at collection time)
+CLAIMS = ledger.claims()
+IDS = [c.id for c in CLAIMS]
+
+
+@functools.lru_cache(maxsize=1)
+def entries() -> dict:
+    """The whole ledger, computed once per test process."""
+    return {e.id: e for e in ledger.ledger()}
 
 
 def test_ids_unique_and_chapters_known():
-    ids = [e.id for e in ENTRIES]
-    assert len(ids) == len(set(ids))
-    assert all(e.chapter in ledger.CHAPTERS for e in ENTRIES)
-    assert len(ENTRIES) >= 17
+    assert len(IDS) == len(set(IDS))
+    assert all(c.chapter in ledger.CHAPTERS for c in CLAIMS)
+    assert len(IDS) >= 17
 
 
-@pytest.mark.parametrize("e", ENTRIES, ids=[e.id for e in ENTRIES])
-def test_declared_status_holds(e):
+@pytest.mark.parametrize("cid", IDS)
+def test_declared_status_holds(cid):
+    e = entries()[cid]
     # A claim declares what the book says (agrees / differs); the live value must bear it out.
     assert not e.note.startswith("computation failed"), e.note
     assert e.status == e.expect, (
@@ -26,16 +35,16 @@ def test_declared_status_holds(e):
         f"{e.tolerance_kind}) is '{e.status}', but the book declares '{e.expect}'")
 
 
-@pytest.mark.parametrize("e", [e for e in ENTRIES if e.status == "agrees" and not isinstance(e.thesis, str)],
-                         ids=lambda e: e.id)
-def test_agreeing_entries_within_tolerance(e):
+@pytest.mark.parametrize("cid", [c.id for c in CLAIMS if c.expect == "agrees" and not isinstance(c.thesis, str)])
+def test_agreeing_entries_within_tolerance(cid):
+    e = entries()[cid]
     assert ledger.compare(e.thesis, e.book, e.tolerance, e.tolerance_kind)
     # and the tolerance is explained
     assert e.why
 
 
 def test_every_difference_has_a_note():
-    for e in ENTRIES:
+    for e in entries().values():
         if e.status == "differs":
             assert e.note.strip(), e.id
 
@@ -70,11 +79,11 @@ def test_failed_computation_is_reported_not_hidden():
 
 
 def test_cli_json_has_required_keys(capsys):
-    # in-process, so the cached computations of ENTRIES are reused
+    # in-process, so the cached computations of entries() are reused
     from gbcore.cli import main
     assert main(["ledger", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
-    assert len(rows) == len(ENTRIES)
+    assert len(rows) == len(entries())
     for r in rows:
         assert {"id", "source", "thesis", "book", "unit", "tolerance", "status", "note"} <= set(r)
         assert r["status"] in ("agrees", "differs")
