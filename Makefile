@@ -8,7 +8,7 @@ VENDOR := _vendor/.stamp
 NBVAL  := --nbval --nbval-sanitize-with notebooks/nbval-sanitize.cfg --nbval-current-env -n 2 --dist loadfile
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: book test pytest nbval notebooks live clean env vendor bench browser-test
+.PHONY: book test pytest nbval notebooks live clean env vendor bench browser-test browser-deps
 
 env: $(STAMP)
 vendor: $(VENDOR)
@@ -24,10 +24,11 @@ $(STAMP): environment.txt pyproject.toml
 
 # JavaScript for the static pages, from the npm registry (exact pins in js/package-lock.json),
 # copied into _vendor/ so that the HTML needs no CDN.
-$(VENDOR): js/package.json js/package-lock.json
+$(VENDOR): js/package.json js/package-lock.json js/widgets-compat.js
 	cd js && npm ci --no-audit --no-fund --silent
 	rm -rf _vendor && mkdir -p _vendor/widgets _vendor/mathjax
 	cp js/node_modules/requirejs/require.js _vendor/widgets/
+	cat js/widgets-compat.js >> _vendor/widgets/require.js
 	cp -r js/node_modules/@jupyter-widgets/html-manager/dist/. _vendor/widgets/
 	cp -r js/node_modules/mathjax/es5/. _vendor/mathjax/
 	@touch $@
@@ -44,6 +45,14 @@ pytest: $(STAMP)
 
 nbval: $(STAMP)
 	$(BIN)/python -m pytest -q -p no:cacheprovider $(NBVAL) notebooks
+
+# Tests in a real browser (tests/browser): the built book offline, and the explorers live under Voila.
+browser-test: $(STAMP) browser-deps book
+	GBCORE_BROWSER_TESTS=1 $(BIN)/python -m pytest -q -p no:cacheprovider tests/browser
+
+# Debian's chromium, driven by playwright (never `playwright install`): installed only when missing.
+browser-deps:
+	@test -x /usr/bin/chromium || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; }
 
 # Re-execute the notebooks in place, storing outputs and widget state (what nbval and the book read).
 notebooks: $(STAMP)

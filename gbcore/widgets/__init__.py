@@ -60,7 +60,7 @@ _BUSY_HTML = (
 )
 
 
-def figure_png(fig, dpi: int = 80) -> bytes:
+def figure_png(fig, dpi: int = 100) -> bytes:
     """The figure as PNG bytes (and closed, so a notebook does not display it a second time)."""
     import matplotlib.pyplot as plt
 
@@ -103,7 +103,7 @@ class Explorer(w.VBox):
     def __init__(self, controls: dict, view, draw, title: str = ""):
         self.controls = dict(controls)
         self._view, self._draw = view, draw
-        self.image = w.Image(format="png", layout=w.Layout(max_width="100%", height="auto"))
+        self.image = w.Image(format="png", layout=w.Layout(max_width="100%", height="auto", align_self="flex-start"))
         self.numbers = w.HTML()
         self.status = w.HTML()
         self.current = None
