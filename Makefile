@@ -38,7 +38,7 @@ $(VENDOR): js/package.json js/package-lock.json js/widgets-compat.js
 book: $(STAMP) $(VENDOR)
 	$(BIN)/jupyter-book build . -W -n --keep-going
 
-test: pytest nbval
+test: pytest nbval browser-test
 
 pytest: $(STAMP)
 	$(BIN)/python -m pytest -q -n 2 --dist loadfile tests
