@@ -133,7 +133,7 @@ def coefficient_rows(abscissa, stiffness, damping, name: str = "Λ", digits: int
     return "\n".join(lines)
 
 
-def plot_film_explorer(view, fig=None):
+def plot_film_explorer(view):
     """The gas-film explorer's figure: K̄, C̄ against Λ (γ = 1) above, against γ (at the view's Λ) below.
 
     ``view`` is a :class:`gbcore.explore.FilmView`; grey lines mark the point whose values it prints.
