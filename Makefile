@@ -41,7 +41,7 @@ book: $(STAMP) $(VENDOR)
 test: pytest nbval browser-test
 
 pytest: $(STAMP)
-	$(BIN)/python -m pytest -q -n 2 --dist loadfile tests
+	$(BIN)/python -m pytest -q -n 2 --dist loadfile --ignore=tests/browser tests
 
 nbval: $(STAMP)
 	$(BIN)/python -m pytest -q -p no:cacheprovider $(NBVAL) notebooks
