@@ -56,6 +56,7 @@ from . import units
 from .cases import BearingData
 from .feeding import line_feed_factor
 from .orings import ORINGS_PER_BEARING, oring
+from .validate import check_range
 
 # =========================================================================== Table I
 
@@ -603,8 +604,8 @@ def threshold_at(rig_support, gauge_psi: float, groups: RigGroups = THESIS_GROUP
     """
     s = _check_support(rig_support)
     p = units._non_negative("gauge_psi", gauge_psi, "psig")
-    lr = _st._check_range("lambda_range", lambda_range)
-    gr = _st._check_range("gamma_range", gamma_range)
+    lr = check_range("lambda_range", lambda_range)
+    gr = check_range("gamma_range", gamma_range)
     return _threshold_cached(s, p, groups, variant, table, gas, lr, gr)
 
 

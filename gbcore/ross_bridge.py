@@ -76,6 +76,7 @@ from . import film as _film
 from . import stability as _st
 from . import units
 from .cases import DESIGN_BEARING, BearingData
+from .validate import check_number, check_range
 
 #: shaft length of the ROSS model in journal diameters (only the conical modes depend on it)
 SHAFT_LENGTH_DIAMETERS = 4.0
@@ -435,8 +436,8 @@ def ross_modes(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
     :func:`gbcore.stability.state_matrix` with the same K̄, C̄.
     """
     _check_film(film)
-    lam = _st._check("compressibility Λ", compressibility, low_open=True)
-    gam = _st._check("gamma γ", gamma)
+    lam = check_number("compressibility Λ", compressibility, low_open=True)
+    gam = check_number("gamma γ", gamma)
     system = physical_system(rotor, bearing)
     omega = system.angular_speed(lam)
     K, C = _film.dynamic_coefficients(film.params, lam, film.eccentricity(lam), gam)
@@ -465,8 +466,8 @@ def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
     from scipy.optimize import fixed_point
 
     _check_film(film)
-    lam = _st._check("compressibility Λ", compressibility, low_open=True)
-    g0 = _st._check("gamma_guess γ", gamma_guess, low_open=True)
+    lam = check_number("compressibility Λ", compressibility, low_open=True)
+    g0 = check_number("gamma_guess γ", gamma_guess, low_open=True)
     system = physical_system(rotor, bearing)
     omega = system.angular_speed(lam)
     eps = float(film.eccentricity(lam))
@@ -532,7 +533,7 @@ class RossThreshold:
 
 
 def _bracket(name, rng):
-    lo, hi = _st._check_range(name, rng)
+    lo, hi = check_range(name, rng)
     return lo, hi
 
 
@@ -565,7 +566,7 @@ def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_brack
 
     lo, hi = _bracket("lambda_bracket", lambda_bracket)
     _check_mode(mode)
-    state = {"gamma": _st._check("gamma_guess γ", gamma_guess, low_open=True)}
+    state = {"gamma": check_number("gamma_guess γ", gamma_guess, low_open=True)}
     settled: dict[float, RossMode] = {}
 
     def log_dec(lam: float) -> float:
@@ -687,7 +688,7 @@ def fixed_gamma_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lamb
 
     _check_film(film)
     _check_mode(mode)
-    gam = _st._check("gamma γ", gamma)
+    gam = check_number("gamma γ", gamma)
     lam = np.asarray(lambda_grid, float)
 
     def eigenvalue(x: float) -> complex:
@@ -757,8 +758,8 @@ class KeyingComparison:
 def keying_comparison(film: _st.LoadedFilm, compressibility: float, gamma: float) -> KeyingComparison:
     """The film a forward whirl at (Λ, γ) meets, evaluated at γ and keyed to γ = 1 (see :class:`KeyingComparison`)."""
     _check_film(film)
-    lam = _st._check("compressibility Λ", compressibility, low_open=True)
-    gam = _st._check("gamma γ", gamma, low_open=True)
+    lam = check_number("compressibility Λ", compressibility, low_open=True)
+    gam = check_number("gamma γ", gamma, low_open=True)
     eps = film.eccentricity(lam)
     K, C = _film.dynamic_coefficients(film.params, lam, eps, gam)
     K1, C1 = _film.dynamic_coefficients(film.params, lam, eps, 1.0)

@@ -58,21 +58,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import film as _film
+from .validate import check_number as _check
+from .validate import check_range as _check_range
 
 
 # --------------------------------------------------------------------------- parameters
-
-def _check(name: str, value, *, low: float = 0.0, low_open: bool = False, allow_inf: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise ValueError(f"{name} must be a number; got {value!r}")
-    v = float(value)
-    if math.isnan(v) or (math.isinf(v) and not allow_inf):
-        raise ValueError(f"{name} must be finite; got {value!r}")
-    if v < low or (low_open and v == low):
-        rng = f"> {low:g}" if low_open else f">= {low:g}"
-        raise ValueError(f"{name} must be {rng}; got {value!r} (valid range: {rng})")
-    return v
-
 
 @dataclass(frozen=True)
 class SupportedRotor:
@@ -442,16 +432,6 @@ class ImpedanceGrid:
         gam = np.linspace(glo, ghi, int(n_gamma))
         Z = film.impedance(lam[:, None], gam[None, :])
         return cls(film, lam, gam, Z)
-
-
-def _check_range(name, rng):
-    try:
-        lo, hi = (float(x) for x in rng)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pair (low, high); got {rng!r}") from None
-    if not (math.isfinite(lo) and math.isfinite(hi)) or lo <= 0.0 or hi <= lo:
-        raise ValueError(f"{name} must satisfy 0 < low < high; got {rng!r}")
-    return lo, hi
 
 
 def _root_cells(h, lam, gam):
