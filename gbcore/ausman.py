@@ -46,6 +46,8 @@ from numbers import Real
 import numpy as np
 from scipy.optimize import brentq, least_squares, linear_sum_assignment
 
+from .validate import check_range
+
 __all__ = [
     "PAPER_LOAD_PARAMETER", "PAPER_CYLINDRICAL_PARAMETER", "PAPER_MASS_RATIO", "PAPER_INERTIA_RATIO",
     "SteadyState", "FilmCoefficients", "WhirlSystem", "WhirlZone", "Calibration",
@@ -830,16 +832,6 @@ def sleeve_energy_share(system: WhirlSystem, compressibility: float, sigma: comp
     return float(sleeve / (sleeve + rotor))
 
 
-def _check_range(h_range):
-    try:
-        lo, hi = (float(v) for v in h_range)
-    except (TypeError, ValueError):
-        raise ValueError(f"h_range must be two numbers (LO, HI); got {h_range!r}") from None
-    if not (math.isfinite(lo) and math.isfinite(hi)) or lo <= 0 or hi <= lo:
-        raise ValueError(f"h_range must satisfy 0 < LO < HI; got LO = {lo:g}, HI = {hi:g}")
-    return lo, hi
-
-
 def whirl_zones(system: WhirlSystem, h_range=DEFAULT_H_RANGE, n: int = 240,
                 energy: bool = True) -> list[WhirlZone]:
     """Unstable zones of every root branch over a range of H (onset, cessation, whirl ratios).
@@ -863,7 +855,7 @@ def whirl_zones(system: WhirlSystem, h_range=DEFAULT_H_RANGE, n: int = 240,
     -------
     list of WhirlZone
     """
-    lo, hi = _check_range(h_range)
+    lo, hi = check_range("h_range", h_range)
     n = int(_number("n", n, low=20))
     h = np.geomspace(lo, hi, n)
     tr = track_roots(system, h)
@@ -1007,7 +999,7 @@ def stability_map(base: WhirlSystem, stiffness_values, damping_values, h_range=D
         raise ValueError("stiffness and damping values must be finite and >= 0")
     if base.rigid:
         raise ValueError("stability_map needs a flexible-support base system (stiffness not None)")
-    rng = _check_range(h_range)
+    rng = check_range("h_range", h_range)
     zones = tuple(tuple(whirl_zones(base.with_(stiffness=float(kj), damping=float(ci)), rng, n,
                                     energy=energy) for kj in k) for ci in c)
     return StabilityMap(base, k, c, rng, zones)
