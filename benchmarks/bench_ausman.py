@@ -1,4 +1,4 @@
-"""Timing of a Fig. 6-size conical stability map (gbcore.ausman), one core.
+"""Timing of a Fig. 6-size conical stability map (gbcore.theory.ausman), one core.
 
 Fig. 6 of the 1969 paper: onset and cessation of whirl against the stiffness ratio τ' for several
 damping ratios ν'.  The book's Fig. 6 uses 6 damping ratios × 25 stiffness ratios, each scanned
@@ -18,7 +18,8 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from gbcore import ausman as a  # noqa: E402
+from gbcore.theory import ausman as a  # noqa: E402
+from gbcore.thesis import appendix2 as a2
 
 STIFFNESS = np.geomspace(0.003, 1.0, 25)
 DAMPING = (0.0, 0.001, 0.003, 0.01, 0.03, 0.1)
@@ -26,7 +27,7 @@ DAMPING = (0.0, 0.001, 0.003, 0.01, 0.03, 0.1)
 
 def main() -> None:
     t0 = time.perf_counter()
-    base = a.fig4_system()          # includes the (cached) Fig. 4 calibration
+    base = a2.fig4_system()          # includes the (cached) Fig. 4 calibration
     t1 = time.perf_counter()
     best = float("inf")
     for _ in range(3):              # best of 3 repeats

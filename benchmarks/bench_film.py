@@ -4,7 +4,7 @@ Run from the repository root::
 
     .venv/bin/python benchmarks/bench_film.py
 
-Prints the best-of-repeats wall time of :func:`gbcore.film.film_impedance`
+Prints the best-of-repeats wall time of :func:`gbcore.theory.film.film_impedance`
 (K̄, C̄ and Z̄ = K̄ + jγC̄ at 100 points, design bearing of section 3.4,
 m = 10 increments), plus the load inversion and an m = 200 run for scale.
 The target (issue: gas-film model) is well under 50 ms for 100 points.
@@ -18,8 +18,8 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from gbcore import film  # noqa: E402
-from gbcore.cases import DESIGN_FEEDING_PARAMETER, DESIGN_LINE_FEED_FACTOR  # noqa: E402
+from gbcore.theory import film  # noqa: E402
+from gbcore.thesis.cases import DESIGN_FEEDING_PARAMETER, DESIGN_LINE_FEED_FACTOR  # noqa: E402
 
 
 def best_ms(fn, number: int = 20, repeat: int = 7) -> float:

@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import time
 
-from gbcore import reynolds as R
+from gbcore.theory import reynolds as R
+from gbcore.verify import linearization as lin
 
 
 def _time(fn, repeat=1):
@@ -21,16 +22,16 @@ def _time(fn, repeat=1):
 
 def main() -> None:
     b = R.ReynoldsBearing(1.0, 5.0, 1.0)
-    for grid in (R.ReynoldsGrid(72, 24), R.COMPARISON_GRID, R.ReynoldsGrid(192, 48)):
+    for grid in (R.ReynoldsGrid(72, 24), lin.COMPARISON_GRID, R.ReynoldsGrid(192, 48)):
         t = _time(lambda: R.solve_reynolds(b, 5.0, 0.6, grid), repeat=3)
         print(f"one solve, P̄s = 5, Λ = 5, ε = 0.6, grid {grid.n_theta}×{grid.n_zeta}: {t:.3f} s")
     R._full.cache_clear()
-    R.comparison_table.cache_clear()
-    n = len(R.comparison_cases()) * len(R.COMPARISON_ECCENTRICITIES)
-    t = _time(R.comparison_table)
+    lin.comparison_table.cache_clear()
+    n = len(lin.comparison_cases()) * len(lin.COMPARISON_ECCENTRICITIES)
+    t = _time(lin.comparison_table)
     print(f"comparison table ({n} full solutions + linearized): {t:.2f} s  (limit 60 s)")
     R._full.cache_clear()
-    t = _time(lambda: [R.validity_limit(bb, lam) for bb, lam in R.comparison_cases().values()])
+    t = _time(lambda: [lin.validity_limit(bb, lam) for bb, lam in lin.comparison_cases().values()])
     print(f"validity limits of the ledger (8 cases): {t:.2f} s")
 
 

@@ -4,10 +4,10 @@ Run from the repository root::
 
     .venv/bin/python benchmarks/bench_rig.py
 
-Times, with every cache of :mod:`gbcore.rig` and :mod:`gbcore.design` cleared
+Times, with every cache of :mod:`gbcore.thesis.rig` and :mod:`gbcore.model.design` cleared
 before each repeat: the full Fig. 6.3.1 sweep (6 supports × 11 supply pressures,
 30-80 psig, reference theory, with the synchronous speeds), and
-:func:`gbcore.design.analyse` on ``examples/rig.toml`` and
+:func:`gbcore.model.design.analyse` on ``examples/rig.toml`` and
 ``examples/turbocharger.toml``.  The notebook budget is well under 60 s.
 """
 from __future__ import annotations
@@ -19,7 +19,8 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from gbcore import design, rig  # noqa: E402
+from gbcore.model import design  # noqa: E402
+from gbcore.thesis import rig  # noqa: E402
 
 
 def _clear():

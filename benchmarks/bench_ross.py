@@ -6,7 +6,7 @@ Run from the repository root::
 
 Times, in separate fresh processes where the cost is a first-call cost: importing ROSS (plotly,
 pandas, numba, ccp); its first ``run_modal`` (numba compiles ROSS's orbit routines); one
-frequency-keyed threshold (``gbcore.ross_bridge.ross_threshold``: about 35 ROSS rotors, each built
+frequency-keyed threshold (``gbcore.verify.ross_bridge.ross_threshold``: about 35 ROSS rotors, each built
 anew, because a ROSS rotor's bearing coefficients cannot be changed after assembly); one speed-keyed
 speed line on the 41-speed table; and the whole ``tests/test_cross_check_ross.py``, which must stay
 under 120 s (the issue's budget for the ROSS part of ``make test``).
@@ -27,14 +27,14 @@ def timed_python(code: str) -> float:
 
 
 def main() -> None:
-    base = timed_python("import gbcore.ross_bridge")
+    base = timed_python("import gbcore.verify.ross_bridge")
     imp = timed_python("from gbcore import ross_bridge as rb; rb.import_ross()") - base
     first = timed_python(
-        "from gbcore import ross_bridge as rb; from gbcore.claims import ross as cr; rb.import_ross()\n"
+        "from gbcore import ross_bridge as rb; from gbcore.ledger.claims import ross as cr; rb.import_ross()\n"
         "c = cr.CASES_BY_ID['ps10_kp5_cp1_rotor_onset']; rb.ross_modes(c.film(), c.rotor(), 1.0, 0.4)") - base - imp
 
-    from gbcore import ross_bridge as rb
-    from gbcore.claims import ross as cr
+    from gbcore.verify import ross_bridge as rb
+    from gbcore.ledger.claims import ross as cr
 
     rb.import_ross()
     c = cr.CASES_BY_ID["ps10_kp5_cp1_rotor_onset"]

@@ -6,7 +6,7 @@ Run from the repository root::
 
 The map: design bearing of section 3.4 at P̄s = 5 (W̄ = 0.2, Q = 524.9, m̄ = 0.1), five support
 dampings C̄p = 0, 0.1, 1, 10, 100, both boundaries, K̄p from 0.1 to 100, Λ from 0.1 to 10,
-by :func:`gbcore.stability.trace_boundaries` (target: under 5 s on one core, with at least
+by :func:`gbcore.theory.stability.trace_boundaries` (target: under 5 s on one core, with at least
 40 points per curve).
 
 The brute-force alternative samples the same map on 40 speed lines per C̄p (200 lines): on each it
@@ -25,8 +25,8 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from gbcore import stability as st  # noqa: E402
-from gbcore.printout import design_film  # noqa: E402
+from gbcore.theory import stability as st  # noqa: E402
+from gbcore.thesis.printout import design_film  # noqa: E402
 
 Q, MB = 524.9, 0.1
 CPS = (0.0, 0.1, 1.0, 10.0, 100.0)

@@ -4,7 +4,7 @@ Run from the repository root::
 
     .venv/bin/python benchmarks/bench_widgets.py
 
-For each explorer of :mod:`gbcore.widgets` the time from a control's change to the new figure and
+For each explorer of :mod:`gbcore.views.widgets` the time from a control's change to the new figure and
 numbers, measured as the explorer itself measures it (``Explorer.elapsed_s``): first a setting never
 computed before (cold: e.g. a new stability map is traced), then the same setting again (warm: only
 what is not cached is recomputed).  This is what decides which sliders update only on release and
@@ -17,11 +17,11 @@ import os
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("MPLBACKEND", "Agg")
 
-from gbcore.widgets.ausman import zones_explorer  # noqa: E402
-from gbcore.widgets.film import film_explorer  # noqa: E402
-from gbcore.widgets.orings import oring_explorer  # noqa: E402
-from gbcore.widgets.rig import rig_explorer  # noqa: E402
-from gbcore.widgets.stability import stability_explorer  # noqa: E402
+from gbcore.views.widgets.ausman import zones_explorer  # noqa: E402
+from gbcore.views.widgets.film import film_explorer  # noqa: E402
+from gbcore.views.widgets.orings import oring_explorer  # noqa: E402
+from gbcore.views.widgets.rig import rig_explorer  # noqa: E402
+from gbcore.views.widgets.stability import stability_explorer  # noqa: E402
 
 CASES = (
     ("gas film (ch. 3)", film_explorer, "supply_pressure", 7.0, 5.0),

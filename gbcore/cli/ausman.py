@@ -1,15 +1,16 @@
 """``python -m gbcore ausman {steady,zones}``: Appendix II, the 1969 paper (dimensionless groups).
 
 All inputs are the paper's dimensionless groups (nomenclature page of Appendix II; see
-:mod:`gbcore.ausman`): loading parameter F0, Ω/H² (translatory) or Y/H² (conical), mass
+:mod:`gbcore.theory.ausman`): loading parameter F0, Ω/H² (translatory) or Y/H² (conical), mass
 ratio m' or inertia ratio I', stiffness k' or τ', damping c' or ν', gyroscopic ratio I_P/I_R.
 """
 from __future__ import annotations
 
 import math
 
-from .. import ausman
+from ..theory import ausman
 from . import add_json_flag
+from ..thesis import appendix2
 
 
 def register(sub) -> None:
@@ -35,9 +36,9 @@ def register(sub) -> None:
                    help="Y/H² (conical stability parameter over H²), > 0; conical only. Default: "
                         "calibrated so that the rigid-support onset is H = 0.6 (the paper's value "
                         "is illegible); the output says which was used")
-    z.add_argument("--mass-ratio", type=float, default=ausman.PAPER_MASS_RATIO, metavar="M",
+    z.add_argument("--mass-ratio", type=float, default=appendix2.PAPER_MASS_RATIO, metavar="M",
                    help="m' = m_B/m_R (translatory), > 0; default 0.1")
-    z.add_argument("--inertia-ratio", type=float, default=ausman.PAPER_INERTIA_RATIO, metavar="I",
+    z.add_argument("--inertia-ratio", type=float, default=appendix2.PAPER_INERTIA_RATIO, metavar="I",
                    help="I' = I_B/I_R (conical), > 0; default 0.1")
     z.add_argument("--stiffness", type=float, metavar="K",
                    help="k' (translatory) or τ' (conical), >= 0; required unless --rigid")
@@ -94,7 +95,7 @@ def run_zones(args) -> dict:
         ratio = _finite("--mass-ratio (m')", args.mass_ratio, 0.0, True)
     else:
         if args.conical_param is None:
-            inertia = ausman.calibrate_rigid_conical_parameter(F0).parameters["Y_over_H2"]
+            inertia = appendix2.calibrate_rigid_conical_parameter(F0).parameters["Y_over_H2"]
             source = "calibrated: rigid-support conical onset at H = 0.6"
         else:
             inertia = _finite("--conical-param (Y/H²)", args.conical_param, 0.0, True)

@@ -1,7 +1,7 @@
 """``python -m gbcore design FILE.toml [--speed RPM] [--json]``: whirl thresholds of a bearing in physical units.
 
 The file describes one bearing of a symmetric two-bearing rotor in inch-lbf or
-SI units (see :mod:`gbcore.design` for the format; ``examples/rig.toml`` and
+SI units (see :mod:`gbcore.model.design` for the format; ``examples/rig.toml`` and
 ``examples/turbocharger.toml`` are worked examples).  The output gives every
 threshold speed in rpm with its whirl frequency in Hz, the synchronous whirl
 speeds and, for an operating speed, whether the bearing is stable there and
@@ -18,7 +18,7 @@ from . import add_json_flag
 def register(sub) -> None:
     p = sub.add_parser("design", help="threshold speeds (rpm), whirl frequencies (Hz) and stability margin of a "
                                       "bearing described in a TOML file (inch-lbf or SI)",
-                       description="Read a bearing from FILE.toml (see gbcore.design for the format) and report "
+                       description="Read a bearing from FILE.toml (see gbcore.model.design for the format) and report "
                                    "its thresholds of translatory whirl, synchronous whirl speeds and, for an "
                                    "operating speed, stability with the margin.")
     p.add_argument("file", metavar="FILE.toml", help="the design file (examples/rig.toml, examples/turbocharger.toml)")
@@ -28,7 +28,7 @@ def register(sub) -> None:
 
 
 def run(args) -> dict:
-    from .. import design
+    from ..model import design
 
     if args.speed is not None and (not math.isfinite(args.speed) or args.speed <= 0):
         raise ValueError(f"--speed must be a positive speed in rpm; got {args.speed!r}")
@@ -37,6 +37,6 @@ def run(args) -> dict:
 
 
 def fmt(out: dict) -> str:
-    from ..design import format_result
+    from ..model.design import format_result
 
     return format_result(out)

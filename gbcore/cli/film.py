@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import math
 
-from ..cases import (DESIGN_AXIAL_INCREMENTS, DESIGN_DISCHARGE_COEFFICIENT, DESIGN_FEEDING_PARAMETER,
+from ..thesis.cases import (DESIGN_AXIAL_INCREMENTS, DESIGN_DISCHARGE_COEFFICIENT, DESIGN_FEEDING_PARAMETER,
                      DESIGN_LINE_FEED_FACTOR)
-from ..feeding import FEED_TYPES
+from ..theory.feeding import FEED_TYPES
 from . import add_json_flag
 
 
@@ -50,7 +50,7 @@ def add_film_arguments(p) -> None:
 
 def film_parameters(args):
     """Validate the film options of :func:`add_film_arguments` and build the FilmParameters."""
-    from .. import film
+    from ..theory import film
 
     _finite("--ps (supply pressure ratio P̄s)", args.ps, ">= 1", args.ps >= 1.0)
     _finite("--ld (L/D)", args.ld, "> 0", args.ld > 0.0)
@@ -71,7 +71,7 @@ def _finite(name: str, v: float, rng: str, ok: bool) -> None:
 
 
 def run(args) -> dict:
-    from .. import film
+    from ..theory import film
 
     params = film_parameters(args)
     _finite("--lambda (compressibility number Λ)", args.compressibility, ">= 0", args.compressibility >= 0.0)

@@ -1,8 +1,8 @@
 """``python -m gbcore groups``: dimensionless groups from dimensional data (inch-lbf units)."""
 from __future__ import annotations
 
-from .. import units
-from ..cases import DESIGN_BEARING, BearingData
+from ..model import units
+from ..thesis.cases import DESIGN_BEARING, BearingData
 from . import add_json_flag
 
 

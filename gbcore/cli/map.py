@@ -25,7 +25,7 @@ def register(sub) -> None:
 
 
 def run(args) -> dict:
-    from .. import stability as st
+    from ..theory import stability as st
 
     params = film_parameters(args)
     args.kp = None

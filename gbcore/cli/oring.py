@@ -14,8 +14,9 @@ from __future__ import annotations
 import csv
 import math
 
-from .. import orings
-from ..cases import RIG_BEARING
+from ..model import supports
+from ..thesis import oring_tests as orings
+from ..thesis.cases import RIG_BEARING
 from . import add_json_flag
 
 
@@ -45,16 +46,16 @@ def register(sub) -> None:
 
 
 def _show(material: str | None) -> dict:
-    names = [orings.oring(material).material] if material else [r["material"] for r in orings.oring_table_rows()]
+    names = [supports.oring(material).material] if material else [r["material"] for r in orings.oring_table_rows()]
     rows = []
     for name in names:
-        p = orings.oring(name)
-        kp, cp = orings.support_parameters(p.stiffness_lbf_in, p.damping_lbf_s_in, RIG_BEARING)
+        p = supports.oring(name)
+        kp, cp = supports.support_parameters(p.stiffness_lbf_in, p.damping_lbf_s_in, RIG_BEARING)
         rows.append({"material": p.material, "frequency_hz": p.frequency_hz,
                      "stiffness_lbf_in": p.stiffness_lbf_in, "damping_lbf_s_in": p.damping_lbf_s_in,
                      "kp": kp, "cp": cp, "thesis_kp": p.thesis_kp, "thesis_cp": p.thesis_cp,
                      "loss_factor": p.loss_factor(), "source": p.source})
-    return {"action": "show", "n_rings_per_bearing": orings.ORINGS_PER_BEARING,
+    return {"action": "show", "n_rings_per_bearing": supports.ORINGS_PER_BEARING,
             "clearance_in": RIG_BEARING.clearance_in, "viscosity_reyn": RIG_BEARING.viscosity_reyn,
             "orings": rows}
 
@@ -106,7 +107,7 @@ def _reduce(args) -> dict:
         out.update({"status": exc.reason, "reason": str(exc)})
         return out
     out.update(r.as_dict())
-    kp, cp = orings.support_parameters(r.stiffness_lbf_in, r.damping_bandwidth_lbf_s_in)
+    kp, cp = supports.support_parameters(r.stiffness_lbf_in, r.damping_bandwidth_lbf_s_in, RIG_BEARING)
     out.update({"kp_two_rings": kp, "cp_two_rings_bandwidth": cp})
     return out
 

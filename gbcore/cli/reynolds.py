@@ -3,8 +3,9 @@ from __future__ import annotations
 
 import math
 
-from .. import reynolds as _rey
+from ..theory import reynolds as _rey
 from . import add_json_flag
+from ..verify import linearization as _lin
 
 
 def register(sub) -> None:
@@ -22,12 +23,12 @@ def register(sub) -> None:
     p.add_argument("--cd", type=float, default=1.0, help="discharge coefficient C_D, 0 < C_D <= 1")
     p.add_argument("--lam", type=float, required=True, help="compressibility number Λ, >= 0")
     p.add_argument("--eps", type=float, required=True, help="eccentricity ratio ε, 0 <= ε < 1")
-    p.add_argument("--n-theta", type=int, default=_rey.COMPARISON_GRID.n_theta,
+    p.add_argument("--n-theta", type=int, default=_lin.COMPARISON_GRID.n_theta,
                    help="circumferential nodes, >= 24")
-    p.add_argument("--n-zeta", type=int, default=_rey.COMPARISON_GRID.n_zeta,
+    p.add_argument("--n-zeta", type=int, default=_lin.COMPARISON_GRID.n_zeta,
                    help="axial intervals over 0 <= ζ <= L/D, >= 6")
     p.add_argument("--linearized", action="store_true",
-                   help="also print the linearized ph load and attitude (gbcore.film, m = 100)")
+                   help="also print the linearized ph load and attitude (gbcore.theory.film, m = 100)")
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
 
@@ -48,7 +49,7 @@ def run(args) -> dict:
     if args.linearized:
         if args.eps <= 0.0:
             raise ValueError("--linearized needs --eps > 0 (valid range: 0 < ε < 1)")
-        c = _rey.compare_with_linearized(bearing, args.lam, [args.eps], grid)
+        c = _lin.compare_with_linearized(bearing, args.lam, [args.eps], grid)
         out["load_linearized"] = float(c.load_linearized[0])
         out["attitude_linearized_deg"] = float(c.attitude_linearized_deg[0])
         out["load_gap_percent"] = float(c.load_gap_percent[0])

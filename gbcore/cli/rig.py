@@ -41,7 +41,9 @@ def register(sub) -> None:
 
 
 def run(args) -> dict:
-    from .. import film, rig, units
+    from ..theory import film
+    from ..thesis import rig
+    from ..model import units
 
     if args.action == "table":
         return {"action": "table", "source": rig.TABLE_I.source, "rows": rig.TABLE_I.rows(),

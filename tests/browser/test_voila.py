@@ -11,8 +11,9 @@ import re
 import numpy as np
 import pytest
 
-from gbcore import film, orings as o
-from gbcore.explore import parse_summary
+from gbcore.theory import film
+from gbcore.thesis import oring_tests as o
+from gbcore.views.explore import parse_summary
 
 from .conftest import SCREENSHOTS
 

@@ -1,0 +1,502 @@
+"""The one place where physical units meet the thesis' dimensionless groups.
+
+Everything else in :mod:`gbcore` is dimensionless.  The thesis works in the
+inch-pound-force-second system, and so do the functions here unless their name
+ends in ``_si``: lengths in inches (in), forces in pound-force (lbf), masses
+given as *weights* in lbf (converted with standard gravity), pressures in
+lbf/in² (psi), viscosity in reyn (lbf s/in²), speeds in rev/min (rpm).
+
+The groups and their normalisations are reconstructed from the numbers the
+thesis prints (see the book's chapter 2 and the nomenclature page):
+
+================================  ======================================================
+group (thesis symbol)             definition
+================================  ======================================================
+compressibility number (Λ)        Λ = 6 μ ω / p_a · (R/C)²                     (nomenclature)
+rotor mass parameter (Q)          Q = 2 m_r p_a C⁵ / (μ² R⁴ L D)               (section 3.4)
+load parameter (W̄)                W̄ = W / (p_a L D)                             (section 3.4)
+support stiffness (K̄_p)           K̄_p = k_p C / (p_a L D)                       (section 4.1)
+support damping (C̄_p)             C̄_p = 2 c_p C³ / (μ R² L D)                   (section 4.1)
+supply pressure ratio (P̄_s)       P̄_s = p_s / p_a = (p_gauge + p_a) / p_a       (section 6)
+feeding parameter (Λ_s)           orifice: 6 μ N a² √(ℜT) / (p_a C³);
+                                  inherent: 6 μ N d √(ℜT) / (p_a C²)           (section 6.1)
+================================  ======================================================
+
+Four independent thesis numbers (Q = 524.9 of the printout, the O-ring table,
+"15 per cent of critical" and the c/k ratios of section 4.1) agree on one air
+viscosity, :data:`AIR_VISCOSITY_REYN` = 2.62e-9 reyn, which is the default.
+"""
+from __future__ import annotations
+
+import math
+from numbers import Real
+
+#: standard gravity, in/s² (converts a weight in lbf to a mass in lbf s²/in)
+GRAVITY_IN_S2 = 386.088
+#: ambient pressure used throughout the thesis, psi
+AMBIENT_PSI = 14.7
+#: air viscosity that reproduces the thesis' own numbers, reyn (lbf s/in²); about 20 °C
+AIR_VISCOSITY_REYN = 2.62e-9
+#: specific gas constant of air, J/(kg K)
+AIR_GAS_CONSTANT_SI = 287.05
+#: adiabatic exponent of air
+AIR_ADIABATIC_EXPONENT = 1.4
+
+#: metres per inch
+METRE_PER_INCH = 0.0254
+#: newtons per pound-force
+NEWTON_PER_LBF = 4.4482216152605
+#: pascals per psi
+PASCAL_PER_PSI = NEWTON_PER_LBF / METRE_PER_INCH**2
+#: pascal-seconds per reyn
+PASCAL_SECOND_PER_REYN = PASCAL_PER_PSI
+#: pascals per bar
+PASCAL_PER_BAR = 1.0e5
+
+
+def _positive(name: str, value: float, unit: str = "") -> float:
+    """Return ``value`` as a float, or raise ValueError unless it is finite and > 0."""
+    if isinstance(value, bool) or not isinstance(value, Real):
+        raise ValueError(f"{name} must be a positive number{(' in ' + unit) if unit else ''}, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v) or v <= 0.0:
+        raise ValueError(
+            f"{name} must be positive{(' (' + unit + ')') if unit else ''}; got {value!r} (valid range: > 0)"
+        )
+    return v
+
+
+def _non_negative(name: str, value: float, unit: str = "") -> float:
+    """Return ``value`` as a float, or raise ValueError unless it is finite and >= 0."""
+    if isinstance(value, bool) or not isinstance(value, Real):
+        raise ValueError(f"{name} must be a non-negative number, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v) or v < 0.0:
+        raise ValueError(
+            f"{name} must be non-negative{(' (' + unit + ')') if unit else ''}; got {value!r} (valid range: >= 0)"
+        )
+    return v
+
+
+# --------------------------------------------------------------------------- speed
+
+def angular_speed_from_rpm(speed_rpm: float) -> float:
+    """Angular speed ω in rad/s from a speed in rev/min (rpm >= 0)."""
+    return _non_negative("speed_rpm", speed_rpm, "rpm") * 2.0 * math.pi / 60.0
+
+
+def compressibility_number(speed_rpm: float, radius_in: float, clearance_in: float,
+                           viscosity_reyn: float = AIR_VISCOSITY_REYN,
+                           ambient_psi: float = AMBIENT_PSI) -> float:
+    """Compressibility (bearing) number Λ = 6 μ ω / p_a (R/C)² (thesis nomenclature).
+
+    Parameters
+    ----------
+    speed_rpm : float
+        Journal speed, rpm (>= 0).
+    radius_in, clearance_in : float
+        Journal radius R and radial clearance C, in.
+    viscosity_reyn : float
+        Gas viscosity μ, reyn (lbf s/in²).
+    ambient_psi : float
+        Ambient pressure p_a, psi (absolute).
+    """
+    omega = angular_speed_from_rpm(speed_rpm)
+    R = _positive("radius_in", radius_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return 6.0 * mu * omega / pa * (R / C) ** 2
+
+
+def speed_rpm_from_compressibility(compressibility: float, radius_in: float, clearance_in: float,
+                                   viscosity_reyn: float = AIR_VISCOSITY_REYN,
+                                   ambient_psi: float = AMBIENT_PSI) -> float:
+    """Speed in rpm at compressibility number Λ; the inverse of :func:`compressibility_number`.
+
+    N = (60 / 2π) Λ p_a C² / (6 μ R²)   (thesis chapter 6).
+    """
+    lam = _non_negative("compressibility", compressibility)
+    R = _positive("radius_in", radius_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    omega = lam * pa * C**2 / (6.0 * mu * R**2)
+    return omega * 60.0 / (2.0 * math.pi)
+
+
+# --------------------------------------------------------------------------- masses and loads
+
+def mass_from_weight(weight_lbf: float) -> float:
+    """Mass in lbf s²/in from a weight in lbf (standard gravity)."""
+    return _positive("weight_lbf", weight_lbf, "lbf") / GRAVITY_IN_S2
+
+
+def rotor_mass_parameter(rotor_weight_lbf: float, length_in: float, diameter_in: float,
+                         clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN,
+                         ambient_psi: float = AMBIENT_PSI) -> float:
+    """Dimensionless rotor mass per bearing, Q = 2 m_r p_a C⁵ / (μ² R⁴ L D) (thesis Q, section 3.4).
+
+    Equivalently Q = 72 m_r C ω² / (Λ² p_a L D), which is how the mass term
+    γ²Λ²Q/72 of eq. 3.2.4 arises.  ``rotor_weight_lbf`` is the rotor weight
+    carried by one bearing, lbf; lengths in in; viscosity in reyn; p_a in psi.
+    """
+    m = mass_from_weight(rotor_weight_lbf)
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    R = D / 2.0
+    return 2.0 * m * pa * C**5 / (mu**2 * R**4 * L * D)
+
+
+def load_parameter(load_lbf: float, length_in: float, diameter_in: float,
+                   ambient_psi: float = AMBIENT_PSI) -> float:
+    """Dimensionless load per bearing W̄ = W / (p_a L D) (thesis W̄, section 3.4). Load in lbf, lengths in in."""
+    W = _non_negative("load_lbf", load_lbf, "lbf")
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return W / (pa * L * D)
+
+
+def mass_ratio(bearing_weight_lbf: float, rotor_weight_lbf: float) -> float:
+    """Mass ratio m_b / m_r (thesis m̄), both weights per bearing in lbf."""
+    return _positive("bearing_weight_lbf", bearing_weight_lbf, "lbf") / _positive(
+        "rotor_weight_lbf", rotor_weight_lbf, "lbf")
+
+
+# --------------------------------------------------------------------------- support
+
+def support_stiffness_parameter(stiffness_lbf_in: float, length_in: float, diameter_in: float,
+                                clearance_in: float, ambient_psi: float = AMBIENT_PSI) -> float:
+    """Dimensionless support stiffness K̄_p = k_p C / (p_a L D) (thesis K̄_p, section 4.1).
+
+    ``stiffness_lbf_in`` is the total radial stiffness of the support of one
+    bearing (both O-rings), lbf/in.
+    """
+    k = _non_negative("stiffness_lbf_in", stiffness_lbf_in, "lbf/in")
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return k * C / (pa * L * D)
+
+
+def support_damping_parameter(damping_lbf_s_in: float, length_in: float, diameter_in: float,
+                              clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN) -> float:
+    """Dimensionless support damping C̄_p = 2 c_p C³ / (μ R² L D) (thesis C̄_p, section 4.1).
+
+    Equivalently C̄_p = 12 c_p C ω / (Λ p_a L D), which gives the term
+    jγΛC̄_p/12 of eq. 3.2.4.  ``damping_lbf_s_in`` is the total viscous damping of
+    the support of one bearing, lbf s/in.
+    """
+    c = _non_negative("damping_lbf_s_in", damping_lbf_s_in, "lbf s/in")
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    R = D / 2.0
+    return 2.0 * c * C**3 / (mu * R**2 * L * D)
+
+
+def support_stiffness_from_parameter(kp: float, length_in: float, diameter_in: float,
+                                     clearance_in: float, ambient_psi: float = AMBIENT_PSI) -> float:
+    """Support stiffness in lbf/in from K̄_p; inverse of :func:`support_stiffness_parameter`."""
+    k = _non_negative("kp", kp)
+    return k * _positive("ambient_psi", ambient_psi, "psi") * _positive("length_in", length_in, "in") \
+        * _positive("diameter_in", diameter_in, "in") / _positive("clearance_in", clearance_in, "in")
+
+
+def support_damping_from_parameter(cp: float, length_in: float, diameter_in: float,
+                                   clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN) -> float:
+    """Support damping in lbf s/in from C̄_p; inverse of :func:`support_damping_parameter`."""
+    c = _non_negative("cp", cp)
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    return c * mu * (D / 2.0) ** 2 * L * D / (2.0 * C**3)
+
+
+def damping_to_stiffness_time(cp_over_kp: float, radius_in: float, clearance_in: float,
+                              viscosity_reyn: float = AIR_VISCOSITY_REYN,
+                              ambient_psi: float = AMBIENT_PSI) -> float:
+    """Dimensional ratio c_p/k_p in seconds from the dimensionless ratio C̄_p/K̄_p (section 4.1).
+
+    c/k = (C̄_p/K̄_p) μ R² / (2 C² p_a).
+    """
+    r = _non_negative("cp_over_kp", cp_over_kp)
+    R = _positive("radius_in", radius_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return r * mu * R**2 / (2.0 * C**2 * pa)
+
+
+def support_damping_fraction_of_critical(kp: float, cp: float, rotor_mass_param: float) -> float:
+    """Support damping as a fraction of the critical rate of the rotor mass on the support (section 4.1).
+
+    In the dimensionless equations of motion (3.2.4) the support contributes
+    K̄_p + jγΛC̄_p/12 and the rotor inertia γ²Λ²Q/72; the critical damping of
+    that oscillator gives ζ = (C̄_p/12) / (2 √(K̄_p Q / 72)).
+    """
+    k = _positive("kp", kp)
+    c = _non_negative("cp", cp)
+    q = _positive("rotor_mass_param", rotor_mass_param)
+    return (c / 12.0) / (2.0 * math.sqrt(k * q / 72.0))
+
+
+# --------------------------------------------------------------------------- inverse groups, film coefficients, SI (ROSS cross-check)
+
+def _finite(name: str, value):
+    """Return ``value`` (a real number, or an array of them) unchanged, or raise ValueError unless finite."""
+    if isinstance(value, bool):
+        raise ValueError(f"{name} must be a real number or an array of them, got {value!r}")
+    if isinstance(value, Real):
+        if not math.isfinite(float(value)):
+            raise ValueError(f"{name} must be finite; got {value!r} (valid range: any finite real)")
+        return float(value)
+    flat = getattr(value, "flat", None)
+    if flat is None or not all(math.isfinite(float(v)) for v in flat):
+        raise ValueError(f"{name} must be a finite real number or array of them; got {value!r}")
+    return value
+
+
+def angular_speed_from_compressibility(compressibility: float, radius_in: float, clearance_in: float,
+                                       viscosity_reyn: float = AIR_VISCOSITY_REYN,
+                                       ambient_psi: float = AMBIENT_PSI) -> float:
+    """Journal angular speed ω in rad/s at compressibility number Λ: ω = Λ p_a C² / (6 μ R²).
+
+    The inverse of :func:`compressibility_number` in rad/s (not rpm).  This is the
+    time scale of Λ: the dimensionless time of eq. 3.2.4 is τ = ωt.  Lengths in in,
+    viscosity in reyn, p_a in psi.
+    """
+    lam = _non_negative("compressibility", compressibility)
+    R = _positive("radius_in", radius_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return lam * pa * C**2 / (6.0 * mu * R**2)
+
+
+def rotor_mass_from_parameter(rotor_mass_param: float, length_in: float, diameter_in: float,
+                              clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN,
+                              ambient_psi: float = AMBIENT_PSI) -> float:
+    """Rotor mass per bearing m_r in lbf s²/in from Q; inverse of :func:`rotor_mass_parameter`.
+
+    m_r = Q μ² R⁴ L D / (2 p_a C⁵)  (section 3.4).  Lengths in in, viscosity in
+    reyn, p_a in psi.
+    """
+    q = _positive("rotor_mass_param", rotor_mass_param)
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return q * mu**2 * (D / 2.0) ** 4 * L * D / (2.0 * pa * C**5)
+
+
+def film_stiffness_from_coefficient(stiffness_coefficient, length_in: float, diameter_in: float,
+                                    clearance_in: float, ambient_psi: float = AMBIENT_PSI):
+    """Film stiffness k in lbf/in from the dimensionless K̄ = k C/(p_a L D) (eqs 2.3.29-2.3.36).
+
+    Any sign (cross-coupled terms are negative as often as not); a float or a
+    numpy array (e.g. the 2×2 matrix of :func:`gbcore.theory.film.dynamic_coefficients`).
+    Lengths in in, p_a in psi.
+    """
+    k = _finite("stiffness_coefficient", stiffness_coefficient)
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return k * (pa * L * D / C)
+
+
+def film_damping_from_coefficient(damping_coefficient, compressibility: float, length_in: float,
+                                  diameter_in: float, clearance_in: float,
+                                  viscosity_reyn: float = AIR_VISCOSITY_REYN):
+    """Film damping c in lbf s/in from the dimensionless C̄ = c C ω/(p_a L D) at compressibility number Λ.
+
+    With ω from :func:`angular_speed_from_compressibility`,
+    c = C̄ p_a L D/(C ω) = 6 μ R² L D C̄ / (Λ C³): the same C̄ means less damping
+    at a higher speed.  (The support's C̄_p is normalised without ω; a film C̄
+    acts like a support C̄_p = 12 C̄/Λ, cf. eq. 3.2.4.)  Any sign; a float or a
+    numpy array.  Lengths in in, viscosity in reyn; Λ > 0.
+    """
+    c = _finite("damping_coefficient", damping_coefficient)
+    lam = _positive("compressibility", compressibility)
+    L = _positive("length_in", length_in, "in")
+    D = _positive("diameter_in", diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    return c * (6.0 * mu * (D / 2.0) ** 2 * L * D / (lam * C**3))
+
+
+def si_from_lbf_per_in(stiffness_lbf_in):
+    """Stiffness in N/m from lbf/in (float or array); inverse of :func:`lbf_per_in_from_si`."""
+    return _finite("stiffness_lbf_in", stiffness_lbf_in) * (NEWTON_PER_LBF / METRE_PER_INCH)
+
+
+def si_from_lbf_s_per_in(damping_lbf_s_in):
+    """Damping in N s/m from lbf s/in (float or array); inverse of :func:`lbf_s_per_in_from_si`."""
+    return _finite("damping_lbf_s_in", damping_lbf_s_in) * (NEWTON_PER_LBF / METRE_PER_INCH)
+
+
+def kg_from_lbf_s2_per_in(mass_lbf_s2_in: float) -> float:
+    """Mass in kg from lbf s²/in (1 lbf s²/in = 175.1 kg)."""
+    return _positive("mass_lbf_s2_in", mass_lbf_s2_in, "lbf s²/in") * (NEWTON_PER_LBF / METRE_PER_INCH)
+
+
+# --------------------------------------------------------------------------- pressures and feeding
+
+def supply_pressure_ratio(gauge_psi: float, ambient_psi: float = AMBIENT_PSI) -> float:
+    """Supply pressure ratio P̄_s = (p_gauge + p_a) / p_a from a gauge pressure in psig (chapter 6)."""
+    g = _non_negative("gauge_psi", gauge_psi, "psig")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    return (g + pa) / pa
+
+
+def gauge_psi_from_ratio(ratio: float, ambient_psi: float = AMBIENT_PSI) -> float:
+    """Gauge pressure in psig from the supply pressure ratio P̄_s (>= 1)."""
+    r = _positive("ratio", ratio)
+    if r < 1.0:
+        raise ValueError(f"ratio must be >= 1 (supply at or above ambient); got {ratio!r}")
+    return (r - 1.0) * _positive("ambient_psi", ambient_psi, "psi")
+
+
+def sqrt_gas_constant_temperature(temperature_c: float = 20.0,
+                                  gas_constant_si: float = AIR_GAS_CONSTANT_SI) -> float:
+    """√(ℜT) in in/s for a gas at ``temperature_c`` °C (ℜ in J/(kg K))."""
+    t = float(temperature_c) + 273.15
+    _positive("absolute temperature", t, "K")
+    return math.sqrt(_positive("gas_constant_si", gas_constant_si, "J/(kg K)") * t) / METRE_PER_INCH
+
+
+def feeding_parameter(kind: str, n_holes: int, hole_diameter_in: float, clearance_in: float,
+                      temperature_c: float = 20.0, viscosity_reyn: float = AIR_VISCOSITY_REYN,
+                      ambient_psi: float = AMBIENT_PSI) -> float:
+    """Feeding parameter Λ_s of the restrictors (thesis nomenclature and section 6.1).
+
+    orifice:  Λ_s = 6 μ N a² √(ℜT) / (p_a C³), a = hole radius;
+    inherent: Λ_s = 6 μ N d √(ℜT) / (p_a C²), d = hole diameter (curtain area π d h).
+
+    ``kind`` is ``"orifice"`` or ``"inherent"``; lengths in in, viscosity in reyn, p_a in psi.
+    """
+    if kind not in ("orifice", "inherent"):
+        raise ValueError(f"kind must be 'orifice' or 'inherent'; got {kind!r}")
+    if isinstance(n_holes, bool) or int(n_holes) != n_holes or n_holes < 1:
+        raise ValueError(f"n_holes must be a whole number >= 1; got {n_holes!r}")
+    d = _positive("hole_diameter_in", hole_diameter_in, "in")
+    C = _positive("clearance_in", clearance_in, "in")
+    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = _positive("ambient_psi", ambient_psi, "psi")
+    srt = sqrt_gas_constant_temperature(temperature_c)
+    if kind == "orifice":
+        a = d / 2.0
+        return 6.0 * mu * n_holes * a**2 * srt / (pa * C**3)
+    return 6.0 * mu * n_holes * d * srt / (pa * C**2)
+
+
+# --------------------------------------------------------------------------- SI helpers
+
+def si_from_inch(length_in: float) -> float:
+    """Length in metres from inches."""
+    return float(length_in) * METRE_PER_INCH
+
+
+def inch_from_si(length_m: float) -> float:
+    """Length in inches from metres."""
+    return float(length_m) / METRE_PER_INCH
+
+
+def psi_from_pascal(pressure_pa: float) -> float:
+    """Pressure in psi from Pa."""
+    return float(pressure_pa) / PASCAL_PER_PSI
+
+
+def reyn_from_pascal_second(viscosity_pa_s: float) -> float:
+    """Viscosity in reyn (lbf s/in²) from Pa s."""
+    return float(viscosity_pa_s) / PASCAL_SECOND_PER_REYN
+
+
+def lbf_from_newton(force_n: float) -> float:
+    """Force in lbf from N."""
+    return float(force_n) / NEWTON_PER_LBF
+
+
+def lbf_per_in_from_si(stiffness_n_m: float) -> float:
+    """Stiffness in lbf/in from N/m."""
+    return float(stiffness_n_m) * METRE_PER_INCH / NEWTON_PER_LBF
+
+
+def lbf_s_per_in_from_si(damping_n_s_m: float) -> float:
+    """Damping in lbf s/in from N s/m."""
+    return float(damping_n_s_m) * METRE_PER_INCH / NEWTON_PER_LBF
+
+
+def weight_lbf_from_kg(mass_kg: float) -> float:
+    """Weight in lbf of a mass in kg under standard gravity."""
+    return float(mass_kg) * 9.80665 / NEWTON_PER_LBF
+
+
+# --------------------------------------------------------------------------- added for chapters 4 and 6 (rig, design)
+
+#: Sutherland's law for air: reference viscosity (Pa s) at the reference temperature (K), and Sutherland's constant (K)
+SUTHERLAND_AIR_REFERENCE_PA_S = 1.716e-5
+SUTHERLAND_AIR_REFERENCE_K = 273.15
+SUTHERLAND_AIR_CONSTANT_K = 110.4
+#: cubic inches per cubic foot
+CUBIC_INCH_PER_CUBIC_FOOT = 1728.0
+#: watts per in lbf/s
+WATT_PER_IN_LBF_PER_S = NEWTON_PER_LBF * METRE_PER_INCH
+
+
+def air_viscosity_reyn(temperature_c: float) -> float:
+    """Viscosity of air in reyn (lbf s/in²) at ``temperature_c`` °C, by Sutherland's law.
+
+    μ = μ_ref (T/T_ref)^{3/2} (T_ref + S)/(T + S) with μ_ref = 1.716e-5 Pa s at
+    T_ref = 273.15 K and S = 110.4 K.  At 20 °C this gives 2.63e-9 reyn, within
+    0.4 % of :data:`AIR_VISCOSITY_REYN`, the value the thesis' own numbers imply.
+    """
+    t = float(temperature_c) + 273.15
+    _positive("absolute temperature", t, "K")
+    tr, s = SUTHERLAND_AIR_REFERENCE_K, SUTHERLAND_AIR_CONSTANT_K
+    mu = SUTHERLAND_AIR_REFERENCE_PA_S * (t / tr) ** 1.5 * (tr + s) / (t + s)
+    return reyn_from_pascal_second(mu)
+
+
+def frequency_hz_from_rpm(speed_rpm: float) -> float:
+    """Frequency in Hz (c/s) of a speed in rev/min (>= 0)."""
+    return _non_negative("speed_rpm", speed_rpm, "rpm") / 60.0
+
+
+def gauge_psi_from_bar(gauge_bar: float) -> float:
+    """Gauge pressure in psig from a gauge pressure in bar (>= 0)."""
+    return _non_negative("gauge_bar", gauge_bar, "bar") * PASCAL_PER_BAR / PASCAL_PER_PSI
+
+
+def cubic_in_per_s_from_cfm(flow_cfm: float) -> float:
+    """Volumetric flow in in³/s from cubic feet per minute (>= 0)."""
+    return _non_negative("flow_cfm", flow_cfm, "ft³/min") * CUBIC_INCH_PER_CUBIC_FOOT / 60.0
+
+
+def watt_from_in_lbf_per_s(power_in_lbf_s: float) -> float:
+    """Power in W from in lbf/s."""
+    return float(power_in_lbf_s) * WATT_PER_IN_LBF_PER_S
+
+
+def gas_density(pressure_psi: float, temperature_c: float = 20.0,
+                gas_constant_si: float = AIR_GAS_CONSTANT_SI) -> float:
+    """Density ρ = p/(ℜT) of a perfect gas, in lbf s²/in⁴ (the inch-lbf-s mass unit per in³).
+
+    ``pressure_psi`` absolute; ℜT from :func:`sqrt_gas_constant_temperature` (in²/s²).
+    """
+    p = _positive("pressure_psi", pressure_psi, "psi")
+    return p / sqrt_gas_constant_temperature(temperature_c, gas_constant_si) ** 2
+
+
+def mass_lbf_s2_in_from_kg(mass_kg: float) -> float:
+    """Mass in lbf s²/in from kg (1 lbf s²/in = 175.1 kg)."""
+    return float(mass_kg) * METRE_PER_INCH / NEWTON_PER_LBF

@@ -1,0 +1,316 @@
+"""Ausman's linearized-ph film of an infinitely long self-acting bearing (Appendix II, eqs (9)-(26)).
+
+Dimensionless, in the paper's groups (see :mod:`gbcore.theory.ausman`): the
+steady journal position for a load F0 at compressibility number H, the film's
+partial derivatives and its perturbation (impedance) coefficients at a complex
+exponent σ.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+from numbers import Real
+
+import numpy as np
+from scipy.optimize import brentq
+
+# --------------------------------------------------------------------------- validation helpers
+
+def _number(name: str, value, *, low: float | None = None, low_open: bool = False,
+            high: float | None = None) -> float:
+    """``value`` as a finite float inside the stated range, or ValueError naming it."""
+    if isinstance(value, bool) or not isinstance(value, (Real, np.floating, np.integer)):
+        raise ValueError(f"{name} must be a real number; got {value!r}")
+    v = float(value)
+    rng = (f"{'>' if low_open else '>='} {low:g}" if low is not None else "") + \
+          (f"{' and ' if low is not None else ''}<= {high:g}" if high is not None else "")
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite; got {value!r} (valid range: {rng or 'finite'})")
+    if low is not None and (v < low or (low_open and v == low)):
+        raise ValueError(f"{name} = {v:g} is out of range (valid range: {rng})")
+    if high is not None and v > high:
+        raise ValueError(f"{name} = {v:g} is out of range (valid range: {rng})")
+    return v
+
+
+def _h_array(name: str, H) -> np.ndarray:
+    h = np.asarray(H, dtype=float)
+    if not np.all(np.isfinite(h)) or np.any(h <= 0):
+        raise ValueError(f"{name} (compressibility number H) must be finite and > 0; got {H!r}")
+    return h
+
+
+# --------------------------------------------------------------------------- film: Ausman's linearized ph
+
+def _E(eps2):
+    return np.sqrt(1.0 - eps2)
+
+
+def film_force(eps_x, eps_y, A, B, form: str = "paper"):
+    """Film force on the journal, eqs (9)-(10), in units of π D L p_a.
+
+    Ausman's linearized-ph solution ψ = p h/(p_a C) = 1 + A cos θ + B sin θ with
+    h/C = 1 − ε_x cos θ − ε_y sin θ; the force is the exact integral of P = ψ/h:
+
+    W_x = −[ε_x/(E(1+E)) + (A(ε_x² + E ε_y²) + B(1−E) ε_x ε_y)/(E(1+E) ε²)]   (9)
+    W_y = −[ε_y/(E(1+E)) + (A(1−E) ε_x ε_y + B(ε_y² + E ε_x²))/(E(1+E) ε²)]   (10)
+
+    with E = √(1−ε²).  Dimensionless throughout.
+
+    Parameters
+    ----------
+    eps_x, eps_y : float or array
+        Eccentricity components of the journal relative to the sleeve (ε < 1).
+    A, B : float or array
+        The ph amplitudes.
+    form : {"paper", "regular"}
+        ``"paper"`` is (9)-(10) as printed (singular at ε = 0); ``"regular"`` the equivalent form
+        W_x = −f[ε_x + A − g ε_y q], W_y = −f[ε_y + B + g ε_x q] with f = 1/(E(1+E)),
+        g = 1/(1+E), q = A ε_y − B ε_x, which holds down to ε = 0 (notes §3).
+
+    Returns
+    -------
+    (W_x, W_y) : tuple of float or arrays
+    """
+    ex, ey, A, B = (np.asarray(v, dtype=float) for v in (eps_x, eps_y, A, B))
+    e2 = ex**2 + ey**2
+    if np.any(e2 >= 1.0):
+        raise ValueError(f"eccentricity ratio must be < 1; got max ε = {np.sqrt(e2.max()):.6g}")
+    E = _E(e2)
+    if form == "paper":
+        d = E * (1.0 + E)
+        wx = -(ex / d + (A * (ex**2 + E * ey**2) + B * (1.0 - E) * ex * ey) / (d * e2))
+        wy = -(ey / d + (A * (1.0 - E) * ex * ey + B * (ey**2 + E * ex**2)) / (d * e2))
+    elif form == "regular":
+        f = 1.0 / (E * (1.0 + E))
+        g = 1.0 / (1.0 + E)
+        q = A * ey - B * ex
+        wx = -f * (ex + A - g * ey * q)
+        wy = -f * (ey + B + g * ex * q)
+    else:
+        raise ValueError(f"form must be 'paper' or 'regular'; got {form!r}")
+    return wx, wy
+
+
+def film_force_quadrature(eps_x: float, eps_y: float, A: float, B: float, n: int = 256):
+    """Film force on the journal by direct quadrature of P = ψ/h (units π D L p_a).
+
+    W = −(1/2π) ∮ P (cos θ, sin θ) dθ with ψ = 1 + A cos θ + B sin θ and
+    h = 1 − ε_x cos θ − ε_y sin θ; the trapezium rule on a periodic integrand converges
+    geometrically.  An independent check of :func:`film_force` (notes §13.1).
+    """
+    n = int(_number("n", n, low=8))
+    th = 2.0 * np.pi * np.arange(n) / n
+    h = 1.0 - eps_x * np.cos(th) - eps_y * np.sin(th)
+    if np.any(h <= 0):
+        raise ValueError("eccentricity ratio must be < 1 (film thickness touches zero)")
+    P = (1.0 + A * np.cos(th) + B * np.sin(th)) / h
+    return -float(np.mean(P * np.cos(th))), -float(np.mean(P * np.sin(th)))
+
+
+def load_from_eccentricity(eps, H):
+    """Loading parameter F0 on the steady locus at eccentricity ε0 and compressibility H, eqs (25)-(26).
+
+    Closed form of (25)-(26) with A0, B0 from (21)-(22) (notes §6):
+    F0 = ε0 H √(H² + E0²) / (E0 (1+E0)(1+H²)), E0 = √(1−ε0²).  Dimensionless.
+    """
+    eps = np.asarray(eps, dtype=float)
+    H = np.asarray(H, dtype=float)
+    E = _E(eps**2)
+    return eps * H * np.sqrt(H**2 + E**2) / (E * (1.0 + E) * (1.0 + H**2))
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """Steady equilibrium of the journal in its sleeve (eqs 21-26); dimensionless.
+
+    Attributes
+    ----------
+    load_parameter : float
+        F0 = m_R g/(π D L p_a).
+    compressibility : float or ndarray
+        H.
+    eccentricity : float or ndarray
+        ε0.
+    attitude : float or ndarray
+        φ0 in radians, from the load line (x) towards the direction of rotation (y):
+        tan φ0 = E0/H.
+    eps_x, eps_y, A0, B0 : float or ndarray
+        Components of ε0 and the constant ph amplitudes of (21)-(22).
+    """
+
+    load_parameter: float
+    compressibility: object
+    eccentricity: object
+    attitude: object
+    eps_x: object
+    eps_y: object
+    A0: object
+    B0: object
+
+    @property
+    def attitude_deg(self):
+        """Attitude angle φ0 in degrees."""
+        return np.degrees(self.attitude)
+
+
+def _eps_from_load_scalar(F0: float, H: float) -> float:
+    """ε0 on the locus of F0 at one H (Brent's method on the closed form)."""
+    def f(e):
+        E = math.sqrt(1.0 - e * e)
+        return e * H * math.sqrt(H * H + E * E) / (E * (1.0 + E) * (1.0 + H * H)) - F0
+    return brentq(f, 0.0, 1.0 - 1e-16, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
+
+
+def _eps_from_load(F0: float, H: np.ndarray) -> np.ndarray:
+    """ε0 solving F0 = load_from_eccentricity(ε0, H), vectorised bisection (H array)."""
+    if H.size <= 4:
+        return np.array([_eps_from_load_scalar(F0, float(h)) for h in H])
+    lo = np.zeros_like(H)
+    hi = np.ones_like(H)
+    # F0(ε) increases monotonically from 0 (ε = 0) to ∞ (ε → 1); 56 bisections reach 1e-17.
+    for _ in range(56):
+        mid = 0.5 * (lo + hi)
+        up = load_from_eccentricity(mid, H) > F0
+        hi = np.where(up, mid, hi)
+        lo = np.where(up, lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def steady_state(load_parameter: float, compressibility) -> SteadyState:
+    """Steady-state journal position for loading parameter F0 at compressibility H (Fig. 3).
+
+    Solves (25)-(26) through their closed form (notes §6): tan φ0 = E0/H and
+    F0 = ε0 H √(H²+E0²)/(E0(1+E0)(1+H²)).  Dimensionless (paper groups).
+
+    Parameters
+    ----------
+    load_parameter : float
+        F0 = m_R g/(π D L p_a) > 0.
+    compressibility : float or array
+        H > 0.
+
+    Returns
+    -------
+    SteadyState
+    """
+    F0 = _number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
+    H = _h_array("compressibility", compressibility)
+    scalar = H.ndim == 0
+    Ha = np.atleast_1d(H)
+    eps = _eps_from_load(F0, Ha)
+    E = _E(eps**2)
+    phi = np.arctan2(E, Ha)
+    ex, ey = eps * np.cos(phi), eps * np.sin(phi)
+    A0 = (-ex + Ha * ey) / (1.0 + Ha**2)
+    B0 = -(Ha * ex + ey) / (1.0 + Ha**2)
+    out = (Ha, eps, phi, ex, ey, A0, B0)
+    if scalar:
+        out = tuple(float(v[0]) for v in out)
+    return SteadyState(F0, *out)
+
+
+def film_partials(eps_x, eps_y, H):
+    """Partial derivatives of the film force (9)-(10) at the quasi-static A0, B0 (notes §7).
+
+    E is differentiated (∂E/∂ε_x = −ε_x/E); A0, B0 are those of (21)-(22) at (ε_x, ε_y, H).
+    Units π D L p_a per unit ε (or per unit A, B).  With Δ = E³(1+E)²(1+H²):
+
+    W_x,εx = −[E²(1+E)(1+H²) − E²ε_y² + 2HE²ε_xε_y + (1+2E)H²ε_x²]/Δ, and so on.
+
+    Returns
+    -------
+    dict with keys ``"xex", "xey", "yex", "yey", "xA", "xB", "yA", "yB"`` (x-force by ε_x, ...).
+    """
+    ex, ey, H = (np.asarray(v, dtype=float) for v in (eps_x, eps_y, H))
+    E = _E(ex**2 + ey**2)
+    D = E**3 * (1.0 + E) ** 2 * (1.0 + H**2)
+    base = E**2 * (1.0 + E) * (1.0 + H**2)
+    k = (1.0 + 2.0 * E) * H**2
+    xex = -(base - E**2 * ey**2 + 2 * H * E**2 * ex * ey + k * ex**2) / D
+    yey = -(base - E**2 * ex**2 - 2 * H * E**2 * ex * ey + k * ey**2) / D
+    cross = (H * E**2 * (ex**2 - ey**2) - (E**2 + k) * ex * ey) / D
+    d2 = E * (1.0 + E) ** 2
+    return {"xex": xex, "xey": cross, "yex": cross.copy(), "yey": yey,
+            "xA": -(1.0 + E - ey**2) / d2, "yB": -(1.0 + E - ex**2) / d2,
+            "xB": -ex * ey / d2, "yA": -ex * ey / d2}
+
+
+@dataclass(frozen=True)
+class FilmCoefficients:
+    """The seven constant coefficients G1...G7 of the linear film terms (notes §7); dimensionless.
+
+    W_xt = G1 A_t + G2 B_t + G3 A_t' + G4 B_t',  W_yt = G5 A_t + G6 B_t + G4 A_t' + G7 B_t'
+    (units π D L p_a; primes d/dτ, τ = ω t).  The numbering is the reconstruction's **[interp.]**:
+    compare polynomials or roots, not G's by index, against another implementation.
+    """
+
+    steady: SteadyState
+    G1: object
+    G2: object
+    G3: object
+    G4: object
+    G5: object
+    G6: object
+    G7: object
+
+    def as_tuple(self):
+        return (self.G1, self.G2, self.G3, self.G4, self.G5, self.G6, self.G7)
+
+
+def perturbation_coefficients(load_parameter: float, compressibility) -> FilmCoefficients:
+    """G1...G7 at a point of the steady locus of F0 (Ausman's constant coefficients; paper after eq. 30).
+
+    Linearise (9)-(10) about the steady state and eliminate ε_xt, ε_yt with (23)-(24):
+    G1 = W_x,A − W_x,εx + H W_x,εy,  G2 = W_x,B − H W_x,εx − W_x,εy,  G3 = −2H W_x,εx,
+    G4 = −2H W_x,εy,  G5 = W_y,A − W_y,εx + H W_y,εy,  G6 = W_y,B − H W_y,εx − W_y,εy,
+    G7 = −2H W_y,εy.  Dimensionless (paper groups).
+    """
+    s = steady_state(load_parameter, compressibility)
+    H = np.asarray(s.compressibility, dtype=float)
+    d = film_partials(s.eps_x, s.eps_y, H)
+    g = (d["xA"] - d["xex"] + H * d["xey"], d["xB"] - H * d["xex"] - d["xey"], -2 * H * d["xex"],
+         -2 * H * d["xey"], d["yA"] - d["yex"] + H * d["yey"], d["yB"] - H * d["yex"] - d["yey"],
+         -2 * H * d["yey"])
+    if np.ndim(s.compressibility) == 0:
+        g = tuple(float(v) for v in g)
+    return FilmCoefficients(s, *g)
+
+
+@functools.lru_cache(maxsize=64)
+def _coefficients_cached(F0: float, h_bytes: bytes):
+    """G1...G7 on an H grid, cached (a map re-uses one grid for every support)."""
+    return perturbation_coefficients(F0, np.frombuffer(h_bytes, dtype=float)).as_tuple()
+
+
+def _film_blocks(G, H, sigma):
+    """2×2 film matrix W_t = 𝒢(σ)·(A, B) and ε_t = ℰ(σ)·(A, B), at complex σ (broadcasting)."""
+    G1, G2, G3, G4, G5, G6, G7 = G
+    s = sigma
+    Gm = np.array([[G1 + G3 * s, G2 + G4 * s], [G5 + G4 * s, G6 + G7 * s]])
+    Em = np.array([[-(1 + 2 * H * s), -H * np.ones_like(s)], [H * np.ones_like(s), -(1 + 2 * H * s)]])
+    return Gm, Em
+
+
+def film_impedance(load_parameter: float, compressibility: float, sigma: complex) -> np.ndarray:
+    """2×2 dynamic film impedance 𝒵(σ): (W_xt, W_yt) = 𝒵 (ε_xt, ε_yt) for motion ∝ e^{σ τ}.
+
+    𝒵 = 𝒢(σ) ℰ(σ)⁻¹ with 𝒢 from G1...G7 and ℰ from (23)-(24).  Units π D L p_a per unit ε.
+    As ε0 → 0 it tends to the isotropic classical first-order result
+    (:func:`small_eccentricity_impedance`).
+    """
+    c = perturbation_coefficients(load_parameter, compressibility)
+    Gm, Em = _film_blocks(c.as_tuple(), float(compressibility), complex(sigma))
+    return Gm.astype(complex) @ np.linalg.inv(Em.astype(complex))
+
+
+def small_eccentricity_impedance(compressibility, sigma):
+    """Classical first-order perturbation impedance of the unloaded long bearing (notes §9).
+
+    W_x + i W_y = z (ε_x + i ε_y) with z = −½ (2Hσ − iH)/(1 + 2Hσ − iH); units π D L p_a.
+    Zero at σ = i/2: the unloaded bearing is neutral at exactly half-speed whirl.
+    """
+    H = np.asarray(compressibility, dtype=float)
+    s = np.asarray(sigma, dtype=complex)
+    return -0.5 * (2 * H * s - 1j * H) / (1 + 2 * H * s - 1j * H)

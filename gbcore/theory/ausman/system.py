@@ -1,0 +1,236 @@
+"""The rotor–sleeve–support system of Appendix II: translatory and conical whirl, eqs (27)-(48).
+
+A :class:`WhirlSystem` holds the paper's groups (fixed as H varies); its
+4×4 polynomial matrix in σ, the 10th-order (6th for a rigid support)
+characteristic polynomial and the equivalent first-order state matrix.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .film import _coefficients_cached, _h_array, _number
+
+# --------------------------------------------------------------------------- the rotor-bearing system
+
+_MODES = ("translatory", "conical")
+_GYRO_SIGNS = ("physical", "reversed")
+
+
+@dataclass(frozen=True)
+class WhirlSystem:
+    """One bearing system of the paper, in its dimensionless groups (held fixed as H varies).
+
+    Parameters
+    ----------
+    mode : {"translatory", "conical"}
+        Translatory (cylindrical) whirl, eqs (1)-(4) and (27)-(30), or conical whirl,
+        eqs (5)-(8) and (45)-(48).
+    load_parameter : float
+        F0 = m_R g/(π D L p_a) > 0; fixes the steady locus for both modes.
+    inertia_parameter : float
+        Translatory: Ω/H² with Ω = m_R ω² C/(π D L p_a) (OCR "Si/H2").
+        Conical: Y/H² with Y = I_R ω² C/(π D L³ p_a).  > 0.
+    mass_ratio : float
+        Translatory: m' = m_B/m_R.  Conical: the inertia ratio I' = I_B/I_R.  > 0, required for a
+        flexible support; ignored (and may be None) when ``stiffness`` is None.
+    stiffness : float or None
+        Translatory: k' = k C/(π D L p_a).  Conical: τ' = τ C/(π D L³ p_a).  >= 0;
+        ``None`` is the rigid support (the polynomial drops from order 10 to 6).
+    damping : float
+        Translatory: c' = c/(12 π μ L (R/C)³).  Conical: ν' = ν/(12 π μ L³ (R/C)³).  >= 0.
+    gyroscopic_ratio : float
+        γ = I_P/I_R (conical only; the paper neglects it except in Fig. 8).  >= 0.
+    gyroscopic_sign : {"physical", "reversed"}
+        ``"physical"`` (default): spin +ω ẑ, the sense of the film's rotation, as in (5)-(6) of the
+        reconstruction; it stiffens forward precession.  ``"reversed"``: the opposite coupling sign,
+        the one that reproduces the paper's "destabilising" statement about Fig. 8 (notes §12.9).
+        Not physical for this film; a named option for the comparison only.
+    """
+
+    mode: str
+    load_parameter: float
+    inertia_parameter: float
+    mass_ratio: float | None = None
+    stiffness: float | None = None
+    damping: float = 0.0
+    gyroscopic_ratio: float = 0.0
+    gyroscopic_sign: str = "physical"
+
+    def __post_init__(self):
+        if self.mode not in _MODES:
+            raise ValueError(f"mode must be one of {_MODES}; got {self.mode!r}")
+        _number("load_parameter (F0)", self.load_parameter, low=0.0, low_open=True)
+        name = "inertia_parameter (Ω/H²)" if self.mode == "translatory" else "inertia_parameter (Y/H²)"
+        _number(name, self.inertia_parameter, low=0.0, low_open=True)
+        if self.stiffness is not None:
+            _number("stiffness (k')" if self.mode == "translatory" else "stiffness (τ')",
+                    self.stiffness, low=0.0)
+            _number("mass_ratio (m')" if self.mode == "translatory" else "mass_ratio (I')",
+                    self.mass_ratio, low=0.0, low_open=True)
+        _number("damping (c')" if self.mode == "translatory" else "damping (ν')", self.damping, low=0.0)
+        _number("gyroscopic_ratio (I_P/I_R)", self.gyroscopic_ratio, low=0.0)
+        if self.gyroscopic_ratio and self.mode != "conical":
+            raise ValueError("gyroscopic_ratio applies to conical whirl only; got mode='translatory'")
+        if self.gyroscopic_sign not in _GYRO_SIGNS:
+            raise ValueError(f"gyroscopic_sign must be one of {_GYRO_SIGNS}; got {self.gyroscopic_sign!r}")
+
+    @property
+    def rigid(self) -> bool:
+        """True for the rigidly supported bearing (C_t = D_t = 0)."""
+        return self.stiffness is None
+
+    @property
+    def degree(self) -> int:
+        """Order of the characteristic polynomial: 10 (flexible support) or 6 (rigid)."""
+        return 6 if self.rigid else 10
+
+    def equivalent_translatory(self):
+        """Groups of the equivalent translatory problem (notes §10).
+
+        With the conical equations multiplied by 12: Ω → 12Y, m' → I', k' → 12τ', c' → 12ν'.
+        Returns ``(Ω/H², m', k', c', γ_signed)`` (k' is None for the rigid support).
+        """
+        f = 12.0 if self.mode == "conical" else 1.0
+        gam = self.gyroscopic_ratio * (1.0 if self.gyroscopic_sign == "physical" else -1.0)
+        k = None if self.stiffness is None else f * self.stiffness
+        return f * self.inertia_parameter, self.mass_ratio, k, f * self.damping, gam
+
+    def with_(self, **changes) -> "WhirlSystem":
+        """A copy with some fields changed (validated)."""
+        return replace(self, **changes)
+
+
+# --------------------------------------------------------------------------- polynomial algebra (batched)
+
+def _pmul(a, b):
+    """Product of batched ascending-coefficient polynomials a[..., i], b[..., j]."""
+    n = a.shape[-1] + b.shape[-1] - 1
+    out = np.zeros(np.broadcast_shapes(a.shape[:-1], b.shape[:-1]) + (n,), dtype=np.result_type(a, b))
+    for i in range(a.shape[-1]):
+        out[..., i:i + b.shape[-1]] += a[..., i:i + 1] * b
+    return out
+
+
+def _padd(*polys):
+    n = max(p.shape[-1] for p in polys)
+    shape = np.broadcast_shapes(*(p.shape[:-1] for p in polys))
+    out = np.zeros(shape + (n,), dtype=np.result_type(*polys))
+    for p in polys:
+        out[..., :p.shape[-1]] += p
+    return out
+
+
+def _stack(*cols):
+    """Ascending polynomial coefficients from per-power arrays (broadcast to a common shape)."""
+    cols = np.broadcast_arrays(*[np.asarray(c, dtype=float) for c in cols])
+    return np.stack(cols, axis=-1)
+
+
+def _blocks(system: WhirlSystem, H):
+    """Polynomial blocks of the 4×4 matrix of (35)-(38) / (45)-(48), ascending in σ, batched over H.
+
+    Returns P (rotor rows, A/B columns), K (rotor rows, C/D columns), Q (support rows, A/B
+    columns) as 2×2 lists of arrays of shape (nH, deg+1), and S (support rows' diagonal).
+    """
+    H = np.atleast_1d(_h_array("compressibility", H))
+    om_h2, m, k, c, gam = system.equivalent_translatory()
+    G1, G2, G3, G4, G5, G6, G7 = _coefficients_cached(float(system.load_parameter), H.tobytes())
+    Om = om_h2 * H**2
+    z = np.zeros_like(H)
+    P = [[_stack(G1, G3 - gam * Om * H, Om, 2 * Om * H),
+          _stack(G2, G4 + gam * Om, Om * H + 2 * gam * Om * H, z)],
+         [_stack(G5, G4 - gam * Om, -Om * H - 2 * gam * Om * H, z),
+          _stack(G6, G7 - gam * Om * H, Om, 2 * Om * H)]]
+    K = [[_stack(z, z, -Om), _stack(z, -gam * Om, z)],
+         [_stack(z, gam * Om, z), _stack(z, z, -Om)]]
+    Q = [[_stack(G1, G3), _stack(G2, G4)], [_stack(G5, G4), _stack(G6, G7)]]
+    S = None if k is None else _stack(k + z, c * H, m * Om)
+    return H, P, K, Q, S
+
+
+def polynomial_matrix(system: WhirlSystem, compressibility: float, sigma: complex) -> np.ndarray:
+    """The matrix of eqs (35)-(38) (translatory) or of (45)-(48) ×12 (conical) at one σ.
+
+    Columns (A1, B1, C1, D1); 4×4 for a flexible support, 2×2 (A1, B1) for a rigid one.
+    Dimensionless (paper groups).
+    """
+    _, P, K, Q, S = _blocks(system, compressibility)
+    s = complex(sigma)
+
+    def ev(p):
+        return np.polynomial.polynomial.polyval(s, p[0])
+
+    Pm = np.array([[ev(P[i][j]) for j in range(2)] for i in range(2)])
+    if system.rigid:
+        return Pm
+    Km = np.array([[ev(K[i][j]) for j in range(2)] for i in range(2)])
+    Qm = np.array([[ev(Q[i][j]) for j in range(2)] for i in range(2)])
+    Sm = ev(S) * np.eye(2)
+    return np.block([[Pm, Km], [Qm, Sm]])
+
+
+def characteristic_polynomial(system: WhirlSystem, compressibility) -> np.ndarray:
+    """Coefficients of det = 0 of (35)-(38) (or (45)-(48)), **descending** powers of σ (numpy order).
+
+    For a flexible support det[[P, K], [Q, S·I]] = det(S P − K Q) (S is scalar), a polynomial of
+    order 10 with leading coefficient (2ΩH)²(m'Ω)² and constant term (G1G6 − G2G5)k'²; for a
+    rigid support det P, of order 6.  Dimensionless.
+
+    Returns
+    -------
+    ndarray, shape (11,) or (7,) for scalar H, else (nH, 11) / (nH, 7).
+    """
+    scalar = np.ndim(compressibility) == 0
+    H, P, K, Q, S = _blocks(system, compressibility)
+    if system.rigid:
+        T = P
+    else:
+        T = [[_padd(_pmul(S, P[i][j]), -(_pmul(K[i][0], Q[0][j]) + _pmul(K[i][1], Q[1][j])))
+              for j in range(2)] for i in range(2)]
+    det = _padd(_pmul(T[0][0], T[1][1]), -_pmul(T[0][1], T[1][0]))
+    det = det[..., :system.degree + 1][..., ::-1]
+    return det[0] if scalar else det
+
+
+def state_matrix(system: WhirlSystem, compressibility) -> np.ndarray:
+    """First-order (state-space) form of the linear equations (27)-(30) / (45)-(48), batched over H.
+
+    State (A, A', A'', B, B', B'', C, C', D, D') (the first six for a rigid support); primes are
+    d/dτ.  The eigenvalues are the roots σ of the characteristic polynomial; they need no
+    determinant expansion, hence an independent check.  Dimensionless.
+    """
+    scalar = np.ndim(compressibility) == 0
+    H, P, K, Q, S = _blocks(system, compressibility)
+    n = len(H)
+    if system.rigid:
+        rows = [[P[0][0], P[0][1]], [P[1][0], P[1][1]]]
+        degs = [3, 3]
+    else:
+        rows = [[P[0][0], P[0][1], K[0][0], K[0][1]], [P[1][0], P[1][1], K[1][0], K[1][1]],
+                [Q[0][0], Q[0][1], S, np.zeros_like(S)], [Q[1][0], Q[1][1], np.zeros_like(S), S]]
+        degs = [3, 3, 2, 2]
+    m = len(degs)
+    starts = np.concatenate([[0], np.cumsum(degs)[:-1]])
+    N = int(sum(degs))
+    M = np.zeros((n, m, m))
+    R = np.zeros((n, m, N))   # lower-order terms: M x_top + R z = 0
+    for i in range(m):
+        for j in range(m):
+            p = rows[i][j]
+            for d in range(p.shape[-1]):
+                if d == degs[j]:
+                    M[:, i, j] = p[:, d]
+                elif d < degs[j]:
+                    R[:, i, starts[j] + d] = p[:, d]
+                elif np.any(p[:, d] != 0):
+                    raise AssertionError("polynomial entry exceeds its column degree")
+    Acal = np.zeros((n, N, N))
+    for j in range(m):
+        for d in range(degs[j] - 1):
+            Acal[:, starts[j] + d, starts[j] + d + 1] = 1.0
+    top = -np.linalg.solve(M, R)           # highest derivatives in terms of the state
+    for j in range(m):
+        Acal[:, starts[j] + degs[j] - 1, :] = top[:, j, :]
+    return Acal[0] if scalar else Acal

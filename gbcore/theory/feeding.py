@@ -1,0 +1,330 @@
+"""External pressurisation: orifice and inherent feeding of a hybrid journal bearing (dimensionless).
+
+Thesis section 2.3.2-2.3.3 (eqs 2.3.16-2.3.25a) and the nomenclature's orifice
+flow function.  Everything here is dimensionless in the thesis' groups:
+pressures are ratios to ambient (P = p/p_a), the supply pressure ratio is
+P̄_s = p_s/p_a (absolute pressures), and the feeding parameter Λ_s is
+
+* orifice compensation:  Λ_s = 6 μ N a² √(ℜT) / (p_a C³),
+* inherent compensation: Λ_s = 6 μ N d √(ℜT) / (p_a C²),
+
+(see :mod:`gbcore.model.units`).  The N discrete feed holes in the central plane
+are replaced by a line source at ζ = 0 (the thesis' "line feed"), with a
+correction factor λ for the pressure peaks at the holes (2.3.25a).
+
+Flow balance at the feed plane (2.3.16, 2.3.19, 2.3.24)::
+
+    -[H³ ∂(P²)/∂ζ]_(ζ=0+) = Λ_s P̄_s M(P_d/P̄_s) × (1 for an orifice, H for inherent)
+
+with M the orifice flow function (isentropic nozzle; sub-critical and
+super-critical, i.e. choked, branches), P_d the pressure just downstream of
+the restrictor (at the hole) and H = h/C.  The concentric solution is
+P_0² = P_0c² − (P_0c² − 1) ζ/δ (2.3.23) with δ = L/D the dimensionless
+half-length (ζ = z/R runs from the feed plane ζ = 0 to the end ζ = δ).
+
+The hydrodynamic (self-acting) bearing is the case P̄_s = 1: there is no flow
+and P_0 ≡ 1.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+#: feed types understood by :func:`feed_plane_solution`
+FEED_TYPES = ("orifice", "inherent")
+
+
+# --------------------------------------------------------------------------- validation helpers
+
+def _check_positive(name: str, value: float) -> float:
+    v = float(value)
+    if not math.isfinite(v) or v <= 0.0:
+        raise ValueError(f"{name} must be positive (valid range: > 0); got {value!r}")
+    return v
+
+
+def _check_adiabatic(k: float) -> float:
+    v = float(k)
+    if not math.isfinite(v) or v <= 1.0:
+        raise ValueError(f"adiabatic_exponent k must be > 1 (valid range: k > 1); got {k!r}")
+    return v
+
+
+# --------------------------------------------------------------------------- orifice flow function
+
+def critical_pressure_ratio(adiabatic_exponent: float = 1.4) -> float:
+    """Critical (choking) pressure ratio r* = (2/(k+1))^(k/(k−1)) (thesis nomenclature; 0.5283 for k = 1.4)."""
+    k = _check_adiabatic(adiabatic_exponent)
+    return (2.0 / (k + 1.0)) ** (k / (k - 1.0))
+
+
+def choked_flow(discharge_coefficient: float = 1.0, adiabatic_exponent: float = 1.4,
+                without_sqrt_k: bool = False) -> float:
+    """Super-critical (choked) value of the flow function, M* (thesis nomenclature).
+
+    M* = C_D √(k (2/(k+1))^((k+1)/(k−1))) = 0.6847 C_D for k = 1.4: the
+    maximum of the sub-critical formula, so M is continuous at r*.
+
+    Parameters
+    ----------
+    discharge_coefficient : float
+        Orifice discharge coefficient C_D (> 0).
+    adiabatic_exponent : float
+        k (> 1); 1.4 for air.
+    without_sqrt_k : bool
+        Hypothesis 1 of the notes (§9) about the thesis' program: the choked
+        value written without √k, C_D (2/(k+1))^((k+1)/(2(k−1))) = 0.5787 C_D.
+        Not physical (M is then discontinuous at r*); never the default.
+    """
+    cd = _check_positive("discharge_coefficient C_D", discharge_coefficient)
+    k = _check_adiabatic(adiabatic_exponent)
+    base = (2.0 / (k + 1.0)) ** ((k + 1.0) / (2.0 * (k - 1.0)))
+    return cd * base * (1.0 if without_sqrt_k else math.sqrt(k))
+
+
+def flow_function(pressure_ratio, discharge_coefficient: float = 1.0, adiabatic_exponent: float = 1.4,
+                  without_sqrt_k: bool = False):
+    """Dimensionless orifice flow M(r), r = p_d/p_s (thesis nomenclature, "orifice flow factor").
+
+    Sub-critical (r > r*): M = C_D √(2k/(k−1) (r^(2/k) − r^((k+1)/k)));
+    super-critical (choked, r ≤ r*): M = M* (see :func:`choked_flow`).
+    The mass flow through one restrictor is C_D A p_s M/√(ℜT) with A the
+    restrictor area; M(1) = 0.
+
+    Parameters
+    ----------
+    pressure_ratio : float or array
+        r = P_d / P̄_s, in [0, 1].
+    discharge_coefficient, adiabatic_exponent, without_sqrt_k
+        See :func:`choked_flow`.
+
+    Returns
+    -------
+    float or ndarray, the shape of ``pressure_ratio``.
+    """
+    r = np.asarray(pressure_ratio, dtype=float)
+    if np.any(~np.isfinite(r)) or np.any(r < 0.0) or np.any(r > 1.0):
+        raise ValueError(f"pressure_ratio r = p_d/p_s must lie in [0, 1]; got {pressure_ratio!r}")
+    cd = _check_positive("discharge_coefficient C_D", discharge_coefficient)
+    k = _check_adiabatic(adiabatic_exponent)
+    rstar = critical_pressure_ratio(k)
+    sub = cd * np.sqrt(np.maximum(2.0 * k / (k - 1.0) * (r ** (2.0 / k) - r ** ((k + 1.0) / k)), 0.0))
+    out = np.where(r > rstar, sub, choked_flow(cd, k, without_sqrt_k))
+    return out if out.ndim else float(out)
+
+
+def flow_function_slope(pressure_ratio, discharge_coefficient: float = 1.0,
+                        adiabatic_exponent: float = 1.4):
+    """dM/dr of :func:`flow_function` (zero when choked, r ≤ r*; thesis eq. 2.3.17's M_0').
+
+    Sub-critical: dM/dr = C_D² k/(k−1) ((2/k) r^(2/k−1) − ((k+1)/k) r^(1/k)) / M,
+    which is 0 at r = r* (the maximum of M) and −∞ at r = 1.
+
+    Returns
+    -------
+    float or ndarray (≤ 0), the shape of ``pressure_ratio``.
+    """
+    r = np.asarray(pressure_ratio, dtype=float)
+    if np.any(~np.isfinite(r)) or np.any(r < 0.0) or np.any(r > 1.0):
+        raise ValueError(f"pressure_ratio r = p_d/p_s must lie in [0, 1]; got {pressure_ratio!r}")
+    cd = _check_positive("discharge_coefficient C_D", discharge_coefficient)
+    k = _check_adiabatic(adiabatic_exponent)
+    rstar = critical_pressure_ratio(k)
+    sub = (r > rstar) & (r < 1.0)
+    rr = np.where(sub, r, 0.5 * (1.0 + rstar))  # a harmless sub-critical point where masked below
+    m = cd * np.sqrt(2.0 * k / (k - 1.0) * (rr ** (2.0 / k) - rr ** ((k + 1.0) / k)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        slope = cd**2 * k / (k - 1.0) * ((2.0 / k) * rr ** (2.0 / k - 1.0)
+                                          - ((k + 1.0) / k) * rr ** (1.0 / k)) / m
+    out = np.where(r > rstar, np.where(r >= 1.0, -np.inf, slope), 0.0)
+    return out if out.ndim else float(out)
+
+
+# --------------------------------------------------------------------------- line-feed correction
+
+def line_feed_factor(number_of_holes: int, hole_radius_to_journal_radius: float,
+                     length_to_diameter: float) -> float:
+    """Line-feed correction factor λ by sources and sinks (thesis 2.3.25a; the notes' reconstruction).
+
+    A row of N point sources of the P² potential, spaced 2π/N round the
+    feed plane, is compared with the line source of the same total strength:
+    far from the row the two fields coincide, and at the edge of a hole of
+    radius a the point sources give
+
+        P_d² − 1 = λ (P_c² − 1),   λ = 1 − (2/(N δ)) ln[2 sinh(N a/(2R))],
+
+    with P_c the line-source pressure at ζ = 0 and δ = L/D.  The thesis prints
+    only the fragment "λ = … ln … sinh"; this closed form is derived in the book
+    (image sources beyond the bearing ends are exponentially small and omitted).
+
+    Parameters
+    ----------
+    number_of_holes : int
+        N (>= 1).
+    hole_radius_to_journal_radius : float
+        a/R (> 0; for an inherent restrictor a is half the hole diameter d).
+    length_to_diameter : float
+        δ = L/D (> 0).
+
+    Returns
+    -------
+    float
+        λ (> 1 for small holes).  For the rig (N = 8, d = 0.0135 in, R = 0.5 in,
+        L/D = 1) this gives 1.556 against the thesis' 1.46.
+    """
+    if isinstance(number_of_holes, bool) or int(number_of_holes) != number_of_holes or number_of_holes < 1:
+        raise ValueError(f"number_of_holes N must be an integer >= 1; got {number_of_holes!r}")
+    a = _check_positive("hole_radius_to_journal_radius a/R", hole_radius_to_journal_radius)
+    d = _check_positive("length_to_diameter L/D", length_to_diameter)
+    n = int(number_of_holes)
+    lam = 1.0 - 2.0 / (n * d) * math.log(2.0 * math.sinh(n * a / 2.0))
+    if lam <= 0.0:
+        raise ValueError(f"line-feed factor λ = {lam:.4g} <= 0 for N = {n}, a/R = {a!r}, L/D = {d!r}: "
+                         "holes too large for the source/sink model")
+    return lam
+
+
+# --------------------------------------------------------------------------- concentric feed-plane solution
+
+@dataclass(frozen=True)
+class FeedPlaneSolution:
+    """Concentric (ε → 0) feed-plane state, the zeroth-order solution (2.3.19, 2.3.23-2.3.25a).
+
+    Attributes
+    ----------
+    feed_plane_pressure : float
+        P_0c, line-source pressure at ζ = 0 (ratio to ambient).
+    hole_pressure : float
+        P_d0, pressure just downstream of the restrictor, P_d0² − 1 = λ (P_0c² − 1).
+    pressure_ratio : float
+        r_0 = P_d0 / P̄_s.
+    choked : bool
+        Whether r_0 ≤ r* (super-critical flow).
+    flow : float
+        M_0 = M(r_0).
+    flow_slope : float
+        M_0' = dM/dr at r_0 (0 when choked).
+    source_strength : float
+        S = ½ Λ_s P̄_s M_0 = −P_0 P_0'(0) = (P_0c² − 1)/(2δ).
+    restrictor_stiffness : float
+        q = −½ Λ_s M_0' (>= 0; 0 when choked or without feed).
+    corrected_restrictor_stiffness : float
+        q' = λ (P_0c/P_d0) q, the q of the first-order conditions (2.3.20-2.3.22).
+    feed : str
+        "orifice" or "inherent".
+    """
+
+    feed_plane_pressure: float
+    hole_pressure: float
+    pressure_ratio: float
+    choked: bool
+    flow: float
+    flow_slope: float
+    source_strength: float
+    restrictor_stiffness: float
+    corrected_restrictor_stiffness: float
+    feed: str
+
+    def boundary_constants(self) -> tuple[float, float]:
+        """(a, a_1) of the feed-plane condition u'(0) = a + a_1 u(0) for u = P_0 G_0, P_0 G_1 (2.3.39).
+
+        a = S_o − q' P_0c with S_o = S for an orifice and 0 for inherent
+        compensation (the H of the curtain area cancels the H of the outflow),
+        a_1 = q'/P_0c.  For G_2 the constant a is 0 and a_1 is the same.
+        """
+        s_o = self.source_strength if self.feed == "orifice" else 0.0
+        qq = self.corrected_restrictor_stiffness
+        return s_o - qq * self.feed_plane_pressure, qq / self.feed_plane_pressure
+
+    def concentric_pressure(self, zeta, length_to_diameter: float):
+        """P_0(ζ) = √(P_0c² − (P_0c² − 1) ζ/δ) (2.3.23), for 0 <= ζ <= δ."""
+        d = _check_positive("length_to_diameter L/D", length_to_diameter)
+        z = np.asarray(zeta, dtype=float)
+        p0c2 = self.feed_plane_pressure ** 2
+        return np.sqrt(p0c2 - (p0c2 - 1.0) * z / d)
+
+
+def feed_plane_solution(supply_pressure: float, length_to_diameter: float, feeding_parameter: float,
+                        feed: str = "orifice", line_feed_factor: float = 1.0,
+                        discharge_coefficient: float = 1.0, adiabatic_exponent: float = 1.4,
+                        choked_without_sqrt_k: bool = False) -> FeedPlaneSolution:
+    """Concentric feed-plane pressure P_0c and hole pressure P_d0 from the flow balance (2.3.24, 2.3.25a).
+
+    Solves (P_d0² − 1)/(λ δ) = Λ_s P̄_s M(P_d0/P̄_s) with P_0c² = 1 + (P_d0² − 1)/λ
+    (λ = 1: no line-feed correction, P_d0 = P_0c, eq. 2.3.24).  The thesis did
+    this "by trial and error"; here the choked branch is closed-form and the
+    sub-critical branch is bracketed and solved with :func:`scipy.optimize.brentq`.
+    The left side increases and the right side decreases with P_d0, so the root
+    is unique (with the clean flow function).
+
+    Parameters
+    ----------
+    supply_pressure : float
+        P̄_s = p_s/p_a (>= 1).  P̄_s = 1 is the hydrodynamic bearing: no flow, P_0c = 1.
+    length_to_diameter : float
+        δ = L/D (> 0).
+    feeding_parameter : float
+        Λ_s (>= 0), see the module docstring.
+    feed : {"orifice", "inherent"}
+    line_feed_factor : float
+        λ (> 0), see :func:`line_feed_factor`.
+    discharge_coefficient : float
+        C_D (> 0).
+    adiabatic_exponent : float
+        k (> 1).
+    choked_without_sqrt_k : bool
+        Hypothesis 1 of the notes (see :func:`choked_flow`).  Because M is then
+        discontinuous at r*, the choked root is taken whenever it exists.
+
+    Returns
+    -------
+    FeedPlaneSolution
+    """
+    ps = float(supply_pressure)
+    if not math.isfinite(ps) or ps < 1.0:
+        raise ValueError(f"supply_pressure P̄_s must be >= 1 (absolute, ratio to ambient); got {supply_pressure!r}")
+    d = _check_positive("length_to_diameter L/D", length_to_diameter)
+    lam_s = float(feeding_parameter)
+    if not math.isfinite(lam_s) or lam_s < 0.0:
+        raise ValueError(f"feeding_parameter Λ_s must be >= 0; got {feeding_parameter!r}")
+    if feed not in FEED_TYPES:
+        raise ValueError(f"feed must be one of {FEED_TYPES}; got {feed!r}")
+    lam = _check_positive("line_feed_factor λ", line_feed_factor)
+    cd = _check_positive("discharge_coefficient C_D", discharge_coefficient)
+    k = _check_adiabatic(adiabatic_exponent)
+
+    if ps == 1.0 or lam_s == 0.0:
+        # no pressure difference or no restrictor: no flow, P_0 ≡ 1 (hydrodynamic)
+        return FeedPlaneSolution(1.0, 1.0, 1.0 / ps, False, 0.0, 0.0, 0.0, 0.0, 0.0, feed)
+
+    rstar = critical_pressure_ratio(k)
+    mstar = choked_flow(cd, k, choked_without_sqrt_k)
+    pd_choked = math.sqrt(1.0 + lam * d * lam_s * ps * mstar)
+    if pd_choked / ps <= rstar:
+        pd0 = pd_choked
+    else:
+        from scipy.optimize import brentq
+
+        def balance(pd: float) -> float:
+            return (pd * pd - 1.0) / (lam * d) - lam_s * ps * flow_function(min(pd / ps, 1.0), cd, k)
+
+        lo, hi = max(rstar * ps, 1.0), ps
+        f_lo = balance(lo)
+        if f_lo > 0.0:  # only with the discontinuous hypothesis-1 flow: no sub-critical root either
+            raise ValueError(
+                f"feed-plane flow balance has no root for P̄_s = {ps}, Λ_s = {lam_s}, λ = {lam} "
+                "(choked_without_sqrt_k makes M discontinuous at r*)")
+        pd0, info = brentq(balance, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, full_output=True)
+        if not info.converged:
+            raise ValueError(f"feed-plane flow balance did not converge (brentq: {info.flag})")
+    r0 = pd0 / ps
+    choked = r0 <= rstar
+    m0 = mstar if choked else flow_function(r0, cd, k)
+    m0p = 0.0 if choked else flow_function_slope(r0, cd, k)
+    p0c = math.sqrt(1.0 + (pd0 * pd0 - 1.0) / lam)
+    s = 0.5 * lam_s * ps * m0
+    q = 0.0 if choked else -0.5 * lam_s * m0p
+    qq = lam * p0c / pd0 * q
+    return FeedPlaneSolution(p0c, pd0, r0, bool(choked), float(m0), float(m0p), s, q, qq, feed)

@@ -1,0 +1,487 @@
+"""The gas film of a hybrid (or self-acting) journal bearing: steady force and dynamic coefficients.
+
+Lund's "linearized ph" theory as used by the thesis (sections 2.3.1-2.3.5,
+eqs 2.3.25b-2.3.36, Appendix I).  Dimensionless throughout, in the thesis'
+groups: Λ = 6μω/p_a (R/C)² (compressibility number), ε_0 = e/C (steady
+eccentricity ratio), γ = ν/ω (frequency ratio), forces ÷ p_a L D, stiffness
+K̄ = k C/(p_a L D), damping C̄ = c C ω/(p_a L D).  Physical units only via
+:mod:`gbcore.model.units`.
+
+Axes (thesis section 3.2, Fig. 3.1.1(b))
+---------------------------------------
+Fixed axes through the steady journal position: **x along the steady line of
+centres**, pointing from the bearing centre towards the journal centre (the
+direction of the journal's displacement, towards the minimum film), and
+**y 90° ahead of x in the sense of rotation**.  With the journal displaced
+relative to the bearing by C(ε_1, ε_0 φ_1) e^{jγτ} in (x, y), the dynamic
+film force on the journal is −(p_a L D)·Z̄·(ε_1, ε_0 φ_1)ᵀ e^{jγτ} with
+Z̄ = K̄ + jγC̄.  The steady load line lies φ_0 (the attitude angle) behind x.
+
+The time unit j
+---------------
+:func:`film_impedance` returns Z̄ = K̄ + jγC̄ as a numpy complex array in which
+**Python's ``1j`` stands for the TIME unit j** (a 90° phase lag in time,
+e^{jγτ}), not for the spatial unit i of :mod:`gbcore.theory.gfunctions`.  This is
+what the rotor-bearing determinant (3.2.4) needs.  The real arrays K̄ and C̄
+come from :func:`dynamic_coefficients`.
+
+The reference theory and the hypotheses
+---------------------------------------
+The default (:data:`REFERENCE`) is the clean theory reconstructed in the
+book.  :class:`ModelVariant` holds named switches for the hypotheses about
+what the thesis' own programme may have done differently (notes §9); they
+are never the default.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+
+from .feeding import FEED_TYPES, FeedPlaneSolution, feed_plane_solution
+from .gfunctions import bicomplex_parts, g_functions, march, ode_coefficients
+
+# --------------------------------------------------------------------------- model variants
+
+@dataclass(frozen=True)
+class ModelVariant:
+    """Switches for the hypotheses about the thesis' programme (notes §9); the defaults are the clean theory.
+
+    Attributes
+    ----------
+    choked_flow_without_sqrt_k : bool
+        Hypothesis 1: choked orifice flow M* = C_D (2/(k+1))^((k+1)/(2(k−1)))
+        = 0.5787 C_D, i.e. the isentropic value without its √k (0.6847 C_D).
+        Acts only when the restrictor is choked; it recovers the thesis'
+        hydrostatic film stiffness 1.43 at P̄_s = 5 (section 3.4.3).
+    concentric_coefficients : bool
+        Hypothesis 2: the dynamic coefficients 2.3.33-2.3.36 evaluated as if
+        ε_0 → 0 (η = 1), i.e. without their ε_0 dependence; the G functions
+        and the steady force are unchanged.  Suggested by the printout's γ.
+    frozen_film : bool
+        Drop the H_0^{-2} term of the dynamic pressure, i.e. take
+        P_dyn = ψ_dyn/H_0 as if the film thickness did not change with ε_1.
+        Not physical (Z̄_xx then loses its P_0 term and no longer equals
+        ∂f_r0/∂ε_0 at γ = 0); kept to show how much that term carries.
+    squeeze_factor : float
+        κ in the squeeze term κγΛ of the G_1, G_2 equations (2 from the
+        Reynolds equation).  Hypothesis 3: κ somewhat above 2, a fit to the
+        printout with no physical derivation.
+    name : str
+        Short label for tables and legends.
+    """
+
+    choked_flow_without_sqrt_k: bool = False
+    concentric_coefficients: bool = False
+    frozen_film: bool = False
+    squeeze_factor: float = 2.0
+    name: str = "reference"
+
+    def __post_init__(self):
+        for f in ("choked_flow_without_sqrt_k", "concentric_coefficients", "frozen_film"):
+            if not isinstance(getattr(self, f), bool):
+                raise ValueError(f"ModelVariant.{f} must be a bool; got {getattr(self, f)!r}")
+        k = self.squeeze_factor
+        if isinstance(k, bool) or not isinstance(k, (int, float)) or not math.isfinite(k) or k <= 0:
+            raise ValueError(f"ModelVariant.squeeze_factor κ must be positive (valid range: > 0; 2 is the "
+                             f"Reynolds equation); got {k!r}")
+
+    @property
+    def is_reference(self) -> bool:
+        """True when every switch is at its clean-theory value."""
+        return (not self.choked_flow_without_sqrt_k and not self.concentric_coefficients
+                and not self.frozen_film and self.squeeze_factor == 2.0)
+
+
+#: the clean reference theory (the default everywhere)
+REFERENCE = ModelVariant()
+#: hypothesis 1 alone: choked flow without √k
+CHOKED_WITHOUT_SQRT_K = ModelVariant(choked_flow_without_sqrt_k=True, name="choked M* without √k (H1)")
+#: hypothesis 2 alone: coefficients without their ε_0 dependence
+CONCENTRIC_COEFFICIENTS = ModelVariant(concentric_coefficients=True, name="concentric coefficients (H2)")
+#: the frozen-film simplification (not a hypothesis the printout supports)
+FROZEN_FILM = ModelVariant(frozen_film=True, name="frozen film")
+#: the printout hypothesis (notes §9): hypotheses 1 and 2 together, with the Reynolds squeeze factor
+#: κ = 2; the stability chapter fits κ (hypothesis 3) on top of it with ``dataclasses.replace``.
+PRINTOUT_HYPOTHESIS = ModelVariant(choked_flow_without_sqrt_k=True, concentric_coefficients=True,
+                                   name="printout hypothesis (H1+H2)")
+#: every named variant, by a short key
+VARIANTS = {"reference": REFERENCE, "choked-without-sqrt-k": CHOKED_WITHOUT_SQRT_K,
+            "concentric": CONCENTRIC_COEFFICIENTS, "frozen-film": FROZEN_FILM,
+            "printout": PRINTOUT_HYPOTHESIS}
+
+
+# --------------------------------------------------------------------------- parameters
+
+def _number(name: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+        raise ValueError(f"{name} must be a number; got {value!r}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite; got {value!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class FilmParameters:
+    """Dimensionless description of one bearing film (thesis section 3.4; all ratios, no units).
+
+    Attributes
+    ----------
+    supply_pressure : float
+        P̄_s = p_s/p_a, absolute (>= 1).  P̄_s = 1 is the hydrodynamic
+        (self-acting) bearing: no feed, whatever the feeding parameter.
+    length_to_diameter : float
+        δ = L/D (> 0), also the dimensionless half-length.
+    feeding_parameter : float
+        Λ_s (>= 0); orifice 6μNa²√(ℜT)/(p_aC³), inherent 6μNd√(ℜT)/(p_aC²).
+    feed : {"orifice", "inherent"}
+        Restrictor type (2.3.16).
+    line_feed_factor : float
+        λ (> 0), 2.3.25a; 1 means no correction.  See
+        :func:`gbcore.theory.feeding.line_feed_factor` for the source/sink value.
+    discharge_coefficient : float
+        C_D (> 0, at most 1 is physical but not enforced).
+    adiabatic_exponent : float
+        k (> 1); 1.4 for air.
+    increments : int
+        m, axial steps of the G-function integration (the thesis: 10).
+    variant : ModelVariant
+        :data:`REFERENCE` (default) or a documented hypothesis.
+    """
+
+    supply_pressure: float
+    length_to_diameter: float
+    feeding_parameter: float
+    feed: str = "orifice"
+    line_feed_factor: float = 1.0
+    discharge_coefficient: float = 1.0
+    adiabatic_exponent: float = 1.4
+    increments: int = 10
+    variant: ModelVariant = field(default=REFERENCE)
+
+    def __post_init__(self):
+        ps = _number("supply_pressure P̄_s", self.supply_pressure)
+        if ps < 1.0:
+            raise ValueError(f"supply_pressure P̄_s must be >= 1 (p_s/p_a, absolute; 1 = hydrodynamic); "
+                             f"got {self.supply_pressure!r}")
+        if _number("length_to_diameter L/D", self.length_to_diameter) <= 0.0:
+            raise ValueError(f"length_to_diameter L/D must be positive (valid range: > 0); "
+                             f"got {self.length_to_diameter!r}")
+        if _number("feeding_parameter Λ_s", self.feeding_parameter) < 0.0:
+            raise ValueError(f"feeding_parameter Λ_s must be >= 0; got {self.feeding_parameter!r}")
+        if self.feed not in FEED_TYPES:
+            raise ValueError(f"feed must be one of {FEED_TYPES}; got {self.feed!r}")
+        if _number("line_feed_factor λ", self.line_feed_factor) <= 0.0:
+            raise ValueError(f"line_feed_factor λ must be positive (valid range: > 0; 1 = no correction); "
+                             f"got {self.line_feed_factor!r}")
+        if _number("discharge_coefficient C_D", self.discharge_coefficient) <= 0.0:
+            raise ValueError(f"discharge_coefficient C_D must be positive (valid range: > 0); "
+                             f"got {self.discharge_coefficient!r}")
+        if _number("adiabatic_exponent k", self.adiabatic_exponent) <= 1.0:
+            raise ValueError(f"adiabatic_exponent k must be > 1; got {self.adiabatic_exponent!r}")
+        m = self.increments
+        if isinstance(m, bool) or not isinstance(m, (int, np.integer)) or m < 1:
+            raise ValueError(f"increments m must be an integer >= 1; got {m!r}")
+        if not isinstance(self.variant, ModelVariant):
+            raise ValueError(f"variant must be a ModelVariant; got {self.variant!r}")
+
+    @property
+    def hydrodynamic(self) -> bool:
+        """True for the self-acting bearing (P̄_s = 1 or Λ_s = 0): no feed."""
+        return self.supply_pressure == 1.0 or self.feeding_parameter == 0.0
+
+    def feed_solution(self) -> FeedPlaneSolution:
+        """The concentric feed-plane state (P_0c, P_d0, q', ...), eqs 2.3.23-2.3.25a (cached)."""
+        return _feed_solution(self)
+
+
+@lru_cache(maxsize=256)
+def _feed_solution(p: FilmParameters) -> FeedPlaneSolution:
+    return feed_plane_solution(p.supply_pressure, p.length_to_diameter, p.feeding_parameter, p.feed,
+                               p.line_feed_factor, p.discharge_coefficient, p.adiabatic_exponent,
+                               p.variant.choked_flow_without_sqrt_k)
+
+
+def _check_params(params) -> FilmParameters:
+    if not isinstance(params, FilmParameters):
+        raise ValueError(f"params must be a FilmParameters; got {type(params).__name__}")
+    return params
+
+
+def _array(name: str, value, lo: float = 0.0, hi: float | None = None, hi_open: bool = True) -> np.ndarray:
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number or an array of numbers; got {value!r}") from None
+    bad = ~np.isfinite(a) | (a < lo)
+    if hi is not None:
+        bad |= (a >= hi) if hi_open else (a > hi)
+    if np.any(bad):
+        rng = f"[{lo:g}, {hi:g}{')' if hi_open else ']'}" if hi is not None else f">= {lo:g}"
+        raise ValueError(f"{name} must lie in {rng}; got {value!r}")
+    return a
+
+
+# --------------------------------------------------------------------------- steady state
+
+@dataclass(frozen=True)
+class SteadyState:
+    """Steady film force for given (Λ, ε_0) (eqs 2.3.27-2.3.28, 2.3.31-2.3.32); arrays broadcast.
+
+    Attributes
+    ----------
+    compressibility : ndarray
+        Λ.
+    eccentricity : ndarray
+        ε_0.
+    radial_force : ndarray
+        f_r0, film force on the journal ÷ p_aLD, component along the line of
+        centres towards the maximum film (i.e. restoring: −x); > 0.
+    tangential_force : ndarray
+        f_t0, component 90° ahead of the maximum film in the sense of rotation
+        (i.e. along −y); < 0 for Λ > 0.
+    load : ndarray
+        W̄ = √(f_r0² + f_t0²) = W/(p_aLD).
+    attitude : ndarray
+        φ_0 = atan(−f_t0/f_r0), radians: the line of centres lies φ_0 ahead of
+        the load line (in the sense of rotation).  Defined by its limit at ε_0 = 0.
+    attitude_deg : ndarray
+        φ_0 in degrees.
+    """
+
+    compressibility: np.ndarray
+    eccentricity: np.ndarray
+    radial_force: np.ndarray
+    tangential_force: np.ndarray
+    load: np.ndarray
+    attitude: np.ndarray
+    attitude_deg: np.ndarray
+
+
+def _steady_integrals(params: FilmParameters, compressibility: np.ndarray):
+    """(π/δ)∫(P_0 − G_0^r) dζ and (π/δ)∫G_0^i dζ: f_r0 = ε/(η(1+η))·A, f_t0 = ε/(1+η)·B."""
+    delta = params.length_to_diameter
+    g = g_functions(params.feed_solution(), delta, compressibility, 0.0, params.increments,
+                    params.variant.squeeze_factor)
+    ig0 = g.integral(g.g0)
+    ip0 = g.integral(g.p0)
+    return math.pi / delta * (ip0 - ig0.real), math.pi / delta * ig0.imag
+
+
+def _steady_from_integrals(lam, eps, a, b) -> SteadyState:
+    eta = np.sqrt(1.0 - eps**2)
+    fr_per = a / (eta * (1.0 + eta))
+    ft_per = b / (1.0 + eta)
+    fr, ft = eps * fr_per, eps * ft_per
+    att = np.arctan2(-ft_per, fr_per)
+    return SteadyState(lam, eps, fr, ft, np.hypot(fr, ft), att, np.degrees(att))
+
+
+def steady_state(params: FilmParameters, compressibility, eps0) -> SteadyState:
+    """Steady load and attitude angle for given Λ and ε_0 (eqs 2.3.27-2.3.28, 2.3.31-2.3.32).
+
+    f_r0 = πε_0/(δη(1+η)) ∫_0^δ (P_0 − G_0^r) dζ,  f_t0 = πε_0/(δ(1+η)) ∫_0^δ G_0^i dζ,
+    η = √(1 − ε_0²), with the trapezoidal rule on the m increments.  The
+    first-order film keeps the nonlinear 1/H in the force integral (Appendix I).
+
+    Parameters
+    ----------
+    params : FilmParameters
+    compressibility : float or array
+        Λ (>= 0).
+    eps0 : float or array
+        ε_0 in [0, 1); broadcast against ``compressibility``.
+
+    Returns
+    -------
+    SteadyState (dimensionless; forces ÷ p_aLD, angles in rad and deg)
+    """
+    p = _check_params(params)
+    lam = _array("compressibility Λ", compressibility)
+    eps = _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
+    a, b = _steady_integrals(p, lam)
+    lam_b, eps_b, a_b, b_b = np.broadcast_arrays(lam, eps, a, b)
+    return _steady_from_integrals(lam_b, eps_b, a_b, b_b)
+
+
+def eccentricity_for_load(params: FilmParameters, compressibility, load) -> SteadyState:
+    """ε_0 and attitude for a given load W̄ (the journal-centre locus, Fig. 3.4.1).
+
+    In the linearized-ph theory the G functions do not depend on ε_0, so
+    W̄(ε_0) = ε_0/(1+η) √((A/η)² + B²) with A, B from :func:`steady_state`'s
+    integrals; W̄ grows monotonically from 0 to ∞ as ε_0 goes from 0 to 1, and
+    with x = η the balance is the cubic (B² + W̄²)x³ − (B² − W̄²)x² + A²x − A² = 0,
+    solved for its unique root in (0, 1] with :func:`scipy.optimize.brentq`.
+
+    Parameters
+    ----------
+    params : FilmParameters
+    compressibility : float or array
+        Λ (>= 0).
+    load : float or array
+        W̄ = W/(p_aLD) (>= 0), broadcast against ``compressibility``.
+
+    Returns
+    -------
+    SteadyState at the solution (``eccentricity`` is ε_0, ``attitude_deg`` φ_0).
+
+    Raises
+    ------
+    ValueError
+        If the film cannot carry the load (ε_0 would reach 1, e.g. a
+        hydrodynamic bearing at Λ = 0), naming the (Λ, W̄) concerned.
+    """
+    from scipy.optimize import brentq
+
+    p = _check_params(params)
+    lam = _array("compressibility Λ", compressibility)
+    w = _array("load W̄", load)
+    a, b = _steady_integrals(p, lam)
+    lam_b, w_b, a_b, b_b = np.broadcast_arrays(lam, w, a, b)
+    eta = np.empty(lam_b.shape)
+    eta_min = 1e-9
+    for idx in np.ndindex(lam_b.shape):
+        aa, bb, ww = a_b[idx] ** 2, b_b[idx] ** 2, w_b[idx] ** 2
+        if ww == 0.0:
+            eta[idx] = 1.0
+            continue
+
+        def cubic(x, aa=aa, bb=bb, ww=ww):
+            return ((bb + ww) * x - (bb - ww)) * x * x + aa * x - aa
+
+        if cubic(eta_min) >= 0.0:
+            raise ValueError(f"the film cannot carry load W̄ = {w_b[idx]:g} at Λ = {lam_b[idx]:g} "
+                             f"(ε_0 would reach 1; P̄_s = {p.supply_pressure:g})")
+        root, info = brentq(cubic, eta_min, 1.0, xtol=1e-15, rtol=4 * np.finfo(float).eps,
+                            full_output=True)
+        if not info.converged:
+            raise ValueError(f"eccentricity_for_load: brentq did not converge at Λ = {lam_b[idx]:g}, "
+                             f"W̄ = {w_b[idx]:g} ({info.flag})")
+        eta[idx] = root
+    eps = np.sqrt(np.clip(1.0 - eta**2, 0.0, 1.0))
+    return _steady_from_integrals(lam_b, eps, a_b, b_b)
+
+
+# --------------------------------------------------------------------------- dynamic coefficients
+
+def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
+    """Real part K̄ and (j part)/γ = C̄ of Z̄ (..., 2, 2), and the broadcast γ."""
+    lam = _array("compressibility Λ", compressibility)
+    eps = _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
+    gam = _array("gamma γ (frequency ratio)", gamma)
+    lam_g, gam_g = np.broadcast_arrays(lam, gam)
+    delta = p.length_to_diameter
+    v = p.variant
+    feed = p.feed_solution()
+    g = g_functions(feed, delta, lam_g, gam_g, p.increments, v.squeeze_factor)
+    ip0 = g.integral(g.p0)
+    ig0 = g.integral(g.g0)
+    g0r, g0i = ig0.real, ig0.imag
+    # i-real and i-imaginary parts of ∫G_1, ∫G_2, each = (real part) + j (j part)
+    a0, a1, a2, a3 = bicomplex_parts(g.integral(g.g1))
+    b0, b1, b2, b3 = bicomplex_parts(g.integral(g.g2))
+    g1r, g1r_j, g1i, g1i_j = a0, a2, a1, a3
+    g2r, g2r_j, g2i, g2i_j = b0, b2, b1, b3
+    # j parts divided by γ; at γ = 0 their limit, from the exact γ-derivative of the G equations:
+    # dG_1/dγ = jκΛY, dG_2/dγ = −ijκΛY with (P_0 Y)'' = E_0 (P_0 Y) + G_0, (P_0Y)(δ) = 0, same feed-plane a_1
+    zero = gam_g == 0.0
+    safe = np.where(zero, 1.0, gam_g)
+    g1r_j, g1i_j, g2r_j, g2i_j = (x / safe for x in (g1r_j, g1i_j, g2r_j, g2i_j))
+    if np.any(zero):
+        _, a1c = feed.boundary_constants()
+        e0, _ = ode_coefficients(0, g.p0, lam_g[..., None], 0.0)
+        y = g.integral(march(e0, g.g0, 0.0, a1c, g.step, 0.0) / g.p0) * (v.squeeze_factor * lam_g)
+        g1r_j = np.where(zero, y.real, g1r_j)
+        g1i_j = np.where(zero, y.imag, g1i_j)
+        g2r_j = np.where(zero, y.imag, g2r_j)
+        g2i_j = np.where(zero, -y.real, g2i_j)
+
+    e = np.zeros_like(eps) if v.concentric_coefficients else eps
+    shape = np.broadcast_shapes(lam_g.shape, np.shape(e))
+    e = np.broadcast_to(e, shape)
+    eta = np.sqrt(1.0 - e**2)
+    k = math.pi / delta
+    c_xx = k / (eta * (1.0 + eta))
+    c_t = k / (1.0 + eta)
+    frozen = 0.0 if v.frozen_film else 1.0
+    cp = frozen * (1.0 + eta - eta**2) / eta**2
+    cg = frozen * e**2 * (1.0 + 2.0 * eta) / (eta**2 * (1.0 + eta))
+    cyx = frozen * e**2 / (eta * (1.0 + eta))
+
+    re = np.empty(shape + (2, 2))
+    jp = np.empty(shape + (2, 2))
+    re[..., 0, 0] = c_xx * (cp * ip0 - g1r - cg * g0r)           # 2.3.33
+    jp[..., 0, 0] = c_xx * (-g1r_j)
+    re[..., 0, 1] = -c_t * (g2r / eta + g0i)                       # 2.3.34
+    jp[..., 0, 1] = -c_t * (g2r_j / eta)
+    re[..., 1, 0] = c_t * (g1i + cyx * g0i)                        # 2.3.35
+    jp[..., 1, 0] = c_t * g1i_j
+    re[..., 1, 1] = c_t * (g2i + (ip0 - g0r) / eta)                # 2.3.36
+    jp[..., 1, 1] = c_t * g2i_j
+    return re, jp, np.broadcast_to(gam_g, shape)
+
+
+def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma):
+    """Frequency-dependent film stiffness K̄ and damping C̄ (eqs 2.3.29-2.3.36), vectorised.
+
+    Z̄ = K̄ + jγC̄ with (η = √(1 − ε_0²), integrals ∫_0^δ dζ by the trapezoidal rule)::
+
+        Z̄_xx =  π/(δη(1+η)) ∫ [(1+η−η²)/η² P_0 − G_1^r − ε_0²(1+2η)/(η²(1+η)) G_0^r]
+        Z̄_xy = −π/(δ(1+η))  ∫ [G_2^r/η + G_0^i]
+        Z̄_yx =  π/(δ(1+η))  ∫ [G_1^i + ε_0²/(η(1+η)) G_0^i]
+        Z̄_yy =  π/(δ(1+η))  ∫ [G_2^i + (P_0 − G_0^r)/η]
+
+    where G^r, G^i are the i-real and i-imaginary parts (each j-complex).  At
+    γ = 0 they reduce exactly to the derivatives of the steady force
+    (Z̄_xx = ∂f_r0/∂ε_0, Z̄_yx = ∂f_t0/∂ε_0, Z̄_xy = −f_t0/ε_0, Z̄_yy = f_r0/ε_0); at
+    ε_0 → 0 they are isotropic.  At γ = 0 the damping is the exact γ → 0 limit
+    (from the γ-derivative of the G equations, no small-γ differencing).
+
+    Axes: x along the steady line of centres (towards the journal
+    displacement), y 90° ahead in the sense of rotation (module docstring).
+
+    Parameters
+    ----------
+    params : FilmParameters
+    compressibility : float or array
+        Λ (>= 0).
+    eps0 : float or array
+        ε_0 in [0, 1).
+    gamma : float or array
+        γ = ν/ω (>= 0).  All three broadcast.
+
+    Returns
+    -------
+    (K, C) : real ndarrays of shape (..., 2, 2)
+        K̄ = kC/(p_aLD) and C̄ = cCω/(p_aLD), index [..., row, col] with rows
+        and columns (x, y): K[..., 0, 1] is K̄_xy.
+    """
+    p = _check_params(params)
+    re, c, _ = _impedance_parts(p, compressibility, eps0, gamma)
+    return re, c
+
+
+def film_impedance(params: FilmParameters, compressibility, eps0, gamma):
+    """Film impedance Z̄ = K̄ + jγC̄ (..., 2, 2) as a complex array: **Python's 1j is the TIME unit j**.
+
+    This is the matrix that enters the rotor-bearing determinant (3.2.4).  The
+    spatial unit i of the G functions never appears in it.  Arguments and axes
+    as for :func:`dynamic_coefficients`.
+    """
+    k, c = dynamic_coefficients(params, compressibility, eps0, gamma)
+    gam = _array("gamma γ (frequency ratio)", gamma)
+    return k + 1j * np.asarray(gam)[..., None, None] * c
+
+
+def hydrostatic_stiffness(params: FilmParameters) -> float:
+    """Hydrostatic film stiffness K̄ = kC/(p_aLD) at Λ = 0, ε_0 → 0 (section 3.4.1; section 3.4.3's 1.43).
+
+    At Λ = 0 the film is isotropic and has no cross-coupling;
+    K̄ = (π/(2δ)) ∫_0^δ (P_0 − G_0) dζ (2.3.33 with η = 1, γ = 0).
+    Zero for a hydrodynamic bearing.
+    """
+    k, _ = dynamic_coefficients(_check_params(params), 0.0, 0.0, 0.0)
+    return float(k[0, 0])

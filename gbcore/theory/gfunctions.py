@@ -1,0 +1,270 @@
+"""The G functions of Lund's linearized-ph hybrid bearing theory (thesis eqs 2.3.12-2.3.14, 2.3.37-2.3.41).
+
+Dimensionless throughout (thesis groups; ζ = z/R from the feed plane, δ = L/D).
+
+The first-order film ψ = PH = P_0(ζ) + ε ψ_1 is harmonic in θ,
+g_n = Re_i(G_n(ζ) e^{iθ}), and with u = P_0 G the three profiles obey
+
+    u'' = E u + F                                                       (2.3.37)
+
+    G_0:  E = 1 + iΛ/P_0,                F = −P_0²
+    G_1:  E = 1 + (iΛ + κ jγΛ)/P_0,      F = −P_0²
+    G_2:  E = 1 + (iΛ + κ jγΛ)/P_0,      F = −κ i j γΛ G_0
+
+with Λ the compressibility number, γ = ν/ω the frequency ratio and κ the
+squeeze factor (κ = 2 in the Reynolds equation: σ = 2γΛ is the squeeze
+number).  Boundary conditions: u(δ) = 1 (G_0, G_1) or 0 (G_2) (2.3.38) and
+u'(0) = a + a_1 u(0) at the feed plane (2.3.39), with a = S_o − q' P_0c for
+G_0, G_1, a = 0 for G_2 and a_1 = q'/P_0c (see :mod:`gbcore.theory.feeding`).
+
+Two imaginary units
+-------------------
+The thesis uses two commuting imaginary units: i (a 90° rotation in space,
+e^{iθ}) and j (a 90° phase lag in time, e^{jγτ}); i² = j² = −1 but ij ≠ −1.
+Such "bicomplex" numbers w = x0 + i x1 + j x2 + ij x3 are computed here in
+their two *idempotent channels*: in channel "+" j acts as −i, in channel "−" j
+acts as +i, so each channel is an ordinary complex number (in i):
+
+    w_+ = (x0 + x3) + i (x1 − x2),   w_− = (x0 − x3) + i (x1 + x2).
+
+Channel "+" is the forward-whirl channel (E = 1 + iΛ(1 − κγ)/P_0 loses its
+shear term at γ = 1/κ = 1/2), channel "−" the backward one.  Arrays of G_1
+and G_2 carry the channel as their *leading* axis of length 2, in the order
+(+, −); :data:`CHANNEL_J` holds the value j takes in each.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .feeding import FeedPlaneSolution
+
+#: largest growth of the homogeneous solution over 0..δ that the shooting scheme accepts
+#: (about that many parts in 1e16 of precision are lost)
+_MAX_GROWTH = 1e10
+
+#: value of the time unit j in the forward (+) and backward (−) channels, in that order
+CHANNEL_J = np.array([-1j, 1j])
+
+
+def _channel_j(*arrays) -> np.ndarray:
+    """CHANNEL_J shaped (2, 1, ..., 1) to broadcast in front of ``arrays``."""
+    nd = max((np.ndim(a) for a in arrays if a is not None), default=0)
+    return CHANNEL_J.reshape((2,) + (1,) * nd)
+
+
+def ode_coefficients(n, p0, compressibility, gamma, g0=None, *, i_unit=1j, j_unit=None,
+                     squeeze_factor=2):
+    """Coefficients (E, F) of u'' = E u + F with u = P_0 G_n (thesis eq. 2.3.37).
+
+    Pure arithmetic, so that it works on numbers, numpy arrays and sympy
+    symbols alike; the numerical solver :func:`g_functions` uses exactly this
+    function, and the chapter-2 derivation notebook checks it symbolically
+    against the Reynolds equation.
+
+    Parameters
+    ----------
+    n : {0, 1, 2}
+        Which G function.
+    p0 : number, array or symbol
+        Concentric pressure P_0(ζ) (ratio to ambient).
+    compressibility : number, array or symbol
+        Λ = 6μω/p_a (R/C)².
+    gamma : number, array or symbol
+        Frequency ratio γ = ν/ω (unused for n = 0).
+    g0 : number, array or symbol, optional
+        G_0 at the same points; required for n = 2 (its forcing).
+    i_unit : default ``1j``
+        The spatial imaginary unit i.
+    j_unit : optional
+        The temporal imaginary unit j.  ``None`` (numerical use) means the
+        channel representation: j takes the values :data:`CHANNEL_J` along a
+        new leading axis of length 2 (channel +, then −), in front of the
+        broadcast shape of the other inputs.  For n = 0 (no j) there is no
+        channel axis.
+    squeeze_factor : default 2
+        κ in κ jγΛ (2 in the clean theory; a different value is hypothesis 3
+        of the notes about the thesis' program).
+
+    Returns
+    -------
+    (E, F)
+        E = 1 + iΛ/P_0 for n = 0, E = 1 + (iΛ + κ jγΛ)/P_0 for n = 1, 2;
+        F = −P_0² for n = 0, 1 and F = −κ i j γΛ G_0 for n = 2.
+    """
+    if n not in (0, 1, 2):
+        raise ValueError(f"n must be 0, 1 or 2 (G_0, G_1, G_2); got {n!r}")
+    i = i_unit
+    lam = compressibility
+    if n == 0:
+        return 1 + i * lam / p0, -p0**2
+    j = _channel_j(p0, compressibility, gamma, g0) if j_unit is None else j_unit
+    kappa = squeeze_factor
+    e = 1 + (i * lam + kappa * j * gamma * lam) / p0
+    if n == 1:
+        return e, -p0**2
+    if g0 is None:
+        raise ValueError("g0 (G_0 at the same points) is required for n = 2: it forces G_2")
+    return e, -kappa * i * j * gamma * lam * g0
+
+
+def march(e, f, a, a1, step: float, u_end):
+    """Solve u'' = E u + F on m equal steps by the thesis' trapezoidal scheme (2.3.40-2.3.41).
+
+    u'(ζ) = a + a_1 u(0) + ∫_0^ζ (E u + F) dζ is integrated with the trapezoidal
+    rule twice::
+
+        u'_{n+1} = u'_n + Δ/2 (H_n + H_{n+1}),
+        u_{n+1}  = [u_n + Δ u'_n + Δ²/4 (H_n + F_{n+1})] / (1 − Δ²/4 E_{n+1}),   H = E u + F,
+
+    carrying u_n = α_n + β_n u(0) with u(0) unknown; the end condition
+    u_m = u_end fixes u(0) and the profile follows by back-substitution.
+    Like any shooting method it loses precision as β_m grows (about
+    e^{δ Re√E}); it raises ValueError beyond a growth of 1e10, which only very
+    long bearings (L/D of order 20) or very large Λ reach.
+
+    Parameters
+    ----------
+    e, f : complex arrays, shape (..., m+1)
+        E and F at the nodes ζ_n = nΔ (broadcastable against each other).
+    a, a1 : float or arrays broadcastable to (...)
+        Feed-plane constants of u'(0) = a + a_1 u(0).
+    step : float
+        Δ = δ/m.
+    u_end : float
+        u(δ).
+
+    Returns
+    -------
+    ndarray, complex, shape (..., m+1): u at the nodes.
+    """
+    e, f = np.broadcast_arrays(np.asarray(e, dtype=complex), np.asarray(f, dtype=complex))
+    m = e.shape[-1] - 1
+    if m < 1:
+        raise ValueError(f"need at least one axial increment; got m = {m}")
+    h = float(step)
+    q = 0.25 * h * h
+    shape = e.shape[:-1]
+    al = np.zeros(e.shape, dtype=complex)     # α_n
+    be = np.zeros(e.shape, dtype=complex)     # β_n
+    be[..., 0] = 1.0
+    dal = np.broadcast_to(np.asarray(a, dtype=complex), shape).copy()   # α'_n
+    dbe = np.broadcast_to(np.asarray(a1, dtype=complex), shape).copy()  # β'_n
+    ha = e[..., 0] * al[..., 0] + f[..., 0]   # H_n, α part
+    hb = e[..., 0] * be[..., 0]               # H_n, β part
+    for k in range(m):
+        ek, fk = e[..., k + 1], f[..., k + 1]
+        den = 1.0 - q * ek
+        al[..., k + 1] = (al[..., k] + h * dal + q * (ha + fk)) / den
+        be[..., k + 1] = (be[..., k] + h * dbe + q * hb) / den
+        ha_new = ek * al[..., k + 1] + fk
+        hb_new = ek * be[..., k + 1]
+        dal = dal + 0.5 * h * (ha + ha_new)
+        dbe = dbe + 0.5 * h * (hb + hb_new)
+        ha, hb = ha_new, hb_new
+    growth = np.max(np.abs(be[..., m]), initial=0.0)
+    if not np.isfinite(growth) or growth > _MAX_GROWTH:
+        raise ValueError(
+            f"the step-by-step (shooting) scheme is ill-conditioned here: the homogeneous solution grows "
+            f"by {growth:.3g} over the bearing half-length (limit {_MAX_GROWTH:.0e}); this happens for very "
+            "long bearings (large L/D) or very large Λ")
+    u0 = (u_end - al[..., m]) / be[..., m]
+    return al + be * u0[..., None]
+
+
+def bicomplex_parts(channels):
+    """Real components (x0, x1, x2, x3) of w = x0 + i x1 + j x2 + ij x3 from its channels.
+
+    ``channels`` has the channel axis first (w_+, w_−), as returned by
+    :func:`g_functions`.  Inverse of :func:`from_bicomplex_parts`.
+    """
+    wp, wm = channels[0], channels[1]
+    s, d = 0.5 * (wp + wm), 0.5 * (wp - wm)
+    return s.real, s.imag, -d.imag, d.real
+
+
+def from_bicomplex_parts(x0, x1, x2, x3):
+    """Channels (w_+, w_−) (stacked on a leading axis) of w = x0 + i x1 + j x2 + ij x3."""
+    x0, x1, x2, x3 = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (x0, x1, x2, x3)))
+    return np.stack([(x0 + x3) + 1j * (x1 - x2), (x0 - x3) + 1j * (x1 + x2)])
+
+
+@dataclass(frozen=True)
+class GFunctions:
+    """G_0, G_1, G_2 at the axial nodes, for a batch of (Λ, γ) (eqs 2.3.12-2.3.14).
+
+    Attributes
+    ----------
+    zeta : ndarray (m+1,)
+        Nodes ζ_n = nδ/m, feed plane (ζ = 0) to bearing end (ζ = δ).
+    p0 : ndarray (m+1,)
+        Concentric pressure P_0 at the nodes (2.3.23).
+    g0 : complex ndarray (..., m+1)
+        G_0 (complex in i only; ... is the broadcast shape of Λ and γ).
+    g1, g2 : complex ndarrays (2, ..., m+1)
+        G_1, G_2 in the channel representation (leading axis: +, −); see the
+        module docstring and :func:`bicomplex_parts`.
+    step : float
+        Δ = δ/m.
+    """
+
+    zeta: np.ndarray
+    p0: np.ndarray
+    g0: np.ndarray
+    g1: np.ndarray
+    g2: np.ndarray
+    step: float
+
+    def integral(self, values):
+        """Trapezoidal ∫_0^δ (·) dζ over the last axis, the rule of the thesis' programme."""
+        v = np.asarray(values)
+        return self.step * (v.sum(axis=-1) - 0.5 * (v[..., 0] + v[..., -1]))
+
+
+def g_functions(feed: FeedPlaneSolution, length_to_diameter: float, compressibility, gamma,
+                increments: int = 10, squeeze_factor: float = 2.0) -> GFunctions:
+    """G_0, G_1, G_2 by the thesis' step-by-step trapezoidal scheme (2.3.37-2.3.41), vectorised.
+
+    Parameters
+    ----------
+    feed : FeedPlaneSolution
+        Concentric feed-plane state from :func:`gbcore.theory.feeding.feed_plane_solution`.
+    length_to_diameter : float
+        δ = L/D (the dimensionless half-length).
+    compressibility, gamma : float or arrays
+        Λ (>= 0) and γ (>= 0), broadcast against each other.
+    increments : int
+        m, the number of axial steps (the thesis: 10).
+    squeeze_factor : float
+        κ (2 in the clean theory).
+
+    Returns
+    -------
+    GFunctions
+    """
+    delta = float(length_to_diameter)
+    if not np.isfinite(delta) or delta <= 0.0:
+        raise ValueError(f"length_to_diameter L/D must be positive (valid range: > 0); got {length_to_diameter!r}")
+    if isinstance(increments, bool) or int(increments) != increments or increments < 1:
+        raise ValueError(f"increments m must be an integer >= 1; got {increments!r}")
+    m = int(increments)
+    lam, gam = np.broadcast_arrays(np.asarray(compressibility, dtype=float), np.asarray(gamma, dtype=float))
+    if np.any(~np.isfinite(lam)) or np.any(lam < 0.0):
+        raise ValueError(f"compressibility Λ must be >= 0; got {compressibility!r}")
+    if np.any(~np.isfinite(gam)) or np.any(gam < 0.0):
+        raise ValueError(f"gamma γ must be >= 0; got {gamma!r}")
+    zeta = np.linspace(0.0, delta, m + 1)
+    p0 = feed.concentric_pressure(zeta, delta)
+    step = delta / m
+    a, a1 = feed.boundary_constants()
+    lam_n, gam_n = lam[..., None], gam[..., None]      # broadcast against the ζ axis
+
+    e0, f0 = ode_coefficients(0, p0, lam_n, gam_n)
+    u0 = march(e0, f0, a, a1, step, 1.0)
+    g0 = u0 / p0
+    e1, f1 = ode_coefficients(1, p0, lam_n, gam_n, squeeze_factor=squeeze_factor)
+    u1 = march(e1, f1, a, a1, step, 1.0)
+    e2, f2 = ode_coefficients(2, p0, lam_n, gam_n, g0, squeeze_factor=squeeze_factor)
+    u2 = march(e2, f2, 0.0, a1, step, 0.0)
+    return GFunctions(zeta, p0, g0, u1 / p0, u2 / p0, step)

@@ -1,0 +1,504 @@
+"""The full, nonlinear, steady Reynolds equation of a finite hybrid gas journal bearing.
+
+This module solves, without linearization, the steady form of the
+dimensionless, isothermal, compressible Reynolds equation (thesis eq. 2.1.11
+with ∂/∂τ = 0 and φ̇ = 0)
+
+.. math::
+
+    \\frac{\\partial}{\\partial\\theta}\\Big(PH^3\\frac{\\partial P}{\\partial\\theta}\\Big)
+    + \\frac{\\partial}{\\partial\\zeta}\\Big(PH^3\\frac{\\partial P}{\\partial\\zeta}\\Big)
+    = \\Lambda\\frac{\\partial (PH)}{\\partial\\theta},\\qquad H = 1+\\varepsilon\\cos\\theta ,
+
+on the half bearing :math:`0\\le\\zeta\\le\\delta` (δ = L/D, ζ = z/R measured from the
+central feed plane), with ambient pressure :math:`P=1` at the end :math:`\\zeta=\\delta`
+and, at the feed plane :math:`\\zeta=0`, either symmetry (hydrodynamic bearing) or the
+mass balance of a **line source** (thesis eq. 2.3.16),
+
+.. math::
+
+    -\\Big[H^3\\frac{\\partial (P^2)}{\\partial\\zeta}\\Big]_{\\zeta=0^+}
+    = \\Lambda_s\\bar P_s\\,M\\!\\big(P_d/\\bar P_s\\big)\\times
+      \\begin{cases}1 & \\text{orifice}\\\\ H & \\text{inherent (curtain area} \\propto h)\\end{cases}
+
+with :math:`P_d^2-1 = \\lambda\\,(P_c^2-1)` pointwise in θ (:math:`P_c = P(\\theta, 0)`, λ the
+line-feed factor of eq. 2.3.25a; λ = 1 is the bare line source).  The discrete feed holes are
+replaced by a continuous line source, exactly the idealisation of the linearized ph theory
+(section 2.3.2), so that the two can be compared on equal terms: the gap between them is the
+linearization alone.  Discrete holes are *not* modelled here.
+
+Everything is dimensionless in the thesis' groups (P = p/p_a, H = h/C, Λ, Λ_s, P̄_s, δ);
+θ is measured from the line of centres at the maximum film, positive in the direction of
+rotation.  Flow rates are in units of p_a² C³ / (12 μ ℜT) (mass flow per unit time).
+
+Discretisation
+--------------
+Finite volumes on a uniform (θ, ζ) node grid: ``n_theta`` nodes around the (periodic)
+circumference, ``n_zeta`` intervals across 0 ≤ ζ ≤ δ; the feed-plane nodes own half
+cells.  The mass flux is :math:`\\mathbf q = (\\Lambda PH - \\tfrac12H^3\\partial_\\theta P^2,\\;
+-\\tfrac12H^3\\partial_\\zeta P^2)`; the diffusive parts are central differences of
+:math:`P^2` (exact for the concentric hydrostatic solution, whose :math:`P^2` is linear
+in ζ), the Couette part :math:`\\Lambda PH` is central (face average of P, H exact at the
+face).  The scheme is conservative, so the feed flow equals the end flow to the Newton
+tolerance, and second-order accurate.  The nonlinear equations are solved by Newton's method
+on the analytic sparse Jacobian (:func:`scipy.sparse.linalg.spsolve`) with a backtracking
+line search, from the concentric solution, with automatic continuation in ε if a direct
+step fails.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import spsolve
+
+from .feeding import FEED_TYPES, feed_plane_solution, flow_function, flow_function_slope
+
+__all__ = [
+    "ReynoldsBearing", "ReynoldsGrid", "ReynoldsSolution", "ReynoldsConvergenceError",
+    "solve_reynolds", "concentric_feed_pressure", "concentric_profile", "end_flow",
+    "film_forces",
+]
+
+
+
+class ReynoldsConvergenceError(ValueError, RuntimeError):
+    """Newton's method did not converge; the message names the residual reached and where."""
+
+
+# --------------------------------------------------------------------------- parameters
+
+def _real(name: str, value, lo: float | None = None, hi: float | None = None,
+          lo_open: bool = False, hi_open: bool = False, rng: str = "") -> float:
+    if isinstance(value, bool):
+        raise ValueError(f"{name} must be a number; got {value!r}")
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number; got {value!r}") from None
+    bad = not math.isfinite(v)
+    if lo is not None:
+        bad |= v <= lo if lo_open else v < lo
+    if hi is not None:
+        bad |= v >= hi if hi_open else v > hi
+    if bad:
+        raise ValueError(f"{name} = {value!r} is out of range (valid range: {rng})")
+    return v
+
+
+@dataclass(frozen=True)
+class ReynoldsBearing:
+    """A finite journal bearing with a central line feed, in the thesis' dimensionless groups.
+
+    Parameters
+    ----------
+    length_to_diameter : float
+        δ = L/D (> 0); the half bearing spans 0 ≤ ζ ≤ δ (ζ = z/R).
+    supply_pressure : float
+        P̄_s = p_s/p_a (absolute), ≥ 1.
+    feeding_parameter : float
+        Λ_s (≥ 0), orifice: 6 μ N a² √(ℜT)/(p_a C³); inherent: 6 μ N d √(ℜT)/(p_a C²).
+        Λ_s = 0 (or P̄_s = 1) is the hydrodynamic (self-acting) bearing: the feed plane is
+        then a plane of symmetry without flow.
+    feed : {"orifice", "inherent"}
+        Orifice (flow area fixed) or inherent compensation (curtain area π d h ∝ H).
+    discharge_coefficient : float
+        C_D of the restrictor, 0 < C_D ≤ 1.
+    line_feed_factor : float
+        λ of eq. 2.3.25a (> 0): hole pressure from the line-source pressure by
+        P_d² − 1 = λ (P_c² − 1).  λ = 1 is the bare line source.
+    """
+
+    length_to_diameter: float
+    supply_pressure: float = 1.0
+    feeding_parameter: float = 0.0
+    feed: str = "orifice"
+    discharge_coefficient: float = 1.0
+    line_feed_factor: float = 1.0
+
+    def __post_init__(self):
+        _real("length_to_diameter", self.length_to_diameter, 0.0, lo_open=True, rng="> 0")
+        _real("supply_pressure", self.supply_pressure, 1.0,
+              rng=">= 1 (P̄s = p_s/p_a is absolute; a supply below ambient cannot feed the film)")
+        _real("feeding_parameter", self.feeding_parameter, 0.0, rng=">= 0")
+        if self.feed not in FEED_TYPES:
+            raise ValueError(f"feed = {self.feed!r} is not one of {FEED_TYPES}")
+        _real("discharge_coefficient", self.discharge_coefficient, 0.0, 1.0, lo_open=True,
+              rng="0 < C_D <= 1")
+        _real("line_feed_factor", self.line_feed_factor, 0.0, lo_open=True, rng="> 0")
+
+    @property
+    def hydrodynamic(self) -> bool:
+        """True when there is no feed flow (Λ_s = 0 or P̄_s = 1)."""
+        return self.feeding_parameter == 0.0 or self.supply_pressure == 1.0
+
+
+@dataclass(frozen=True)
+class ReynoldsGrid:
+    """Finite-volume grid on the half bearing.
+
+    Parameters
+    ----------
+    n_theta : int
+        Nodes around the circumference (periodic), ≥ 24.
+    n_zeta : int
+        Intervals across 0 ≤ ζ ≤ δ, ≥ 6.  Fewer cannot resolve the pressure drop away
+        from the feed plane (the feed-plane node owns a half cell of width Δζ/2, and the
+        hydrostatic profile P₀ = √(P₀c² − (P₀c²−1)ζ/δ) is steepest there).
+    """
+
+    n_theta: int = 72
+    n_zeta: int = 24
+
+    def __post_init__(self):
+        for name, v, lo in (("n_theta", self.n_theta, 24), ("n_zeta", self.n_zeta, 6)):
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < lo:
+                raise ValueError(
+                    f"{name} = {v!r}: grid too coarse to resolve the film and the feed plane "
+                    f"(valid range: whole number >= {lo})")
+
+
+# --------------------------------------------------------------------------- feed flow
+
+def _flow_function(bearing: ReynoldsBearing):
+    """Return ``f(r) -> (M, dM/dr)``: the restrictor flow function of :mod:`gbcore.theory.feeding`."""
+
+    cd = bearing.discharge_coefficient
+
+    def f(r):
+        r = np.minimum(np.asarray(r, dtype=float), 1.0 - 1e-13)  # dM/dr is -inf at r = 1 exactly
+        return (np.asarray(flow_function(r, cd), dtype=float),
+                np.asarray(flow_function_slope(r, cd), dtype=float))
+
+    return f
+
+
+def concentric_feed_pressure(bearing: ReynoldsBearing) -> float:
+    """Feed-plane (line-source) pressure P₀c of the concentric bearing, eqs 2.3.24-2.3.25a.
+
+    Solves :math:`(P_{d0}^2-1)/(\\lambda\\delta) = \\Lambda_s\\bar P_s M(P_{d0}/\\bar P_s)` with
+    :math:`P_{0c}^2 = 1 + (P_{d0}^2-1)/\\lambda` (the inherent restrictor has the same
+    concentric equation, since H = 1).  Returns 1 for a hydrodynamic bearing.  Taken from
+    :func:`gbcore.feed_plane_solution`, so that both theories share one flow model.
+    """
+    if bearing.hydrodynamic:
+        return 1.0
+
+    return float(feed_plane_solution(
+        bearing.supply_pressure, bearing.length_to_diameter, bearing.feeding_parameter,
+        feed=bearing.feed, line_feed_factor=bearing.line_feed_factor,
+        discharge_coefficient=bearing.discharge_coefficient).feed_plane_pressure)
+
+
+def concentric_profile(bearing: ReynoldsBearing, zeta) -> np.ndarray:
+    """Closed-form concentric pressure P₀(ζ) = √(P₀c² − (P₀c² − 1) ζ/δ) (eq. 2.3.23)."""
+    z = np.asarray(zeta, dtype=float)
+    pc2 = concentric_feed_pressure(bearing) ** 2
+    return np.sqrt(pc2 - (pc2 - 1.0) * z / bearing.length_to_diameter)
+
+
+# --------------------------------------------------------------------------- discretisation
+
+@dataclass(frozen=True)
+class _Mesh:
+    theta: np.ndarray      # (nt,)
+    zeta: np.ndarray       # (nz+1,)
+    dtheta: float
+    dzeta: float
+    h: np.ndarray          # H at nodes (nt,)
+    hf: np.ndarray         # H at faces i+1/2 (nt,)
+    w: np.ndarray          # axial cell widths of the unknown rows (nz,)
+
+
+def _mesh(bearing: ReynoldsBearing, eps: float, grid: ReynoldsGrid) -> _Mesh:
+    nt, nz = grid.n_theta, grid.n_zeta
+    dth = 2.0 * math.pi / nt
+    theta = dth * np.arange(nt)
+    zeta = np.linspace(0.0, bearing.length_to_diameter, nz + 1)
+    dz = zeta[1] - zeta[0]
+    w = np.full(nz, dz)
+    w[0] = 0.5 * dz
+    return _Mesh(theta, zeta, dth, dz, 1.0 + eps * np.cos(theta),
+                 1.0 + eps * np.cos(theta + 0.5 * dth), w)
+
+
+def _feed_source(bearing: ReynoldsBearing, m: _Mesh, pc: np.ndarray, flow):
+    """Line-source flow per radian into the half bearing, s(θ), and ds/dP_c."""
+    if bearing.hydrodynamic:
+        z = np.zeros_like(pc)
+        return z, z, pc.copy()
+    ps, lam = bearing.supply_pressure, bearing.line_feed_factor
+    pd2 = 1.0 + lam * (pc * pc - 1.0)
+    if np.any(pd2 <= 0.0):
+        raise ReynoldsConvergenceError("the hole pressure became imaginary (P_d² <= 0) during "
+                                       "the Newton iteration")
+    pd = np.sqrt(pd2)
+    fwd = pd <= ps
+    # forward flow, supply -> film: s = ½ Λs P̄s M(P_d/P̄s)
+    Mf, dMf = flow(np.where(fwd, pd / ps, 0.5))
+    # reverse flow, film -> supply, where the film pressure exceeds the supply: the same
+    # isentropic restrictor with upstream and downstream exchanged, s = -½ Λs P_d M(P̄s/P_d)
+    rho = np.where(fwd, 0.5, ps / pd)
+    Mr, dMr = flow(rho)
+    flux = np.where(fwd, ps * Mf, -pd * Mr)
+    dflux = np.where(fwd, dMf, -(Mr - rho * dMr))          # d(flux)/dP_d
+    area = m.h if bearing.feed == "inherent" else np.ones_like(pc)
+    s = 0.5 * bearing.feeding_parameter * flux * area
+    ds = 0.5 * bearing.feeding_parameter * dflux * area * lam * pc / pd
+    return s, ds, pd
+
+
+def _fluxes(P: np.ndarray, m: _Mesh, lam: float):
+    """Circumferential flux through faces i+1/2 (nt, nz+1) and axial flux through j+1/2 (nt, nz)."""
+    Pn = np.roll(P, -1, axis=0)
+    hf = m.hf[:, None]
+    F = lam * hf * 0.5 * (P + Pn) - hf ** 3 * (Pn * Pn - P * P) / (2.0 * m.dtheta)
+    G = -(m.h[:, None] ** 3) * (P[:, 1:] ** 2 - P[:, :-1] ** 2) / (2.0 * m.dzeta)
+    return F, G
+
+
+def _residual_and_jacobian(x: np.ndarray, bearing, m: _Mesh, lam: float, flow, want_jac=True):
+    nt, nz = m.theta.size, m.w.size
+    P = np.ones((nt, nz + 1))
+    P[:, :nz] = x.reshape(nz, nt).T  # unknown ordering: k = j*nt + i
+    F, G = _fluxes(P, m, lam)
+    s, ds, _ = _feed_source(bearing, m, P[:, 0], flow)
+    w = m.w[None, :]
+    # cell balances, normalised by the cell area so that the residual is the PDE's
+    Gin = np.concatenate([s[:, None], G[:, :-1]], axis=1)        # flux into each cell from below
+    R = w * (F[:, :nz] - np.roll(F[:, :nz], 1, axis=0)) + m.dtheta * (G - Gin)
+    area = w * m.dtheta
+    R = R / area
+    r = R.T.ravel()
+    if not want_jac:
+        return r, None
+    # --- analytic Jacobian
+    hf = m.hf[:, None]
+    Pu = P[:, :nz]
+    Pn = np.roll(Pu, -1, axis=0)
+    a = lam * hf * 0.5 + hf ** 3 * Pu / m.dtheta          # dF_{i+1/2}/dP_i
+    b = lam * hf * 0.5 - hf ** 3 * Pn / m.dtheta          # dF_{i+1/2}/dP_{i+1}
+    h3 = m.h[:, None] ** 3
+    c = h3 * Pu / m.dzeta                                  # dG_{j+1/2}/dP_j
+    d = -h3 * P[:, 1:] / m.dzeta                           # dG_{j+1/2}/dP_{j+1}
+    idx = np.arange(nt * nz).reshape(nz, nt).T             # idx[i, j]
+    ip = np.roll(idx, -1, axis=0)
+    im = np.roll(idx, 1, axis=0)
+    diag = w * (a - np.roll(b, 1, axis=0)) + m.dtheta * c
+    diag[:, 1:] -= m.dtheta * d[:, :-1]
+    diag[:, 0] -= m.dtheta * ds
+    rows = [idx, idx, idx]
+    cols = [idx, ip, im]
+    vals = [diag, w * b, -w * np.roll(a, 1, axis=0)]
+    # axial neighbours
+    rows += [idx[:, :-1], idx[:, 1:]]
+    cols += [idx[:, 1:], idx[:, :-1]]
+    vals += [m.dtheta * d[:, :-1], -m.dtheta * c[:, :-1]]
+    R_rows = np.concatenate([r_.ravel() for r_ in rows])
+    R_cols = np.concatenate([c_.ravel() for c_ in cols])
+    # scale each row by 1/area of its cell
+    inv_area = np.repeat(1.0 / (m.w * m.dtheta), nt)      # by unknown index k = j*nt + i
+    V = np.concatenate([v.ravel() for v in vals]) * inv_area[R_rows]
+    J = sp.csc_matrix((V, (R_rows, R_cols)), shape=(nt * nz, nt * nz))
+    return r, J
+
+
+# --------------------------------------------------------------------------- solution
+
+@dataclass(frozen=True)
+class ReynoldsSolution:
+    """Steady solution of the full Reynolds equation (dimensionless, thesis groups).
+
+    Attributes
+    ----------
+    theta, zeta : ndarray
+        Node coordinates (θ from the maximum film in the direction of rotation; ζ = z/R
+        from the feed plane to the end ζ = δ).
+    pressure : ndarray, shape (n_theta, n_zeta + 1)
+        P = p/p_a at the nodes; the last column is the ambient end, P = 1.
+    radial_force, tangential_force : float
+        f_r, f_t of eqs 2.3.25b-2.3.26: film force on the journal ÷ p_a L D along θ = 0
+        (restoring, positive) and along θ = π/2.
+    load : float
+        W̄ = √(f_r² + f_t²) (load per bearing ÷ p_a L D).
+    attitude_angle : float
+        φ₀ = atan2(−f_t, f_r), radians: the angle by which the line of centres lags the
+        load line in the direction of rotation (positive for a hydrodynamic film).
+        Undefined, and NaN, for the concentric bearing (ε = 0), which carries no load.
+    feed_flow, end_flow : float
+        Mass flow into the half bearing from the line source and out through its end,
+        in units of p_a² C³/(12 μ ℜT).
+    hole_pressure : ndarray
+        P_d(θ) downstream of the restrictor (equal to P_c when λ = 1).
+    iterations : int
+        Newton iterations of the last continuation step.
+    residual_norm : float
+        Max-norm of the scaled residual at exit.
+    """
+
+    bearing: ReynoldsBearing
+    compressibility: float
+    eccentricity: float
+    grid: ReynoldsGrid
+    theta: np.ndarray = field(repr=False)
+    zeta: np.ndarray = field(repr=False)
+    pressure: np.ndarray = field(repr=False)
+    radial_force: float
+    tangential_force: float
+    load: float
+    attitude_angle: float
+    feed_flow: float
+    end_flow: float
+    hole_pressure: np.ndarray = field(repr=False)
+    iterations: int
+    residual_norm: float
+
+
+def film_forces(pressure: np.ndarray, theta: np.ndarray, zeta: np.ndarray) -> tuple[float, float]:
+    """f_r, f_t of eqs 2.3.25b-2.3.26 from a nodal pressure field on the half bearing.
+
+    :math:`f_r = -\\frac{1}{2\\delta}\\int_0^\\delta\\!\\int_0^{2\\pi} P\\cos\\theta`,
+    :math:`f_t = -\\frac{1}{2\\delta}\\int_0^\\delta\\!\\int_0^{2\\pi} P\\sin\\theta`:
+    the periodic rectangle rule in θ (spectrally accurate), the trapezoidal rule in ζ.
+    """
+    dth = 2.0 * math.pi / theta.size
+    delta = float(zeta[-1])
+    ring_c = -(np.cos(theta)[:, None] * pressure).sum(axis=0) * dth
+    ring_s = -(np.sin(theta)[:, None] * pressure).sum(axis=0) * dth
+    return (float(np.trapezoid(ring_c, zeta)) / (2.0 * delta),
+            float(np.trapezoid(ring_s, zeta)) / (2.0 * delta))
+
+
+def end_flow(pressure: np.ndarray, theta: np.ndarray, zeta: np.ndarray, eccentricity: float) -> float:
+    """Mass flow out through the end ζ = δ of the half bearing, from the nodal pressure field.
+
+    The discrete flux of the last axial faces, :math:`\\sum_i -\\tfrac12 H_i^3
+    (P_{i,n}^2 - P_{i,n-1}^2)/\\Delta\\zeta\\,\\Delta\\theta`, in units of p_a² C³/(12 μ ℜT).
+    """
+    dth = 2.0 * math.pi / theta.size
+    dz = zeta[-1] - zeta[-2]
+    h3 = (1.0 + eccentricity * np.cos(theta)) ** 3
+    return float(np.sum(-h3 * (pressure[:, -1] ** 2 - pressure[:, -2] ** 2) / (2.0 * dz)) * dth)
+
+
+def _newton(x0, bearing, m, lam, flow, tol, max_iter, where):
+    x = x0.copy()
+    r, J = _residual_and_jacobian(x, bearing, m, lam, flow)
+    norm = float(np.max(np.abs(r)))
+    for it in range(1, max_iter + 1):
+        if norm <= tol:
+            return x, it - 1, norm
+        dx = spsolve(J, -r)
+        if not np.all(np.isfinite(dx)):
+            raise ReynoldsConvergenceError(f"Newton step is not finite ({where}); "
+                                           f"max residual {norm:.3e}")
+        t = 1.0
+        while True:
+            xt = x + t * dx
+            if np.all(xt > 0.0):
+                try:
+                    rt, Jt = _residual_and_jacobian(xt, bearing, m, lam, flow)
+                    nt_ = float(np.max(np.abs(rt)))
+                except ReynoldsConvergenceError:
+                    nt_ = math.inf
+                if nt_ < (1.0 - 1e-4 * t) * norm or nt_ <= tol:
+                    break
+            t *= 0.5
+            if t < 1e-4:
+                raise ReynoldsConvergenceError(
+                    f"Newton line search failed ({where}) after {it} iterations; "
+                    f"max residual {norm:.3e} > tolerance {tol:.1e}")
+        x, r, J, norm = xt, rt, Jt, nt_
+    if norm <= tol:
+        return x, max_iter, norm
+    raise ReynoldsConvergenceError(
+        f"Newton did not converge ({where}) in {max_iter} iterations; max residual "
+        f"{norm:.3e} > tolerance {tol:.1e}")
+
+
+def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricity: float,
+                   grid: ReynoldsGrid = ReynoldsGrid(), *, tol: float = 1e-10,
+                   max_iter: int = 30, max_continuation: int = 64) -> ReynoldsSolution:
+    """Solve the steady nonlinear Reynolds equation (2.1.11, steady) with a central line feed.
+
+    Parameters
+    ----------
+    bearing : ReynoldsBearing
+        Geometry and feeding (dimensionless).
+    compressibility : float
+        Λ = 6 μ ω/p_a (R/C)² ≥ 0.
+    eccentricity : float
+        ε = e/C, 0 ≤ ε < 1.
+    grid : ReynoldsGrid
+        Finite-volume grid.
+    tol : float
+        Newton tolerance on the max-norm of the residual (the PDE's flux divergence per
+        unit area, times max(1, P̄_s², Λ)).
+    max_iter : int
+        Newton iterations per continuation step.
+    max_continuation : int
+        Most ε-continuation steps before giving up.
+
+    Returns
+    -------
+    ReynoldsSolution
+
+    Raises
+    ------
+    ValueError
+        Bad input (ε ≥ 1, Λ < 0, ...), naming the parameter and its valid range.
+    ReynoldsConvergenceError
+        (a ValueError) when Newton's method does not converge; the message gives the residual.
+    """
+    if not isinstance(bearing, ReynoldsBearing):
+        raise ValueError(f"bearing must be a ReynoldsBearing; got {type(bearing).__name__}")
+    if not isinstance(grid, ReynoldsGrid):
+        raise ValueError(f"grid must be a ReynoldsGrid; got {type(grid).__name__}")
+    lam = _real("compressibility", compressibility, 0.0, rng="Λ >= 0")
+    eps = _real("eccentricity", eccentricity, 0.0, 1.0, hi_open=True,
+                rng="0 <= ε < 1 (ε >= 1 means the journal touches the bearing)")
+    flow = None if bearing.hydrodynamic else _flow_function(bearing)
+    scale_tol = tol * max(1.0, bearing.supply_pressure ** 2, lam)
+    nt, nz = grid.n_theta, grid.n_zeta
+
+    # concentric start: closed form (2.3.23), polished by Newton on this grid
+    m0 = _mesh(bearing, 0.0, grid)
+    p0 = concentric_profile(bearing, m0.zeta[:nz])
+    x = np.tile(p0[:, None], (1, nt)).ravel()
+    x, its, norm = _newton(x, bearing, m0, lam, flow, scale_tol, max_iter, "ε = 0")
+    if eps == 0.0:
+        m = m0
+    else:
+        done, step, n_steps = 0.0, eps, 0
+        while done < eps:
+            target = min(eps, done + step)
+            m = _mesh(bearing, target, grid)
+            try:
+                xn, its, norm = _newton(x, bearing, m, lam, flow, scale_tol, max_iter,
+                                        f"ε = {target:.6g}, Λ = {lam:g}")
+            except ReynoldsConvergenceError:
+                n_steps += 1
+                if n_steps > max_continuation or step < 1e-4:
+                    raise
+                step *= 0.5
+                continue
+            x, done = xn, target
+            n_steps += 1
+            if n_steps > max_continuation:
+                raise ReynoldsConvergenceError(
+                    f"ε-continuation needed more than {max_continuation} steps "
+                    f"(reached ε = {done:.6g} of {eps:.6g}); max residual {norm:.3e}")
+    P = np.ones((nt, nz + 1))
+    P[:, :nz] = x.reshape(nz, nt).T
+    fr, ft = film_forces(P, m.theta, m.zeta)
+    s, _, pd = _feed_source(bearing, m, P[:, 0], flow)
+    return ReynoldsSolution(
+        bearing=bearing, compressibility=lam, eccentricity=eps, grid=grid,
+        theta=m.theta, zeta=m.zeta, pressure=P, radial_force=fr, tangential_force=ft,
+        load=math.hypot(fr, ft),
+        attitude_angle=math.atan2(-ft, fr) if eps > 0.0 else math.nan,
+        feed_flow=float(np.sum(s) * m.dtheta),
+        end_flow=end_flow(P, m.theta, m.zeta, eps), hole_pressure=pd,
+        iterations=its, residual_norm=norm)

@@ -1,0 +1,34 @@
+"""Threshold of translatory whirl of a rigid rotor in flexibly supported gas bearings (chapter 3).
+
+The system of eqs 3.2.1-3.2.4, dimensionless throughout (the thesis' groups);
+axes x along the steady line of centres, y 90° ahead in the sense of rotation.
+
+Modules, one job each:
+
+* :mod:`.system` — the rotor, sleeve and support (:class:`SupportedRotor`), the
+  matrix and determinant of 3.2.4, the mode functions, mode shapes and the
+  time-domain state matrix;
+* :mod:`.loaded_film` — the film along a speed line (:class:`LoadedFilm`: ε₀ from
+  the load at each Λ);
+* :mod:`.thresholds` — every threshold on a speed line (:func:`thresholds`,
+  :func:`is_stable`);
+* :mod:`.synchronous` — synchronous whirl speeds and the rigid-support critical mass;
+* :mod:`.boundaries` — stability boundaries at fixed C̄_p traced through folds.
+
+The names below are the public interface; each lives in exactly one of those modules.
+"""
+from .boundaries import BoundaryCurve, BoundaryMap, Unresolved, trace_boundaries
+from .loaded_film import LoadedFilm
+from .synchronous import rigid_critical_mass, synchronous_whirl_speeds
+from .system import (WHIRL_SENSES, ModeShape, SupportedRotor, determinant, mode_functions, mode_impedances,
+                     mode_shape, null_vector, required_support, rotor_inertia, state_matrix, support_impedance,
+                     system_matrix)
+from .thresholds import ImpedanceGrid, Threshold, ThresholdSearchError, is_stable, thresholds
+
+__all__ = [
+    "BoundaryCurve", "BoundaryMap", "Unresolved", "trace_boundaries", "LoadedFilm", "rigid_critical_mass",
+    "synchronous_whirl_speeds", "WHIRL_SENSES", "ModeShape", "SupportedRotor", "determinant", "mode_functions",
+    "mode_impedances", "mode_shape", "null_vector", "required_support", "rotor_inertia", "state_matrix",
+    "support_impedance", "system_matrix", "ImpedanceGrid", "Threshold", "ThresholdSearchError", "is_stable",
+    "thresholds",
+]

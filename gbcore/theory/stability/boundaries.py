@@ -1,0 +1,261 @@
+"""Stability boundaries at fixed C̄_p, traced through folds (Figs 3.4.6-3.4.14).
+
+Required support: Δ is a quadratic in S, so for any (Λ, γ) the support
+impedances that make the system neutral are explicit
+(:func:`gbcore.theory.stability.system.required_support`).  A stability
+boundary at fixed C̄_p is a curve in (Λ, γ, K̄_p); it is followed here by
+pseudo-arclength continuation, through folds, as the thesis' program "locked
+on" to a boundary.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..checks import check_number as _check
+from ..checks import check_range as _check_range
+from .loaded_film import LoadedFilm
+from .system import WHIRL_SENSES, SupportedRotor, mode_functions, mode_shape, null_vector
+from .thresholds import ImpedanceGrid, ThresholdSearchError, thresholds
+
+# --------------------------------------------------------------------------- stability maps
+
+@dataclass(frozen=True)
+class BoundaryCurve:
+    """A stability boundary at fixed C̄_p, followed through the (K̄_p, Λ) plane (Figs 3.4.6-3.4.14).
+
+    Attributes
+    ----------
+    support_damping : float
+        C̄_p of the curve.
+    whirl : str
+        "forward" or "backward".
+    support_stiffness, compressibility, gamma : ndarray
+        K̄_p, threshold Λ and threshold frequency ratio γ at each traced point,
+        in tracing order (a fold in Λ appears as K̄_p turning back).
+    kind : ndarray of str
+        "onset" or "cessation" at each point (whether the speed line at that
+        K̄_p becomes unstable or stable as Λ rises through the boundary).
+    mode : ndarray of str
+        "rotor" or "bearing" at each point (kinetic-energy share of the sleeve).
+    ends : tuple of str
+        Why the trace stopped at each end: "domain" (left the K̄_p, Λ or γ
+        window) or "gap" (the corrector failed; the map has a gap there, and
+        plotting must not draw through it).
+    """
+
+    support_damping: float
+    whirl: str
+    support_stiffness: np.ndarray
+    compressibility: np.ndarray
+    gamma: np.ndarray
+    kind: np.ndarray
+    mode: np.ndarray
+    ends: tuple
+
+    @property
+    def label(self) -> str:
+        """"lower" for a mainly rotor-mode boundary, "upper" for a bearing-mode one."""
+        share_bearing = np.mean(self.mode == "bearing") if len(self.mode) else 0.0
+        return "upper" if share_bearing > 0.5 else "lower"
+
+    def as_rows(self) -> list[dict]:
+        return [{"cp": self.support_damping, "kp": float(k), "lambda": float(l), "gamma": float(g),
+                 "kind": str(t), "mode": str(m), "whirl": self.whirl, "boundary": self.label}
+                for k, l, g, t, m in zip(self.support_stiffness, self.compressibility, self.gamma,
+                                         self.kind, self.mode)]
+
+
+@dataclass(frozen=True)
+class Unresolved:
+    """A place where the threshold search could not converge (a map marks it, never draws through it)."""
+
+    support_stiffness: float
+    compressibility: float
+    gamma: float
+    message: str
+
+
+@dataclass(frozen=True)
+class BoundaryMap:
+    """The traced boundaries at one C̄_p, and the places the search could not resolve.
+
+    Iterating over it (or indexing it) gives the :class:`BoundaryCurve` objects.
+    """
+
+    curves: tuple
+    unresolved: tuple = ()
+
+    def __iter__(self):
+        return iter(self.curves)
+
+    def __len__(self):
+        return len(self.curves)
+
+    def __getitem__(self, i):
+        return self.curves[i]
+
+
+class _Tracer:
+    """Pseudo-arclength continuation of h_k(Λ, γ; K̄_p) = 0 in y = (Λ, γ, log₁₀ K̄_p)."""
+
+    def __init__(self, film, rotor_mass, mass_ratio, cp, k, box, ds=0.01, ds_min=1e-4, ds_max=0.025):
+        self.film, self.q, self.mb, self.cp, self.k = film, rotor_mass, mass_ratio, cp, k
+        self.box = np.asarray(box, float)          # [[Λlo, Λhi], [γlo, γhi], [log Kp lo, hi]]
+        self.w = 1.0 / (self.box[:, 1] - self.box[:, 0])
+        self.ds, self.ds_min, self.ds_max = ds, ds_min, ds_max
+
+    def _rotor(self, logkp):
+        return SupportedRotor(self.q, self.mb, 10.0 ** logkp, self.cp)
+
+    def residual_and_jacobian(self, y):
+        lam, gam, u = y
+        hl, hg, hu = 1e-6 * max(1.0, lam), 1e-6 * max(1.0, gam), 1e-6
+        L = np.array([lam, lam + hl, lam - hl, lam, lam])
+        G = np.array([gam, gam, gam, gam + hg, gam - hg])
+        Z = self.film.impedance(L, G)
+        hs = []
+        for uu in (u, u + hu, u - hu):
+            hs.append(mode_functions(Z, L, G, self._rotor(uu))[:, self.k])
+        h0 = hs[0]
+        cols = [(h0[1] - h0[2]) / (2 * hl), (h0[3] - h0[4]) / (2 * hg), (hs[1][0] - hs[2][0]) / (2 * hu)]
+        J = np.array([[c.real for c in cols], [c.imag for c in cols]])
+        return np.array([h0[0].real, h0[0].imag]), J
+
+    @staticmethod
+    def tangent(J):
+        t = np.cross(J[0], J[1])
+        n = np.linalg.norm(t)
+        return t / n if n > 0 else t
+
+    def inside(self, y):
+        return bool(np.all(y >= self.box[:, 0]) and np.all(y <= self.box[:, 1]))
+
+    def correct(self, y_pred, t, tol=1e-10, max_iter=10):
+        y = y_pred.copy()
+        for _ in range(max_iter):
+            f, J = self.residual_and_jacobian(y)
+            A = np.vstack([J, t * self.w**2])
+            b = -np.concatenate([f, [np.dot(t * self.w**2, y - y_pred)]])
+            try:
+                dy = np.linalg.solve(A, b)
+            except np.linalg.LinAlgError:
+                return None
+            y = y + dy
+            if not np.all(np.isfinite(y)) or y[0] <= 0 or y[1] <= 0:
+                return None
+            if np.max(np.abs(dy) * self.w) < tol:
+                f, J = self.residual_and_jacobian(y)
+                return y, J
+        return None
+
+    def run(self, y0, direction, max_points=400):
+        """Follow the curve from y0 (on it) in ``direction`` (+1/−1); returns (points, end reason)."""
+        f, J = self.residual_and_jacobian(y0)
+        t = self.tangent(J / self.w) * direction
+        # metric: step in scaled coordinates; tangent computed in scaled space, mapped back
+        pts = [y0]
+        jacs = [J]
+        ds = self.ds
+        y = y0
+        end = "domain"
+        while len(pts) < max_points:
+            ts = t / self.w                     # step direction in real coordinates
+            ts = ts / np.linalg.norm(ts * self.w)
+            res = self.correct(y + ds * ts, ts)
+            if res is None:
+                ds /= 2
+                if ds < self.ds_min:
+                    end = "gap"
+                    break
+                continue
+            y_new, J_new = res
+            t_new = self.tangent(J_new / self.w)
+            if np.dot(t_new, t) < 0:
+                t_new = -t_new
+            if not self.inside(y_new):
+                pts.append(y_new)
+                jacs.append(J_new)
+                break
+            pts.append(y_new)
+            jacs.append(J_new)
+            y, t = y_new, t_new
+            ds = min(ds * 1.5, self.ds_max)
+        return pts, jacs, end
+
+
+def trace_boundaries(film: LoadedFilm, rotor_mass: float, mass_ratio: float, support_damping: float,
+                     kp_range=(0.1, 100.0), lambda_range=(0.1, 10.0), gamma_range=(0.02, 1.5),
+                     n_seeds: int = 6, grid: ImpedanceGrid | None = None) -> list[BoundaryCurve]:
+    """Every stability boundary at fixed C̄_p in the window, traced through folds (Figs 3.4.6-3.4.9).
+
+    Seeds are the thresholds (:func:`thresholds`) on ``n_seeds`` speed lines
+    at log-spaced K̄_p; from each seed not already on a traced curve the curve
+    h_k(Λ, γ; K̄_p) = 0 is followed both ways by pseudo-arclength continuation
+    in (Λ, γ, log₁₀ K̄_p) until it leaves the window or the corrector fails
+    (recorded as a gap).  A fold — the boundary turning back in K̄_p — is an
+    ordinary point of the curve; the band it encloses is stable at all speeds.
+
+    Returns
+    -------
+    BoundaryMap
+        Iterable over the :class:`BoundaryCurve` objects; ``.unresolved``
+        lists the speed lines whose threshold search did not converge
+        somewhere (where, and why), which a plot must mark.
+    """
+    cp = _check("support_damping C̄p", support_damping)
+    klo, khi = _check_range("kp_range", kp_range)
+    lo, hi = _check_range("lambda_range", lambda_range)
+    glo, ghi = _check_range("gamma_range", gamma_range)
+    if grid is None or grid.film is not film:
+        grid = ImpedanceGrid.build(film, (lo, hi), (glo, ghi))
+    box = [[lo, hi], [glo, ghi], [math.log10(klo), math.log10(khi)]]
+    curves = []
+    unresolved = []
+    traced: list[tuple[int, np.ndarray]] = []
+    w = 1.0 / (np.array(box)[:, 1] - np.array(box)[:, 0])
+    for kp in np.geomspace(klo, khi, n_seeds):
+        rotor = SupportedRotor(rotor_mass, mass_ratio, float(kp), cp)
+        try:
+            seeds = thresholds(film, rotor, (lo, hi), (glo, ghi), grid=grid)
+        except ThresholdSearchError as exc:
+            unresolved.append(Unresolved(float(kp), exc.compressibility, exc.gamma, str(exc)))
+            seeds = exc.found
+        for th in seeds:
+            k = WHIRL_SENSES.index(th.whirl)
+            y0 = np.array([th.compressibility, th.gamma, math.log10(kp)])
+            if any(kk == k and _distance_to_polyline(y0, pts, w) < 2e-3 for kk, pts in traced):
+                continue
+            tr = _Tracer(film, rotor_mass, mass_ratio, cp, k, box)
+            back, jb, end_b = tr.run(y0, -1)
+            fwd, jf, end_f = tr.run(y0, +1)
+            pts = np.array(back[::-1] + fwd[1:])
+            jacs = jb[::-1] + jf[1:]
+            traced.append((k, pts))
+            curves.append(_make_curve(film, rotor_mass, mass_ratio, cp, k, pts, jacs, (end_b, end_f)))
+    return BoundaryMap(tuple(curves), tuple(unresolved))
+
+
+def _distance_to_polyline(y, pts, w) -> float:
+    """Smallest scaled distance from point y to the polyline through pts (rows)."""
+    p = np.asarray(pts) * w
+    q = np.asarray(y) * w
+    if len(p) == 1:
+        return float(np.linalg.norm(p[0] - q))
+    a, b = p[:-1], p[1:]
+    ab = b - a
+    t = np.clip(np.einsum("ij,ij->i", q - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300), 0, 1)
+    return float(np.min(np.linalg.norm(a + t[:, None] * ab - q, axis=1)))
+
+
+def _make_curve(film, q, mb, cp, k, pts, jacs, ends) -> BoundaryCurve:
+    kinds, modes = [], []
+    for y, J in zip(pts, jacs):
+        rotor = SupportedRotor(q, mb, 10.0 ** y[2], cp)
+        kinds.append("onset" if np.linalg.det(J[:, :2]) < 0 else "cessation")
+        Z = film.impedance(y[0], y[1])
+        modes.append(mode_shape(null_vector(Z, y[0], y[1], rotor), mb).mode)
+    return BoundaryCurve(cp, WHIRL_SENSES[k], 10.0 ** pts[:, 2], pts[:, 0], pts[:, 1],
+                         np.array(kinds), np.array(modes), tuple(ends))

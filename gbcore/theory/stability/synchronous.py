@@ -1,0 +1,90 @@
+"""Synchronous whirl speeds (Fig. 3.4.15) and the critical mass on a rigid support (Lund, Fig. 3.3.3)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..checks import check_range as _check_range
+from .loaded_film import LoadedFilm
+from .system import SupportedRotor, mode_impedances
+
+# --------------------------------------------------------------------------- synchronous whirl
+
+def synchronous_whirl_speeds(film: LoadedFilm, rotor: SupportedRotor, lambda_range=(0.01, 20.0),
+                             n: int = 200) -> dict[str, float | None]:
+    """Rigid-body synchronous whirl speeds Λ of the two translatory modes (Fig. 3.4.15).
+
+    γ = 1, damping dropped, isotropic film stiffness K_f = Re(Z̄_xx + Z̄_yy)/2 at
+    γ = 1; the in-phase ("lower") and anti-phase ("upper") modes satisfy
+    m̄𝓜² − 𝓜[K_f(1 + m̄) + K̄_p] + K_f K̄_p = 0 with 𝓜 = Λ²Q/72, solved for Λ
+    (K_f depends on Λ) by :func:`scipy.optimize.brentq` after a scan.  A rigid
+    support has only the lower mode, 𝓜 = K_f.  ``None`` when a mode has no
+    synchronous speed in the range.
+    """
+    from scipy.optimize import brentq
+
+    lo, hi = _check_range("lambda_range", lambda_range)
+
+    def kf(lam):
+        Z = film.impedance(lam, 1.0)
+        return np.real(Z[..., 0, 0] + Z[..., 1, 1]) / 2.0
+
+    def modes(k):
+        k = np.asarray(k, float)
+        if rotor.rigid:
+            return k, np.full(k.shape, math.inf)
+        mb, kp = rotor.mass_ratio, rotor.support_stiffness
+        if mb == 0.0:
+            return k * kp / (k + kp), np.full(k.shape, math.inf)
+        b = k * (1 + mb) + kp
+        disc = np.sqrt(np.maximum(b * b - 4 * mb * k * kp, 0.0))
+        return (b - disc) / (2 * mb), (b + disc) / (2 * mb)
+
+    out = {}
+    lams = np.geomspace(lo, hi, n)
+    k_scan = kf(lams)                       # one vectorised film evaluation for the scan
+    for name, idx in (("lower", 0), ("upper", 1)):
+        def f(lam, idx=idx):
+            return lam**2 * rotor.rotor_mass / 72.0 - float(modes(kf(lam))[idx])
+        vals = lams**2 * rotor.rotor_mass / 72.0 - modes(k_scan)[idx]
+        root = None
+        for a, b, fa, fb in zip(lams[:-1], lams[1:], vals[:-1], vals[1:]):
+            if np.isfinite(fa) and np.isfinite(fb) and fa * fb < 0:
+                root = brentq(f, a, b, xtol=1e-12)
+                break
+        out[name] = root
+    return out
+
+
+# --------------------------------------------------------------------------- rigid-support check (Lund)
+
+def rigid_critical_mass(film: LoadedFilm, compressibility, gamma_range=(0.02, 1.5), n_gamma: int = 300):
+    """Critical rotor inertia on a rigid support at each Λ: (γ, 𝓜_c) with 𝓜_c = Λ²Q_c/72 (Fig. 3.3.3).
+
+    On a rigid support the threshold is z_f(γ) = 𝓜 for the forward
+    eigen-impedance: Im z_f(γ) = 0 fixes γ (zero effective damping) and
+    𝓜_c = Re z_f there; a heavier rotor is unstable.  Lund's threshold
+    parameter M C ω²/((p_s − p_a)LD) equals 𝓜_c/(γ²(P̄_s − 1)), since
+    m C ω²/(p_a LD) = Q Λ²/72.  The lowest such γ with Re z_f > 0 is taken;
+    NaN where there is none (the film is then unstable for any mass, or stable
+    for every mass), which a plot must show as a gap.
+    """
+    from scipy.optimize import brentq
+
+    lam = np.atleast_1d(np.asarray(compressibility, float))
+    glo, ghi = _check_range("gamma_range", gamma_range)
+    gam = np.linspace(glo, ghi, n_gamma)
+    out_g = np.full(lam.shape, np.nan)
+    out_m = np.full(lam.shape, np.nan)
+    zf = mode_impedances(film.impedance(lam[:, None], gam[None, :]))[..., 0]
+    for i, L in enumerate(lam):
+        im = zf[i].imag
+        idx = np.nonzero((np.sign(im[:-1]) != np.sign(im[1:])) & (zf[i, :-1].real > 0))[0]
+        if len(idx) == 0:
+            continue
+        j = idx[0]
+        g = brentq(lambda x: mode_impedances(film.impedance(L, x))[0].imag, gam[j], gam[j + 1], xtol=1e-13)
+        out_g[i] = g
+        out_m[i] = mode_impedances(film.impedance(L, g))[0].real
+    return out_g, out_m

@@ -1,0 +1,258 @@
+"""The rotor–sleeve–support system of chapter 3 (eqs 3.2.1-3.2.4), dimensionless.
+
+A rigid, symmetric rotor of dimensionless mass Q per bearing (journal amplitudes
+X₂, Y₂), a bearing sleeve of mass ratio m̄ = m_b/m_r (amplitudes X₁, Y₁) on an
+isoelastic support of stiffness K̄_p and viscous damping C̄_p, coupled by the
+gas film's impedance Z̄ = K̄ + jγC̄ at the whirl frequency.
+
+With the rotor inertia 𝓜 = γ²Λ²Q/72 and the sleeve-plus-support impedance
+S = K̄_p + jγΛC̄_p/12 − m̄𝓜, the amplitudes satisfy (3.2.4)::
+
+    [ S·I + Z̄     −Z̄      ] [X₁ Y₁]ᵀ
+    [  −Z̄      −𝓜·I + Z̄ ] [X₂ Y₂]ᵀ = 0.
+
+All four blocks are polynomials in Z̄ and commute, so the determinant is
+
+    Δ(Λ, γ) = det(−S𝓜·I + (S − 𝓜) Z̄)
+            = (S𝓜)² − S𝓜(S − 𝓜) tr Z̄ + (S − 𝓜)² det Z̄,
+
+a number complex in the *time* unit j (Python's ``1j``).  It factorises into
+one function per whirl sense (:func:`mode_functions`), whose zeros are the
+thresholds (:mod:`gbcore.theory.stability.thresholds`).  The time-domain form
+of the same system is :func:`state_matrix`.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..checks import check_number as _check
+
+# --------------------------------------------------------------------------- parameters
+
+@dataclass(frozen=True)
+class SupportedRotor:
+    """Rotor, sleeve and support of one bearing (eqs 3.2.1-3.2.4), dimensionless.
+
+    Attributes
+    ----------
+    rotor_mass : float
+        Q = 2m_r p_a C⁵/(μ²R⁴LD), rotor mass per bearing (> 0).
+    mass_ratio : float
+        m̄ = m_b/m_r (>= 0).
+    support_stiffness : float
+        K̄_p = k_pC/(p_aLD) (>= 0; ``math.inf`` for a rigid support).
+    support_damping : float
+        C̄_p = 2c_pC³/(μR²LD) (>= 0).
+    """
+
+    rotor_mass: float
+    mass_ratio: float
+    support_stiffness: float
+    support_damping: float
+
+    def __post_init__(self):
+        _check("rotor_mass Q", self.rotor_mass, low_open=True)
+        _check("mass_ratio m̄", self.mass_ratio)
+        _check("support_stiffness K̄p", self.support_stiffness, allow_inf=True)
+        _check("support_damping C̄p", self.support_damping)
+
+    @property
+    def rigid(self) -> bool:
+        """True for a rigid support (K̄_p = ∞)."""
+        return math.isinf(self.support_stiffness)
+
+
+# --------------------------------------------------------------------------- the determinant
+
+def rotor_inertia(compressibility, gamma, rotor_mass):
+    """𝓜 = γ²Λ²Q/72, the rotor's inertia term in eq. 3.2.4."""
+    return np.asarray(gamma) ** 2 * np.asarray(compressibility) ** 2 * rotor_mass / 72.0
+
+
+def support_impedance(compressibility, gamma, rotor: SupportedRotor):
+    """K̄_p + jγΛC̄_p/12, the support's impedance in eq. 3.2.4 (1j = time unit j)."""
+    return rotor.support_stiffness + 1j * np.asarray(gamma) * np.asarray(compressibility) \
+        * rotor.support_damping / 12.0
+
+
+def system_matrix(Z, compressibility, gamma, rotor: SupportedRotor) -> np.ndarray:
+    """The 4×4 matrix of eq. 3.2.4 acting on (X₁, Y₁, X₂, Y₂), shape (..., 4, 4)."""
+    Z = np.asarray(Z)
+    M = rotor_inertia(compressibility, gamma, rotor.rotor_mass)
+    eye = np.eye(2)
+    if rotor.rigid:
+        # X₁ = Y₁ = 0: the sleeve rows reduce to the identity, the journal rows to (Z̄ − 𝓜 I)
+        M = np.asarray(M)[..., None, None]
+        zero = np.zeros_like(Z)
+        top = np.concatenate([np.broadcast_to(eye, Z.shape) + zero, zero], axis=-1)
+        bottom = np.concatenate([zero, -M * eye + Z], axis=-1)
+        return np.concatenate([top, bottom], axis=-2)
+    S = support_impedance(compressibility, gamma, rotor) - rotor.mass_ratio * M
+    S = np.asarray(S)[..., None, None]
+    M = np.asarray(M)[..., None, None]
+    top = np.concatenate([S * eye + Z, -Z], axis=-1)
+    bottom = np.concatenate([-Z, -M * eye + Z], axis=-1)
+    return np.concatenate([top, bottom], axis=-2)
+
+
+def determinant(Z, compressibility, gamma, rotor: SupportedRotor):
+    """Δ(Λ, γ) of eq. 3.2.4, j-complex (Python complex), by the commuting-block formula.
+
+    For a rigid support (K̄_p = ∞) the sleeve row is divided out and
+    Δ_rigid = det(Z̄ − 𝓜 I) is returned instead.
+    """
+    Z = np.asarray(Z)
+    tr = Z[..., 0, 0] + Z[..., 1, 1]
+    dt = Z[..., 0, 0] * Z[..., 1, 1] - Z[..., 0, 1] * Z[..., 1, 0]
+    M = rotor_inertia(compressibility, gamma, rotor.rotor_mass)
+    if rotor.rigid:
+        return M * M - M * tr + dt
+    S = support_impedance(compressibility, gamma, rotor) - rotor.mass_ratio * M
+    a = -S * M
+    b = S - M
+    return a * a + a * b * tr + b * b * dt
+
+
+def required_support(Z, compressibility, gamma, rotor_mass: float, mass_ratio: float):
+    """The support (K̄_p, C̄_p) pairs that make the system neutral at (Λ, γ).
+
+    Δ = 0 is a quadratic in S = K̄_p + jγΛC̄_p/12 − m̄𝓜::
+
+        S²(𝓜² − 𝓜 tr Z̄ + det Z̄) + S(𝓜² tr Z̄ − 2𝓜 det Z̄) + 𝓜² det Z̄ = 0,
+
+    whose two roots give K̄_p = Re S + m̄𝓜 and C̄_p = 12 Im S/(γΛ).
+
+    Returns
+    -------
+    (kp, cp) : real arrays of shape (..., 2), the two roots in no particular order.
+    """
+    Z = np.asarray(Z)
+    lam = np.asarray(compressibility, float)
+    gam = np.asarray(gamma, float)
+    tr = Z[..., 0, 0] + Z[..., 1, 1]
+    dt = Z[..., 0, 0] * Z[..., 1, 1] - Z[..., 0, 1] * Z[..., 1, 0]
+    M = rotor_inertia(lam, gam, rotor_mass)
+    qa = M * M - M * tr + dt
+    qb = M * M * tr - 2.0 * M * dt
+    qc = M * M * dt
+    disc = np.sqrt(qb * qb - 4.0 * qa * qc + 0j)
+    roots = np.stack([(-qb + disc) / (2.0 * qa), (-qb - disc) / (2.0 * qa)], axis=-1)
+    kp = roots.real + mass_ratio * np.asarray(M)[..., None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cp = 12.0 * roots.imag / (np.asarray(gam * lam)[..., None])
+    return kp, cp
+
+
+def null_vector(Z, compressibility, gamma, rotor: SupportedRotor) -> np.ndarray:
+    """Amplitudes (X₁, Y₁, X₂, Y₂) at a root of Δ (smallest singular vector), normalised."""
+    A = system_matrix(Z, compressibility, gamma, rotor)
+    if rotor.rigid:
+        A = A[2:, 2:]
+    _, _, vh = np.linalg.svd(A)
+    v = vh[-1].conj()
+    if rotor.rigid:
+        v = np.concatenate([[0.0, 0.0], v])
+    return v / np.linalg.norm(v)
+
+
+@dataclass(frozen=True)
+class ModeShape:
+    """How a neutral mode moves (from :func:`null_vector`)."""
+
+    whirl: str          #: "forward" or "backward": sense of the journal orbit
+    mode: str           #: "rotor" or "bearing": which mass carries most kinetic energy
+    branch: str         #: "lower" (journal and sleeve in phase) or "upper" (anti-phase)
+    sleeve_energy_share: float   #: m̄|X₁|² / (m̄|X₁|² + |X₂|²)
+
+
+def mode_shape(vector: np.ndarray, mass_ratio: float) -> ModeShape:
+    """Classify a mode from its amplitudes (X₁, Y₁, X₂, Y₂) (j-complex phasors)."""
+    x1, y1, x2, y2 = vector
+    # orbit x = Re(X e^{jγτ}), y = Re(Y e^{jγτ}): x ẏ − y ẋ ∝ −Im(Y X̄); forward (x → y) when > 0
+    journal = x2 if abs(x2) + abs(y2) > 1e-300 else x1
+    spin = -np.imag(y2 * np.conj(x2)) if journal is x2 else -np.imag(y1 * np.conj(x1))
+    sleeve = mass_ratio * (abs(x1) ** 2 + abs(y1) ** 2)
+    rotor = abs(x2) ** 2 + abs(y2) ** 2
+    share = float(sleeve / (sleeve + rotor)) if sleeve + rotor > 0 else 0.0
+    phase = np.real(x1 * np.conj(x2) + y1 * np.conj(y2))
+    return ModeShape("forward" if spin > 0 else "backward", "bearing" if share > 0.5 else "rotor",
+                     "lower" if phase >= 0 else "upper", share)
+
+
+def mode_impedances(Z) -> np.ndarray:
+    """The film's two eigen-impedances (z_forward, z_backward), shape (..., 2).
+
+    Z̄ (2×2, j-complex) has eigenvalues z with eigenvectors (X, Y) = (1, v);
+    the journal orbit x = Re(X e^{jγτ}), y = Re(Y e^{jγτ}) turns forward (in
+    the sense of rotation, x → y) when Im v < 0, since x ẏ − y ẋ ∝ −Im v.  For an
+    isotropic film Z̄ = [[a, b], [−b, a]] they are a − jb (forward, v = −j) and
+    a + jb (backward).  Δ of 3.2.4 factorises exactly into one factor per
+    eigen-impedance (:func:`mode_functions`).
+    """
+    Z = np.asarray(Z)
+    zxx, zxy, zyx, zyy = Z[..., 0, 0], Z[..., 0, 1], Z[..., 1, 0], Z[..., 1, 1]
+    half = (zxx + zyy) / 2.0
+    root = np.sqrt(((zxx - zyy) / 2.0) ** 2 + zxy * zyx + 0j)
+    z1, z2 = half + root, half - root
+    # v = Y/X for z1, from whichever eigenvector formula is better conditioned
+    use_xy = np.abs(zxy) >= np.abs(zyx)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        v1 = np.where(use_xy, (z1 - zxx) / np.where(use_xy, zxy, 1.0),
+                      zyx / np.where(use_xy, 1.0, z1 - zyy))
+    forward_first = np.imag(v1) < 0
+    zf = np.where(forward_first, z1, z2)
+    zb = np.where(forward_first, z2, z1)
+    return np.stack([zf, zb], axis=-1)
+
+
+#: order of the modes in :func:`mode_impedances` and :func:`mode_functions`
+WHIRL_SENSES = ("forward", "backward")
+
+
+def mode_functions(Z, compressibility, gamma, rotor: SupportedRotor, normalise: bool = True):
+    """One neutral-stability function per whirl sense, h_k = (S − 𝓜) z_k − S𝓜, shape (..., 2).
+
+    Δ = h_forward · h_backward exactly (with 𝓜 = γ²Λ²Q/72,
+    S = K̄_p + jγΛC̄_p/12 − m̄𝓜 and z_k the film eigen-impedances), so the
+    thresholds are the zeros of the factors; each factor is a smooth function
+    of (Λ, γ) whose zero lines Re h_k = 0 (natural frequency) and Im h_k = 0
+    (zero effective damping) cross transversally, whereas in Δ itself a
+    lightly damped mode leaves only a narrow valley.  With ``normalise`` the
+    factors are divided by the positive scale (|S| + 𝓜)(|z_k| + 𝓜), which
+    changes neither their zeros nor their signs.  Rigid support: h_k = z_k − 𝓜.
+    """
+    z = mode_impedances(Z)
+    M = np.asarray(rotor_inertia(compressibility, gamma, rotor.rotor_mass))[..., None]
+    if rotor.rigid:
+        h = z - M
+        return h / (np.abs(z) + M) if normalise else h
+    S = np.asarray(support_impedance(compressibility, gamma, rotor)
+                   - rotor.mass_ratio * rotor_inertia(compressibility, gamma, rotor.rotor_mass))[..., None]
+    h = (S - M) * z - S * M
+    return h / ((np.abs(S) + M) * (np.abs(z) + M)) if normalise else h
+
+
+# --------------------------------------------------------------------------- independent check
+
+def state_matrix(K, C, compressibility: float, rotor: SupportedRotor) -> np.ndarray:
+    """First-order (8×8) matrix of the linear system with constant film K̄, C̄, in τ = ωt.
+
+    Rotor:  (Λ²Q/72) X₂'' + C̄(X₂' − X₁') + K̄(X₂ − X₁) = 0;
+    sleeve: m̄(Λ²Q/72) X₁'' + (ΛC̄_p/12) X₁' + K̄_p X₁ − [C̄(X₂' − X₁') + K̄(X₂ − X₁)] = 0,
+    the time-domain form of 3.2.4.  Eigenvalues s: e^{sτ}; Im s is the whirl frequency ratio.
+    """
+    M0 = compressibility**2 * rotor.rotor_mass / 72.0
+    K = np.asarray(K, float)
+    C = np.asarray(C, float)
+    Mb = rotor.mass_ratio * M0
+    I2 = np.eye(2)
+    kp, cp = rotor.support_stiffness, compressibility * rotor.support_damping / 12.0
+    # q = (X1, Y1, X2, Y2); M q'' + D q' + S q = 0
+    Mm = np.block([[Mb * I2, np.zeros((2, 2))], [np.zeros((2, 2)), M0 * I2]])
+    D = np.block([[cp * I2 + C, -C], [-C, C]])
+    S = np.block([[kp * I2 + K, -K], [-K, K]])
+    Minv = np.linalg.inv(Mm)
+    return np.block([[np.zeros((4, 4)), np.eye(4)], [-Minv @ S, -Minv @ D]])

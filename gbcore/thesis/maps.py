@@ -1,0 +1,128 @@
+"""The parameter studies of section 3.4 on the design bearing, cached so the book, the ledger and the CLI share them.
+
+Design bearing (section 3.4): L = D = 1 in, C = 0.001 in, Λ_s = 1, λ = 1.5,
+C_D = 1, orifice feed, 10 axial increments, W̄ = 0.2, Q = 524.9, m̄ = 0.1.
+Everything is dimensionless.  Each function takes the model variant (the
+clean reference theory by default) so the book can show both.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from ..theory import film as _film
+from ..theory import stability as _st
+from .printout import PRINTOUT_LOAD, PRINTOUT_MASS_RATIO, PRINTOUT_ROTOR_MASS, design_film
+
+#: supply pressures of Figs 3.4.6-3.4.9 (1 = hydrodynamic)
+MAP_PRESSURES = (1.0, 2.0, 5.0, 10.0)
+#: support damping values drawn on each map
+MAP_DAMPINGS = (0.0, 0.1, 1.0, 10.0, 100.0)
+#: the windows of the maps
+KP_RANGE = (0.1, 100.0)
+LAMBDA_RANGE = (0.1, 10.0)
+#: the hydrodynamic bearing carries W̄ = 0.2 only at ε0 > 0.95 below Λ ≈ 0.3, where the linearized theory
+#: means nothing and the coefficients diverge like η⁻³: its map starts there
+LAMBDA_RANGE_HYDRODYNAMIC = (0.3, 10.0)
+GAMMA_RANGE = (0.02, 1.5)
+
+
+def lambda_window(supply_pressure: float) -> tuple:
+    """The Λ window of a map at this supply pressure."""
+    return LAMBDA_RANGE_HYDRODYNAMIC if supply_pressure == 1.0 else LAMBDA_RANGE
+
+
+@lru_cache(maxsize=16)
+def loaded_film(supply_pressure: float, variant: _film.ModelVariant = _film.REFERENCE) -> _st.LoadedFilm:
+    """The design bearing's film at W̄ = 0.2 (ε₀ from the load at each Λ)."""
+    return _st.LoadedFilm(design_film(variant, supply_pressure), load=PRINTOUT_LOAD)
+
+
+@lru_cache(maxsize=16)
+def impedance_grid(supply_pressure: float, variant: _film.ModelVariant = _film.REFERENCE) -> _st.ImpedanceGrid:
+    """The film impedance on the map's (Λ, γ) grid, computed once per pressure."""
+    return _st.ImpedanceGrid.build(loaded_film(supply_pressure, variant), lambda_window(supply_pressure),
+                                   GAMMA_RANGE)
+
+
+def rotor(kp: float, cp: float, mass_ratio: float = PRINTOUT_MASS_RATIO) -> _st.SupportedRotor:
+    """The design rotor (Q = 524.9) on a support."""
+    return _st.SupportedRotor(PRINTOUT_ROTOR_MASS, mass_ratio, kp, cp)
+
+
+@lru_cache(maxsize=128)
+def boundaries(supply_pressure: float, support_damping: float, mass_ratio: float = PRINTOUT_MASS_RATIO,
+               variant: _film.ModelVariant = _film.REFERENCE) -> _st.BoundaryMap:
+    """Traced stability boundaries at one C̄_p (one curve family of Figs 3.4.6-3.4.10), with any unresolved places."""
+    lf = loaded_film(supply_pressure, variant)
+    return _st.trace_boundaries(lf, PRINTOUT_ROTOR_MASS, mass_ratio, support_damping, KP_RANGE,
+                                lambda_window(supply_pressure), GAMMA_RANGE,
+                                grid=impedance_grid(supply_pressure, variant))
+
+
+@lru_cache(maxsize=256)
+def speed_line(supply_pressure: float, kp: float, cp: float, mass_ratio: float = PRINTOUT_MASS_RATIO,
+               variant: _film.ModelVariant = _film.REFERENCE) -> tuple:
+    """Every threshold on the speed line of one support, Λ in the map window."""
+    lf = loaded_film(supply_pressure, variant)
+    return tuple(_st.thresholds(lf, rotor(kp, cp, mass_ratio), lambda_window(supply_pressure), GAMMA_RANGE,
+                                grid=impedance_grid(supply_pressure, variant)))
+
+
+def first_onset(supply_pressure: float, kp: float, cp: float, mass_ratio: float = PRINTOUT_MASS_RATIO,
+                mode: str | None = None, variant: _film.ModelVariant = _film.REFERENCE) -> _st.Threshold | None:
+    """The lowest onset on a speed line (optionally of one mode, "rotor" or "bearing")."""
+    for t in speed_line(supply_pressure, kp, cp, mass_ratio, variant):
+        if t.kind == "onset" and (mode is None or t.mode == mode):
+            return t
+    return None
+
+
+def fold_stiffness(supply_pressure: float, support_damping: float, label: str = "lower",
+                   mass_ratio: float = PRINTOUT_MASS_RATIO, variant: _film.ModelVariant = _film.REFERENCE):
+    """Smallest K̄_p reached by a boundary (where it folds back), or None if it leaves the window first."""
+    for c in boundaries(supply_pressure, support_damping, mass_ratio, variant):
+        if c.label == label:
+            i = int(np.argmin(c.support_stiffness))
+            if 0 < i < len(c.support_stiffness) - 1:
+                return float(c.support_stiffness[i])
+    return None
+
+
+@dataclass(frozen=True)
+class SynchronousCurves:
+    """Rigid-body synchronous whirl speeds against K̄_p (Figs 3.4.15-3.4.16)."""
+
+    support_stiffness: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+
+
+@lru_cache(maxsize=32)
+def synchronous_curves(supply_pressure: float, mass_ratio: float = PRINTOUT_MASS_RATIO, n: int = 25,
+                       variant: _film.ModelVariant = _film.REFERENCE) -> SynchronousCurves:
+    """Synchronous whirl speeds Λ of both modes at n log-spaced K̄_p (NaN where a mode has none in range)."""
+    lf = loaded_film(supply_pressure, variant)
+    kps = np.geomspace(*KP_RANGE, n)
+    lo, up = [], []
+    for kp in kps:
+        sw = _st.synchronous_whirl_speeds(lf, rotor(float(kp), 0.0, mass_ratio),
+                                          (lambda_window(supply_pressure)[0], 40.0), n=60)
+        lo.append(np.nan if sw["lower"] is None else sw["lower"])
+        up.append(np.nan if sw["upper"] is None else sw["upper"])
+    return SynchronousCurves(kps, np.array(lo), np.array(up))
+
+
+@lru_cache(maxsize=8)
+def lund_check(supply_pressure: float, eps0: float, n: int = 30,
+               variant: _film.ModelVariant = _film.REFERENCE):
+    """Fig. 3.3.3: Lund's threshold parameter M C ω²/((p_s − p_a)LD) against Λ on a rigid support, fixed ε₀.
+
+    Returns (Λ, γ, parameter) arrays; NaN where the rigid system has no threshold.
+    """
+    lf = _st.LoadedFilm(design_film(variant, supply_pressure), eps0=eps0)
+    lam = np.linspace(0.25, 10.0, n)
+    g, m = _st.rigid_critical_mass(lf, lam)
+    return lam, g, m / (g**2 * (supply_pressure - 1.0))

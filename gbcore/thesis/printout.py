@@ -1,0 +1,218 @@
+"""The sample printout of Fig. 3.3.1, as printed, and the book's comparisons with it.
+
+The thesis ran its stability program on the design bearing of section 3.4
+(P̄_s = 5, L/D = 1, Λ_s = 1, W̄ = 0.2, m̄ = 0.1, Q = 524.9, λ = 1.5, C_D = 1) with
+C̄_p = 10 and two support stiffnesses, feeding in (Λ, ε₀) pairs read off its
+load curve, and printed the frequency ratio γ at which Im Δ first changed
+sign and ERROR = Re Δ there; the threshold lies where ERROR changes sign.
+
+Reading the OCR (notes §10): the rows are taken in the order printed; the
+exponents are those printed ("-6.5947 -1" is −6.5947e−01); the last entry
+"7.1954aJ" has lost its exponent and is read as +7.1954e−03, the only reading
+that continues the steady rise of the column.
+
+Everything here is dimensionless (thesis groups).
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from ..theory import film as _film
+from ..theory import stability as _st
+from .cases import DESIGN_AXIAL_INCREMENTS, DESIGN_DISCHARGE_COEFFICIENT, DESIGN_FEEDING_PARAMETER, \
+    DESIGN_LINE_FEED_FACTOR
+
+
+# --------------------------------------------------------------------------- the thesis' procedure
+
+@dataclass(frozen=True)
+class PrintoutRow:
+    """One row of the thesis' procedure (section 3.3): γ where Im Δ first changes sign, and ERROR = Re Δ."""
+
+    compressibility: float
+    eccentricity: float
+    gamma: float | None
+    error: float | None
+
+
+def thesis_procedure(params: _film.FilmParameters, rotor: _st.SupportedRotor, compressibility, eccentricity,
+                     gamma_start: float = 0.2, gamma_step: float = 0.01, gamma_max: float = 3.0) -> list[PrintoutRow]:
+    """The thesis' own search (section 3.3), for the printout of Fig. 3.3.1.
+
+    For each (Λ, ε₀) fed in: step γ upwards from ``gamma_start`` by
+    ``gamma_step`` until Im Δ changes sign, refine that root of Im Δ
+    (:func:`scipy.optimize.brentq`), and report ERROR = Re Δ there (negative:
+    stable).  Δ is the determinant of 3.2.4 exactly as :func:`gbcore.theory.stability.determinant`.
+    This can jump between branches of Im Δ = 0; :func:`gbcore.theory.stability.thresholds` does not.
+    """
+    from scipy.optimize import brentq
+
+    rows = []
+    for lam, eps in zip(np.atleast_1d(compressibility), np.atleast_1d(eccentricity)):
+        lam, eps = float(lam), float(eps)
+
+        def im(g):
+            return _st.determinant(_film.film_impedance(params, lam, eps, g), lam, g, rotor).imag
+
+        gs = np.arange(gamma_start, gamma_max + gamma_step / 2, gamma_step)
+        vals = _st.determinant(_film.film_impedance(params, lam, eps, gs), lam, gs, rotor).imag
+        hit = np.nonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))[0]
+        if len(hit) == 0:
+            rows.append(PrintoutRow(lam, eps, None, None))
+            continue
+        k = hit[0]
+        g = brentq(im, gs[k], gs[k + 1], xtol=1e-13)
+        err = _st.determinant(_film.film_impedance(params, lam, eps, g), lam, g, rotor).real
+        rows.append(PrintoutRow(lam, eps, float(g), float(err)))
+    return rows
+
+
+# --------------------------------------------------------------------------- the printout
+
+@dataclass(frozen=True)
+class PrintoutBlock:
+    """One block of the printout: a support, the (Λ, ε₀) fed in, and the (γ, ERROR) printed."""
+
+    support_stiffness: float
+    support_damping: float
+    compressibility: tuple
+    eccentricity: tuple
+    gamma: tuple
+    error: tuple
+    threshold_between: tuple   #: the two Λ the printout's "THRESHOLD" mark falls between
+
+
+#: Fig. 3.3.1, as printed (thesis OCR lines ~3036-3112)
+PRINTOUT = (
+    PrintoutBlock(10.0, 10.0,
+                  (0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95, 1.00),
+                  (0.136, 0.136, 0.136, 0.136, 0.135, 0.135, 0.135, 0.135, 0.135),
+                  (0.692, 0.638, 0.593, 0.553, 0.518, 0.488, 0.461, 0.436, 0.414),
+                  (-6.5947e-01, -5.8463e-01, -5.1388e-01, -4.2857e-01, -3.3576e-01, -2.5177e-01,
+                   -1.5737e-01, -3.8804e-02, 7.5264e-02),
+                  (0.95, 1.00)),
+    PrintoutBlock(4.0, 10.0,
+                  (0.90, 0.95, 1.00, 1.10, 1.20),
+                  (0.135, 0.135, 0.135, 0.134, 0.134),
+                  (0.422, 0.400, 0.380, 0.345, 0.317),
+                  (-6.8901e-02, -5.7492e-02, -4.5514e-02, -1.8937e-02, 7.1954e-03),
+                  (1.10, 1.20)),
+)
+
+#: the printout's header: PRESSURE 5.0, L/D 1.0, FEED PARAM 1.0, LOAD PARAM 0.20, MASS RATIO 0.10, MASS PARAM 524.9
+PRINTOUT_SUPPLY_PRESSURE = 5.0
+PRINTOUT_LOAD = 0.20
+PRINTOUT_MASS_RATIO = 0.10
+PRINTOUT_ROTOR_MASS = 524.9
+
+
+def design_film(variant: _film.ModelVariant = _film.REFERENCE, supply_pressure: float = PRINTOUT_SUPPLY_PRESSURE,
+                feed: str = "orifice") -> _film.FilmParameters:
+    """The design bearing's film (section 3.4) at a supply pressure; P̄_s = 1 gives the hydrodynamic bearing."""
+    if supply_pressure == 1.0:
+        return _film.FilmParameters(supply_pressure=1.0, length_to_diameter=1.0, feeding_parameter=0.0,
+                                    increments=DESIGN_AXIAL_INCREMENTS, variant=variant)
+    return _film.FilmParameters(supply_pressure=supply_pressure, length_to_diameter=1.0,
+                                feeding_parameter=DESIGN_FEEDING_PARAMETER, feed=feed,
+                                line_feed_factor=DESIGN_LINE_FEED_FACTOR,
+                                discharge_coefficient=DESIGN_DISCHARGE_COEFFICIENT,
+                                increments=DESIGN_AXIAL_INCREMENTS, variant=variant)
+
+
+def printout_rotor(block: PrintoutBlock) -> _st.SupportedRotor:
+    """The rotor and support of one printout block."""
+    return _st.SupportedRotor(PRINTOUT_ROTOR_MASS, PRINTOUT_MASS_RATIO, block.support_stiffness,
+                              block.support_damping)
+
+
+@dataclass(frozen=True)
+class PrintoutComparison:
+    """A model's rows for one printout block, with the printed ε₀ fed in as the thesis did."""
+
+    block: PrintoutBlock
+    variant: _film.ModelVariant
+    gamma: np.ndarray
+    error: np.ndarray
+
+    @property
+    def gamma_gap(self) -> np.ndarray:
+        """Model γ minus printed γ."""
+        return self.gamma - np.array(self.block.gamma)
+
+    @property
+    def threshold_between(self) -> tuple | None:
+        """The two fed-in Λ between which the model's ERROR changes sign (None if it does not)."""
+        e = self.error
+        for a, b, ea, eb in zip(self.block.compressibility[:-1], self.block.compressibility[1:], e[:-1], e[1:]):
+            if ea < 0 <= eb:
+                return (a, b)
+        return None
+
+
+@lru_cache(maxsize=64)
+def compare(variant: _film.ModelVariant = _film.REFERENCE, block_index: int = 0,
+            gamma_start: float = 0.2) -> PrintoutComparison:
+    """Run the thesis' procedure (:func:`thesis_procedure`) on a printout block.
+
+    The printed ε₀ are fed in, as in the thesis; γ is stepped upwards from
+    ``gamma_start`` (the thesis: "some value below the expected solution,
+    say 0.4"; 0.2 lies below every printed γ).
+    """
+    block = PRINTOUT[block_index]
+    rows = thesis_procedure(design_film(variant), printout_rotor(block), block.compressibility,
+                                block.eccentricity, gamma_start=gamma_start)
+    if any(r.gamma is None for r in rows):
+        raise ValueError(f"thesis procedure found no sign change of Im Δ for variant {variant.name!r}")
+    return PrintoutComparison(block, variant, np.array([r.gamma for r in rows]),
+                              np.array([r.error for r in rows]))
+
+
+def own_threshold(variant: _film.ModelVariant = _film.REFERENCE, block_index: int = 0) -> _st.Threshold:
+    """The model's own threshold for a printout block, with ε₀ from the load W̄ = 0.2 (not fed in)."""
+    block = PRINTOUT[block_index]
+    lf = _st.LoadedFilm(design_film(variant), load=PRINTOUT_LOAD)
+    found = [t for t in _st.thresholds(lf, printout_rotor(block), (0.4, 2.5)) if t.kind == "onset"]
+    if not found:
+        raise ValueError(f"no onset for printout block {block_index} with variant {variant.name!r}")
+    return found[0]
+
+
+@lru_cache(maxsize=4)
+def fit_squeeze_factor(base: _film.ModelVariant = _film.PRINTOUT_HYPOTHESIS) -> tuple[float, float]:
+    """Hypothesis 3 of the notes (§9): the squeeze factor κ that best fits the 14 printed ERROR values.
+
+    A one-parameter least-squares fit (:func:`scipy.optimize.minimize_scalar`,
+    bounded to 2 ≤ κ ≤ 3) on top of ``base``, of the ERROR column relative to
+    its largest printed magnitude per block.  **A fit, not an explanation:**
+    the Reynolds equation gives κ = 2 and nothing in the thesis' theory gives
+    another value.  Returns (κ, rms misfit).
+    """
+    from scipy.optimize import minimize_scalar
+
+    def misfit(kappa):
+        v = dataclasses.replace(base, squeeze_factor=float(kappa), name=f"{base.name} + κ = {kappa:.4f}")
+        r = []
+        for i, block in enumerate(PRINTOUT):
+            rows = thesis_procedure(design_film(v), printout_rotor(block), block.compressibility,
+                                        block.eccentricity, gamma_start=0.2)
+            scale = max(abs(e) for e in block.error)
+            r += [((row.error if row.error is not None else np.nan) - e) / scale
+                  for row, e in zip(rows, block.error)]
+        r = np.array(r)
+        return float(np.mean(r**2)) if np.all(np.isfinite(r)) else 1e9
+
+    res = minimize_scalar(misfit, bounds=(2.0, 3.0), method="bounded", options={"xatol": 1e-5})
+    if not res.success:
+        raise ValueError(f"fit_squeeze_factor did not converge: {res.message}")
+    return float(res.x), float(np.sqrt(res.fun))
+
+
+def fitted_variant() -> _film.ModelVariant:
+    """The printout hypothesis (H1 + H2) with the fitted κ of :func:`fit_squeeze_factor` (H3)."""
+    kappa, _ = fit_squeeze_factor()
+    return dataclasses.replace(_film.PRINTOUT_HYPOTHESIS, squeeze_factor=kappa,
+                               name=f"printout fit (H1+H2, κ = {kappa:.3f})")

@@ -1,0 +1,185 @@
+"""The linearization checked: the full Reynolds solution against Lund's linearized ph film (chapter 2).
+
+The same dimensionless bearing, the same line-feed model: the full steady
+solution of :mod:`gbcore.theory.reynolds` against the steady force of
+:mod:`gbcore.theory.film`, so that the gap between them is the linearization
+alone.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from ..theory import film
+from ..theory.reynolds import ReynoldsBearing, ReynoldsGrid, ReynoldsSolution, _real, solve_reynolds
+
+# --------------------------------------------------------------------------- against the linearized theory
+
+#: grid of the comparison with the linearized ph theory: load converged to about 3e-4 relative
+COMPARISON_GRID = ReynoldsGrid(96, 24)
+#: axial increments of the linearized theory in the comparison (the thesis used 10; 100 removes
+#: the G-function discretisation from the gap, which is then the linearization alone)
+COMPARISON_INCREMENTS = 100
+#: eccentricities of the comparison table
+COMPARISON_ECCENTRICITIES = (0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6)
+
+
+@dataclass(frozen=True)
+class LinearizedComparison:
+    """Load and attitude of the full solution and of the linearized ph theory at several ε.
+
+    Attributes
+    ----------
+    label : str
+    bearing : ReynoldsBearing
+    compressibility : float
+        Λ.
+    eccentricity : ndarray
+        ε₀.
+    load_full, load_linearized : ndarray
+        W̄ of :func:`solve_reynolds` and of :func:`gbcore.theory.film.steady_state`.
+    attitude_full_deg, attitude_linearized_deg : ndarray
+        φ₀ in degrees, both as atan2(−f_t, f_r).
+    load_gap_percent : ndarray
+        100 (W̄_lin/W̄_full − 1): positive when the linearized theory overstates the load.
+    attitude_gap_deg : ndarray
+        φ₀,lin − φ₀,full in degrees.
+    """
+
+    label: str
+    bearing: ReynoldsBearing
+    compressibility: float
+    eccentricity: np.ndarray
+    load_full: np.ndarray
+    load_linearized: np.ndarray
+    attitude_full_deg: np.ndarray
+    attitude_linearized_deg: np.ndarray
+    load_gap_percent: np.ndarray
+    attitude_gap_deg: np.ndarray
+
+
+def linearized_parameters(bearing: ReynoldsBearing, increments: int = COMPARISON_INCREMENTS) -> film.FilmParameters:
+    """The :class:`gbcore.theory.film.FilmParameters` (clean theory) of the same bearing, m = ``increments``."""
+    return film.FilmParameters(bearing.supply_pressure, bearing.length_to_diameter,
+                               bearing.feeding_parameter, bearing.feed,
+                               bearing.line_feed_factor, bearing.discharge_coefficient,
+                               increments=increments)
+
+
+def reynolds_bearing(params: film.FilmParameters) -> ReynoldsBearing:
+    """The full-equation counterpart of a linearized film's :class:`~gbcore.theory.film.FilmParameters`.
+
+    Only the clean reference theory has one (adiabatic exponent 1.4, the
+    :data:`gbcore.theory.film.REFERENCE` variant); anything else is a ValueError.
+    """
+    if not isinstance(params, film.FilmParameters):
+        raise ValueError(f"params must be a FilmParameters; got {type(params).__name__}")
+    if not params.variant.is_reference:
+        raise ValueError(f"params.variant = {params.variant.name!r}: the full Reynolds solver "
+                         "models the clean theory only (variant must be film.REFERENCE)")
+    if params.adiabatic_exponent != 1.4:
+        raise ValueError(f"params.adiabatic_exponent = {params.adiabatic_exponent!r}: the full "
+                         "solver uses k = 1.4 (valid range: 1.4)")
+    return ReynoldsBearing(params.length_to_diameter, params.supply_pressure, params.feeding_parameter,
+                           params.feed, params.discharge_coefficient, params.line_feed_factor)
+
+
+@lru_cache(maxsize=4096)
+def _full(bearing: ReynoldsBearing, lam: float, eps: float, grid: ReynoldsGrid) -> ReynoldsSolution:
+    return solve_reynolds(bearing, lam, eps, grid)
+
+
+def compare_with_linearized(bearing: ReynoldsBearing, compressibility: float, eccentricities,
+                            grid: ReynoldsGrid = COMPARISON_GRID,
+                            increments: int = COMPARISON_INCREMENTS,
+                            label: str = "") -> LinearizedComparison:
+    """Full-equation load and attitude against Lund's linearized ph theory (same bearing, same feed model).
+
+    Parameters
+    ----------
+    bearing : ReynoldsBearing
+        Dimensionless bearing; the linearized theory gets the identical
+        :class:`gbcore.theory.film.FilmParameters` (clean reference variant).
+    compressibility : float
+        Λ ≥ 0.
+    eccentricities : sequence of float
+        ε₀ values in (0, 1).
+    grid : ReynoldsGrid
+        Grid of the full solution (solutions are cached).
+    increments : int
+        m of the linearized G-function march.
+
+    Returns
+    -------
+    LinearizedComparison
+    """
+    eps = np.asarray(eccentricities, dtype=float)
+    if eps.ndim != 1 or eps.size == 0 or np.any(~np.isfinite(eps)) or np.any(eps <= 0) or np.any(eps >= 1):
+        raise ValueError(f"eccentricities must be a sequence of ε in (0, 1); got {eccentricities!r}")
+    lam = _real("compressibility", compressibility, 0.0, rng="Λ >= 0")
+    sols = [_full(bearing, lam, float(e), grid) for e in eps]
+    wf = np.array([s.load for s in sols])
+    af = np.degrees([s.attitude_angle for s in sols])
+    st = film.steady_state(linearized_parameters(bearing, increments), lam, eps)
+    wl = np.asarray(st.load, dtype=float)
+    al = np.asarray(st.attitude_deg, dtype=float)
+    return LinearizedComparison(label, bearing, lam, eps, wf, wl, af, al,
+                                100.0 * (wl / wf - 1.0), al - af)
+
+
+def comparison_cases(line_feed_factor: float = 1.0) -> dict[str, tuple[ReynoldsBearing, float]]:
+    """The cases of the chapter-2 comparison: L/D = 1, hydrodynamic (Λ = 1, 5) and hybrid
+    (P̄_s = 2 and 5, Λ = 0, 1, 5) with an orifice line feed, Λ_s = 1, C_D = 1 (Fig. 3.3.2's
+    bearing), and the given line-feed factor λ (1: the bare line source)."""
+    out = {}
+    hyd = ReynoldsBearing(1.0)
+    for lam in (1.0, 5.0):
+        out[f"hydrodynamic, Λ = {lam:g}"] = (hyd, lam)
+    for ps in (2.0, 5.0):
+        b = ReynoldsBearing(1.0, ps, 1.0, "orifice", 1.0, line_feed_factor)
+        for lam in (0.0, 1.0, 5.0):
+            out[f"P̄s = {ps:g}, Λ = {lam:g}"] = (b, lam)
+    return out
+
+
+@lru_cache(maxsize=8)
+def comparison_table(line_feed_factor: float = 1.0,
+                     eccentricities: tuple = COMPARISON_ECCENTRICITIES,
+                     grid: ReynoldsGrid = COMPARISON_GRID) -> tuple[LinearizedComparison, ...]:
+    """Every case of :func:`comparison_cases` at the given ε (cached): the chapter-2 table."""
+    return tuple(compare_with_linearized(b, lam, eccentricities, grid, label=label)
+                 for label, (b, lam) in comparison_cases(line_feed_factor).items())
+
+
+def validity_limit(bearing: ReynoldsBearing, compressibility: float, threshold_percent: float = 10.0,
+                   grid: ReynoldsGrid = COMPARISON_GRID, increments: int = COMPARISON_INCREMENTS,
+                   eps_max: float = 0.8) -> float:
+    """Smallest ε₀ at which the linearized load departs from the full one by ``threshold_percent``.
+
+    Scans ε₀ = 0.05, 0.10, ... up to ``eps_max`` for the first sign change of
+    |gap| − threshold and refines it with :func:`scipy.optimize.brentq` (to 1e-4 in ε).
+    Returns ``math.inf`` when the gap stays below the threshold up to ``eps_max``.
+    """
+    from scipy.optimize import brentq
+
+    thr = _real("threshold_percent", threshold_percent, 0.0, lo_open=True, rng="> 0")
+    emax = _real("eps_max", eps_max, 0.05, 1.0, hi_open=True, rng="0.05 <= eps_max < 1")
+    lam = _real("compressibility", compressibility, 0.0, rng="Λ >= 0")
+
+    def excess(e: float) -> float:
+        c = compare_with_linearized(bearing, lam, [e], grid, increments)
+        return abs(float(c.load_gap_percent[0])) - thr
+
+    scan = np.arange(0.05, emax + 1e-12, 0.05)
+    prev_e = None
+    for e in scan:
+        f = excess(float(e))
+        if f >= 0.0:
+            if prev_e is None:
+                return float(e)
+            return float(brentq(excess, prev_e, float(e), xtol=1e-4))
+        prev_e = float(e)
+    return math.inf

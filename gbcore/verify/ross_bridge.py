@@ -1,0 +1,808 @@
+"""Chapter 3's thresholds recomputed in ROSS, the Rotordynamic Open Source Software (issue 10).
+
+ROSS (PyPI ``ross-rotordynamics``) has no gas-bearing model, but it carries
+any linear bearing as a :class:`ross.BearingElement` with 2×2 stiffness and
+damping matrices.  This module builds, in SI units, the ROSS model whose
+translatory modes are *exactly* the system of eq. 3.2.4 for one dimensionless
+case (Q, m̄, K̄_p, C̄_p, film at W̄), runs ROSS's own eigen-solver
+(``Rotor.run_modal``) and finds where the log decrement of the forward rotor
+mode crosses zero — an independent judge of :func:`gbcore.theory.stability.thresholds`.
+
+The ROSS model (symmetric, two bearings; SI)
+--------------------------------------------
+* one :class:`ross.ShaftElement` (nodes 0 and 1) of length ``4 D``, massless
+  (ρ = 0) and stiff (E = 1000 × steel); it only ties the two journals together;
+* a :class:`ross.DiskElement` of mass m_r at each node (m_r from Q by
+  :func:`gbcore.model.units.rotor_mass_from_parameter`), transverse inertia
+  I_d = m_r (ℓ/2)² and polar inertia I_p = I_d (these only move the conical
+  modes, which the selection below discards);
+* at each node a :class:`ross.BearingElement` *linked* (``n_link``) to a sleeve
+  node that carries a :class:`ross.PointMass` m_b = m̄ m_r: it carries the gas
+  film's k_ij = K̄_ij p_a L D/C and c_ij = C̄_ij p_a L D/(C ω)
+  (:func:`gbcore.model.units.film_stiffness_from_coefficient`,
+  :func:`gbcore.model.units.film_damping_from_coefficient`) and acts on the
+  journal-minus-sleeve displacement;
+* from each sleeve node a :class:`ross.BearingElement` to ground with the
+  support's k_p and c_p (:func:`gbcore.model.units.support_stiffness_from_parameter`,
+  :func:`gbcore.model.units.support_damping_from_parameter`).
+
+Axes: ROSS's x and y are the thesis' x (along the steady line of centres) and
+y (90° ahead in the sense of rotation); ROSS rotates from x to y, so its
+"Forward" label means the same as :func:`gbcore.theory.stability.mode_shape`'s
+"forward" (checked for every mode).  ROSS writes M q̈ + (C + ΩG) q̇ + K q = 0
+in seconds; dividing by ω (τ = ωt) and by p_a L D/C per unit of clearance gives
+term by term the time-domain form of 3.2.4 that
+:func:`gbcore.theory.stability.state_matrix` writes, since
+m_r C ω²/(p_a L D) = Λ²Q/72 and c_p C ω/(p_a L D) = Λ C̄_p/12.
+
+The symmetric translatory motion (both journals, and both sleeves, moving
+alike) is an exact invariant subspace of this model: a rigid translation
+strains no beam element, the massless shaft adds no inertia and the gyroscopic
+terms act on rotations only.  On it each half of the rotor is one mass m_r on
+one bearing, i.e. eq. 3.2.4; the conical and shaft-bending modes live in the
+complementary subspace.  A mode is therefore picked by its **eigenvector**:
+translatory (journal 0 = journal 1), forward (journal orbit in the sense of
+rotation), and of the two forward translatory modes the one whose sleeve
+carries the smaller share of the kinetic energy (the "rotor" mode) or the
+larger (the "bearing" mode) — never by nearness of frequency, because the
+backward partner of the rotor mode lies very close and stays stable.
+
+Frequency-keyed against speed-keyed coefficients
+------------------------------------------------
+A gas film's K̄, C̄ depend on the whirl frequency ratio γ = ν/ω as well as on
+Λ.  :func:`whirl_mode` evaluates them at the mode's own γ (iterate: film at
+γ, ``run_modal`` at the speed ω of Λ, γ ← ω_d/ω); this is what 3.2.4 means,
+and what the thresholds of chapter 3 are.  A ROSS user's default is to
+tabulate the coefficients against shaft speed — for a gas film the
+synchronous ones, γ = 1 — and let ``run_modal(speed)`` interpolate them
+(:func:`speed_keyed_rotor`, :func:`speed_keyed_thresholds`).  That answers a
+different question (the stability of a rotor whose bearing would respond to
+every whirl as it does to a synchronous one) and moves the threshold.
+
+ROSS is imported lazily (:func:`import_ross`): ``import gbcore`` never imports it.
+"""
+from __future__ import annotations
+
+import contextlib
+import math
+import os
+import tempfile
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..theory import film as _film
+from ..theory import stability as _st
+from ..model import units
+from ..thesis.cases import DESIGN_BEARING, BearingData
+from ..theory.checks import check_number, check_range
+
+#: shaft length of the ROSS model in journal diameters (only the conical modes depend on it)
+SHAFT_LENGTH_DIAMETERS = 4.0
+#: Young's modulus of the ROSS model's massless tie shaft, Pa (1000 × steel; the translatory modes do not see it)
+SHAFT_MODULUS_PA = 2.1e14
+#: a ROSS mode is translatory when its two journals (and two sleeves) move alike to this relative precision
+TRANSLATORY_TOLERANCE = 1e-6
+#: the two forward translatory modes, told apart by the sleeve's share of the kinetic energy
+MODES = ("rotor", "bearing")
+
+_ROSS = None
+
+
+# --------------------------------------------------------------------------- ROSS, imported lazily
+
+@contextlib.contextmanager
+def _silenced():
+    """Send file descriptors 1 and 2 (and Python warnings) to a scratch file for the duration.
+
+    ROSS's dependency ccp prints a REFPROP banner from C code on import, which
+    :func:`contextlib.redirect_stdout` cannot catch.
+    """
+    saved = [os.dup(1), os.dup(2)]
+    with tempfile.TemporaryFile() as sink:
+        try:
+            for fd in (1, 2):
+                os.dup2(sink.fileno(), fd)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                with contextlib.redirect_stdout(None), contextlib.redirect_stderr(None):
+                    yield
+        finally:
+            for fd, s in zip((1, 2), saved):
+                os.dup2(s, fd)
+                os.close(s)
+
+
+def import_ross():
+    """The :mod:`ross` module, imported once, with its REFPROP banner and warnings silenced.
+
+    Raises
+    ------
+    ImportError
+        When ROSS (``ross-rotordynamics``, pinned in ``environment.txt``) is not installed or does not
+        import; the message says which and how to install it.
+    """
+    global _ROSS
+    if _ROSS is None:
+        try:
+            with _silenced():
+                import ross  # noqa: F401  (heavy: plotly, pandas, numba, ccp)
+        except Exception as exc:  # an ImportError, or a dependency that breaks on import
+            raise ImportError(
+                "ROSS (PyPI ross-rotordynamics 2.3.0) cannot be imported: "
+                f"{type(exc).__name__}: {exc}. Install the pinned environment with `make env` "
+                "(pip install -r environment.txt).") from exc
+        _ROSS = ross
+    return _ROSS
+
+
+def ross_available() -> bool:
+    """Whether ROSS imports in this environment (never raises)."""
+    try:
+        import_ross()
+    except ImportError:
+        return False
+    return True
+
+
+# --------------------------------------------------------------------------- the physical system
+
+@dataclass(frozen=True)
+class PhysicalSystem:
+    """The SI data of the ROSS model of one dimensionless case of chapter 3 (one bearing's share).
+
+    Attributes
+    ----------
+    bearing : BearingData
+        Geometry, gas viscosity and ambient pressure (inch-lbf-s) that fix the scales.
+    rotor : SupportedRotor
+        The dimensionless case (Q, m̄, K̄_p, C̄_p) it maps.
+    rotor_mass_kg : float
+        m_r, the rotor mass per bearing, kg.
+    sleeve_mass_kg : float
+        m_b = m̄ m_r, kg.
+    support_stiffness_n_m, support_damping_n_s_m : float
+        k_p in N/m and c_p in N s/m (both O-rings of one bearing).
+    """
+
+    bearing: BearingData
+    rotor: _st.SupportedRotor
+    rotor_mass_kg: float
+    sleeve_mass_kg: float
+    support_stiffness_n_m: float
+    support_damping_n_s_m: float
+
+    def angular_speed(self, compressibility: float) -> float:
+        """Journal speed ω in rad/s at Λ (the time scale of eq. 3.2.4)."""
+        b = self.bearing
+        return units.angular_speed_from_compressibility(compressibility, b.radius_in, b.clearance_in,
+                                                        b.viscosity_reyn, b.ambient_psi)
+
+    def compressibility(self, angular_speed: float) -> float:
+        """Λ at a journal speed ω in rad/s."""
+        return self.bearing.compressibility(float(angular_speed) * 60.0 / (2.0 * math.pi))
+
+    def film_coefficients(self, stiffness, damping, compressibility: float):
+        """SI film matrices (k in N/m, c in N s/m) from the dimensionless K̄, C̄ (..., 2, 2) at Λ."""
+        b = self.bearing
+        k = units.film_stiffness_from_coefficient(np.asarray(stiffness, float), b.length_in, b.diameter_in,
+                                                  b.clearance_in, b.ambient_psi)
+        c = units.film_damping_from_coefficient(np.asarray(damping, float), compressibility, b.length_in,
+                                                b.diameter_in, b.clearance_in, b.viscosity_reyn)
+        return units.si_from_lbf_per_in(k), units.si_from_lbf_s_per_in(c)
+
+    def groups(self) -> tuple[float, float, float, float]:
+        """(Q, m̄, K̄_p, C̄_p) recomputed from the SI data through :mod:`gbcore.model.units` (a round trip)."""
+        b = self.bearing
+        per_kg = units.kg_from_lbf_s2_per_in(1.0)
+        weight = self.rotor_mass_kg / per_kg * units.GRAVITY_IN_S2
+        q = units.rotor_mass_parameter(weight, b.length_in, b.diameter_in, b.clearance_in, b.viscosity_reyn,
+                                       b.ambient_psi)
+        kp = units.support_stiffness_parameter(units.lbf_per_in_from_si(self.support_stiffness_n_m),
+                                               b.length_in, b.diameter_in, b.clearance_in, b.ambient_psi)
+        cp = units.support_damping_parameter(units.lbf_s_per_in_from_si(self.support_damping_n_s_m),
+                                             b.length_in, b.diameter_in, b.clearance_in, b.viscosity_reyn)
+        return q, self.sleeve_mass_kg / self.rotor_mass_kg, kp, cp
+
+
+def physical_system(rotor: _st.SupportedRotor, bearing: BearingData = DESIGN_BEARING) -> PhysicalSystem:
+    """Map a dimensionless case (Q, m̄, K̄_p, C̄_p) onto SI data with the scales of ``bearing``.
+
+    The rotor mass follows from Q (not from the bearing's stated weight), so the
+    groups map exactly: m_r = Qμ²R⁴LD/(2p_aC⁵), m_b = m̄ m_r,
+    k_p = K̄_p p_a L D/C, c_p = C̄_p μ R² L D/(2 C³) (sections 3.4 and 4.1).
+
+    Raises
+    ------
+    ValueError
+        For a rigid support (K̄_p = ∞: the ROSS model needs a finite spring) or a
+        massless sleeve (m̄ = 0: ROSS's mass matrix would be singular).
+    """
+    if not isinstance(rotor, _st.SupportedRotor):
+        raise ValueError(f"rotor must be a gbcore.theory.stability.SupportedRotor; got {rotor!r}")
+    if rotor.rigid:
+        raise ValueError("rotor.support_stiffness K̄p must be finite for the ROSS model; got inf "
+                         "(valid range: 0 <= K̄p < inf)")
+    if rotor.mass_ratio <= 0.0:
+        raise ValueError(f"rotor.mass_ratio m̄ must be > 0 for the ROSS model (a sleeve point mass); "
+                         f"got {rotor.mass_ratio!r}")
+    b = bearing
+    m_r = units.kg_from_lbf_s2_per_in(units.rotor_mass_from_parameter(
+        rotor.rotor_mass, b.length_in, b.diameter_in, b.clearance_in, b.viscosity_reyn, b.ambient_psi))
+    k_p = units.si_from_lbf_per_in(units.support_stiffness_from_parameter(
+        rotor.support_stiffness, b.length_in, b.diameter_in, b.clearance_in, b.ambient_psi))
+    c_p = units.si_from_lbf_s_per_in(units.support_damping_from_parameter(
+        rotor.support_damping, b.length_in, b.diameter_in, b.clearance_in, b.viscosity_reyn))
+    return PhysicalSystem(b, rotor, m_r, rotor.mass_ratio * m_r, k_p, c_p)
+
+
+# --------------------------------------------------------------------------- the ROSS rotor
+
+def _bearing_kwargs(k, c):
+    names = {"xx": (0, 0), "xy": (0, 1), "yx": (1, 0), "yy": (1, 1)}
+    out = {}
+    for s, (i, j) in names.items():
+        out["k" + s] = k[..., i, j].tolist() if np.ndim(k) == 3 else float(k[i, j])
+        out["c" + s] = c[..., i, j].tolist() if np.ndim(c) == 3 else float(c[i, j])
+    return out
+
+
+def build_rotor(system: PhysicalSystem, stiffness, damping, frequency=None):
+    """The ROSS :class:`ross.Rotor` of the module docstring, with the given SI film matrices.
+
+    Parameters
+    ----------
+    system : PhysicalSystem
+    stiffness, damping : array (2, 2) or (n, 2, 2)
+        Film k (N/m) and c (N s/m), index [row, col] with rows and columns
+        (x, y).  Constant (2, 2), or tabulated (n, 2, 2) at the n speeds of
+        ``frequency``.
+    frequency : array (n,), optional
+        The speeds ω (rad/s) of a table.  ROSS evaluates a tabulated bearing at
+        the *shaft speed* of ``run_modal(speed)`` (its ``frequency`` defaults
+        to the speed), through a smoothing cubic spline.
+
+    Returns
+    -------
+    ross.Rotor
+    """
+    rs = import_ross()
+    k = np.asarray(stiffness, float)
+    c = np.asarray(damping, float)
+    tabulated = frequency is not None
+    want = (len(frequency), 2, 2) if tabulated else (2, 2)
+    if k.shape != want or c.shape != want:
+        raise ValueError(f"stiffness and damping must have shape {want}; got {k.shape} and {c.shape}")
+    if not (np.all(np.isfinite(k)) and np.all(np.isfinite(c))):
+        raise ValueError("stiffness and damping must be finite")
+    b = system.bearing
+    d = units.si_from_inch(b.diameter_in)
+    span = SHAFT_LENGTH_DIAMETERS * d
+    with _silenced():
+        tie = rs.Material(name="massless_tie", rho=0.0, E=SHAFT_MODULUS_PA, Poisson=0.3)
+        shaft = rs.ShaftElement(span, idl=0.0, odl=d, material=tie, n=0, tag="tie_shaft")
+        i_d = system.rotor_mass_kg * (span / 2.0) ** 2
+        disks = [rs.DiskElement(n, m=system.rotor_mass_kg, Id=i_d, Ip=i_d, tag=f"rotor_half_{n}")
+                 for n in (0, 1)]
+        bearings, sleeves = [], []
+        extra = {"frequency": np.asarray(frequency, float)} if tabulated else {}
+        for journal, sleeve in ((0, 2), (1, 3)):
+            bearings.append(rs.BearingElement(journal, n_link=sleeve, tag=f"gas_film_{journal}",
+                                              **_bearing_kwargs(k, c), **extra))
+            bearings.append(rs.BearingElement(sleeve, kxx=system.support_stiffness_n_m,
+                                              cxx=system.support_damping_n_s_m, tag=f"support_{journal}"))
+            sleeves.append(rs.PointMass(sleeve, m=system.sleeve_mass_kg, tag=f"sleeve_{journal}"))
+        return rs.Rotor([shaft], disks, bearings, sleeves, tag="gbcore_translatory_model")
+
+
+# --------------------------------------------------------------------------- modes from ROSS
+
+@dataclass(frozen=True)
+class RossMode:
+    """One eigenpair of a ROSS ``run_modal`` result, classified by its eigenvector.
+
+    Attributes
+    ----------
+    eigenvalue : complex
+        s/ω, the ROSS eigenvalue (rad/s) divided by the journal speed: the
+        eigenvalue of eq. 3.2.4 in τ = ωt (Python's 1j = the time unit j).
+    gamma : float
+        ω_d/ω, the whirl frequency ratio γ.
+    log_dec : float
+        ROSS's logarithmic decrement (negative: growing, i.e. unstable).
+    whirl : str
+        "forward" or "backward": the journal orbit's sense (gbcore's convention).
+    ross_whirl : str
+        ROSS's own label of the same mode ("Forward", "Backward", "Mixed").
+    branch : str
+        "lower" (journal and sleeve in phase) or "upper" (anti-phase).
+    mode : str
+        "rotor" or "bearing": which mass carries most of the kinetic energy.
+    sleeve_energy_share : float
+    asymmetry : float
+        |journal 0 − journal 1| (and sleeves) relative to the mode's size:
+        0 for a translatory mode, 2 for a conical one.
+    """
+
+    eigenvalue: complex
+    gamma: float
+    log_dec: float
+    whirl: str
+    ross_whirl: str
+    branch: str
+    mode: str
+    sleeve_energy_share: float
+    asymmetry: float
+
+    @property
+    def translatory(self) -> bool:
+        """Whether both journals (and sleeves) move alike: a mode of eq. 3.2.4."""
+        return self.asymmetry < TRANSLATORY_TOLERANCE
+
+
+def _dofs(rotor):
+    journal = [(d.dof_global_index[f"x_{d.n}"], d.dof_global_index[f"y_{d.n}"])
+               for d in sorted(rotor.disk_elements, key=lambda e: e.n)]
+    sleeve = [(p.dof_global_index[f"x_{p.n}"], p.dof_global_index[f"y_{p.n}"])
+              for p in sorted(rotor.point_mass_elements, key=lambda e: e.n)]
+    return journal, sleeve
+
+
+def run_modal(rotor, angular_speed: float):
+    """ROSS's ``run_modal`` at ω (rad/s), every eigenpair (dense solver), output silenced."""
+    with _silenced():
+        return rotor.run_modal(float(angular_speed), num_modes=2 * rotor.ndof, sparse=False)
+
+
+def classify_modes(modal, rotor, angular_speed: float, mass_ratio: float) -> list[RossMode]:
+    """Every oscillating mode (ω_d > 0) of a ``run_modal`` result, classified by its eigenvector."""
+    (j0, j1), (s0, s1) = _dofs(rotor)
+    out = []
+    n = len(modal.wd)
+    for i in range(n):
+        s = complex(modal.evalues[i])
+        if s.imag <= 0.0:
+            continue
+        v = modal.evectors[:, i]
+        x2, y2 = v[j0[0]], v[j0[1]]
+        x1, y1 = v[s0[0]], v[s0[1]]
+        size = max(abs(x2), abs(y2), abs(x1), abs(y1), 1e-300)
+        asym = max(abs(v[j0[0]] - v[j1[0]]), abs(v[j0[1]] - v[j1[1]]),
+                   abs(v[s0[0]] - v[s1[0]]), abs(v[s0[1]] - v[s1[1]])) / size
+        shape = _st.mode_shape(np.array([x1, y1, x2, y2]), mass_ratio)
+        out.append(RossMode(s / angular_speed, s.imag / angular_speed, float(modal.log_dec[i]),
+                            shape.whirl, str(modal.shapes[i].whirl), shape.branch, shape.mode,
+                            shape.sleeve_energy_share, float(asym)))
+    return out
+
+
+def _check_mode(mode: str) -> str:
+    if mode not in MODES:
+        raise ValueError(f"mode must be one of {MODES}; got {mode!r}")
+    return mode
+
+
+def _pick(shares, mode: str) -> int:
+    """Index of the rotor (smaller sleeve energy share) or bearing mode among a whirl sense's modes.
+
+    A 4-dof system has two modes per whirl sense; when one of them is
+    overdamped (no oscillating eigenvalue) the remaining one is accepted only if
+    its share is on the requested side of one half.
+    """
+    order = sorted(range(len(shares)), key=lambda i: shares[i])
+    if len(order) == 2:
+        return order[0] if mode == "rotor" else order[1]
+    if len(order) == 1 and (shares[0] < 0.5) == (mode == "rotor"):
+        return order[0]
+    raise ValueError(f"cannot pick the {mode} mode among {len(shares)} candidate modes "
+                     f"with sleeve energy shares {[round(float(x), 4) for x in shares]}")
+
+
+def select_mode(modes: list[RossMode], whirl: str = "forward", mode: str = "rotor") -> RossMode:
+    """The translatory mode of the given whirl sense, rotor or bearing (by eigenvector, not by frequency).
+
+    Among the translatory modes (:attr:`RossMode.translatory`) of the whirl
+    sense (journal orbit), the "rotor" mode is the one whose sleeve carries the
+    smaller share of the kinetic energy, the "bearing" mode the larger.
+
+    Raises
+    ------
+    ValueError
+        For an unknown whirl or mode, or when the modes found cannot be told apart.
+    """
+    if whirl not in _st.WHIRL_SENSES:
+        raise ValueError(f"whirl must be one of {_st.WHIRL_SENSES}; got {whirl!r}")
+    _check_mode(mode)
+    hits = [m for m in modes if m.translatory and m.whirl == whirl]
+    try:
+        return hits[_pick([m.sleeve_energy_share for m in hits], mode)]
+    except ValueError as exc:
+        raise ValueError(f"ROSS result: {exc} (translatory {whirl} modes at γ = "
+                         f"{[round(m.gamma, 6) for m in hits]})") from None
+
+
+def _check_film(film) -> _st.LoadedFilm:
+    if not isinstance(film, _st.LoadedFilm):
+        raise ValueError(f"film must be a gbcore.theory.stability.LoadedFilm; got {film!r}")
+    return film
+
+
+def ross_modes(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility: float, gamma: float,
+               bearing: BearingData = DESIGN_BEARING) -> list[RossMode]:
+    """ROSS's modes with the film coefficients frozen at (Λ, γ): the check against eq. 3.2.4.
+
+    The translatory modes' eigenvalues must equal those of
+    :func:`gbcore.theory.stability.state_matrix` with the same K̄, C̄.
+    """
+    _check_film(film)
+    lam = check_number("compressibility Λ", compressibility, low_open=True)
+    gam = check_number("gamma γ", gamma)
+    system = physical_system(rotor, bearing)
+    omega = system.angular_speed(lam)
+    K, C = _film.dynamic_coefficients(film.params, lam, film.eccentricity(lam), gam)
+    k, c = system.film_coefficients(K, C, lam)
+    r = build_rotor(system, k, c)
+    return classify_modes(run_modal(r, omega), r, omega, rotor.mass_ratio)
+
+
+# --------------------------------------------------------------------------- frequency-keyed: the mode at its own whirl frequency
+
+def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility: float,
+               gamma_guess: float = 0.5, mode: str = "rotor", bearing: BearingData = DESIGN_BEARING,
+               tol: float = 1e-12, max_iter: int = 200) -> RossMode:
+    """The forward translatory mode at Λ with the film coefficients at the mode's own whirl frequency.
+
+    Iterates γ ← ω_d/ω: film K̄, C̄ at (Λ, γ) (:func:`gbcore.theory.film.dynamic_coefficients`),
+    a ROSS rotor with them, ``run_modal`` at the speed ω of Λ, the forward mode
+    (``mode`` "rotor" or "bearing") picked by its eigenvector (:func:`select_mode`).  Steffensen's
+    acceleration (:func:`scipy.optimize.fixed_point`) to relative ``tol``.
+
+    Raises
+    ------
+    ValueError
+        When the iteration does not settle (saying at which Λ) or no such mode exists.
+    """
+    from scipy.optimize import fixed_point
+
+    _check_film(film)
+    lam = check_number("compressibility Λ", compressibility, low_open=True)
+    g0 = check_number("gamma_guess γ", gamma_guess, low_open=True)
+    system = physical_system(rotor, bearing)
+    omega = system.angular_speed(lam)
+    eps = float(film.eccentricity(lam))
+    seen: dict[float, RossMode] = {}
+
+    def mode_at(g: float) -> RossMode:
+        g = float(g)
+        if g not in seen:
+            if not (g > 0.0 and math.isfinite(g)):
+                raise ValueError(f"whirl_mode: the frequency iteration left γ > 0 (γ = {g!r}) at Λ = {lam:g}")
+            K, C = _film.dynamic_coefficients(film.params, lam, eps, g)
+            k, c = system.film_coefficients(K, C, lam)
+            r = build_rotor(system, k, c)
+            seen[g] = select_mode(classify_modes(run_modal(r, omega), r, omega, rotor.mass_ratio),
+                                  "forward", mode)
+        return seen[g]
+
+    try:
+        g = float(fixed_point(lambda x: mode_at(x).gamma, g0, xtol=tol, maxiter=max_iter))
+    except RuntimeError as exc:
+        raise ValueError(f"whirl_mode: the whirl frequency did not settle at Λ = {lam:g} "
+                         f"from γ = {g0:g}: {exc}") from None
+    return mode_at(g)
+
+
+@dataclass(frozen=True)
+class RossThreshold:
+    """A threshold found by ROSS: where the selected mode's log decrement crosses zero.
+
+    Attributes
+    ----------
+    compressibility : float
+        Λ at the threshold.
+    gamma : float
+        γ = ω_d/ω of the mode there.
+    angular_speed : float
+        Journal speed ω there, rad/s (of the bearing that set the scales).
+    speed_rpm : float
+        The same in rev/min.
+    kind : str
+        "onset" (log decrement falls through zero as Λ rises) or "cessation".
+    keyed : str
+        "frequency" (film at the mode's own γ) or "speed" (film tabulated against
+        shaft speed at γ = 1, ROSS's default use).
+    mode : str
+        "rotor" or "bearing": which forward mode (:func:`select_mode`).
+    log_dec : float
+        ROSS's log decrement of the mode at the returned Λ (zero to the solver's precision).
+    """
+
+    compressibility: float
+    gamma: float
+    angular_speed: float
+    speed_rpm: float
+    kind: str
+    keyed: str
+    mode: str
+    log_dec: float
+
+    def as_dict(self) -> dict:
+        return {"lambda": self.compressibility, "gamma": self.gamma, "omega_rad_s": self.angular_speed,
+                "rpm": self.speed_rpm, "kind": self.kind, "keyed": self.keyed, "mode": self.mode}
+
+
+def _bracket(name, rng):
+    lo, hi = check_range(name, rng)
+    return lo, hi
+
+
+def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_bracket, gamma_guess: float = 0.5,
+                   mode: str = "rotor", bearing: BearingData = DESIGN_BEARING,
+                   xtol: float = 1e-10) -> RossThreshold:
+    """The threshold in ROSS with frequency-keyed film coefficients (the right model), in a Λ bracket.
+
+    At each Λ, :func:`whirl_mode` settles the forward ``mode`` at its own whirl
+    frequency; :func:`scipy.optimize.brentq` then finds the Λ where its ROSS log
+    decrement is zero (to ``xtol`` relative).  γ is warm-started from the last
+    Λ.  The kind follows from the signs at the ends of the bracket: positive
+    (stable) below and negative above is an onset.
+
+    Parameters
+    ----------
+    film, rotor
+        The dimensionless case (chapter 3), mapped to SI by :func:`physical_system`.
+    lambda_bracket : (low, high)
+        Λ range in which the log decrement changes sign exactly once.
+    gamma_guess : float
+        Starting γ of the frequency iteration at the first Λ.
+
+    Raises
+    ------
+    ValueError
+        When the log decrement has the same sign at both ends of the bracket.
+    """
+    from scipy.optimize import brentq
+
+    lo, hi = _bracket("lambda_bracket", lambda_bracket)
+    _check_mode(mode)
+    state = {"gamma": check_number("gamma_guess γ", gamma_guess, low_open=True)}
+    settled: dict[float, RossMode] = {}
+
+    def log_dec(lam: float) -> float:
+        lam = float(lam)
+        if lam not in settled:
+            settled[lam] = whirl_mode(film, rotor, lam, state["gamma"], mode, bearing, tol=1e-11)
+            state["gamma"] = settled[lam].gamma
+        return settled[lam].log_dec
+
+    f_lo = log_dec(lo)
+    g_lo = state["gamma"]
+    f_hi = log_dec(hi)
+    if f_lo * f_hi > 0:
+        raise ValueError(f"ross_threshold: the forward {mode} mode's log decrement does not change sign in "
+                         f"lambda_bracket ({lo:g}, {hi:g}): {f_lo:.4g} and {f_hi:.4g}")
+    state["gamma"] = g_lo
+    root = float(brentq(log_dec, lo, hi, xtol=xtol * lo, rtol=4 * np.finfo(float).eps))
+    m = settled[root] if root in settled else whirl_mode(film, rotor, root, state["gamma"], mode, bearing)
+    omega = physical_system(rotor, bearing).angular_speed(root)
+    return RossThreshold(root, m.gamma, omega, omega * 60.0 / (2.0 * math.pi),
+                         "onset" if f_lo > 0 else "cessation", "frequency", mode, m.log_dec)
+
+
+# --------------------------------------------------------------------------- speed-keyed: the ROSS default
+
+def synchronous_table(film: _st.LoadedFilm, lambda_grid):
+    """The film's K̄, C̄ at γ = 1 (synchronous) along the speed line, shape (n, 2, 2) each."""
+    _check_film(film)
+    lam = np.asarray(lambda_grid, float)
+    if lam.ndim != 1 or len(lam) < 4 or np.any(np.diff(lam) <= 0) or lam[0] <= 0:
+        raise ValueError(f"lambda_grid must be an increasing 1-D array of >= 4 positive Λ; got {lambda_grid!r}")
+    return _film.dynamic_coefficients(film.params, lam, film.eccentricity(lam), np.ones_like(lam))
+
+
+def speed_keyed_rotor(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_grid,
+                      bearing: BearingData = DESIGN_BEARING):
+    """A ROSS rotor whose gas-film bearings are tabulated against shaft speed at γ = 1 (the ROSS default).
+
+    The synchronous coefficients at the speeds ω(Λ) of ``lambda_grid`` go into
+    :class:`ross.BearingElement` as arrays over ``frequency``; ``run_modal(ω)``
+    then evaluates them at the shaft speed, whatever the whirl frequency.
+    Returns (ross.Rotor, PhysicalSystem).
+    """
+    lam = np.asarray(lambda_grid, float)
+    K, C = synchronous_table(film, lam)
+    system = physical_system(rotor, bearing)
+    omega = np.array([system.angular_speed(x) for x in lam])
+    k, c = zip(*(system.film_coefficients(K[i], C[i], lam[i]) for i in range(len(lam))))
+    return build_rotor(system, np.array(k), np.array(c), frequency=omega), system
+
+
+def speed_keyed_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_grid, mode: str = "rotor",
+                           bearing: BearingData = DESIGN_BEARING, tabulated: bool = True,
+                           xtol: float = 1e-10) -> list[RossThreshold]:
+    """Every zero of the log decrement with the film keyed to shaft speed (γ = 1), in ROSS.
+
+    With ``tabulated`` (the ROSS default use) one ROSS rotor carries the
+    synchronous coefficients as a table over the speeds of ``lambda_grid``
+    (:func:`speed_keyed_rotor`) and ``run_modal(ω)`` interpolates it — through
+    ROSS's smoothing spline (``scipy.interpolate.UnivariateSpline`` with its
+    default smoothing, which does not pass through the table exactly).  With
+    ``tabulated=False`` a rotor with the exact synchronous coefficients at each
+    speed is built instead, which isolates the keying from the interpolation.
+    The forward ``mode`` is picked by eigenvector at every speed of
+    the grid, and each sign change of its log decrement is refined by
+    :func:`scipy.optimize.brentq`.  Returns the crossings in order of Λ.
+    """
+    from scipy.optimize import brentq
+
+    lam = np.asarray(lambda_grid, float)
+    r = None
+    if tabulated:
+        r, system = speed_keyed_rotor(film, rotor, lam, bearing)
+    else:
+        synchronous_table(film, lam)          # validates the grid
+        system = physical_system(rotor, bearing)
+    _check_mode(mode)
+    cache: dict[float, RossMode] = {}
+
+    def mode_at(x: float) -> RossMode:
+        x = float(x)
+        if x not in cache:
+            omega = system.angular_speed(x)
+            rr = r
+            if not tabulated:
+                K, C = _film.dynamic_coefficients(film.params, x, film.eccentricity(x), 1.0)
+                rr = build_rotor(system, *system.film_coefficients(K, C, x))
+            cache[x] = select_mode(classify_modes(run_modal(rr, omega), rr, omega, rotor.mass_ratio),
+                                   "forward", mode)
+        return cache[x]
+
+    ld = np.array([mode_at(x).log_dec for x in lam])
+    out = []
+    for i in np.nonzero(np.sign(ld[:-1]) != np.sign(ld[1:]))[0]:
+        root = brentq(lambda x: mode_at(x).log_dec, lam[i], lam[i + 1], xtol=xtol * max(1.0, lam[i]),
+                      rtol=4 * np.finfo(float).eps)
+        omega = system.angular_speed(root)
+        m = mode_at(root)
+        out.append(RossThreshold(float(root), m.gamma, omega, omega * 60.0 / (2.0 * math.pi),
+                                 "onset" if ld[i] > 0 else "cessation", "speed", mode, m.log_dec))
+    return out
+
+
+def fixed_gamma_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_grid, gamma: float = 1.0,
+                           mode: str = "rotor") -> list[tuple[float, float, str]]:
+    """The speed-keyed model without ROSS: zeros of the growth rate with the film frozen at γ (default 1).
+
+    Eigenvalues of :func:`gbcore.theory.stability.state_matrix` with K̄, C̄ evaluated
+    at (Λ, ``gamma``) instead of at the mode's own frequency; the forward mode
+    (``mode``, :func:`select_mode`'s rule) picked by eigenvector; each sign change of Re s on the grid
+    refined by :func:`scipy.optimize.brentq`.  This is what ROSS's speed-keyed
+    run computes, free of its table interpolation.
+
+    Returns
+    -------
+    list of (Λ, γ of the mode, "onset" | "cessation")
+    """
+    from scipy.optimize import brentq
+
+    _check_film(film)
+    _check_mode(mode)
+    gam = check_number("gamma γ", gamma)
+    lam = np.asarray(lambda_grid, float)
+
+    def eigenvalue(x: float) -> complex:
+        K, C = _film.dynamic_coefficients(film.params, x, film.eccentricity(x), gam)
+        w, v = np.linalg.eig(_st.state_matrix(K, C, x, rotor))
+        hits, shares = [], []
+        for i in range(len(w)):
+            sh = _st.mode_shape(v[:4, i], rotor.mass_ratio)
+            if w[i].imag > 0 and sh.whirl == "forward":
+                hits.append(w[i])
+                shares.append(sh.sleeve_energy_share)
+        try:
+            return hits[_pick(shares, mode)]
+        except ValueError as exc:
+            raise ValueError(f"fixed_gamma_thresholds at Λ = {x:g}: {exc}") from None
+
+    re = np.array([eigenvalue(x).real for x in lam])
+    out = []
+    for i in np.nonzero(np.sign(re[:-1]) != np.sign(re[1:]))[0]:
+        root = brentq(lambda x: eigenvalue(x).real, lam[i], lam[i + 1], xtol=1e-13, rtol=4 * np.finfo(float).eps)
+        out.append((float(root), float(eigenvalue(root).imag), "onset" if re[i] < 0 else "cessation"))
+    return out
+
+
+# --------------------------------------------------------------------------- why the keying matters
+
+@dataclass(frozen=True)
+class KeyingComparison:
+    """What the forward mode's film looks like at its own whirl frequency and when keyed to γ = 1.
+
+    The forward eigen-impedance z_f of the film (:func:`gbcore.theory.stability.mode_impedances`)
+    at the mode's γ is the film as the whirling journal meets it: Re z_f its
+    effective stiffness, Im z_f/γ its effective damping (negative: it feeds the
+    whirl).  With the coefficients keyed to shaft speed the mode meets
+    K̄(1) + jγC̄(1) instead.  Dimensionless (thesis groups).
+
+    Attributes
+    ----------
+    compressibility, gamma : float
+        Λ and the mode's γ.
+    stiffness_own, damping_own, stiffness_synchronous, damping_synchronous : ndarray (2, 2)
+        K̄, C̄ at γ and at γ = 1.
+    forward_impedance_own, forward_impedance_keyed : complex
+        z_f of K̄(γ) + jγC̄(γ) and of K̄(1) + jγC̄(1) (1j = time unit j).
+    """
+
+    compressibility: float
+    gamma: float
+    stiffness_own: np.ndarray
+    damping_own: np.ndarray
+    stiffness_synchronous: np.ndarray
+    damping_synchronous: np.ndarray
+    forward_impedance_own: complex
+    forward_impedance_keyed: complex
+
+    @property
+    def effective_damping_own(self) -> float:
+        """Im z_f/γ with the film at the mode's own frequency."""
+        return self.forward_impedance_own.imag / self.gamma
+
+    @property
+    def effective_damping_keyed(self) -> float:
+        """Im z_f/γ with the film keyed to γ = 1."""
+        return self.forward_impedance_keyed.imag / self.gamma
+
+
+def keying_comparison(film: _st.LoadedFilm, compressibility: float, gamma: float) -> KeyingComparison:
+    """The film a forward whirl at (Λ, γ) meets, evaluated at γ and keyed to γ = 1 (see :class:`KeyingComparison`)."""
+    _check_film(film)
+    lam = check_number("compressibility Λ", compressibility, low_open=True)
+    gam = check_number("gamma γ", gamma, low_open=True)
+    eps = film.eccentricity(lam)
+    K, C = _film.dynamic_coefficients(film.params, lam, eps, gam)
+    K1, C1 = _film.dynamic_coefficients(film.params, lam, eps, 1.0)
+    z_own = _st.mode_impedances(K + 1j * gam * C)[0]
+    z_key = _st.mode_impedances(K1 + 1j * gam * C1)[0]
+    return KeyingComparison(lam, gam, K, C, K1, C1, complex(z_own), complex(z_key))
+
+
+# --------------------------------------------------------------------------- speed-keyed stability maps
+
+@dataclass(frozen=True)
+class MapPoint:
+    """One threshold of a speed-keyed stability map at fixed C̄_p (dimensionless)."""
+
+    support_stiffness: float   #: K̄_p
+    compressibility: float     #: Λ at the threshold
+    gamma: float               #: the mode's γ there
+    kind: str                  #: "onset" or "cessation"
+
+
+def speed_keyed_map(film: _st.LoadedFilm, rotor_mass: float, mass_ratio: float, support_damping: float,
+                    kp_grid, lambda_grid, solver: str = "ross", mode: str = "rotor",
+                    bearing: BearingData = DESIGN_BEARING) -> list[MapPoint]:
+    """The stability map at fixed C̄_p that the film keyed to shaft speed (γ = 1) predicts.
+
+    For each K̄_p of ``kp_grid``, every threshold of the forward ``mode`` on the
+    speed line ``lambda_grid``: by ROSS with the tabulated coefficients
+    (``solver="ross"``, :func:`speed_keyed_thresholds`, the ROSS default use) or
+    by gbcore's state matrix with the coefficients frozen at γ = 1
+    (``solver="gbcore"``, :func:`fixed_gamma_thresholds`, no interpolation).
+    """
+    if solver not in ("ross", "gbcore"):
+        raise ValueError(f"solver must be 'ross' or 'gbcore'; got {solver!r}")
+    kps = np.asarray(kp_grid, float)
+    if kps.ndim != 1 or len(kps) < 1 or np.any(kps <= 0) or not np.all(np.isfinite(kps)):
+        raise ValueError(f"kp_grid must be a 1-D array of finite K̄p > 0; got {kp_grid!r}")
+    out = []
+    for kp in kps:
+        rotor = _st.SupportedRotor(rotor_mass, mass_ratio, float(kp), support_damping)
+        if solver == "ross":
+            rows = [(t.compressibility, t.gamma, t.kind)
+                    for t in speed_keyed_thresholds(film, rotor, lambda_grid, mode, bearing)]
+        else:
+            rows = fixed_gamma_thresholds(film, rotor, lambda_grid, 1.0, mode)
+        out += [MapPoint(float(kp), lam, gam, kind) for lam, gam, kind in rows]
+    return out

@@ -1,0 +1,130 @@
+"""Figures of Appendix II (the 1969 paper): Figs 3-10, drawn from :mod:`gbcore.theory.ausman` results."""
+from __future__ import annotations
+
+import numpy as np
+
+from ...theory import ausman as a
+from . import new_axes
+
+
+def plot_locus(load_parameters=(0.05, 0.1, 0.2, 0.4, 0.8), h_values=None, ax=None):
+    """Fig. 3: steady locus of the journal centre, (ε0 sin φ0, ε0 cos φ0) as H varies, per F0."""
+    if ax is None:
+        fig, ax = new_axes(width=5.2, height=5.2)
+    fig = ax.figure
+    h = np.geomspace(0.02, 100, 400) if h_values is None else np.asarray(h_values)
+    th = np.linspace(0, np.pi / 2, 100)
+    ax.plot(np.sin(th), np.cos(th), "k-", lw=0.8)
+    for F0 in load_parameters:
+        s = a.steady_state(F0, h)
+        ax.plot(s.eccentricity * np.sin(s.attitude), s.eccentricity * np.cos(s.attitude),
+                label=f"F0 = {F0:g}")
+        for hm in (0.1, 1.0, 10.0):
+            sm = a.steady_state(F0, hm)
+            ax.plot(sm.eccentricity * np.sin(sm.attitude), sm.eccentricity * np.cos(sm.attitude), "k.", ms=4)
+    ax.set_xlabel("ε0 sin φ0 (towards rotation)")
+    ax.set_ylabel("ε0 cos φ0 (along the load)")
+    ax.set_aspect("equal")
+    ax.set_xlim(0, 1.02)
+    ax.set_ylim(0, 1.02)
+    ax.legend(fontsize=8, title="dots: H = 0.1, 1, 10", title_fontsize=8)
+    ax.set_title("Fig. 3: steady locus of the journal centre")
+    return fig
+
+
+def plot_zone_boundaries(curves, ax=None, title="", xlabel="stiffness ratio τ'"):
+    """Onset/cessation H against support stiffness for one or more maps (Figs 4, 6-10).
+
+    Parameters
+    ----------
+    curves : list of (label, StabilityMap, damping index)
+    """
+    if ax is None:
+        fig, ax = new_axes(width=6.4, height=4.6)
+    fig = ax.figure
+    colours = [f"C{i}" for i in range(10)]
+    for n, (label, m, i) in enumerate(curves):
+        lo_on, lo_ce, up_on, up_ce = m.boundaries(i)
+        c = colours[n % 10]
+        ax.plot(m.stiffness, lo_on, "-", color=c, label=f"{label}: lower zone")
+        ax.plot(m.stiffness, lo_ce, "-", color=c)
+        ax.plot(m.stiffness, up_on, "--", color=c, label=f"{label}: upper zone")
+        ax.plot(m.stiffness, up_ce, "--", color=c)
+        st = m.stable_everywhere[i]
+        if st.any():
+            ax.plot(m.stiffness[st], np.full(st.sum(), m.h_range[0] * 1.05), "s", color=c, ms=4,
+                    label=f"{label}: stable at all H scanned")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("compressibility number H")
+    ax.set_ylim(m.h_range[0], m.h_range[1])
+    ax.legend(fontsize=7)
+    ax.set_title(title)
+    return fig
+
+
+def plot_argand(system, h_grid, branches, ax=None, marks=(0.53, 1.0, 2.0, 3.7, 6.0, 10.0)):
+    """Fig. 5: Argand diagram of the critical roots σ along H (tracked branches)."""
+    if ax is None:
+        fig, ax = new_axes(width=6.0, height=4.8)
+    fig = ax.figure
+    tr = a.track_roots(system, h_grid)
+    for j, label in branches:
+        ax.plot(tr[:, j].real, tr[:, j].imag, "-", label=label)
+        for hm in marks:
+            k = int(np.argmin(np.abs(np.log(np.asarray(h_grid) / hm))))
+            ax.plot(tr[k, j].real, tr[k, j].imag, "k.", ms=4)
+            ax.annotate(f"{hm:g}", (tr[k, j].real, tr[k, j].imag), fontsize=7,
+                        textcoords="offset points", xytext=(3, 3))
+    ax.axvline(0, color="k", lw=0.8)
+    ax.set_xlabel("Re σ (growth rate / ω)")
+    ax.set_ylabel("Im σ (whirl ratio)")
+    ax.legend(fontsize=8, title="labels: H", title_fontsize=8)
+    ax.set_title("Fig. 5: critical roots in the Argand plane")
+    return fig
+
+
+def plot_zones_explorer(view):
+    """The Appendix II explorer's figure: growth rates against H with the zones shaded, and the zone map.
+
+    ``view`` is a :class:`gbcore.views.explore.ZonesView`.  Left: Re σ of every root branch
+    (unstable where > 0), the lower (rotor-mode) zone shaded blue, the upper
+    (bearing-mode) zone orange.  Right: the zone ends against τ' at the same ν'
+    and I', the chosen τ' as a vertical line.
+    """
+    fig, axs = new_axes(ncols=2, width=5.0, height=4.2)
+    ax, axm = axs[0, 0], axs[0, 1]
+    lo, hi = a.DEFAULT_H_RANGE
+    for j in range(view.growth.shape[1]):
+        ax.plot(view.h_grid, view.growth[:, j], "-", lw=1.0, color="0.35")
+    for z, colour, name in ((view.lower, "tab:blue", "lower (rotor mode)"),
+                            (view.upper, "tab:orange", "upper (bearing mode)")):
+        if z is not None:
+            ax.axvspan(lo if z.onset is None else z.onset, hi if z.cessation is None else z.cessation,
+                       color=colour, alpha=0.25, label=f"{name} zone")
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_xlim(lo, hi)
+    g = view.growth
+    top = float(np.nanmax(np.abs(g))) if g.size else 1.0
+    ax.set_ylim(-min(top, 0.3), max(0.02, min(top, 0.3)))
+    ax.set_xlabel("compressibility number H")
+    ax.set_ylabel("Re σ (growth rate / ω)")
+    ax.legend(fontsize=7, loc="lower left")
+    s = view.system
+    ax.set_title(f"τ' = {s.stiffness:.4g}, ν' = {s.damping:.4g}, I' = {s.mass_ratio:g}", fontsize=9)
+    lo_on, lo_ce, up_on, up_ce = view.map_boundaries
+    axm.plot(view.map_stiffness, lo_on, "-", color="tab:blue", label="lower zone")
+    axm.plot(view.map_stiffness, lo_ce, "-", color="tab:blue")
+    axm.plot(view.map_stiffness, up_on, "--", color="tab:orange", label="upper zone")
+    axm.plot(view.map_stiffness, up_ce, "--", color="tab:orange")
+    axm.axvline(s.stiffness, color="0.4", lw=1, ls=":", label="chosen τ'")
+    axm.set_xscale("log")
+    axm.set_yscale("log")
+    axm.set_ylim(lo, hi)
+    axm.set_xlabel("stiffness ratio τ'")
+    axm.set_ylabel("compressibility number H")
+    axm.legend(fontsize=7)
+    axm.set_title(f"zone ends against τ' (ν' = {s.damping:.4g}, I' = {s.mass_ratio:g})", fontsize=9)
+    return fig

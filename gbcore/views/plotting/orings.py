@@ -1,0 +1,132 @@
+"""Figures of chapter 5.1: resonance curves (Fig. 5.1.2), the frequency trend (Fig. 5.1.3)
+and the energy-versus-bandwidth study.  Inch-lbf-s units, as :mod:`gbcore.thesis.oring_tests`."""
+from __future__ import annotations
+
+import numpy as np
+
+from . import new_axes
+
+
+def plot_resonance_curves(curves, ax=None, phase_ax=None):
+    """Amplitude (and optionally phase) against frequency.
+
+    ``curves`` is a list of ``(label, ForcedResponse)``; amplitudes are drawn in
+    units of 10⁻⁴ in, phase lags in degrees on ``phase_ax`` if given.
+    """
+    if ax is None:
+        fig, axs = new_axes(ncols=2, width=5.6)
+        ax, phase_ax = axs.flat
+    fig = ax.figure
+    for label, r in curves:
+        line, = ax.plot(r.frequency_hz, r.amplitude_in * 1e4, label=label)
+        if phase_ax is not None:
+            phase_ax.plot(r.frequency_hz, np.degrees(r.phase_rad), color=line.get_color(), label=label)
+    ax.set_xlabel("frequency, c/s")
+    ax.set_ylabel("amplitude at the pickup, 10⁻⁴ in")
+    ax.set_title("Resonance curves (cf. Fig. 5.1.2)")
+    ax.legend(fontsize="small")
+    if phase_ax is not None:
+        phase_ax.set_xlabel("frequency, c/s")
+        phase_ax.set_ylabel("phase lag of displacement, deg")
+        phase_ax.axhline(90.0, color="0.5", lw=0.8, ls=":")
+        phase_ax.set_title("Phase")
+    return fig
+
+
+def plot_frequency_trend(points, laws=None, ax=None):
+    """Stiffness and damping against frequency (cf. Fig. 5.1.3).
+
+    ``points``: :class:`gbcore.thesis.oring_tests.TrendPoint` list; ``laws``: optional
+    ``(k_law, c_law)`` :class:`gbcore.thesis.oring_tests.PowerLaw` pair drawn over 50-300 c/s.
+    Returns the figure (two panels: k and c, log-log).
+    """
+    if ax is None:
+        fig, axs = new_axes(ncols=2, width=5.4)
+        axk, axc = axs.flat
+    else:
+        axk, axc = ax
+        fig = axk.figure
+    markers = {"nitrile 60": "o", "nitrile 75": "s", "nitrile 90": "^", "silicon 75": "D", "viton 60": "v"}
+    for p in points:
+        m = markers.get(p.material, "x")
+        if p.stiffness_lbf_in is not None:
+            axk.loglog(p.frequency_hz, p.stiffness_lbf_in, m, label=f"{p.material} ({p.source})")
+        if p.damping_lbf_s_in is not None:
+            axc.loglog(p.frequency_hz, p.damping_lbf_s_in, m, label=f"{p.material} ({p.source})")
+    if laws is not None:
+        f = np.geomspace(50.0, 300.0, 100)
+        klaw, claw = laws
+        axk.loglog(f, klaw(f), "k--", lw=1, label=f"60° nitrile: k ∝ f^{klaw.exponent:.2f}")
+        axc.loglog(f, claw(f), "k--", lw=1, label=f"60° nitrile: c ∝ f^{claw.exponent:.2f}")
+    axk.set_xlabel("frequency, c/s")
+    axk.set_ylabel("stiffness of one O-ring, lbf/in")
+    axc.set_xlabel("frequency, c/s")
+    axc.set_ylabel("equivalent viscous damping, lbf s/in")
+    axk.set_title("Stiffness (cf. Fig. 5.1.3)")
+    axc.set_title("Damping (cf. Fig. 5.1.3)")
+    axk.legend(fontsize="x-small")
+    axc.legend(fontsize="x-small")
+    return fig
+
+
+def plot_reduction_study(studies, ax=None):
+    """Energy-method against bandwidth-method damping for each study, relative to the true c.
+
+    ``studies`` is a list of ``(label, ReductionStudy)``; the diagonal is where the two
+    methods agree.
+    """
+    fig, ax = new_axes(width=5.6, height=5.0) if ax is None else (ax.figure, ax)
+    lo, hi = np.inf, -np.inf
+    for label, s in studies:
+        x = s.damping_bandwidth / s.true_damping_lbf_s_in
+        y = s.damping_energy / s.true_damping_lbf_s_in
+        ax.plot(x, y, ".", ms=3, alpha=0.6, label=label)
+        lo, hi = min(lo, x.min(), y.min()), max(hi, x.max(), y.max())
+    ax.plot([lo, hi], [lo, hi], "k-", lw=0.8, label="energy = bandwidth")
+    ax.set_xlabel("c by bandwidth (5.1.1) / true c")
+    ax.set_ylabel("c by energy (5.1.2) / true c")
+    ax.set_title("Two reductions of the same noisy curves")
+    ax.legend(fontsize="x-small")
+    return fig
+
+
+def show(fig) -> None:
+    """Display ``fig`` once in a notebook and close it, whatever the matplotlib backend
+    (so stored outputs are the same under ``inline`` and ``Agg``)."""
+    import matplotlib.pyplot as plt
+    from IPython.display import display
+
+    display(fig)
+    plt.close(fig)
+
+
+def plot_oring_test(view, ax=None):
+    """The O-ring explorer's figure: readings, the model's curve, and both reductions marked.
+
+    ``view`` is a :class:`gbcore.views.explore.ORingTestView` (inch-lbf-s; amplitudes drawn
+    in 10⁻⁴ in).  The half-power level and band of the bandwidth method (5.1.1) are
+    drawn when the readings could be reduced.
+    """
+    fig, ax = new_axes(width=7.0, height=4.6) if ax is None else (ax.figure, ax)
+    ax.plot(view.curve_frequency_hz, view.curve_in * 1e4, "-", color="0.45", lw=1.2, label="model response")
+    ax.plot(view.frequency_hz, view.readings_in * 1e4, "o", color="tab:blue", ms=5,
+            label=f"readings (noise {100 * view.noise:.0f} %)")
+    ax.axvline(view.natural_frequency_hz, color="0.6", ls=":", lw=1, label="natural frequency f_n")
+    r = view.reduction
+    if r is not None:
+        level = r.peak_amplitude_in / np.sqrt(2.0) * 1e4
+        ax.plot([r.resonance_hz], [r.peak_amplitude_in * 1e4], "*", color="tab:red", ms=12, label="peak f0")
+        ax.hlines(level, r.lower_hz, r.upper_hz, color="tab:red", lw=2,
+                  label=f"half-power band Δf = {r.bandwidth_hz:.2f} c/s")
+        ax.text(0.02, 0.96, f"k (5.1.3) = {r.stiffness_lbf_in:,.0f} lbf/in\n"
+                f"c (5.1.1, bandwidth) = {r.damping_bandwidth_lbf_s_in:.2f} lbf s/in\n"
+                f"c (5.1.2, energy) = {r.damping_energy_lbf_s_in:.2f} lbf s/in",
+                transform=ax.transAxes, va="top", fontsize=8, family="monospace")
+    else:
+        ax.text(0.02, 0.96, "no clear peak: not reduced", transform=ax.transAxes, va="top", color="tab:red")
+    ax.set_xlabel("frequency, c/s")
+    ax.set_ylabel("amplitude at the pickup, 10⁻⁴ in")
+    ax.set_ylim(bottom=0.0)
+    ax.set_title(f"Resonance test: {view.material}, {view.loading_weight_lbf:g} lbf loading weight")
+    ax.legend(fontsize="x-small", loc="upper right")
+    return fig

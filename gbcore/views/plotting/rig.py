@@ -1,0 +1,196 @@
+"""Figures of chapters 4 and 6 (the test rig, theory against experiment) and of the design page.
+
+Each function takes results already computed by :mod:`gbcore.thesis.rig` or
+:mod:`gbcore.model.design` and draws them; speeds in rpm, pressures in psig,
+stiffness in lbf/in, power in W.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import new_axes
+
+_STYLE = {"silicon 75": ("tab:green", "D"), "nitrile 60": ("tab:blue", "o"), "nitrile 75": ("tab:orange", "s"),
+          "nitrile 90": ("tab:purple", "^"), "viton 60": ("tab:red", "v"), "rigid (Araldite)": ("k", "x")}
+
+
+def show(fig) -> None:
+    """Display ``fig`` once and close it, whatever the matplotlib backend (stable stored outputs)."""
+    import matplotlib.pyplot as plt
+    from IPython.display import display
+
+    display(fig)
+    plt.close(fig)
+
+
+def plot_film_stiffness(pressures_psig, curves: dict, ax=None):
+    """Hydrostatic film stiffness against supply pressure (cf. Fig. 6.2.1).
+
+    ``curves`` maps a discharge coefficient C_D to the stiffness (lbf/in) at ``pressures_psig``.
+    """
+    if ax is None:
+        fig, ax = new_axes()
+    fig = ax.figure
+    for cd, k in curves.items():
+        ax.plot(pressures_psig, np.asarray(k) / 1e3, marker="o", ms=3, lw=2.0 if cd == 0.6 else 1.2,
+                label=f"C_D = {cd:.1f}" + (" (adopted)" if cd == 0.6 else ""))
+    ax.set_xlabel("bearing supply pressure, psig")
+    ax.set_ylabel("hydrostatic film stiffness, 10³ lbf/in")
+    ax.set_title("Hydrostatic film stiffness of a rig bearing (cf. Fig. 6.2.1)")
+    ax.legend(fontsize="small")
+    return fig
+
+
+def plot_threshold_speeds(curves: dict, thesis_points=(), bounds=(), dashed: dict | None = None, ax=None,
+                          synchronous: bool = True):
+    """Threshold speed against supply pressure, one curve per support (cf. Fig. 6.3.1).
+
+    Parameters
+    ----------
+    curves : dict
+        Support name -> list of :class:`gbcore.thesis.rig.RigThreshold` (one per pressure).
+    thesis_points : iterable of (psig, rpm, label)
+        The thesis' computed values, drawn as large open markers.
+    bounds : iterable of (psig, rpm, label)
+        Experimental lower bounds (stable at that speed), drawn as upward arrows.
+    dashed : dict, optional
+        Further curves (e.g. another theory variant) drawn dashed, name -> list of RigThreshold.
+    synchronous : bool
+        Also draw the lower translational synchronous whirl speed of each support (thin dotted).
+    """
+    if ax is None:
+        fig, ax = new_axes(width=7.2, height=5.0)
+    fig = ax.figure
+    for name, pts in curves.items():
+        colour, marker = _STYLE.get(name, (None, "o"))
+        p = [t.gauge_psi for t in pts]
+        n = [np.nan if t.speed_rpm is None else t.speed_rpm / 1e3 for t in pts]
+        line, = ax.plot(p, n, marker=marker, ms=4, color=colour, label=name)
+        if synchronous:
+            ax.plot(p, [t.synchronous_rpm["lower"] / 1e3 for t in pts], ls=":", lw=0.9, color=line.get_color())
+    for name, pts in (dashed or {}).items():
+        p = [t.gauge_psi for t in pts]
+        n = [np.nan if t.speed_rpm is None else t.speed_rpm / 1e3 for t in pts]
+        ax.plot(p, n, ls="--", color="0.4", label=name)
+    for psig, rpm, label in thesis_points:
+        ax.plot([psig], [rpm / 1e3], marker="*", ms=13, mfc="none", mec="tab:red", ls="none", label=label)
+    for psig, rpm, label in bounds:
+        ax.annotate("", xy=(psig, rpm / 1e3 + 6), xytext=(psig, rpm / 1e3),
+                    arrowprops=dict(arrowstyle="->", color="tab:red"))
+        ax.plot([psig], [rpm / 1e3], marker="_", ms=14, mew=2, color="tab:red", ls="none", label=label)
+    ax.set_xlabel("bearing supply pressure, psig")
+    ax.set_ylabel("threshold speed, 10³ rpm (dotted: synchronous whirl)")
+    ax.set_title("Threshold of translatory whirl of the rig (cf. Fig. 6.3.1)")
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize="x-small", ncol=2)
+    return fig
+
+
+def plot_turbine_balance(speeds_rpm, turbine_powers: dict, friction_w, marks=(), ax=None):
+    """Turbine power and bearing friction against speed (section 4.2.2), in W.
+
+    ``turbine_powers`` maps a label (e.g. an efficiency) to the turbine power (W) at ``speeds_rpm``;
+    ``friction_w`` is the Petroff loss of the bearings; ``marks`` are (rpm, label) vertical lines.
+    """
+    if ax is None:
+        fig, ax = new_axes(width=7.0)
+    fig = ax.figure
+    n = np.asarray(speeds_rpm) / 1e3
+    for label, p in turbine_powers.items():
+        ax.plot(n, p, label=f"turbine, {label}")
+    ax.plot(n, friction_w, "k-", lw=2, label="Petroff friction, two bearings")
+    ax.set_yscale("log")
+    top = max(float(np.nanmax(p)) for p in turbine_powers.values())
+    ax.set_ylim(1.0, 3.0 * top)
+    for rpm, label in marks:
+        ax.axvline(rpm / 1e3, color="0.5", ls=":", lw=1)
+        ax.text(rpm / 1e3, ax.get_ylim()[1] * 0.9, " " + label, rotation=90, va="top", fontsize="x-small")
+    ax.set_xlabel("rotor speed, 10³ rpm")
+    ax.set_ylabel("power, W")
+    ax.set_title("Drive turbine against bearing friction (section 4.2.2)")
+    ax.legend(fontsize="x-small")
+    return fig
+
+
+def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = None, ax=None, title: str = "",
+                      logx: bool = False, label: str = ""):
+    """Every threshold speed of a family of designs against one varied quantity (the design page).
+
+    ``results`` is a list of :class:`gbcore.model.design.DesignResult`, one per ``x``.
+    Onsets are filled markers, cessations open; the lower synchronous whirl
+    speed is dotted; the operating speed a horizontal line.  Where a design
+    has no threshold in its window the window's top is marked with an upward
+    arrow (stable at least up to there).  ``logx`` puts x on a log scale (x must
+    then be > 0); ``label`` prefixes the legend entries (to draw two families on one axes).
+    """
+    if ax is None:
+        fig, ax = new_axes(width=6.8)
+    fig = ax.figure
+    xs_on, ys_on, xs_off, ys_off, xs_up, ys_up = [], [], [], [], [], []
+    for xv, r in zip(x, results):
+        if not r.thresholds:
+            xs_up.append(xv)
+            ys_up.append(r.search_rpm[1] / 1e3)
+        for t in r.thresholds:
+            (xs_on if t.kind == "onset" else xs_off).append(xv)
+            (ys_on if t.kind == "onset" else ys_off).append(t.speed_rpm / 1e3)
+    first = [np.nan if r.first_onset_rpm is None else r.first_onset_rpm / 1e3 for r in results]
+    pre = f"{label}: " if label else ""
+    line, = ax.plot(x, first, "-", lw=1.5, color=None if label else "tab:red", label=f"{pre}first onset of whirl")
+    c = line.get_color()
+    ax.plot(xs_on, ys_on, "o", color=c, ms=5, ls="none", label=f"{pre}onset")
+    if xs_off:
+        ax.plot(xs_off, ys_off, "o", mfc="none", color=c, ms=7, ls="none", label=f"{pre}cessation")
+    if xs_up:
+        ax.plot(xs_up, ys_up, "^", color=c, ms=7, ls="none", label=f"{pre}stable up to the search limit")
+    sync = [np.nan if r.synchronous.get("lower") is None else r.synchronous["lower"] / 1e3 for r in results]
+    ax.plot(x, sync, ":", color=c, label=f"{pre}synchronous whirl (lower)")
+    if logx:
+        ax.set_xscale("log")
+    if operating_rpm is not None:
+        ax.axhline(operating_rpm / 1e3, color="k", lw=1, ls="--", label="operating speed")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("speed, 10³ rpm")
+    ax.set_ylim(bottom=0)
+    if title:
+        ax.set_title(title)
+    ax.legend(fontsize="x-small")
+    return fig
+
+
+def finite_or_nan(v):
+    """``v`` as a float, or NaN for None/inf (for tables and plots)."""
+    return math.nan if v is None or (isinstance(v, float) and math.isinf(v)) else float(v)
+
+
+def plot_rig_explorer(view, ax=None):
+    """The rig explorer's figure: threshold speed against supply pressure for one support, the rigid bearing
+    for comparison, and the operating pressure marked (rpm, psig; ``view`` a :class:`gbcore.views.explore.RigView`)."""
+    if ax is None:
+        fig, ax = new_axes(width=7.0, height=4.8)
+    fig = ax.figure
+    colour, marker = _STYLE.get(view.support.name, ("tab:blue", "o"))
+    for pts, name, c, m, ls in ((view.curve, view.support.name, colour, marker, "-"),
+                                (view.rigid_curve, "rigid (Araldite)", "k", "x", "--")):
+        p = [t.gauge_psi for t in pts]
+        n = [np.nan if t.speed_rpm is None else t.speed_rpm / 1e3 for t in pts]
+        ax.plot(p, n, ls=ls, marker=m, ms=4, color=c, label=f"{name}: threshold")
+        ax.plot(p, [finite_or_nan(t.synchronous_rpm.get("lower")) / 1e3 for t in pts], ls=":", lw=0.9, color=c,
+                label=f"{name}: synchronous (lower)")
+        top = [t.max_speed_rpm / 1e3 for t, v in zip(pts, n) if np.isnan(v)]
+        if top:
+            ax.plot([t.gauge_psi for t, v in zip(pts, n) if np.isnan(v)], top, "^", color=c, ls="none",
+                    label=f"{name}: stable up to the search limit")
+    t = view.point
+    ax.axvline(view.gauge_psi, color="0.6", lw=0.8, ls="-.")
+    if t.speed_rpm is not None:
+        ax.plot([view.gauge_psi], [t.speed_rpm / 1e3], "o", ms=10, mfc="none", mec="tab:red", mew=2,
+                label=f"{view.gauge_psi:.0f} psig: {t.speed_rpm:,.0f} rpm")
+    ax.set_xlabel("bearing supply pressure, psig")
+    ax.set_ylabel("speed, 10³ rpm")
+    ax.set_ylim(bottom=0)
+    ax.set_title(f"Rig threshold of whirl on {view.support.name} (reference theory, C_D = 0.6)")
+    ax.legend(fontsize="x-small")
+    return fig

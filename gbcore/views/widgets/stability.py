@@ -1,0 +1,36 @@
+"""Explorer of chapter 3, part 2: the stability map at one support damping, with an operating point."""
+from __future__ import annotations
+
+from .. import explore
+from ..plotting import stability as _plot
+from ...thesis.printout import PRINTOUT_MASS_RATIO, PRINTOUT_ROTOR_MASS
+from . import Explorer, log_slider, selection, slider
+
+#: supply pressures offered (each builds its film grid once, about 0.1-1 s)
+PRESSURES = (1.0, 1.5, 2.0, 3.0, 5.0, 7.5, 10.0)
+#: support damping values offered
+DAMPINGS = (0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0)
+
+
+def stability_explorer(supply_pressure: float = 5.0, support_damping: float = 1.0,
+                       mass_ratio: float = PRINTOUT_MASS_RATIO, rotor_mass: float = PRINTOUT_ROTOR_MASS,
+                       support_stiffness: float = 1.0, compressibility: float = 2.0) -> Explorer:
+    """Threshold Λ against K̄p for chosen P̄s, C̄p, m̄ and Q, with 2 × the synchronous speeds and an operating point.
+
+    Built on :func:`gbcore.views.explore.stability_view` and
+    :func:`gbcore.views.plotting.stability.plot_stability_explorer`; prints the first
+    onset on the operating support's speed line (Λ, γ, mode), whether the
+    operating point is stable, and twice its synchronous speeds.  A new
+    (P̄s, C̄p, m̄, Q) retraces the map (1-3 s: the busy indicator shows);
+    moving only the operating point reuses it.  Dimensionless groups.
+    """
+    controls = {
+        "supply_pressure": selection("supply pressure P̄s", PRESSURES, supply_pressure),
+        "support_damping": selection("support damping C̄p", DAMPINGS, support_damping),
+        "mass_ratio": slider("mass ratio m̄", mass_ratio, 0.02, 0.5, 0.01, ".2f"),
+        "rotor_mass": log_slider("rotor mass Q", rotor_mass, 1.7, 3.7, 0.05, ".1f"),
+        "support_stiffness": log_slider("operating K̄p", support_stiffness, -1.0, 2.0, 0.05, ".3g"),
+        "compressibility": slider("operating Λ", compressibility, 0.3, 10.0, 0.1, ".1f"),
+    }
+    return Explorer(controls, explore.stability_view, _plot.plot_stability_explorer,
+                    "Stability map (chapter 3): threshold of whirl against support stiffness")

@@ -1,0 +1,33 @@
+"""The command line front door."""
+import json
+from tests.helpers import cli
+
+
+run = cli
+
+
+def test_help_lists_subcommands():
+    r = run("--help")
+    assert r.returncode == 0
+    for name in ("ledger", "groups"):
+        assert name in r.stdout
+
+
+def test_groups_json_design_bearing():
+    r = run("groups", "--json", "--speed", "30000", "--supply", "58.8")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert abs(d["Q"] - 524.9) / 524.9 < 5e-3
+    assert abs(d["ps"] - 5.0) < 1e-12
+    assert d["lambda"] > 0
+
+
+def test_bad_input_exit_2_no_traceback():
+    r = run("groups", "--clearance", "-0.001")
+    assert r.returncode == 2
+    assert "clearance_in" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_unknown_subcommand_exit_2():
+    r = run("frobnicate")
+    assert r.returncode == 2

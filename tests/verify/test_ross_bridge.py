@@ -1,0 +1,240 @@
+"""Chapter 3 cross-checked with ROSS (issue 10): the SI model, its eigenvalues, the thresholds, the speed keying.
+
+Skipped, with the reason, only when ROSS cannot be imported (``make test`` installs it from
+environment.txt).  Timing of the ROSS runs: ``benchmarks/bench_ross.py``.
+"""
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from gbcore.theory import film, stability as st
+from gbcore.model import units
+from gbcore.verify import ross_bridge as rb
+from gbcore.thesis.cases import DESIGN_BEARING
+from gbcore.ledger.claims import ross as cr
+
+try:
+    rb.import_ross()
+except ImportError as exc:  # pragma: no cover - exercised only without ROSS
+    pytest.skip(f"ROSS cannot be imported, so the cross-check cannot run: {exc}", allow_module_level=True)
+
+P = (units.NEWTON_PER_LBF / units.METRE_PER_INCH**2)        # Pa per psi
+B = DESIGN_BEARING
+
+
+def _rotor(kp=5.0, cp=1.0):
+    return st.SupportedRotor(cr.ROTOR_MASS, cr.MASS_RATIO, kp, cp)
+
+
+def test_ross_is_imported_lazily():
+    code = ("import sys, gbcore, gbcore.verify.ross_bridge, gbcore.ledger.claims.ross\n"
+            "from gbcore import ledger; ledger.declared()\n"
+            "assert 'ross' not in sys.modules, 'importing gbcore imported ROSS'\n")
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_groups_map_exactly_onto_si_and_back():
+    rotor = _rotor(3.0, 10.0)
+    s = rb.physical_system(rotor, B)
+    assert s.groups() == pytest.approx((cr.ROTOR_MASS, cr.MASS_RATIO, 3.0, 10.0), rel=1e-12)
+    # the equations of motion in SI, term by term against 3.2.4 (independent of gbcore.model.units' algebra)
+    lam = 2.7
+    omega = s.angular_speed(lam)
+    c_m = units.si_from_inch(B.clearance_in)
+    lx = units.si_from_inch(B.length_in) * units.si_from_inch(B.diameter_in)
+    pa = B.ambient_psi * P
+    assert s.rotor_mass_kg * c_m * omega**2 / (pa * lx) == pytest.approx(lam**2 * cr.ROTOR_MASS / 72, rel=1e-12)
+    assert s.support_damping_n_s_m * c_m * omega / (pa * lx) == pytest.approx(lam * 10.0 / 12, rel=1e-12)
+    assert s.support_stiffness_n_m * c_m / (pa * lx) == pytest.approx(3.0, rel=1e-12)
+    K = np.array([[1.1, -0.3], [0.4, 0.9]])
+    C = np.array([[0.2, 0.05], [-0.07, 0.3]])
+    k, c = s.film_coefficients(K, C, lam)
+    assert k * c_m / (pa * lx) == pytest.approx(K, rel=1e-12)
+    assert c * c_m * omega / (pa * lx) == pytest.approx(C, rel=1e-12)
+    assert s.compressibility(omega) == pytest.approx(lam, rel=1e-12)
+
+
+@pytest.mark.parametrize("case_id, lam, gamma", [("ps2_kp3_cp1_rotor_onset", 0.9, 0.45),
+                                                 ("ps5_kp2_cp10_rotor_onset", 2.0, 0.5),
+                                                 ("ps10_kp5_cp1_rotor_onset", 4.0, 0.2)])
+def test_ross_eigenvalues_are_those_of_eq_3_2_4(case_id, lam, gamma):
+    # film frozen at (Λ, γ): ROSS's translatory modes must be exactly the 8x8 state matrix of 3.2.4
+    c = cr.CASES_BY_ID[case_id]
+    lf, rotor = c.film(), c.rotor()
+    modes = rb.ross_modes(lf, rotor, lam, gamma)
+    trans = [m for m in modes if m.translatory]
+    assert len(trans) == 4
+    K, C = film.dynamic_coefficients(lf.params, lam, lf.eccentricity(lam), gamma)
+    w = np.linalg.eigvals(st.state_matrix(K, C, lam, rotor))
+    ref = np.sort_complex(w[w.imag > 0])
+    got = np.sort_complex(np.array([m.eigenvalue for m in trans]))
+    assert np.max(np.abs(got - ref) / np.abs(ref)) < 1e-8
+    # the other ROSS modes are conical/bending (antisymmetric or shaft-only), never mistaken for translatory
+    assert all(m.asymmetry > 0.5 for m in modes if not m.translatory)
+    # ROSS's own whirl label agrees with the orbit sense read from the eigenvector
+    assert all(m.ross_whirl.lower() == m.whirl for m in trans)
+    assert sorted(m.whirl for m in trans) == ["backward", "backward", "forward", "forward"]
+
+
+def test_forward_mode_is_picked_by_eigenvector_its_backward_partner_is_close_and_stable():
+    c = cr.CASES_BY_ID["ps5_kp2_cp10_rotor_onset"]
+    th = cr.ross_threshold(c.id)
+    modes = rb.ross_modes(c.film(), c.rotor(), th.compressibility, th.gamma)
+    fwd = rb.select_mode(modes, "forward", "rotor")
+    back = rb.select_mode(modes, "backward", "rotor")
+    assert fwd.gamma == pytest.approx(th.gamma, rel=1e-9)
+    assert abs(fwd.log_dec) < 1e-7                      # neutral: it is the threshold
+    assert abs(back.gamma - fwd.gamma) < 0.01 * fwd.gamma  # nearest in frequency ...
+    assert back.log_dec > 0.05                           # ... but stable: picking by frequency would be wrong
+    assert rb.select_mode(modes, "forward", "bearing").sleeve_energy_share > 0.5
+
+
+@pytest.mark.parametrize("case", cr.CASES, ids=[c.id for c in cr.CASES])
+def test_ross_threshold_agrees_with_gbcore(case):
+    g = cr.gbcore_threshold(case.id)
+    r = cr.ross_threshold(case.id)
+    assert r.kind == g.kind == case.kind
+    assert r.mode == g.mode == case.mode
+    assert abs(r.compressibility - g.compressibility) <= cr.AGREEMENT * g.compressibility
+    assert abs(r.gamma - g.gamma) <= cr.AGREEMENT * g.gamma
+    assert r.speed_rpm == pytest.approx(B.speed_rpm(r.compressibility), rel=1e-12)
+    assert abs(r.log_dec) < 1e-7
+
+
+def test_the_fold_case_crosses_twice_and_the_band_between_is_unstable():
+    on = cr.ross_threshold("ps5_kp2_cp10_rotor_onset")
+    off = cr.ross_threshold("ps5_kp2_cp10_rotor_cessation")
+    assert on.compressibility < off.compressibility
+    c = cr.CASES_BY_ID["ps5_kp2_cp10_rotor_onset"]
+    for lam, sign in ((0.9 * on.compressibility, 1), (0.5 * (on.compressibility + off.compressibility), -1),
+                      (1.05 * off.compressibility, 1)):
+        assert sign * rb.whirl_mode(c.film(), c.rotor(), lam, on.gamma).log_dec > 0
+
+
+def test_speed_keyed_in_ross_is_the_gamma_one_model_exactly():
+    # ROSS with the exact synchronous coefficients at each speed equals gbcore's state matrix frozen at γ = 1
+    c = cr.CASES_BY_ID["ps10_kp5_cp1_rotor_onset"]
+    grid = np.geomspace(1.0, 4.0, 6)
+    ross = rb.speed_keyed_thresholds(c.film(), c.rotor(), grid, tabulated=False)
+    ref = rb.fixed_gamma_thresholds(c.film(), c.rotor(), grid)
+    assert [t.kind for t in ross] == [k for _, _, k in ref] == ["onset", "cessation"]
+    for t, (lam, gam, _) in zip(ross, ref):
+        assert t.compressibility == pytest.approx(lam, rel=1e-8)
+        assert t.gamma == pytest.approx(gam, rel=1e-8)
+
+
+def test_speed_keyed_coefficients_move_the_threshold():
+    # The honest gap: a table keyed to shaft speed (γ = 1) puts the onset 24.06 % higher, invents a
+    # cessation at Λ = 3.13 and so misreads the stability of the whole speed line.
+    c = cr.CASES_BY_ID["ps10_kp5_cp1_rotor_onset"]
+    true = cr.gbcore_threshold(c.id)
+    keyed = rb.fixed_gamma_thresholds(c.film(), c.rotor(), cr.SPEED_TABLE)
+    assert [k for _, _, k in keyed] == ["onset", "cessation"]
+    assert keyed[0][0] / true.compressibility == pytest.approx(1.2406, abs=2e-4)
+    assert keyed[1][0] == pytest.approx(3.1311, abs=2e-4)
+    assert not st.thresholds(c.film(), c.rotor(), (1.3, 9.5)), "the right model has no threshold above onset"
+    # and ROSS's default use (the table through its smoothing spline) tells the same story, within the
+    # spline's own error of a few per cent
+    ross = rb.speed_keyed_thresholds(c.film(), c.rotor(), cr.SPEED_TABLE)
+    assert [t.kind for t in ross] == ["onset", "cessation"]
+    for t, (lam, _, _) in zip(ross, keyed):
+        assert abs(t.compressibility / lam - 1) < 0.04
+
+
+def test_ross_smoothing_spline_does_not_reproduce_its_table():
+    # A finding about ROSS 2.3.0: tabulated coefficients go through UnivariateSpline with its default
+    # smoothing s = n in absolute units, so a damping table of ~100 N s/m is missed by per cents.
+    c = cr.CASES_BY_ID["ps10_kp5_cp1_rotor_onset"]
+    r, system = rb.speed_keyed_rotor(c.film(), c.rotor(), cr.SPEED_TABLE)
+    brg = next(e for e in r.bearing_elements if e.tag == "gas_film_0")
+    K, C = rb.synchronous_table(c.film(), cr.SPEED_TABLE)
+    i = 5
+    lam = cr.SPEED_TABLE[i]
+    k, cc = system.film_coefficients(K[i], C[i], lam)
+    omega = system.angular_speed(lam)
+    assert np.max(np.abs(brg.K(omega)[:2, :2] / k - 1)) < 1e-4
+    assert np.max(np.abs(brg.C(omega)[:2, :2] / cc - 1)) > 0.01
+
+
+def test_keying_comparison_explains_the_shift():
+    # at the true threshold the forward film feeds the whirl (negative effective damping) at its own
+    # frequency; keyed to γ = 1 the same film looks much less so (or damped)
+    for case_id in ("ps5_kp2_cp10_rotor_onset", "ps10_kp5_cp1_rotor_onset"):
+        t = cr.gbcore_threshold(case_id)
+        k = rb.keying_comparison(cr.CASES_BY_ID[case_id].film(), t.compressibility, t.gamma)
+        assert k.effective_damping_own < 0
+        assert k.effective_damping_keyed > k.effective_damping_own
+        Z = k.stiffness_own + 1j * t.gamma * k.damping_own
+        assert k.forward_impedance_own == pytest.approx(st.mode_impedances(Z)[0], rel=1e-12)
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="K̄p must be finite"):
+        rb.physical_system(st.SupportedRotor(cr.ROTOR_MASS, 0.1, math.inf, 0.0))
+    with pytest.raises(ValueError, match="mass_ratio"):
+        rb.physical_system(st.SupportedRotor(cr.ROTOR_MASS, 0.0, 1.0, 1.0))
+    with pytest.raises(ValueError, match="mode must be one of"):
+        rb.select_mode([], "forward", "middle")
+    with pytest.raises(ValueError, match="whirl must be one of"):
+        rb.select_mode([], "sideways", "rotor")
+    s = rb.physical_system(_rotor())
+    with pytest.raises(ValueError, match="shape"):
+        rb.build_rotor(s, np.eye(3), np.eye(2))
+    with pytest.raises(ValueError, match="lambda_grid"):
+        rb.synchronous_table(cr._film(5.0), [1.0, 0.5, 2.0, 3.0])
+    with pytest.raises(ValueError, match="solver"):
+        rb.speed_keyed_map(cr._film(5.0), cr.ROTOR_MASS, 0.1, 1.0, [1.0], cr.SPEED_TABLE, solver="matlab")
+    c = cr.CASES_BY_ID["ps10_kp5_cp1_rotor_onset"]
+    with pytest.raises(ValueError, match="does not change sign in lambda_bracket"):
+        rb.ross_threshold(c.film(), c.rotor(), (0.3, 0.5))
+    with pytest.raises(ValueError, match="lambda_bracket"):
+        rb.ross_threshold(c.film(), c.rotor(), (2.0, 1.0))
+
+
+def test_ledger_entries_agree_and_fail_loudly_without_ross():
+    from gbcore import ledger
+
+    entries = ledger.ledger("ross")
+    assert len(entries) == len(cr.CASES) >= 3
+    assert {cr.CASES_BY_ID[e.id[5:]].supply_pressure for e in entries} == {2.0, 5.0, 10.0}
+    for e in entries:
+        assert e.status == "agrees" and e.book <= cr.AGREEMENT, e
+    # without ROSS an entry is a reported failure, never an agreement
+    code = ("import sys; sys.modules['ross'] = None\n"
+            "from gbcore import ledger\n"
+            "e = ledger.entry('ross.ps10_kp5_cp1_rotor_onset')\n"
+            "assert e.status == 'differs', e\n"
+            "assert 'computation failed: ImportError' in e.note and 'ross-rotordynamics' in e.note, e.note\n")
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_unit_helpers_for_the_bridge():
+    b = B
+    omega = units.angular_speed_from_compressibility(1.7, b.radius_in, b.clearance_in)
+    assert units.compressibility_number(omega * 60 / (2 * math.pi), b.radius_in, b.clearance_in) == \
+        pytest.approx(1.7, rel=1e-13)
+    m = units.rotor_mass_from_parameter(524.9, b.length_in, b.diameter_in, b.clearance_in)
+    assert units.rotor_mass_parameter(m * units.GRAVITY_IN_S2, b.length_in, b.diameter_in, b.clearance_in) == \
+        pytest.approx(524.9, rel=1e-13)
+    # film damping: C̄ = c C ω/(p_a L D), and it acts like a support C̄p = 12 C̄/Λ (eq. 3.2.4)
+    c = units.film_damping_from_coefficient(0.3, 2.0, b.length_in, b.diameter_in, b.clearance_in)
+    w2 = units.angular_speed_from_compressibility(2.0, b.radius_in, b.clearance_in)
+    assert c * b.clearance_in * w2 / (b.ambient_psi * b.length_in * b.diameter_in) == pytest.approx(0.3, rel=1e-13)
+    assert units.support_damping_parameter(c, b.length_in, b.diameter_in, b.clearance_in) == \
+        pytest.approx(12 * 0.3 / 2.0, rel=1e-13)
+    assert units.film_stiffness_from_coefficient(np.array([[1.0, -2.0]]), 1.0, 1.0, 0.001) == \
+        pytest.approx(np.array([[14700.0, -29400.0]]), rel=1e-14)
+    assert units.si_from_lbf_per_in(units.lbf_per_in_from_si(3.0e6)) == pytest.approx(3.0e6, rel=1e-14)
+    assert units.si_from_lbf_s_per_in(units.lbf_s_per_in_from_si(250.0)) == pytest.approx(250.0, rel=1e-14)
+    assert units.kg_from_lbf_s2_per_in(units.mass_lbf_s2_in_from_kg(1.3)) == pytest.approx(1.3, rel=1e-14)
+    with pytest.raises(ValueError, match="compressibility"):
+        units.film_damping_from_coefficient(0.3, 0.0, 1.0, 1.0, 0.001)
+    with pytest.raises(ValueError, match="stiffness_coefficient"):
+        units.film_stiffness_from_coefficient(float("nan"), 1.0, 1.0, 0.001)
+    with pytest.raises(ValueError, match="damping_coefficient"):
+        units.film_damping_from_coefficient(np.array([1.0, np.inf]), 1.0, 1.0, 1.0, 0.001)
+    with pytest.raises(ValueError, match="rotor_mass_param"):
+        units.rotor_mass_from_parameter(-1.0, 1.0, 1.0, 0.001)

@@ -1,0 +1,313 @@
+"""The explorers, driven headlessly the way a reader drives them: set a control, read the figure and the numbers.
+
+Every expected number is recomputed here from the gbcore function that owns
+it (not from gbcore.views.explore), so a widget wired to the wrong parameter, or
+printing a stale value, fails.
+"""
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+pytest.importorskip("ipywidgets")
+pytest.importorskip("matplotlib")
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+
+import ipywidgets as ipw  # noqa: E402
+
+from gbcore.theory import ausman as a  # noqa: E402
+from gbcore.views import explore  # noqa: E402
+from gbcore.theory import film, stability as st  # noqa: E402
+from gbcore.thesis import oring_tests as o, rig  # noqa: E402
+from gbcore.thesis import maps as ds  # noqa: E402
+from gbcore.thesis.printout import design_film  # noqa: E402
+from gbcore.views.widgets import BUSY_AFTER_S, Explorer  # noqa: E402
+from gbcore.views.widgets.ausman import zones_explorer  # noqa: E402
+from gbcore.views.widgets.film import film_explorer  # noqa: E402
+from gbcore.views.widgets.orings import oring_explorer  # noqa: E402
+from gbcore.views.widgets.rig import rig_explorer  # noqa: E402
+from gbcore.views.widgets.stability import stability_explorer  # noqa: E402
+from gbcore.thesis import appendix2 as a2
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def numbers(ex: Explorer) -> dict:
+    return explore.parse_summary(ex.summary)
+
+
+def sliders(ex: Explorer):
+    return [c for c in ex.controls.values() if isinstance(c, (ipw.FloatSlider, ipw.FloatLogSlider,
+                                                               ipw.IntSlider, ipw.SelectionSlider))]
+
+
+def check_moves(ex: Explorer, name: str, value):
+    """Set one control; the figure must change and no message appear."""
+    before_png, before_n = bytes(ex.image.value), ex.n_updates
+    ex.controls[name].value = value
+    assert ex.n_updates == before_n + 1, "changing a control must recompute once"
+    assert ex.message == "", ex.message
+    assert bytes(ex.image.value).startswith(PNG)
+    assert bytes(ex.image.value) != before_png, f"the figure did not change when {name} moved"
+
+
+# --------------------------------------------------------------------------- gas film (chapter 3a)
+
+def film_reference(ps, ld, fp, eps, lam):
+    p = film.FilmParameters(ps, ld, fp, "orifice", 1.5, 1.0, increments=10)
+    k, c = film.dynamic_coefficients(p, lam, eps, 1.0)
+    return p, np.asarray(k), np.asarray(c)
+
+
+def test_film_explorer_follows_every_control():
+    ex = film_explorer()
+    assert isinstance(ex, ipw.VBox) and bytes(ex.image.value).startswith(PNG)
+    for setting in (dict(supply_pressure=2.0), dict(length_to_diameter=0.5), dict(feeding_parameter=2.5),
+                    dict(eccentricity=0.4), dict(compressibility=3.0)):
+        (name, value), = setting.items()
+        check_moves(ex, name, value)
+        v = ex.values()
+        p, k, c = film_reference(v["supply_pressure"], v["length_to_diameter"], v["feeding_parameter"],
+                                 v["eccentricity"], v["compressibility"])
+        got = numbers(ex)
+        lam = f"{v['compressibility']:.2f}"
+        assert got[f"Kxx at Λ = {lam}, γ = 1"] == f"{k[0, 0]:.4f}"
+        assert got[f"Kxy at Λ = {lam}, γ = 1"] == f"{k[0, 1]:.4f}"
+        assert got[f"Cyy at Λ = {lam}, γ = 1"] == f"{c[1, 1]:.4f}"
+        assert float(got["hydrostatic stiffness K(Λ = 0, ε0 → 0)"]) == pytest.approx(
+            film.hydrostatic_stiffness(p), abs=6e-5)
+        load = film.steady_state(p, v["compressibility"], v["eccentricity"]).load
+        assert float(got[f"load W at Λ = {lam}"]) == pytest.approx(float(load), abs=6e-5)
+
+
+def test_film_explorer_self_acting_bearing():
+    ex = film_explorer(supply_pressure=1.0)
+    assert numbers(ex)["hydrostatic stiffness K(Λ = 0, ε0 → 0)"] == "none (self-acting)"
+    _, k, _ = film_reference(1.0, 1.0, 1.0, 0.1, 1.0)
+    assert numbers(ex)["Kxx at Λ = 1.00, γ = 1"] == f"{k[0, 0]:.4f}"
+
+
+# --------------------------------------------------------------------------- stability map (chapter 3b)
+
+def first_onset(ps, cp, mb, q, kp):
+    lf = st.LoadedFilm(design_film(film.REFERENCE, ps), load=0.2)
+    found = st.thresholds(lf, st.SupportedRotor(q, mb, kp, cp), ds.lambda_window(ps), (0.02, 1.5))
+    return next((t for t in found if t.kind == "onset"), None), found, lf
+
+
+def test_stability_explorer_threshold_and_operating_point():
+    ex = stability_explorer()
+    got = numbers(ex)
+    t, found, lf = first_onset(5.0, 1.0, 0.1, 524.9, 1.0)
+    assert got["threshold Λ at K̄p = 1"] == f"{t.compressibility:.4f}"
+    assert got["threshold γ at K̄p = 1"] == f"{t.gamma:.4f}"
+    assert got["threshold mode at K̄p = 1"].startswith(t.mode)
+    # the operating point Λ = 2 is above the onset at 1.23 and below the cessation (none): unstable
+    assert t.compressibility < 2.0
+    assert got["operating point (K̄p = 1, Λ = 2.000)"] == ("stable" if st.is_stable(
+        lf, st.SupportedRotor(524.9, 0.1, 1.0, 1.0), 2.0) else "UNSTABLE") == "UNSTABLE"
+    sw = st.synchronous_whirl_speeds(lf, st.SupportedRotor(524.9, 0.1, 1.0, 0.0), (0.1, 40.0), n=60)
+    assert got["2 × upper synchronous Λ at K̄p = 1"] == f"{2 * sw['upper']:.4f}"
+
+    # new support damping and rotor mass: a new map, a new threshold
+    check_moves(ex, "support_damping", 10.0)
+    check_moves(ex, "rotor_mass", 1000.0)
+    check_moves(ex, "support_stiffness", 10.0)
+    t, _, _ = first_onset(5.0, 10.0, 0.1, 1000.0, 10.0)
+    got = numbers(ex)
+    expect = f"{t.compressibility:.4f}" if t else "none (stable for 0.1 <= Λ <= 10)"
+    assert got["threshold Λ at K̄p = 10"] == expect
+
+
+def test_stability_explorer_mass_ratio_and_pressure():
+    ex = stability_explorer(support_damping=0.1)
+    check_moves(ex, "mass_ratio", 0.2)
+    check_moves(ex, "supply_pressure", 2.0)
+    t, _, _ = first_onset(2.0, 0.1, 0.2, 524.9, 1.0)
+    assert numbers(ex)["threshold Λ at K̄p = 1"] == f"{t.compressibility:.4f}"
+
+
+def test_stability_explorer_out_of_window_gives_a_message():
+    """The self-acting map starts at Λ = 0.3: an operating Λ below it has no solution, said in the widget."""
+    ex = stability_explorer(supply_pressure=1.0, compressibility=2.0)
+    ex.controls["compressibility"].value = 0.3
+    assert ex.message == ""
+    # below the window: the view refuses, the explorer shows the reason, no exception escapes
+    ex.controls["compressibility"].min = 0.1
+    ex.controls["compressibility"].value = 0.2
+    assert ex.current is None
+    assert "No solution for this setting" in ex.message and "compressibility Λ" in ex.message
+    assert "gbcore-message" in ex.status.value and ex.numbers.value == ""
+    ex.controls["compressibility"].value = 2.0
+    assert ex.message == "" and ex.current is not None
+
+
+# --------------------------------------------------------------------------- O-ring test (chapter 5)
+
+def test_oring_explorer_noise_free_reductions_equal_gbcore():
+    ex = oring_explorer(noise=0.0)
+    sup = o.support_at("nitrile 60")
+    ap = o.THESIS_APPARATUS.with_weight(10.0, 0.915)
+    fn = o.resonance_frequency(sup, ap.equivalent_mass())
+    f = fn * np.linspace(0.6, 1.4, 15)
+    red = o.reduce_resonance_curve(f, o.apparatus_response(f, sup, ap).amplitude_in, ap)
+    got = numbers(ex)
+    assert got["natural frequency f_n (c/s)"] == f"{fn:.2f}"
+    assert got["model k at f_n (lbf/in)"] == f"{float(sup.stiffness(np.asarray(fn))):.0f}"
+    assert got["k by eq. 5.1.3 (lbf/in)"] == f"{red.stiffness_lbf_in:.0f}"
+    assert got["c by bandwidth, eq. 5.1.1 (lbf s/in)"] == f"{red.damping_bandwidth_lbf_s_in:.3f}"
+    assert got["c by energy, eq. 5.1.2 (lbf s/in)"] == f"{red.damping_energy_lbf_s_in:.3f}"
+
+    check_moves(ex, "loading_weight_lbf", 4.0)
+    fn4 = o.resonance_frequency(sup, o.THESIS_APPARATUS.with_weight(4.0).equivalent_mass())
+    assert numbers(ex)["natural frequency f_n (c/s)"] == f"{fn4:.2f}"
+    assert fn4 > fn                       # a lighter weight resonates higher
+
+
+def test_oring_explorer_noise_and_reading_sets():
+    ex = oring_explorer(noise=0.0)
+    clean = numbers(ex)["c by bandwidth, eq. 5.1.1 (lbf s/in)"]
+    check_moves(ex, "noise", 0.1)
+    noisy = numbers(ex)["c by bandwidth, eq. 5.1.1 (lbf s/in)"]
+    check_moves(ex, "seed", 3)
+    assert noisy != clean and numbers(ex)["c by bandwidth, eq. 5.1.1 (lbf s/in)"] != noisy
+    # the model's values at f_n do not depend on the readings
+    assert numbers(ex)["model c at f_n (lbf s/in)"] == f"{float(o.support_at('nitrile 60').damping(np.asarray(o.resonance_frequency(o.support_at('nitrile 60'), o.THESIS_APPARATUS.equivalent_mass())))):.3f}"
+
+
+def test_oring_explorer_viton_has_no_clear_peak_message():
+    """Viton's curve does not fall to half power below its peak (the thesis saw the same): a message, no numbers."""
+    ex = oring_explorer()
+    ex.controls["material"].value = "viton 60"
+    assert "no clear peak" in ex.message
+    assert numbers(ex)["c by energy, eq. 5.1.2 (lbf s/in)"] == "not reduced"
+    with pytest.raises(o.ResonanceCurveError):
+        v = ex.current
+        o.reduce_resonance_curve(v.frequency_hz, v.readings_in, o.THESIS_APPARATUS)
+
+
+# --------------------------------------------------------------------------- rig (chapter 6)
+
+def test_rig_explorer_threshold_equals_gbcore_rig():
+    ex = rig_explorer()
+    t = rig.threshold_at(rig.support("nitrile 60"), 60.0)
+    assert numbers(ex)["threshold speed at 60 psig (rpm)"] == f"{t.speed_rpm:.0f}"
+    check_moves(ex, "gauge_psi", 40.0)
+    t = rig.threshold_at(rig.support("nitrile 60"), 40.0)
+    assert numbers(ex)["threshold speed at 40 psig (rpm)"] == f"{t.speed_rpm:.0f}"
+    check_moves(ex, "material", "viton 60")
+    t = rig.threshold_at(rig.support("viton 60"), 40.0)
+    assert numbers(ex)["threshold speed at 40 psig (rpm)"] == f"{t.speed_rpm:.0f}"
+    check_moves(ex, "values", "computed")
+    t = rig.threshold_at(rig.support("viton 60", "computed"), 40.0)
+    assert numbers(ex)["whirl frequency at 40 psig (Hz)"] == f"{t.whirl_frequency_hz:.1f}"
+
+
+# --------------------------------------------------------------------------- Appendix II
+
+def test_zones_explorer_zone_ends_equal_gbcore_ausman():
+    ex = zones_explorer()
+    base = a2.fig4_system()
+    lower, upper = a.classify_zones(a.whirl_zones(base))
+    got = numbers(ex)
+    assert got["lower (rotor-mode) zone onset H"] == f"{lower.onset:.4f}"
+    assert got["upper (bearing-mode) zone cessation H"] == f"{upper.cessation:.4f}"
+    for name, value in (("stiffness", 0.3), ("damping", 0.01), ("inertia_ratio", 0.05)):
+        check_moves(ex, name, value)
+    v = ex.values()
+    lower, upper = a.classify_zones(a.whirl_zones(base.with_(stiffness=v["stiffness"], damping=v["damping"],
+                                                             mass_ratio=v["inertia_ratio"])))
+    got = numbers(ex)
+    for z, key in ((lower, "lower (rotor-mode) zone onset H"), (upper, "upper (bearing-mode) zone onset H")):
+        assert got[key] == ("no zone" if z is None else "below 0.2" if z.onset is None else f"{z.onset:.4f}")
+
+
+# --------------------------------------------------------------------------- behaviour common to all
+
+ALL = (film_explorer, stability_explorer, oring_explorer, rig_explorer, zones_explorer)
+
+
+@pytest.mark.parametrize("make", ALL, ids=lambda f: f.__name__)
+def test_costly_sliders_update_on_release_only(make):
+    ex = make()
+    assert sliders(ex), "an explorer without a slider"
+    for s in sliders(ex):
+        assert s.continuous_update is False, s.description
+    assert "gbcore-explorer" in ex._dom_classes
+
+
+def test_busy_indicator_during_every_recomputation():
+    """The status holds the busy marker while the view computes, made visible by CSS after BUSY_AFTER_S."""
+    seen = []
+    view = explore.oring_test_view
+
+    def spying_view(**kw):
+        seen.append(ex.status.value)
+        return view(**kw)
+
+    ex = oring_explorer()
+    ex._view = spying_view
+    ex.controls["noise"].value = 0.05
+    assert len(seen) == 1 and "data-state='busy'" in seen[0]
+    assert f"{BUSY_AFTER_S:g}s forwards" in seen[0] and "visibility: hidden" in seen[0]
+    assert ex.status.value == ""          # cleared when done
+
+
+def test_unexpected_error_is_a_message_not_a_traceback():
+    ex = film_explorer()
+
+    def broken(**kw):
+        raise RuntimeError("boom")
+
+    ex._view = broken
+    ex.controls["eccentricity"].value = 0.2
+    assert "Unexpected error" in ex.message and "RuntimeError: boom" in ex.message
+    assert ex.current is None
+
+
+def test_plain_plotting_functions_draw_without_widgets():
+    import matplotlib.pyplot as plt
+
+    from gbcore.views.plotting import ausman as pa, film as pf, orings as po, rig as pr, stability as ps
+
+    for draw, view in ((pf.plot_film_explorer, explore.film_view()),
+                       (po.plot_oring_test, explore.oring_test_view(material="viton 60")),
+                       (pa.plot_zones_explorer, explore.zones_view()),
+                       (pr.plot_rig_explorer, explore.rig_view("rigid", 30.0)),
+                       (ps.plot_stability_explorer, explore.stability_view(support_damping=10.0))):
+        fig = draw(view)
+        assert fig.axes and all(ax.has_data() for ax in fig.axes)
+        plt.close(fig)
+
+
+def test_views_refuse_out_of_range_inputs():
+    with pytest.raises(ValueError, match="eccentricity ε0"):
+        explore.film_view(eccentricity=0.95)
+    with pytest.raises(ValueError, match="rotor_mass Q"):
+        explore.stability_view(rotor_mass=1.0)
+    with pytest.raises(ValueError, match="noise"):
+        explore.oring_test_view(noise=0.9)
+    with pytest.raises(ValueError, match="gauge_psi"):
+        explore.rig_view(gauge_psi=5.0)
+    with pytest.raises(ValueError, match="inertia_ratio"):
+        explore.zones_view(inertia_ratio=0.0)
+
+
+def test_summary_round_trip_and_no_negative_zero():
+    v = explore.film_view(eccentricity=0.05, compressibility=0.1)
+    parsed = explore.parse_summary(v.summary())
+    assert list(parsed) == list(v.key_numbers())
+    assert not any(val.startswith("-0.0000") for val in parsed.values())
+
+
+def test_explore_imports_neither_matplotlib_nor_ipywidgets():
+    code = ("import sys, gbcore.views.explore; "
+            "print('matplotlib' in sys.modules, 'ipywidgets' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.split() == ["False", "False"]
