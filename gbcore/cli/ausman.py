@@ -9,13 +9,12 @@ from __future__ import annotations
 import math
 
 from ..theory import ausman
-from . import add_json_flag
+from . import add_json_flag, add_subcommand
 from ..thesis import appendix2
 
 
 def register(sub) -> None:
-    p = sub.add_parser("ausman", help="Appendix II (1969 paper): long self-acting bearing on a "
-                                      "flexible damped support (dimensionless groups)")
+    p = add_subcommand(sub, "ausman")
     sp = p.add_subparsers(dest="ausman_command", metavar="{steady,zones}", required=True)
 
     s = sp.add_parser("steady", help="steady journal position: ε0 and attitude angle (Fig. 3)")

@@ -12,13 +12,11 @@ from __future__ import annotations
 
 import math
 
-from . import add_json_flag
+from . import add_json_flag, add_subcommand
 
 
 def register(sub) -> None:
-    p = sub.add_parser("design", help="threshold speeds (rpm), whirl frequencies (Hz) and stability margin of a "
-                                      "bearing described in a TOML file (inch-lbf or SI)",
-                       description="Read a bearing from FILE.toml (see gbcore.model.design for the format) and report "
+    p = add_subcommand(sub, "design", description="Read a bearing from FILE.toml (see gbcore.model.design for the format) and report "
                                    "its thresholds of translatory whirl, synchronous whirl speeds and, for an "
                                    "operating speed, stability with the margin.")
     p.add_argument("file", metavar="FILE.toml", help="the design file (examples/rig.toml, examples/turbocharger.toml)")

@@ -12,12 +12,11 @@ import math
 from ..thesis.cases import (DESIGN_AXIAL_INCREMENTS, DESIGN_DISCHARGE_COEFFICIENT, DESIGN_FEEDING_PARAMETER,
                      DESIGN_LINE_FEED_FACTOR)
 from ..theory.feeding import FEED_TYPES
-from . import add_json_flag
+from . import add_json_flag, add_subcommand
 
 
 def register(sub) -> None:
-    p = sub.add_parser("film", help="gas-film load, attitude angle and stiffness/damping matrices "
-                                    "(dimensionless; defaults: design bearing, section 3.4)")
+    p = add_subcommand(sub, "film")
     add_film_arguments(p)
     p.add_argument("--lambda", dest="compressibility", type=float, default=1.0,
                    help="compressibility number Λ (>= 0); default 1.0")

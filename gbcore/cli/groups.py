@@ -3,13 +3,12 @@ from __future__ import annotations
 
 from ..model import units
 from ..thesis.cases import DESIGN_BEARING, BearingData
-from . import add_json_flag
+from . import add_json_flag, add_subcommand
 
 
 def register(sub) -> None:
     d = DESIGN_BEARING
-    p = sub.add_parser("groups", help="the thesis' dimensionless groups from a bearing's data "
-                                      "(in, lbf, psi, reyn, rpm); defaults: design bearing, section 3.4")
+    p = add_subcommand(sub, "groups")
     p.add_argument("--length", type=float, default=d.length_in, help="bearing length L, in")
     p.add_argument("--diameter", type=float, default=d.diameter_in, help="journal diameter D, in")
     p.add_argument("--clearance", type=float, default=d.clearance_in, help="radial clearance C, in")

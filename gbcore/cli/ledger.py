@@ -2,11 +2,11 @@
 from __future__ import annotations
 
 from .. import ledger as _ledger
-from . import add_json_flag
+from . import add_json_flag, add_subcommand
 
 
 def register(sub) -> None:
-    p = sub.add_parser("ledger", help="every number the thesis states, against the book's live value")
+    p = add_subcommand(sub, "ledger")
     p.add_argument("--chapter", choices=list(_ledger.CHAPTERS), help="only this chapter's entries")
     p.add_argument("--id", help="only this entry")
     add_json_flag(p)

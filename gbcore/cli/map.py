@@ -4,14 +4,13 @@ from __future__ import annotations
 import csv
 import math
 
-from . import add_json_flag
+from . import add_json_flag, add_subcommand
 from .film import add_film_arguments, film_parameters
 from .threshold import add_rotor_arguments, check_rotor_arguments
 
 
 def register(sub) -> None:
-    p = sub.add_parser("map", help="stability boundaries at fixed C̄p, traced through folds "
-                                   "(dimensionless; writes a CSV with --out)")
+    p = add_subcommand(sub, "map")
     add_film_arguments(p)
     add_rotor_arguments(p, with_kp=False)
     p.add_argument("--kp-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.1, 100.0),

@@ -17,14 +17,12 @@ import math
 from ..model import supports
 from ..thesis import oring_tests as orings
 from ..thesis.cases import RIG_BEARING
-from . import add_json_flag
+from . import add_json_flag, add_subcommand
 
 
 def register(sub) -> None:
     a = orings.THESIS_APPARATUS
-    p = sub.add_parser(
-        "oring", help="O-ring properties (sections 6.1, 6.3) or 'reduce' a resonance curve (section 5.1)",
-        description="show: tabulated O-ring properties and K̄p, C̄p (two O-rings per rig bearing). "
+    p = add_subcommand(sub, "oring", description="show: tabulated O-ring properties and K̄p, C̄p (two O-rings per rig bearing). "
                     "reduce: a resonance curve (CSV: frequency c/s, amplitude in) to k and c.")
     p.add_argument("action", nargs="?", choices=["show", "reduce"], default="show",
                    help="show (default) or reduce")

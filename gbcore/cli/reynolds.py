@@ -4,15 +4,12 @@ from __future__ import annotations
 import math
 
 from ..theory import reynolds as _rey
-from . import add_json_flag
+from . import add_json_flag, add_subcommand
 from ..verify import linearization as _lin
 
 
 def register(sub) -> None:
-    p = sub.add_parser(
-        "reynolds",
-        help="steady load and attitude from the full nonlinear Reynolds equation (central line feed; "
-             "dimensionless thesis groups), optionally against the linearized ph theory")
+    p = add_subcommand(sub, "reynolds")
     p.add_argument("--ld", type=float, default=1.0, help="L/D (δ), > 0 (default 1)")
     p.add_argument("--ps", type=float, default=1.0,
                    help="supply pressure ratio P̄s = p_s/p_a, >= 1 (default 1: hydrodynamic)")

@@ -13,14 +13,13 @@ from __future__ import annotations
 
 import math
 
-from . import add_json_flag
+from . import add_json_flag, add_subcommand
 
 ACTIONS = ("table", "groups", "thresholds", "turbine")
 
 
 def register(sub) -> None:
-    p = sub.add_parser("rig", help="the chapter-4 test rig: Table I, its groups, threshold speeds against "
-                                   "supply pressure (Fig. 6.3.1), the turbine estimate (inch-lbf, rpm)")
+    p = add_subcommand(sub, "rig")
     p.add_argument("action", nargs="?", choices=ACTIONS, default="groups", help="what to show (default groups)")
     p.add_argument("--temperature", type=float, default=20.0, help="groups: air temperature, °C (default 20)")
     p.add_argument("--viscosity", type=float,

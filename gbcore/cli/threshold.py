@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 
-from . import add_json_flag
+from . import add_json_flag, add_subcommand
 from .film import _finite, add_film_arguments, film_parameters
 
 
@@ -39,8 +39,7 @@ def check_rotor_arguments(args) -> None:
 
 
 def register(sub) -> None:
-    p = sub.add_parser("threshold", help="every whirl threshold (Λ, γ, mode) of a flexibly supported rotor "
-                                         "in a range of Λ (dimensionless; chapter 3)")
+    p = add_subcommand(sub, "threshold")
     add_film_arguments(p)
     add_rotor_arguments(p)
     p.add_argument("--lambda-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.2, 8.0),

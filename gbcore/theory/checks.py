@@ -1,33 +1,174 @@
-"""Input checks shared by the solvers: a bad value is a ValueError naming the parameter, its value and the valid range."""
+"""Every input check of gbcore, with one message format.
+
+A bad value is a :class:`ValueError` whose message names the parameter, shows
+the value and states the valid range::
+
+    supply_pressure P̄s must be a number >= 1; got 0.5
+
+Every layer uses these functions (the theory, the physical-units model, the
+thesis' cases, the command line); the command line only maps parameter names
+to its option names.  Numbers must be real numbers (``int``, ``float`` or a
+numpy scalar, never ``bool`` or a string); arrays must hold finite numbers.
+
+Examples
+--------
+>>> check_number("load W̄", 0.2, low=0.0, low_open=True)
+0.2
+>>> check_number("load W̄", -1.0, low=0.0, low_open=True)
+Traceback (most recent call last):
+...
+ValueError: load W̄ must be a number > 0; got -1.0
+>>> check_integer("increments m", 10)
+10
+>>> check_choice("feed", "orifice", ("orifice", "inherent"))
+'orifice'
+>>> check_range("lambda_range", (0.2, 8.0))
+(0.2, 8.0)
+"""
 from __future__ import annotations
 
 import math
+from numbers import Integral, Real
 
 import numpy as np
 
+__all__ = ["describe", "check_number", "check_positive", "check_non_negative", "check_integer", "check_choice",
+           "check_bool", "check_range", "check_array", "check_finite"]
 
-def check_number(name: str, value, *, low: float = 0.0, low_open: bool = False, allow_inf: bool = False) -> float:
-    """``value`` as a float, or ValueError unless it is a finite number >= ``low`` (> ``low`` if ``low_open``).
 
-    ``allow_inf`` admits +∞ (a rigid support, for example).
+def describe(low: float | None = None, high: float | None = None, low_open: bool = False,
+             high_open: bool = False, kind: str = "a number", unit: str = "") -> str:
+    """The valid range in words, e.g. ``"a number in [0, 1)"`` or ``"a number > 0 (rpm)"``."""
+    u = f" ({unit})" if unit else ""
+    if low is not None and high is not None:
+        return f"{kind} in {'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}{u}"
+    if low is not None:
+        return f"{kind} {'>' if low_open else '>='} {low:g}{u}"
+    if high is not None:
+        return f"{kind} {'<' if high_open else '<='} {high:g}{u}"
+    return f"a finite {kind[2:] if kind.startswith('a ') else kind}{u}"
+
+
+def _is_real(value) -> bool:
+    return isinstance(value, (Real, np.floating, np.integer)) and not isinstance(value, (bool, np.bool_))
+
+
+def check_number(name: str, value, *, low: float | None = 0.0, high: float | None = None,
+                 low_open: bool = False, high_open: bool = False, allow_inf: bool = False,
+                 unit: str = "") -> float:
+    """``value`` as a float, or ValueError unless it is a real number in the stated range.
+
+    Parameters
+    ----------
+    name : str
+        The parameter as the user knows it, with its thesis symbol (``"load W̄"``).
+    value
+        What was given.
+    low, high : float or None
+        Bounds (None: unbounded on that side).  The default ``low = 0`` makes
+        a plain call a non-negativity check.
+    low_open, high_open : bool
+        Whether a bound itself is excluded.
+    allow_inf : bool
+        Admit +∞ (a rigid support, for example); NaN is never admitted.
+    unit : str
+        The unit, shown in the message.
+
+    Returns
+    -------
+    float
     """
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise ValueError(f"{name} must be a number; got {value!r}")
+    rng = describe(low, high, low_open, high_open, unit=unit)
+    if allow_inf:
+        rng += " or inf"
+    if not _is_real(value):
+        raise ValueError(f"{name} must be {rng}; got {value!r}")
     v = float(value)
-    if math.isnan(v) or (math.isinf(v) and not allow_inf):
-        raise ValueError(f"{name} must be finite; got {value!r}")
-    if v < low or (low_open and v == low):
-        rng = f"> {low:g}" if low_open else f">= {low:g}"
-        raise ValueError(f"{name} must be {rng}; got {value!r} (valid range: {rng})")
+    if math.isnan(v) or (math.isinf(v) and not (allow_inf and v > 0)):
+        raise ValueError(f"{name} must be {rng}; got {value!r}")
+    if math.isinf(v):
+        return v
+    if low is not None and (v < low or (low_open and v == low)):
+        raise ValueError(f"{name} must be {rng}; got {value!r}")
+    if high is not None and (v > high or (high_open and v == high)):
+        raise ValueError(f"{name} must be {rng}; got {value!r}")
     return v
 
 
-def check_range(name: str, rng) -> tuple[float, float]:
-    """A window (low, high) of positive numbers with low < high, or ValueError naming ``name``."""
+def check_positive(name: str, value, unit: str = "") -> float:
+    """``value`` as a float, or ValueError unless it is a finite number > 0."""
+    return check_number(name, value, low=0.0, low_open=True, unit=unit)
+
+
+def check_non_negative(name: str, value, unit: str = "") -> float:
+    """``value`` as a float, or ValueError unless it is a finite number >= 0."""
+    return check_number(name, value, low=0.0, unit=unit)
+
+
+def check_finite(name: str, value) -> float:
+    """``value`` as a float, or ValueError unless it is a finite real number (any sign)."""
+    return check_number(name, value, low=None)
+
+
+def check_integer(name: str, value, *, low: int = 1, high: int | None = None) -> int:
+    """``value`` as an int, or ValueError unless it is a whole number (not a bool) in [low, high]."""
+    rng = describe(low, high, kind="a whole number")
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (Integral, np.integer)):
+        raise ValueError(f"{name} must be {rng}; got {value!r}")
+    v = int(value)
+    if v < low or (high is not None and v > high):
+        raise ValueError(f"{name} must be {rng}; got {value!r}")
+    return v
+
+
+def check_choice(name: str, value, choices) -> str:
+    """``value`` unchanged, or ValueError unless it is one of ``choices``."""
+    choices = tuple(choices)
+    if not isinstance(value, str) or value not in choices:
+        raise ValueError(f"{name} must be one of {list(choices)}; got {value!r}")
+    return value
+
+
+def check_bool(name: str, value) -> bool:
+    """``value`` unchanged, or ValueError unless it is True or False."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False; got {value!r}")
+    return bool(value)
+
+
+def check_range(name: str, rng, *, low: float = 0.0, low_open: bool = True) -> tuple[float, float]:
+    """A window ``(lo, hi)`` of finite numbers with low < lo < hi (default: 0 < lo < hi), or ValueError."""
+    bound = f"{low:g} {'<' if low_open else '<='} LO < HI"
     try:
-        lo, hi = (float(x) for x in rng)
+        lo, hi = rng
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a pair (low, high); got {rng!r}") from None
-    if not (math.isfinite(lo) and math.isfinite(hi)) or lo <= 0.0 or hi <= lo:
-        raise ValueError(f"{name} must satisfy 0 < low < high; got {rng!r}")
+        raise ValueError(f"{name} must be a pair (LO, HI) with {bound}; got {rng!r}") from None
+    if not (_is_real(lo) and _is_real(hi)):
+        raise ValueError(f"{name} must be a pair (LO, HI) with {bound}; got {rng!r}")
+    lo, hi = float(lo), float(hi)
+    if not (math.isfinite(lo) and math.isfinite(hi)) or lo < low or (low_open and lo == low) or hi <= lo:
+        raise ValueError(f"{name} must be a pair (LO, HI) with {bound}, both finite; got {rng!r}")
     return lo, hi
+
+
+def check_array(name: str, value, *, low: float | None = 0.0, high: float | None = None,
+                low_open: bool = False, high_open: bool = False) -> np.ndarray:
+    """``value`` as a float ndarray, or ValueError unless every element is finite and in the range."""
+    rng = describe(low, high, low_open, high_open, kind="numbers")
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number or an array of {rng}; got {value!r}") from None
+    if isinstance(value, (bool, str)) or a.dtype.kind == "b":
+        raise ValueError(f"{name} must be a number or an array of {rng}; got {value!r}")
+    bad = ~np.isfinite(a)
+    if low is not None:
+        bad |= (a <= low) if low_open else (a < low)
+    if high is not None:
+        bad |= (a >= high) if high_open else (a > high)
+    if np.any(bad):
+        shown = value if a.size <= 6 else f"an array with {int(np.sum(bad))} element(s) outside, e.g. " \
+                                         f"{a[bad].flat[0]!r}"
+        raise ValueError(f"{name} must be a number or an array of {rng}; got {shown!r}"
+                         if a.size <= 6 else f"{name} must be a number or an array of {rng}; got {shown}")
+    return a
