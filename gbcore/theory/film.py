@@ -31,6 +31,17 @@ The default (:data:`REFERENCE`) is the clean theory reconstructed in the
 book.  :class:`ModelVariant` holds named switches for the hypotheses about
 what the thesis' own programme may have done differently (notes §9); they
 are never the default.
+
+Two engines, one set of numbers
+-------------------------------
+:func:`steady_state`, :func:`eccentricity_for_load`,
+:func:`dynamic_coefficients` and :func:`film_impedance` run by default on the
+compiled kernel of :mod:`gbcore.theory.film_kernel` (``engine="kernel"``): one
+pass per point marches G_0 once and gives the steady integrals, ε_0 for a
+load and Z̄ together.  ``engine="numpy"`` runs the vectorised numpy
+implementation the kernel was written from (:func:`gbcore.theory.gfunctions.g_functions`
+and the formulas of this module), kept as the reference; the two agree to
+the last bit on the machines this was built on, and the tests hold them to 1e-12.
 """
 from __future__ import annotations
 
@@ -42,6 +53,27 @@ import numpy as np
 
 from .feeding import FEED_TYPES, FeedPlaneSolution, feed_plane_solution
 from .gfunctions import bicomplex_parts, g_functions, march, ode_coefficients
+
+#: the engines of the film functions: the compiled kernel (default) and the numpy reference
+ENGINES = ("kernel", "numpy")
+_kernel_module = None
+
+
+def _kernel():
+    """:mod:`gbcore.theory.film_kernel`, imported on first use (numba is only loaded when the film is)."""
+    global _kernel_module
+    if _kernel_module is None:
+        from . import film_kernel
+        _kernel_module = film_kernel
+    return _kernel_module
+
+
+def _use_kernel(engine) -> bool:
+    if engine == "kernel":
+        return True
+    if engine == "numpy":
+        return False
+    raise ValueError(f"engine must be one of {ENGINES}; got {engine!r}")
 
 # --------------------------------------------------------------------------- model variants
 
@@ -280,7 +312,7 @@ def _steady_from_integrals(lam, eps, a, b) -> SteadyState:
     return SteadyState(lam, eps, fr, ft, np.hypot(fr, ft), att, np.degrees(att))
 
 
-def steady_state(params: FilmParameters, compressibility, eps0) -> SteadyState:
+def steady_state(params: FilmParameters, compressibility, eps0, *, engine: str = "kernel") -> SteadyState:
     """Steady load and attitude angle for given Λ and ε_0 (eqs 2.3.27-2.3.28, 2.3.31-2.3.32).
 
     f_r0 = πε_0/(δη(1+η)) ∫_0^δ (P_0 − G_0^r) dζ,  f_t0 = πε_0/(δ(1+η)) ∫_0^δ G_0^i dζ,
@@ -294,27 +326,36 @@ def steady_state(params: FilmParameters, compressibility, eps0) -> SteadyState:
         Λ (>= 0).
     eps0 : float or array
         ε_0 in [0, 1); broadcast against ``compressibility``.
+    engine : {"kernel", "numpy"}
+        The compiled kernel (default) or the numpy reference (module docstring).
 
     Returns
     -------
     SteadyState (dimensionless; forces ÷ p_aLD, angles in rad and deg)
     """
     p = _check_params(params)
+    kernel = _use_kernel(engine)
     lam = _array("compressibility Λ", compressibility)
     eps = _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
-    a, b = _steady_integrals(p, lam)
+    if kernel:
+        r = _kernel().evaluate(p, lam, impedance=False)
+        a, b = r.steady_a.reshape(lam.shape), r.steady_b.reshape(lam.shape)
+    else:
+        a, b = _steady_integrals(p, lam)
     lam_b, eps_b, a_b, b_b = np.broadcast_arrays(lam, eps, a, b)
     return _steady_from_integrals(lam_b, eps_b, a_b, b_b)
 
 
-def eccentricity_for_load(params: FilmParameters, compressibility, load) -> SteadyState:
+def eccentricity_for_load(params: FilmParameters, compressibility, load, *, engine: str = "kernel") -> SteadyState:
     """ε_0 and attitude for a given load W̄ (the journal-centre locus, Fig. 3.4.1).
 
     In the linearized-ph theory the G functions do not depend on ε_0, so
     W̄(ε_0) = ε_0/(1+η) √((A/η)² + B²) with A, B from :func:`steady_state`'s
     integrals; W̄ grows monotonically from 0 to ∞ as ε_0 goes from 0 to 1, and
     with x = η the balance is the cubic (B² + W̄²)x³ − (B² − W̄²)x² + A²x − A² = 0,
-    solved for its unique root in (0, 1] with :func:`scipy.optimize.brentq`.
+    solved for its unique root in (0, 1] with :func:`scipy.optimize.brentq`
+    (``engine="numpy"``) or with the same Brent iteration inside the compiled
+    kernel (default), from the same G_0 march as the integrals.
 
     Parameters
     ----------
@@ -323,6 +364,8 @@ def eccentricity_for_load(params: FilmParameters, compressibility, load) -> Stea
         Λ (>= 0).
     load : float or array
         W̄ = W/(p_aLD) (>= 0), broadcast against ``compressibility``.
+    engine : {"kernel", "numpy"}
+        The compiled kernel (default) or the numpy reference (module docstring).
 
     Returns
     -------
@@ -334,11 +377,23 @@ def eccentricity_for_load(params: FilmParameters, compressibility, load) -> Stea
         If the film cannot carry the load (ε_0 would reach 1, e.g. a
         hydrodynamic bearing at Λ = 0), naming the (Λ, W̄) concerned.
     """
-    from scipy.optimize import brentq
-
     p = _check_params(params)
+    kernel = _use_kernel(engine)
     lam = _array("compressibility Λ", compressibility)
     w = _array("load W̄", load)
+    if kernel:
+        lam_b, w_b = np.broadcast_arrays(lam, w)
+        r = _kernel().evaluate(p, lam_b, load=w_b, impedance=False)
+        if np.any(r.status):
+            raise _load_failure(p, lam_b.reshape(-1), w_b.reshape(-1), r.status, first=True)
+        eps = r.eccentricity.reshape(lam_b.shape)
+        if eps.ndim == 0:
+            eps = eps[()]   # a numpy scalar, as np.sqrt returns it in the numpy engine
+        return _steady_from_integrals(lam_b, eps, r.steady_a.reshape(lam_b.shape),
+                                      r.steady_b.reshape(lam_b.shape))
+
+    from scipy.optimize import brentq
+
     a, b = _steady_integrals(p, lam)
     lam_b, w_b, a_b, b_b = np.broadcast_arrays(lam, w, a, b)
     eta = np.empty(lam_b.shape)
@@ -363,6 +418,21 @@ def eccentricity_for_load(params: FilmParameters, compressibility, load) -> Stea
         eta[idx] = root
     eps = np.sqrt(np.clip(1.0 - eta**2, 0.0, 1.0))
     return _steady_from_integrals(lam_b, eps, a_b, b_b)
+
+
+def _load_failure(p: FilmParameters, lam, w, status, first: bool = True) -> ValueError:
+    """The ValueError of a kernel load solve that failed at some points (flat arrays).
+
+    ``first`` names the first failing point in order (as :func:`eccentricity_for_load`
+    does); otherwise the one with the smallest Λ.
+    """
+    bad = np.flatnonzero(status)
+    i = int(bad[0]) if first else int(bad[np.argmin(lam[bad])])
+    if status[i] == _kernel().STATUS_CANNOT_CARRY:
+        return ValueError(f"the film cannot carry load W̄ = {w[i]:g} at Λ = {lam[i]:g} "
+                          f"(ε_0 would reach 1; P̄_s = {p.supply_pressure:g})")
+    return ValueError(f"eccentricity_for_load: Brent's method did not converge at Λ = {lam[i]:g}, "
+                      f"W̄ = {w[i]:g}")
 
 
 # --------------------------------------------------------------------------- dynamic coefficients
@@ -424,7 +494,19 @@ def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
     return re, jp, np.broadcast_to(gam_g, shape)
 
 
-def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma):
+def _kernel_impedance(p: FilmParameters, compressibility, eps0, gamma):
+    """K̄, C̄ and Z̄ (..., 2, 2) from the compiled kernel, with the numpy engine's checks and shapes."""
+    lam = _array("compressibility Λ", compressibility)
+    eps = _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
+    gam = _array("gamma γ (frequency ratio)", gamma)
+    shape = np.broadcast_shapes(lam.shape, gam.shape, eps.shape)
+    r = _kernel().evaluate(p, np.broadcast_to(lam, shape), np.broadcast_to(gam, shape),
+                           eps0=np.broadcast_to(eps, shape), zero_dimensional=shape == ())
+    out = shape + (2, 2)
+    return r.stiffness.reshape(out), r.damping.reshape(out), r.impedance.reshape(out)
+
+
+def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma, *, engine: str = "kernel"):
     """Frequency-dependent film stiffness K̄ and damping C̄ (eqs 2.3.29-2.3.36), vectorised.
 
     Z̄ = K̄ + jγC̄ with (η = √(1 − ε_0²), integrals ∫_0^δ dζ by the trapezoidal rule)::
@@ -452,6 +534,8 @@ def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma):
         ε_0 in [0, 1).
     gamma : float or array
         γ = ν/ω (>= 0).  All three broadcast.
+    engine : {"kernel", "numpy"}
+        The compiled kernel (default) or the numpy reference (module docstring).
 
     Returns
     -------
@@ -460,18 +544,24 @@ def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma):
         and columns (x, y): K[..., 0, 1] is K̄_xy.
     """
     p = _check_params(params)
+    if _use_kernel(engine):
+        k, c, _ = _kernel_impedance(p, compressibility, eps0, gamma)
+        return k, c
     re, c, _ = _impedance_parts(p, compressibility, eps0, gamma)
     return re, c
 
 
-def film_impedance(params: FilmParameters, compressibility, eps0, gamma):
+def film_impedance(params: FilmParameters, compressibility, eps0, gamma, *, engine: str = "kernel"):
     """Film impedance Z̄ = K̄ + jγC̄ (..., 2, 2) as a complex array: **Python's 1j is the TIME unit j**.
 
     This is the matrix that enters the rotor-bearing determinant (3.2.4).  The
     spatial unit i of the G functions never appears in it.  Arguments and axes
-    as for :func:`dynamic_coefficients`.
+    as for :func:`dynamic_coefficients` (eqs 2.3.29-2.3.36); ``engine="numpy"``
+    runs the numpy reference instead of the compiled kernel.
     """
-    k, c = dynamic_coefficients(params, compressibility, eps0, gamma)
+    if _use_kernel(engine):
+        return _kernel_impedance(_check_params(params), compressibility, eps0, gamma)[2]
+    k, c = dynamic_coefficients(params, compressibility, eps0, gamma, engine="numpy")
     gam = _array("gamma γ (frequency ratio)", gamma)
     return k + 1j * np.asarray(gam)[..., None, None] * c
 

@@ -48,6 +48,17 @@ _MAX_GROWTH = 1e10
 CHANNEL_J = np.array([-1j, 1j])
 
 
+def ill_conditioned_error(growth: float) -> ValueError:
+    """The ValueError of a shooting march whose homogeneous solution grows by ``growth`` (> 1e10 or not finite).
+
+    Shared by :func:`march` and the compiled kernel (:mod:`gbcore.theory.film_kernel`), so both say the same.
+    """
+    return ValueError(
+        f"the step-by-step (shooting) scheme is ill-conditioned here: the homogeneous solution grows "
+        f"by {growth:.3g} over the bearing half-length (limit {_MAX_GROWTH:.0e}); this happens for very "
+        "long bearings (large L/D) or very large Λ")
+
+
 def _channel_j(*arrays) -> np.ndarray:
     """CHANNEL_J shaped (2, 1, ..., 1) to broadcast in front of ``arrays``."""
     nd = max((np.ndim(a) for a in arrays if a is not None), default=0)
@@ -165,10 +176,7 @@ def march(e, f, a, a1, step: float, u_end):
         ha, hb = ha_new, hb_new
     growth = np.max(np.abs(be[..., m]), initial=0.0)
     if not np.isfinite(growth) or growth > _MAX_GROWTH:
-        raise ValueError(
-            f"the step-by-step (shooting) scheme is ill-conditioned here: the homogeneous solution grows "
-            f"by {growth:.3g} over the bearing half-length (limit {_MAX_GROWTH:.0e}); this happens for very "
-            "long bearings (large L/D) or very large Λ")
+        raise ill_conditioned_error(growth)
     u0 = (u_end - al[..., m]) / be[..., m]
     return al + be * u0[..., None]
 

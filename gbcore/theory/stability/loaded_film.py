@@ -1,30 +1,43 @@
 """The gas film along a speed line: ε₀ follows the load at each Λ (or is held fixed)."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from .. import film as _film
 from ..checks import check_number as _check
 
+
 @dataclass(frozen=True, eq=False)
 class LoadedFilm:
     """The gas film along a speed line: ε₀ follows from the load at each Λ, or is held fixed.
+
+    With a load, ε₀(Λ) solves W̄ = ε₀/(1+η) √((A/η)² + B²) (η = √(1 − ε₀²),
+    A, B the steady integrals of eqs 2.3.27-2.3.28) at every Λ asked for, and
+    :meth:`impedance` takes ε₀ and Z̄ (eqs 2.3.29-2.3.36) from one pass of the
+    compiled kernel (:mod:`gbcore.theory.film_kernel`): one G₀ march per Λ
+    serves both, so nothing is cached between calls.
 
     Parameters
     ----------
     params : gbcore.theory.film.FilmParameters
     load : float, optional
-        W̄ = W/(p_aLD): ε₀(Λ) from :func:`gbcore.theory.film.eccentricity_for_load`.
+        W̄ = W/(p_aLD): ε₀(Λ) as :func:`gbcore.theory.film.eccentricity_for_load` gives it.
     eps0 : float, optional
         A fixed ε₀ instead (the printout of Fig. 3.3.1 feeds ε₀ in).
+
+    Notes
+    -----
+    ``engine="numpy"`` on :meth:`eccentricity` and :meth:`impedance` runs the
+    numpy reference (:func:`gbcore.theory.film.eccentricity_for_load` and
+    :func:`gbcore.theory.film.film_impedance` with ``engine="numpy"``); the
+    numbers are the same.
     """
 
     params: _film.FilmParameters
     load: float | None = None
     eps0: float | None = None
-    _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self):
         if (self.load is None) == (self.eps0 is None):
@@ -36,25 +49,39 @@ class LoadedFilm:
             if e >= 1.0:
                 raise ValueError(f"eps0 ε₀ must be in [0, 1); got {self.eps0!r}")
 
-    def eccentricity(self, compressibility) -> np.ndarray:
+    def _solve(self, lam: np.ndarray, gam, impedance: bool):
+        """One kernel pass at the flat points: ε₀ for the load (and Z̄ when asked)."""
+        k = _film._kernel()
+        r = k.evaluate(self.params, lam, gam if impedance else 0.0, load=np.full(lam.size, float(self.load)),
+                       impedance=impedance, zero_dimensional=lam.ndim == 0)
+        if np.any(r.status):
+            raise _film._load_failure(self.params, lam.reshape(-1), np.full(lam.size, float(self.load)),
+                                      r.status, first=False)
+        return r
+
+    def eccentricity(self, compressibility, *, engine: str = "kernel") -> np.ndarray:
         """ε₀ at each Λ (array in, array out)."""
         lam = np.asarray(compressibility, dtype=float)
         if self.eps0 is not None:
             return np.full(lam.shape, float(self.eps0))
-        flat = lam.ravel()
-        out = np.empty(flat.shape)
-        missing = [i for i, x in enumerate(flat) if float(x) not in self._cache]
-        if missing:
-            xs = np.unique(flat[missing])
-            eps = _film.eccentricity_for_load(self.params, xs, self.load).eccentricity
-            for x, e in zip(xs, np.atleast_1d(eps)):
-                self._cache[float(x)] = float(e)
-        for i, x in enumerate(flat):
-            out[i] = self._cache[float(x)]
-        return out.reshape(lam.shape)
+        if not _film._use_kernel(engine):
+            flat = lam.ravel()
+            xs, inverse = np.unique(flat, return_inverse=True)
+            eps = np.atleast_1d(_film.eccentricity_for_load(self.params, xs, self.load,
+                                                            engine="numpy").eccentricity)
+            return eps[inverse].reshape(lam.shape)
+        _film._array("compressibility Λ", lam)
+        return self._solve(lam, None, impedance=False).eccentricity.reshape(lam.shape)
 
-    def impedance(self, compressibility, gamma) -> np.ndarray:
+    def impedance(self, compressibility, gamma, *, engine: str = "kernel") -> np.ndarray:
         """Z̄ = K̄ + jγC̄ (..., 2, 2) at broadcast (Λ, γ); Python's 1j is the time unit j."""
         lam, gam = np.broadcast_arrays(np.asarray(compressibility, float), np.asarray(gamma, float))
-        eps = self.eccentricity(lam)
-        return _film.film_impedance(self.params, lam, eps, gam)
+        if self.eps0 is not None or not _film._use_kernel(engine):
+            eps = self.eccentricity(lam, engine=engine)
+            return _film.film_impedance(self.params, lam, eps, gam, engine=engine)
+        _film._array("compressibility Λ", lam)
+        _film._array("gamma γ (frequency ratio)", gam)
+        r = self._solve(lam, gam, impedance=True)
+        if np.max(r.eccentricity, initial=0.0) >= 1.0:
+            _film._array("eps0 ε_0 (eccentricity ratio)", r.eccentricity.reshape(lam.shape), 0.0, 1.0)
+        return r.impedance.reshape(lam.shape + (2, 2))
