@@ -243,6 +243,14 @@ def _check_params(params) -> FilmParameters:
     return params
 
 
+def _floats(name: str, value) -> np.ndarray:
+    """``value`` as a float array, with :func:`_array`'s message if it is not numbers (no range check)."""
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return _array(name, value)
+
+
 def _array(name: str, value, lo: float = 0.0, hi: float | None = None, hi_open: bool = True) -> np.ndarray:
     try:
         a = np.asarray(value, dtype=float)
@@ -338,7 +346,7 @@ def steady_state(params: FilmParameters, compressibility, eps0, *, engine: str =
     lam = _array("compressibility Λ", compressibility)
     eps = _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
     if kernel:
-        r = _kernel().evaluate(p, lam, impedance=False)
+        r = _kernel().evaluate(p, lam, impedance=False, on_invalid=lambda: _array("compressibility Λ", lam))
         a, b = r.steady_a.reshape(lam.shape), r.steady_b.reshape(lam.shape)
     else:
         a, b = _steady_integrals(p, lam)
@@ -495,15 +503,20 @@ def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
 
 
 def _kernel_impedance(p: FilmParameters, compressibility, eps0, gamma):
-    """K̄, C̄ and Z̄ (..., 2, 2) from the compiled kernel, with the numpy engine's checks and shapes."""
-    lam = _array("compressibility Λ", compressibility)
-    eps = _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
-    gam = _array("gamma γ (frequency ratio)", gamma)
-    shape = np.broadcast_shapes(lam.shape, gam.shape, eps.shape)
-    r = _kernel().evaluate(p, np.broadcast_to(lam, shape), np.broadcast_to(gam, shape),
-                           eps0=np.broadcast_to(eps, shape), zero_dimensional=shape == ())
+    """K̄, C̄ and Z̄ (..., 2, 2) from the compiled kernel, with the numpy engine's checks, messages and shapes."""
+    lam = _floats("compressibility Λ", compressibility)
+    eps = _floats("eps0 ε_0 (eccentricity ratio)", eps0)
+    gam = _floats("gamma γ (frequency ratio)", gamma)
+
+    def invalid():
+        _array("compressibility Λ", compressibility)
+        _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
+        _array("gamma γ (frequency ratio)", gamma)
+
+    k = _kernel()
+    shape, (kc, z, *_) = k._run(k.film_constants(p), lam, gam, eps, False, True, invalid)
     out = shape + (2, 2)
-    return r.stiffness.reshape(out), r.damping.reshape(out), r.impedance.reshape(out)
+    return kc[0].reshape(out), kc[1].reshape(out), z.reshape(out)
 
 
 def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma, *, engine: str = "kernel"):

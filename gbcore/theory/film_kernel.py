@@ -232,16 +232,16 @@ def _prepare(lam_eff, rp0, a1, h, q, hh, fused, er, ei, dcode, drat, dscl, br, b
         ar, ai = abs(yr), abs(yi)
         if ar >= ai:
             if ar == 0.0 and ai == 0.0:
-                dcode[k] = 2
+                dcode[k] = 2.0
                 drat[k] = ar
                 dscl[k] = 0.0
             else:
-                dcode[k] = 0
+                dcode[k] = 0.0
                 rat = yi / yr
                 drat[k] = rat
                 dscl[k] = 1.0 / (yr + yi * rat)
         else:
-            dcode[k] = 1
+            dcode[k] = 1.0
             rat = yr / yi
             drat[k] = rat
             dscl[k] = 1.0 / (yi + yr * rat)
@@ -255,9 +255,9 @@ def _prepare(lam_eff, rp0, a1, h, q, hh, fused, er, ei, dcode, drat, dscl, br, b
         c = dcode[k + 1]
         rat = drat[k + 1]
         scl = dscl[k + 1]
-        if c == 0:
+        if c == 0.0:
             br[k + 1], bi[k + 1] = (xr + xi * rat) * scl, (xi - xr * rat) * scl
-        elif c == 1:
+        elif c == 1.0:
             br[k + 1], bi[k + 1] = (xr * rat + xi) * scl, (xi * rat - xr) * scl
         else:
             br[k + 1], bi[k + 1] = xr / rat, xi / rat
@@ -291,9 +291,9 @@ def _profile(fr, fi, a, u_end, rp0, h, q, hh, fused, er, ei, dcode, drat, dscl, 
         c = dcode[k + 1]
         rat = drat[k + 1]
         scl = dscl[k + 1]
-        if c == 0:
+        if c == 0.0:
             ar_[k + 1], ai_[k + 1] = (xr + xi * rat) * scl, (xi - xr * rat) * scl
-        elif c == 1:
+        elif c == 1.0:
             ar_[k + 1], ai_[k + 1] = (xr * rat + xi) * scl, (xi * rat - xr) * scl
         else:
             ar_[k + 1], ai_[k + 1] = xr / rat, xi / rat
@@ -381,11 +381,18 @@ def _brent(aa, bb, ww, xa, xb, xtol, rtol, maxiter):
 # --------------------------------------------------------------------------- the kernel
 
 @njit(**_JIT)
-def _film_points(lam, gam, ecc, load_mode, want_z, pow_square, p0, neg_p0sq, rp0, consts):
+def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts):
     """Steady integrals, ε_0 and (optionally) Z̄ at every point; see :func:`evaluate`.
 
-    consts = (a, a_1, Δ, ∫P_0 dζ, κ, π/δ, concentric, frozen, fused, 2.0).
-    ``ecc`` holds ε_0 (load_mode False) or W̄ (load_mode True).
+    ``lam``, ``gam``, ``ecc`` hold ``npt`` values or one (broadcast to every
+    point); ``ecc`` is ε_0 (load_mode False) or W̄ (load_mode True).
+    prof = (P_0, −P_0², 1/P_0) at the nodes; consts = (a, a_1, Δ, ∫P_0 dζ, κ,
+    π/δ, concentric, frozen, fused, 2.0).
+
+    Returns (K̄ and C̄ stacked (2, n, 2, 2), Z̄ (n, 2, 2), (A, B, ε_0) (3, npt),
+    status (npt,), largest growth of the G_0 march, of the G_1/G_2 march, a
+    bit mask of invalid inputs (1 Λ, 2 ε_0 or W̄, 4 γ), the largest status and
+    the largest ε_0).
     """
     a, a1, h, ip0, kappa, kpd = consts[0], consts[1], consts[2], consts[3], consts[4], consts[5]
     concentric = consts[6] != 0.0
@@ -394,60 +401,73 @@ def _film_points(lam, gam, ecc, load_mode, want_z, pow_square, p0, neg_p0sq, rp0
     two = consts[9]
     q = 0.25 * h * h
     hh = 0.5 * h
-    npt = lam.shape[0]
-    n = rp0.shape[0]
+    n = prof.shape[1]
+    neg_p0sq = prof[1]
+    rp0 = prof[2]
+    lam_all = lam.shape[0] == npt
+    gam_all = gam.shape[0] == npt
+    ecc_all = ecc.shape[0] == npt
 
     nz = npt if want_z else 0
-    kk = np.empty((nz, 2, 2))
-    cc = np.empty((nz, 2, 2))
+    kc = np.empty((2, nz, 2, 2))
     zz = np.empty((nz, 2, 2), dtype=np.complex128)
-    big_a = np.empty(npt)
-    big_b = np.empty(npt)
-    eps_out = np.empty(npt)
-    growth0 = np.empty(npt)
-    growth1 = np.zeros(npt)
+    steady = np.empty((3, npt))
     status = np.zeros(npt, dtype=np.int8)
 
-    zero_f = np.zeros(n)
-    # G_0 (and Y) : E_0, its divisions and β
-    e0r, e0i = np.empty(n), np.empty(n)
-    d0c, d0r, d0s = np.zeros(n, dtype=np.int8), np.zeros(n), np.zeros(n)
-    b0r, b0i = np.empty(n), np.empty(n)
-    g0r, g0i = np.empty(n), np.empty(n)
+    work = np.zeros((23, n))
+    zero_f = work[0]
+    # G_0 (and Y): E_0, its divisions and β, and G_0 itself
+    e0r, e0i, d0c, d0r, d0s, b0r, b0i, g0r, g0i = (work[1], work[2], work[3], work[4], work[5], work[6],
+                                                   work[7], work[8], work[9])
     # one channel of G_1, G_2
-    e1r, e1i = np.empty(n), np.empty(n)
-    d1c, d1r, d1s = np.zeros(n, dtype=np.int8), np.zeros(n), np.zeros(n)
-    b1r, b1i = np.empty(n), np.empty(n)
-    f2r, f2i = np.empty(n), np.empty(n)
-    wr, wi = np.empty(n), np.empty(n)          # α work
-    gr, gi = np.empty(n), np.empty(n)          # profile work
+    e1r, e1i, d1c, d1r, d1s, b1r, b1i, f2r, f2i = (work[10], work[11], work[12], work[13], work[14],
+                                                   work[15], work[16], work[17], work[18])
+    wr, wi, gr, gi = work[19], work[20], work[21], work[22]    # α and profile work
 
+    bad = 0
+    worst_status = 0
+    eps_max = 0.0
+    g0max = 0.0
+    g1max = 0.0
+    g0nan = False
+    g1nan = False
     ig0r = ig0i = 0.0
-    gr0 = 0.0
     a_int = b_int = 0.0
     eps_l = 0.0
     st = 0
+    lprev = 0.0
+    wprev = 0.0
     for p in range(npt):
-        lp = lam[p]
-        fresh = p == 0 or lp != lam[p - 1]
+        lp = lam[p if lam_all else 0]
+        ep = ecc[p if ecc_all else 0]
+        if not (lp >= 0.0 and lp < math.inf):
+            bad |= 1
+        if load_mode:
+            if not (ep >= 0.0 and ep < math.inf):
+                bad |= 2
+        elif not (ep >= 0.0 and ep < 1.0):
+            bad |= 2
+        fresh = p == 0 or lp != lprev
         if fresh:
-            gr0 = _prepare(lp, rp0, a1, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i)
+            g = _prepare(lp, rp0, a1, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i)
+            if g != g:
+                g0nan = True
+            elif g > g0max:
+                g0max = g
             _profile(neg_p0sq, zero_f, a, 1.0, rp0, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i,
                      wr, wi, g0r, g0i)
             ig0r, ig0i = _integral(g0r, g0i, h)
             a_int = kpd * (ip0 - ig0r)
             b_int = kpd * ig0i
-        growth0[p] = gr0
-        big_a[p] = a_int
-        big_b[p] = b_int
+        steady[0, p] = a_int
+        steady[1, p] = b_int
         if load_mode:
-            if fresh or ecc[p] != ecc[p - 1]:
-                w = ecc[p]
+            if fresh or ep != wprev:
                 st = STATUS_OK
                 eta = 1.0
                 aa = math.pow(a_int, two)
                 bb = math.pow(b_int, two)
-                ww = math.pow(w, two)
+                ww = math.pow(ep, two)
                 if ww != 0.0:
                     if _cubic(_ETA_MIN, aa, bb, ww) >= 0.0:
                         st = STATUS_CANNOT_CARRY
@@ -464,23 +484,32 @@ def _film_points(lam, gam, ecc, load_mode, want_z, pow_square, p0, neg_p0sq, rp0
                 eps_l = math.sqrt(t)
             eps_p = eps_l
             status[p] = st
+            if st > worst_status:
+                worst_status = st
         else:
-            eps_p = ecc[p]
-        eps_out[p] = eps_p
+            eps_p = ep
+        lprev = lp
+        wprev = ep
+        steady[2, p] = eps_p
+        if eps_p > eps_max:
+            eps_max = eps_p
         if not want_z:
             continue
 
         # ---- G_1, G_2 in the forward (+, j = −i) and backward (−, j = +i) channels
-        gp = gam[p]
+        gp = gam[p if gam_all else 0]
+        if not (gp >= 0.0 and gp < math.inf):
+            bad |= 4
         kgl = (kappa * gp) * lp
         s1r = s1i = d1r_ = d1i_ = 0.0
         s2r = s2i = d2r_ = d2i_ = 0.0
-        grow = 0.0
         for ch in range(2):
             lam_eff = lp - kgl if ch == 0 else lp + kgl
-            g1 = _prepare(lam_eff, rp0, a1, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i)
-            if not (g1 <= grow):
-                grow = g1
+            g = _prepare(lam_eff, rp0, a1, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i)
+            if g != g:
+                g1nan = True
+            elif g > g1max:
+                g1max = g
             _profile(neg_p0sq, zero_f, a, 1.0, rp0, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i,
                      wr, wi, gr, gi)
             i1r, i1i = _integral(gr, gi, h)
@@ -499,7 +528,6 @@ def _film_points(lam, gam, ecc, load_mode, want_z, pow_square, p0, neg_p0sq, rp0
                 d1r_, d1i_ = 0.5 * (d1r_ - i1r), 0.5 * (d1i_ - i1i)
                 s2r, s2i = 0.5 * (s2r + i2r), 0.5 * (s2i + i2i)
                 d2r_, d2i_ = 0.5 * (d2r_ - i2r), 0.5 * (d2i_ - i2i)
-        growth1[p] = grow
         # bicomplex parts: i-real / i-imaginary, each (real part) + j (j part)
         g1r, g1i = s1r, s1i
         g2r, g2i = s2r, s2i
@@ -537,13 +565,17 @@ def _film_points(lam, gam, ecc, load_mode, want_z, pow_square, p0, neg_p0sq, rp0
         c10 = c_t * g1i_j
         k11 = c_t * (g2i + (ip0 - ig0r) / eta)
         c11 = c_t * g2i_j
-        kk[p, 0, 0], kk[p, 0, 1], kk[p, 1, 0], kk[p, 1, 1] = k00, k01, k10, k11
-        cc[p, 0, 0], cc[p, 0, 1], cc[p, 1, 0], cc[p, 1, 1] = c00, c01, c10, c11
+        kc[0, p, 0, 0], kc[0, p, 0, 1], kc[0, p, 1, 0], kc[0, p, 1, 1] = k00, k01, k10, k11
+        kc[1, p, 0, 0], kc[1, p, 0, 1], kc[1, p, 1, 0], kc[1, p, 1, 1] = c00, c01, c10, c11
         zz[p, 0, 0] = complex(k00, gp * c00)
         zz[p, 0, 1] = complex(k01, gp * c01)
         zz[p, 1, 0] = complex(k10, gp * c10)
         zz[p, 1, 1] = complex(k11, gp * c11)
-    return kk, cc, zz, big_a, big_b, eps_out, growth0, growth1, status
+    if g0nan:
+        g0max = math.nan
+    if g1nan:
+        g1max = math.nan
+    return kc, zz, steady, status, g0max, g1max, bad, worst_status, eps_max
 
 
 # --------------------------------------------------------------------------- Python side
@@ -554,24 +586,22 @@ class FilmConstants:
 
     Attributes
     ----------
-    p0 : ndarray (m+1,)
-        Concentric pressure P_0 at the nodes ζ_n = nδ/m (2.3.23), exactly as
-        :func:`gbcore.theory.gfunctions.g_functions` computes it.
-    neg_p0_squared : ndarray (m+1,)
-        −P_0², the forcing F of G_0 and G_1 (2.3.37).
-    reciprocal_p0 : ndarray (m+1,)
-        1/P_0 (numpy's complex division by a real P_0 multiplies by it).
+    profiles : ndarray (3, m+1)
+        P_0 at the nodes ζ_n = nδ/m (2.3.23, exactly as
+        :func:`gbcore.theory.gfunctions.g_functions` computes it), −P_0² (the
+        forcing F of G_0 and G_1, 2.3.37) and 1/P_0 (numpy's complex division
+        by a real P_0 multiplies by it).
     packed : ndarray (10,)
         (a, a_1, Δ, ∫P_0 dζ, κ, π/δ, concentric, frozen, fused, 2.0): the feed-plane
         constants of u'(0) = a + a_1 u(0) (2.3.39), the step, the trapezoidal
         ∫_0^δ P_0 dζ, the squeeze factor, π/δ, the variant switches
-        (:class:`gbcore.theory.film.ModelVariant`) and how numpy rounds a complex
-        product here.
+        (:class:`gbcore.theory.film.ModelVariant`; the choked-flow hypothesis only
+        changes the feed solution), whether numpy fuses complex products here,
+        and the exponent 2 of C ``pow`` (read at run time so that the compiler
+        cannot turn pow(x, 2) into x·x).
     """
 
-    p0: np.ndarray
-    neg_p0_squared: np.ndarray
-    reciprocal_p0: np.ndarray
+    profiles: np.ndarray
     packed: np.ndarray
 
 
@@ -587,16 +617,13 @@ def film_constants(params) -> FilmConstants:
     step = delta / m
     ip0 = step * (p0.sum(axis=-1) - 0.5 * (p0[..., 0] + p0[..., -1]))
     a, a1 = feed.boundary_constants()
-    packed = np.array([a, a1, step, ip0, float(v.squeeze_factor), math.pi / delta,
+    packed = np.array([a, a1, step, ip0, float(v.squeeze_factor), math.pi / params.length_to_diameter,
                        1.0 if v.concentric_coefficients else 0.0, 1.0 if v.frozen_film else 0.0,
                        1.0 if NUMPY_FUSES_COMPLEX_MULTIPLY else 0.0, 2.0])
-    for arr in (p0, packed):
-        arr.setflags(write=False)
-    neg = -p0**2
-    rec = 1.0 / p0
-    neg.setflags(write=False)
-    rec.setflags(write=False)
-    return FilmConstants(p0, neg, rec, packed)
+    profiles = np.stack([p0, -p0**2, 1.0 / p0])
+    profiles.setflags(write=False)
+    packed.setflags(write=False)
+    return FilmConstants(profiles, packed)
 
 
 @dataclass(frozen=True, eq=False)
@@ -627,54 +654,80 @@ class KernelResult:
     status: np.ndarray
 
 
-def _flat(x) -> np.ndarray:
-    return np.ascontiguousarray(x, dtype=float).reshape(-1)
+def _flat(x: np.ndarray, shape: tuple) -> np.ndarray:
+    """x as a flat float array: all its points if it has the full shape, one value if it has one."""
+    if x.shape == shape or x.size == 1:
+        return np.ascontiguousarray(x, dtype=float).reshape(-1)
+    return np.ascontiguousarray(np.broadcast_to(x, shape), dtype=float).reshape(-1)
+
+
+def _shape(a: tuple, b: tuple, c: tuple) -> tuple:
+    """The broadcast shape of three shapes (quick when they are equal or scalar)."""
+    if (b == a or b == ()) and (c == a or c == ()):
+        return a
+    return np.broadcast_shapes(a, b, c)
+
+
+def _run(c: FilmConstants, lam, gam, ecc, load_mode: bool, impedance: bool, on_invalid):
+    """The kernel on float arrays (scalars broadcast), with the error checks; (shape, raw tuple of _film_points).
+
+    A single point given as scalars (broadcast shape ()) is what the numpy
+    engine computes with numpy scalars, squaring η with C ``pow``: the kernel
+    is told so.
+    """
+    shape = _shape(lam.shape, gam.shape, ecc.shape)
+    out = _film_points(_flat(lam, shape), _flat(gam, shape), _flat(ecc, shape), math.prod(shape), load_mode,
+                       impedance, shape == (), c.profiles, c.packed)
+    if out[6]:
+        if on_invalid is not None:
+            on_invalid()
+        raise ValueError("film kernel: Λ, γ and W̄ must be finite and >= 0, ε_0 in [0, 1)")
+    for growth in (out[4], out[5]):
+        if not math.isfinite(growth) or growth > _MAX_GROWTH:
+            raise ill_conditioned_error(growth)
+    return shape, out
 
 
 def evaluate(params, compressibility, gamma=0.0, eps0=None, load=None, impedance: bool = True,
-             zero_dimensional: bool = False) -> KernelResult:
-    """Run the kernel on flat, already validated points (the engine of :mod:`gbcore.theory.film`).
+             on_invalid=None) -> KernelResult:
+    """One kernel pass over broadcast (Λ, γ, ε_0 or W̄) points, flattened.
+
+    The engine of :mod:`gbcore.theory.film` (``engine="kernel"``) and of
+    :class:`gbcore.theory.stability.LoadedFilm`.
 
     Parameters
     ----------
     params : gbcore.theory.film.FilmParameters
-    compressibility, gamma : arrays of the same size
-        Λ >= 0 and γ >= 0 at each point (flattened).
-    eps0 : array, optional
-        ε_0 in [0, 1) at each point.
-    load : array, optional
-        W̄ >= 0 at each point instead: ε_0 solves the load cubic there.
+    compressibility, gamma : float or arrays
+        Λ >= 0 and γ >= 0 (γ is ignored unless ``impedance``).
+    eps0 : float or array, optional
+        ε_0 in [0, 1).
+    load : float or array, optional
+        W̄ >= 0 instead: ε_0 solves the load cubic at each point.
     impedance : bool
         Compute K̄, C̄ and Z̄ (otherwise only the steady integrals and ε_0).
-    zero_dimensional : bool
-        The call was for a single point given as scalars: the reference then
-        squares η as a numpy scalar (C ``pow``), and so does the kernel.
+    on_invalid : callable, optional
+        Called with no argument when some input is out of range (negative or
+        not finite, ε_0 >= 1), before anything else is reported; it should
+        raise the caller's own message.  Without it a generic ValueError is raised.
 
     Returns
     -------
-    KernelResult
+    KernelResult (flat; reshape to the broadcast shape of the inputs)
 
     Raises
     ------
     ValueError
-        The shooting scheme's ill-conditioning (growth of the homogeneous
-        solution beyond 1e10), with the message of
-        :func:`gbcore.theory.gfunctions.march`.  Points where the film cannot
-        carry the load are *flagged* in ``status``, not raised: the callers
-        word that error.
+        For invalid inputs (see ``on_invalid``) and for the shooting scheme's
+        ill-conditioning (growth of the homogeneous solution beyond 1e10),
+        with the message of :func:`gbcore.theory.gfunctions.march`.  Points
+        where the film cannot carry the load are *flagged* in ``status``, not
+        raised: the callers word that error.
     """
-    c = film_constants(params)
-    lam = _flat(compressibility)
-    gam = _flat(gamma) if impedance else lam
-    if load is not None:
-        ecc, load_mode = _flat(load), True
-    else:
-        ecc, load_mode = (_flat(eps0) if eps0 is not None else np.zeros(lam.shape)), False
-    kk, cc, zz, a, b, eps, g0, g1, status = _film_points(lam, gam, ecc, load_mode, bool(impedance),
-                                                         bool(zero_dimensional), c.p0, c.neg_p0_squared,
-                                                         c.reciprocal_p0, c.packed)
-    for growth in (g0, g1):
-        worst = np.max(growth, initial=0.0)
-        if not np.isfinite(worst) or worst > _MAX_GROWTH:
-            raise ill_conditioned_error(worst)
-    return KernelResult(kk, cc, zz, a, b, eps, status)
+    lam = np.asarray(compressibility, dtype=float)
+    gam = np.asarray(gamma, dtype=float) if impedance else lam
+    load_mode = load is not None
+    ecc = np.asarray(load if load_mode else (0.0 if eps0 is None else eps0), dtype=float)
+    _, (kc, zz, steady, status, *_rest) = _run(film_constants(params), lam, gam, ecc, load_mode, bool(impedance),
+                                                on_invalid)
+    return KernelResult(kc[0], kc[1], zz, steady[0], steady[1], steady[2], status)

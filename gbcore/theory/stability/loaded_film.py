@@ -50,14 +50,24 @@ class LoadedFilm:
                 raise ValueError(f"eps0 ε₀ must be in [0, 1); got {self.eps0!r}")
 
     def _solve(self, lam: np.ndarray, gam, impedance: bool):
-        """One kernel pass at the flat points: ε₀ for the load (and Z̄ when asked)."""
+        """One kernel pass at the broadcast points: (shape, ε₀ for the load, Z̄ or an empty array)."""
+
+        def invalid():
+            _film._array("compressibility Λ", lam)
+            if impedance:
+                _film._array("gamma γ (frequency ratio)", gam)
+
         k = _film._kernel()
-        r = k.evaluate(self.params, lam, gam if impedance else 0.0, load=np.full(lam.size, float(self.load)),
-                       impedance=impedance, zero_dimensional=lam.ndim == 0)
-        if np.any(r.status):
-            raise _film._load_failure(self.params, lam.reshape(-1), np.full(lam.size, float(self.load)),
-                                      r.status, first=False)
-        return r
+        w = np.asarray(float(self.load))
+        shape, (_, z, steady, status, _g0, _g1, _bad, worst, eps_max) = k._run(
+            k.film_constants(self.params), lam, gam if impedance else w, w, True, impedance, invalid)
+        if worst:
+            flat = np.broadcast_to(lam, shape).reshape(-1)
+            raise _film._load_failure(self.params, flat, np.full(flat.size, float(self.load)), status,
+                                      first=False)
+        if impedance and eps_max >= 1.0:
+            _film._array("eps0 ε_0 (eccentricity ratio)", steady[2].reshape(shape), 0.0, 1.0)
+        return shape, steady[2], z
 
     def eccentricity(self, compressibility, *, engine: str = "kernel") -> np.ndarray:
         """ε₀ at each Λ (array in, array out)."""
@@ -65,23 +75,18 @@ class LoadedFilm:
         if self.eps0 is not None:
             return np.full(lam.shape, float(self.eps0))
         if not _film._use_kernel(engine):
-            flat = lam.ravel()
-            xs, inverse = np.unique(flat, return_inverse=True)
+            xs, inverse = np.unique(lam.ravel(), return_inverse=True)
             eps = np.atleast_1d(_film.eccentricity_for_load(self.params, xs, self.load,
                                                             engine="numpy").eccentricity)
             return eps[inverse].reshape(lam.shape)
-        _film._array("compressibility Λ", lam)
-        return self._solve(lam, None, impedance=False).eccentricity.reshape(lam.shape)
+        shape, eps, _ = self._solve(lam, None, impedance=False)
+        return eps.reshape(shape)
 
     def impedance(self, compressibility, gamma, *, engine: str = "kernel") -> np.ndarray:
         """Z̄ = K̄ + jγC̄ (..., 2, 2) at broadcast (Λ, γ); Python's 1j is the time unit j."""
-        lam, gam = np.broadcast_arrays(np.asarray(compressibility, float), np.asarray(gamma, float))
         if self.eps0 is not None or not _film._use_kernel(engine):
+            lam, gam = np.broadcast_arrays(np.asarray(compressibility, float), np.asarray(gamma, float))
             eps = self.eccentricity(lam, engine=engine)
             return _film.film_impedance(self.params, lam, eps, gam, engine=engine)
-        _film._array("compressibility Λ", lam)
-        _film._array("gamma γ (frequency ratio)", gam)
-        r = self._solve(lam, gam, impedance=True)
-        if np.max(r.eccentricity, initial=0.0) >= 1.0:
-            _film._array("eps0 ε_0 (eccentricity ratio)", r.eccentricity.reshape(lam.shape), 0.0, 1.0)
-        return r.impedance.reshape(lam.shape + (2, 2))
+        shape, _, z = self._solve(np.asarray(compressibility, float), np.asarray(gamma, float), impedance=True)
+        return z.reshape(shape + (2, 2))
