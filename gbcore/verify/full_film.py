@@ -1,0 +1,328 @@
+"""The full film checked, and its thresholds set against the linearized ones (the "Beyond the thesis" chapter).
+
+Three identities that the full film's dynamics must satisfy, each as a function that
+returns one number (for the reproducibility ledger):
+
+* :func:`lund_limit_gap` — at ε₀ = 0 the full film's Z̄ is Lund's first-order film
+  (:func:`gbcore.theory.film.film_impedance`), to the grid error;
+* :func:`static_limit_gap` — at γ = 0 the full film's K̄ is the derivative of its own
+  steady force (∂f_r/∂ε₀, ∂f_t/∂ε₀) and the rotation of it (−f_t/ε₀, f_r/ε₀);
+* :func:`growth_rate_gap` — the growth of a small orbit integrated in time
+  (:mod:`gbcore.theory.transient`) is the eigenvalue of the linear system built on the
+  full film (:func:`gbcore.theory.reynolds_dynamic.mode_eigenvalue`).
+
+And the chapter's numbers: the design bearing's full-film threshold
+(:func:`design_threshold`), the error maps (:func:`error_map`), the load at which the
+linearized threshold is 5 % off (:func:`gap_eccentricity`), and grid convergence
+(:func:`threshold_grid_convergence`, :func:`lund_limit_convergence`,
+:func:`orbit_convergence`).
+
+The two cases are the design bearing of section 3.4 on the printout's support (K̄_p =
+C̄_p = 10) and the chapter-6 rig at 45 psig on 60° Viton O-rings, both with their own
+loads; everything is dimensionless.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from ..theory import film as _film
+from ..theory import reynolds_dynamic as rd
+from ..theory import transient as tr
+from ..theory.reynolds import ReynoldsGrid, solve_reynolds
+from ..theory.stability import LoadedFilm, SupportedRotor, thresholds
+
+__all__ = ["Case", "design_case", "rig_case", "lund_limit_gap", "lund_limit_convergence", "LimitConvergence",
+           "static_limit_gap", "attitude_identity_gap", "growth_rate_gap", "design_orbit", "design_threshold", "threshold_grid_convergence",
+           "GridConvergence", "error_map", "gap_eccentricity", "GapCrossing", "orbit_convergence",
+           "DESIGN_LOADS", "RIG_LOADS", "ORBIT_SPEEDS"]
+
+#: loads of the design bearing's error map (W̄; the design load is 0.2)
+DESIGN_LOADS = (0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.65)
+#: loads of the rig's error map (W̄; the rig's load is 0.195)
+RIG_LOADS = (0.02, 0.05, 0.1, 0.15, 0.195, 0.3, 0.4)
+#: the speeds of the design bearing's orbits: below (0.82) and above (1.14) the linearized threshold 0.979
+ORBIT_SPEEDS = (0.82, 1.14)
+
+
+# --------------------------------------------------------------------------- the cases
+
+@dataclass(frozen=True)
+class Case:
+    """A bearing on its support, dimensionless: film (m = 100), rotor, load and the Λ window of its search."""
+
+    label: str
+    params: _film.FilmParameters
+    rotor: SupportedRotor
+    load: float
+    lambda_range: tuple
+    loads: tuple
+
+    def linearized_onset(self, load: float | None = None):
+        """The first linearized onset at ``load`` (default: the case's own)."""
+        w = self.load if load is None else load
+        found = [t for t in thresholds(LoadedFilm(self.params, load=w), self.rotor, self.lambda_range)
+                 if t.kind == "onset"]
+        if not found:
+            raise ValueError(f"{self.label}: no linearized onset in Λ {self.lambda_range} at W̄ = {w:g}")
+        return found[0]
+
+    def full_film(self, load: float | None = None, grid: ReynoldsGrid = rd.BOOK_GRID) -> rd.FullFilm:
+        """The :class:`~gbcore.theory.reynolds_dynamic.FullFilm` of the case at ``load``."""
+        return rd.FullFilm(self.params, load=self.load if load is None else load, grid=grid)
+
+
+def _groups_case(label, groups, lambda_range, loads) -> Case:
+    return Case(label, groups.film_parameters(increments=100), groups.rotor(), float(groups.load),
+                tuple(lambda_range), tuple(loads))
+
+
+@lru_cache(maxsize=1)
+def design_case() -> Case:
+    """The design bearing (P̄_s = 5, L/D = 1, orifice, Λ_s = 1, λ = 1.5, C_D = 1, W̄ = 0.2, Q = 524.9,
+    m̄ = 0.1) on K̄_p = C̄_p = 10: the printout's first block (linearized threshold Λ = 0.979)."""
+    from ..thesis.cases import design_groups
+
+    return _groups_case("design bearing, K̄p = C̄p = 10", design_groups(support_stiffness=10.0,
+                                                                      support_damping=10.0),
+                        (0.4, 3.0), DESIGN_LOADS)
+
+
+@lru_cache(maxsize=1)
+def rig_case() -> Case:
+    """The chapter-6 rig (inherent feed, the groups section 6.1 prints) at 45 psig on 60° Viton O-rings."""
+    from ..thesis.rig import case_groups
+
+    return _groups_case("rig, 45 psig, Viton 60", case_groups("viton 60", 45.0), (0.05, 3.0), RIG_LOADS)
+
+
+# --------------------------------------------------------------------------- identity 1: ε₀ → 0
+
+def _design_params(increments: int) -> _film.FilmParameters:
+    import dataclasses
+
+    return dataclasses.replace(design_case().params, increments=int(increments))
+
+
+def _limit_gap(grid: ReynoldsGrid, increments: int, compressibility: float, gammas) -> float:
+    p = _design_params(increments)
+    lin = rd.linearize(p, compressibility, 0.0, grid)
+    worst = 0.0
+    for g in gammas:
+        z_full = lin.impedance(1j * g)
+        z_lund = _film.film_impedance(p, compressibility, 0.0, g)
+        worst = max(worst, float(np.max(np.abs(z_full - z_lund)) / np.max(np.abs(z_lund))))
+    return worst
+
+
+def lund_limit_gap(grid: ReynoldsGrid = ReynoldsGrid(96, 24), compressibility: float = 1.0,
+                   gammas=(0.0, 0.45, 1.0), increments: int = 100) -> float:
+    """Largest |Z̄_full − Z̄_Lund| / max|Z̄_Lund| at ε₀ = 0 (design bearing, Λ = 1, γ = 0, 0.45, 1).
+
+    Lund's linearized ph film is the exact first-order theory as ε₀ → 0, so the gap is the
+    discretisation of the two codes alone: second order in the grid spacing of the full
+    film (:func:`lund_limit_convergence`), with m = 100 axial increments for Lund's film.
+    About 4e-4 on the 96 × 24 grid.
+    """
+    return _limit_gap(grid, increments, compressibility, gammas)
+
+
+@dataclass(frozen=True)
+class LimitConvergence:
+    """The ε₀ → 0 gap on several grids and with two m of the linearized theory."""
+
+    grids: tuple
+    gap_m100: np.ndarray
+    gap_m10: np.ndarray
+
+    @property
+    def order(self) -> np.ndarray:
+        """Observed order of convergence between successive grids (m = 100): log₂ of the gap ratio."""
+        g = self.gap_m100
+        return np.log2(g[:-1] / g[1:])
+
+
+def lund_limit_convergence(grids=((24, 6), (48, 12), (96, 24)), compressibility: float = 1.0,
+                           gammas=(0.0, 0.45, 1.0)) -> LimitConvergence:
+    """:func:`lund_limit_gap` on each grid, with Lund's film at m = 100 and at the thesis' m = 10."""
+    g100 = [_limit_gap(ReynoldsGrid(*g), 100, compressibility, gammas) for g in grids]
+    g10 = [_limit_gap(ReynoldsGrid(*g), 10, compressibility, gammas) for g in grids]
+    return LimitConvergence(tuple(tuple(g) for g in grids), np.array(g100), np.array(g10))
+
+
+# --------------------------------------------------------------------------- identity 2: γ → 0
+
+def static_limit_gap(eps0: float = 0.3, compressibility: float = 1.0, grid: ReynoldsGrid = rd.BOOK_GRID,
+                     step: float = 1e-5) -> float:
+    """Largest relative gap between the full film's K̄(γ = 0) and finite differences of its steady force.
+
+    K̄(0) = −∂F/∂e with F the film force on the journal: the first column is
+    (∂f_r/∂ε₀, ∂f_t/∂ε₀), the second the response to a displacement across the line of
+    centres (the attitude terms).  Both columns are differenced (central, step ``step``)
+    from steady solutions of the same discrete equations at e = (ε₀ ± step, 0) and
+    (ε₀, ± step) (:func:`gbcore.theory.reynolds_dynamic.solve_general`, tolerance 1e-13);
+    design bearing at ε₀ = 0.3, Λ = 1.  About 1e-10: the differencing error alone.
+    The continuum form of the attitude terms, −f_t/ε₀ and f_r/ε₀, is
+    :func:`attitude_identity_gap`.
+    """
+    b = rd.bearing_of(design_case().params)
+    lin = rd.linearize(b, compressibility, eps0, grid)
+    K, _ = lin.coefficients(0.0)
+    rows, end = rd.force_rows(rd.general_mesh(b, eps0, 0.0, grid))
+    ref = np.empty((2, 2))
+    for k in range(2):
+        plus, minus = np.array([eps0, 0.0]), np.array([eps0, 0.0])
+        plus[k] += step
+        minus[k] -= step
+        fp = rows @ rd.solve_general(b, compressibility, *plus, grid, lin.pressure, tol=1e-13) + end
+        fm = rows @ rd.solve_general(b, compressibility, *minus, grid, lin.pressure, tol=1e-13) + end
+        ref[:, k] = -(fp - fm) / (2 * step)
+    return float(np.max(np.abs(K - ref)) / np.max(np.abs(ref)))
+
+
+def attitude_identity_gap(eps0: float = 0.3, compressibility: float = 1.0,
+                          grid: ReynoldsGrid = rd.BOOK_GRID) -> float:
+    """Largest relative gap of the attitude terms K̄_xy(0) = −f_t/ε₀, K̄_yy(0) = f_r/ε₀ (a rotation of the steady force).
+
+    Exact in the continuum.  On the grid the rotation symmetry is broken only by aliasing,
+    so for a smooth feed (unchoked or hydrodynamic) the identity holds to spectral accuracy
+    in n_θ (round-off from 48 × 12 on); where the feed line crosses the choking pressure
+    the source has a kink along θ and the gap is algebraic in the grid (the design bearing
+    at ε₀ = 0.3: about 3e-5 on the 48 × 12 grid).
+    """
+    b = rd.bearing_of(design_case().params)
+    lin = rd.linearize(b, compressibility, eps0, grid)
+    K, _ = lin.coefficients(0.0)
+    s0 = lin.steady
+    ref = np.array([-s0.tangential_force / eps0, s0.radial_force / eps0])
+    return float(np.max(np.abs(K[:, 1] - ref)) / np.max(np.abs(K)))
+
+
+# --------------------------------------------------------------------------- identity 3: orbit against eigenvalue
+
+@lru_cache(maxsize=16)
+def _orbit(compressibility: float, periods: float, amplitude: float, grid: ReynoldsGrid, rtol: float,
+           load: float | None = None) -> tr.Orbit:
+    c = design_case()
+    return tr.orbit(c.full_film(load, grid), c.rotor, compressibility, periods, amplitude, rtol=rtol)
+
+
+def design_orbit(compressibility: float, periods: float = 50.0, amplitude: float = 0.01,
+                 grid: ReynoldsGrid = rd.BOOK_GRID, rtol: float = 1e-5) -> tr.Orbit:
+    """An orbit of the design bearing (K̄_p = C̄_p = 10, W̄ = 0.2) from a small whirl on its least stable mode (cached)."""
+    return _orbit(float(compressibility), float(periods), float(amplitude), grid, float(rtol))
+
+
+def growth_rate_gap(compressibility: float = ORBIT_SPEEDS[1], periods: float = 50.0, amplitude: float = 0.01,
+                    grid: ReynoldsGrid = rd.BOOK_GRID, rtol: float = 1e-5) -> float:
+    """|g_orbit/g_linear − 1|: the orbit's growth per period against the eigenvalue of the linear system.
+
+    The design bearing at Λ = 1.14 (above the threshold), 50 whirl periods from a 0.01
+    clearance whirl on the least stable mode, BDF at rtol = 1e-5: the integration error
+    and the nonlinearity of a 0.01-0.05 whirl are what is left (a few parts in 10⁴).
+    """
+    o = design_orbit(compressibility, periods, amplitude, grid, rtol)
+    return float(abs(o.growth_per_period / o.linear_growth_per_period - 1.0))
+
+
+# --------------------------------------------------------------------------- the thresholds
+
+def design_threshold(grid: ReynoldsGrid = rd.BOOK_GRID) -> rd.FullFilmThreshold:
+    """The design bearing's full-film threshold (W̄ = 0.2, K̄_p = C̄_p = 10), extrapolated from ``grid`` and its half."""
+    c = design_case()
+    return rd.converged_threshold(c.params, c.rotor, c.linearized_onset(), load=c.load, grid=grid)
+
+
+@dataclass(frozen=True)
+class GridConvergence:
+    """The full-film threshold Λ on successively finer grids, with the Richardson value of each pair."""
+
+    grids: tuple
+    compressibility: np.ndarray
+    gamma: np.ndarray
+    extrapolated: np.ndarray
+    linearized: float
+
+    @property
+    def order(self) -> np.ndarray:
+        """Observed order from three successive grids: log₂((Λ₁ − Λ₂)/(Λ₂ − Λ₃))."""
+        L = self.compressibility
+        return np.log2((L[:-2] - L[1:-1]) / (L[1:-1] - L[2:]))
+
+
+def threshold_grid_convergence(case: Case | None = None, grids=((24, 6), (48, 12), (96, 24))) -> GridConvergence:
+    """The full-film threshold of ``case`` (default: the design bearing) on each grid."""
+    c = design_case() if case is None else case
+    start = c.linearized_onset()
+    lams, gams = [], []
+    for g in grids:
+        r = rd.polish_threshold(c.full_film(grid=ReynoldsGrid(*g)), c.rotor, start)
+        lams.append(r.compressibility)
+        gams.append(r.gamma)
+    lams = np.array(lams)
+    ext = lams[1:] + (lams[1:] - lams[:-1]) / 3.0
+    return GridConvergence(tuple(tuple(g) for g in grids), lams, np.array(gams), ext,
+                           float(start.compressibility))
+
+
+def error_map(case: Case, loads=None, grid: ReynoldsGrid = rd.BOOK_GRID) -> rd.ThresholdSweep:
+    """Full-film against linearized onset over the load (default: the case's loads), extrapolated."""
+    return rd.threshold_sweep(case.params, case.rotor, case.loads if loads is None else loads, case.lambda_range,
+                              grid=grid, label=case.label)
+
+
+@dataclass(frozen=True)
+class GapCrossing:
+    """Where the linearized threshold is ``percent`` off the full film's, along the load."""
+
+    percent: float
+    load: float
+    eccentricity_full: float
+    eccentricity_linearized: float
+    lambda_full: float
+    lambda_linearized: float
+
+
+def gap_eccentricity(case: Case, percent: float = 5.0, sweep: rd.ThresholdSweep | None = None,
+                     grid: ReynoldsGrid = rd.BOOK_GRID, xtol: float = 1e-4) -> GapCrossing:
+    """The load (and ε₀) at which |gap| first reaches ``percent``, refined by :func:`scipy.optimize.brentq`.
+
+    The sweep (:func:`error_map`) brackets the first crossing; brentq on W̄ then solves
+    |100 (Λ_lin/Λ_full − 1)| = percent with the extrapolated full-film threshold.
+    """
+    from scipy.optimize import brentq
+
+    sw = error_map(case, grid=grid) if sweep is None else sweep
+    g = np.abs(sw.gap_percent)
+    idx = [i for i in range(1, len(g)) if np.isfinite(g[i]) and np.isfinite(g[i - 1]) and g[i - 1] < percent <= g[i]]
+    if not idx:
+        raise ValueError(f"{case.label}: the gap does not reach {percent:g} % over W̄ in "
+                         f"[{sw.load[0]:g}, {sw.load[-1]:g}]")
+    i = idx[0]
+    memo = {}
+
+    def at(w):
+        if w not in memo:
+            start = case.linearized_onset(w)
+            memo[w] = (start, rd.converged_threshold(case.params, case.rotor, start, load=w, grid=grid))
+        return memo[w]
+
+    def f(w):
+        return abs(at(w)[1].gap_percent) - percent
+
+    w = brentq(f, float(sw.load[i - 1]), float(sw.load[i]), xtol=xtol)
+    start, r = at(w)
+    return GapCrossing(float(percent), float(w), r.eccentricity, float(start.eccentricity), r.compressibility,
+                       float(start.compressibility))
+
+
+# --------------------------------------------------------------------------- the orbits' convergence
+
+def orbit_convergence(compressibility: float = ORBIT_SPEEDS[1], grids=((24, 6), (48, 12)),
+                      rtols=(1e-4, 1e-5, 1e-6), periods: float = 20.0) -> tr.OrbitConvergence:
+    """Grid and time-step convergence of the design bearing's orbit growth at Λ (default 1.14)."""
+    c = design_case()
+    return tr.convergence(c.params, c.rotor, compressibility, c.load, grids, rtols, periods)
