@@ -36,6 +36,8 @@ SUBCOMMANDS: dict[str, str] = {
            "(Fig. 6.3.1), the turbine estimate (inch-lbf, rpm)",
     "design": "threshold speeds (rpm), whirl frequencies (Hz) and stability margin of a bearing described in "
               "a TOML file (inch-lbf or SI)",
+    "orbit": "a whirl orbit integrated in time on the full, transient Reynolds film: growth per period, whirl "
+             "ratio, amplitude or contact (dimensionless; beyond the thesis)",
 }
 
 
@@ -65,6 +67,8 @@ def _module(name: str):
         from . import rig as module
     elif name == "design":
         from . import design as module
+    elif name == "orbit":
+        from . import orbit as module
     else:
         raise KeyError(name)
     return module
