@@ -100,8 +100,9 @@ def film_rows():
     for n, number in ((5, 500), (10_000, 3)):
         lam, gam = rng.uniform(0.1, 10.0, n), rng.uniform(0.0, 2.0, n)
         rows.append((f"film_impedance, {n:,} points",
-                     best_ms(lambda: film.film_impedance(p, lam, 0.136, gam, engine="numpy"), number),
-                     best_ms(lambda: film.film_impedance(p, lam, 0.136, gam), number)))
+                     best_ms(lambda lam=lam, gam=gam: film.film_impedance(p, lam, 0.136, gam, engine="numpy"),
+                             number),
+                     best_ms(lambda lam=lam, gam=gam: film.film_impedance(p, lam, 0.136, gam), number)))
     lam = rng.uniform(0.1, 10.0, 100)
     rows.append(("eccentricity_for_load, 100 Λ",
                  best_ms(lambda: film.eccentricity_for_load(p, lam, 0.2, engine="numpy"), 20),
@@ -154,7 +155,13 @@ def main() -> None:
     ap.add_argument("--no-map", action="store_true", help="skip the stability map")
     args = ap.parse_args()
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    print(f"machine: {platform.processor() or platform.machine()}, {cores} cores usable "
+    model = ""
+    try:
+        with open("/proc/cpuinfo") as f:
+            model = next((ln.split(":", 1)[1].strip() for ln in f if ln.startswith("model name")), "")
+    except OSError:
+        pass
+    print(f"machine: {platform.processor() or platform.machine()}{f' ({model})' if model else ''}, {cores} cores usable "
           f"({os.cpu_count()} in all), Python {platform.python_version()}, numpy {np.__version__}")
     film.film_impedance(film.FilmParameters(2.0, 1.0, 1.0), 1.0, 0.1, 0.5)   # compile or load the kernel
     rows = film_rows()

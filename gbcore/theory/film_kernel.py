@@ -450,7 +450,7 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
         fresh = p == 0 or lp != lprev
         if fresh:
             g = _prepare(lp, rp0, a1, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i)
-            if g != g:
+            if math.isnan(g):
                 g0nan = True
             elif g > g0max:
                 g0max = g
@@ -506,7 +506,7 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
         for ch in range(2):
             lam_eff = lp - kgl if ch == 0 else lp + kgl
             g = _prepare(lam_eff, rp0, a1, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i)
-            if g != g:
+            if math.isnan(g):
                 g1nan = True
             elif g > g1max:
                 g1max = g
