@@ -1,14 +1,48 @@
 """gbcore: the physics of D. A. Boffey's thesis on flexibly supported gas journal bearings.
 
-The package is dimensionless throughout, in the thesis' groups; physical units
-enter only through :mod:`gbcore.model.units`.  Modules, one job each:
+The front door is two names:
 
-* :mod:`gbcore.model.units` — conversions between inch-lbf/SI data and the groups;
-* :mod:`gbcore.thesis.cases` — the thesis' named parameter sets (design bearing, rig);
-* :mod:`gbcore.thesis.oring_tests` — O-ring support properties;
-* :mod:`gbcore.ledger` — the reproducibility ledger (claims in :mod:`gbcore.ledger.claims`);
-* :mod:`gbcore.cli` — ``python -m gbcore``.
+* :class:`Bearing` — one gas journal bearing with its rotor share and its
+  support, in physical units (SI inside; :meth:`Bearing.from_inch` and
+  :meth:`Bearing.from_toml` for the thesis' units and the design-file format);
+  :meth:`Bearing.groups` gives its dimensionless :class:`Groups`;
+* :func:`analyse` — every threshold of translatory whirl, the synchronous whirl
+  speeds and the stability of an operating speed, as an :class:`Analysis`.
 
-Plotting and widget modules are the only ones that import matplotlib or ipywidgets.
+>>> import gbcore
+>>> b = gbcore.Bearing.from_toml("examples/rig.toml")                 # doctest: +SKIP
+>>> gbcore.analyse(b, speed_rpm=30000).first_onset_rpm                  # doctest: +SKIP
+35398.9...
+
+The package is built in layers, each importing only those below it:
+:mod:`gbcore.theory` (the dimensionless physics), :mod:`gbcore.model`
+(physical units: the bearing, its supports, the analysis), :mod:`gbcore.thesis`
+(the thesis' cases and studies), :mod:`gbcore.verify` (independent checks),
+:mod:`gbcore.ledger` (the reproducibility ledger), :mod:`gbcore.views`
+(figures and explorers; the only layer that imports matplotlib or ipywidgets)
+and :mod:`gbcore.cli` (``python -m gbcore``).
 """
-__version__ = "0.1.0"
+__version__ = "0.2.0"
+
+__all__ = ["Bearing", "Groups", "Gas", "Support", "analyse", "Analysis", "ThresholdSpeed", "Verdict", "MODELS"]
+
+_FRONT_DOOR = {"Bearing": "bearing", "Groups": "bearing", "Gas": "bearing", "Support": "bearing",
+               "MODELS": "bearing", "analyse": "analysis", "Analysis": "analysis", "ThresholdSpeed": "analysis",
+               "Verdict": "analysis"}
+
+
+def __getattr__(name):
+    """The front-door names, imported on first use (so that ``python -m gbcore`` starts at once)."""
+    if name in _FRONT_DOOR:
+        if _FRONT_DOOR[name] == "bearing":
+            from .model import bearing as module
+        else:
+            from .model import analysis as module
+        value = getattr(module, name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'gbcore' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(list(globals()) + list(_FRONT_DOOR))

@@ -1,7 +1,7 @@
 """``python -m gbcore design FILE.toml [--speed RPM] [--json]``: whirl thresholds of a bearing in physical units.
 
 The file describes one bearing of a symmetric two-bearing rotor in inch-lbf or
-SI units (see :mod:`gbcore.model.design` for the format; ``examples/rig.toml`` and
+SI units (see :mod:`gbcore.model.bearing_file` for the format; ``examples/rig.toml`` and
 ``examples/turbocharger.toml`` are worked examples).  The output gives every
 threshold speed in rpm with its whirl frequency in Hz, the synchronous whirl
 speeds and, for an operating speed, whether the bearing is stable there and
@@ -16,7 +16,7 @@ from . import add_json_flag, add_subcommand
 
 
 def register(sub) -> None:
-    p = add_subcommand(sub, "design", description="Read a bearing from FILE.toml (see gbcore.model.design for the format) and report "
+    p = add_subcommand(sub, "design", description="Read a bearing from FILE.toml (see gbcore.model.bearing_file for the format) and report "
                                    "its thresholds of translatory whirl, synchronous whirl speeds and, for an "
                                    "operating speed, stability with the margin.")
     p.add_argument("file", metavar="FILE.toml", help="the design file (examples/rig.toml, examples/turbocharger.toml)")
@@ -26,15 +26,15 @@ def register(sub) -> None:
 
 
 def run(args) -> dict:
-    from ..model import design
+    from ..model.analysis import analyse
+    from ..model.bearing import Bearing
 
     if args.speed is not None and (not math.isfinite(args.speed) or args.speed <= 0):
         raise ValueError(f"--speed must be a positive speed in rpm; got {args.speed!r}")
-    d = design.load_design(args.file)
-    return design.analyse(d, speed_rpm=args.speed).as_dict()
+    return analyse(Bearing.from_toml(args.file), speed_rpm=args.speed).as_dict()
 
 
 def fmt(out: dict) -> str:
-    from ..model.design import format_result
+    from ..model.analysis import format_report
 
-    return format_result(out)
+    return format_report(out)

@@ -1,23 +1,25 @@
 """``python -m gbcore groups``: dimensionless groups from dimensional data (inch-lbf units)."""
 from __future__ import annotations
 
-from ..model import units
-from ..thesis.cases import DESIGN_BEARING, BearingData
 from . import add_json_flag, add_subcommand
+
+#: the design bearing of section 3.4, in the units of the options (in, lbf, reyn, psi)
+_DEFAULTS = {"length": 1.0, "diameter": 1.0, "clearance": 0.001, "rotor_weight": 2.96, "bearing_weight": 0.296,
+             "viscosity": 2.62e-9, "ambient": 14.7}
 
 
 def register(sub) -> None:
-    d = DESIGN_BEARING
+    d = _DEFAULTS
     p = add_subcommand(sub, "groups")
-    p.add_argument("--length", type=float, default=d.length_in, help="bearing length L, in")
-    p.add_argument("--diameter", type=float, default=d.diameter_in, help="journal diameter D, in")
-    p.add_argument("--clearance", type=float, default=d.clearance_in, help="radial clearance C, in")
-    p.add_argument("--rotor-weight", type=float, default=d.rotor_weight_lbf,
+    p.add_argument("--length", type=float, default=d["length"], help="bearing length L, in")
+    p.add_argument("--diameter", type=float, default=d["diameter"], help="journal diameter D, in")
+    p.add_argument("--clearance", type=float, default=d["clearance"], help="radial clearance C, in")
+    p.add_argument("--rotor-weight", type=float, default=d["rotor_weight"],
                    help="rotor weight per bearing, lbf")
-    p.add_argument("--bearing-weight", type=float, default=d.bearing_weight_lbf,
+    p.add_argument("--bearing-weight", type=float, default=d["bearing_weight"],
                    help="bearing sleeve weight, lbf")
-    p.add_argument("--viscosity", type=float, default=d.viscosity_reyn, help="gas viscosity, reyn")
-    p.add_argument("--ambient", type=float, default=d.ambient_psi, help="ambient pressure, psi")
+    p.add_argument("--viscosity", type=float, default=d["viscosity"], help="gas viscosity, reyn")
+    p.add_argument("--ambient", type=float, default=d["ambient"], help="ambient pressure, psi")
     p.add_argument("--speed", type=float, help="speed, rpm (gives Λ)")
     p.add_argument("--supply", type=float, help="supply pressure, psig (gives P̄s)")
     p.add_argument("--support-stiffness", type=float, help="total support stiffness, lbf/in (gives K̄p)")
@@ -27,18 +29,27 @@ def register(sub) -> None:
 
 
 def run(args) -> dict:
-    b = BearingData(args.length, args.diameter, args.clearance, args.rotor_weight,
-                    args.bearing_weight, args.viscosity, args.ambient)
-    out = {"load": b.load_parameter(), "Q": b.rotor_mass_parameter(), "mass_ratio": b.mass_ratio(),
-           "length_to_diameter": b.length_to_diameter}
+    from ..model.bearing import Bearing, Support
+
+    support = None
+    if args.support_stiffness is not None or args.support_damping is not None:
+        support = Support.from_inch(0.0 if args.support_stiffness is None else args.support_stiffness,
+                                    0.0 if args.support_damping is None else args.support_damping)
+    b = Bearing.from_inch(diameter=args.diameter, length=args.length, clearance=args.clearance,
+                          rotor_mass=args.rotor_weight, sleeve_mass=args.bearing_weight,
+                          supply_gauge_psi=0.0 if args.supply is None else args.supply, feeding_parameter=1.0,
+                          viscosity=args.viscosity, ambient_psi=args.ambient, support=support)
+    g = b.groups()
+    out = {"load": g.load, "Q": g.rotor_mass, "mass_ratio": g.mass_ratio,
+           "length_to_diameter": g.length_to_diameter}
     if args.speed is not None:
         out["lambda"] = b.compressibility(args.speed)
     if args.supply is not None:
-        out["ps"] = units.supply_pressure_ratio(args.supply, args.ambient)
+        out["ps"] = g.supply_pressure
     if args.support_stiffness is not None:
-        out["kp"] = b.support_stiffness_parameter(args.support_stiffness)
+        out["kp"] = g.support_stiffness
     if args.support_damping is not None:
-        out["cp"] = b.support_damping_parameter(args.support_damping)
+        out["cp"] = g.support_damping
     return out
 
 

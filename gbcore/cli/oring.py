@@ -16,6 +16,7 @@ import math
 
 from ..model import supports
 from ..thesis import oring_tests as orings
+from ..model import units
 from ..thesis.cases import RIG_BEARING
 from . import add_json_flag, add_subcommand
 
@@ -54,7 +55,8 @@ def _show(material: str | None) -> dict:
                      "kp": kp, "cp": cp, "thesis_kp": p.thesis_kp, "thesis_cp": p.thesis_cp,
                      "loss_factor": p.loss_factor(), "source": p.source})
     return {"action": "show", "n_rings_per_bearing": supports.ORINGS_PER_BEARING,
-            "clearance_in": RIG_BEARING.clearance_in, "viscosity_reyn": RIG_BEARING.viscosity_reyn,
+            "clearance_in": units.inch_from_si(RIG_BEARING.clearance),
+            "viscosity_reyn": RIG_BEARING.gas.viscosity / units.PASCAL_SECOND_PER_REYN,
             "orings": rows}
 
 

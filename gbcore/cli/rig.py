@@ -40,29 +40,31 @@ def register(sub) -> None:
 
 
 def run(args) -> dict:
-    from ..theory import film
-    from ..thesis import rig
     from ..model import units
+    from ..model.bearing import AIR, Gas
+    from ..theory import film
+    from ..thesis import rig, turbine
+    from ..thesis.cases import RIG_GROUPS, TABLE_I
 
     if args.action == "table":
-        return {"action": "table", "source": rig.TABLE_I.source, "rows": rig.TABLE_I.rows(),
-                "mean_clearance_in": rig.TABLE_I.mean_clearance_in}
+        return {"action": "table", "source": TABLE_I.source, "rows": TABLE_I.rows(),
+                "mean_clearance_in": TABLE_I.mean_clearance_in}
     if args.action == "groups":
         if not math.isfinite(args.temperature) or args.temperature <= -273.15:
             raise ValueError(f"--temperature must be above -273.15 °C; got {args.temperature!r}")
         if args.viscosity is not None:
             if not math.isfinite(args.viscosity) or args.viscosity <= 0:
                 raise ValueError(f"--viscosity must be a positive viscosity in reyn; got {args.viscosity!r}")
-            gas = rig.GasProperties(args.viscosity, args.temperature, name="given")
+            gas = Gas.air(args.temperature, viscosity=args.viscosity * units.PASCAL_SECOND_PER_REYN)
         elif args.temperature == 20.0:
-            gas = rig.AIR_20C
+            gas = AIR
         else:
-            gas = rig.GasProperties.air(args.temperature)
+            gas = Gas.air(args.temperature)
         g = rig.table_groups(gas=gas)
-        t = rig.THESIS_GROUPS
+        t = RIG_GROUPS
         keys = ("feeding_parameter", "load", "line_feed_factor", "rotor_mass", "mass_ratio")
         c = rig.gap_closers()
-        return {"action": "groups", "gas": {"viscosity_reyn": gas.viscosity_reyn,
+        return {"action": "groups", "gas": {"viscosity_reyn": gas.viscosity / units.PASCAL_SECOND_PER_REYN,
                                             "temperature_c": gas.temperature_c},
                 "rows": [{"group": k, "thesis": getattr(t, k), "table": getattr(g, k),
                           "gap_percent": 100.0 * (getattr(g, k) / getattr(t, k) - 1.0)} for k in keys],
@@ -74,7 +76,7 @@ def run(args) -> dict:
             if not math.isfinite(p) or p <= 0:
                 raise ValueError(f"--psig must be positive supply pressures in psig; got {p!r}")
         s = rig.support(args.material)
-        groups = rig.THESIS_GROUPS if args.group_set == "thesis" else rig.table_groups()
+        groups = RIG_GROUPS if args.group_set == "thesis" else rig.table_groups()
         rows = [rig.threshold_at(s, p, groups=groups, variant=film.VARIANTS[args.variant]).as_dict()
                 for p in args.psig]
         for r in rows:
@@ -87,13 +89,13 @@ def run(args) -> dict:
         raise ValueError(f"--efficiency must lie in (0, 1]; got {args.efficiency!r}")
     from dataclasses import replace
 
-    t = replace(rig.DRIVE_TURBINE, efficiency=args.efficiency)
-    n = rig.turbine_balance_speed(t)
+    t = replace(turbine.DRIVE_TURBINE, efficiency=args.efficiency)
+    n = turbine.turbine_balance_speed(t)
     return {"action": "turbine", "efficiency": t.efficiency, "jet_velocity_in_s": t.jet_velocity_in_s(),
             "mass_flow_lbf_s_in": t.mass_flow(), "runaway_rpm": t.runaway_speed_rpm(), "balance_rpm": n,
-            "friction_w_at_balance": units.watt_from_in_lbf_per_s(rig.bearing_friction_power(n)),
-            "rig_maximum_rpm": rig.RIG_MAXIMUM_SPEED_RPM,
-            "efficiency_for_rig_maximum": rig.efficiency_for_speed(rig.RIG_MAXIMUM_SPEED_RPM, t),
+            "friction_w_at_balance": units.watt_from_in_lbf_per_s(turbine.bearing_friction_power(n)),
+            "rig_maximum_rpm": turbine.RIG_MAXIMUM_SPEED_RPM,
+            "efficiency_for_rig_maximum": turbine.efficiency_for_speed(turbine.RIG_MAXIMUM_SPEED_RPM, t),
             "assumptions": t.source}
 
 

@@ -8,16 +8,18 @@ from __future__ import annotations
 
 import math
 
+from ..thesis.cases import DESIGN_LOAD, DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS
 from . import add_json_flag, add_subcommand
 from .film import _finite, add_film_arguments, film_parameters
 
 
 def add_rotor_arguments(p, with_kp: bool = True) -> None:
     """Load, rotor and support options shared by ``threshold`` and ``map``."""
-    p.add_argument("--load", type=float, default=0.2, help="load W̄ = W/(pa L D) (> 0); default 0.2")
-    p.add_argument("--Q", dest="rotor_mass", type=float, default=524.9,
-                   help="rotor mass parameter Q (> 0); default 524.9")
-    p.add_argument("--mass-ratio", type=float, default=0.1, help="bearing/rotor mass ratio m̄ (>= 0); default 0.1")
+    p.add_argument("--load", type=float, default=DESIGN_LOAD, help=f"load W̄ = W/(pa L D) (> 0); default {DESIGN_LOAD:g}")
+    p.add_argument("--Q", dest="rotor_mass", type=float, default=DESIGN_ROTOR_MASS,
+                   help=f"rotor mass parameter Q (> 0); default {DESIGN_ROTOR_MASS:g}")
+    p.add_argument("--mass-ratio", type=float, default=DESIGN_MASS_RATIO,
+                   help=f"bearing/rotor mass ratio m̄ (>= 0); default {DESIGN_MASS_RATIO:g}")
     if with_kp:
         p.add_argument("--kp", type=float, default=10.0,
                        help="support stiffness K̄p (>= 0, or 'inf' for a rigid support); default 10")

@@ -1,83 +1,589 @@
-"""A bearing in physical units (inch-lbf-s) and its dimensionless groups."""
+"""The front door: one gas journal bearing in physical units (:class:`Bearing`) and its groups (:class:`Groups`).
+
+A :class:`Bearing` is one bearing of a symmetric two-bearing rotor: the
+journal and its clearance, the feed (orifice or inherent restrictors, or none
+for a self-acting bearing), the gas, the share of the rotor it carries, its
+sleeve and the sleeve's support.  Values are SI inside (m, kg, N, Pa, Pa s,
+K); :meth:`Bearing.from_inch` takes the thesis' inch-lbf units and
+:meth:`Bearing.from_toml` reads the design-file format of
+:mod:`gbcore.model.bearing_file` in either system.
+
+:meth:`Bearing.groups` forms the thesis' dimensionless groups once, as a
+frozen :class:`Groups`, which builds the theory's objects
+(:class:`gbcore.theory.film.FilmParameters`,
+:class:`gbcore.theory.stability.SupportedRotor`,
+:class:`gbcore.theory.stability.LoadedFilm`) and converts Λ to rpm and back.
+:func:`gbcore.model.analysis.analyse` runs the stability analysis on either.
+
+=================================  ================================================  ==========
+group (thesis symbol)              definition (SI)                                    source
+=================================  ================================================  ==========
+compressibility number Λ           6 μ ω / p_a (R/C)²                                 nomenclature
+supply pressure ratio P̄_s          p_s / p_a (absolute)                               section 6
+feeding parameter Λ_s              orifice 6 μ N a² √(ℜT)/(p_a C³);                   section 6.1
+                                   inherent 6 μ N d √(ℜT)/(p_a C²)
+load W̄                             W / (p_a L D)                                      section 3.4
+rotor mass Q                       2 m_r p_a C⁵ / (μ² R⁴ L D)                         section 3.4
+mass ratio m̄                       m_b / m_r                                          section 3.4
+support stiffness K̄_p              k_p C / (p_a L D)                                  section 4.1
+support damping C̄_p                2 c_p C³ / (μ R² L D)                              section 4.1
+=================================  ================================================  ==========
+
+Examples
+--------
+The thesis' rig bearing on two 60° Viton O-rings at 45 psig:
+
+>>> from gbcore.model.bearing import Bearing, Gas, Support
+>>> b = Bearing.from_inch(diameter=1.0, length=1.0, clearance=0.0013, rotor_mass=2.85, sleeve_mass=1.1,
+...                       supply_gauge_psi=45.0, feed="inherent", feed_holes=8, feed_hole_diameter=0.0135,
+...                       discharge_coefficient=0.6, line_feed_factor=1.46,
+...                       support=Support.from_orings("viton 60"))
+>>> g = b.groups()
+>>> round(g.supply_pressure, 4), round(g.support_stiffness, 3), round(g.support_damping, 1)
+(4.0612, 2.794, 156.7)
+>>> round(g.speed_rpm(1.0))
+29998
+"""
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field, replace
 
+from ..theory import film as _film
+from ..theory import stability as _st
+from ..theory.checks import check_choice, check_integer, check_number, check_positive
+from ..theory.feeding import FEED_TYPES, line_feed_factor as _source_sink_line_feed_factor
 from . import units
 
-@dataclass(frozen=True)
-class BearingData:
-    """Dimensional description of one bearing of a symmetric two-bearing rotor.
+__all__ = ["Gas", "Support", "Bearing", "Groups", "AIR", "model_variant", "MODELS"]
 
-    All lengths in inches, weights in lbf, viscosity in reyn, pressure in psi.
+#: the film models an analysis can use, by name: the clean theory ("reference") and the named hypotheses
+MODELS = _film.VARIANTS
+
+
+def model_variant(model) -> _film.ModelVariant:
+    """The :class:`gbcore.theory.film.ModelVariant` named ``model`` (a key of :data:`MODELS`), or ``model`` itself."""
+    if isinstance(model, _film.ModelVariant):
+        return model
+    return MODELS[check_choice("model", model, tuple(MODELS))]
+
+
+# =========================================================================== gas
+
+
+@dataclass(frozen=True)
+class Gas:
+    """The gas in the film (SI).
 
     Attributes
     ----------
-    length_in, diameter_in : float
-        Bearing length L and journal diameter D.
-    clearance_in : float
-        Radial clearance C.
-    rotor_weight_lbf : float
-        Rotor weight carried by this bearing (the thesis' "rotor weight per bearing").
-    bearing_weight_lbf : float
-        Weight of the bearing sleeve m_b g.
-    viscosity_reyn : float
-        Gas viscosity μ.
-    ambient_psi : float
-        Ambient pressure p_a.
-    source : str
-        Where in the thesis the data are stated.
+    viscosity : float
+        Dynamic viscosity μ, Pa s (> 0).
+    temperature : float
+        Supply temperature T, K (> 0); it enters the feeding parameter through √(ℜT).
+    ambient_pressure : float
+        p_a, Pa absolute (> 0).
+    gas_constant : float
+        Specific gas constant ℜ, J/(kg K) (287.05 for air).
+    name : str
+
+    Examples
+    --------
+    >>> Gas.air(20.0).temperature
+    293.15
     """
 
-    length_in: float
-    diameter_in: float
-    clearance_in: float
-    rotor_weight_lbf: float
-    bearing_weight_lbf: float
-    viscosity_reyn: float = units.AIR_VISCOSITY_REYN
-    ambient_psi: float = units.AMBIENT_PSI
-    source: str = ""
+    viscosity: float
+    temperature: float
+    ambient_pressure: float = units.AMBIENT_PSI * units.PASCAL_PER_PSI
+    gas_constant: float = units.AIR_GAS_CONSTANT_SI
+    name: str = ""
+
+    def __post_init__(self):
+        check_positive("gas viscosity μ", self.viscosity, "Pa s")
+        check_positive("gas temperature T", self.temperature, "K")
+        check_positive("ambient pressure p_a", self.ambient_pressure, "Pa")
+        check_positive("gas constant ℜ", self.gas_constant, "J/(kg K)")
+
+    @classmethod
+    def air(cls, temperature_c: float = 20.0, viscosity: float | None = None,
+            ambient_pressure: float = units.AMBIENT_PSI * units.PASCAL_PER_PSI) -> "Gas":
+        """Air at ``temperature_c`` °C; μ by Sutherland's law unless ``viscosity`` (Pa s) is given."""
+        t = check_number("gas temperature", temperature_c, low=-units.ZERO_CELSIUS_K, low_open=True, unit="°C")
+        mu = (units.air_viscosity_reyn(t) * units.PASCAL_SECOND_PER_REYN if viscosity is None
+              else check_positive("gas viscosity μ", viscosity, "Pa s"))
+        name = f"air at {t:g} °C" + (" (Sutherland)" if viscosity is None else f", μ = {mu:.4g} Pa s")
+        return cls(mu, t + units.ZERO_CELSIUS_K, ambient_pressure, units.AIR_GAS_CONSTANT_SI, name)
 
     @property
-    def radius_in(self) -> float:
-        """Journal radius R = D/2, in."""
-        return self.diameter_in / 2.0
+    def temperature_c(self) -> float:
+        """T in °C."""
+        return self.temperature - units.ZERO_CELSIUS_K
+
+
+#: the thesis' air: μ = 2.62e-9 reyn (what its printout, O-ring table and section 4.1 imply), 20 °C, 14.7 psi
+AIR = Gas(units.AIR_VISCOSITY_REYN * units.PASCAL_SECOND_PER_REYN, 20.0 + units.ZERO_CELSIUS_K,
+          units.AMBIENT_PSI * units.PASCAL_PER_PSI, units.AIR_GAS_CONSTANT_SI,
+          "air at 20 °C, μ = 2.62e-9 reyn (the thesis' own viscosity)")
+
+
+# =========================================================================== support
+
+
+@dataclass(frozen=True)
+class Support:
+    """The support of one bearing sleeve: isoelastic stiffness and viscous damping (SI, totals per bearing).
+
+    Attributes
+    ----------
+    stiffness : float
+        k_p, N/m (>= 0; ``math.inf`` for a rigid support: the sleeve fixed to the housing).
+    damping : float
+        c_p, N s/m (>= 0).
+    label : str
+        Where the values came from.
+
+    Examples
+    --------
+    >>> Support.rigid_support().rigid
+    True
+    >>> round(Support.from_orings("viton 60").stiffness)
+    5533760
+    """
+
+    stiffness: float
+    damping: float = 0.0
+    label: str = ""
+
+    def __post_init__(self):
+        check_number("support stiffness k_p", self.stiffness, allow_inf=True, unit="N/m")
+        check_number("support damping c_p", self.damping, unit="N s/m")
+
+    @property
+    def rigid(self) -> bool:
+        """True when the sleeve is fixed (infinite stiffness)."""
+        return math.isinf(self.stiffness)
+
+    @classmethod
+    def rigid_support(cls) -> "Support":
+        """The sleeve fixed to the housing."""
+        return cls(math.inf, 0.0, "rigid (sleeve fixed)")
+
+    @classmethod
+    def from_inch(cls, stiffness_lbf_in: float, damping_lbf_s_in: float, label: str = "") -> "Support":
+        """A support given in lbf/in and lbf s/in."""
+        k = check_number("support stiffness", stiffness_lbf_in, allow_inf=True, unit="lbf/in")
+        c = check_number("support damping", damping_lbf_s_in, unit="lbf s/in")
+        return cls(math.inf if math.isinf(k) else units.si_from_lbf_per_in(k), units.si_from_lbf_s_per_in(c),
+                   label or f"stiffness {k:g} lbf/in, damping {c:g} lbf s/in")
+
+    @classmethod
+    def from_orings(cls, material: str, n_rings: int = 2) -> "Support":
+        """``n_rings`` O-rings of a material the thesis measured (:func:`gbcore.model.supports.oring`), in parallel."""
+        from .supports import oring
+
+        n = check_integer("o_rings", n_rings)
+        ring = oring(material)
+        return cls(units.si_from_lbf_per_in(n * ring.stiffness_lbf_in),
+                   units.si_from_lbf_s_per_in(n * ring.damping_lbf_s_in),
+                   f"{n} × {ring.material} O-ring ({ring.source}, at {ring.frequency_hz:g} Hz)")
+
+
+# =========================================================================== the bearing
+
+
+@dataclass(frozen=True)
+class Bearing:
+    """One gas journal bearing of a symmetric two-bearing rotor, with its rotor share and support (SI).
+
+    Attributes
+    ----------
+    diameter, length, clearance : float
+        Journal diameter D, bearing length L and radial clearance C, m (C < D/2).
+    rotor_mass : float
+        Rotor mass carried by this bearing m_r, kg (> 0).
+    sleeve_mass : float
+        Mass of the bearing sleeve (bush) m_b, kg (> 0).
+    supply_gauge_pressure : float
+        Supply pressure above ambient, Pa (>= 0; 0 is the self-acting bearing).
+    feed : {"orifice", "inherent"}
+        Restrictor type: orifice (area π a²) or inherent (curtain area π d h).
+    feed_holes : int or None
+        N, holes in the central plane.
+    feed_hole_diameter : float or None
+        d, m.
+    feeding_parameter : float or None
+        Λ_s given directly (as section 3.4 gives it) instead of from the holes.
+    discharge_coefficient : float
+        C_D in (0, 1].
+    line_feed_factor : float or None
+        λ of eq. 2.3.25a; None: the source/sink value from the holes.
+    support : Support
+        The sleeve's support (default rigid).
+    gas : Gas
+        The gas (default :data:`AIR`, the thesis' air).
+    load : float or None
+        Static load per bearing, N (>= 0; None: the rotor's weight m_r g).
+    speed_rpm, max_speed_rpm : float or None
+        Operating speed and top of the threshold search, rpm (the defaults of an analysis).
+    model : str
+        Film model of an analysis by default (a key of :data:`MODELS`; "reference" is the clean theory).
+    increments : int
+        Axial increments m of the G-function march (the thesis: 10).
+    title, note, source : str
+    unit_system : {"SI", "inch"}
+        The units the bearing was given in (for reports; the values here are SI).
+    """
+
+    diameter: float
+    length: float
+    clearance: float
+    rotor_mass: float
+    sleeve_mass: float
+    supply_gauge_pressure: float = 0.0
+    feed: str = "orifice"
+    feed_holes: int | None = None
+    feed_hole_diameter: float | None = None
+    feeding_parameter: float | None = None
+    discharge_coefficient: float = 1.0
+    line_feed_factor: float | None = None
+    support: Support = field(default_factory=Support.rigid_support)
+    gas: Gas = AIR
+    load: float | None = None
+    speed_rpm: float | None = None
+    max_speed_rpm: float | None = None
+    model: str = "reference"
+    increments: int = 10
+    title: str = ""
+    note: str = ""
+    source: str = ""
+    unit_system: str = "SI"
+
+    def __post_init__(self):
+        d = check_positive("diameter D", self.diameter, "m")
+        check_positive("length L", self.length, "m")
+        check_number("clearance C", self.clearance, low=0.0, low_open=True, high=d / 2.0, high_open=True, unit="m")
+        check_positive("rotor_mass m_r", self.rotor_mass, "kg")
+        check_positive("sleeve_mass m_b", self.sleeve_mass, "kg")
+        check_number("supply_gauge_pressure", self.supply_gauge_pressure, unit="Pa")
+        check_choice("feed", self.feed, FEED_TYPES)
+        if self.feed_holes is not None:
+            check_integer("feed_holes N", self.feed_holes)
+        if self.feed_hole_diameter is not None:
+            check_positive("feed_hole_diameter d", self.feed_hole_diameter, "m")
+        if self.feeding_parameter is not None:
+            check_number("feeding_parameter Λ_s", self.feeding_parameter)
+            if self.feed_holes is not None or self.feed_hole_diameter is not None:
+                raise ValueError("give either feeding_parameter Λ_s or feed_holes with feed_hole_diameter, not both")
+        elif self.supply_gauge_pressure > 0 and (self.feed_holes is None or self.feed_hole_diameter is None):
+            raise ValueError("an externally pressurised bearing needs feed_holes and feed_hole_diameter "
+                             "(or its feeding_parameter Λ_s)")
+        check_number("discharge_coefficient C_D", self.discharge_coefficient, low=0.0, low_open=True, high=1.0)
+        if self.line_feed_factor is not None:
+            check_positive("line_feed_factor λ", self.line_feed_factor)
+        if not isinstance(self.support, Support):
+            raise ValueError(f"support must be a Support; got {self.support!r}")
+        if not isinstance(self.gas, Gas):
+            raise ValueError(f"gas must be a Gas; got {self.gas!r}")
+        if self.load is not None:
+            check_number("load W", self.load, unit="N")
+        if self.speed_rpm is not None:
+            check_positive("speed_rpm", self.speed_rpm, "rpm")
+        if self.max_speed_rpm is not None:
+            check_positive("max_speed_rpm", self.max_speed_rpm, "rpm")
+            if self.speed_rpm is not None and self.max_speed_rpm <= self.speed_rpm:
+                raise ValueError(f"max_speed_rpm ({self.max_speed_rpm:g}) must exceed the operating speed "
+                                 f"({self.speed_rpm:g} rpm)")
+        check_choice("model", self.model, tuple(MODELS))
+        check_integer("increments m", self.increments)
+        check_choice("unit_system", self.unit_system, ("SI", "inch"))
+
+    # ------------------------------------------------------------------ constructors
+
+    @classmethod
+    def from_inch(cls, *, diameter: float, length: float, clearance: float, rotor_mass: float, sleeve_mass: float,
+                  supply_gauge_psi: float = 0.0, feed_hole_diameter: float | None = None,
+                  load: float | None = None, viscosity: float | None = None, temperature_c: float = 20.0,
+                  ambient_psi: float = units.AMBIENT_PSI, support: Support | None = None, **kw) -> "Bearing":
+        """A bearing in the thesis' units: lengths in in, masses in lb, load in lbf, pressures in psi (gauge for
+        the supply, absolute for ambient), viscosity in reyn (default 2.62e-9), temperature in °C.
+
+        Other keyword arguments (``feed``, ``feed_holes``, ``feeding_parameter``, ``discharge_coefficient``,
+        ``line_feed_factor``, ``speed_rpm``, ``model``, ``title``, ...) are those of :class:`Bearing`.
+        """
+        mu = units.AIR_VISCOSITY_REYN if viscosity is None else check_positive("viscosity", viscosity, "reyn")
+        pa = check_positive("ambient pressure", ambient_psi, "psi")
+        gas = Gas(mu * units.PASCAL_SECOND_PER_REYN,
+                  check_number("temperature", temperature_c, low=-units.ZERO_CELSIUS_K, low_open=True, unit="°C")
+                  + units.ZERO_CELSIUS_K, pa * units.PASCAL_PER_PSI, units.AIR_GAS_CONSTANT_SI,
+                  "air" if viscosity is None and temperature_c == 20.0 else f"gas, μ = {mu:g} reyn, {temperature_c:g} °C")
+        if viscosity is None and temperature_c == 20.0 and pa == units.AMBIENT_PSI:
+            gas = AIR
+        return cls(diameter=units.si_from_inch(check_positive("diameter", diameter, "in")),
+                   length=units.si_from_inch(check_positive("length", length, "in")),
+                   clearance=units.si_from_inch(check_positive("clearance", clearance, "in")),
+                   rotor_mass=check_positive("rotor_mass", rotor_mass, "lb") * units.KG_PER_LB,
+                   sleeve_mass=check_positive("sleeve_mass", sleeve_mass, "lb") * units.KG_PER_LB,
+                   supply_gauge_pressure=check_number("supply_gauge_psi", supply_gauge_psi, unit="psig")
+                   * units.PASCAL_PER_PSI,
+                   feed_hole_diameter=None if feed_hole_diameter is None
+                   else units.si_from_inch(check_positive("feed_hole_diameter", feed_hole_diameter, "in")),
+                   load=None if load is None else check_number("load", load, unit="lbf") * units.NEWTON_PER_LBF,
+                   gas=gas, support=Support.rigid_support() if support is None else support,
+                   unit_system="inch", **kw)
+
+    @classmethod
+    def from_toml(cls, path) -> "Bearing":
+        """Read and validate a design file (format: :mod:`gbcore.model.bearing_file`); errors name the field."""
+        from .bearing_file import load_bearing
+
+        return load_bearing(path)
+
+    @classmethod
+    def from_dict(cls, document: dict, source: str = "") -> "Bearing":
+        """A bearing from a parsed design document (the TOML file as a dict), validated field by field."""
+        from .bearing_file import parse_bearing
+
+        return parse_bearing(document, source)
+
+    def with_(self, **changes) -> "Bearing":
+        """A copy with some fields changed (validated again)."""
+        return replace(self, **changes)
+
+    # ------------------------------------------------------------------ dimensions
+
+    @property
+    def radius(self) -> float:
+        """Journal radius R = D/2, m."""
+        return self.diameter / 2.0
 
     @property
     def length_to_diameter(self) -> float:
-        """δ = L/D (thesis δ), also the dimensionless half-length ζ_end = L/(2R)."""
-        return self.length_in / self.diameter_in
+        """δ = L/D (the thesis' δ, also the dimensionless half-length)."""
+        return self.length / self.diameter
 
-    def load_parameter(self) -> float:
-        """W̄ = W/(p_a L D) with W the rotor weight per bearing (section 3.4)."""
-        return units.load_parameter(self.rotor_weight_lbf, self.length_in, self.diameter_in,
-                                    self.ambient_psi)
+    @property
+    def static_load(self) -> float:
+        """The static load per bearing W, N: :attr:`load`, or the rotor's weight m_r g."""
+        return self.rotor_mass * units.GRAVITY_SI if self.load is None else self.load
 
-    def rotor_mass_parameter(self) -> float:
-        """Q = 2 m_r p_a C⁵/(μ² R⁴ L D) (section 3.4)."""
-        return units.rotor_mass_parameter(self.rotor_weight_lbf, self.length_in, self.diameter_in,
-                                          self.clearance_in, self.viscosity_reyn, self.ambient_psi)
+    def angular_speed(self, compressibility: float) -> float:
+        """ω in rad/s at compressibility number Λ: ω = Λ p_a C²/(6 μ R²)."""
+        lam = check_number("compressibility Λ", compressibility)
+        g = self.gas
+        return lam * g.ambient_pressure * self.clearance**2 / (6.0 * g.viscosity * self.radius**2)
 
-    def mass_ratio(self) -> float:
-        """m̄ = m_b/m_r (section 3.4)."""
-        return units.mass_ratio(self.bearing_weight_lbf, self.rotor_weight_lbf)
-
-    def support_stiffness_parameter(self, stiffness_lbf_in: float) -> float:
-        """K̄_p for a total support stiffness in lbf/in."""
-        return units.support_stiffness_parameter(stiffness_lbf_in, self.length_in, self.diameter_in,
-                                                 self.clearance_in, self.ambient_psi)
-
-    def support_damping_parameter(self, damping_lbf_s_in: float) -> float:
-        """C̄_p for a total support damping in lbf s/in."""
-        return units.support_damping_parameter(damping_lbf_s_in, self.length_in, self.diameter_in,
-                                               self.clearance_in, self.viscosity_reyn)
-
-    def speed_rpm(self, compressibility: float) -> float:
+    def speed_rpm_at(self, compressibility: float) -> float:
         """Journal speed in rpm at compressibility number Λ."""
-        return units.speed_rpm_from_compressibility(compressibility, self.radius_in, self.clearance_in,
-                                                    self.viscosity_reyn, self.ambient_psi)
+        return self.angular_speed(compressibility) * 60.0 / (2.0 * math.pi)
 
     def compressibility(self, speed_rpm: float) -> float:
-        """Compressibility number Λ at a speed in rpm."""
-        return units.compressibility_number(speed_rpm, self.radius_in, self.clearance_in,
-                                            self.viscosity_reyn, self.ambient_psi)
+        """Compressibility number Λ = 6 μ ω/p_a (R/C)² at a speed in rpm (>= 0)."""
+        omega = check_number("speed_rpm", speed_rpm, unit="rpm") * 2.0 * math.pi / 60.0
+        g = self.gas
+        return 6.0 * g.viscosity * omega / g.ambient_pressure * (self.radius / self.clearance) ** 2
+
+    # ------------------------------------------------------------------ groups
+
+    def support_stiffness_parameter(self, stiffness: float) -> float:
+        """K̄_p = k_p C/(p_a L D) for a stiffness in N/m (inf stays inf)."""
+        k = check_number("support stiffness k_p", stiffness, allow_inf=True, unit="N/m")
+        return math.inf if math.isinf(k) else k * self.clearance / (self.gas.ambient_pressure * self.length
+                                                                     * self.diameter)
+
+    def support_damping_parameter(self, damping: float) -> float:
+        """C̄_p = 2 c_p C³/(μ R² L D) for a damping in N s/m."""
+        c = check_number("support damping c_p", damping, unit="N s/m")
+        return 2.0 * c * self.clearance**3 / (self.gas.viscosity * self.radius**2 * self.length * self.diameter)
+
+    def support_stiffness_from_parameter(self, kp: float) -> float:
+        """k_p in N/m from K̄_p (the inverse of :meth:`support_stiffness_parameter`)."""
+        return check_number("K̄p", kp, allow_inf=True) * self.gas.ambient_pressure * self.length * self.diameter \
+            / self.clearance
+
+    def support_damping_from_parameter(self, cp: float) -> float:
+        """c_p in N s/m from C̄_p (the inverse of :meth:`support_damping_parameter`)."""
+        return check_number("C̄p", cp) * self.gas.viscosity * self.radius**2 * self.length * self.diameter \
+            / (2.0 * self.clearance**3)
+
+    def damping_to_stiffness_time(self, cp_over_kp: float) -> float:
+        """The dimensional ratio c_p/k_p in seconds from C̄_p/K̄_p (section 4.1): (C̄_p/K̄_p) μ R²/(2 C² p_a)."""
+        r = check_number("cp_over_kp C̄p/K̄p", cp_over_kp)
+        return r * self.gas.viscosity * self.radius**2 / (2.0 * self.clearance**2 * self.gas.ambient_pressure)
+
+    def rotor_mass_from_parameter(self, q: float) -> float:
+        """m_r in kg from Q (the inverse of the rotor-mass group)."""
+        g = self.gas
+        return check_positive("Q", q) * g.viscosity**2 * self.radius**4 * self.length * self.diameter \
+            / (2.0 * g.ambient_pressure * self.clearance**5)
+
+    def feeding_parameter_value(self) -> float:
+        """Λ_s: as given, or from the holes (orifice 6μNa²√(ℜT)/(p_aC³), inherent 6μNd√(ℜT)/(p_aC²))."""
+        if self.feeding_parameter is not None:
+            return float(self.feeding_parameter)
+        if self.feed_holes is None or self.feed_hole_diameter is None:
+            return 0.0
+        g = self.gas
+        srt = math.sqrt(g.gas_constant * g.temperature)
+        n, d, c = self.feed_holes, self.feed_hole_diameter, self.clearance
+        if self.feed == "orifice":
+            return 6.0 * g.viscosity * n * (d / 2.0) ** 2 * srt / (g.ambient_pressure * c**3)
+        return 6.0 * g.viscosity * n * d * srt / (g.ambient_pressure * c**2)
+
+    def line_feed_factor_value(self) -> float:
+        """λ: as given, else the source/sink value of 2.3.25a from the holes, else 1 (no correction)."""
+        if self.line_feed_factor is not None:
+            return float(self.line_feed_factor)
+        if self.feed_holes is None or self.feed_hole_diameter is None:
+            return 1.0
+        return _source_sink_line_feed_factor(self.feed_holes, self.feed_hole_diameter / 2.0 / self.radius,
+                                             self.length_to_diameter)
+
+    def groups(self) -> "Groups":
+        """The thesis' dimensionless groups of this bearing, computed once (see the module table)."""
+        g = self.gas
+        pa, mu = g.ambient_pressure, g.viscosity
+        L, D, C, R = self.length, self.diameter, self.clearance, self.radius
+        return Groups(
+            supply_pressure=(self.supply_gauge_pressure + pa) / pa,
+            length_to_diameter=L / D,
+            feeding_parameter=self.feeding_parameter_value(),
+            feed=self.feed,
+            line_feed_factor=self.line_feed_factor_value(),
+            discharge_coefficient=self.discharge_coefficient,
+            load=self.static_load / (pa * L * D),
+            rotor_mass=2.0 * self.rotor_mass * pa * C**5 / (mu**2 * R**4 * L * D),
+            mass_ratio=self.sleeve_mass / self.rotor_mass,
+            support_stiffness=self.support_stiffness_parameter(self.support.stiffness),
+            support_damping=self.support_damping_parameter(self.support.damping),
+            rpm_per_compressibility=self.speed_rpm_at(1.0),
+            source=self.title or self.source)
+
+
+# =========================================================================== the groups
+
+
+@dataclass(frozen=True)
+class Groups:
+    """The thesis' dimensionless groups of one bearing: all the theory needs (chapter 3, section 3.4).
+
+    Attributes
+    ----------
+    supply_pressure : float
+        P̄_s = p_s/p_a, absolute (>= 1; 1 is the self-acting bearing).
+    length_to_diameter : float
+        δ = L/D.
+    feeding_parameter : float
+        Λ_s (>= 0).
+    feed : {"orifice", "inherent"}
+    line_feed_factor : float
+        λ (eq. 2.3.25a).
+    discharge_coefficient : float
+        C_D.
+    load : float
+        W̄ = W/(p_a L D) (>= 0; 0 gives ε_0 = 0 at every speed).
+    rotor_mass : float
+        Q = 2 m_r p_a C⁵/(μ² R⁴ L D) (> 0).
+    mass_ratio : float
+        m̄ = m_b/m_r (>= 0).
+    support_stiffness : float
+        K̄_p (>= 0, inf for a rigid support).
+    support_damping : float
+        C̄_p (>= 0).
+    rpm_per_compressibility : float or None
+        The speed in rpm at Λ = 1 (N = Λ × this): the one physical number that turns Λ into rpm; None
+        for a case given in groups only.
+    adiabatic_exponent : float
+        k (1.4 for air).
+    source : str
+
+    Examples
+    --------
+    The design bearing of section 3.4 on the printout's support:
+
+    >>> g = Groups(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0, feed="orifice",
+    ...            line_feed_factor=1.5, discharge_coefficient=1.0, load=0.2, rotor_mass=524.9, mass_ratio=0.1,
+    ...            support_stiffness=10.0, support_damping=10.0)
+    >>> g.rotor()
+    SupportedRotor(rotor_mass=524.9, mass_ratio=0.1, support_stiffness=10.0, support_damping=10.0)
+    >>> round(float(g.loaded_film().eccentricity(1.0)), 4)
+    0.1351
+    """
+
+    supply_pressure: float
+    length_to_diameter: float
+    feeding_parameter: float
+    feed: str
+    line_feed_factor: float
+    discharge_coefficient: float
+    load: float
+    rotor_mass: float
+    mass_ratio: float
+    support_stiffness: float
+    support_damping: float
+    rpm_per_compressibility: float | None = None
+    adiabatic_exponent: float = 1.4
+    source: str = ""
+
+    def __post_init__(self):
+        check_number("supply_pressure P̄s", self.supply_pressure, low=1.0)
+        check_positive("length_to_diameter L/D", self.length_to_diameter)
+        check_number("feeding_parameter Λs", self.feeding_parameter)
+        check_choice("feed", self.feed, FEED_TYPES)
+        check_positive("line_feed_factor λ", self.line_feed_factor)
+        check_positive("discharge_coefficient C_D", self.discharge_coefficient)
+        check_number("load W̄", self.load)
+        check_positive("rotor_mass Q", self.rotor_mass)
+        check_number("mass_ratio m̄", self.mass_ratio)
+        check_number("support_stiffness K̄p", self.support_stiffness, allow_inf=True)
+        check_number("support_damping C̄p", self.support_damping)
+        if self.rpm_per_compressibility is not None:
+            check_positive("rpm_per_compressibility", self.rpm_per_compressibility, "rpm")
+
+    def with_(self, **changes) -> "Groups":
+        """A copy with some groups changed (validated again), e.g. ``g.with_(support_stiffness=5.0)``."""
+        return replace(self, **changes)
+
+    @property
+    def rigid(self) -> bool:
+        """True for a rigid support (K̄_p = ∞)."""
+        return math.isinf(self.support_stiffness)
+
+    def film_parameters(self, model="reference", increments: int = 10) -> _film.FilmParameters:
+        """The film of these groups (:class:`gbcore.theory.film.FilmParameters`) under a model (a key of
+        :data:`MODELS` or a :class:`~gbcore.theory.film.ModelVariant`)."""
+        return _film.FilmParameters(self.supply_pressure, self.length_to_diameter, self.feeding_parameter,
+                                    self.feed, self.line_feed_factor, self.discharge_coefficient,
+                                    self.adiabatic_exponent, increments, model_variant(model))
+
+    def rotor(self) -> _st.SupportedRotor:
+        """The rotor, sleeve and support (:class:`gbcore.theory.stability.SupportedRotor`)."""
+        return _st.SupportedRotor(self.rotor_mass, self.mass_ratio, self.support_stiffness, self.support_damping)
+
+    def loaded_film(self, model="reference", increments: int = 10) -> _st.LoadedFilm:
+        """The film along a speed line, ε_0 from the load W̄ at each Λ (ε_0 = 0 for W̄ = 0)."""
+        params = self.film_parameters(model, increments)
+        return _st.LoadedFilm(params, load=self.load) if self.load > 0 else _st.LoadedFilm(params, eps0=0.0)
+
+    def speed_rpm(self, compressibility: float) -> float:
+        """Speed in rpm at Λ (needs :attr:`rpm_per_compressibility`)."""
+        return check_number("compressibility Λ", compressibility) * self._rpm_scale()
+
+    def compressibility(self, speed_rpm: float) -> float:
+        """Λ at a speed in rpm (needs :attr:`rpm_per_compressibility`)."""
+        return check_number("speed_rpm", speed_rpm, unit="rpm") / self._rpm_scale()
+
+    def _rpm_scale(self) -> float:
+        if self.rpm_per_compressibility is None:
+            raise ValueError("these groups carry no speed scale (rpm_per_compressibility is None): speeds in rpm "
+                             "need a physical bearing")
+        return self.rpm_per_compressibility
+
+    def as_dict(self) -> dict:
+        """The groups by name (K̄_p = ∞ as None), for JSON."""
+        out = {k: getattr(self, k) for k in ("supply_pressure", "feeding_parameter", "line_feed_factor",
+                                               "length_to_diameter", "load", "rotor_mass", "mass_ratio",
+                                               "support_stiffness", "support_damping", "discharge_coefficient")}
+        if math.isinf(out["support_stiffness"]):
+            out["support_stiffness"] = None
+        return out

@@ -17,12 +17,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
+from ..theory.checks import check_non_negative, check_positive
 from . import units
-from .bearing import BearingData
+
+if TYPE_CHECKING:
+    from .bearing import Bearing
 
 #: O-rings per bearing in the thesis' rig (chapter 4): the support is two in parallel.
 ORINGS_PER_BEARING = 2
@@ -30,8 +33,6 @@ ORINGS_PER_BEARING = 2
 _TWO_PI = 2.0 * math.pi
 
 
-def _pos(name: str, value, unit: str = "") -> float:
-    return units._positive(name, value, unit)
 
 # =========================================================================== the table
 
@@ -63,15 +64,15 @@ class ORingProperties:
     thesis_cp: float | None = None
     source: str = ""
 
-    def support_stiffness(self, bearing: BearingData,
+    def support_stiffness(self, bearing: "Bearing",
                           n_rings: int = ORINGS_PER_BEARING) -> float:
         """Dimensionless support stiffness K̄_p of ``n_rings`` O-rings in parallel."""
-        return bearing.support_stiffness_parameter(n_rings * self.stiffness_lbf_in)
+        return bearing.support_stiffness_parameter(units.si_from_lbf_per_in(n_rings * self.stiffness_lbf_in))
 
-    def support_damping(self, bearing: BearingData,
+    def support_damping(self, bearing: "Bearing",
                         n_rings: int = ORINGS_PER_BEARING) -> float:
         """Dimensionless support damping C̄_p of ``n_rings`` O-rings in parallel."""
-        return bearing.support_damping_parameter(n_rings * self.damping_lbf_s_in)
+        return bearing.support_damping_parameter(units.si_from_lbf_s_per_in(n_rings * self.damping_lbf_s_in))
 
     def loss_factor(self) -> float:
         """Loss factor η = c ω / k of the equivalent viscous O-ring at :attr:`frequency_hz`."""
@@ -108,7 +109,7 @@ def oring(material: str) -> ORingProperties:
 
 
 def support_parameters(stiffness_lbf_in: float, damping_lbf_s_in: float,
-                       bearing: BearingData,
+                       bearing: "Bearing",
                        n_rings: int = ORINGS_PER_BEARING) -> tuple[float, float]:
     """Dimensionless support (K̄_p, C̄_p) of ``n_rings`` identical O-rings in parallel.
 
@@ -121,16 +122,16 @@ def support_parameters(stiffness_lbf_in: float, damping_lbf_s_in: float,
     ----------
     stiffness_lbf_in, damping_lbf_s_in : float
         Stiffness (lbf/in) and equivalent viscous damping (lbf s/in) of **one** O-ring.
-    bearing : BearingData
+    bearing : gbcore.model.bearing.Bearing
     n_rings : int
         O-rings per bearing (2 in the rig).
     """
     if isinstance(n_rings, bool) or int(n_rings) != n_rings or n_rings < 1:
         raise ValueError(f"n_rings must be a whole number >= 1; got {n_rings!r}")
-    k = units._non_negative("stiffness_lbf_in", stiffness_lbf_in, "lbf/in")
-    c = units._non_negative("damping_lbf_s_in", damping_lbf_s_in, "lbf s/in")
-    return (bearing.support_stiffness_parameter(n_rings * k),
-            bearing.support_damping_parameter(n_rings * c))
+    k = check_non_negative("stiffness_lbf_in", stiffness_lbf_in, "lbf/in")
+    c = check_non_negative("damping_lbf_s_in", damping_lbf_s_in, "lbf s/in")
+    return (bearing.support_stiffness_parameter(units.si_from_lbf_per_in(n_rings * k)),
+            bearing.support_damping_parameter(units.si_from_lbf_s_per_in(n_rings * c)))
 
 
 def loss_factor(stiffness_lbf_in: float, damping_lbf_s_in: float, frequency_hz: float) -> float:
@@ -138,8 +139,8 @@ def loss_factor(stiffness_lbf_in: float, damping_lbf_s_in: float, frequency_hz: 
 
     At the resonance of a mass on that element the damping is η/2 of critical.
     """
-    return units._non_negative("damping_lbf_s_in", damping_lbf_s_in, "lbf s/in") * _TWO_PI * _pos(
-        "frequency_hz", frequency_hz, "c/s") / _pos("stiffness_lbf_in", stiffness_lbf_in, "lbf/in")
+    return check_non_negative("damping_lbf_s_in", damping_lbf_s_in, "lbf s/in") * _TWO_PI * check_positive(
+        "frequency_hz", frequency_hz, "c/s") / check_positive("stiffness_lbf_in", stiffness_lbf_in, "lbf/in")
 
 
 def springpot_exponent(loss_factor_value: float) -> float:
@@ -151,7 +152,7 @@ def springpot_exponent(loss_factor_value: float) -> float:
     slope of about (2/π) η; a measured stiffness that rises much faster than this
     is not explained by the measured loss alone.
     """
-    eta = units._non_negative("loss_factor", loss_factor_value)
+    eta = check_non_negative("loss_factor", loss_factor_value)
     return 2.0 / math.pi * math.atan(eta)
 
 
@@ -174,8 +175,8 @@ class PowerLaw:
     exponent: float
 
     def __post_init__(self) -> None:
-        _pos("reference_hz", self.reference_hz, "c/s")
-        _pos("value", self.value)
+        check_positive("reference_hz", self.reference_hz, "c/s")
+        check_positive("value", self.value)
         if not math.isfinite(self.exponent):
             raise ValueError(f"exponent must be finite; got {self.exponent!r}")
 
@@ -192,8 +193,8 @@ class ViscousSupport:
     damping_lbf_s_in: float
 
     def __post_init__(self) -> None:
-        _pos("stiffness_lbf_in", self.stiffness_lbf_in, "lbf/in")
-        units._non_negative("damping_lbf_s_in", self.damping_lbf_s_in, "lbf s/in")
+        check_positive("stiffness_lbf_in", self.stiffness_lbf_in, "lbf/in")
+        check_non_negative("damping_lbf_s_in", self.damping_lbf_s_in, "lbf s/in")
 
     def stiffness(self, frequency_hz):
         return np.full(np.shape(frequency_hz), self.stiffness_lbf_in)
@@ -213,8 +214,8 @@ class HystereticSupport:
     loss_factor: float
 
     def __post_init__(self) -> None:
-        _pos("stiffness_lbf_in", self.stiffness_lbf_in, "lbf/in")
-        units._non_negative("loss_factor", self.loss_factor)
+        check_positive("stiffness_lbf_in", self.stiffness_lbf_in, "lbf/in")
+        check_non_negative("loss_factor", self.loss_factor)
 
     def stiffness(self, frequency_hz):
         return np.full(np.shape(frequency_hz), self.stiffness_lbf_in)
@@ -262,6 +263,6 @@ def fit_power_law(frequency_hz, values, reference_hz: float | None = None) -> tu
         raise ValueError(f"fit_power_law needs points at >= 2 distinct frequencies; got {np.unique(f).size}")
     if np.any(~np.isfinite(f)) or np.any(f <= 0) or np.any(~np.isfinite(y)) or np.any(y <= 0):
         raise ValueError("frequency_hz and values must be finite and > 0")
-    fref = float(np.exp(np.mean(np.log(f)))) if reference_hz is None else _pos("reference_hz", reference_hz)
+    fref = float(np.exp(np.mean(np.log(f)))) if reference_hz is None else check_positive("reference_hz", reference_hz)
     n, lny = np.polyfit(np.log(f / fref), np.log(y), 1)
     return PowerLaw(fref, float(np.exp(lny)), float(n)), int(f.size - 2)

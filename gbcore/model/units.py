@@ -29,7 +29,9 @@ viscosity, :data:`AIR_VISCOSITY_REYN` = 2.62e-9 reyn, which is the default.
 from __future__ import annotations
 
 import math
-from numbers import Real
+
+
+from ..theory.checks import check_array, check_non_negative, check_positive
 
 #: standard gravity, in/s² (converts a weight in lbf to a mass in lbf s²/in)
 GRAVITY_IN_S2 = 386.088
@@ -52,37 +54,24 @@ PASCAL_PER_PSI = NEWTON_PER_LBF / METRE_PER_INCH**2
 PASCAL_SECOND_PER_REYN = PASCAL_PER_PSI
 #: pascals per bar
 PASCAL_PER_BAR = 1.0e5
+#: gravity in m/s², the same acceleration as :data:`GRAVITY_IN_S2` (a weight in lbf is a mass in lb)
+GRAVITY_SI = GRAVITY_IN_S2 * METRE_PER_INCH
+#: kilograms per pound (mass): the mass whose weight is 1 lbf under :data:`GRAVITY_SI`
+KG_PER_LB = NEWTON_PER_LBF / GRAVITY_SI
+#: 0 °C in kelvin
+ZERO_CELSIUS_K = 273.15
 
 
-def _positive(name: str, value: float, unit: str = "") -> float:
-    """Return ``value`` as a float, or raise ValueError unless it is finite and > 0."""
-    if isinstance(value, bool) or not isinstance(value, Real):
-        raise ValueError(f"{name} must be a positive number{(' in ' + unit) if unit else ''}, got {value!r}")
-    v = float(value)
-    if not math.isfinite(v) or v <= 0.0:
-        raise ValueError(
-            f"{name} must be positive{(' (' + unit + ')') if unit else ''}; got {value!r} (valid range: > 0)"
-        )
-    return v
-
-
-def _non_negative(name: str, value: float, unit: str = "") -> float:
-    """Return ``value`` as a float, or raise ValueError unless it is finite and >= 0."""
-    if isinstance(value, bool) or not isinstance(value, Real):
-        raise ValueError(f"{name} must be a non-negative number, got {value!r}")
-    v = float(value)
-    if not math.isfinite(v) or v < 0.0:
-        raise ValueError(
-            f"{name} must be non-negative{(' (' + unit + ')') if unit else ''}; got {value!r} (valid range: >= 0)"
-        )
-    return v
+def _finite_values(name: str, value):
+    """A finite real number, or an array of them (as an array), through :func:`gbcore.theory.checks.check_array`."""
+    return check_array(name, value, low=None)
 
 
 # --------------------------------------------------------------------------- speed
 
 def angular_speed_from_rpm(speed_rpm: float) -> float:
     """Angular speed ω in rad/s from a speed in rev/min (rpm >= 0)."""
-    return _non_negative("speed_rpm", speed_rpm, "rpm") * 2.0 * math.pi / 60.0
+    return check_non_negative("speed_rpm", speed_rpm, "rpm") * 2.0 * math.pi / 60.0
 
 
 def compressibility_number(speed_rpm: float, radius_in: float, clearance_in: float,
@@ -102,10 +91,10 @@ def compressibility_number(speed_rpm: float, radius_in: float, clearance_in: flo
         Ambient pressure p_a, psi (absolute).
     """
     omega = angular_speed_from_rpm(speed_rpm)
-    R = _positive("radius_in", radius_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    R = check_positive("radius_in", radius_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     return 6.0 * mu * omega / pa * (R / C) ** 2
 
 
@@ -116,11 +105,11 @@ def speed_rpm_from_compressibility(compressibility: float, radius_in: float, cle
 
     N = (60 / 2π) Λ p_a C² / (6 μ R²)   (thesis chapter 6).
     """
-    lam = _non_negative("compressibility", compressibility)
-    R = _positive("radius_in", radius_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    lam = check_non_negative("compressibility", compressibility)
+    R = check_positive("radius_in", radius_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     omega = lam * pa * C**2 / (6.0 * mu * R**2)
     return omega * 60.0 / (2.0 * math.pi)
 
@@ -129,7 +118,7 @@ def speed_rpm_from_compressibility(compressibility: float, radius_in: float, cle
 
 def mass_from_weight(weight_lbf: float) -> float:
     """Mass in lbf s²/in from a weight in lbf (standard gravity)."""
-    return _positive("weight_lbf", weight_lbf, "lbf") / GRAVITY_IN_S2
+    return check_positive("weight_lbf", weight_lbf, "lbf") / GRAVITY_IN_S2
 
 
 def rotor_mass_parameter(rotor_weight_lbf: float, length_in: float, diameter_in: float,
@@ -142,11 +131,11 @@ def rotor_mass_parameter(rotor_weight_lbf: float, length_in: float, diameter_in:
     carried by one bearing, lbf; lengths in in; viscosity in reyn; p_a in psi.
     """
     m = mass_from_weight(rotor_weight_lbf)
-    L = _positive("length_in", length_in, "in")
-    D = _positive("diameter_in", diameter_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    L = check_positive("length_in", length_in, "in")
+    D = check_positive("diameter_in", diameter_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     R = D / 2.0
     return 2.0 * m * pa * C**5 / (mu**2 * R**4 * L * D)
 
@@ -154,16 +143,16 @@ def rotor_mass_parameter(rotor_weight_lbf: float, length_in: float, diameter_in:
 def load_parameter(load_lbf: float, length_in: float, diameter_in: float,
                    ambient_psi: float = AMBIENT_PSI) -> float:
     """Dimensionless load per bearing W̄ = W / (p_a L D) (thesis W̄, section 3.4). Load in lbf, lengths in in."""
-    W = _non_negative("load_lbf", load_lbf, "lbf")
-    L = _positive("length_in", length_in, "in")
-    D = _positive("diameter_in", diameter_in, "in")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    W = check_non_negative("load_lbf", load_lbf, "lbf")
+    L = check_positive("length_in", length_in, "in")
+    D = check_positive("diameter_in", diameter_in, "in")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     return W / (pa * L * D)
 
 
 def mass_ratio(bearing_weight_lbf: float, rotor_weight_lbf: float) -> float:
     """Mass ratio m_b / m_r (thesis m̄), both weights per bearing in lbf."""
-    return _positive("bearing_weight_lbf", bearing_weight_lbf, "lbf") / _positive(
+    return check_positive("bearing_weight_lbf", bearing_weight_lbf, "lbf") / check_positive(
         "rotor_weight_lbf", rotor_weight_lbf, "lbf")
 
 
@@ -176,11 +165,11 @@ def support_stiffness_parameter(stiffness_lbf_in: float, length_in: float, diame
     ``stiffness_lbf_in`` is the total radial stiffness of the support of one
     bearing (both O-rings), lbf/in.
     """
-    k = _non_negative("stiffness_lbf_in", stiffness_lbf_in, "lbf/in")
-    L = _positive("length_in", length_in, "in")
-    D = _positive("diameter_in", diameter_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    k = check_non_negative("stiffness_lbf_in", stiffness_lbf_in, "lbf/in")
+    L = check_positive("length_in", length_in, "in")
+    D = check_positive("diameter_in", diameter_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     return k * C / (pa * L * D)
 
 
@@ -192,11 +181,11 @@ def support_damping_parameter(damping_lbf_s_in: float, length_in: float, diamete
     jγΛC̄_p/12 of eq. 3.2.4.  ``damping_lbf_s_in`` is the total viscous damping of
     the support of one bearing, lbf s/in.
     """
-    c = _non_negative("damping_lbf_s_in", damping_lbf_s_in, "lbf s/in")
-    L = _positive("length_in", length_in, "in")
-    D = _positive("diameter_in", diameter_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    c = check_non_negative("damping_lbf_s_in", damping_lbf_s_in, "lbf s/in")
+    L = check_positive("length_in", length_in, "in")
+    D = check_positive("diameter_in", diameter_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
     R = D / 2.0
     return 2.0 * c * C**3 / (mu * R**2 * L * D)
 
@@ -204,19 +193,19 @@ def support_damping_parameter(damping_lbf_s_in: float, length_in: float, diamete
 def support_stiffness_from_parameter(kp: float, length_in: float, diameter_in: float,
                                      clearance_in: float, ambient_psi: float = AMBIENT_PSI) -> float:
     """Support stiffness in lbf/in from K̄_p; inverse of :func:`support_stiffness_parameter`."""
-    k = _non_negative("kp", kp)
-    return k * _positive("ambient_psi", ambient_psi, "psi") * _positive("length_in", length_in, "in") \
-        * _positive("diameter_in", diameter_in, "in") / _positive("clearance_in", clearance_in, "in")
+    k = check_non_negative("kp", kp)
+    return k * check_positive("ambient_psi", ambient_psi, "psi") * check_positive("length_in", length_in, "in") \
+        * check_positive("diameter_in", diameter_in, "in") / check_positive("clearance_in", clearance_in, "in")
 
 
 def support_damping_from_parameter(cp: float, length_in: float, diameter_in: float,
                                    clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN) -> float:
     """Support damping in lbf s/in from C̄_p; inverse of :func:`support_damping_parameter`."""
-    c = _non_negative("cp", cp)
-    L = _positive("length_in", length_in, "in")
-    D = _positive("diameter_in", diameter_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    c = check_non_negative("cp", cp)
+    L = check_positive("length_in", length_in, "in")
+    D = check_positive("diameter_in", diameter_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
     return c * mu * (D / 2.0) ** 2 * L * D / (2.0 * C**3)
 
 
@@ -227,11 +216,11 @@ def damping_to_stiffness_time(cp_over_kp: float, radius_in: float, clearance_in:
 
     c/k = (C̄_p/K̄_p) μ R² / (2 C² p_a).
     """
-    r = _non_negative("cp_over_kp", cp_over_kp)
-    R = _positive("radius_in", radius_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    r = check_non_negative("cp_over_kp", cp_over_kp)
+    R = check_positive("radius_in", radius_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     return r * mu * R**2 / (2.0 * C**2 * pa)
 
 
@@ -242,27 +231,13 @@ def support_damping_fraction_of_critical(kp: float, cp: float, rotor_mass_param:
     K̄_p + jγΛC̄_p/12 and the rotor inertia γ²Λ²Q/72; the critical damping of
     that oscillator gives ζ = (C̄_p/12) / (2 √(K̄_p Q / 72)).
     """
-    k = _positive("kp", kp)
-    c = _non_negative("cp", cp)
-    q = _positive("rotor_mass_param", rotor_mass_param)
+    k = check_positive("kp", kp)
+    c = check_non_negative("cp", cp)
+    q = check_positive("rotor_mass_param", rotor_mass_param)
     return (c / 12.0) / (2.0 * math.sqrt(k * q / 72.0))
 
 
 # --------------------------------------------------------------------------- inverse groups, film coefficients, SI (ROSS cross-check)
-
-def _finite(name: str, value):
-    """Return ``value`` (a real number, or an array of them) unchanged, or raise ValueError unless finite."""
-    if isinstance(value, bool):
-        raise ValueError(f"{name} must be a real number or an array of them, got {value!r}")
-    if isinstance(value, Real):
-        if not math.isfinite(float(value)):
-            raise ValueError(f"{name} must be finite; got {value!r} (valid range: any finite real)")
-        return float(value)
-    flat = getattr(value, "flat", None)
-    if flat is None or not all(math.isfinite(float(v)) for v in flat):
-        raise ValueError(f"{name} must be a finite real number or array of them; got {value!r}")
-    return value
-
 
 def angular_speed_from_compressibility(compressibility: float, radius_in: float, clearance_in: float,
                                        viscosity_reyn: float = AIR_VISCOSITY_REYN,
@@ -273,11 +248,11 @@ def angular_speed_from_compressibility(compressibility: float, radius_in: float,
     time scale of Λ: the dimensionless time of eq. 3.2.4 is τ = ωt.  Lengths in in,
     viscosity in reyn, p_a in psi.
     """
-    lam = _non_negative("compressibility", compressibility)
-    R = _positive("radius_in", radius_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    lam = check_non_negative("compressibility", compressibility)
+    R = check_positive("radius_in", radius_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     return lam * pa * C**2 / (6.0 * mu * R**2)
 
 
@@ -289,12 +264,12 @@ def rotor_mass_from_parameter(rotor_mass_param: float, length_in: float, diamete
     m_r = Q μ² R⁴ L D / (2 p_a C⁵)  (section 3.4).  Lengths in in, viscosity in
     reyn, p_a in psi.
     """
-    q = _positive("rotor_mass_param", rotor_mass_param)
-    L = _positive("length_in", length_in, "in")
-    D = _positive("diameter_in", diameter_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    q = check_positive("rotor_mass_param", rotor_mass_param)
+    L = check_positive("length_in", length_in, "in")
+    D = check_positive("diameter_in", diameter_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     return q * mu**2 * (D / 2.0) ** 4 * L * D / (2.0 * pa * C**5)
 
 
@@ -306,11 +281,11 @@ def film_stiffness_from_coefficient(stiffness_coefficient, length_in: float, dia
     numpy array (e.g. the 2×2 matrix of :func:`gbcore.theory.film.dynamic_coefficients`).
     Lengths in in, p_a in psi.
     """
-    k = _finite("stiffness_coefficient", stiffness_coefficient)
-    L = _positive("length_in", length_in, "in")
-    D = _positive("diameter_in", diameter_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    k = _finite_values("stiffness_coefficient", stiffness_coefficient)
+    L = check_positive("length_in", length_in, "in")
+    D = check_positive("diameter_in", diameter_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     return k * (pa * L * D / C)
 
 
@@ -325,53 +300,53 @@ def film_damping_from_coefficient(damping_coefficient, compressibility: float, l
     acts like a support C̄_p = 12 C̄/Λ, cf. eq. 3.2.4.)  Any sign; a float or a
     numpy array.  Lengths in in, viscosity in reyn; Λ > 0.
     """
-    c = _finite("damping_coefficient", damping_coefficient)
-    lam = _positive("compressibility", compressibility)
-    L = _positive("length_in", length_in, "in")
-    D = _positive("diameter_in", diameter_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
+    c = _finite_values("damping_coefficient", damping_coefficient)
+    lam = check_positive("compressibility", compressibility)
+    L = check_positive("length_in", length_in, "in")
+    D = check_positive("diameter_in", diameter_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
     return c * (6.0 * mu * (D / 2.0) ** 2 * L * D / (lam * C**3))
 
 
 def si_from_lbf_per_in(stiffness_lbf_in):
     """Stiffness in N/m from lbf/in (float or array); inverse of :func:`lbf_per_in_from_si`."""
-    return _finite("stiffness_lbf_in", stiffness_lbf_in) * (NEWTON_PER_LBF / METRE_PER_INCH)
+    return _finite_values("stiffness_lbf_in", stiffness_lbf_in) * (NEWTON_PER_LBF / METRE_PER_INCH)
 
 
 def si_from_lbf_s_per_in(damping_lbf_s_in):
     """Damping in N s/m from lbf s/in (float or array); inverse of :func:`lbf_s_per_in_from_si`."""
-    return _finite("damping_lbf_s_in", damping_lbf_s_in) * (NEWTON_PER_LBF / METRE_PER_INCH)
+    return _finite_values("damping_lbf_s_in", damping_lbf_s_in) * (NEWTON_PER_LBF / METRE_PER_INCH)
 
 
 def kg_from_lbf_s2_per_in(mass_lbf_s2_in: float) -> float:
     """Mass in kg from lbf s²/in (1 lbf s²/in = 175.1 kg)."""
-    return _positive("mass_lbf_s2_in", mass_lbf_s2_in, "lbf s²/in") * (NEWTON_PER_LBF / METRE_PER_INCH)
+    return check_positive("mass_lbf_s2_in", mass_lbf_s2_in, "lbf s²/in") * (NEWTON_PER_LBF / METRE_PER_INCH)
 
 
 # --------------------------------------------------------------------------- pressures and feeding
 
 def supply_pressure_ratio(gauge_psi: float, ambient_psi: float = AMBIENT_PSI) -> float:
     """Supply pressure ratio P̄_s = (p_gauge + p_a) / p_a from a gauge pressure in psig (chapter 6)."""
-    g = _non_negative("gauge_psi", gauge_psi, "psig")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    g = check_non_negative("gauge_psi", gauge_psi, "psig")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     return (g + pa) / pa
 
 
 def gauge_psi_from_ratio(ratio: float, ambient_psi: float = AMBIENT_PSI) -> float:
     """Gauge pressure in psig from the supply pressure ratio P̄_s (>= 1)."""
-    r = _positive("ratio", ratio)
+    r = check_positive("ratio", ratio)
     if r < 1.0:
         raise ValueError(f"ratio must be >= 1 (supply at or above ambient); got {ratio!r}")
-    return (r - 1.0) * _positive("ambient_psi", ambient_psi, "psi")
+    return (r - 1.0) * check_positive("ambient_psi", ambient_psi, "psi")
 
 
 def sqrt_gas_constant_temperature(temperature_c: float = 20.0,
                                   gas_constant_si: float = AIR_GAS_CONSTANT_SI) -> float:
     """√(ℜT) in in/s for a gas at ``temperature_c`` °C (ℜ in J/(kg K))."""
     t = float(temperature_c) + 273.15
-    _positive("absolute temperature", t, "K")
-    return math.sqrt(_positive("gas_constant_si", gas_constant_si, "J/(kg K)") * t) / METRE_PER_INCH
+    check_positive("absolute temperature", t, "K")
+    return math.sqrt(check_positive("gas_constant_si", gas_constant_si, "J/(kg K)") * t) / METRE_PER_INCH
 
 
 def feeding_parameter(kind: str, n_holes: int, hole_diameter_in: float, clearance_in: float,
@@ -388,10 +363,10 @@ def feeding_parameter(kind: str, n_holes: int, hole_diameter_in: float, clearanc
         raise ValueError(f"kind must be 'orifice' or 'inherent'; got {kind!r}")
     if isinstance(n_holes, bool) or int(n_holes) != n_holes or n_holes < 1:
         raise ValueError(f"n_holes must be a whole number >= 1; got {n_holes!r}")
-    d = _positive("hole_diameter_in", hole_diameter_in, "in")
-    C = _positive("clearance_in", clearance_in, "in")
-    mu = _positive("viscosity_reyn", viscosity_reyn, "reyn")
-    pa = _positive("ambient_psi", ambient_psi, "psi")
+    d = check_positive("hole_diameter_in", hole_diameter_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
     srt = sqrt_gas_constant_temperature(temperature_c)
     if kind == "orifice":
         a = d / 2.0
@@ -461,7 +436,7 @@ def air_viscosity_reyn(temperature_c: float) -> float:
     0.4 % of :data:`AIR_VISCOSITY_REYN`, the value the thesis' own numbers imply.
     """
     t = float(temperature_c) + 273.15
-    _positive("absolute temperature", t, "K")
+    check_positive("absolute temperature", t, "K")
     tr, s = SUTHERLAND_AIR_REFERENCE_K, SUTHERLAND_AIR_CONSTANT_K
     mu = SUTHERLAND_AIR_REFERENCE_PA_S * (t / tr) ** 1.5 * (tr + s) / (t + s)
     return reyn_from_pascal_second(mu)
@@ -469,17 +444,17 @@ def air_viscosity_reyn(temperature_c: float) -> float:
 
 def frequency_hz_from_rpm(speed_rpm: float) -> float:
     """Frequency in Hz (c/s) of a speed in rev/min (>= 0)."""
-    return _non_negative("speed_rpm", speed_rpm, "rpm") / 60.0
+    return check_non_negative("speed_rpm", speed_rpm, "rpm") / 60.0
 
 
 def gauge_psi_from_bar(gauge_bar: float) -> float:
     """Gauge pressure in psig from a gauge pressure in bar (>= 0)."""
-    return _non_negative("gauge_bar", gauge_bar, "bar") * PASCAL_PER_BAR / PASCAL_PER_PSI
+    return check_non_negative("gauge_bar", gauge_bar, "bar") * PASCAL_PER_BAR / PASCAL_PER_PSI
 
 
 def cubic_in_per_s_from_cfm(flow_cfm: float) -> float:
     """Volumetric flow in in³/s from cubic feet per minute (>= 0)."""
-    return _non_negative("flow_cfm", flow_cfm, "ft³/min") * CUBIC_INCH_PER_CUBIC_FOOT / 60.0
+    return check_non_negative("flow_cfm", flow_cfm, "ft³/min") * CUBIC_INCH_PER_CUBIC_FOOT / 60.0
 
 
 def watt_from_in_lbf_per_s(power_in_lbf_s: float) -> float:
@@ -493,7 +468,7 @@ def gas_density(pressure_psi: float, temperature_c: float = 20.0,
 
     ``pressure_psi`` absolute; ℜT from :func:`sqrt_gas_constant_temperature` (in²/s²).
     """
-    p = _positive("pressure_psi", pressure_psi, "psi")
+    p = check_positive("pressure_psi", pressure_psi, "psi")
     return p / sqrt_gas_constant_temperature(temperature_c, gas_constant_si) ** 2
 
 

@@ -32,31 +32,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .checks import check_array, check_choice, check_integer, check_number, check_positive
+
 #: feed types understood by :func:`feed_plane_solution`
 FEED_TYPES = ("orifice", "inherent")
-
-
-# --------------------------------------------------------------------------- validation helpers
-
-def _check_positive(name: str, value: float) -> float:
-    v = float(value)
-    if not math.isfinite(v) or v <= 0.0:
-        raise ValueError(f"{name} must be positive (valid range: > 0); got {value!r}")
-    return v
-
-
-def _check_adiabatic(k: float) -> float:
-    v = float(k)
-    if not math.isfinite(v) or v <= 1.0:
-        raise ValueError(f"adiabatic_exponent k must be > 1 (valid range: k > 1); got {k!r}")
-    return v
 
 
 # --------------------------------------------------------------------------- orifice flow function
 
 def critical_pressure_ratio(adiabatic_exponent: float = 1.4) -> float:
     """Critical (choking) pressure ratio r* = (2/(k+1))^(k/(k−1)) (thesis nomenclature; 0.5283 for k = 1.4)."""
-    k = _check_adiabatic(adiabatic_exponent)
+    k = check_number("adiabatic_exponent k", adiabatic_exponent, low=1.0, low_open=True)
     return (2.0 / (k + 1.0)) ** (k / (k - 1.0))
 
 
@@ -78,8 +64,8 @@ def choked_flow(discharge_coefficient: float = 1.0, adiabatic_exponent: float = 
         value written without √k, C_D (2/(k+1))^((k+1)/(2(k−1))) = 0.5787 C_D.
         Not physical (M is then discontinuous at r*); never the default.
     """
-    cd = _check_positive("discharge_coefficient C_D", discharge_coefficient)
-    k = _check_adiabatic(adiabatic_exponent)
+    cd = check_positive("discharge_coefficient C_D", discharge_coefficient)
+    k = check_number("adiabatic_exponent k", adiabatic_exponent, low=1.0, low_open=True)
     base = (2.0 / (k + 1.0)) ** ((k + 1.0) / (2.0 * (k - 1.0)))
     return cd * base * (1.0 if without_sqrt_k else math.sqrt(k))
 
@@ -104,11 +90,9 @@ def flow_function(pressure_ratio, discharge_coefficient: float = 1.0, adiabatic_
     -------
     float or ndarray, the shape of ``pressure_ratio``.
     """
-    r = np.asarray(pressure_ratio, dtype=float)
-    if np.any(~np.isfinite(r)) or np.any(r < 0.0) or np.any(r > 1.0):
-        raise ValueError(f"pressure_ratio r = p_d/p_s must lie in [0, 1]; got {pressure_ratio!r}")
-    cd = _check_positive("discharge_coefficient C_D", discharge_coefficient)
-    k = _check_adiabatic(adiabatic_exponent)
+    r = check_array("pressure_ratio r = p_d/p_s", pressure_ratio, low=0.0, high=1.0)
+    cd = check_positive("discharge_coefficient C_D", discharge_coefficient)
+    k = check_number("adiabatic_exponent k", adiabatic_exponent, low=1.0, low_open=True)
     rstar = critical_pressure_ratio(k)
     sub = cd * np.sqrt(np.maximum(2.0 * k / (k - 1.0) * (r ** (2.0 / k) - r ** ((k + 1.0) / k)), 0.0))
     out = np.where(r > rstar, sub, choked_flow(cd, k, without_sqrt_k))
@@ -126,11 +110,9 @@ def flow_function_slope(pressure_ratio, discharge_coefficient: float = 1.0,
     -------
     float or ndarray (≤ 0), the shape of ``pressure_ratio``.
     """
-    r = np.asarray(pressure_ratio, dtype=float)
-    if np.any(~np.isfinite(r)) or np.any(r < 0.0) or np.any(r > 1.0):
-        raise ValueError(f"pressure_ratio r = p_d/p_s must lie in [0, 1]; got {pressure_ratio!r}")
-    cd = _check_positive("discharge_coefficient C_D", discharge_coefficient)
-    k = _check_adiabatic(adiabatic_exponent)
+    r = check_array("pressure_ratio r = p_d/p_s", pressure_ratio, low=0.0, high=1.0)
+    cd = check_positive("discharge_coefficient C_D", discharge_coefficient)
+    k = check_number("adiabatic_exponent k", adiabatic_exponent, low=1.0, low_open=True)
     rstar = critical_pressure_ratio(k)
     sub = (r > rstar) & (r < 1.0)
     rr = np.where(sub, r, 0.5 * (1.0 + rstar))  # a harmless sub-critical point where masked below
@@ -174,10 +156,9 @@ def line_feed_factor(number_of_holes: int, hole_radius_to_journal_radius: float,
         λ (> 1 for small holes).  For the rig (N = 8, d = 0.0135 in, R = 0.5 in,
         L/D = 1) this gives 1.556 against the thesis' 1.46.
     """
-    if isinstance(number_of_holes, bool) or int(number_of_holes) != number_of_holes or number_of_holes < 1:
-        raise ValueError(f"number_of_holes N must be an integer >= 1; got {number_of_holes!r}")
-    a = _check_positive("hole_radius_to_journal_radius a/R", hole_radius_to_journal_radius)
-    d = _check_positive("length_to_diameter L/D", length_to_diameter)
+    check_integer("number_of_holes N", number_of_holes)
+    a = check_positive("hole_radius_to_journal_radius a/R", hole_radius_to_journal_radius)
+    d = check_positive("length_to_diameter L/D", length_to_diameter)
     n = int(number_of_holes)
     lam = 1.0 - 2.0 / (n * d) * math.log(2.0 * math.sinh(n * a / 2.0))
     if lam <= 0.0:
@@ -240,7 +221,7 @@ class FeedPlaneSolution:
 
     def concentric_pressure(self, zeta, length_to_diameter: float):
         """P_0(ζ) = √(P_0c² − (P_0c² − 1) ζ/δ) (2.3.23), for 0 <= ζ <= δ."""
-        d = _check_positive("length_to_diameter L/D", length_to_diameter)
+        d = check_positive("length_to_diameter L/D", length_to_diameter)
         z = np.asarray(zeta, dtype=float)
         p0c2 = self.feed_plane_pressure ** 2
         return np.sqrt(p0c2 - (p0c2 - 1.0) * z / d)
@@ -282,18 +263,13 @@ def feed_plane_solution(supply_pressure: float, length_to_diameter: float, feedi
     -------
     FeedPlaneSolution
     """
-    ps = float(supply_pressure)
-    if not math.isfinite(ps) or ps < 1.0:
-        raise ValueError(f"supply_pressure P̄_s must be >= 1 (absolute, ratio to ambient); got {supply_pressure!r}")
-    d = _check_positive("length_to_diameter L/D", length_to_diameter)
-    lam_s = float(feeding_parameter)
-    if not math.isfinite(lam_s) or lam_s < 0.0:
-        raise ValueError(f"feeding_parameter Λ_s must be >= 0; got {feeding_parameter!r}")
-    if feed not in FEED_TYPES:
-        raise ValueError(f"feed must be one of {FEED_TYPES}; got {feed!r}")
-    lam = _check_positive("line_feed_factor λ", line_feed_factor)
-    cd = _check_positive("discharge_coefficient C_D", discharge_coefficient)
-    k = _check_adiabatic(adiabatic_exponent)
+    ps = check_number("supply_pressure P̄_s (absolute, ratio to ambient)", supply_pressure, low=1.0)
+    d = check_positive("length_to_diameter L/D", length_to_diameter)
+    lam_s = check_number("feeding_parameter Λ_s", feeding_parameter)
+    check_choice("feed", feed, FEED_TYPES)
+    lam = check_positive("line_feed_factor λ", line_feed_factor)
+    cd = check_positive("discharge_coefficient C_D", discharge_coefficient)
+    k = check_number("adiabatic_exponent k", adiabatic_exponent, low=1.0, low_open=True)
 
     if ps == 1.0 or lam_s == 0.0:
         # no pressure difference or no restrictor: no flow, P_0 ≡ 1 (hydrodynamic)

@@ -54,6 +54,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import spsolve
 
+from .checks import check_number, check_positive
 from .feeding import FEED_TYPES, feed_plane_solution, flow_function, flow_function_slope
 
 __all__ = [
@@ -70,22 +71,6 @@ class ReynoldsConvergenceError(ValueError, RuntimeError):
 
 # --------------------------------------------------------------------------- parameters
 
-def _real(name: str, value, lo: float | None = None, hi: float | None = None,
-          lo_open: bool = False, hi_open: bool = False, rng: str = "") -> float:
-    if isinstance(value, bool):
-        raise ValueError(f"{name} must be a number; got {value!r}")
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number; got {value!r}") from None
-    bad = not math.isfinite(v)
-    if lo is not None:
-        bad |= v <= lo if lo_open else v < lo
-    if hi is not None:
-        bad |= v >= hi if hi_open else v > hi
-    if bad:
-        raise ValueError(f"{name} = {value!r} is out of range (valid range: {rng})")
-    return v
 
 
 @dataclass(frozen=True)
@@ -119,15 +104,13 @@ class ReynoldsBearing:
     line_feed_factor: float = 1.0
 
     def __post_init__(self):
-        _real("length_to_diameter", self.length_to_diameter, 0.0, lo_open=True, rng="> 0")
-        _real("supply_pressure", self.supply_pressure, 1.0,
-              rng=">= 1 (P̄s = p_s/p_a is absolute; a supply below ambient cannot feed the film)")
-        _real("feeding_parameter", self.feeding_parameter, 0.0, rng=">= 0")
+        check_positive("length_to_diameter", self.length_to_diameter)
+        check_number("supply_pressure (P̄s = p_s/p_a, absolute)", self.supply_pressure, low=1.0)
+        check_number("feeding_parameter", self.feeding_parameter)
         if self.feed not in FEED_TYPES:
             raise ValueError(f"feed = {self.feed!r} is not one of {FEED_TYPES}")
-        _real("discharge_coefficient", self.discharge_coefficient, 0.0, 1.0, lo_open=True,
-              rng="0 < C_D <= 1")
-        _real("line_feed_factor", self.line_feed_factor, 0.0, lo_open=True, rng="> 0")
+        check_number("discharge_coefficient", self.discharge_coefficient, low=0.0, high=1.0, low_open=True)
+        check_positive("line_feed_factor", self.line_feed_factor)
 
     @property
     def hydrodynamic(self) -> bool:
@@ -456,9 +439,9 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
         raise ValueError(f"bearing must be a ReynoldsBearing; got {type(bearing).__name__}")
     if not isinstance(grid, ReynoldsGrid):
         raise ValueError(f"grid must be a ReynoldsGrid; got {type(grid).__name__}")
-    lam = _real("compressibility", compressibility, 0.0, rng="Λ >= 0")
-    eps = _real("eccentricity", eccentricity, 0.0, 1.0, hi_open=True,
-                rng="0 <= ε < 1 (ε >= 1 means the journal touches the bearing)")
+    lam = check_number("compressibility Λ", compressibility)
+    eps = check_number("eccentricity ε (ε >= 1: the journal touches the bearing)", eccentricity, low=0.0, high=1.0,
+                       high_open=True)
     flow = None if bearing.hydrodynamic else _flow_function(bearing)
     scale_tol = tol * max(1.0, bearing.supply_pressure ** 2, lam)
     nt, nz = grid.n_theta, grid.n_zeta

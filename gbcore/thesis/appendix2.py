@@ -18,7 +18,7 @@ import numpy as np
 from scipy.optimize import brentq, least_squares
 
 from ..theory.ausman import DEFAULT_H_RANGE, WhirlSystem, classify_zones, rigid_onset, whirl_zones
-from ..theory.ausman.film import _number
+from ..theory.checks import check_number
 
 # --------------------------------------------------------------------------- the paper's base case
 #: loading parameter F0 of the paper's computations (OCR "• = O2", read as F0 = 0.2; notes §12.5)
@@ -75,8 +75,8 @@ def calibrate_rigid_conical_parameter(load_parameter: float = PAPER_LOAD_PARAMET
     parameter: Brent's method on log(Y/H²) over [1e-3, 10] (the onset falls monotonically as the
     rotor inertia grows).  Deterministic; cached.  Dimensionless.
     """
-    F0 = _number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
-    tgt = _number("target_onset", target_onset, low=DEFAULT_H_RANGE[0], low_open=True,
+    F0 = check_number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
+    tgt = check_number("target_onset", target_onset, low=DEFAULT_H_RANGE[0], low_open=True,
                   high=DEFAULT_H_RANGE[1])
 
     def f(ly):
@@ -141,7 +141,7 @@ def calibrate_conical_fig4(load_parameter: float = PAPER_LOAD_PARAMETER,
     Calibration with parameters ``Y_over_H2``, ``tau``, ``nu`` (paper units) and ``tau12``,
     ``nu12`` (the translatory equivalents 12τ', 12ν').
     """
-    F0 = _number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
+    F0 = check_number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
     tg = np.asarray(targets, dtype=float)
     if tg.shape != (4,) or np.any(tg <= 0):
         raise ValueError(f"targets must be four positive values of H; got {targets!r}")
@@ -177,7 +177,7 @@ def fig4_sensitivity(rel: float = 0.1, n: int = 240) -> list[dict]:
     H values at (1 − rel) and (1 + rel) times the parameter, others at their calibrated values,
     and the logarithmic sensitivity d ln H / d ln p by central difference.  Dimensionless.
     """
-    rel = _number("rel", rel, low=0.0, low_open=True, high=0.5)
+    rel = check_number("rel", rel, low=0.0, low_open=True, high=0.5)
     cal = calibrate_conical_fig4()
     base = fig4_system()
     names = ("lower_onset", "lower_cessation", "upper_onset", "upper_cessation")

@@ -14,7 +14,8 @@ import numpy as np
 
 from ..theory import film as _film
 from ..theory import stability as _st
-from .printout import PRINTOUT_LOAD, PRINTOUT_MASS_RATIO, PRINTOUT_ROTOR_MASS, design_film
+from ..model.analysis import ThresholdSpeed, analyse
+from .cases import DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS, design_groups
 
 #: supply pressures of Figs 3.4.6-3.4.9 (1 = hydrodynamic)
 MAP_PRESSURES = (1.0, 2.0, 5.0, 10.0)
@@ -37,7 +38,7 @@ def lambda_window(supply_pressure: float) -> tuple:
 @lru_cache(maxsize=16)
 def loaded_film(supply_pressure: float, variant: _film.ModelVariant = _film.REFERENCE) -> _st.LoadedFilm:
     """The design bearing's film at W̄ = 0.2 (ε₀ from the load at each Λ)."""
-    return _st.LoadedFilm(design_film(variant, supply_pressure), load=PRINTOUT_LOAD)
+    return design_groups(supply_pressure).loaded_film(variant)
 
 
 @lru_cache(maxsize=16)
@@ -47,32 +48,32 @@ def impedance_grid(supply_pressure: float, variant: _film.ModelVariant = _film.R
                                    GAMMA_RANGE)
 
 
-def rotor(kp: float, cp: float, mass_ratio: float = PRINTOUT_MASS_RATIO) -> _st.SupportedRotor:
+def rotor(kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO) -> _st.SupportedRotor:
     """The design rotor (Q = 524.9) on a support."""
-    return _st.SupportedRotor(PRINTOUT_ROTOR_MASS, mass_ratio, kp, cp)
+    return design_groups(support_stiffness=kp, support_damping=cp, mass_ratio=mass_ratio).rotor()
 
 
 @lru_cache(maxsize=128)
-def boundaries(supply_pressure: float, support_damping: float, mass_ratio: float = PRINTOUT_MASS_RATIO,
+def boundaries(supply_pressure: float, support_damping: float, mass_ratio: float = DESIGN_MASS_RATIO,
                variant: _film.ModelVariant = _film.REFERENCE) -> _st.BoundaryMap:
     """Traced stability boundaries at one C̄_p (one curve family of Figs 3.4.6-3.4.10), with any unresolved places."""
     lf = loaded_film(supply_pressure, variant)
-    return _st.trace_boundaries(lf, PRINTOUT_ROTOR_MASS, mass_ratio, support_damping, KP_RANGE,
+    return _st.trace_boundaries(lf, DESIGN_ROTOR_MASS, mass_ratio, support_damping, KP_RANGE,
                                 lambda_window(supply_pressure), GAMMA_RANGE,
                                 grid=impedance_grid(supply_pressure, variant))
 
 
 @lru_cache(maxsize=256)
-def speed_line(supply_pressure: float, kp: float, cp: float, mass_ratio: float = PRINTOUT_MASS_RATIO,
+def speed_line(supply_pressure: float, kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO,
                variant: _film.ModelVariant = _film.REFERENCE) -> tuple:
-    """Every threshold on the speed line of one support, Λ in the map window."""
-    lf = loaded_film(supply_pressure, variant)
-    return tuple(_st.thresholds(lf, rotor(kp, cp, mass_ratio), lambda_window(supply_pressure), GAMMA_RANGE,
-                                grid=impedance_grid(supply_pressure, variant)))
+    """Every threshold on the speed line of one support, Λ in the map window (through :func:`analyse`)."""
+    g = design_groups(supply_pressure, kp, cp, mass_ratio)
+    return analyse(g, model=variant, lambda_range=lambda_window(supply_pressure), gamma_range=GAMMA_RANGE,
+                   grid=impedance_grid(supply_pressure, variant), synchronous=False).thresholds
 
 
-def first_onset(supply_pressure: float, kp: float, cp: float, mass_ratio: float = PRINTOUT_MASS_RATIO,
-                mode: str | None = None, variant: _film.ModelVariant = _film.REFERENCE) -> _st.Threshold | None:
+def first_onset(supply_pressure: float, kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO,
+                mode: str | None = None, variant: _film.ModelVariant = _film.REFERENCE) -> ThresholdSpeed | None:
     """The lowest onset on a speed line (optionally of one mode, "rotor" or "bearing")."""
     for t in speed_line(supply_pressure, kp, cp, mass_ratio, variant):
         if t.kind == "onset" and (mode is None or t.mode == mode):
@@ -81,7 +82,7 @@ def first_onset(supply_pressure: float, kp: float, cp: float, mass_ratio: float 
 
 
 def fold_stiffness(supply_pressure: float, support_damping: float, label: str = "lower",
-                   mass_ratio: float = PRINTOUT_MASS_RATIO, variant: _film.ModelVariant = _film.REFERENCE):
+                   mass_ratio: float = DESIGN_MASS_RATIO, variant: _film.ModelVariant = _film.REFERENCE):
     """Smallest K̄_p reached by a boundary (where it folds back), or None if it leaves the window first."""
     for c in boundaries(supply_pressure, support_damping, mass_ratio, variant):
         if c.label == label:
@@ -101,7 +102,7 @@ class SynchronousCurves:
 
 
 @lru_cache(maxsize=32)
-def synchronous_curves(supply_pressure: float, mass_ratio: float = PRINTOUT_MASS_RATIO, n: int = 25,
+def synchronous_curves(supply_pressure: float, mass_ratio: float = DESIGN_MASS_RATIO, n: int = 25,
                        variant: _film.ModelVariant = _film.REFERENCE) -> SynchronousCurves:
     """Synchronous whirl speeds Λ of both modes at n log-spaced K̄_p (NaN where a mode has none in range)."""
     lf = loaded_film(supply_pressure, variant)
@@ -122,7 +123,7 @@ def lund_check(supply_pressure: float, eps0: float, n: int = 30,
 
     Returns (Λ, γ, parameter) arrays; NaN where the rigid system has no threshold.
     """
-    lf = _st.LoadedFilm(design_film(variant, supply_pressure), eps0=eps0)
+    lf = _st.LoadedFilm(design_groups(supply_pressure).film_parameters(variant), eps0=eps0)
     lam = np.linspace(0.25, 10.0, n)
     g, m = _st.rigid_critical_mass(lf, lam)
     return lam, g, m / (g**2 * (supply_pressure - 1.0))

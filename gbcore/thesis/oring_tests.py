@@ -31,7 +31,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..model import units
-from ..model.bearing import BearingData
+from ..theory.checks import check_non_negative, check_positive
+from ..model.bearing import Bearing
 from ..model.supports import (ORING_TABLE, VITON_60, PowerLaw, PowerLawSupport, SupportModel, fit_power_law,
                               oring, support_parameters)
 from .cases import RIG_BEARING
@@ -39,11 +40,9 @@ from .cases import RIG_BEARING
 _TWO_PI = 2.0 * math.pi
 
 
-def _pos(name: str, value, unit: str = "") -> float:
-    return units._positive(name, value, unit)
 
 
-def oring_table_rows(bearing: BearingData = RIG_BEARING) -> list[dict]:
+def oring_table_rows(bearing: Bearing = RIG_BEARING) -> list[dict]:
     """The section 6.1 table (and the 6.3 Viton row) recomputed: K̄_p, C̄_p from k and c.
 
     Returns one dict per material with the printed and recomputed values and the
@@ -110,8 +109,8 @@ class LeverApparatus:
     def __post_init__(self) -> None:
         for name in ("oring_arm_in", "mass_arm_in", "drive_arm_in", "pickup_arm_in",
                      "loading_weight_lbf", "force_lbf"):
-            _pos(name, getattr(self, name))
-        units._non_negative("added_weight_lbf", self.added_weight_lbf, "lbf")
+            check_positive(name, getattr(self, name))
+        check_non_negative("added_weight_lbf", self.added_weight_lbf, "lbf")
 
     @property
     def weight_lbf(self) -> float:
@@ -177,7 +176,7 @@ def damping_from_bandwidth(equivalent_mass: float, bandwidth_hz: float) -> float
         c, lbf s/in.  Exact for the half-power bandwidth of the *velocity* response of a
         viscous oscillator; for the displacement response it is correct to O(ζ²).
     """
-    return _pos("equivalent_mass", equivalent_mass, "lbf s²/in") * _TWO_PI * _pos(
+    return check_positive("equivalent_mass", equivalent_mass, "lbf s²/in") * _TWO_PI * check_positive(
         "bandwidth_hz", bandwidth_hz, "c/s")
 
 
@@ -196,13 +195,13 @@ def damping_from_energy(equivalent_force: float, oring_amplitude_in: float, reso
     resonance_hz : float
         f₀ (ω₀ = 2π f₀), c/s.
     """
-    return _pos("equivalent_force", equivalent_force, "lbf") / (
-        _TWO_PI * _pos("resonance_hz", resonance_hz, "c/s") * _pos("oring_amplitude_in", oring_amplitude_in, "in"))
+    return check_positive("equivalent_force", equivalent_force, "lbf") / (
+        _TWO_PI * check_positive("resonance_hz", resonance_hz, "c/s") * check_positive("oring_amplitude_in", oring_amplitude_in, "in"))
 
 
 def stiffness_from_resonance(equivalent_mass: float, resonance_hz: float) -> float:
     """Stiffness from the natural frequency, k = M ω_n² (eq. 5.1.3); M in lbf s²/in, f in c/s, k in lbf/in."""
-    return _pos("equivalent_mass", equivalent_mass, "lbf s²/in") * (_TWO_PI * _pos(
+    return check_positive("equivalent_mass", equivalent_mass, "lbf s²/in") * (_TWO_PI * check_positive(
         "resonance_hz", resonance_hz, "c/s")) ** 2
 
 
@@ -251,8 +250,8 @@ def forced_response(frequency_hz, stiffness_lbf_in, damping_lbf_s_in, equivalent
         raise ValueError("stiffness_lbf_in must be finite and > 0 (lbf/in)")
     if np.any(~np.isfinite(c)) or np.any(c < 0):
         raise ValueError("damping_lbf_s_in must be finite and >= 0 (lbf s/in)")
-    m = _pos("equivalent_mass", equivalent_mass, "lbf s²/in")
-    F = _pos("force_lbf", force_lbf, "lbf")
+    m = check_positive("equivalent_mass", equivalent_mass, "lbf s²/in")
+    F = check_positive("force_lbf", force_lbf, "lbf")
     w = _TWO_PI * f
     x = F / (k - m * w**2 + 1j * w * c)
     return ForcedResponse(f, np.abs(x), -np.angle(x))
@@ -277,7 +276,7 @@ def resonance_frequency(support: SupportModel, equivalent_mass: float,
     This is also the frequency of 90° phase lag.  Raises ValueError if k(f) − Mω²
     does not change sign in ``bracket_hz``.
     """
-    m = _pos("equivalent_mass", equivalent_mass, "lbf s²/in")
+    m = check_positive("equivalent_mass", equivalent_mass, "lbf s²/in")
 
     def g(f: float) -> float:
         return float(support.stiffness(np.asarray(f))) - m * (_TWO_PI * f) ** 2
@@ -606,7 +605,7 @@ def reduction_error_study(support: SupportModel, apparatus: LeverApparatus = THE
         raise ValueError(f"span must be in (0, 1); got {span!r}")
     for name, v in (("amplitude_error", amplitude_error), ("frequency_error_hz", frequency_error_hz),
                     ("force_error", force_error)):
-        units._non_negative(name, v)
+        check_non_negative(name, v)
     if not (math.isfinite(amplitude_bias) and amplitude_bias > -1.0):
         raise ValueError(f"amplitude_bias must be > -1; got {amplitude_bias!r}")
     rng = np.random.default_rng(seed)

@@ -23,8 +23,9 @@ import numpy as np
 
 from ..theory import film as _film
 from ..theory import stability as _st
-from .cases import DESIGN_AXIAL_INCREMENTS, DESIGN_DISCHARGE_COEFFICIENT, DESIGN_FEEDING_PARAMETER, \
-    DESIGN_LINE_FEED_FACTOR
+from ..model.analysis import analyse
+from ..model.bearing import Groups
+from .cases import design_groups
 
 
 # --------------------------------------------------------------------------- the thesis' procedure
@@ -103,30 +104,14 @@ PRINTOUT = (
                   (1.10, 1.20)),
 )
 
-#: the printout's header: PRESSURE 5.0, L/D 1.0, FEED PARAM 1.0, LOAD PARAM 0.20, MASS RATIO 0.10, MASS PARAM 524.9
-PRINTOUT_SUPPLY_PRESSURE = 5.0
-PRINTOUT_LOAD = 0.20
-PRINTOUT_MASS_RATIO = 0.10
-PRINTOUT_ROTOR_MASS = 524.9
-
-
-def design_film(variant: _film.ModelVariant = _film.REFERENCE, supply_pressure: float = PRINTOUT_SUPPLY_PRESSURE,
-                feed: str = "orifice") -> _film.FilmParameters:
-    """The design bearing's film (section 3.4) at a supply pressure; P̄_s = 1 gives the hydrodynamic bearing."""
-    if supply_pressure == 1.0:
-        return _film.FilmParameters(supply_pressure=1.0, length_to_diameter=1.0, feeding_parameter=0.0,
-                                    increments=DESIGN_AXIAL_INCREMENTS, variant=variant)
-    return _film.FilmParameters(supply_pressure=supply_pressure, length_to_diameter=1.0,
-                                feeding_parameter=DESIGN_FEEDING_PARAMETER, feed=feed,
-                                line_feed_factor=DESIGN_LINE_FEED_FACTOR,
-                                discharge_coefficient=DESIGN_DISCHARGE_COEFFICIENT,
-                                increments=DESIGN_AXIAL_INCREMENTS, variant=variant)
+def printout_groups(block: PrintoutBlock) -> Groups:
+    """The design bearing's groups (as printed) on the support of one printout block."""
+    return design_groups(support_stiffness=block.support_stiffness, support_damping=block.support_damping)
 
 
 def printout_rotor(block: PrintoutBlock) -> _st.SupportedRotor:
     """The rotor and support of one printout block."""
-    return _st.SupportedRotor(PRINTOUT_ROTOR_MASS, PRINTOUT_MASS_RATIO, block.support_stiffness,
-                              block.support_damping)
+    return printout_groups(block).rotor()
 
 
 @dataclass(frozen=True)
@@ -163,7 +148,7 @@ def compare(variant: _film.ModelVariant = _film.REFERENCE, block_index: int = 0,
     say 0.4"; 0.2 lies below every printed γ).
     """
     block = PRINTOUT[block_index]
-    rows = thesis_procedure(design_film(variant), printout_rotor(block), block.compressibility,
+    rows = thesis_procedure(design_groups().film_parameters(variant), printout_rotor(block), block.compressibility,
                                 block.eccentricity, gamma_start=gamma_start)
     if any(r.gamma is None for r in rows):
         raise ValueError(f"thesis procedure found no sign change of Im Δ for variant {variant.name!r}")
@@ -171,14 +156,17 @@ def compare(variant: _film.ModelVariant = _film.REFERENCE, block_index: int = 0,
                               np.array([r.error for r in rows]))
 
 
-def own_threshold(variant: _film.ModelVariant = _film.REFERENCE, block_index: int = 0) -> _st.Threshold:
-    """The model's own threshold for a printout block, with ε₀ from the load W̄ = 0.2 (not fed in)."""
-    block = PRINTOUT[block_index]
-    lf = _st.LoadedFilm(design_film(variant), load=PRINTOUT_LOAD)
-    found = [t for t in _st.thresholds(lf, printout_rotor(block), (0.4, 2.5)) if t.kind == "onset"]
-    if not found:
+def own_threshold(variant: _film.ModelVariant = _film.REFERENCE, block_index: int = 0):
+    """The model's own threshold for a printout block, with ε₀ from the load W̄ = 0.2 (not fed in).
+
+    The first onset of :func:`gbcore.model.analysis.analyse` for 0.4 <= Λ <= 2.5
+    (a :class:`gbcore.model.analysis.ThresholdSpeed`).
+    """
+    onset = analyse(printout_groups(PRINTOUT[block_index]), model=variant, lambda_range=(0.4, 2.5),
+                    synchronous=False).first_onset
+    if onset is None:
         raise ValueError(f"no onset for printout block {block_index} with variant {variant.name!r}")
-    return found[0]
+    return onset
 
 
 @lru_cache(maxsize=4)
@@ -197,7 +185,7 @@ def fit_squeeze_factor(base: _film.ModelVariant = _film.PRINTOUT_HYPOTHESIS) -> 
         v = dataclasses.replace(base, squeeze_factor=float(kappa), name=f"{base.name} + κ = {kappa:.4f}")
         r = []
         for i, block in enumerate(PRINTOUT):
-            rows = thesis_procedure(design_film(v), printout_rotor(block), block.compressibility,
+            rows = thesis_procedure(design_groups().film_parameters(v), printout_rotor(block), block.compressibility,
                                         block.eccentricity, gamma_start=0.2)
             scale = max(abs(e) for e in block.error)
             r += [((row.error if row.error is not None else np.nan) - e) / scale

@@ -14,7 +14,8 @@ from functools import lru_cache
 import numpy as np
 
 from ..theory import film
-from ..theory.reynolds import ReynoldsBearing, ReynoldsGrid, ReynoldsSolution, _real, solve_reynolds
+from ..theory.checks import check_number, check_positive
+from ..theory.reynolds import ReynoldsBearing, ReynoldsGrid, ReynoldsSolution, solve_reynolds
 
 # --------------------------------------------------------------------------- against the linearized theory
 
@@ -119,7 +120,7 @@ def compare_with_linearized(bearing: ReynoldsBearing, compressibility: float, ec
     eps = np.asarray(eccentricities, dtype=float)
     if eps.ndim != 1 or eps.size == 0 or np.any(~np.isfinite(eps)) or np.any(eps <= 0) or np.any(eps >= 1):
         raise ValueError(f"eccentricities must be a sequence of ε in (0, 1); got {eccentricities!r}")
-    lam = _real("compressibility", compressibility, 0.0, rng="Λ >= 0")
+    lam = check_number("compressibility Λ", compressibility)
     sols = [_full(bearing, lam, float(e), grid) for e in eps]
     wf = np.array([s.load for s in sols])
     af = np.degrees([s.attitude_angle for s in sols])
@@ -165,9 +166,9 @@ def validity_limit(bearing: ReynoldsBearing, compressibility: float, threshold_p
     """
     from scipy.optimize import brentq
 
-    thr = _real("threshold_percent", threshold_percent, 0.0, lo_open=True, rng="> 0")
-    emax = _real("eps_max", eps_max, 0.05, 1.0, hi_open=True, rng="0.05 <= eps_max < 1")
-    lam = _real("compressibility", compressibility, 0.0, rng="Λ >= 0")
+    thr = check_positive("threshold_percent", threshold_percent)
+    emax = check_number("eps_max", eps_max, low=0.05, high=1.0, high_open=True)
+    lam = check_number("compressibility Λ", compressibility)
 
     def excess(e: float) -> float:
         c = compare_with_linearized(bearing, lam, [e], grid, increments)

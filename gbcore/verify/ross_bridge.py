@@ -74,8 +74,8 @@ import numpy as np
 
 from ..theory import film as _film
 from ..theory import stability as _st
-from ..model import units
-from ..thesis.cases import DESIGN_BEARING, BearingData
+from ..model.bearing import Bearing
+from ..thesis.cases import DESIGN_BEARING
 from ..theory.checks import check_number, check_range
 
 #: shaft length of the ROSS model in journal diameters (only the conical modes depend on it)
@@ -154,8 +154,8 @@ class PhysicalSystem:
 
     Attributes
     ----------
-    bearing : BearingData
-        Geometry, gas viscosity and ambient pressure (inch-lbf-s) that fix the scales.
+    bearing : gbcore.model.bearing.Bearing
+        Geometry, gas viscosity and ambient pressure that fix the scales (SI).
     rotor : SupportedRotor
         The dimensionless case (Q, m̄, K̄_p, C̄_p) it maps.
     rotor_mass_kg : float
@@ -166,7 +166,7 @@ class PhysicalSystem:
         k_p in N/m and c_p in N s/m (both O-rings of one bearing).
     """
 
-    bearing: BearingData
+    bearing: Bearing
     rotor: _st.SupportedRotor
     rotor_mass_kg: float
     sleeve_mass_kg: float
@@ -175,43 +175,40 @@ class PhysicalSystem:
 
     def angular_speed(self, compressibility: float) -> float:
         """Journal speed ω in rad/s at Λ (the time scale of eq. 3.2.4)."""
-        b = self.bearing
-        return units.angular_speed_from_compressibility(compressibility, b.radius_in, b.clearance_in,
-                                                        b.viscosity_reyn, b.ambient_psi)
+        return self.bearing.angular_speed(compressibility)
 
-    def compressibility(self, angular_speed: float) -> float:
+    def compressibility_at_angular_speed(self, angular_speed: float) -> float:
         """Λ at a journal speed ω in rad/s."""
         return self.bearing.compressibility(float(angular_speed) * 60.0 / (2.0 * math.pi))
 
     def film_coefficients(self, stiffness, damping, compressibility: float):
-        """SI film matrices (k in N/m, c in N s/m) from the dimensionless K̄, C̄ (..., 2, 2) at Λ."""
+        """SI film matrices (k in N/m, c in N s/m) from the dimensionless K̄, C̄ (..., 2, 2) at Λ.
+
+        k = K̄ p_a L D/C and c = C̄ p_a L D/(C ω) = 6 μ R² L D C̄/(Λ C³): the same C̄ means less
+        damping at a higher speed (eqs 2.3.29-2.3.36 normalisation).
+        """
         b = self.bearing
-        k = units.film_stiffness_from_coefficient(np.asarray(stiffness, float), b.length_in, b.diameter_in,
-                                                  b.clearance_in, b.ambient_psi)
-        c = units.film_damping_from_coefficient(np.asarray(damping, float), compressibility, b.length_in,
-                                                b.diameter_in, b.clearance_in, b.viscosity_reyn)
-        return units.si_from_lbf_per_in(k), units.si_from_lbf_s_per_in(c)
+        lam = check_number("compressibility Λ", compressibility, low=0.0, low_open=True)
+        scale = b.gas.ambient_pressure * b.length * b.diameter / b.clearance
+        k = np.asarray(stiffness, float) * scale
+        c = np.asarray(damping, float) * scale / b.angular_speed(lam)
+        return k, c
 
     def groups(self) -> tuple[float, float, float, float]:
-        """(Q, m̄, K̄_p, C̄_p) recomputed from the SI data through :mod:`gbcore.model.units` (a round trip)."""
-        b = self.bearing
-        per_kg = units.kg_from_lbf_s2_per_in(1.0)
-        weight = self.rotor_mass_kg / per_kg * units.GRAVITY_IN_S2
-        q = units.rotor_mass_parameter(weight, b.length_in, b.diameter_in, b.clearance_in, b.viscosity_reyn,
-                                       b.ambient_psi)
-        kp = units.support_stiffness_parameter(units.lbf_per_in_from_si(self.support_stiffness_n_m),
-                                               b.length_in, b.diameter_in, b.clearance_in, b.ambient_psi)
-        cp = units.support_damping_parameter(units.lbf_s_per_in_from_si(self.support_damping_n_s_m),
-                                             b.length_in, b.diameter_in, b.clearance_in, b.viscosity_reyn)
-        return q, self.sleeve_mass_kg / self.rotor_mass_kg, kp, cp
+        """(Q, m̄, K̄_p, C̄_p) recomputed from the SI data (a round trip through the model layer)."""
+        b = self.bearing.with_(rotor_mass=self.rotor_mass_kg, sleeve_mass=self.sleeve_mass_kg)
+        g = b.groups()
+        return (g.rotor_mass, g.mass_ratio, b.support_stiffness_parameter(self.support_stiffness_n_m),
+                b.support_damping_parameter(self.support_damping_n_s_m))
 
 
-def physical_system(rotor: _st.SupportedRotor, bearing: BearingData = DESIGN_BEARING) -> PhysicalSystem:
+def physical_system(rotor: _st.SupportedRotor, bearing: Bearing = DESIGN_BEARING) -> PhysicalSystem:
     """Map a dimensionless case (Q, m̄, K̄_p, C̄_p) onto SI data with the scales of ``bearing``.
 
-    The rotor mass follows from Q (not from the bearing's stated weight), so the
+    The rotor mass follows from Q (not from the bearing's stated mass), so the
     groups map exactly: m_r = Qμ²R⁴LD/(2p_aC⁵), m_b = m̄ m_r,
-    k_p = K̄_p p_a L D/C, c_p = C̄_p μ R² L D/(2 C³) (sections 3.4 and 4.1).
+    k_p = K̄_p p_a L D/C, c_p = C̄_p μ R² L D/(2 C³) (sections 3.4 and 4.1),
+    through the inverse group methods of :class:`gbcore.model.bearing.Bearing`.
 
     Raises
     ------
@@ -228,13 +225,9 @@ def physical_system(rotor: _st.SupportedRotor, bearing: BearingData = DESIGN_BEA
         raise ValueError(f"rotor.mass_ratio m̄ must be > 0 for the ROSS model (a sleeve point mass); "
                          f"got {rotor.mass_ratio!r}")
     b = bearing
-    m_r = units.kg_from_lbf_s2_per_in(units.rotor_mass_from_parameter(
-        rotor.rotor_mass, b.length_in, b.diameter_in, b.clearance_in, b.viscosity_reyn, b.ambient_psi))
-    k_p = units.si_from_lbf_per_in(units.support_stiffness_from_parameter(
-        rotor.support_stiffness, b.length_in, b.diameter_in, b.clearance_in, b.ambient_psi))
-    c_p = units.si_from_lbf_s_per_in(units.support_damping_from_parameter(
-        rotor.support_damping, b.length_in, b.diameter_in, b.clearance_in, b.viscosity_reyn))
-    return PhysicalSystem(b, rotor, m_r, rotor.mass_ratio * m_r, k_p, c_p)
+    m_r = b.rotor_mass_from_parameter(rotor.rotor_mass)
+    return PhysicalSystem(b, rotor, m_r, rotor.mass_ratio * m_r, b.support_stiffness_from_parameter(
+        rotor.support_stiffness), b.support_damping_from_parameter(rotor.support_damping))
 
 
 # --------------------------------------------------------------------------- the ROSS rotor
@@ -277,7 +270,7 @@ def build_rotor(system: PhysicalSystem, stiffness, damping, frequency=None):
     if not (np.all(np.isfinite(k)) and np.all(np.isfinite(c))):
         raise ValueError("stiffness and damping must be finite")
     b = system.bearing
-    d = units.si_from_inch(b.diameter_in)
+    d = b.diameter
     span = SHAFT_LENGTH_DIAMETERS * d
     with _silenced():
         tie = rs.Material(name="massless_tie", rho=0.0, E=SHAFT_MODULUS_PA, Poisson=0.3)
@@ -429,7 +422,7 @@ def _check_film(film) -> _st.LoadedFilm:
 
 
 def ross_modes(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility: float, gamma: float,
-               bearing: BearingData = DESIGN_BEARING) -> list[RossMode]:
+               bearing: Bearing = DESIGN_BEARING) -> list[RossMode]:
     """ROSS's modes with the film coefficients frozen at (Λ, γ): the check against eq. 3.2.4.
 
     The translatory modes' eigenvalues must equal those of
@@ -449,7 +442,7 @@ def ross_modes(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
 # --------------------------------------------------------------------------- frequency-keyed: the mode at its own whirl frequency
 
 def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility: float,
-               gamma_guess: float = 0.5, mode: str = "rotor", bearing: BearingData = DESIGN_BEARING,
+               gamma_guess: float = 0.5, mode: str = "rotor", bearing: Bearing = DESIGN_BEARING,
                tol: float = 1e-12, max_iter: int = 200) -> RossMode:
     """The forward translatory mode at Λ with the film coefficients at the mode's own whirl frequency.
 
@@ -538,7 +531,7 @@ def _bracket(name, rng):
 
 
 def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_bracket, gamma_guess: float = 0.5,
-                   mode: str = "rotor", bearing: BearingData = DESIGN_BEARING,
+                   mode: str = "rotor", bearing: Bearing = DESIGN_BEARING,
                    xtol: float = 1e-10) -> RossThreshold:
     """The threshold in ROSS with frequency-keyed film coefficients (the right model), in a Λ bracket.
 
@@ -602,7 +595,7 @@ def synchronous_table(film: _st.LoadedFilm, lambda_grid):
 
 
 def speed_keyed_rotor(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_grid,
-                      bearing: BearingData = DESIGN_BEARING):
+                      bearing: Bearing = DESIGN_BEARING):
     """A ROSS rotor whose gas-film bearings are tabulated against shaft speed at γ = 1 (the ROSS default).
 
     The synchronous coefficients at the speeds ω(Λ) of ``lambda_grid`` go into
@@ -619,7 +612,7 @@ def speed_keyed_rotor(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_gr
 
 
 def speed_keyed_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_grid, mode: str = "rotor",
-                           bearing: BearingData = DESIGN_BEARING, tabulated: bool = True,
+                           bearing: Bearing = DESIGN_BEARING, tabulated: bool = True,
                            xtol: float = 1e-10) -> list[RossThreshold]:
     """Every zero of the log decrement with the film keyed to shaft speed (γ = 1), in ROSS.
 
@@ -782,7 +775,7 @@ class MapPoint:
 
 def speed_keyed_map(film: _st.LoadedFilm, rotor_mass: float, mass_ratio: float, support_damping: float,
                     kp_grid, lambda_grid, solver: str = "ross", mode: str = "rotor",
-                    bearing: BearingData = DESIGN_BEARING) -> list[MapPoint]:
+                    bearing: Bearing = DESIGN_BEARING) -> list[MapPoint]:
     """The stability map at fixed C̄_p that the film keyed to shaft speed (γ = 1) predicts.
 
     For each K̄_p of ``kp_grid``, every threshold of the forward ``mode`` on the

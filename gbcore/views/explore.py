@@ -36,9 +36,10 @@ from ..theory import film as _film
 from ..model import supports as _supports
 from ..thesis import oring_tests as _orings
 from ..theory import stability as _st
-from ..thesis.cases import (DESIGN_AXIAL_INCREMENTS, DESIGN_DISCHARGE_COEFFICIENT, DESIGN_FEEDING_PARAMETER,
-                    DESIGN_LINE_FEED_FACTOR)
-from ..thesis.printout import PRINTOUT_MASS_RATIO, PRINTOUT_ROTOR_MASS
+from ..model.analysis import analyse
+from ..theory.checks import check_number
+from ..thesis.cases import (DESIGN_AXIAL_INCREMENTS, DESIGN_FEEDING_PARAMETER, DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS,
+                            design_groups)
 from ..thesis import appendix2 as _appendix2
 
 __all__ = ["FilmView", "film_view", "StabilityView", "stability_view", "ORingTestView", "oring_test_view",
@@ -78,14 +79,8 @@ def parse_summary(text: str) -> dict:
 
 
 def _check_range(name: str, value, lo: float, hi: float, lo_open: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise ValueError(f"{name} must be a number; got {value!r}")
-    v = float(value)
-    bad = not math.isfinite(v) or v > hi or v < lo or (lo_open and v == lo)
-    if bad:
-        rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}]"
-        raise ValueError(f"{name} must be in {rng}; got {value!r}")
-    return v
+    """An explorer control: a number in [lo, hi] ((lo, hi] with ``lo_open``), by :func:`gbcore.theory.checks.check_number`."""
+    return check_number(name, value, low=lo, high=hi, low_open=lo_open)
 
 
 # =========================================================================== chapter 3a: the gas film
@@ -131,9 +126,9 @@ class FilmView(_View):
 def film_parameters(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
                     feeding_parameter: float = DESIGN_FEEDING_PARAMETER) -> _film.FilmParameters:
     """The design bearing of section 3.4 (orifice, λ = 1.5, C_D = 1, m = 10) with three of its groups changed."""
-    return _film.FilmParameters(supply_pressure, length_to_diameter, feeding_parameter, "orifice",
-                                DESIGN_LINE_FEED_FACTOR, DESIGN_DISCHARGE_COEFFICIENT,
-                                increments=DESIGN_AXIAL_INCREMENTS)
+    g = design_groups().with_(supply_pressure=supply_pressure, length_to_diameter=length_to_diameter,
+                              feeding_parameter=feeding_parameter)
+    return g.film_parameters(increments=DESIGN_AXIAL_INCREMENTS)
 
 
 def film_view(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
@@ -178,7 +173,7 @@ def film_view(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
 
 @lru_cache(maxsize=64)
 def _boundaries(supply_pressure: float, support_damping: float, mass_ratio: float, rotor_mass: float):
-    if rotor_mass == PRINTOUT_ROTOR_MASS:
+    if rotor_mass == DESIGN_ROTOR_MASS:
         return _ds.boundaries(supply_pressure, support_damping, mass_ratio)
     return _st.trace_boundaries(_ds.loaded_film(supply_pressure), rotor_mass, mass_ratio, support_damping,
                                 _ds.KP_RANGE, _ds.lambda_window(supply_pressure), _ds.GAMMA_RANGE,
@@ -187,7 +182,7 @@ def _boundaries(supply_pressure: float, support_damping: float, mass_ratio: floa
 
 @lru_cache(maxsize=64)
 def _synchronous(supply_pressure: float, mass_ratio: float, rotor_mass: float, n: int = 25):
-    if rotor_mass == PRINTOUT_ROTOR_MASS:
+    if rotor_mass == DESIGN_ROTOR_MASS:
         return _ds.synchronous_curves(supply_pressure, mass_ratio, n)
     lf = _ds.loaded_film(supply_pressure)
     kps = np.geomspace(*_ds.KP_RANGE, n)
@@ -251,7 +246,7 @@ class StabilityView(_View):
 
 
 def stability_view(supply_pressure: float = 5.0, support_damping: float = 1.0,
-                   mass_ratio: float = PRINTOUT_MASS_RATIO, rotor_mass: float = PRINTOUT_ROTOR_MASS,
+                   mass_ratio: float = DESIGN_MASS_RATIO, rotor_mass: float = DESIGN_ROTOR_MASS,
                    support_stiffness: float = 1.0, compressibility: float = 2.0) -> StabilityView:
     """The stability map of the design bearing (Figs 3.4.6-3.4.10) at one C̄_p, and one operating point.
 
@@ -286,17 +281,14 @@ def stability_view(supply_pressure: float = 5.0, support_damping: float = 1.0,
     bmap = _boundaries(ps, cp, mb, q)
     sync = _synchronous(ps, mb, q)
     lf = _ds.loaded_film(ps)
-    rotor = _st.SupportedRotor(q, mb, kp, cp)
+    groups = design_groups(ps, kp, cp, mb).with_(rotor_mass=q)
     message = ""
     try:
-        found = _st.thresholds(lf, rotor, window, _ds.GAMMA_RANGE, grid=_ds.impedance_grid(ps))
+        a = analyse(groups, compressibility=lam, lambda_range=window, gamma_range=_ds.GAMMA_RANGE,
+                    grid=_ds.impedance_grid(ps), synchronous=False)
     except _st.ThresholdSearchError as exc:
-        found, message = None, f"no threshold at this support: {exc}"
-    if found is None:
-        onset, stable = None, None
-    else:
-        onset = next((t for t in found if t.kind == "onset"), None)
-        stable = _st.is_stable(lf, rotor, lam, found=found)
+        a, message = None, f"no threshold at this support: {exc}"
+    onset, stable = (None, None) if a is None else (a.first_onset, a.verdict.stable)
     sw = _st.synchronous_whirl_speeds(lf, _st.SupportedRotor(q, mb, kp, 0.0), (window[0], 40.0), n=60)
     return StabilityView(ps, cp, mb, q, kp, lam, window, bmap, sync, onset, stable, sw, message)
 

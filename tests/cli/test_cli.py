@@ -25,7 +25,7 @@ def test_groups_json_design_bearing():
 def test_bad_input_exit_2_no_traceback():
     r = run("groups", "--clearance", "-0.001")
     assert r.returncode == 2
-    assert "clearance_in" in r.stderr and "Traceback" not in r.stderr
+    assert "clearance" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_unknown_subcommand_exit_2():

@@ -9,53 +9,65 @@ from gbcore.thesis.cases import DESIGN_BEARING, RIG_BEARING
 
 def test_design_bearing_groups_match_printout():
     # Fig. 3.3.1 prints MASS PARAM 524.9 and LOAD PARAM 0.20; section 3.4 gives mass ratio 0.1.
-    b = DESIGN_BEARING
-    assert b.load_parameter() == pytest.approx(2.96 / 14.7)
-    assert b.rotor_mass_parameter() == pytest.approx(524.9, rel=5e-3)
-    assert b.mass_ratio() == pytest.approx(0.1)
+    g = DESIGN_BEARING.groups()
+    assert g.load == pytest.approx(2.96 / 14.7)
+    assert g.rotor_mass == pytest.approx(524.9, rel=5e-3)
+    assert g.mass_ratio == pytest.approx(0.1)
+
+
+def test_design_bearing_groups_equal_the_inch_formulas():
+    # the SI inside of Bearing against the inch-lbf functions of gbcore.model.units
+    g = DESIGN_BEARING.groups()
+    assert g.rotor_mass == pytest.approx(units.rotor_mass_parameter(2.96, 1.0, 1.0, 0.001), rel=1e-12)
+    assert g.load == pytest.approx(units.load_parameter(2.96, 1.0, 1.0), rel=1e-12)
+    assert DESIGN_BEARING.compressibility(30000.0) == pytest.approx(
+        units.compressibility_number(30000.0, 0.5, 0.001), rel=1e-12)
 
 
 def test_rotor_mass_parameter_equals_72_form():
-    # Q = 2 m p_a C^5/(mu^2 R^4 L D) must equal 72 m C w^2/(Lambda^2 p_a L D) at any speed.
+    # Q = 2 m p_a C^5/(mu^2 R^4 L D) must equal 72 m C w^2/(Lambda^2 p_a L D) at any speed (SI).
     b = DESIGN_BEARING
     rpm = 30000.0
     lam = b.compressibility(rpm)
     w = units.angular_speed_from_rpm(rpm)
-    m = units.mass_from_weight(b.rotor_weight_lbf)
-    q72 = 72 * m * b.clearance_in * w**2 / (lam**2 * b.ambient_psi * b.length_in * b.diameter_in)
-    assert b.rotor_mass_parameter() == pytest.approx(q72, rel=1e-12)
+    q72 = 72 * b.rotor_mass * b.clearance * w**2 / (lam**2 * b.gas.ambient_pressure * b.length * b.diameter)
+    assert b.groups().rotor_mass == pytest.approx(q72, rel=1e-12)
 
 
 def test_support_damping_equals_12_form():
-    # C_p = 2 c C^3/(mu R^2 L D) must equal 12 c C w/(Lambda p_a L D).
+    # C_p = 2 c C^3/(mu R^2 L D) must equal 12 c C w/(Lambda p_a L D) (SI).
     b = DESIGN_BEARING
     c = 3.0
     rpm = 20000.0
     lam = b.compressibility(rpm)
     w = units.angular_speed_from_rpm(rpm)
-    c12 = 12 * c * b.clearance_in * w / (lam * b.ambient_psi * b.length_in * b.diameter_in)
+    c12 = 12 * c * b.clearance * w / (lam * b.gas.ambient_pressure * b.length * b.diameter)
     assert b.support_damping_parameter(c) == pytest.approx(c12, rel=1e-12)
 
 
 def test_speed_round_trip():
     b = RIG_BEARING
     for rpm in (0.0, 1000.0, 42500.0):
-        assert b.speed_rpm(b.compressibility(rpm)) == pytest.approx(rpm, abs=1e-9)
+        assert b.speed_rpm_at(b.compressibility(rpm)) == pytest.approx(rpm, abs=1e-9)
 
 
 def test_support_round_trips():
     b = RIG_BEARING
-    kp = b.support_stiffness_parameter(10800.0)
+    k = units.si_from_lbf_per_in(10800.0)
+    kp = b.support_stiffness_parameter(k)
     assert units.support_stiffness_from_parameter(kp, 1.0, 1.0, 0.0013) == pytest.approx(10800.0)
-    cp = b.support_damping_parameter(1.66)
+    assert b.support_stiffness_from_parameter(kp) == pytest.approx(k, rel=1e-12)
+    c = units.si_from_lbf_s_per_in(1.66)
+    cp = b.support_damping_parameter(c)
     assert units.support_damping_from_parameter(cp, 1.0, 1.0, 0.0013) == pytest.approx(1.66)
+    assert b.support_damping_from_parameter(cp) == pytest.approx(c, rel=1e-12)
 
 
 def test_c_over_k_section_4_1():
     # C_p/K_p = 25, 7, 4 give c/k = 5.6, 1.6, 0.9 x 1e-4 s (section 4.1)
-    b = DESIGN_BEARING
-    got = [units.damping_to_stiffness_time(r, b.radius_in, b.clearance_in) for r in (25, 7, 4)]
+    got = [DESIGN_BEARING.damping_to_stiffness_time(r) for r in (25, 7, 4)]
     assert got == pytest.approx([5.6e-4, 1.6e-4, 0.9e-4], abs=0.05e-4)
+    assert got[0] == pytest.approx(units.damping_to_stiffness_time(25, 0.5, 0.001), rel=1e-12)
 
 
 def test_supply_pressure_ratio():

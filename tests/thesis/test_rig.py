@@ -7,7 +7,9 @@ import numpy as np
 import pytest
 
 from gbcore.theory import film, stability as st
-from gbcore.thesis import rig
+from gbcore.model.bearing import AIR, Gas
+from gbcore.thesis import rig, turbine
+from gbcore.thesis.cases import RIG_GROUPS, TABLE_I
 from gbcore.model import units
 from gbcore.theory.feeding import line_feed_factor
 from gbcore.verify import eigenvalues as eig
@@ -17,7 +19,7 @@ from tests.helpers import cli
 
 
 def test_table_i_data_and_units():
-    t = rig.TABLE_I
+    t = TABLE_I
     assert (t.bearing_diameter_in, t.bearing_length_in) == (1.0, 1.0)
     assert (t.clearance_thrust_end_in, t.clearance_free_end_in) == (0.00128, 0.00132)
     assert (t.feed, t.feed_holes, t.feed_hole_diameter_in) == ("inherent", 8, 0.0135)
@@ -60,19 +62,19 @@ def test_groups_from_table_against_an_independent_si_computation():
 
 def test_gap_closers_reproduce_the_printed_groups():
     c = rig.gap_closers()
-    t = rig.TABLE_I
-    fixed_mu = rig.GasProperties(rig.AIR_20C.viscosity_reyn, c.temperature_fixed_viscosity_c)
+    t = TABLE_I
+    fixed_mu = Gas.air(c.temperature_fixed_viscosity_c, viscosity=AIR.viscosity)
     assert rig.table_groups(gas=fixed_mu).feeding_parameter == pytest.approx(0.82, rel=1e-9)
-    assert rig.table_groups(gas=rig.GasProperties.air(c.temperature_sutherland_c)).feeding_parameter == \
+    assert rig.table_groups(gas=Gas.air(c.temperature_sutherland_c)).feeding_parameter == \
         pytest.approx(0.82, rel=1e-8)
-    assert rig.table_groups(gas=rig.GasProperties(c.viscosity_for_feeding_reyn, 20.0)).feeding_parameter == \
+    assert rig.table_groups(gas=Gas.air(20.0, viscosity=c.viscosity_for_feeding_reyn * units.PASCAL_SECOND_PER_REYN)).feeding_parameter == \
         pytest.approx(0.82, rel=1e-9)
     assert rig.table_groups(replace(t, clearance_thrust_end_in=c.clearance_for_feeding_in,
                                     clearance_free_end_in=c.clearance_for_feeding_in)).feeding_parameter == \
         pytest.approx(0.82, rel=1e-9)
     assert rig.table_groups(replace(t, rotor_weight_lbf=c.rotor_weight_for_q_lbf)).rotor_mass == \
         pytest.approx(1920.0, rel=1e-9)
-    assert rig.table_groups(gas=rig.GasProperties(c.viscosity_for_q_reyn, 20.0)).rotor_mass == \
+    assert rig.table_groups(gas=Gas.air(20.0, viscosity=c.viscosity_for_q_reyn * units.PASCAL_SECOND_PER_REYN)).rotor_mass == \
         pytest.approx(1920.0, rel=1e-9)
     assert rig.table_groups(replace(t, rotor_weight_lbf=c.rotor_weight_for_load_lbf)).load == \
         pytest.approx(0.195, rel=1e-9)
@@ -106,11 +108,11 @@ def test_supports_thesis_and_computed_agree_and_rigid():
 
 def test_choked_over_the_test_range_with_the_thesis_lambda():
     for p in np.arange(30.0, 80.1, 5.0):
-        assert rig.THESIS_GROUPS.film_parameters(p).feed_solution().choked
+        assert rig.case_groups("rigid", p).film_parameters().feed_solution().choked
     # the source/sink λ unchokes the holes at 30 psig only
-    g = replace(rig.THESIS_GROUPS, line_feed_factor=rig.table_groups().line_feed_factor)
-    assert not g.film_parameters(30.0).feed_solution().choked
-    assert all(g.film_parameters(p).feed_solution().choked for p in (35.0, 45.0, 80.0))
+    g = RIG_GROUPS.with_(line_feed_factor=rig.table_groups().line_feed_factor)
+    assert not rig.case_groups("rigid", 30.0, g).film_parameters().feed_solution().choked
+    assert all(rig.case_groups("rigid", p, g).film_parameters().feed_solution().choked for p in (35.0, 45.0, 80.0))
 
 
 # --------------------------------------------------------------------------- Fig. 6.2.1
@@ -135,14 +137,14 @@ def test_film_stiffness_is_the_hydrostatic_stiffness_in_lbf_per_in():
 
 def test_threshold_units_and_an_independent_eigenvalue_check():
     t = rig.threshold_at("viton 60", 45.0)
-    b = rig.TABLE_I.bearing()
+    b = TABLE_I.bearing()
     assert b.compressibility(t.speed_rpm) == pytest.approx(t.compressibility, rel=1e-12)
     assert t.whirl_frequency_hz == pytest.approx(t.gamma * t.speed_rpm / 60.0, rel=1e-12)
     assert (t.whirl, t.mode) == ("forward", "rotor")
     # the eigenvalues of the linear system, with the film at the mode's own frequency, cross zero there too
-    params = rig.THESIS_GROUPS.film_parameters(45.0)
-    lf = st.LoadedFilm(params, load=0.195)
-    rotor = rig.THESIS_GROUPS.rotor(rig.support("viton 60"))
+    g = rig.case_groups("viton 60", 45.0)
+    lf = st.LoadedFilm(g.film_parameters(), load=0.195)
+    rotor = g.rotor()
     lam, gam = eig.modal_threshold(lf, rotor, (t.compressibility * 0.97, t.compressibility * 1.03), t.gamma)
     assert lam == pytest.approx(t.compressibility, rel=1e-6)
     assert gam == pytest.approx(t.gamma, rel=1e-5)
@@ -169,10 +171,10 @@ def test_the_numbers_the_ledger_notes_quote():
     cd45 = rig.discharge_coefficient_for_speed("viton 60", 45.0, 40000.0)
     cd55 = rig.discharge_coefficient_for_speed("viton 60", 55.0, 50000.0)
     assert cd45 == pytest.approx(0.66, abs=0.005) and cd55 == pytest.approx(0.70, abs=0.008)
-    other = rig.threshold_at("viton 60", 45.0, groups=replace(rig.THESIS_GROUPS, discharge_coefficient=cd55))
+    other = rig.threshold_at("viton 60", 45.0, groups=RIG_GROUPS.with_(discharge_coefficient=cd55))
     assert other.speed_rpm == pytest.approx(42500, abs=600)
     # synchronous speeds 3-5 % low at 65 psig, C_D = 0.65 raises them by only 1-2 %
-    g65 = replace(rig.THESIS_GROUPS, discharge_coefficient=0.65)
+    g65 = RIG_GROUPS.with_(discharge_coefficient=0.65)
     for name, hz in (("silicon 75", 128.0), ("nitrile 60", 158.0), ("nitrile 75", 155.0), ("nitrile 90", 167.0)):
         f = rig.synchronous_speeds(name, 65.0)["translational_lower"] / 60.0
         assert -0.05 < f / hz - 1 < -0.03
@@ -182,12 +184,12 @@ def test_the_numbers_the_ledger_notes_quote():
 
 
 def test_conical_mode_mass_and_ratio():
-    t = rig.TABLE_I
+    t = TABLE_I
     assert t.conical_weight_per_bearing_lbf() == pytest.approx(27.8 / 32.0, rel=1e-12)
     assert t.conical_weight_per_bearing_lbf(2.0) == pytest.approx(25.8 / 32.0, rel=1e-12)
     with pytest.raises(ValueError, match="polar_inertia"):
         t.conical_weight_per_bearing_lbf(30.0)
-    r = rig.conical_rotor(rig.THESIS_GROUPS, "viton 60")
+    r = rig.conical_rotor(RIG_GROUPS, "viton 60")
     assert r.rotor_mass == pytest.approx(1920.0 * (27.8 / 32.0) / 2.85, rel=1e-12)
     assert r.mass_ratio * r.rotor_mass == pytest.approx(0.385 * 1920.0, rel=1e-12)   # the sleeve is unchanged
     # rigid support: ω ∝ √(K_f/m), so the ratio is close to √(m_r/m_c) = 1.811 (K_f varies a little with Λ)
@@ -206,14 +208,14 @@ def test_petroff_is_shear_stress_times_surface_speed():
     w = n * 2 * math.pi / 60
     mu, R, L, C = 2.62e-9, 0.5, 1.0, 0.0013
     torque = mu * w * R / C * (2 * math.pi * R * L) * R
-    assert rig.petroff_power_loss(n, 2 * R, L, C, mu) == pytest.approx(torque * w, rel=1e-12)
-    assert rig.petroff_power_loss(2 * n, 1.0, 1.0, C) == pytest.approx(4 * rig.petroff_power_loss(n, 1.0, 1.0, C))
+    assert turbine.petroff_power_loss(n, 2 * R, L, C, mu) == pytest.approx(torque * w, rel=1e-12)
+    assert turbine.petroff_power_loss(2 * n, 1.0, 1.0, C) == pytest.approx(4 * turbine.petroff_power_loss(n, 1.0, 1.0, C))
     with pytest.raises(ValueError, match="clearance_in"):
-        rig.petroff_power_loss(n, 1.0, 1.0, 0.0)
+        turbine.petroff_power_loss(n, 1.0, 1.0, 0.0)
 
 
 def test_turbine_power_jet_and_balance():
-    tb = rig.DRIVE_TURBINE
+    tb = turbine.DRIVE_TURBINE
     # jet velocity against the SI energy equation V² = 2 c_p T0 (1 − r^{−(k−1)/k})
     cp = 1.4 * 287.05 / 0.4
     v_si = math.sqrt(2 * cp * 293.15 * (1 - 6.1 ** (-0.4 / 1.4)))
@@ -225,13 +227,13 @@ def test_turbine_power_jet_and_balance():
     n_run = tb.runaway_speed_rpm()
     assert tb.power(0.0) == 0.0 and tb.power(n_run) == pytest.approx(0.0, abs=1e-9)
     assert tb.power(n_run / 2) == pytest.approx(tb.mass_flow() * tb.jet_velocity_in_s() ** 2 / 2, rel=1e-12)
-    n_bal = rig.turbine_balance_speed(tb)
-    assert tb.power(n_bal) == pytest.approx(rig.bearing_friction_power(n_bal), rel=1e-8)
+    n_bal = turbine.turbine_balance_speed(tb)
+    assert tb.power(n_bal) == pytest.approx(turbine.bearing_friction_power(n_bal), rel=1e-8)
     assert 100000 < n_bal < n_run
     # round trip: the efficiency that balances at a turbine's own balance speed is its efficiency
     half = replace(tb, efficiency=0.3)
-    assert rig.efficiency_for_speed(rig.turbine_balance_speed(half)) == pytest.approx(0.3, rel=1e-6)
-    assert rig.efficiency_for_speed(42500.0) == pytest.approx(0.022, abs=0.001)
+    assert turbine.efficiency_for_speed(turbine.turbine_balance_speed(half)) == pytest.approx(0.3, rel=1e-6)
+    assert turbine.efficiency_for_speed(42500.0) == pytest.approx(0.022, abs=0.001)
     with pytest.raises(ValueError, match="efficiency"):
         replace(tb, efficiency=1.5)
 

@@ -43,9 +43,9 @@ def test_groups_map_exactly_onto_si_and_back():
     # the equations of motion in SI, term by term against 3.2.4 (independent of gbcore.model.units' algebra)
     lam = 2.7
     omega = s.angular_speed(lam)
-    c_m = units.si_from_inch(B.clearance_in)
-    lx = units.si_from_inch(B.length_in) * units.si_from_inch(B.diameter_in)
-    pa = B.ambient_psi * P
+    c_m = 0.001 * 0.0254                                   # the design bearing: C = 0.001 in, L = D = 1 in
+    lx = 0.0254 * 0.0254
+    pa = 14.7 * P
     assert s.rotor_mass_kg * c_m * omega**2 / (pa * lx) == pytest.approx(lam**2 * cr.ROTOR_MASS / 72, rel=1e-12)
     assert s.support_damping_n_s_m * c_m * omega / (pa * lx) == pytest.approx(lam * 10.0 / 12, rel=1e-12)
     assert s.support_stiffness_n_m * c_m / (pa * lx) == pytest.approx(3.0, rel=1e-12)
@@ -54,7 +54,7 @@ def test_groups_map_exactly_onto_si_and_back():
     k, c = s.film_coefficients(K, C, lam)
     assert k * c_m / (pa * lx) == pytest.approx(K, rel=1e-12)
     assert c * c_m * omega / (pa * lx) == pytest.approx(C, rel=1e-12)
-    assert s.compressibility(omega) == pytest.approx(lam, rel=1e-12)
+    assert s.compressibility_at_angular_speed(omega) == pytest.approx(lam, rel=1e-12)
 
 
 @pytest.mark.parametrize("case_id, lam, gamma", [("ps2_kp3_cp1_rotor_onset", 0.9, 0.45),
@@ -100,7 +100,7 @@ def test_ross_threshold_agrees_with_gbcore(case):
     assert r.mode == g.mode == case.mode
     assert abs(r.compressibility - g.compressibility) <= cr.AGREEMENT * g.compressibility
     assert abs(r.gamma - g.gamma) <= cr.AGREEMENT * g.gamma
-    assert r.speed_rpm == pytest.approx(B.speed_rpm(r.compressibility), rel=1e-12)
+    assert r.speed_rpm == pytest.approx(B.speed_rpm_at(r.compressibility), rel=1e-12)
     assert abs(r.log_dec) < 1e-7
 
 
@@ -213,17 +213,19 @@ def test_ledger_entries_agree_and_fail_loudly_without_ross():
 
 def test_unit_helpers_for_the_bridge():
     b = B
-    omega = units.angular_speed_from_compressibility(1.7, b.radius_in, b.clearance_in)
-    assert units.compressibility_number(omega * 60 / (2 * math.pi), b.radius_in, b.clearance_in) == \
+    R, C, L, D = 0.5, 0.001, 1.0, 1.0                     # the design bearing in inches
+    omega = units.angular_speed_from_compressibility(1.7, R, C)
+    assert b.angular_speed(1.7) == pytest.approx(omega, rel=1e-13)
+    assert units.compressibility_number(omega * 60 / (2 * math.pi), R, C) == \
         pytest.approx(1.7, rel=1e-13)
-    m = units.rotor_mass_from_parameter(524.9, b.length_in, b.diameter_in, b.clearance_in)
-    assert units.rotor_mass_parameter(m * units.GRAVITY_IN_S2, b.length_in, b.diameter_in, b.clearance_in) == \
+    m = units.rotor_mass_from_parameter(524.9, L, D, C)
+    assert units.rotor_mass_parameter(m * units.GRAVITY_IN_S2, L, D, C) == \
         pytest.approx(524.9, rel=1e-13)
     # film damping: C̄ = c C ω/(p_a L D), and it acts like a support C̄p = 12 C̄/Λ (eq. 3.2.4)
-    c = units.film_damping_from_coefficient(0.3, 2.0, b.length_in, b.diameter_in, b.clearance_in)
-    w2 = units.angular_speed_from_compressibility(2.0, b.radius_in, b.clearance_in)
-    assert c * b.clearance_in * w2 / (b.ambient_psi * b.length_in * b.diameter_in) == pytest.approx(0.3, rel=1e-13)
-    assert units.support_damping_parameter(c, b.length_in, b.diameter_in, b.clearance_in) == \
+    c = units.film_damping_from_coefficient(0.3, 2.0, L, D, C)
+    w2 = units.angular_speed_from_compressibility(2.0, R, C)
+    assert c * C * w2 / (14.7 * L * D) == pytest.approx(0.3, rel=1e-13)
+    assert units.support_damping_parameter(c, L, D, C) == \
         pytest.approx(12 * 0.3 / 2.0, rel=1e-13)
     assert units.film_stiffness_from_coefficient(np.array([[1.0, -2.0]]), 1.0, 1.0, 0.001) == \
         pytest.approx(np.array([[14700.0, -29400.0]]), rel=1e-14)

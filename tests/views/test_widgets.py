@@ -26,7 +26,7 @@ from gbcore.views import explore  # noqa: E402
 from gbcore.theory import film, stability as st  # noqa: E402
 from gbcore.thesis import oring_tests as o, rig  # noqa: E402
 from gbcore.thesis import maps as ds  # noqa: E402
-from gbcore.thesis.printout import design_film  # noqa: E402
+from gbcore.thesis.cases import design_groups  # noqa: E402
 from gbcore.views.widgets import BUSY_AFTER_S, Explorer  # noqa: E402
 from gbcore.views.widgets.ausman import zones_explorer  # noqa: E402
 from gbcore.views.widgets.film import film_explorer  # noqa: E402
@@ -96,7 +96,7 @@ def test_film_explorer_self_acting_bearing():
 # --------------------------------------------------------------------------- stability map (chapter 3b)
 
 def first_onset(ps, cp, mb, q, kp):
-    lf = st.LoadedFilm(design_film(film.REFERENCE, ps), load=0.2)
+    lf = design_groups(ps).loaded_film()
     found = st.thresholds(lf, st.SupportedRotor(q, mb, kp, cp), ds.lambda_window(ps), (0.02, 1.5))
     return next((t for t in found if t.kind == "onset"), None), found, lf
 

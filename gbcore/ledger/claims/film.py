@@ -12,8 +12,7 @@ from functools import lru_cache
 import numpy as np
 
 from ...theory import film
-from ...thesis.cases import (DESIGN_AXIAL_INCREMENTS, DESIGN_DISCHARGE_COEFFICIENT, DESIGN_FEEDING_PARAMETER,
-                     DESIGN_LINE_FEED_FACTOR)
+from ...thesis.cases import DESIGN_FEEDING_PARAMETER, DESIGN_LINE_FEED_FACTOR, design_groups
 from ..registry import claim
 
 #: the printout's λ grid for K̄p = 10 (Fig. 3.3.1), where ε0 = 0.136 ... 0.135 is fed in
@@ -25,9 +24,9 @@ _LUND_LAMBDA = np.linspace(0.25, 5.0, 20)
 def design(supply_pressure: float = 5.0, variant: film.ModelVariant = film.REFERENCE,
            line_feed_factor: float = DESIGN_LINE_FEED_FACTOR) -> film.FilmParameters:
     """The film of the design bearing (section 3.4) at a supply pressure ratio."""
-    return film.FilmParameters(supply_pressure, 1.0, DESIGN_FEEDING_PARAMETER, "orifice", line_feed_factor,
-                               DESIGN_DISCHARGE_COEFFICIENT, increments=DESIGN_AXIAL_INCREMENTS,
-                               variant=variant)
+    g = design_groups(line_feed_factor=line_feed_factor).with_(supply_pressure=supply_pressure,
+                                                               feeding_parameter=DESIGN_FEEDING_PARAMETER)
+    return g.film_parameters(variant)
 
 
 @lru_cache(maxsize=None)

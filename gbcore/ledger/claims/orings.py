@@ -3,7 +3,6 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from ...model import units
 from ...thesis.cases import DESIGN_BEARING, RIG_BEARING
 from ..registry import claim
 from ...model.supports import ORING_TABLE, VITON_60, ViscousSupport, loss_factor
@@ -78,9 +77,7 @@ def _kerr() -> list[float]:
        note="required range from C̄p/K̄p = 4 and 25 on the design bearing; checked for Kerr's "
             "printed ratios and for the thesis' own O-rings (worked example, 6.1 table)")
 def _c_over_k() -> tuple[str, bool]:
-    b = DESIGN_BEARING
-    lo, hi = (units.damping_to_stiffness_time(r, b.radius_in, b.clearance_in, b.viscosity_reyn,
-                                              b.ambient_psi) for r in (4.0, 25.0))
+    lo, hi = (DESIGN_BEARING.damping_to_stiffness_time(r) for r in (4.0, 25.0))
     own = [p.damping_lbf_s_in / p.stiffness_lbf_in for p in fig513_points() if p.stiffness_lbf_in]
     kerr = [1.07e-4, 1.7e-4]
     holds = all(lo <= x <= hi for x in kerr + own)

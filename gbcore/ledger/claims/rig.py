@@ -2,7 +2,7 @@
 
 Every book value is computed live by :mod:`gbcore.thesis.rig` with the clean theory
 (:data:`gbcore.theory.film.REFERENCE`, inherent compensation, C_D = 0.6) and the
-groups section 6.1 prints (:data:`gbcore.thesis.rig.THESIS_GROUPS`), except the
+groups section 6.1 prints (:data:`gbcore.thesis.cases.RIG_GROUPS`), except the
 section 6.1 groups themselves, which are computed from Table I.  Fig. 5.4.1's
 measured points are not in the OCR text as numbers: the experiment enters only
 through the statements of sections 5.4, 6.1 and 6.3 that survive.
@@ -11,14 +11,15 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from ...thesis import rig
+from ...model.bearing import Groups
+from ...thesis import rig, turbine
 from ..registry import claim
 
 _PRESSURES = (30.0, 40.0, 50.0, 60.0, 70.0, 80.0)
 
 
 @lru_cache(maxsize=1)
-def _groups() -> rig.RigGroups:
+def _groups() -> Groups:
     return rig.table_groups()
 
 
@@ -109,7 +110,7 @@ def _si_gamma_obs() -> float:
             "thesis' own 40,000 rpm; the experiment gives only a lower bound on the true threshold")
 def _viton_stable() -> tuple[str, bool]:
     t = rig.threshold_at("viton 60", 45.0)
-    speed = rig.RIG_MAXIMUM_SPEED_RPM
+    speed = turbine.RIG_MAXIMUM_SPEED_RPM
     stable = t.speed_rpm is None or t.speed_rpm > speed
     return (f"book threshold at 45 psig: {t.speed_rpm:,.0f} rpm, so "
             f"{'stable' if stable else 'unstable'} at {speed:,.0f} rpm", stable)
@@ -121,7 +122,7 @@ def _viton_stable() -> tuple[str, bool]:
             "a measured synchronous speed of 8,170 rpm, 3.5 % below the book's")
 def _viton_ratio() -> float:
     t = rig.threshold_at("viton 60", 45.0)
-    return rig.RIG_MAXIMUM_SPEED_RPM / t.synchronous_rpm["lower"]
+    return turbine.RIG_MAXIMUM_SPEED_RPM / t.synchronous_rpm["lower"]
 
 
 @claim("rig.within_10_percent", chapter="rig", source="sections 6.3 and 7",
@@ -132,9 +133,9 @@ def _viton_ratio() -> float:
             "the thesis' own 40,000 rpm is within 6 % of it")
 def _within10() -> tuple[str, bool]:
     t = rig.threshold_at("viton 60", 45.0)
-    gap = 1.0 - t.speed_rpm / rig.RIG_MAXIMUM_SPEED_RPM
+    gap = 1.0 - t.speed_rpm / turbine.RIG_MAXIMUM_SPEED_RPM
     return (f"book Viton threshold at 45 psig is {100 * gap:.1f} % below the measured lower bound "
-            f"{rig.RIG_MAXIMUM_SPEED_RPM:,.0f} rpm", gap <= 0.10)
+            f"{turbine.RIG_MAXIMUM_SPEED_RPM:,.0f} rpm", gap <= 0.10)
 
 
 # --------------------------------------------------------------------------- section 6.1 table: synchronous whirl
@@ -210,10 +211,10 @@ def _low_ratio() -> tuple[str, bool]:
        note="Petroff's friction of two bearings against 2ηṁu(Vj − u) with η = 1, 6.8 cu ft/min of free air "
             "expanded from a pressure ratio of 6.1 at 20 °C, buckets on the 2 in diameter")
 def _turbine() -> tuple[str, bool]:
-    t = rig.DRIVE_TURBINE
-    n = rig.turbine_balance_speed(t)
+    t = turbine.DRIVE_TURBINE
+    n = turbine.turbine_balance_speed(t)
     frac = n / t.runaway_speed_rpm()
-    loss = rig.bearing_friction_power(100000.0) / t.power(t.runaway_speed_rpm() / 2.0)
+    loss = turbine.bearing_friction_power(100000.0) / t.power(t.runaway_speed_rpm() / 2.0)
     return (f"balance at {n:,.0f} rpm, {100 * frac:.0f} % of runaway; at 100,000 rpm the two bearings absorb "
             f"{100 * loss:.1f} % of the turbine's peak power", n > 100000.0 and frac > 0.9 and loss < 0.1)
 
@@ -224,6 +225,6 @@ def _turbine() -> tuple[str, bool]:
        note="η = 2 % would balance Petroff's loss at 42,500 rpm; that is implausibly low for the turbine alone, "
             "so windage of rotor and buckets and the limited, fluctuating drive air (section 5.4) must share the gap")
 def _efficiency() -> tuple[str, bool]:
-    eta = rig.efficiency_for_speed(rig.RIG_MAXIMUM_SPEED_RPM)
+    eta = turbine.efficiency_for_speed(turbine.RIG_MAXIMUM_SPEED_RPM)
     return (f"implied turbine efficiency {100 * eta:.1f} % against the design's 100 %",
-            eta < 0.5 * rig.DRIVE_TURBINE.efficiency)
+            eta < 0.5 * turbine.DRIVE_TURBINE.efficiency)

@@ -17,12 +17,11 @@ from functools import lru_cache
 import numpy as np
 
 from ...theory import film, stability
+from ...thesis.cases import DESIGN_LOAD, DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS
 from ..registry import claim
 
 #: rotor mass parameter, load and mass ratio of the design case of section 3.4 (as printed, Fig. 3.3.1)
-ROTOR_MASS = 524.9
-LOAD = 0.2
-MASS_RATIO = 0.1
+ROTOR_MASS, LOAD, MASS_RATIO = DESIGN_ROTOR_MASS, DESIGN_LOAD, DESIGN_MASS_RATIO
 #: the speeds (as Λ) of the coefficient table a ROSS user would tabulate against shaft speed
 SPEED_TABLE = np.geomspace(0.2, 10.0, 41)
 #: relative agreement asked for by the issue, in Λ and in γ

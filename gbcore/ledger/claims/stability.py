@@ -9,6 +9,7 @@ from ...thesis import maps as ds
 from ...theory import film
 from ...thesis import printout as po
 from ...theory import stability as st
+from ...thesis.cases import DESIGN_ROTOR_MASS
 from ..registry import claim
 
 # ----------------------------------------------------------------------------------------- Fig. 3.3.1
@@ -93,7 +94,7 @@ def _crossover():
 
 def _rigid_threshold(variant=film.REFERENCE):
     lf = ds.loaded_film(5.0, variant)
-    found = [t for t in st.thresholds(lf, st.SupportedRotor(po.PRINTOUT_ROTOR_MASS, 0.1, math.inf, 0.0),
+    found = [t for t in st.thresholds(lf, st.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, math.inf, 0.0),
                                       (0.2, 5.0)) if t.whirl == "forward" and t.kind == "onset"]
     return found[0].compressibility
 

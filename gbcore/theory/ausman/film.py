@@ -10,35 +10,17 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
-from numbers import Real
 
 import numpy as np
 from scipy.optimize import brentq
 
+from ..checks import check_array, check_integer, check_number
+
 # --------------------------------------------------------------------------- validation helpers
 
-def _number(name: str, value, *, low: float | None = None, low_open: bool = False,
-            high: float | None = None) -> float:
-    """``value`` as a finite float inside the stated range, or ValueError naming it."""
-    if isinstance(value, bool) or not isinstance(value, (Real, np.floating, np.integer)):
-        raise ValueError(f"{name} must be a real number; got {value!r}")
-    v = float(value)
-    rng = (f"{'>' if low_open else '>='} {low:g}" if low is not None else "") + \
-          (f"{' and ' if low is not None else ''}<= {high:g}" if high is not None else "")
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite; got {value!r} (valid range: {rng or 'finite'})")
-    if low is not None and (v < low or (low_open and v == low)):
-        raise ValueError(f"{name} = {v:g} is out of range (valid range: {rng})")
-    if high is not None and v > high:
-        raise ValueError(f"{name} = {v:g} is out of range (valid range: {rng})")
-    return v
-
-
 def _h_array(name: str, H) -> np.ndarray:
-    h = np.asarray(H, dtype=float)
-    if not np.all(np.isfinite(h)) or np.any(h <= 0):
-        raise ValueError(f"{name} (compressibility number H) must be finite and > 0; got {H!r}")
-    return h
+    """Compressibility numbers H (> 0) as an array, through :func:`gbcore.theory.checks.check_array`."""
+    return check_array(f"{name} (compressibility number H)", H, low=0.0, low_open=True)
 
 
 # --------------------------------------------------------------------------- film: Ausman's linearized ph
@@ -100,7 +82,7 @@ def film_force_quadrature(eps_x: float, eps_y: float, A: float, B: float, n: int
     h = 1 − ε_x cos θ − ε_y sin θ; the trapezium rule on a periodic integrand converges
     geometrically.  An independent check of :func:`film_force` (notes §13.1).
     """
-    n = int(_number("n", n, low=8))
+    n = check_integer("n", n, low=8)
     th = 2.0 * np.pi * np.arange(n) / n
     h = 1.0 - eps_x * np.cos(th) - eps_y * np.sin(th)
     if np.any(h <= 0):
@@ -195,7 +177,7 @@ def steady_state(load_parameter: float, compressibility) -> SteadyState:
     -------
     SteadyState
     """
-    F0 = _number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
+    F0 = check_number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
     H = _h_array("compressibility", compressibility)
     scalar = H.ndim == 0
     Ha = np.atleast_1d(H)

@@ -10,7 +10,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .film import _coefficients_cached, _h_array, _number
+from ..checks import check_number
+from .film import _coefficients_cached, _h_array
 
 # --------------------------------------------------------------------------- the rotor-bearing system
 
@@ -61,16 +62,16 @@ class WhirlSystem:
     def __post_init__(self):
         if self.mode not in _MODES:
             raise ValueError(f"mode must be one of {_MODES}; got {self.mode!r}")
-        _number("load_parameter (F0)", self.load_parameter, low=0.0, low_open=True)
+        check_number("load_parameter (F0)", self.load_parameter, low=0.0, low_open=True)
         name = "inertia_parameter (Ω/H²)" if self.mode == "translatory" else "inertia_parameter (Y/H²)"
-        _number(name, self.inertia_parameter, low=0.0, low_open=True)
+        check_number(name, self.inertia_parameter, low=0.0, low_open=True)
         if self.stiffness is not None:
-            _number("stiffness (k')" if self.mode == "translatory" else "stiffness (τ')",
+            check_number("stiffness (k')" if self.mode == "translatory" else "stiffness (τ')",
                     self.stiffness, low=0.0)
-            _number("mass_ratio (m')" if self.mode == "translatory" else "mass_ratio (I')",
+            check_number("mass_ratio (m')" if self.mode == "translatory" else "mass_ratio (I')",
                     self.mass_ratio, low=0.0, low_open=True)
-        _number("damping (c')" if self.mode == "translatory" else "damping (ν')", self.damping, low=0.0)
-        _number("gyroscopic_ratio (I_P/I_R)", self.gyroscopic_ratio, low=0.0)
+        check_number("damping (c')" if self.mode == "translatory" else "damping (ν')", self.damping, low=0.0)
+        check_number("gyroscopic_ratio (I_P/I_R)", self.gyroscopic_ratio, low=0.0)
         if self.gyroscopic_ratio and self.mode != "conical":
             raise ValueError("gyroscopic_ratio applies to conical whirl only; got mode='translatory'")
         if self.gyroscopic_sign not in _GYRO_SIGNS:

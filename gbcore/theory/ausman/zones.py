@@ -7,8 +7,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq, linear_sum_assignment
 
-from ..checks import check_range
-from .film import _h_array, _number
+from ..checks import check_integer, check_range
+from .film import _h_array
 from .roots import roots
 from .system import WhirlSystem, polynomial_matrix
 
@@ -142,7 +142,7 @@ def whirl_zones(system: WhirlSystem, h_range=DEFAULT_H_RANGE, n: int = 240,
     list of WhirlZone
     """
     lo, hi = check_range("h_range", h_range)
-    n = int(_number("n", n, low=20))
+    n = check_integer("n", n, low=20)
     h = np.geomspace(lo, hi, n)
     tr = track_roots(system, h)
     zones = []

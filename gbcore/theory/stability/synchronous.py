@@ -51,7 +51,7 @@ def synchronous_whirl_speeds(film: LoadedFilm, rotor: SupportedRotor, lambda_ran
         root = None
         for a, b, fa, fb in zip(lams[:-1], lams[1:], vals[:-1], vals[1:]):
             if np.isfinite(fa) and np.isfinite(fb) and fa * fb < 0:
-                root = brentq(f, a, b, xtol=1e-12)
+                root = brentq(f, a, b, xtol=1e-14, rtol=4 * np.finfo(float).eps)
                 break
         out[name] = root
     return out

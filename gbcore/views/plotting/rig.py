@@ -1,7 +1,7 @@
 """Figures of chapters 4 and 6 (the test rig, theory against experiment) and of the design page.
 
 Each function takes results already computed by :mod:`gbcore.thesis.rig` or
-:mod:`gbcore.model.design` and draws them; speeds in rpm, pressures in psig,
+:func:`gbcore.model.analysis.analyse` and draws them; speeds in rpm, pressures in psig,
 stiffness in lbf/in, power in W.
 """
 from __future__ import annotations
@@ -118,7 +118,7 @@ def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = Non
                       logx: bool = False, label: str = ""):
     """Every threshold speed of a family of designs against one varied quantity (the design page).
 
-    ``results`` is a list of :class:`gbcore.model.design.DesignResult`, one per ``x``.
+    ``results`` is a list of :class:`gbcore.model.analysis.Analysis`, one per ``x``.
     Onsets are filled markers, cessations open; the lower synchronous whirl
     speed is dotted; the operating speed a horizontal line.  Where a design
     has no threshold in its window the window's top is marked with an upward
@@ -145,7 +145,7 @@ def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = Non
         ax.plot(xs_off, ys_off, "o", mfc="none", color=c, ms=7, ls="none", label=f"{pre}cessation")
     if xs_up:
         ax.plot(xs_up, ys_up, "^", color=c, ms=7, ls="none", label=f"{pre}stable up to the search limit")
-    sync = [np.nan if r.synchronous.get("lower") is None else r.synchronous["lower"] / 1e3 for r in results]
+    sync = [np.nan if r.synchronous_rpm.get("lower") is None else r.synchronous_rpm["lower"] / 1e3 for r in results]
     ax.plot(x, sync, ":", color=c, label=f"{pre}synchronous whirl (lower)")
     if logx:
         ax.set_xscale("log")

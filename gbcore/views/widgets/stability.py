@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from .. import explore
 from ..plotting import stability as _plot
-from ...thesis.printout import PRINTOUT_MASS_RATIO, PRINTOUT_ROTOR_MASS
+from ...thesis.cases import DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS
 from . import Explorer, log_slider, selection, slider
 
 #: supply pressures offered (each builds its film grid once, about 0.1-1 s)
@@ -13,7 +13,7 @@ DAMPINGS = (0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0)
 
 
 def stability_explorer(supply_pressure: float = 5.0, support_damping: float = 1.0,
-                       mass_ratio: float = PRINTOUT_MASS_RATIO, rotor_mass: float = PRINTOUT_ROTOR_MASS,
+                       mass_ratio: float = DESIGN_MASS_RATIO, rotor_mass: float = DESIGN_ROTOR_MASS,
                        support_stiffness: float = 1.0, compressibility: float = 2.0) -> Explorer:
     """Threshold Λ against K̄p for chosen P̄s, C̄p, m̄ and Q, with 2 × the synchronous speeds and an operating point.
 

@@ -1,13 +1,15 @@
-"""The design calculator: TOML in physical units, validation of every field, thresholds in rpm, margins, CLI."""
+"""The front door: a Bearing from TOML in physical units, validation of every field, analyse() in rpm, margins, CLI."""
 import copy
 import json
 import math
 import tomllib
-from dataclasses import replace
 
 import pytest
 
-from gbcore.model import design, units
+import gbcore
+from gbcore.model import units
+from gbcore.model.bearing import Bearing, Support
+from gbcore.thesis.cases import TABLE_I
 from gbcore.thesis import rig
 from gbcore.theory import stability as st
 from tests.helpers import ROOT, cli
@@ -23,7 +25,7 @@ def rig_doc():
 
 @pytest.fixture(scope="module")
 def rig_result():
-    return design.analyse(design.load_design(RIG))
+    return gbcore.analyse(Bearing.from_toml(RIG))
 
 
 def _si_version(doc):
@@ -43,24 +45,24 @@ def _si_version(doc):
 
 def test_rig_example_groups_are_the_table_i_groups(rig_result):
     g, t = rig_result.groups, rig.table_groups()
-    assert g["feeding_parameter"] == pytest.approx(t.feeding_parameter, rel=1e-12)
-    assert g["rotor_mass"] == pytest.approx(t.rotor_mass, rel=1e-12)
-    assert g["load"] == pytest.approx(t.load, rel=1e-12)
-    assert g["mass_ratio"] == pytest.approx(t.mass_ratio, rel=1e-12)
-    assert g["line_feed_factor"] == 1.46                          # given in the file
+    assert g.feeding_parameter == pytest.approx(t.feeding_parameter, rel=1e-12)
+    assert g.rotor_mass == pytest.approx(t.rotor_mass, rel=1e-12)
+    assert g.load == pytest.approx(t.load, rel=1e-12)
+    assert g.mass_ratio == pytest.approx(t.mass_ratio, rel=1e-12)
+    assert g.line_feed_factor == 1.46                          # given in the file
     s = rig.support("viton 60", "computed")
-    assert g["support_stiffness"] == pytest.approx(s.support_stiffness, rel=1e-12)
-    assert g["support_damping"] == pytest.approx(s.support_damping, rel=1e-12)
-    assert g["supply_pressure"] == pytest.approx((45 + 14.7) / 14.7, rel=1e-12)
+    assert g.support_stiffness == pytest.approx(s.support_stiffness, rel=1e-12)
+    assert g.support_damping == pytest.approx(s.support_damping, rel=1e-12)
+    assert g.supply_pressure == pytest.approx((45 + 14.7) / 14.7, rel=1e-12)
 
 
 def test_si_and_inch_files_give_the_same_bearing(rig_doc):
-    a = design.parse_design(rig_doc)
-    b = design.parse_design(_si_version(rig_doc))
-    ga, gb = a.groups(), b.groups()
+    a = Bearing.from_dict(rig_doc)
+    b = Bearing.from_dict(_si_version(rig_doc))
+    ga, gb = a.groups().as_dict(), b.groups().as_dict()
     for k, v in ga.items():
         assert gb[k] == pytest.approx(v, rel=2e-4), k           # 2e-4: lb→kg→lbf uses g = 9.80665 vs 386.088 in/s²
-    assert b.supply_gauge_psi == pytest.approx(45.0, rel=1e-12)
+    assert b.supply_gauge_pressure / units.PASCAL_PER_PSI == pytest.approx(45.0, rel=1e-12)
 
 
 def test_threshold_is_the_rig_threshold_and_the_margin_is_consistent(rig_result):
@@ -69,57 +71,56 @@ def test_threshold_is_the_rig_threshold_and_the_margin_is_consistent(rig_result)
     ref = rig.threshold_at(s, 45.0, groups=rig.table_groups())
     assert first.speed_rpm == pytest.approx(ref.speed_rpm, rel=1e-8)   # λ differs but the holes are choked
     assert first.whirl_frequency_hz == pytest.approx(first.gamma * first.speed_rpm / 60.0, rel=1e-12)
-    op = rig_result.operating
-    assert op["speed_rpm"] == 30000.0 and op["stable"]
-    assert op["margin_rpm"] == pytest.approx(first.speed_rpm - 30000.0, rel=1e-12)
-    assert op["margin_percent"] == pytest.approx(100 * (first.speed_rpm / 30000.0 - 1), rel=1e-12)
-    assert rig_result.synchronous["lower"] == pytest.approx(ref.synchronous_rpm["lower"], rel=1e-6)
+    op = rig_result.verdict
+    assert op.speed_rpm == 30000.0 and op.stable
+    assert op.margin_rpm == pytest.approx(first.speed_rpm - 30000.0, rel=1e-12)
+    assert op.margin_percent == pytest.approx(100 * (first.speed_rpm / 30000.0 - 1), rel=1e-12)
+    assert rig_result.synchronous_rpm["lower"] == pytest.approx(ref.synchronous_rpm["lower"], rel=1e-6)
 
 
 def test_stability_flips_at_the_threshold():
-    d = design.load_design(RIG)
-    onset = design.analyse(d).first_onset_rpm
-    below = design.analyse(d, speed_rpm=0.99 * onset).operating
-    above = design.analyse(d, speed_rpm=1.01 * onset).operating
-    assert below["stable"] and not above["stable"]
-    assert below["margin_rpm"] > 0 > above["margin_rpm"]
-    assert above["nearest_threshold_rpm"] == pytest.approx(onset, rel=1e-12)
+    d = Bearing.from_toml(RIG)
+    onset = gbcore.analyse(d).first_onset_rpm
+    below = gbcore.analyse(d, speed_rpm=0.99 * onset).verdict
+    above = gbcore.analyse(d, speed_rpm=1.01 * onset).verdict
+    assert below.stable and not above.stable
+    assert below.margin_rpm > 0 > above.margin_rpm
+    assert above.nearest_threshold_rpm == pytest.approx(onset, rel=1e-12)
     # and agrees with the chapter-3 criterion evaluated directly
-    lf = st.LoadedFilm(d.film_parameters(), load=d.groups()["load"])
-    b = d.bearing_data()
-    assert st.is_stable(lf, d.rotor(), b.compressibility(0.99 * onset))
-    assert not st.is_stable(lf, d.rotor(), b.compressibility(1.01 * onset))
+    g = d.groups()
+    lf = st.LoadedFilm(g.film_parameters(), load=g.load)
+    assert st.is_stable(lf, g.rotor(), d.compressibility(0.99 * onset))
+    assert not st.is_stable(lf, g.rotor(), d.compressibility(1.01 * onset))
 
 
 def test_turbocharger_support_stabilises_what_the_rigid_bearing_cannot():
-    d = design.load_design(TURBO)
+    d = Bearing.from_toml(TURBO)
     assert d.unit_system == "SI"
-    assert d.clearance_in == pytest.approx(25e-6 / 0.0254, rel=1e-12)
-    flexible = design.analyse(d)
-    rigid = design.analyse(replace(d, support_stiffness_lbf_in=math.inf, support_damping_lbf_s_in=0.0))
-    assert flexible.operating["stable"] and flexible.operating["margin_rpm"] > 0
-    assert not rigid.operating["stable"] and rigid.operating["margin_rpm"] < 0
+    assert d.clearance == 25e-6
+    flexible = gbcore.analyse(d)
+    rigid = gbcore.analyse(d.with_(support=Support.rigid_support()))
+    assert flexible.verdict.stable and flexible.verdict.margin_rpm > 0
+    assert not rigid.verdict.stable and rigid.verdict.margin_rpm < 0
     assert rigid.first_onset_rpm < 80000.0 < flexible.first_onset_rpm
-    assert rigid.synchronous["upper"] is None
+    assert rigid.synchronous_rpm["upper"] is None
     # Λs of an orifice: 6μNa²√(ℜT)/(paC³) with a = d/2, computed here in SI
     lam_s = 6 * 2.09e-5 * 8 * (0.075e-3) ** 2 * math.sqrt(287.05 * 353.15) / (101325.0 * (25e-6) ** 3)
-    assert flexible.groups["feeding_parameter"] == pytest.approx(lam_s, rel=1e-9)
+    assert flexible.groups.feeding_parameter == pytest.approx(lam_s, rel=1e-12)
 
 
 def test_no_threshold_in_the_window_reports_stable_to_the_top():
-    d = replace(design.load_design(TURBO), support_stiffness_lbf_in=units.lbf_per_in_from_si(2e6),
-                support_damping_lbf_s_in=units.lbf_s_per_in_from_si(1500.0))
-    r = design.analyse(d)
+    d = Bearing.from_toml(TURBO).with_(support=Support(2e6, 1500.0))
+    r = gbcore.analyse(d)
     assert r.thresholds == () and r.first_onset_rpm is None
-    assert r.operating["stable"] and r.operating["margin_rpm"] is None
-    assert r.operating["stable_to_rpm"] == pytest.approx(200000.0, rel=1e-9)
+    assert r.verdict.stable and r.verdict.margin_rpm is None
+    assert r.verdict.stable_to_rpm == pytest.approx(200000.0, rel=1e-9)
 
 
 def test_zero_load_means_a_concentric_journal(rig_doc):
     doc = copy.deepcopy(rig_doc)
     doc["rotor"]["load"] = 0.0
-    r = design.analyse(design.parse_design(doc))
-    assert r.operating["eps0"] == 0.0
+    r = gbcore.analyse(Bearing.from_dict(doc))
+    assert r.verdict.eccentricity == 0.0
 
 
 # --------------------------------------------------------------------------- validation
@@ -135,7 +136,7 @@ def test_missing_field_is_named(rig_doc, table, key):
     doc = copy.deepcopy(rig_doc)
     del doc[table][key]
     with pytest.raises(ValueError, match=rf"{table}\.{key} is missing"):
-        design.parse_design(doc)
+        Bearing.from_dict(doc)
 
 
 NUMERIC = [("bearing", "diameter"), ("bearing", "length"), ("bearing", "clearance"),
@@ -149,7 +150,7 @@ def test_negative_field_is_named(rig_doc, table, key):
     doc = copy.deepcopy(rig_doc)
     doc[table][key] = -1.0
     with pytest.raises(ValueError, match=rf"{table}\.{key} must be"):
-        design.parse_design(doc)
+        Bearing.from_dict(doc)
 
 
 @pytest.mark.parametrize("table,key,value,match", [
@@ -159,10 +160,10 @@ def test_negative_field_is_named(rig_doc, table, key):
     ("bearing", "feed", "porous", r"bearing\.feed must be one of"),
     ("bearing", "feed_holes", 0, r"bearing\.feed_holes must be a whole number"),
     ("bearing", "feed_holes", 2.5, r"bearing\.feed_holes must be a whole number"),
-    ("bearing", "discharge_coefficient", 1.2, r"bearing\.discharge_coefficient must lie in"),
+    ("bearing", "discharge_coefficient", 1.2, r"bearing\.discharge_coefficient must be a number in \(0, 1\]"),
     ("bearing", "clearance", "0.0013", r"bearing\.clearance must be a number"),
     ("bearing", "colour", "red", r"unknown key bearing\.colour"),
-    ("gas", "temperature", -300.0, r"gas\.temperature must be above"),
+    ("gas", "temperature", -300.0, r"gas\.temperature must be a number > -273\.15"),
     ("model", "variant", "tuned", r"model\.variant must be one of"),
     ("support", "stiffness", 1000.0, "exactly one of"),
 ])
@@ -173,43 +174,43 @@ def test_bad_values_are_named(rig_doc, table, key, value, match):
     else:
         doc.setdefault(table, {})[key] = value
     with pytest.raises(ValueError, match=match):
-        design.parse_design(doc)
+        Bearing.from_dict(doc)
 
 
 def test_structural_errors(rig_doc, tmp_path):
     doc = copy.deepcopy(rig_doc)
     del doc["support"]
     with pytest.raises(ValueError, match=r"\[support\] table is missing"):
-        design.parse_design(doc)
+        Bearing.from_dict(doc)
     doc = copy.deepcopy(rig_doc)
     doc["operation"]["max_speed"] = 20000.0
     with pytest.raises(ValueError, match=r"operation\.max_speed"):
-        design.parse_design(doc)
+        Bearing.from_dict(doc)
     doc = copy.deepcopy(rig_doc)
     doc["support"] = {"stiffness": 3e4}
     with pytest.raises(ValueError, match=r"support\.damping is missing"):
-        design.parse_design(doc)
+        Bearing.from_dict(doc)
     doc["support"] = {"rigid": False}
     with pytest.raises(ValueError, match=r"support\.rigid must be true"):
-        design.parse_design(doc)
+        Bearing.from_dict(doc)
     bad = tmp_path / "bad.toml"
     bad.write_text("units = \n")
     with pytest.raises(ValueError, match="invalid TOML"):
-        design.load_design(bad)
+        Bearing.from_toml(bad)
     with pytest.raises(ValueError, match="cannot read design file"):
-        design.load_design(tmp_path / "absent.toml")
+        Bearing.from_toml(tmp_path / "absent.toml")
     with pytest.raises(ValueError, match="speed_rpm"):
-        design.analyse(design.parse_design(rig_doc), speed_rpm=-1.0)
+        gbcore.analyse(Bearing.from_dict(rig_doc), speed_rpm=-1.0)
 
 
 def test_rigid_and_explicit_supports(rig_doc):
     doc = copy.deepcopy(rig_doc)
     doc["support"] = {"rigid": True}
-    d = design.parse_design(doc)
-    assert d.rigid and math.isinf(d.groups()["support_stiffness"])
+    d = Bearing.from_dict(doc)
+    assert d.support.rigid and math.isinf(d.groups().support_stiffness)
     doc["support"] = {"stiffness": 31600.0, "damping": 23.2}
-    d = design.parse_design(doc)
-    assert d.groups()["support_stiffness"] == pytest.approx(31600.0 * 0.0013 / 14.7, rel=1e-12)
+    d = Bearing.from_dict(doc)
+    assert d.groups().support_stiffness == pytest.approx(31600.0 * 0.0013 / 14.7, rel=1e-12)
 
 
 # --------------------------------------------------------------------------- CLI
@@ -238,3 +239,27 @@ def test_cli_bad_file_exit_2_names_the_field(tmp_path):
     assert r.returncode == 2 and "bearing.clearance" in r.stderr and "Traceback" not in r.stderr
     r = _run(str(RIG), "--speed", "-3")
     assert r.returncode == 2 and "--speed" in r.stderr
+
+
+# --------------------------------------------------------------------------- the front door
+
+
+@pytest.mark.parametrize("path", [RIG, TURBO], ids=["rig", "turbocharger"])
+def test_front_door_equals_the_design_cli(path):
+    """gbcore.analyse(Bearing.from_toml(F), speed_rpm=S).first_onset_rpm is what `design F --speed S` prints."""
+    speed = 30000.0 if path == RIG else 80000.0
+    lib = gbcore.analyse(gbcore.Bearing.from_toml(path), speed_rpm=speed)
+    r = _run(str(path), "--speed", str(speed), "--json")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert lib.first_onset_rpm is not None
+    assert out["first_onset_rpm"] == lib.first_onset_rpm
+    assert out["operating"]["margin_rpm"] == lib.verdict.margin_rpm
+
+
+def test_the_rig_chapter_and_the_front_door_are_one_pipeline():
+    """The rig file, the rig of chapter 6 on the same groups, and the Table I bearing give one threshold."""
+    b = TABLE_I.bearing(gauge_psi=45.0, support=Support.from_orings("viton 60"), line_feed_factor=1.46)
+    from_file = gbcore.analyse(Bearing.from_toml(RIG), max_speed_rpm=150000.0)
+    from_table = gbcore.analyse(b, max_speed_rpm=150000.0)
+    assert from_table.first_onset_rpm == pytest.approx(from_file.first_onset_rpm, rel=1e-12)
