@@ -81,7 +81,7 @@ from .reynolds import (ReynoldsBearing, ReynoldsConvergenceError, ReynoldsGrid, 
 __all__ = ["BOOK_GRID", "FilmLinearization", "FullFilm", "FullFilmThreshold", "bearing_of", "linearize",
            "full_dynamic_coefficients", "full_film_impedance", "general_mesh", "thickness_derivative",
            "force_rows", "solve_general", "polish_threshold", "full_film_thresholds", "mode_eigenvalue",
-           "ModeEigenvalue", "steady_from", "threshold_sweep", "ThresholdSweep", "gap_crossing", "half_grid", "extrapolate",
+           "ModeEigenvalue", "least_stable_mode", "steady_from", "threshold_sweep", "ThresholdSweep", "gap_crossing", "half_grid", "extrapolate",
            "converged_threshold"]
 
 #: the book's grid for the full-film dynamics (thresholds and orbits).  Coarser than the
@@ -468,34 +468,45 @@ class FullFilm:
         return self._lin[near].pressure
 
     def _balance(self, lam: float) -> float:
-        """ε₀ with W̄_full(ε₀; Λ) = W̄, by Newton with dW̄/dε₀ from the γ = 0 coefficients."""
+        """ε₀ with W̄_full(ε₀; Λ) = W̄: Newton's first step with dW̄/dε₀ from the γ = 0 coefficients, then secant.
+
+        dW̄/dε₀ = (f_r Z̄_xx(0) + f_t Z̄_yx(0))/W̄ at the starting ε₀; later steps update it by
+        the secant through the last two points (while the step is large enough for it to
+        be meaningful).  The linearization at the final ε₀ is kept for :meth:`impedance`.
+        """
         w_target = float(self.load)
         b = self.bearing
         eps = self._guess(lam)
         x0 = self._start(lam)
+        dw = None
+        lin = None
+        prev = None
         for _ in range(40):
             sol = steady_from(b, lam, eps, self.grid, x0, tol=1e-12)
             x0 = sol.pressure[:, :self.grid.n_zeta].T.ravel()
-            lin = linearize(b, lam, eps, self.grid, steady=sol)
-            z0 = lin.impedance(0.0).real
-            fr, ft = sol.radial_force, sol.tangential_force
             w = sol.load
             err = w - w_target
-            if abs(err) <= 1e-10 * max(1.0, w_target):
-                self._lin[lam] = lin
-                return eps
-            dw = (fr * z0[0, 0] + ft * z0[1, 0]) / w if w > 0 else math.hypot(z0[0, 0], z0[1, 0])
+            if dw is None:
+                lin = linearize(b, lam, eps, self.grid, steady=sol)
+                z0 = lin.impedance(0.0).real
+                fr, ft = sol.radial_force, sol.tangential_force
+                dw = (fr * z0[0, 0] + ft * z0[1, 0]) / w if w > 0 else math.hypot(z0[0, 0], z0[1, 0])
+            elif prev is not None and abs(eps - prev[0]) > 1e-7:
+                dw = (w - prev[1]) / (eps - prev[0])
             if not (dw > 0 and math.isfinite(dw)):
                 raise ValueError(f"full-film load balance failed at Λ = {lam:g}, W̄ = {w_target:g} "
                                  f"(dW̄/dε₀ = {dw:g} at ε₀ = {eps:g})")
             new = eps - err / dw
-            if abs(new - eps) <= 1e-14:        # the load is as exact as the steady solution allows
+            if abs(err) <= 1e-10 * max(1.0, w_target) or abs(new - eps) <= 1e-14:
+                if lin is None or lin.eccentricity != eps:
+                    lin = linearize(b, lam, eps, self.grid, steady=sol)
                 self._lin[lam] = lin
                 return eps
             if new >= 0.995:
                 new = 0.5 * (eps + 0.995)
             if new <= 0.0:
                 new = 0.5 * eps
+            prev = (eps, w)
             eps = new
             if eps > 0.99:
                 break
@@ -608,11 +619,16 @@ class FullFilmThreshold:
                 "lambda_on_grids": [float(v) for v in self.grid_compressibility]}
 
 
-def _mode_values(film, rotor, k, lams, gams):
+def _mode_values(film, rotor, k, lam, gam, hl, hg):
+    """h_k at (Λ, γ), (Λ + hl, γ), (Λ, γ ± hg); Z̄(γ ± hg) = Z̄ ± j hg dZ̄/ds, exact to O(hg²) (Z̄ is analytic in s)."""
     from .stability.system import mode_functions
 
-    Z = np.array([film.impedance(l, g) for l, g in zip(lams, gams)])
-    return mode_functions(Z, np.asarray(lams), np.asarray(gams), rotor)[:, k]
+    z, dz = film.linearization(lam).impedance_and_derivative(1j * gam)
+    zl = film.linearization(lam + hl).impedance(1j * gam)
+    Z = np.array([z, zl, z + 1j * hg * dz, z - 1j * hg * dz])
+    lams = np.array([lam, lam + hl, lam, lam])
+    gams = np.array([gam, gam, gam + hg, gam - hg])
+    return mode_functions(Z, lams, gams, rotor)[:, k]
 
 
 def polish_threshold(film: FullFilm, rotor, start, tol: float = 1e-7, max_iter: int = 25,
@@ -623,7 +639,8 @@ def polish_threshold(film: FullFilm, rotor, start, tol: float = 1e-7, max_iter: 
     :func:`gbcore.theory.stability.mode_functions` (k the whirl sense of ``start``) with the
     full film's impedance (ε₀ from the full load balance at each Λ); the Jacobian of
     (Re h, Im h) is by differences: forward in Λ (each Λ costs a load balance; relative
-    step ``step_lambda``), central in γ (relative step ``step_gamma``).  The threshold is an onset when det J < 0, a cessation when
+    step ``step_lambda``), central in γ (relative step ``step_gamma``, with Z̄(γ ± h) from
+    Z̄ and dZ̄/ds at γ, so that it costs no further solve).  The threshold is an onset when det J < 0, a cessation when
     det J > 0, as in :mod:`gbcore.theory.stability.thresholds`.
 
     Parameters
@@ -654,7 +671,7 @@ def polish_threshold(film: FullFilm, rotor, start, tol: float = 1e-7, max_iter: 
     for it in range(1, max_iter + 1):
         hl = step_lambda * lam
         hg = step_gamma * max(gam, 0.05)
-        h = _mode_values(film, rotor, k, [lam, lam + hl, lam, lam], [gam, gam, gam + hg, gam - hg])
+        h = _mode_values(film, rotor, k, lam, gam, hl, hg)
         f = np.array([h[0].real, h[0].imag])
         dl = (h[1] - h[0]) / hl
         dg = (h[2] - h[3]) / (2 * hg)
@@ -859,6 +876,41 @@ def mode_eigenvalue(lin: FilmLinearization, rotor, s0: complex, tol: float = 1e-
     v = v / np.linalg.norm(v)
     growth = float(2 * math.pi * s.real / abs(s.imag)) if s.imag else math.nan
     return ModeEigenvalue(complex(s), float(abs(s.imag)), growth, v, float(sv[-1] / sv[0]))
+
+
+def least_stable_mode(lin: FilmLinearization, rotor) -> ModeEigenvalue | None:
+    """The whirl mode (Im s > 0) with the largest growth rate, or None if none is found.
+
+    Candidates are the eigenvalues of the constant-coefficient 8 × 8 system
+    (:func:`gbcore.theory.stability.state_matrix`) with the full film's K̄, C̄ at γ = 0.5
+    and 1; each is polished onto Δ(s) = 0 with the frequency-dependent Z̄(s)
+    (:func:`mode_eigenvalue`).
+    """
+    from .stability.system import state_matrix
+
+    lam = lin.compressibility
+    cands = []
+    for g in (0.5, 1.0):
+        K, C = lin.coefficients(g)
+        if rotor.rigid:
+            m0 = lam ** 2 * rotor.rotor_mass / 72.0
+            A = np.block([[np.zeros((2, 2)), np.eye(2)], [-K / m0, -C / m0]])
+        else:
+            A = state_matrix(K, C, lam, rotor)
+        cands += [s for s in np.linalg.eigvals(A) if s.imag > 1e-6]
+    tried, best = set(), None
+    for s0 in sorted(cands, key=lambda s: -s.real):
+        key = (round(s0.real, 3), round(s0.imag, 3))
+        if key in tried:
+            continue
+        tried.add(key)
+        try:
+            me = mode_eigenvalue(lin, rotor, s0)
+        except ValueError:
+            continue
+        if me.whirl_ratio > 1e-6 and (best is None or me.s.real > best.s.real):
+            best = me
+    return best
 
 
 # --------------------------------------------------------------------------- the error map

@@ -49,7 +49,7 @@ from scipy.integrate import solve_ivp
 
 from .checks import check_choice, check_integer, check_number
 from .reynolds import ReynoldsGrid, _residual_and_jacobian
-from .reynolds_dynamic import (FullFilm, ModeEigenvalue, force_rows, general_mesh, mode_eigenvalue,
+from .reynolds_dynamic import (FullFilm, ModeEigenvalue, force_rows, general_mesh, least_stable_mode,
                                thickness_derivative)
 
 __all__ = ["Orbit", "OrbitSystem", "orbit", "convergence", "OrbitConvergence", "MAX_N_THETA", "MAX_N_ZETA",
@@ -179,30 +179,45 @@ class OrbitSystem:
         m, x, r, J, H, Hd = self._parts(y, True)
         invH = 1.0 / H
         dx = (-r / (2.0 * self.lam) - x * Hd) * invH
-        Jxx = sp.diags(invH) @ (J * (-0.5 / self.lam) - sp.diags(Hd))
+        Jc = J.tocoo()
         dR = thickness_derivative(x, self.bearing, m, self.lam, self.flow)
         modes = np.column_stack([self.cos, self.sin])
         de = (-dR / (2.0 * self.lam)) * invH[:, None] - (dx * invH)[:, None] * modes      # ∂ẋ/∂e
         dv = -(x * invH)[:, None] * modes                                                  # ∂ẋ/∂ė
-        # e = (ε0 + X2 − X1, Y2 − Y1): columns X1, Y1 get −, X2, Y2 get +
-        cq = np.hstack([-de, de])
-        cv = np.hstack([-dv, dv])
-        if self.rigid:
-            cq[:, :2] = 0.0
-            cv[:, :2] = 0.0
-        top = sp.hstack([Jxx, sp.csr_matrix(cq), sp.csr_matrix(cv)])
-        rows_q = sp.hstack([sp.csr_matrix((4, n)), sp.csr_matrix((4, 4)),
-                            sp.csr_matrix(np.diag([0.0 if self.rigid else 1.0] * 2 + [1.0, 1.0]))])
+        # e = (ε0 + X2 − X1, Y2 − Y1): columns X1, Y1 get −, X2, Y2 get + (a rigid support: no sleeve)
+        cq = np.hstack([np.zeros((n, 2)) if self.rigid else -de, de])
+        cv = np.hstack([np.zeros((n, 2)) if self.rigid else -dv, dv])
+        idx = np.arange(n)
+        rows = [Jc.row, idx]
+        cols = [Jc.col, idx]
+        vals = [Jc.data * invH[Jc.row] * (-0.5 / self.lam), -Hd * invH]
+        dense = np.hstack([cq, cv])                                                       # (n, 8)
+        rows.append(np.repeat(idx, 8))
+        cols.append(np.tile(n + np.arange(8), n))
+        vals.append(dense.ravel())
+        # q' = v
+        for k in range(4):
+            if self.rigid and k < 2:
+                continue
+            rows.append(np.array([n + k]))
+            cols.append(np.array([n + 4 + k]))
+            vals.append(np.array([1.0]))
+        # v' = accelerations: the film force rows, and the support on the sleeve
         acc_x = np.zeros((4, n))
         acc_x[2:] = self.rows / self.m0
-        aq = np.zeros((4, 4))
-        av = np.zeros((4, 4))
         if not self.rigid:
             acc_x[:2] = -self.rows / self.mb
-            aq[0, 0] = aq[1, 1] = -self.kp / self.mb
-            av[0, 0] = av[1, 1] = -self.cp / self.mb
-        rows_v = sp.hstack([sp.csr_matrix(acc_x), sp.csr_matrix(aq), sp.csr_matrix(av)])
-        return sp.vstack([top, rows_q, rows_v]).tocsc()
+        rows.append(np.repeat(n + 4 + np.arange(4), n))
+        cols.append(np.tile(idx, 4))
+        vals.append(acc_x.ravel())
+        if not self.rigid:
+            for k in range(2):
+                rows += [np.array([n + 4 + k]), np.array([n + 4 + k])]
+                cols += [np.array([n + k]), np.array([n + 4 + k])]
+                vals += [np.array([-self.kp / self.mb]), np.array([-self.cp / self.mb])]
+        size = n + 8
+        return sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                             shape=(size, size))
 
     def equilibrium(self) -> np.ndarray:
         """The steady state: y = 0."""
@@ -310,43 +325,14 @@ class Orbit:
 
 def _start_vector(system: OrbitSystem, amplitude: float, start: str):
     """Initial state on the least stable linear mode (or a circular forward journal whirl) and the mode."""
-    from .stability.system import state_matrix
-
-    lam, rotor = system.lam, system.rotor
     lin = system.lin
-    mode = None
-    if start == "mode":
-        # least stable eigenvalue of the constant-coefficient system at the frequencies of its modes
-        cands = []
-        for g in (0.5, 1.0):
-            K, C = lin.coefficients(g)
-            if rotor.rigid:
-                M0 = system.m0
-                A = np.block([[np.zeros((2, 2)), np.eye(2)], [-K / M0, -C / M0]])
-            else:
-                A = state_matrix(K, C, lam, rotor)
-            ev = np.linalg.eigvals(A)
-            cands += [s for s in ev if s.imag > 1e-6]
-        tried = set()
-        best = None
-        for s0 in sorted(cands, key=lambda s: -s.real):
-            key = (round(s0.real, 3), round(s0.imag, 3))
-            if key in tried:
-                continue
-            tried.add(key)
-            try:
-                me = mode_eigenvalue(lin, rotor, s0)
-            except ValueError:
-                continue
-            if me.whirl_ratio > 1e-6 and (best is None or me.s.real > best.s.real):
-                best = me
-        mode = best
+    mode = least_stable_mode(system.lin, system.rotor) if start == "mode" else None
     n = system.n
     y = system.equilibrium()
     if mode is not None:
         v = mode.vector
+        # journal orbit Re(X₂ e^{jφ}), Re(Y₂ e^{jφ}): its semi-major axis is the largest singular value
         j2 = np.array([[v[2].real, -v[2].imag], [v[3].real, -v[3].imag]])
-        j1 = np.array([[v[0].real, -v[0].imag], [v[1].real, -v[1].imag]])
         size = max(np.linalg.svd(j2, compute_uv=False)[0], 1e-300)
         a = amplitude / size
         vv = v * a
@@ -357,7 +343,6 @@ def _start_vector(system: OrbitSystem, amplitude: float, start: str):
         y[:n] += dP.real
         y[n:n + 4] = q
         y[n + 4:] = qd
-        _ = j1
     else:
         # circular forward whirl of the journal at the film's natural frequency guess
         g = 0.5

@@ -38,7 +38,7 @@ from ..theory.stability import LoadedFilm, SupportedRotor, thresholds
 __all__ = ["Case", "design_case", "rig_case", "lund_limit_gap", "lund_limit_convergence", "LimitConvergence",
            "static_limit_gap", "attitude_identity_gap", "growth_rate_gap", "design_orbit", "design_threshold", "threshold_grid_convergence",
            "GridConvergence", "error_map", "gap_eccentricity", "GapCrossing", "orbit_convergence",
-           "DESIGN_LOADS", "RIG_LOADS", "ORBIT_SPEEDS"]
+           "DESIGN_LOADS", "RIG_LOADS", "ORBIT_SPEEDS", "GrowthCurve", "growth_curve"]
 
 #: loads of the design bearing's error map (W̄; the design load is 0.2)
 DESIGN_LOADS = (0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.65)
@@ -62,17 +62,39 @@ class Case:
     loads: tuple
 
     def linearized_onset(self, load: float | None = None):
-        """The first linearized onset at ``load`` (default: the case's own)."""
-        w = self.load if load is None else load
-        found = [t for t in thresholds(LoadedFilm(self.params, load=w), self.rotor, self.lambda_range)
-                 if t.kind == "onset"]
-        if not found:
+        """The first linearized onset at ``load`` (default: the case's own); ValueError if there is none."""
+        w = float(self.load if load is None else load)
+        onset = _onset(self, w)
+        if onset is None:
             raise ValueError(f"{self.label}: no linearized onset in Λ {self.lambda_range} at W̄ = {w:g}")
-        return found[0]
+        return onset
 
     def full_film(self, load: float | None = None, grid: ReynoldsGrid = rd.BOOK_GRID) -> rd.FullFilm:
         """The :class:`~gbcore.theory.reynolds_dynamic.FullFilm` of the case at ``load``."""
         return rd.FullFilm(self.params, load=self.load if load is None else load, grid=grid)
+
+
+@lru_cache(maxsize=512)
+def _onset(case: Case, load: float):
+    found = [t for t in thresholds(LoadedFilm(case.params, load=load), case.rotor, case.lambda_range)
+             if t.kind == "onset"]
+    return found[0] if found else None
+
+
+@lru_cache(maxsize=512)
+def _polished(case: Case, load: float, grid: ReynoldsGrid) -> rd.FullFilmThreshold:
+    """The linearized onset at ``load`` polished onto the full film on ``grid`` (cached)."""
+    return rd.polish_threshold(case.full_film(load, grid), case.rotor, case.linearized_onset(load))
+
+
+@lru_cache(maxsize=512)
+def _converged(case: Case, load: float, grid: ReynoldsGrid) -> rd.FullFilmThreshold:
+    """:func:`_polished` on ``grid``, then on its half grid from that root, Richardson-extrapolated (cached)."""
+    w = float(load)
+    fine = _polished(case, w, grid)
+    coarse = rd.polish_threshold(case.full_film(w, rd.half_grid(grid)), case.rotor, fine,
+                                 linearized=case.linearized_onset(w))
+    return rd.extrapolate(fine, coarse)
 
 
 def _groups_case(label, groups, lambda_range, loads) -> Case:
@@ -205,15 +227,16 @@ def attitude_identity_gap(eps0: float = 0.3, compressibility: float = 1.0,
 
 @lru_cache(maxsize=16)
 def _orbit(compressibility: float, periods: float, amplitude: float, grid: ReynoldsGrid, rtol: float,
-           load: float | None = None) -> tr.Orbit:
+           contact_film: float) -> tr.Orbit:
     c = design_case()
-    return tr.orbit(c.full_film(load, grid), c.rotor, compressibility, periods, amplitude, rtol=rtol)
+    return tr.orbit(c.full_film(None, grid), c.rotor, compressibility, periods, amplitude, rtol=rtol,
+                    contact_film=contact_film)
 
 
 def design_orbit(compressibility: float, periods: float = 50.0, amplitude: float = 0.01,
-                 grid: ReynoldsGrid = rd.BOOK_GRID, rtol: float = 1e-5) -> tr.Orbit:
-    """An orbit of the design bearing (K̄_p = C̄_p = 10, W̄ = 0.2) from a small whirl on its least stable mode (cached)."""
-    return _orbit(float(compressibility), float(periods), float(amplitude), grid, float(rtol))
+                 grid: ReynoldsGrid = rd.BOOK_GRID, rtol: float = 1e-5, contact_film: float = 0.02) -> tr.Orbit:
+    """An orbit of the design bearing (K̄_p = C̄_p = 10, W̄ = 0.2) started on its least stable mode (cached)."""
+    return _orbit(float(compressibility), float(periods), float(amplitude), grid, float(rtol), float(contact_film))
 
 
 def growth_rate_gap(compressibility: float = ORBIT_SPEEDS[1], periods: float = 50.0, amplitude: float = 0.01,
@@ -233,7 +256,7 @@ def growth_rate_gap(compressibility: float = ORBIT_SPEEDS[1], periods: float = 5
 def design_threshold(grid: ReynoldsGrid = rd.BOOK_GRID) -> rd.FullFilmThreshold:
     """The design bearing's full-film threshold (W̄ = 0.2, K̄_p = C̄_p = 10), extrapolated from ``grid`` and its half."""
     c = design_case()
-    return rd.converged_threshold(c.params, c.rotor, c.linearized_onset(), load=c.load, grid=grid)
+    return _converged(c, c.load, grid)
 
 
 @dataclass(frozen=True)
@@ -259,7 +282,7 @@ def threshold_grid_convergence(case: Case | None = None, grids=((24, 6), (48, 12
     start = c.linearized_onset()
     lams, gams = [], []
     for g in grids:
-        r = rd.polish_threshold(c.full_film(grid=ReynoldsGrid(*g)), c.rotor, start)
+        r = _polished(c, float(c.load), ReynoldsGrid(*g))
         lams.append(r.compressibility)
         gams.append(r.gamma)
     lams = np.array(lams)
@@ -269,9 +292,24 @@ def threshold_grid_convergence(case: Case | None = None, grids=((24, 6), (48, 12
 
 
 def error_map(case: Case, loads=None, grid: ReynoldsGrid = rd.BOOK_GRID) -> rd.ThresholdSweep:
-    """Full-film against linearized onset over the load (default: the case's loads), extrapolated."""
-    return rd.threshold_sweep(case.params, case.rotor, case.loads if loads is None else loads, case.lambda_range,
-                              grid=grid, label=case.label)
+    """Full-film against linearized onset over the load (default: the case's loads), extrapolated.
+
+    The same as :func:`gbcore.theory.reynolds_dynamic.threshold_sweep`, with each point cached
+    (the chapter reuses them).  Loads without a linearized onset in the case's Λ window are NaN.
+    """
+    rows = []
+    for w in (case.loads if loads is None else loads):
+        w = float(w)
+        onset = _onset(case, w)
+        if onset is None:
+            rows.append((w,) + (math.nan,) * 7)
+            continue
+        r = _converged(case, w, grid)
+        rows.append((w, r.eccentricity, onset.eccentricity, r.compressibility, onset.compressibility, r.gamma,
+                     onset.gamma, r.gap_percent))
+    a = np.array(rows, dtype=float).T
+    return rd.ThresholdSweep(case.label, a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7],
+                             (grid.n_theta, grid.n_zeta), True)
 
 
 @dataclass(frozen=True)
@@ -290,8 +328,9 @@ def gap_eccentricity(case: Case, percent: float = 5.0, sweep: rd.ThresholdSweep 
                      grid: ReynoldsGrid = rd.BOOK_GRID, xtol: float = 1e-4) -> GapCrossing:
     """The load (and ε₀) at which |gap| first reaches ``percent``, refined by :func:`scipy.optimize.brentq`.
 
-    The sweep (:func:`error_map`) brackets the first crossing; brentq on W̄ then solves
-    |100 (Λ_lin/Λ_full − 1)| = percent with the extrapolated full-film threshold.
+    The sweep (:func:`error_map`) brackets the first crossing; brentq on log W̄ then solves
+    log|100 (Λ_lin/Λ_full − 1)| = log(percent) with the extrapolated full-film threshold
+    (``xtol`` is on log W̄, i.e. relative in W̄).
     """
     from scipy.optimize import brentq
 
@@ -306,17 +345,58 @@ def gap_eccentricity(case: Case, percent: float = 5.0, sweep: rd.ThresholdSweep 
 
     def at(w):
         if w not in memo:
-            start = case.linearized_onset(w)
-            memo[w] = (start, rd.converged_threshold(case.params, case.rotor, start, load=w, grid=grid))
+            memo[w] = (case.linearized_onset(w), _converged(case, w, grid))
         return memo[w]
 
-    def f(w):
-        return abs(at(w)[1].gap_percent) - percent
+    lo, hi = float(sw.load[i - 1]), float(sw.load[i])
+    known = {math.log(lo): float(g[i - 1]), math.log(hi): float(g[i])}     # the bracket, from the sweep
 
-    w = brentq(f, float(sw.load[i - 1]), float(sw.load[i]), xtol=xtol)
+    def f(u):          # log|gap| against log W̄ is nearly straight (the gap grows like a power of the load)
+        gap = known[u] if u in known else abs(at(math.exp(u))[1].gap_percent)
+        return math.log(gap / percent)
+
+    u = brentq(f, math.log(lo), math.log(hi), xtol=xtol)
+    w = math.exp(u)
     start, r = at(w)
     return GapCrossing(float(percent), float(w), r.eccentricity, float(start.eccentricity), r.compressibility,
                        float(start.compressibility))
+
+
+# --------------------------------------------------------------------------- growth against speed
+
+@dataclass(frozen=True)
+class GrowthCurve:
+    """The least stable whirl mode of the design bearing on the full film, against speed.
+
+    Attributes
+    ----------
+    compressibility : ndarray
+        Λ.
+    growth_per_period : ndarray
+        2π Re s / Im s of the least stable mode (:func:`gbcore.theory.reynolds_dynamic.least_stable_mode`).
+    whirl_ratio : ndarray
+        Im s = ν/ω.
+    grid : tuple
+    """
+
+    compressibility: np.ndarray
+    growth_per_period: np.ndarray
+    whirl_ratio: np.ndarray
+    grid: tuple
+
+
+def growth_curve(lambdas=tuple(np.linspace(0.7, 1.4, 11)), grid: ReynoldsGrid = rd.BOOK_GRID,
+                 case: Case | None = None) -> GrowthCurve:
+    """Growth per whirl period of the least stable mode against Λ, on the full film of ``case`` (design bearing)."""
+    c = design_case() if case is None else case
+    f = c.full_film(grid=grid)
+    lam = np.asarray(lambdas, float)
+    g, w = [], []
+    for v in lam:
+        me = rd.least_stable_mode(f.linearization(float(v)), c.rotor)
+        g.append(math.nan if me is None else me.growth_per_period)
+        w.append(math.nan if me is None else me.whirl_ratio)
+    return GrowthCurve(lam, np.array(g), np.array(w), (grid.n_theta, grid.n_zeta))
 
 
 # --------------------------------------------------------------------------- the orbits' convergence
