@@ -237,8 +237,10 @@ class Orbit:
     eccentricity : float
         ε₀ of the steady equilibrium (full load balance).
     growth_per_period : float
-        Logarithm of the amplitude ratio over one whirl period, fitted over the late part
-        of the run (positive: the whirl grows).  NaN when it could not be fitted.
+        Logarithm of the amplitude ratio over one whirl period, fitted to the RMS amplitude of
+        each whirl period over the late part of the run (positive: the whirl grows); a run
+        of fewer than four periods (contact) is fitted over all of them, one of fewer than
+        two by a regression of log|q| on τ.  NaN only when the run produced no motion.
     whirl_ratio : float
         Measured whirl frequency over the rotation frequency, ν/ω (the γ of the orbit).
     whirl : str
@@ -402,7 +404,13 @@ def _fit(time_s, q, period, late: float):
         use = np.arange(len(amps))
     use = use[amps[use] > 0]
     if len(use) < 2:
-        return amps, math.nan, len(use)
+        # less than two whirl periods (contact almost at once): regress log|q| on τ over the run instead
+        r = np.sqrt(np.sum(q ** 2, axis=1))
+        ok = r > 0
+        if np.count_nonzero(ok) < 4 or time_s[ok][-1] <= time_s[ok][0]:
+            return amps, math.nan, 0
+        rate = np.polyfit(time_s[ok], np.log(r[ok]), 1)[0]
+        return amps, float(rate * period), 0
     slope = np.polyfit(use.astype(float), np.log(amps[use]), 1)[0]
     return amps, float(slope), len(use)
 
