@@ -33,8 +33,12 @@ import math
 
 from ..theory.checks import check_array, check_non_negative, check_positive
 
-#: standard gravity, in/s² (converts a weight in lbf to a mass in lbf s²/in)
-GRAVITY_IN_S2 = 386.088
+#: metres per inch
+METRE_PER_INCH = 0.0254
+#: standard gravity, m/s² (exact; the pound-force is the weight of a pound under it)
+STANDARD_GRAVITY_SI = 9.80665
+#: standard gravity, in/s² (converts a weight in lbf to a mass in lbf s²/in): 386.0886 in/s²
+GRAVITY_IN_S2 = STANDARD_GRAVITY_SI / METRE_PER_INCH
 #: ambient pressure used throughout the thesis, psi
 AMBIENT_PSI = 14.7
 #: air viscosity that reproduces the thesis' own numbers, reyn (lbf s/in²); about 20 °C
@@ -44,8 +48,6 @@ AIR_GAS_CONSTANT_SI = 287.05
 #: adiabatic exponent of air
 AIR_ADIABATIC_EXPONENT = 1.4
 
-#: metres per inch
-METRE_PER_INCH = 0.0254
 #: newtons per pound-force
 NEWTON_PER_LBF = 4.4482216152605
 #: pascals per psi
@@ -54,9 +56,9 @@ PASCAL_PER_PSI = NEWTON_PER_LBF / METRE_PER_INCH**2
 PASCAL_SECOND_PER_REYN = PASCAL_PER_PSI
 #: pascals per bar
 PASCAL_PER_BAR = 1.0e5
-#: gravity in m/s², the same acceleration as :data:`GRAVITY_IN_S2` (a weight in lbf is a mass in lb)
-GRAVITY_SI = GRAVITY_IN_S2 * METRE_PER_INCH
-#: kilograms per pound (mass): the mass whose weight is 1 lbf under :data:`GRAVITY_SI`
+#: gravity in m/s² (a weight in lbf is a mass in lb)
+GRAVITY_SI = STANDARD_GRAVITY_SI
+#: kilograms per pound (mass), 0.45359237: the mass whose weight is 1 lbf under standard gravity
 KG_PER_LB = NEWTON_PER_LBF / GRAVITY_SI
 #: 0 °C in kelvin
 ZERO_CELSIUS_K = 273.15
@@ -413,7 +415,7 @@ def lbf_s_per_in_from_si(damping_n_s_m: float) -> float:
 
 def weight_lbf_from_kg(mass_kg: float) -> float:
     """Weight in lbf of a mass in kg under standard gravity."""
-    return float(mass_kg) * 9.80665 / NEWTON_PER_LBF
+    return float(mass_kg) * STANDARD_GRAVITY_SI / NEWTON_PER_LBF
 
 
 # --------------------------------------------------------------------------- added for chapters 4 and 6 (rig, design)

@@ -61,7 +61,7 @@ def test_si_and_inch_files_give_the_same_bearing(rig_doc):
     b = Bearing.from_dict(_si_version(rig_doc))
     ga, gb = a.groups().as_dict(), b.groups().as_dict()
     for k, v in ga.items():
-        assert gb[k] == pytest.approx(v, rel=2e-4), k           # 2e-4: lb→kg→lbf uses g = 9.80665 vs 386.088 in/s²
+        assert gb[k] == pytest.approx(v, rel=1e-12), k
     assert b.supply_gauge_pressure / units.PASCAL_PER_PSI == pytest.approx(45.0, rel=1e-12)
 
 

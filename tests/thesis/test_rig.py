@@ -54,7 +54,7 @@ def test_groups_from_table_against_an_independent_si_computation():
     g = rig.table_groups()
     lam_s, q, w = _si_groups()
     assert g.feeding_parameter == pytest.approx(lam_s, rel=1e-9)
-    assert g.rotor_mass == pytest.approx(q, rel=2e-4)      # g = 386.088 in/s² against 1 lb = 0.45359237 kg
+    assert g.rotor_mass == pytest.approx(q, rel=1e-12)
     assert g.load == pytest.approx(w, rel=1e-9)
     assert g.mass_ratio == pytest.approx(1.1 / 2.85, rel=1e-12)
     assert g.line_feed_factor == pytest.approx(1 - 2 / 8 * math.log(2 * math.sinh(8 * 0.00675 / 1.0)), rel=1e-12)
