@@ -65,7 +65,7 @@ def _finite(name: str, v: float, low: float, open_: bool) -> float:
 def run_steady(args) -> dict:
     F0 = _finite("--load-param (F0)", args.load_param, 0.0, True)
     H = _finite("--H", args.H, 0.0, True)
-    s = ausman.steady_state(F0, H)
+    s = ausman.journal_position(F0, H)
     return {"load_param": F0, "H": H, "eps0": s.eccentricity, "attitude_deg": s.attitude_deg,
             "attitude_rad": s.attitude}
 

@@ -185,14 +185,14 @@ class Analysis:
         """The window in rpm (None without a speed scale)."""
         if self.groups.rpm_per_compressibility is None:
             return None
-        return tuple(self.groups.speed_rpm(x) for x in self.lambda_range)
+        return tuple(self.groups.speed_rpm_at(x) for x in self.lambda_range)
 
     @property
     def synchronous_rpm(self) -> dict:
         """{"lower": rpm, "upper": rpm}: the synchronous whirl speeds (their whirl frequency in Hz is rpm/60)."""
         if self.groups.rpm_per_compressibility is None:
             return {k: None for k in self.synchronous_compressibility}
-        return {k: (None if v is None else self.groups.speed_rpm(v))
+        return {k: (None if v is None else self.groups.speed_rpm_at(v))
                 for k, v in self.synchronous_compressibility.items()}
 
     def as_dict(self) -> dict:
@@ -318,7 +318,7 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
     scale = groups.rpm_per_compressibility
     out = []
     for t in found:
-        rpm = None if scale is None else groups.speed_rpm(t.compressibility)
+        rpm = None if scale is None else groups.speed_rpm_at(t.compressibility)
         out.append(ThresholdSpeed(t.compressibility, t.gamma, t.kind, t.whirl, t.mode, t.branch, t.eccentricity,
                                   t.sleeve_energy_share, t.residual, rpm,
                                   None if rpm is None else t.gamma * units.frequency_hz_from_rpm(rpm)))
@@ -342,7 +342,7 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
             nearest = min(above) if above else None
         else:
             nearest = max(x for x in onsets if x < lam)
-        to_rpm = (lambda x: None if x is None else groups.speed_rpm(x)) if scale is not None else (lambda x: None)
+        to_rpm = (lambda x: None if x is None else groups.speed_rpm_at(x)) if scale is not None else (lambda x: None)
         if speed_rpm is not None:
             near_rpm = to_rpm(nearest)
             margin = None if near_rpm is None else near_rpm - speed_rpm

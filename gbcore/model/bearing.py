@@ -41,7 +41,7 @@ The thesis' rig bearing on two 60° Viton O-rings at 45 psig:
 >>> g = b.groups()
 >>> round(g.supply_pressure, 4), round(g.support_stiffness, 3), round(g.support_damping, 1)
 (4.0612, 2.794, 156.7)
->>> round(g.speed_rpm(1.0))
+>>> round(g.speed_rpm_at(1.0))
 29998
 """
 from __future__ import annotations
@@ -565,7 +565,7 @@ class Groups:
         params = self.film_parameters(model, increments)
         return _st.LoadedFilm(params, load=self.load) if self.load > 0 else _st.LoadedFilm(params, eps0=0.0)
 
-    def speed_rpm(self, compressibility: float) -> float:
+    def speed_rpm_at(self, compressibility: float) -> float:
         """Speed in rpm at Λ (needs :attr:`rpm_per_compressibility`)."""
         return check_number("compressibility Λ", compressibility) * self._rpm_scale()
 

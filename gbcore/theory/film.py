@@ -51,6 +51,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from .checks import check_array, check_bool, check_choice, check_integer, check_number, check_positive
 from .feeding import FEED_TYPES, FeedPlaneSolution, feed_plane_solution
 from .gfunctions import bicomplex_parts, g_functions, march, ode_coefficients
 
@@ -113,12 +114,8 @@ class ModelVariant:
 
     def __post_init__(self):
         for f in ("choked_flow_without_sqrt_k", "concentric_coefficients", "frozen_film"):
-            if not isinstance(getattr(self, f), bool):
-                raise ValueError(f"ModelVariant.{f} must be a bool; got {getattr(self, f)!r}")
-        k = self.squeeze_factor
-        if isinstance(k, bool) or not isinstance(k, (int, float)) or not math.isfinite(k) or k <= 0:
-            raise ValueError(f"ModelVariant.squeeze_factor κ must be positive (valid range: > 0; 2 is the "
-                             f"Reynolds equation); got {k!r}")
+            check_bool(f"ModelVariant.{f}", getattr(self, f))
+        check_positive("ModelVariant.squeeze_factor κ (2 is the Reynolds equation)", self.squeeze_factor)
 
     @property
     def is_reference(self) -> bool:
@@ -146,15 +143,6 @@ VARIANTS = {"reference": REFERENCE, "choked-without-sqrt-k": CHOKED_WITHOUT_SQRT
 
 
 # --------------------------------------------------------------------------- parameters
-
-def _number(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise ValueError(f"{name} must be a number; got {value!r}")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite; got {value!r}")
-    return v
-
 
 @dataclass(frozen=True)
 class FilmParameters:
@@ -195,28 +183,14 @@ class FilmParameters:
     variant: ModelVariant = field(default=REFERENCE)
 
     def __post_init__(self):
-        ps = _number("supply_pressure P̄_s", self.supply_pressure)
-        if ps < 1.0:
-            raise ValueError(f"supply_pressure P̄_s must be >= 1 (p_s/p_a, absolute; 1 = hydrodynamic); "
-                             f"got {self.supply_pressure!r}")
-        if _number("length_to_diameter L/D", self.length_to_diameter) <= 0.0:
-            raise ValueError(f"length_to_diameter L/D must be positive (valid range: > 0); "
-                             f"got {self.length_to_diameter!r}")
-        if _number("feeding_parameter Λ_s", self.feeding_parameter) < 0.0:
-            raise ValueError(f"feeding_parameter Λ_s must be >= 0; got {self.feeding_parameter!r}")
-        if self.feed not in FEED_TYPES:
-            raise ValueError(f"feed must be one of {FEED_TYPES}; got {self.feed!r}")
-        if _number("line_feed_factor λ", self.line_feed_factor) <= 0.0:
-            raise ValueError(f"line_feed_factor λ must be positive (valid range: > 0; 1 = no correction); "
-                             f"got {self.line_feed_factor!r}")
-        if _number("discharge_coefficient C_D", self.discharge_coefficient) <= 0.0:
-            raise ValueError(f"discharge_coefficient C_D must be positive (valid range: > 0); "
-                             f"got {self.discharge_coefficient!r}")
-        if _number("adiabatic_exponent k", self.adiabatic_exponent) <= 1.0:
-            raise ValueError(f"adiabatic_exponent k must be > 1; got {self.adiabatic_exponent!r}")
-        m = self.increments
-        if isinstance(m, bool) or not isinstance(m, (int, np.integer)) or m < 1:
-            raise ValueError(f"increments m must be an integer >= 1; got {m!r}")
+        check_number("supply_pressure P̄_s (p_s/p_a, absolute; 1 = hydrodynamic)", self.supply_pressure, low=1.0)
+        check_positive("length_to_diameter L/D", self.length_to_diameter)
+        check_number("feeding_parameter Λ_s", self.feeding_parameter)
+        check_choice("feed", self.feed, FEED_TYPES)
+        check_positive("line_feed_factor λ (1 = no correction)", self.line_feed_factor)
+        check_positive("discharge_coefficient C_D", self.discharge_coefficient)
+        check_number("adiabatic_exponent k", self.adiabatic_exponent, low=1.0, low_open=True)
+        check_integer("increments m", self.increments)
         if not isinstance(self.variant, ModelVariant):
             raise ValueError(f"variant must be a ModelVariant; got {self.variant!r}")
 
@@ -244,25 +218,11 @@ def _check_params(params) -> FilmParameters:
 
 
 def _floats(name: str, value) -> np.ndarray:
-    """``value`` as a float array, with :func:`_array`'s message if it is not numbers (no range check)."""
+    """``value`` as a float array, with :func:`gbcore.theory.checks.check_array`'s message if it is not numbers."""
     try:
         return np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        return _array(name, value)
-
-
-def _array(name: str, value, lo: float = 0.0, hi: float | None = None, hi_open: bool = True) -> np.ndarray:
-    try:
-        a = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number or an array of numbers; got {value!r}") from None
-    bad = ~np.isfinite(a) | (a < lo)
-    if hi is not None:
-        bad |= (a >= hi) if hi_open else (a > hi)
-    if np.any(bad):
-        rng = f"[{lo:g}, {hi:g}{')' if hi_open else ']'}" if hi is not None else f">= {lo:g}"
-        raise ValueError(f"{name} must lie in {rng}; got {value!r}")
-    return a
+        return check_array(name, value)
 
 
 # --------------------------------------------------------------------------- steady state
@@ -343,10 +303,10 @@ def steady_state(params: FilmParameters, compressibility, eps0, *, engine: str =
     """
     p = _check_params(params)
     kernel = _use_kernel(engine)
-    lam = _array("compressibility Λ", compressibility)
-    eps = _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
+    lam = check_array("compressibility Λ", compressibility)
+    eps = check_array("eps0 ε_0 (eccentricity ratio)", eps0, low=0.0, high=1.0, high_open=True)
     if kernel:
-        r = _kernel().evaluate(p, lam, impedance=False, on_invalid=lambda: _array("compressibility Λ", lam))
+        r = _kernel().evaluate(p, lam, impedance=False, on_invalid=lambda: check_array("compressibility Λ", lam))
         a, b = r.steady_a.reshape(lam.shape), r.steady_b.reshape(lam.shape)
     else:
         a, b = _steady_integrals(p, lam)
@@ -387,8 +347,8 @@ def eccentricity_for_load(params: FilmParameters, compressibility, load, *, engi
     """
     p = _check_params(params)
     kernel = _use_kernel(engine)
-    lam = _array("compressibility Λ", compressibility)
-    w = _array("load W̄", load)
+    lam = check_array("compressibility Λ", compressibility)
+    w = check_array("load W̄", load)
     if kernel:
         lam_b, w_b = np.broadcast_arrays(lam, w)
         r = _kernel().evaluate(p, lam_b, load=w_b, impedance=False)
@@ -447,9 +407,9 @@ def _load_failure(p: FilmParameters, lam, w, status, first: bool = True) -> Valu
 
 def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
     """Real part K̄ and (j part)/γ = C̄ of Z̄ (..., 2, 2), and the broadcast γ."""
-    lam = _array("compressibility Λ", compressibility)
-    eps = _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
-    gam = _array("gamma γ (frequency ratio)", gamma)
+    lam = check_array("compressibility Λ", compressibility)
+    eps = check_array("eps0 ε_0 (eccentricity ratio)", eps0, low=0.0, high=1.0, high_open=True)
+    gam = check_array("gamma γ (frequency ratio)", gamma)
     lam_g, gam_g = np.broadcast_arrays(lam, gam)
     delta = p.length_to_diameter
     v = p.variant
@@ -509,9 +469,9 @@ def _kernel_impedance(p: FilmParameters, compressibility, eps0, gamma):
     gam = _floats("gamma γ (frequency ratio)", gamma)
 
     def invalid():
-        _array("compressibility Λ", compressibility)
-        _array("eps0 ε_0 (eccentricity ratio)", eps0, 0.0, 1.0)
-        _array("gamma γ (frequency ratio)", gamma)
+        check_array("compressibility Λ", compressibility)
+        check_array("eps0 ε_0 (eccentricity ratio)", eps0, low=0.0, high=1.0, high_open=True)
+        check_array("gamma γ (frequency ratio)", gamma)
 
     k = _kernel()
     shape, (kc, z, *_) = k._run(k.film_constants(p), lam, gam, eps, False, True, invalid)
@@ -575,7 +535,7 @@ def film_impedance(params: FilmParameters, compressibility, eps0, gamma, *, engi
     if _use_kernel(engine):
         return _kernel_impedance(_check_params(params), compressibility, eps0, gamma)[2]
     k, c = dynamic_coefficients(params, compressibility, eps0, gamma, engine="numpy")
-    gam = _array("gamma γ (frequency ratio)", gamma)
+    gam = check_array("gamma γ (frequency ratio)", gamma)
     return k + 1j * np.asarray(gam)[..., None, None] * c
 
 

@@ -38,6 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .checks import check_array, check_integer, check_positive
 from .feeding import FeedPlaneSolution
 
 #: largest growth of the homogeneous solution over 0..δ that the shooting scheme accepts
@@ -251,17 +252,10 @@ def g_functions(feed: FeedPlaneSolution, length_to_diameter: float, compressibil
     -------
     GFunctions
     """
-    delta = float(length_to_diameter)
-    if not np.isfinite(delta) or delta <= 0.0:
-        raise ValueError(f"length_to_diameter L/D must be positive (valid range: > 0); got {length_to_diameter!r}")
-    if isinstance(increments, bool) or int(increments) != increments or increments < 1:
-        raise ValueError(f"increments m must be an integer >= 1; got {increments!r}")
-    m = int(increments)
-    lam, gam = np.broadcast_arrays(np.asarray(compressibility, dtype=float), np.asarray(gamma, dtype=float))
-    if np.any(~np.isfinite(lam)) or np.any(lam < 0.0):
-        raise ValueError(f"compressibility Λ must be >= 0; got {compressibility!r}")
-    if np.any(~np.isfinite(gam)) or np.any(gam < 0.0):
-        raise ValueError(f"gamma γ must be >= 0; got {gamma!r}")
+    delta = check_positive("length_to_diameter L/D", length_to_diameter)
+    m = check_integer("increments m", increments)
+    lam, gam = np.broadcast_arrays(check_array("compressibility Λ", compressibility),
+                                   check_array("gamma γ", gamma))
     zeta = np.linspace(0.0, delta, m + 1)
     p0 = feed.concentric_pressure(zeta, delta)
     step = delta / m

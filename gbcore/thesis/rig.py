@@ -313,7 +313,7 @@ def _threshold_cached(rig_support: RigSupport, gauge_psi: float, groups: Groups,
         lam, gam, rpm, hz = onset.compressibility, onset.gamma, onset.speed_rpm, onset.whirl_frequency_hz
         whirl, mode = onset.whirl, onset.mode
     return RigThreshold(float(gauge_psi), rig_support.name, variant.name, lam, gam, rpm, hz, whirl, mode,
-                        lambda_range, g.speed_rpm(lambda_range[1]), a.thresholds, a.synchronous_rpm)
+                        lambda_range, g.speed_rpm_at(lambda_range[1]), a.thresholds, a.synchronous_rpm)
 
 
 def threshold_at(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
@@ -405,8 +405,8 @@ def _sync_cached(s: RigSupport, gauge_psi: float, groups: Groups, variant: _film
     rng = (0.01, 3.0)
     tr = _st.synchronous_whirl_speeds(lf, g.rotor(), rng, n=80)
     co = _st.synchronous_whirl_speeds(lf, conical_rotor(g, s, table, polar), rng, n=80)
-    rpm = {f"translational_{k}": (None if v is None else g.speed_rpm(v)) for k, v in tr.items()}
-    rpm.update({f"conical_{k}": (None if v is None else g.speed_rpm(v)) for k, v in co.items()})
+    rpm = {f"translational_{k}": (None if v is None else g.speed_rpm_at(v)) for k, v in tr.items()}
+    rpm.update({f"conical_{k}": (None if v is None else g.speed_rpm_at(v)) for k, v in co.items()})
     return rpm
 
 

@@ -123,7 +123,7 @@ class FilmView(_View):
         return out
 
 
-def film_parameters(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
+def design_bearing_film(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
                     feeding_parameter: float = DESIGN_FEEDING_PARAMETER) -> _film.FilmParameters:
     """The design bearing of section 3.4 (orifice, λ = 1.5, C_D = 1, m = 10) with three of its groups changed."""
     g = design_groups().with_(supply_pressure=supply_pressure, length_to_diameter=length_to_diameter,
@@ -157,7 +157,7 @@ def film_view(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
     fp = _check_range("feeding_parameter Λs", feeding_parameter, 0.0, 20.0)
     eps = _check_range("eccentricity ε0", eccentricity, 0.0, 0.9, lo_open=True)
     lam = _check_range("compressibility Λ", compressibility, 0.0, 50.0, lo_open=True)
-    p = film_parameters(ps, ld, fp)
+    p = design_bearing_film(ps, ld, fp)
     lam_grid = np.linspace(0.0, float(lambda_max), 51)
     k_l, c_l = _film.dynamic_coefficients(p, lam_grid, eps, 1.0)
     gam_grid = np.linspace(0.0, float(gamma_max), 41)

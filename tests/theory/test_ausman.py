@@ -40,7 +40,7 @@ def test_film_force_rejects_eccentricity_one():
 
 def test_closed_form_locus_solves_equations_25_26():
     H = np.array([0.3, 0.7, 1.0, 3.0, 10.0, 50.0])
-    s = a.steady_state(F0, H)
+    s = a.journal_position(F0, H)
     wx, wy = a.film_force(s.eps_x, s.eps_y, s.A0, s.B0)
     assert np.allclose(-wx, F0, rtol=1e-12) and np.allclose(wy, 0.0, atol=1e-13)
     E = np.sqrt(1 - s.eccentricity**2)
@@ -51,15 +51,15 @@ def test_closed_form_locus_solves_equations_25_26():
 
 def test_locus_limits():
     # small ε: F0 = ½ ε H/√(1+H²), tan φ = 1/H
-    s = a.steady_state(1e-7, 2.0)
+    s = a.journal_position(1e-7, 2.0)
     assert s.eccentricity == pytest.approx(2e-7 * np.sqrt(5) / 2.0, rel=1e-6)
     assert np.tan(s.attitude) == pytest.approx(0.5, rel=1e-6)
     # H → ∞: φ → 0, ε/(E(1+E)) → F0
-    s = a.steady_state(F0, 1e5)
+    s = a.journal_position(F0, 1e5)
     E = np.sqrt(1 - s.eccentricity**2)
     assert s.attitude < 1e-4 and s.eccentricity / (E * (1 + E)) == pytest.approx(F0, rel=1e-6)
     # H → 0: ε → 1
-    assert a.steady_state(F0, 1e-4).eccentricity > 0.999
+    assert a.journal_position(F0, 1e-4).eccentricity > 0.999
 
 
 # --------------------------------------------------------------------------- linear film (§7, §13.3-4, §13.7)
@@ -91,7 +91,7 @@ def test_small_eccentricity_impedance_is_classical_first_order_theory():
     z = a.small_eccentricity_impedance(H, sig)
     errs = []
     for f in (1e-3, 1e-6):
-        Z = a.film_impedance(f, H, sig)
+        Z = a.dynamic_impedance(f, H, sig)
         errs.append(abs(Z[0, 0] + 1j * Z[1, 0] - z))
         assert abs(Z[0, 0] - Z[1, 1]) < 10 * f and abs(Z[0, 1] + Z[1, 0]) < 10 * f
     assert errs[1] < 1e-10 and errs[1] < 1e-2 * errs[0]   # O(ε) convergence, round-off at ε → 0
@@ -252,7 +252,7 @@ def test_cli_steady_json():
     p = _cli("steady", "--load-param", "0.2", "--H", "1.0", "--json")
     assert p.returncode == 0, p.stderr
     o = json.loads(p.stdout)
-    s = a.steady_state(0.2, 1.0)
+    s = a.journal_position(0.2, 1.0)
     assert o["eps0"] == pytest.approx(s.eccentricity) and o["attitude_deg"] == pytest.approx(s.attitude_deg)
 
 

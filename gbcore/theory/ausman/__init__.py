@@ -39,16 +39,16 @@ the paper's base case and the open calibrations of the parameters the OCR lost a
 Modules: :mod:`.film` (Ausman's film), :mod:`.system` (the whirl system and its polynomial),
 :mod:`.roots` (its roots), :mod:`.zones` (zones and maps).
 """
-from .film import (FilmCoefficients, SteadyState, film_force, film_force_quadrature, film_impedance, film_partials,
-                   load_from_eccentricity, perturbation_coefficients, small_eccentricity_impedance, steady_state)
+from .film import (FilmCoefficients, JournalPosition, film_force, film_force_quadrature, dynamic_impedance, film_partials,
+                   load_from_eccentricity, perturbation_coefficients, small_eccentricity_impedance, journal_position)
 from .roots import bairstow, roots
 from .system import WhirlSystem, characteristic_polynomial, polynomial_matrix, state_matrix
 from .zones import (DEFAULT_H_RANGE, StabilityMap, WhirlZone, classify_zones, rigid_onset, sleeve_energy_share,
                     stability_map, track_roots, whirl_zones)
 
 __all__ = [
-    "FilmCoefficients", "SteadyState", "film_force", "film_force_quadrature", "film_impedance", "film_partials",
-    "load_from_eccentricity", "perturbation_coefficients", "small_eccentricity_impedance", "steady_state",
+    "FilmCoefficients", "JournalPosition", "film_force", "film_force_quadrature", "dynamic_impedance", "film_partials",
+    "load_from_eccentricity", "perturbation_coefficients", "small_eccentricity_impedance", "journal_position",
     "bairstow", "roots", "WhirlSystem", "characteristic_polynomial", "polynomial_matrix", "state_matrix",
     "DEFAULT_H_RANGE", "StabilityMap", "WhirlZone", "classify_zones", "rigid_onset", "sleeve_energy_share",
     "stability_map", "track_roots", "whirl_zones",

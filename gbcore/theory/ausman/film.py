@@ -104,7 +104,7 @@ def load_from_eccentricity(eps, H):
 
 
 @dataclass(frozen=True)
-class SteadyState:
+class JournalPosition:
     """Steady equilibrium of the journal in its sleeve (eqs 21-26); dimensionless.
 
     Attributes
@@ -160,7 +160,7 @@ def _eps_from_load(F0: float, H: np.ndarray) -> np.ndarray:
     return 0.5 * (lo + hi)
 
 
-def steady_state(load_parameter: float, compressibility) -> SteadyState:
+def journal_position(load_parameter: float, compressibility) -> JournalPosition:
     """Steady-state journal position for loading parameter F0 at compressibility H (Fig. 3).
 
     Solves (25)-(26) through their closed form (notes §6): tan φ0 = E0/H and
@@ -175,7 +175,7 @@ def steady_state(load_parameter: float, compressibility) -> SteadyState:
 
     Returns
     -------
-    SteadyState
+    JournalPosition
     """
     F0 = check_number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
     H = _h_array("compressibility", compressibility)
@@ -190,7 +190,7 @@ def steady_state(load_parameter: float, compressibility) -> SteadyState:
     out = (Ha, eps, phi, ex, ey, A0, B0)
     if scalar:
         out = tuple(float(v[0]) for v in out)
-    return SteadyState(F0, *out)
+    return JournalPosition(F0, *out)
 
 
 def film_partials(eps_x, eps_y, H):
@@ -228,7 +228,7 @@ class FilmCoefficients:
     compare polynomials or roots, not G's by index, against another implementation.
     """
 
-    steady: SteadyState
+    steady: JournalPosition
     G1: object
     G2: object
     G3: object
@@ -249,7 +249,7 @@ def perturbation_coefficients(load_parameter: float, compressibility) -> FilmCoe
     G4 = −2H W_x,εy,  G5 = W_y,A − W_y,εx + H W_y,εy,  G6 = W_y,B − H W_y,εx − W_y,εy,
     G7 = −2H W_y,εy.  Dimensionless (paper groups).
     """
-    s = steady_state(load_parameter, compressibility)
+    s = journal_position(load_parameter, compressibility)
     H = np.asarray(s.compressibility, dtype=float)
     d = film_partials(s.eps_x, s.eps_y, H)
     g = (d["xA"] - d["xex"] + H * d["xey"], d["xB"] - H * d["xex"] - d["xey"], -2 * H * d["xex"],
@@ -275,7 +275,7 @@ def _film_blocks(G, H, sigma):
     return Gm, Em
 
 
-def film_impedance(load_parameter: float, compressibility: float, sigma: complex) -> np.ndarray:
+def dynamic_impedance(load_parameter: float, compressibility: float, sigma: complex) -> np.ndarray:
     """2×2 dynamic film impedance 𝒵(σ): (W_xt, W_yt) = 𝒵 (ε_xt, ε_yt) for motion ∝ e^{σ τ}.
 
     𝒵 = 𝒢(σ) ℰ(σ)⁻¹ with 𝒢 from G1...G7 and ℰ from (23)-(24).  Units π D L p_a per unit ε.

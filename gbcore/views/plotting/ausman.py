@@ -16,11 +16,11 @@ def plot_locus(load_parameters=(0.05, 0.1, 0.2, 0.4, 0.8), h_values=None, ax=Non
     th = np.linspace(0, np.pi / 2, 100)
     ax.plot(np.sin(th), np.cos(th), "k-", lw=0.8)
     for F0 in load_parameters:
-        s = a.steady_state(F0, h)
+        s = a.journal_position(F0, h)
         ax.plot(s.eccentricity * np.sin(s.attitude), s.eccentricity * np.cos(s.attitude),
                 label=f"F0 = {F0:g}")
         for hm in (0.1, 1.0, 10.0):
-            sm = a.steady_state(F0, hm)
+            sm = a.journal_position(F0, hm)
             ax.plot(sm.eccentricity * np.sin(sm.attitude), sm.eccentricity * np.cos(sm.attitude), "k.", ms=4)
     ax.set_xlabel("ε0 sin φ0 (towards rotation)")
     ax.set_ylabel("ε0 cos φ0 (along the load)")
