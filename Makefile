@@ -40,8 +40,11 @@ book: $(STAMP) $(VENDOR)
 
 test: pytest nbval browser-test
 
+# The unit tests, and the numpydoc examples of the front door and the model layer (run as doctests).
+DOCTESTS := gbcore/__init__.py gbcore/model gbcore/theory/checks.py gbcore/thesis/cases.py
+
 pytest: $(STAMP)
-	$(BIN)/python -m pytest -q -n 2 --dist loadfile --ignore=tests/browser tests
+	$(BIN)/python -m pytest -q -n 2 --dist loadfile --ignore=tests/browser --doctest-modules tests $(DOCTESTS)
 
 nbval: $(STAMP)
 	$(BIN)/python -m pytest -q -p no:cacheprovider $(NBVAL) notebooks

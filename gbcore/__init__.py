@@ -10,9 +10,10 @@ The front door is two names:
   speeds and the stability of an operating speed, as an :class:`Analysis`.
 
 >>> import gbcore
->>> b = gbcore.Bearing.from_toml("examples/rig.toml")                 # doctest: +SKIP
->>> gbcore.analyse(b, speed_rpm=30000).first_onset_rpm                  # doctest: +SKIP
-35398.9...
+>>> b = gbcore.Bearing.from_toml("examples/rig.toml")     # one bearing of the thesis' rig, on Viton O-rings
+>>> a = gbcore.analyse(b, speed_rpm=30000)
+>>> round(a.first_onset_rpm), a.first_onset.mode, a.verdict.stable
+(35399, 'rotor', True)
 
 The package is built in layers, each importing only those below it:
 :mod:`gbcore.theory` (the dimensionless physics), :mod:`gbcore.model`

@@ -17,16 +17,16 @@ support with viscous damping.
 Examples
 --------
 >>> from gbcore import Bearing, analyse
->>> a = analyse(Bearing.from_toml("examples/rig.toml"), speed_rpm=30000)   # doctest: +SKIP
->>> a.first_onset_rpm, a.verdict.stable                                     # doctest: +SKIP
-(35398.9..., True)
+>>> a = analyse(Bearing.from_toml("examples/rig.toml"), speed_rpm=30000)
+>>> round(a.verdict.margin_rpm), round(a.verdict.margin_percent, 1)
+(5399, 18.0)
 
 In groups alone (no physical speed scale), with a Λ window:
 
 >>> from gbcore.thesis.cases import design_groups
 >>> a = analyse(design_groups(support_stiffness=10.0, support_damping=10.0), lambda_range=(0.4, 2.5))
 >>> t = a.first_onset
->>> round(t.compressibility, 3), t.kind, t.mode
+>>> float(round(t.compressibility, 3)), t.kind, t.mode
 (0.979, 'onset', 'rotor')
 """
 from __future__ import annotations

@@ -40,9 +40,9 @@ The thesis' rig bearing on two 60° Viton O-rings at 45 psig:
 ...                       support=Support.from_orings("viton 60"))
 >>> g = b.groups()
 >>> round(g.supply_pressure, 4), round(g.support_stiffness, 3), round(g.support_damping, 1)
-(4.0612, 2.794, 156.7)
->>> round(g.speed_rpm_at(1.0))
-29998
+(4.0612, 2.795, 155.6)
+>>> round(g.speed_rpm_at(1.0))          # rpm at compressibility number Λ = 1
+60365
 """
 from __future__ import annotations
 
@@ -147,8 +147,8 @@ class Support:
     --------
     >>> Support.rigid_support().rigid
     True
-    >>> round(Support.from_orings("viton 60").stiffness)
-    5533760
+    >>> round(Support.from_orings("viton 60").stiffness)      # N/m: 2 × 15,800 lbf/in
+    5534008
     """
 
     stiffness: float
@@ -507,7 +507,7 @@ class Groups:
     >>> g.rotor()
     SupportedRotor(rotor_mass=524.9, mass_ratio=0.1, support_stiffness=10.0, support_damping=10.0)
     >>> round(float(g.loaded_film().eccentricity(1.0)), 4)
-    0.1351
+    0.1219
     """
 
     supply_pressure: float

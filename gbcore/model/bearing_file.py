@@ -171,8 +171,8 @@ def parse_bearing(doc: dict, source: str = "") -> Bearing:
     ...     "supply": {"pressure": 3.0, "unit": "bar"},
     ...     "rotor": {"mass_per_bearing": 0.5, "bearing_mass": 0.1},
     ...     "support": {"stiffness": 1.0e7, "damping": 3000.0}})
-    >>> round(b.groups().supply_pressure, 4)
-    3.9608
+    >>> round(b.groups().supply_pressure, 4)     # 3 bar gauge over the default 14.7 psi ambient
+    3.96
     >>> parse_bearing({"units": "furlongs"})
     Traceback (most recent call last):
     ...
