@@ -7,6 +7,7 @@ parts:
       - file: book/nomenclature
       - file: book/checks
       - file: book/how-to-reproduce
+      - file: book/code
   - caption: The thesis, chapter by chapter
     chapters:
       - file: notebooks/ch2_reynolds
@@ -17,6 +18,7 @@ parts:
       - file: notebooks/ch6_rig
       - file: notebooks/design
       - file: notebooks/appendix2_ausman
+      - file: notebooks/ch7_beyond
   - caption: The reproducibility ledger
     chapters:
       - file: notebooks/ledger

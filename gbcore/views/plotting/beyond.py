@@ -1,0 +1,173 @@
+"""Figures of the "Beyond the thesis" chapter: the full film's thresholds and whirl orbits in time.
+
+Every function takes results already computed by :mod:`gbcore.verify.full_film` (or
+:mod:`gbcore.theory.transient`), draws them and returns the figure.  Text is 9 pt or
+larger.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import new_axes
+
+_FS = 10          # label and legend size, points (never below 9)
+
+
+def _style(ax, xlabel: str, ylabel: str) -> None:
+    ax.set_xlabel(xlabel, fontsize=_FS)
+    ax.set_ylabel(ylabel, fontsize=_FS)
+    ax.tick_params(labelsize=_FS - 1)
+
+
+def error_map(sweeps, crossings=(), percent: float = 5.0):
+    """Threshold Λ (full film solid, linearized dashed) and the gap in per cent against the full film's ε₀.
+
+    ``sweeps`` are :class:`gbcore.theory.reynolds_dynamic.ThresholdSweep`; ``crossings`` the
+    matching :class:`gbcore.verify.full_film.GapCrossing` (marked where the gap reaches
+    ``percent``).
+    """
+    fig, axes = new_axes(ncols=2, width=5.0, height=4.0)
+    a0, a1 = axes[0]
+    for k, sw in enumerate(sweeps):
+        col = f"C{k}"
+        ok = np.isfinite(sw.lambda_full)
+        a0.plot(sw.eccentricity_full[ok], sw.lambda_full[ok], "-o", color=col, ms=4, label=f"{sw.label}: full film")
+        a0.plot(sw.eccentricity_linearized[ok], sw.lambda_linearized[ok], "--s", color=col, ms=4, mfc="none",
+                label=f"{sw.label}: linearized")
+        a1.plot(sw.eccentricity_full[ok], sw.gap_percent[ok], "-o", color=col, ms=4, label=sw.label)
+    offsets = ((-62, 10), (8, -16))
+    for k, c in enumerate(crossings):
+        a1.plot([c.eccentricity_full], [c.percent], "*", color=f"C{k}", ms=13, zorder=5)
+        a1.annotate(f"ε₀ = {c.eccentricity_full:.2f}", (c.eccentricity_full, c.percent), fontsize=_FS - 1,
+                    xytext=offsets[k % 2], textcoords="offset points", color=f"C{k}")
+    a1.axhline(percent, color="k", lw=0.8, ls=":")
+    a1.text(0.99, percent, f"{percent:g} %", transform=a1.get_yaxis_transform(), ha="right", va="bottom",
+            fontsize=_FS - 1)
+    a1.axhline(0.0, color="k", lw=0.6)
+    _style(a0, "steady eccentricity ratio ε₀ at the threshold", "threshold Λ (first onset)")
+    _style(a1, "steady eccentricity ratio ε₀ (full film)", "gap 100 (Λ_lin/Λ_full − 1), %")
+    a0.legend(fontsize=_FS - 1, loc="upper left")
+    a1.legend(fontsize=_FS - 1, loc="upper left")
+    return fig
+
+
+def _orbit_panel(ax, o, title: str):
+    from matplotlib.ticker import MaxNLocator
+
+    ax.plot(o.journal[:, 0], o.journal[:, 1], "-", color="C0", lw=0.8, label="journal")
+    ax.plot(o.sleeve[:, 0], o.sleeve[:, 1], "-", color="C3", lw=0.8, label="sleeve")
+    ax.plot(o.journal[0, 0], o.journal[0, 1], "o", color="C0", ms=5)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.xaxis.set_major_locator(MaxNLocator(5))
+    ax.yaxis.set_major_locator(MaxNLocator(5))
+    ax.set_title(title, fontsize=_FS)
+    _style(ax, "x (along the line of centres), clearances", "y (90° ahead), clearances")
+    ax.legend(fontsize=_FS - 1, loc="upper right")
+
+
+def orbits(below, above):
+    """Journal and sleeve orbits below and above the threshold, and the amplitude per whirl period.
+
+    ``below`` and ``above`` are :class:`gbcore.theory.transient.Orbit`; the right panel shows
+    the RMS amplitude over each whirl period (log scale) with the slope of the linear
+    eigenvalue drawn through the first period.
+    """
+    fig, axes = new_axes(ncols=3, width=4.2, height=4.0)
+    a0, a1, a2 = axes[0]
+    _orbit_panel(a0, below, f"Λ = {below.compressibility:g}: {below.outcome}")
+    _orbit_panel(a1, above, f"Λ = {above.compressibility:g}: {above.outcome}")
+    for k, o in enumerate((below, above)):
+        n = np.arange(len(o.amplitude_history))
+        a2.semilogy(n, o.amplitude_history, "o", ms=3, color=f"C{k + 1}",
+                    label=f"Λ = {o.compressibility:g}: {o.growth_per_period:+.4f}/period")
+        if o.linear is not None and len(n):
+            a2.semilogy(n, o.amplitude_history[0] * np.exp(o.linear.growth_per_period * n), "-", lw=1.0,
+                        color=f"C{k + 1}")
+    a2.set_title("amplitude per whirl period (lines: eigenvalue)", fontsize=_FS)
+    _style(a2, "whirl periods", "RMS amplitude, clearances")
+    a2.legend(fontsize=_FS - 1)
+    return fig
+
+
+def growth_against_speed(curve, orbit_points=(), linearized_threshold=None, full_threshold=None):
+    """Growth per whirl period of the least stable mode against Λ, with the orbits' fitted growth marked.
+
+    ``curve`` is a :class:`gbcore.verify.full_film.GrowthCurve`; ``orbit_points`` are
+    :class:`gbcore.theory.transient.Orbit`; the thresholds are drawn as vertical lines.
+    """
+    fig, ax = new_axes(width=6.4, height=4.2)
+    ax.plot(curve.compressibility, curve.growth_per_period, "-", color="C0",
+            label=f"eigenvalue, full film ({curve.grid[0]}×{curve.grid[1]})")
+    for k, o in enumerate(orbit_points):
+        ax.plot([o.compressibility], [o.growth_per_period], "o", ms=8, mfc="none", mew=1.6, color="C1",
+                label="orbits integrated in time" if k == 0 else None)
+    ax.axhline(0.0, color="k", lw=0.7)
+    if linearized_threshold is not None:
+        ax.axvline(linearized_threshold, color="C3", ls="--", lw=1.0,
+                   label=f"linearized threshold Λ = {linearized_threshold:.4f}")
+    if full_threshold is not None:
+        ax.axvline(full_threshold, color="C2", ls=":", lw=1.4, label=f"full-film threshold Λ = {full_threshold:.4f}")
+    _style(ax, "compressibility number Λ (speed)", "growth per whirl period, ln(A_{k+1}/A_k)")
+    ax.legend(fontsize=_FS - 1)
+    return fig
+
+
+def contact(o, eps0: float | None = None):
+    """Where a whirl above the threshold goes: the journal centre relative to the bearing, and its amplitude.
+
+    Left: the journal centre relative to the sleeve, e = (ε₀ + X₂ − X₁, Y₂ − Y₁), inside
+    the clearance circle |e| = 1; right: the RMS amplitude per whirl period (log scale).
+    """
+    fig, axes = new_axes(ncols=2, width=4.6, height=4.2)
+    a0, a1 = axes[0]
+    e0 = o.eccentricity if eps0 is None else eps0
+    ex = e0 + o.journal[:, 0] - o.sleeve[:, 0]
+    ey = o.journal[:, 1] - o.sleeve[:, 1]
+    t = np.linspace(0, 2 * np.pi, 361)
+    a0.plot(np.cos(t), np.sin(t), "k-", lw=1.0, label="|e| = 1")
+    a0.plot(ex, ey, "-", color="C0", lw=0.8, label="journal centre")
+    a0.plot([e0], [0.0], "k+", ms=10, label=f"steady, ε₀ = {e0:.3f}")
+    a0.set_aspect("equal")
+    a0.set_xlim(-1.15, 1.15)
+    a0.set_ylim(-1.1, 1.75)
+    a0.set_title(f"Λ = {o.compressibility:g}: {o.outcome}, H_min = {o.min_film:.2f}", fontsize=_FS)
+    _style(a0, "e_x, clearances", "e_y, clearances")
+    a0.legend(fontsize=_FS - 1, loc="upper center", ncol=3, columnspacing=0.6, handlelength=1.2,
+              handletextpad=0.4, borderaxespad=0.2)
+    n = np.arange(len(o.amplitude_history))
+    a1.semilogy(n, o.amplitude_history, "o-", ms=3, color="C1", label="orbit")
+    if o.linear is not None and len(n):
+        a1.semilogy(n, o.amplitude_history[0] * np.exp(o.linear.growth_per_period * n), "--", color="C0",
+                    label=f"linear: {o.linear.growth_per_period:+.3f}/period")
+    _style(a1, "whirl periods", "RMS amplitude of journal and sleeve, clearances")
+    a1.legend(fontsize=_FS - 1)
+    return fig
+
+
+def convergence(grid_conv, limit_conv, rtols, rtol_growth, linear_growth):
+    """Convergence: the threshold against the grid, the ε₀ → 0 gap to Lund's film, and the orbit against rtol.
+
+    ``grid_conv`` is :class:`gbcore.verify.full_film.GridConvergence`, ``limit_conv``
+    :class:`gbcore.verify.full_film.LimitConvergence`; ``rtols``/``rtol_growth`` the
+    integrator tolerances and the fitted growth, ``linear_growth`` the eigenvalue's.
+    """
+    fig, axes = new_axes(ncols=3, width=4.2, height=3.9)
+    a0, a1, a2 = axes[0]
+    h2 = np.array([(48.0 / g[0]) ** 2 for g in grid_conv.grids])
+    a0.plot(h2, grid_conv.compressibility, "o-", color="C0", label="full film on the grid")
+    a0.plot([0.0], [grid_conv.extrapolated[-1]], "*", ms=12, color="C2", label="extrapolated (h → 0)")
+    a0.axhline(grid_conv.linearized, color="C3", ls="--", label="linearized, m = 100")
+    a0.set_xlim(left=-0.2)
+    _style(a0, "(grid spacing / spacing of 48 × 12)²", "threshold Λ")
+    a0.legend(fontsize=_FS - 1)
+    n = np.array([g[0] for g in limit_conv.grids], float)
+    a1.loglog(n, limit_conv.gap_m100, "o-", color="C0", label="Lund with m = 100")
+    a1.loglog(n, limit_conv.gap_m10, "s--", color="C1", mfc="none", label="Lund with m = 10")
+    a1.loglog(n, 0.5 * limit_conv.gap_m100[0] * (n / n[0]) ** -2, "k:", lw=1.0, label="slope −2")
+    _style(a1, "circumferential nodes n_θ (n_ζ = n_θ/4)", "ε₀ → 0 gap, max|Z̄_full − Z̄_Lund|/max|Z̄|")
+    a1.legend(fontsize=_FS - 1)
+    a2.semilogx(rtols, rtol_growth, "o-", color="C0", label="orbit")
+    a2.axhline(linear_growth, color="C3", ls="--", label="eigenvalue")
+    _style(a2, "integrator relative tolerance", "growth per whirl period")
+    a2.legend(fontsize=_FS - 1)
+    return fig
