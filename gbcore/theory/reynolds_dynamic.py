@@ -84,9 +84,11 @@ __all__ = ["BOOK_GRID", "FilmLinearization", "FullFilm", "FullFilmThreshold", "b
            "ModeEigenvalue", "least_stable_mode", "steady_from", "threshold_sweep", "ThresholdSweep", "gap_crossing", "half_grid", "extrapolate",
            "converged_threshold"]
 
-#: the book's grid for the full-film dynamics (thresholds and orbits).  Coarser than the
-#: steady comparison grid (96 × 24): the threshold Λ it gives is within 0.1 % of the
-#: 96 × 24 value for the design bearing (see :func:`gbcore.verify.full_film.grid_convergence`).
+#: the book's grid for the full-film dynamics (thresholds and orbits), coarser than the steady
+#: comparison grid (96 × 24).  The scheme is second order: on this grid alone the design bearing's
+#: threshold Λ is 0.5 % below its grid limit and an orbit's growth rate 2-3 % off, while the
+#: threshold extrapolated from this grid and its half grid (:func:`converged_threshold`) agrees
+#: with the one from 96 × 24 and 48 × 12 to 1e-5 (:func:`gbcore.verify.full_film.threshold_grid_convergence`).
 BOOK_GRID = ReynoldsGrid(48, 12)
 
 
@@ -183,7 +185,7 @@ def force_rows(m: _Mesh) -> tuple[np.ndarray, np.ndarray]:
     2.3.25b-2.3.26), with the rules of :func:`gbcore.theory.reynolds.film_forces`: periodic
     rectangle in θ, trapezoid in ζ; ``end`` is the ambient row P = 1 (zero to round-off).
     """
-    nt, nz = m.theta.size, m.w.size
+    nz = m.w.size
     delta = float(m.zeta[-1])
     wz = np.full(nz + 1, m.dzeta)
     wz[0] = wz[-1] = 0.5 * m.dzeta
@@ -369,7 +371,7 @@ def linearize(bearing, compressibility: float, eccentricity: float, grid: Reynol
     elif (steady.grid != g or steady.bearing != b or steady.compressibility != lam
           or steady.eccentricity != eps):
         raise ValueError("steady must be the solution at the same bearing, Λ, ε₀ and grid")
-    nt, nz = g.n_theta, g.n_zeta
+    nz = g.n_zeta
     m = general_mesh(b, eps, 0.0, g)
     flow = None if b.hydrodynamic else _flow_function(b)
     x = steady.pressure[:, :nz].T.ravel()

@@ -36,6 +36,19 @@ start and can be set against the eigenvalue.  Contact (1 − |e| reaching a smal
 ``contact_film``) stops the run and is reported as such.
 
 Everything is dimensionless in the thesis' groups.
+
+Examples
+--------
+The steady equilibrium is a fixed point of the integrated system:
+
+>>> from gbcore.theory.film import FilmParameters
+>>> from gbcore.theory.reynolds import ReynoldsGrid
+>>> from gbcore.theory.reynolds_dynamic import FullFilm
+>>> from gbcore.theory.stability import SupportedRotor
+>>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, "orifice", 1.5), load=0.2, grid=ReynoldsGrid(24, 6))
+>>> system = OrbitSystem(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), 1.0)
+>>> bool(abs(system.rhs(0.0, system.equilibrium())).max() < 1e-9)
+True
 """
 from __future__ import annotations
 

@@ -20,6 +20,11 @@ linearized threshold is 5 % off (:func:`gap_eccentricity`), and grid convergence
 The two cases are the design bearing of section 3.4 on the printout's support (K̄_p =
 C̄_p = 10) and the chapter-6 rig at 45 psig on 60° Viton O-rings, both with their own
 loads; everything is dimensionless.
+
+Examples
+--------
+>>> static_limit_gap() < 1e-8
+True
 """
 from __future__ import annotations
 
@@ -32,7 +37,7 @@ import numpy as np
 from ..theory import film as _film
 from ..theory import reynolds_dynamic as rd
 from ..theory import transient as tr
-from ..theory.reynolds import ReynoldsGrid, solve_reynolds
+from ..theory.reynolds import ReynoldsGrid
 from ..theory.stability import LoadedFilm, SupportedRotor, thresholds
 
 __all__ = ["Case", "design_case", "rig_case", "lund_limit_gap", "lund_limit_convergence", "LimitConvergence",
