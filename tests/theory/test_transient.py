@@ -82,6 +82,18 @@ def test_orbit_growth_against_the_eigenvalue(design_film, lam, sign):
     json.dumps(d, allow_nan=False)
 
 
+def test_orbit_locates_the_threshold(design_film):
+    # near the threshold (Λ = 0.956 on this grid) the growth rates are small and the test is absolute: the
+    # integration error at rtol = 1e-5 is about 1.6e-5 per period (4e-6 at 1e-6; the nonlinearity of a
+    # 0.01-0.03 whirl is below 3e-6), so 5e-5 per period, i.e. the threshold to 3e-4 in Λ (dg/dΛ = 0.19)
+    signs = []
+    for lam in (0.94, 0.97):
+        o = tr.orbit(design_film, ROTOR, lam, periods=15, amplitude=0.01)
+        assert abs(o.growth_per_period - o.linear_growth_per_period) < 5e-5
+        signs.append(np.sign(o.growth_per_period))
+    assert signs == [-1, 1]
+
+
 def test_contact_is_reported_not_a_crash(design_film):
     # far above the threshold a large whirl closes the film within two periods (contact taken at H = 0.1
     # here to keep the run short; the default is 0.02)
