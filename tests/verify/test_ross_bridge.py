@@ -184,9 +184,9 @@ def test_bad_input():
     with pytest.raises(ValueError, match="shape"):
         rb.build_rotor(s, np.eye(3), np.eye(2))
     with pytest.raises(ValueError, match="lambda_grid"):
-        rb.synchronous_table(cr._film(5.0), [1.0, 0.5, 2.0, 3.0])
+        rb.synchronous_table(cr.design_film(5.0), [1.0, 0.5, 2.0, 3.0])
     with pytest.raises(ValueError, match="solver"):
-        rb.speed_keyed_map(cr._film(5.0), cr.ROTOR_MASS, 0.1, 1.0, [1.0], cr.SPEED_TABLE, solver="matlab")
+        rb.speed_keyed_map(cr.design_film(5.0), cr.ROTOR_MASS, 0.1, 1.0, [1.0], cr.SPEED_TABLE, solver="matlab")
     c = cr.CASES_BY_ID["ps10_kp5_cp1_rotor_onset"]
     with pytest.raises(ValueError, match="does not change sign in lambda_bracket"):
         rb.ross_threshold(c.film(), c.rotor(), (0.3, 0.5))

@@ -16,8 +16,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from ...theory import film, stability
-from ...thesis.cases import DESIGN_LOAD, DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS
+from ...theory import stability
+from ...thesis.cases import DESIGN_LOAD, DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS, design_groups
 from ..registry import claim
 
 #: rotor mass parameter, load and mass ratio of the design case of section 3.4 (as printed, Fig. 3.3.1)
@@ -46,7 +46,7 @@ class CrossCheckCase:
     lambda_bracket: tuple[float, float]
 
     def film(self) -> stability.LoadedFilm:
-        return _film(self.supply_pressure)
+        return design_film(self.supply_pressure)
 
     def rotor(self) -> stability.SupportedRotor:
         return stability.SupportedRotor(ROTOR_MASS, MASS_RATIO, self.support_stiffness, self.support_damping)
@@ -68,9 +68,9 @@ CASES_BY_ID = {c.id: c for c in CASES}
 
 
 @lru_cache(maxsize=None)
-def _film(supply_pressure: float) -> stability.LoadedFilm:
-    params = film.FilmParameters(supply_pressure, 1.0, 1.0, line_feed_factor=1.5)
-    return stability.LoadedFilm(params, load=LOAD)
+def design_film(supply_pressure: float) -> stability.LoadedFilm:
+    """The design bearing's film along a speed line (W̄ = 0.2) at a supply pressure ratio."""
+    return design_groups(supply_pressure).loaded_film()
 
 
 @lru_cache(maxsize=None)
