@@ -28,6 +28,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
+from ..theory.cache import disk_cached
+
 #: chapters in book order, with the modules that declare their claims
 CHAPTERS: dict[str, str] = {
     "design": "Design bearing and support groups (sections 3.4, 4.1, 6.1)",
@@ -169,10 +171,21 @@ def compare(thesis: Any, book: Any, tolerance: float | None, kind: str) -> bool:
     return _within(book, thesis, tolerance, kind)
 
 
+@disk_cached("ledger-claim")
+def _book_value(claim_id: str):
+    """The book value of a declared claim, computed once per code version (:mod:`gbcore.theory.cache`)."""
+    return _REGISTRY[claim_id].compute()
+
+
 def evaluate(c: Claim) -> Entry:
-    """Compute one declared claim now: its live book value and status (a failed computation is reported)."""
+    """Compute one declared claim now: its live book value and status (a failed computation is reported).
+
+    The value is computed by the claim's own function, once per version of
+    gbcore's source (the disk cache of :mod:`gbcore.theory.cache`; a failure is
+    never cached).
+    """
     try:
-        book = c.compute()
+        book = _book_value(c.id) if _REGISTRY.get(c.id) is c else c.compute()
         status = "agrees" if compare(c.thesis, book, c.tolerance, c.tolerance_kind) else "differs"
         note = c.note
     except Exception as exc:  # a failed computation is reported, never hidden
