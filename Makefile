@@ -41,7 +41,7 @@ book: $(STAMP) $(VENDOR)
 test: pytest nbval browser-test
 
 # The unit tests, and the numpydoc examples of the front door and the model layer (run as doctests).
-DOCTESTS := gbcore/__init__.py gbcore/model gbcore/theory/checks.py gbcore/thesis/cases.py
+DOCTESTS := gbcore/__init__.py gbcore/model gbcore/theory/checks.py gbcore/theory/cache.py gbcore/thesis/cases.py
 
 pytest: $(STAMP)
 	$(BIN)/python -m pytest -q -n 2 --dist loadfile --ignore=tests/browser --doctest-modules tests $(DOCTESTS)
