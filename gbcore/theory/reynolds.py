@@ -145,7 +145,7 @@ class ReynoldsGrid:
 
 # --------------------------------------------------------------------------- feed flow
 
-def _flow_function(bearing: ReynoldsBearing):
+def restrictor_flow(bearing: ReynoldsBearing):
     """Return ``f(r) -> (M, dM/dr)``: the restrictor flow function of :mod:`gbcore.theory.feeding`."""
 
     cd = bearing.discharge_coefficient
@@ -185,7 +185,9 @@ def concentric_profile(bearing: ReynoldsBearing, zeta) -> np.ndarray:
 # --------------------------------------------------------------------------- discretisation
 
 @dataclass(frozen=True)
-class _Mesh:
+class Mesh:
+    """The finite-volume mesh of one film: nodes in θ and ζ, cell widths and the film thickness H at nodes and faces."""
+
     theta: np.ndarray      # (nt,)
     zeta: np.ndarray       # (nz+1,)
     dtheta: float
@@ -195,7 +197,8 @@ class _Mesh:
     w: np.ndarray          # axial cell widths of the unknown rows (nz,)
 
 
-def _mesh(bearing: ReynoldsBearing, eps: float, grid: ReynoldsGrid) -> _Mesh:
+def concentric_mesh(bearing: ReynoldsBearing, eps: float, grid: ReynoldsGrid) -> Mesh:
+    """The :class:`Mesh` of ``grid`` with the journal displaced by ε along the line of centres, H = 1 + ε cos θ."""
     nt, nz = grid.n_theta, grid.n_zeta
     dth = 2.0 * math.pi / nt
     theta = dth * np.arange(nt)
@@ -203,11 +206,11 @@ def _mesh(bearing: ReynoldsBearing, eps: float, grid: ReynoldsGrid) -> _Mesh:
     dz = zeta[1] - zeta[0]
     w = np.full(nz, dz)
     w[0] = 0.5 * dz
-    return _Mesh(theta, zeta, dth, dz, 1.0 + eps * np.cos(theta),
+    return Mesh(theta, zeta, dth, dz, 1.0 + eps * np.cos(theta),
                  1.0 + eps * np.cos(theta + 0.5 * dth), w)
 
 
-def _feed_source(bearing: ReynoldsBearing, m: _Mesh, pc: np.ndarray, flow):
+def feed_source(bearing: ReynoldsBearing, m: Mesh, pc: np.ndarray, flow):
     """Line-source flow per radian into the half bearing, s(θ), and ds/dP_c."""
     if bearing.hydrodynamic:
         z = np.zeros_like(pc)
@@ -233,7 +236,7 @@ def _feed_source(bearing: ReynoldsBearing, m: _Mesh, pc: np.ndarray, flow):
     return s, ds, pd
 
 
-def _fluxes(P: np.ndarray, m: _Mesh, lam: float):
+def fluxes(P: np.ndarray, m: Mesh, lam: float):
     """Circumferential flux through faces i+1/2 (nt, nz+1) and axial flux through j+1/2 (nt, nz)."""
     Pn = np.roll(P, -1, axis=0)
     hf = m.hf[:, None]
@@ -242,12 +245,17 @@ def _fluxes(P: np.ndarray, m: _Mesh, lam: float):
     return F, G
 
 
-def _residual_and_jacobian(x: np.ndarray, bearing, m: _Mesh, lam: float, flow, want_jac=True):
+def residual_and_jacobian(x: np.ndarray, bearing, m: Mesh, lam: float, flow, want_jac=True):
+    """Mass-balance residual of every cell of the discretised eq. 2.1.11 (steady) and its sparse Jacobian in P.
+
+    ``x`` holds P at the unknown nodes; ``flow`` is :func:`restrictor_flow` (None for a hydrodynamic
+    bearing); with ``want_jac`` False only the residual is formed.
+    """
     nt, nz = m.theta.size, m.w.size
     P = np.ones((nt, nz + 1))
     P[:, :nz] = x.reshape(nz, nt).T  # unknown ordering: k = j*nt + i
-    F, G = _fluxes(P, m, lam)
-    s, ds, _ = _feed_source(bearing, m, P[:, 0], flow)
+    F, G = fluxes(P, m, lam)
+    s, ds, _ = feed_source(bearing, m, P[:, 0], flow)
     w = m.w[None, :]
     # cell balances, normalised by the cell area so that the residual is the PDE's
     Gin = np.concatenate([s[:, None], G[:, :-1]], axis=1)        # flux into each cell from below
@@ -366,9 +374,13 @@ def end_flow(pressure: np.ndarray, theta: np.ndarray, zeta: np.ndarray, eccentri
     return float(np.sum(-h3 * (pressure[:, -1] ** 2 - pressure[:, -2] ** 2) / (2.0 * dz)) * dth)
 
 
-def _newton(x0, bearing, m, lam, flow, tol, max_iter, where):
+def newton_solve(x0, bearing, m, lam, flow, tol, max_iter, where):
+    """Newton's method with a backtracking line search on :func:`residual_and_jacobian`, from ``x0``.
+
+    Raises :class:`ReynoldsConvergenceError` naming the residual reached and ``where`` when it does not converge.
+    """
     x = x0.copy()
-    r, J = _residual_and_jacobian(x, bearing, m, lam, flow)
+    r, J = residual_and_jacobian(x, bearing, m, lam, flow)
     norm = float(np.max(np.abs(r)))
     for it in range(1, max_iter + 1):
         if norm <= tol:
@@ -382,7 +394,7 @@ def _newton(x0, bearing, m, lam, flow, tol, max_iter, where):
             xt = x + t * dx
             if np.all(xt > 0.0):
                 try:
-                    rt, Jt = _residual_and_jacobian(xt, bearing, m, lam, flow)
+                    rt, Jt = residual_and_jacobian(xt, bearing, m, lam, flow)
                     nt_ = float(np.max(np.abs(rt)))
                 except ReynoldsConvergenceError:
                     nt_ = math.inf
@@ -442,24 +454,24 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
     lam = check_number("compressibility Λ", compressibility)
     eps = check_number("eccentricity ε (ε >= 1: the journal touches the bearing)", eccentricity, low=0.0, high=1.0,
                        high_open=True)
-    flow = None if bearing.hydrodynamic else _flow_function(bearing)
+    flow = None if bearing.hydrodynamic else restrictor_flow(bearing)
     scale_tol = tol * max(1.0, bearing.supply_pressure ** 2, lam)
     nt, nz = grid.n_theta, grid.n_zeta
 
     # concentric start: closed form (2.3.23), polished by Newton on this grid
-    m0 = _mesh(bearing, 0.0, grid)
+    m0 = concentric_mesh(bearing, 0.0, grid)
     p0 = concentric_profile(bearing, m0.zeta[:nz])
     x = np.tile(p0[:, None], (1, nt)).ravel()
-    x, its, norm = _newton(x, bearing, m0, lam, flow, scale_tol, max_iter, "ε = 0")
+    x, its, norm = newton_solve(x, bearing, m0, lam, flow, scale_tol, max_iter, "ε = 0")
     if eps == 0.0:
         m = m0
     else:
         done, step, n_steps = 0.0, eps, 0
         while done < eps:
             target = min(eps, done + step)
-            m = _mesh(bearing, target, grid)
+            m = concentric_mesh(bearing, target, grid)
             try:
-                xn, its, norm = _newton(x, bearing, m, lam, flow, scale_tol, max_iter,
+                xn, its, norm = newton_solve(x, bearing, m, lam, flow, scale_tol, max_iter,
                                         f"ε = {target:.6g}, Λ = {lam:g}")
             except ReynoldsConvergenceError:
                 n_steps += 1
@@ -476,7 +488,7 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
     P = np.ones((nt, nz + 1))
     P[:, :nz] = x.reshape(nz, nt).T
     fr, ft = film_forces(P, m.theta, m.zeta)
-    s, _, pd = _feed_source(bearing, m, P[:, 0], flow)
+    s, _, pd = feed_source(bearing, m, P[:, 0], flow)
     return ReynoldsSolution(
         bearing=bearing, compressibility=lam, eccentricity=eps, grid=grid,
         theta=m.theta, zeta=m.zeta, pressure=P, radial_force=fr, tangential_force=ft,

@@ -75,8 +75,8 @@ from scipy.sparse.linalg import splu
 
 from . import film as _film
 from .checks import check_number
-from .reynolds import (ReynoldsBearing, ReynoldsConvergenceError, ReynoldsGrid, ReynoldsSolution, _feed_source,
-                       _flow_function, _Mesh, _newton, _residual_and_jacobian, end_flow, film_forces, solve_reynolds)
+from .reynolds import (ReynoldsBearing, ReynoldsConvergenceError, ReynoldsGrid, ReynoldsSolution, feed_source,
+                       restrictor_flow, Mesh, newton_solve, residual_and_jacobian, end_flow, film_forces, solve_reynolds)
 
 __all__ = ["BOOK_GRID", "FilmLinearization", "FullFilm", "FullFilmThreshold", "bearing_of", "linearize",
            "full_dynamic_coefficients", "full_film_impedance", "general_mesh", "thickness_derivative",
@@ -126,7 +126,7 @@ def _grid(grid) -> ReynoldsGrid:
 
 # --------------------------------------------------------------------------- the discrete operators
 
-def general_mesh(bearing: ReynoldsBearing, ex: float, ey: float, grid: ReynoldsGrid) -> _Mesh:
+def general_mesh(bearing: ReynoldsBearing, ex: float, ey: float, grid: ReynoldsGrid) -> Mesh:
     """The finite-volume mesh of :mod:`gbcore.theory.reynolds` with H = 1 + e_x cos θ + e_y sin θ.
 
     θ is measured from the steady maximum film (the −x direction); (e_x, e_y) is the journal
@@ -140,14 +140,14 @@ def general_mesh(bearing: ReynoldsBearing, ex: float, ey: float, grid: ReynoldsG
     w = np.full(nz, dz)
     w[0] = 0.5 * dz
     tf = theta + 0.5 * dth
-    return _Mesh(theta, zeta, dth, dz, 1.0 + ex * np.cos(theta) + ey * np.sin(theta),
+    return Mesh(theta, zeta, dth, dz, 1.0 + ex * np.cos(theta) + ey * np.sin(theta),
                  1.0 + ex * np.cos(tf) + ey * np.sin(tf), w)
 
 
-def thickness_derivative(x: np.ndarray, bearing: ReynoldsBearing, m: _Mesh, lam: float, flow) -> np.ndarray:
+def thickness_derivative(x: np.ndarray, bearing: ReynoldsBearing, m: Mesh, lam: float, flow) -> np.ndarray:
     """∂R/∂(e_x, e_y), shape (N, 2): the steady residual's dependence on the film thickness.
 
-    R is the residual of :func:`gbcore.theory.reynolds._residual_and_jacobian` (flux divergence
+    R is the residual of :func:`gbcore.theory.reynolds.residual_and_jacobian` (flux divergence
     per unit cell area, unknowns ordered k = j n_θ + i).  H enters the circumferential flux
     through its face values, the axial flux and (inherent feed only) the restrictor's
     curtain area through its node values; ∂H/∂e_x = cos θ, ∂H/∂e_y = sin θ.
@@ -162,7 +162,7 @@ def thickness_derivative(x: np.ndarray, bearing: ReynoldsBearing, m: _Mesh, lam:
     dF = lam * 0.5 * (Pu + Pn) - 3.0 * hf ** 2 * (Pn * Pn - Pu * Pu) / (2.0 * m.dtheta)   # dF_{i+1/2}/dhf_i
     dG = -3.0 * h ** 2 * (P[:, 1:] ** 2 - P[:, :-1] ** 2) / (2.0 * m.dzeta)             # dG_{j+1/2}/dh_i
     if bearing.feed == "inherent" and not bearing.hydrodynamic:
-        s, _, _ = _feed_source(bearing, m, P[:, 0], flow)
+        s, _, _ = feed_source(bearing, m, P[:, 0], flow)
         ds = s / m.h
     else:
         ds = np.zeros(nt)
@@ -178,7 +178,7 @@ def thickness_derivative(x: np.ndarray, bearing: ReynoldsBearing, m: _Mesh, lam:
     return out
 
 
-def force_rows(m: _Mesh) -> tuple[np.ndarray, np.ndarray]:
+def force_rows(m: Mesh) -> tuple[np.ndarray, np.ndarray]:
     """(rows (2, N), end (2,)): the film force on the journal ÷ p_aLD is F = rows @ x + end.
 
     F = (1/2δ)∫₀^δ∫₀^{2π} P (cos θ, sin θ) dθ dζ over the half bearing (= −(f_r, f_t) of eqs
@@ -205,9 +205,9 @@ def solve_general(bearing: ReynoldsBearing, compressibility: float, ex: float, e
     :func:`general_mesh`.
     """
     m = general_mesh(bearing, ex, ey, grid)
-    flow = None if bearing.hydrodynamic else _flow_function(bearing)
+    flow = None if bearing.hydrodynamic else restrictor_flow(bearing)
     scale = tol * max(1.0, bearing.supply_pressure ** 2, compressibility)
-    x, _, _ = _newton(np.asarray(x0, float), bearing, m, compressibility, flow, scale, max_iter,
+    x, _, _ = newton_solve(np.asarray(x0, float), bearing, m, compressibility, flow, scale, max_iter,
                       f"e = ({ex:g}, {ey:g})")
     return x
 
@@ -224,17 +224,17 @@ def steady_from(bearing: ReynoldsBearing, compressibility: float, eccentricity: 
         return solve_reynolds(bearing, compressibility, eccentricity, grid, tol=tol)
     lam, eps = float(compressibility), float(eccentricity)
     m = general_mesh(bearing, eps, 0.0, grid)
-    flow = None if bearing.hydrodynamic else _flow_function(bearing)
+    flow = None if bearing.hydrodynamic else restrictor_flow(bearing)
     scale = tol * max(1.0, bearing.supply_pressure ** 2, lam)
     try:
-        x, its, norm = _newton(np.asarray(x0, float), bearing, m, lam, flow, scale, 30, f"ε = {eps:g}, Λ = {lam:g}")
+        x, its, norm = newton_solve(np.asarray(x0, float), bearing, m, lam, flow, scale, 30, f"ε = {eps:g}, Λ = {lam:g}")
     except ReynoldsConvergenceError:
         return solve_reynolds(bearing, lam, eps, grid, tol=tol)
     nt, nz = grid.n_theta, grid.n_zeta
     P = np.ones((nt, nz + 1))
     P[:, :nz] = x.reshape(nz, nt).T
     fr, ft = film_forces(P, m.theta, m.zeta)
-    src, _, pd = _feed_source(bearing, m, P[:, 0], flow)
+    src, _, pd = feed_source(bearing, m, P[:, 0], flow)
     return ReynoldsSolution(
         bearing=bearing, compressibility=lam, eccentricity=eps, grid=grid, theta=m.theta, zeta=m.zeta,
         pressure=P, radial_force=fr, tangential_force=ft, load=math.hypot(fr, ft),
@@ -373,9 +373,9 @@ def linearize(bearing, compressibility: float, eccentricity: float, grid: Reynol
         raise ValueError("steady must be the solution at the same bearing, Λ, ε₀ and grid")
     nz = g.n_zeta
     m = general_mesh(b, eps, 0.0, g)
-    flow = None if b.hydrodynamic else _flow_function(b)
+    flow = None if b.hydrodynamic else restrictor_flow(b)
     x = steady.pressure[:, :nz].T.ravel()
-    _, J = _residual_and_jacobian(x, b, m, lam, flow)
+    _, J = residual_and_jacobian(x, b, m, lam, flow)
     dR = thickness_derivative(x, b, m, lam, flow)
     rows, _ = force_rows(m)
     modes = np.column_stack([np.tile(np.cos(m.theta), nz), np.tile(np.sin(m.theta), nz)])

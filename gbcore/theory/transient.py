@@ -61,7 +61,7 @@ import scipy.sparse as sp
 from scipy.integrate import solve_ivp
 
 from .checks import check_choice, check_integer, check_number
-from .reynolds import ReynoldsGrid, _residual_and_jacobian
+from .reynolds import ReynoldsGrid, residual_and_jacobian
 from .reynolds_dynamic import (FullFilm, ModeEigenvalue, force_rows, general_mesh, least_stable_mode,
                                thickness_derivative)
 
@@ -76,10 +76,10 @@ MAX_PERIODS = 2000
 
 # --------------------------------------------------------------------------- the right-hand side
 
-def _fast_flow(discharge_coefficient: float, k: float = 1.4):
+def restrictor_flow_fast(discharge_coefficient: float, k: float = 1.4):
     """``f(r) -> (M, dM/dr)`` of :func:`gbcore.theory.feeding.flow_function` (clean theory, k = 1.4), unchecked.
 
-    The same formulas as :func:`gbcore.theory.reynolds._flow_function` without the input
+    The same formulas as :func:`gbcore.theory.reynolds.restrictor_flow` without the input
     validation of the public functions (the integrator calls it at every stage).
     """
     cd = float(discharge_coefficient)
@@ -119,7 +119,7 @@ class OrbitSystem:
         self.lin = film.linearization(lam)
         nt, nz = self.grid.n_theta, self.grid.n_zeta
         self.n = nt * nz
-        self.flow = None if self.bearing.hydrodynamic else _fast_flow(self.bearing.discharge_coefficient)
+        self.flow = None if self.bearing.hydrodynamic else restrictor_flow_fast(self.bearing.discharge_coefficient)
         m = general_mesh(self.bearing, self.eps0, 0.0, self.grid)
         self.theta = m.theta
         self.rows, self.end = force_rows(m)
@@ -161,7 +161,7 @@ class OrbitSystem:
         e, de = self.relative(y)
         m = general_mesh(self.bearing, e[0], e[1], self.grid)
         x = self.x0 + y[:self.n]
-        r, J = _residual_and_jacobian(x, self.bearing, m, self.lam, self.flow, want_jac)
+        r, J = residual_and_jacobian(x, self.bearing, m, self.lam, self.flow, want_jac)
         H = np.tile(m.h, self.grid.n_zeta)
         Hd = de[0] * self.cos + de[1] * self.sin
         return m, x, r, J, H, Hd

@@ -20,8 +20,8 @@ def _fd_jacobian(x, bearing, mesh, lam, flow, h=1e-6):
     for k in range(x.size):
         e = np.zeros_like(x)
         e[k] = h
-        rp = R._residual_and_jacobian(x + e, bearing, mesh, lam, flow, False)[0]
-        rm = R._residual_and_jacobian(x - e, bearing, mesh, lam, flow, False)[0]
+        rp = R.residual_and_jacobian(x + e, bearing, mesh, lam, flow, False)[0]
+        rm = R.residual_and_jacobian(x - e, bearing, mesh, lam, flow, False)[0]
         J[:, k] = (rp - rm) / (2 * h)
     return J
 
@@ -30,10 +30,10 @@ def _fd_jacobian(x, bearing, mesh, lam, flow, h=1e-6):
 def test_analytic_jacobian_matches_finite_differences(restrictor, ps, lf):
     b = R.ReynoldsBearing(0.8, ps, 1.0, restrictor, line_feed_factor=lf)
     g = R.ReynoldsGrid(24, 6)
-    m = R._mesh(b, 0.45, g)
-    flow = R._flow_function(b)
+    m = R.concentric_mesh(b, 0.45, g)
+    flow = R.restrictor_flow(b)
     x = np.random.default_rng(1).uniform(1.1, 1.6, g.n_theta * g.n_zeta)
-    _, J = R._residual_and_jacobian(x, b, m, 2.3, flow)
+    _, J = R.residual_and_jacobian(x, b, m, 2.3, flow)
     Jn = _fd_jacobian(x, b, m, 2.3, flow)
     assert np.abs(J.toarray() - Jn).max() < 1e-6 * np.abs(Jn).max()
 
@@ -111,10 +111,10 @@ def test_manufactured_solution_residual_is_second_order():
     errs = []
     for k in (1, 2, 4):
         g = R.ReynoldsGrid(24 * k, 8 * k)
-        m = R._mesh(b, eps, g)
+        m = R.concentric_mesh(b, eps, g)
         T, Z = np.meshgrid(m.theta, m.zeta[:-1], indexing="ij")
         x = Pf(T, Z).T.ravel()
-        r = R._residual_and_jacobian(x, b, m, lam, None, False)[0].reshape(g.n_zeta, g.n_theta).T
+        r = R.residual_and_jacobian(x, b, m, lam, None, False)[0].reshape(g.n_zeta, g.n_theta).T
         exact = -Lf(T, Z)
         errs.append(np.abs(r[:, 1:] - exact[:, 1:]).max())   # interior rows (the feed row has its own BC)
     assert errs[0] / errs[1] > 3.5 and errs[1] / errs[2] > 3.5, errs

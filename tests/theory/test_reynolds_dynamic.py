@@ -24,22 +24,22 @@ def test_thickness_derivative_matches_finite_differences(bearing):
     # ∂R/∂(e_x, e_y) at a general state: the residual of the steady solver differenced in e
     lam, ex, ey, h = 1.7, 0.35, -0.2, 1e-6
     x = np.random.default_rng(3).uniform(1.05, 1.8, G24.n_theta * G24.n_zeta)
-    flow = None if bearing.hydrodynamic else R._flow_function(bearing)
+    flow = None if bearing.hydrodynamic else R.restrictor_flow(bearing)
     m = rd.general_mesh(bearing, ex, ey, G24)
     d = rd.thickness_derivative(x, bearing, m, lam, flow)
     for k in range(2):
         e_p, e_m = np.array([ex, ey]), np.array([ex, ey])
         e_p[k] += h
         e_m[k] -= h
-        rp = R._residual_and_jacobian(x, bearing, rd.general_mesh(bearing, *e_p, G24), lam, flow, False)[0]
-        rm = R._residual_and_jacobian(x, bearing, rd.general_mesh(bearing, *e_m, G24), lam, flow, False)[0]
+        rp = R.residual_and_jacobian(x, bearing, rd.general_mesh(bearing, *e_p, G24), lam, flow, False)[0]
+        rm = R.residual_and_jacobian(x, bearing, rd.general_mesh(bearing, *e_m, G24), lam, flow, False)[0]
         fd = (rp - rm) / (2 * h)
         assert np.abs(d[:, k] - fd).max() < 1e-6 * np.abs(fd).max()
 
 
 def test_general_mesh_along_x_is_the_steady_mesh():
     b = rd.bearing_of(DESIGN)
-    m0, m1 = R._mesh(b, 0.4, G24), rd.general_mesh(b, 0.4, 0.0, G24)
+    m0, m1 = R.concentric_mesh(b, 0.4, G24), rd.general_mesh(b, 0.4, 0.0, G24)
     assert np.array_equal(m0.h, m1.h) and np.abs(m0.hf - m1.hf).max() < 1e-15
 
 

@@ -25,8 +25,8 @@ def design_film():
 def test_fast_flow_is_the_solver_flow():
     b = R.ReynoldsBearing(1.0, 2.0, 1.0, "orifice", 0.7, 1.5)
     r = np.linspace(0.0, 1.0, 20001)
-    m1, d1 = R._flow_function(b)(r)
-    m2, d2 = tr._fast_flow(0.7)(r)
+    m1, d1 = R.restrictor_flow(b)(r)
+    m2, d2 = tr.restrictor_flow_fast(0.7)(r)
     assert np.abs(m1 - m2).max() < 1e-15
     assert np.abs(d1 - d2).max() < 1e-12 * np.abs(d1).max()
 
