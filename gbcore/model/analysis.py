@@ -34,7 +34,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import lru_cache
 
-import numpy as np
 
 from ..theory import film as _film
 from ..theory import stability as _st
@@ -157,6 +156,11 @@ class Analysis:
     verdict : Verdict or None
         At the operating speed, when one was given.
     warnings : tuple of str
+        What the numbers rest on and where they may be off (a part of the window not searched, a state
+        beyond the eccentricity where the linearized film is trusted, O-ring data used out of their range).
+    valid : bool
+        False when the whole window could not be searched, or a threshold or the operating point lies
+        beyond :data:`gbcore.theory.film.VALID_ECCENTRICITY`; the warnings say why.
     """
 
     groups: Groups
@@ -168,6 +172,7 @@ class Analysis:
     synchronous_compressibility: dict
     verdict: Verdict | None = None
     warnings: tuple = field(default_factory=tuple)
+    valid: bool = True
 
     @property
     def first_onset(self) -> ThresholdSpeed | None:
@@ -210,7 +215,7 @@ class Analysis:
             "synchronous": {k: (None if v is None else {"speed_rpm": v, "whirl_frequency_hz": v / 60.0})
                             for k, v in self.synchronous_rpm.items()},
             "operating": None if self.verdict is None else self.verdict.as_dict(),
-            "warnings": list(self.warnings),
+            "valid": self.valid, "warnings": list(self.warnings),
         }
 
     def report(self) -> str:
@@ -230,15 +235,9 @@ def search_window(groups: Groups, speed_rpm: float | None, max_speed_rpm: float 
 
 
 @lru_cache(maxsize=128)
-def _film_and_grid(params: _film.FilmParameters, load: float, lambda_range: tuple, gamma_range: tuple,
-                   n_lambda: int):
+def _film_and_grid(params: _film.FilmParameters, load: float, lambda_range: tuple, gamma_range: tuple):
     lf = _st.LoadedFilm(params, load=load) if load > 0 else _st.LoadedFilm(params, eps0=0.0)
-    return lf, _st.ImpedanceGrid.build(lf, lambda_range, gamma_range, n_lambda=n_lambda)
-
-
-def _grid_points(hi: float) -> int:
-    """Grid lines in Λ: about 25 per unit Λ, 61 to 241."""
-    return int(np.clip(round(25 * hi) + 1, 61, 241))
+    return lf, _st.ImpedanceGrid.build(lf, lambda_range, gamma_range)
 
 
 def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibility: float | None = None,
@@ -313,8 +312,13 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
     if grid is not None and grid.film.params == params and grid.film.load == (groups.load or None):
         lf = grid.film
     else:
-        lf, grid = _film_and_grid(params, groups.load, (lo, hi), (glo, ghi), _grid_points(hi))
-    found = _st.thresholds(lf, rotor, (lo, hi), (glo, ghi), grid=grid)
+        lf, grid = _film_and_grid(params, groups.load, (lo, hi), (glo, ghi))
+    search = _st.search_thresholds(lf, rotor, (lo, hi), (glo, ghi), grid=grid)
+    if search.unresolved:
+        raise _st.ThresholdSearchError("threshold search: " + "; ".join(search.problems()),
+                                       0.5 * sum(search.unresolved[0][0]), 0.5 * sum(search.unresolved[0][1]),
+                                       search.thresholds)
+    found = list(search.thresholds)
     scale = groups.rpm_per_compressibility
     out = []
     for t in found:
@@ -325,7 +329,7 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
     sync = (_st.synchronous_whirl_speeds(lf, rotor, (lo, max(hi, 3.0)), n=80) if synchronous
             else {"lower": None, "upper": None})
 
-    warnings = []
+    warnings = list(search.problems())
     if bearing is not None and "O-ring" in bearing.support.label:
         warnings.append("O-ring properties are the thesis' measurements on its own BS 225 rings near 130-250 Hz; "
                         "another ring size or frequency needs its own k and c")
@@ -335,6 +339,11 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
     verdict = None
     if speed_rpm is not None or compressibility is not None:
         lam = groups.compressibility(speed_rpm) if speed_rpm is not None else compressibility
+        below = [(a, b) for a, b in search.undefined if a <= lam]
+        if below:
+            raise ValueError(f"the film cannot represent the state for Λ in [{below[0][0]:.4g}, {below[0][1]:.4g}] "
+                             f"(it cannot carry the load there), so the stability at Λ = {lam:.4g} cannot be "
+                             "decided by counting the thresholds below it")
         stable = _st.is_stable(lf, rotor, lam, found=found)
         onsets = [t.compressibility for t in out if t.kind == "onset"]
         if stable:
@@ -352,8 +361,11 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
         verdict = Verdict(None if speed_rpm is None else float(speed_rpm), float(lam), float(lf.eccentricity(lam)),
                           bool(stable), near_rpm, margin, pct,
                           to_rpm(hi) if (stable and nearest is None) else None, nearest)
+    eps_seen = [t.eccentricity for t in out] + ([verdict.eccentricity] if verdict is not None else [])
+    film_valid, film_warnings = _film.validity(eps_seen) if eps_seen else (True, [])
+    valid = film_valid and search.complete
     return Analysis(groups, bearing, variant.name, (lo, hi), (glo, ghi), tuple(out), sync, verdict,
-                    tuple(warnings))
+                    tuple(warnings + film_warnings), valid)
 
 
 def format_report(out: dict) -> str:
@@ -392,6 +404,8 @@ def format_report(out: dict) -> str:
                       f"{op['margin_rpm']:+,.0f} rpm ({op['margin_percent']:+.1f} %)")
         lines.append(f"  at {op['speed_rpm']:,.0f} rpm (Λ = {op['lambda']:.4f}, ε0 = {op['eps0']:.3f}): "
                      f"{state}; {margin}")
+    if not out.get("valid", True):
+        lines.append("  CAUTION: part of this result lies where the theory is not trusted (see the notes below)")
     for w in out["warnings"]:
         lines.append(f"  note: {w}")
     return "\n".join(lines)

@@ -391,10 +391,12 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
 
     Returns (K̄ and C̄ stacked (2, n, 2, 2), Z̄ (n, 2, 2), (A, B, ε_0) (3, npt),
     status (npt,), largest growth of the G_0 march, of the G_1/G_2 march, a
-    bit mask of invalid inputs (1 Λ, 2 ε_0 or W̄, 4 γ), the largest status and
-    the largest ε_0).
+    bit mask of invalid inputs (1 Λ, 2 ε_0 or W̄, 4 γ), the largest status,
+    the largest ε_0, and whether each point's march was ill-conditioned (npt,)).
     """
     a, a1, h, ip0, kappa, kpd = consts[0], consts[1], consts[2], consts[3], consts[4], consts[5]
+    max_growth = consts[10]
+    ill0 = False
     concentric = consts[6] != 0.0
     frozen = 0.0 if consts[7] != 0.0 else 1.0
     fused = consts[8] != 0.0
@@ -413,6 +415,7 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
     zz = np.empty((nz, 2, 2), dtype=np.complex128)
     steady = np.empty((3, npt))
     status = np.zeros(npt, dtype=np.int8)
+    ill = np.zeros(npt, dtype=np.bool_)
 
     work = np.zeros((23, n))
     zero_f = work[0]
@@ -450,6 +453,7 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
         fresh = p == 0 or lp != lprev
         if fresh:
             g = _prepare(lp, rp0, a1, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i)
+            ill0 = not (g <= max_growth)
             if math.isnan(g):
                 g0nan = True
             elif g > g0max:
@@ -459,6 +463,8 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
             ig0r, ig0i = _integral(g0r, g0i, h)
             a_int = kpd * (ip0 - ig0r)
             b_int = kpd * ig0i
+        if ill0:
+            ill[p] = True
         steady[0, p] = a_int
         steady[1, p] = b_int
         if load_mode:
@@ -506,6 +512,8 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
         for ch in range(2):
             lam_eff = lp - kgl if ch == 0 else lp + kgl
             g = _prepare(lam_eff, rp0, a1, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i)
+            if not (g <= max_growth):
+                ill[p] = True
             if math.isnan(g):
                 g1nan = True
             elif g > g1max:
@@ -575,7 +583,7 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
         g0max = math.nan
     if g1nan:
         g1max = math.nan
-    return kc, zz, steady, status, g0max, g1max, bad, worst_status, eps_max
+    return kc, zz, steady, status, g0max, g1max, bad, worst_status, eps_max, ill
 
 
 # --------------------------------------------------------------------------- Python side
@@ -591,14 +599,15 @@ class FilmConstants:
         :func:`gbcore.theory.gfunctions.g_functions` computes it), −P_0² (the
         forcing F of G_0 and G_1, 2.3.37) and 1/P_0 (numpy's complex division
         by a real P_0 multiplies by it).
-    packed : ndarray (10,)
-        (a, a_1, Δ, ∫P_0 dζ, κ, π/δ, concentric, frozen, fused, 2.0): the feed-plane
+    packed : ndarray (11,)
+        (a, a_1, Δ, ∫P_0 dζ, κ, π/δ, concentric, frozen, fused, 2.0, growth limit): the feed-plane
         constants of u'(0) = a + a_1 u(0) (2.3.39), the step, the trapezoidal
         ∫_0^δ P_0 dζ, the squeeze factor, π/δ, the variant switches
         (:class:`gbcore.theory.film.ModelVariant`; the choked-flow hypothesis only
         changes the feed solution), whether numpy fuses complex products here,
-        and the exponent 2 of C ``pow`` (read at run time so that the compiler
-        cannot turn pow(x, 2) into x·x).
+        the exponent 2 of C ``pow`` (read at run time so that the compiler
+        cannot turn pow(x, 2) into x·x), and the largest growth of the march
+        accepted (:data:`gbcore.theory.gfunctions._MAX_GROWTH`).
     """
 
     profiles: np.ndarray
@@ -619,7 +628,7 @@ def film_constants(params) -> FilmConstants:
     a, a1 = feed.boundary_constants()
     packed = np.array([a, a1, step, ip0, float(v.squeeze_factor), math.pi / params.length_to_diameter,
                        1.0 if v.concentric_coefficients else 0.0, 1.0 if v.frozen_film else 0.0,
-                       1.0 if NUMPY_FUSES_COMPLEX_MULTIPLY else 0.0, 2.0])
+                       1.0 if NUMPY_FUSES_COMPLEX_MULTIPLY else 0.0, 2.0, _MAX_GROWTH])
     profiles = np.stack([p0, -p0**2, 1.0 / p0])
     profiles.setflags(write=False)
     packed.setflags(write=False)
@@ -668,12 +677,13 @@ def _shape(a: tuple, b: tuple, c: tuple) -> tuple:
     return np.broadcast_shapes(a, b, c)
 
 
-def _run(c: FilmConstants, lam, gam, ecc, load_mode: bool, impedance: bool, on_invalid):
+def _run(c: FilmConstants, lam, gam, ecc, load_mode: bool, impedance: bool, on_invalid, strict: bool = True):
     """The kernel on float arrays (scalars broadcast), with the error checks; (shape, raw tuple of _film_points).
 
     A single point given as scalars (broadcast shape ()) is what the numpy
     engine computes with numpy scalars, squaring η with C ``pow``: the kernel
-    is told so.
+    is told so.  With ``strict`` False an ill-conditioned march is not raised:
+    its points are flagged in the last output (and their values are not to be used).
     """
     shape = _shape(lam.shape, gam.shape, ecc.shape)
     out = _film_points(_flat(lam, shape), _flat(gam, shape), _flat(ecc, shape), math.prod(shape), load_mode,
@@ -682,9 +692,10 @@ def _run(c: FilmConstants, lam, gam, ecc, load_mode: bool, impedance: bool, on_i
         if on_invalid is not None:
             on_invalid()
         raise ValueError("film kernel: Λ, γ and W̄ must be finite and >= 0, ε_0 in [0, 1)")
-    for growth in (out[4], out[5]):
-        if not math.isfinite(growth) or growth > _MAX_GROWTH:
-            raise ill_conditioned_error(growth)
+    if strict:
+        for growth in (out[4], out[5]):
+            if not math.isfinite(growth) or growth > _MAX_GROWTH:
+                raise ill_conditioned_error(growth)
     return shape, out
 
 

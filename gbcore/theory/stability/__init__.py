@@ -23,12 +23,13 @@ from .synchronous import rigid_critical_mass, synchronous_whirl_speeds
 from .system import (WHIRL_SENSES, ModeShape, SupportedRotor, determinant, mode_functions, mode_impedances,
                      mode_shape, null_vector, required_support, rotor_inertia, state_matrix, support_impedance,
                      system_matrix)
-from .thresholds import ImpedanceGrid, Threshold, ThresholdSearchError, is_stable, thresholds
+from .thresholds import (ImpedanceGrid, Threshold, ThresholdSearch, ThresholdSearchError, grid_lines, is_stable,
+                         search_thresholds, thresholds)
 
 __all__ = [
     "BoundaryCurve", "BoundaryMap", "Unresolved", "trace_boundaries", "LoadedFilm", "rigid_critical_mass",
     "synchronous_whirl_speeds", "WHIRL_SENSES", "ModeShape", "SupportedRotor", "determinant", "mode_functions",
     "mode_impedances", "mode_shape", "null_vector", "required_support", "rotor_inertia", "state_matrix",
-    "support_impedance", "system_matrix", "ImpedanceGrid", "Threshold", "ThresholdSearchError", "is_stable",
-    "thresholds",
+    "support_impedance", "system_matrix", "ImpedanceGrid", "Threshold", "ThresholdSearch", "ThresholdSearchError",
+    "is_stable", "search_thresholds", "thresholds", "grid_lines",
 ]

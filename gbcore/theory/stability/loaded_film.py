@@ -6,6 +6,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import film as _film
+from ..checks import check_array
 from ..checks import check_number as _check
 
 
@@ -49,25 +50,32 @@ class LoadedFilm:
             if e >= 1.0:
                 raise ValueError(f"eps0 ε₀ must be in [0, 1); got {self.eps0!r}")
 
-    def _solve(self, lam: np.ndarray, gam, impedance: bool):
-        """One kernel pass at the broadcast points: (shape, ε₀ for the load, Z̄ or an empty array)."""
+    def _solve(self, lam: np.ndarray, gam, impedance: bool, strict: bool = True):
+        """One kernel pass at the broadcast points: (shape, ε₀ for the load, Z̄ or an empty array, flags).
+
+        ``flags`` marks the points the film cannot represent (the load cannot
+        be carried, or the march is ill-conditioned); with ``strict`` they raise
+        instead.
+        """
 
         def invalid():
-            _film._array("compressibility Λ", lam)
+            check_array("compressibility Λ", lam, high=_film.MAX_COMPRESSIBILITY)
             if impedance:
-                _film._array("gamma γ (frequency ratio)", gam)
+                check_array("gamma γ (frequency ratio)", gam, high=_film.MAX_GAMMA)
 
+        _film.check_film_window(lam, gam if impedance else None)
         k = _film._kernel()
         w = np.asarray(float(self.load))
-        shape, (_, z, steady, status, _g0, _g1, _bad, worst, eps_max) = k._run(
-            k.film_constants(self.params), lam, gam if impedance else w, w, True, impedance, invalid)
-        if worst:
+        shape, (_, z, steady, status, _g0, _g1, _bad, worst, eps_max, ill) = k._run(
+            k.film_constants(self.params), lam, gam if impedance else w, w, True, impedance, invalid, strict)
+        if strict and worst:
             flat = np.broadcast_to(lam, shape).reshape(-1)
             raise _film._load_failure(self.params, flat, np.full(flat.size, float(self.load)), status,
                                       first=False)
-        if impedance and eps_max >= 1.0:
-            _film._array("eps0 ε_0 (eccentricity ratio)", steady[2].reshape(shape), 0.0, 1.0)
-        return shape, steady[2], z
+        if strict and impedance and eps_max >= 1.0:
+            check_array("eps0 ε_0 (eccentricity ratio)", steady[2].reshape(shape), low=0.0, high=1.0, high_open=True)
+        flags = ill | (status != 0) | ~(steady[2] < 1.0)
+        return shape, steady[2], z, flags
 
     def eccentricity(self, compressibility, *, engine: str = "kernel") -> np.ndarray:
         """ε₀ at each Λ (array in, array out)."""
@@ -79,7 +87,7 @@ class LoadedFilm:
             eps = np.atleast_1d(_film.eccentricity_for_load(self.params, xs, self.load,
                                                             engine="numpy").eccentricity)
             return eps[inverse].reshape(lam.shape)
-        shape, eps, _ = self._solve(lam, None, impedance=False)
+        shape, eps, _, _ = self._solve(lam, None, impedance=False)
         return eps.reshape(shape)
 
     def impedance(self, compressibility, gamma, *, engine: str = "kernel") -> np.ndarray:
@@ -88,5 +96,28 @@ class LoadedFilm:
             lam, gam = np.broadcast_arrays(np.asarray(compressibility, float), np.asarray(gamma, float))
             eps = self.eccentricity(lam, engine=engine)
             return _film.film_impedance(self.params, lam, eps, gam, engine=engine)
-        shape, _, z = self._solve(np.asarray(compressibility, float), np.asarray(gamma, float), impedance=True)
+        shape, _, z, _ = self._solve(np.asarray(compressibility, float), np.asarray(gamma, float), impedance=True)
         return z.reshape(shape + (2, 2))
+
+    def impedance_where_defined(self, compressibility, gamma):
+        """Z̄ at broadcast (Λ, γ), NaN where the film cannot represent the state, and the mask of those points.
+
+        A point is undefined when the film cannot carry the load there (ε₀ would
+        reach 1, as for a self-acting bearing at low speed) or when the thesis'
+        shooting scheme is ill-conditioned (very large Λ or γΛ).  The threshold
+        search uses this on its grids, so that it can say where it could not look.
+        """
+        lam, gam = np.broadcast_arrays(np.asarray(compressibility, float), np.asarray(gamma, float))
+        if self.eps0 is not None:
+            _film.check_film_window(lam, gam)
+            k = _film._kernel()
+            shape, (_, z, _steady, _status, _g0, _g1, _bad, _worst, _eps, flags) = k._run(
+                k.film_constants(self.params), lam, gam, np.asarray(float(self.eps0)), False, True,
+                lambda: (check_array("compressibility Λ", lam, high=_film.MAX_COMPRESSIBILITY), check_array("gamma γ (frequency ratio)", gam, high=_film.MAX_GAMMA)),
+                False)
+        else:
+            shape, _, z, flags = self._solve(lam, gam, impedance=True, strict=False)
+        z = z.reshape(shape + (2, 2)).copy()
+        bad = flags.reshape(shape)
+        z[bad] = np.nan
+        return z, bad

@@ -24,6 +24,7 @@ anti-phase).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -72,17 +73,23 @@ class Threshold:
                 "residual": self.residual}
 
 
-def _polish(film: LoadedFilm, rotor: SupportedRotor, k: int, lam0: float, gam0: float,
-            lam_range, gam_range, tol: float = 1e-12, max_iter: int = 40):
-    """2-D Newton on (Re h_k, Im h_k) = 0 from (Λ₀, γ₀); returns (Λ, γ, J) or None if it does not converge."""
+def _polish(film: LoadedFilm, rotor: SupportedRotor, k: int, lam0: float, gam0: float, scale,
+            tol: float = 1e-12, max_iter: int = 40):
+    """2-D Newton on (Re h_k, Im h_k) = 0 from (Λ₀, γ₀); returns (Λ, γ, J) or None if it does not converge.
+
+    A step longer than ``scale`` (ΔΛ, Δγ: a few grid cells) is shortened, so that Newton stays near
+    the root its cell holds.
+    """
     lam, gam = float(lam0), float(gam0)
-    span = np.array([lam_range[1] - lam_range[0], gam_range[1] - gam_range[0]])
+    span = np.asarray(scale, float)
     for _ in range(max_iter):
         hl = 1e-6 * max(1.0, abs(lam))
         hg = 1e-6 * max(1.0, abs(gam))
         L = np.array([lam, lam + hl, lam - hl, lam, lam])
         G = np.array([gam, gam, gam, gam + hg, gam - hg])
         h = mode_functions(film.impedance(L, G), L, G, rotor)[:, k]
+        if not np.all(np.isfinite(h)):
+            return None
         f = np.array([h[0].real, h[0].imag])
         dl = (h[1] - h[2]) / (2 * hl)
         dg = (h[3] - h[4]) / (2 * hg)
@@ -91,7 +98,7 @@ def _polish(film: LoadedFilm, rotor: SupportedRotor, k: int, lam0: float, gam0: 
             step = np.linalg.solve(J, -f)
         except np.linalg.LinAlgError:
             return None
-        shrink = max(1.0, float(np.max(np.abs(step) / (0.05 * span))))
+        shrink = max(1.0, float(np.max(np.abs(step) / span)))
         step = step / shrink
         lam, gam = lam + step[0], gam + step[1]
         if not (gam > 0.0 and lam > 0.0):
@@ -109,9 +116,12 @@ def _polish_hybrid(film, rotor, k, lam0, gam0, tol=1e-13):
         if x[0] <= 0 or x[1] <= 0:
             return [1.0, 1.0]
         h = mode_functions(film.impedance(x[0], x[1]), x[0], x[1], rotor)[k]
-        return [h.real, h.imag]
+        return [h.real, h.imag] if np.isfinite(h) else [1.0, 1.0]
 
-    sol = root(f, [lam0, gam0], method="hybr", options={"xtol": tol, "maxfev": 200})
+    try:
+        sol = root(f, [lam0, gam0], method="hybr", options={"xtol": tol, "maxfev": 200})
+    except ValueError:
+        return None
     if not sol.success or np.max(np.abs(sol.fun)) > 1e-10:
         return None
     lam, gam = sol.x
@@ -128,24 +138,47 @@ def _zero_crossings(values, axis):
     return (np.sign(a) != np.sign(b)) & np.isfinite(a) & np.isfinite(b)
 
 
+#: largest ratio of neighbouring grid lines in Λ and in γ (the grids are geometric: 4 % and 2.5 % apart)
+LAMBDA_RATIO = 1.04
+GAMMA_RATIO = 1.025
+#: fewest grid lines in Λ and γ, however narrow the window
+MIN_LINES = (41, 61)
+
+
+def grid_lines(lo: float, hi: float, ratio: float, fewest: int) -> np.ndarray:
+    """Geometric grid lines from ``lo`` to ``hi``, neighbours at most ``ratio`` apart (at least ``fewest``).
+
+    The resolution follows the window: a window ten times wider gets about
+    log(10)/log(ratio) more lines, never a coarser spacing.
+    """
+    n = max(int(fewest), int(math.ceil(math.log(hi / lo) / math.log(ratio))) + 1)
+    return np.geomspace(lo, hi, n)
+
+
 @dataclass(frozen=True, eq=False)
 class ImpedanceGrid:
-    """Z̄ of a :class:`LoadedFilm` on a (Λ, γ) grid, computed once and reused for every support."""
+    """Z̄ of a :class:`LoadedFilm` on a (Λ, γ) grid, computed once and reused for every support.
+
+    The grid lines are geometric in Λ and γ (:func:`grid_lines`), so that the
+    cells are equally fine relative to Λ and γ over any window.  ``undefined``
+    marks the nodes where the film cannot represent the state (it cannot carry
+    the load, or the march is ill-conditioned); Z̄ is NaN there.
+    """
 
     film: LoadedFilm
     compressibility: np.ndarray
     gamma: np.ndarray
     impedance: np.ndarray
+    undefined: np.ndarray
 
     @classmethod
-    def build(cls, film: LoadedFilm, lambda_range, gamma_range=(0.02, 1.5), n_lambda: int = 61,
-              n_gamma: int = 151) -> "ImpedanceGrid":
+    def build(cls, film: LoadedFilm, lambda_range, gamma_range=(0.02, 1.5)) -> "ImpedanceGrid":
         lo, hi = _check_range("lambda_range", lambda_range)
         glo, ghi = _check_range("gamma_range", gamma_range)
-        lam = np.linspace(lo, hi, int(n_lambda))
-        gam = np.linspace(glo, ghi, int(n_gamma))
-        Z = film.impedance(lam[:, None], gam[None, :])
-        return cls(film, lam, gam, Z)
+        lam = grid_lines(lo, hi, LAMBDA_RATIO, MIN_LINES[0])
+        gam = grid_lines(glo, ghi, GAMMA_RATIO, MIN_LINES[1])
+        Z, bad = film.impedance_where_defined(lam[:, None], gam[None, :])
+        return cls(film, lam, gam, Z, bad)
 
 
 def _root_cells(h, lam, gam):
@@ -179,8 +212,31 @@ def _root_cells(h, lam, gam):
     return out
 
 
+#: a node is "close to a zero line" of Re h or Im h when |value| is below this fraction of the cell's range
+NEAR_ZERO = 0.15
+
+
+def _suspect_cells(h):
+    """Cells where both zero lines of h pass, or pass close to a corner: where a root could hide.
+
+    A cell is suspect when Re h and Im h both change sign among its four
+    corners (both zero lines cross it, whatever the edge pattern), or when, at
+    the same corner, both are small against their variation over the cell (a
+    zero line close to a cell boundary, where the edge test can be fooled).
+    """
+    re, im = h.real, h.imag
+    corners = lambda a: np.stack([a[:-1, :-1], a[1:, :-1], a[:-1, 1:], a[1:, 1:]])  # noqa: E731
+    cr, ci = corners(re), corners(im)
+    finite = np.all(np.isfinite(cr), axis=0) & np.all(np.isfinite(ci), axis=0)
+    both = (cr.min(0) < 0) & (cr.max(0) > 0) & (ci.min(0) < 0) & (ci.max(0) > 0)
+    span_r = cr.max(0) - cr.min(0)
+    span_i = ci.max(0) - ci.min(0)
+    near = np.any((np.abs(cr) <= NEAR_ZERO * span_r) & (np.abs(ci) <= NEAR_ZERO * span_i), axis=0)
+    return [tuple(c) for c in np.argwhere((both | near) & finite)]
+
+
 class ThresholdSearchError(ValueError):
-    """Newton could not converge from a located root: says where, and carries the roots found elsewhere."""
+    """The search could not resolve part of the window: says where, and carries the roots found elsewhere."""
 
     def __init__(self, message, compressibility, gamma, found=()):
         super().__init__(message)
@@ -189,86 +245,148 @@ class ThresholdSearchError(ValueError):
         self.found = list(found)
 
 
-def _resolve_cell(film, rotor, k, lam_cell, gam_cell, guess, lam_range, gam_range, depth: int = 2):
-    """Polish the root marked in one grid cell; if Newton fails, look again on a finer grid of the cell.
+#: refinements of a suspect cell (each divides it 5 × 5) before it is reported as unresolved
+MAX_DEPTH = 3
 
-    A cell can be marked without holding a root when the zero lines of Re h
-    and Im h run nearly parallel through it (a mode with almost no damping
-    either way, e.g. an undamped soft support): on the finer grid the mark
-    then disappears and the cell is dropped.  A mark that survives two
-    refinements and still defeats Newton is reported as a failure.
+
+def _resolve_cell(film, rotor, k, lam_cell, gam_cell, guess, depth: int = MAX_DEPTH):
+    """The roots of h_k in one cell: Newton from the guess, else a finer look inside the cell.
+
+    Returns (roots, unresolved): the roots found (Λ, γ, J) and the sub-cells that still look as if
+    they hold a root after :data:`MAX_DEPTH` refinements but defeat Newton.  A cell that holds no
+    root (its marks disappear on the finer grid) returns nothing.
     """
-    res = _polish(film, rotor, k, guess[0], guess[1], lam_range, gam_range)
+    scale = (2.0 * (lam_cell[1] - lam_cell[0]), 2.0 * (gam_cell[1] - gam_cell[0]))
+    res = _polish(film, rotor, k, guess[0], guess[1], scale)
     if res is None and depth == 0:
         res = _polish_hybrid(film, rotor, k, guess[0], guess[1])
     if res is not None:
-        return [res]
+        return [res], []
     if depth == 0:
-        raise ThresholdSearchError(
-            f"threshold solver: Newton did not converge from the {WHIRL_SENSES[k]}-whirl root located in the "
-            f"cell Λ in [{lam_cell[0]:.6g}, {lam_cell[1]:.6g}], γ in [{gam_cell[0]:.6g}, {gam_cell[1]:.6g}] "
-            f"even on a refined grid", 0.5 * (lam_cell[0] + lam_cell[1]), 0.5 * (gam_cell[0] + gam_cell[1]))
-    lam = np.linspace(*lam_cell, 7)
-    gam = np.linspace(*gam_cell, 7)
+        return [], [(lam_cell, gam_cell)]
+    lam = np.linspace(*lam_cell, 6)
+    gam = np.linspace(*gam_cell, 6)
     L, G = np.meshgrid(lam, gam, indexing="ij")
-    h = mode_functions(film.impedance(L, G), L, G, rotor)[..., k]
-    out = []
-    for (ci, cj), g in _root_cells(h, lam, gam):
-        out += _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), g,
-                             lam_range, gam_range, depth - 1)
-    return out
+    Z, bad = film.impedance_where_defined(L, G)
+    if np.any(bad):
+        return [], [(lam_cell, gam_cell)]
+    h = mode_functions(Z, L, G, rotor)[..., k]
+    marked = {c: g for c, g in _root_cells(h, lam, gam)}
+    for c in _suspect_cells(h):
+        marked.setdefault(c, (0.5 * (lam[c[0]] + lam[c[0] + 1]), 0.5 * (gam[c[1]] + gam[c[1] + 1])))
+    roots, unresolved = [], []
+    for (ci, cj), g in sorted(marked.items()):
+        r, u = _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), g, depth - 1)
+        roots += r
+        unresolved += u
+    return roots, unresolved
 
 
-def thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_range=(0.02, 1.5),
-               n_lambda: int = 61, n_gamma: int = 151, grid: ImpedanceGrid | None = None) -> list[Threshold]:
-    """Every threshold of translatory whirl with Λ in ``lambda_range`` (section 3.3, done robustly).
+@dataclass(frozen=True)
+class ThresholdSearch:
+    """Everything :func:`search_thresholds` finds in a window.
 
-    For each whirl sense k, marching squares (:func:`_root_cells`) locate the
-    cells of the (Λ, γ) grid where the zero line of Im h_k is crossed by
-    Re h_k = 0 (:func:`mode_functions`); each is polished by 2-D Newton,
-    classified (onset or cessation from det J, see the module docstring; mode
-    from the null vector) and de-duplicated.  Pass ``grid`` to reuse the film
-    impedance of an :class:`ImpedanceGrid` (it must cover the ranges).
+    Attributes
+    ----------
+    thresholds : tuple of Threshold
+        Every threshold resolved, by Λ.
+    unresolved : tuple of ((Λ_lo, Λ_hi), (γ_lo, γ_hi))
+        Cells that look as if they hold a root after every refinement but where no root converged.
+    undefined : tuple of (Λ_lo, Λ_hi)
+        Λ intervals of grid nodes where the film cannot represent the state (it cannot carry the load,
+        or the thesis' march is ill-conditioned): not searched.
+    lambda_range, gamma_range : tuple
+        The window.
+    """
+
+    thresholds: tuple
+    unresolved: tuple
+    undefined: tuple
+    lambda_range: tuple
+    gamma_range: tuple
+
+    @property
+    def complete(self) -> bool:
+        """True when the whole window was searched and every candidate resolved."""
+        return not self.unresolved and not self.undefined
+
+    def problems(self) -> list[str]:
+        """One sentence per part of the window that was not searched or not resolved."""
+        out = [f"the film cannot represent the state (no load-carrying equilibrium, or the march is "
+               f"ill-conditioned) for Λ in [{a:.4g}, {b:.4g}]: not searched there" for a, b in self.undefined]
+        out += [f"a possible threshold in Λ [{lc[0]:.6g}, {lc[1]:.6g}], γ [{gc[0]:.6g}, {gc[1]:.6g}] did not "
+                f"converge even on a refined grid" for lc, gc in self.unresolved]
+        return out
+
+
+def _intervals(values: np.ndarray, mask: np.ndarray) -> tuple:
+    """Contiguous runs of ``values`` where ``mask`` holds, as (first, last) pairs."""
+    out, start, prev = [], None, None
+    for v, m in zip(values, mask):
+        if m and start is None:
+            start = v
+        if not m and start is not None:
+            out.append((float(start), float(prev)))
+            start = None
+        prev = v
+    if start is not None:
+        out.append((float(start), float(prev)))
+    return tuple(out)
+
+
+def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_range=(0.02, 1.5),
+                      grid: ImpedanceGrid | None = None) -> ThresholdSearch:
+    """Every threshold of translatory whirl in a (Λ, γ) window, and what could not be searched.
+
+    The film impedance is computed on a geometric grid whose resolution follows
+    the window (:class:`ImpedanceGrid`; pass ``grid`` to reuse one that covers
+    the window).  For each whirl sense k the candidate cells are those where
+    marching squares find the zero line of Im h_k crossed by Re h_k = 0
+    (:func:`_root_cells`), and those where both zero lines pass or pass close to
+    a corner (:func:`_suspect_cells`).  Each candidate is polished by 2-D Newton;
+    one that does not converge is looked at again on a 5 × 5 finer grid of its
+    cell, up to :data:`MAX_DEPTH` times.  Roots are classified (onset or
+    cessation from det J, see the module docstring; mode from the null vector)
+    and de-duplicated.
 
     Returns
     -------
-    list of Threshold, sorted by Λ.
-
-    Raises
-    ------
-    ValueError
-        For an empty range.
-    ThresholdSearchError
-        (a ValueError) when Newton does not converge from a located root even
-        on a refined grid: the message names the cell, and ``.found`` holds
-        the thresholds that were resolved.
+    ThresholdSearch
     """
     lo, hi = _check_range("lambda_range", lambda_range)
     glo, ghi = _check_range("gamma_range", gamma_range)
-    if grid is None or grid.film is not film:
-        grid = ImpedanceGrid.build(film, (lo, hi), (glo, ghi), n_lambda, n_gamma)
+    if grid is None or grid.film is not film or grid.compressibility[0] > lo * (1 + 1e-12) \
+            or grid.compressibility[-1] < hi * (1 - 1e-12) or grid.gamma[0] > glo * (1 + 1e-12) \
+            or grid.gamma[-1] < ghi * (1 - 1e-12):
+        grid = ImpedanceGrid.build(film, (lo, hi), (glo, ghi))
     lam, gam = grid.compressibility, grid.gamma
-    sel_l = (lam >= lo - 1e-12) & (lam <= hi + 1e-12)
-    sel_g = (gam >= glo - 1e-12) & (gam <= ghi + 1e-12)
-    lam, gam = lam[sel_l], gam[sel_g]
-    Z = grid.impedance[np.ix_(sel_l, sel_g)]
+    il = np.nonzero((lam >= lo * (1 - 1e-12)) & (lam <= hi * (1 + 1e-12)))[0]
+    ig = np.nonzero((gam >= glo * (1 - 1e-12)) & (gam <= ghi * (1 + 1e-12)))[0]
+    # keep the grid lines just outside the window too, so that a root near its edge has a cell
+    il = np.arange(max(il[0] - 1, 0), min(il[-1] + 2, lam.size))
+    ig = np.arange(max(ig[0] - 1, 0), min(ig[-1] + 2, gam.size))
+    lam, gam = lam[il], gam[ig]
+    Z = grid.impedance[np.ix_(il, ig)]
+    bad = grid.undefined[np.ix_(il, ig)]
     L, G = np.meshgrid(lam, gam, indexing="ij")
-    h = mode_functions(Z, L, G, rotor)
-    found = []
-    failure = None
+    with np.errstate(invalid="ignore"):          # NaN where the film is undefined stays NaN, silently
+        h = mode_functions(Z, L, G, rotor)
+    if np.any(~np.isfinite(h) & ~bad[..., None]):
+        raise ValueError(f"the rotor–support system overflows floating point in this window (rotor_mass Q = "
+                         f"{rotor.rotor_mass:g}, K̄p = {rotor.support_stiffness:g}, C̄p = {rotor.support_damping:g}): "
+                         "the inputs lie outside the range the theory can compute")
+    found, unresolved = [], []
     for k in range(2):
-        for (ci, cj), guess in _root_cells(h[..., k], lam, gam):
-            try:
-                resolved = _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), guess,
-                                         (lo, hi), (glo, ghi))
-            except ThresholdSearchError as exc:
-                failure = failure or exc
-                continue
-            for res in resolved:
-                lr, gr, J = res
+        marked = {c: g for c, g in _root_cells(h[..., k], lam, gam)}
+        for c in _suspect_cells(h[..., k]):
+            marked.setdefault(c, (0.5 * (lam[c[0]] + lam[c[0] + 1]), 0.5 * (gam[c[1]] + gam[c[1] + 1])))
+        for (ci, cj), guess in sorted(marked.items()):
+            roots, unres = _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), guess)
+            unresolved += [u for u in unres if u[0][1] >= lo and u[0][0] <= hi and u[1][1] >= glo and u[1][0] <= ghi]
+            for lr, gr, J in roots:
                 if not (lo - 1e-9 <= lr <= hi + 1e-9 and glo - 1e-9 <= gr <= ghi + 1e-9):
                     continue
-                if any(abs(lr - f[0]) < 1e-7 * max(1, lr) and abs(gr - f[1]) < 1e-7 and k == f[3]
+                if any(abs(lr - f[0]) < 1e-7 * max(1, lr) and abs(gr - f[1]) < 1e-7 * max(1, gr) and k == f[3]
                        for f in found):
                     continue
                 found.append((lr, gr, J, k))
@@ -280,10 +398,38 @@ def thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_rang
         kind = "onset" if np.linalg.det(J) < 0 else "cessation"
         out.append(Threshold(lr, gr, kind, WHIRL_SENSES[k], shape.mode, shape.branch,
                              shape.sleeve_energy_share, float(film.eccentricity(lr)), float(abs(hr))))
-    if failure is not None:
-        failure.found = out
-        raise failure
-    return out
+    inside = (lam >= lo * (1 - 1e-12)) & (lam <= hi * (1 + 1e-12))
+    undefined = _intervals(lam[inside], np.any(bad, axis=1)[inside])
+    return ThresholdSearch(tuple(out), tuple(unresolved), undefined, (lo, hi), (glo, ghi))
+
+
+def thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_range=(0.02, 1.5),
+               grid: ImpedanceGrid | None = None) -> list[Threshold]:
+    """Every threshold of translatory whirl with Λ in ``lambda_range`` (section 3.3, done robustly).
+
+    :func:`search_thresholds`, with anything it could not search or resolve
+    raised: no threshold inside the window can be missed silently.
+
+    Returns
+    -------
+    list of Threshold, sorted by Λ.
+
+    Raises
+    ------
+    ValueError
+        For an empty range.
+    ThresholdSearchError
+        (a ValueError) when part of the window could not be searched (the film
+        cannot represent the state there) or a candidate root did not converge:
+        the message says where, and ``.found`` holds the thresholds that were resolved.
+    """
+    result = search_thresholds(film, rotor, lambda_range, gamma_range, grid)
+    if not result.complete:
+        where = result.undefined[0] if result.undefined else result.unresolved[0][0]
+        gam = None if result.undefined else 0.5 * sum(result.unresolved[0][1])
+        raise ThresholdSearchError("threshold search: " + "; ".join(result.problems()), 0.5 * sum(where), gam,
+                                   result.thresholds)
+    return list(result.thresholds)
 
 
 def is_stable(film: LoadedFilm, rotor: SupportedRotor, compressibility: float, found=None,

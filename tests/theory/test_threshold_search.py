@@ -1,0 +1,92 @@
+"""The threshold search holds for any window: it never loses a threshold by widening, and every
+threshold it reports is an eigenvalue of the time-domain system on the imaginary axis."""
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from gbcore.theory import film
+from gbcore.theory import stability as stab
+from gbcore.thesis.cases import DESIGN_ROTOR_MASS, design_groups
+
+
+@lru_cache(maxsize=None)
+def _film(supply_pressure: float) -> stab.LoadedFilm:
+    return design_groups(supply_pressure).loaded_film()
+
+
+def _same(a: stab.Threshold, b: stab.Threshold) -> bool:
+    return (a.whirl == b.whirl and abs(a.compressibility - b.compressibility) <= 1e-7 * a.compressibility
+            and abs(a.gamma - b.gamma) <= 1e-7 * a.gamma)
+
+
+def _eigen_gap(lf: stab.LoadedFilm, rotor: stab.SupportedRotor, t: stab.Threshold) -> float:
+    """Distance from jγ of the nearest eigenvalue of the 8 × 8 state matrix, the film taken at (Λ, γ) of t."""
+    K, C = film.dynamic_coefficients(lf.params, t.compressibility, lf.eccentricity(t.compressibility), t.gamma)
+    s = np.linalg.eigvals(stab.state_matrix(K, C, t.compressibility, rotor))
+    return float(np.min(np.abs(s - 1j * t.gamma)))
+
+
+supports = st.tuples(st.floats(0.3, 30.0), st.sampled_from([0.0, 0.1, 1.0, 10.0, 100.0]))
+windows = st.tuples(st.floats(0.25, 2.0), st.floats(1.5, 5.0))          # (low, high / low) of the narrow window
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from([2.0, 5.0, 10.0]), supports, windows, st.floats(1.5, 20.0), st.floats(1.5, 20.0))
+def test_widening_the_window_never_loses_a_threshold(ps, support, window, widen_low, widen_high):
+    kp, cp = support
+    lo, ratio = window
+    narrow = (lo, lo * ratio)
+    wide = (lo / widen_low, min(lo * ratio * widen_high, 200.0))
+    lf = _film(ps)
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, kp, cp)
+    in_narrow = stab.search_thresholds(lf, rotor, narrow)
+    in_wide = stab.search_thresholds(lf, rotor, wide, (0.02, 3.0))
+    assert in_narrow.complete and in_wide.complete
+    for t in in_narrow.thresholds:
+        assert any(_same(t, u) for u in in_wide.thresholds), (ps, kp, cp, narrow, wide, t)
+    for t in in_wide.thresholds:
+        assert _eigen_gap(lf, rotor, t) < 1e-7 * max(1.0, t.gamma), (ps, kp, cp, t)
+        assert t.kind in ("onset", "cessation") and wide[0] <= t.compressibility <= wide[1]
+
+
+@pytest.mark.parametrize("window,gammas", [((0.2, 100.0), (0.02, 1.5)), ((0.2, 8.0), (0.02, 1000.0)),
+                                           ((0.05, 500.0), (0.01, 100.0))])
+def test_the_design_bearing_onset_in_any_window(window, gammas):
+    """Λ = 0.979 on K̄p = C̄p = 10 (the printout's support) however wide the window."""
+    found = stab.thresholds(_film(5.0), stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, 10.0, 10.0), window, gammas)
+    onsets = [t for t in found if t.kind == "onset"]
+    assert onsets and onsets[0].compressibility == pytest.approx(0.97946, abs=1e-4)
+
+
+def test_grid_resolution_follows_the_window():
+    narrow = stab.grid_lines(0.2, 8.0, 1.04, 41)
+    wide = stab.grid_lines(0.2, 800.0, 1.04, 41)
+    for lines in (narrow, wide):
+        assert np.max(lines[1:] / lines[:-1]) <= 1.04 * (1 + 1e-12)
+    assert len(wide) >= len(narrow) + math.log(100.0) / math.log(1.04) - 1
+
+
+def test_a_part_of_the_window_the_film_cannot_represent_is_reported_not_skipped():
+    """A self-acting bearing at Λ → 0 cannot carry W̄ = 0.2 (ε₀ would have to reach 1 within 1e-18): the
+    search says where, and never calls that part of the window stable."""
+    lf = design_groups(1.0).loaded_film()
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, 10.0, 10.0)
+    result = stab.search_thresholds(lf, rotor, (1e-12, 5.0))
+    assert not result.complete and result.undefined and result.undefined[0][0] == pytest.approx(1e-12)
+    assert result.undefined[0][1] < 1e-3
+    assert [t.compressibility for t in result.thresholds] == pytest.approx(
+        [t.compressibility for t in stab.thresholds(lf, rotor, (0.01, 5.0))], rel=1e-9)
+    with pytest.raises(stab.ThresholdSearchError, match="cannot represent"):
+        stab.thresholds(lf, rotor, (1e-12, 5.0))
+
+
+def test_overflowing_inputs_are_an_error_not_silence():
+    with pytest.raises(ValueError, match="rotor_mass Q"):
+        stab.SupportedRotor(1e300, 0.1, 10.0, 10.0)
+    assert math.isinf(stab.SupportedRotor(524.9, 0.1, math.inf, 0.0).support_stiffness)
