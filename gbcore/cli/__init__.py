@@ -8,13 +8,21 @@ subcommand asked for is imported, so that a command starts at once.  The
 returned object is printed as JSON with ``--json`` and through the
 subcommand's own ``format(result)`` otherwise.
 
-Bad input is a :class:`ValueError` inside gbcore; here it becomes one line on
-stderr (``gbcore SUB: error: ...``) and exit status 2, never a traceback.
+Bad input is a :class:`ValueError` inside gbcore, whose message names the
+parameter, its value and the valid range; here it becomes one line on stderr
+(``gbcore SUB: error: --option: ...``) and exit status 2, never a traceback.
+Each subcommand module lists in ``OPTIONS`` which option sets which parameter,
+so that the line names the option.  The solvers run under numpy's error state
+(an overflow or an invalid value is an error, never a silent NaN), and the
+output is strict: a result that is not finite is an error, and the JSON holds
+no ``NaN`` or ``Infinity``.
 """
 from __future__ import annotations
 
 import argparse
 import json
+import math
+import os
 import sys
 
 #: every subcommand with its one-line description, in the order ``--help`` lists them
@@ -43,6 +51,14 @@ SUBCOMMANDS: dict[str, str] = {
 
 class CliError(ValueError):
     """A usage error found after parsing (reported with exit status 2)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with a usage error as one line (``gbcore SUB: error: ...``, exit status 2) and no usage dump."""
+
+    def error(self, message):
+        prog = self.prog.replace("python -m ", "")
+        self.exit(2, f"{prog}: error: {' '.join(message.split())} (see {self.prog} --help)\n")
 
 
 def _module(name: str):
@@ -81,11 +97,11 @@ def add_subcommand(sub, name: str, **kwargs) -> argparse.ArgumentParser:
 
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     """The argument parser; with ``only``, the full parser of that subcommand alone is built."""
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="python -m gbcore",
         description="gbcore: Boffey's gas-bearing stability thesis, rebuilt. "
                     "Every subcommand takes --json for machine-readable output.")
-    sub = parser.add_subparsers(dest="command", metavar="SUBCOMMAND", required=True)
+    sub = parser.add_subparsers(dest="command", metavar="SUBCOMMAND", required=True, parser_class=_Parser)
     for name in SUBCOMMANDS:
         if only is None or name == only:
             _module(name).register(sub)
@@ -104,18 +120,81 @@ def _chosen(argv: list[str]) -> str | None:
     return next((a for a in argv if a in SUBCOMMANDS), None)
 
 
+def name_option(message: str, options: dict) -> str:
+    """``message`` prefixed by the option that sets the parameter it begins with (``options``: name -> flag)."""
+    best = max((name for name in options if message.startswith(name)), key=len, default=None)
+    return message if best is None else f"{options[best]}: {message}"
+
+
+def _not_finite(value, path: str = "result"):
+    """The path of the first value in a result that is not a finite number (None if all are)."""
+    if isinstance(value, float):
+        return None if math.isfinite(value) else path
+    if isinstance(value, dict):
+        for k, v in value.items():
+            bad = _not_finite(v, k if path == "result" else f"{path}.{k}")
+            if bad:
+                return bad
+    elif isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            bad = _not_finite(v, f"{path}[{i}]")
+            if bad:
+                return bad
+    return None
+
+
+def check_output_path(option: str, path: str | None) -> None:
+    """Refuse, before anything is computed, an output file that cannot be written."""
+    if path is None:
+        return
+    from pathlib import Path
+
+    p = Path(path)
+    if p.is_dir():
+        raise ValueError(f"{option} must be a file path; got the directory {path!r}")
+    parent = p.parent if str(p.parent) else Path(".")
+    if not parent.is_dir():
+        raise ValueError(f"{option}: the directory {str(parent)!r} of {path!r} does not exist")
+    if not os.access(parent, os.W_OK) or (p.exists() and not os.access(p, os.W_OK)):
+        raise ValueError(f"{option}: {path!r} cannot be written")
+
+
+def check_size(option: str, value: int, cap: int, low: int = 1) -> int:
+    """A size option (grid points, increments, ...) within [low, cap]: the cap keeps a command from hanging."""
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= cap:
+        raise ValueError(f"{option} must be a whole number in [{low}, {cap}] (the cap keeps the command to a "
+                         f"reasonable time and memory); got {value!r}")
+    return value
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     chosen = _chosen(argv)
     parser = build_parser(only=chosen) if chosen is not None else build_parser(only="")
     args = parser.parse_args(argv)
+    options = getattr(_module(args.command), "OPTIONS", {})
+    import numpy as np
+
     try:
-        result = args.func(args)
-    except ValueError as exc:  # bad input or a solver that says it could not converge
-        print(f"gbcore {args.command}: error: {exc}", file=sys.stderr)
+        with np.errstate(over="raise", invalid="raise", divide="raise"):
+            result = args.func(args)
+        bad = _not_finite(result)
+        if bad is not None:
+            raise ValueError(f"the result {bad} is not a finite number: an input lies outside the range the "
+                             "theory can compute")
+        text = (json.dumps(result, indent=2, ensure_ascii=False, allow_nan=False) if getattr(args, "json", False)
+                else args.format(result))
+    except FloatingPointError as exc:
+        print(f"gbcore {args.command}: error: the computation {exc} (numpy): an input lies outside the range "
+              "the theory can compute", file=sys.stderr)
         return 2
-    if getattr(args, "json", False):
-        print(json.dumps(result, indent=2, ensure_ascii=False))
-    else:
-        print(args.format(result))
+    except (ValueError, OverflowError, ZeroDivisionError) as exc:  # bad input, or a solver that could not resolve
+        message = " ".join(str(exc).split())
+        print(f"gbcore {args.command}: error: {name_option(message, options)}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # a defect of gbcore, not of the input: one line, and a distinct exit status
+        print(f"gbcore {args.command}: internal error ({type(exc).__name__}): {' '.join(str(exc).split())}; "
+              "this is a bug of gbcore", file=sys.stderr)
+        return 1
+    print(text)
     return 0

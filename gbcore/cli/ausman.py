@@ -6,11 +6,18 @@ ratio m' or inertia ratio I', stiffness k' or τ', damping c' or ν', gyroscopic
 """
 from __future__ import annotations
 
-import math
 
 from ..theory import ausman
-from . import add_json_flag, add_subcommand
 from ..thesis import appendix2
+from . import add_json_flag, add_subcommand, check_size
+
+#: the most H values of a zone scan (240 are the book's; the cap keeps the command to seconds)
+MAX_POINTS = 5000
+#: which option sets which parameter (the messages of gbcore.theory.ausman)
+OPTIONS = {"load_parameter": "--load-param", "inertia_parameter (Ω": "--mass-param",
+           "inertia_parameter (Y": "--conical-param", "mass_ratio": "--mass-ratio/--inertia-ratio",
+           "stiffness": "--stiffness", "damping": "--damping", "gyroscopic_ratio": "--gyro",
+           "compressibility": "--H", "h_range": "--h-range"}
 
 
 def register(sub) -> None:
@@ -51,20 +58,20 @@ def register(sub) -> None:
     z.add_argument("--rigid", action="store_true", help="rigid support (order-6 polynomial)")
     z.add_argument("--h-range", type=float, nargs=2, required=True, metavar=("LO", "HI"),
                    help="range of H scanned, 0 < LO < HI")
-    z.add_argument("--points", type=int, default=240, help="grid values of H (>= 20); default 240")
+    z.add_argument("--points", type=int, default=240, help=f"grid values of H (20 to {MAX_POINTS}); default 240")
     add_json_flag(z)
     z.set_defaults(func=run_zones, format=fmt_zones)
 
 
-def _finite(name: str, v: float, low: float, open_: bool) -> float:
-    if v is None or not math.isfinite(v) or v < low or (open_ and v == low):
-        raise ValueError(f"{name} must be {'>' if open_ else '>='} {low:g}; got {v!r}")
-    return v
+def _number(option: str, v, low: float, open_: bool) -> float:
+    from ..theory.checks import check_number
+
+    return check_number(option, v, low=low, low_open=open_)
 
 
 def run_steady(args) -> dict:
-    F0 = _finite("--load-param (F0)", args.load_param, 0.0, True)
-    H = _finite("--H", args.H, 0.0, True)
+    F0 = _number("--load-param (F0)", args.load_param, 0.0, True)
+    H = _number("--H (compressibility number H)", args.H, 0.0, True)
     s = ausman.journal_position(F0, H)
     return {"load_param": F0, "H": H, "eps0": s.eccentricity, "attitude_deg": s.attitude_deg,
             "attitude_rad": s.attitude}
@@ -76,31 +83,38 @@ def fmt_steady(o: dict) -> str:
 
 
 def run_zones(args) -> dict:
-    F0 = _finite("--load-param (F0)", args.load_param, 0.0, True)
-    lo, hi = args.h_range
-    if not (math.isfinite(lo) and math.isfinite(hi)) or lo <= 0 or hi <= lo:
-        raise ValueError(f"--h-range must satisfy 0 < LO < HI; got LO = {lo:g}, HI = {hi:g}")
+    from ..theory.checks import check_range
+
+    F0 = _number("--load-param (F0)", args.load_param, 0.0, True)
+    lo, hi = check_range("--h-range", args.h_range)
+    check_size("--points", args.points, MAX_POINTS, low=20)
+    if args.rigid and (args.stiffness is not None or args.damping is not None):
+        raise ValueError("--rigid cannot be combined with --stiffness or --damping (a rigid support has neither)")
     if not args.rigid and (args.stiffness is None or args.damping is None):
         raise ValueError("--stiffness and --damping are required unless --rigid is given")
-    stiff = None if args.rigid else _finite("--stiffness", args.stiffness, 0.0, False)
-    damp = 0.0 if args.rigid else _finite("--damping", args.damping, 0.0, False)
+    stiff = None if args.rigid else _number("--stiffness", args.stiffness, 0.0, False)
+    damp = 0.0 if args.rigid else _number("--damping", args.damping, 0.0, False)
     source = None
     if args.mode == "translatory":
         if args.mass_param is None:
             raise ValueError("--mass-param (Ω/H²) is required for --mode translatory")
         if args.gyro:
             raise ValueError("--gyro applies to --mode conical only")
-        inertia = _finite("--mass-param (Ω/H²)", args.mass_param, 0.0, True)
-        ratio = _finite("--mass-ratio (m')", args.mass_ratio, 0.0, True)
+        if args.conical_param is not None:
+            raise ValueError("--conical-param applies to --mode conical only (use --mass-param)")
+        inertia = _number("--mass-param (Ω/H²)", args.mass_param, 0.0, True)
+        ratio = _number("--mass-ratio (m')", args.mass_ratio, 0.0, True)
     else:
+        if args.mass_param is not None:
+            raise ValueError("--mass-param applies to --mode translatory only (use --conical-param)")
         if args.conical_param is None:
             inertia = appendix2.calibrate_rigid_conical_parameter(F0).parameters["Y_over_H2"]
             source = "calibrated: rigid-support conical onset at H = 0.6"
         else:
-            inertia = _finite("--conical-param (Y/H²)", args.conical_param, 0.0, True)
+            inertia = _number("--conical-param (Y/H²)", args.conical_param, 0.0, True)
             source = "given"
-        ratio = _finite("--inertia-ratio (I')", args.inertia_ratio, 0.0, True)
-    _finite("--gyro (I_P/I_R)", args.gyro, 0.0, False)
+        ratio = _number("--inertia-ratio (I')", args.inertia_ratio, 0.0, True)
+    _number("--gyro (I_P/I_R)", args.gyro, 0.0, False)
     system = ausman.WhirlSystem(args.mode, F0, inertia, ratio, stiffness=stiff, damping=damp,
                                 gyroscopic_ratio=args.gyro,
                                 gyroscopic_sign="reversed" if args.reversed_gyro else "physical")

@@ -3,6 +3,12 @@ from __future__ import annotations
 
 from . import add_json_flag, add_subcommand
 
+#: which option sets which parameter (in the units of the options; the bearing checks them in SI)
+OPTIONS = {"length": "--length", "diameter": "--diameter", "clearance": "--clearance", "rotor_mass": "--rotor-weight",
+           "sleeve_mass": "--bearing-weight", "viscosity": "--viscosity", "gas viscosity": "--viscosity",
+           "ambient": "--ambient", "speed_rpm": "--speed", "supply_gauge": "--supply",
+           "support stiffness": "--support-stiffness", "support damping": "--support-damping"}
+
 #: the design bearing of section 3.4, in the units of the options (in, lbf, reyn, psi)
 _DEFAULTS = {"length": 1.0, "diameter": 1.0, "clearance": 0.001, "rotor_weight": 2.96, "bearing_weight": 0.296,
              "viscosity": 2.62e-9, "ambient": 14.7}

@@ -16,8 +16,12 @@ import math
 
 from ..theory.checks import check_choice, check_integer, check_number
 from . import add_json_flag, add_subcommand
-from .film import add_film_arguments, film_parameters
-from .threshold import add_rotor_arguments, check_rotor_arguments
+from .film import add_film_arguments, film_from_options
+from .threshold import OPTIONS as _THRESHOLD_OPTIONS
+from .threshold import add_rotor_arguments
+
+#: which option sets which parameter
+OPTIONS = {**_THRESHOLD_OPTIONS, "compressibility": "--lambda"}
 
 
 #: the caps of :mod:`gbcore.theory.transient` (MAX_PERIODS, MAX_N_THETA, MAX_N_ZETA), written out so that
@@ -53,8 +57,8 @@ def register(sub) -> None:
 
 def run(args) -> dict:
     MAX_PERIODS, MAX_N_THETA, MAX_N_ZETA = _CAPS
-    params = film_parameters(args)
-    check_rotor_arguments(args)
+    params = film_from_options(args)
+    check_number("load W̄", args.load, low_open=True)
     lam = check_number("--lambda (compressibility number Λ)", args.compressibility, low_open=True)
     periods = check_number("--periods (whirl periods)", args.periods, low=0.0, high=float(MAX_PERIODS),
                            low_open=True)

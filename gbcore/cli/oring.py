@@ -20,6 +20,15 @@ from ..model import units
 from ..thesis.cases import RIG_BEARING
 from . import add_json_flag, add_subcommand
 
+#: the apparatus options (reduce only), by attribute of the apparatus
+_APPARATUS = {"weight": "loading_weight_lbf", "added_weight": "added_weight_lbf", "force": "force_lbf",
+              "oring_arm": "oring_arm_in", "mass_arm": "mass_arm_in", "drive_arm": "drive_arm_in",
+              "pickup_arm": "pickup_arm_in"}
+#: which option sets which parameter of the apparatus
+OPTIONS = {"loading_weight_lbf": "--weight", "added_weight_lbf": "--added-weight", "force_lbf": "--force",
+           "oring_arm_in": "--oring-arm", "mass_arm_in": "--mass-arm", "drive_arm_in": "--drive-arm",
+           "pickup_arm_in": "--pickup-arm", "material": "--material"}
+
 
 def register(sub) -> None:
     a = orings.THESIS_APPARATUS
@@ -32,14 +41,13 @@ def register(sub) -> None:
                                  "a header row and '#' comment lines are allowed")
     p.add_argument("--peak-to-peak", action="store_true",
                    help="reduce: the amplitude column is the peak-to-peak reading (Wayne-Kerr meter)")
-    p.add_argument("--weight", type=float, default=a.loading_weight_lbf, help="loading weight, lbf")
-    p.add_argument("--added-weight", type=float, default=a.added_weight_lbf,
-                   help="allowance for beam and drive inertia at the mass arm, lbf")
-    p.add_argument("--force", type=float, default=a.force_lbf, help="drive force amplitude P0, lbf")
-    p.add_argument("--oring-arm", type=float, default=a.oring_arm_in, help="hinge to O-ring a, in")
-    p.add_argument("--mass-arm", type=float, default=a.mass_arm_in, help="hinge to loading mass, in")
-    p.add_argument("--drive-arm", type=float, default=a.drive_arm_in, help="hinge to drive force, in")
-    p.add_argument("--pickup-arm", type=float, default=a.pickup_arm_in, help="hinge to pickup, in")
+    p.add_argument("--weight", type=float, help="reduce: loading weight, lbf (default: the thesis' apparatus, {a.loading_weight_lbf:g})".format(a=a))
+    p.add_argument("--added-weight", type=float, help="reduce: allowance for beam and drive inertia at the mass arm, lbf (default: the thesis' apparatus, {a.added_weight_lbf:g})".format(a=a))
+    p.add_argument("--force", type=float, help="reduce: drive force amplitude P0, lbf (default: the thesis' apparatus, {a.force_lbf:g})".format(a=a))
+    p.add_argument("--oring-arm", type=float, help="reduce: hinge to O-ring a, in (default: the thesis' apparatus, {a.oring_arm_in:g})".format(a=a))
+    p.add_argument("--mass-arm", type=float, help="reduce: hinge to loading mass, in (default: the thesis' apparatus, {a.mass_arm_in:g})".format(a=a))
+    p.add_argument("--drive-arm", type=float, help="reduce: hinge to drive force, in (default: the thesis' apparatus, {a.drive_arm_in:g})".format(a=a))
+    p.add_argument("--pickup-arm", type=float, help="reduce: hinge to pickup, in (default: the thesis' apparatus, {a.pickup_arm_in:g})".format(a=a))
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
 
@@ -64,8 +72,10 @@ def read_curve_csv(path: str) -> tuple[list[float], list[float]]:
     """Frequency and amplitude columns of a CSV (header optional; columns named frequency/amplitude
     are used if present, else the first two)."""
     try:
-        with open(path, newline="") as fh:
+        with open(path, newline="", encoding="utf-8") as fh:
             lines = [ln for ln in fh if ln.strip() and not ln.lstrip().startswith("#")]
+    except UnicodeDecodeError:
+        raise ValueError(f"--csv: {path!r} is not a UTF-8 text file (a CSV of frequency and amplitude)") from None
     except OSError as exc:
         raise ValueError(f"--csv: cannot read {path!r}: {exc.strerror}") from None
     rows = [r for r in csv.reader(lines) if r]
@@ -79,6 +89,8 @@ def read_curve_csv(path: str) -> tuple[list[float], list[float]]:
         fi = next((i for i, h in enumerate(head) if h.startswith("freq")), 0)
         ai = next((i for i, h in enumerate(head) if h.startswith("amp")), 1)
         rows = rows[1:]
+        if not rows:
+            raise ValueError(f"--csv: {path!r} has no data rows (a header only)")
     f, a = [], []
     for n, r in enumerate(rows, 1):
         try:
@@ -95,8 +107,11 @@ def read_curve_csv(path: str) -> tuple[list[float], list[float]]:
 def _reduce(args) -> dict:
     if not args.csv:
         raise ValueError("reduce needs --csv FILE (columns frequency in c/s, amplitude in in)")
-    app = orings.LeverApparatus(args.oring_arm, args.mass_arm, args.drive_arm, args.pickup_arm,
-                                args.weight, args.added_weight, args.force)
+    base = orings.THESIS_APPARATUS
+    given = {k: getattr(args, k) for k in _APPARATUS}
+    value = {k: (getattr(base, attr) if given[k] is None else given[k]) for k, attr in _APPARATUS.items()}
+    app = orings.LeverApparatus(value["oring_arm"], value["mass_arm"], value["drive_arm"], value["pickup_arm"],
+                                value["weight"], value["added_weight"], value["force"])
     f, a = read_curve_csv(args.csv)
     out = {"action": "reduce", "csv": args.csv, "n_points": len(f),
            "amplitude_kind": "peak_to_peak" if args.peak_to_peak else "peak",
@@ -119,6 +134,9 @@ def run(args) -> dict:
         return _reduce(args)
     if args.csv:
         raise ValueError("--csv belongs to 'oring reduce'")
+    given = [f"--{k.replace('_', '-')}" for k in _APPARATUS if getattr(args, k) is not None]
+    if args.peak_to_peak or given:
+        raise ValueError(f"{(given or ['--peak-to-peak'])[0]} belongs to 'oring reduce', not 'oring show'")
     return _show(args.material)
 
 

@@ -4,8 +4,15 @@ from __future__ import annotations
 import math
 
 from ..theory import reynolds as _rey
-from . import add_json_flag, add_subcommand
 from ..verify import linearization as _lin
+from . import add_json_flag, add_subcommand, check_size
+
+#: the finest grid a command solves (a 512 × 128 grid takes about a minute)
+MAX_N_THETA, MAX_N_ZETA = 512, 128
+#: which option sets which parameter
+OPTIONS = {"length_to_diameter": "--ld", "supply_pressure": "--ps", "feeding_parameter": "--lambda-s",
+           "feed": "--feed", "line_feed_factor": "--line-feed-factor", "discharge_coefficient": "--cd",
+           "compressibility": "--lam", "eccentricity": "--eps", "n_theta": "--n-theta", "n_zeta": "--n-zeta"}
 
 
 def register(sub) -> None:
@@ -21,9 +28,9 @@ def register(sub) -> None:
     p.add_argument("--lam", type=float, required=True, help="compressibility number Λ, >= 0")
     p.add_argument("--eps", type=float, required=True, help="eccentricity ratio ε, 0 <= ε < 1")
     p.add_argument("--n-theta", type=int, default=_lin.COMPARISON_GRID.n_theta,
-                   help="circumferential nodes, >= 24")
+                   help=f"circumferential nodes, 24 to {MAX_N_THETA}")
     p.add_argument("--n-zeta", type=int, default=_lin.COMPARISON_GRID.n_zeta,
-                   help="axial intervals over 0 <= ζ <= L/D, >= 6")
+                   help=f"axial intervals over 0 <= ζ <= L/D, 6 to {MAX_N_ZETA}")
     p.add_argument("--linearized", action="store_true",
                    help="also print the linearized ph load and attitude (gbcore.theory.film, m = 100)")
     add_json_flag(p)
@@ -34,6 +41,8 @@ def run(args) -> dict:
     ps = args.ps
     lam_s = args.lambda_s if ps != 1.0 else 0.0
     bearing = _rey.ReynoldsBearing(args.ld, ps, lam_s, args.feed, args.cd, args.line_feed_factor)
+    check_size("--n-theta", args.n_theta, MAX_N_THETA, low=24)
+    check_size("--n-zeta", args.n_zeta, MAX_N_ZETA, low=6)
     grid = _rey.ReynoldsGrid(args.n_theta, args.n_zeta)
     s = _rey.solve_reynolds(bearing, args.lam, args.eps, grid)
     att = s.attitude_angle

@@ -16,27 +16,49 @@ import math
 from . import add_json_flag, add_subcommand
 
 ACTIONS = ("table", "groups", "thresholds", "turbine")
+#: the options of each action, with their defaults (an option given to another action is an error)
+ACTION_OPTIONS = {"groups": {"temperature": 20.0, "viscosity": None},
+                  "thresholds": {"material": "viton 60", "psig": [45.0, 55.0], "group_set": "thesis",
+                                 "variant": "reference"},
+                  "turbine": {"efficiency": 1.0}}
+#: which option sets which parameter
+OPTIONS = {"gauge_psi": "--psig", "efficiency": "--efficiency", "DriveTurbine.efficiency": "--efficiency",
+           "gas temperature": "--temperature", "gas viscosity": "--viscosity", "material": "--material",
+           "model": "--variant"}
+#: the most supply pressures of one call
+MAX_PRESSURES = 50
 
 
 def register(sub) -> None:
     p = add_subcommand(sub, "rig")
     p.add_argument("action", nargs="?", choices=ACTIONS, default="groups", help="what to show (default groups)")
-    p.add_argument("--temperature", type=float, default=20.0, help="groups: air temperature, °C (default 20)")
+    p.add_argument("--temperature", type=float, help="groups: air temperature, °C (default 20)")
     p.add_argument("--viscosity", type=float,
                    help="groups: air viscosity, reyn (default 2.62e-9 at 20 °C, else Sutherland's law)")
-    p.add_argument("--material", default="viton 60",
+    p.add_argument("--material",
                    help="thresholds: O-ring material of the section 6.1 table, 'viton 60' or 'rigid' "
                         "(default viton 60)")
-    p.add_argument("--psig", type=float, nargs="+", default=[45.0, 55.0],
+    p.add_argument("--psig", type=float, nargs="+",
                    help="thresholds: supply pressures, psig (default 45 55)")
-    p.add_argument("--groups", dest="group_set", choices=("thesis", "table"), default="thesis",
+    p.add_argument("--groups", dest="group_set", choices=("thesis", "table"),
                    help="thresholds: the groups section 6.1 prints (default) or those computed from Table I")
-    p.add_argument("--variant", default="reference",
+    p.add_argument("--variant",
                    help="thresholds: film model variant (reference, choked-without-sqrt-k, concentric, "
                         "frozen-film, printout)")
-    p.add_argument("--efficiency", type=float, default=1.0, help="turbine: turbine efficiency in (0, 1]")
+    p.add_argument("--efficiency", type=float, help="turbine: turbine efficiency in (0, 1] (default 1)")
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
+
+
+def _options_of(args) -> None:
+    """Refuse an option of another action; fill in the defaults of this one."""
+    for action, opts in ACTION_OPTIONS.items():
+        for name, default in opts.items():
+            if action != args.action and getattr(args, name) is not None:
+                flag = "--groups" if name == "group_set" else f"--{name.replace('_', '-')}"
+                raise ValueError(f"{flag} belongs to 'rig {action}', not 'rig {args.action}'")
+            if action == args.action and getattr(args, name) is None:
+                setattr(args, name, default)
 
 
 def run(args) -> dict:
@@ -46,6 +68,7 @@ def run(args) -> dict:
     from ..thesis import rig, turbine
     from ..thesis.cases import RIG_GROUPS, TABLE_I
 
+    _options_of(args)
     if args.action == "table":
         return {"action": "table", "source": TABLE_I.source, "rows": TABLE_I.rows(),
                 "mean_clearance_in": TABLE_I.mean_clearance_in}
@@ -72,9 +95,11 @@ def run(args) -> dict:
     if args.action == "thresholds":
         if args.variant not in film.VARIANTS:
             raise ValueError(f"--variant must be one of {sorted(film.VARIANTS)}; got {args.variant!r}")
+        if len(args.psig) > MAX_PRESSURES:
+            raise ValueError(f"--psig takes at most {MAX_PRESSURES} pressures; got {len(args.psig)}")
         for p in args.psig:
-            if not math.isfinite(p) or p <= 0:
-                raise ValueError(f"--psig must be positive supply pressures in psig; got {p!r}")
+            if not (math.isfinite(p) and 0 < p <= 1000):
+                raise ValueError(f"--psig must be supply pressures in (0, 1000] psig; got {p!r}")
         s = rig.support(args.material)
         groups = RIG_GROUPS if args.group_set == "thesis" else rig.table_groups()
         rows = [rig.threshold_at(s, p, groups=groups, variant=film.VARIANTS[args.variant]).as_dict()

@@ -3,18 +3,27 @@
 Film options as for ``film`` (defaults: the design bearing of section 3.4);
 the rotor and support by ``--Q --mass-ratio --kp --cp`` (defaults: Q = 524.9,
 m̄ = 0.1, the printout's K̄p = C̄p = 10); ε0 follows the load ``--load`` at each Λ.
+The search resolves every threshold in the window however wide
+(:func:`gbcore.theory.stability.search_thresholds`); a part of the window it
+cannot search or resolve is an error that says where, never "no threshold".
+``--film full`` polishes each threshold on the full Reynolds equation instead
+(:func:`gbcore.theory.reynolds_dynamic.full_film_thresholds`, reference theory only).
 """
 from __future__ import annotations
 
-import math
-
 from ..thesis.cases import DESIGN_LOAD, DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS
 from . import add_json_flag, add_subcommand
-from .film import _finite, add_film_arguments, film_parameters
+from .film import FILM_OPTIONS, add_film_arguments, film_from_options
+
+#: which option sets which parameter of the rotor, the support and the search
+ROTOR_OPTIONS = {"load": "--load", "rotor_mass": "--Q", "mass_ratio": "--mass-ratio", "support_stiffness": "--kp",
+                 "support_damping": "--cp", "gamma_range": "--gamma-range", "lambda_range": "--lambda-range",
+                 "compressibility": "--lambda-range", "gamma": "--gamma-range", "params.variant": "--variant"}
+OPTIONS = {**FILM_OPTIONS, **ROTOR_OPTIONS}
 
 
 def add_rotor_arguments(p, with_kp: bool = True) -> None:
-    """Load, rotor and support options shared by ``threshold`` and ``map``."""
+    """Load, rotor and support options shared by ``threshold``, ``map`` and ``orbit``."""
     p.add_argument("--load", type=float, default=DESIGN_LOAD, help=f"load W̄ = W/(pa L D) (> 0); default {DESIGN_LOAD:g}")
     p.add_argument("--Q", dest="rotor_mass", type=float, default=DESIGN_ROTOR_MASS,
                    help=f"rotor mass parameter Q (> 0); default {DESIGN_ROTOR_MASS:g}")
@@ -23,21 +32,17 @@ def add_rotor_arguments(p, with_kp: bool = True) -> None:
     if with_kp:
         p.add_argument("--kp", type=float, default=10.0,
                        help="support stiffness K̄p (>= 0, or 'inf' for a rigid support); default 10")
-    p.add_argument("--cp", type=float, default=10.0, help="support damping C̄p (>= 0); default 10")
+        p.add_argument("--cp", type=float, default=10.0, help="support damping C̄p (>= 0); default 10")
     p.add_argument("--gamma-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.02, 1.5),
-                   help="frequency ratios γ searched (0 < LO < HI); default 0.02 1.5")
+                   help="frequency ratios γ searched (0 < LO < HI <= 10000); default 0.02 1.5")
 
 
-def check_rotor_arguments(args) -> None:
-    _finite("--load (load W̄)", args.load, "> 0", args.load > 0.0)
-    _finite("--Q (rotor mass parameter)", args.rotor_mass, "> 0", args.rotor_mass > 0.0)
-    _finite("--mass-ratio (m̄)", args.mass_ratio, ">= 0", args.mass_ratio >= 0.0)
-    _finite("--cp (support damping C̄p)", args.cp, ">= 0", args.cp >= 0.0)
-    if getattr(args, "kp", None) is not None and not (args.kp >= 0.0 and not math.isnan(args.kp)):
-        raise ValueError(f"--kp (support stiffness K̄p) must be >= 0 (or inf); got {args.kp!r}")
-    lo, hi = args.gamma_range
-    if not (0.0 < lo < hi and math.isfinite(hi)):
-        raise ValueError(f"--gamma-range must satisfy 0 < LO < HI; got {lo!r} {hi!r}")
+def loaded_film(args, params):
+    """The film along the speed line at the load of ``--load`` (checked as load W̄ > 0)."""
+    from ..theory import stability as st
+    from ..theory.checks import check_positive
+
+    return st.LoadedFilm(params, load=check_positive("load W̄", args.load))
 
 
 def register(sub) -> None:
@@ -45,34 +50,55 @@ def register(sub) -> None:
     add_film_arguments(p)
     add_rotor_arguments(p)
     p.add_argument("--lambda-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.2, 8.0),
-                   help="range of compressibility number Λ searched (0 < LO < HI); default 0.2 8")
+                   help="range of compressibility number Λ searched (0 < LO < HI <= 10000); default 0.2 8")
+    p.add_argument("--film", choices=("linearized", "full"), default="linearized",
+                   help="the film: Lund's linearized ph (default) or the full Reynolds equation, each threshold "
+                        "polished from the linearized one (reference theory only; a second or so per threshold)")
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
 
 
 def run(args) -> dict:
-    from ..theory import stability as st
+    import math
 
-    params = film_parameters(args)
-    check_rotor_arguments(args)
-    lo, hi = args.lambda_range
-    if not (0.0 < lo < hi and math.isfinite(hi)):
-        raise ValueError(f"--lambda-range must satisfy 0 < LO < HI (a non-empty range); got {lo!r} {hi!r}")
-    film = st.LoadedFilm(params, load=args.load)
+    from ..theory import film as _film
+    from ..theory import stability as st
+    from ..theory.checks import check_range
+
+    params = film_from_options(args)
+    lo, hi = check_range("lambda_range", args.lambda_range)
+    glo, ghi = check_range("gamma_range", args.gamma_range)
+    film = loaded_film(args, params)
     rotor = st.SupportedRotor(args.rotor_mass, args.mass_ratio, args.kp, args.cp)
-    found = st.thresholds(film, rotor, (lo, hi), tuple(args.gamma_range))
-    return {"lambda_range": [lo, hi], "kp": args.kp if math.isfinite(args.kp) else "inf", "cp": args.cp, "Q": args.rotor_mass,
-            "mass_ratio": args.mass_ratio, "load": args.load, "variant": args.variant,
-            "thresholds": [t.as_dict() for t in found]}
+    out = {"lambda_range": [lo, hi], "gamma_range": [glo, ghi],
+           "kp": args.kp if math.isfinite(args.kp) else "inf", "cp": args.cp, "Q": args.rotor_mass,
+           "mass_ratio": args.mass_ratio, "load": args.load, "variant": args.variant, "film": args.film}
+    if args.film == "full":
+        from ..theory.reynolds_dynamic import full_film_thresholds
+
+        found = full_film_thresholds(params, rotor, (lo, hi), (glo, ghi), load=args.load)
+        rows = [t.as_dict() for t in found]
+        eps = []                                  # no linearization to be outside of
+    else:
+        found = st.thresholds(film, rotor, (lo, hi), (glo, ghi))
+        rows = [t.as_dict() for t in found]
+        eps = [t.eccentricity for t in found]
+    valid, warnings = _film.validity(eps) if eps else (True, [])
+    out.update({"thresholds": rows, "valid": valid, "warnings": warnings})
+    return out
 
 
 def fmt(out: dict) -> str:
     lines = [f"K̄p = {out['kp']}, C̄p = {out['cp']:g}, Q = {out['Q']:g}, m̄ = {out['mass_ratio']:g}, "
-             f"W̄ = {out['load']:g}; Λ in [{out['lambda_range'][0]:g}, {out['lambda_range'][1]:g}] "
-             f"(variant {out['variant']})"]
+             f"W̄ = {out['load']:g}; Λ in [{out['lambda_range'][0]:g}, {out['lambda_range'][1]:g}], "
+             f"γ in [{out['gamma_range'][0]:g}, {out['gamma_range'][1]:g}] (variant {out['variant']}, "
+             f"{out['film']} film)"]
     if not out["thresholds"]:
-        lines.append("  no threshold in the range")
+        lines.append("  no threshold in the window (every part of it was searched)")
     for t in out["thresholds"]:
+        extra = f"  ({t['gap_percent']:+.2f} % from the linearized film)" if "gap_percent" in t else ""
         lines.append(f"  Λ = {t['lambda']:.6f}  γ = {t['gamma']:.6f}  {t['kind']:<9} {t['whirl']:<8} "
-                     f"{t['mode']:<14} ε0 = {t['eps0']:.4f}")
+                     f"{t['mode']:<14} ε0 = {t['eps0']:.4f}{extra}")
+    for w in out["warnings"]:
+        lines.append(f"  NOT VALID: {w}")
     return "\n".join(lines)

@@ -59,6 +59,8 @@ __all__ = ["Gas", "Support", "Bearing", "Groups", "AIR", "model_variant", "MODEL
 
 #: the film models an analysis can use, by name: the clean theory ("reference") and the named hypotheses
 MODELS = _film.VARIANTS
+#: the highest speed a bearing is asked about, rpm (far above any gas bearing's)
+MAX_SPEED_RPM = 1.0e8
 
 
 def model_variant(model) -> _film.ModelVariant:
@@ -262,7 +264,8 @@ class Bearing:
     def __post_init__(self):
         d = check_positive("diameter D", self.diameter, "m")
         check_positive("length L", self.length, "m")
-        check_number("clearance C", self.clearance, low=0.0, low_open=True, high=d / 2.0, high_open=True, unit="m")
+        check_number("clearance C (between 1e-6 of the journal radius and the radius)", self.clearance,
+                     low=1e-6 * d / 2.0, high=d / 2.0, high_open=True, unit="m")
         check_positive("rotor_mass m_r", self.rotor_mass, "kg")
         check_positive("sleeve_mass m_b", self.sleeve_mass, "kg")
         check_number("supply_gauge_pressure", self.supply_gauge_pressure, unit="Pa")
@@ -319,9 +322,12 @@ class Bearing:
                   "air" if viscosity is None and temperature_c == 20.0 else f"gas, μ = {mu:g} reyn, {temperature_c:g} °C")
         if viscosity is None and temperature_c == 20.0 and pa == units.AMBIENT_PSI:
             gas = AIR
-        return cls(diameter=units.si_from_inch(check_positive("diameter", diameter, "in")),
+        d_in = check_positive("diameter", diameter, "in")
+        return cls(diameter=units.si_from_inch(d_in),
                    length=units.si_from_inch(check_positive("length", length, "in")),
-                   clearance=units.si_from_inch(check_positive("clearance", clearance, "in")),
+                   clearance=units.si_from_inch(check_number(
+                       "clearance (between 1e-6 of the journal radius and the radius)", clearance,
+                       low=0.5e-6 * d_in, high=0.5 * d_in, high_open=True, unit="in")),
                    rotor_mass=check_positive("rotor_mass", rotor_mass, "lb") * units.KG_PER_LB,
                    sleeve_mass=check_positive("sleeve_mass", sleeve_mass, "lb") * units.KG_PER_LB,
                    supply_gauge_pressure=check_number("supply_gauge_psi", supply_gauge_psi, unit="psig")
@@ -379,7 +385,7 @@ class Bearing:
 
     def compressibility(self, speed_rpm: float) -> float:
         """Compressibility number Λ = 6 μ ω/p_a (R/C)² at a speed in rpm (>= 0)."""
-        omega = check_number("speed_rpm", speed_rpm, unit="rpm") * 2.0 * math.pi / 60.0
+        omega = check_number("speed_rpm", speed_rpm, high=MAX_SPEED_RPM, unit="rpm") * 2.0 * math.pi / 60.0
         g = self.gas
         return 6.0 * g.viscosity * omega / g.ambient_pressure * (self.radius / self.clearance) ** 2
 

@@ -167,6 +167,8 @@ def check_array(name: str, value, *, low: float | None = 0.0, high: float | None
     if high is not None:
         bad |= (a >= high) if high_open else (a > high)
     if np.any(bad):
+        if a.ndim == 0:
+            raise ValueError(f"{name} must be a number or an array of {rng}; got {float(a)!r}")
         shown = value if a.size <= 6 else f"an array with {int(np.sum(bad))} element(s) outside, e.g. " \
                                          f"{a[bad].flat[0]!r}"
         raise ValueError(f"{name} must be a number or an array of {rng}; got {shown!r}"

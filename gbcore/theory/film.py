@@ -144,6 +144,20 @@ VARIANTS = {"reference": REFERENCE, "choked-without-sqrt-k": CHOKED_WITHOUT_SQRT
 
 # --------------------------------------------------------------------------- parameters
 
+#: the largest supply pressure ratio accepted (the thesis goes to 10; beyond 10⁴ the feed-plane state overflows)
+MAX_SUPPLY_PRESSURE = 1.0e4
+#: the longest bearing accepted, L/D (beyond about 20 the thesis' shooting scheme is ill-conditioned)
+MAX_LENGTH_TO_DIAMETER = 20.0
+#: the largest feeding parameter Λ_s and line-feed factor λ accepted (far beyond any bearing's)
+MAX_FEEDING_PARAMETER = 1.0e4
+MAX_LINE_FEED_FACTOR = 100.0
+#: the largest compressibility number Λ and frequency ratio γ the film functions accept: the m-step
+#: G-function march does not resolve the film beyond them (the thesis' maps stop at Λ = 10 to 40)
+MAX_COMPRESSIBILITY = 1.0e4
+MAX_GAMMA = 1.0e4
+#: a steady film force below this (in units of p_aLD) is no force: the attitude angle is undefined
+ZERO_FORCE = 1e-12
+
 @dataclass(frozen=True)
 class FilmParameters:
     """Dimensionless description of one bearing film (thesis section 3.4; all ratios, no units).
@@ -163,7 +177,7 @@ class FilmParameters:
         λ (> 0), 2.3.25a; 1 means no correction.  See
         :func:`gbcore.theory.feeding.line_feed_factor` for the source/sink value.
     discharge_coefficient : float
-        C_D (> 0, at most 1 is physical but not enforced).
+        C_D in (0, 1].
     adiabatic_exponent : float
         k (> 1); 1.4 for air.
     increments : int
@@ -183,12 +197,15 @@ class FilmParameters:
     variant: ModelVariant = field(default=REFERENCE)
 
     def __post_init__(self):
-        check_number("supply_pressure P̄_s (p_s/p_a, absolute; 1 = hydrodynamic)", self.supply_pressure, low=1.0)
-        check_positive("length_to_diameter L/D", self.length_to_diameter)
-        check_number("feeding_parameter Λ_s", self.feeding_parameter)
+        check_number("supply_pressure P̄_s (p_s/p_a, absolute; 1 = hydrodynamic)", self.supply_pressure, low=1.0,
+                     high=MAX_SUPPLY_PRESSURE)
+        check_number("length_to_diameter L/D", self.length_to_diameter, low=0.0, low_open=True,
+                     high=MAX_LENGTH_TO_DIAMETER)
+        check_number("feeding_parameter Λ_s", self.feeding_parameter, high=MAX_FEEDING_PARAMETER)
         check_choice("feed", self.feed, FEED_TYPES)
-        check_positive("line_feed_factor λ (1 = no correction)", self.line_feed_factor)
-        check_positive("discharge_coefficient C_D", self.discharge_coefficient)
+        check_number("line_feed_factor λ (1 = no correction)", self.line_feed_factor, low=0.0, low_open=True,
+                     high=MAX_LINE_FEED_FACTOR)
+        check_number("discharge_coefficient C_D", self.discharge_coefficient, low=0.0, low_open=True, high=1.0)
         check_number("adiabatic_exponent k", self.adiabatic_exponent, low=1.0, low_open=True)
         check_integer("increments m", self.increments)
         if not isinstance(self.variant, ModelVariant):
@@ -217,12 +234,12 @@ def _check_params(params) -> FilmParameters:
     return params
 
 
-def _floats(name: str, value) -> np.ndarray:
+def _floats(name: str, value, **bounds) -> np.ndarray:
     """``value`` as a float array, with :func:`gbcore.theory.checks.check_array`'s message if it is not numbers."""
     try:
         return np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        return check_array(name, value)
+        return check_array(name, value, **bounds)
 
 
 # --------------------------------------------------------------------------- steady state
@@ -247,7 +264,8 @@ class SteadyState:
         W̄ = √(f_r0² + f_t0²) = W/(p_aLD).
     attitude : ndarray
         φ_0 = atan(−f_t0/f_r0), radians: the line of centres lies φ_0 ahead of
-        the load line (in the sense of rotation).  Defined by its limit at ε_0 = 0.
+        the load line (in the sense of rotation).  Defined by its limit at ε_0 = 0;
+        NaN where the film carries no force at all (P̄_s = 1 at Λ = 0): there is no load line.
     attitude_deg : ndarray
         φ_0 in degrees.
     """
@@ -276,7 +294,10 @@ def _steady_from_integrals(lam, eps, a, b) -> SteadyState:
     fr_per = a / (eta * (1.0 + eta))
     ft_per = b / (1.0 + eta)
     fr, ft = eps * fr_per, eps * ft_per
-    att = np.arctan2(-ft_per, fr_per)
+    # no film force (a self-acting bearing at rest, where the integrals are round-off): no load line, the
+    # attitude is undefined (NaN); film forces are O(0.01-10) in units of p_aLD
+    none = np.hypot(fr_per, ft_per) <= ZERO_FORCE
+    att = np.where(none, np.nan, np.arctan2(-ft_per, np.where(none, 1.0, fr_per)))
     return SteadyState(lam, eps, fr, ft, np.hypot(fr, ft), att, np.degrees(att))
 
 
@@ -303,10 +324,10 @@ def steady_state(params: FilmParameters, compressibility, eps0, *, engine: str =
     """
     p = _check_params(params)
     kernel = _use_kernel(engine)
-    lam = check_array("compressibility Λ", compressibility)
+    lam = check_array("compressibility Λ", compressibility, high=MAX_COMPRESSIBILITY)
     eps = check_array("eps0 ε_0 (eccentricity ratio)", eps0, low=0.0, high=1.0, high_open=True)
     if kernel:
-        r = _kernel().evaluate(p, lam, impedance=False, on_invalid=lambda: check_array("compressibility Λ", lam))
+        r = _kernel().evaluate(p, lam, impedance=False, on_invalid=lambda: check_array("compressibility Λ", lam, high=MAX_COMPRESSIBILITY))
         a, b = r.steady_a.reshape(lam.shape), r.steady_b.reshape(lam.shape)
     else:
         a, b = _steady_integrals(p, lam)
@@ -347,7 +368,7 @@ def eccentricity_for_load(params: FilmParameters, compressibility, load, *, engi
     """
     p = _check_params(params)
     kernel = _use_kernel(engine)
-    lam = check_array("compressibility Λ", compressibility)
+    lam = check_array("compressibility Λ", compressibility, high=MAX_COMPRESSIBILITY)
     w = check_array("load W̄", load)
     if kernel:
         lam_b, w_b = np.broadcast_arrays(lam, w)
@@ -407,9 +428,9 @@ def _load_failure(p: FilmParameters, lam, w, status, first: bool = True) -> Valu
 
 def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
     """Real part K̄ and (j part)/γ = C̄ of Z̄ (..., 2, 2), and the broadcast γ."""
-    lam = check_array("compressibility Λ", compressibility)
+    lam = check_array("compressibility Λ", compressibility, high=MAX_COMPRESSIBILITY)
     eps = check_array("eps0 ε_0 (eccentricity ratio)", eps0, low=0.0, high=1.0, high_open=True)
-    gam = check_array("gamma γ (frequency ratio)", gamma)
+    gam = check_array("gamma γ (frequency ratio)", gamma, high=MAX_GAMMA)
     lam_g, gam_g = np.broadcast_arrays(lam, gam)
     delta = p.length_to_diameter
     v = p.variant
@@ -462,16 +483,28 @@ def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
     return re, jp, np.broadcast_to(gam_g, shape)
 
 
+def check_film_window(compressibility, gamma=None) -> None:
+    """Refuse Λ beyond :data:`MAX_COMPRESSIBILITY` or γ beyond :data:`MAX_GAMMA` (the march does not resolve them)."""
+    lam = np.asarray(compressibility, dtype=float)
+    if lam.size and np.nanmax(lam) > MAX_COMPRESSIBILITY:
+        check_array("compressibility Λ", lam, high=MAX_COMPRESSIBILITY)
+    if gamma is not None:
+        gam = np.asarray(gamma, dtype=float)
+        if gam.size and np.nanmax(gam) > MAX_GAMMA:
+            check_array("gamma γ (frequency ratio)", gam, high=MAX_GAMMA)
+
+
 def _kernel_impedance(p: FilmParameters, compressibility, eps0, gamma):
     """K̄, C̄ and Z̄ (..., 2, 2) from the compiled kernel, with the numpy engine's checks, messages and shapes."""
-    lam = _floats("compressibility Λ", compressibility)
-    eps = _floats("eps0 ε_0 (eccentricity ratio)", eps0)
-    gam = _floats("gamma γ (frequency ratio)", gamma)
+    lam = _floats("compressibility Λ", compressibility, high=MAX_COMPRESSIBILITY)
+    eps = _floats("eps0 ε_0 (eccentricity ratio)", eps0, low=0.0, high=1.0, high_open=True)
+    gam = _floats("gamma γ (frequency ratio)", gamma, high=MAX_GAMMA)
+    check_film_window(lam, gam)
 
     def invalid():
-        check_array("compressibility Λ", compressibility)
+        check_array("compressibility Λ", compressibility, high=MAX_COMPRESSIBILITY)
         check_array("eps0 ε_0 (eccentricity ratio)", eps0, low=0.0, high=1.0, high_open=True)
-        check_array("gamma γ (frequency ratio)", gamma)
+        check_array("gamma γ (frequency ratio)", gamma, high=MAX_GAMMA)
 
     k = _kernel()
     shape, (kc, z, *_) = k._run(k.film_constants(p), lam, gam, eps, False, True, invalid)
@@ -535,7 +568,7 @@ def film_impedance(params: FilmParameters, compressibility, eps0, gamma, *, engi
     if _use_kernel(engine):
         return _kernel_impedance(_check_params(params), compressibility, eps0, gamma)[2]
     k, c = dynamic_coefficients(params, compressibility, eps0, gamma, engine="numpy")
-    gam = check_array("gamma γ (frequency ratio)", gamma)
+    gam = check_array("gamma γ (frequency ratio)", gamma, high=MAX_GAMMA)
     return k + 1j * np.asarray(gam)[..., None, None] * c
 
 
@@ -548,3 +581,35 @@ def hydrostatic_stiffness(params: FilmParameters) -> float:
     """
     k, _ = dynamic_coefficients(_check_params(params), 0.0, 0.0, 0.0)
     return float(k[0, 0])
+
+
+# --------------------------------------------------------------------------- where the linearization holds
+
+#: The steady eccentricity up to which the linearized film is trusted: the book's comparison with the full
+#: Reynolds equation (chapter 2, :func:`gbcore.verify.linearization.comparison_table`) finds the linearized
+#: load within 10 % of the full one up to ε₀ = 0.31 in its worst case (P̄s = 2, Λ = 0, L/D = 1), and further
+#: in every other case.  Beyond it a result is flagged, not refused.
+VALID_ECCENTRICITY = 0.30
+
+
+def validity(eps0) -> tuple[bool, list[str]]:
+    """Whether a state at steady eccentricity ε₀ lies where the linearized film holds, and why not.
+
+    Returns ``(valid, warnings)``: ``valid`` is False when any ε₀ exceeds
+    :data:`VALID_ECCENTRICITY`, with one warning that says by how much the
+    linearization is known to be off there.
+
+    Examples
+    --------
+    >>> validity(0.12)
+    (True, [])
+    >>> validity(0.998)[0]
+    False
+    """
+    e = float(np.max(np.asarray(eps0, dtype=float)))
+    if not e > VALID_ECCENTRICITY:
+        return True, []
+    return False, [f"ε0 = {e:.3f} exceeds {VALID_ECCENTRICITY:g}, the eccentricity up to which the book's "
+                   "comparison with the full Reynolds equation finds the linearized load within 10 %; "
+                   "the linearized film is less accurate here (see the chapters on the Reynolds equation "
+                   "and beyond the thesis)"]

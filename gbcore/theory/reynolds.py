@@ -54,7 +54,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import spsolve
 
-from .checks import check_number, check_positive
+from .checks import check_number
 from .feeding import FEED_TYPES, feed_plane_solution, flow_function, flow_function_slope
 
 __all__ = [
@@ -70,6 +70,13 @@ class ReynoldsConvergenceError(ValueError, RuntimeError):
 
 
 # --------------------------------------------------------------------------- parameters
+
+#: the ranges the solver accepts (far beyond any bearing's: the thesis' P̄s <= 10, Λ <= 40, L/D = 1)
+MAX_SUPPLY_PRESSURE = 1.0e4
+MAX_FEEDING_PARAMETER = 1.0e4
+MAX_LINE_FEED_FACTOR = 100.0
+MAX_LENGTH_TO_DIAMETER = 20.0
+MAX_COMPRESSIBILITY = 1.0e4
 
 
 
@@ -104,13 +111,14 @@ class ReynoldsBearing:
     line_feed_factor: float = 1.0
 
     def __post_init__(self):
-        check_positive("length_to_diameter", self.length_to_diameter)
-        check_number("supply_pressure (P̄s = p_s/p_a, absolute)", self.supply_pressure, low=1.0)
-        check_number("feeding_parameter", self.feeding_parameter)
+        check_number("length_to_diameter", self.length_to_diameter, low=0.0, low_open=True, high=MAX_LENGTH_TO_DIAMETER)
+        check_number("supply_pressure (P̄s = p_s/p_a, absolute)", self.supply_pressure, low=1.0,
+                     high=MAX_SUPPLY_PRESSURE)
+        check_number("feeding_parameter", self.feeding_parameter, high=MAX_FEEDING_PARAMETER)
         if self.feed not in FEED_TYPES:
             raise ValueError(f"feed = {self.feed!r} is not one of {FEED_TYPES}")
         check_number("discharge_coefficient", self.discharge_coefficient, low=0.0, high=1.0, low_open=True)
-        check_positive("line_feed_factor", self.line_feed_factor)
+        check_number("line_feed_factor", self.line_feed_factor, low=0.0, low_open=True, high=MAX_LINE_FEED_FACTOR)
 
     @property
     def hydrodynamic(self) -> bool:
@@ -451,7 +459,7 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
         raise ValueError(f"bearing must be a ReynoldsBearing; got {type(bearing).__name__}")
     if not isinstance(grid, ReynoldsGrid):
         raise ValueError(f"grid must be a ReynoldsGrid; got {type(grid).__name__}")
-    lam = check_number("compressibility Λ", compressibility)
+    lam = check_number("compressibility Λ", compressibility, high=MAX_COMPRESSIBILITY)
     eps = check_number("eccentricity ε (ε >= 1: the journal touches the bearing)", eccentricity, low=0.0, high=1.0,
                        high_open=True)
     flow = None if bearing.hydrodynamic else restrictor_flow(bearing)

@@ -57,6 +57,8 @@ def _points(seed: int, n: int = 24):
 def assert_agree(kernel, reference, what=""):
     kernel, reference = np.asarray(kernel), np.asarray(reference)
     assert kernel.shape == reference.shape and kernel.dtype == reference.dtype, what
+    both_nan = np.isnan(kernel) & np.isnan(reference)       # e.g. the attitude where there is no film force
+    kernel, reference = np.where(both_nan, 0.0, kernel), np.where(both_nan, 0.0, reference)
     scale = np.max(np.abs(reference), initial=0.0)
     err = np.abs(kernel - reference)
     ok = err <= RTOL * np.abs(reference) + FLOOR * scale

@@ -197,7 +197,7 @@ def test_cli_json_matches_solver():
 
 @pytest.mark.parametrize("args,word", [(("--lam", "1", "--eps", "1.2"), "eccentricity"),
                                        (("--ps", "0.5", "--lam", "1", "--eps", "0.2"), "supply_pressure"),
-                                       (("--lam", "1", "--eps", "0.2", "--n-zeta", "2"), "n_zeta")])
+                                       (("--lam", "1", "--eps", "0.2", "--n-zeta", "2"), "n-zeta")])
 def test_cli_bad_input_exit_2(args, word):
     r = _cli(*args)
     assert r.returncode == 2

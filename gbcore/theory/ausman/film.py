@@ -142,13 +142,26 @@ def _eps_from_load_scalar(F0: float, H: float) -> float:
     def f(e):
         E = math.sqrt(1.0 - e * e)
         return e * H * math.sqrt(H * H + E * E) / (E * (1.0 + E) * (1.0 + H * H)) - F0
-    return brentq(f, 0.0, 1.0 - 1e-16, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
+    if not f(_EPS_TOP) > 0.0:
+        raise _cannot_carry(F0, H)
+    return brentq(f, 0.0, _EPS_TOP, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
+
+
+#: the largest ε0 the closed form is evaluated at (1 − 1e-16: the journal touching the bearing)
+_EPS_TOP = 1.0 - 1e-16
+
+
+def _cannot_carry(F0: float, H) -> ValueError:
+    return ValueError(f"load_parameter F0 = {F0:g} cannot be carried at compressibility H = {float(np.min(H)):g}: "
+                      "the journal would touch the bearing (ε0 → 1); a smaller F0 or a larger H is needed")
 
 
 def _eps_from_load(F0: float, H: np.ndarray) -> np.ndarray:
     """ε0 solving F0 = load_from_eccentricity(ε0, H), vectorised bisection (H array)."""
     if H.size <= 4:
         return np.array([_eps_from_load_scalar(F0, float(h)) for h in H])
+    if np.any(~(load_from_eccentricity(_EPS_TOP, H) > F0)):
+        raise _cannot_carry(F0, H[~(load_from_eccentricity(_EPS_TOP, H) > F0)])
     lo = np.zeros_like(H)
     hi = np.ones_like(H)
     # F0(ε) increases monotonically from 0 (ε = 0) to ∞ (ε → 1); 56 bisections reach 1e-17.

@@ -16,6 +16,8 @@ from .film import _coefficients_cached, _h_array
 # --------------------------------------------------------------------------- the rotor-bearing system
 
 _MODES = ("translatory", "conical")
+#: the largest value of any group of the paper accepted (beyond it the polynomial overflows floating point)
+MAX_GROUP = 1.0e6
 _GYRO_SIGNS = ("physical", "reversed")
 
 
@@ -62,16 +64,16 @@ class WhirlSystem:
     def __post_init__(self):
         if self.mode not in _MODES:
             raise ValueError(f"mode must be one of {_MODES}; got {self.mode!r}")
-        check_number("load_parameter (F0)", self.load_parameter, low=0.0, low_open=True)
+        check_number("load_parameter (F0)", self.load_parameter, low=0.0, low_open=True, high=MAX_GROUP)
         name = "inertia_parameter (Ω/H²)" if self.mode == "translatory" else "inertia_parameter (Y/H²)"
-        check_number(name, self.inertia_parameter, low=0.0, low_open=True)
+        check_number(name, self.inertia_parameter, low=0.0, low_open=True, high=MAX_GROUP)
         if self.stiffness is not None:
             check_number("stiffness (k')" if self.mode == "translatory" else "stiffness (τ')",
-                    self.stiffness, low=0.0)
+                    self.stiffness, low=0.0, high=MAX_GROUP)
             check_number("mass_ratio (m')" if self.mode == "translatory" else "mass_ratio (I')",
-                    self.mass_ratio, low=0.0, low_open=True)
-        check_number("damping (c')" if self.mode == "translatory" else "damping (ν')", self.damping, low=0.0)
-        check_number("gyroscopic_ratio (I_P/I_R)", self.gyroscopic_ratio, low=0.0)
+                    self.mass_ratio, low=0.0, low_open=True, high=MAX_GROUP)
+        check_number("damping (c')" if self.mode == "translatory" else "damping (ν')", self.damping, low=0.0, high=MAX_GROUP)
+        check_number("gyroscopic_ratio (I_P/I_R)", self.gyroscopic_ratio, low=0.0, high=MAX_GROUP)
         if self.gyroscopic_ratio and self.mode != "conical":
             raise ValueError("gyroscopic_ratio applies to conical whirl only; got mode='translatory'")
         if self.gyroscopic_sign not in _GYRO_SIGNS:

@@ -32,6 +32,11 @@ from ..checks import check_number as _check
 
 # --------------------------------------------------------------------------- parameters
 
+#: the largest Q, m̄, finite K̄p and C̄p accepted: beyond 10⁹ the 4 × 4 system overflows floating point
+#: (the thesis' groups are 0.1 to 2000; a support stiffer than 10⁹ is rigid: give inf)
+MAX_GROUP = 1.0e9
+
+
 @dataclass(frozen=True)
 class SupportedRotor:
     """Rotor, sleeve and support of one bearing (eqs 3.2.1-3.2.4), dimensionless.
@@ -54,10 +59,12 @@ class SupportedRotor:
     support_damping: float
 
     def __post_init__(self):
-        _check("rotor_mass Q", self.rotor_mass, low_open=True)
-        _check("mass_ratio m̄", self.mass_ratio)
-        _check("support_stiffness K̄p", self.support_stiffness, allow_inf=True)
-        _check("support_damping C̄p", self.support_damping)
+        _check("rotor_mass Q", self.rotor_mass, low_open=True, high=MAX_GROUP)
+        _check("mass_ratio m̄", self.mass_ratio, high=MAX_GROUP)
+        k = _check("support_stiffness K̄p", self.support_stiffness, allow_inf=True)
+        if not math.isinf(k):
+            _check("support_stiffness K̄p", k, high=MAX_GROUP, allow_inf=True)
+        _check("support_damping C̄p", self.support_damping, high=MAX_GROUP)
 
     @property
     def rigid(self) -> bool:
