@@ -17,7 +17,8 @@ import numpy as np
 from ..checks import check_number as _check
 from ..checks import check_range as _check_range
 from .loaded_film import LoadedFilm
-from .system import WHIRL_SENSES, SupportedRotor, mode_functions, mode_shape, null_vector
+from .system import WHIRL_SENSES, SupportedRotor, mode_shape, null_vector
+from .mode_kernel import mode_function_point
 from .thresholds import ImpedanceGrid, ThresholdSearchError, thresholds
 
 # --------------------------------------------------------------------------- stability maps
@@ -108,7 +109,20 @@ class _Tracer:
         self.ds, self.ds_min, self.ds_max = ds, ds_min, ds_max
 
     def _rotor(self, logkp):
-        return SupportedRotor(self.q, self.mb, 10.0 ** logkp, self.cp)
+        # the groups were checked once by trace_boundaries; here only K̄p moves, along the curve
+        r = object.__new__(SupportedRotor)
+        for name, value in (("rotor_mass", self.q), ("mass_ratio", self.mb), ("support_stiffness", 10.0 ** logkp),
+                            ("support_damping", self.cp)):
+            object.__setattr__(r, name, value)
+        return r
+
+    def residual(self, y):
+        """(Re h_k, Im h_k) at y = (Λ, γ, log₁₀ K̄_p): one film evaluation."""
+        lam, gam, u = float(y[0]), float(y[1]), float(y[2])
+        at = getattr(self.film, "impedance_at", None)
+        Z = at(lam, gam) if at is not None else self.film.impedance(lam, gam)
+        h = mode_function_point(Z, lam, gam, self._rotor(u), self.k)
+        return np.array([h.real, h.imag])
 
     def residual_and_jacobian(self, y):
         lam, gam, u = y
@@ -118,7 +132,8 @@ class _Tracer:
         Z = self.film.impedance(L, G)
         hs = []
         for uu in (u, u + hu, u - hu):
-            hs.append(mode_functions(Z, L, G, self._rotor(uu))[:, self.k])
+            r = self._rotor(uu)
+            hs.append(np.array([mode_function_point(Z[i], L[i], G[i], r, self.k) for i in range(5)]))
         h0 = hs[0]
         cols = [(h0[1] - h0[2]) / (2 * hl), (h0[3] - h0[4]) / (2 * hg), (hs[1][0] - hs[2][0]) / (2 * hu)]
         J = np.array([[c.real for c in cols], [c.imag for c in cols]])
@@ -133,7 +148,30 @@ class _Tracer:
     def inside(self, y):
         return bool(np.all(y >= self.box[:, 0]) and np.all(y <= self.box[:, 1]))
 
-    def correct(self, y_pred, t, tol=1e-10, max_iter=10):
+    def correct(self, y_pred, t, J0=None, tol=1e-10, max_iter=10, chord_iter=12):
+        """Pseudo-arclength corrector from the predicted point.
+
+        With ``J0`` (the Jacobian at the last point of the curve) a chord method is tried first: J0 is
+        kept and only the residual is evaluated at each iteration (one film evaluation instead of five);
+        if it does not converge in ``chord_iter`` iterations, Newton with a fresh Jacobian takes over.
+        """
+        if J0 is not None:
+            A = np.vstack([J0, t * self.w**2])
+            y = y_pred.copy()
+            try:
+                lu = np.linalg.inv(A)
+            except np.linalg.LinAlgError:
+                lu = None
+            if lu is not None:
+                for _ in range(chord_iter):
+                    f = self.residual(y)
+                    dy = -lu @ np.concatenate([f, [np.dot(t * self.w**2, y - y_pred)]])
+                    y = y + dy
+                    if not np.all(np.isfinite(y)) or y[0] <= 0 or y[1] <= 0:
+                        break
+                    if np.max(np.abs(dy) * self.w) < tol:
+                        f, J = self.residual_and_jacobian(y)
+                        return y, J
         y = y_pred.copy()
         for _ in range(max_iter):
             f, J = self.residual_and_jacobian(y)
@@ -164,7 +202,7 @@ class _Tracer:
         while len(pts) < max_points:
             ts = t / self.w                     # step direction in real coordinates
             ts = ts / np.linalg.norm(ts * self.w)
-            res = self.correct(y + ds * ts, ts)
+            res = self.correct(y + ds * ts, ts, jacs[-1])
             if res is None:
                 ds /= 2
                 if ds < self.ds_min:

@@ -99,6 +99,24 @@ class LoadedFilm:
         shape, _, z, _ = self._solve(np.asarray(compressibility, float), np.asarray(gamma, float), impedance=True)
         return z.reshape(shape + (2, 2))
 
+    def impedance_at(self, compressibility: float, gamma: float) -> np.ndarray:
+        """Z̄ (2, 2) at one (Λ, γ): :meth:`impedance` without the array handling around the compiled kernel.
+
+        The boundary tracer's corrector and the threshold polish call it thousands of times.  Any point
+        the kernel flags (bad input, a load it cannot carry, an ill-conditioned march) is handed to
+        :meth:`impedance`, which raises its usual error.
+        """
+        lam, gam = float(compressibility), float(gamma)
+        if self.eps0 is not None or not (0.0 <= lam <= _film.MAX_COMPRESSIBILITY and 0.0 <= gam <= _film.MAX_GAMMA):
+            return self.impedance(lam, gam)
+        k = _film._kernel()
+        c = k.film_constants(self.params)
+        out = k._film_points(np.array([lam]), np.array([gam]), np.array([float(self.load)]), 1, True, True, True,
+                             c.profiles, c.packed)
+        if out[6] or out[7] or out[9][0] or not out[8] < 1.0:
+            return self.impedance(lam, gam)
+        return out[1][0]
+
     def impedance_where_defined(self, compressibility, gamma):
         """Z̄ at broadcast (Λ, γ), NaN where the film cannot represent the state, and the mask of those points.
 

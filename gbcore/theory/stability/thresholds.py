@@ -32,6 +32,7 @@ import numpy as np
 from ..checks import check_number as _check
 from ..checks import check_range as _check_range
 from .loaded_film import LoadedFilm
+from .mode_kernel import mode_function_point
 from .system import WHIRL_SENSES, SupportedRotor, mode_functions, mode_shape, null_vector
 
 # --------------------------------------------------------------------------- thresholds
@@ -87,7 +88,8 @@ def _polish(film: LoadedFilm, rotor: SupportedRotor, k: int, lam0: float, gam0: 
         hg = 1e-6 * max(1.0, abs(gam))
         L = np.array([lam, lam + hl, lam - hl, lam, lam])
         G = np.array([gam, gam, gam, gam + hg, gam - hg])
-        h = mode_functions(film.impedance(L, G), L, G, rotor)[:, k]
+        Z = film.impedance(L, G)
+        h = np.array([mode_function_point(Z[i], L[i], G[i], rotor, k) for i in range(5)])
         if not np.all(np.isfinite(h)):
             return None
         f = np.array([h[0].real, h[0].imag])
@@ -186,29 +188,48 @@ def _root_cells(h, lam, gam):
 
     Marching squares: the crossings of Im h = 0 with the cell edges, with the
     linearly interpolated Re h there; a cell holds a root when two of its
-    crossings have opposite Re signs.  Returns (cell, guess) pairs.
+    crossings have opposite Re signs.  Returns (cell, guess) pairs, the guess
+    the point between the crossings of lowest and highest Re h where the
+    interpolated Re h vanishes.  Vectorised over the grid.
     """
     im, re = h.imag, h.real
-    cells: dict = {}
-    for axis in (0, 1):
-        for i, j in np.argwhere(_zero_crossings(im, axis)):
-            i2, j2 = (i + 1, j) if axis == 0 else (i, j + 1)
-            t = im[i, j] / (im[i, j] - im[i2, j2])
-            r = re[i, j] + t * (re[i2, j2] - re[i, j])
-            li = lam[i] + (t * (lam[i + 1] - lam[i]) if axis == 0 else 0.0)
-            gj = gam[j] + (t * (gam[j + 1] - gam[j]) if axis == 1 else 0.0)
-            neighbours = ((i, j), (i - 1, j)) if axis == 1 else ((i, j), (i, j - 1))
-            for ci, cj in neighbours:
-                if 0 <= ci < len(lam) - 1 and 0 <= cj < len(gam) - 1:
-                    cells.setdefault((ci, cj), []).append((li, gj, r))
+    lam = np.asarray(lam, float)
+    gam = np.asarray(gam, float)
+    nl, ng = im.shape
+
+    def crossings(axis):
+        a = np.take(im, range(im.shape[axis] - 1), axis=axis)
+        b = np.take(im, range(1, im.shape[axis]), axis=axis)
+        ra = np.take(re, range(re.shape[axis] - 1), axis=axis)
+        rb = np.take(re, range(1, re.shape[axis]), axis=axis)
+        hit = (np.sign(a) != np.sign(b)) & np.isfinite(a) & np.isfinite(b)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(hit, a / (a - b), np.nan)
+        r = np.where(hit, ra + t * (rb - ra), np.nan)
+        if axis == 0:
+            x = lam[:-1, None] + t * np.diff(lam)[:, None]
+            y = np.broadcast_to(gam[None, :], t.shape)
+        else:
+            x = np.broadcast_to(lam[:, None], t.shape)
+            y = gam[None, :-1] + t * np.diff(gam)[None, :]
+        return r, np.where(hit, x, np.nan), np.where(hit, y, np.nan)
+
+    r0, x0, y0 = crossings(0)        # edges along Λ: (nl-1, ng)
+    r1, x1, y1 = crossings(1)        # edges along γ: (nl, ng-1)
+    # the four edges of cell (i, j): bottom (γ_j), top (γ_j+1), left (Λ_i), right (Λ_i+1)
+    R = np.stack([r0[:, :-1], r0[:, 1:], r1[:-1, :], r1[1:, :]], axis=-1)
+    X = np.stack([x0[:, :-1], x0[:, 1:], x1[:-1, :], x1[1:, :]], axis=-1)
+    Y = np.stack([y0[:, :-1], y0[:, 1:], y1[:-1, :], y1[1:, :]], axis=-1)
+    lo = np.where(np.isnan(R), np.inf, R)
+    hi = np.where(np.isnan(R), -np.inf, R)
+    cells = np.argwhere((lo.min(-1) < 0.0) & (hi.max(-1) > 0.0))
     out = []
-    for cell, pts in sorted(cells.items()):
-        rs = [p[2] for p in pts]
-        if not (min(rs) < 0.0 < max(rs)):
-            continue
-        pa, pb = min(pts, key=lambda p: p[2]), max(pts, key=lambda p: p[2])
-        w = pa[2] / (pa[2] - pb[2])
-        out.append((cell, (pa[0] + w * (pb[0] - pa[0]), pa[1] + w * (pb[1] - pa[1]))))
+    for ci, cj in cells:
+        ia, ib = int(np.argmin(lo[ci, cj])), int(np.argmax(hi[ci, cj]))
+        ra, rb = R[ci, cj, ia], R[ci, cj, ib]
+        w = ra / (ra - rb)
+        out.append(((int(ci), int(cj)), (X[ci, cj, ia] + w * (X[ci, cj, ib] - X[ci, cj, ia]),
+                                         Y[ci, cj, ia] + w * (Y[ci, cj, ib] - Y[ci, cj, ia]))))
     return out
 
 
@@ -217,12 +238,12 @@ NEAR_ZERO = 0.15
 
 
 def _suspect_cells(h):
-    """Cells where both zero lines of h pass, or pass close to a corner: where a root could hide.
+    """Cells where a root could hide from the marching squares: (cell, strong) pairs.
 
-    A cell is suspect when Re h and Im h both change sign among its four
-    corners (both zero lines cross it, whatever the edge pattern), or when, at
-    the same corner, both are small against their variation over the cell (a
-    zero line close to a cell boundary, where the edge test can be fooled).
+    ``strong``: Re h and Im h both change sign among the cell's four corners
+    (both zero lines cross it, whatever the edge pattern).  Weak: at one
+    corner both are small against their variation over the cell (a zero line
+    close to a cell boundary, where the edge test can be fooled).
     """
     re, im = h.real, h.imag
     corners = lambda a: np.stack([a[:-1, :-1], a[1:, :-1], a[:-1, 1:], a[1:, 1:]])  # noqa: E731
@@ -232,7 +253,7 @@ def _suspect_cells(h):
     span_r = cr.max(0) - cr.min(0)
     span_i = ci.max(0) - ci.min(0)
     near = np.any((np.abs(cr) <= NEAR_ZERO * span_r) & (np.abs(ci) <= NEAR_ZERO * span_i), axis=0)
-    return [tuple(c) for c in np.argwhere((both | near) & finite)]
+    return [(tuple(c), bool(both[tuple(c)])) for c in np.argwhere((both | near) & finite)]
 
 
 class ThresholdSearchError(ValueError):
@@ -249,21 +270,26 @@ class ThresholdSearchError(ValueError):
 MAX_DEPTH = 3
 
 
-def _resolve_cell(film, rotor, k, lam_cell, gam_cell, guess, depth: int = MAX_DEPTH):
-    """The roots of h_k in one cell: Newton from the guess, else a finer look inside the cell.
+def _resolve_cell(film, rotor, k, lam_cell, gam_cell, guess, depth: int = MAX_DEPTH, newton_first: bool = True,
+                  strong: bool = True):
+    """The roots of h_k in one cell: Newton from the guess, and where that fails a finer look inside the cell.
 
-    Returns (roots, unresolved): the roots found (Λ, γ, J) and the sub-cells that still look as if
-    they hold a root after :data:`MAX_DEPTH` refinements but defeat Newton.  A cell that holds no
-    root (its marks disappear on the finer grid) returns nothing.
+    A cell the marching squares mark is polished first (``newton_first``); a
+    cell that is only suspect is looked at on a 6 × 6 finer grid of itself
+    first, down to :data:`MAX_DEPTH` levels, and Newton is tried where the finer
+    grid marks a root.  Returns (roots, unresolved): the roots found (Λ, γ, J)
+    and the finest cells that still look as if they hold a root (both zero
+    lines cross them: ``strong``) but defeat Newton and MINPACK's hybrid method.
     """
     scale = (2.0 * (lam_cell[1] - lam_cell[0]), 2.0 * (gam_cell[1] - gam_cell[0]))
-    res = _polish(film, rotor, k, guess[0], guess[1], scale)
-    if res is None and depth == 0:
-        res = _polish_hybrid(film, rotor, k, guess[0], guess[1])
-    if res is not None:
-        return [res], []
-    if depth == 0:
-        return [], [(lam_cell, gam_cell)]
+    if newton_first or depth == 0:
+        res = _polish(film, rotor, k, guess[0], guess[1], scale)
+        if res is None and depth == 0:
+            res = _polish_hybrid(film, rotor, k, guess[0], guess[1])
+        if res is not None:
+            return [res], []
+        if depth == 0:
+            return [], ([(lam_cell, gam_cell)] if strong else [])
     lam = np.linspace(*lam_cell, 6)
     gam = np.linspace(*gam_cell, 6)
     L, G = np.meshgrid(lam, gam, indexing="ij")
@@ -271,12 +297,14 @@ def _resolve_cell(film, rotor, k, lam_cell, gam_cell, guess, depth: int = MAX_DE
     if np.any(bad):
         return [], [(lam_cell, gam_cell)]
     h = mode_functions(Z, L, G, rotor)[..., k]
-    marked = {c: g for c, g in _root_cells(h, lam, gam)}
-    for c in _suspect_cells(h):
-        marked.setdefault(c, (0.5 * (lam[c[0]] + lam[c[0] + 1]), 0.5 * (gam[c[1]] + gam[c[1] + 1])))
+    marked = {c: (g, True, True) for c, g in _root_cells(h, lam, gam)}
+    for c, is_strong in _suspect_cells(h):
+        if c not in marked:
+            marked[c] = ((0.5 * (lam[c[0]] + lam[c[0] + 1]), 0.5 * (gam[c[1]] + gam[c[1] + 1])), False, is_strong)
     roots, unresolved = [], []
-    for (ci, cj), g in sorted(marked.items()):
-        r, u = _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), g, depth - 1)
+    for (ci, cj), (g, first, is_strong) in sorted(marked.items()):
+        r, u = _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), g, depth - 1,
+                             first, is_strong)
         roots += r
         unresolved += u
     return roots, unresolved
@@ -377,11 +405,14 @@ def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gam
                          "the inputs lie outside the range the theory can compute")
     found, unresolved = [], []
     for k in range(2):
-        marked = {c: g for c, g in _root_cells(h[..., k], lam, gam)}
-        for c in _suspect_cells(h[..., k]):
-            marked.setdefault(c, (0.5 * (lam[c[0]] + lam[c[0] + 1]), 0.5 * (gam[c[1]] + gam[c[1] + 1])))
-        for (ci, cj), guess in sorted(marked.items()):
-            roots, unres = _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), guess)
+        marked = {c: (g, True, True) for c, g in _root_cells(h[..., k], lam, gam)}
+        for c, is_strong in _suspect_cells(h[..., k]):
+            if c not in marked:
+                marked[c] = ((0.5 * (lam[c[0]] + lam[c[0] + 1]), 0.5 * (gam[c[1]] + gam[c[1] + 1])), False,
+                             is_strong)
+        for (ci, cj), (guess, first, is_strong) in sorted(marked.items()):
+            roots, unres = _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), guess,
+                                         MAX_DEPTH, first, is_strong)
             unresolved += [u for u in unres if u[0][1] >= lo and u[0][0] <= hi and u[1][1] >= glo and u[1][0] <= ghi]
             for lr, gr, J in roots:
                 if not (lo - 1e-9 <= lr <= hi + 1e-9 and glo - 1e-9 <= gr <= ghi + 1e-9):

@@ -1,0 +1,41 @@
+"""The compiled and the pure-Python mode functions against the numpy reference of eq. 3.2.4."""
+import math
+
+import numpy as np
+import pytest
+
+from gbcore.theory import stability as st
+from gbcore.theory.stability.mode_kernel import mode_function_point, mode_functions_compiled
+from gbcore.thesis.cases import design_groups
+
+ROTORS = [st.SupportedRotor(524.9, 0.1, 3.0, 1.0), st.SupportedRotor(524.9, 0.1, math.inf, 0.0),
+          st.SupportedRotor(524.9, 0.0, 0.3, 0.0), st.SupportedRotor(1920.0, 0.385, 2.8, 156.0)]
+
+
+@pytest.fixture(scope="module")
+def film_points():
+    rng = np.random.default_rng(7)
+    lam, gam = rng.uniform(0.05, 12.0, (30, 20)), rng.uniform(0.0, 2.0, (30, 20))
+    lf = design_groups(5.0).loaded_film()
+    return lf, lam, gam, lf.impedance(lam, gam)
+
+
+@pytest.mark.parametrize("rotor", ROTORS, ids=["flexible", "rigid", "massless sleeve", "rig on Viton"])
+@pytest.mark.parametrize("normalise", [True, False])
+def test_compiled_and_point_forms_equal_the_reference(film_points, rotor, normalise):
+    lf, lam, gam, Z = film_points
+    ref = st.mode_functions(Z, lam, gam, rotor, normalise=normalise)
+    scale = np.abs(ref) + 1e-300
+    assert np.max(np.abs(mode_functions_compiled(Z, lam, gam, rotor, normalise) - ref) / scale) < 1e-12
+    for idx in [(0, 0), (7, 3), (29, 19)]:
+        for k in (0, 1):
+            p = mode_function_point(Z[idx], lam[idx], gam[idx], rotor, k, normalise)
+            assert abs(p - ref[idx][k]) <= 1e-12 * abs(ref[idx][k])
+
+
+def test_point_impedance_is_the_array_impedance(film_points):
+    lf, lam, gam, Z = film_points
+    for idx in [(0, 0), (12, 5), (29, 19)]:
+        assert np.array_equal(lf.impedance_at(lam[idx], gam[idx]), lf.impedance(lam[idx], gam[idx]))
+    with pytest.raises(ValueError, match="compressibility"):
+        lf.impedance_at(-1.0, 0.5)
