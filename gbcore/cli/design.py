@@ -14,6 +14,9 @@ import math
 
 from . import add_json_flag, add_subcommand
 
+#: which option sets which parameter (the file's own fields are named by the file's messages)
+OPTIONS = {"speed_rpm": "--speed", "film": "--film"}
+
 
 def register(sub) -> None:
     p = add_subcommand(sub, "design", description="Read a bearing from FILE.toml (see gbcore.model.bearing_file for the format) and report "
@@ -21,6 +24,9 @@ def register(sub) -> None:
                                    "operating speed, stability with the margin.")
     p.add_argument("file", metavar="FILE.toml", help="the design file (examples/rig.toml, examples/turbocharger.toml)")
     p.add_argument("--speed", type=float, help="operating speed, rpm (> 0); overrides [operation] speed")
+    p.add_argument("--film", choices=("linearized", "full"), default="linearized",
+                   help="the film: Lund's linearized ph (default) or each threshold polished on the full Reynolds "
+                        "equation (reference model; about a second per threshold)")
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
 
@@ -31,7 +37,7 @@ def run(args) -> dict:
 
     if args.speed is not None and (not math.isfinite(args.speed) or args.speed <= 0):
         raise ValueError(f"--speed must be a positive speed in rpm; got {args.speed!r}")
-    return analyse(Bearing.from_toml(args.file), speed_rpm=args.speed).as_dict()
+    return analyse(Bearing.from_toml(args.file), speed_rpm=args.speed, film=args.film).as_dict()
 
 
 def fmt(out: dict) -> str:

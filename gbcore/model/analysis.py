@@ -37,7 +37,7 @@ from functools import lru_cache
 
 from ..theory import film as _film
 from ..theory import stability as _st
-from ..theory.checks import check_positive, check_range
+from ..theory.checks import check_choice, check_positive, check_range
 from .bearing import Bearing, Groups, model_variant
 from . import units
 
@@ -243,7 +243,7 @@ def _film_and_grid(params: _film.FilmParameters, load: float, lambda_range: tupl
 def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibility: float | None = None,
             max_speed_rpm: float | None = None,
             lambda_range=None, gamma_range=DEFAULT_GAMMA_RANGE, increments: int | None = None,
-            synchronous: bool = True, grid: _st.ImpedanceGrid | None = None) -> Analysis:
+            synchronous: bool = True, grid: _st.ImpedanceGrid | None = None, film: str = "linearized") -> Analysis:
     """Every threshold of a bearing, its synchronous whirl speeds and the stability of an operating speed.
 
     Parameters
@@ -270,6 +270,12 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
     grid : ImpedanceGrid, optional
         A film impedance grid to reuse (built for the same film; the stability maps share one per
         pressure); by default one is built (and cached) for the window.
+    film : {"linearized", "full"}
+        "linearized" (default): Lund's linearized ph film of the thesis.  "full": each threshold is
+        polished on the full Reynolds equation from the linearized one
+        (:func:`gbcore.theory.reynolds_dynamic.full_film_thresholds`, the reference model only; about
+        a second per threshold); a threshold the linearized film does not have is not found.  The
+        synchronous speeds and the operating ε₀ stay those of the linearized film.
 
     Returns
     -------
@@ -319,6 +325,12 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
                                        0.5 * sum(search.unresolved[0][0]), 0.5 * sum(search.unresolved[0][1]),
                                        search.thresholds)
     found = list(search.thresholds)
+    check_choice("film", film, ("linearized", "full"))
+    if film == "full":
+        from ..theory.reynolds_dynamic import full_film_thresholds
+
+        found = full_film_thresholds(params, rotor, (lo, hi), (glo, ghi), load=groups.load if groups.load > 0
+                                     else None, eps0=None if groups.load > 0 else 0.0)
     scale = groups.rpm_per_compressibility
     out = []
     for t in found:
@@ -330,6 +342,9 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
             else {"lower": None, "upper": None})
 
     warnings = list(search.problems())
+    if film == "full":
+        warnings.append("full Reynolds film: every threshold of the linearized film polished on the full equation; "
+                        "the synchronous speeds and the operating eccentricity are the linearized film's")
     if bearing is not None and "O-ring" in bearing.support.label:
         warnings.append("O-ring properties are the thesis' measurements on its own BS 225 rings near 130-250 Hz; "
                         "another ring size or frequency needs its own k and c")
@@ -361,10 +376,12 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
         verdict = Verdict(None if speed_rpm is None else float(speed_rpm), float(lam), float(lf.eccentricity(lam)),
                           bool(stable), near_rpm, margin, pct,
                           to_rpm(hi) if (stable and nearest is None) else None, nearest)
-    eps_seen = [t.eccentricity for t in out] + ([verdict.eccentricity] if verdict is not None else [])
+    eps_seen = [] if film == "full" else (
+        [t.eccentricity for t in out] + ([verdict.eccentricity] if verdict is not None else []))
     film_valid, film_warnings = _film.validity(eps_seen) if eps_seen else (True, [])
     valid = film_valid and search.complete
-    return Analysis(groups, bearing, variant.name, (lo, hi), (glo, ghi), tuple(out), sync, verdict,
+    return Analysis(groups, bearing, variant.name + ("" if film == "linearized" else ", full film"), (lo, hi),
+                    (glo, ghi), tuple(out), sync, verdict,
                     tuple(warnings + film_warnings), valid)
 
 
