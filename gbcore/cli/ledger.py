@@ -1,30 +1,72 @@
-"""``python -m gbcore ledger``: the reproducibility ledger, computed now."""
+"""``python -m gbcore ledger``: the reproducibility ledger, computed now.
+
+``--json`` prints one object per row (the reference model's verdict at the top level,
+every model's under ``verdicts``); ``--summary`` prints the counts of the predictions per
+chapter × model × status, with calibrations, inputs and identities counted apart
+(``--summary --json``: the same as an object, key ``by_model``).  ``--chapter``,
+``--kind``, ``--model`` and ``--id`` filter.
+"""
 from __future__ import annotations
 
 from .. import ledger as _ledger
 from . import add_json_flag, add_subcommand
 
+#: option that sets each parameter (for the one-line error message)
+OPTIONS = {"no ledger entry": "--id", "a ledger id": "--id"}
+
 
 def register(sub) -> None:
     p = add_subcommand(sub, "ledger")
-    p.add_argument("--chapter", choices=list(_ledger.CHAPTERS), help="only this chapter's entries")
-    p.add_argument("--id", help="only this entry")
+    p.add_argument("--chapter", choices=list(_ledger.CHAPTERS) + ["ross"], help="only this chapter's rows")
+    p.add_argument("--kind", choices=list(_ledger.KINDS), help="only rows of this kind")
+    p.add_argument("--model", choices=list(_ledger.MODELS),
+                   help="only rows this model judges, with its verdict alone under 'verdicts'")
+    p.add_argument("--id", help="only this row (an id such as design.Q)")
+    p.add_argument("--summary", action="store_true",
+                   help="counts of the predictions per chapter × model × status instead of the rows")
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
 
 
-def run(args) -> list[dict]:
-    if args.id:
-        return [_ledger.entry(args.id).as_dict()]
-    return [e.as_dict() for e in _ledger.ledger(args.chapter)]
+def _rows(args) -> list:
+    import numpy as np
+
+    with np.errstate(all="ignore"):      # the claims handle non-finite values themselves
+        if args.id is not None:
+            return [_ledger.entry(args.id)]
+        entries = _ledger.ledger(args.chapter)
+    if args.kind:
+        entries = [e for e in entries if e.kind == args.kind]
+    if args.model:
+        entries = [e for e in entries if args.model in e.verdicts]
+    return entries
 
 
-def fmt(rows: list[dict]) -> str:
-    entries = [_ledger.Entry(**{
-        "id": r["id"], "chapter": r["chapter"], "source": r["source"], "thesis": r["thesis"],
-        "book": r["book"], "unit": r["unit"], "tolerance": r["tolerance"],
-        "tolerance_kind": r["tolerance_kind"], "why": r["tolerance_why"], "status": r["status"],
-        "expect": r["expected_status"], "note": r["note"]}) for r in rows]
-    n_agree = sum(e.status == "agrees" for e in entries)
-    return _ledger.format_table(entries) + f"\n\n{len(entries)} entries: {n_agree} agree, " \
-        f"{len(entries) - n_agree} differ"
+def run(args):
+    entries = _rows(args)
+    models = None if not args.model else (args.model,)
+    if args.summary:
+        s = _ledger.summary(entries)
+        if models:
+            s["by_model"] = {m: v for m, v in s["by_model"].items() if m in models}
+        return s
+    return [e.as_dict(models) for e in entries]
+
+
+def _entry(r: dict) -> _ledger.Entry:
+    verdicts = {m: _ledger.Verdict(m, v["book"], v["status"], v["expected_status"], v["note"], v["sample"])
+                for m, v in r["verdicts"].items()}
+    return _ledger.Entry(r["id"], r["chapter"], r["source"], r["thesis"], r["book"], r["unit"], r["tolerance"],
+                         r["tolerance_kind"], r["tolerance_why"], r["status"], r["expected_status"], r["note"],
+                         r["kind"], r["quote"], r["ocr"], r["ocr_note"], r["datum"], tuple(r["figures"]), verdicts)
+
+
+def fmt(result) -> str:
+    if isinstance(result, dict):
+        return _ledger.format_summary(result)
+    entries = [_entry(r) for r in result]
+    models = sorted({m for e in entries for m in e.verdicts}, key=list(_ledger.MODELS).index)
+    preds = [e for e in entries if e.kind == "prediction"]
+    n_agree = sum(e.status == "agrees" for e in preds)
+    return (_ledger.format_table(entries, models) + f"\n\n{len(entries)} entries ({len(preds)} predictions: "
+            f"{n_agree} agree with the clean theory); '*' marks a verdict on the evidence a model was built on")

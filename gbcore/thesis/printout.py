@@ -204,3 +204,27 @@ def fitted_variant() -> _film.ModelVariant:
     kappa, _ = fit_squeeze_factor()
     return dataclasses.replace(_film.PRINTOUT_HYPOTHESIS, squeeze_factor=kappa,
                                name=f"printout fit (H1+H2, κ = {kappa:.3f})")
+
+
+def printed_threshold(block_index: int = 0, order: int = 1) -> float:
+    """The Λ at which the printed ERROR column of one block changes sign, interpolated (the printout's threshold).
+
+    The printout marks "THRESHOLD" between the two fed-in Λ where ERROR changes sign;
+    interpolating the printed ERROR there (``order=1``: linearly between those two rows;
+    ``order=2``: the quadratic through them and the row before) locates it inside that
+    bracket.  The last ERROR of the K̄p = 4 block is a reconstructed OCR reading (+7.1954e-03,
+    module docstring).
+    """
+    b = PRINTOUT[block_index]
+    lam, err = np.array(b.compressibility), np.array(b.error)
+    k = next(i for i in range(len(err) - 1) if err[i] < 0 <= err[i + 1])
+    if order == 1:
+        return float(lam[k] - err[k] * (lam[k + 1] - lam[k]) / (err[k + 1] - err[k]))
+    if order != 2:
+        raise ValueError(f"order must be 1 or 2; got {order!r}")
+    c = np.polyfit(lam[k - 1:k + 2], err[k - 1:k + 2], 2)
+    roots = np.roots(c)
+    real = [float(r.real) for r in roots if abs(r.imag) < 1e-12 and lam[k] <= r.real <= lam[k + 1]]
+    if len(real) != 1:
+        raise ValueError(f"printed_threshold: no single quadratic root between Λ = {lam[k]:g} and {lam[k + 1]:g}")
+    return real[0]

@@ -427,3 +427,139 @@ def synchronous_speeds(rig_support, gauge_psi: float, groups: Groups = RIG_GROUP
     p = check_non_negative("gauge_psi", gauge_psi, "psig")
     ip = check_non_negative("polar_inertia_lb_in2", polar_inertia_lb_in2, "lb in²")
     return dict(_sync_cached(s, p, groups, variant, table, gas, ip))
+
+
+# =========================================================================== C_D calibrated on the synchronous whirl
+
+
+#: supply pressure at which section 6.1 estimated the synchronous whirl frequencies of its table, psig
+SYNCHRONOUS_TABLE_PSIG = 65.0
+
+
+@dataclass(frozen=True)
+class DischargeCalibration:
+    """C_D fitted to the synchronous whirl frequencies the section 6.1 table gives (measured, Fig. 5.4.1).
+
+    Attributes
+    ----------
+    discharge_coefficient : float
+        The fitted C_D.
+    rms_log_misfit : float
+        Root mean square of ln(f_model/f_measured) over the materials at the fit.
+    measured_hz, computed_hz : dict
+        Material -> translational synchronous whirl frequency (Hz), measured and at the fitted C_D.
+    variant : str
+        Name of the film model the fit was made with.
+    groups : Groups
+        The groups with the fitted C_D (the calibrated rig).
+    gauge_psi : float
+        The supply pressure of the table, psig.
+    """
+
+    discharge_coefficient: float
+    rms_log_misfit: float
+    measured_hz: dict
+    computed_hz: dict
+    variant: str
+    groups: Groups = field(repr=False)
+    gauge_psi: float = SYNCHRONOUS_TABLE_PSIG
+
+
+def _table_synchronous_hz(groups: Groups, variant: _film.ModelVariant, table: RigTable, gas: Gas) -> dict:
+    from ..model.supports import ORING_TABLE
+
+    return {m: synchronous_speeds(m, SYNCHRONOUS_TABLE_PSIG, groups, variant, table, gas)["translational_lower"]
+            / 60.0 for m in ORING_TABLE}
+
+
+@lru_cache(maxsize=16)
+def calibrate_discharge_coefficient(variant: _film.ModelVariant = _film.REFERENCE, groups: Groups | None = None,
+                                    table: RigTable = TABLE_I, gas: Gas = AIR,
+                                    bounds: tuple = (0.3, 1.2)) -> DischargeCalibration:
+    """The C_D at which the rig's translational synchronous whirl matches the section 6.1 table (a calibration).
+
+    Section 6.1 read the synchronous whirl frequencies of four O-ring materials off its
+    measurements at 65 psig (128, 158, 155 and 167 c/s) to pick their k and c.  Those
+    frequencies are set by the film stiffness in series with the O-rings, and so measure the
+    film; this fits the one parameter of the film the thesis itself calibrated (section 6.2),
+    C_D, to them: :func:`scipy.optimize.minimize_scalar` (bounded) on the mean square of
+    ln(f_model/f_measured), each material on its printed support (:func:`support`).
+
+    Parameters
+    ----------
+    variant : gbcore.theory.film.ModelVariant
+        The film model the fit is made with.
+    groups : Groups, optional
+        The rig's groups; by default those computed from Table I with ``gas``
+        (:func:`table_groups`), i.e. room-temperature air: section 4.3 says the supply air
+        passes along 50 ft of pipe and is not cooled.
+    bounds : (float, float)
+        The C_D interval searched.
+
+    Returns
+    -------
+    DischargeCalibration
+    """
+    from scipy.optimize import minimize_scalar
+
+    lo, hi = check_range("bounds", bounds)
+    base = table_groups(table, gas) if groups is None else groups
+    from ..model.supports import ORING_TABLE
+
+    measured = {m: p.frequency_hz for m, p in ORING_TABLE.items()}
+
+    def misfit(cd):
+        f = _table_synchronous_hz(base.with_(discharge_coefficient=float(cd)), variant, table, gas)
+        return float(np.mean([math.log(f[m] / measured[m]) ** 2 for m in measured]))
+
+    res = minimize_scalar(misfit, bounds=(lo, hi), method="bounded", options={"xatol": 1e-5})
+    cd = float(res.x)
+    if not res.success or min(cd - lo, hi - cd) < 1e-3:
+        raise ValueError(f"calibrate_discharge_coefficient: no interior best C_D in [{lo:g}, {hi:g}] "
+                         f"({res.message}); the model {variant.name!r} cannot match the table")
+    g = base.with_(discharge_coefficient=cd, source=f"{base.source}; C_D fitted to the section 6.1 synchronous "
+                                                     f"whirl ({variant.name})")
+    return DischargeCalibration(cd, math.sqrt(misfit(cd)), measured, _table_synchronous_hz(g, variant, table, gas),
+                                variant.name, g)
+
+
+def calibrated_groups(variant: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
+                      gas: Gas = AIR) -> Groups:
+    """The rig's groups from Table I with room-temperature air and the C_D of :func:`calibrate_discharge_coefficient`."""
+    return calibrate_discharge_coefficient(variant, None, table, gas).groups
+
+
+# =========================================================================== O-rings at the frequency they meet
+
+
+@lru_cache(maxsize=256)
+def frequency_dependent_support(material: str, gauge_psi: float, groups: Groups = RIG_GROUPS,
+                                variant: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
+                                gas: Gas = AIR, iterations: int = 30) -> RigSupport:
+    """The support of an O-ring material with k and c taken at the rig's own synchronous whirl frequency.
+
+    Section 6.1 takes the unstable whirl near threshold to be at about the synchronous whirl
+    frequency and reads k and c off Fig. 5.1.3 there, once, at 65 psig; section 6.3 suggests
+    that allowing for their variation would steepen the threshold curves.  Here k(f) and c(f)
+    follow :func:`gbcore.thesis.oring_tests.support_at` (the tabulated point with the 60°
+    nitrile exponents) and f is the translational synchronous whirl frequency at
+    ``gauge_psi`` with that support, found by fixed-point iteration (to 1e-6 relative).
+    Two O-rings per bearing, as :func:`support` with ``values="computed"``.
+    """
+    from ..model.supports import support_parameters
+    from .oring_tests import support_at
+
+    model = support_at(material)
+    b = table.bearing(gas)
+    n = table.orings_per_bearing
+    f = oring_hz = float(model.stiffness_law.reference_hz)
+    s = None
+    for _ in range(int(iterations)):
+        kp, cp = support_parameters(float(model.stiffness(f)), float(model.damping(f)), b, n)
+        s = RigSupport(f"{material} at {f:.1f} c/s", kp, cp, f"k, c at the synchronous whirl ({gauge_psi:g} psig)")
+        f_new = synchronous_speeds(s, gauge_psi, groups, variant, table, gas)["translational_lower"] / 60.0
+        if abs(f_new - f) <= 1e-6 * f:
+            return s
+        f = f_new
+    raise ValueError(f"frequency_dependent_support: the synchronous frequency of {material!r} at {gauge_psi:g} "
+                     f"psig did not settle in {iterations} iterations (from {oring_hz:g} c/s)")

@@ -1,4 +1,4 @@
-"""The ledger is the book's spine: its declared verdicts must hold live."""
+"""The ledger is the book's spine: its declared verdicts must hold live, for every model, in both directions."""
 import functools
 import json
 import subprocess
@@ -7,10 +7,12 @@ import sys
 import pytest
 
 from gbcore import ledger
+from gbcore.ledger import registry
 
 #: the declared claims (cheap: nothing is computed at collection time)
 CLAIMS = ledger.declared()
 IDS = [c.id for c in CLAIMS]
+VERDICTS = [(c.id, m) for c in CLAIMS for m in c.judges]
 
 
 @functools.lru_cache(maxsize=1)
@@ -22,31 +24,106 @@ def entries() -> dict:
 def test_ids_unique_and_chapters_known():
     assert len(IDS) == len(set(IDS))
     assert all(c.chapter in ledger.CHAPTERS for c in CLAIMS)
-    assert len(IDS) >= 17
+    assert all(c.id.split(".")[0] in (c.chapter, "ross") for c in CLAIMS)
+    assert len(IDS) >= 100
 
 
-@pytest.mark.parametrize("cid", IDS)
-def test_declared_status_holds(cid):
-    e = entries()[cid]
-    # A claim declares what the book says (agrees / differs); the live value must bear it out.
-    assert not e.note.startswith("computation failed"), e.note
-    assert e.status == e.expect, (
-        f"{e.id}: book {e.book!r} against thesis {e.thesis!r} (tolerance {e.tolerance} "
-        f"{e.tolerance_kind}) is '{e.status}', but the book declares '{e.expect}'")
+@pytest.mark.parametrize("cid,model", VERDICTS, ids=[f"{c}[{m}]" for c, m in VERDICTS])
+def test_declared_verdict_holds(cid, model):
+    # Each model's verdict is declared (agrees / differs / not checkable); the live value must bear it out,
+    # so a change that moves a number across its tolerance fails here, in either direction.
+    v = entries()[cid].verdicts[model]
+    assert not v.note.startswith("computation failed"), v.note
+    assert v.status == v.expect, (f"{cid} [{model}]: book {v.book!r} is '{v.status}', but the book declares "
+                                  f"'{v.expect}'")
 
 
 @pytest.mark.parametrize("cid", [c.id for c in CLAIMS if c.expect == "agrees" and not isinstance(c.thesis, str)])
-def test_agreeing_entries_within_tolerance(cid):
+def test_agreeing_numbers_within_tolerance_and_explained(cid):
     e = entries()[cid]
-    assert ledger.compare(e.thesis, e.book, e.tolerance, e.tolerance_kind)
-    # and the tolerance is explained
+    assert ledger.compare(e.thesis, e.book, e.tolerance, e.tolerance_kind, registry._REGISTRY[cid].within)
     assert e.why
 
 
-def test_every_difference_has_a_note():
+def test_every_kind_is_declared_and_known():
+    # kind is a required argument of claim(): a row cannot become a prediction by default
+    assert all(c.kind in ledger.KINDS for c in CLAIMS)
+    with pytest.raises(TypeError, match="kind"):
+        ledger.claim("design.x", chapter="design", source="s", thesis=1.0, tolerance=0.1)
+    with pytest.raises(ValueError, match="kind"):
+        ledger.claim("design.x", chapter="design", kind="guess", source="s", thesis=1.0, tolerance=0.1)
+
+
+def test_each_datum_scored_once():
+    dup = ledger.duplicated_data(list(entries().values()))
+    assert not dup, dup
+
+
+def test_duplicate_detector_catches_a_datum_scored_twice():
+    # the check above can fail: two predictions on one book number, or one declared datum twice
+    e = entries()["rig.viton_threshold_45psig"]
+    twin = registry.Entry(**{**e.__dict__, "id": "rig.twin", "datum": "rig.twin", "thesis": 42500.0})
+    assert ledger.duplicated_data([e, twin])
+    other = registry.Entry(**{**e.__dict__, "id": "rig.other", "datum": "rig.other", "book": 1.0})
+    assert not ledger.duplicated_data([e, other])
+    same_datum = registry.Entry(**{**other.__dict__, "datum": e.datum})
+    assert ledger.duplicated_data([e, same_datum])
+
+
+def test_every_difference_and_every_verdict_has_a_note():
     for e in entries().values():
-        if e.status == "differs":
-            assert e.note.strip(), e.id
+        for m, v in e.verdicts.items():
+            assert v.note.strip(), (e.id, m)
+
+
+def test_every_thesis_claim_has_both_models_and_identities_only_the_reference():
+    for c in CLAIMS:
+        assert "reference" in c.judges
+        if c.kind == "identity":
+            assert set(c.judges) == {"reference"} and c.thesis is None, c.id
+        else:
+            assert "thesis program" in c.judges, c.id
+            assert c.quote.strip() or c.kind == "input", c.id
+
+
+def test_printout_fit_never_judges_what_it_was_fitted_to():
+    fitted = ("stability.printout.kp10.threshold", "stability.printout.kp4.threshold", "stability.printout.gamma",
+              "film.hydrostatic_stiffness_ps5", "film.printout_eps0")
+    for cid in fitted:
+        assert "printout fit" not in registry._REGISTRY[cid].judges, cid
+    k = registry._REGISTRY["stability.printout.kappa_fit"]
+    assert k.kind == "calibration" and k.judges["printout fit"].sample == "in"
+
+
+def test_evidence_is_marked_in_sample():
+    # the program's hypotheses were built on these rows: its verdicts there are shown, never counted as tests
+    for cid in ("film.hydrostatic_stiffness_ps5", "film.printout_eps0", "stability.printout.gamma",
+                "ausman.fig8.gyroscopic_destabilises"):
+        assert registry._REGISTRY[cid].judges["thesis program"].sample == "in", cid
+    for c in CLAIMS:
+        if c.kind == "calibration" and c.id != "stability.printout.kappa_fit":   # κ is fitted only in the fit
+            assert all(j.sample == "in" for j in c.judges.values()), c.id
+
+
+def test_reconstructed_ocr_values_are_flagged():
+    k = entries()["stability.printout.kappa_fit"]
+    assert k.ocr == "reconstructed" and "7.1954" in k.ocr_note
+    assert entries()["stability.printout.kp4.threshold"].ocr == "reconstructed"
+    assert abs(k.thesis[-1] - 7.1954e-03) < 1e-12
+
+
+def test_headline_counts_predictions_only():
+    s = ledger.summary(list(entries().values()))
+    h = s["headline"]
+    parts = ("clean theory", "reconstructed program", "only by the hypothesis built on it", "not reproduced",
+             "not checkable")
+    assert sum(h[k] for k in parts) == h["predictions"]
+    assert h["predictions"] == sum(e.kind == "prediction" for e in entries().values())
+    for kind, key in (("calibration", "calibrations"), ("input", "inputs"), ("identity", "identities")):
+        assert s[key]["n"] == sum(e.kind == kind for e in entries().values())
+        assert not set(s[key]["ids"]) & {i for ids in s["headline_ids"].values() for i in ids}
+    for m, per in s["by_model"].items():
+        assert sum(per["total"].values()) == h["predictions"], m
 
 
 def test_compare_rules():
@@ -57,38 +134,92 @@ def test_compare_rules():
     assert ledger.compare([0.45, 0.50], 0.47, 0.0, "absolute")
     assert not ledger.compare([0.45, 0.50], 0.52, 0.01, "absolute")
     assert ledger.compare([1.0, 2.0], [1.01, 1.99], 0.02, "absolute")
+    assert not ledger.compare([0.45, 0.50], [0.5, 0.5], 0.005, "absolute")              # ends matched
+    assert ledger.compare([0.45, 0.50], [0.5, 0.5], 0.005, "absolute", within=True)     # values inside
+    assert not ledger.compare([0.45, 0.50], [0.3, 0.5], 0.005, "absolute", within=True)
+    assert ledger.compare([1.0, 2.0, 3.0], [1.0, 2.001, 3.0], 0.002, "absolute")        # a column
+    assert not ledger.compare([1.0, 2.0, 3.0], [1.0, 2.01, 3.0], 0.002, "absolute")
+    assert ledger.compare(None, 7e-13, 1e-4, "absolute")                                 # an identity's gap
+    assert not ledger.compare(None, 2e-4, 1e-4, "absolute")
     assert not ledger.compare(1.0, float("nan"), 0.5, "absolute")
     assert ledger.compare("stable", ("stable", True), None, "relative")
     assert not ledger.compare("stable", ("unstable", False), None, "relative")
+    assert ledger.compare("stable", ("lost", None), None, "relative") is None
 
 
 def test_claim_validation():
     with pytest.raises(ValueError, match="chapter"):
-        ledger.claim("x", chapter="nope", source="s", thesis=1.0, tolerance=0.1)
+        ledger.claim("x.y", chapter="nope", kind="prediction", source="s", thesis=1.0, tolerance=0.1)
     with pytest.raises(ValueError, match="tolerance"):
-        ledger.claim("x", chapter="design", source="s", thesis=1.0)
+        ledger.claim("design.x", chapter="design", kind="prediction", source="s", thesis=1.0)
     with pytest.raises(ValueError, match="expect"):
-        ledger.claim("x", chapter="design", source="s", thesis=1.0, tolerance=0.1, expect="maybe")
+        ledger.claim("design.x", chapter="design", kind="prediction", source="s", thesis=1.0, tolerance=0.1,
+                     expect="maybe")
+    with pytest.raises(ValueError, match="identity"):
+        ledger.claim("verify.x", chapter="verify", kind="identity", source="s", thesis=0.0, tolerance=0.1)
+    with pytest.raises(ValueError, match="models"):
+        ledger.claim("design.x", chapter="design", kind="prediction", source="s", thesis=1.0, tolerance=0.1,
+                     models={"oracle": ("agrees", "n")})
 
 
 def test_failed_computation_is_reported_not_hidden():
-    c = ledger.Claim("t.fail", "design", "s", 1.0, "", 0.1, "absolute", "w", "agrees", "",
-                     lambda: 1 / 0)
+    c = registry.Claim("design.fail", "design", "s", 1.0, "", 0.1, "absolute", "w", "prediction", "q",
+                       {"reference": ledger.Judge("agrees", "n")}, lambda model: 1 / 0)
     e = ledger.evaluate(c)
     assert e.status == "differs" and "ZeroDivisionError" in e.note
 
 
-def test_cli_json_has_required_keys(capsys):
-    # in-process, so the cached computations of entries() are reused
+def test_json_is_strict_and_keeps_the_first_edition_keys():
+    rows = [e.as_dict() for e in entries().values()]
+    text = json.dumps(rows, allow_nan=False)
+    for r in json.loads(text):
+        assert {"id", "source", "thesis", "book", "unit", "tolerance", "status", "note", "kind", "quote",
+                "verdicts"} <= set(r)
+        assert r["status"] in ledger.STATUSES and r["kind"] in ledger.KINDS
+        assert r["verdicts"]["reference"]["status"] == r["status"]
+        for v in r["verdicts"].values():
+            assert {"book", "status", "tolerance", "note"} <= set(v)
+
+
+def test_first_edition_ids_still_find_their_row():
+    assert ledger.entry("rig.silicon_gamma_45psig_observed").id == "rig.silicon_gamma_45psig"
+    assert ledger.entry("stability.printout.kp10.L0.60.gamma").id == "stability.printout.gamma"
+    assert [c.id for c in ledger.declared("ross")] == [c.id for c in CLAIMS if c.id.startswith("ross.")]
+
+
+def test_figures_are_read_from_sources():
+    assert ledger.figures_in("Figs 3.4.7-3.4.9") == ("3.4.7", "3.4.8", "3.4.9")
+    assert ledger.figures_in("Appendix II (1969 paper), Figs 9-10") == ("II-9", "II-10")
+    assert ledger.figures_in("section 3.3, Fig. 3.3.2") == ("3.3.2",)
+
+
+def test_cli_json_and_filters(capsys, monkeypatch):
+    # in-process, with the ledger computed once by entries()
     from gbcore.cli import main
+    monkeypatch.setattr(ledger, "ledger", lambda chapter=None: [e for e in entries().values()
+                                                                 if chapter is None or e.chapter == chapter])
     assert main(["ledger", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
     assert len(rows) == len(entries())
-    for r in rows:
-        assert {"id", "source", "thesis", "book", "unit", "tolerance", "status", "note"} <= set(r)
-        assert r["status"] in ("agrees", "differs")
-    by_id = {r["id"]: r for r in rows}
-    assert by_id["design.Q"]["thesis"] == 524.9
+    assert {r["id"]: r for r in rows}["design.Q"]["thesis"] == 524.9
+    assert main(["ledger", "--kind", "identity", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert rows and {r["kind"] for r in rows} == {"identity"}
+    assert main(["ledger", "--model", "printout fit", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert rows and all(set(r["verdicts"]) == {"printout fit"} for r in rows)
+    assert main(["ledger", "--summary", "--json"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    assert set(s["by_model"]) == set(ledger.MODELS) and "headline" in s
+    assert s["by_model"]["reference"]["total"]["agrees"] == s["headline"]["clean theory"]
+
+
+@pytest.mark.parametrize("bad", ["", "nope", "design"])
+def test_cli_unknown_or_empty_id_is_one_line_and_exit_2(bad):
+    out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--id", bad], capture_output=True, text=True)
+    assert out.returncode == 2
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and "--id" in lines[0] and "<chapter>.<name>" in lines[0]
 
 
 def test_cli_json_subprocess_one_chapter():
@@ -98,7 +229,10 @@ def test_cli_json_subprocess_one_chapter():
     assert {r["chapter"] for r in rows} == {"design"}
 
 
-def test_cli_table():
+def test_cli_table_and_summary():
     out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--chapter", "design"],
                          capture_output=True, text=True, check=True)
-    assert "design.Q" in out.stdout and "entries:" in out.stdout
+    assert "design.Q" in out.stdout and "entries" in out.stdout
+    out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--chapter", "design", "--summary"],
+                         capture_output=True, text=True, check=True)
+    assert "predictions" in out.stdout and "inputs" in out.stdout

@@ -1,9 +1,12 @@
 """Ledger: Appendix II, Boffey's 1969 Gas Bearing Symposium paper (Figs 3-11 and their narrative).
 
 Several parameters of the paper are illegible in the OCR.  They are calibrated openly in
-:mod:`gbcore.theory.ausman` (Y/H² from the rigid onset H = 0.6; τ', ν' fitted to the four Fig. 4
-numbers); entries that served as calibration data say so in their note, and only the others
-are predictions.
+:mod:`gbcore.thesis.appendix2` (Y/H² from the rigid onset H = 0.6; τ', ν' fitted to the four
+Fig. 4 numbers): those five numbers, and the two statements they imply (the overlap of the
+zones and the upper zone's cessation), are calibration rows, the parameters read from the OCR
+are inputs, and only the rest are predictions.  Every model shares these computations (the
+paper's long-bearing film is Ausman's), except in Fig. 8: the reconstructed program carries
+the gyroscopic sign the paper's result needs (:data:`gbcore.thesis.program.PAPER_GYROSCOPIC_SIGN`).
 """
 from __future__ import annotations
 
@@ -12,11 +15,15 @@ import functools
 import numpy as np
 
 from ...theory import ausman as a
-from ..registry import claim
+from ..registry import Judge, claim
 from ...thesis import appendix2 as a2
+from ...thesis import program
 
 _SRC = "Appendix II (1969 paper)"
-_FIT = "fitted: one of the 4 Fig. 4 numbers that fix τ', ν' (2 parameters), so not a prediction"
+_FIT = "calibration: one of the 4 Fig. 4 numbers that τ', ν' (2 parameters) are fitted to, so not a prediction"
+_FIG4 = ("The first onset of whirl occurs at H = 0.53 and cessation from the lower zone would occur at H = 6.0. A "
+         "second whirl onset is shown to occur at H = 3.7, thus the system is actually unstable until whirl "
+         "cessation takes place from the upper whirl zone at just above H = 10.0.")
 
 
 @functools.lru_cache(maxsize=1)
@@ -50,46 +57,42 @@ for _id, _field, _val, _ocr in (
                                       "and fail the Fig. 4 narrative, notes §12.5)"),
         ("mass_ratio", None, 0.1, "'Wi1 = 0.1': m' = m_B/m_R"),
         ("inertia_ratio", "mass_ratio", 0.1, "'7:' = 0.1': I' = I_B/I_R (the conical system's ratio)")):
-    claim(f"ausman.base.{_id}", chapter="ausman", source=f"{_SRC}, Results", thesis=_val,
-          tolerance=1e-12, tolerance_kind="absolute", why="as printed (exact)",
-          note=f"the value gbcore's Fig. 4 system uses; OCR {_ocr}")(
-        (lambda f=_field: getattr(a2.fig4_system(), f)) if _field else (lambda: a2.PAPER_MASS_RATIO))
+    claim(f"ausman.base.{_id}", chapter="ausman", source=f"{_SRC}, Results", kind="input", thesis=_val,
+          quote=_ocr.split("'")[1] if "'" in _ocr else "", tolerance=1e-12, tolerance_kind="absolute",
+          why="as read (exact)", ocr="reconstructed" if _id == "F0" else "as printed",
+          ocr_note=f"OCR {_ocr}", note="an input: the value gbcore's Fig. 4 system uses, read from the OCR")(
+        (lambda model, f=_field: getattr(a2.fig4_system(), f)) if _field else (lambda model: a2.PAPER_MASS_RATIO))
 
 
-@claim("ausman.base.S_over_H2", chapter="ausman", source=f"{_SRC}, Results", thesis=0.454,
-       tolerance=1e-12, tolerance_kind="absolute", why="as printed (exact)",
-       note="Ω/H² = m_R p_a C⁵/(36 π μ² R⁴ D L) read directly (OCR 'Si/H2 = 0.454'); used for "
-            "translatory whirl (Figs 9-10)")
-def _s_over_h2() -> float:
+@claim("ausman.base.S_over_H2", chapter="ausman", source=f"{_SRC}, Results", kind="input", thesis=0.454,
+       quote="Si/H2 = 0.454", tolerance=1e-12, tolerance_kind="absolute", why="as read (exact)",
+       ocr_note="OCR 'Si/H2 = 0.454', read as Ω/H² = m_R p_a C⁵/(36 π μ² R⁴ D L)",
+       note="an input: used for translatory whirl (Figs 9-10)")
+def _s_over_h2(model) -> float:
     return a2.PAPER_CYLINDRICAL_PARAMETER
-
-
-@claim("ausman.base.Y_over_H2", chapter="ausman", source=f"{_SRC}, Results ('YIN2 = ', blank)",
-       thesis="illegible in the OCR; calibrated so that the rigid-support conical onset is H = 0.6",
-       why="qualitative",
-       note="calibration, not a prediction: Y/H² ≈ 0.086 ⇒ I_R/(m_R L²) = Y/Ω ≈ 0.19, a rotor "
-            "about 1.5 bearing lengths long")
-def _y() -> tuple:
-    c = a2.calibrate_rigid_conical_parameter()
-    y = c.parameters["Y_over_H2"]
-    return (f"Y/H² = {y:.4f} (Y/Ω = {y / a2.PAPER_CYLINDRICAL_PARAMETER:.3f}); rigid onset "
-            f"{c.fitted['rigid_onset']:.4f}", abs(c.fitted["rigid_onset"] - 0.6) < 1e-6)
 
 
 # --------------------------------------------------------------------------- Fig. 4 narrative
 
-@claim("ausman.fig4.rigid_onset", chapter="ausman", source=f"{_SRC}, Fig. 4 discussion",
-       thesis=0.6, tolerance=0.005, tolerance_kind="absolute",
-       why="'approximately H = 0.6'", note="calibration target of Y/H² (not a prediction)")
-def _rigid_onset() -> float:
+@claim("ausman.fig4.rigid_onset", chapter="ausman", source=f"{_SRC}, Fig. 4 discussion", kind="calibration",
+       quote="This compares with a single onset speed at approximately H = 0.6, beyond which the bearing is always "
+             "unstable, when the support is rigid.",
+       thesis=0.6, tolerance=0.005, tolerance_kind="absolute", why="'approximately H = 0.6'",
+       ocr="lost", ocr_note="Y/H² is blank in the OCR ('YIN2 = '): it is calibrated on this number",
+       note="calibration: Y/H² is fitted so that the rigid-support conical onset is H = 0.6 (one number, one "
+            "parameter); Y/H² ≈ 0.086, i.e. I_R/(m_R L²) ≈ 0.19, a rotor about 1.5 bearing lengths long",
+       models={"thesis program": Judge("agrees", "the same calibration", "in")},
+       replaces=("ausman.base.Y_over_H2",))
+def _rigid_onset(model) -> float:
     return a.rigid_onset(a2.fig4_system())
 
 
-@claim("ausman.fig4.rigid_always_unstable", chapter="ausman", source=f"{_SRC}, Fig. 4 discussion",
+@claim("ausman.fig4.rigid_always_unstable", chapter="ausman", kind="prediction", source=f"{_SRC}, Fig. 4 discussion",
+       quote="a single onset speed at approximately H = 0.6, beyond which the bearing is always unstable, when the "
+             "support is rigid",
        thesis="rigid support: a single onset, beyond which the bearing is always unstable",
-       why="qualitative",
-       note="the half-speed zone of the rigid bearing has no cessation up to H = 16 (a prediction)")
-def _rigid_always() -> tuple:
+       note="the half-speed zone of the rigid bearing has no cessation up to H = 16")
+def _rigid_always(model) -> tuple:
     zs = a.whirl_zones(a2.fig4_system().with_(stiffness=None), energy=False)
     first = zs[0]
     return (f"onset H = {first.onset:.3f}, cessation {first.cessation}", first.cessation is None)
@@ -100,22 +103,27 @@ for _key, _i, _end, _val, _tol, _why in (
         ("lower_cessation", 0, "cessation", 6.0, 0.05, "printed 6.0; the paper calls it 'not very "
                                                         "clearly defined'; ±5 %"),
         ("upper_onset", 1, "onset", 3.7, 0.05, "printed 3.7; a curve reading at a lost τ', ±5 %")):
-    claim(f"ausman.fig4.{_key}", chapter="ausman", source=f"{_SRC}, Fig. 4", thesis=_val,
-          tolerance=_tol, why=_why, note=_FIT)(
-        lambda i=_i, e=_end: getattr(_fig4()[i], e))
+    claim(f"ausman.fig4.{_key}", chapter="ausman", source=f"{_SRC}, Fig. 4", kind="calibration", thesis=_val,
+          quote=_FIG4, tolerance=_tol, why=_why, note=_FIT,
+          models={"thesis program": Judge("agrees", "the same calibration", "in")})(
+        lambda model, i=_i, e=_end: getattr(_fig4()[i], e))
 
 
-@claim("ausman.fig4.upper_cessation", chapter="ausman", source=f"{_SRC}, Fig. 4",
-       thesis=[10.0, 10.5], tolerance=0.0, tolerance_kind="absolute",
-       why="'just above H = 10.0', taken as 10.0-10.5", note=_FIT)
-def _upper_cess() -> float:
+@claim("ausman.fig4.upper_cessation", chapter="ausman", source=f"{_SRC}, Fig. 4", kind="calibration",
+       quote=_FIG4, thesis=[10.0, 10.5], tolerance=0.0, tolerance_kind="absolute",
+       why="'just above H = 10.0', taken as 10.0-10.5", note=_FIT,
+       models={"thesis program": Judge("agrees", "the same calibration", "in")})
+def _upper_cess(model) -> float:
     return _fig4()[1].cessation
 
 
-@claim("ausman.fig4.zones_overlap", chapter="ausman", source=f"{_SRC}, Fig. 4",
+@claim("ausman.fig4.zones_overlap", chapter="ausman", source=f"{_SRC}, Fig. 4", kind="calibration",
+       quote="This shows the existence of two quite distinct whirl zones which partly overlap in this example.",
        thesis="two distinct zones that partly overlap; the upper zone starts inside the lower one",
-       why="qualitative", note="found by tracking the roots per branch (a max Re σ scan cannot see it)")
-def _overlap() -> tuple:
+       note="implied by the four calibrated numbers (0.53 < 3.7 < 6.0 < 10.0) and by the rotor/bearing split the "
+            "fit uses, so a consequence of the calibration, not a prediction; found by tracking the roots per branch",
+       models={"thesis program": Judge("agrees", "the same calibration", "in")})
+def _overlap(model) -> tuple:
     lo, up = _fig4()
     ok = up is not None and lo.onset < up.onset < lo.cessation < up.cessation and lo.branch != up.branch
     return (f"lower {lo.onset:.3f}-{lo.cessation:.3f} (branch {lo.branch}), upper "
@@ -123,46 +131,93 @@ def _overlap() -> tuple:
 
 
 @claim("ausman.fig4.upper_has_cessation", chapter="ausman", source=f"{_SRC}, Fig. 4 and Conclusions",
+       kind="calibration",
+       quote="An important difference exists here with Marsh's theoretical treatment, which does not appear to predict "
+             "a cessation to the upper whirl zone.",
        thesis="unlike Marsh's treatment, the theory predicts a cessation of the upper zone",
-       why="qualitative", note="the upper (bearing-mode) zone ends inside the scanned range")
-def _upper_has_cess() -> tuple:
+       note="the upper zone's cessation at 10.0 is one of the four numbers τ', ν' are fitted to: its existence is "
+            "the calibration's, not a prediction",
+       models={"thesis program": Judge("agrees", "the same calibration", "in")})
+def _upper_has_cess(model) -> tuple:
     up = _fig4()[1]
     return (f"upper cessation H = {up.cessation:.3f}", up.cessation is not None)
 
 
 for _key, _i in (("whirl_lower_onset", 0), ("whirl_upper_onset", 1)):
-    claim(f"ausman.fig5.{_key}", chapter="ausman", source=f"{_SRC}, Fig. 5",
+    claim(f"ausman.fig5.{_key}", chapter="ausman", kind="prediction", source=f"{_SRC}, Fig. 5",
           thesis=[0.45, 0.5], tolerance=0.0, tolerance_kind="absolute",
+          quote="At onset to both lower and upper zones, the whirl or orbital speed is generally found to be just less "
+                "than half the rotor speed",
           why="'just less than half the rotor speed', taken as 0.45-0.50",
-          note="whirl ratio Im σ at the onset of the zone (a prediction)")(
-        lambda i=_i: _fig4()[i].whirl_onset)
+          note="whirl ratio Im σ at the onset of the zone")(
+        lambda model, i=_i: _fig4()[i].whirl_onset)
 
 
-@claim("ausman.fig5.whirl_lower_cessation", chapter="ausman", source=f"{_SRC}, Fig. 5 discussion",
+_CESS = ("Cessation from the lower zone is not very clearly defined, as indicated by the slope of the curve as it "
+         "crosses over the imaginary axis. Here the orbital speed reduces to about one tenth of the rotor speed")
+
+
+@claim("ausman.fig5.whirl_lower_cessation", chapter="ausman", kind="prediction", source=f"{_SRC}, Fig. 5 discussion", quote=_CESS,
        thesis=0.1, tolerance=0.25, why="'about one tenth of the rotor speed', taken as ±25 %",
        expect="differs",
        note="book ≈ 0.07: a low-frequency rotor whirl as the paper says, but 30 % below 'about one "
             "tenth'; the whirl ratio at this tangential crossing moves with τ' (Fig. 4 calibration)")
-def _whirl_cess() -> float:
+def _whirl_cess(model) -> float:
     return _fig4()[0].whirl_cessation
 
 
-@claim("ausman.fig7.lower_rotor_upper_bearing", chapter="ausman", source=f"{_SRC}, Fig. 7 and Conclusions",
+def _crossing_angles() -> dict:
+    """Angle (degrees) between the critical root's locus and the imaginary axis at each crossing of Fig. 4."""
+    import math
+
+    s = a2.fig4_system()
+    out = {}
+    for name, z in zip(("lower", "upper"), _fig4()):
+        for end in ("onset", "cessation"):
+            h, w = getattr(z, end), getattr(z, "whirl_" + end)
+            step = 1e-4
+            r1 = a.zones._nearest_root(s, h * (1 - step), complex(0.0, w))
+            r2 = a.zones._nearest_root(s, h * (1 + step), complex(0.0, w))
+            d = r2 - r1
+            out[f"{name} {end}"] = math.degrees(math.atan2(abs(d.real), abs(d.imag)))
+    return out
+
+
+@claim("ausman.fig5.lower_cessation_ill_defined", chapter="ausman", kind="prediction", source=f"{_SRC}, Figs 4-5 discussion",
+       quote=_CESS, thesis="the lower zone's cessation is ill-defined: the root crosses the imaginary axis at a "
+                           "shallow angle",
+       why="'not very clearly defined, as indicated by the slope of the curve' read as the shallowest crossing of "
+           "the four of Fig. 4 (angle between the root locus and the imaginary axis)",
+       note="the critical root grazes the imaginary axis at the lower cessation (the calibration fixed where the "
+            "crossings are, not how steep)")
+def _ill_defined(model) -> tuple:
+    ang = _crossing_angles()
+    shallow = min(ang, key=ang.get)
+    return ("crossing angles: " + ", ".join(f"{k} {v:.1f}°" for k, v in ang.items()), shallow == "lower cessation")
+
+
+@claim("ausman.fig7.lower_rotor_upper_bearing", chapter="ausman", kind="prediction", source=f"{_SRC}, Fig. 7 and Conclusions",
+       quote="The conclusion is, therefore, drawn that the lower zone is mainly associated with an instability of the "
+             "rotor and the upper zone with the bearing.",
        thesis="the lower zone is an instability mainly of the rotor, the upper zone of the bearing",
-       why="qualitative",
+       why="'mainly' read as a sleeve share of the critical mode's kinetic energy at onset below 0.1 (rotor) and "
+           "above 0.9 (bearing); the calibration only splits the zones at one half",
        note="shown by the sleeve's share of the critical mode's kinetic energy at onset")
-def _modes() -> tuple:
+def _modes(model) -> tuple:
     lo, up = _fig4()
     return (f"sleeve energy share at onset: lower {lo.sleeve_share_onset:.3f}, upper "
             f"{up.sleeve_share_onset:.3f}", lo.sleeve_share_onset < 0.1 and up.sleeve_share_onset > 0.9)
 
 
-@claim("ausman.fig7.upper_onset_rises_as_inertia_falls", chapter="ausman", source=f"{_SRC}, Fig. 7",
+@claim("ausman.fig7.upper_onset_rises_as_inertia_falls", chapter="ausman", kind="prediction", source=f"{_SRC}, Fig. 7",
+       quote="The boundary of the lower whirl zone is not significantly affected, whereas the whirl onset speed of the "
+             "upper zone shows a marked increase with decrease in inertia ratio.",
        thesis="the upper-zone onset increases markedly as the inertia ratio decreases; the lower "
-              "boundary is not significantly affected", why="qualitative",
-       note="I' = 0.2, 0.1, 0.05 at the Fig. 4 support; 'not significantly' taken as the lower onset "
-            "moving < 2 % and the lower cessation < 1/3 as much (in log) as the upper onset")
-def _inertia() -> tuple:
+              "boundary is not significantly affected",
+       why="I' = 0.2, 0.1, 0.05 at the Fig. 4 support; 'not significantly' taken as the lower onset "
+           "moving < 2 % and the lower cessation < 1/3 as much (in log) as the upper onset",
+       note="the upper onset climbs, the lower zone hardly moves")
+def _inertia(model) -> tuple:
     sc = _inertia_scan()
     up = [sc[i][1].onset for i in (0.2, 0.1, 0.05)]
     lo_on = [sc[i][0].onset for i in (0.2, 0.1, 0.05)]
@@ -173,37 +228,37 @@ def _inertia() -> tuple:
             f"{min(lo_on):.3f}-{max(lo_on):.3f}, lower cessation {min(lo_ce):.2f}-{max(lo_ce):.2f}", ok)
 
 
-@claim("ausman.fig8.gyroscopic_destabilises", chapter="ausman", source=f"{_SRC}, Fig. 8",
-       thesis="the gyroscopic forces are destabilising (lower whirl boundary)", why="qualitative",
-       expect="differs",
-       note="with spin in the film's sense of rotation (physical sign) gyroscopics stabilise: the onset "
-            "rises and the half-speed zone vanishes; only the reversed I_P ω sign in (5)-(6) gives the "
-            "paper's result (ausman.fig8.reversed_sign_reproduces)")
-def _gyro() -> tuple:
-    rows = _gyro_scan("physical")
+def _gyro_text(sign: str) -> tuple:
+    rows = _gyro_scan(sign)
     txt = "; ".join(f"I_P/I_R = {g:g}: rigid onset {'none' if r is None else f'{r:.3f}'}, "
                     f"lower onset {'none' if lo is None else f'{lo:.3f}'}" for g, r, lo in rows)
-    r0 = rows[0][1]
-    destab = all(r is not None and r < r0 for _, r, _ in rows[1:])
+    r0, lo0 = rows[0][1], rows[0][2]
+    destab = all(r is not None and r < r0 and lo is not None and lo < lo0 for _, r, lo in rows[1:]) and \
+        rows[1][1] > rows[2][1] and rows[1][2] > rows[2][2]
     return (txt, destab)
 
 
-@claim("ausman.fig8.reversed_sign_reproduces", chapter="ausman", source=f"{_SRC}, Fig. 8",
-       thesis="the gyroscopic forces are destabilising (lower whirl boundary)", why="qualitative",
-       note="with gyroscopic_sign='reversed' (not the physical sign) the onsets fall as I_P/I_R grows, "
-            "as the paper states")
-def _gyro_rev() -> tuple:
-    rows = _gyro_scan("reversed")
-    txt = "; ".join(f"I_P/I_R = {g:g}: rigid onset {r:.3f}, lower onset {lo:.3f}" for g, r, lo in rows)
-    ok = rows[0][1] > rows[1][1] > rows[2][1] and rows[0][2] > rows[1][2] > rows[2][2]
-    return (txt, ok)
+@claim("ausman.fig8.gyroscopic_destabilises", chapter="ausman", kind="prediction", source=f"{_SRC}, Fig. 8",
+       quote="The effect of the gyroscopic forces is a destabilising one as shown by the changes in the lower whirl "
+             "boundary in Figure 8.",
+       thesis="the gyroscopic forces are destabilising (lower whirl boundary)",
+       why="'destabilising' read as the rigid and the lower-zone onsets falling as I_P/I_R rises 0 → 0.2 → 0.4",
+       expect="differs",
+       note="with spin in the film's sense of rotation (the physical sign) gyroscopics stabilise: the onset "
+            "rises and the half-speed zone vanishes",
+       models={"thesis program": Judge("agrees", "the evidence the reversed gyroscopic sign (A1) was built on: "
+                                                 "with it the onsets fall as the paper says; not a test", "in")},
+       replaces=("ausman.fig8.reversed_sign_reproduces",))
+def _gyro(model) -> tuple:
+    return _gyro_text("physical" if model == "reference" else program.PAPER_GYROSCOPIC_SIGN)
 
 
-@claim("ausman.fig6.stable_at_all_speeds", chapter="ausman", source=f"{_SRC}, Fig. 6 and Conclusions",
+@claim("ausman.fig6.stable_at_all_speeds", chapter="ausman", kind="prediction", source=f"{_SRC}, Fig. 6 and Conclusions",
+       quote="they show it is theoretically possible, given the necessary values of stiffness and damping ratio, to "
+             "have a bearing system which is stable at all speeds",
        thesis="with suitable stiffness and damping ratios the system is stable at all speeds",
-       why="qualitative",
-       note="a (τ', ν') region with no unstable root for 0.2 ≤ H ≤ 16 (a prediction)")
-def _stable_all() -> tuple:
+       note="a (τ', ν') region with no unstable root for 0.2 ≤ H ≤ 16")
+def _stable_all(model) -> tuple:
     m = a.stability_map(a2.fig4_system(), np.geomspace(0.003, 0.03, 6), [0.01, 0.03, 0.1], energy=False)
     st = m.stable_everywhere
     pts = [(float(m.stiffness[j]), float(m.damping[i])) for i, j in zip(*np.nonzero(st))]
@@ -212,11 +267,35 @@ def _stable_all() -> tuple:
     return (txt, bool(pts))
 
 
-@claim("ausman.fig9.translatory_similar", chapter="ausman", source=f"{_SRC}, Figs 9-10",
-       thesis="the cylindrical (translatory) mode behaves like the conical mode", why="qualitative",
-       note="Ω/H² = 0.454, m' = 0.1, k' = 0.5, c' = 0.03: two overlapping zones, rotor mode below, "
-            "bearing mode above (support values chosen by the book; the paper's are not legible)")
-def _trans() -> tuple:
+@claim("ausman.fig6.small_nu_close_to_zero", chapter="ausman", kind="prediction", source=f"{_SRC}, Fig. 6",
+       quote="The lower portions of the dashed lines for small value of ν' are very close to the dashed ν' = 0.",
+       thesis="on Fig. 6 the curves for small ν' lie close to the ν' = 0 curve", ocr="lost",
+       ocr_note="Fig. 6 is not in the OCR text: which curves are dashed and which ν' are 'small' cannot be recovered",
+       expect="not checkable",
+       note="without the figure the statement has no definite content to test; the lower-zone onset for "
+            "ν' = 0.001 lies within about 10 % of the ν' = 0 one over τ' = 0.003-0.03 (book value)",
+       models={"thesis program": Judge("not checkable", "the figure is lost")})
+def _small_nu(model) -> tuple:
+    s = a2.fig4_system()
+    taus = np.geomspace(0.003, 0.03, 6)
+    gaps = []
+    for tau in taus:
+        z0 = a.classify_zones(a.whirl_zones(s.with_(stiffness=float(tau), damping=0.0), energy=False))[0]
+        z1 = a.classify_zones(a.whirl_zones(s.with_(stiffness=float(tau), damping=0.001), energy=False))[0]
+        if z0 is not None and z1 is not None and z0.onset and z1.onset:
+            gaps.append(abs(z1.onset / z0.onset - 1.0))
+    return (f"lower-zone onset, ν' = 0.001 against ν' = 0 over τ' = 0.003-0.03: within {100 * max(gaps):.0f} %", None)
+
+
+@claim("ausman.fig9.translatory_similar", chapter="ausman", kind="prediction", source=f"{_SRC}, Figs 9-10",
+       quote="The general pattern of behaviour of the system in the cylindrical mode of whirl, given in Figures 9 and "
+             "10, is similar to that of the conical mode.",
+       thesis="the cylindrical (translatory) mode behaves like the conical mode",
+       why="'similar' read as the Fig. 4 pattern: two zones, the upper starting inside the lower, onset whirl just "
+           "below half speed, rotor mode below and bearing mode above",
+       ocr="lost", ocr_note="the support values of Figs 9-10 are not legible; the book chooses k' = 0.5, c' = 0.03",
+       note="Ω/H² = 0.454, m' = 0.1, k' = 0.5, c' = 0.03: two overlapping zones, rotor mode below, bearing mode above")
+def _trans(model) -> tuple:
     s = a.WhirlSystem("translatory", 0.2, 0.454, 0.1, stiffness=0.5, damping=0.03)
     lo, up = a.classify_zones(a.whirl_zones(s))
     ok = (up is not None and lo.onset < up.onset < lo.cessation and 0.45 < lo.whirl_onset < 0.5
@@ -224,9 +303,12 @@ def _trans() -> tuple:
     return (f"lower {lo.onset:.3f}-{lo.cessation:.3f}, upper {up.onset:.3f}-{up.cessation:.3f}", ok)
 
 
-@claim("ausman.fig11.marsh_experiments", chapter="ausman", source=f"{_SRC}, Fig. 11",
+@claim("ausman.fig11.marsh_experiments", chapter="ausman", kind="prediction", source=f"{_SRC}, Fig. 11",
+       quote="The whirl onset speeds are shown to be theoretically predictable to within quite close limits but there "
+             "is some discrepancy between the cessation speeds of the lower whirl zone.",
        thesis="onset speeds of Marsh's experiments predicted within close limits; lower cessation "
-              "less well", why="qualitative", expect="differs",
-       note="cannot be rebuilt: the OCR contains neither Marsh's data nor his rig's parameters")
-def _marsh() -> tuple:
-    return ("not rebuilt (no data)", False)
+              "less well", ocr="lost", ocr_note="neither Marsh's data nor his rig's parameters are in the OCR text",
+       expect="not checkable", note="cannot be rebuilt without Marsh's data",
+       models={"thesis program": Judge("not checkable", "Marsh's data are not in the thesis")})
+def _marsh(model) -> tuple:
+    return ("not rebuilt (no data)", None)

@@ -1,54 +1,105 @@
-"""Ledger: the O-ring dynamic tests and supports (sections 4.1, 5.1, 6.1, 6.3)."""
+"""Ledger: the O-ring dynamic tests and supports (sections 4.1, 5.1, 6.1, 6.3).
+
+None of these numbers involves the gas film, so the reconstructed thesis program
+shares every value of the clean theory.
+"""
 from __future__ import annotations
 
+import math
 from functools import lru_cache
+
+import numpy as np
 
 from ...thesis.cases import DESIGN_BEARING, RIG_BEARING
 from ..registry import claim
 from ...model.supports import ORING_TABLE, VITON_60, ViscousSupport, loss_factor
-from ...thesis.oring_tests import WORKED_EXAMPLE, fig513_points, frequency_laws, reduction_error_study, support_at
+from ...thesis.oring_tests import (WORKED_EXAMPLE, fig513_points, forced_response, frequency_laws,
+                                   reduction_error_study, support_at)
 
 _WHY = ("k and c were read off the curves of Fig. 5.1.3 to 2-3 significant figures; "
         "1 % covers that reading and the thesis' rounding of K̄p and C̄p")
 
-for _p in (*ORING_TABLE.values(), VITON_60):
+for _p in ORING_TABLE.values():
     _slug = _p.material.replace(" ", "_")
-    claim(f"orings.{_slug}.kp", chapter="orings", source=_p.source, thesis=_p.thesis_kp,
+    claim(f"orings.{_slug}.kp", chapter="orings", kind="prediction", source=_p.source, thesis=_p.thesis_kp,
+          quote=f"{_p.material}: stiffness {_p.stiffness_lbf_in:,.0f} lbf/in, K̄p {_p.thesis_kp:g}",
           tolerance=0.01, why=_WHY,
-          note=f"K̄p = 2 × {_p.stiffness_lbf_in:,.0f} lbf/in × 0.0013 in / (14.7 psi × 1 in²)")(
-        lambda p=_p: p.support_stiffness(RIG_BEARING))
-    claim(f"orings.{_slug}.cp", chapter="orings", source=_p.source, thesis=_p.thesis_cp,
+          note=f"K̄p = 2 × {_p.stiffness_lbf_in:,.0f} lbf/in × 0.0013 in / (14.7 psi × 1 in²): the normalisation "
+               "with two O-rings per bearing")(
+        lambda model, p=_p: p.support_stiffness(RIG_BEARING))
+    claim(f"orings.{_slug}.cp", chapter="orings", kind="prediction", source=_p.source, thesis=_p.thesis_cp,
+          quote=f"{_p.material}: damping {_p.damping_lbf_s_in:g} lbf s/in, C̄p {_p.thesis_cp:g}",
           tolerance=0.01, why=_WHY,
           note=f"C̄p = 2 × 2 × {_p.damping_lbf_s_in:g} lbf s/in × C³/(μ R² L D), C = 0.0013 in")(
-        lambda p=_p: p.support_damping(RIG_BEARING))
+        lambda model, p=_p: p.support_damping(RIG_BEARING))
+
+claim("orings.viton_60.kp", chapter="orings", source=VITON_60.source, kind="input", thesis=VITON_60.thesis_kp,
+      quote="The dynamic stiffness of the 60° Viton O-rings at frequencies in the range 150-200 c/s is clearly "
+            "comparable with that of the 75° Nitrile O-rings ... (K̄p = 2.80 and C̄p = 156)",
+      tolerance=0.01, why=_WHY,
+      note="an input: the thesis took the 75° nitrile's stiffness for the Viton (its own Viton tests found no "
+           "resonance), so this is orings.nitrile_75.kp again")(
+    lambda model: VITON_60.support_stiffness(RIG_BEARING))
+claim("orings.viton_60.cp", chapter="orings", kind="prediction", source=VITON_60.source, thesis=VITON_60.thesis_cp,
+      quote="From the O-ring tests the damping rate was estimated to be 11.6 lbf s/in at 250 c/s ... C̄p = 156",
+      tolerance=0.01, why=_WHY, note="C̄p = 2 × 2 × 11.6 lbf s/in × C³/(μ R² L D), C = 0.0013 in")(
+    lambda model: VITON_60.support_damping(RIG_BEARING))
 
 
 # --------------------------------------------------------------------------- worked example, 5.1.3
 
-@claim("orings.worked_example.c_bandwidth", chapter="orings",
-       source="section 5.1.3, eq. 5.1.1 (60° nitrile)", thesis=6.8, unit="lbf s/in",
-       tolerance=0.05, tolerance_kind="absolute", why="printed to 2 significant figures",
+_WE = "section 5.1.3 (60° nitrile worked example)"
+
+
+@claim("orings.worked_example.c_bandwidth", chapter="orings", kind="prediction", source=f"{_WE}, eq. 5.1.1",
+       quote="From equation 5.1.1 c = 11.55 × (7.8/6.0)² × 2π × 21.5/386 = 6.8 lbf s/in", thesis=6.8,
+       unit="lbf s/in", tolerance=0.05, tolerance_kind="absolute", why="printed to 2 significant figures",
        note="c = M(l_m/a)²Δω = 11.55 lb/g × (7.8/6.0)² × 2π × 21.5 c/s")
-def _c_bandwidth() -> float:
+def _c_bandwidth(model) -> float:
     return WORKED_EXAMPLE.damping_bandwidth()
 
 
-@claim("orings.worked_example.c_energy", chapter="orings",
-       source="section 5.1.3, eq. 5.1.2 (60° nitrile)", thesis=4.25, unit="lbf s/in",
-       tolerance=0.005, tolerance_kind="absolute", why="printed to 3 significant figures",
+@claim("orings.worked_example.c_energy", chapter="orings", kind="prediction", source=f"{_WE}, eq. 5.1.2",
+       quote="From equation 5.1.2 c = 2 × 0.915 × 10⁴/(8.1 × 2π × 80) = 4.25 lbf s/in", thesis=4.25,
+       unit="lbf s/in", tolerance=0.005, tolerance_kind="absolute", why="printed to 3 significant figures",
        expect="differs",
-       note="the printed arithmetic 2 × 0.915 × 10⁴/(8.1 × 2π × 80) (P₀ over ω₀ times half the "
-            "8.1e-4 in peak-to-peak reading) is 4.49, not 4.25; no lever ratio of a, b, c gives 4.25")
-def _c_energy() -> float:
+       note="the printed arithmetic 2 × 0.915 × 10⁴/(8.1 × 2π × 80) (P₀ over ω₀ times half the 8.1e-4 in "
+            "peak-to-peak reading) is 4.49, not 4.25; no lever ratio of a, b, c gives 4.25")
+def _c_energy(model) -> float:
     return WORKED_EXAMPLE.damping_energy()
 
 
-@claim("orings.worked_example.k", chapter="orings", source="section 5.1.3, eq. 5.1.3 (60° nitrile)",
-       thesis=12800.0, unit="lbf/in", tolerance=50.0, tolerance_kind="absolute",
-       why="printed to 3 significant figures (12,800)",
+@claim("orings.worked_example.k", chapter="orings", kind="prediction", source=f"{_WE}, eq. 5.1.3",
+       quote="From equation 5.1.3 k = (2π × 80)² × 11.55 × (7.8/6.0)²/386 = 12,800 lbf/in", thesis=12800.0,
+       unit="lbf/in", tolerance=50.0, tolerance_kind="absolute", why="printed to 3 significant figures (12,800)",
        note="k = M(l_m/a)²ω₀² = 11.55 lb/g × (7.8/6.0)² × (2π × 80 c/s)²")
-def _k() -> float:
+def _k(model) -> float:
     return WORKED_EXAMPLE.stiffness()
+
+
+def _peak_gap(zeta: float = 0.2) -> tuple[float, float]:
+    """(frequency, amplitude) of the peak relative to the natural frequency and the response there, at ``zeta``."""
+    m, k = 1.0, (2.0 * math.pi * 80.0) ** 2
+    c = 2.0 * zeta * math.sqrt(k * m)
+    fn = math.sqrt(k / m) / (2.0 * math.pi)
+    f = fn * np.linspace(0.5, 1.2, 140001)
+    r = forced_response(f, k, c, m, 1.0)
+    i = int(np.argmax(r.amplitude_in))
+    rn = forced_response(np.array([fn]), k, c, m, 1.0).amplitude_in[0]
+    return float(1.0 - f[i] / fn), float(r.amplitude_in[i] / rn - 1.0)
+
+
+@claim("orings.natural_and_peak_frequency", chapter="orings", kind="prediction", source="section 5.1.1",
+       quote="x0 may be taken as the peak amplitude, since the natural frequency and frequency of maximum amplitude "
+             "are very close for damping rates up to 0.2 of critical",
+       thesis="natural frequency and frequency of maximum amplitude very close up to 0.2 of critical damping",
+       why="'very close' read as within 5 % in frequency, and the peak amplitude within 5 % of the response at the "
+           "natural frequency, at 0.2 of critical",
+       note="the single-degree-of-freedom response of the apparatus (gbcore.thesis.oring_tests.forced_response)")
+def _peak(model) -> tuple[str, bool]:
+    df, da = _peak_gap(0.2)
+    return (f"at 0.2 of critical the peak lies {100 * df:.1f} % below the natural frequency and is {100 * da:.1f} % "
+            "higher than the response there", df < 0.05 and da < 0.05)
 
 
 # --------------------------------------------------------------------------- section 4.1: Kerr
@@ -59,24 +110,26 @@ def _own_damping_fractions() -> list[float]:
             for p in fig513_points() if p.stiffness_lbf_in is not None]
 
 
-@claim("orings.kerr_fraction_of_critical", chapter="orings", source="section 4.1 (Kerr [22])",
-       thesis=[0.036, 0.128], tolerance=0.01, tolerance_kind="absolute",
-       why="compared end by end to one percentage point: Kerr's rings are not the thesis' rings",
-       expect="differs",
-       note="compared with the thesis' own O-rings at their resonance (ζ = cω/2k, worked example and "
-            "6.1 table): 6-19 % of critical, same order as Kerr's decay tests but both ends higher; "
-            "the 15 % of K̄p = 1, C̄p = 10 (design.damping_fraction_kp1_cp10) lies inside the thesis' range")
-def _kerr() -> list[float]:
+@claim("orings.kerr_fraction_of_critical", chapter="orings", kind="prediction", source="section 4.1 (Kerr [22])",
+       quote="The results indicated rates between 3.6 per cent (30° shore hardness) and 12.8 per cent (70°) of "
+             "critical.",
+       thesis="Kerr's decay tests: 3.6-12.8 per cent of critical damping", expect="not checkable",
+       note="Kerr's rings and measurements are not in the thesis; the thesis' own O-rings at their resonance "
+            "(ζ = cω/2k) are of the same order, 6-19 %",
+       models={"thesis program": ("not checkable", "Kerr's measurements are not in the thesis")})
+def _kerr(model) -> tuple[str, None]:
     z = _own_damping_fractions()
-    return [min(z), max(z)]
+    return (f"the thesis' own O-rings: {100 * min(z):.0f}-{100 * max(z):.0f} % of critical", None)
 
 
-@claim("orings.c_over_k_within_required", chapter="orings", source="section 4.1",
+@claim("orings.c_over_k_within_required", chapter="orings", kind="prediction", source="section 4.1",
+       quote="The actual damping/stiffness ratios varied between 1.07 - 1.7 × 10⁻⁴ sec, which were within the range "
+             "required.",
        thesis="the O-rings' damping/stiffness ratios (Kerr: 1.07-1.7e-4 s) lie within the range "
               "required, 0.9-5.6e-4 s",
        note="required range from C̄p/K̄p = 4 and 25 on the design bearing; checked for Kerr's "
             "printed ratios and for the thesis' own O-rings (worked example, 6.1 table)")
-def _c_over_k() -> tuple[str, bool]:
+def _c_over_k(model) -> tuple[str, bool]:
     lo, hi = (DESIGN_BEARING.damping_to_stiffness_time(r) for r in (4.0, 25.0))
     own = [p.damping_lbf_s_in / p.stiffness_lbf_in for p in fig513_points() if p.stiffness_lbf_in]
     kerr = [1.07e-4, 1.7e-4]
@@ -87,10 +140,13 @@ def _c_over_k() -> tuple[str, bool]:
 
 # --------------------------------------------------------------------------- Fig. 5.1.3 trend
 
-@claim("orings.fig513_trend", chapter="orings", source="section 5.1.3, Fig. 5.1.3",
+@claim("orings.fig513_trend", chapter="orings", kind="prediction", source="section 5.1.3, Fig. 5.1.3",
+       quote="These results show the characteristic increase in stiffness and decrease in damping as the frequency "
+             "of loading is increased.",
        thesis="stiffness increases and damping decreases as the frequency of loading increases",
-       note="power laws through the two 60° nitrile points (80 and 158 c/s; 2 parameters, 2 points)")
-def _trend() -> tuple[str, bool]:
+       note="power laws through the two 60° nitrile points the text gives (80 and 158 c/s; 2 parameters, 2 points): "
+            "only the signs of the exponents are tested")
+def _trend(model) -> tuple[str, bool]:
     klaw, claw, _ = frequency_laws("nitrile 60")
     return (f"60° nitrile: k ∝ f^{klaw.exponent:.3f}, c ∝ f^{claw.exponent:.3f}",
             klaw.exponent > 0 and claw.exponent < 0)
@@ -100,12 +156,18 @@ def _trend() -> tuple[str, bool]:
 
 #: reading errors of the study: 3 % per amplitude reading (meter), 0.2 c/s per frequency reading
 READING_ERRORS = {"amplitude_error": 0.03, "frequency_error_hz": 0.2}
+#: the per-test calibration error of force and displacement the thesis blames (section 5.1.3): the probe's stated
+#: accuracy, 1e-4 in, on the worked example's 8.1e-4 in peak-to-peak reading, uniform (σ = 12.3 %/√3 = 7.1 %),
+#: and the force held constant on an oscilloscope trace, read to 3 %: σ = √(7.1² + 3²) = 7.7 % per test
+DISPLACEMENT_CALIBRATION = 1e-4 / 8.1e-4 / math.sqrt(3.0)
+FORCE_CALIBRATION = 0.03
+CALIBRATION_ERROR = math.hypot(DISPLACEMENT_CALIBRATION, FORCE_CALIBRATION)
 
 
 @lru_cache(maxsize=None)
 def energy_vs_bandwidth() -> dict:
-    """Summaries of the Monte-Carlo reduction study (cached): viscous O-ring with the worked
-    example's k and c, and the frequency-dependent 60° nitrile of :func:`support_at`."""
+    """Summaries of the Monte-Carlo reduction study with reading errors only (cached): viscous O-ring with the
+    worked example's k and c, and the frequency-dependent 60° nitrile of :func:`support_at`."""
     w = WORKED_EXAMPLE
     viscous = ViscousSupport(w.stiffness(), w.damping_bandwidth())
     rubber = support_at("nitrile 60")
@@ -113,25 +175,52 @@ def energy_vs_bandwidth() -> dict:
             "rubber": reduction_error_study(rubber, w.apparatus, **READING_ERRORS).summary()}
 
 
-@claim("orings.energy_always_below", chapter="orings", source="section 5.1.3",
+@lru_cache(maxsize=None)
+def energy_vs_bandwidth_calibrated(calibration_error: float = CALIBRATION_ERROR) -> dict:
+    """The same study with the per-test force and displacement calibration error (:data:`CALIBRATION_ERROR`).
+
+    Both errors scale the amplitudes of one resonance curve by one factor, which the bandwidth
+    method (a ratio) does not see and the energy method (absolute force over absolute
+    amplitude) does; they enter as :func:`reduction_error_study`'s per-curve ``force_error``.
+    """
+    w = WORKED_EXAMPLE
+    viscous = ViscousSupport(w.stiffness(), w.damping_bandwidth())
+    rubber = support_at("nitrile 60")
+    kw = dict(READING_ERRORS, force_error=float(calibration_error))
+    return {"viscous": reduction_error_study(viscous, w.apparatus, **kw).summary(),
+            "rubber": reduction_error_study(rubber, w.apparatus, **kw).summary()}
+
+
+_STUDY = ("a Monte-Carlo reduction of 400 synthetic resonance curves of the frequency-dependent 60° nitrile: reading "
+          "errors 3 % per amplitude and 0.2 c/s per frequency, and per test a calibration error of force and "
+          f"displacement of {100 * CALIBRATION_ERROR:.1f} % (the probe's stated 1e-4 in on an 8.1e-4 in reading, "
+          "uniform, with 3 % on the force)")
+_QUOTE = ("The estimate of the damping rate by the latter method is found to give results which are less consistent "
+          "and always below those of the former. Since the bandwidth method is an averaging process and does not "
+          "rely upon the absolute accuracy of the force and displacement measurements, it is regarded as the more "
+          "reliable.")
+
+
+@claim("orings.energy_always_below", chapter="orings", kind="prediction", source="section 5.1.3", quote=_QUOTE,
        thesis="the energy method (5.1.2) gives damping always below the bandwidth method (5.1.1)",
-       note="holds only for the frequency-dependent rubber: the rising stiffness widens the "
-            "resonance, so 5.1.1 reads high; for a viscous O-ring the two straddle each other")
-def _always_below() -> tuple[str, bool]:
-    s = energy_vs_bandwidth()
+       why="'always' read as in at least 95 % of the curves; " + _STUDY,
+       note="the rubber's stiffness rises with frequency and widens the resonance, so 5.1.1 reads high; for a "
+            "viscous O-ring the two would straddle each other")
+def _always_below(model) -> tuple[str, bool]:
+    s = energy_vs_bandwidth_calibrated()
     v, r = s["viscous"], s["rubber"]
-    return (f"energy < bandwidth in {100 * r['fraction_energy_below']:.0f} % of curves for the "
-            f"frequency-dependent nitrile (mean ratio {r['ratio_mean']:.2f}), "
-            f"{100 * v['fraction_energy_below']:.0f} % for a viscous O-ring",
-            r["fraction_energy_below"] >= 0.95)
+    return (f"energy < bandwidth in {100 * r['fraction_energy_below']:.1f} % of curves for the frequency-dependent "
+            f"nitrile (mean ratio {r['ratio_mean']:.2f}), {100 * v['fraction_energy_below']:.0f} % for a viscous "
+            "O-ring", r["fraction_energy_below"] >= 0.95)
 
 
-@claim("orings.energy_less_consistent", chapter="orings", source="section 5.1.3",
+@claim("orings.energy_less_consistent", chapter="orings", kind="prediction", source="section 5.1.3", quote=_QUOTE,
        thesis="the energy method gives results which are less consistent than the bandwidth method",
-       expect="differs",
-       note="with reading errors alone (3 % amplitude, 0.2 c/s) the energy estimate scatters about "
-            "half as much; it is less consistent only if the force itself varies between tests")
-def _less_consistent() -> tuple[str, bool]:
-    v = energy_vs_bandwidth()["viscous"]
-    return (f"scatter (coefficient of variation): energy {v['energy_cv']:.3f}, "
-            f"bandwidth {v['bandwidth_cv']:.3f}", v["energy_cv"] > v["bandwidth_cv"])
+       why="'less consistent' read as a larger coefficient of variation of the estimates; " + _STUDY,
+       note="with the calibration error the thesis blames, the energy estimate scatters more; with reading errors "
+            "alone it would scatter about half as much as the bandwidth one")
+def _less_consistent(model) -> tuple[str, bool]:
+    r = energy_vs_bandwidth_calibrated()["rubber"]
+    r0 = energy_vs_bandwidth()["rubber"]
+    return (f"scatter (coefficient of variation): energy {r['energy_cv']:.3f}, bandwidth {r['bandwidth_cv']:.3f} "
+            f"(reading errors alone: energy {r0['energy_cv']:.3f})", r["energy_cv"] > r["bandwidth_cv"])

@@ -1,21 +1,30 @@
-"""Ledger: the test rig (chapter 4, Table I) and theory against experiment (chapters 5.4 and 6).
+"""Ledger: the test rig (chapter 4, Table I) and theory against experiment (chapters 5 and 6).
 
-Every book value is computed live by :mod:`gbcore.thesis.rig` with the clean theory
-(:data:`gbcore.theory.film.REFERENCE`, inherent compensation, C_D = 0.6) and the
-groups section 6.1 prints (:data:`gbcore.thesis.cases.RIG_GROUPS`), except the
-section 6.1 groups themselves, which are computed from Table I.  Fig. 5.4.1's
-measured points are not in the OCR text as numbers: the experiment enters only
-through the statements of sections 5.4, 6.1 and 6.3 that survive.
+The rig is *calibrated where it should be*: its groups come from Table I with air at room
+temperature (section 4.3: the supply air passes along 50 ft of pipe and is not cooled), and
+the one parameter of the film the thesis itself calibrated, the restrictors' C_D, is fitted
+to the synchronous whirl frequencies measured at 65 psig (the section 6.1 table), for each
+model separately (:func:`gbcore.thesis.rig.calibrate_discharge_coefficient`).  That fit is a
+calibration row; the thresholds, frequency ratios and the other predictions are then judged
+out of sample under it.  Fig. 5.4.1's and Fig. 6.3.1's measured points are not in the OCR
+text as numbers: the experiment enters only through the statements of sections 5.3, 5.4,
+6.1 and 6.3 that survive, and the statements that need the lost points are not checkable.
 """
 from __future__ import annotations
 
 from functools import lru_cache
 
+import numpy as np
+
 from ...model.bearing import Groups
-from ...thesis import rig, turbine
-from ..registry import claim
+from ...model.supports import ORING_TABLE
+from ...theory import film
+from ...thesis import maps as ds
+from ...thesis import program, rig, turbine
+from ..registry import Judge, claim
 
 _PRESSURES = (30.0, 40.0, 50.0, 60.0, 70.0, 80.0)
+_V = program.variant
 
 
 @lru_cache(maxsize=1)
@@ -23,194 +32,374 @@ def _groups() -> Groups:
     return rig.table_groups()
 
 
+@lru_cache(maxsize=None)
+def calibration(model: str) -> rig.DischargeCalibration:
+    """The C_D calibration of the rig under a model (Table I, room-temperature air)."""
+    return rig.calibrate_discharge_coefficient(_V(model))
+
+
+def _threshold(model: str, support, psig: float) -> rig.RigThreshold:
+    return rig.threshold_at(support, psig, calibration(model).groups, _V(model))
+
+
+def _sync(model: str, support, psig: float) -> dict:
+    return rig.synchronous_speeds(support, psig, calibration(model).groups, _V(model))
+
+
 # --------------------------------------------------------------------------- section 6.1: the groups
 
-@claim("rig.feeding_parameter", chapter="rig", source="section 6.1 (Λs = 6μNd√(ℜT)/(paC²) = 0.82)",
-       thesis=0.82, tolerance=0.005, tolerance_kind="absolute", why="printed to 2 decimals",
-       expect="differs",
-       note="Table I (8 holes of 0.0135 in, C = 0.0013 in) with air at 20 °C and μ = 2.62e-9 reyn gives 0.780, "
-            "4.8 % low; 0.82 needs μ√T 5.1 % larger: supply air at 50 °C with μ fixed, or at 31 °C with "
-            "Sutherland's μ(T) (the air was not cooled, section 4.3), or C = 0.00127 in")
-def _feeding() -> float:
-    return _groups().feeding_parameter
+_S61 = "section 6.1 ('Estimated from the data in Table I')"
+
+claim("rig.feeding_parameter", chapter="rig", kind="prediction", source="section 6.1 (Λs = 6μNd√(ℜT)/(paC²))",
+      quote="The feeding parameter becomes Λs = 6μNd√(ℜT)/(paC²) = 0.82 based on the average radial clearance of "
+            "0.0013 in.",
+      thesis=0.82, tolerance=0.005, tolerance_kind="absolute", why="printed to 2 decimals", expect="differs",
+      note="Table I (8 holes of 0.0135 in, C = 0.0013 in) with room-temperature air (20 °C, μ = 2.62e-9 reyn; "
+           "section 4.3: the air was not cooled after 50 ft of pipe) gives 0.780, 4.8 % low; 0.82 needs μ√T 5.1 % "
+           "larger than room-temperature air has, or C = 0.00127 in")(lambda model: _groups().feeding_parameter)
+
+claim("rig.load", chapter="rig", source="section 6.1 (W̄ = W/(paLD))", kind="input", quote="W̄ = 0.195",
+      thesis=0.195, tolerance=0.009, why="Table I gives the rotor mass to 2 figures (5.7 lb, ±0.9 %)",
+      note="an input: W̄ = 2.85 lbf/(14.7 psi × 1 in²) = 0.194 with half the 5.7 lb rotor per bearing")(
+    lambda model: _groups().load)
+
+claim("rig.line_feed_factor", chapter="rig", kind="prediction", source="section 6.1", quote="λ = 1.46", thesis=1.46,
+      tolerance=0.005, tolerance_kind="absolute", why="printed to 2 decimals", expect="differs",
+      note="the source/sink formula 2.3.25a with N = 8, a = d/2 = 0.00675 in, L/D = 1 gives 1.556; 1.46 needs "
+           "d = 0.0198 in; the restrictors are choked from 35 to 80 psig, where λ has no effect")(
+    lambda model: _groups().line_feed_factor)
+
+claim("rig.Q", chapter="rig", kind="prediction", source="section 6.1", quote="Q = 2mr paC⁵/(μ²R⁴LD) = 1920", thesis=1920.0,
+      tolerance=0.01, why="Table I's 5.7 lb carries ±0.9 % and μ = 2.62e-9 reyn ±0.2 %", expect="differs",
+      note="Q from Table I is 1878, 2.2 % low; 1920 needs a 5.83 lb rotor, or μ = 2.59e-9 reyn (1.1 % lower, "
+           "the opposite of what Λs asks)")(lambda model: _groups().rotor_mass)
+
+claim("rig.mass_ratio", chapter="rig", source="section 6.1", kind="input", quote="m̄ = mb/mr = 0.385",
+      thesis=0.385, tolerance=0.005, why="printed to 3 figures; Table I's 5.7 lb (±0.9 %) leaves the last digit open",
+      note="an input: m̄ = 1.1 lb / 2.85 lb = 0.386")(lambda model: _groups().mass_ratio)
+
+# --------------------------------------------------------------------------- the calibration of C_D
+
+_MEASURED = [ORING_TABLE[m].frequency_hz for m in ORING_TABLE]
 
 
-@claim("rig.load", chapter="rig", source="section 6.1 (W̄ = W/(paLD) = 0.195)", thesis=0.195,
-       tolerance=0.009, why="Table I gives the rotor mass to 2 figures (5.7 lb, ±0.9 %)",
-       note="W̄ = 2.85 lbf/(14.7 psi × 1 in²) = 0.194 with half the 5.7 lb rotor per bearing; "
-            "0.195 exactly needs a 5.73 lb rotor")
-def _load() -> float:
-    return _groups().load
+def _cal_note(model: str) -> str:
+    return {"reference": "C_D fitted to the four measured synchronous frequencies (one parameter, four data; Table I "
+                         "groups, room-temperature air): every material within 2 % after the fit",
+            "thesis program": "the same fit with the program's film: a larger C_D, because choked flow without √k "
+                              "passes less air; the same quality of fit",
+            "printout fit": "the same fit with the printout fit's film"}[model]
 
 
-@claim("rig.line_feed_factor", chapter="rig", source="section 6.1 (λ = 1.46)", thesis=1.46,
-       tolerance=0.005, tolerance_kind="absolute", why="printed to 2 decimals", expect="differs",
-       note="the source/sink formula 2.3.25a with N = 8, a = d/2 = 0.00675 in, L/D = 1 gives 1.556; 1.46 needs "
-            "d = 0.0198 in; with either value the restrictors are choked from 35 to 80 psig, where λ has no effect "
-            "(with 1.556 they just unchoke at 30 psig)")
-def _line_feed() -> float:
-    return _groups().line_feed_factor
+claim("rig.cd_calibration", chapter="rig", kind="calibration",
+      source="section 6.1 table (synchronous frequencies estimated from Fig. 5.4.1 at 65 psig)",
+      quote="the synchronous whirl speeds were estimated for each O-ring material at a representative bearing supply "
+            "pressure of 65 lbf/in²: 75° Silicon 128, 60° Nitrile 158, 75° 155, 90° 167",
+      thesis=_MEASURED, unit="Hz", tolerance=0.025,
+      why="read by the thesis off its measured points of Fig. 5.4.1, taken as ±2.5 %",
+      note=_cal_note("reference"),
+      models={"thesis program": Judge("agrees", _cal_note("thesis program"), "in"),
+              "printout fit": Judge("agrees", _cal_note("printout fit"), "in")},
+      replaces=tuple(f"rig.synchronous_65psig.{m.replace(' ', '_')}" for m in ORING_TABLE))(
+    lambda model: [calibration(model).computed_hz[m] for m in ORING_TABLE])
 
 
-@claim("rig.Q", chapter="rig", source="section 6.1 (Q = 1920)", thesis=1920.0, tolerance=0.01,
-       why="Table I's 5.7 lb carries ±0.9 % and μ = 2.62e-9 reyn ±0.2 %", expect="differs",
-       note="Q = 2m_r paC⁵/(μ²R⁴LD) from Table I is 1878, 2.2 % low; 1920 needs a 5.83 lb rotor, or "
-            "μ = 2.59e-9 reyn (1.1 % lower, the opposite of what Λs asks); chapter 6 curves use 1920")
-def _q() -> float:
-    return _groups().rotor_mass
+def _cd(model: str) -> float:
+    return calibration(model).discharge_coefficient
 
 
-@claim("rig.mass_ratio", chapter="rig", source="section 6.1 (m̄ = mb/mr = 0.385)", thesis=0.385,
-       tolerance=0.005, why="printed to 3 figures; Table I's 5.7 lb (±0.9 %) leaves the last digit uncertain",
-       note="m̄ = 1.1 lb / 2.85 lb = 0.386; 0.385 exactly needs a 5.714 lb rotor")
-def _mass_ratio() -> float:
-    return _groups().mass_ratio
-
+claim("rig.cd_0p6_matches_film_stiffness", chapter="rig", kind="prediction", source="section 6.2, Fig. 6.2.1",
+      quote="The theoretical curve for CD = 0.6 agrees sufficiently well with the experimental curves to justify the "
+            "use of this value of discharge coefficient in the subsequent estimates of threshold speed.",
+      thesis=0.6, tolerance=0.1, tolerance_kind="absolute",
+      why="the measured stiffness of Fig. 6.2.1 is not in the OCR; the synchronous frequencies measured on the same "
+          "rig are set by the same film, so the C_D they imply is compared with 0.6; ±0.1, half the spacing of the "
+          "values the thesis tried (1.0, 0.8, 0.6)",
+      expect="differs",
+      note="the synchronous whirl implies C_D = 0.73 with the clean theory: nearer the 0.8 the thesis tried than 0.6",
+      models={"thesis program": Judge("differs", "out of sample: with the program's film the synchronous whirl "
+                                                 "implies C_D = 0.98, far from 0.6"),
+              "printout fit": Judge("differs", "out of sample: far from 0.6")})(_cd)
 
 # --------------------------------------------------------------------------- section 6.3: predictions
 
-@claim("rig.viton_threshold_45psig", chapter="rig", source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)",
-       thesis=40000.0, unit="rpm", tolerance=2500.0, tolerance_kind="absolute",
-       why="printed as round thousands, read as ±2,500 rpm (nearest 5,000)", expect="differs",
-       note="the clean theory with the section 6.1 groups and C_D = 0.6 gives 36,700 rpm (8 % low); "
-            "C_D = 0.66 would give 40,000 rpm")
-def _viton45() -> float:
-    return rig.threshold_at("viton 60", 45.0).speed_rpm
+_VITON = ("With these support conditions (K̄p = 2.80 and C̄p = 156) the computed threshold speeds at ps = 45 and 55 "
+          "lbf/in², are 40,000 and 50,000 r.p.m. respectively, which are in reasonable agreement with the "
+          "experimental evidence.")
+_RPM_WHY = "printed as round thousands, read as ±2,500 rpm (nearest 5,000); the calibrated rig, out of sample"
+
+claim("rig.viton_threshold_45psig", chapter="rig", kind="prediction", source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)",
+      quote=_VITON, thesis=40000.0, unit="rpm", tolerance=2500.0, tolerance_kind="absolute", why=_RPM_WHY,
+      note="the calibrated clean theory gives 41,900 rpm (with the printed groups and C_D = 0.6 it would give "
+           "36,700); the experiment ran stable to the rig's top speed, 42,500 rpm (sections 5.4, 7), a lower bound "
+           "that both this and the thesis' 40,000 fall just short of",
+      models={"thesis program": Judge("agrees", "out of sample: 40,700 rpm"),
+              "printout fit": Judge("agrees", "out of sample: 42,400 rpm")},
+      replaces=("rig.viton_stable_42500_45psig",))(
+    lambda model: _threshold(model, "viton 60", 45.0).speed_rpm)
+
+claim("rig.viton_threshold_55psig", chapter="rig", kind="prediction", source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)",
+      quote=_VITON, thesis=50000.0, unit="rpm", tolerance=2500.0, tolerance_kind="absolute", why=_RPM_WHY,
+      note="the calibrated clean theory gives 49,300 rpm",
+      models={"thesis program": Judge("agrees", "out of sample: 50,000 rpm"),
+              "printout fit": Judge("agrees", "out of sample: 51,800 rpm")})(
+    lambda model: _threshold(model, "viton 60", 55.0).speed_rpm)
+
+claim("rig.silicon_gamma_45psig", chapter="rig", kind="prediction", source="sections 5.4 and 6.3 (75° silicon, 45 psig)",
+      quote="At ps = 45 lbf/in² the predicted threshold frequency ratio of 0.21 for the 75° Silicon O-rings compares "
+            "with the observed value of 0.25.",
+      thesis=0.21, tolerance=0.005, tolerance_kind="absolute",
+      why="the thesis' prediction, printed to 2 decimals (its observation, 0.25, was read off an oscilloscope and "
+          "is the same datum seen from the experiment: not scored twice)",
+      expect="differs",
+      note="the calibrated clean theory gives γ = 0.202 at the threshold, below both the thesis' 0.21 and the "
+           "observed 0.25",
+      models={"thesis program": Judge("agrees", "out of sample: γ = 0.210"),
+              "printout fit": Judge("differs", "out of sample: 0.202, as the clean theory")},
+      replaces=("rig.silicon_gamma_45psig_predicted", "rig.silicon_gamma_45psig_observed"))(
+    lambda model: _threshold(model, "silicon 75", 45.0).gamma)
+
+claim("rig.viton_whirl_ratio_45psig", chapter="rig", kind="prediction", source="sections 5.4 and 7 (experiment)",
+      quote="For one material in particular, called Viton, the bearing is stable up to the maximum speed of the test "
+            "rig (42,500 r.p.m.) at the lowest supply pressure (45 lbf/in²), which is 5.2 times the corresponding "
+            "synchronous whirl speed.",
+      thesis=5.2, tolerance=0.05, tolerance_kind="absolute", why="printed to 2 figures", expect="differs",
+      note="42,500 rpm over the calibrated rig's synchronous whirl speed on Viton at 45 psig: the 5.2 implies a "
+           "measured synchronous speed of 8,170 rpm; the book's is higher",
+      models={"thesis program": Judge("differs", "out of sample"),
+              "printout fit": Judge("differs", "out of sample")})(
+    lambda model: turbine.RIG_MAXIMUM_SPEED_RPM / _sync(model, "viton 60", 45.0)["translational_lower"])
 
 
-@claim("rig.viton_threshold_55psig", chapter="rig", source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)",
-       thesis=50000.0, unit="rpm", tolerance=2500.0, tolerance_kind="absolute",
-       why="printed as round thousands, read as ±2,500 rpm (nearest 5,000)", expect="differs",
-       note="the clean theory gives 42,200 rpm (16 % low); C_D = 0.70 would give 50,000 rpm, but then 45 psig "
-            "gives 42,500 rather than 40,000: no single C_D matches both figures")
-def _viton55() -> float:
-    return rig.threshold_at("viton 60", 55.0).speed_rpm
-
-
-@claim("rig.silicon_gamma_45psig_predicted", chapter="rig", source="section 6.3 (predicted, 75° silicon)",
-       thesis=0.21, tolerance=0.005, tolerance_kind="absolute", why="printed to 2 decimals", expect="differs",
-       note="the clean theory gives γ = 0.224 at the threshold (31,500 rpm), between the thesis' prediction "
-            "0.21 and the observed 0.25")
-def _si_gamma() -> float:
-    return rig.threshold_at("silicon 75", 45.0).gamma
-
-
-@claim("rig.silicon_gamma_45psig_observed", chapter="rig", source="sections 5.4 and 6.3 (observed, 75° silicon)",
-       thesis=0.25, tolerance=0.02, tolerance_kind="absolute",
-       why="'observed to be close to 0.25' on an oscilloscope, not measured (section 5.4)", expect="differs",
-       note="the book's threshold γ = 0.224 is 10 % below the observation, closer to it than the thesis' own 0.21")
-def _si_gamma_obs() -> float:
-    return rig.threshold_at("silicon 75", 45.0).gamma
-
-
-@claim("rig.viton_stable_42500_45psig", chapter="rig", source="sections 5.4 and 7 (experiment)",
-       thesis="with 60° Viton O-rings the bearing is stable up to the rig's maximum speed, 42,500 rpm, "
-              "at 45 psig", expect="differs",
-       note="the clean theory puts the Viton threshold at 45 psig (36,700 rpm) below 42,500 rpm, and so does the "
-            "thesis' own 40,000 rpm; the experiment gives only a lower bound on the true threshold")
-def _viton_stable() -> tuple[str, bool]:
-    t = rig.threshold_at("viton 60", 45.0)
-    speed = turbine.RIG_MAXIMUM_SPEED_RPM
-    stable = t.speed_rpm is None or t.speed_rpm > speed
-    return (f"book threshold at 45 psig: {t.speed_rpm:,.0f} rpm, so "
-            f"{'stable' if stable else 'unstable'} at {speed:,.0f} rpm", stable)
-
-
-@claim("rig.viton_whirl_ratio_45psig", chapter="rig", source="sections 5.4 and 7 (experiment)",
-       thesis=5.2, tolerance=0.05, tolerance_kind="absolute", why="printed to 2 figures", expect="differs",
-       note="42,500 rpm over the book's synchronous whirl speed at 45 psig (8,460 rpm) is 5.02; the 5.2 implies "
-            "a measured synchronous speed of 8,170 rpm, 3.5 % below the book's")
-def _viton_ratio() -> float:
-    t = rig.threshold_at("viton 60", 45.0)
-    return turbine.RIG_MAXIMUM_SPEED_RPM / t.synchronous_rpm["lower"]
-
-
-@claim("rig.within_10_percent", chapter="rig", source="sections 6.3 and 7",
-       thesis="experiment confirms the predicted threshold speeds generally to within 10 per cent",
-       expect="differs",
-       note="Fig. 5.4.1's measured thresholds are not in the OCR; the one that survives as a number (Viton, stable "
-            "at 42,500 rpm at 45 psig, a lower bound) is above the book's 36,700 rpm by more than 10 %; "
-            "the thesis' own 40,000 rpm is within 6 % of it")
-def _within10() -> tuple[str, bool]:
-    t = rig.threshold_at("viton 60", 45.0)
-    gap = 1.0 - t.speed_rpm / turbine.RIG_MAXIMUM_SPEED_RPM
-    return (f"book Viton threshold at 45 psig is {100 * gap:.1f} % below the measured lower bound "
-            f"{turbine.RIG_MAXIMUM_SPEED_RPM:,.0f} rpm", gap <= 0.10)
-
-
-# --------------------------------------------------------------------------- section 6.1 table: synchronous whirl
-
-for _material, _hz in (("silicon 75", 128.0), ("nitrile 60", 158.0), ("nitrile 75", 155.0),
-                       ("nitrile 90", 167.0)):
-    claim(f"rig.synchronous_65psig.{_material.replace(' ', '_')}", chapter="rig",
-          source="section 6.1 table (synchronous frequency estimated from Fig. 5.4.1 at 65 psig)",
-          thesis=_hz, unit="Hz", tolerance=0.025,
-          why="read by the thesis off its measured points of Fig. 5.4.1 at 65 psig, taken as ±2.5 %",
-          expect="differs",
-          note="the book's translational synchronous whirl is 3-5 % below the measured one for every material; "
-               "raising C_D from 0.6 to 0.65 raises them by only 1-2 %")(
-        lambda m=_material: rig.synchronous_speeds(m, 65.0)["translational_lower"] / 60.0)
-
-
-@lru_cache(maxsize=1)
-def _conical_ratios() -> list[float]:
-    out = []
+def _conical(model: str) -> list:
+    r = []
     for s in rig.FIG_631_SUPPORTS:
         for p in _PRESSURES:
-            sp = rig.synchronous_speeds(s, p)
-            out.append(sp["conical_lower"] / sp["translational_lower"])
-    return out
-
-
-@claim("rig.conical_to_translational", chapter="rig", source="section 5.4 (experiment)",
-       thesis=[1.75, 1.80], tolerance=0.02, tolerance_kind="absolute",
-       why="the ratios are printed to 2 decimals from measured speeds of maximum amplitude", expect="differs",
-       note="book range over the six supports and 30-80 psig: nitrile and Viton 1.76-1.82, rigid 1.83, silicon "
-            "only 1.62-1.68; the O-ring properties are held at the translational frequency although rubber "
-            "stiffens with frequency, and gyroscopic stiffening is neglected (Table I gives no polar moment)")
-def _conical() -> list[float]:
-    r = _conical_ratios()
+            sp = _sync(model, s, p)
+            r.append(sp["conical_lower"] / sp["translational_lower"])
     return [min(r), max(r)]
 
 
-# --------------------------------------------------------------------------- section 6.1: low damping
+claim("rig.conical_to_translational", chapter="rig", kind="prediction", source="section 5.4 (experiment)",
+      quote="The speeds of the latter are always found to be in the range 1.75 - 1.80 times the former, for a given "
+            "pressure.",
+      thesis=[1.75, 1.80], tolerance=0.02, tolerance_kind="absolute", within=True,
+      why="every ratio inside the range; the ratios are printed to 2 decimals from measured speeds of maximum amplitude", expect="differs",
+      note="range over the six supports and 30-80 psig: nitrile and Viton near 1.8, silicon only about 1.65; the "
+           "O-ring properties are held at the translational frequency although rubber stiffens with frequency, and "
+           "gyroscopic stiffening is neglected (Table I gives no polar moment)",
+      models={"thesis program": Judge("differs", "out of sample"),
+              "printout fit": Judge("differs", "out of sample")})(_conical)
 
-@lru_cache(maxsize=1)
-def _rigid_curve() -> list:
-    return rig.threshold_curve("rigid", _PRESSURES)
-
-
-def _inside(values, lo: float, hi: float, half_digit: float) -> bool:
-    return all(lo - half_digit <= v <= hi + half_digit for v in values)
-
-
-@claim("rig.low_damping_gamma", chapter="rig", source="section 6.1",
-       thesis="for low damping the threshold frequency ratio is usually in the range 0.45-0.50",
-       expect="differs",
-       note="the rig's rigid bearing (no support damping) gives γ = 0.40-0.46 at threshold over 30-80 psig "
-            "(checked against 0.445-0.505, half a printed digit either side): below the range at low pressure")
-def _low_gamma() -> tuple[str, bool]:
-    g = [t.gamma for t in _rigid_curve()]
-    return (f"rigid bearing, 30-80 psig: γ = {min(g):.3f}-{max(g):.3f}", _inside(g, 0.45, 0.50, 0.005))
+# --------------------------------------------------------------------------- chapters 5 and 6: experiment
 
 
-@claim("rig.low_damping_whirl_ratio", chapter="rig", source="section 6.1",
-       thesis="for low damping the whirl ratio is usually in the range 2.0-2.5",
-       note="threshold speed over translational synchronous speed of the rig's rigid bearing, 30-80 psig "
-            "(checked against 1.95-2.55, half a printed digit either side)")
-def _low_ratio() -> tuple[str, bool]:
-    r = [t.whirl_ratio for t in _rigid_curve()]
-    return (f"rigid bearing, 30-80 psig: whirl ratio {min(r):.2f}-{max(r):.2f}", _inside(r, 2.0, 2.5, 0.05))
+def _ratios_by_support(model: str, pressures=(45.0, 60.0, 80.0)) -> dict:
+    out = {}
+    for s in rig.FIG_631_SUPPORTS:
+        out[s] = [(_threshold(model, s, p).speed_rpm or np.nan) for p in pressures]
+    return out
 
+
+def _substantial(model: str) -> tuple[str, bool]:
+    t = _ratios_by_support(model)
+    rigid = np.array(t["rigid"])
+    gains = {s: np.array(v) / rigid for s, v in t.items() if s != "rigid"}
+    best = max(gains, key=lambda s: float(np.nanmin(gains[s])))
+    ok = bool(np.nanmin(gains[best]) >= 1.25)
+    return ("threshold over the rigid bearing's at 45, 60, 80 psig: " + "; ".join(
+        f"{s} {np.nanmin(g):.2f}-{np.nanmax(g):.2f}" for s, g in gains.items()), ok)
+
+
+claim("rig.orings_raise_threshold", chapter="rig", kind="prediction", source="section 5.4, Fig. 5.4.1; chapter 7",
+      quote="The effect of the O-rings is clearly seen to bring about some substantial increases in threshold speed.",
+      thesis="with certain O-ring materials the threshold speed is substantially higher than on the rigid bearing",
+      why="'substantial' read as at least 25 % above the rigid bearing's threshold for at least one material at every "
+          "pressure (45, 60, 80 psig); the theory, calibrated rig (the measured points are not in the OCR)",
+      note="silicon and Viton raise the threshold by well over a quarter",
+      models={"thesis program": Judge("agrees", "out of sample"),
+              "printout fit": Judge("agrees", "out of sample")})(_substantial)
+
+
+def _stiffer(model: str) -> tuple[str, bool]:
+    g = calibration(model).groups
+    v = _V(model)
+    rows, ok = [], False
+    for p in (45.0, 65.0):
+        kf = film.hydrostatic_stiffness(rig.case_groups("rigid", p, g).film_parameters(v))
+        rigid = _threshold(model, "rigid", p).speed_rpm
+        for s in ("nitrile 60", "nitrile 75", "nitrile 90", "viton 60"):
+            sup = rig.support(s)
+            gain = _threshold(model, s, p).speed_rpm / rigid
+            if sup.support_stiffness >= 1.5 * kf and gain >= 1.25:
+                ok = True
+            rows.append(f"{s} at {p:g} psig: K̄p/K̄film = {sup.support_stiffness / kf:.2f}, gain {gain:.2f}")
+    return "; ".join(rows), ok
+
+
+claim("rig.stable_with_support_stiffer_than_film", chapter="rig", kind="prediction", source="section 6.4",
+      quote="This can be achieved with values of support stiffness which are substantially higher than the gas film "
+            "stiffness, thus overcoming a possible design objection",
+      thesis="a support substantially stiffer than the gas film still raises the threshold",
+      why="'substantially higher' read as at least 1.5 times the hydrostatic film stiffness at that pressure, and the "
+          "raise as at least 25 % over the rigid bearing, for some O-ring at 45 or 65 psig (calibrated rig)",
+      note="the nitrile and Viton O-rings are 2-3 times stiffer than the rig's film and still raise the threshold",
+      models={"thesis program": Judge("agrees", "out of sample"),
+              "printout fit": Judge("agrees", "out of sample")})(_stiffer)
+
+
+def _near_sync(model: str) -> tuple[str, bool]:
+    r = []
+    for s in ("silicon 75", "nitrile 60", "nitrile 75", "nitrile 90", "viton 60"):
+        for p in _PRESSURES:
+            t = _threshold(model, s, p)
+            if t.speed_rpm is None:
+                continue
+            r.append(t.whirl_frequency_hz / (t.synchronous_rpm["lower"] / 60.0))
+    r = np.array(r)
+    return (f"whirl frequency at threshold over the synchronous whirl frequency: {r.min():.2f}-{r.max():.2f} "
+            f"({r.size} cases)", bool(np.all((r >= 0.8) & (r <= 1.2))))
+
+
+claim("rig.unstable_frequency_near_synchronous", chapter="rig", kind="prediction", source="section 6.1",
+      quote="As an approximation therefore the frequency of the unstable motions of the system near threshold can be "
+            "taken as similar to the synchronous whirl speed and to be independent of the actual threshold speed.",
+      thesis="near threshold the whirl frequency is about the synchronous whirl frequency, whatever the threshold speed",
+      why="'similar' read as within ±20 % of the translational synchronous whirl frequency, on every O-ring at every "
+          "pressure from 30 to 80 psig (calibrated rig), while the threshold speed itself varies about twofold",
+      note="the approximation the thesis used to pick each O-ring's k and c holds",
+      models={"thesis program": Judge("agrees", "out of sample"),
+              "printout fit": Judge("agrees", "out of sample")})(_near_sync)
+
+
+def _slope(curve) -> float:
+    p = np.array([t.gauge_psi for t in curve])
+    n = np.array([t.speed_rpm for t in curve], dtype=float)
+    return float(np.polyfit(p, n, 1)[0])
+
+
+def _steepen(model: str) -> tuple[str, bool]:
+    g, v = calibration(model).groups, _V(model)
+    rows, ok = [], True
+    for m in ("silicon 75", "nitrile 75"):
+        fixed = [rig.threshold_at(m, p, g, v) for p in _PRESSURES]
+        varied = [rig.threshold_at(rig.frequency_dependent_support(m, p, g, v), p, g, v) for p in _PRESSURES]
+        a, b = _slope(fixed), _slope(varied)
+        ok = ok and b > a
+        rows.append(f"{m}: {a:.0f} rpm/psi with fixed K, C; {b:.0f} with K, C at the synchronous frequency")
+    return "; ".join(rows), ok
+
+
+claim("rig.frequency_dependent_support_steepens", chapter="rig", kind="prediction", source="section 6.3, Fig. 6.3.1",
+      quote="The theoretical curves for the 75° Silicon and 75° Nitrile rubbers are less steep than their "
+            "experimental counterparts, which may be due to the use of fixed 'mean' values for K̄p and C̄p ... "
+            "Allowance for the variations in the values of K̄p and C̄p ... would tend to increase the slope of the "
+            "theoretical curves",
+      thesis="K̄p, C̄p varying with frequency would make the silicon and 75° nitrile threshold curves steeper",
+      why="the experimental slopes are not in the OCR (that half is not checkable); the second half is: k and c of "
+          "each O-ring taken at the synchronous whirl frequency at each pressure (the 60° nitrile's frequency "
+          "exponents, Fig. 5.1.3), against the fixed 65-psig values, slope of a straight line over 30-80 psig",
+      expect="differs",
+      note="the opposite: at low pressure the whirl is slower, the rubber softer and more damping, which raises the "
+           "low-pressure thresholds and flattens both curves",
+      models={"thesis program": Judge("differs", "out of sample: flatter too"),
+              "printout fit": Judge("differs", "out of sample: flatter too")})(_steepen)
+
+
+def _whirl_ratio_pressure(model: str) -> tuple[str, bool]:
+    v = _V(model)
+    rows, ok = [], True
+    for kp in (1.0, 3.0, 10.0):
+        for cp in (0.0, 1.0):
+            r = []
+            for ps in (2.0, 5.0, 10.0):
+                t = ds.first_onset(ps, kp, cp, mode="rotor", variant=v)
+                sc = ds.synchronous_curves(ps, variant=v)
+                fin = np.isfinite(sc.lower)
+                sync = float(np.interp(np.log(kp), np.log(sc.support_stiffness[fin]), sc.lower[fin]))
+                r.append(np.nan if t is None else t.compressibility / sync)
+            good = bool(np.all(np.isfinite(r)) and r[0] < r[1] < r[2] and r[2] >= 1.05 * r[0])
+            ok = ok and good
+            rows.append(f"K̄p = {kp:g}, C̄p = {cp:g}: " + " → ".join(f"{x:.2f}" for x in r))
+    return "; ".join(rows), ok
+
+
+claim("rig.pressure_raises_whirl_ratio", chapter="rig", kind="prediction", source="section 5.4 (Figs 3.4.7-3.4.9)",
+      quote="The effect of increasing supply pressure is to increase the whirl ratio, which is compatible with the "
+            "theoretical predictions of Figs. 3.4.7 to 3.4.9.",
+      thesis="the whirl ratio (threshold over synchronous speed) rises with the supply pressure",
+      why="checked where the thesis points, on the maps of Figs 3.4.7-3.4.9: the rotor-mode onset over the lower "
+          "synchronous whirl speed at P̄s = 2, 5, 10, for K̄p = 1, 3, 10 and C̄p = 0, 1; 'increase' read as a rise "
+          "at each step and of at least 5 % from P̄s = 2 to 10 (0.1 on 2, the least the printed two-figure whirl "
+          "ratios could show)",
+      expect="differs",
+      note="at C̄p = 0 the whirl ratio stays near 2 at every pressure (it is the twice-synchronous rule); it rises "
+           "with pressure only on the damped supports",
+      models={"thesis program": Judge("differs", "out of sample: at C̄p = 0 the ratio is pinned at 2 (γ = 1/2); it "
+                                                 "rises only on the damped supports"),
+              "printout fit": Judge("differs", "out of sample: flat at C̄p = 0 (2.17-2.19), rising only on the "
+                                               "damped supports")})(_whirl_ratio_pressure)
+
+
+def _linear(model: str) -> tuple[str, bool]:
+    eps = np.array([0.01, 0.1, 0.2, 0.3, 0.4, 0.5])
+    g, v = calibration(model).groups, _V(model)
+    out, worst = [], 0.0
+    for p in (30.0, 80.0):
+        params = rig.case_groups("rigid", p, g).film_parameters(v)
+        w = np.asarray(film.steady_state(params, 0.0, eps).load, dtype=float)
+        k = w / eps
+        worst = max(worst, float(k[-1] / k[0] - 1.0))
+        out.append(f"{p:g} psig: W̄/ε rises {100 * (k[-1] / k[0] - 1):.0f} % from ε → 0 to ε = 0.5")
+    return "; ".join(out), worst <= 0.10
+
+
+claim("rig.load_linear_to_half_clearance", chapter="rig", kind="prediction", source="section 5.3, Fig. 5.3.1",
+      quote="The load versus displacement plots for the gas film at the various values of supply pressure are quite "
+            "linear up to ε = 0.5.",
+      thesis="the hydrostatic load is quite linear in the displacement up to ε = 0.5",
+      why="the measured plots are not in the OCR; the theory's hydrostatic load (Λ = 0) is checked: 'quite linear' "
+          "read as a secant stiffness W̄/ε at ε = 0.5 within 10 % of its value as ε → 0, at 30 and 80 psig",
+      expect="differs",
+      note="in the linearized ph film the hydrostatic load is A ε/(η(1+η)) with A fixed, 24 % stiffer at ε = 0.5 than "
+           "linear at every pressure: the first-order film's 1/H integration, not a property of the rig",
+      models={"thesis program": Judge("differs", "the same shape (the hypotheses do not change ε/(η(1+η)))"),
+              "printout fit": Judge("differs", "the same shape")})(_linear)
+
+
+claim("rig.within_10_percent", chapter="rig", kind="prediction", source="sections 6.3 and 7, Fig. 6.3.1",
+      quote="The experimental results are seen to confirm the theoretical predictions of threshold speed, generally "
+            "to within 10 percent which is regarded as satisfactory for design purposes.",
+      thesis="experiment confirms the predicted threshold speeds generally to within 10 per cent", ocr="lost",
+      ocr_note="Fig. 6.3.1's and Fig. 5.4.1's measured thresholds are not in the OCR text",
+      expect="not checkable",
+      note="the one measured threshold number that survives is a lower bound (Viton stable to 42,500 rpm at 45 "
+           "psig), already scored with rig.viton_threshold_45psig",
+      models={"thesis program": Judge("not checkable", "the measured thresholds are lost")})(
+    lambda model: ("the measured thresholds are not in the OCR", None))
+
+claim("rig.theory_overestimates_except_rigid", chapter="rig", kind="prediction", source="section 6.3, Fig. 6.3.1",
+      quote="With the exception of the curves for the 'rigid' bearing, the theory tends to overestimate the threshold "
+            "speed.",
+      thesis="the theory overestimates the threshold speeds, except for the rigid bearing", ocr="lost",
+      ocr_note="the measured curves of Fig. 6.3.1 are not in the OCR text", expect="not checkable",
+      note="needs the measured thresholds, which are lost; the one survivor (Viton at 45 psig, stable to 42,500 "
+           "rpm) lies above the thesis' own 40,000, the other way",
+      models={"thesis program": Judge("not checkable", "the measured thresholds are lost")})(
+    lambda model: ("the measured thresholds are not in the OCR", None))
 
 # --------------------------------------------------------------------------- section 4.2.2: the turbine
 
-@claim("rig.turbine_estimate", chapter="rig", source="section 4.2.2",
+
+@claim("rig.turbine_estimate", chapter="rig", kind="prediction", source="section 4.2.2",
+       quote="Estimates for the test rig showed that the bearing power loss was very small and that the turbine speed "
+             "was close to the 'runaway' speed i.e. u → Vj, indicating a probable maximum speed in excess of "
+             "100,000 r.p.m.",
        thesis="bearing power loss very small, turbine close to its runaway speed (u → Vj), "
               "probable maximum speed in excess of 100,000 rpm",
        note="Petroff's friction of two bearings against 2ηṁu(Vj − u) with η = 1, 6.8 cu ft/min of free air "
             "expanded from a pressure ratio of 6.1 at 20 °C, buckets on the 2 in diameter")
-def _turbine() -> tuple[str, bool]:
+def _turbine(model) -> tuple[str, bool]:
     t = turbine.DRIVE_TURBINE
     n = turbine.turbine_balance_speed(t)
     frac = n / t.runaway_speed_rpm()
@@ -219,12 +408,17 @@ def _turbine() -> tuple[str, bool]:
             f"{100 * loss:.1f} % of the turbine's peak power", n > 100000.0 and frac > 0.9 and loss < 0.1)
 
 
-@claim("rig.max_speed_low_efficiency", chapter="rig", source="section 5.4",
-       thesis="the maximum speed reached, 42,500 rpm, implies (with Petroff's loss) a much lower turbine "
-              "efficiency than assumed in the design",
-       note="η = 2 % would balance Petroff's loss at 42,500 rpm; that is implausibly low for the turbine alone, "
-            "so windage of rotor and buckets and the limited, fluctuating drive air (section 5.4) must share the gap")
-def _efficiency() -> tuple[str, bool]:
+@claim("rig.max_speed_low_efficiency", chapter="rig", kind="prediction", source="section 5.4",
+       quote="The maximum speed obtained on the test rig was 42,500 r.p.m. ... The Petroff Equation has previously "
+             "been found to give reliable estimates of bearing power loss, which implies a much lower turbine "
+             "efficiency than that assumed in the design.",
+       thesis="with Petroff's loss, the maximum speed of 42,500 rpm implies a much lower turbine efficiency than the "
+              "design assumed",
+       why="'much lower' read as below half the design's efficiency (which was 1)",
+       note="the efficiency that balances Petroff's loss of two bearings at 42,500 rpm is a few per cent of the "
+            "design's: the inference holds (the thesis adds that the drive air was limited and fluctuated)")
+def _efficiency(model) -> tuple[str, bool]:
     eta = turbine.efficiency_for_speed(turbine.RIG_MAXIMUM_SPEED_RPM)
-    return (f"implied turbine efficiency {100 * eta:.1f} % against the design's 100 %",
+    return (f"implied turbine efficiency {100 * eta:.1f} % against the design's {100 * turbine.DRIVE_TURBINE.efficiency:.0f} %",
             eta < 0.5 * turbine.DRIVE_TURBINE.efficiency)
+

@@ -1,13 +1,17 @@
-"""Ledger: chapter 3's thresholds cross-checked with ROSS (issue 10).
+"""Ledger, verification: chapter 3's thresholds cross-checked with ROSS (identities, not thesis claims).
 
-Each entry is one threshold of the stability maps of Figs 3.4.7-3.4.9 found
-twice: by gbcore's determinant solver (:func:`gbcore.theory.stability.thresholds`)
-and by ROSS's eigen-solver on the SI model of :mod:`gbcore.verify.ross_bridge`,
-with the film coefficients at the mode's own whirl frequency.  The "thesis"
-value of these entries is the claim that the two agree: a relative gap of 0,
-to the 1e-4 the issue asks for.  ROSS is imported only when an entry is
-computed; if it cannot be, the entry reports the ImportError (status
-"differs"), never an agreement.
+Each entry is one threshold of the book's stability maps (the cases of Figs 3.4.7-3.4.9)
+found twice: by gbcore's determinant solver (:func:`gbcore.theory.stability.thresholds`)
+and by ROSS's eigen-solver on the SI model of :mod:`gbcore.verify.ross_bridge`, with the
+same film, its coefficients at the mode's own whirl frequency.  It checks the solver, not
+the thesis: the entry is an ``identity`` and shows the relative gap, against a tolerance
+of 1e-4.  ROSS is imported only when an entry is computed; if it cannot be, the entry
+reports the ImportError (status "differs"), never an agreement.
+
+In the ledger ROSS looks for its root in a bracket of ±0.1 % about gbcore's threshold
+(:func:`bracketed_gap`): a ROSS root outside it fails the entry, and inside it the
+bracket costs ROSS a third of the iterations of the map-read bracket
+(:func:`relative_gap`, which the ROSS chapter prints).
 """
 from __future__ import annotations
 
@@ -24,8 +28,10 @@ from ..registry import claim
 ROTOR_MASS, LOAD, MASS_RATIO = DESIGN_ROTOR_MASS, DESIGN_LOAD, DESIGN_MASS_RATIO
 #: the speeds (as Λ) of the coefficient table a ROSS user would tabulate against shaft speed
 SPEED_TABLE = np.geomspace(0.2, 10.0, 41)
-#: relative agreement asked for by the issue, in Λ and in γ
+#: relative agreement asked for, in Λ and in γ
 AGREEMENT = 1e-4
+#: half-width of the bracket about gbcore's threshold in which ROSS looks for its own (relative)
+BRACKET = 1e-3
 
 
 @dataclass(frozen=True)
@@ -103,13 +109,35 @@ def relative_gap(case_id: str) -> float:
     return max(abs(r.compressibility - g.compressibility) / g.compressibility, abs(r.gamma - g.gamma) / g.gamma)
 
 
+@lru_cache(maxsize=None)
+def bracketed_gap(case_id: str) -> float:
+    """max(|ΔΛ|/Λ, |Δγ|/γ) with ROSS's threshold sought within ±:data:`BRACKET` of gbcore's.
+
+    ROSS's own root finder (:func:`gbcore.verify.ross_bridge.ross_threshold`, Brent on its log
+    decrement with the film at the mode's own whirl frequency) runs in the bracket
+    Λ_g(1 ± 1e-3) from γ_g; if its log decrement does not change sign there (a gap above
+    1e-3) the computation fails and the entry says so.  Infinite if ROSS finds the other kind
+    of crossing.
+    """
+    from ...verify import ross_bridge
+
+    c = CASES_BY_ID[case_id]
+    g = gbcore_threshold(case_id)
+    r = ross_bridge.ross_threshold(c.film(), c.rotor(), (g.compressibility * (1.0 - BRACKET),
+                                                         g.compressibility * (1.0 + BRACKET)),
+                                   gamma_guess=g.gamma, mode=c.mode)
+    if r.kind != g.kind:
+        return float("inf")
+    return max(abs(r.compressibility - g.compressibility) / g.compressibility, abs(r.gamma - g.gamma) / g.gamma)
+
+
 for _c in CASES:
-    claim(f"ross.{_c.id}", chapter="ross",
-          source=f"{_c.figure} ({_c.label()}); gbcore determinant solver against ROSS run_modal",
-          thesis=0.0, tolerance=AGREEMENT, tolerance_kind="absolute",
-          why="issue 10 asks for 1e-4 relative in Λ and γ; both solvers converge to ~1e-11, so a model "
-              "mismatch of any size would show",
+    claim(f"ross.{_c.id}", chapter="verify", kind="identity",
+          source=f"the book's map of {_c.figure} ({_c.label()}): gbcore's determinant solver against ROSS run_modal",
+          thesis=None, tolerance=AGREEMENT, tolerance_kind="absolute", figures=(),
+          why="1e-4 relative in Λ and γ; both solvers converge to ~1e-11, so a model mismatch of any size would show",
           note=f"relative gap max(|ΔΛ|/Λ, |Δγ|/γ) of the {_c.mode}-mode {_c.kind} at P̄s = {_c.supply_pressure:g}, "
                f"K̄p = {_c.support_stiffness:g}, C̄p = {_c.support_damping:g} (Q = {ROTOR_MASS:g}, "
-               f"W̄ = {LOAD:g}, m̄ = {MASS_RATIO:g}); ROSS film keyed to the mode's own whirl frequency")(
-        lambda i=_c.id: relative_gap(i))
+               f"W̄ = {LOAD:g}, m̄ = {MASS_RATIO:g}), the same clean film in both; a check of the solver, "
+               "not of the thesis")(
+        lambda model, i=_c.id: bracketed_gap(i))
