@@ -4,13 +4,13 @@ from __future__ import annotations
 import numpy as np
 
 from ...theory import ausman as a
-from . import new_axes
+from . import new_axes, plain_log_axis
 
 
 def plot_locus(load_parameters=(0.05, 0.1, 0.2, 0.4, 0.8), h_values=None, ax=None):
     """Fig. 3: steady locus of the journal centre, (ε0 sin φ0, ε0 cos φ0) as H varies, per F0."""
     if ax is None:
-        fig, ax = new_axes(width=5.2, height=5.2)
+        fig, ax = new_axes(height=4.6)
     fig = ax.figure
     h = np.geomspace(0.02, 100, 400) if h_values is None else np.asarray(h_values)
     th = np.linspace(0, np.pi / 2, 100)
@@ -27,47 +27,65 @@ def plot_locus(load_parameters=(0.05, 0.1, 0.2, 0.4, 0.8), h_values=None, ax=Non
     ax.set_aspect("equal")
     ax.set_xlim(0, 1.02)
     ax.set_ylim(0, 1.02)
-    ax.legend(fontsize=8, title="dots: H = 0.1, 1, 10", title_fontsize=8)
-    ax.set_title("Fig. 3: steady locus of the journal centre")
+    ax.legend(title="dots: H = 0.1, 1, 10", loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+              frameon=False)
     return fig
 
 
-def plot_zone_boundaries(curves, ax=None, title="", xlabel="stiffness ratio τ'"):
+def plot_zone_boundaries(curves, ax=None, title="", xlabel="stiffness ratio τ'", colours=None):
     """Onset/cessation H against support stiffness for one or more maps (Figs 4, 6-10).
 
     Parameters
     ----------
     curves : list of (label, StabilityMap, damping index)
+        One family per entry; colour: the family (``colours`` may fix it per label).
+    colours : dict, optional
+        Label -> colour, so that one parameter value keeps its colour across figures.
+
+    Solid lines bound the lower zone (a rotor mode), dashed ones the upper zone (a
+    bearing mode); each zone is unstable between its onset and its cessation.  Squares
+    at the bottom mark supports stable at every H scanned.  A zone whose boundary
+    leaves the H window simply stops at the frame.
     """
+    from . import proxy
+
     if ax is None:
-        fig, ax = new_axes(width=6.4, height=4.6)
+        fig, ax = new_axes(height=4.6)
     fig = ax.figure
-    colours = [f"C{i}" for i in range(10)]
+    handles, stable = [], False
     for n, (label, m, i) in enumerate(curves):
         lo_on, lo_ce, up_on, up_ce = m.boundaries(i)
-        c = colours[n % 10]
-        ax.plot(m.stiffness, lo_on, "-", color=c, label=f"{label}: lower zone")
+        c = (colours or {}).get(label, f"C{n % 10}")
+        ax.plot(m.stiffness, lo_on, "-", color=c)
         ax.plot(m.stiffness, lo_ce, "-", color=c)
-        ax.plot(m.stiffness, up_on, "--", color=c, label=f"{label}: upper zone")
+        ax.plot(m.stiffness, up_on, "--", color=c)
         ax.plot(m.stiffness, up_ce, "--", color=c)
+        handles.append(proxy(label, color=c, lw=2.5))
         st = m.stable_everywhere[i]
         if st.any():
-            ax.plot(m.stiffness[st], np.full(st.sum(), m.h_range[0] * 1.05), "s", color=c, ms=4,
-                    label=f"{label}: stable at all H scanned")
+            ax.plot(m.stiffness[st], np.full(st.sum(), m.h_range[0] * 1.07), "s", color=c, ms=5)
+            stable = True
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(xlabel)
     ax.set_ylabel("compressibility number H")
     ax.set_ylim(m.h_range[0], m.h_range[1])
-    ax.legend(fontsize=7)
-    ax.set_title(title)
+    ax.set_xlim(min(m.stiffness[0] for _, m, _ in curves), max(m.stiffness[-1] for _, m, _ in curves))
+    plain_log_axis(ax, "x")
+    plain_log_axis(ax, "y")
+    handles += [proxy("solid: lower zone (rotor mode)"), proxy("dashed: upper zone (bearing mode)", ls="--")]
+    if stable:
+        handles.append(proxy("stable at every H scanned", ls="none", marker="s", ms=5))
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, frameon=False)
+    if title:
+        ax.set_title(title)
     return fig
 
 
 def plot_argand(system, h_grid, branches, ax=None, marks=(0.53, 1.0, 2.0, 3.7, 6.0, 10.0)):
     """Fig. 5: Argand diagram of the critical roots σ along H (tracked branches)."""
     if ax is None:
-        fig, ax = new_axes(width=6.0, height=4.8)
+        fig, ax = new_axes(height=4.6)
     fig = ax.figure
     tr = a.track_roots(system, h_grid)
     for j, label in branches:
@@ -75,13 +93,12 @@ def plot_argand(system, h_grid, branches, ax=None, marks=(0.53, 1.0, 2.0, 3.7, 6
         for hm in marks:
             k = int(np.argmin(np.abs(np.log(np.asarray(h_grid) / hm))))
             ax.plot(tr[k, j].real, tr[k, j].imag, "k.", ms=4)
-            ax.annotate(f"{hm:g}", (tr[k, j].real, tr[k, j].imag), fontsize=7,
+            ax.annotate(f"{hm:g}", (tr[k, j].real, tr[k, j].imag), fontsize=9.5,
                         textcoords="offset points", xytext=(3, 3))
     ax.axvline(0, color="k", lw=0.8)
     ax.set_xlabel("Re σ (growth rate / ω)")
     ax.set_ylabel("Im σ (whirl ratio)")
-    ax.legend(fontsize=8, title="labels: H", title_fontsize=8)
-    ax.set_title("Fig. 5: critical roots in the Argand plane")
+    ax.legend(title="labels: H", loc="upper left")
     return fig
 
 
@@ -93,7 +110,7 @@ def plot_zones_explorer(view):
     (bearing-mode) zone orange.  Right: the zone ends against τ' at the same ν'
     and I', the chosen τ' as a vertical line.
     """
-    fig, axs = new_axes(ncols=2, width=5.0, height=4.2)
+    fig, axs = new_axes(ncols=2, height=3.8)
     ax, axm = axs[0, 0], axs[0, 1]
     lo, hi = a.DEFAULT_H_RANGE
     for j in range(view.growth.shape[1]):
@@ -111,9 +128,9 @@ def plot_zones_explorer(view):
     ax.set_ylim(-min(top, 0.3), max(0.02, min(top, 0.3)))
     ax.set_xlabel("compressibility number H")
     ax.set_ylabel("Re σ (growth rate / ω)")
-    ax.legend(fontsize=7, loc="lower left")
+    ax.legend(loc="lower left")
     s = view.system
-    ax.set_title(f"τ' = {s.stiffness:.4g}, ν' = {s.damping:.4g}, I' = {s.mass_ratio:g}", fontsize=9)
+    ax.set_title(f"τ' = {s.stiffness:.4g}, ν' = {s.damping:.4g}, I' = {s.mass_ratio:g}")
     lo_on, lo_ce, up_on, up_ce = view.map_boundaries
     axm.plot(view.map_stiffness, lo_on, "-", color="tab:blue", label="lower zone")
     axm.plot(view.map_stiffness, lo_ce, "-", color="tab:blue")
@@ -125,6 +142,9 @@ def plot_zones_explorer(view):
     axm.set_ylim(lo, hi)
     axm.set_xlabel("stiffness ratio τ'")
     axm.set_ylabel("compressibility number H")
-    axm.legend(fontsize=7)
-    axm.set_title(f"zone ends against τ' (ν' = {s.damping:.4g}, I' = {s.mass_ratio:g})", fontsize=9)
+    plain_log_axis(axm, "x")
+    plain_log_axis(axm, "y")
+    plain_log_axis(ax, "x")
+    axm.legend(loc="upper left")
+    axm.set_title(f"zone ends (ν' = {s.damping:.4g}, I' = {s.mass_ratio:g})")
     return fig

@@ -10,13 +10,14 @@ import numpy as np
 
 from . import new_axes
 
-_FS = 10          # label and legend size, points (never below 9)
+_FS = 10          # label size, points
+_FS_SMALL = 9.5   # legend, tick and annotation size, points (never below 9)
 
 
 def _style(ax, xlabel: str, ylabel: str) -> None:
     ax.set_xlabel(xlabel, fontsize=_FS)
     ax.set_ylabel(ylabel, fontsize=_FS)
-    ax.tick_params(labelsize=_FS - 1)
+    ax.tick_params(labelsize=_FS_SMALL)
 
 
 def error_map(sweeps, crossings=(), percent: float = 5.0):
@@ -26,7 +27,7 @@ def error_map(sweeps, crossings=(), percent: float = 5.0):
     matching :class:`gbcore.verify.full_film.GapCrossing` (marked where the gap reaches
     ``percent``).
     """
-    fig, axes = new_axes(ncols=2, width=5.0, height=4.0)
+    fig, axes = new_axes(ncols=2, height=3.7)
     a0, a1 = axes[0]
     for k, sw in enumerate(sweeps):
         col = f"C{k}"
@@ -38,17 +39,27 @@ def error_map(sweeps, crossings=(), percent: float = 5.0):
     offsets = ((-62, 10), (8, -16))
     for k, c in enumerate(crossings):
         a1.plot([c.eccentricity_full], [c.percent], "*", color=f"C{k}", ms=13, zorder=5)
-        a1.annotate(f"ε₀ = {c.eccentricity_full:.2f}", (c.eccentricity_full, c.percent), fontsize=_FS - 1,
+        a1.annotate(f"ε₀ = {c.eccentricity_full:.2f}", (c.eccentricity_full, c.percent), fontsize=_FS_SMALL,
                     xytext=offsets[k % 2], textcoords="offset points", color=f"C{k}")
     a1.axhline(percent, color="k", lw=0.8, ls=":")
     a1.text(0.99, percent, f"{percent:g} %", transform=a1.get_yaxis_transform(), ha="right", va="bottom",
-            fontsize=_FS - 1)
+            fontsize=_FS_SMALL)
     a1.axhline(0.0, color="k", lw=0.6)
     _style(a0, "steady eccentricity ratio ε₀ at the threshold", "threshold Λ (first onset)")
     _style(a1, "steady eccentricity ratio ε₀ (full film)", "gap 100 (Λ_lin/Λ_full − 1), %")
-    a0.legend(fontsize=_FS - 1, loc="upper left")
-    a1.legend(fontsize=_FS - 1, loc="upper left")
+    fig.legend(*a0.get_legend_handles_labels(), loc="outside lower center", ncol=2, frameon=False,
+               fontsize=_FS_SMALL)
     return fig
+
+
+def _span_bottom(fig, axes):
+    """Replace the bottom row of a 2 × 2 grid by one axes spanning it; returns (top left, top right, bottom)."""
+    gs = axes[1, 0].get_gridspec()
+    for a in axes[1]:
+        a.remove()
+    bottom = fig.add_subplot(gs[1, :])
+    bottom.grid(True, alpha=0.3)
+    return axes[0, 0], axes[0, 1], bottom
 
 
 def _orbit_panel(ax, o, title: str):
@@ -62,7 +73,7 @@ def _orbit_panel(ax, o, title: str):
     ax.yaxis.set_major_locator(MaxNLocator(5))
     ax.set_title(title, fontsize=_FS)
     _style(ax, "x (along the line of centres), clearances", "y (90° ahead), clearances")
-    ax.legend(fontsize=_FS - 1, loc="upper right")
+    ax.legend(fontsize=_FS_SMALL, loc="upper right")
 
 
 def orbits(below, above):
@@ -72,8 +83,8 @@ def orbits(below, above):
     the RMS amplitude over each whirl period (log scale) with the slope of the linear
     eigenvalue drawn through the first period.
     """
-    fig, axes = new_axes(ncols=3, width=4.2, height=4.0)
-    a0, a1, a2 = axes[0]
+    fig, axes = new_axes(ncols=2, nrows=2, height=7.0)
+    a0, a1, a2 = _span_bottom(fig, axes)
     _orbit_panel(a0, below, f"Λ = {below.compressibility:g}: {below.outcome}")
     _orbit_panel(a1, above, f"Λ = {above.compressibility:g}: {above.outcome}")
     for k, o in enumerate((below, above)):
@@ -85,7 +96,7 @@ def orbits(below, above):
                         color=f"C{k + 1}")
     a2.set_title("amplitude per whirl period (lines: eigenvalue)", fontsize=_FS)
     _style(a2, "whirl periods", "RMS amplitude, clearances")
-    a2.legend(fontsize=_FS - 1)
+    a2.legend(fontsize=_FS_SMALL)
     return fig
 
 
@@ -95,7 +106,7 @@ def growth_against_speed(curve, orbit_points=(), linearized_threshold=None, full
     ``curve`` is a :class:`gbcore.verify.full_film.GrowthCurve`; ``orbit_points`` are
     :class:`gbcore.theory.transient.Orbit`; the thresholds are drawn as vertical lines.
     """
-    fig, ax = new_axes(width=6.4, height=4.2)
+    fig, ax = new_axes(height=4.2)
     ax.plot(curve.compressibility, curve.growth_per_period, "-", color="C0",
             label=f"eigenvalue, full film ({curve.grid[0]}×{curve.grid[1]})")
     for k, o in enumerate(orbit_points):
@@ -107,8 +118,8 @@ def growth_against_speed(curve, orbit_points=(), linearized_threshold=None, full
                    label=f"linearized threshold Λ = {linearized_threshold:.4f}")
     if full_threshold is not None:
         ax.axvline(full_threshold, color="C2", ls=":", lw=1.4, label=f"full-film threshold Λ = {full_threshold:.4f}")
-    _style(ax, "compressibility number Λ (speed)", "growth per whirl period, ln(A_{k+1}/A_k)")
-    ax.legend(fontsize=_FS - 1)
+    _style(ax, "compressibility number Λ (speed)", "growth per whirl period, ln(Aₖ₊₁/Aₖ)")
+    ax.legend(fontsize=_FS_SMALL)
     return fig
 
 
@@ -118,7 +129,7 @@ def contact(o, eps0: float | None = None):
     Left: the journal centre relative to the sleeve, e = (ε₀ + X₂ − X₁, Y₂ − Y₁), inside
     the clearance circle |e| = 1; right: the RMS amplitude per whirl period (log scale).
     """
-    fig, axes = new_axes(ncols=2, width=4.6, height=4.2)
+    fig, axes = new_axes(ncols=2, height=4.0)
     a0, a1 = axes[0]
     e0 = o.eccentricity if eps0 is None else eps0
     ex = e0 + o.journal[:, 0] - o.sleeve[:, 0]
@@ -132,15 +143,14 @@ def contact(o, eps0: float | None = None):
     a0.set_ylim(-1.1, 1.75)
     a0.set_title(f"Λ = {o.compressibility:g}: {o.outcome}, H_min = {o.min_film:.2f}", fontsize=_FS)
     _style(a0, "e_x, clearances", "e_y, clearances")
-    a0.legend(fontsize=_FS - 1, loc="upper center", ncol=3, columnspacing=0.6, handlelength=1.2,
-              handletextpad=0.4, borderaxespad=0.2)
+    a0.legend(fontsize=_FS_SMALL, loc="upper left", handlelength=1.4, borderaxespad=0.2)
     n = np.arange(len(o.amplitude_history))
     a1.semilogy(n, o.amplitude_history, "o-", ms=3, color="C1", label="orbit")
     if o.linear is not None and len(n):
         a1.semilogy(n, o.amplitude_history[0] * np.exp(o.linear.growth_per_period * n), "--", color="C0",
                     label=f"linear: {o.linear.growth_per_period:+.3f}/period")
     _style(a1, "whirl periods", "RMS amplitude of journal and sleeve, clearances")
-    a1.legend(fontsize=_FS - 1)
+    a1.legend(fontsize=_FS_SMALL)
     return fig
 
 
@@ -151,23 +161,23 @@ def convergence(grid_conv, limit_conv, rtols, rtol_growth, linear_growth):
     :class:`gbcore.verify.full_film.LimitConvergence`; ``rtols``/``rtol_growth`` the
     integrator tolerances and the fitted growth, ``linear_growth`` the eigenvalue's.
     """
-    fig, axes = new_axes(ncols=3, width=4.2, height=3.9)
-    a0, a1, a2 = axes[0]
+    fig, axes = new_axes(ncols=2, nrows=2, height=6.6)
+    a0, a1, a2 = _span_bottom(fig, axes)
     h2 = np.array([(48.0 / g[0]) ** 2 for g in grid_conv.grids])
     a0.plot(h2, grid_conv.compressibility, "o-", color="C0", label="full film on the grid")
     a0.plot([0.0], [grid_conv.extrapolated[-1]], "*", ms=12, color="C2", label="extrapolated (h → 0)")
     a0.axhline(grid_conv.linearized, color="C3", ls="--", label="linearized, m = 100")
     a0.set_xlim(left=-0.2)
     _style(a0, "(grid spacing / spacing of 48 × 12)²", "threshold Λ")
-    a0.legend(fontsize=_FS - 1)
+    a0.legend(fontsize=_FS_SMALL)
     n = np.array([g[0] for g in limit_conv.grids], float)
     a1.loglog(n, limit_conv.gap_m100, "o-", color="C0", label="Lund with m = 100")
     a1.loglog(n, limit_conv.gap_m10, "s--", color="C1", mfc="none", label="Lund with m = 10")
     a1.loglog(n, 0.5 * limit_conv.gap_m100[0] * (n / n[0]) ** -2, "k:", lw=1.0, label="slope −2")
     _style(a1, "circumferential nodes n_θ (n_ζ = n_θ/4)", "ε₀ → 0 gap, max|Z̄_full − Z̄_Lund|/max|Z̄|")
-    a1.legend(fontsize=_FS - 1)
+    a1.legend(fontsize=_FS_SMALL)
     a2.semilogx(rtols, rtol_growth, "o-", color="C0", label="orbit")
     a2.axhline(linear_growth, color="C3", ls="--", label="eigenvalue")
     _style(a2, "integrator relative tolerance", "growth per whirl period")
-    a2.legend(fontsize=_FS - 1)
+    a2.legend(fontsize=_FS_SMALL)
     return fig

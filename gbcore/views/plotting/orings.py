@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import new_axes
+from . import new_axes, plain_log_axis
 
 
 def plot_resonance_curves(curves, ax=None, phase_ax=None):
@@ -14,23 +14,37 @@ def plot_resonance_curves(curves, ax=None, phase_ax=None):
     units of 10⁻⁴ in, phase lags in degrees on ``phase_ax`` if given.
     """
     if ax is None:
-        fig, axs = new_axes(ncols=2, width=5.6)
+        fig, axs = new_axes(ncols=2, height=3.6)
         ax, phase_ax = axs.flat
     fig = ax.figure
     for label, r in curves:
-        line, = ax.plot(r.frequency_hz, r.amplitude_in * 1e4, label=label)
+        m = material_of(label)
+        line, = ax.plot(r.frequency_hz, r.amplitude_in * 1e4, label=label, color=MATERIAL_COLOURS.get(m))
         if phase_ax is not None:
             phase_ax.plot(r.frequency_hz, np.degrees(r.phase_rad), color=line.get_color(), label=label)
     ax.set_xlabel("frequency, c/s")
     ax.set_ylabel("amplitude at the pickup, 10⁻⁴ in")
-    ax.set_title("Resonance curves (cf. Fig. 5.1.2)")
-    ax.legend(fontsize="small")
+    ax.set_title("amplitude")
     if phase_ax is not None:
         phase_ax.set_xlabel("frequency, c/s")
         phase_ax.set_ylabel("phase lag of displacement, deg")
         phase_ax.axhline(90.0, color="0.5", lw=0.8, ls=":")
-        phase_ax.set_title("Phase")
+        phase_ax.set_title("phase")
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=2, frameon=False)
     return fig
+
+
+#: one colour per O-ring material, on every page (chapters 5 and 6 and the design page)
+MATERIAL_COLOURS = {"silicon 75": "tab:green", "nitrile 60": "tab:blue", "nitrile 75": "tab:orange",
+                    "nitrile 90": "tab:purple", "viton 60": "tab:red", "rigid (Araldite)": "k"}
+
+
+def material_of(label: str) -> str:
+    """The O-ring material a label starts with ("nitrile 60, 10 lbf" → "nitrile 60"), or the label."""
+    for m in MATERIAL_COLOURS:
+        if label.startswith(m):
+            return m
+    return label
 
 
 def plot_frequency_trend(points, laws=None, ax=None):
@@ -41,7 +55,7 @@ def plot_frequency_trend(points, laws=None, ax=None):
     Returns the figure (two panels: k and c, log-log).
     """
     if ax is None:
-        fig, axs = new_axes(ncols=2, width=5.4)
+        fig, axs = new_axes(ncols=2, height=3.6)
         axk, axc = axs.flat
     else:
         axk, axc = ax
@@ -49,10 +63,11 @@ def plot_frequency_trend(points, laws=None, ax=None):
     markers = {"nitrile 60": "o", "nitrile 75": "s", "nitrile 90": "^", "silicon 75": "D", "viton 60": "v"}
     for p in points:
         m = markers.get(p.material, "x")
+        col = MATERIAL_COLOURS.get(p.material)
         if p.stiffness_lbf_in is not None:
-            axk.loglog(p.frequency_hz, p.stiffness_lbf_in, m, label=f"{p.material} ({p.source})")
+            axk.loglog(p.frequency_hz, p.stiffness_lbf_in, m, color=col, ms=6, label=f"{p.material} ({p.source})")
         if p.damping_lbf_s_in is not None:
-            axc.loglog(p.frequency_hz, p.damping_lbf_s_in, m, label=f"{p.material} ({p.source})")
+            axc.loglog(p.frequency_hz, p.damping_lbf_s_in, m, color=col, ms=6, label=f"{p.material} ({p.source})")
     if laws is not None:
         f = np.geomspace(50.0, 300.0, 100)
         klaw, claw = laws
@@ -62,10 +77,18 @@ def plot_frequency_trend(points, laws=None, ax=None):
     axk.set_ylabel("stiffness of one O-ring, lbf/in")
     axc.set_xlabel("frequency, c/s")
     axc.set_ylabel("equivalent viscous damping, lbf s/in")
-    axk.set_title("Stiffness (cf. Fig. 5.1.3)")
-    axc.set_title("Damping (cf. Fig. 5.1.3)")
-    axk.legend(fontsize="x-small")
-    axc.legend(fontsize="x-small")
+    axk.set_title("stiffness")
+    axc.set_title("damping")
+    for a in (axk, axc):
+        plain_log_axis(a, "x")
+        plain_log_axis(a, "y")
+    seen, handles = set(), []
+    for a in (axk, axc):
+        for h, lab in zip(*a.get_legend_handles_labels()):
+            if lab not in seen:
+                seen.add(lab)
+                handles.append(h)
+    fig.legend(handles=handles, loc="outside lower center", ncol=2, frameon=False)
     return fig
 
 
@@ -75,18 +98,18 @@ def plot_reduction_study(studies, ax=None):
     ``studies`` is a list of ``(label, ReductionStudy)``; the diagonal is where the two
     methods agree.
     """
-    fig, ax = new_axes(width=5.6, height=5.0) if ax is None else (ax.figure, ax)
+    fig, ax = new_axes(height=4.6) if ax is None else (ax.figure, ax)
     lo, hi = np.inf, -np.inf
     for label, s in studies:
         x = s.damping_bandwidth / s.true_damping_lbf_s_in
         y = s.damping_energy / s.true_damping_lbf_s_in
-        ax.plot(x, y, ".", ms=3, alpha=0.6, label=label)
+        ax.plot(x, y, ".", ms=4, alpha=0.6, label=label)
         lo, hi = min(lo, x.min(), y.min()), max(hi, x.max(), y.max())
     ax.plot([lo, hi], [lo, hi], "k-", lw=0.8, label="energy = bandwidth")
     ax.set_xlabel("c by bandwidth (5.1.1) / true c")
     ax.set_ylabel("c by energy (5.1.2) / true c")
-    ax.set_title("Two reductions of the same noisy curves")
-    ax.legend(fontsize="x-small")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, frameon=False, markerscale=2.5)
     return fig
 
 
@@ -107,7 +130,7 @@ def plot_oring_test(view, ax=None):
     in 10⁻⁴ in).  The half-power level and band of the bandwidth method (5.1.1) are
     drawn when the readings could be reduced.
     """
-    fig, ax = new_axes(width=7.0, height=4.6) if ax is None else (ax.figure, ax)
+    fig, ax = new_axes(height=4.6) if ax is None else (ax.figure, ax)
     ax.plot(view.curve_frequency_hz, view.curve_in * 1e4, "-", color="0.45", lw=1.2, label="model response")
     ax.plot(view.frequency_hz, view.readings_in * 1e4, "o", color="tab:blue", ms=5,
             label=f"readings (noise {100 * view.noise:.0f} %)")
@@ -121,12 +144,12 @@ def plot_oring_test(view, ax=None):
         ax.text(0.02, 0.96, f"k (5.1.3) = {r.stiffness_lbf_in:,.0f} lbf/in\n"
                 f"c (5.1.1, bandwidth) = {r.damping_bandwidth_lbf_s_in:.2f} lbf s/in\n"
                 f"c (5.1.2, energy) = {r.damping_energy_lbf_s_in:.2f} lbf s/in",
-                transform=ax.transAxes, va="top", fontsize=8, family="monospace")
+                transform=ax.transAxes, va="top", family="monospace")
     else:
         ax.text(0.02, 0.96, "no clear peak: not reduced", transform=ax.transAxes, va="top", color="tab:red")
     ax.set_xlabel("frequency, c/s")
     ax.set_ylabel("amplitude at the pickup, 10⁻⁴ in")
     ax.set_ylim(bottom=0.0)
     ax.set_title(f"Resonance test: {view.material}, {view.loading_weight_lbf:g} lbf loading weight")
-    ax.legend(fontsize="x-small", loc="upper right")
+    ax.legend(loc="upper right")
     return fig

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import new_axes
+from . import new_axes, proxy
 
 
 def pressure_field(solution, ax=None):
@@ -11,7 +11,8 @@ def pressure_field(solution, ax=None):
     import matplotlib.pyplot as plt
 
     if ax is None:
-        fig, ax = new_axes(width=7.0, height=3.6)
+        fig, ax = new_axes(height=3.4)
+        ax.grid(False)
     else:
         fig = ax.figure
     th = np.degrees(np.append(solution.theta, 2 * np.pi))
@@ -22,24 +23,26 @@ def pressure_field(solution, ax=None):
     ax.set_ylabel("ζ = z/R (feed plane at 0)")
     b = solution.bearing
     ax.set_title(f"full Reynolds solution: P̄s = {b.supply_pressure:g}, Λ = {solution.compressibility:g}, "
-                 f"ε = {solution.eccentricity:g}", fontsize=10)
+                 f"ε = {solution.eccentricity:g}")
     ax.set_xticks(range(0, 361, 60))
-    plt.setp(ax.get_xticklabels(), fontsize=9)
     return fig
 
 
 def comparison(table, axes=None):
-    """Load and attitude against ε: full solution (lines) and linearized ph (dashed), per case.
+    """Load and attitude against ε: full solution (solid, dots) and linearized ph (dashed), per case.
 
-    ``table`` is the tuple of :class:`gbcore.theory.reynolds.LinearizedComparison` of
-    :func:`gbcore.theory.reynolds.comparison_table`.  Left: W̄; middle: the load gap in per cent;
-    right: φ₀ in degrees.
+    ``table`` is the tuple of :class:`gbcore.verify.linearization.LinearizedComparison` of
+    :func:`gbcore.verify.linearization.comparison_table`.  Top left: W̄; top right: the
+    load gap in per cent (grey band ±10 %); bottom left: φ₀ in degrees; bottom right:
+    the legend (colour: the case).
     """
     if axes is None:
-        fig, axes = new_axes(ncols=3, width=4.6, height=4.0)
-        axes = axes[0]
+        fig, grid = new_axes(ncols=2, nrows=2, height=6.2)
+        axes = [grid[0, 0], grid[0, 1], grid[1, 0]]
+        leg_ax = grid[1, 1]
     else:
         fig = axes[0].figure
+        leg_ax = None
     colors = [f"C{k}" for k in range(len(table))]
     for c, col in zip(table, colors):
         axes[0].plot(c.eccentricity, c.load_full, "-o", color=col, ms=3, label=c.label)
@@ -53,6 +56,13 @@ def comparison(table, axes=None):
     for ax in axes:
         ax.set_xlabel("eccentricity ratio ε₀")
         ax.axvline(0.4, color="k", lw=0.8, ls=":")
-    axes[1].axhspan(-10, 10, color="0.85", zorder=0)
-    axes[0].legend(fontsize=7, title="solid: full; dashed: linearized", title_fontsize=7)
+    axes[1].axhspan(-10, 10, color="0.88", zorder=0)
+    handles = [proxy(c.label, color=col, lw=2.5) for c, col in zip(table, colors)]
+    handles += [proxy("solid, dots: full Reynolds equation", marker="o", ms=3),
+                proxy("dashed: linearized ph", ls="--"), proxy("dotted: ε₀ = 0.4", ls=":", lw=0.8)]
+    if leg_ax is not None:
+        leg_ax.axis("off")
+        leg_ax.legend(handles=handles, loc="center", frameon=False)
+    else:
+        axes[0].legend(handles=handles)
     return fig

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from . import new_axes
+from . import new_axes, plain_log_axis
 
 _STYLE = {"silicon 75": ("tab:green", "D"), "nitrile 60": ("tab:blue", "o"), "nitrile 75": ("tab:orange", "s"),
           "nitrile 90": ("tab:purple", "^"), "viton 60": ("tab:red", "v"), "rigid (Araldite)": ("k", "x")}
@@ -31,15 +31,14 @@ def plot_film_stiffness(pressures_psig, curves: dict, ax=None):
     ``curves`` maps a discharge coefficient C_D to the stiffness (lbf/in) at ``pressures_psig``.
     """
     if ax is None:
-        fig, ax = new_axes()
+        fig, ax = new_axes(height=4.0)
     fig = ax.figure
-    for cd, k in curves.items():
-        ax.plot(pressures_psig, np.asarray(k) / 1e3, marker="o", ms=3, lw=2.0 if cd == 0.6 else 1.2,
-                label=f"C_D = {cd:.1f}" + (" (adopted)" if cd == 0.6 else ""))
+    for (cd, k), ls in zip(curves.items(), ("-", "--", "-.", ":")):
+        ax.plot(pressures_psig, np.asarray(k) / 1e3, ls, marker="o", ms=3, lw=2.2 if cd == 0.6 else 1.4,
+                label=f"C_D = {cd:.1f}" + (" (adopted by the thesis)" if cd == 0.6 else ""))
     ax.set_xlabel("bearing supply pressure, psig")
     ax.set_ylabel("hydrostatic film stiffness, 10³ lbf/in")
-    ax.set_title("Hydrostatic film stiffness of a rig bearing (cf. Fig. 6.2.1)")
-    ax.legend(fontsize="small")
+    ax.legend()
     return fig
 
 
@@ -61,7 +60,7 @@ def plot_threshold_speeds(curves: dict, thesis_points=(), bounds=(), dashed: dic
         Also draw the lower translational synchronous whirl speed of each support (thin dotted).
     """
     if ax is None:
-        fig, ax = new_axes(width=7.2, height=5.0)
+        fig, ax = new_axes(height=5.2)
     fig = ax.figure
     for name, pts in curves.items():
         colour, marker = _STYLE.get(name, (None, "o"))
@@ -81,10 +80,13 @@ def plot_threshold_speeds(curves: dict, thesis_points=(), bounds=(), dashed: dic
                     arrowprops=dict(arrowstyle="->", color="tab:red"))
         ax.plot([psig], [rpm / 1e3], marker="_", ms=14, mew=2, color="tab:red", ls="none", label=label)
     ax.set_xlabel("bearing supply pressure, psig")
-    ax.set_ylabel("threshold speed, 10³ rpm (dotted: synchronous whirl)")
-    ax.set_title("Threshold of translatory whirl of the rig (cf. Fig. 6.3.1)")
+    ax.set_ylabel("threshold speed, 10³ rpm")
     ax.set_ylim(bottom=0)
-    ax.legend(fontsize="x-small", ncol=2)
+    handles, labels = ax.get_legend_handles_labels()
+    if synchronous:
+        from . import proxy
+        handles.append(proxy("dotted: lower synchronous whirl speed", color="0.3", ls=":", lw=1.0))
+    fig.legend(handles=handles, loc="outside lower center", ncol=2, frameon=False)
     return fig
 
 
@@ -95,7 +97,7 @@ def plot_turbine_balance(speeds_rpm, turbine_powers: dict, friction_w, marks=(),
     ``friction_w`` is the Petroff loss of the bearings; ``marks`` are (rpm, label) vertical lines.
     """
     if ax is None:
-        fig, ax = new_axes(width=7.0)
+        fig, ax = new_axes(height=4.2)
     fig = ax.figure
     n = np.asarray(speeds_rpm) / 1e3
     for label, p in turbine_powers.items():
@@ -106,11 +108,11 @@ def plot_turbine_balance(speeds_rpm, turbine_powers: dict, friction_w, marks=(),
     ax.set_ylim(1.0, 3.0 * top)
     for rpm, label in marks:
         ax.axvline(rpm / 1e3, color="0.5", ls=":", lw=1)
-        ax.text(rpm / 1e3, ax.get_ylim()[1] * 0.9, " " + label, rotation=90, va="top", fontsize="x-small")
+        ax.text(rpm / 1e3, ax.get_ylim()[1] * 0.9, " " + label, rotation=90, va="top")
+    plain_log_axis(ax, "y")
     ax.set_xlabel("rotor speed, 10³ rpm")
     ax.set_ylabel("power, W")
-    ax.set_title("Drive turbine against bearing friction (section 4.2.2)")
-    ax.legend(fontsize="x-small")
+    ax.legend(loc="lower right")
     return fig
 
 
@@ -126,7 +128,7 @@ def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = Non
     then be > 0); ``label`` prefixes the legend entries (to draw two families on one axes).
     """
     if ax is None:
-        fig, ax = new_axes(width=6.8)
+        fig, ax = new_axes(height=4.4)
     fig = ax.figure
     xs_on, ys_on, xs_off, ys_off, xs_up, ys_up = [], [], [], [], [], []
     for xv, r in zip(x, results):
@@ -149,6 +151,7 @@ def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = Non
     ax.plot(x, sync, ":", color=c, label=f"{pre}synchronous whirl (lower)")
     if logx:
         ax.set_xscale("log")
+        plain_log_axis(ax, "x")
     if operating_rpm is not None:
         ax.axhline(operating_rpm / 1e3, color="k", lw=1, ls="--", label="operating speed")
     ax.set_xlabel(xlabel)
@@ -156,7 +159,7 @@ def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = Non
     ax.set_ylim(bottom=0)
     if title:
         ax.set_title(title)
-    ax.legend(fontsize="x-small")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, frameon=False)
     return fig
 
 
@@ -169,7 +172,7 @@ def plot_rig_explorer(view, ax=None):
     """The rig explorer's figure: threshold speed against supply pressure for one support, the rigid bearing
     for comparison, and the operating pressure marked (rpm, psig; ``view`` a :class:`gbcore.views.explore.RigView`)."""
     if ax is None:
-        fig, ax = new_axes(width=7.0, height=4.8)
+        fig, ax = new_axes(height=4.8)
     fig = ax.figure
     colour, marker = _STYLE.get(view.support.name, ("tab:blue", "o"))
     for pts, name, c, m, ls in ((view.curve, view.support.name, colour, marker, "-"),
@@ -191,6 +194,6 @@ def plot_rig_explorer(view, ax=None):
     ax.set_xlabel("bearing supply pressure, psig")
     ax.set_ylabel("speed, 10³ rpm")
     ax.set_ylim(bottom=0)
-    ax.set_title(f"Rig threshold of whirl on {view.support.name} (reference theory, C_D = 0.6)")
-    ax.legend(fontsize="x-small")
+    ax.set_title(f"Rig threshold of whirl on {view.support.name} (clean theory, C_D = 0.6)")
+    ax.legend(loc="upper left")
     return fig

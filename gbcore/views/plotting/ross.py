@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import new_axes
+from . import new_axes, plain_log_axis
 
 
 def _boundary_polyline(points):
@@ -20,7 +20,7 @@ def _boundary_polyline(points):
             np.array([p.gamma for p in seq]))
 
 
-def plot_keyed_thresholds(boundaries, speed_keyed: dict, ross_points, title: str | None = None):
+def plot_keyed_thresholds(boundaries, speed_keyed: dict, ross_points, title: str = ""):
     """Threshold Λ and whirl ratio γ against K̄p: the film at the whirl frequency against the film keyed to speed.
 
     Parameters
@@ -33,7 +33,7 @@ def plot_keyed_thresholds(boundaries, speed_keyed: dict, ross_points, title: str
     ross_points : list of (K̄p, RossThreshold)
         ROSS's frequency-keyed thresholds, drawn as markers.
     """
-    fig, axes = new_axes(ncols=2, width=5.4)
+    fig, axes = new_axes(ncols=2, height=3.8)
     ax1, ax2 = axes[0, 0], axes[0, 1]
     for i, c in enumerate(boundaries):
         label = "film at the whirl frequency (gbcore)" if i == 0 else None
@@ -54,13 +54,15 @@ def plot_keyed_thresholds(boundaries, speed_keyed: dict, ross_points, title: str
                     label="ROSS, film at the whirl frequency")
     for ax in (ax1, ax2):
         ax.set_xscale("log")
+        plain_log_axis(ax, "x")
         ax.set_xlabel("support stiffness K̄p")
     ax1.set_ylabel("threshold compressibility number Λ")
     ax2.set_ylabel("whirl frequency ratio γ at the threshold")
     ax1.set_ylim(bottom=0.0)
     ax2.set_ylim(bottom=0.0)
-    ax1.legend(fontsize="x-small", loc="upper right")
-    fig.suptitle(title or "Thresholds: film keyed to the whirl frequency (right) and to shaft speed (γ = 1)")
+    fig.legend(*ax1.get_legend_handles_labels(), loc="outside lower center", ncol=2, frameon=False)
+    if title:
+        fig.suptitle(title)
     return fig
 
 

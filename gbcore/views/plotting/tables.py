@@ -1,0 +1,175 @@
+"""Tables and comparisons for the book's pages: HTML for the reader, plain text for nbval.
+
+:class:`Table` shows as a compact HTML table that fits the text column (and scrolls
+sideways, every column reachable, if it cannot), and as an aligned plain-text table
+in its ``text/plain`` form, which is what nbval compares when the notebooks are
+re-executed; so a table's numbers are checked on every build even when the page
+folds it away.  :func:`comparison` and :func:`verdict` turn ledger entries into the
+Markdown of the book's "against the thesis" boxes and figure captions, so that no
+book number in them is typed by hand.
+"""
+from __future__ import annotations
+
+import html
+from dataclasses import dataclass, field
+
+__all__ = ["Table", "comparison", "verdict", "ledger_link", "markdown", "status_word"]
+
+_CSS = ("border-collapse:collapse;font-size:0.82em;line-height:1.35;margin:0.2em 0 0.6em 0;"
+        "font-variant-numeric:tabular-nums")
+
+
+def _cell(v) -> str:
+    return v if isinstance(v, str) else format(v)
+
+
+@dataclass
+class Table:
+    """A table of already formatted cells (strings), with optional header groups and a note.
+
+    Parameters
+    ----------
+    columns : sequence of str
+        Column headings.
+    rows : sequence of sequences
+        One sequence of cells per row (strings, or anything :func:`format` turns into one).
+    caption : str, optional
+        A line above the table (plain text).
+    align : str, optional
+        One letter per column, ``l`` or ``r`` (default: first column left, the others right).
+    note : str, optional
+        A line below the table (plain text), e.g. what "—" means.
+    """
+
+    columns: tuple
+    rows: list
+    caption: str = ""
+    align: str = ""
+    note: str = ""
+    _strings: list = field(default_factory=list, init=False, repr=False)
+
+    def __post_init__(self):
+        self.columns = tuple(str(c) for c in self.columns)
+        self._strings = [[_cell(v) for v in r] for r in self.rows]
+        n = len(self.columns)
+        for r in self._strings:
+            if len(r) != n:
+                raise ValueError(f"every row needs {n} cells, one per column; got {len(r)}: {r}")
+        if not self.align:
+            self.align = "l" + "r" * (n - 1)
+        if len(self.align) != n:
+            raise ValueError(f"align needs one letter per column ({n}); got {self.align!r}")
+
+    def text(self) -> str:
+        """The table as aligned plain text (its ``text/plain`` form)."""
+        cols = [self.columns] + [tuple(r) for r in self._strings]
+        widths = [max(len(c[i]) for c in cols) for i in range(len(self.columns))]
+
+        def line(cells):
+            return "  ".join(c.ljust(w) if a == "l" else c.rjust(w)
+                             for c, w, a in zip(cells, widths, self.align)).rstrip()
+
+        out = ([self.caption] if self.caption else []) + [line(self.columns),
+                                                           "  ".join("-" * w for w in widths)]
+        out += [line(r) for r in self._strings]
+        if self.note:
+            out.append(self.note)
+        return "\n".join(out)
+
+    def __repr__(self) -> str:
+        return self.text()
+
+    def _repr_html_(self) -> str:
+        esc = html.escape
+        ta = {"l": "left", "r": "right"}
+        head = "".join(f"<th style='text-align:{ta[a]};padding:3px 8px;border-bottom:1.5px solid #444;"
+                       f"vertical-align:bottom'>{esc(c)}</th>" for c, a in zip(self.columns, self.align))
+        body = "".join("<tr>" + "".join(f"<td style='text-align:{ta[a]};padding:2px 8px;white-space:nowrap;"
+                                        f"border-bottom:1px solid #e4e4e4'>{esc(v)}</td>"
+                                        for v, a in zip(r, self.align)) + "</tr>" for r in self._strings)
+        cap = (f"<caption style='caption-side:top;text-align:left;font-weight:600;padding:0 0 3px 0;"
+               f"color:#333'>{esc(self.caption)}</caption>" if self.caption else "")
+        note = (f"<div style='font-size:0.8em;color:#555;margin-top:-0.3em'>{esc(self.note)}</div>"
+                if self.note else "")
+        return (f"<div class='gbcore-table' style='overflow-x:auto;max-width:100%'>"
+                f"<table style='{_CSS}'>{cap}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+                f"{note}</div>")
+
+
+class markdown(str):
+    """A Markdown string that a notebook shows rendered (``text/markdown``) and nbval reads as text."""
+
+    def _repr_markdown_(self) -> str:
+        return str(self)
+
+    def __repr__(self) -> str:
+        return str(self)
+
+
+def status_word(status: str) -> str:
+    """The ledger status as the book prints it: **agrees**, **differs**, **not checkable**."""
+    return f"**{status}**"
+
+
+def _value(v, unit: str = "", digits: int = 4) -> str:
+    from ...ledger import format_value
+
+    s = format_value(v, digits)
+    return f"{s} {unit}".strip() if unit and not isinstance(v, str) else s
+
+
+def ledger_link(chapter: str, text: str = "the ledger") -> str:
+    """A link (raw HTML, for Markdown) to one chapter's group of rows on the ledger page."""
+    from ... import ledger
+
+    anchor = getattr(ledger, "chapter_anchor", lambda c: f"ledger-{c}")(chapter)
+    return f"<a href='ledger.html#{html.escape(anchor)}'>{html.escape(text)}</a>"
+
+
+def comparison(rows, digits: int = 4) -> markdown:
+    """Markdown bullets, one per ledger entry: what the thesis says, what the book computes, the verdict and why.
+
+    Parameters
+    ----------
+    rows : sequence of (label, entry)
+        A short label of the claim and its ledger entry (:func:`gbcore.ledger.entry`).
+        Only the entry's top-level fields are read (thesis, book, unit, status, note, id).
+    digits : int
+        Significant digits of the numbers.
+    """
+    out = []
+    for label, e in rows:
+        unit = getattr(e, "unit", "") or ""
+        thesis, book = _value(e.thesis, unit, digits), _value(e.book, unit, digits)
+        note = (e.note or "").strip()
+        note = note[0].upper() + note[1:] if note else ""
+        out.append(f"- **{label}.** Thesis: {thesis}; this book: {book} — {status_word(e.status)}."
+                   + (f" {note}{'' if note.endswith('.') else '.'}" if note else "")
+                   + f" <small>(ledger <code>{html.escape(e.id)}</code>)</small>")
+    return markdown("\n".join(out))
+
+
+def verdict(rows) -> markdown:
+    """One sentence for a figure caption: how many of the figure's ledger entries agree, and which differ.
+
+    ``rows`` are (label, entry) pairs as for :func:`comparison`.
+    """
+    rows = list(rows)
+    agree = [lab for lab, e in rows if e.status == "agrees"]
+    differ = [lab for lab, e in rows if e.status == "differs"]
+    other = [lab for lab, e in rows if e.status not in ("agrees", "differs")]
+    parts = []
+    if agree:
+        parts.append(f"agrees on {_join(agree)}")
+    if differ:
+        parts.append(f"differs on {_join(differ)}")
+    if other:
+        parts.append(f"cannot judge {_join(other)}")
+    n = len(rows)
+    head = f"Against the thesis ({n} ledger {'entry' if n == 1 else 'entries'}): "
+    return markdown(head + "; ".join(parts) + ".")
+
+
+def _join(items) -> str:
+    items = [i[0].lower() + i[1:] if i[:1].isupper() and not i[1:2].isupper() else i for i in items]
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
