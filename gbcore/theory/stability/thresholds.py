@@ -190,47 +190,51 @@ def _root_cells(h, lam, gam):
     linearly interpolated Re h there; a cell holds a root when two of its
     crossings have opposite Re signs.  Returns (cell, guess) pairs, the guess
     the point between the crossings of lowest and highest Re h where the
-    interpolated Re h vanishes.  Vectorised over the grid.
+    interpolated Re h vanishes.  Vectorised over the grid, and over any leading
+    axes: ``h`` (..., nΛ, nγ) with grid lines ``lam`` (..., nΛ) and ``gam``
+    (..., nγ); a cell is then the index tuple (..., i, j).
     """
     im, re = h.imag, h.real
     lam = np.asarray(lam, float)
     gam = np.asarray(gam, float)
-    nl, ng = im.shape
 
-    def crossings(axis):
-        a = np.take(im, range(im.shape[axis] - 1), axis=axis)
-        b = np.take(im, range(1, im.shape[axis]), axis=axis)
-        ra = np.take(re, range(re.shape[axis] - 1), axis=axis)
-        rb = np.take(re, range(1, re.shape[axis]), axis=axis)
+    def crossings(along_lambda: bool):
+        if along_lambda:
+            a, b, ra, rb = im[..., :-1, :], im[..., 1:, :], re[..., :-1, :], re[..., 1:, :]
+        else:
+            a, b, ra, rb = im[..., :, :-1], im[..., :, 1:], re[..., :, :-1], re[..., :, 1:]
         hit = (np.sign(a) != np.sign(b)) & np.isfinite(a) & np.isfinite(b)
         with np.errstate(divide="ignore", invalid="ignore"):
             t = np.where(hit, a / (a - b), np.nan)
         r = np.where(hit, ra + t * (rb - ra), np.nan)
-        if axis == 0:
-            x = lam[:-1, None] + t * np.diff(lam)[:, None]
-            y = np.broadcast_to(gam[None, :], t.shape)
+        if along_lambda:
+            x = lam[..., :-1, None] + t * np.diff(lam, axis=-1)[..., :, None]
+            y = np.broadcast_to(gam[..., None, :], t.shape)
         else:
-            x = np.broadcast_to(lam[:, None], t.shape)
-            y = gam[None, :-1] + t * np.diff(gam)[None, :]
+            x = np.broadcast_to(lam[..., :, None], t.shape)
+            y = gam[..., None, :-1] + t * np.diff(gam, axis=-1)[..., None, :]
         return r, np.where(hit, x, np.nan), np.where(hit, y, np.nan)
 
-    r0, x0, y0 = crossings(0)        # edges along Λ: (nl-1, ng)
-    r1, x1, y1 = crossings(1)        # edges along γ: (nl, ng-1)
+    r0, x0, y0 = crossings(True)     # edges along Λ: (..., nl-1, ng)
+    r1, x1, y1 = crossings(False)    # edges along γ: (..., nl, ng-1)
     # the four edges of cell (i, j): bottom (γ_j), top (γ_j+1), left (Λ_i), right (Λ_i+1)
-    R = np.stack([r0[:, :-1], r0[:, 1:], r1[:-1, :], r1[1:, :]], axis=-1)
-    X = np.stack([x0[:, :-1], x0[:, 1:], x1[:-1, :], x1[1:, :]], axis=-1)
-    Y = np.stack([y0[:, :-1], y0[:, 1:], y1[:-1, :], y1[1:, :]], axis=-1)
+    R = np.stack([r0[..., :, :-1], r0[..., :, 1:], r1[..., :-1, :], r1[..., 1:, :]], axis=-1)
     lo = np.where(np.isnan(R), np.inf, R)
     hi = np.where(np.isnan(R), -np.inf, R)
     cells = np.argwhere((lo.min(-1) < 0.0) & (hi.max(-1) > 0.0))
-    out = []
-    for ci, cj in cells:
-        ia, ib = int(np.argmin(lo[ci, cj])), int(np.argmax(hi[ci, cj]))
-        ra, rb = R[ci, cj, ia], R[ci, cj, ib]
-        w = ra / (ra - rb)
-        out.append(((int(ci), int(cj)), (X[ci, cj, ia] + w * (X[ci, cj, ib] - X[ci, cj, ia]),
-                                         Y[ci, cj, ia] + w * (Y[ci, cj, ib] - Y[ci, cj, ia]))))
-    return out
+    if not len(cells):
+        return []
+    X = np.stack([x0[..., :, :-1], x0[..., :, 1:], x1[..., :-1, :], x1[..., 1:, :]], axis=-1)
+    Y = np.stack([y0[..., :, :-1], y0[..., :, 1:], y1[..., :-1, :], y1[..., 1:, :]], axis=-1)
+    at = tuple(cells.T)
+    ia, ib = np.argmin(lo[at], axis=-1), np.argmax(hi[at], axis=-1)
+    rows = np.arange(len(cells))
+    Rc, Xc, Yc = R[at], X[at], Y[at]
+    ra, rb = Rc[rows, ia], Rc[rows, ib]
+    w = ra / (ra - rb)
+    gx = Xc[rows, ia] + w * (Xc[rows, ib] - Xc[rows, ia])
+    gy = Yc[rows, ia] + w * (Yc[rows, ib] - Yc[rows, ia])
+    return [(tuple(int(i) for i in c), (float(x), float(y))) for c, x, y in zip(cells, gx, gy)]
 
 
 #: a node is "close to a zero line" of Re h or Im h when |value| is below this fraction of the cell's range
@@ -243,17 +247,18 @@ def _suspect_cells(h):
     ``strong``: Re h and Im h both change sign among the cell's four corners
     (both zero lines cross it, whatever the edge pattern).  Weak: at one
     corner both are small against their variation over the cell (a zero line
-    close to a cell boundary, where the edge test can be fooled).
+    close to a cell boundary, where the edge test can be fooled).  Like
+    :func:`_root_cells`, vectorised over leading axes.
     """
     re, im = h.real, h.imag
-    corners = lambda a: np.stack([a[:-1, :-1], a[1:, :-1], a[:-1, 1:], a[1:, 1:]])  # noqa: E731
+    corners = lambda a: np.stack([a[..., :-1, :-1], a[..., 1:, :-1], a[..., :-1, 1:], a[..., 1:, 1:]])  # noqa: E731
     cr, ci = corners(re), corners(im)
     finite = np.all(np.isfinite(cr), axis=0) & np.all(np.isfinite(ci), axis=0)
     both = (cr.min(0) < 0) & (cr.max(0) > 0) & (ci.min(0) < 0) & (ci.max(0) > 0)
     span_r = cr.max(0) - cr.min(0)
     span_i = ci.max(0) - ci.min(0)
     near = np.any((np.abs(cr) <= NEAR_ZERO * span_r) & (np.abs(ci) <= NEAR_ZERO * span_i), axis=0)
-    return [(tuple(c), bool(both[tuple(c)])) for c in np.argwhere((both | near) & finite)]
+    return [(tuple(int(i) for i in c), bool(both[tuple(c)])) for c in np.argwhere((both | near) & finite)]
 
 
 class ThresholdSearchError(ValueError):
@@ -270,43 +275,66 @@ class ThresholdSearchError(ValueError):
 MAX_DEPTH = 3
 
 
-def _resolve_cell(film, rotor, k, lam_cell, gam_cell, guess, depth: int = MAX_DEPTH, newton_first: bool = True,
-                  strong: bool = True):
-    """The roots of h_k in one cell: Newton from the guess, and where that fails a finer look inside the cell.
+def _candidates(h, lam, gam):
+    """The cells of a grid (or of a batch of grids) to look at: {cell: (guess, newton_first, strong)}.
 
-    A cell the marching squares mark is polished first (``newton_first``); a
-    cell that is only suspect is looked at on a 6 × 6 finer grid of itself
-    first, down to :data:`MAX_DEPTH` levels, and Newton is tried where the finer
-    grid marks a root.  Returns (roots, unresolved): the roots found (Λ, γ, J)
-    and the finest cells that still look as if they hold a root (both zero
-    lines cross them: ``strong``) but defeat Newton and MINPACK's hybrid method.
+    Cells the marching squares mark are polished first, from their guess;
+    suspect cells (:func:`_suspect_cells`) are refined first, their guess the centre.
     """
-    scale = (2.0 * (lam_cell[1] - lam_cell[0]), 2.0 * (gam_cell[1] - gam_cell[0]))
-    if newton_first or depth == 0:
-        res = _polish(film, rotor, k, guess[0], guess[1], scale)
-        if res is None and depth == 0:
-            res = _polish_hybrid(film, rotor, k, guess[0], guess[1])
-        if res is not None:
-            return [res], []
-        if depth == 0:
-            return [], ([(lam_cell, gam_cell)] if strong else [])
-    lam = np.linspace(*lam_cell, 6)
-    gam = np.linspace(*gam_cell, 6)
-    L, G = np.meshgrid(lam, gam, indexing="ij")
-    Z, bad = film.impedance_where_defined(L, G)
-    if np.any(bad):
-        return [], [(lam_cell, gam_cell)]
-    h = mode_functions(Z, L, G, rotor)[..., k]
     marked = {c: (g, True, True) for c, g in _root_cells(h, lam, gam)}
     for c, is_strong in _suspect_cells(h):
         if c not in marked:
-            marked[c] = ((0.5 * (lam[c[0]] + lam[c[0] + 1]), 0.5 * (gam[c[1]] + gam[c[1] + 1])), False, is_strong)
+            *n, i, j = c
+            marked[c] = ((0.5 * (lam[(*n, i)] + lam[(*n, i + 1)]), 0.5 * (gam[(*n, j)] + gam[(*n, j + 1)])),
+                         False, is_strong)
+    return marked
+
+
+def _resolve_cells(film, rotor, k, cells, depth: int = MAX_DEPTH):
+    """The roots of h_k in some cells: Newton from each guess, and where that fails a finer look inside.
+
+    ``cells`` holds (Λ cell, γ cell, guess, newton_first, strong) tuples.  A
+    cell the marching squares mark is polished first (``newton_first``); a cell
+    that is only suspect, or whose polish fails, is looked at on a 6 × 6 finer
+    grid of itself, down to :data:`MAX_DEPTH` levels, and its finer cells are
+    treated the same way.  At the last level a failed Newton step is retried with
+    MINPACK's hybrid method.  The levels go breadth first, so that the finer grids
+    of all the cells of one level take one call of the film.  Returns (roots,
+    unresolved): the roots found (Λ, γ, J) and the finest cells that still look as
+    if they hold a root (both zero lines cross them: ``strong``) but defeat both
+    solvers.
+    """
     roots, unresolved = [], []
-    for (ci, cj), (g, first, is_strong) in sorted(marked.items()):
-        r, u = _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), g, depth - 1,
-                             first, is_strong)
-        roots += r
-        unresolved += u
+    while cells:
+        refine = []
+        for lam_cell, gam_cell, guess, first, strong in cells:
+            if first or depth == 0:
+                scale = (2.0 * (lam_cell[1] - lam_cell[0]), 2.0 * (gam_cell[1] - gam_cell[0]))
+                res = _polish(film, rotor, k, guess[0], guess[1], scale)
+                if res is None and depth == 0:
+                    res = _polish_hybrid(film, rotor, k, guess[0], guess[1])
+                if res is not None:
+                    roots.append(res)
+                    continue
+                if depth == 0:
+                    unresolved += [(lam_cell, gam_cell)] if strong else []
+                    continue
+            refine.append((lam_cell, gam_cell))
+        if not refine:
+            break
+        lam = np.array([np.linspace(*lc, 6) for lc, _ in refine])
+        gam = np.array([np.linspace(*gc, 6) for _, gc in refine])
+        L = np.broadcast_to(lam[:, :, None], (len(refine), 6, 6))
+        G = np.broadcast_to(gam[:, None, :], (len(refine), 6, 6))
+        Z, bad = film.impedance_where_defined(L, G)
+        bad_cell = np.any(bad, axis=(1, 2))
+        unresolved += [refine[i] for i in np.nonzero(bad_cell)[0]]
+        good = np.nonzero(~bad_cell)[0]
+        h = mode_functions(Z[good], L[good], G[good], rotor)[..., k]
+        lam, gam = lam[good], gam[good]
+        cells = [((lam[n, i], lam[n, i + 1]), (gam[n, j], gam[n, j + 1]), g, first, is_strong)
+                 for (n, i, j), (g, first, is_strong) in sorted(_candidates(h, lam, gam).items())]
+        depth -= 1
     return roots, unresolved
 
 
@@ -405,22 +433,17 @@ def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gam
                          "the inputs lie outside the range the theory can compute")
     found, unresolved = [], []
     for k in range(2):
-        marked = {c: (g, True, True) for c, g in _root_cells(h[..., k], lam, gam)}
-        for c, is_strong in _suspect_cells(h[..., k]):
-            if c not in marked:
-                marked[c] = ((0.5 * (lam[c[0]] + lam[c[0] + 1]), 0.5 * (gam[c[1]] + gam[c[1] + 1])), False,
-                             is_strong)
-        for (ci, cj), (guess, first, is_strong) in sorted(marked.items()):
-            roots, unres = _resolve_cell(film, rotor, k, (lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), guess,
-                                         MAX_DEPTH, first, is_strong)
-            unresolved += [u for u in unres if u[0][1] >= lo and u[0][0] <= hi and u[1][1] >= glo and u[1][0] <= ghi]
-            for lr, gr, J in roots:
-                if not (lo - 1e-9 <= lr <= hi + 1e-9 and glo - 1e-9 <= gr <= ghi + 1e-9):
-                    continue
-                if any(abs(lr - f[0]) < 1e-7 * max(1, lr) and abs(gr - f[1]) < 1e-7 * max(1, gr) and k == f[3]
-                       for f in found):
-                    continue
-                found.append((lr, gr, J, k))
+        cells = [((lam[ci], lam[ci + 1]), (gam[cj], gam[cj + 1]), guess, first, is_strong)
+                 for (ci, cj), (guess, first, is_strong) in sorted(_candidates(h[..., k], lam, gam).items())]
+        roots, unres = _resolve_cells(film, rotor, k, cells)
+        unresolved += [u for u in unres if u[0][1] >= lo and u[0][0] <= hi and u[1][1] >= glo and u[1][0] <= ghi]
+        for lr, gr, J in roots:
+            if not (lo - 1e-9 <= lr <= hi + 1e-9 and glo - 1e-9 <= gr <= ghi + 1e-9):
+                continue
+            if any(abs(lr - f[0]) < 1e-7 * max(1, lr) and abs(gr - f[1]) < 1e-7 * max(1, gr) and k == f[3]
+                   for f in found):
+                continue
+            found.append((lr, gr, J, k))
     out = []
     for lr, gr, J, k in sorted(found):
         Zr = film.impedance(lr, gr)
