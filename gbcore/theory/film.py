@@ -486,11 +486,11 @@ def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
 def check_film_window(compressibility, gamma=None) -> None:
     """Refuse Λ beyond :data:`MAX_COMPRESSIBILITY` or γ beyond :data:`MAX_GAMMA` (the march does not resolve them)."""
     lam = np.asarray(compressibility, dtype=float)
-    if lam.size and np.nanmax(lam) > MAX_COMPRESSIBILITY:
+    if lam.size and not np.all(lam <= MAX_COMPRESSIBILITY):      # NaN fails the comparison too
         check_array("compressibility Λ", lam, high=MAX_COMPRESSIBILITY)
     if gamma is not None:
         gam = np.asarray(gamma, dtype=float)
-        if gam.size and np.nanmax(gam) > MAX_GAMMA:
+        if gam.size and not np.all(gam <= MAX_GAMMA):
             check_array("gamma γ (frequency ratio)", gam, high=MAX_GAMMA)
 
 

@@ -18,9 +18,14 @@ from ..checks import check_array, check_integer, check_number
 
 # --------------------------------------------------------------------------- validation helpers
 
+#: largest compressibility number H accepted (the paper's figures end at H = 10; beyond 1e6 the closed forms
+#: lose their digits and overflow)
+MAX_COMPRESSIBILITY = 1.0e6
+
+
 def _h_array(name: str, H) -> np.ndarray:
-    """Compressibility numbers H (> 0) as an array, through :func:`gbcore.theory.checks.check_array`."""
-    return check_array(f"{name} (compressibility number H)", H, low=0.0, low_open=True)
+    """Compressibility numbers H in (0, 1e6] as an array, through :func:`gbcore.theory.checks.check_array`."""
+    return check_array(f"{name} (compressibility number H)", H, low=0.0, low_open=True, high=MAX_COMPRESSIBILITY)
 
 
 # --------------------------------------------------------------------------- film: Ausman's linearized ph
