@@ -14,8 +14,8 @@ of a rigid rotor in flexibly supported sleeves, chapter 3) and carries its
 limits: a rigid rotor, translatory (cylindrical) whirl only, an isoelastic
 support with viscous damping.
 
-Examples
---------
+.. rubric:: Examples
+
 >>> from gbcore import Bearing, analyse
 >>> a = analyse(Bearing.from_toml("examples/rig.toml"), speed_rpm=30000)
 >>> round(a.verdict.margin_rpm), round(a.verdict.margin_percent, 1)
@@ -70,7 +70,7 @@ class ThresholdSpeed:
     sleeve_energy_share : float
         The sleeve's share of the mode's kinetic energy.
     residual : float
-        |h| at the polished root relative to the scale of its terms.
+        :math:`|h|` at the polished root relative to the scale of its terms.
     speed_rpm, whirl_frequency_hz : float or None
         Journal speed (rpm) and whirl frequency γN/60 (Hz); None without a speed scale.
     """

@@ -29,8 +29,8 @@ support stiffness K̄_p              k_p C / (p_a L D)                          
 support damping C̄_p                2 c_p C³ / (μ R² L D)                              section 4.1
 =================================  ================================================  ==========
 
-Examples
---------
+.. rubric:: Examples
+
 The thesis' rig bearing on two 60° Viton O-rings at 45 psig:
 
 >>> from gbcore.model.bearing import Bearing, Gas, Support
@@ -370,7 +370,7 @@ class Bearing:
 
     @property
     def static_load(self) -> float:
-        """The static load per bearing W, N: :attr:`load`, or the rotor's weight m_r g."""
+        """The static load per bearing W, N: ``load``, or the rotor's weight m_r g."""
         return self.rotor_mass * units.GRAVITY_SI if self.load is None else self.load
 
     def angular_speed(self, compressibility: float) -> float:
@@ -572,11 +572,11 @@ class Groups:
         return _st.LoadedFilm(params, load=self.load) if self.load > 0 else _st.LoadedFilm(params, eps0=0.0)
 
     def speed_rpm_at(self, compressibility: float) -> float:
-        """Speed in rpm at Λ (needs :attr:`rpm_per_compressibility`)."""
+        """Speed in rpm at Λ (needs ``rpm_per_compressibility``)."""
         return check_number("compressibility Λ", compressibility) * self._rpm_scale()
 
     def compressibility(self, speed_rpm: float) -> float:
-        """Λ at a speed in rpm (needs :attr:`rpm_per_compressibility`)."""
+        """Λ at a speed in rpm (needs ``rpm_per_compressibility``)."""
         return check_number("speed_rpm", speed_rpm, unit="rpm") / self._rpm_scale()
 
     def _rpm_scale(self) -> float:

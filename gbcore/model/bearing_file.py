@@ -147,7 +147,7 @@ def _table(doc: dict, name: str, required: bool) -> dict:
 
 
 def parse_bearing(doc: dict, source: str = "") -> Bearing:
-    """Validate a design given as a dict (the parsed TOML) and convert it to a :class:`Bearing` (SI).
+    """Validate a design given as a dict (the parsed TOML) and convert it to a :class:`~gbcore.model.bearing.Bearing` (SI).
 
     Every field is checked: a missing required value, a value that is not a
     number, a negative (or, where it must be positive, zero) value, an

@@ -75,7 +75,7 @@ class ORingProperties:
         return bearing.support_damping_parameter(units.si_from_lbf_s_per_in(n_rings * self.damping_lbf_s_in))
 
     def loss_factor(self) -> float:
-        """Loss factor η = c ω / k of the equivalent viscous O-ring at :attr:`frequency_hz`."""
+        """Loss factor η = c ω / k of the equivalent viscous O-ring at ``frequency_hz``."""
         return loss_factor(self.stiffness_lbf_in, self.damping_lbf_s_in, self.frequency_hz)
 
     def damping_to_stiffness_s(self) -> float:

@@ -1,6 +1,6 @@
 """The one place where physical units meet the thesis' dimensionless groups.
 
-Everything else in :mod:`gbcore` is dimensionless.  The thesis works in the
+Everything else in ``gbcore`` is dimensionless.  The thesis works in the
 inch-pound-force-second system, and so do the functions here unless their name
 ends in ``_si``: lengths in inches (in), forces in pound-force (lbf), masses
 given as *weights* in lbf (converted with standard gravity), pressures in

@@ -15,8 +15,8 @@ The ledger, the book's notebooks and the command line share it.  It lives in
 the result is computed.  The test suite turns the cache off, so that what is
 under test always runs in full.
 
-Examples
---------
+.. rubric:: Examples
+
 >>> import os, tempfile
 >>> os.environ["GBCORE_CACHE"] = tempfile.mkdtemp()
 >>> calls = []

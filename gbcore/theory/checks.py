@@ -10,8 +10,8 @@ thesis' cases, the command line); the command line only maps parameter names
 to its option names.  Numbers must be real numbers (``int``, ``float`` or a
 numpy scalar, never ``bool`` or a string); arrays must hold finite numbers.
 
-Examples
---------
+.. rubric:: Examples
+
 >>> check_number("load W̄", 0.2, low=0.0, low_open=True)
 0.2
 >>> check_number("load W̄", -1.0, low=0.0, low_open=True)

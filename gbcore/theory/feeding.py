@@ -60,8 +60,8 @@ def choked_flow(discharge_coefficient: float = 1.0, adiabatic_exponent: float = 
     adiabatic_exponent : float
         k (> 1); 1.4 for air.
     without_sqrt_k : bool
-        Hypothesis 1 of the notes (§9) about the thesis' program: the choked
-        value written without √k, C_D (2/(k+1))^((k+1)/(2(k−1))) = 0.5787 C_D.
+        The choked-flow hypothesis about the thesis' program (the book's page on
+        the thesis program): the choked value written without √k, C_D (2/(k+1))^((k+1)/(2(k−1))) = 0.5787 C_D.
         Not physical (M is then discontinuous at r*); never the default.
     """
     cd = check_positive("discharge_coefficient C_D", discharge_coefficient)
@@ -128,7 +128,7 @@ def flow_function_slope(pressure_ratio, discharge_coefficient: float = 1.0,
 
 def line_feed_factor(number_of_holes: int, hole_radius_to_journal_radius: float,
                      length_to_diameter: float) -> float:
-    """Line-feed correction factor λ by sources and sinks (thesis 2.3.25a; the notes' reconstruction).
+    """Line-feed correction factor λ by sources and sinks (thesis 2.3.25a, as the book reconstructs it).
 
     A row of N point sources of the P² potential, spaced 2π/N round the
     feed plane, is compared with the line source of the same total strength:
@@ -256,7 +256,7 @@ def feed_plane_solution(supply_pressure: float, length_to_diameter: float, feedi
     adiabatic_exponent : float
         k (> 1).
     choked_without_sqrt_k : bool
-        Hypothesis 1 of the notes (see :func:`choked_flow`).  Because M is then
+        The choked-flow hypothesis about the thesis' program (see :func:`choked_flow`).  Because M is then
         discontinuous at r*, the choked root is taken whenever it exists.
 
     Returns
@@ -288,7 +288,7 @@ def feed_plane_solution(supply_pressure: float, length_to_diameter: float, feedi
 
         lo, hi = max(rstar * ps, 1.0), ps
         f_lo = balance(lo)
-        if f_lo > 0.0:  # only with the discontinuous hypothesis-1 flow: no sub-critical root either
+        if f_lo > 0.0:  # only with the discontinuous flow without √k: no sub-critical root either
             raise ValueError(
                 f"feed-plane flow balance has no root for P̄_s = {ps}, Λ_s = {lam_s}, λ = {lam} "
                 "(choked_without_sqrt_k makes M discontinuous at r*)")

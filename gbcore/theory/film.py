@@ -8,7 +8,7 @@ K̄ = k C/(p_a L D), damping C̄ = c C ω/(p_a L D).  Physical units only via
 :mod:`gbcore.model.units`.
 
 Axes (thesis section 3.2, Fig. 3.1.1(b))
----------------------------------------
+----------------------------------------
 Fixed axes through the steady journal position: **x along the steady line of
 centres**, pointing from the bearing centre towards the journal centre (the
 direction of the journal's displacement, towards the minimum film), and
@@ -29,8 +29,8 @@ The reference theory and the hypotheses
 ---------------------------------------
 The default (:data:`REFERENCE`) is the clean theory reconstructed in the
 book.  :class:`ModelVariant` holds named switches for the hypotheses about
-what the thesis' own programme may have done differently (notes §9); they
-are never the default.
+what the thesis' own programme may have done differently (the book's page on
+the thesis program, and :mod:`gbcore.thesis.program`); they are never the default.
 
 Two engines, one set of numbers
 -------------------------------
@@ -80,17 +80,17 @@ def _use_kernel(engine) -> bool:
 
 @dataclass(frozen=True)
 class ModelVariant:
-    """Switches for the hypotheses about the thesis' programme (notes §9); the defaults are the clean theory.
+    """Switches for the hypotheses about the thesis' programme (:mod:`gbcore.thesis.program`); the defaults are the clean theory.
 
     Attributes
     ----------
     choked_flow_without_sqrt_k : bool
-        Hypothesis 1: choked orifice flow M* = C_D (2/(k+1))^((k+1)/(2(k−1)))
+        Choked flow without √k: choked orifice flow M* = C_D (2/(k+1))^((k+1)/(2(k−1)))
         = 0.5787 C_D, i.e. the isentropic value without its √k (0.6847 C_D).
         Acts only when the restrictor is choked; it recovers the thesis'
         hydrostatic film stiffness 1.43 at P̄_s = 5 (section 3.4.3).
     concentric_coefficients : bool
-        Hypothesis 2: the dynamic coefficients 2.3.33-2.3.36 evaluated as if
+        Coefficients at ε₀ → 0: the dynamic coefficients 2.3.33-2.3.36 evaluated as if
         ε_0 → 0 (η = 1), i.e. without their ε_0 dependence; the G functions
         and the steady force are unchanged.  Suggested by the printout's γ.
     frozen_film : bool
@@ -100,7 +100,7 @@ class ModelVariant:
         ∂f_r0/∂ε_0 at γ = 0); kept to show how much that term carries.
     squeeze_factor : float
         κ in the squeeze term κγΛ of the G_1, G_2 equations (2 from the
-        Reynolds equation).  Hypothesis 3: κ somewhat above 2, a fit to the
+        Reynolds equation).  The printout fit: κ somewhat above 2, fitted to the
         printout with no physical derivation.
     name : str
         Short label for tables and legends.
@@ -126,14 +126,14 @@ class ModelVariant:
 
 #: the clean reference theory (the default everywhere)
 REFERENCE = ModelVariant()
-#: hypothesis 1 alone: choked flow without √k
+#: choked flow without √k alone
 CHOKED_WITHOUT_SQRT_K = ModelVariant(choked_flow_without_sqrt_k=True, name="choked M* without √k (H1)")
-#: hypothesis 2 alone: coefficients without their ε_0 dependence
+#: the coefficients without their ε_0 dependence (at ε₀ → 0) alone
 CONCENTRIC_COEFFICIENTS = ModelVariant(concentric_coefficients=True, name="concentric coefficients (H2)")
 #: the frozen-film simplification (not a hypothesis the printout supports)
 FROZEN_FILM = ModelVariant(frozen_film=True, name="frozen film")
-#: the printout hypothesis (notes §9): hypotheses 1 and 2 together, with the Reynolds squeeze factor
-#: κ = 2; the stability chapter fits κ (hypothesis 3) on top of it with ``dataclasses.replace``.
+#: the thesis program (:data:`gbcore.thesis.program.PROGRAM`): both of the above together, with the Reynolds
+#: squeeze factor κ = 2; the printout fit fits κ on top of it with ``dataclasses.replace``.
 PRINTOUT_HYPOTHESIS = ModelVariant(choked_flow_without_sqrt_k=True, concentric_coefficients=True,
                                    name="printout hypothesis (H1+H2)")
 #: every named variant, by a short key
@@ -484,7 +484,7 @@ def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
 
 
 def check_film_window(compressibility, gamma=None) -> None:
-    """Refuse Λ beyond :data:`MAX_COMPRESSIBILITY` or γ beyond :data:`MAX_GAMMA` (the march does not resolve them)."""
+    """Refuse Λ beyond ``MAX_COMPRESSIBILITY`` or γ beyond ``MAX_GAMMA`` (the march does not resolve them)."""
     lam = np.asarray(compressibility, dtype=float)
     if lam.size and not np.all(lam <= MAX_COMPRESSIBILITY):      # NaN fails the comparison too
         check_array("compressibility Λ", lam, high=MAX_COMPRESSIBILITY)

@@ -607,7 +607,7 @@ class FilmConstants:
         changes the feed solution), whether numpy fuses complex products here,
         the exponent 2 of C ``pow`` (read at run time so that the compiler
         cannot turn pow(x, 2) into x·x), and the largest growth of the march
-        accepted (:data:`gbcore.theory.gfunctions._MAX_GROWTH`).
+        accepted (``gbcore.theory.gfunctions._MAX_GROWTH``).
     """
 
     profiles: np.ndarray

@@ -96,8 +96,8 @@ def ode_coefficients(n, p0, compressibility, gamma, g0=None, *, i_unit=1j, j_uni
         broadcast shape of the other inputs.  For n = 0 (no j) there is no
         channel axis.
     squeeze_factor : default 2
-        κ in κ jγΛ (2 in the clean theory; a different value is hypothesis 3
-        of the notes about the thesis' program).
+        κ in κ jγΛ (2 in the clean theory; a different value is the fitted squeeze
+        factor of the printout fit, see the book's page on the thesis program).
 
     Returns
     -------

@@ -172,7 +172,7 @@ def concentric_feed_pressure(bearing: ReynoldsBearing) -> float:
     Solves :math:`(P_{d0}^2-1)/(\\lambda\\delta) = \\Lambda_s\\bar P_s M(P_{d0}/\\bar P_s)` with
     :math:`P_{0c}^2 = 1 + (P_{d0}^2-1)/\\lambda` (the inherent restrictor has the same
     concentric equation, since H = 1).  Returns 1 for a hydrodynamic bearing.  Taken from
-    :func:`gbcore.feed_plane_solution`, so that both theories share one flow model.
+    :func:`gbcore.theory.feeding.feed_plane_solution`, so that both theories share one flow model.
     """
     if bearing.hydrodynamic:
         return 1.0

@@ -55,8 +55,8 @@ and C̄ is the exact limit dZ̄/ds at s = 0.
 
 Everything is dimensionless in the thesis' groups.
 
-Examples
---------
+.. rubric:: Examples
+
 >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
 >>> lin = linearize(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, 0.0, ReynoldsGrid(24, 6))
 >>> K, C = lin.coefficients(0.5)
@@ -574,7 +574,7 @@ class FullFilmThreshold:
     eccentricity : float
         ε₀ of the full load balance at the threshold.
     residual : float
-        |h| at the polished root (normalised mode function).
+        :math:`|h|` at the polished root (normalised mode function).
     linearized_compressibility, linearized_gamma, linearized_eccentricity : float
         The linearized threshold it started from.
     gap_percent : float
@@ -610,7 +610,7 @@ class FullFilmThreshold:
     grid_compressibility: tuple = ()
 
     def as_dict(self) -> dict:
-        """The keys of :meth:`gbcore.theory.stability.Threshold.as_dict`, plus the linearized start and the gap."""
+        """The keys of ``Threshold.as_dict()`` (:class:`gbcore.theory.stability.Threshold`), plus the linearized start and the gap."""
         return {"lambda": self.compressibility, "gamma": self.gamma, "kind": self.kind,
                 "mode": f"{self.mode}/{self.branch}", "whirl": self.whirl,
                 "sleeve_energy_share": self.sleeve_energy_share, "eps0": self.eccentricity,
@@ -985,7 +985,7 @@ def threshold_sweep(params, rotor, loads, lambda_range=(0.2, 3.0), gamma_range=(
 
 
 def gap_crossing(sweep: ThresholdSweep, percent: float = 5.0) -> float:
-    """The full-film ε₀ at which |gap| first reaches ``percent`` along a sweep (linear interpolation), or inf."""
+    """The full-film ε₀ at which the absolute gap first reaches ``percent`` along a sweep (linear interpolation), or inf."""
     p = check_number("percent", percent, low_open=True)
     e, g = sweep.eccentricity_full, np.abs(sweep.gap_percent)
     ok = np.isfinite(e) & np.isfinite(g)

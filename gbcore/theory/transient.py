@@ -32,13 +32,13 @@ The state (pressures, displacements, velocities) is integrated with scipy's stif
 (or Radau) method and the analytic sparse Jacobian.  The run starts on the least
 stable mode of the linearized system (:func:`gbcore.theory.reynolds_dynamic.mode_eigenvalue`)
 at a small amplitude, so that the growth rate it shows is that of one mode from the
-start and can be set against the eigenvalue.  Contact (1 − |e| reaching a small film
+start and can be set against the eigenvalue.  Contact (:math:`1 - |e|` reaching a small film
 ``contact_film``) stops the run and is reported as such.
 
 Everything is dimensionless in the thesis' groups.
 
-Examples
---------
+.. rubric:: Examples
+
 The steady equilibrium is a fixed point of the integrated system:
 
 >>> from gbcore.theory.film import FilmParameters
@@ -149,7 +149,7 @@ class OrbitSystem:
         return e, de
 
     def min_film(self, y) -> float:
-        """1 − |e|: the smallest film thickness round the bearing, in clearances."""
+        """:math:`1 - |e|`: the smallest film thickness round the bearing, in clearances."""
         e, _ = self.relative(y)
         return 1.0 - math.hypot(e[0], e[1])
 
@@ -264,7 +264,7 @@ class Orbit:
     sleeve_amplitude : float
         The same for the sleeve.
     min_film : float
-        Smallest film thickness 1 − |e| reached (H_min in clearances).
+        Smallest film thickness :math:`1 - |e|` reached (H_min in clearances).
     outcome : str
         "decays", "grows", "limit cycle", "contact" or "failed".
     valid : bool
@@ -371,7 +371,7 @@ def _largest_amplitude(system: OrbitSystem, mode, amplitude: float, contact_film
 
     The starting orbit of amplitude a is e(φ) = (ε₀, 0) + a·Re(d e^{jφ}) with d the relative
     displacement of the mode per unit journal amplitude (a circular whirl of the journal
-    for ``start="circular"``); the film is 1 − |e| at its thinnest.
+    for ``start="circular"``); the film is :math:`1 - |e|` at its thinnest.
     """
     phi = np.linspace(0.0, 2.0 * math.pi, 721)
     if mode is not None:

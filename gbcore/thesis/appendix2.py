@@ -21,7 +21,7 @@ from ..theory.ausman import DEFAULT_H_RANGE, WhirlSystem, classify_zones, rigid_
 from ..theory.checks import check_number
 
 # --------------------------------------------------------------------------- the paper's base case
-#: loading parameter F0 of the paper's computations (OCR "• = O2", read as F0 = 0.2; notes §12.5)
+#: loading parameter F0 of the paper's computations (OCR "• = O2", read as F0 = 0.2)
 PAPER_LOAD_PARAMETER = 0.2
 #: Ω/H² of the paper's computations (OCR "Si/H2 = 0.454")
 PAPER_CYLINDRICAL_PARAMETER = 0.454

@@ -228,13 +228,13 @@ TABLE_I = RigTable(
 
 
 #: One rig bearing in physical units (Table I; mean clearance; C_D = 0.6), on a rigid support, unpressurised:
-#: use ``TABLE_I.bearing(...)`` or :meth:`Bearing.with_` for a supply pressure and a support.
+#: use ``TABLE_I.bearing(...)`` or :meth:`~gbcore.model.bearing.Bearing.with_` for a supply pressure and a support.
 RIG_BEARING = TABLE_I.bearing()
 
 #: The groups of one rig bearing as section 6.1 prints them (Λ_s = 0.82, W̄ = 0.195, λ = 1.46, Q = 1920,
 #: m̄ = 0.385), with C_D = 0.6 of section 6.2, inherent feed, L/D = 1: the inputs of the thesis' own
 #: chapter-6 computations.  Supply pressure (here 45 psig) and support (here rigid) are set per case
-#: with :meth:`Groups.with_`; the speed scale is that of :data:`RIG_BEARING`.
+#: with :meth:`~gbcore.model.bearing.Groups.with_`; the speed scale is that of :data:`RIG_BEARING`.
 RIG_GROUPS = Groups(supply_pressure=units.supply_pressure_ratio(45.0), length_to_diameter=1.0,
                     feeding_parameter=0.82, feed="inherent", line_feed_factor=1.46, discharge_coefficient=0.6,
                     load=0.195, rotor_mass=1920.0, mass_ratio=0.385, support_stiffness=float("inf"),

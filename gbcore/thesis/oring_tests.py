@@ -4,8 +4,8 @@ Unit system: inch-lbf-s throughout (lengths in in, forces in lbf, weights in lbf
 converted to masses with :data:`gbcore.model.units.GRAVITY_IN_S2`, stiffness in
 lbf/in, damping in lbf s/in, frequencies in c/s = Hz).
 
-Contents
---------
+.. rubric:: Contents
+
 * :class:`LeverApparatus` — the hinged beam of section 5.1.2 reduced to a
   single-degree-of-freedom system at the O-ring (equivalent mass, force and
   displacement); :data:`THESIS_APPARATUS` is the geometry reconstructed from the

@@ -484,7 +484,7 @@ def concentric_solution() -> dict:
 def steady_reynolds_operator(pressure_expr, eccentricity, compressibility=Lam):
     """L[P] = ∂_θ(PH³P_θ) + ∂_ζ(PH³P_ζ) − Λ∂_θ(PH), H = 1 + εcos θ: the steady (2.1.11).
 
-    ``pressure_expr`` is a sympy expression in :data:`theta` and :data:`zeta` (module
+    ``pressure_expr`` is a sympy expression in ``theta`` and ``zeta`` (module
     symbols ``theta``, ``zeta``); the result is the operator that :mod:`gbcore.theory.reynolds`
     discretises (its residual is −L[P] per unit area), used by the manufactured-solution
     test of the solver.

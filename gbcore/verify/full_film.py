@@ -21,8 +21,8 @@ The two cases are the design bearing of section 3.4 on the printout's support (K
 C̄_p = 10) and the chapter-6 rig at 45 psig on 60° Viton O-rings, both with their own
 loads; everything is dimensionless.
 
-Examples
---------
+.. rubric:: Examples
+
 >>> static_limit_gap() < 1e-8
 True
 """
@@ -147,7 +147,7 @@ def _limit_gap(grid: ReynoldsGrid, increments: int, compressibility: float, gamm
 
 def lund_limit_gap(grid: ReynoldsGrid = ReynoldsGrid(96, 24), compressibility: float = 1.0,
                    gammas=(0.0, 0.45, 1.0), increments: int = 100) -> float:
-    """Largest |Z̄_full − Z̄_Lund| / max|Z̄_Lund| at ε₀ = 0 (design bearing, Λ = 1, γ = 0, 0.45, 1).
+    """Largest :math:`|Z_{full} - Z_{Lund}| / \max |Z_{Lund}|` at ε₀ = 0 (design bearing, Λ = 1, γ = 0, 0.45, 1).
 
     Lund's linearized ph film is the exact first-order theory as ε₀ → 0, so the gap is the
     discretisation of the two codes alone: second order in the grid spacing of the full
@@ -246,7 +246,7 @@ def design_orbit(compressibility: float, periods: float = 50.0, amplitude: float
 
 def growth_rate_gap(compressibility: float = ORBIT_SPEEDS[1], periods: float = 50.0, amplitude: float = 0.01,
                     grid: ReynoldsGrid = rd.BOOK_GRID, rtol: float = 1e-5) -> float:
-    """|g_orbit/g_linear − 1|: the orbit's growth per period against the eigenvalue of the linear system.
+    """:math:`|g_{orbit}/g_{linear} - 1|`: the orbit's growth per period against the eigenvalue of the linear system.
 
     The design bearing at Λ = 1.14 (above the threshold), 50 whirl periods from a 0.01
     clearance whirl on the least stable mode, BDF at rtol = 1e-5: the integration error
@@ -331,7 +331,7 @@ class GapCrossing:
 
 def gap_eccentricity(case: Case, percent: float = 5.0, sweep: rd.ThresholdSweep | None = None,
                      grid: ReynoldsGrid = rd.BOOK_GRID, xtol: float = 1e-4) -> GapCrossing:
-    """The load (and ε₀) at which |gap| first reaches ``percent``, refined by :func:`scipy.optimize.brentq`.
+    """The load (and ε₀) at which the absolute gap first reaches ``percent``, refined by :func:`scipy.optimize.brentq`.
 
     The sweep (:func:`error_map`) brackets the first crossing; brentq on log W̄ then solves
     log|100 (Λ_lin/Λ_full − 1)| = log(percent) with the extrapolated full-film threshold

@@ -41,7 +41,7 @@ class LinearizedComparison:
     eccentricity : ndarray
         ε₀.
     load_full, load_linearized : ndarray
-        W̄ of :func:`solve_reynolds` and of :func:`gbcore.theory.film.steady_state`.
+        W̄ of :func:`gbcore.theory.reynolds.solve_reynolds` and of :func:`gbcore.theory.film.steady_state`.
     attitude_full_deg, attitude_linearized_deg : ndarray
         φ₀ in degrees, both as atan2(−f_t, f_r).
     load_gap_percent : ndarray
@@ -161,7 +161,7 @@ def validity_limit(bearing: ReynoldsBearing, compressibility: float, threshold_p
     """Smallest ε₀ at which the linearized load departs from the full one by ``threshold_percent``.
 
     Scans ε₀ = 0.05, 0.10, ... up to ``eps_max`` for the first sign change of
-    |gap| − threshold and refines it with :func:`scipy.optimize.brentq` (to 1e-4 in ε).
+    the absolute gap minus the threshold and refines it with :func:`scipy.optimize.brentq` (to 1e-4 in ε).
     Returns ``math.inf`` when the gap stays below the threshold up to ``eps_max``.
     """
     from scipy.optimize import brentq

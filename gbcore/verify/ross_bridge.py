@@ -1,4 +1,4 @@
-"""Chapter 3's thresholds recomputed in ROSS, the Rotordynamic Open Source Software (issue 10).
+"""Chapter 3's thresholds recomputed in ROSS, the Rotordynamic Open Source Software.
 
 ROSS (PyPI ``ross-rotordynamics``) has no gas-bearing model, but it carries
 any linear bearing as a :class:`ross.BearingElement` with 2×2 stiffness and
@@ -314,7 +314,7 @@ class RossMode:
         "rotor" or "bearing": which mass carries most of the kinetic energy.
     sleeve_energy_share : float
     asymmetry : float
-        |journal 0 − journal 1| (and sleeves) relative to the mode's size:
+        :math:`|\text{journal}_0 - \text{journal}_1|` (and sleeves) relative to the mode's size:
         0 for a translatory mode, 2 for a conical one.
     """
 

@@ -136,7 +136,9 @@ def film_view(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
               compressibility: float = 1.0, lambda_max: float = 5.0, gamma_max: float = 2.0) -> FilmView:
     """Coefficients K̄, C̄ of the design bearing's film (Figs 3.4.2-3.4.5) at the given groups.
 
-    Parameters (dimensionless)
+    All parameters are dimensionless.
+
+    Parameters
     ----------
     supply_pressure : float
         P̄_s = p_s/p_a (1 = self-acting, up to 20).
@@ -425,7 +427,7 @@ def zones_view(stiffness: float | None = None, damping: float | None = None,
     Parameters (the paper's dimensionless groups)
     ----------
     stiffness : float, optional
-        τ' in [1e-4, 10]; default the value fitted to Fig. 4 (:func:`gbcore.theory.ausman.calibrate_conical_fig4`).
+        τ' in [1e-4, 10]; default the value fitted to Fig. 4 (:func:`gbcore.thesis.appendix2.calibrate_conical_fig4`).
     damping : float, optional
         ν' in [0, 1]; default the fitted value.
     inertia_ratio : float
@@ -471,7 +473,7 @@ class RigView(_View):
     """Threshold speed of the rig against supply pressure for one support (rpm, psig; cf. Fig. 6.3.1).
 
     ``curve`` and ``rigid_curve`` are lists of :class:`gbcore.thesis.rig.RigThreshold`
-    at :data:`RIG_PRESSURES_PSIG`; ``point`` the threshold at ``gauge_psi``.
+    at ``RIG_PRESSURES_PSIG``; ``point`` the threshold at ``gauge_psi``.
     """
 
     support: object

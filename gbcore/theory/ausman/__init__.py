@@ -36,8 +36,8 @@ every identity of the reconstruction.  Choices the OCR cannot settle are marked 
 the paper's base case and the open calibrations of the parameters the OCR lost are in
 :mod:`gbcore.thesis.appendix2`.
 
-Modules: :mod:`.film` (Ausman's film), :mod:`.system` (the whirl system and its polynomial),
-:mod:`.roots` (its roots), :mod:`.zones` (zones and maps).
+Modules: :mod:`gbcore.theory.ausman.film` (Ausman's film), :mod:`gbcore.theory.ausman.system` (the whirl
+system and its polynomial), ``roots`` (its roots), :mod:`gbcore.theory.ausman.zones` (zones and maps).
 """
 from .film import (FilmCoefficients, JournalPosition, film_force, film_force_quadrature, dynamic_impedance, film_partials,
                    load_from_eccentricity, perturbation_coefficients, small_eccentricity_impedance, journal_position)

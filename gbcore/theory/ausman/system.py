@@ -48,7 +48,7 @@ class WhirlSystem:
     gyroscopic_sign : {"physical", "reversed"}
         ``"physical"`` (default): spin +ω ẑ, the sense of the film's rotation, as in (5)-(6) of the
         reconstruction; it stiffens forward precession.  ``"reversed"``: the opposite coupling sign,
-        the one that reproduces the paper's "destabilising" statement about Fig. 8 (notes §12.9).
+        the one that reproduces the paper's "destabilising" statement about Fig. 8.
         Not physical for this film; a named option for the comparison only.
     """
 
@@ -90,7 +90,7 @@ class WhirlSystem:
         return 6 if self.rigid else 10
 
     def equivalent_translatory(self):
-        """Groups of the equivalent translatory problem (notes §10).
+        """Groups of the equivalent translatory problem.
 
         With the conical equations multiplied by 12: Ω → 12Y, m' → I', k' → 12τ', c' → 12ν'.
         Returns ``(Ω/H², m', k', c', γ_signed)`` (k' is None for the rigid support).

@@ -18,7 +18,7 @@ DEFAULT_H_RANGE = (0.2, 16.0)
 # --------------------------------------------------------------------------- root tracking and zones
 
 def track_roots(system: WhirlSystem, h_grid) -> np.ndarray:
-    """Roots along an increasing H grid, reordered so that column j follows one branch (notes §11).
+    """Roots along an increasing H grid, reordered so that column j follows one branch.
 
     Successive root sets are matched by minimum total distance in the complex plane (Hungarian
     assignment, :func:`scipy.optimize.linear_sum_assignment`), so that a zone belongs to a root
@@ -102,7 +102,7 @@ def sleeve_energy_share(system: WhirlSystem, compressibility: float, sigma: comp
     The null vector (A1, B1, C1, D1) of :func:`polynomial_matrix` gives the sleeve motion
     (C1, D1) and the rotor's absolute motion (C1 + ε_x1, D1 + ε_y1) with ε from (23)-(24); with
     masses m' and 1 (translatory) or inertias I' and 1 (conical):
-    share = m'|C,D|² / (m'|C,D|² + |C+ε_x, D+ε_y|²).  None for a rigid support.  Dimensionless.
+    share = :math:`m' |C, D|^2 / (m' |C, D|^2 + |C + ε_x, D + ε_y|^2)`.  None for a rigid support.  Dimensionless.
     """
     if system.rigid:
         return None
@@ -130,7 +130,7 @@ def whirl_zones(system: WhirlSystem, h_range=DEFAULT_H_RANGE, n: int = 240,
     ----------
     system : WhirlSystem
     h_range : (float, float)
-        0 < LO < HI.  Do not scan down towards H = 0: ε0 → 1 there (notes §11).
+        0 < LO < HI.  Do not scan down towards H = 0: ε0 → 1 there.
     n : int
         Number of grid values of H (>= 20).  The lower-zone cessation is nearly tangential;
         the crossing itself is bisected, so ``n`` only has to resolve the sign pattern.
@@ -249,7 +249,7 @@ def classify_zones(zones: list[WhirlZone]):
 
     *lower* is the earliest zone whose critical mode is a rotor mode (sleeve energy share at
     onset below one half), *upper* the earliest whose mode is a bearing mode (share of one half
-    or more); either may be None (notes §11).  Without sleeve shares (``energy=False`` or a
+    or more); either may be None.  Without sleeve shares (``energy=False`` or a
     rigid support) the zones are taken in order of onset.
     """
     if not zones:

@@ -5,15 +5,15 @@ axes x along the steady line of centres, y 90° ahead in the sense of rotation.
 
 Modules, one job each:
 
-* :mod:`.system` — the rotor, sleeve and support (:class:`SupportedRotor`), the
+* :mod:`gbcore.theory.stability.system` — the rotor, sleeve and support (:class:`SupportedRotor`), the
   matrix and determinant of 3.2.4, the mode functions, mode shapes and the
   time-domain state matrix;
-* :mod:`.loaded_film` — the film along a speed line (:class:`LoadedFilm`: ε₀ from
+* :mod:`gbcore.theory.stability.loaded_film` — the film along a speed line (:class:`LoadedFilm`: ε₀ from
   the load at each Λ);
-* :mod:`.thresholds` — every threshold on a speed line (:func:`thresholds`,
+* ``thresholds`` (the module) — every threshold on a speed line (:func:`thresholds`,
   :func:`is_stable`);
-* :mod:`.synchronous` — synchronous whirl speeds and the rigid-support critical mass;
-* :mod:`.boundaries` — stability boundaries at fixed C̄_p traced through folds.
+* :mod:`gbcore.theory.stability.synchronous` — synchronous whirl speeds and the rigid-support critical mass;
+* :mod:`gbcore.theory.stability.boundaries` — stability boundaries at fixed C̄_p traced through folds.
 
 The names below are the public interface; each lives in exactly one of those modules.
 """

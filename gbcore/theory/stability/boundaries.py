@@ -2,7 +2,7 @@
 
 Required support: Δ is a quadratic in S, so for any (Λ, γ) the support
 impedances that make the system neutral are explicit
-(:func:`gbcore.theory.stability.system.required_support`).  A stability
+(:func:`gbcore.theory.stability.required_support`).  A stability
 boundary at fixed C̄_p is a curve in (Λ, γ, K̄_p); it is followed here by
 pseudo-arclength continuation, through folds, as the thesis' program "locked
 on" to a boundary.

@@ -1,7 +1,7 @@
 """The mode functions of eq. 3.2.4, compiled (numba): one pass over flat arrays of (Z̄, Λ, γ).
 
-The same arithmetic as :func:`gbcore.theory.stability.system.mode_impedances`
-and :func:`gbcore.theory.stability.system.mode_functions` (the numpy reference,
+The same arithmetic as :func:`gbcore.theory.stability.mode_impedances`
+and :func:`gbcore.theory.stability.mode_functions` (the numpy reference,
 which the tests hold it to within round-off), without numpy's per-call overhead:
 the threshold search and the boundary tracer evaluate them at a few points at a
 time, thousands of times.

@@ -17,9 +17,9 @@ All four blocks are polynomials in Z̄ and commute, so the determinant is
             = (S𝓜)² − S𝓜(S − 𝓜) tr Z̄ + (S − 𝓜)² det Z̄,
 
 a number complex in the *time* unit j (Python's ``1j``).  It factorises into
-one function per whirl sense (:func:`mode_functions`), whose zeros are the
-thresholds (:mod:`gbcore.theory.stability.thresholds`).  The time-domain form
-of the same system is :func:`state_matrix`.
+one function per whirl sense (:func:`~gbcore.theory.stability.mode_functions`), whose zeros are the
+thresholds (:func:`~gbcore.theory.stability.thresholds`).  The time-domain form
+of the same system is :func:`~gbcore.theory.stability.state_matrix`.
 """
 from __future__ import annotations
 
@@ -172,7 +172,7 @@ class ModeShape:
     whirl: str          #: "forward" or "backward": sense of the journal orbit
     mode: str           #: "rotor" or "bearing": which mass carries most kinetic energy
     branch: str         #: "lower" (journal and sleeve in phase) or "upper" (anti-phase)
-    sleeve_energy_share: float   #: m̄|X₁|² / (m̄|X₁|² + |X₂|²)
+    sleeve_energy_share: float   #: :math:`\bar m |X_1|^2 / (\bar m |X_1|^2 + |X_2|^2)`
 
 
 def mode_shape(vector: np.ndarray, mass_ratio: float) -> ModeShape:
@@ -220,7 +220,7 @@ WHIRL_SENSES = ("forward", "backward")
 
 
 def mode_functions(Z, compressibility, gamma, rotor: SupportedRotor, normalise: bool = True):
-    """One neutral-stability function per whirl sense, h_k = (S − 𝓜) z_k − S𝓜, shape (..., 2).
+    """One neutral-stability function per whirl sense, :math:`h_k = (S - M) z_k - S M`, shape (..., 2).
 
     Δ = h_forward · h_backward exactly (with 𝓜 = γ²Λ²Q/72,
     S = K̄_p + jγΛC̄_p/12 − m̄𝓜 and z_k the film eigen-impedances), so the

@@ -127,7 +127,7 @@ def contact(o, eps0: float | None = None):
     """Where a whirl above the threshold goes: the journal centre relative to the bearing, and its amplitude.
 
     Left: the journal centre relative to the sleeve, e = (ε₀ + X₂ − X₁, Y₂ − Y₁), inside
-    the clearance circle |e| = 1; right: the RMS amplitude per whirl period (log scale).
+    the clearance circle :math:`|e| = 1`; right: the RMS amplitude per whirl period (log scale).
     """
     fig, axes = new_axes(ncols=2, height=4.0)
     a0, a1 = axes[0]

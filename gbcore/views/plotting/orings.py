@@ -51,7 +51,7 @@ def plot_frequency_trend(points, laws=None, ax=None):
     """Stiffness and damping against frequency (cf. Fig. 5.1.3).
 
     ``points``: :class:`gbcore.thesis.oring_tests.TrendPoint` list; ``laws``: optional
-    ``(k_law, c_law)`` :class:`gbcore.thesis.oring_tests.PowerLaw` pair drawn over 50-300 c/s.
+    ``(k_law, c_law)`` :class:`gbcore.model.supports.PowerLaw` pair drawn over 50-300 c/s.
     Returns the figure (two panels: k and c, log-log).
     """
     if ax is None:

@@ -9,20 +9,15 @@ function of :mod:`gbcore.views.plotting` (draws the view).  So the figure and th
 numbers are drawn and checked without a kernel, and the widget adds only the
 wiring.
 
-===============================  =========================================  ==========================
-explorer                         view / plotting function                   chapter notebook
-===============================  =========================================  ==========================
-:func:`.film.film_explorer`      ``explore.film_view`` /                    ``ch3a_gas_film``
-                                 ``plotting.film.plot_film_explorer``
-:func:`.stability.stability_explorer`  ``explore.stability_view`` /         ``ch3b_stability``
-                                 ``plotting.stability.plot_stability_explorer``
-:func:`.orings.oring_explorer`   ``explore.oring_test_view`` /              ``ch5_orings``
-                                 ``plotting.orings.plot_oring_test``
-:func:`.rig.rig_explorer`        ``explore.rig_view`` /                     ``ch6_rig``
-                                 ``plotting.rig.plot_rig_explorer``
-:func:`.ausman.zones_explorer`   ``explore.zones_view`` /                   ``appendix2_ausman``
-                                 ``plotting.ausman.plot_zones_explorer``
-===============================  =========================================  ==========================
+The explorers, each with its view and plotting functions and its chapter notebook:
+
+* ``film.film_explorer`` — ``explore.film_view``, ``plotting.film.plot_film_explorer``; ``ch3a_gas_film``;
+* ``stability.stability_explorer`` — ``explore.stability_view``,
+  ``plotting.stability.plot_stability_explorer``; ``ch3b_stability``;
+* ``orings.oring_explorer`` — ``explore.oring_test_view``, ``plotting.orings.plot_oring_test``; ``ch5_orings``;
+* ``rig.rig_explorer`` — ``explore.rig_view``, ``plotting.rig.plot_rig_explorer``; ``ch6_rig``;
+* ``ausman.zones_explorer`` — ``explore.zones_view``, ``plotting.ausman.plot_zones_explorer``;
+  ``appendix2_ausman``.
 
 Behaviour common to all (:class:`Explorer`):
 
