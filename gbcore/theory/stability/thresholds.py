@@ -197,44 +197,52 @@ def _root_cells(h, lam, gam):
     im, re = h.imag, h.real
     lam = np.asarray(lam, float)
     gam = np.asarray(gam, float)
+    # sign changes of Im h along the edges along Λ, (..., nΛ-1, nγ), and along γ, (..., nΛ, nγ-1)
+    with np.errstate(invalid="ignore"):
+        s = np.sign(im)
+    hit0 = (s[..., :-1, :] != s[..., 1:, :]) & np.isfinite(im[..., :-1, :]) & np.isfinite(im[..., 1:, :])
+    hit1 = (s[..., :, :-1] != s[..., :, 1:]) & np.isfinite(im[..., :, :-1]) & np.isfinite(im[..., :, 1:])
+    # a root needs two crossings on the cell's edges: look only at such cells
+    count = (hit0[..., :, :-1].astype(np.int8) + hit0[..., :, 1:] + hit1[..., :-1, :] + hit1[..., 1:, :])
+    cand = np.argwhere(count >= 2)
+    if not len(cand):
+        return []
+    *lead, i, j = (c for c in cand.T)
+    lead = tuple(lead)
 
-    def crossings(along_lambda: bool):
-        if along_lambda:
-            a, b, ra, rb = im[..., :-1, :], im[..., 1:, :], re[..., :-1, :], re[..., 1:, :]
-        else:
-            a, b, ra, rb = im[..., :, :-1], im[..., :, 1:], re[..., :, :-1], re[..., :, 1:]
-        hit = (np.sign(a) != np.sign(b)) & np.isfinite(a) & np.isfinite(b)
+    def edge(along_lambda: bool, ii, jj):
+        """Re h, Λ and γ where Im h = 0 on the edges starting at nodes (ii, jj); NaN without a crossing."""
+        di, dj = (1, 0) if along_lambda else (0, 1)
+        a, b = im[(*lead, ii, jj)], im[(*lead, ii + di, jj + dj)]
+        hit = (hit0 if along_lambda else hit1)[(*lead, ii, jj)]
         with np.errstate(divide="ignore", invalid="ignore"):
             t = np.where(hit, a / (a - b), np.nan)
-        r = np.where(hit, ra + t * (rb - ra), np.nan)
+        ra, rb = re[(*lead, ii, jj)], re[(*lead, ii + di, jj + dj)]
+        la, ga = lam[(*lead, ii)], gam[(*lead, jj)]
         if along_lambda:
-            x = lam[..., :-1, None] + t * np.diff(lam, axis=-1)[..., :, None]
-            y = np.broadcast_to(gam[..., None, :], t.shape)
+            x, y = la + t * (lam[(*lead, ii + 1)] - la), np.where(hit, ga, np.nan)
         else:
-            x = np.broadcast_to(lam[..., :, None], t.shape)
-            y = gam[..., None, :-1] + t * np.diff(gam, axis=-1)[..., None, :]
-        return r, np.where(hit, x, np.nan), np.where(hit, y, np.nan)
+            x, y = np.where(hit, la, np.nan), ga + t * (gam[(*lead, jj + 1)] - ga)
+        return ra + t * (rb - ra), x, y
 
-    r0, x0, y0 = crossings(True)     # edges along Λ: (..., nl-1, ng)
-    r1, x1, y1 = crossings(False)    # edges along γ: (..., nl, ng-1)
     # the four edges of cell (i, j): bottom (γ_j), top (γ_j+1), left (Λ_i), right (Λ_i+1)
-    R = np.stack([r0[..., :, :-1], r0[..., :, 1:], r1[..., :-1, :], r1[..., 1:, :]], axis=-1)
+    e = [edge(True, i, j), edge(True, i, j + 1), edge(False, i, j), edge(False, i + 1, j)]
+    R = np.stack([r for r, _, _ in e], axis=-1)
+    X = np.stack([x for _, x, _ in e], axis=-1)
+    Y = np.stack([y for _, _, y in e], axis=-1)
     lo = np.where(np.isnan(R), np.inf, R)
     hi = np.where(np.isnan(R), -np.inf, R)
-    cells = np.argwhere((lo.min(-1) < 0.0) & (hi.max(-1) > 0.0))
-    if not len(cells):
+    keep = (lo.min(-1) < 0.0) & (hi.max(-1) > 0.0)
+    if not np.any(keep):
         return []
-    X = np.stack([x0[..., :, :-1], x0[..., :, 1:], x1[..., :-1, :], x1[..., 1:, :]], axis=-1)
-    Y = np.stack([y0[..., :, :-1], y0[..., :, 1:], y1[..., :-1, :], y1[..., 1:, :]], axis=-1)
-    at = tuple(cells.T)
-    ia, ib = np.argmin(lo[at], axis=-1), np.argmax(hi[at], axis=-1)
+    cells, R, X, Y, lo, hi = cand[keep], R[keep], X[keep], Y[keep], lo[keep], hi[keep]
+    ia, ib = np.argmin(lo, axis=-1), np.argmax(hi, axis=-1)
     rows = np.arange(len(cells))
-    Rc, Xc, Yc = R[at], X[at], Y[at]
-    ra, rb = Rc[rows, ia], Rc[rows, ib]
+    ra, rb = R[rows, ia], R[rows, ib]
     w = ra / (ra - rb)
-    gx = Xc[rows, ia] + w * (Xc[rows, ib] - Xc[rows, ia])
-    gy = Yc[rows, ia] + w * (Yc[rows, ib] - Yc[rows, ia])
-    return [(tuple(int(i) for i in c), (float(x), float(y))) for c, x, y in zip(cells, gx, gy)]
+    gx = X[rows, ia] + w * (X[rows, ib] - X[rows, ia])
+    gy = Y[rows, ia] + w * (Y[rows, ib] - Y[rows, ia])
+    return [(tuple(int(c) for c in cell), (float(x), float(y))) for cell, x, y in zip(cells, gx, gy)]
 
 
 #: a node is "close to a zero line" of Re h or Im h when |value| is below this fraction of the cell's range
