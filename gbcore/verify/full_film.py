@@ -147,7 +147,7 @@ def _limit_gap(grid: ReynoldsGrid, increments: int, compressibility: float, gamm
 
 def lund_limit_gap(grid: ReynoldsGrid = ReynoldsGrid(96, 24), compressibility: float = 1.0,
                    gammas=(0.0, 0.45, 1.0), increments: int = 100) -> float:
-    """Largest :math:`|Z_{full} - Z_{Lund}| / \max |Z_{Lund}|` at ε₀ = 0 (design bearing, Λ = 1, γ = 0, 0.45, 1).
+    r"""Largest :math:`|Z_{full} - Z_{Lund}| / \max |Z_{Lund}|` at ε₀ = 0 (design bearing, Λ = 1, γ = 0, 0.45, 1).
 
     Lund's linearized ph film is the exact first-order theory as ε₀ → 0, so the gap is the
     discretisation of the two codes alone: second order in the grid spacing of the full
