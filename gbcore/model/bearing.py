@@ -1,4 +1,4 @@
-"""The front door: one gas journal bearing in physical units (:class:`Bearing`) and its groups (:class:`Groups`).
+"""The front door: one gas journal bearing in physical units (``Bearing``) and its groups (``Groups``).
 
 A :class:`Bearing` is one bearing of a symmetric two-bearing rotor: the
 journal and its clearance, the feed (orifice or inherent restrictors, or none

@@ -314,7 +314,7 @@ class RossMode:
         "rotor" or "bearing": which mass carries most of the kinetic energy.
     sleeve_energy_share : float
     asymmetry : float
-        :math:`|\text{journal}_0 - \text{journal}_1|` (and sleeves) relative to the mode's size:
+        :math:`|J_0 - J_1|`, the two journals' difference (and the sleeves'), relative to the mode's size:
         0 for a translatory mode, 2 for a conical one.
     """
 

@@ -252,7 +252,9 @@ def stability_view(supply_pressure: float = 5.0, support_damping: float = 1.0,
                    support_stiffness: float = 1.0, compressibility: float = 2.0) -> StabilityView:
     """The stability map of the design bearing (Figs 3.4.6-3.4.10) at one C̄_p, and one operating point.
 
-    Parameters (dimensionless, thesis groups)
+    All parameters are dimensionless, in the thesis' groups.
+
+    Parameters
     ----------
     supply_pressure : float
         P̄_s in [1, 10] (1: the self-acting bearing).
@@ -424,7 +426,9 @@ def zones_view(stiffness: float | None = None, damping: float | None = None,
                inertia_ratio: float = _appendix2.PAPER_INERTIA_RATIO, n_map: int = 25) -> ZonesView:
     """Conical whirl zones of Appendix II's Fig. 4 system at support stiffness τ', damping ν', inertia ratio I'.
 
-    Parameters (the paper's dimensionless groups)
+    All parameters are the paper's dimensionless groups.
+
+    Parameters
     ----------
     stiffness : float, optional
         τ' in [1e-4, 10]; default the value fitted to Fig. 4 (:func:`gbcore.thesis.appendix2.calibrate_conical_fig4`).

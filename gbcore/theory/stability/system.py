@@ -228,7 +228,7 @@ def mode_functions(Z, compressibility, gamma, rotor: SupportedRotor, normalise: 
     of (Λ, γ) whose zero lines Re h_k = 0 (natural frequency) and Im h_k = 0
     (zero effective damping) cross transversally, whereas in Δ itself a
     lightly damped mode leaves only a narrow valley.  With ``normalise`` the
-    factors are divided by the positive scale (|S| + 𝓜)(|z_k| + 𝓜), which
+    factors are divided by the positive scale :math:`(|S| + M)(|z_k| + M)`, which
     changes neither their zeros nor their signs.  Rigid support: h_k = z_k − 𝓜.
     """
     z = mode_impedances(Z)
