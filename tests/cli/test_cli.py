@@ -31,3 +31,22 @@ def test_bad_input_exit_2_no_traceback():
 def test_unknown_subcommand_exit_2():
     r = run("frobnicate")
     assert r.returncode == 2
+
+
+def test_groups_imports_only_what_it_needs():
+    """A command that computes no film starts as fast as numpy: it imports neither numba nor scipy (nor ROSS)."""
+    import subprocess
+    import sys
+
+    from tests.helpers import ROOT
+
+    code = ("import runpy, sys\n"
+            "sys.argv = ['gbcore', 'groups', '--json']\n"
+            "try:\n"
+            "    runpy.run_module('gbcore', run_name='__main__')\n"
+            "except SystemExit as e:\n"
+            "    assert not e.code, e.code\n"
+            "print(sorted(m for m in ('numba', 'scipy', 'ross', 'matplotlib') if m in sys.modules))\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip().splitlines()[-1] == "[]"

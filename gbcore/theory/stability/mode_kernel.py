@@ -9,12 +9,11 @@ time, thousands of times.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
-from numba import njit
 
 
-@njit(cache=True)
 def _mode_functions(zxx, zxy, zyx, zyy, lam, gam, q, mb, kp, cp, rigid, normalise, out):
     """h_k (n, 2) of flat arrays: forward first, backward second."""
     n = zxx.shape[0]
@@ -53,6 +52,14 @@ def _mode_functions(zxx, zxy, zyx, zyy, lam, gam, q, mb, kp, cp, rigid, normalis
         out[p, 1] = hb
 
 
+@lru_cache(maxsize=1)
+def _compiled():
+    """The numba-compiled :func:`_mode_functions`; numba is imported on first use, not with gbcore."""
+    from numba import njit
+
+    return njit(cache=True)(_mode_functions)
+
+
 def mode_functions_compiled(Z, compressibility, gamma, rotor, normalise: bool = True) -> np.ndarray:
     """h_k, shape (..., 2), of broadcast (Z̄ (..., 2, 2), Λ, γ): the compiled twin of the numpy reference."""
     Z = np.asarray(Z, dtype=complex)
@@ -62,7 +69,7 @@ def mode_functions_compiled(Z, compressibility, gamma, rotor, normalise: bool = 
     gam = np.ascontiguousarray(np.broadcast_to(np.asarray(gamma, float), shape)).reshape(-1)
     out = np.empty((lam.size, 2), dtype=complex)
     rigid = math.isinf(rotor.support_stiffness)
-    _mode_functions(np.ascontiguousarray(Zb[:, 0, 0]), np.ascontiguousarray(Zb[:, 0, 1]),
+    _compiled()(np.ascontiguousarray(Zb[:, 0, 0]), np.ascontiguousarray(Zb[:, 0, 1]),
                     np.ascontiguousarray(Zb[:, 1, 0]), np.ascontiguousarray(Zb[:, 1, 1]), lam, gam,
                     float(rotor.rotor_mass), float(rotor.mass_ratio), 0.0 if rigid else float(rotor.support_stiffness),
                     float(rotor.support_damping), rigid, bool(normalise), out)
