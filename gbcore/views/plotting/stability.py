@@ -206,7 +206,7 @@ def plot_printout(comparisons, ax=None):
     ax.axhline(0.0, color="0.5", lw=0.8)
     ax.set_xlabel("compressibility number Λ")
     ax.set_ylabel("ERROR = Re Δ (negative: stable)")
-    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, frameon=False)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=2, frameon=False)
     return fig
 
 
