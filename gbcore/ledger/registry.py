@@ -429,12 +429,14 @@ def evaluate(c: Claim) -> Entry:
 
 
 def declared(chapter: str | None = None) -> list[Claim]:
-    """All declared claims (optionally of one chapter), in declaration order."""
+    """All declared claims (optionally of one chapter), in book order: by chapter, then as declared."""
     _load_claims()
+    order = {k: i for i, k in enumerate(CHAPTERS)}
+    claims = sorted(_REGISTRY.values(), key=lambda c: order[c.chapter])
     if chapter in _CHAPTER_ALIASES:
         chap, prefix = _CHAPTER_ALIASES[chapter]
-        return [c for c in _REGISTRY.values() if c.chapter == chap and c.id.startswith(prefix)]
-    return [c for c in _REGISTRY.values() if chapter is None or c.chapter == chapter]
+        return [c for c in claims if c.chapter == chap and c.id.startswith(prefix)]
+    return [c for c in claims if chapter is None or c.chapter == chapter]
 
 
 #: claims computed by a second process when the ledger is computed cold: ROSS (its import and compilation
@@ -683,7 +685,7 @@ def format_value(v: Any, digits: int = 4) -> str:
     if isinstance(v, str):
         return v
     if isinstance(v, (list, tuple)):
-        if len(v) > 4:
+        if len(v) > 6:
             return "[" + ", ".join(format_value(x, 3) for x in v[:3]) + f", … ({len(v)} values)]"
         return "[" + ", ".join(format_value(x, digits) for x in v) + "]"
     try:
@@ -727,6 +729,7 @@ def _short_status(e: Entry, m: str) -> str:
 
 
 _COLOURS = {"agrees": "#1a7f37", "differs": "#b35900", "not checkable": "#6e7781"}
+_HEADERS = {"reference": "clean theory", "thesis program": "program", "printout fit": "printout fit"}
 
 
 def chapter_anchor(chapter: str) -> str:
@@ -752,8 +755,8 @@ def html_contents(entries: list[Entry]) -> str:
 def html_table(entries: list[Entry], numbers: dict | None = None) -> str:
     """HTML tables of ledger entries, one per chapter, for the book's ledger page.
 
-    Each entry is one row (number, id, one status cell per model, kind, thesis, book, tolerance,
-    source) and a second, full-width row with the thesis' words and the notes.  The status cells
+    Each entry is one row (number, id, one status cell per model, kind, thesis, book, tolerance)
+    and a second, full-width row with the source, the thesis' words and the notes.  The status cells
     come right after the id, so they stay in view on a narrow page.  ``numbers`` maps ids to the
     numbers of the overview figure.
     """
@@ -762,10 +765,11 @@ def html_table(entries: list[Entry], numbers: dict | None = None) -> str:
     def esc(v: Any) -> str:
         return html.escape(format_value(v))
 
-    style = ("<style>table.ledger{font-size:0.78em;border-collapse:collapse;width:100%;table-layout:fixed}"
+    style = ("<style>table.ledger{font-size:0.78em;border-collapse:collapse;width:100% !important;"
+             "table-layout:fixed !important}"
              "table.ledger td,table.ledger th{padding:2px 4px;vertical-align:top;overflow-wrap:anywhere}"
-             "table.ledger col.n{width:2.4em}table.ledger col.id{width:22%}table.ledger col.st{width:5.2em}"
-             "table.ledger col.kind{width:5.5em}table.ledger col.tol{width:5.5em}"
+             "table.ledger col.n{width:4%}table.ledger col.id{width:21%}table.ledger col.st{width:9%}"
+             "table.ledger col.kind{width:8%}table.ledger col.tol{width:8%}table.ledger col.val{width:16%}"
              "table.ledger tr.note td{color:#444;border-bottom:1px solid #ddd;padding-bottom:6px}"
              "table.ledger code{font-size:0.95em}table.ledger .in{font-style:italic}</style>")
     parts = [style]
@@ -781,9 +785,9 @@ def html_table(entries: list[Entry], numbers: dict | None = None) -> str:
                      f"{sum(e.status == 'agrees' for e in preds)}.</p>")
         parts.append("<table class='ledger'><colgroup><col class='n'><col class='id'>"
                      + "<col class='st'>" * len(MODELS)
-                     + "<col class='kind'><col><col><col class='tol'><col></colgroup><thead><tr><th>#</th><th>id</th>"
-                     + "".join(f"<th>{html.escape(m)}</th>" for m in MODELS)
-                     + "<th>kind</th><th>thesis</th><th>book (clean theory)</th><th>tolerance</th><th>source</th>"
+                     + "<col class='kind'><col class='val'><col class='val'><col class='tol'></colgroup><thead><tr><th>#</th><th>id</th>"
+                     + "".join(f"<th>{_HEADERS.get(m, m)}</th>" for m in MODELS)
+                     + "<th>kind</th><th>thesis</th><th>book (clean theory)</th><th>tolerance</th>"
                        "</tr></thead><tbody>")
         for e in rows:
             unit = f" {html.escape(e.unit)}" if e.unit else ""
@@ -805,8 +809,8 @@ def html_table(entries: list[Entry], numbers: dict | None = None) -> str:
                 f"<tr><td>{num}</td><td><code>{html.escape(e.id)}</code></td>{''.join(cells)}"
                 f"<td>{e.kind}</td><td>{esc(e.thesis)}{unit if e.thesis is not None else ''}{ocr}</td>"
                 f"<td>{esc(e.book)}{unit}</td><td title=\"{html.escape(e.why, quote=True)}\">{_tol_text(e)}</td>"
-                f"<td>{html.escape(e.source)}</td></tr>")
-            notes = []
+                "</tr>")
+            notes = [f"<b>{html.escape(e.source)}</b>"]
             if e.quote:
                 notes.append(f"<em>“{html.escape(e.quote)}”</em>")
             for m in MODELS:
@@ -818,6 +822,6 @@ def html_table(entries: list[Entry], numbers: dict | None = None) -> str:
                 notes.append(f"<b>OCR</b>: {html.escape(e.ocr_note)}")
             if e.why:
                 notes.append(f"<b>tolerance</b>: {html.escape(e.why)}")
-            parts.append(f"<tr class='note'><td></td><td colspan='{len(MODELS) + 7}'>{' — '.join(notes)}</td></tr>")
+            parts.append(f"<tr class='note'><td></td><td colspan='{len(MODELS) + 5}'>{' — '.join(notes)}</td></tr>")
         parts.append("</tbody></table>")
     return "\n".join(parts)

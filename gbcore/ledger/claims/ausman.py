@@ -54,7 +54,7 @@ def _gyro_scan(sign: str):
 
 for _id, _field, _val, _ocr in (
         ("F0", "load_parameter", 0.2, "'• = O2' read as F0 = 0.2 (ε0 = 0.2 and F0 = 0.02 were tried "
-                                      "and fail the Fig. 4 narrative, notes §12.5)"),
+                                      "and fail the Fig. 4 narrative)"),
         ("mass_ratio", None, 0.1, "'Wi1 = 0.1': m' = m_B/m_R"),
         ("inertia_ratio", "mass_ratio", 0.1, "'7:' = 0.1': I' = I_B/I_R (the conical system's ratio)")):
     claim(f"ausman.base.{_id}", chapter="ausman", source=f"{_SRC}, Results", kind="input", thesis=_val,

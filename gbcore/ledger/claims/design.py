@@ -51,11 +51,14 @@ def _c_over_k(ratio: float) -> float:
     return DESIGN_BEARING.damping_to_stiffness_time(ratio)
 
 
-for _ps, _ratio, _printed in ((2, 25.0, 5.6e-4), (5, 7.0, 1.6e-4), (10, 4.0, 0.9e-4)):
-    claim(f"design.c_over_k_ps{_ps}", chapter="design", kind="prediction", source="section 4.1",
-          quote="Translated into actual coefficients these represent ratios of 5.6, 1.6 and 0.9 × 10⁻⁴ sec",
-          thesis=_printed, unit="s", tolerance=0.05e-4, tolerance_kind="absolute",
-          why="printed to 2 significant figures (×1e-4 s)",
-          note=f"c_p/k_p = (C̄p/K̄p) μR²/(2C²p_a) for the thesis' own C̄p/K̄p = {_ratio:g} (P̄s = {_ps}): "
-               "a test of the conversion, not of the maps")(
-        lambda model, r=_ratio: _c_over_k(r))
+_RATIOS = ((2, 25.0, 5.6e-4), (5, 7.0, 1.6e-4), (10, 4.0, 0.9e-4))
+
+claim("design.c_over_k", chapter="design", kind="prediction", source="section 4.1",
+      quote="taking C̄p = 10, C̄p/K̄p = 25, 7 and 4 at P̄s = 2, 5 and 10 respectively. Translated into actual "
+            "coefficients these represent ratios of 5.6, 1.6 and 0.9 × 10⁻⁴ sec respectively.",
+      thesis=[r[2] for r in _RATIOS], unit="s", tolerance=0.05e-4, tolerance_kind="absolute",
+      why="printed to 2 significant figures (×1e-4 s)",
+      note="c_p/k_p = (C̄p/K̄p) μR²/(2C²p_a) for the thesis' own C̄p/K̄p = 25, 7, 4: a test of the conversion, "
+           "not of the maps (those are stability.s41.*)",
+      replaces=tuple(f"design.c_over_k_ps{r[0]}" for r in _RATIOS))(
+    lambda model: [_c_over_k(r[1]) for r in _RATIOS])

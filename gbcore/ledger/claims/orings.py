@@ -19,31 +19,33 @@ from ...thesis.oring_tests import (WORKED_EXAMPLE, fig513_points, forced_respons
 _WHY = ("k and c were read off the curves of Fig. 5.1.3 to 2-3 significant figures; "
         "1 % covers that reading and the thesis' rounding of K̄p and C̄p")
 
-for _p in ORING_TABLE.values():
-    _slug = _p.material.replace(" ", "_")
-    claim(f"orings.{_slug}.kp", chapter="orings", kind="prediction", source=_p.source, thesis=_p.thesis_kp,
-          quote=f"{_p.material}: stiffness {_p.stiffness_lbf_in:,.0f} lbf/in, K̄p {_p.thesis_kp:g}",
-          tolerance=0.01, why=_WHY,
-          note=f"K̄p = 2 × {_p.stiffness_lbf_in:,.0f} lbf/in × 0.0013 in / (14.7 psi × 1 in²): the normalisation "
-               "with two O-rings per bearing")(
-        lambda model, p=_p: p.support_stiffness(RIG_BEARING))
-    claim(f"orings.{_slug}.cp", chapter="orings", kind="prediction", source=_p.source, thesis=_p.thesis_cp,
-          quote=f"{_p.material}: damping {_p.damping_lbf_s_in:g} lbf s/in, C̄p {_p.thesis_cp:g}",
-          tolerance=0.01, why=_WHY,
-          note=f"C̄p = 2 × 2 × {_p.damping_lbf_s_in:g} lbf s/in × C³/(μ R² L D), C = 0.0013 in")(
-        lambda model, p=_p: p.support_damping(RIG_BEARING))
+_TABLE = list(ORING_TABLE.values())
+
+claim("orings.table.kp", chapter="orings", kind="prediction", source="section 6.1 table",
+      quote="Stiffness lbf/in ... K̄p: 75° Silicon 5,400 0.95; 60° Nitrile 17,300 3.06; 75° 15,800 2.80; "
+            "90° 29,000 5.13",
+      thesis=[p.thesis_kp for p in _TABLE], tolerance=0.01, why=_WHY,
+      note="K̄p = 2 k C/(pa L D) for the four O-rings of the table, two per bearing, C = 0.0013 in: one "
+           "normalisation, tested on four printed numbers",
+      replaces=tuple(f"orings.{p.material.replace(' ', '_')}.kp" for p in _TABLE))(
+    lambda model: [p.support_stiffness(RIG_BEARING) for p in _TABLE])
+
+claim("orings.table.cp", chapter="orings", kind="prediction", source="section 6.1 table; section 6.3 (Viton)",
+      quote="Damping lbf s/in ... C̄p: 0.83 11.1; 5.40 72.4; 6.20 83.3; 6.40 86.0 (6.1); the damping rate was "
+            "estimated to be 11.6 lbf s/in at 250 c/s ... C̄p = 156 (6.3)",
+      thesis=[p.thesis_cp for p in _TABLE] + [VITON_60.thesis_cp], tolerance=0.01, why=_WHY,
+      note="C̄p = 2 × 2c C³/(μ R² L D) for the four O-rings of the table and the 60° Viton, C = 0.0013 in: one "
+           "normalisation, tested on five printed numbers",
+      replaces=tuple(f"orings.{p.material.replace(' ', '_')}.cp" for p in _TABLE) + ("orings.viton_60.cp",))(
+    lambda model: [p.support_damping(RIG_BEARING) for p in _TABLE] + [VITON_60.support_damping(RIG_BEARING)])
 
 claim("orings.viton_60.kp", chapter="orings", source=VITON_60.source, kind="input", thesis=VITON_60.thesis_kp,
       quote="The dynamic stiffness of the 60° Viton O-rings at frequencies in the range 150-200 c/s is clearly "
             "comparable with that of the 75° Nitrile O-rings ... (K̄p = 2.80 and C̄p = 156)",
       tolerance=0.01, why=_WHY,
       note="an input: the thesis took the 75° nitrile's stiffness for the Viton (its own Viton tests found no "
-           "resonance), so this is orings.nitrile_75.kp again")(
+           "resonance), so this is the 75° nitrile's K̄p again")(
     lambda model: VITON_60.support_stiffness(RIG_BEARING))
-claim("orings.viton_60.cp", chapter="orings", kind="prediction", source=VITON_60.source, thesis=VITON_60.thesis_cp,
-      quote="From the O-ring tests the damping rate was estimated to be 11.6 lbf s/in at 250 c/s ... C̄p = 156",
-      tolerance=0.01, why=_WHY, note="C̄p = 2 × 2 × 11.6 lbf s/in × C³/(μ R² L D), C = 0.0013 in")(
-    lambda model: VITON_60.support_damping(RIG_BEARING))
 
 
 # --------------------------------------------------------------------------- worked example, 5.1.3

@@ -277,8 +277,12 @@ def boundary_ratios(ps: float, model: str) -> dict:
 
 
 def _twice(model: str) -> list:
-    r = [x for ps in (2.0, 5.0, 10.0) for x in boundary_ratios(ps, model).values()]
-    return [float(min(np.min(x) for x in r)), float(max(np.max(x) for x in r))]
+    """[min, max] of the ratio at P̄s = 2, then at 5, then at 10 (both boundaries)."""
+    out = []
+    for ps in (2.0, 5.0, 10.0):
+        r = list(boundary_ratios(ps, model).values())
+        out += [float(min(np.min(x) for x in r)), float(max(np.max(x) for x in r))]
+    return out
 
 
 claim("stability.twice_synchronous", chapter="stability", kind="prediction", source="chapter 7 (i); section 3.4.3; section 6.1",
@@ -289,7 +293,7 @@ claim("stability.twice_synchronous", chapter="stability", kind="prediction", sou
       thesis=[2.0, 2.5], tolerance=0.05, tolerance_kind="absolute", within=True,
       why="one datum stated three times, read in its strictest form: along both C̄p = 0 boundaries of the maps of "
           "Figs 3.4.7-3.4.9 (P̄s = 2, 5, 10), the threshold over its own mode's synchronous whirl speed lies above "
-          "2 and within section 6.1's 2.0-2.5, to half a printed digit",
+          "2 and within section 6.1's 2.0-2.5, to half a printed digit (book: [min, max] at P̄s = 2, 5, 10)",
       expect="differs",
       note="the upper (bearing) boundary lies 2-14 % below twice its synchronous whirl (most at P̄s = 2), and the "
            "lower one reaches 3.2 at P̄s = 2 on soft supports",
@@ -304,15 +308,19 @@ claim("stability.twice_synchronous", chapter="stability", kind="prediction", sou
 
 
 def _gamma_low(model: str) -> list:
-    g = np.concatenate([c.gamma for ps in (2.0, 5.0, 10.0) for c in ds.boundaries(ps, 0.0, variant=_V(model))])
-    return [float(g.min()), float(g.max())]
+    """[min, max] of the threshold γ at P̄s = 2, then at 5, then at 10 (both C̄p = 0 boundaries)."""
+    out = []
+    for ps in (2.0, 5.0, 10.0):
+        g = np.concatenate([c.gamma for c in ds.boundaries(ps, 0.0, variant=_V(model))])
+        out += [float(g.min()), float(g.max())]
+    return out
 
 
 claim("stability.s61.threshold_gamma_low_damping", chapter="stability", kind="prediction", source="section 6.1",
       quote="For low damping the threshold frequency ratio is usually in the range 0.45-0.50",
       thesis=[0.45, 0.50], tolerance=0.005, tolerance_kind="absolute", within=True,
       why="every γ inside the range to half a printed digit, along both C̄p = 0 boundaries of the maps of "
-          "Figs 3.4.7-3.4.9 (P̄s = 2, 5, 10; K̄p 0.1-100)",
+          "Figs 3.4.7-3.4.9 (P̄s = 2, 5, 10; K̄p 0.1-100; book: [min, max] at each P̄s)",
       expect="differs",
       note="the upper boundary and the lower one on stiff supports lie in 0.45-0.50, but the lower one falls to "
            "about 0.40 on soft supports",
