@@ -22,6 +22,7 @@ parts:
   - caption: The reproducibility ledger
     chapters:
       - file: notebooks/ledger
+      - file: book/thesis-program
   - caption: Back matter
     chapters:
       - file: book/performance
