@@ -439,9 +439,9 @@ def declared(chapter: str | None = None) -> list[Claim]:
     return [c for c in claims if chapter is None or c.chapter == chapter]
 
 
-#: claims computed by a second process when the ledger is computed cold: ROSS (its import and compilation
-#: alone take ~15 s), and the chapters that share no in-process results with the rest
-PARALLEL_PREFIXES = ("ross.", "verify.", "reynolds.", "ausman.")
+#: claims computed by a second process when the ledger is computed cold: the ROSS cross-checks, whose import
+#: and compilation alone take ~15 s (together ~23 s, as long as all the other claims together)
+PARALLEL_PREFIXES = ("ross.",)
 #: set to "0" to compute every claim in this process
 WORKERS_ENV = "GBCORE_LEDGER_WORKERS"
 
@@ -496,9 +496,8 @@ def ledger(chapter: str | None = None) -> list[Entry]:
     """Compute the ledger now: every claim's live book values and statuses.
 
     With the disk cache on and more than one CPU, the claims of :data:`PARALLEL_PREFIXES`
-    (ROSS, with its import and compilation, and the chapters that share no computed
-    results with the others) are computed by a second Python process while this one
-    computes the rest; their values reach this process through the cache (a claim the
+    (ROSS, with its import and compilation) are computed by a second Python process while
+    this one computes the rest; their values reach this process through the cache (a claim the
     worker could not compute is computed, and its failure reported, here).
     """
     claims = declared(chapter)
