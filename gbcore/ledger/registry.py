@@ -141,6 +141,7 @@ class Claim:
     datum: str = ""
     figures: tuple = ()
     within: bool = False
+    fitted: Callable[[str], dict] | None = field(default=None, compare=False, repr=False)
 
     @property
     def expect(self) -> str:
@@ -163,10 +164,14 @@ class Verdict:
     expect: str
     note: str
     sample: str = "out"
+    fitted: dict | None = None
 
     def as_dict(self, tolerance) -> dict:
-        return {"book": _jsonable(self.book), "status": self.status, "tolerance": tolerance,
-                "note": self.note, "sample": self.sample, "expected_status": self.expect}
+        out = {"book": _jsonable(self.book), "status": self.status, "tolerance": tolerance,
+               "note": self.note, "sample": self.sample, "expected_status": self.expect}
+        if self.fitted is not None:
+            out["fitted"] = _jsonable(self.fitted)
+        return out
 
 
 @dataclass(frozen=True)
@@ -258,7 +263,8 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
           tolerance: float | None = None, tolerance_kind: str = "relative",
           why: str = "", expect: str = "agrees", note: str = "", models: dict | None = None,
           ocr: str = "as printed", ocr_note: str = "", datum: str = "", figures=None,
-          replaces: tuple = (), within: bool = False, sample: str | None = None) -> Callable:
+          replaces: tuple = (), within: bool = False, sample: str | None = None,
+          fitted: Callable[[str], dict] | None = None) -> Callable:
     """Declare a ledger row; the decorated function ``fn(model)`` computes the book value for a model.
 
     Parameters
@@ -303,6 +309,9 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
     sample : {"out", "in"}, optional
         The reference verdict's sample; by default "in" for a calibration (the parameter was
         fitted on this row), else "out".
+    fitted : callable, optional
+        For a calibration: ``fitted(model)`` returns the fitted parameters by name (shown with
+        each verdict as ``fitted``).
     """
     if chapter not in CHAPTERS:
         raise ValueError(f"chapter must be one of {list(CHAPTERS)}; got {chapter!r}")
@@ -341,7 +350,7 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
         if id in _REGISTRY:
             raise ValueError(f"duplicate ledger id {id!r}")
         _REGISTRY[id] = Claim(id, chapter, source, thesis, unit, tolerance, tolerance_kind, why, kind,
-                              quote, judges, fn, ocr, ocr_note, datum or id, figs, within)
+                              quote, judges, fn, ocr, ocr_note, datum or id, figs, within, fitted)
         for old in replaces:
             ALIASES[old] = id
         return fn
@@ -398,8 +407,20 @@ def _book_value(claim_id: str, model: str):
     return _REGISTRY[claim_id].compute(model)
 
 
+@disk_cached("ledger-fitted")
+def _fitted_value(claim_id: str, model: str):
+    """The fitted parameters of a calibration row for one model, computed once per code version."""
+    return _REGISTRY[claim_id].fitted(model)
+
+
 def _value(c: Claim, model: str):
     return _book_value(c.id, model) if _REGISTRY.get(c.id) is c else c.compute(model)
+
+
+def _fitted(c: Claim, model: str):
+    if c.fitted is None:
+        return None
+    return _fitted_value(c.id, model) if _REGISTRY.get(c.id) is c else c.fitted(model)
 
 
 def _verdict(c: Claim, model: str, values: dict) -> Verdict:
@@ -411,12 +432,13 @@ def _verdict(c: Claim, model: str, values: dict) -> Verdict:
         book = values[src]
         status = _status(compare(c.thesis, book, c.tolerance, c.tolerance_kind, c.within))
         note = j.note
+        fitted = _fitted(c, src)
     except Exception as exc:  # a failed computation is reported, never hidden
-        book, status = None, "differs"
+        book, status, fitted = None, "differs", None
         note = f"computation failed: {type(exc).__name__}: {' '.join(str(exc).split())}"
     if isinstance(book, tuple) and isinstance(c.thesis, str):
         book = book[0]
-    return Verdict(model, book, status, j.expect, note, j.sample)
+    return Verdict(model, book, status, j.expect, note, j.sample, fitted)
 
 
 def evaluate(c: Claim) -> Entry:
@@ -815,7 +837,9 @@ def html_table(entries: list[Entry], numbers: dict | None = None) -> str:
             for m in MODELS:
                 v = e.verdicts.get(m)
                 if v is not None and (m == "reference" or v.note != SAME_NOTE):
-                    notes.append(f"<b>{html.escape(m)}</b>: {html.escape(v.note)}"
+                    fit = "" if not v.fitted else " [fitted: " + ", ".join(
+                        f"{html.escape(k)} = {format_value(x)}" for k, x in v.fitted.items()) + "]"
+                    notes.append(f"<b>{html.escape(m)}</b>: {html.escape(v.note)}{fit}"
                                  + ("" if m == "reference" else f" ({esc(v.book)}{unit})"))
             if e.ocr_note:
                 notes.append(f"<b>OCR</b>: {html.escape(e.ocr_note)}")

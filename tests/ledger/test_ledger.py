@@ -105,6 +105,16 @@ def test_evidence_is_marked_in_sample():
             assert all(j.sample == "in" for j in c.judges.values()), c.id
 
 
+def test_calibrations_show_what_they_fitted():
+    cd = entries()["rig.cd_calibration"]
+    assert cd.kind == "calibration"
+    for m in ("reference", "thesis program"):
+        assert 0.3 < cd.verdicts[m].fitted["C_D"] < 1.2
+    assert entries()["stability.printout.kappa_fit"].verdicts["printout fit"].fitted["κ"] > 2.0
+    # and the prediction that the C_D of the thesis matches is judged with the same fitted value
+    assert entries()["rig.cd_0p6_matches_film_stiffness"].book == cd.verdicts["reference"].fitted["C_D"]
+
+
 def test_reconstructed_ocr_values_are_flagged():
     k = entries()["stability.printout.kappa_fit"]
     assert k.ocr == "reconstructed" and "7.1954" in k.ocr_note

@@ -20,6 +20,11 @@ from ...thesis import appendix2 as a2
 from ...thesis import program
 
 _SRC = "Appendix II (1969 paper)"
+def _fig4_fit(model) -> dict:
+    p = a2.calibrate_conical_fig4().parameters
+    return {"τ'": p["tau"], "ν'": p["nu"]}
+
+
 _FIT = "calibration: one of the 4 Fig. 4 numbers that τ', ν' (2 parameters) are fitted to, so not a prediction"
 _FIG4 = ("The first onset of whirl occurs at H = 0.53 and cessation from the lower zone would occur at H = 6.0. A "
          "second whirl onset is shown to occur at H = 3.7, thus the system is actually unstable until whirl "
@@ -82,6 +87,7 @@ def _s_over_h2(model) -> float:
        note="calibration: Y/H² is fitted so that the rigid-support conical onset is H = 0.6 (one number, one "
             "parameter); Y/H² ≈ 0.086, i.e. I_R/(m_R L²) ≈ 0.19, a rotor about 1.5 bearing lengths long",
        models={"thesis program": Judge("agrees", "the same calibration", "in")},
+       fitted=lambda model: {"Y/H²": a2.calibrate_rigid_conical_parameter().parameters["Y_over_H2"]},
        replaces=("ausman.base.Y_over_H2",))
 def _rigid_onset(model) -> float:
     return a.rigid_onset(a2.fig4_system())
@@ -105,7 +111,7 @@ for _key, _i, _end, _val, _tol, _why in (
         ("upper_onset", 1, "onset", 3.7, 0.05, "printed 3.7; a curve reading at a lost τ', ±5 %")):
     claim(f"ausman.fig4.{_key}", chapter="ausman", source=f"{_SRC}, Fig. 4", kind="calibration", thesis=_val,
           quote=_FIG4, tolerance=_tol, why=_why, note=_FIT,
-          models={"thesis program": Judge("agrees", "the same calibration", "in")})(
+          models={"thesis program": Judge("agrees", "the same calibration", "in")}, fitted=_fig4_fit)(
         lambda model, i=_i, e=_end: getattr(_fig4()[i], e))
 
 

@@ -140,6 +140,21 @@ def _c_over_k(model) -> tuple[str, bool]:
             f"{min(own):.2e}-{max(own):.2e} s: {'all within' if holds else 'not all within'}", holds)
 
 
+@claim("orings.sub_bearings_comparable", chapter="orings", kind="prediction", source="section 4.1 (reference [33])",
+       quote="Estimates of dimensionless damping/stiffness from these curves gave values of approximately 10 and 4 "
+             "for supply pressure P̄s of 2 and 3 respectively, which were comparable with the values for the rubber "
+             "O-rings.",
+       thesis="pressurized sub-bearings: damping/stiffness about 10 (P̄s = 2) and 4 (P̄s = 3), comparable with the "
+              "rubber O-rings'",
+       expect="not checkable",
+       note="the curves of reference [33] are not in the thesis, nor the normalisation of its damping/stiffness; "
+            "the rig's O-rings have C̄p/K̄p of 12-56 in the thesis' own groups (book value)",
+       models={"thesis program": ("not checkable", "the curves of reference [33] are not in the thesis")})
+def _sub_bearings(model) -> tuple[str, None]:
+    r = [p.thesis_cp / p.thesis_kp for p in _TABLE] + [VITON_60.thesis_cp / VITON_60.thesis_kp]
+    return (f"the O-rings' C̄p/K̄p: {min(r):.0f}-{max(r):.0f}", None)
+
+
 # --------------------------------------------------------------------------- Fig. 5.1.3 trend
 
 @claim("orings.fig513_trend", chapter="orings", kind="prediction", source="section 5.1.3, Fig. 5.1.3",

@@ -100,6 +100,8 @@ claim("rig.cd_calibration", chapter="rig", kind="calibration",
       note=_cal_note("reference"),
       models={"thesis program": Judge("agrees", _cal_note("thesis program"), "in"),
               "printout fit": Judge("agrees", _cal_note("printout fit"), "in")},
+      fitted=lambda model: {"C_D": calibration(model).discharge_coefficient,
+                            "rms misfit": calibration(model).rms_log_misfit},
       replaces=tuple(f"rig.synchronous_65psig.{m.replace(' ', '_')}" for m in ORING_TABLE))(
     lambda model: [calibration(model).computed_hz[m] for m in ORING_TABLE])
 

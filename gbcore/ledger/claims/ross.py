@@ -133,7 +133,7 @@ def bracketed_gap(case_id: str) -> float:
 
 for _c in CASES:
     claim(f"ross.{_c.id}", chapter="verify", kind="identity",
-          source=f"the book's map of {_c.figure} ({_c.label()}): gbcore's determinant solver against ROSS run_modal",
+          source=f"gbcore's determinant solver against ROSS run_modal: the design bearing at {_c.label()}",
           thesis=None, tolerance=AGREEMENT, tolerance_kind="absolute", figures=(),
           why="1e-4 relative in Λ and γ; both solvers converge to ~1e-11, so a model mismatch of any size would show",
           note=f"relative gap max(|ΔΛ|/Λ, |Δγ|/γ) of the {_c.mode}-mode {_c.kind} at P̄s = {_c.supply_pressure:g}, "

@@ -71,6 +71,8 @@ _KAPPA = po.fit_squeeze_factor
                "printout fit": Judge("differs", "κ fitted here (one parameter, least squares relative to each block's "
                                                 "largest |ERROR|): the fit's residual is still 0.02 of the largest "
                                                 "|ERROR|, above the reading precision", "in")},
+       fitted=lambda model: ({"κ": po.fit_squeeze_factor()[0], "rms misfit": po.fit_squeeze_factor()[1]}
+                             if model == "printout fit" else None),
        replaces=tuple(f"stability.printout.kp{b.support_stiffness:g}.L{lam:.2f}.error" for b in po.PRINTOUT
                       for lam in b.compressibility))
 def _kappa_fit(model: str) -> list:
