@@ -84,8 +84,9 @@ class Table:
         ta = {"l": "left", "r": "right"}
         head = "".join(f"<th style='text-align:{ta[a]};padding:3px 8px;border-bottom:1.5px solid #444;"
                        f"vertical-align:bottom'>{esc(c)}</th>" for c, a in zip(self.columns, self.align))
-        body = "".join("<tr>" + "".join(f"<td style='text-align:{ta[a]};padding:2px 8px;white-space:nowrap;"
-                                        f"border-bottom:1px solid #e4e4e4'>{esc(v)}</td>"
+        ws = {"l": "normal", "r": "nowrap"}      # text may wrap, numbers never
+        body = "".join("<tr>" + "".join(f"<td style='text-align:{ta[a]};padding:2px 8px;white-space:{ws[a]};"
+                                        f"vertical-align:top;border-bottom:1px solid #e4e4e4'>{esc(v)}</td>"
                                         for v, a in zip(r, self.align)) + "</tr>" for r in self._strings)
         cap = (f"<caption style='caption-side:top;text-align:left;font-weight:600;padding:0 0 3px 0;"
                f"color:#333'>{esc(self.caption)}</caption>" if self.caption else "")
