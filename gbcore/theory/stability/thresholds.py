@@ -3,7 +3,7 @@
 Stability from analyticity: Z̄(jγ) is the boundary value of the film's
 Laplace-domain impedance Z̄(s), analytic in s = α + jγ, so at a root
 dΔ/ds = −j ∂Δ/∂γ and the root's growth rate changes with Λ as
-Re(ds/dΛ) = −det J / |∂Δ/∂γ|², J the Jacobian of (Re Δ, Im Δ) in (Λ, γ).
+Re(ds/dΛ) = −det J / abs(∂Δ/∂γ)², J the Jacobian of (Re Δ, Im Δ) in (Λ, γ).
 A threshold is an *onset* (unstable above) when det J < 0, a *cessation*
 when det J > 0.  No sign convention for Δ has to be guessed.
 
@@ -14,7 +14,7 @@ reused for every support), every cell where Re h_k changes sign along it is
 polished by a 2-D Newton solve, and duplicates are merged.  Folds and several
 branches of Im Δ = 0 are therefore never confused, unlike the thesis' "step γ
 upward until Im Δ changes sign" (kept as
-:func:`gbcore.thesis.gbcore.thesis.printout.thesis_procedure`).
+:func:`gbcore.thesis.printout.thesis_procedure`).
 
 The mode of each threshold is read off the null vector of the 4×4 matrix:
 ``whirl`` forward or backward (sense of the journal orbit), ``mode`` rotor or
@@ -54,7 +54,7 @@ class Threshold:
     eccentricity : float
         ε₀ at the threshold.
     residual : float
-        |Δ| at the polished root relative to the scale of its terms.
+        abs(Δ) at the polished root relative to the scale of its terms.
     """
 
     compressibility: float
@@ -256,7 +256,7 @@ def _suspect_cells(h):
     (both zero lines cross it, whatever the edge pattern).  Weak: at one
     corner both are small against their variation over the cell (a zero line
     close to a cell boundary, where the edge test can be fooled).  Like
-    :func:`_root_cells`, vectorised over leading axes.
+    ``_root_cells``, vectorised over leading axes.
     """
     re, im = h.real, h.imag
     corners = lambda a: np.stack([a[..., :-1, :-1], a[..., 1:, :-1], a[..., :-1, 1:], a[..., 1:, 1:]])  # noqa: E731
@@ -287,7 +287,7 @@ def _candidates(h, lam, gam):
     """The cells of a grid (or of a batch of grids) to look at: {cell: (guess, newton_first, strong)}.
 
     Cells the marching squares mark are polished first, from their guess;
-    suspect cells (:func:`_suspect_cells`) are refined first, their guess the centre.
+    suspect cells (``_suspect_cells``) are refined first, their guess the centre.
     """
     marked = {c: (g, True, True) for c, g in _root_cells(h, lam, gam)}
     for c, is_strong in _suspect_cells(h):
@@ -304,7 +304,7 @@ def _resolve_cells(film, rotor, k, cells, depth: int = MAX_DEPTH):
     ``cells`` holds (Λ cell, γ cell, guess, newton_first, strong) tuples.  A
     cell the marching squares mark is polished first (``newton_first``); a cell
     that is only suspect, or whose polish fails, is looked at on a 6 × 6 finer
-    grid of itself, down to :data:`MAX_DEPTH` levels, and its finer cells are
+    grid of itself, down to ``MAX_DEPTH`` levels, and its finer cells are
     treated the same way.  At the last level a failed Newton step is retried with
     MINPACK's hybrid method.  The levels go breadth first, so that the finer grids
     of all the cells of one level take one call of the film.  Returns (roots,
@@ -406,10 +406,10 @@ def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gam
     the window (:class:`ImpedanceGrid`; pass ``grid`` to reuse one that covers
     the window).  For each whirl sense k the candidate cells are those where
     marching squares find the zero line of Im h_k crossed by Re h_k = 0
-    (:func:`_root_cells`), and those where both zero lines pass or pass close to
-    a corner (:func:`_suspect_cells`).  Each candidate is polished by 2-D Newton;
+    (``_root_cells``), and those where both zero lines pass or pass close to
+    a corner (``_suspect_cells``).  Each candidate is polished by 2-D Newton;
     one that does not converge is looked at again on a 5 × 5 finer grid of its
-    cell, up to :data:`MAX_DEPTH` times.  Roots are classified (onset or
+    cell, up to ``MAX_DEPTH`` times.  Roots are classified (onset or
     cessation from det J, see the module docstring; mode from the null vector)
     and de-duplicated.
 
