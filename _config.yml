@@ -32,6 +32,8 @@ latex:
     targetname: book.tex
 
 sphinx:
+  # The API reference (book/api.md): autodoc and autosummary read the docstrings, numpydoc their format.
+  extra_extensions: [sphinx.ext.autodoc, sphinx.ext.autosummary, numpydoc]
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
@@ -48,3 +50,27 @@ sphinx:
       navigation_with_keys: false
     suppress_warnings: ["mystnb.unknown_mime_type"]
     myst_heading_anchors: 3
+    # Markdown that a notebook cell prints (the comparisons with the thesis) is read as MyST.
+    nb_render_markdown_format: myst
+    # The book's figures are numbered through the book ("Figure 12"; the thesis' own are "Fig. 3.4.8") and
+    # cross-referenced with {numref}.
+    numfig: true
+    numfig_format: {figure: "Figure %s", table: "Table %s", code-block: "Listing %s", section: "Section %s"}
+    # API reference: one page (book/api.md), signatures without type hints (the numpydoc sections carry
+    # the types), members in source order, no member tables of their own.
+    autosummary_generate: false
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    numpydoc_show_class_members: false
+    numpydoc_class_members_toctree: false
+    # -n (nitpicky): every cross-reference must resolve.  The book is built offline, so the
+    # documentation of numpy, scipy, sympy, matplotlib, numba, ipywidgets and ROSS cannot be
+    # linked (no intersphinx); references to them stay as code, unlinked, and are not errors.
+    nitpick_ignore_regex:
+      - ["py:.*", "(numpy|scipy|sympy|matplotlib|numba|ipywidgets|IPython|ross|pandas|tomllib|pathlib)(\\..*)?"]
+      - ["py:func", "format"]
+      # References in docstrings of modules edited elsewhere (the ledger, the rig and the thesis program) that
+      # name an object documented under another path on the API page; to be written as full paths there.
+      - ["py:meth", "RigTable\\.conical_weight_per_bearing_lbf"]
+      - ["py:data", "HYPOTHESES|CHAPTERS|PARALLEL_PREFIXES|gbcore\\.ledger\\.registry\\.CHAPTERS"]
+      - ["py:func", "claim|gbcore\\.ledger\\.registry\\.claim"]

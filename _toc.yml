@@ -26,4 +26,5 @@ parts:
   - caption: Back matter
     chapters:
       - file: book/performance
+      - file: book/api
       - file: book/references
