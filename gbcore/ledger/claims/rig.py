@@ -218,7 +218,7 @@ claim("rig.orings_raise_threshold", chapter="rig", kind="prediction", source="se
       thesis="with certain O-ring materials the threshold speed is substantially higher than on the rigid bearing",
       why="'substantial' read as at least 25 % above the rigid bearing's threshold for at least one material at every "
           "pressure (45, 60, 80 psig); the theory, calibrated rig (the measured points are not in the OCR)",
-      note="silicon and Viton raise the threshold by well over a quarter",
+      note="every O-ring raises the threshold; silicon, Viton and the 75° nitrile by half or more",
       models={"thesis program": Judge("agrees", "out of sample"),
               "printout fit": Judge("agrees", "out of sample")})(_substantial)
 
@@ -245,7 +245,8 @@ claim("rig.stable_with_support_stiffer_than_film", chapter="rig", kind="predicti
       thesis="a support substantially stiffer than the gas film still raises the threshold",
       why="'substantially higher' read as at least 1.5 times the hydrostatic film stiffness at that pressure, and the "
           "raise as at least 25 % over the rigid bearing, for some O-ring at 45 or 65 psig (calibrated rig)",
-      note="the nitrile and Viton O-rings are 2-3 times stiffer than the rig's film and still raise the threshold",
+      note="the nitrile and Viton O-rings are 4-8 times stiffer than the rig's hydrostatic film at 45 psig and still "
+           "raise the threshold by 15-90 %",
       models={"thesis program": Judge("agrees", "out of sample"),
               "printout fit": Judge("agrees", "out of sample")})(_stiffer)
 

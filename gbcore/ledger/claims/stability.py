@@ -325,7 +325,7 @@ claim("stability.s61.threshold_gamma_low_damping", chapter="stability", kind="pr
           "Figs 3.4.7-3.4.9 (P̄s = 2, 5, 10; K̄p 0.1-100; book: [min, max] at each P̄s)",
       expect="differs",
       note="the upper boundary and the lower one on stiff supports lie in 0.45-0.50, but the lower one falls to "
-           "about 0.40 on soft supports",
+           "0.31-0.40 on soft supports",
       models={"thesis program": Judge("agrees", "out of sample: coefficients at ε0 → 0 put every undamped "
                                                 "threshold at γ = 0.50"),
               "printout fit": Judge("agrees", "out of sample: every undamped threshold at γ = 0.456")},
