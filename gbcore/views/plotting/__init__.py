@@ -83,7 +83,7 @@ def tick_label(v: float, _pos=None) -> str:
 
 
 def plain_log_axis(ax, axis: str = "y") -> None:
-    """Label a log axis with plain numbers; over less than 1.5 decades label 1-2-5 steps, under one decade every digit.
+    """Label a log axis with plain numbers; over less than 1.5 decades label 1-2-5 steps, under one decade 1-2-3-5.
 
     Call it after the data and the limits are set.  (matplotlib's default labels a
     short log axis with minor ticks such as "4×10⁰".)
@@ -99,7 +99,7 @@ def plain_log_axis(ax, axis: str = "y") -> None:
         return
     decades = math.log10(hi / lo)
     if decades < 1.0:
-        a.set_major_locator(LogLocator(base=10.0, subs=tuple(float(k) for k in range(1, 10))))
+        a.set_major_locator(LogLocator(base=10.0, subs=(1.0, 2.0, 3.0, 5.0)))
     elif decades < 1.5:
         a.set_major_locator(LogLocator(base=10.0, subs=(1.0, 2.0, 5.0)))
     else:
