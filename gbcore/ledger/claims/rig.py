@@ -132,6 +132,7 @@ _RPM_WHY = "printed as round thousands, read as ±2,500 rpm (nearest 5,000); the
 
 claim("rig.viton_threshold_45psig", chapter="rig", kind="prediction", source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)",
       quote=_VITON, thesis=40000.0, unit="rpm", tolerance=2500.0, tolerance_kind="absolute", why=_RPM_WHY,
+      figures=("6.3.1",),
       note="the calibrated clean theory gives 41,900 rpm (with the printed groups and C_D = 0.6 it would give "
            "36,700); the experiment ran stable to the rig's top speed, 42,500 rpm (sections 5.4, 7), a lower bound "
            "that both this and the thesis' 40,000 fall just short of",
@@ -142,6 +143,7 @@ claim("rig.viton_threshold_45psig", chapter="rig", kind="prediction", source="se
 
 claim("rig.viton_threshold_55psig", chapter="rig", kind="prediction", source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)",
       quote=_VITON, thesis=50000.0, unit="rpm", tolerance=2500.0, tolerance_kind="absolute", why=_RPM_WHY,
+      figures=("6.3.1",),
       note="the calibrated clean theory gives 49,300 rpm",
       models={"thesis program": Judge("agrees", "out of sample: 50,000 rpm"),
               "printout fit": Judge("agrees", "out of sample: 51,800 rpm")})(
@@ -150,7 +152,7 @@ claim("rig.viton_threshold_55psig", chapter="rig", kind="prediction", source="se
 claim("rig.silicon_gamma_45psig", chapter="rig", kind="prediction", source="sections 5.4 and 6.3 (75° silicon, 45 psig)",
       quote="At ps = 45 lbf/in² the predicted threshold frequency ratio of 0.21 for the 75° Silicon O-rings compares "
             "with the observed value of 0.25.",
-      thesis=0.21, tolerance=0.005, tolerance_kind="absolute",
+      thesis=0.21, tolerance=0.005, tolerance_kind="absolute", figures=("6.3.1",),
       why="the thesis' prediction, printed to 2 decimals (its observation, 0.25, was read off an oscilloscope and "
           "is the same datum seen from the experiment: not scored twice)",
       expect="differs",
@@ -161,7 +163,8 @@ claim("rig.silicon_gamma_45psig", chapter="rig", kind="prediction", source="sect
       replaces=("rig.silicon_gamma_45psig_predicted", "rig.silicon_gamma_45psig_observed"))(
     lambda model: _threshold(model, "silicon 75", 45.0).gamma)
 
-claim("rig.viton_whirl_ratio_45psig", chapter="rig", kind="prediction", source="sections 5.4 and 7 (experiment)",
+claim("rig.viton_whirl_ratio_45psig", chapter="rig", kind="prediction",
+      source="sections 5.4 and 7 (experiment, Fig. 5.4.1)",
       quote="For one material in particular, called Viton, the bearing is stable up to the maximum speed of the test "
             "rig (42,500 r.p.m.) at the lowest supply pressure (45 lbf/in²), which is 5.2 times the corresponding "
             "synchronous whirl speed.",
@@ -182,7 +185,7 @@ def _conical(model: str) -> list:
     return [min(r), max(r)]
 
 
-claim("rig.conical_to_translational", chapter="rig", kind="prediction", source="section 5.4 (experiment)",
+claim("rig.conical_to_translational", chapter="rig", kind="prediction", source="section 5.4 (experiment, Fig. 5.4.1)",
       quote="The speeds of the latter are always found to be in the range 1.75 - 1.80 times the former, for a given "
             "pressure.",
       thesis=[1.75, 1.80], tolerance=0.02, tolerance_kind="absolute", within=True,
