@@ -44,7 +44,7 @@ test: pytest nbval browser-test
 DOCTESTS := gbcore/__init__.py gbcore/model gbcore/theory/checks.py gbcore/theory/cache.py gbcore/thesis/cases.py
 
 pytest: $(STAMP)
-	$(BIN)/python -m pytest -q -n 2 --dist loadfile --ignore=tests/browser --doctest-modules tests $(DOCTESTS)
+	$(BIN)/python -m pytest -q -n 2 --dist loadfile --ignore=tests/browser --mpl --doctest-modules tests $(DOCTESTS)
 
 nbval: $(STAMP)
 	$(BIN)/python -m pytest -q -p no:cacheprovider $(NBVAL) notebooks
