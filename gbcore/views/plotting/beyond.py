@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import new_axes
+from . import new_axes, plain_log_axis
 
 _FS = 10          # label size, points
 _FS_SMALL = 9.5   # legend, tick and annotation size, points (never below 9)
@@ -96,6 +96,7 @@ def orbits(below, above):
                         color=f"C{k + 1}")
     a2.set_title("amplitude per whirl period (lines: eigenvalue)", fontsize=_FS)
     _style(a2, "whirl periods", "RMS amplitude, clearances")
+    plain_log_axis(a2, "y")
     a2.legend(fontsize=_FS_SMALL)
     return fig
 
@@ -150,6 +151,7 @@ def contact(o, eps0: float | None = None):
         a1.semilogy(n, o.amplitude_history[0] * np.exp(o.linear.growth_per_period * n), "--", color="C0",
                     label=f"linear: {o.linear.growth_per_period:+.3f}/period")
     _style(a1, "whirl periods", "RMS amplitude of journal and sleeve, clearances")
+    plain_log_axis(a1, "y")
     a1.legend(fontsize=_FS_SMALL)
     return fig
 
@@ -175,6 +177,8 @@ def convergence(grid_conv, limit_conv, rtols, rtol_growth, linear_growth):
     a1.loglog(n, limit_conv.gap_m10, "s--", color="C1", mfc="none", label="Lund with m = 10")
     a1.loglog(n, 0.5 * limit_conv.gap_m100[0] * (n / n[0]) ** -2, "k:", lw=1.0, label="slope −2")
     _style(a1, "circumferential nodes n_θ (n_ζ = n_θ/4)", "ε₀ → 0 gap, max|Z̄_full − Z̄_Lund|/max|Z̄|")
+    plain_log_axis(a1, "x")
+    plain_log_axis(a1, "y")
     a1.legend(fontsize=_FS_SMALL)
     a2.semilogx(rtols, rtol_growth, "o-", color="C0", label="orbit")
     a2.axhline(linear_growth, color="C3", ls="--", label="eigenvalue")
