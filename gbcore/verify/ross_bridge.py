@@ -306,8 +306,9 @@ class RossMode:
         ROSS's logarithmic decrement (negative: growing, i.e. unstable).
     whirl : str
         "forward" or "backward": the journal orbit's sense (gbcore's convention).
-    ross_whirl : str
-        ROSS's own label of the same mode ("Forward", "Backward", "Mixed").
+    ross_whirl : str or None
+        ROSS's own label of the same mode ("Forward", "Backward", "Mixed"), from its mode shape;
+        None where only the eigenpairs were computed (:func:`eigenpairs`).
     branch : str
         "lower" (journal and sleeve in phase) or "upper" (anti-phase).
     mode : str
@@ -322,7 +323,7 @@ class RossMode:
     gamma: float
     log_dec: float
     whirl: str
-    ross_whirl: str
+    ross_whirl: str | None
     branch: str
     mode: str
     sleeve_energy_share: float
@@ -348,25 +349,51 @@ def run_modal(rotor, angular_speed: float):
         return rotor.run_modal(float(angular_speed), num_modes=2 * rotor.ndof, sparse=False)
 
 
+def eigenpairs(rotor, angular_speed: float):
+    """Eigenvalues (rad/s) and eigenvectors of ROSS's state matrix at ω: ``run_modal`` without the mode shapes.
+
+    ``Rotor.A(speed)`` is the matrix ROSS's ``run_modal`` solves (dense: :func:`scipy.linalg.eig`, as
+    ROSS's own solver); ``run_modal`` then builds a mode shape along the shaft for every eigenpair,
+    which costs ten times the eigenvalue problem (and its first call compiles ROSS's numba routines
+    for several seconds).  The threshold searches need only the eigenpairs; the tests hold the two
+    paths together.
+    """
+    from scipy import linalg
+
+    with _silenced():
+        return linalg.eig(rotor.A(speed=float(angular_speed)))
+
+
+def log_decrement(eigenvalue: complex) -> float:
+    """ROSS's logarithmic decrement of an eigenvalue s: 2πζ/√(1 − ζ²) with ζ = −Re s / abs(s)."""
+    zeta = -eigenvalue.real / abs(eigenvalue)
+    return float(2.0 * math.pi * zeta / math.sqrt(1.0 - zeta**2))
+
+
 def classify_modes(modal, rotor, angular_speed: float, mass_ratio: float) -> list[RossMode]:
-    """Every oscillating mode (ω_d > 0) of a ``run_modal`` result, classified by its eigenvector."""
+    """Every oscillating mode (ω_d > 0) of a ``run_modal`` result, classified by its eigenvector.
+
+    ``modal`` may also be the (eigenvalues, eigenvectors) pair of :func:`eigenpairs`; the modes then
+    carry ``ross_whirl=None`` (ROSS names the whirl only on its mode shapes).
+    """
+    if isinstance(modal, tuple):
+        evalues, evectors = modal
+        keep = [i for i in range(len(evalues)) if evalues[i].imag > 0.0]
+        pairs = [(complex(evalues[i]), evectors[:, i], log_decrement(complex(evalues[i])), None) for i in keep]
+    else:
+        pairs = [(complex(modal.evalues[i]), modal.evectors[:, i], float(modal.log_dec[i]),
+                  str(modal.shapes[i].whirl)) for i in range(len(modal.wd)) if complex(modal.evalues[i]).imag > 0.0]
     (j0, j1), (s0, s1) = _dofs(rotor)
     out = []
-    n = len(modal.wd)
-    for i in range(n):
-        s = complex(modal.evalues[i])
-        if s.imag <= 0.0:
-            continue
-        v = modal.evectors[:, i]
+    for s, v, log_dec, ross_whirl in pairs:
         x2, y2 = v[j0[0]], v[j0[1]]
         x1, y1 = v[s0[0]], v[s0[1]]
         size = max(abs(x2), abs(y2), abs(x1), abs(y1), 1e-300)
         asym = max(abs(v[j0[0]] - v[j1[0]]), abs(v[j0[1]] - v[j1[1]]),
                    abs(v[s0[0]] - v[s1[0]]), abs(v[s0[1]] - v[s1[1]])) / size
         shape = _st.mode_shape(np.array([x1, y1, x2, y2]), mass_ratio)
-        out.append(RossMode(s / angular_speed, s.imag / angular_speed, float(modal.log_dec[i]),
-                            shape.whirl, str(modal.shapes[i].whirl), shape.branch, shape.mode,
-                            shape.sleeve_energy_share, float(asym)))
+        out.append(RossMode(s / angular_speed, s.imag / angular_speed, log_dec, shape.whirl, ross_whirl,
+                            shape.branch, shape.mode, shape.sleeve_energy_share, float(asym)))
     return out
 
 
@@ -447,7 +474,7 @@ def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
     """The forward translatory mode at Λ with the film coefficients at the mode's own whirl frequency.
 
     Iterates γ ← ω_d/ω: film K̄, C̄ at (Λ, γ) (:func:`gbcore.theory.film.dynamic_coefficients`),
-    a ROSS rotor with them, ``run_modal`` at the speed ω of Λ, the forward mode
+    a ROSS rotor with them, its eigenpairs at the speed ω of Λ (:func:`eigenpairs`), the forward mode
     (``mode`` "rotor" or "bearing") picked by its eigenvector (:func:`select_mode`).  Steffensen's
     acceleration (:func:`scipy.optimize.fixed_point`) to relative ``tol``.
 
@@ -474,7 +501,7 @@ def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
             K, C = _film.dynamic_coefficients(film.params, lam, eps, g)
             k, c = system.film_coefficients(K, C, lam)
             r = build_rotor(system, k, c)
-            seen[g] = select_mode(classify_modes(run_modal(r, omega), r, omega, rotor.mass_ratio),
+            seen[g] = select_mode(classify_modes(eigenpairs(r, omega), r, omega, rotor.mass_ratio),
                                   "forward", mode)
         return seen[g]
 
@@ -618,7 +645,7 @@ def speed_keyed_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lamb
 
     With ``tabulated`` (the ROSS default use) one ROSS rotor carries the
     synchronous coefficients as a table over the speeds of ``lambda_grid``
-    (:func:`speed_keyed_rotor`) and ``run_modal(ω)`` interpolates it — through
+    (:func:`speed_keyed_rotor`) and ROSS's state matrix at ω (:func:`eigenpairs`) interpolates it — through
     ROSS's smoothing spline (``scipy.interpolate.UnivariateSpline`` with its
     default smoothing, which does not pass through the table exactly).  With
     ``tabulated=False`` a rotor with the exact synchronous coefficients at each
@@ -647,7 +674,7 @@ def speed_keyed_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lamb
             if not tabulated:
                 K, C = _film.dynamic_coefficients(film.params, x, film.eccentricity(x), 1.0)
                 rr = build_rotor(system, *system.film_coefficients(K, C, x))
-            cache[x] = select_mode(classify_modes(run_modal(rr, omega), rr, omega, rotor.mass_ratio),
+            cache[x] = select_mode(classify_modes(eigenpairs(rr, omega), rr, omega, rotor.mass_ratio),
                                    "forward", mode)
         return cache[x]
 

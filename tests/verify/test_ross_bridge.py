@@ -79,6 +79,30 @@ def test_ross_eigenvalues_are_those_of_eq_3_2_4(case_id, lam, gamma):
     assert sorted(m.whirl for m in trans) == ["backward", "backward", "forward", "forward"]
 
 
+@pytest.mark.parametrize("case_id, lam, gamma", [("ps2_kp3_cp1_rotor_onset", 0.9, 0.45),
+                                                 ("ps10_kp5_cp1_rotor_onset", 4.0, 0.2)])
+def test_eigenpairs_are_run_modal_without_the_shapes(case_id, lam, gamma):
+    # the threshold searches' path (ROSS's state matrix, scipy's eig) finds run_modal's modes, log decrements
+    # and classification exactly; only ROSS's whirl label (from its mode shapes) is left out
+    c = cr.CASES_BY_ID[case_id]
+    lf, rotor = c.film(), c.rotor()
+    system = rb.physical_system(rotor)
+    omega = system.angular_speed(lam)
+    K, C = film.dynamic_coefficients(lf.params, lam, lf.eccentricity(lam), gamma)
+    r = rb.build_rotor(system, *system.film_coefficients(K, C, lam))
+    full = rb.classify_modes(rb.run_modal(r, omega), r, omega, rotor.mass_ratio)
+    fast = rb.classify_modes(rb.eigenpairs(r, omega), r, omega, rotor.mass_ratio)
+    key = lambda m: (round(m.gamma, 9), m.whirl, m.mode)  # noqa: E731
+    full, fast = sorted(full, key=key), sorted(fast, key=key)
+    assert len(fast) == len(full) > 4
+    for a, b in zip(full, fast):
+        assert abs(a.eigenvalue - b.eigenvalue) < 1e-12 * abs(a.eigenvalue)
+        assert b.log_dec == pytest.approx(a.log_dec, rel=1e-9, abs=1e-12)
+        assert (a.whirl, a.branch, a.mode) == (b.whirl, b.branch, b.mode)
+        assert b.sleeve_energy_share == pytest.approx(a.sleeve_energy_share, abs=1e-9)
+        assert a.ross_whirl is not None and b.ross_whirl is None
+
+
 def test_forward_mode_is_picked_by_eigenvector_its_backward_partner_is_close_and_stable():
     c = cr.CASES_BY_ID["ps5_kp2_cp10_rotor_onset"]
     th = cr.ross_threshold(c.id)
