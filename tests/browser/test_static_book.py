@@ -1,6 +1,12 @@
-"""The built static book in a real browser: every page of the table of contents loads from the local
-server alone, its maths is typeset, each chapter's explorer is visible from its saved widget state,
-and a screenshot of each page is saved under _build/screenshots/."""
+"""The built static book in a real browser, as a reader sees it at 1280 px.
+
+Every page of the table of contents loads from the local server alone, its maths is typeset and no
+raw TeX is left in its prose, every figure has a caption and every image a real alternative text, no
+table or display equation is wider than its column unless it scrolls with every column reachable,
+each chapter's explorer is visible from its saved widget state, and a screenshot of each page is saved
+under _build/screenshots/ with the theme's sticky header released (so that it is not pasted over the
+page where the test scrolled to).
+"""
 from __future__ import annotations
 
 import json
@@ -13,11 +19,80 @@ import yaml
 from .conftest import ROOT, SCREENSHOTS
 
 EXPLORER_HEADING = "## Explore it yourself"
+VIEWPORT = {"width": 1280, "height": 900}
+#: a full-page screenshot taller than this is clipped to its top (the API reference is very long)
+MAX_SCREENSHOT_PX = 20_000
 
 #: JavaScript errors of the theme that break nothing the book uses, allowed by exact text:
 #: Jupyter Book 1 and sphinx-thebe both write the (unused: launch buttons are off) thebe settings
 #: into every page, so the second `const THEBE_JS_URL` is a redeclaration.
 KNOWN_THEME_ERRORS = {"Identifier 'THEBE_JS_URL' has already been declared"}
+
+#: TeX that means maths was not typeset: a dollar sign or a TeX command, in text a reader sees
+RAW_TEX = r"\$|\\(frac|pi|bar|mathrm|varepsilon|Lambda|gamma|partial|left|right|begin|end|sqrt|qquad|cdot)\b"
+
+#: the text a reader sees: the article without code, typeset maths and the page's scripts
+PROSE_TEXT_JS = """() => {
+  const root = document.querySelector('article.bd-article');
+  const skip = 'pre, code, script, style, mjx-container, .math, .highlight, .cell_input, kbd, samp, '
+             + 'textarea, input, .widget-readout, .gbcore-numbers';
+  const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
+  const out = [];
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    if (n.parentElement.closest(skip)) continue;
+    const t = n.textContent.trim();
+    if (t) out.push(t);
+  }
+  return out;
+}"""
+
+#: tables and display equations wider than the column, with no scrolling box round them that shows them whole
+OVERFLOW_JS = """() => {
+  const article = document.querySelector('article.bd-article');
+  const right = article.getBoundingClientRect().right - parseFloat(getComputedStyle(article).paddingRight) + 1;
+  const scroller = el => {
+    for (let p = el.parentElement; p && p !== article; p = p.parentElement) {
+      const ox = getComputedStyle(p).overflowX;
+      if ((ox === 'auto' || ox === 'scroll') && p.getBoundingClientRect().right <= right) return p;
+    }
+    return null;
+  };
+  const bad = [];
+  for (const el of article.querySelectorAll('table, mjx-container[display="true"]')) {
+    if (el.closest('.cell_input, .highlight, .gbcore-explorer')) continue;
+    const r = el.getBoundingClientRect();
+    const wide = r.right > right || el.scrollWidth > el.clientWidth + 1 && getComputedStyle(el).overflowX === 'visible';
+    if (!wide) continue;
+    const box = scroller(el);
+    // inside a scrolling box every column can be reached by scrolling it: the box must span the whole element
+    if (box && box.scrollWidth >= el.scrollWidth - 1) continue;
+    bad.push(`${el.tagName.toLowerCase()} ${Math.round(r.width)} px wide, column ends at ${Math.round(right - r.left)} px: `
+             + (el.textContent || '').trim().slice(0, 60));
+  }
+  return bad;
+}"""
+
+#: figures without a caption, and images whose alternative text is missing or only a file name
+FIGURES_JS = """() => {
+  const article = document.querySelector('article.bd-article');
+  const out = {uncaptioned: [], bad_alt: [], n_figures: 0};
+  for (const f of article.querySelectorAll('figure')) {
+    out.n_figures += 1;
+    const cap = f.querySelector('figcaption');
+    if (!cap || !cap.textContent.trim()) out.uncaptioned.push((f.querySelector('img') || f).outerHTML.slice(0, 120));
+  }
+  for (const img of article.querySelectorAll('img')) {
+    if (img.closest('.gbcore-explorer, .widget-image')) continue;   // the explorers draw their own figure
+    if (!img.closest('figure')) out.uncaptioned.push(img.getAttribute('src'));
+    const alt = (img.getAttribute('alt') || '').trim();
+    if (!alt || /\\.(png|svg|jpe?g)$/i.test(alt) || alt.includes('_images/')) out.bad_alt.push(img.getAttribute('src'));
+  }
+  return out;
+}"""
+
+#: the theme's sticky article header, released before a screenshot so that it stays at the top of the page
+RELEASE_STICKY_CSS = (".bd-header-article, header.bd-header, .bd-header { position: static !important; "
+                      "top: auto !important; }")
 
 
 def toc_pages() -> list[str]:
@@ -41,13 +116,28 @@ def source_of(page: str) -> str:
 PAGES = toc_pages()
 
 
+def screenshot(pg, page: str) -> None:
+    """A screenshot of the whole page from its top, the sticky header released."""
+    pg.add_style_tag(content=RELEASE_STICKY_CSS)
+    pg.evaluate("() => window.scrollTo(0, 0)")
+    pg.wait_for_timeout(200)
+    height = pg.evaluate("() => document.documentElement.scrollHeight")
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    path = str(SCREENSHOTS / (page.replace("/", "__") + ".png"))
+    if height > MAX_SCREENSHOT_PX:
+        pg.screenshot(path=path, full_page=True, clip={"x": 0, "y": 0, "width": VIEWPORT["width"],
+                                                        "height": MAX_SCREENSHOT_PX})
+    else:
+        pg.screenshot(path=path, full_page=True)
+
+
 @pytest.mark.parametrize("page", PAGES)
 def test_page_loads_offline_with_maths_and_explorer(browser, book_url, page):
     src = source_of(page)
     has_explorer = EXPLORER_HEADING in src
     has_maths = bool(re.search(r"\$[^$\n]+\$", src))
     host = urlparse(book_url).netloc
-    ctx = browser.new_context(viewport={"width": 1280, "height": 900})
+    ctx = browser.new_context(viewport=VIEWPORT)
     pg = ctx.new_page()
     foreign, failed, errors = [], [], []
     pg.on("request", lambda r: None if urlparse(r.url).scheme in ("data", "blob", "about")
@@ -74,15 +164,57 @@ def test_page_loads_offline_with_maths_and_explorer(browser, book_url, page):
             assert ex.locator(".widget-slider, .widget-dropdown").count() >= 2, "the explorer has no controls"
             nums = ex.locator("div.gbcore-numbers").inner_text().strip()
             assert nums, "the explorer shows no key numbers"
-            # the saved widget shows the numbers the plain cell above it printed on the same build
-            outputs = pg.locator(".cell_output").all_inner_texts()
+            # the saved widget shows the numbers the cell before it printed on the same build (that cell's
+            # output is folded away: its text is read whether or not it is open)
+            outputs = pg.eval_on_selector_all(".cell_output", "els => els.map(e => e.textContent)")
             first = nums.splitlines()[0]
             assert any(first in o for o in outputs), f"{first!r} is not among the printed cell outputs"
-        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        pg.screenshot(path=str(SCREENSHOTS / (page.replace("/", "__") + ".png")), full_page=True)
+        screenshot(pg, page)
     finally:
         ctx.close()
     assert not foreign, f"requests to another host: {foreign}"
     assert not failed, f"failed requests: {failed}"
     assert not errors, f"JavaScript errors: {errors}"
 
+
+@pytest.mark.parametrize("page", PAGES)
+def test_page_reads_as_a_reader_sees_it(browser, book_url, page):
+    """No raw TeX in the prose, no figure without a caption or with a file name for alt text, nothing too wide."""
+    src = source_of(page)
+    ctx = browser.new_context(viewport=VIEWPORT)
+    pg = ctx.new_page()
+    try:
+        pg.goto(f"{book_url}/{page}.html", wait_until="load", timeout=60_000)
+        if re.search(r"\$[^$\n]+\$", src):
+            pg.wait_for_selector("mjx-container", state="attached", timeout=30_000)
+            pg.evaluate("() => window.MathJax.startup.promise.then(() => true)")
+        raw = [t for t in pg.evaluate(PROSE_TEXT_JS) if re.search(RAW_TEX, t)]
+        assert not raw, f"raw TeX left in the prose: {raw[:5]}"
+        figures = pg.evaluate(FIGURES_JS)
+        assert not figures["uncaptioned"], f"figures without a caption: {figures['uncaptioned'][:5]}"
+        assert not figures["bad_alt"], f"images whose alternative text is a file name or empty: {figures['bad_alt'][:5]}"
+        too_wide = pg.evaluate(OVERFLOW_JS)
+        assert not too_wide, f"wider than the column and not scrollable to every column: {too_wide[:5]}"
+    finally:
+        ctx.close()
+
+
+def test_the_checks_catch_what_they_must(browser, book_url):
+    """The checks above fail on a page with raw TeX, an uncaptioned figure and a table cut off by the column."""
+    ctx = browser.new_context(viewport=VIEWPORT)
+    pg = ctx.new_page()
+    try:
+        pg.goto(f"{book_url}/{PAGES[0]}.html", wait_until="load", timeout=60_000)
+        pg.evaluate("""() => {
+          const a = document.querySelector('article.bd-article');
+          a.insertAdjacentHTML('beforeend', '<p>area $\\\\pi DL$ and \\\\eta = 1$</p>'
+            + '<div class="cell_output"><img src="x.png" alt="x.png"></div>'
+            + '<div style="overflow:hidden"><table><tr>' + '<td>column column column</td>'.repeat(20)
+            + '</tr></table></div>');
+        }""")
+        assert [t for t in pg.evaluate(PROSE_TEXT_JS) if re.search(RAW_TEX, t)], "raw TeX not caught"
+        figures = pg.evaluate(FIGURES_JS)
+        assert figures["uncaptioned"] and figures["bad_alt"], "an uncaptioned image not caught"
+        assert pg.evaluate(OVERFLOW_JS), "a table cut off by the column not caught"
+    finally:
+        ctx.close()
