@@ -196,5 +196,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"gbcore {args.command}: internal error ({type(exc).__name__}): {' '.join(str(exc).split())}; "
               "this is a bug of gbcore", file=sys.stderr)
         return 1
-    print(text)
+    try:
+        print(text)
+        sys.stdout.flush()
+    except BrokenPipeError:  # the reader stopped early (``| head``): not an error of the command
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     return 0

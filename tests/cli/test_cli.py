@@ -50,3 +50,19 @@ def test_groups_imports_only_what_it_needs():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=60)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip().splitlines()[-1] == "[]"
+
+
+def test_a_reader_that_stops_early_is_not_an_error():
+    """``python -m gbcore ... | head``: a closed pipe ends the command quietly, exit status 0, no traceback."""
+    import subprocess
+    import sys
+
+    from tests.helpers import ROOT
+
+    code = ("import os, sys\n"
+            "r, w = os.pipe(); os.close(r)\n"          # a reader that has already gone
+            "sys.stdout = os.fdopen(w, 'w')\n"
+            "from gbcore.cli import main\n"
+            "sys.stderr.write(f'exit {main([\"groups\", \"--json\"])}')\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=60)
+    assert r.returncode == 0 and r.stderr == "exit 0", r.stderr
