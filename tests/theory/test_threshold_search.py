@@ -32,7 +32,7 @@ def _eigen_gap(lf: stab.LoadedFilm, rotor: stab.SupportedRotor, t: stab.Threshol
     return float(np.min(np.abs(s - 1j * t.gamma)))
 
 
-supports = st.tuples(st.floats(0.3, 30.0), st.sampled_from([0.0, 0.1, 1.0, 10.0, 100.0]))
+supports = st.tuples(st.floats(0.1, 30.0), st.sampled_from([0.0, 0.1, 1.0, 10.0, 100.0]))
 windows = st.tuples(st.floats(0.25, 2.0), st.floats(1.5, 5.0))          # (low, high / low) of the narrow window
 
 
@@ -90,3 +90,33 @@ def test_overflowing_inputs_are_an_error_not_silence():
     with pytest.raises(ValueError, match="rotor_mass Q"):
         stab.SupportedRotor(1e300, 0.1, 10.0, 10.0)
     assert math.isinf(stab.SupportedRotor(524.9, 0.1, math.inf, 0.0).support_stiffness)
+
+
+def test_the_winding_number_round_a_cell_counts_its_roots_with_their_kind():
+    # argument principle: -1 round an onset, +1 round a cessation, 0 round a cell without a root
+    import sys
+
+    th = sys.modules["gbcore.theory.stability.thresholds"]
+    lf = _film(5.0)
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, float(np.geomspace(0.1, 30, 60)[1]), 0.1)
+    found = stab.search_thresholds(lf, rotor, (0.1, 10.0)).thresholds
+    assert {t.kind for t in found} == {"onset", "cessation"}
+    for t in found:
+        k = stab.WHIRL_SENSES.index(t.whirl)
+        around = ((t.compressibility * 0.999, t.compressibility * 1.001), (t.gamma * 0.999, t.gamma * 1.001))
+        beside = ((t.compressibility * 1.01, t.compressibility * 1.02), (t.gamma * 0.999, t.gamma * 1.001))
+        assert th._windings(lf, rotor, k, [around, beside]) == [-1 if t.kind == "onset" else 1, 0]
+
+
+@pytest.mark.parametrize("ps, kp_index", [(5.0, 1), (5.0, 2), (10.0, 8)])
+def test_a_nearly_neutral_mode_does_not_leave_the_window_unresolved(ps, kp_index):
+    # a lightly damped sleeve (C̄p = 0.1, K̄p 0.11-0.22) whose mode is almost neutral over a band of Λ: the zero
+    # lines of Re h and Im h run together there and no solver converges in the cells between them; h does not
+    # wind round those cells, so they hold no root, and the thresholds at the ends of the band are found
+    lf = _film(ps)
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, float(np.geomspace(0.1, 30, 60)[kp_index]), 0.1)
+    result = stab.search_thresholds(lf, rotor, (0.1, 10.0))
+    assert result.complete, result.problems()[:3]
+    assert result.thresholds
+    for t in result.thresholds:
+        assert _eigen_gap(lf, rotor, t) < 1e-7 * max(1.0, t.gamma)

@@ -11,7 +11,10 @@ Every root: thresholds for a given support are zeros of the mode functions
 h_k in the (Λ, γ) plane.  The zero set of Im h_k is found by marching squares
 on a grid (the film impedance on that grid is computed once, vectorised, and
 reused for every support), every cell where Re h_k changes sign along it is
-polished by a 2-D Newton solve, and duplicates are merged.  Folds and several
+polished by a 2-D Newton solve, and duplicates are merged.  Cells where both
+zero lines pass but no solver converges are refined, and a finest cell is
+reported as unresolved only if the winding number of h round it (the argument
+principle: the number of roots inside, counted by kind) is not zero.  Folds and several
 branches of Im Δ = 0 are therefore never confused, unlike the thesis' "step γ
 upward until Im Δ changes sign" (kept as
 :func:`gbcore.thesis.printout.thesis_procedure`).
@@ -307,12 +310,15 @@ def _resolve_cells(film, rotor, k, cells, depth: int = MAX_DEPTH):
     grid of itself, down to ``MAX_DEPTH`` levels, and its finer cells are
     treated the same way.  At the last level a failed Newton step is retried with
     MINPACK's hybrid method.  The levels go breadth first, so that the finer grids
-    of all the cells of one level take one call of the film.  Returns (roots,
-    unresolved): the roots found (Λ, γ, J) and the finest cells that still look as
-    if they hold a root (both zero lines cross them: ``strong``) but defeat both
-    solvers.
+    of all the cells of one level take one call of the film.  A finest cell that
+    still looks as if it holds a root (both zero lines cross it: ``strong``) but
+    defeats both solvers is kept only if h winds round its boundary
+    (``_windings``): the zero lines of a nearly neutral mode can run together
+    through many cells without crossing.  Returns (roots, unresolved): the roots
+    found (Λ, γ, J) and the finest cells that hold a root no solver converged to,
+    or whose winding number could not be determined.
     """
-    roots, unresolved = [], []
+    roots, unresolved, failed = [], [], []
     while cells:
         refine = []
         for lam_cell, gam_cell, guess, first, strong in cells:
@@ -325,7 +331,7 @@ def _resolve_cells(film, rotor, k, cells, depth: int = MAX_DEPTH):
                     roots.append(res)
                     continue
                 if depth == 0:
-                    unresolved += [(lam_cell, gam_cell)] if strong else []
+                    failed += [(lam_cell, gam_cell)] if strong else []
                     continue
             refine.append((lam_cell, gam_cell))
         if not refine:
@@ -343,7 +349,65 @@ def _resolve_cells(film, rotor, k, cells, depth: int = MAX_DEPTH):
         cells = [((lam[n, i], lam[n, i + 1]), (gam[n, j], gam[n, j + 1]), g, first, is_strong)
                  for (n, i, j), (g, first, is_strong) in sorted(_candidates(h, lam, gam).items())]
         depth -= 1
+    # a finest cell that defeats both solvers holds a root only if h winds round its boundary
+    windings = _windings(film, rotor, k, failed)
+    unresolved += [c for c, w in zip(failed, windings) if w != 0]
     return roots, unresolved
+
+
+#: boundary points of a cell for the winding number: to start with, and at most (refined where the phase turns)
+WINDING_POINTS = (32, 4096)
+
+
+def _boundary(lam_cell, gam_cell, t):
+    """Points of a cell's boundary, counter-clockwise in (Λ, γ) from (Λ_lo, γ_lo), at parameter t in [0, 4)."""
+    (l0, l1), (g0, g1) = lam_cell, gam_cell
+    side, u = np.divmod(t, 1.0)
+    L = np.select([side == 0, side == 1, side == 2], [l0 + (l1 - l0) * u, np.full_like(u, l1), l1 - (l1 - l0) * u],
+                  np.full_like(u, l0))
+    G = np.select([side == 0, side == 1, side == 2], [np.full_like(u, g0), g0 + (g1 - g0) * u, np.full_like(u, g1)],
+                  g1 - (g1 - g0) * u)
+    return L, G
+
+
+def _windings(film, rotor, k, cells) -> list:
+    """The winding number of h_k round each cell's boundary (counter-clockwise in (Λ, γ)), or None.
+
+    By the argument principle for maps of the plane it is the sum, over the
+    roots inside, of sign(det J): +1 for a cessation, −1 for an onset.  A cell
+    round which h does not wind holds no simple root (or a pair of opposite
+    kinds: a fold narrower than the cell).  The boundary is sampled at 32
+    points, and every step along which the phase of h turns by more than π/2 is
+    halved, up to 4096 points; None when that is not enough, or when h vanishes
+    or is undefined on the boundary.
+    """
+    out = []
+    for cell in cells:
+        t = np.linspace(0.0, 4.0, WINDING_POINTS[0], endpoint=False)
+        h = np.empty(0, complex)
+        new_t, w = t, None
+        while True:
+            L, G = _boundary(*cell, new_t)
+            Z, bad = film.impedance_where_defined(L, G)
+            if np.any(bad):
+                break
+            hn = mode_functions(Z, L, G, rotor)[..., k]
+            if not np.all(np.isfinite(hn)) or np.any(hn == 0):
+                break
+            t, h = np.concatenate([t[:len(h)], new_t]), np.concatenate([h, hn])
+            order = np.argsort(t)
+            t, h = t[order], h[order]
+            turn = np.angle(np.roll(h, -1) / h)
+            steep = np.nonzero(np.abs(turn) > 0.5 * np.pi)[0]
+            if not len(steep):
+                w = int(round(float(np.sum(turn)) / (2.0 * np.pi)))
+                break
+            if len(t) + len(steep) > WINDING_POINTS[1]:
+                break
+            nxt = np.append(t[1:], 4.0)
+            new_t = 0.5 * (t[steep] + nxt[steep])
+        out.append(w)
+    return out
 
 
 @dataclass(frozen=True)
@@ -355,7 +419,8 @@ class ThresholdSearch:
     thresholds : tuple of Threshold
         Every threshold resolved, by Λ.
     unresolved : tuple of ((Λ_lo, Λ_hi), (γ_lo, γ_hi))
-        Cells that look as if they hold a root after every refinement but where no root converged.
+        Cells where, after every refinement, h winds round the boundary (a root is inside) but no
+        solver converged to it, or where the winding number could not be determined.
     undefined : tuple of (Λ_lo, Λ_hi)
         Λ intervals of grid nodes where the film cannot represent the state (it cannot carry the load,
         or the thesis' march is ill-conditioned): not searched.
@@ -378,8 +443,8 @@ class ThresholdSearch:
         """One sentence per part of the window that was not searched or not resolved."""
         out = [f"the film cannot represent the state (no load-carrying equilibrium, or the march is "
                f"ill-conditioned) for Λ in [{a:.4g}, {b:.4g}]: not searched there" for a, b in self.undefined]
-        out += [f"a possible threshold in Λ [{lc[0]:.6g}, {lc[1]:.6g}], γ [{gc[0]:.6g}, {gc[1]:.6g}] did not "
-                f"converge even on a refined grid" for lc, gc in self.unresolved]
+        out += [f"a threshold in Λ [{lc[0]:.6g}, {lc[1]:.6g}], γ [{gc[0]:.6g}, {gc[1]:.6g}] (or a cell that could "
+                f"not be decided) did not converge even on a refined grid" for lc, gc in self.unresolved]
         return out
 
 
@@ -409,7 +474,9 @@ def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gam
     (``_root_cells``), and those where both zero lines pass or pass close to
     a corner (``_suspect_cells``).  Each candidate is polished by 2-D Newton;
     one that does not converge is looked at again on a 5 × 5 finer grid of its
-    cell, up to ``MAX_DEPTH`` times.  Roots are classified (onset or
+    cell, up to ``MAX_DEPTH`` times, and a finest cell that still defeats the
+    solvers is reported unless the winding number of h round it is zero (no
+    root inside, by the argument principle).  Roots are classified (onset or
     cessation from det J, see the module docstring; mode from the null vector)
     and de-duplicated.
 
