@@ -21,7 +21,7 @@ from .conftest import ROOT, SCREENSHOTS
 EXPLORER_HEADING = "## Explore it yourself"
 VIEWPORT = {"width": 1280, "height": 900}
 #: a full-page screenshot taller than this is clipped to its top (the API reference is very long)
-MAX_SCREENSHOT_PX = 20_000
+MAX_SCREENSHOT_PX = 60_000
 
 #: JavaScript errors of the theme that break nothing the book uses, allowed by exact text:
 #: Jupyter Book 1 and sphinx-thebe both write the (unused: launch buttons are off) thebe settings

@@ -13,7 +13,7 @@ from __future__ import annotations
 import html
 from dataclasses import dataclass, field
 
-__all__ = ["Table", "comparison", "verdict", "ledger_link", "markdown", "status_word"]
+__all__ = ["Table", "comparison", "verdict", "ledger_link", "markdown", "status_word", "count_phrase"]
 
 _CSS = ("border-collapse:collapse;font-size:0.82em;line-height:1.35;margin:0.2em 0 0.6em 0;"
         "font-variant-numeric:tabular-nums")
@@ -174,3 +174,22 @@ def verdict(rows) -> markdown:
 def _join(items) -> str:
     items = [i[0].lower() + i[1:] if i[:1].isupper() and not i[1:2].isupper() else i for i in items]
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def count_phrase(entries, whom: str = "the thesis") -> markdown:
+    """"5 are predictions: 3 agree with the thesis, 1 differs and 1 cannot be judged".
+
+    Only a row of kind ``prediction`` is evidence; inputs, calibrations and identities are counted apart and never
+    as agreement.
+    """
+    entries = list(entries)
+    pred = [e for e in entries if getattr(e, "kind", "prediction") == "prediction"]
+    n = {s: sum(e.status == s for e in pred) for s in ("agrees", "differs", "not checkable")}
+    parts = [f"{n['agrees']} {'agrees' if n['agrees'] == 1 else 'agree'} with {whom}",
+             f"{n['differs']} {'differs' if n['differs'] == 1 else 'differ'}"]
+    if n["not checkable"]:
+        parts.append(f"{n['not checkable']} cannot be judged")
+    head = f"{len(pred)} {'is a prediction' if len(pred) == 1 else 'are predictions'}"
+    rest = len(entries) - len(pred)
+    tail = f"; the other {rest} are inputs, calibrations or identities, not evidence" if rest else ""
+    return markdown(head + ": " + ", ".join(parts[:-1]) + " and " + parts[-1] + tail)
