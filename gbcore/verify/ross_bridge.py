@@ -370,19 +370,28 @@ def log_decrement(eigenvalue: complex) -> float:
     return float(2.0 * math.pi * zeta / math.sqrt(1.0 - zeta**2))
 
 
+#: the smallest whirl ratio ω_d/ω of a mode counted as oscillating: the free rigid-body modes give a
+#: defective double eigenvalue at zero, which round-off splits by about sqrt(machine epsilon) ≈ 1.5e-8
+#: (seen: 3e-8 and 8e-8), while the smallest whirl ratio of a physical mode here is above 1e-3
+OSCILLATING = 1e-6
+
+
 def classify_modes(modal, rotor, angular_speed: float, mass_ratio: float) -> list[RossMode]:
     """Every oscillating mode (ω_d > 0) of a ``run_modal`` result, classified by its eigenvector.
 
     ``modal`` may also be the (eigenvalues, eigenvectors) pair of :func:`eigenpairs`; the modes then
-    carry ``ross_whirl=None`` (ROSS names the whirl only on its mode shapes).
+    carry ``ross_whirl=None`` (ROSS names the whirl only on its mode shapes).  The free rigid-body
+    modes of ROSS's model (axial, torsional) have eigenvalues at zero, which round-off moves off
+    the axis by up to ~1e-7 ω; a mode oscillates only if ω_d > :data:`OSCILLATING` × ω.
     """
+    floor = OSCILLATING * float(angular_speed)
     if isinstance(modal, tuple):
         evalues, evectors = modal
-        keep = [i for i in range(len(evalues)) if evalues[i].imag > 0.0]
+        keep = [i for i in range(len(evalues)) if evalues[i].imag > floor]
         pairs = [(complex(evalues[i]), evectors[:, i], log_decrement(complex(evalues[i])), None) for i in keep]
     else:
         pairs = [(complex(modal.evalues[i]), modal.evectors[:, i], float(modal.log_dec[i]),
-                  str(modal.shapes[i].whirl)) for i in range(len(modal.wd)) if complex(modal.evalues[i]).imag > 0.0]
+                  str(modal.shapes[i].whirl)) for i in range(len(modal.wd)) if complex(modal.evalues[i]).imag > floor]
     (j0, j1), (s0, s1) = _dofs(rotor)
     out = []
     for s, v, log_dec, ross_whirl in pairs:

@@ -14,7 +14,7 @@ from gbcore.theory import film, stability as st
 from gbcore.model import units
 from gbcore.verify import ross_bridge as rb
 from gbcore.thesis.cases import DESIGN_BEARING
-from gbcore.ledger.claims import ross as cr
+from gbcore.verify import ross_cases as cr
 
 try:
     rb.import_ross()
@@ -30,7 +30,7 @@ def _rotor(kp=5.0, cp=1.0):
 
 
 def test_ross_is_imported_lazily():
-    code = ("import sys, gbcore, gbcore.verify.ross_bridge, gbcore.ledger.claims.ross\n"
+    code = ("import sys, gbcore, gbcore.verify.ross_bridge, gbcore.verify.ross_cases, gbcore.ledger.claims.ross\n"
             "from gbcore import ledger; ledger.declared()\n"
             "assert 'ross' not in sys.modules, 'importing gbcore imported ROSS'\n")
     subprocess.run([sys.executable, "-c", code], check=True)
