@@ -6,8 +6,12 @@ printing a stale value, fails.
 """
 from __future__ import annotations
 
+import html
+import os
+import re
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -311,3 +315,160 @@ def test_explore_imports_neither_matplotlib_nor_ipywidgets():
             "print('matplotlib' in sys.modules, 'ipywidgets' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.split() == ["False", "False"]
+
+
+# --------------------------------------------------------------------------- the precomputed (static) form
+
+from gbcore.views import widgets as wmod  # noqa: E402
+from gbcore.views.plotting import film as film_plot  # noqa: E402
+from gbcore.views.widgets import Axis, StaticExplorer, live_kernel  # noqa: E402
+from gbcore.views.widgets import ausman as w_ausman, film as w_film, orings as w_orings  # noqa: E402
+from gbcore.views.widgets import rig as w_rig, stability as w_stability  # noqa: E402
+
+LIVE_ENV = ("GBCORE_EXPLORERS", "VOILA_SERVER_URL", "VOILA_BASE_URL", "VOILA_REQUEST_URL", "VOILA_KERNEL_ID",
+            "JPY_SESSION_NAME", "JPY_PARENT_PID")
+
+
+@pytest.fixture
+def no_reader(monkeypatch):
+    """A kernel as nbconvert, Jupyter Book or nbval start it: none of the variables a server sets."""
+    for name in LIVE_ENV:
+        monkeypatch.delenv(name, raising=False)
+    return monkeypatch
+
+
+def test_live_kernel_reads_the_environment(no_reader):
+    assert live_kernel() is False
+    no_reader.setenv("VOILA_SERVER_URL", "/")
+    assert live_kernel() is True
+    no_reader.delenv("VOILA_SERVER_URL")
+    no_reader.setenv("JPY_SESSION_NAME", "/work/notebooks/ch3a_gas_film.ipynb")
+    assert live_kernel() is True
+    # jupyter nbconvert --execute sets JPY_SESSION_NAME too: a kernel it launched executes a page
+    nbconvert = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)  # jupyter-nbconvert"])
+    try:
+        no_reader.setenv("JPY_PARENT_PID", str(nbconvert.pid))
+        for _ in range(200):                    # until the child has exec'd (its cmdline is then its own)
+            if b"nbconvert" in open(f"/proc/{nbconvert.pid}/cmdline", "rb").read():
+                break
+            time.sleep(0.01)
+        assert live_kernel() is False
+    finally:
+        nbconvert.kill()
+        nbconvert.wait()
+    no_reader.setenv("JPY_PARENT_PID", str(os.getpid()))          # a server's process
+    assert live_kernel() is True
+    no_reader.setenv("GBCORE_EXPLORERS", "static")
+    assert live_kernel() is False
+    no_reader.delenv("JPY_SESSION_NAME")
+    no_reader.setenv("GBCORE_EXPLORERS", "live")
+    assert live_kernel() is True
+
+
+SMALL_FILM = (Axis("supply_pressure", "supply pressure P̄s", (2.0, 5.0), ".1f"),
+              Axis("eccentricity", "eccentricity ε0", (0.1, 0.3, 0.5), ".2f"))
+
+
+def stacks_and_links(ex: StaticExplorer):
+    """Every Stack of the explorer with its depth, and {id(stack): control} from the links."""
+    out, todo = [], [(ex.stack, 0)]
+    while todo:
+        node, depth = todo.pop()
+        if isinstance(node, ipw.Stack):
+            out.append((node, depth))
+            todo += [(c, depth + 1) for c in node.children]
+    linked = {}
+    for link in ex.links:
+        (src, src_attr), (dst, dst_attr) = link.source, link.target
+        assert (src_attr, dst_attr) == ("index", "selected_index")
+        linked[id(dst)] = src
+    return out, linked
+
+
+def test_static_explorer_holds_gbcore_state_for_every_setting(no_reader):
+    ex = StaticExplorer(SMALL_FILM, explore.film_view, film_plot.plot_film_explorer, "film",
+                        fixed={"length_to_diameter": 1.0, "feeding_parameter": 1.0, "compressibility": 1.0},
+                        start={"supply_pressure": 5.0, "eccentricity": 0.3})
+    assert ex.n_states == 6 and "gbcore-explorer" in ex._dom_classes
+    assert "This page holds 6 precomputed states" in ex.note.value and "make live" in ex.note.value
+    ps_ctl, eps_ctl = ex.controls["supply_pressure"], ex.controls["eccentricity"]
+    assert isinstance(ps_ctl, ipw.SelectionSlider) and ps_ctl.options == (("2.0", 0), ("5.0", 1))
+    assert (ps_ctl.index, eps_ctl.index) == (1, 1)
+    # every Stack is linked (in the browser) to the control of its depth, and opens on the control's index
+    stacks, linked = stacks_and_links(ex)
+    assert len(stacks) == 1 + 2 and len(linked) == 3
+    for stack, depth in stacks:
+        control = (ps_ctl, eps_ctl)[depth]
+        assert linked[id(stack)] is control and stack.selected_index == control.index
+    pngs = set()
+    for ps in (2.0, 5.0):
+        for eps in (0.1, 0.3, 0.5):
+            leaf = ex.leaf_of(supply_pressure=ps, eccentricity=eps)
+            status, image, numbers = leaf.children
+            assert numbers.value.startswith("<pre class='gbcore-numbers'>")
+            got = explore.parse_summary(html.unescape(re.sub("<[^>]+>", "", numbers.value)))
+            _, k, c = film_reference(ps, 1.0, 1.0, eps, 1.0)
+            assert got["Kxx at Λ = 1.00, γ = 1"] == f"{k[0, 0]:.4f}"
+            assert got["Cyx at Λ = 1.00, γ = 1"] == f"{c[1, 0]:.4f}"
+            assert "gbcore-numbers" in numbers._dom_classes and status.value == ""
+            assert bytes(image.value).startswith(PNG)
+            pngs.add(bytes(image.value))
+    assert len(pngs) == 6, "two settings share a figure"
+    # what the controls select is the state of their values
+    eps_ctl.index = 2
+    assert ex.shown().values["eccentricity"] == 0.5 and ex.summary == explore.film_view(
+        supply_pressure=5.0, eccentricity=0.5).summary()
+
+
+def test_static_state_without_solution_is_a_message(no_reader):
+    axes = (Axis("compressibility", "operating Λ", (0.2,), ".1f"),)      # below the self-acting map's window
+    ex = StaticExplorer(axes, explore.stability_view, lambda v: None, fixed={"supply_pressure": 1.0},
+                        start={"compressibility": 0.2})
+    bad = ex.states[(0,)]
+    assert bad.png == b"" and bad.summary == "" and "No solution for this setting" in bad.message
+    status, image, numbers = ex.leaf_of(compressibility=0.2).children
+    assert "gbcore-message" in status.value and numbers.value == ""
+
+
+def test_static_explorer_refuses_a_start_it_does_not_hold():
+    with pytest.raises(ValueError, match="not among the precomputed values"):
+        StaticExplorer(SMALL_FILM, explore.film_view, film_plot.plot_film_explorer, start={"supply_pressure": 3.0})
+    with pytest.raises(ValueError, match="both fixed and on an axis"):
+        StaticExplorer(SMALL_FILM, explore.film_view, film_plot.plot_film_explorer, fixed={"eccentricity": 0.2})
+
+
+#: each chapter's live explorer, the static page's axes, and the keywords the live one opens with
+PAGES = ((film_explorer, w_film.STATIC_AXES), (stability_explorer, w_stability.STATIC_AXES),
+         (oring_explorer, w_orings.STATIC_AXES), (rig_explorer, w_rig.static_axes()),
+         (zones_explorer, w_ausman.static_axes()))
+
+
+@pytest.mark.parametrize("make,axes", PAGES, ids=lambda x: getattr(x, "__name__", ""))
+def test_static_axes_hold_the_opening_setting(make, axes):
+    """Each static page has two axes among the live explorer's controls, and opens on the live one's setting."""
+    live = make()
+    assert len(axes) >= 2
+    opening = live.values()
+    for a in axes:
+        assert a.keyword in live.controls, a.keyword
+        a.index(opening[a.keyword])          # a ValueError if the page cannot open where the live one does
+        assert len(a.values) >= 4
+
+
+@pytest.mark.parametrize("module,name", [(w_film, "film_explorer"), (w_stability, "stability_explorer"),
+                                         (w_orings, "oring_explorer"), (w_rig, "rig_explorer"),
+                                         (w_ausman, "zones_explorer")])
+def test_for_page_picks_the_form_of_the_kernel(no_reader, module, name):
+    calls = []
+    no_reader.setattr(module, name, lambda **kw: calls.append("live") or "live")
+    no_reader.setattr(module, f"{name}_static", lambda **kw: calls.append("static") or "static")
+    page = getattr(module, f"{name}_for_page")
+    assert page() == "static"
+    no_reader.setenv("VOILA_SERVER_URL", "/")
+    assert page() == "live" and calls == ["static", "live"]
+
+
+def test_live_explorer_says_it_is_live():
+    ex = film_explorer()
+    assert ex.note.value == wmod.LIVE_NOTE and "any value" in ex.note.value
+    assert "gbcore-mode" in ex.note._dom_classes

@@ -3,8 +3,11 @@ from __future__ import annotations
 
 from .. import explore
 from ..plotting import ausman as _plot
-from . import Explorer, log_slider
+from . import Axis, Explorer, StaticExplorer, for_page, log_slider
 from ...thesis import appendix2 as _appendix2
+
+#: the line above the controls, in both forms
+TITLE = "Whirl zones (Appendix II): unstable ranges of H for a flexible, damped support"
 
 
 def zones_explorer(stiffness: float | None = None, damping: float | None = None,
@@ -23,4 +26,40 @@ def zones_explorer(stiffness: float | None = None, damping: float | None = None,
         "inertia_ratio": log_slider("inertia ratio I'", inertia_ratio, -2.0, 0.0, 0.05, ".3g"),
     }
     return Explorer(controls, explore.zones_view, _plot.plot_zones_explorer,
-                    "Whirl zones (Appendix II): unstable ranges of H for a flexible, damped support")
+                    TITLE)
+
+
+def static_axes() -> tuple:
+    """The states of the static page: τ' × ν', log-spaced values with the Fig. 4 fit among them."""
+    base = _appendix2.fig4_system()
+    taus = (0.001, 0.005, base.stiffness, 0.05, 0.2, 1.0)
+    nus = (0.0003, base.damping, 0.01, 0.03)
+    return (Axis("stiffness", "stiffness τ'", taus, labels=tuple(
+                f"{t:.3g} (fit)" if t == base.stiffness else f"{t:g}" for t in taus)),
+            Axis("damping", "damping ν'", nus, labels=tuple(
+                f"{n:.3g} (fit)" if n == base.damping else f"{n:g}" for n in nus)))
+
+
+def zones_explorer_static(stiffness: float | None = None, damping: float | None = None,
+                          inertia_ratio: float = _appendix2.PAPER_INERTIA_RATIO) -> StaticExplorer:
+    """The precomputed form of :func:`zones_explorer`: τ' × ν' over :func:`static_axes`, I' held.
+
+    ``stiffness`` and ``damping`` are the values it opens at (default: the
+    Fig. 4 fit; each must be one of the axis' values).  Every state is
+    :func:`gbcore.views.explore.zones_view` drawn by
+    :func:`gbcore.views.plotting.ausman.plot_zones_explorer`.
+    """
+    base = _appendix2.fig4_system()
+    return StaticExplorer(static_axes(), explore.zones_view, _plot.plot_zones_explorer,
+                          TITLE,
+                          fixed={"inertia_ratio": inertia_ratio},
+                          fixed_labels={"inertia_ratio": f"inertia ratio I' = {inertia_ratio:g}"},
+                          start={"stiffness": base.stiffness if stiffness is None else stiffness,
+                                 "damping": base.damping if damping is None else damping},
+                          live_hint="any value, of I' too")
+
+
+def zones_explorer_for_page(**kw):
+    """:func:`zones_explorer` in a kernel with a reader behind it, else :func:`zones_explorer_static`
+    (see :func:`gbcore.views.widgets.live_kernel`); keywords go to either."""
+    return for_page(zones_explorer, zones_explorer_static, **kw)

@@ -3,7 +3,14 @@ from __future__ import annotations
 
 from .. import explore
 from ..plotting import film as _plot
-from . import Explorer, slider
+from . import Axis, Explorer, StaticExplorer, for_page, slider
+
+#: the line above the controls, in both forms
+TITLE = "Gas-film coefficients (chapter 3): move a slider, the figure and the numbers follow"
+
+#: the states of the static page: supply pressure × eccentricity (the design bearing's other groups)
+STATIC_AXES = (Axis("supply_pressure", "supply pressure P̄s", (1.0, 2.0, 3.0, 4.0, 5.0, 7.0, 10.0), ".1f"),
+               Axis("eccentricity", "eccentricity ε0", (0.05, 0.1, 0.2, 0.4, 0.6), ".2f"))
 
 
 def film_explorer(supply_pressure: float = 5.0, length_to_diameter: float = 1.0, feeding_parameter: float = 1.0,
@@ -23,4 +30,32 @@ def film_explorer(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
         "compressibility": slider("Λ of the γ sweep", compressibility, 0.1, 10.0, 0.1, ".1f"),
     }
     return Explorer(controls, explore.film_view, _plot.plot_film_explorer,
-                    "Gas-film coefficients (chapter 3): move a slider, the figure and the numbers follow")
+                    TITLE)
+
+
+def film_explorer_static(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
+                         feeding_parameter: float = 1.0, eccentricity: float = 0.1,
+                         compressibility: float = 1.0) -> StaticExplorer:
+    """The precomputed form of :func:`film_explorer`: P̄s × ε0 over :data:`STATIC_AXES`, the rest held fixed.
+
+    ``supply_pressure`` and ``eccentricity`` are the values it opens at (each
+    must be one of the axis' values); the other parameters are held at the
+    given values.  Every state is :func:`gbcore.views.explore.film_view` drawn by
+    :func:`gbcore.views.plotting.film.plot_film_explorer`.
+    """
+    fixed = {"length_to_diameter": length_to_diameter, "feeding_parameter": feeding_parameter,
+             "compressibility": compressibility}
+    labels = {"length_to_diameter": f"L/D = {length_to_diameter:g}",
+              "feeding_parameter": f"feeding parameter Λs = {feeding_parameter:g}",
+              "compressibility": f"Λ of the γ sweep = {compressibility:g}"}
+    return StaticExplorer(STATIC_AXES, explore.film_view, _plot.plot_film_explorer,
+                          TITLE,
+                          fixed=fixed, fixed_labels=labels,
+                          start={"supply_pressure": supply_pressure, "eccentricity": eccentricity},
+                          live_hint="any value, of L/D, Λs and Λ too")
+
+
+def film_explorer_for_page(**kw):
+    """:func:`film_explorer` in a kernel with a reader behind it, else :func:`film_explorer_static` (see
+    :func:`gbcore.views.widgets.live_kernel`); keywords go to either."""
+    return for_page(film_explorer, film_explorer_static, **kw)

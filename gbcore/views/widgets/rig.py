@@ -5,7 +5,13 @@ import ipywidgets as w
 
 from .. import explore
 from ..plotting import rig as _plot
-from . import Explorer, dropdown, slider
+from . import Axis, Explorer, StaticExplorer, dropdown, for_page, slider
+
+#: the line above the controls, in both forms
+TITLE = "Rig threshold (chapter 6): threshold speed against supply pressure"
+
+#: supply pressures of the static page, psig
+STATIC_PRESSURES_PSIG = (20.0, 30.0, 40.0, 50.0, 60.0, 80.0, 100.0)
 
 
 def rig_explorer(material: str = "nitrile 60", gauge_psi: float = 60.0, values: str = "thesis") -> Explorer:
@@ -26,4 +32,33 @@ def rig_explorer(material: str = "nitrile 60", gauge_psi: float = 60.0, values: 
                                   style={"description_width": "initial"}),
     }
     return Explorer(controls, explore.rig_view, _plot.plot_rig_explorer,
-                    "Rig threshold (chapter 6): threshold speed against supply pressure")
+                    TITLE)
+
+
+def static_axes() -> tuple:
+    """The states of the static page: support (those of Fig. 6.3.1) × supply pressure (:data:`STATIC_PRESSURES_PSIG`)."""
+    from ...thesis import rig as _rig
+
+    return (Axis("material", "support", tuple(_rig.FIG_631_SUPPORTS), kind="dropdown"),
+            Axis("gauge_psi", "supply pressure, psig", STATIC_PRESSURES_PSIG, ".0f"))
+
+
+def rig_explorer_static(material: str = "nitrile 60", gauge_psi: float = 60.0, values: str = "thesis") -> StaticExplorer:
+    """The precomputed form of :func:`rig_explorer`: support × supply pressure over :func:`static_axes`.
+
+    ``material`` and ``gauge_psi`` are the values it opens at (each must be
+    one of the axis' values); ``values`` (the thesis' printed K̄p, C̄p or the
+    computed ones) is held.  Every state is :func:`gbcore.views.explore.rig_view`
+    drawn by :func:`gbcore.views.plotting.rig.plot_rig_explorer`.
+    """
+    return StaticExplorer(static_axes(), explore.rig_view, _plot.plot_rig_explorer,
+                          TITLE,
+                          fixed={"values": values}, fixed_labels={"values": f"K̄p, C̄p: the {values} values"},
+                          start={"material": material, "gauge_psi": gauge_psi},
+                          live_hint="any value of the pressure, and the computed K̄p, C̄p too")
+
+
+def rig_explorer_for_page(**kw):
+    """:func:`rig_explorer` in a kernel with a reader behind it, else :func:`rig_explorer_static`
+    (see :func:`gbcore.views.widgets.live_kernel`); keywords go to either."""
+    return for_page(rig_explorer, rig_explorer_static, **kw)

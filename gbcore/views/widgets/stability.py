@@ -4,12 +4,19 @@ from __future__ import annotations
 from .. import explore
 from ..plotting import stability as _plot
 from ...thesis.cases import DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS
-from . import Explorer, log_slider, selection, slider
+from . import Axis, Explorer, StaticExplorer, for_page, log_slider, selection, slider
+
+#: the line above the controls, in both forms
+TITLE = "Stability map (chapter 3): threshold of whirl against support stiffness"
 
 #: supply pressures offered (each builds its film grid once, about 0.1-1 s)
 PRESSURES = (1.0, 1.5, 2.0, 3.0, 5.0, 7.5, 10.0)
 #: support damping values offered
 DAMPINGS = (0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0)
+
+#: the states of the static page: support damping (a new map each) × operating support stiffness
+STATIC_AXES = (Axis("support_damping", "support damping C̄p", (0.0, 0.3, 1.0, 3.0, 10.0, 100.0), "g"),
+               Axis("support_stiffness", "operating K̄p", (0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0), "g"))
 
 
 def stability_explorer(supply_pressure: float = 5.0, support_damping: float = 1.0,
@@ -33,4 +40,32 @@ def stability_explorer(supply_pressure: float = 5.0, support_damping: float = 1.
         "compressibility": slider("operating Λ", compressibility, 0.3, 10.0, 0.1, ".1f"),
     }
     return Explorer(controls, explore.stability_view, _plot.plot_stability_explorer,
-                    "Stability map (chapter 3): threshold of whirl against support stiffness")
+                    TITLE)
+
+
+def stability_explorer_static(supply_pressure: float = 5.0, support_damping: float = 1.0,
+                              mass_ratio: float = DESIGN_MASS_RATIO, rotor_mass: float = DESIGN_ROTOR_MASS,
+                              support_stiffness: float = 1.0, compressibility: float = 2.0) -> StaticExplorer:
+    """The precomputed form of :func:`stability_explorer`: C̄p × operating K̄p over :data:`STATIC_AXES`.
+
+    ``support_damping`` and ``support_stiffness`` are the values it opens at
+    (each must be one of the axis' values); P̄s, m̄, Q and the operating Λ are
+    held at the given values.  Every state is
+    :func:`gbcore.views.explore.stability_view` drawn by
+    :func:`gbcore.views.plotting.stability.plot_stability_explorer`.
+    """
+    fixed = {"supply_pressure": supply_pressure, "mass_ratio": mass_ratio, "rotor_mass": rotor_mass,
+             "compressibility": compressibility}
+    labels = {"supply_pressure": f"supply pressure P̄s = {supply_pressure:g}", "mass_ratio": f"mass ratio m̄ = {mass_ratio:g}",
+              "rotor_mass": f"rotor mass Q = {rotor_mass:g}", "compressibility": f"operating Λ = {compressibility:g}"}
+    return StaticExplorer(STATIC_AXES, explore.stability_view, _plot.plot_stability_explorer,
+                          TITLE,
+                          fixed=fixed, fixed_labels=labels,
+                          start={"support_damping": support_damping, "support_stiffness": support_stiffness},
+                          live_hint="any value, of P̄s, m̄, Q and Λ too")
+
+
+def stability_explorer_for_page(**kw):
+    """:func:`stability_explorer` in a kernel with a reader behind it, else :func:`stability_explorer_static`
+    (see :func:`gbcore.views.widgets.live_kernel`); keywords go to either."""
+    return for_page(stability_explorer, stability_explorer_static, **kw)
