@@ -4,7 +4,7 @@ Each case is one threshold of the book's stability maps (the cases of Figs 3.4.7
 found twice: by gbcore's determinant solver (:func:`gbcore.theory.stability.thresholds`)
 and by ROSS's eigen-solver on the SI model of :mod:`gbcore.verify.ross_bridge`, with the
 same film, its coefficients at the mode's own whirl frequency.  It checks the solver, not
-the thesis: the ledger (:mod:`gbcore.ledger.claims.ross`) holds each case as an
+the thesis: the ledger (``gbcore.ledger.claims.ross``) holds each case as an
 ``identity`` row with the relative gap, against a tolerance of 1e-4.
 
 In the ledger ROSS looks for its root in a bracket of ±0.1 % about gbcore's threshold
@@ -107,7 +107,7 @@ def ross_threshold(case_id: str):
 
 
 def relative_gap(case_id: str) -> float:
-    """max(|ΔΛ|/Λ, |Δγ|/γ) between ROSS and gbcore; infinite if ROSS finds the other kind of crossing."""
+    """``max(|ΔΛ|/Λ, |Δγ|/γ)`` between ROSS and gbcore; infinite if ROSS finds the other kind of crossing."""
     g = gbcore_threshold(case_id)
     r = ross_threshold(case_id)
     if r.kind != g.kind:
@@ -117,7 +117,7 @@ def relative_gap(case_id: str) -> float:
 
 @lru_cache(maxsize=None)
 def bracketed_gap(case_id: str) -> float:
-    """max(|ΔΛ|/Λ, |Δγ|/γ) with ROSS's threshold sought within ±:data:`BRACKET` of gbcore's.
+    """``max(|ΔΛ|/Λ, |Δγ|/γ)`` with ROSS's threshold sought within ±:data:`BRACKET` of gbcore's.
 
     ROSS's own root finder (:func:`gbcore.verify.ross_bridge.ross_threshold`, Brent on its log
     decrement with the film at the mode's own whirl frequency) runs in the bracket
@@ -148,8 +148,9 @@ def modes_at(case_id: str, compressibility: float, gamma: float) -> list:
     return ross_bridge.ross_modes(c.film(), c.rotor(), compressibility, gamma)
 
 
-#: K̄p of the speed-keyed map of the chapter (gbcore, exact) and of the ROSS points on it
+#: K̄p of the speed-keyed map of the chapter, by gbcore (exact coefficients at γ = 1)
 KEYED_MAP_KP = np.geomspace(0.5, 100.0, 40)
+#: K̄p of ROSS's points on that map (ROSS's tabulated coefficients)
 KEYED_MAP_KP_ROSS = np.geomspace(7.0, 100.0, 9)
 
 
@@ -201,7 +202,7 @@ def keying(case_id: str):
 def spline_check(case_id: str, nodes: tuple = (0, 5, 10, 20, 30, 40)) -> list:
     """ROSS's smoothing spline against its own coefficient table at the table's ``nodes`` (indices of :data:`SPEED_TABLE`).
 
-    Returns one (Λ, max |k_ROSS/k − 1|, max |c_ROSS/c − 1|) per node: the stiffness and damping ROSS
+    Returns one ``(Λ, max |k_ROSS/k − 1|, max |c_ROSS/c − 1|)`` per node: the stiffness and damping ROSS
     evaluates at the node's speed against the table entry it was given.
     """
     from . import ross_bridge
