@@ -15,7 +15,7 @@ PRESSURES = (1.0, 1.5, 2.0, 3.0, 5.0, 7.5, 10.0)
 DAMPINGS = (0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0)
 
 #: the states of the static page: support damping (a new map each) × operating support stiffness
-STATIC_AXES = (Axis("support_damping", "support damping C̄p", (0.0, 0.3, 1.0, 3.0, 10.0, 100.0), "g"),
+STATIC_AXES = (Axis("support_damping", "support damping C̄p", (0.0, 0.3, 1.0, 10.0, 100.0), "g"),
                Axis("support_stiffness", "operating K̄p", (0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0), "g"))
 
 
