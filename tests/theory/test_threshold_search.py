@@ -98,7 +98,7 @@ def test_the_winding_number_round_a_cell_counts_its_roots_with_their_kind():
 
     th = sys.modules["gbcore.theory.stability.thresholds"]
     lf = _film(5.0)
-    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, float(np.geomspace(0.1, 30, 60)[1]), 0.1)
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, 2.0, 10.0)     # the fold of Fig. 3.4.8: onset, then cessation
     found = stab.search_thresholds(lf, rotor, (0.1, 10.0)).thresholds
     assert {t.kind for t in found} == {"onset", "cessation"}
     for t in found:

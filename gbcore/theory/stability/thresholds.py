@@ -308,15 +308,17 @@ def _resolve_cells(film, rotor, k, cells, depth: int = MAX_DEPTH):
     cell the marching squares mark is polished first (``newton_first``); a cell
     that is only suspect, or whose polish fails, is looked at on a 6 × 6 finer
     grid of itself, down to ``MAX_DEPTH`` levels, and its finer cells are
-    treated the same way.  At the last level a failed Newton step is retried with
-    MINPACK's hybrid method.  The levels go breadth first, so that the finer grids
-    of all the cells of one level take one call of the film.  A finest cell that
-    still looks as if it holds a root (both zero lines cross it: ``strong``) but
-    defeats both solvers is kept only if h winds round its boundary
-    (``_windings``): the zero lines of a nearly neutral mode can run together
-    through many cells without crossing.  Returns (roots, unresolved): the roots
-    found (Λ, γ, J) and the finest cells that hold a root no solver converged to,
-    or whose winding number could not be determined.
+    treated the same way.  The levels go breadth first, so that the finer grids
+    of all the cells of one level take one call of the film.  At the last level a
+    cell whose Newton step fails is first asked whether h winds round its boundary
+    (``_windings``): if not, it holds no root (the zero lines of a nearly neutral
+    mode can run together through many cells without crossing), and nothing more
+    is spent on it; if it does, or the winding cannot be determined, the step is
+    retried with MINPACK's hybrid method, and a cell that defeats it too is
+    unresolved if h winds round it, or if it looks as if it holds a root (both
+    zero lines cross it: ``strong``) and its winding is undetermined.  Returns
+    (roots, unresolved): the roots found (Λ, γ, J) and the finest cells that hold
+    a root no solver converged to, or whose winding number could not be determined.
     """
     roots, unresolved, failed = [], [], []
     while cells:
@@ -325,13 +327,11 @@ def _resolve_cells(film, rotor, k, cells, depth: int = MAX_DEPTH):
             if first or depth == 0:
                 scale = (2.0 * (lam_cell[1] - lam_cell[0]), 2.0 * (gam_cell[1] - gam_cell[0]))
                 res = _polish(film, rotor, k, guess[0], guess[1], scale)
-                if res is None and depth == 0:
-                    res = _polish_hybrid(film, rotor, k, guess[0], guess[1])
                 if res is not None:
                     roots.append(res)
                     continue
                 if depth == 0:
-                    failed += [(lam_cell, gam_cell)] if strong else []
+                    failed.append(((lam_cell, gam_cell), guess, strong))
                     continue
             refine.append((lam_cell, gam_cell))
         if not refine:
@@ -349,9 +349,17 @@ def _resolve_cells(film, rotor, k, cells, depth: int = MAX_DEPTH):
         cells = [((lam[n, i], lam[n, i + 1]), (gam[n, j], gam[n, j + 1]), g, first, is_strong)
                  for (n, i, j), (g, first, is_strong) in sorted(_candidates(h, lam, gam).items())]
         depth -= 1
-    # a finest cell that defeats both solvers holds a root only if h winds round its boundary
-    windings = _windings(film, rotor, k, failed)
-    unresolved += [c for c, w in zip(failed, windings) if w != 0]
+    # a finest cell that defeats Newton holds a root only if h winds round its boundary: only then (or when the
+    # winding cannot be determined) is the hybrid method tried, and a cell that defeats it too is unresolved
+    windings = _windings(film, rotor, k, [c for c, _, _ in failed])
+    for (cell, guess, strong), w in zip(failed, windings):
+        if w == 0:
+            continue
+        res = _polish_hybrid(film, rotor, k, guess[0], guess[1])
+        if res is not None:
+            roots.append(res)
+        elif w is not None or strong:
+            unresolved.append(cell)
     return roots, unresolved
 
 
