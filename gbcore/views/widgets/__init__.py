@@ -358,11 +358,11 @@ class State:
 
 
 def quantised_png(fig, dpi: int = STATIC_DPI, colours: int = STATIC_COLOURS) -> bytes:
-    """The figure as a palette PNG of ``colours`` colours (no dithering; deterministic), and closed."""
+    """The figure as a palette PNG of ``colours`` colours (maximum-coverage palette, no dithering; deterministic), and closed."""
     from PIL import Image
 
     image = Image.open(io.BytesIO(figure_png(fig, dpi=dpi))).convert("RGB")
-    palette = image.quantize(colors=colours, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    palette = image.quantize(colors=colours, method=Image.Quantize.MAXCOVERAGE, dither=Image.Dither.NONE)
     out = io.BytesIO()
     palette.save(out, format="PNG", optimize=True)
     return out.getvalue()
