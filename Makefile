@@ -8,7 +8,7 @@ VENDOR := _vendor/.stamp
 NBVAL  := --nbval --nbval-sanitize-with notebooks/nbval-sanitize.cfg --nbval-current-env -n 2 --dist loadfile
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: book test pytest nbval notebooks live clean env vendor bench browser-test browser-deps
+.PHONY: book book-stored test pytest nbval notebooks live clean env vendor bench browser-test browser-deps
 
 env: $(STAMP)
 vendor: $(VENDOR)
@@ -27,8 +27,7 @@ $(STAMP): environment.txt pyproject.toml
 $(VENDOR): js/package.json js/package-lock.json js/widgets-compat.js
 	cd js && npm ci --no-audit --no-fund --silent
 	rm -rf _vendor && mkdir -p _vendor/widgets _vendor/mathjax
-	cp js/node_modules/requirejs/require.js _vendor/widgets/
-	cat js/widgets-compat.js >> _vendor/widgets/require.js
+	cp js/widgets-compat.js _vendor/widgets/compat.js
 	cp -r js/node_modules/@jupyter-widgets/html-manager/dist/. _vendor/widgets/
 	cp -r js/node_modules/mathjax/es5/. _vendor/mathjax/
 	@touch $@
@@ -37,6 +36,15 @@ $(VENDOR): js/package.json js/package-lock.json js/widgets-compat.js
 # notebook error into a failed build.
 book: $(STAMP) $(VENDOR)
 	$(BIN)/jupyter-book build . -W -n --keep-going
+
+# The book from the notebooks' stored outputs, executing nothing: what `make test` hands the browser tests,
+# after nbval has re-executed every notebook and found its outputs unchanged (executing them a second time
+# would show the same pages).
+book-stored: $(STAMP) $(VENDOR)
+	$(BIN)/python -c "import jupyter_book.sphinx as s; b = s.build_sphinx; \
+	  s.build_sphinx = lambda *a, confoverrides=None, **k: b(*a, confoverrides={**(confoverrides or {}), \
+	  'nb_execution_mode': 'off'}, **k); from jupyter_book.cli.main import main; \
+	  main(['build', '.', '-W', '-n', '--keep-going'])"
 
 test: pytest nbval browser-test
 
@@ -50,8 +58,8 @@ nbval: $(STAMP)
 	$(BIN)/python -m pytest -q -p no:cacheprovider $(NBVAL) notebooks
 
 # Tests in a real browser (tests/browser): the built book offline, and the explorers live under Voila.
-browser-test: $(STAMP) browser-deps book
-	GBCORE_BROWSER_TESTS=1 $(BIN)/python -m pytest -q -p no:cacheprovider tests/browser
+browser-test: $(STAMP) browser-deps book-stored
+	GBCORE_BROWSER_TESTS=1 $(BIN)/python -m pytest -q -p no:cacheprovider -n 2 tests/browser
 
 # Debian's chromium, driven by playwright (never `playwright install`): installed only when missing.
 browser-deps:

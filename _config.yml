@@ -41,9 +41,11 @@ sphinx:
     # Everything the pages load comes from _vendor/ (npm registry), never a CDN.
     html_static_path: [_vendor]
     mathjax_path: mathjax/tex-mml-chtml.js
+    # The widget renderer's standalone bundle (embed.js: 1.8 MB, against 3.5 MB for require.js and embed-amd.js),
+    # after a small shim (js/widgets-compat.js) that lets it typeset labels with MathJax 3.
     nb_ipywidgets_js:
-      widgets/require.js: {}
-      widgets/embed-amd.js: {}
+      widgets/compat.js: {}
+      widgets/embed.js: {}
     html_theme_options:
       search_bar_text: "Search this book..."
       use_download_button: true

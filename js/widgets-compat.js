@@ -1,9 +1,11 @@
 
-/* gbcore: appended to the vendored require.js by `make vendor`; runs before the widget renderer
-   (embed-amd.js of @jupyter-widgets/html-manager 1.0.15) on pages that hold widget state.
-   1. The renderer loads its icon fonts from the folder of its AMD module, which require.js would
-      resolve against the page's own folder (a 404 per font): point that module at the folder these
-      scripts are served from (_static/widgets/), whatever the depth of the page.
+/* gbcore: copied to _static/widgets/compat.js by `make vendor`; runs before the widget renderer
+   (embed.js, the standalone bundle of @jupyter-widgets/html-manager 1.0.15) on pages that hold widget state.
+   1. Where the renderer is loaded as an AMD module instead (embed-amd.js under require.js), it loads its
+      icon fonts from the folder of that module, which require.js would resolve against the page's own
+      folder (a 404 per font): point that module at the folder these scripts are served from
+      (_static/widgets/), whatever the depth of the page.  With embed.js there is no require and this
+      step does nothing.
    2. The renderer typesets widget labels with the MathJax 2 call MathJax.Hub.Queue(["Typeset", ...]);
       the book loads MathJax 3, which has no Hub (a TypeError per label): map that call onto
       MathJax 3's typesetPromise, before and after MathJax 3 replaces window.MathJax at start-up. */
