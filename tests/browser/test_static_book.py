@@ -117,18 +117,19 @@ PAGES = toc_pages()
 
 
 def screenshot(pg, page: str) -> None:
-    """A screenshot of the whole page from its top, the sticky header released."""
+    """A screenshot of the whole page from its top, the sticky header released (JPEG: a 20,000-px page
+    encodes as PNG in seconds, as JPEG in a fraction of one)."""
     pg.add_style_tag(content=RELEASE_STICKY_CSS)
     pg.evaluate("() => window.scrollTo(0, 0)")
     pg.wait_for_timeout(200)
     height = pg.evaluate("() => document.documentElement.scrollHeight")
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    path = str(SCREENSHOTS / (page.replace("/", "__") + ".png"))
+    path = str(SCREENSHOTS / (page.replace("/", "__") + ".jpg"))
     if height > MAX_SCREENSHOT_PX:
-        pg.screenshot(path=path, full_page=True, clip={"x": 0, "y": 0, "width": VIEWPORT["width"],
-                                                        "height": MAX_SCREENSHOT_PX})
+        pg.screenshot(path=path, full_page=True, type="jpeg", quality=85,
+                      clip={"x": 0, "y": 0, "width": VIEWPORT["width"], "height": MAX_SCREENSHOT_PX})
     else:
-        pg.screenshot(path=path, full_page=True)
+        pg.screenshot(path=path, full_page=True, type="jpeg", quality=85)
 
 
 @pytest.mark.parametrize("page", PAGES)
