@@ -25,12 +25,12 @@ def main() -> None:
     for grid in (R.ReynoldsGrid(72, 24), lin.COMPARISON_GRID, R.ReynoldsGrid(192, 48)):
         t = _time(lambda: R.solve_reynolds(b, 5.0, 0.6, grid), repeat=3)
         print(f"one solve, P̄s = 5, Λ = 5, ε = 0.6, grid {grid.n_theta}×{grid.n_zeta}: {t:.3f} s")
-    R._full.cache_clear()
+    lin._full.cache_clear()
     lin.comparison_table.cache_clear()
     n = len(lin.comparison_cases()) * len(lin.COMPARISON_ECCENTRICITIES)
     t = _time(lin.comparison_table)
     print(f"comparison table ({n} full solutions + linearized): {t:.2f} s  (limit 60 s)")
-    R._full.cache_clear()
+    lin._full.cache_clear()
     t = _time(lambda: [lin.validity_limit(bb, lam) for bb, lam in lin.comparison_cases().values()])
     print(f"validity limits of the ledger (8 cases): {t:.2f} s")
 

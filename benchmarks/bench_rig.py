@@ -4,10 +4,10 @@ Run from the repository root::
 
     .venv/bin/python benchmarks/bench_rig.py
 
-Times, with every cache of :mod:`gbcore.thesis.rig` and :mod:`gbcore.model.design` cleared
+Times, with every cache of :mod:`gbcore.thesis.rig` and :mod:`gbcore.model.analysis` cleared
 before each repeat: the full Fig. 6.3.1 sweep (6 supports × 11 supply pressures,
 30-80 psig, reference theory, with the synchronous speeds), and
-:func:`gbcore.model.design.analyse` on ``examples/rig.toml`` and
+:func:`gbcore.analyse` of :meth:`gbcore.Bearing.from_toml` on ``examples/rig.toml`` and
 ``examples/turbocharger.toml``.  The notebook budget is well under 60 s.
 """
 from __future__ import annotations
@@ -19,12 +19,13 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from gbcore.model import design  # noqa: E402
+import gbcore  # noqa: E402
+from gbcore.model import analysis  # noqa: E402
 from gbcore.thesis import rig  # noqa: E402
 
 
 def _clear():
-    for f in (rig._film_and_grid, rig._threshold_cached, rig._sync_cached, design._film_grid):
+    for f in (rig._threshold_cached, rig._sync_cached, analysis._film_and_grid):
         f.cache_clear()
 
 
@@ -46,9 +47,10 @@ def main() -> None:
             rig.threshold_curve(s, pressures)
 
     rows = [("Fig. 6.3.1 sweep, 6 supports x 11 pressures", best_s(sweep)),
-            ("design.analyse(examples/rig.toml)", best_s(lambda: design.analyse(design.load_design("examples/rig.toml")))),
-            ("design.analyse(examples/turbocharger.toml)",
-             best_s(lambda: design.analyse(design.load_design("examples/turbocharger.toml"))))]
+            ("gbcore.analyse(examples/rig.toml)",
+             best_s(lambda: gbcore.analyse(gbcore.Bearing.from_toml("examples/rig.toml")))),
+            ("gbcore.analyse(examples/turbocharger.toml)",
+             best_s(lambda: gbcore.analyse(gbcore.Bearing.from_toml("examples/turbocharger.toml"))))]
     for name, t in rows:
         print(f"{name:<48} {t:8.2f} s")
 

@@ -1,4 +1,4 @@
-"""Benchmark: the ROSS cross-check of chapter 3 (issue 10), against its 2-minute budget in ``make test``.
+"""Benchmark: the ROSS cross-check of chapter 3, against its 2-minute budget in ``make test``.
 
 Run from the repository root::
 
@@ -8,8 +8,8 @@ Times, in separate fresh processes where the cost is a first-call cost: importin
 pandas, numba, ccp); its first ``run_modal`` (numba compiles ROSS's orbit routines); one
 frequency-keyed threshold (``gbcore.verify.ross_bridge.ross_threshold``: about 35 ROSS rotors, each built
 anew, because a ROSS rotor's bearing coefficients cannot be changed after assembly); one speed-keyed
-speed line on the 41-speed table; and the whole ``tests/test_cross_check_ross.py``, which must stay
-under 120 s (the issue's budget for the ROSS part of ``make test``).
+speed line on the 41-speed table; and the whole ``tests/verify/test_ross_bridge.py``, which must stay
+under 120 s (the budget for the ROSS part of ``make test``).
 """
 from __future__ import annotations
 
@@ -28,13 +28,12 @@ def timed_python(code: str) -> float:
 
 def main() -> None:
     base = timed_python("import gbcore.verify.ross_bridge")
-    imp = timed_python("from gbcore import ross_bridge as rb; rb.import_ross()") - base
+    imp = timed_python("from gbcore.verify import ross_bridge as rb; rb.import_ross()") - base
     first = timed_python(
-        "from gbcore import ross_bridge as rb; from gbcore.ledger.claims import ross as cr; rb.import_ross()\n"
+        "from gbcore.verify import ross_bridge as rb, ross_cases as cr; rb.import_ross()\n"
         "c = cr.CASES_BY_ID['ps10_kp5_cp1_rotor_onset']; rb.ross_modes(c.film(), c.rotor(), 1.0, 0.4)") - base - imp
 
-    from gbcore.verify import ross_bridge as rb
-    from gbcore.ledger.claims import ross as cr
+    from gbcore.verify import ross_bridge as rb, ross_cases as cr
 
     rb.import_ross()
     c = cr.CASES_BY_ID["ps10_kp5_cp1_rotor_onset"]
@@ -47,7 +46,7 @@ def main() -> None:
     line = time.perf_counter() - t
 
     t = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/test_cross_check_ross.py"],
+    subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/verify/test_ross_bridge.py"],
                    check=True, stdout=subprocess.DEVNULL)
     suite = time.perf_counter() - t
 
@@ -55,7 +54,7 @@ def main() -> None:
     print(f"first run_modal (numba compile)      {first:6.1f} s (timed)")
     print(f"one frequency-keyed threshold        {one:6.1f} s (timed)")
     print(f"one speed-keyed speed line (41 pts)  {line:6.1f} s (timed)")
-    print(f"tests/test_cross_check_ross.py       {suite:6.1f} s (timed), budget {BUDGET_S:.0f} s: "
+    print(f"tests/verify/test_ross_bridge.py     {suite:6.1f} s (timed), budget {BUDGET_S:.0f} s: "
           f"{'within' if suite <= BUDGET_S else 'OVER'}")
     if suite > BUDGET_S:
         sys.exit(1)
