@@ -128,7 +128,10 @@ def plot_zones_explorer(view):
     ax.set_ylim(-min(top, 0.3), max(0.02, min(top, 0.3)))
     ax.set_xlabel("compressibility number H")
     ax.set_ylabel("Re σ (growth rate / ω)")
-    ax.legend(loc="lower left")
+    if view.lower is not None or view.upper is not None:
+        ax.legend(loc="lower left")
+    else:
+        ax.text(0.02, 0.04, "no whirl zone in this range of H", transform=ax.transAxes, fontsize=9)
     s = view.system
     ax.set_title(f"τ' = {s.stiffness:.4g}, ν' = {s.damping:.4g}, I' = {s.mass_ratio:g}")
     lo_on, lo_ce, up_on, up_ce = view.map_boundaries

@@ -92,10 +92,11 @@ def plot_coefficients(abscissa, stiffness, damping, xlabel: str, title: str, axe
     return fig
 
 
-def entry_legend(fig):
-    """One legend for all panels: the colour and line style of each entry (xx, xy, yx, yy), above the axes."""
+def entry_legend(fig, where: str = "upper"):
+    """One legend for all panels: the colour and line style of each entry (xx, xy, yx, yy), above the axes
+    (``where="lower"``: below them, for a figure whose title is above)."""
     handles = [proxy(f"K̄{lab}, C̄{lab}", color=_ENTRY_COLOURS[idx], ls=_STYLES[idx]) for idx, lab in ENTRY_LABELS.items()]
-    fig.legend(handles=handles, loc="outside upper center", ncol=4, frameon=False, handlelength=2.6)
+    fig.legend(handles=handles, loc=f"outside {where} center", ncol=4, frameon=False, handlelength=2.6)
 
 
 def plot_frequency_dependence(gamma, cases: dict, title: str):
@@ -171,9 +172,9 @@ def plot_film_explorer(view):
         ax.axvline(view.compressibility, color="0.5", lw=0.8, ls=":")
     for ax in axs[1]:
         ax.axvline(1.0, color="0.5", lw=0.8, ls=":")
-    entry_legend(fig)
     kind = "self-acting" if p.hydrodynamic else f"P̄s = {p.supply_pressure:g}, Λs = {p.feeding_parameter:g}"
     fig.suptitle(f"Gas-film coefficients: {kind}, L/D = {p.length_to_diameter:g}, ε0 = {view.eccentricity:g}")
+    entry_legend(fig, "lower")     # above the axes it would sit on the title
     return fig
 
 
