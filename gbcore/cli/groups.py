@@ -35,8 +35,17 @@ def register(sub) -> None:
 
 
 def run(args) -> dict:
-    from ..model.bearing import Bearing, Support
+    import math
 
+    from ..model.bearing import Bearing, Support
+    from ..theory.checks import check_positive
+
+    # the clearance's valid range follows from the diameter: a pair out of range names both options
+    d = check_positive("diameter", args.diameter, "in")
+    c = args.clearance
+    if isinstance(c, float) and math.isfinite(c) and c > 0 and not 0.5e-6 * d <= c < 0.5 * d:
+        raise ValueError(f"--clearance {c:g} with --diameter {d:g}: the radial clearance must lie between 1e-6 of "
+                         f"the journal radius and the radius, [{0.5e-6 * d:g}, {0.5 * d:g}) in")
     support = None
     if args.support_stiffness is not None or args.support_damping is not None:
         support = Support.from_inch(0.0 if args.support_stiffness is None else args.support_stiffness,
@@ -52,8 +61,8 @@ def run(args) -> dict:
         out["lambda"] = b.compressibility(args.speed)
     if args.supply is not None:
         out["ps"] = g.supply_pressure
-    if args.support_stiffness is not None:
-        out["kp"] = g.support_stiffness
+    if args.support_stiffness is not None:       # an infinite stiffness is the rigid support: "inf" in strict JSON
+        out["kp"] = g.support_stiffness if math.isfinite(g.support_stiffness) else "inf"
     if args.support_damping is not None:
         out["cp"] = g.support_damping
     return out

@@ -37,12 +37,31 @@ def add_rotor_arguments(p, with_kp: bool = True) -> None:
                    help="frequency ratios γ searched (0 < LO < HI <= 10000); default 0.02 1.5")
 
 
-def loaded_film(args, params):
-    """The film along the speed line at the load of ``--load`` (checked as load W̄ > 0)."""
+def loaded_film(args, params, lambda_range=None):
+    """The film along the speed line at the load of ``--load`` (checked as load W̄ > 0).
+
+    With ``lambda_range``, a load that the film cannot carry anywhere in it (ε0 would reach 1 at
+    each of nine speeds spread over the window) is refused as a bad ``--load``, with the load that
+    puts ε0 at 0.99 at the window's top speed as a guide, instead of a search that finds nothing
+    it can represent.
+    """
+    import numpy as np
+
+    from ..theory import film as _film
     from ..theory import stability as st
     from ..theory.checks import check_positive
 
-    return st.LoadedFilm(params, load=check_positive("load W̄", args.load))
+    lf = st.LoadedFilm(params, load=check_positive("load W̄", args.load))
+    if lambda_range is not None:
+        lo, hi = lambda_range
+        lam = np.geomspace(lo, hi, 9)
+        _, bad = lf.impedance_where_defined(lam, np.ones_like(lam))
+        if np.all(bad):
+            guide = float(_film.steady_state(params, hi, 0.99).load)
+            raise ValueError(f"--load: the film cannot carry W̄ = {args.load:g} anywhere in Λ [{lo:g}, {hi:g}] "
+                             f"(ε0 would reach 1); valid: 0 < W̄ below the film's capacity "
+                             f"(W̄ = {guide:.3g} puts ε0 at 0.99 at Λ = {hi:g})")
+    return lf
 
 
 def register(sub) -> None:
@@ -68,7 +87,7 @@ def run(args) -> dict:
     params = film_from_options(args)
     lo, hi = check_range("lambda_range", args.lambda_range)
     glo, ghi = check_range("gamma_range", args.gamma_range)
-    film = loaded_film(args, params)
+    film = loaded_film(args, params, (lo, hi))
     rotor = st.SupportedRotor(args.rotor_mass, args.mass_ratio, args.kp, args.cp)
     out = {"lambda_range": [lo, hi], "gamma_range": [glo, ghi],
            "kp": args.kp if math.isfinite(args.kp) else "inf", "cp": args.cp, "Q": args.rotor_mass,

@@ -314,7 +314,9 @@ class Bearing:
         Other keyword arguments (``feed``, ``feed_holes``, ``feeding_parameter``, ``discharge_coefficient``,
         ``line_feed_factor``, ``speed_rpm``, ``model``, ``title``, ...) are those of :class:`Bearing`.
         """
-        mu = units.AIR_VISCOSITY_REYN if viscosity is None else check_positive("viscosity", viscosity, "reyn")
+        # at most 1 reyn (about 7000 Pa s, far above any lubricant); far beyond it μ² overflows in Q
+        mu = units.AIR_VISCOSITY_REYN if viscosity is None else check_number("viscosity", viscosity, low=0.0,
+                                                                             low_open=True, high=1.0, unit="reyn")
         pa = check_positive("ambient pressure", ambient_psi, "psi")
         gas = Gas(mu * units.PASCAL_SECOND_PER_REYN,
                   check_number("temperature", temperature_c, low=-units.ZERO_CELSIUS_K, low_open=True, unit="°C")
