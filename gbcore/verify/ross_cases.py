@@ -106,13 +106,16 @@ def ross_threshold(case_id: str):
     return ross_bridge.ross_threshold(c.film(), c.rotor(), c.lambda_bracket, gamma_guess=0.3, mode=c.mode)
 
 
-def relative_gap(case_id: str) -> float:
-    """``max(|ΔΛ|/Λ, |Δγ|/γ)`` between ROSS and gbcore; infinite if ROSS finds the other kind of crossing."""
-    g = gbcore_threshold(case_id)
-    r = ross_threshold(case_id)
+def _gap(g, r) -> float:
+    """``max(|ΔΛ|/Λ, |Δγ|/γ)`` between gbcore's threshold ``g`` and ROSS's ``r``; infinite if the kinds differ."""
     if r.kind != g.kind:
         return float("inf")
     return max(abs(r.compressibility - g.compressibility) / g.compressibility, abs(r.gamma - g.gamma) / g.gamma)
+
+
+def relative_gap(case_id: str) -> float:
+    """``max(|ΔΛ|/Λ, |Δγ|/γ)`` between ROSS and gbcore; infinite if ROSS finds the other kind of crossing."""
+    return _gap(gbcore_threshold(case_id), ross_threshold(case_id))
 
 
 @lru_cache(maxsize=None)
@@ -132,9 +135,7 @@ def bracketed_gap(case_id: str) -> float:
     r = ross_bridge.ross_threshold(c.film(), c.rotor(), (g.compressibility * (1.0 - BRACKET),
                                                          g.compressibility * (1.0 + BRACKET)),
                                    gamma_guess=g.gamma, mode=c.mode)
-    if r.kind != g.kind:
-        return float("inf")
-    return max(abs(r.compressibility - g.compressibility) / g.compressibility, abs(r.gamma - g.gamma) / g.gamma)
+    return _gap(g, r)
 
 
 # --------------------------------------------------------------------------- the chapter's studies, cached
