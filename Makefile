@@ -13,12 +13,14 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 env: $(STAMP)
 vendor: $(VENDOR)
 
-# The virtual environment: created if missing, reinstalled when the pins or the package change.
+# The virtual environment: created if missing, reinstalled when the pins or the package change.  The pins are
+# installed by uv (pinned in environment.txt itself), which downloads and unpacks in parallel: ~6 s on a fresh
+# machine against ~80 s for pip.  Modules are byte-compiled on first import, as each is needed.
 $(STAMP): environment.txt pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -r environment.txt
-	$(BIN)/python -m pip install --quiet --no-deps -e .
+	$(BIN)/python -m pip install --quiet "$$(grep '^uv==' environment.txt)"
+	$(BIN)/uv pip install --quiet --python $(BIN)/python -r environment.txt
+	$(BIN)/uv pip install --quiet --python $(BIN)/python --no-deps -e .
 	$(BIN)/python -m ipykernel install --sys-prefix --name python3 >/dev/null
 	@touch $@
 
@@ -51,15 +53,16 @@ test: pytest nbval browser-test
 # The unit tests, and the numpydoc examples of the front door and the model layer (run as doctests).
 DOCTESTS := gbcore/__init__.py gbcore/model gbcore/theory/checks.py gbcore/theory/cache.py gbcore/thesis/cases.py
 
+# (-p no:nbval: the notebook plugin's import, ~2 s in every test process, is not needed here.)
 pytest: $(STAMP)
-	$(BIN)/python -m pytest -q -n 2 --dist loadfile --ignore=tests/browser --mpl --doctest-modules tests $(DOCTESTS)
+	$(BIN)/python -m pytest -q -p no:nbval -n 2 --dist loadfile --ignore=tests/browser --mpl --doctest-modules tests $(DOCTESTS)
 
 nbval: $(STAMP)
 	$(BIN)/python -m pytest -q -p no:cacheprovider $(NBVAL) notebooks
 
 # Tests in a real browser (tests/browser): the built book offline, and the explorers live under Voila.
 browser-test: $(STAMP) browser-deps book-stored
-	GBCORE_BROWSER_TESTS=1 $(BIN)/python -m pytest -q -p no:cacheprovider -n 2 tests/browser
+	GBCORE_BROWSER_TESTS=1 $(BIN)/python -m pytest -q -p no:cacheprovider -p no:nbval -n 2 tests/browser
 
 # Debian's chromium, driven by playwright (never `playwright install`): installed only when missing.
 browser-deps:
