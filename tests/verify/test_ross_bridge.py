@@ -16,10 +16,17 @@ from gbcore.verify import ross_bridge as rb
 from gbcore.thesis.cases import DESIGN_BEARING
 from gbcore.verify import ross_cases as cr
 
-try:
-    rb.import_ross()
-except ImportError as exc:  # pragma: no cover - exercised only without ROSS
-    pytest.skip(f"ROSS cannot be imported, so the cross-check cannot run: {exc}", allow_module_level=True)
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _ross():
+    """ROSS, imported when the first test of this file runs (not when the suite is collected: its import takes
+    ~7 s, which every test process would pay)."""
+    try:
+        return rb.import_ross()
+    except ImportError as exc:  # pragma: no cover - exercised only without ROSS
+        pytest.skip(f"ROSS cannot be imported, so the cross-check cannot run: {exc}")
+
 
 P = (units.NEWTON_PER_LBF / units.METRE_PER_INCH**2)        # Pa per psi
 B = DESIGN_BEARING
