@@ -133,7 +133,14 @@ def screenshot(pg, page: str) -> None:
 
 
 @pytest.mark.parametrize("page", PAGES)
-def test_page_loads_offline_with_maths_and_explorer(browser, book_url, page):
+def test_page_as_a_reader_sees_it(browser, book_url, page):
+    """One visit of each page, as a reader makes it, checks everything a reader relies on.
+
+    It loads from the local server alone without a JavaScript error; its maths is typeset and no raw TeX
+    is left in its prose; every figure has a caption and every image a real alternative text; nothing is
+    wider than the column unless it scrolls; a chapter's explorer shows its figure, controls and numbers
+    from the saved widget state; a screenshot of the whole page is saved.
+    """
     src = source_of(page)
     has_explorer = EXPLORER_HEADING in src
     has_maths = bool(re.search(r"\$[^$\n]+\$", src))
@@ -170,25 +177,6 @@ def test_page_loads_offline_with_maths_and_explorer(browser, book_url, page):
             outputs = pg.eval_on_selector_all(".cell_output", "els => els.map(e => e.textContent)")
             first = nums.splitlines()[0]
             assert any(first in o for o in outputs), f"{first!r} is not among the printed cell outputs"
-        screenshot(pg, page)
-    finally:
-        ctx.close()
-    assert not foreign, f"requests to another host: {foreign}"
-    assert not failed, f"failed requests: {failed}"
-    assert not errors, f"JavaScript errors: {errors}"
-
-
-@pytest.mark.parametrize("page", PAGES)
-def test_page_reads_as_a_reader_sees_it(browser, book_url, page):
-    """No raw TeX in the prose, no figure without a caption or with a file name for alt text, nothing too wide."""
-    src = source_of(page)
-    ctx = browser.new_context(viewport=VIEWPORT)
-    pg = ctx.new_page()
-    try:
-        pg.goto(f"{book_url}/{page}.html", wait_until="load", timeout=60_000)
-        if re.search(r"\$[^$\n]+\$", src):
-            pg.wait_for_selector("mjx-container", state="attached", timeout=30_000)
-            pg.evaluate("() => window.MathJax.startup.promise.then(() => true)")
         raw = [t for t in pg.evaluate(PROSE_TEXT_JS) if re.search(RAW_TEX, t)]
         assert not raw, f"raw TeX left in the prose: {raw[:5]}"
         figures = pg.evaluate(FIGURES_JS)
@@ -196,8 +184,12 @@ def test_page_reads_as_a_reader_sees_it(browser, book_url, page):
         assert not figures["bad_alt"], f"images whose alternative text is a file name or empty: {figures['bad_alt'][:5]}"
         too_wide = pg.evaluate(OVERFLOW_JS)
         assert not too_wide, f"wider than the column and not scrollable to every column: {too_wide[:5]}"
+        screenshot(pg, page)
     finally:
         ctx.close()
+    assert not foreign, f"requests to another host: {foreign}"
+    assert not failed, f"failed requests: {failed}"
+    assert not errors, f"JavaScript errors: {errors}"
 
 
 def test_the_checks_catch_what_they_must(browser, book_url):
