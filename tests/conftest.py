@@ -1,4 +1,19 @@
-"""The test suite computes everything it checks: the results cache of gbcore.theory.cache is off."""
+"""The test suite computes everything it checks: the results cache of gbcore.theory.cache is off.
+
+The whole ledger, which ``tests/ledger`` computes in full in a fresh interpreter with an empty cache of
+its own, is afterwards copied into the results cache as it was set before the suite turned it off (the
+path kept in :data:`RESULTS_CACHE_ENV`), so that the notebooks executed after the suite (``make test``
+runs nbval next) read those values instead of computing them a second time.  The suite itself never
+reads that cache.
+"""
 import os
 
-os.environ["GBCORE_CACHE"] = "off"
+from gbcore.theory.cache import CACHE_ENV, cache_dir
+
+#: the environment variable holding the user's results cache ("off" if it is off), set once by the first
+#: process (xdist's workers inherit it after the cache has been turned off here)
+RESULTS_CACHE_ENV = "GBCORE_TESTS_RESULTS_CACHE"
+if RESULTS_CACHE_ENV not in os.environ:
+    _user = cache_dir()
+    os.environ[RESULTS_CACHE_ENV] = "off" if _user is None else str(_user)
+os.environ[CACHE_ENV] = "off"
