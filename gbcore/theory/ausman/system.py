@@ -6,6 +6,7 @@ characteristic polynomial and the equivalent first-order state matrix.
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -107,49 +108,47 @@ class WhirlSystem:
 
 # --------------------------------------------------------------------------- polynomial algebra (batched)
 
+@functools.lru_cache(maxsize=None)
+def _products(n_a: int, n_b: int) -> np.ndarray:
+    """The 0/1 matrix that sums the outer product of two coefficient vectors (lengths n_a, n_b) into their product."""
+    m = np.zeros((n_a * n_b, n_a + n_b - 1))
+    m[np.arange(n_a * n_b), np.add.outer(np.arange(n_a), np.arange(n_b)).ravel()] = 1.0
+    m.flags.writeable = False
+    return m
+
+
 def _pmul(a, b):
-    """Product of batched ascending-coefficient polynomials a[..., i], b[..., j]."""
-    n = a.shape[-1] + b.shape[-1] - 1
-    out = np.zeros(np.broadcast_shapes(a.shape[:-1], b.shape[:-1]) + (n,), dtype=np.result_type(a, b))
-    for i in range(a.shape[-1]):
-        out[..., i:i + b.shape[-1]] += a[..., i:i + 1] * b
-    return out
-
-
-def _padd(*polys):
-    n = max(p.shape[-1] for p in polys)
-    shape = np.broadcast_shapes(*(p.shape[:-1] for p in polys))
-    out = np.zeros(shape + (n,), dtype=np.result_type(*polys))
-    for p in polys:
-        out[..., :p.shape[-1]] += p
-    return out
-
-
-def _stack(*cols):
-    """Ascending polynomial coefficients from per-power arrays (broadcast to a common shape)."""
-    cols = np.broadcast_arrays(*[np.asarray(c, dtype=float) for c in cols])
-    return np.stack(cols, axis=-1)
+    """Product of batched ascending-coefficient polynomials a[..., i], b[..., j] (broadcast over the batch)."""
+    outer = a[..., :, None] * b[..., None, :]
+    return outer.reshape(outer.shape[:-2] + (-1,)) @ _products(a.shape[-1], b.shape[-1])
 
 
 def _blocks(system: WhirlSystem, H):
     """Polynomial blocks of the 4×4 matrix of (35)-(38) / (45)-(48), ascending in σ, batched over H.
 
-    Returns P (rotor rows, A/B columns), K (rotor rows, C/D columns), Q (support rows, A/B
-    columns) as 2×2 lists of arrays of shape (nH, deg+1), and S (support rows' diagonal).
+    Returns H and the arrays P (rotor rows, A/B columns; shape (2, 2, nH, 4)), K (rotor rows, C/D
+    columns; (2, 2, nH, 3)), Q (support rows, A/B columns; (2, 2, nH, 2)) and S (the support rows'
+    diagonal; (nH, 3), None for a rigid support): ``P[i][j][h]`` holds the coefficients of σ⁰, σ¹, ...
     """
     H = np.atleast_1d(_h_array("compressibility", H))
     om_h2, m, k, c, gam = system.equivalent_translatory()
     G1, G2, G3, G4, G5, G6, G7 = _coefficients_cached(float(system.load_parameter), H.tobytes())
     Om = om_h2 * H**2
-    z = np.zeros_like(H)
-    P = [[_stack(G1, G3 - gam * Om * H, Om, 2 * Om * H),
-          _stack(G2, G4 + gam * Om, Om * H + 2 * gam * Om * H, z)],
-         [_stack(G5, G4 - gam * Om, -Om * H - 2 * gam * Om * H, z),
-          _stack(G6, G7 - gam * Om * H, Om, 2 * Om * H)]]
-    K = [[_stack(z, z, -Om), _stack(z, -gam * Om, z)],
-         [_stack(z, gam * Om, z), _stack(z, z, -Om)]]
-    Q = [[_stack(G1, G3), _stack(G2, G4)], [_stack(G5, G4), _stack(G6, G7)]]
-    S = None if k is None else _stack(k + z, c * H, m * Om)
+    P = np.zeros((2, 2, H.size, 4))
+    P[0, 0, :, 0], P[0, 0, :, 1], P[0, 0, :, 2], P[0, 0, :, 3] = G1, G3 - gam * Om * H, Om, 2 * Om * H
+    P[0, 1, :, 0], P[0, 1, :, 1], P[0, 1, :, 2] = G2, G4 + gam * Om, Om * H + 2 * gam * Om * H
+    P[1, 0, :, 0], P[1, 0, :, 1], P[1, 0, :, 2] = G5, G4 - gam * Om, -Om * H - 2 * gam * Om * H
+    P[1, 1, :, 0], P[1, 1, :, 1], P[1, 1, :, 2], P[1, 1, :, 3] = G6, G7 - gam * Om * H, Om, 2 * Om * H
+    K = np.zeros((2, 2, H.size, 3))
+    K[0, 0, :, 2], K[0, 1, :, 1], K[1, 0, :, 1], K[1, 1, :, 2] = -Om, -gam * Om, gam * Om, -Om
+    Q = np.empty((2, 2, H.size, 2))
+    Q[0, 0, :, 0], Q[0, 0, :, 1], Q[0, 1, :, 0], Q[0, 1, :, 1] = G1, G3, G2, G4
+    Q[1, 0, :, 0], Q[1, 0, :, 1], Q[1, 1, :, 0], Q[1, 1, :, 1] = G5, G4, G6, G7
+    if k is None:
+        S = None
+    else:
+        S = np.empty((H.size, 3))
+        S[:, 0], S[:, 1], S[:, 2] = k, c * H, m * Om
     return H, P, K, Q, S
 
 
@@ -187,12 +186,14 @@ def characteristic_polynomial(system: WhirlSystem, compressibility) -> np.ndarra
     """
     scalar = np.ndim(compressibility) == 0
     H, P, K, Q, S = _blocks(system, compressibility)
-    if system.rigid:
-        T = P
-    else:
-        T = [[_padd(_pmul(S, P[i][j]), -(_pmul(K[i][0], Q[0][j]) + _pmul(K[i][1], Q[1][j])))
-              for j in range(2)] for i in range(2)]
-    det = _padd(_pmul(T[0][0], T[1][1]), -_pmul(T[0][1], T[1][0]))
+    T = P                                             # (row, column, H, power)
+    if not system.rigid:
+        T = _pmul(S, T)
+        # (K Q)_ij = sum over l of K_il Q_lj, each a polynomial product
+        KQ = np.einsum("ilha,ljhb->ijhab", K, Q)
+        KQ = KQ.reshape(KQ.shape[:-2] + (-1,)) @ _products(K.shape[-1], Q.shape[-1])
+        T[..., :KQ.shape[-1]] -= KQ
+    det = _pmul(T[0, 0], T[1, 1]) - _pmul(T[0, 1], T[1, 0])
     det = det[..., :system.degree + 1][..., ::-1]
     return det[0] if scalar else det
 
