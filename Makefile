@@ -8,7 +8,7 @@ VENDOR := _vendor/.stamp
 NBVAL  := --nbval --nbval-sanitize-with notebooks/nbval-sanitize.cfg --nbval-current-env -n 2 --dist loadfile
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: book book-stored test pytest nbval notebooks live clean env vendor bench browser-test browser-deps
+.PHONY: book book-stored test pytest nbval notebooks live clean env vendor bench browser-test browser-deps screenshots
 
 env: $(STAMP)
 vendor: $(VENDOR)
@@ -63,6 +63,12 @@ nbval: $(STAMP)
 # Tests in a real browser (tests/browser): the built book offline, and the explorers live under Voila.
 browser-test: $(STAMP) browser-deps book-stored
 	GBCORE_BROWSER_TESTS=1 $(BIN)/python -m pytest -q -p no:cacheprovider -p no:nbval -n 2 tests/browser
+
+# A full-page screenshot of every page of the book (from its stored outputs) under _build/screenshots/, taken by
+# the page checks of the browser tests: what a person looks at; `make test` checks the same pages without them.
+screenshots: $(STAMP) browser-deps book-stored
+	GBCORE_BROWSER_TESTS=1 GBCORE_SCREENSHOTS=1 $(BIN)/python -m pytest -q -p no:cacheprovider -p no:nbval -n 2 \
+	  tests/browser/test_static_book.py
 
 # Debian's chromium, driven by playwright (never `playwright install`): installed only when missing.
 browser-deps:

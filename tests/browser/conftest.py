@@ -24,6 +24,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
 SCREENSHOTS = ROOT / "_build" / "screenshots"
+#: a full-page screenshot of every page (`make screenshots`): 2-4 s a page, for a person to look at, so not
+#: taken by `make test`, whose checks do not read them
+FULL_PAGE_SCREENSHOTS = os.environ.get("GBCORE_SCREENSHOTS") == "1"
 CHROMIUM = os.environ.get("GBCORE_CHROMIUM", "/usr/bin/chromium")
 #: flags for a headless chromium that makes no request of its own (no updates, sync or metrics)
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",

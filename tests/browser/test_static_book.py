@@ -3,9 +3,9 @@
 Every page of the table of contents loads from the local server alone, its maths is typeset and no
 raw TeX is left in its prose, every figure has a caption and every image a real alternative text, no
 table or display equation is wider than its column unless it scrolls with every column reachable,
-each chapter's explorer is visible from its saved widget state, and a screenshot of each page is saved
-under _build/screenshots/ with the theme's sticky header released (so that it is not pasted over the
-page where the test scrolled to).
+each chapter's explorer is visible from its saved widget state.  Under ``make screenshots``
+(``GBCORE_SCREENSHOTS=1``) a screenshot of each whole page is saved under _build/screenshots/ with the
+theme's sticky header released (so that it is not pasted over the page where the test scrolled to).
 """
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ from urllib.parse import urlparse
 import pytest
 import yaml
 
-from .conftest import ROOT, SCREENSHOTS
+from .conftest import FULL_PAGE_SCREENSHOTS, ROOT, SCREENSHOTS
 
 EXPLORER_HEADING = "## Explore it yourself"
 VIEWPORT = {"width": 1280, "height": 900}
@@ -139,7 +139,7 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
     It loads from the local server alone without a JavaScript error; its maths is typeset and no raw TeX
     is left in its prose; every figure has a caption and every image a real alternative text; nothing is
     wider than the column unless it scrolls; a chapter's explorer shows its figure, controls and numbers
-    from the saved widget state; a screenshot of the whole page is saved.
+    from the saved widget state; under ``make screenshots`` a screenshot of the whole page is saved.
     """
     src = source_of(page)
     has_explorer = EXPLORER_HEADING in src
@@ -184,7 +184,8 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
         assert not figures["bad_alt"], f"images whose alternative text is a file name or empty: {figures['bad_alt'][:5]}"
         too_wide = pg.evaluate(OVERFLOW_JS)
         assert not too_wide, f"wider than the column and not scrollable to every column: {too_wide[:5]}"
-        screenshot(pg, page)
+        if FULL_PAGE_SCREENSHOTS:
+            screenshot(pg, page)
     finally:
         ctx.close()
     assert not foreign, f"requests to another host: {foreign}"
