@@ -7,6 +7,9 @@ STAMP  := $(VENV)/.installed-stamp
 VENDOR := _vendor/.stamp
 NBVAL  := --nbval --nbval-sanitize-with notebooks/nbval-sanitize.cfg --nbval-current-env -n 2 --dist loadfile
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
+# Python writes each module's byte-code on its first import into .venv (uv installs none): where the machine
+# sets PYTHONDONTWRITEBYTECODE, every process of the tests would compile scipy, matplotlib, ... from source again.
+unexport PYTHONDONTWRITEBYTECODE
 
 .PHONY: book book-stored test pytest nbval notebooks live clean env vendor bench browser-test browser-deps screenshots
 
@@ -15,7 +18,7 @@ vendor: $(VENDOR)
 
 # The virtual environment: created if missing, reinstalled when the pins or the package change.  The pins are
 # installed by uv (pinned in environment.txt itself), which downloads and unpacks in parallel: ~6 s on a fresh
-# machine against ~80 s for pip.  Modules are byte-compiled on first import, as each is needed.
+# machine against ~80 s for pip.  Modules are byte-compiled on first import, as each is needed (see above).
 $(STAMP): environment.txt pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet "$$(grep '^uv==' environment.txt)"
