@@ -87,8 +87,9 @@ def run(args) -> dict:
     params = film_from_options(args)
     lo, hi = check_range("lambda_range", args.lambda_range)
     glo, ghi = check_range("gamma_range", args.gamma_range)
-    film = loaded_film(args, params, (lo, hi))
+    # the rotor's inputs are checked before the film is computed: a bad one is refused at once
     rotor = st.SupportedRotor(args.rotor_mass, args.mass_ratio, args.kp, args.cp)
+    film = loaded_film(args, params, (lo, hi))
     out = {"lambda_range": [lo, hi], "gamma_range": [glo, ghi],
            "kp": args.kp if math.isfinite(args.kp) else "inf", "cp": args.cp, "Q": args.rotor_mass,
            "mass_ratio": args.mass_ratio, "load": args.load, "variant": args.variant, "film": args.film}
