@@ -64,9 +64,13 @@ ROSS is imported lazily (:func:`import_ross`): ``import gbcore`` never imports i
 from __future__ import annotations
 
 import contextlib
+import importlib
+import importlib.util
 import math
 import os
+import sys
 import tempfile
+import types
 import warnings
 from dataclasses import dataclass
 
@@ -114,8 +118,43 @@ def _silenced():
                 os.close(s)
 
 
+#: modules that ROSS imports at its top but uses only inside routines gbcore never calls (ccp, with CoolProp,
+#: for the gas properties of its seals): imported when first used, which takes ~3 s off every import of ROSS
+LAZY_DEPENDENCIES = ("ccp",)
+
+
+class _DeferredModule(types.ModuleType):
+    """A stand-in for a module that imports the real one on its first attribute access and forwards to it.
+
+    (:class:`importlib.util.LazyLoader` cannot do this on Python 3.11: the import statement itself reads the
+    module's ``__spec__``, which makes it load.)
+    """
+
+    def __getattr__(self, attr):
+        real = sys.modules.get(self.__name__)
+        if real is self or real is None:
+            del sys.modules[self.__name__]
+            real = importlib.import_module(self.__name__)
+        return getattr(real, attr)
+
+
+def _import_lazily(name: str) -> None:
+    """Put a :class:`_DeferredModule` for ``name`` in :data:`sys.modules`: the module's code runs when it is
+    first used.  Nothing is done if the module is already imported or is not installed."""
+    if name in sys.modules:
+        return
+    spec = importlib.util.find_spec(name)
+    if spec is None:
+        return
+    stand_in = _DeferredModule(name)
+    stand_in.__spec__ = spec
+    sys.modules[name] = stand_in
+
+
 def import_ross():
     """The :mod:`ross` module, imported once, with its REFPROP banner and warnings silenced.
+
+    The dependencies of :data:`LAZY_DEPENDENCIES` are imported lazily (when ROSS first uses them).
 
     Raises
     ------
@@ -127,7 +166,9 @@ def import_ross():
     if _ROSS is None:
         try:
             with _silenced():
-                import ross  # noqa: F401  (heavy: plotly, pandas, numba, ccp)
+                for name in LAZY_DEPENDENCIES:
+                    _import_lazily(name)
+                import ross  # noqa: F401  (heavy: plotly, pandas, numba)
         except Exception as exc:  # an ImportError, or a dependency that breaks on import
             raise ImportError(
                 "ROSS (PyPI ross-rotordynamics 2.3.0) cannot be imported: "
