@@ -77,6 +77,17 @@ def test_every_kind_is_declared_and_known():
         ledger.claim("design.x", chapter="design", kind="guess", source="s", thesis=1.0, tolerance=0.1)
 
 
+def test_ross_rows_agree_within_the_bridge_bound():
+    # every ROSS case is a row, the three supply pressures are covered, and each agrees within the bound
+    from gbcore.verify import ross_cases as cr
+
+    rows = [e for e in entries().values() if e.id.startswith("ross.")]
+    assert len(rows) == len(cr.CASES) >= 3
+    assert {cr.CASES_BY_ID[e.id[5:]].supply_pressure for e in rows} == {2.0, 5.0, 10.0}
+    for e in rows:
+        assert e.status == "agrees" and e.book <= cr.AGREEMENT, e
+
+
 def test_each_datum_scored_once():
     dup = ledger.duplicated_data(list(entries().values()))
     assert not dup, dup

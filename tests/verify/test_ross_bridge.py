@@ -225,14 +225,8 @@ def test_bad_input():
         rb.ross_threshold(c.film(), c.rotor(), (2.0, 1.0))
 
 
-def test_ledger_entries_agree_and_fail_loudly_without_ross():
-    from gbcore import ledger
-
-    entries = ledger.ledger("ross")
-    assert len(entries) == len(cr.CASES) >= 3
-    assert {cr.CASES_BY_ID[e.id[5:]].supply_pressure for e in entries} == {2.0, 5.0, 10.0}
-    for e in entries:
-        assert e.status == "agrees" and e.book <= cr.AGREEMENT, e
+def test_ledger_entries_fail_loudly_without_ross():
+    # (that the ROSS rows agree, within cr.AGREEMENT, is checked on the whole ledger: tests/ledger/test_ledger.py)
     # without ROSS an entry is a reported failure, never an agreement
     code = ("import sys; sys.modules['ross'] = None\n"
             "from gbcore import ledger\n"
