@@ -7,6 +7,8 @@ JSON must be strict (no NaN or Infinity).
 """
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import time
 
@@ -16,6 +18,18 @@ from hypothesis import strategies as st
 
 from gbcore.cli import main
 from tests.helpers import EXAMPLES, cli
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _kernels_compiled():
+    """gbcore's numba kernels compiled before any command is timed.
+
+    On a machine that has not compiled them yet (a clean clone) their first call takes ~7 s; the bound of
+    10 s below is there to catch a command that hangs, not to time a one-off compilation.
+    """
+    for args in (["film", "--eps", "0.1"], ["film", "--load", "0.2"], ["threshold"]):
+        with contextlib.redirect_stdout(io.StringIO()):
+            assert main(args) == 0, args
 
 
 def run(capsys, *args):
