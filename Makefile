@@ -11,7 +11,8 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # sets PYTHONDONTWRITEBYTECODE, every process of the tests would compile scipy, matplotlib, ... from source again.
 unexport PYTHONDONTWRITEBYTECODE
 
-.PHONY: book book-stored test pytest nbval notebooks live clean env vendor bench browser-test browser-deps screenshots
+.PHONY: book book-stored test pytest nbval notebooks live clean env vendor bench browser-test browser-tests-only browser-deps \
+        screenshots
 
 env: $(STAMP)
 vendor: $(VENDOR)
@@ -51,7 +52,20 @@ book-stored: $(STAMP) $(VENDOR)
 	  'nb_execution_mode': 'off'}, **k); from jupyter_book.cli.main import main; \
 	  main(['build', '.', '-W', '-n', '--keep-going'])"
 
-test: pytest nbval browser-test
+# The whole suite: pytest, then nbval, then the browser tests.  What does not need the cores runs beside them:
+# chromium's installation (if missing) during pytest, and the book from the stored outputs (one core, ~30 s)
+# during nbval (which reads the same notebooks and writes none); their logs go to _build/ and are printed if
+# they fail.  The browser tests start only when all of it has passed.
+test: $(STAMP) $(VENDOR)
+	@mkdir -p _build
+	@$(MAKE) --no-print-directory browser-deps > _build/browser-deps.log 2>&1 & deps=$$!; \
+	  $(MAKE) --no-print-directory pytest || exit $$?; \
+	  $(MAKE) --no-print-directory book-stored > _build/book-stored.log 2>&1 & book=$$!; \
+	  $(MAKE) --no-print-directory nbval; status=$$?; \
+	  wait $$book || { cat _build/book-stored.log; echo "make book-stored failed"; exit 1; }; \
+	  wait $$deps || { cat _build/browser-deps.log; echo "make browser-deps failed"; exit 1; }; \
+	  test $$status -eq 0 || exit $$status; \
+	  $(MAKE) --no-print-directory browser-tests-only
 
 # The unit tests, and the numpydoc examples of the front door and the model layer (run as doctests).
 DOCTESTS := gbcore/__init__.py gbcore/model gbcore/theory/checks.py gbcore/theory/cache.py gbcore/thesis/cases.py
@@ -64,7 +78,10 @@ nbval: $(STAMP)
 	$(BIN)/python -m pytest -q -p no:cacheprovider $(NBVAL) notebooks
 
 # Tests in a real browser (tests/browser): the built book offline, and the explorers live under Voila.
-browser-test: $(STAMP) browser-deps book-stored
+browser-test: $(STAMP) browser-deps book-stored browser-tests-only
+
+# (the same, on a book already built and a chromium already installed)
+browser-tests-only: $(STAMP)
 	GBCORE_BROWSER_TESTS=1 $(BIN)/python -m pytest -q -p no:cacheprovider -p no:nbval -n 2 tests/browser
 
 # A full-page screenshot of every page of the book (from its stored outputs) under _build/screenshots/, taken by
