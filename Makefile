@@ -53,13 +53,18 @@ book-stored: $(STAMP) $(VENDOR)
 	  main(['build', '.', '-W', '-n', '--keep-going'])"
 
 # The whole suite: pytest, then nbval, then the browser tests.  What does not need the cores runs beside them:
-# chromium's installation (if missing) during pytest, and the book from the stored outputs (one core, ~30 s)
-# during nbval (which reads the same notebooks and writes none); their logs go to _build/ and are printed if
-# they fail.  The browser tests start only when all of it has passed.
-test: $(STAMP) $(VENDOR)
+# the JavaScript (npm) and chromium's installation (if missing) while numba compiles gbcore's kernels in one
+# process (once per machine, cached on disk; otherwise every test process that starts before the cache is
+# written compiles them again, ~7 s each) and pytest runs; the book from the stored outputs (one core, ~30 s)
+# while nbval runs (which reads the same notebooks and writes none).  Their logs go to _build/ and are printed
+# if they fail; the browser tests start only when all of it has passed.
+test: $(STAMP)
 	@mkdir -p _build
 	@$(MAKE) --no-print-directory browser-deps > _build/browser-deps.log 2>&1 & deps=$$!; \
+	  $(MAKE) --no-print-directory vendor > _build/vendor.log 2>&1 & vendor=$$!; \
+	  $(BIN)/python -m gbcore threshold > /dev/null || exit $$?; \
 	  $(MAKE) --no-print-directory pytest || exit $$?; \
+	  wait $$vendor || { cat _build/vendor.log; echo "make vendor failed"; exit 1; }; \
 	  $(MAKE) --no-print-directory book-stored > _build/book-stored.log 2>&1 & book=$$!; \
 	  $(MAKE) --no-print-directory nbval; status=$$?; \
 	  wait $$book || { cat _build/book-stored.log; echo "make book-stored failed"; exit 1; }; \
