@@ -190,8 +190,7 @@ def characteristic_polynomial(system: WhirlSystem, compressibility) -> np.ndarra
     if not system.rigid:
         T = _pmul(S, T)
         # (K Q)_ij = sum over l of K_il Q_lj, each a polynomial product
-        KQ = np.einsum("ilha,ljhb->ijhab", K, Q)
-        KQ = KQ.reshape(KQ.shape[:-2] + (-1,)) @ _products(K.shape[-1], Q.shape[-1])
+        KQ = _pmul(K[:, :, None], Q[None, :, :]).sum(axis=1)
         T[..., :KQ.shape[-1]] -= KQ
     det = _pmul(T[0, 0], T[1, 1]) - _pmul(T[0, 1], T[1, 0])
     det = det[..., :system.degree + 1][..., ::-1]
