@@ -54,7 +54,6 @@ import html
 import io
 import os
 import time
-import warnings
 from dataclasses import dataclass
 from itertools import product
 
@@ -382,11 +381,7 @@ def _cached_state(view, draw, values: tuple, dpi: int, colours: int, versions: t
         v = view(**kw)
     except ValueError as exc:        # gbcore's "no solution" / out-of-range errors: said in the page
         return State(kw, b"", "", f"No solution for this setting: {exc}")
-    with warnings.catch_warnings():
-        # a panel with nothing to label (e.g. no whirl zone at this setting) still calls legend()
-        warnings.filterwarnings("ignore", message="No artists with labels found", category=UserWarning)
-        png = quantised_png(draw(v), dpi, colours)
-    return State(kw, png, v.summary(), v.message)
+    return State(kw, quantised_png(draw(v), dpi, colours), v.summary(), v.message)
 
 
 def compute_state(view, draw, values: dict, dpi: int = STATIC_DPI, colours: int = STATIC_COLOURS) -> State:
