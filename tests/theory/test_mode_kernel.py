@@ -37,5 +37,19 @@ def test_point_impedance_is_the_array_impedance(film_points):
     lf, lam, gam, Z = film_points
     for idx in [(0, 0), (12, 5), (29, 19)]:
         assert np.array_equal(lf.impedance_at(lam[idx], gam[idx]), lf.impedance(lam[idx], gam[idx]))
+    # a few points at once (the five of a finite-difference Jacobian), as the array call computes them
+    assert np.array_equal(lf.impedance_at(lam[3, :5], gam[3, :5]), lf.impedance(lam[3, :5], gam[3, :5]))
     with pytest.raises(ValueError, match="compressibility"):
         lf.impedance_at(-1.0, 0.5)
+    with pytest.raises(ValueError, match="compressibility"):
+        lf.impedance_at(np.array([1.0, np.nan]), np.array([0.5, 0.5]))
+
+
+@pytest.mark.parametrize("rotor", ROTORS, ids=["flexible", "rigid", "massless sleeve", "rig on Viton"])
+def test_mode_functions_from_a_grids_eigen_impedances_are_the_same_numbers(film_points, rotor):
+    grid = st.ImpedanceGrid.build(film_points[0], (0.1, 10.0), (0.02, 1.5))
+    L, G = np.meshgrid(grid.compressibility, grid.gamma, indexing="ij")
+    with np.errstate(invalid="ignore"):           # NaN where the film cannot carry the load
+        ref = st.mode_functions(grid.impedance, L, G, rotor)
+    assert np.array_equal(st.mode_functions_of_eigen_impedances(grid.eigen_impedances, L, G, rotor), ref,
+                          equal_nan=True)

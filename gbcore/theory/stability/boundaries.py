@@ -16,7 +16,7 @@ import numpy as np
 
 from ..checks import check_number as _check
 from ..checks import check_range as _check_range
-from .loaded_film import LoadedFilm
+from .loaded_film import LoadedFilm, impedance_at
 from .system import WHIRL_SENSES, SupportedRotor, mode_shape, null_vector
 from .mode_kernel import mode_function_point
 from .thresholds import ImpedanceGrid, ThresholdSearchError, thresholds
@@ -119,8 +119,7 @@ class _Tracer:
     def residual(self, y):
         """(Re h_k, Im h_k) at y = (Λ, γ, log₁₀ K̄_p): one film evaluation."""
         lam, gam, u = float(y[0]), float(y[1]), float(y[2])
-        at = getattr(self.film, "impedance_at", None)
-        Z = at(lam, gam) if at is not None else self.film.impedance(lam, gam)
+        Z = impedance_at(self.film, lam, gam)
         h = mode_function_point(Z, lam, gam, self._rotor(u), self.k)
         return np.array([h.real, h.imag])
 
@@ -129,13 +128,11 @@ class _Tracer:
         hl, hg, hu = 1e-6 * max(1.0, lam), 1e-6 * max(1.0, gam), 1e-6
         L = np.array([lam, lam + hl, lam - hl, lam, lam])
         G = np.array([gam, gam, gam, gam + hg, gam - hg])
-        Z = self.film.impedance(L, G)
-        hs = []
-        for uu in (u, u + hu, u - hu):
-            r = self._rotor(uu)
-            hs.append(np.array([mode_function_point(Z[i], L[i], G[i], r, self.k) for i in range(5)]))
-        h0 = hs[0]
-        cols = [(h0[1] - h0[2]) / (2 * hl), (h0[3] - h0[4]) / (2 * hg), (hs[1][0] - hs[2][0]) / (2 * hu)]
+        Z = impedance_at(self.film, L, G)
+        r = self._rotor(u)
+        h0 = np.array([mode_function_point(Z[i], L[i], G[i], r, self.k) for i in range(5)])
+        hu_ = np.array([mode_function_point(Z[0], L[0], G[0], self._rotor(uu), self.k) for uu in (u + hu, u - hu)])
+        cols = [(h0[1] - h0[2]) / (2 * hl), (h0[3] - h0[4]) / (2 * hg), (hu_[0] - hu_[1]) / (2 * hu)]
         J = np.array([[c.real for c in cols], [c.imag for c in cols]])
         return np.array([h0[0].real, h0[0].imag]), J
 
@@ -146,7 +143,7 @@ class _Tracer:
         return t / n if n > 0 else t
 
     def inside(self, y):
-        return bool(np.all(y >= self.box[:, 0]) and np.all(y <= self.box[:, 1]))
+        return all(lo <= v <= hi for v, (lo, hi) in zip(y.tolist(), self.box.tolist()))
 
     def correct(self, y_pred, t, J0=None, tol=1e-10, max_iter=10, chord_iter=12):
         """Pseudo-arclength corrector from the predicted point.
@@ -155,8 +152,9 @@ class _Tracer:
         kept and only the residual is evaluated at each iteration (one film evaluation instead of five);
         if it does not converge in ``chord_iter`` iterations, Newton with a fresh Jacobian takes over.
         """
+        tw = t * self.w**2
         if J0 is not None:
-            A = np.vstack([J0, t * self.w**2])
+            A = np.vstack([J0, tw])
             y = y_pred.copy()
             try:
                 lu = np.linalg.inv(A)
@@ -165,24 +163,24 @@ class _Tracer:
             if lu is not None:
                 for _ in range(chord_iter):
                     f = self.residual(y)
-                    dy = -lu @ np.concatenate([f, [np.dot(t * self.w**2, y - y_pred)]])
+                    dy = -lu @ np.array([f[0], f[1], np.dot(tw, y - y_pred)])
                     y = y + dy
-                    if not np.all(np.isfinite(y)) or y[0] <= 0 or y[1] <= 0:
+                    if not _finite_positive(y):
                         break
-                    if np.max(np.abs(dy) * self.w) < tol:
+                    if (np.abs(dy) * self.w).max() < tol:
                         f, J = self.residual_and_jacobian(y)
                         return y, J
         y = y_pred.copy()
         for _ in range(max_iter):
             f, J = self.residual_and_jacobian(y)
-            A = np.vstack([J, t * self.w**2])
-            b = -np.concatenate([f, [np.dot(t * self.w**2, y - y_pred)]])
+            A = np.vstack([J, tw])
+            b = -np.concatenate([f, [np.dot(tw, y - y_pred)]])
             try:
                 dy = np.linalg.solve(A, b)
             except np.linalg.LinAlgError:
                 return None
             y = y + dy
-            if not np.all(np.isfinite(y)) or y[0] <= 0 or y[1] <= 0:
+            if not _finite_positive(y):
                 return None
             if np.max(np.abs(dy) * self.w) < tol:
                 f, J = self.residual_and_jacobian(y)
@@ -276,6 +274,12 @@ def trace_boundaries(film: LoadedFilm, rotor_mass: float, mass_ratio: float, sup
     return BoundaryMap(tuple(curves), tuple(unresolved))
 
 
+def _finite_positive(y) -> bool:
+    """Whether the point y = (Λ, γ, log₁₀ K̄p) is finite with Λ > 0 and γ > 0."""
+    lam, gam, u = y.tolist()
+    return math.isfinite(lam + gam + u) and lam > 0 and gam > 0
+
+
 def _distance_to_polyline(y, pts, w) -> float:
     """Smallest scaled distance from point y to the polyline through pts (rows)."""
     p = np.asarray(pts) * w
@@ -293,7 +297,7 @@ def _make_curve(film, q, mb, cp, k, pts, jacs, ends) -> BoundaryCurve:
     for y, J in zip(pts, jacs):
         rotor = SupportedRotor(q, mb, 10.0 ** y[2], cp)
         kinds.append("onset" if np.linalg.det(J[:, :2]) < 0 else "cessation")
-        Z = film.impedance(y[0], y[1])
+        Z = impedance_at(film, y[0], y[1])
         modes.append(mode_shape(null_vector(Z, y[0], y[1], rotor), mb).mode)
     return BoundaryCurve(cp, WHIRL_SENSES[k], 10.0 ** pts[:, 2], pts[:, 0], pts[:, 1],
                          np.array(kinds), np.array(modes), tuple(ends))

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -99,23 +100,40 @@ class LoadedFilm:
         shape, _, z, _ = self._solve(np.asarray(compressibility, float), np.asarray(gamma, float), impedance=True)
         return z.reshape(shape + (2, 2))
 
-    def impedance_at(self, compressibility: float, gamma: float) -> np.ndarray:
-        """Z̄ (2, 2) at one (Λ, γ): :meth:`impedance` without the array handling around the compiled kernel.
+    def impedance_at(self, compressibility, gamma) -> np.ndarray:
+        """Z̄ at one (Λ, γ), shape (2, 2), or at a few points (1-D arrays, shape (n, 2, 2)): :meth:`impedance`
+        without the array handling around the compiled kernel.
 
-        The boundary tracer's corrector and the threshold polish call it thousands of times.  Any point
-        the kernel flags (bad input, a load it cannot carry, an ill-conditioned march) is handed to
+        The boundary tracer's corrector and the threshold polish call it thousands of times (one point, or
+        the five of a finite-difference Jacobian).  The numbers are :meth:`impedance`'s, bit for bit.  Any
+        point the kernel flags (bad input, a load it cannot carry, an ill-conditioned march) is handed to
         :meth:`impedance`, which raises its usual error.
         """
-        lam, gam = float(compressibility), float(gamma)
-        if self.eps0 is not None or not (0.0 <= lam <= _film.MAX_COMPRESSIBILITY and 0.0 <= gam <= _film.MAX_GAMMA):
-            return self.impedance(lam, gam)
+        if isinstance(compressibility, np.ndarray) and compressibility.ndim:
+            lam = np.ascontiguousarray(compressibility, dtype=float)
+            gam = np.ascontiguousarray(gamma, dtype=float)
+            if lam.ndim != 1 or lam.shape != gam.shape or not lam.size:
+                return self.impedance(compressibility, gamma)
+            one, lo_l, hi_l, lo_g, hi_g = False, lam.min(), lam.max(), gam.min(), gam.max()
+        else:
+            one, lo_l, lo_g = True, float(compressibility), float(gamma)
+            hi_l, hi_g = lo_l, lo_g
+            lam, gam = np.array([lo_l]), np.array([lo_g])
+        if self.eps0 is not None or not (0.0 <= lo_l and hi_l <= _film.MAX_COMPRESSIBILITY
+                                         and 0.0 <= lo_g and hi_g <= _film.MAX_GAMMA):
+            return self.impedance(compressibility, gamma)
+        kernel, constants, load = self._kernel_inputs
+        out = kernel(lam, gam, load, lam.size, True, True, one, constants.profiles, constants.packed)
+        if out[6] or out[7] or out[9].any() or not out[8] < 1.0:
+            return self.impedance(compressibility, gamma)
+        return out[1][0] if one else out[1]
+
+    @cached_property
+    def _kernel_inputs(self):
+        """The compiled film kernel, this film's constants and its load as the kernel takes them (for
+        :meth:`impedance_at`)."""
         k = _film._kernel()
-        c = k.film_constants(self.params)
-        out = k._film_points(np.array([lam]), np.array([gam]), np.array([float(self.load)]), 1, True, True, True,
-                             c.profiles, c.packed)
-        if out[6] or out[7] or out[9][0] or not out[8] < 1.0:
-            return self.impedance(lam, gam)
-        return out[1][0]
+        return k._film_points, k.film_constants(self.params), np.array([float(self.load)])
 
     def impedance_where_defined(self, compressibility, gamma):
         """Z̄ at broadcast (Λ, γ), NaN where the film cannot represent the state, and the mask of those points.
@@ -139,3 +157,10 @@ class LoadedFilm:
         bad = flags.reshape(shape)
         z[bad] = np.nan
         return z, bad
+
+
+def impedance_at(film, compressibility, gamma) -> np.ndarray:
+    """``film.impedance_at`` where the film has that quick path (:meth:`LoadedFilm.impedance_at`), else
+    ``film.impedance``: Z̄ at one (Λ, γ) or at a few points, for the solvers that call it point by point."""
+    at = getattr(film, "impedance_at", None)
+    return at(compressibility, gamma) if at is not None else film.impedance(compressibility, gamma)

@@ -231,7 +231,16 @@ def mode_functions(Z, compressibility, gamma, rotor: SupportedRotor, normalise: 
     factors are divided by the positive scale :math:`(|S| + M)(|z_k| + M)`, which
     changes neither their zeros nor their signs.  Rigid support: h_k = z_k − 𝓜.
     """
-    z = mode_impedances(Z)
+    return mode_functions_of_eigen_impedances(mode_impedances(Z), compressibility, gamma, rotor, normalise)
+
+
+def mode_functions_of_eigen_impedances(z, compressibility, gamma, rotor: SupportedRotor, normalise: bool = True):
+    """:func:`mode_functions` from the film's eigen-impedances z (..., 2) (:func:`mode_impedances`).
+
+    They depend on the film alone, not on the support: a search that tries
+    many supports on one grid of Z̄ computes them once
+    (:attr:`gbcore.theory.stability.ImpedanceGrid.eigen_impedances`).
+    """
     M = np.asarray(rotor_inertia(compressibility, gamma, rotor.rotor_mass))[..., None]
     if rotor.rigid:
         h = z - M

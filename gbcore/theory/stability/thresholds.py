@@ -29,14 +29,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from ..checks import check_number as _check
 from ..checks import check_range as _check_range
-from .loaded_film import LoadedFilm
+from .loaded_film import LoadedFilm, impedance_at
 from .mode_kernel import mode_function_point
-from .system import WHIRL_SENSES, SupportedRotor, mode_functions, mode_shape, null_vector
+from .system import (WHIRL_SENSES, SupportedRotor, mode_functions, mode_functions_of_eigen_impedances,
+                     mode_impedances, mode_shape, null_vector)
 
 # --------------------------------------------------------------------------- thresholds
 
@@ -91,7 +93,7 @@ def _polish(film: LoadedFilm, rotor: SupportedRotor, k: int, lam0: float, gam0: 
         hg = 1e-6 * max(1.0, abs(gam))
         L = np.array([lam, lam + hl, lam - hl, lam, lam])
         G = np.array([gam, gam, gam, gam + hg, gam - hg])
-        Z = film.impedance(L, G)
+        Z = impedance_at(film, L, G)
         h = np.array([mode_function_point(Z[i], L[i], G[i], rotor, k) for i in range(5)])
         if not np.all(np.isfinite(h)):
             return None
@@ -175,6 +177,13 @@ class ImpedanceGrid:
     gamma: np.ndarray
     impedance: np.ndarray
     undefined: np.ndarray
+
+    @cached_property
+    def eigen_impedances(self) -> np.ndarray:
+        """The film's eigen-impedances (z_forward, z_backward) on the grid, (nΛ, nγ, 2)
+        (:func:`gbcore.theory.stability.mode_impedances`): computed on first use, shared by every support."""
+        with np.errstate(invalid="ignore"):      # NaN where the film is undefined stays NaN, silently
+            return mode_impedances(self.impedance)
 
     @classmethod
     def build(cls, film: LoadedFilm, lambda_range, gamma_range=(0.02, 1.5)) -> "ImpedanceGrid":
@@ -505,11 +514,11 @@ def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gam
     il = np.arange(max(il[0] - 1, 0), min(il[-1] + 2, lam.size))
     ig = np.arange(max(ig[0] - 1, 0), min(ig[-1] + 2, gam.size))
     lam, gam = lam[il], gam[ig]
-    Z = grid.impedance[np.ix_(il, ig)]
+    z = grid.eigen_impedances[np.ix_(il, ig)]
     bad = grid.undefined[np.ix_(il, ig)]
     L, G = np.meshgrid(lam, gam, indexing="ij")
     with np.errstate(invalid="ignore"):          # NaN where the film is undefined stays NaN, silently
-        h = mode_functions(Z, L, G, rotor)
+        h = mode_functions_of_eigen_impedances(z, L, G, rotor)
     if np.any(~np.isfinite(h) & ~bad[..., None]):
         raise ValueError(f"the rotor–support system overflows floating point in this window (rotor_mass Q = "
                          f"{rotor.rotor_mass:g}, K̄p = {rotor.support_stiffness:g}, C̄p = {rotor.support_damping:g}): "
