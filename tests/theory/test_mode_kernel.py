@@ -1,11 +1,11 @@
-"""The compiled and the pure-Python mode functions against the numpy reference of eq. 3.2.4."""
+"""The pure-Python mode functions, and the grid shortcut, against the numpy reference of eq. 3.2.4."""
 import math
 
 import numpy as np
 import pytest
 
 from gbcore.theory import stability as st
-from gbcore.theory.stability.mode_kernel import mode_function_point, mode_functions_compiled
+from gbcore.theory.stability.mode_kernel import mode_function_point
 from gbcore.thesis.cases import design_groups
 
 ROTORS = [st.SupportedRotor(524.9, 0.1, 3.0, 1.0), st.SupportedRotor(524.9, 0.1, math.inf, 0.0),
@@ -22,11 +22,9 @@ def film_points():
 
 @pytest.mark.parametrize("rotor", ROTORS, ids=["flexible", "rigid", "massless sleeve", "rig on Viton"])
 @pytest.mark.parametrize("normalise", [True, False])
-def test_compiled_and_point_forms_equal_the_reference(film_points, rotor, normalise):
+def test_point_form_equals_the_reference(film_points, rotor, normalise):
     lf, lam, gam, Z = film_points
     ref = st.mode_functions(Z, lam, gam, rotor, normalise=normalise)
-    scale = np.abs(ref) + 1e-300
-    assert np.max(np.abs(mode_functions_compiled(Z, lam, gam, rotor, normalise) - ref) / scale) < 1e-12
     for idx in [(0, 0), (7, 3), (29, 19)]:
         for k in (0, 1):
             p = mode_function_point(Z[idx], lam[idx], gam[idx], rotor, k, normalise)
