@@ -38,19 +38,16 @@ $(VENDOR): js/package.json js/package-lock.json js/widgets-compat.js
 	cp -r js/node_modules/mathjax/es5/. _vendor/mathjax/
 	@touch $@
 
-# Execute every notebook and build the HTML into _build/html; -W turns a warning or a
-# notebook error into a failed build.
+# Execute every notebook (as many at a time as there are cores) and build the HTML into _build/html; -W turns a
+# warning or a notebook error into a failed build (book/build.py says how).
 book: $(STAMP) $(VENDOR)
-	$(BIN)/jupyter-book build . -W -n --keep-going
+	$(BIN)/python book/build.py
 
 # The book from the notebooks' stored outputs, executing nothing: what `make test` hands the browser tests,
 # after nbval has re-executed every notebook and found its outputs unchanged (executing them a second time
 # would show the same pages).
 book-stored: $(STAMP) $(VENDOR)
-	$(BIN)/python -c "import jupyter_book.sphinx as s; b = s.build_sphinx; \
-	  s.build_sphinx = lambda *a, confoverrides=None, **k: b(*a, confoverrides={**(confoverrides or {}), \
-	  'nb_execution_mode': 'off'}, **k); from jupyter_book.cli.main import main; \
-	  main(['build', '.', '-W', '-n', '--keep-going'])"
+	$(BIN)/python book/build.py --stored
 
 # The whole suite: pytest, then nbval, then the browser tests.  What does not need the cores runs beside them:
 # the JavaScript (npm) and chromium's installation (if missing) while numba compiles gbcore's kernels in one
