@@ -5,7 +5,8 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 VENDOR := _vendor/.stamp
-NBVAL  := --nbval --nbval-sanitize-with notebooks/nbval-sanitize.cfg --nbval-current-env -n 2 --dist loadfile
+NBVAL  := --nbval --nbval-sanitize-with notebooks/nbval-sanitize.cfg --nbval-current-env -n 2 --dist loadfile \
+          -p tests.nbval_order --no-loadscope-reorder
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # Python writes each module's byte-code on its first import into .venv (uv installs none): where the machine
 # sets PYTHONDONTWRITEBYTECODE, every process of the tests would compile scipy, matplotlib, ... from source again.
