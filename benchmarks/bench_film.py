@@ -12,8 +12,8 @@ cache load is not counted), the best-of-repeats wall time of
   ``engine="numpy"`` (the vectorised numpy implementation) and the default
   compiled kernel (:mod:`gbcore.theory.film_kernel`);
 * :func:`gbcore.theory.film.eccentricity_for_load` at 100 Λ;
-* :meth:`gbcore.theory.stability.LoadedFilm.impedance` on the 5-point Newton
-  stencil of the threshold search (ε₀ from the load, then Z̄);
+* :meth:`gbcore.theory.stability.LoadedFilm.impedance_at` on the 5-point Newton
+  stencil of the threshold search and the boundary tracer (ε₀ from the load, then Z̄);
 * a five-curve stability map: :func:`gbcore.theory.stability.trace_boundaries`
   for C̄p = 0, 0.1, 1, 10, 100 on the design bearing at P̄s = 5, W̄ = 0.2, as
   :func:`gbcore.thesis.maps.boundaries` draws it (its impedance grid included).
@@ -82,6 +82,10 @@ class NumpyLoadedFilm(st.LoadedFilm):
         lam, gam = np.broadcast_arrays(np.asarray(compressibility, float), np.asarray(gamma, float))
         return film.film_impedance(self.params, lam, self.eccentricity(lam), gam, engine="numpy")
 
+    def impedance_at(self, compressibility, gamma):
+        """The solvers' point-by-point calls go to the numpy engine too (the inherited one calls the kernel)."""
+        return self.impedance(compressibility, gamma)
+
 
 def design_film(supply_pressure: float) -> film.FilmParameters:
     return film.FilmParameters(supply_pressure, **DESIGN)
@@ -115,10 +119,10 @@ def film_rows():
     def fresh_stencil(lf):
         # a new Λ every call, as in a Newton iteration (the old per-Λ cache misses)
         s = 1.0 + 1e-9 * next(counter)
-        return lambda: lf.impedance(stencil_l * s, stencil_g)
+        return lambda: lf.impedance_at(stencil_l * s, stencil_g)
 
     old, new = NumpyLoadedFilm(p, load=0.2), st.LoadedFilm(p, load=0.2)
-    rows.append(("LoadedFilm.impedance, 5-point Newton stencil",
+    rows.append(("LoadedFilm.impedance_at, 5-point Newton stencil",
                  best_ms(lambda: fresh_stencil(old)(), 300), best_ms(lambda: fresh_stencil(new)(), 300)))
     return rows
 
