@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
 
@@ -122,18 +121,12 @@ class LoadedFilm:
         if self.eps0 is not None or not (0.0 <= lo_l and hi_l <= _film.MAX_COMPRESSIBILITY
                                          and 0.0 <= lo_g and hi_g <= _film.MAX_GAMMA):
             return self.impedance(compressibility, gamma)
-        kernel, constants, load = self._kernel_inputs
-        out = kernel(lam, gam, load, lam.size, True, True, one, constants.profiles, constants.packed)
+        k = _film._kernel()
+        c = k.film_constants(self.params)
+        out = k._film_points(lam, gam, np.array([float(self.load)]), lam.size, True, True, one, c.profiles, c.packed)
         if out[6] or out[7] or out[9].any() or not out[8] < 1.0:
             return self.impedance(compressibility, gamma)
         return out[1][0] if one else out[1]
-
-    @cached_property
-    def _kernel_inputs(self):
-        """The compiled film kernel, this film's constants and its load as the kernel takes them (for
-        :meth:`impedance_at`)."""
-        k = _film._kernel()
-        return k._film_points, k.film_constants(self.params), np.array([float(self.load)])
 
     def impedance_where_defined(self, compressibility, gamma):
         """Z̄ at broadcast (Λ, γ), NaN where the film cannot represent the state, and the mask of those points.
