@@ -118,9 +118,10 @@ def _silenced():
                 os.close(s)
 
 
-#: modules that ROSS imports at its top but uses only inside routines gbcore never calls (ccp, with CoolProp,
-#: for the gas properties of its seals): imported when first used, which takes ~3 s off every import of ROSS
-LAZY_DEPENDENCIES = ("ccp",)
+#: modules that ROSS imports at its top but that gbcore's use of ROSS never needs, imported when first used:
+#: ccp, with CoolProp, for the gas properties of its seals (~3 s), and nbformat, which plotly's renderers load
+#: at import for notebook output, and which loads jsonschema's format checkers and their grammars (~1.6 s)
+LAZY_DEPENDENCIES = ("ccp", "nbformat")
 
 
 class _DeferredModule(types.ModuleType):

@@ -43,6 +43,19 @@ def test_ross_is_imported_lazily():
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
+def test_ross_defers_what_gbcore_never_uses_and_loads_it_on_first_use():
+    # in a fresh interpreter: after ROSS's import its unused dependencies are stand-ins; the first use of one
+    # imports the real module, which then answers as if it had been imported directly
+    code = ("import sys; from gbcore.verify import ross_bridge as rb; rb.import_ross()\n"
+            "print(sorted(n for n in rb.LAZY_DEPENDENCIES if type(sys.modules[n]).__name__ == '_DeferredModule'))\n"
+            "import nbformat\n"
+            "nb = nbformat.v4.new_notebook(); nbformat.validate(nb)\n"
+            "print(type(nb).__name__, type(sys.modules['nbformat']).__name__)\n")
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True).stdout.split("\n")
+    assert out[0] == str(sorted(rb.LAZY_DEPENDENCIES))
+    assert out[1] == "NotebookNode module"
+
+
 def test_groups_map_exactly_onto_si_and_back():
     rotor = _rotor(3.0, 10.0)
     s = rb.physical_system(rotor, B)
