@@ -461,9 +461,10 @@ def declared(chapter: str | None = None) -> list[Claim]:
     return [c for c in claims if chapter is None or c.chapter == chapter]
 
 
-#: claims computed by a second process when the ledger is computed cold: the ROSS cross-checks, whose import
-#: and compilation alone take ~15 s (together ~23 s, as long as all the other claims together)
-PARALLEL_PREFIXES = ("ross.",)
+#: claims computed by a second process when the ledger is computed cold: the ROSS cross-checks (ROSS's import
+#: and the five thresholds, ~13 s) and the full film's checks (its transient orbits, ~4 s), so that the two
+#: processes take about as long (~17 s each, against ~21 s for all the other claims in one process)
+PARALLEL_PREFIXES = ("ross.", "verify.full_film.")
 #: set to "0" to compute every claim in this process
 WORKERS_ENV = "GBCORE_LEDGER_WORKERS"
 
@@ -518,7 +519,7 @@ def ledger(chapter: str | None = None) -> list[Entry]:
     """Compute the ledger now: every claim's live book values and statuses.
 
     With the disk cache on and more than one CPU, the claims of :data:`PARALLEL_PREFIXES`
-    (ROSS, with its import and compilation) are computed by a second Python process while
+    (ROSS, with its import, and the full film's transient orbits) are computed by a second Python process while
     this one computes the rest; their values reach this process through the cache (a claim the
     worker could not compute is computed, and its failure reported, here).
     """
