@@ -131,8 +131,8 @@ class _Tracer:
         Z = impedance_at(self.film, L, G)
         r = self._rotor(u)
         h0 = np.array([mode_function_point(Z[i], L[i], G[i], r, self.k) for i in range(5)])
-        hu_ = np.array([mode_function_point(Z[0], L[0], G[0], self._rotor(uu), self.k) for uu in (u + hu, u - hu)])
-        cols = [(h0[1] - h0[2]) / (2 * hl), (h0[3] - h0[4]) / (2 * hg), (hu_[0] - hu_[1]) / (2 * hu)]
+        h_kp = np.array([mode_function_point(Z[0], L[0], G[0], self._rotor(uu), self.k) for uu in (u + hu, u - hu)])
+        cols = [(h0[1] - h0[2]) / (2 * hl), (h0[3] - h0[4]) / (2 * hg), (h_kp[0] - h_kp[1]) / (2 * hu)]
         J = np.array([[c.real for c in cols], [c.imag for c in cols]])
         return np.array([h0[0].real, h0[0].imag]), J
 
