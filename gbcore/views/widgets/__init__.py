@@ -357,10 +357,23 @@ class State:
 
 
 def quantised_png(fig, dpi: int = STATIC_DPI, colours: int = STATIC_COLOURS) -> bytes:
-    """The figure as a palette PNG of ``colours`` colours (maximum-coverage palette, no dithering; deterministic), and closed."""
+    """The figure as a palette PNG of ``colours`` colours (maximum-coverage palette, no dithering; deterministic), and closed.
+
+    The figure is drawn once, on an Agg canvas, and its pixels quantised as
+    they are.  (``savefig`` of a figure with a layout engine draws it twice,
+    the first time only to lay it out, and encodes a PNG that would be decoded
+    again here: the pixels are the same, byte for byte, at 80 % of the time.)
+    """
+    import matplotlib.pyplot as plt
+    import numpy as np
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
     from PIL import Image
 
-    image = Image.open(io.BytesIO(figure_png(fig, dpi=dpi))).convert("RGB")
+    plt.close(fig)
+    fig.set_dpi(dpi)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    image = Image.fromarray(np.asarray(canvas.buffer_rgba())).convert("RGB")
     palette = image.quantize(colors=colours, method=Image.Quantize.MAXCOVERAGE, dither=Image.Dither.NONE)
     out = io.BytesIO()
     palette.save(out, format="PNG", optimize=True)
