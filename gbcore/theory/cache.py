@@ -6,7 +6,7 @@ a key made of
 * the SHA-256 of every ``.py`` file of the installed gbcore package (path and
   contents), so that any change to the code gives new keys and a stale result
   can never be served;
-* the versions of Python, numpy, scipy and numba;
+* the versions of Python, numpy, scipy, numba and sympy;
 * the function's name and the pickled arguments.
 
 The ledger, the book's notebooks and the command line share it.  It lives in
@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import importlib.metadata
 import os
 import pickle
 import platform
@@ -66,10 +67,10 @@ def source_hash() -> str:
         h.update(path.read_bytes())
         h.update(b"\0")
     versions = [platform.python_version()]
-    for name in ("numpy", "scipy", "numba"):
-        try:
-            versions.append(f"{name} {__import__(name).__version__}")
-        except ImportError:
+    for name in ("numpy", "scipy", "numba", "sympy"):
+        try:      # the installed version, read without importing the package (sympy's import alone is 0.3 s)
+            versions.append(f"{name} {importlib.metadata.version(name)}")
+        except importlib.metadata.PackageNotFoundError:
             versions.append(f"{name} absent")
     h.update(";".join(versions).encode())
     return h.hexdigest()

@@ -47,6 +47,8 @@ from functools import lru_cache
 
 import sympy as sp
 
+from ..theory.cache import disk_cached
+
 __all__ = [
     "I_SPACE", "J_TIME", "Step", "reduce_units", "thin_film_momentum", "velocity_profiles",
     "integrated_continuity", "dimensionless_reynolds", "rotating_frame_reynolds", "ph_form",
@@ -497,8 +499,9 @@ def steady_reynolds_operator(pressure_expr, eccentricity, compressibility=Lam):
 
 # --------------------------------------------------------------------------- comparisons
 
+@disk_cached("derivation-against-gbcore")
 def compare_with_gbcore() -> dict:
-    """Symbolic comparison of the derived coefficients with the ones gbcore integrates.
+    """Symbolic comparison of the derived coefficients with the ones gbcore integrates (cached on disk).
 
     * (E, F) of each G function from :func:`perturbation` against
       :func:`gbcore.theory.gfunctions.ode_coefficients` called with sympy symbols
@@ -539,8 +542,10 @@ def compare_with_gbcore() -> dict:
     return out
 
 
+@disk_cached("derivation-steps")
 def derivation_steps() -> list[Step]:
-    """The derivation in display order, each step computed here (for the chapter-2 notebook)."""
+    """The derivation in display order, each step computed here (for the chapter-2 notebook; cached on disk, once
+    per version of gbcore and of sympy)."""
     mom = thin_film_momentum()
     prof = velocity_profiles()
     cont = integrated_continuity()

@@ -37,6 +37,7 @@ import numpy as np
 from ..theory import film as _film
 from ..theory import reynolds_dynamic as rd
 from ..theory import transient as tr
+from ..theory.cache import disk_cached
 from ..theory.reynolds import ReynoldsGrid
 from ..theory.stability import LoadedFilm, SupportedRotor, thresholds
 
@@ -80,6 +81,7 @@ class Case:
 
 
 @lru_cache(maxsize=512)
+@disk_cached("full-film-linearized-onset")
 def _onset(case: Case, load: float):
     found = [t for t in thresholds(LoadedFilm(case.params, load=load), case.rotor, case.lambda_range)
              if t.kind == "onset"]
@@ -87,14 +89,17 @@ def _onset(case: Case, load: float):
 
 
 @lru_cache(maxsize=512)
+@disk_cached("full-film-polished")
 def _polished(case: Case, load: float, grid: ReynoldsGrid) -> rd.FullFilmThreshold:
-    """The linearized onset at ``load`` polished onto the full film on ``grid`` (cached)."""
+    """The linearized onset at ``load`` polished onto the full film on ``grid`` (cached, in memory and on disk)."""
     return rd.polish_threshold(case.full_film(load, grid), case.rotor, case.linearized_onset(load))
 
 
 @lru_cache(maxsize=512)
+@disk_cached("full-film-converged")
 def _converged(case: Case, load: float, grid: ReynoldsGrid) -> rd.FullFilmThreshold:
-    """:func:`_polished` on ``grid``, then on its half grid from that root, Richardson-extrapolated (cached)."""
+    """:func:`_polished` on ``grid``, then on its half grid from that root, Richardson-extrapolated (cached, in
+    memory and on disk)."""
     w = float(load)
     fine = _polished(case, w, grid)
     coarse = rd.polish_threshold(case.full_film(w, rd.half_grid(grid)), case.rotor, fine,
@@ -231,6 +236,7 @@ def attitude_identity_gap(eps0: float = 0.3, compressibility: float = 1.0,
 # --------------------------------------------------------------------------- identity 3: orbit against eigenvalue
 
 @lru_cache(maxsize=16)
+@disk_cached("full-film-orbit")
 def _orbit(compressibility: float, periods: float, amplitude: float, grid: ReynoldsGrid, rtol: float,
            contact_film: float) -> tr.Orbit:
     c = design_case()
@@ -240,7 +246,8 @@ def _orbit(compressibility: float, periods: float, amplitude: float, grid: Reyno
 
 def design_orbit(compressibility: float, periods: float = 50.0, amplitude: float = 0.01,
                  grid: ReynoldsGrid = rd.BOOK_GRID, rtol: float = 1e-5, contact_film: float = 0.02) -> tr.Orbit:
-    """An orbit of the design bearing (K̄_p = C̄_p = 10, W̄ = 0.2) started on its least stable mode (cached)."""
+    """An orbit of the design bearing (K̄_p = C̄_p = 10, W̄ = 0.2) started on its least stable mode (cached, in memory
+    and on disk)."""
     return _orbit(float(compressibility), float(periods), float(amplitude), grid, float(rtol), float(contact_film))
 
 
@@ -406,8 +413,9 @@ def growth_curve(lambdas=tuple(np.linspace(0.7, 1.4, 11)), grid: ReynoldsGrid = 
 
 # --------------------------------------------------------------------------- the orbits' convergence
 
+@disk_cached("full-film-orbit-convergence")
 def orbit_convergence(compressibility: float = ORBIT_SPEEDS[1], grids=((24, 6), (48, 12)),
                       rtols=(1e-4, 1e-5, 1e-6), periods: float = 20.0) -> tr.OrbitConvergence:
-    """Grid and time-step convergence of the design bearing's orbit growth at Λ (default 1.14)."""
+    """Grid and time-step convergence of the design bearing's orbit growth at Λ (default 1.14; cached on disk)."""
     c = design_case()
     return tr.convergence(c.params, c.rotor, compressibility, c.load, grids, rtols, periods)

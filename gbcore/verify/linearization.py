@@ -14,6 +14,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..theory import film
+from ..theory.cache import disk_cached
 from ..theory.checks import check_number, check_positive
 from ..theory.reynolds import ReynoldsBearing, ReynoldsGrid, ReynoldsSolution, solve_reynolds
 
@@ -147,18 +148,20 @@ def comparison_cases(line_feed_factor: float = 1.0) -> dict[str, tuple[ReynoldsB
 
 
 @lru_cache(maxsize=8)
+@disk_cached("linearization-comparison-table")
 def comparison_table(line_feed_factor: float = 1.0,
                      eccentricities: tuple = COMPARISON_ECCENTRICITIES,
                      grid: ReynoldsGrid = COMPARISON_GRID) -> tuple[LinearizedComparison, ...]:
-    """Every case of :func:`comparison_cases` at the given ε (cached): the chapter-2 table."""
+    """Every case of :func:`comparison_cases` at the given ε (cached, in memory and on disk): the chapter-2 table."""
     return tuple(compare_with_linearized(b, lam, eccentricities, grid, label=label)
                  for label, (b, lam) in comparison_cases(line_feed_factor).items())
 
 
+@disk_cached("linearization-validity-limit")
 def validity_limit(bearing: ReynoldsBearing, compressibility: float, threshold_percent: float = 10.0,
                    grid: ReynoldsGrid = COMPARISON_GRID, increments: int = COMPARISON_INCREMENTS,
                    eps_max: float = 0.8) -> float:
-    """Smallest ε₀ at which the linearized load departs from the full one by ``threshold_percent``.
+    """Smallest ε₀ at which the linearized load departs from the full one by ``threshold_percent`` (cached on disk).
 
     Scans ε₀ = 0.05, 0.10, ... up to ``eps_max`` for the first sign change of
     the absolute gap minus the threshold and refines it with :func:`scipy.optimize.brentq` (to 1e-4 in ε).

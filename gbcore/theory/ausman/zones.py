@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq, linear_sum_assignment
 
+from ..cache import disk_cached
 from ..checks import check_integer, check_range
 from .film import _h_array
 from .roots import roots
@@ -261,9 +262,10 @@ def classify_zones(zones: list[WhirlZone]):
     return (rotor[0] if rotor else None), (bearing[0] if bearing else None)
 
 
+@disk_cached("ausman-stability-map")
 def stability_map(base: WhirlSystem, stiffness_values, damping_values, h_range=DEFAULT_H_RANGE,
                   n: int = 160, energy: bool = True) -> StabilityMap:
-    """Whirl zones of ``base`` for every (stiffness, damping) pair (Figs 4, 6, 7-10).
+    """Whirl zones of ``base`` for every (stiffness, damping) pair (Figs 4, 6, 7-10; cached on disk).
 
     Parameters
     ----------
