@@ -23,11 +23,12 @@ import os
 import shutil
 import sys
 import time
+from datetime import datetime
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 CACHE = ROOT / "_build" / ".jupyter_cache"
-#: each notebook's execution time in the last build, so that the longest start first
+#: each notebook's longest execution time in the builds so far, so that the longest start first
 TIMES = ROOT / "_build" / "notebook-seconds.json"
 
 
@@ -38,6 +39,20 @@ def notebooks() -> list[Path]:
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
     files = [c["file"] for part in toc["parts"] for c in part["chapters"]]
     return [ROOT / f"{f}.ipynb" for f in files if (ROOT / f"{f}.ipynb").exists()]
+
+
+def stored_seconds(path: Path) -> float:
+    """The sum of the execution times stored in a notebook's cells (the ``execution`` metadata nbclient records;
+    inf if none is stored)."""
+    total, found = 0.0, False
+    for cell in json.loads(Path(path).read_text()).get("cells", []):
+        t = cell.get("metadata", {}).get("execution", {})
+        start, end = t.get("iopub.execute_input"), t.get("shell.execute_reply")
+        if start and end:
+            total += (datetime.fromisoformat(end.replace("Z", "+00:00"))
+                      - datetime.fromisoformat(start.replace("Z", "+00:00"))).total_seconds()
+            found = True
+    return total if found else float("inf")
 
 
 def _execute(path: str):
@@ -59,8 +74,12 @@ def execute_all(paths: list[Path], processes: int) -> None:
 
     shutil.rmtree(CACHE, ignore_errors=True)
     cache = get_cache(str(CACHE))
-    last = json.loads(TIMES.read_text()) if TIMES.exists() else {}
-    order = sorted(paths, key=lambda p: -last.get(p.name, float("inf")))
+    # Longest first, by the longest time a notebook has taken (the build that computed its results; from the
+    # results cache every notebook is short and the order matters little), else by the times stored in its cells.
+    longest = json.loads(TIMES.read_text()) if TIMES.exists() else {}
+    for p in paths:
+        longest.setdefault(p.name, stored_seconds(p))
+    order = sorted(paths, key=lambda p: -longest[p.name])
     times, failed = {}, []
     start = time.perf_counter()
     with multiprocessing.get_context("spawn").Pool(processes) as pool:
@@ -77,7 +96,8 @@ def execute_all(paths: list[Path], processes: int) -> None:
             print(f"executed {name} in {seconds:.1f} s", flush=True)
     if failed:
         sys.exit(f"{len(failed)} notebook(s) failed: {', '.join(failed)}")
-    TIMES.write_text(json.dumps(times, indent=1, sort_keys=True))
+    TIMES.write_text(json.dumps({n: max(t, longest.get(n, 0.0)) for n, t in times.items()}, indent=1,
+                                sort_keys=True))
     print(f"{len(paths)} notebooks executed in {time.perf_counter() - start:.1f} s ({processes} at a time)",
           flush=True)
 

@@ -9,22 +9,9 @@ The time of a notebook is the sum of its cells' execution times stored with its 
 """
 from __future__ import annotations
 
-import json
-from datetime import datetime
 from pathlib import Path
 
-
-def stored_seconds(path: Path) -> float:
-    """The sum of the execution times stored in a notebook's cells (inf if none is stored)."""
-    total, found = 0.0, False
-    for cell in json.loads(Path(path).read_text()).get("cells", []):
-        t = cell.get("metadata", {}).get("execution", {})
-        start, end = t.get("iopub.execute_input"), t.get("shell.execute_reply")
-        if start and end:
-            total += (datetime.fromisoformat(end.replace("Z", "+00:00"))
-                      - datetime.fromisoformat(start.replace("Z", "+00:00"))).total_seconds()
-            found = True
-    return total if found else float("inf")
+from book.build import stored_seconds
 
 
 def pytest_collection_modifyitems(session, config, items):
