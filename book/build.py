@@ -30,6 +30,9 @@ ROOT = Path(__file__).resolve().parents[1]
 CACHE = ROOT / "_build" / ".jupyter_cache"
 #: each notebook's longest execution time in the builds so far, so that the longest start first
 TIMES = ROOT / "_build" / "notebook-seconds.json"
+#: executed after all the others: the ledger page shows every chapter's rows, which the chapters compute into
+#: the results cache (first, it would compute them all itself, while the chapters compute them again)
+LAST = ("ledger.ipynb",)
 
 
 def notebooks() -> list[Path]:
@@ -75,11 +78,12 @@ def execute_all(paths: list[Path], processes: int) -> None:
     shutil.rmtree(CACHE, ignore_errors=True)
     cache = get_cache(str(CACHE))
     # Longest first, by the longest time a notebook has taken (the build that computed its results; from the
-    # results cache every notebook is short and the order matters little), else by the times stored in its cells.
+    # results cache every notebook is short and the order matters little), else by the times stored in its
+    # cells; the LAST ones last.
     longest = json.loads(TIMES.read_text()) if TIMES.exists() else {}
     for p in paths:
         longest.setdefault(p.name, stored_seconds(p))
-    order = sorted(paths, key=lambda p: -longest[p.name])
+    order = sorted(paths, key=lambda p: (p.name in LAST, -longest[p.name]))
     times, failed = {}, []
     start = time.perf_counter()
     with multiprocessing.get_context("spawn").Pool(processes) as pool:
