@@ -472,3 +472,24 @@ def test_live_explorer_says_it_is_live():
     ex = film_explorer()
     assert ex.note.value == wmod.LIVE_NOTE and "any value" in ex.note.value
     assert "gbcore-mode" in ex.note._dom_classes
+
+
+def test_state_png_is_the_figure_savefig_draws(no_reader):
+    """quantised_png draws a figure once on an Agg canvas: the palette PNG of exactly the pixels of ``savefig``."""
+    import io
+
+    from PIL import Image
+
+    from gbcore.views.widgets import STATIC_COLOURS, STATIC_DPI, figure_png, quantised_png
+
+    view = explore.film_view(supply_pressure=2.0, eccentricity=0.3)
+    png = quantised_png(film_plot.plot_film_explorer(view))
+    reference = Image.open(io.BytesIO(figure_png(film_plot.plot_film_explorer(view), dpi=STATIC_DPI))).convert("RGB")
+    got = Image.open(io.BytesIO(png))
+    assert got.mode == "P" and got.size == reference.size
+    # the same figure drawn by savefig, quantised the same way: the same bytes
+    palette = reference.quantize(colors=STATIC_COLOURS, method=Image.Quantize.MAXCOVERAGE, dither=Image.Dither.NONE)
+    out = io.BytesIO()
+    palette.save(out, format="PNG", optimize=True)
+    assert png == out.getvalue()
+    assert not matplotlib.pyplot.get_fignums(), "a figure was left open"
