@@ -97,12 +97,10 @@ screenshots: $(STAMP) browser-deps book-stored
 browser-deps:
 	@test -x /usr/bin/chromium || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; }
 
-# Re-execute the notebooks in place, storing outputs and widget state (what nbval and the book read).
+# Re-execute the notebooks in place (as many at a time as there are cores), storing outputs, widget state and
+# each cell's execution time (what nbval and the book read).
 notebooks: $(STAMP)
-	cd notebooks && for nb in *.ipynb; do \
-	  $(CURDIR)/$(BIN)/jupyter nbconvert --to notebook --execute --inplace \
-	    --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.store_widget_state=True "$$nb" || exit 1; \
-	done
+	$(BIN)/python book/build.py --in-place
 
 # Live widgets: Voila on the loopback interface only.
 live: $(STAMP)
