@@ -515,19 +515,28 @@ def _start_worker(ids: list):
         return None
 
 
+def worker_claims(claims: list[Claim]) -> list[str]:
+    """The ids of ``claims`` that :func:`ledger` hands to a second process: those of :data:`PARALLEL_PREFIXES`
+    not yet in the disk cache, when this process has other claims to compute meanwhile (else none: a worker
+    would only make this process wait, and import ROSS a second time where this one goes on to use it)."""
+    if cache_dir() is None or (os.cpu_count() or 1) < 2 or os.environ.get(WORKERS_ENV) == "0":
+        return []
+    todo = [c for c in claims if not _cached(c)]
+    heavy = [c.id for c in todo if c.id.startswith(PARALLEL_PREFIXES)]
+    return heavy if len(heavy) < len(todo) else []
+
+
 def ledger(chapter: str | None = None) -> list[Entry]:
     """Compute the ledger now: every claim's live book values and statuses.
 
     With the disk cache on and more than one CPU, the claims of :data:`PARALLEL_PREFIXES`
     (ROSS, with its import, and the full film's transient orbits) are computed by a second Python process while
-    this one computes the rest; their values reach this process through the cache (a claim the
-    worker could not compute is computed, and its failure reported, here).
+    this one computes the rest (:func:`worker_claims`); their values reach this process through the cache (a
+    claim the worker could not compute is computed, and its failure reported, here).
     """
     claims = declared(chapter)
-    heavy = [c.id for c in claims if c.id.startswith(PARALLEL_PREFIXES) and not _cached(c)]
-    worker = None
-    if heavy and cache_dir() is not None and (os.cpu_count() or 1) > 1 and os.environ.get(WORKERS_ENV) != "0":
-        worker = _start_worker(heavy)
+    heavy = worker_claims(claims)
+    worker = _start_worker(heavy) if heavy else None
     try:
         done = {c.id: evaluate(c) for c in claims if worker is None or c.id not in heavy}
         if worker is not None:

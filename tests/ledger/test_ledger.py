@@ -280,3 +280,26 @@ def test_cli_table_and_summary():
     out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--chapter", "design", "--summary"],
                          capture_output=True, text=True, check=True)
     assert "predictions" in out.stdout and "inputs" in out.stdout
+
+
+def test_second_process_only_when_this_one_has_other_claims(tmp_path, monkeypatch):
+    """The ROSS and full-film claims go to a second process only beside other work, never with the cache off."""
+    monkeypatch.setenv(CACHE_ENV, str(tmp_path))                      # an empty cache: nothing computed yet
+    monkeypatch.setattr(os, "cpu_count", lambda: 2)
+    monkeypatch.delenv(registry.WORKERS_ENV, raising=False)
+    every = registry.declared()
+    heavy = [c.id for c in every if c.id.startswith(registry.PARALLEL_PREFIXES)]
+    assert heavy and len(heavy) < len(every)
+    assert registry.worker_claims(every) == heavy
+    # the ROSS chapter alone: every claim is the worker's kind, so this process computes them itself
+    ross = registry.declared("ross")
+    assert ross and all(c.id.startswith(registry.PARALLEL_PREFIXES) for c in ross)
+    assert registry.worker_claims(ross) == []
+    monkeypatch.setenv(registry.WORKERS_ENV, "0")
+    assert registry.worker_claims(every) == []
+    monkeypatch.delenv(registry.WORKERS_ENV)
+    monkeypatch.setattr(os, "cpu_count", lambda: 1)
+    assert registry.worker_claims(every) == []
+    monkeypatch.setattr(os, "cpu_count", lambda: 2)
+    monkeypatch.setenv(CACHE_ENV, "off")
+    assert registry.worker_claims(every) == []
