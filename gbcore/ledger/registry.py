@@ -531,7 +531,7 @@ def ledger(chapter: str | None = None) -> list[Entry]:
 
     With the disk cache on and more than one CPU, the claims of :data:`PARALLEL_PREFIXES`
     (ROSS, with its import, and the full film's transient orbits) are computed by a second Python process while
-    this one computes the rest (:func:`worker_claims`); their values reach this process through the cache (a
+    this one computes the rest (``worker_claims``); their values reach this process through the cache (a
     claim the worker could not compute is computed, and its failure reported, here).
     """
     claims = declared(chapter)
