@@ -36,11 +36,7 @@ def savefig_png(fig, dpi: int = widgets.STATIC_DPI, colours: int = widgets.STATI
     """The baseline: ``savefig`` to PNG, decoded, quantised as :func:`~gbcore.views.widgets.quantised_png` does."""
     from PIL import Image
 
-    image = Image.open(io.BytesIO(widgets.figure_png(fig, dpi=dpi))).convert("RGB")
-    palette = image.quantize(colors=colours, method=Image.Quantize.MAXCOVERAGE, dither=Image.Dither.NONE)
-    out = io.BytesIO()
-    palette.save(out, format="PNG", optimize=True)
-    return out.getvalue()
+    return widgets.palette_png(Image.open(io.BytesIO(widgets.figure_png(fig, dpi=dpi))).convert("RGB"), colours)
 
 
 def views_of(page) -> list:

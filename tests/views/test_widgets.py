@@ -480,16 +480,12 @@ def test_state_png_is_the_figure_savefig_draws(no_reader):
 
     from PIL import Image
 
-    from gbcore.views.widgets import STATIC_COLOURS, STATIC_DPI, figure_png, quantised_png
+    from gbcore.views.widgets import STATIC_DPI, figure_png, palette_png, quantised_png
 
     view = explore.film_view(supply_pressure=2.0, eccentricity=0.3)
     png = quantised_png(film_plot.plot_film_explorer(view))
     reference = Image.open(io.BytesIO(figure_png(film_plot.plot_film_explorer(view), dpi=STATIC_DPI))).convert("RGB")
     got = Image.open(io.BytesIO(png))
     assert got.mode == "P" and got.size == reference.size
-    # the same figure drawn by savefig, quantised the same way: the same bytes
-    palette = reference.quantize(colors=STATIC_COLOURS, method=Image.Quantize.MAXCOVERAGE, dither=Image.Dither.NONE)
-    out = io.BytesIO()
-    palette.save(out, format="PNG", optimize=True)
-    assert png == out.getvalue()
+    assert png == palette_png(reference), "not the pixels savefig draws"
     assert not matplotlib.pyplot.get_fignums(), "a figure was left open"

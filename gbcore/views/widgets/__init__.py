@@ -63,7 +63,7 @@ from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle
 from ...theory.cache import disk_cached
 
 __all__ = ["Explorer", "BUSY_AFTER_S", "figure_png", "slider", "log_slider", "selection", "dropdown",
-           "LIVE_NOTE", "live_kernel", "for_page", "MODE_ENV", "Axis", "State", "compute_state", "quantised_png",
+           "LIVE_NOTE", "live_kernel", "for_page", "MODE_ENV", "Axis", "State", "compute_state", "quantised_png", "palette_png",
            "StaticExplorer", "STATIC_DPI", "STATIC_COLOURS"]
 
 #: a recomputation lasting longer than this shows the busy indicator (seconds)
@@ -373,7 +373,13 @@ def quantised_png(fig, dpi: int = STATIC_DPI, colours: int = STATIC_COLOURS) -> 
     fig.set_dpi(dpi)
     canvas = FigureCanvasAgg(fig)
     canvas.draw()
-    image = Image.fromarray(np.asarray(canvas.buffer_rgba())).convert("RGB")
+    return palette_png(Image.fromarray(np.asarray(canvas.buffer_rgba())).convert("RGB"), colours)
+
+
+def palette_png(image, colours: int = STATIC_COLOURS) -> bytes:
+    """An RGB ``PIL.Image`` as a palette PNG of ``colours`` colours (maximum-coverage palette, no dithering)."""
+    from PIL import Image
+
     palette = image.quantize(colors=colours, method=Image.Quantize.MAXCOVERAGE, dither=Image.Dither.NONE)
     out = io.BytesIO()
     palette.save(out, format="PNG", optimize=True)
