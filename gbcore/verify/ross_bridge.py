@@ -123,6 +123,12 @@ def _silenced():
 #: at import for notebook output, and which loads jsonschema's format checkers and their grammars (~1.6 s)
 LAZY_DEPENDENCIES = ("ccp", "nbformat")
 
+#: ROSS's numba-compiled functions that ``run_modal`` calls (the orbit of each mode shape), as (module, name).
+#: ROSS declares them ``@njit`` without ``cache=True``, so numba compiled them afresh in every process that
+#: asked for mode shapes (8-15 s); :func:`import_ross` turns on numba's disk cache for them (what
+#: ``cache=True`` does), so the machine code is compiled once per installation.  ROSS's code is unchanged.
+ROSS_NUMBA_FUNCTIONS = (("ross.results", "_init_orbit"),)
+
 
 class _DeferredModule(types.ModuleType):
     """A stand-in for a module that imports the real one on its first attribute access and forwards to it.
@@ -155,7 +161,8 @@ def _import_lazily(name: str) -> None:
 def import_ross():
     """The :mod:`ross` module, imported once, with its REFPROP banner and warnings silenced.
 
-    The dependencies of :data:`LAZY_DEPENDENCIES` are imported lazily (when ROSS first uses them).
+    The dependencies of :data:`LAZY_DEPENDENCIES` are imported lazily (when ROSS first uses them), and the
+    numba functions of :data:`ROSS_NUMBA_FUNCTIONS` are compiled once per installation, not once per process.
 
     Raises
     ------
@@ -175,6 +182,10 @@ def import_ross():
                 "ROSS (PyPI ross-rotordynamics 2.3.0) cannot be imported: "
                 f"{type(exc).__name__}: {exc}. Install the pinned environment with `make env` "
                 "(pip install -r environment.txt).") from exc
+        for module, name in ROSS_NUMBA_FUNCTIONS:
+            dispatcher = getattr(sys.modules.get(module), name, None)
+            if hasattr(dispatcher, "enable_caching"):     # (a later ROSS may have moved or cached it)
+                dispatcher.enable_caching()
         _ROSS = ross
     return _ROSS
 
@@ -521,47 +532,51 @@ def ross_modes(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
 
 def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility: float,
                gamma_guess: float = 0.5, mode: str = "rotor", bearing: Bearing = DESIGN_BEARING,
-               tol: float = 1e-12, max_iter: int = 200) -> RossMode:
+               tol: float = 1e-12, max_iter: int = 50) -> RossMode:
     """The forward translatory mode at Λ with the film coefficients at the mode's own whirl frequency.
 
-    Iterates γ ← ω_d/ω: film K̄, C̄ at (Λ, γ) (:func:`gbcore.theory.film.dynamic_coefficients`),
-    a ROSS rotor with them, its eigenpairs at the speed ω of Λ (:func:`eigenpairs`), the forward mode
-    (``mode`` "rotor" or "bearing") picked by its eigenvector (:func:`select_mode`).  Steffensen's
-    acceleration (:func:`scipy.optimize.fixed_point`) to relative ``tol``.
+    Solves γ = f(γ), where f(γ) is the ω_d/ω of the forward mode (``mode`` "rotor" or "bearing", picked
+    by its eigenvector, :func:`select_mode`) of a ROSS rotor whose film has the K̄, C̄ of (Λ, γ)
+    (:func:`gbcore.theory.film.dynamic_coefficients`), from its eigenpairs at the speed ω of Λ
+    (:func:`eigenpairs`).  The first step is the plain one, γ₁ = f(γ₀); the next are secant steps on the
+    residual f(γ) − γ (a plain step wherever the secant's slope is not that of a contraction).  It stops
+    at the first γ whose residual is within ``tol``·γ in size and returns the mode found there (whose γ
+    is f(γ)).  Each step costs one ROSS rotor (about 0.1 s).  The film responds weakly to the whirl
+    frequency (f′ is 0.02 or less in size at the thresholds of chapter 3), so the returned γ is within
+    about ``tol`` of the fixed point, and a start within 1e-7 of it settles in two or three rotors.
 
     Raises
     ------
     ValueError
-        When the iteration does not settle (saying at which Λ) or no such mode exists.
+        When the iteration does not settle in ``max_iter`` steps (saying at which Λ) or no such mode exists.
     """
-    from scipy.optimize import fixed_point
-
     _check_film(film)
     lam = check_number("compressibility Λ", compressibility, low_open=True)
     g0 = check_number("gamma_guess γ", gamma_guess, low_open=True)
     system = physical_system(rotor, bearing)
     omega = system.angular_speed(lam)
     eps = float(film.eccentricity(lam))
-    seen: dict[float, RossMode] = {}
 
     def mode_at(g: float) -> RossMode:
-        g = float(g)
-        if g not in seen:
-            if not (g > 0.0 and math.isfinite(g)):
-                raise ValueError(f"whirl_mode: the frequency iteration left γ > 0 (γ = {g!r}) at Λ = {lam:g}")
-            K, C = _film.dynamic_coefficients(film.params, lam, eps, g)
-            k, c = system.film_coefficients(K, C, lam)
-            r = build_rotor(system, k, c)
-            seen[g] = select_mode(classify_modes(eigenpairs(r, omega), r, omega, rotor.mass_ratio),
-                                  "forward", mode)
-        return seen[g]
+        if not (g > 0.0 and math.isfinite(g)):
+            raise ValueError(f"whirl_mode: the frequency iteration left γ > 0 (γ = {g!r}) at Λ = {lam:g}")
+        K, C = _film.dynamic_coefficients(film.params, lam, eps, g)
+        k, c = system.film_coefficients(K, C, lam)
+        r = build_rotor(system, k, c)
+        return select_mode(classify_modes(eigenpairs(r, omega), r, omega, rotor.mass_ratio), "forward", mode)
 
-    try:
-        g = float(fixed_point(lambda x: mode_at(x).gamma, g0, xtol=tol, maxiter=max_iter))
-    except RuntimeError as exc:
-        raise ValueError(f"whirl_mode: the whirl frequency did not settle at Λ = {lam:g} "
-                         f"from γ = {g0:g}: {exc}") from None
-    return mode_at(g)
+    g, previous = g0, None
+    for _ in range(max_iter):
+        m = mode_at(g)
+        residual = m.gamma - g
+        if abs(residual) <= tol * g:
+            return m
+        slope = None if previous is None else (residual - previous[1]) / (g - previous[0])
+        previous = (g, residual)
+        # the secant step while its slope is that of a contraction (f′ - 1 in (-2, 0)), else the plain γ ← f(γ)
+        g += -residual / slope if slope is not None and -2.0 < slope < 0.0 else residual
+    raise ValueError(f"whirl_mode: the whirl frequency did not settle at Λ = {lam:g} from γ = {g0:g} "
+                     f"in {max_iter} steps (last γ = {g:.12g}, |f(γ) − γ| = {abs(residual):.3g})")
 
 
 @dataclass(frozen=True)
@@ -615,8 +630,9 @@ def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_brack
 
     At each Λ, :func:`whirl_mode` settles the forward ``mode`` at its own whirl
     frequency; :func:`scipy.optimize.brentq` then finds the Λ where its ROSS log
-    decrement is zero (to ``xtol`` relative).  γ is warm-started from the last
-    Λ.  The kind follows from the signs at the ends of the bracket: positive
+    decrement is zero (to ``xtol`` relative).  At each new Λ the iteration starts
+    from the γ of the line through the two settled Λ nearest to it (a start, not an
+    answer: :func:`whirl_mode` settles γ to 1e-11 from wherever it starts).  The kind follows from the signs at the ends of the bracket: positive
     (stable) below and negative above is an onset.
 
     Parameters
@@ -637,25 +653,32 @@ def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_brack
 
     lo, hi = _bracket("lambda_bracket", lambda_bracket)
     _check_mode(mode)
-    state = {"gamma": check_number("gamma_guess γ", gamma_guess, low_open=True)}
+    first_guess = check_number("gamma_guess γ", gamma_guess, low_open=True)
     settled: dict[float, RossMode] = {}
+
+    def guess(lam: float) -> float:
+        """γ at Λ drawn through the two settled points nearest to it (the first guess at the first)."""
+        near = sorted(settled, key=lambda x: abs(x - lam))[:2]
+        if len(near) < 2:
+            return settled[near[0]].gamma if near else first_guess
+        (x0, x1), (g0, g1) = near, (settled[near[0]].gamma, settled[near[1]].gamma)
+        g = g0 + (g1 - g0) * (lam - x0) / (x1 - x0)
+        return g if g > 0.0 else g0
 
     def log_dec(lam: float) -> float:
         lam = float(lam)
         if lam not in settled:
-            settled[lam] = whirl_mode(film, rotor, lam, state["gamma"], mode, bearing, tol=1e-11)
-            state["gamma"] = settled[lam].gamma
+            settled[lam] = whirl_mode(film, rotor, lam, guess(lam), mode, bearing, tol=1e-11)
         return settled[lam].log_dec
 
     f_lo = log_dec(lo)
-    g_lo = state["gamma"]
     f_hi = log_dec(hi)
     if f_lo * f_hi > 0:
         raise ValueError(f"ross_threshold: the forward {mode} mode's log decrement does not change sign in "
                          f"lambda_bracket ({lo:g}, {hi:g}): {f_lo:.4g} and {f_hi:.4g}")
-    state["gamma"] = g_lo
     root = float(brentq(log_dec, lo, hi, xtol=xtol * lo, rtol=4 * np.finfo(float).eps))
-    m = settled[root] if root in settled else whirl_mode(film, rotor, root, state["gamma"], mode, bearing)
+    log_dec(root)
+    m = settled[root]
     omega = physical_system(rotor, bearing).angular_speed(root)
     return RossThreshold(root, m.gamma, omega, omega * 60.0 / (2.0 * math.pi),
                          "onset" if f_lo > 0 else "cessation", "frequency", mode, m.log_dec)

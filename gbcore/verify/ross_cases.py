@@ -9,7 +9,7 @@ the thesis: the ledger (``gbcore.ledger.claims.ross``) holds each case as an
 
 In the ledger ROSS looks for its root in a bracket of ±0.1 % about gbcore's threshold
 (:func:`bracketed_gap`): a ROSS root outside it fails the entry, and inside it the
-bracket costs ROSS a third of the iterations of the map-read bracket
+bracket costs ROSS about half the rotors of the map-read bracket
 (:func:`relative_gap`, which the ROSS chapter prints).
 
 The chapter's studies (:func:`modes_at`, :func:`keyed_map_study`, :func:`keyed_thresholds`,

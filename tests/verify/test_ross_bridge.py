@@ -56,6 +56,12 @@ def test_ross_defers_what_gbcore_never_uses_and_loads_it_on_first_use():
     assert out[1] == "NotebookNode module"
 
 
+def test_ross_numba_functions_are_compiled_once_per_installation(_ross):
+    # numba's disk cache is on for ROSS's mode-shape orbit: without it every process compiled it (8-15 s)
+    for module, name in rb.ROSS_NUMBA_FUNCTIONS:
+        assert getattr(sys.modules[module], name).stats.cache_path is not None, f"{module}.{name} is not cached"
+
+
 def test_groups_map_exactly_onto_si_and_back():
     rotor = _rotor(3.0, 10.0)
     s = rb.physical_system(rotor, B)
@@ -146,6 +152,19 @@ def test_ross_threshold_agrees_with_gbcore(case):
     assert abs(r.gamma - g.gamma) <= cr.AGREEMENT * g.gamma
     assert r.speed_rpm == pytest.approx(B.speed_rpm_at(r.compressibility), rel=1e-12)
     assert abs(r.log_dec) < 1e-7
+
+
+@pytest.mark.parametrize("start", [0.05, 0.3, 0.9])
+def test_whirl_mode_is_the_fixed_point_from_any_start(start):
+    # wherever the iteration starts, the mode it returns has the γ its own film was evaluated at, to tol
+    c = cr.CASES_BY_ID["ps2_kp3_cp1_rotor_onset"]
+    m = rb.whirl_mode(c.film(), c.rotor(), 0.6, start, tol=1e-11)
+    again = rb.whirl_mode(c.film(), c.rotor(), 0.6, m.gamma, tol=1e-11)
+    assert abs(again.gamma - m.gamma) <= 1e-11 * m.gamma
+    assert again.log_dec == pytest.approx(m.log_dec, rel=1e-8, abs=1e-12)
+    frozen = [x for x in rb.ross_modes(c.film(), c.rotor(), 0.6, m.gamma) if x.translatory
+              and x.whirl == "forward" and x.mode == "rotor"]
+    assert len(frozen) == 1 and abs(frozen[0].gamma - m.gamma) <= 1e-10 * m.gamma
 
 
 def test_the_fold_case_crosses_twice_and_the_band_between_is_unstable():
