@@ -407,9 +407,9 @@ def eigenpairs(rotor, angular_speed: float):
 
     ``Rotor.A(speed)`` is the matrix ROSS's ``run_modal`` solves (dense: :func:`scipy.linalg.eig`, as
     ROSS's own solver); ``run_modal`` then builds a mode shape along the shaft for every eigenpair,
-    which costs ten times the eigenvalue problem (and its first call compiles ROSS's numba routines
-    for several seconds).  The threshold searches need only the eigenpairs; the tests hold the two
-    paths together.
+    which costs ten times the eigenvalue problem (and its first call in an installation compiles ROSS's
+    numba routine, :data:`ROSS_NUMBA_FUNCTIONS`, for several seconds).  The threshold searches need only
+    the eigenpairs; the tests hold the two paths together.
     """
     from scipy import linalg
 
