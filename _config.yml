@@ -42,10 +42,12 @@ sphinx:
     html_static_path: [_vendor]
     mathjax_path: mathjax/tex-mml-chtml.js
     # The widget renderer's standalone bundle (embed.js: 1.8 MB, against 3.5 MB for require.js and embed-amd.js),
-    # after a small shim (js/widgets-compat.js) that lets it typeset labels with MathJax 3.
+    # after a small shim (js/widgets-compat.js) that lets it typeset labels with MathJax 3.  Both deferred (run in
+    # this order once the page is parsed, as the renderer's own start-up waits for anyway), so that the text is
+    # shown before the 1.8 MB are read and run.
     nb_ipywidgets_js:
-      widgets/compat.js: {}
-      widgets/embed.js: {}
+      widgets/compat.js: {defer: defer}
+      widgets/embed.js: {defer: defer}
     html_theme_options:
       search_bar_text: "Search this book..."
       use_download_button: true
