@@ -553,6 +553,8 @@ def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
     _check_film(film)
     lam = check_number("compressibility Λ", compressibility, low_open=True)
     g0 = check_number("gamma_guess γ", gamma_guess, low_open=True)
+    if not (isinstance(max_iter, int) and max_iter >= 1):
+        raise ValueError(f"max_iter must be a whole number >= 1; got {max_iter!r}")
     system = physical_system(rotor, bearing)
     omega = system.angular_speed(lam)
     eps = float(film.eccentricity(lam))
@@ -632,8 +634,9 @@ def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_brack
     frequency; :func:`scipy.optimize.brentq` then finds the Λ where its ROSS log
     decrement is zero (to ``xtol`` relative).  At each new Λ the iteration starts
     from the γ of the line through the two settled Λ nearest to it (a start, not an
-    answer: :func:`whirl_mode` settles γ to 1e-11 from wherever it starts).  The kind follows from the signs at the ends of the bracket: positive
-    (stable) below and negative above is an onset.
+    answer: :func:`whirl_mode` settles γ to 1e-11 from wherever it starts).  The
+    kind follows from the signs at the ends of the bracket: positive (stable) below
+    and negative above is an onset.
 
     Parameters
     ----------

@@ -255,6 +255,11 @@ def test_bad_input():
         rb.ross_threshold(c.film(), c.rotor(), (0.3, 0.5))
     with pytest.raises(ValueError, match="lambda_bracket"):
         rb.ross_threshold(c.film(), c.rotor(), (2.0, 1.0))
+    with pytest.raises(ValueError, match="max_iter must be a whole number >= 1; got 0"):
+        rb.whirl_mode(c.film(), c.rotor(), 1.0, 0.4, max_iter=0)
+    # an iteration that cannot settle in its steps says so (with where it got to), never returns a mode
+    with pytest.raises(ValueError, match=r"did not settle at Λ = 1 from γ = 0\.05 in 2 steps"):
+        rb.whirl_mode(c.film(), c.rotor(), 1.0, 0.05, max_iter=2)
 
 
 def test_ledger_entries_fail_loudly_without_ross():
