@@ -11,6 +11,17 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # Python writes each module's byte-code on its first import into .venv (uv installs none): where the machine
 # sets PYTHONDONTWRITEBYTECODE, every process of the tests would compile scipy, matplotlib, ... from source again.
 unexport PYTHONDONTWRITEBYTECODE
+# nbval compares every number a notebook prints with the one stored from the run that executed it (to nine decimals),
+# and a few of those numbers hold fewer digits than that on another CPU: a gap of 4e-11 between two solvers is
+# round-off, and a growth rate integrated in time holds the digits of its integrator's tolerance.  Their last digits
+# depend on which SIMD kernels numpy and OpenBLAS choose for the CPU they run on (numpy's AVX-512 exp, sin, ... differ
+# from its AVX2 ones in the last bit, and the difference grows through an adaptive time step).  On x86_64 every
+# command here computes with the AVX2 kernels of both, on every CPU, so that outputs stored on one machine are
+# reproduced on another (a variable already set in the environment is left as it is).
+ifeq ($(shell uname -m),x86_64)
+export NPY_DISABLE_CPU_FEATURES ?= X86_V4 AVX512_ICL AVX512_SPR
+export OPENBLAS_CORETYPE ?= Haswell
+endif
 
 .PHONY: book book-stored test pytest nbval notebooks live clean env vendor bench browser-test browser-tests-only browser-deps \
         screenshots
