@@ -6,7 +6,10 @@ a key made of
 * the SHA-256 of every ``.py`` file of the installed gbcore package (path and
   contents), so that any change to the code gives new keys and a stale result
   can never be served;
-* the versions of Python, numpy, scipy, numba and sympy;
+* the versions of Python, numpy, scipy, numba and sympy, the machine's architecture, and the SIMD kernels
+  numpy and OpenBLAS are told to use (``$NPY_DISABLE_CPU_FEATURES``, ``$OPENBLAS_CORETYPE``, which the
+  Makefile sets on x86_64: the last digits of some results depend on them, and the notebooks' stored
+  outputs are compared to nine decimals);
 * the function's name and the pickled arguments.
 
 The ledger, the book's notebooks and the command line share it.  It lives in
@@ -44,6 +47,8 @@ __all__ = ["cache_dir", "source_hash", "disk_cached", "clear"]
 #: the environment variable that names the cache directory ("off" disables the cache)
 CACHE_ENV = "GBCORE_CACHE"
 _PACKAGE = Path(__file__).resolve().parents[1]
+#: environment variables that choose the SIMD kernels numpy and OpenBLAS compute with (part of every key)
+ARITHMETIC_ENV = ("NPY_DISABLE_CPU_FEATURES", "OPENBLAS_CORETYPE")
 
 
 def cache_dir() -> Path | None:
@@ -59,14 +64,15 @@ def cache_dir() -> Path | None:
 
 @functools.lru_cache(maxsize=1)
 def source_hash() -> str:
-    """SHA-256 of gbcore's source (every .py file, path and bytes) and of the versions it runs on."""
+    """SHA-256 of gbcore's source (every .py file, path and bytes), of the versions it runs on and of :data:`ARITHMETIC_ENV`."""
     h = hashlib.sha256()
     for path in sorted(_PACKAGE.rglob("*.py")):
         h.update(str(path.relative_to(_PACKAGE)).encode())
         h.update(b"\0")
         h.update(path.read_bytes())
         h.update(b"\0")
-    versions = [platform.python_version()]
+    versions = [platform.python_version(), platform.machine()]
+    versions += [f"{name}={os.environ.get(name, '')}" for name in ARITHMETIC_ENV]
     for name in ("numpy", "scipy", "numba", "sympy"):
         try:      # the installed version, read without importing the package (sympy's import alone is 0.3 s)
             versions.append(f"{name} {importlib.metadata.version(name)}")

@@ -48,3 +48,17 @@ def test_an_unreadable_entry_is_recomputed(counted, tmp_path):
 def test_source_hash_covers_every_module():
     h = cache.source_hash()
     assert len(h) == 64 and h == cache.source_hash()
+
+
+@pytest.mark.parametrize("name", cache.ARITHMETIC_ENV)
+def test_source_hash_changes_with_the_simd_kernels_asked_for(monkeypatch, name):
+    """A result computed with numpy's or OpenBLAS's other kernels (last digits differ) is never served."""
+    cache.source_hash.cache_clear()
+    monkeypatch.setenv(name, "one setting")
+    first = cache.source_hash()
+    cache.source_hash.cache_clear()
+    monkeypatch.setenv(name, "another setting")
+    try:
+        assert cache.source_hash() != first
+    finally:
+        cache.source_hash.cache_clear()
