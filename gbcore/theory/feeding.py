@@ -70,6 +70,43 @@ def choked_flow(discharge_coefficient: float = 1.0, adiabatic_exponent: float = 
     return cd * base * (1.0 if without_sqrt_k else math.sqrt(k))
 
 
+def subcritical_flow(deficit, discharge_coefficient: float, adiabatic_exponent: float):
+    """M and dM/dr of the sub-critical branch of :func:`flow_function` at r = 1 − ``deficit``, unchecked.
+
+    r^(2/k) − r^((k+1)/k) = r^(2/k) (1 − r^((k−1)/k)) is computed from log(1 − u) with
+    ``log1p`` and ``expm1``, so that it does not cancel as r → 1 (the supply pressure just
+    above ambient), where M ≈ C_D √(2u) → 0 and dM/dr → −∞.  The public functions and the
+    feed-plane solution call it after checking their arguments; so does the orbit integrator
+    (:func:`gbcore.theory.transient.restrictor_flow_fast`), at every stage.
+
+    Parameters
+    ----------
+    deficit : float or array
+        u = 1 − r, in [0, 1 − r*] (not checked).
+    discharge_coefficient, adiabatic_exponent : float
+        C_D (> 0) and k (> 1), not checked.
+
+    Returns
+    -------
+    (M, dM/dr) : ndarrays of the shape of ``deficit`` (dM/dr = −∞ at u = 0).
+
+    Examples
+    --------
+    >>> m, slope = subcritical_flow(2e-20, 1.0, 1.4)
+    >>> round(float(m) / 2e-10, 12), round(float(slope) * 2e-10, 12)
+    (1.0, -1.0)
+    """
+    cd, k = discharge_coefficient, adiabatic_exponent
+    u = np.asarray(deficit, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        log_r = np.log1p(-u)
+        gap = -np.expm1(log_r * ((k - 1.0) / k))                  # 1 − r^((k−1)/k) >= 0
+        m = cd * np.sqrt(2.0 * k / (k - 1.0) * np.exp(log_r * (2.0 / k)) * gap)
+        slope = (cd**2 * k / (k - 1.0) * np.exp(log_r * (2.0 / k - 1.0))
+                 * (2.0 / k - (k + 1.0) / k * (1.0 - gap)) / m)
+    return m, np.where(u > 0.0, slope, -np.inf)
+
+
 def flow_function(pressure_ratio, discharge_coefficient: float = 1.0, adiabatic_exponent: float = 1.4,
                   without_sqrt_k: bool = False):
     """Dimensionless orifice flow M(r), r = p_d/p_s (thesis nomenclature, "orifice flow factor").
@@ -94,8 +131,9 @@ def flow_function(pressure_ratio, discharge_coefficient: float = 1.0, adiabatic_
     cd = check_positive("discharge_coefficient C_D", discharge_coefficient)
     k = check_number("adiabatic_exponent k", adiabatic_exponent, low=1.0, low_open=True)
     rstar = critical_pressure_ratio(k)
-    sub = cd * np.sqrt(np.maximum(2.0 * k / (k - 1.0) * (r ** (2.0 / k) - r ** ((k + 1.0) / k)), 0.0))
-    out = np.where(r > rstar, sub, choked_flow(cd, k, without_sqrt_k))
+    sub = r > rstar
+    m, _ = subcritical_flow(np.where(sub, 1.0 - r, 0.0), cd, k)
+    out = np.where(sub, m, choked_flow(cd, k, without_sqrt_k))
     return out if out.ndim else float(out)
 
 
@@ -114,13 +152,9 @@ def flow_function_slope(pressure_ratio, discharge_coefficient: float = 1.0,
     cd = check_positive("discharge_coefficient C_D", discharge_coefficient)
     k = check_number("adiabatic_exponent k", adiabatic_exponent, low=1.0, low_open=True)
     rstar = critical_pressure_ratio(k)
-    sub = (r > rstar) & (r < 1.0)
-    rr = np.where(sub, r, 0.5 * (1.0 + rstar))  # a harmless sub-critical point where masked below
-    m = cd * np.sqrt(2.0 * k / (k - 1.0) * (rr ** (2.0 / k) - rr ** ((k + 1.0) / k)))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        slope = cd**2 * k / (k - 1.0) * ((2.0 / k) * rr ** (2.0 / k - 1.0)
-                                          - ((k + 1.0) / k) * rr ** (1.0 / k)) / m
-    out = np.where(r > rstar, np.where(r >= 1.0, -np.inf, slope), 0.0)
+    sub = r > rstar
+    _, slope = subcritical_flow(np.where(sub, 1.0 - r, 0.0), cd, k)
+    out = np.where(sub, slope, 0.0)
     return out if out.ndim else float(out)
 
 
@@ -280,26 +314,38 @@ def feed_plane_solution(supply_pressure: float, length_to_diameter: float, feedi
     pd_choked = math.sqrt(1.0 + lam * d * lam_s * ps * mstar)
     if pd_choked / ps <= rstar:
         pd0 = pd_choked
+        r0 = pd0 / ps
+        rise = pd0 * pd0 - 1.0
+        m0, m0p = mstar, 0.0
     else:
+        # Sub-critical: solved for the deficit u = 1 − r = (P̄_s − P_d)/P̄_s, with P_d² − 1 = (P̄_s² − 1) − P̄_s² u (2 − u),
+        # so that neither side cancels when P̄_s is just above 1 (there u ~ (P̄_s − 1)², and M'(r) ~ −1/(P̄_s − 1)).
         from scipy.optimize import brentq
 
-        def balance(pd: float) -> float:
-            return (pd * pd - 1.0) / (lam * d) - lam_s * ps * flow_function(min(pd / ps, 1.0), cd, k)
+        ps2_rise = (ps - 1.0) * (ps + 1.0)
 
-        lo, hi = max(rstar * ps, 1.0), ps
-        f_lo = balance(lo)
-        if f_lo > 0.0:  # only with the discontinuous flow without √k: no sub-critical root either
+        def flow(u: float) -> float:
+            return float(subcritical_flow(u, cd, k)[0]) if u < 1.0 - rstar else mstar
+
+        def balance(u: float) -> float:
+            return (ps2_rise - ps * ps * u * (2.0 - u)) / (lam * d) - lam_s * ps * flow(u)
+
+        u_hi = min(1.0 - rstar, (ps - 1.0) / ps)      # P_d = max(r* P̄_s, 1)
+        if balance(u_hi) > 0.0:  # only with the discontinuous flow without √k: no sub-critical root either
             raise ValueError(
                 f"feed-plane flow balance has no root for P̄_s = {ps}, Λ_s = {lam_s}, λ = {lam} "
                 "(choked_without_sqrt_k makes M discontinuous at r*)")
-        pd0, info = brentq(balance, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, full_output=True)
+        u0, info = brentq(balance, 0.0, u_hi, xtol=1e-300, rtol=4 * np.finfo(float).eps, full_output=True)
         if not info.converged:
             raise ValueError(f"feed-plane flow balance did not converge (brentq: {info.flag})")
-    r0 = pd0 / ps
+        r0 = 1.0 - u0
+        pd0 = ps * r0
+        rise = ps2_rise - ps * ps * u0 * (2.0 - u0)
+        m0, m0p = (float(x) for x in subcritical_flow(u0, cd, k))
     choked = r0 <= rstar
-    m0 = mstar if choked else flow_function(r0, cd, k)
-    m0p = 0.0 if choked else flow_function_slope(r0, cd, k)
-    p0c = math.sqrt(1.0 + (pd0 * pd0 - 1.0) / lam)
+    if choked:
+        m0, m0p = mstar, 0.0
+    p0c = math.sqrt(1.0 + rise / lam)
     s = 0.5 * lam_s * ps * m0
     q = 0.0 if choked else -0.5 * lam_s * m0p
     qq = lam * p0c / pd0 * q

@@ -45,7 +45,7 @@ from numba import njit, types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-from .gfunctions import _MAX_GROWTH, ill_conditioned_error
+from .gfunctions import _MAX_GROWTH, ill_conditioned_error, march_start
 
 __all__ = ["NUMPY_FUSES_COMPLEX_MULTIPLY", "FilmConstants", "KernelResult", "film_constants", "evaluate",
            "STATUS_OK", "STATUS_CANNOT_CARRY", "STATUS_NOT_CONVERGED"]
@@ -215,10 +215,11 @@ def _integral(vr, vi, step):
 # --------------------------------------------------------------------------- the march (2.3.40-2.3.41)
 
 @njit(**_JIT)
-def _prepare(lam_eff, rp0, a1, h, q, hh, fused, er, ei, dcode, drat, dscl, br, bi):
+def _prepare(lam_eff, rp0, b0, db0, h, q, hh, fused, er, ei, dcode, drat, dscl, br, bi):
     """E_n = 1 + iΛ_eff/P_0 at the nodes, the divisions by 1 − Δ²/4 E_n, and β_n (the homogeneous part).
 
-    u_n = α_n + β_n u(0) (2.3.40-2.3.41); β does not depend on the forcing F
+    u_n = α_n + β_n t (2.3.40-2.3.41), t = u(0) or u'(0) (β_0 = ``b0``, β'_0 = ``db0``:
+    :func:`gbcore.theory.gfunctions.march_start`); β does not depend on the forcing F
     nor on the constant a, so every profile with the same E shares it.
     Returns |β_m|, the growth the ill-conditioning check looks at.
     """
@@ -245,10 +246,10 @@ def _prepare(lam_eff, rp0, a1, h, q, hh, fused, er, ei, dcode, drat, dscl, br, b
             rat = yr / yi
             drat[k] = rat
             dscl[k] = 1.0 / (yi + yr * rat)
-    br[0] = 1.0
+    br[0] = b0
     bi[0] = 0.0
-    dr, di = a1, 0.0
-    hr, hi = _cmul(er[0], ei[0], 1.0, 0.0, fused)
+    dr, di = db0, 0.0
+    hr, hi = _cmul(er[0], ei[0], b0, 0.0, fused)
     for k in range(n - 1):
         xr = (br[k] + h * dr) + q * hr
         xi = (bi[k] + h * di) + q * hi
@@ -269,18 +270,18 @@ def _prepare(lam_eff, rp0, a1, h, q, hh, fused, er, ei, dcode, drat, dscl, br, b
 
 
 @njit(**_JIT)
-def _profile(fr, fi, a, u_end, rp0, h, q, hh, fused, er, ei, dcode, drat, dscl, br, bi, ar_, ai_, gr, gi):
+def _profile(fr, fi, a0, da0, u_end, rp0, h, q, hh, fused, er, ei, dcode, drat, dscl, br, bi, ar_, ai_, gr, gi):
     """G = u/P_0 at the nodes for u'' = E u + F, u'(0) = a + a_1 u(0), u(δ) = u_end (2.3.37-2.3.41).
 
-    Marches α_n (the particular part) with the prepared E, divisions and β,
-    fixes u(0) from the end condition and back-substitutes; writes G into
-    (gr, gi).
+    Marches α_n (the particular part, from α_0 = ``a0``, α'_0 = ``da0``) with the
+    prepared E, divisions and β, fixes the unknown from the end condition and
+    back-substitutes; writes G into (gr, gi).
     """
     n = rp0.shape[0]
-    ar_[0] = 0.0
+    ar_[0] = a0
     ai_[0] = 0.0
-    dr, di = a, 0.0
-    hr, hi = _cmul(er[0], ei[0], 0.0, 0.0, fused)
+    dr, di = da0, 0.0
+    hr, hi = _cmul(er[0], ei[0], a0, 0.0, fused)
     hr += fr[0]
     hi += fi[0]
     for k in range(n - 1):
@@ -386,16 +387,17 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
 
     ``lam``, ``gam``, ``ecc`` hold ``npt`` values or one (broadcast to every
     point); ``ecc`` is ε_0 (load_mode False) or W̄ (load_mode True).
-    prof = (P_0, −P_0², 1/P_0) at the nodes; consts = (a, a_1, Δ, ∫P_0 dζ, κ,
-    π/δ, concentric, frozen, fused, 2.0).
+    prof = (P_0, −P_0², 1/P_0) at the nodes; consts = (α_0, α'_0, Δ, ∫P_0 dζ, κ,
+    π/δ, concentric, frozen, fused, 2.0, growth limit, β_0, β'_0) (see :class:`FilmConstants`).
 
     Returns (K̄ and C̄ stacked (2, n, 2, 2), Z̄ (n, 2, 2), (A, B, ε_0) (3, npt),
     status (npt,), largest growth of the G_0 march, of the G_1/G_2 march, a
     bit mask of invalid inputs (1 Λ, 2 ε_0 or W̄, 4 γ), the largest status,
     the largest ε_0, and whether each point's march was ill-conditioned (npt,)).
     """
-    a, a1, h, ip0, kappa, kpd = consts[0], consts[1], consts[2], consts[3], consts[4], consts[5]
+    a0, da0, h, ip0, kappa, kpd = consts[0], consts[1], consts[2], consts[3], consts[4], consts[5]
     max_growth = consts[10]
+    b0, db0 = consts[11], consts[12]
     ill0 = False
     concentric = consts[6] != 0.0
     frozen = 0.0 if consts[7] != 0.0 else 1.0
@@ -452,13 +454,13 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
             bad |= 2
         fresh = p == 0 or lp != lprev
         if fresh:
-            g = _prepare(lp, rp0, a1, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i)
+            g = _prepare(lp, rp0, b0, db0, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i)
             ill0 = not (g <= max_growth)
             if math.isnan(g):
                 g0nan = True
             elif g > g0max:
                 g0max = g
-            _profile(neg_p0sq, zero_f, a, 1.0, rp0, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i,
+            _profile(neg_p0sq, zero_f, a0, da0, 1.0, rp0, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i,
                      wr, wi, g0r, g0i)
             ig0r, ig0i = _integral(g0r, g0i, h)
             a_int = kpd * (ip0 - ig0r)
@@ -511,21 +513,21 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
         s2r = s2i = d2r_ = d2i_ = 0.0
         for ch in range(2):
             lam_eff = lp - kgl if ch == 0 else lp + kgl
-            g = _prepare(lam_eff, rp0, a1, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i)
+            g = _prepare(lam_eff, rp0, b0, db0, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i)
             if not (g <= max_growth):
                 ill[p] = True
             if math.isnan(g):
                 g1nan = True
             elif g > g1max:
                 g1max = g
-            _profile(neg_p0sq, zero_f, a, 1.0, rp0, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i,
+            _profile(neg_p0sq, zero_f, a0, da0, 1.0, rp0, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i,
                      wr, wi, gr, gi)
             i1r, i1i = _integral(gr, gi, h)
             c = -kgl if ch == 0 else kgl
             for k in range(n):
                 f2r[k] = c * g0r[k]
                 f2i[k] = c * g0i[k]
-            _profile(f2r, f2i, 0.0, 0.0, rp0, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i,
+            _profile(f2r, f2i, 0.0, 0.0, 0.0, rp0, h, q, hh, fused, e1r, e1i, d1c, d1r, d1s, b1r, b1i,
                      wr, wi, gr, gi)
             i2r, i2i = _integral(gr, gi, h)
             if ch == 0:
@@ -541,7 +543,7 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
         g2r, g2i = s2r, s2i
         if gp == 0.0:
             # exact γ → 0 limit of the j parts / γ: dG_1/dγ = jκΛY, dG_2/dγ = −ijκΛY
-            _profile(g0r, g0i, 0.0, 0.0, rp0, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i,
+            _profile(g0r, g0i, 0.0, 0.0, 0.0, rp0, h, q, hh, fused, e0r, e0i, d0c, d0r, d0s, b0r, b0i,
                      wr, wi, gr, gi)
             yr, yi = _integral(gr, gi, h)
             kl = kappa * lp
@@ -599,9 +601,11 @@ class FilmConstants:
         :func:`gbcore.theory.gfunctions.g_functions` computes it), −P_0² (the
         forcing F of G_0 and G_1, 2.3.37) and 1/P_0 (numpy's complex division
         by a real P_0 multiplies by it).
-    packed : ndarray (11,)
-        (a, a_1, Δ, ∫P_0 dζ, κ, π/δ, concentric, frozen, fused, 2.0, growth limit): the feed-plane
-        constants of u'(0) = a + a_1 u(0) (2.3.39), the step, the trapezoidal
+    packed : ndarray (13,)
+        (α_0, α'_0, Δ, ∫P_0 dζ, κ, π/δ, concentric, frozen, fused, 2.0, growth limit, β_0, β'_0): the
+        start of the march for the feed-plane condition u'(0) = a + a_1 u(0) (2.3.39; α of the
+        profiles forced with the constant a, β of every profile, from
+        :func:`gbcore.theory.gfunctions.march_start`), the step, the trapezoidal
         ∫_0^δ P_0 dζ, the squeeze factor, π/δ, the variant switches
         (:class:`gbcore.theory.film.ModelVariant`; the choked-flow hypothesis only
         changes the feed solution), whether numpy fuses complex products here,
@@ -625,10 +629,10 @@ def film_constants(params) -> FilmConstants:
     p0 = feed.concentric_pressure(zeta, delta)
     step = delta / m
     ip0 = step * (p0.sum(axis=-1) - 0.5 * (p0[..., 0] + p0[..., -1]))
-    a, a1 = feed.boundary_constants()
-    packed = np.array([a, a1, step, ip0, float(v.squeeze_factor), math.pi / params.length_to_diameter,
+    a0, da0, b0, db0 = (float(x) for x in march_start(*feed.boundary_constants()))
+    packed = np.array([a0, da0, step, ip0, float(v.squeeze_factor), math.pi / params.length_to_diameter,
                        1.0 if v.concentric_coefficients else 0.0, 1.0 if v.frozen_film else 0.0,
-                       1.0 if NUMPY_FUSES_COMPLEX_MULTIPLY else 0.0, 2.0, _MAX_GROWTH])
+                       1.0 if NUMPY_FUSES_COMPLEX_MULTIPLY else 0.0, 2.0, _MAX_GROWTH, b0, db0])
     profiles = np.stack([p0, -p0**2, 1.0 / p0])
     profiles.setflags(write=False)
     packed.setflags(write=False)

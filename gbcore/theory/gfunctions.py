@@ -45,6 +45,11 @@ from .feeding import FeedPlaneSolution
 #: (about that many parts in 1e16 of precision are lost)
 _MAX_GROWTH = 1e10
 
+#: the size of a_1 (feed-plane stiffness, u'(0) = a + a_1 u(0)) beyond which the march carries u'(0), not u(0), as its
+#: unknown: carrying u(0) loses about log10|a_1| digits (both parts of u grow like a_1 ζ and cancel), and a_1 grows
+#: without bound as the supply pressure approaches ambient (the restrictor stiffness goes as 1/(P̄_s − 1))
+SLOPE_UNKNOWN_ABOVE = 1e3
+
 #: value of the time unit j in the forward (+) and backward (−) channels, in that order
 CHANNEL_J = np.array([-1j, 1j])
 
@@ -121,6 +126,21 @@ def ode_coefficients(n, p0, compressibility, gamma, g0=None, *, i_unit=1j, j_uni
     return e, -kappa * i * j * gamma * lam * g0
 
 
+def march_start(a, a1):
+    """Where the shooting march starts: (α_0, α'_0, β_0, β'_0) with u_n = α_n + β_n t, t its one unknown.
+
+    For u'(0) = a + a_1 u(0) the unknown is t = u(0) (α_0 = 0, α'_0 = a, β_0 = 1, β'_0 = a_1) while
+    |a_1| <= :data:`SLOPE_UNKNOWN_ABOVE`, else t = u'(0), u(0) = (t − a)/a_1 (α_0 = −a/a_1, α'_0 = 0,
+    β_0 = 1/a_1, β'_0 = 1): the same solution, without the cancellation of a large a_1.  Scalars or
+    broadcastable arrays.
+    """
+    a, a1 = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(a1, dtype=float))
+    big = np.abs(a1) > SLOPE_UNKNOWN_ABOVE
+    safe = np.where(big, a1, 1.0)
+    return (np.where(big, -a / safe, 0.0), np.where(big, 0.0, a),
+            np.where(big, 1.0 / safe, 1.0), np.where(big, 1.0, a1))
+
+
 def march(e, f, a, a1, step: float, u_end):
     """Solve u'' = E u + F on m equal steps by the thesis' trapezoidal scheme (2.3.40-2.3.41).
 
@@ -130,8 +150,9 @@ def march(e, f, a, a1, step: float, u_end):
         u'_{n+1} = u'_n + Δ/2 (H_n + H_{n+1}),
         u_{n+1}  = [u_n + Δ u'_n + Δ²/4 (H_n + F_{n+1})] / (1 − Δ²/4 E_{n+1}),   H = E u + F,
 
-    carrying u_n = α_n + β_n u(0) with u(0) unknown; the end condition
-    u_m = u_end fixes u(0) and the profile follows by back-substitution.
+    carrying u_n = α_n + β_n u(0) with u(0) unknown (or u'(0), for a large a_1: see
+    :func:`march_start`); the end condition u_m = u_end fixes it and the profile
+    follows by back-substitution.
     Like any shooting method it loses precision as β_m grows (about
     e^{δ Re√E}); it raises ValueError beyond a growth of 1e10, which only very
     long bearings (L/D of order 20) or very large Λ reach.
@@ -158,11 +179,13 @@ def march(e, f, a, a1, step: float, u_end):
     h = float(step)
     q = 0.25 * h * h
     shape = e.shape[:-1]
+    al0, dal0, be0, dbe0 = march_start(a, a1)
     al = np.zeros(e.shape, dtype=complex)     # α_n
     be = np.zeros(e.shape, dtype=complex)     # β_n
-    be[..., 0] = 1.0
-    dal = np.broadcast_to(np.asarray(a, dtype=complex), shape).copy()   # α'_n
-    dbe = np.broadcast_to(np.asarray(a1, dtype=complex), shape).copy()  # β'_n
+    al[..., 0] = al0
+    be[..., 0] = be0
+    dal = np.broadcast_to(dal0.astype(complex), shape).copy()   # α'_n
+    dbe = np.broadcast_to(dbe0.astype(complex), shape).copy()   # β'_n
     ha = e[..., 0] * al[..., 0] + f[..., 0]   # H_n, α part
     hb = e[..., 0] * be[..., 0]               # H_n, β part
     for k in range(m):

@@ -61,6 +61,7 @@ import scipy.sparse as sp
 from scipy.integrate import solve_ivp
 
 from .checks import check_choice, check_integer, check_number
+from .feeding import subcritical_flow
 from .reynolds import ReynoldsGrid, residual_and_jacobian
 from .reynolds_dynamic import (FullFilm, ModeEigenvalue, force_rows, general_mesh, least_stable_mode,
                                thickness_derivative)
@@ -85,15 +86,11 @@ def restrictor_flow_fast(discharge_coefficient: float, k: float = 1.4):
     cd = float(discharge_coefficient)
     rstar = (2.0 / (k + 1.0)) ** (k / (k - 1.0))
     mstar = cd * math.sqrt(k * (2.0 / (k + 1.0)) ** ((k + 1.0) / (k - 1.0)))
-    a, b1, b2 = 2.0 * k / (k - 1.0), 2.0 / k, (k + 1.0) / k
 
     def f(r):
         r = np.minimum(np.asarray(r, dtype=float), 1.0 - 1e-13)
         sub = r > rstar
-        rr = np.where(sub, r, 0.5 * (1.0 + rstar))
-        p1, p2 = rr ** b1, rr ** b2
-        m = cd * np.sqrt(np.maximum(a * (p1 - p2), 0.0))
-        slope = cd * cd * (k / (k - 1.0)) * (b1 * p1 / rr - b2 * p2 / rr) / m
+        m, slope = subcritical_flow(np.where(sub, 1.0 - r, 0.5 * (1.0 - rstar)), cd, k)
         return np.where(sub, m, mstar), np.where(sub, slope, 0.0)
 
     return f

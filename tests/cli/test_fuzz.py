@@ -13,7 +13,7 @@ import json
 import time
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from gbcore.cli import main
@@ -245,6 +245,7 @@ def test_every_bad_value_is_refused_or_answered_strictly(capsys, sub, option, va
 
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.floats(1.0, 12.0), st.floats(0.3, 3.0), st.floats(0.05, 0.5), st.floats(0.0, 0.8))
+@example(1.0000000000000002, 1.0, 0.5, 0.0)     # one ulp above ambient (the restrictor stiffness was infinite)
 def test_valid_film_commands_print_strict_json(capsys, ps, ld, lam, eps):
     code, out, err, _ = run(capsys, "film", "--ps", ps, "--ld", ld, "--lambda", lam, "--eps", eps, "--json")
     assert code == 0, err

@@ -87,6 +87,22 @@ def test_line_feed_factor_bad_input():
         fd.line_feed_factor(2, 3.0, 0.1)
 
 
+@pytest.mark.parametrize("feed", fd.FEED_TYPES)
+def test_feed_plane_just_above_ambient_has_its_asymptotic_stiffness(feed):
+    """P̄_s → 1+ (P̄_s − 1 down to one ulp): the flow is sub-critical with M ≈ C_D √(2u), u = 1 − r, so the balance
+    gives the restrictor stiffness q = λ δ (Λ_s C_D)² / (4 (P̄_s − 1)) to first order, finite however small P̄_s − 1."""
+    lam, ld, lam_s, cd = 1.5, 0.8, 0.7, 0.9
+    limit = lam * ld * (lam_s * cd) ** 2 / 4.0
+    for ps in (1.0 + 1e-9, 1.0 + 1e-12, 1.0 + np.spacing(1.0)):
+        rise = ps - 1.0                                     # exact
+        s = fd.feed_plane_solution(ps, ld, lam_s, feed, lam, cd)
+        assert not s.choked and np.isfinite(s.flow_slope) and s.flow > 0.0
+        assert s.restrictor_stiffness * rise == pytest.approx(limit, rel=1e-6)
+        # the balance (2.3.24) in the form that does not cancel: P_d0² − 1 = λ δ Λ_s P̄_s M_0
+        assert (s.hole_pressure - 1.0) * (s.hole_pressure + 1.0) == pytest.approx(
+            lam * ld * lam_s * ps * s.flow, rel=1e-6)
+
+
 @pytest.mark.parametrize("ps,lam,feed", [(2.0, 1.0, "orifice"), (2.0, 1.5, "orifice"), (5.0, 1.5, "orifice"),
                                          (10.0, 1.5, "inherent"), (1.3, 1.2, "orifice")])
 def test_feed_plane_flow_balance_holds(ps, lam, feed):

@@ -102,6 +102,20 @@ def test_impedance_and_coefficients_agree_with_numpy(params):
         assert_agree(film.film_impedance(*args), film.film_impedance(*args, engine="numpy"), f"point {i}")
 
 
+@pytest.mark.parametrize("feed", FEEDS)
+def test_supply_just_above_ambient(feed):
+    """P̄_s − 1 of 1e-9 and of one ulp: the restrictor stiffness is ~1e8 and ~1e15 (it goes as 1/(P̄_s − 1)), the march
+    carries u'(0) as its unknown; both engines agree, and the film tends to its limit (the feed plane held at ambient)."""
+    lam, gam, eps = _points(3, 8)
+    z = {}
+    for rise in (1e-9, np.spacing(1.0)):
+        params = FilmParameters(1.0 + rise, 1.0, 0.5, feed, 1.4, 0.8, 1.4, 10, film.REFERENCE)
+        z[rise] = film.film_impedance(params, lam, eps, gam)
+        assert_agree(z[rise], film.film_impedance(params, lam, eps, gam, engine="numpy"), f"Z̄, P̄s − 1 = {rise:g}")
+    first, last = z.values()
+    assert np.max(np.abs(first - last)) <= 1e-7 * np.max(np.abs(last))
+
+
 @pytest.mark.parametrize("params", FILMS[::4])
 def test_steady_state_agrees_with_numpy(params):
     lam, _, eps = _points(7)
