@@ -42,7 +42,7 @@ import platform
 import tempfile
 from pathlib import Path
 
-__all__ = ["cache_dir", "source_hash", "disk_cached", "clear"]
+__all__ = ["cache_dir", "source_hash", "disk_cached", "clear", "ARITHMETIC_ENV", "CACHE_ENV"]
 
 #: the environment variable that names the cache directory ("off" disables the cache)
 CACHE_ENV = "GBCORE_CACHE"

@@ -77,7 +77,7 @@ def subcritical_flow(deficit, discharge_coefficient: float, adiabatic_exponent: 
     ``log1p`` and ``expm1``, so that it does not cancel as r → 1 (the supply pressure just
     above ambient), where M ≈ C_D √(2u) → 0 and dM/dr → −∞.  The public functions and the
     feed-plane solution call it after checking their arguments; so does the orbit integrator
-    (:func:`gbcore.theory.transient.restrictor_flow_fast`), at every stage.
+    (``gbcore.theory.transient.restrictor_flow_fast``), at every stage.
 
     Parameters
     ----------

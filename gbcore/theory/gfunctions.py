@@ -46,7 +46,7 @@ from .feeding import FeedPlaneSolution
 _MAX_GROWTH = 1e10
 
 #: the size of a_1 (feed-plane stiffness, u'(0) = a + a_1 u(0)) beyond which the march carries u'(0), not u(0), as its
-#: unknown: carrying u(0) loses about log10|a_1| digits (both parts of u grow like a_1 ζ and cancel), and a_1 grows
+#: unknown: carrying u(0) loses about log10(a_1) digits (both parts of u grow like a_1 ζ and cancel), and a_1 grows
 #: without bound as the supply pressure approaches ambient (the restrictor stiffness goes as 1/(P̄_s − 1))
 SLOPE_UNKNOWN_ABOVE = 1e3
 
@@ -130,7 +130,7 @@ def march_start(a, a1):
     """Where the shooting march starts: (α_0, α'_0, β_0, β'_0) with u_n = α_n + β_n t, t its one unknown.
 
     For u'(0) = a + a_1 u(0) the unknown is t = u(0) (α_0 = 0, α'_0 = a, β_0 = 1, β'_0 = a_1) while
-    |a_1| <= :data:`SLOPE_UNKNOWN_ABOVE`, else t = u'(0), u(0) = (t − a)/a_1 (α_0 = −a/a_1, α'_0 = 0,
+    a_1 is at most :data:`SLOPE_UNKNOWN_ABOVE` in size, else t = u'(0), u(0) = (t − a)/a_1 (α_0 = −a/a_1, α'_0 = 0,
     β_0 = 1/a_1, β'_0 = 1): the same solution, without the cancellation of a large a_1.  Scalars or
     broadcastable arrays.
     """
