@@ -151,3 +151,18 @@ def test_bad_input():
         gf.g_functions(feed, 0.0, 1.0, 0.1)
     with pytest.raises(ValueError, match="ill-conditioned"):
         gf.g_functions(feed, 40.0, 1.0, 0.1, 400)
+
+
+def test_march_is_continuous_where_it_changes_its_unknown():
+    """Either side of |a_1| = SLOPE_UNKNOWN_ABOVE the march carries u(0) or u'(0); the profiles agree across it
+    (to the digits carrying u(0) keeps there), and a far larger a_1 tends to the fixed end u(0) = −a/a_1 → P_0c²."""
+    z = np.linspace(0.0, 1.0, 41)
+    e, f = 1.0 + 2.0j / (1.5 - 0.5 * z), -(1.5 - 0.5 * z) ** 2
+    a1 = gf.SLOPE_UNKNOWN_ABOVE
+    below = gf.march(e, f, -1.5**2 * a1, a1, z[1], 1.0)
+    above = gf.march(e, f, -1.5**2 * a1 * (1 + 1e-12), a1 * (1 + 1e-12), z[1], 1.0)
+    assert np.abs(below - above).max() < 1e-11 * np.abs(below).max()
+    for big in (1e8, 1e15):
+        u = gf.march(e, f, -1.5**2 * big, big, z[1], 1.0)
+        assert u[0] == pytest.approx(1.5**2, rel=10 / big)
+        assert np.abs(u - below).max() < 10 / a1 * np.abs(below).max()
