@@ -166,7 +166,11 @@ class FilmParameters:
     ----------
     supply_pressure : float
         P̄_s = p_s/p_a, absolute (>= 1).  P̄_s = 1 is the hydrodynamic
-        (self-acting) bearing: no feed, whatever the feeding parameter.
+        (self-acting) bearing: no feed, whatever the feeding parameter.  Just
+        above 1 it is not: the restrictors' stiffness grows as 1/(P̄_s − 1)
+        (:func:`gbcore.theory.feeding.feed_plane_solution`), the feed plane is
+        held at ambient pressure (the holes vent the film), and the film tends
+        to that of two hydrodynamic bearings of half the length.
     length_to_diameter : float
         δ = L/D (> 0), also the dimensionless half-length.
     feeding_parameter : float

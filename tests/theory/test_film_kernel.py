@@ -105,7 +105,9 @@ def test_impedance_and_coefficients_agree_with_numpy(params):
 @pytest.mark.parametrize("feed", FEEDS)
 def test_supply_just_above_ambient(feed):
     """P̄_s − 1 of 1e-9 and of one ulp: the restrictor stiffness is ~1e8 and ~1e15 (it goes as 1/(P̄_s − 1)), the march
-    carries u'(0) as its unknown; both engines agree, and the film tends to its limit (the feed plane held at ambient)."""
+    carries u'(0) as its unknown; both engines agree.  In the limit the feed plane is held at ambient, so the bearing
+    is two hydrodynamic bearings of half its length: the film of L/D = 1 one ulp above ambient is, to round-off, the
+    hydrodynamic film of L/D = 1/2 (on the same nodes), not that of its own length."""
     lam, gam, eps = _points(3, 8)
     z = {}
     for rise in (1e-9, np.spacing(1.0)):
@@ -113,7 +115,12 @@ def test_supply_just_above_ambient(feed):
         z[rise] = film.film_impedance(params, lam, eps, gam)
         assert_agree(z[rise], film.film_impedance(params, lam, eps, gam, engine="numpy"), f"Z̄, P̄s − 1 = {rise:g}")
     first, last = z.values()
-    assert np.max(np.abs(first - last)) <= 1e-7 * np.max(np.abs(last))
+    half = film.film_impedance(FilmParameters(1.0, 0.5, 0.5, feed, 1.4, 0.8, 1.4, 5, film.REFERENCE), lam, eps, gam)
+    own = film.film_impedance(FilmParameters(1.0, 1.0, 0.5, feed, 1.4, 0.8, 1.4, 10, film.REFERENCE), lam, eps, gam)
+    scale = np.max(np.abs(half))
+    assert np.max(np.abs(last - half)) <= 1e-12 * scale
+    assert np.max(np.abs(first - half)) <= 1e-7 * scale
+    assert np.max(np.abs(own - half)) > 0.1 * scale          # the limit is not the hydrodynamic bearing P̄s = 1
 
 
 @pytest.mark.parametrize("params", FILMS[::4])
