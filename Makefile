@@ -51,18 +51,9 @@ $(VENDOR): js/package.json js/package-lock.json js/widgets-compat.js
 	@touch $@
 
 # Execute every notebook (as many at a time as there are cores) and build the HTML into _build/html; -W turns a
-# warning or a notebook error into a failed build (book/build.py says how).  First, beside the JavaScript (npm,
-# which waits on the disk and the network), numba compiles gbcore's kernels in one process and ROSS's orbit routine
-# in another, each once per installation and cached on disk; else the first two notebooks would each compile
-# gbcore's kernels, and the ROSS chapter ROSS's routine, while the other notebooks execute.
-book: $(STAMP)
-	@mkdir -p _build
-	@$(MAKE) --no-print-directory vendor > _build/vendor.log 2>&1 & vendor=$$!; \
-	  $(BIN)/python -m gbcore threshold > /dev/null & kernels=$$!; \
-	  $(BIN)/python -c "from gbcore.verify.ross_bridge import compile_ross; compile_ross()" || exit $$?; \
-	  wait $$kernels || exit $$?; \
-	  wait $$vendor || { cat _build/vendor.log; echo "make vendor failed"; exit 1; }; \
-	  $(BIN)/python book/build.py
+# warning or a notebook error into a failed build (book/build.py says how).
+book: $(STAMP) $(VENDOR)
+	$(BIN)/python book/build.py
 
 # The book from the notebooks' stored outputs, executing nothing: what `make test` hands the browser tests,
 # after nbval has re-executed every notebook and found its outputs unchanged (executing them a second time

@@ -70,7 +70,6 @@ import math
 import os
 import sys
 import tempfile
-import time
 import types
 import warnings
 from dataclasses import dataclass
@@ -189,22 +188,6 @@ def import_ross():
                 dispatcher.enable_caching()
         _ROSS = ross
     return _ROSS
-
-
-def compile_ross() -> float:
-    """Import ROSS and compile its numba orbit routine (:data:`ROSS_NUMBA_FUNCTIONS`) into numba's disk cache.
-
-    What the first :func:`run_modal` of an installation pays (several seconds), paid here on a rotor of
-    arbitrary film coefficients, without gbcore's film (so without compiling gbcore's own kernel).
-    ``make book`` calls it beside the other set-up, so that the notebook kernels that use ROSS load the
-    compiled routine instead of compiling it while the other notebooks execute.  Returns the seconds taken.
-    """
-    start = time.perf_counter()
-    import_ross()
-    system = physical_system(_st.SupportedRotor(524.9, 0.1, 10.0, 10.0), DESIGN_BEARING)
-    k, c = system.film_coefficients(np.eye(2), 0.2 * np.eye(2), 1.0)
-    run_modal(build_rotor(system, k, c), system.angular_speed(1.0))
-    return time.perf_counter() - start
 
 
 def ross_available() -> bool:

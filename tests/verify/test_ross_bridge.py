@@ -62,14 +62,6 @@ def test_ross_numba_functions_are_compiled_once_per_installation(_ross):
         assert getattr(sys.modules[module], name).stats.cache_path is not None, f"{module}.{name} is not cached"
 
 
-def test_compile_ross_leaves_the_orbit_routine_compiled(_ross):
-    # what make book runs beside its set-up: afterwards the routine has a compiled signature (from the disk cache
-    # or compiled here), so the ROSS chapter's kernel does not compile it
-    assert rb.compile_ross() > 0.0
-    for module, name in rb.ROSS_NUMBA_FUNCTIONS:
-        assert getattr(sys.modules[module], name).signatures, f"{module}.{name} has no compiled signature"
-
-
 def test_groups_map_exactly_onto_si_and_back():
     rotor = _rotor(3.0, 10.0)
     s = rb.physical_system(rotor, B)
