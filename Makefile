@@ -12,7 +12,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # sets PYTHONDONTWRITEBYTECODE, every process of the tests would compile scipy, matplotlib, ... from source again.
 unexport PYTHONDONTWRITEBYTECODE
 # nbval compares every number a notebook prints with the one stored from the run that executed it (to nine decimals),
-# and a few of those numbers hold fewer digits than that on another CPU: a gap of 4e-11 between two solvers is
+# and a few of those numbers hold fewer digits than that on another CPU: a gap of a few 1e-12 between two solvers is
 # round-off, and a growth rate integrated in time holds the digits of its integrator's tolerance.  Their last digits
 # depend on which SIMD kernels numpy and OpenBLAS choose for the CPU they run on (numpy's AVX-512 exp, sin, ... differ
 # from its AVX2 ones in the last bit, and the difference grows through an adaptive time step).  On x86_64 every
