@@ -1,16 +1,18 @@
-"""Benchmark: the figures of the explorers' precomputed states, drawn once on an Agg canvas against ``savefig`` (one core).
+"""Benchmark: the figures of the explorers' precomputed states, drawn once on a shared Agg renderer, against ``savefig`` and against a new canvas per figure (one core).
 
 Run from the repository root::
 
     .venv/bin/python benchmarks/bench_explorer_states.py
 
 The static book holds 171 precomputed states of five explorers, each a palette PNG made by
-:func:`gbcore.views.widgets.quantised_png`.  It draws the figure once on an Agg canvas and quantises
-its pixels.  The baseline is what it did before, run here in the same process on the same figures:
-``savefig`` to a PNG (which, for a figure with a layout engine, draws it twice: once only to lay it
-out), decoded again, then quantised.  For the first ``STATES`` states of each explorer the views are
-computed first (not timed), then each figure is made and turned into a PNG both ways, alternately;
-the two PNGs must be the same bytes.
+:func:`gbcore.views.widgets.quantised_png`.  It draws the figure once on an Agg canvas whose
+renderer is shared by every figure of the same size, and quantises its pixels.  The baselines are
+what it did before, run here in the same process on the same figures: ``savefig`` to a PNG (which,
+for a figure with a layout engine, draws it twice: once only to lay it out), decoded again, then
+quantised; and one draw on a new ``FigureCanvasAgg`` (a new renderer, which measures every text of
+the figure again).  For the first ``STATES`` states of each explorer the views are computed first
+(not timed), then each figure is made and turned into a PNG the three ways, in turn; the three PNGs
+must be the same bytes.
 """
 from __future__ import annotations
 
@@ -61,26 +63,42 @@ def views_of(page) -> list:
     return found
 
 
+def new_canvas_png(fig, dpi: int = widgets.STATIC_DPI, colours: int = widgets.STATIC_COLOURS) -> bytes:
+    """The second baseline: one draw on a new Agg canvas (and so a new renderer), quantised."""
+    import matplotlib.pyplot as plt
+    import numpy as np
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
+
+    plt.close(fig)
+    fig.set_dpi(dpi)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    return widgets.palette_png(Image.fromarray(np.asarray(canvas.buffer_rgba())).convert("RGB"), colours)
+
+
+METHODS = (("savefig", savefig_png), ("new canvas", new_canvas_png), ("shared", widgets.quantised_png))
+
+
 def main() -> None:
-    print(f"{'explorer':<24} {'states':>6} {'savefig':>9} {'one draw':>9} {'ratio':>6}")
-    total_base = total_new = 0.0
+    print(f"{'explorer':<24} {'states':>6} " + " ".join(f"{m:>10}" for m, _ in METHODS) + "   ratios")
+    totals = [0.0] * len(METHODS)
     for label, page in PAGES:
-        base = new = 0.0
+        times = [0.0] * len(METHODS)
         states = views_of(page)
         for draw, v in states:
-            t0 = time.perf_counter()
-            a = savefig_png(draw(v))
-            t1 = time.perf_counter()
-            b = widgets.quantised_png(draw(v))
-            t2 = time.perf_counter()
-            if a != b:
-                raise SystemExit(f"{label}: the two PNGs of a state differ")
-            base += t1 - t0
-            new += t2 - t1
-        total_base += base
-        total_new += new
-        print(f"{label:<24} {len(states):>6} {base:>8.2f}s {new:>8.2f}s {base / new:>5.2f}x")
-    print(f"{'all':<24} {'':>6} {total_base:>8.2f}s {total_new:>8.2f}s {total_base / total_new:>5.2f}x"
+            pngs = []
+            for k, (_, method) in enumerate(METHODS):
+                t0 = time.perf_counter()
+                pngs.append(method(draw(v)))
+                times[k] += time.perf_counter() - t0
+            if len(set(pngs)) != 1:
+                raise SystemExit(f"{label}: the PNGs of a state differ")
+        totals = [a + b for a, b in zip(totals, times)]
+        print(f"{label:<24} {len(states):>6} " + " ".join(f"{t:>9.2f}s" for t in times)
+              + f"   {times[0] / times[2]:.2f}x, {times[1] / times[2]:.2f}x")
+    print(f"{'all':<24} {'':>6} " + " ".join(f"{t:>9.2f}s" for t in totals)
+          + f"   {totals[0] / totals[2]:.2f}x, {totals[1] / totals[2]:.2f}x"
           "  (figure made and turned into a PNG; the PNGs identical)")
 
 

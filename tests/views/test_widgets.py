@@ -489,3 +489,21 @@ def test_state_png_is_the_figure_savefig_draws(no_reader):
     assert got.mode == "P" and got.size == reference.size
     assert png == palette_png(reference), "not the pixels savefig draws"
     assert not matplotlib.pyplot.get_fignums(), "a figure was left open"
+
+
+def test_shared_renderer_keeps_nothing_of_the_last_figure(no_reader):
+    """Figures of one size share a renderer: each is still the pixels savefig draws, whatever was drawn before it."""
+    import io
+
+    from PIL import Image
+
+    from gbcore.views.widgets import STATIC_DPI, figure_png, palette_png, quantised_png
+
+    views = [explore.film_view(supply_pressure=2.0, eccentricity=0.3),
+             explore.film_view(supply_pressure=8.0, eccentricity=0.7, length_to_diameter=0.5)]
+    pngs = [quantised_png(film_plot.plot_film_explorer(v)) for v in views + views[::-1]]
+    assert pngs[0] != pngs[1], "the two settings draw the same figure: the test shows nothing"
+    assert pngs[:2] == pngs[:1:-1], "a figure drawn after another is not the same pixels"
+    for v, png in zip(views, pngs):
+        reference = Image.open(io.BytesIO(figure_png(film_plot.plot_film_explorer(v), dpi=STATIC_DPI)))
+        assert png == palette_png(reference.convert("RGB")), "not the pixels savefig draws"

@@ -50,6 +50,7 @@ module's ``*_for_page`` function returns that one.
 """
 from __future__ import annotations
 
+import functools
 import html
 import io
 import os
@@ -356,6 +357,32 @@ class State:
     message: str
 
 
+@functools.cache
+def _shared_renderer_canvas():
+    """An Agg canvas class that draws on one renderer per pixel size and resolution, kept for the process.
+
+    matplotlib keeps what it has measured of a text (its extent; the layout of a
+    mathtext string such as a tick label ``$\\mathdefault{0.5}$``) per renderer,
+    and a new canvas makes a new renderer: drawn each on its own canvas, the
+    states of an explorer measured and parsed the same tick labels again, state
+    after state.  A renderer holds no state of a figure between draws (the
+    canvas clears its pixels before drawing), so the pixels are the same.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
+
+    renderers = {}
+
+    class SharedRendererCanvas(FigureCanvasAgg):
+        def get_renderer(self):
+            key = (*self.get_width_height(physical=True), self.figure.dpi)   # as FigureCanvasAgg keys its own
+            if key not in renderers:
+                renderers[key] = RendererAgg(*key)
+            self.renderer = renderers[key]
+            return self.renderer
+
+    return SharedRendererCanvas
+
+
 def quantised_png(fig, dpi: int = STATIC_DPI, colours: int = STATIC_COLOURS) -> bytes:
     """The figure as a palette PNG of ``colours`` colours (maximum-coverage palette, no dithering; deterministic), and closed.
 
@@ -363,15 +390,17 @@ def quantised_png(fig, dpi: int = STATIC_DPI, colours: int = STATIC_COLOURS) -> 
     they are.  (``savefig`` of a figure with a layout engine draws it twice,
     the first time only to lay it out, and encodes a PNG that would be decoded
     again here: the pixels are the same, byte for byte, at 80 % of the time.)
+    The canvas draws on a renderer shared by every figure of the same size
+    drawn in the process, which keeps the measured extents of their texts
+    (the same pixels again, at 87 % of the time of a new renderer per figure).
     """
     import matplotlib.pyplot as plt
     import numpy as np
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
     from PIL import Image
 
     plt.close(fig)
     fig.set_dpi(dpi)
-    canvas = FigureCanvasAgg(fig)
+    canvas = _shared_renderer_canvas()(fig)
     canvas.draw()
     return palette_png(Image.fromarray(np.asarray(canvas.buffer_rgba())).convert("RGB"), colours)
 
