@@ -170,7 +170,11 @@ class FilmParameters:
         above 1 it is not: the restrictors' stiffness grows as 1/(P̄_s − 1)
         (:func:`gbcore.theory.feeding.feed_plane_solution`), the feed plane is
         held at ambient pressure (the holes vent the film), and the film tends
-        to that of two hydrodynamic bearings of half the length.
+        to that of two hydrodynamic bearings of half the length.  That limit is
+        the linearization's (perturbations small against P̄_s − 1): the full
+        Reynolds film (:func:`gbcore.theory.reynolds.solve_reynolds`) reaches it
+        only as Λ_s grows (a gap falling as 1/Λ_s²); at Λ_s = 1 (L/D = 0.5,
+        Λ = 3, ε = 0.3) its load is 1.8 times that of the two half bearings.
     length_to_diameter : float
         δ = L/D (> 0), also the dimensionless half-length.
     feeding_parameter : float

@@ -43,7 +43,9 @@ face).  The scheme is conservative, so the feed flow equals the end flow to the 
 tolerance, and second-order accurate.  The nonlinear equations are solved by Newton's method
 on the analytic sparse Jacobian (:func:`scipy.sparse.linalg.spsolve`) with a backtracking
 line search, from the concentric solution, with automatic continuation in ε if a direct
-step fails.
+step fails; on the feed line the unknown is not P but a variable that goes as the square
+root of the restrictor's pressure deficit where that is small (:func:`feed_in_deficit`), in
+which the source is smooth where a restrictor's flow stops.
 """
 from __future__ import annotations
 
@@ -55,7 +57,8 @@ import scipy.sparse as sp
 from scipy.sparse.linalg import spsolve
 
 from .checks import check_number
-from .feeding import FEED_TYPES, feed_plane_solution, flow_function, flow_function_slope
+from .feeding import (FEED_TYPES, choked_flow, critical_pressure_ratio, feed_plane_solution, flow_function,
+                      flow_function_slope, subcritical_flow)
 
 __all__ = [
     "ReynoldsBearing", "ReynoldsGrid", "ReynoldsSolution", "ReynoldsConvergenceError",
@@ -253,17 +256,25 @@ def fluxes(P: np.ndarray, m: Mesh, lam: float):
     return F, G
 
 
-def residual_and_jacobian(x: np.ndarray, bearing, m: Mesh, lam: float, flow, want_jac=True):
+def residual_and_jacobian(x: np.ndarray, bearing, m: Mesh, lam: float, flow, want_jac=True, feed_unknown=None):
     """Mass-balance residual of every cell of the discretised eq. 2.1.11 (steady) and its sparse Jacobian in P.
 
     ``x`` holds P at the unknown nodes; ``flow`` is :func:`restrictor_flow` (None for a hydrodynamic
-    bearing); with ``want_jac`` False only the residual is formed.
+    bearing); with ``want_jac`` False only the residual is formed.  ``feed_unknown``, if given, is
+    ``(s, ds/dq, dP_c/dq)``: the feed-plane source and its derivatives in another unknown q of the
+    feed-plane nodes, in place of :func:`feed_source`'s (``x`` still holds P there; the Jacobian's
+    feed-plane columns are then derivatives in q: the Newton solver's q is the restrictor's deficit
+    of :func:`feed_in_deficit`).
     """
     nt, nz = m.theta.size, m.w.size
     P = np.ones((nt, nz + 1))
     P[:, :nz] = x.reshape(nz, nt).T  # unknown ordering: k = j*nt + i
     F, G = fluxes(P, m, lam)
-    s, ds, _ = feed_source(bearing, m, P[:, 0], flow)
+    if feed_unknown is None:
+        s, ds, _ = feed_source(bearing, m, P[:, 0], flow)
+    else:
+        s, ds_dq, dpc_dq = feed_unknown
+        ds = np.zeros(nt)                                      # the source's own term is added in q below
     w = m.w[None, :]
     # cell balances, normalised by the cell area so that the residual is the PDE's
     Gin = np.concatenate([s[:, None], G[:, :-1]], axis=1)        # flux into each cell from below
@@ -300,6 +311,12 @@ def residual_and_jacobian(x: np.ndarray, bearing, m: Mesh, lam: float, flow, wan
     # scale each row by 1/area of its cell
     inv_area = np.repeat(1.0 / (m.w * m.dtheta), nt)      # by unknown index k = j*nt + i
     V = np.concatenate([v.ravel() for v in vals]) * inv_area[R_rows]
+    if feed_unknown is not None:                               # chain rule: feed-plane columns times dP_c/dq
+        scale = np.ones(nt * nz)
+        scale[:nt] = dpc_dq                                    # the feed-plane nodes are k < nt
+        feed = np.arange(nt)
+        V = np.concatenate([V * scale[R_cols], -m.dtheta * ds_dq * inv_area[:nt]])
+        R_rows, R_cols = np.concatenate([R_rows, feed]), np.concatenate([R_cols, feed])
     J = sp.csc_matrix((V, (R_rows, R_cols)), shape=(nt * nz, nt * nz))
     return r, J
 
@@ -382,43 +399,167 @@ def end_flow(pressure: np.ndarray, theta: np.ndarray, zeta: np.ndarray, eccentri
     return float(np.sum(-h3 * (pressure[:, -1] ** 2 - pressure[:, -2] ** 2) / (2.0 * dz)) * dth)
 
 
-def newton_solve(x0, bearing, m, lam, flow, tol, max_iter, where):
-    """Newton's method with a backtracking line search on :func:`residual_and_jacobian`, from ``x0``.
+#: the restrictor's pressure deficit below which the feed plane's unknown goes as its square root (:func:`feed_in_deficit`)
+DEFICIT_SCALE = 1e-4
 
-    Raises :class:`ReynoldsConvergenceError` naming the residual reached and ``where`` when it does not converge.
+
+def feed_in_deficit(bearing: ReynoldsBearing, m: Mesh, v: np.ndarray, adiabatic_exponent: float = 1.4):
+    r"""The feed plane of a fed bearing as functions of the unknown v that Newton's method iterates there.
+
+    The pressure deficit across the restrictor is u = 1 − P_d/P̄_s, negative where the film
+    pressure exceeds the supply and the flow reverses.  Near u = 0 the flow function goes as
+    M ≈ C_D √(2u) (:func:`gbcore.theory.feeding.subcritical_flow`): in P its slope is infinite
+    where the flow stops, and Newton's method on P steps past that point and back without end.
+    That is where the film settles when P̄_s is near ambient: at ε = 0 the hole pressure is
+    2e-14 below P̄_s = 1 + 1e-7 (L/D = 1, Λ_s = 1), and at ε > 0 the flow reverses round part of
+    the feed line.  The unknown is v with (d = :data:`DEFICIT_SCALE` = 1e-4)
+
+    .. math:: u = \frac{v|v|}{|v| + d}:
+
+    :math:`u \approx v|v|/d` for :math:`|v| \ll d` (so :math:`M \approx C_D\sqrt{2/d}\,|v|`: the source is
+    smooth, with the same slope from both sides, where the flow stops), and :math:`u \approx v \mp d`, as
+    smooth in P as P itself, for :math:`|v| \gg d`.
+
+    Parameters
+    ----------
+    bearing : ReynoldsBearing
+        A fed bearing (not :attr:`~ReynoldsBearing.hydrodynamic`).
+    m : Mesh
+        The mesh (H at the feed-plane nodes, for the inherent restrictor).
+    v : ndarray, shape (n_theta,)
+        The unknown at the feed-plane nodes (u < 1: P_d > 0).
+    adiabatic_exponent : float
+        k of the restrictor flow (1.4, as :func:`restrictor_flow`).
+
+    Returns
+    -------
+    (P_c, dP_c/dv, s, ds/dv, P_d) : ndarrays of shape (n_theta,)
+        The line-source pressure (the film's pressure at the feed plane), the source per radian
+        into the half bearing (as :func:`feed_source`) and the hole pressure.
+
+    Raises
+    ------
+    ReynoldsConvergenceError
+        If P_d ≤ 0 or P_c² ≤ 0 (a Newton step beyond the physical range).
+
+    Examples
+    --------
+    At the concentric solution the source is the restrictor flow of :func:`feed_source`:
+
+    >>> b = ReynoldsBearing(1.0, 5.0, 1.0)
+    >>> m = concentric_mesh(b, 0.0, ReynoldsGrid(24, 6))
+    >>> pc = np.full(24, concentric_feed_pressure(b))
+    >>> s_v = feed_in_deficit(b, m, deficit_of(b, pc))[2]
+    >>> s_p = feed_source(b, m, pc, restrictor_flow(b))[0]
+    >>> bool(np.allclose(s_v, s_p, rtol=1e-12, atol=0.0))
+    True
     """
-    x = x0.copy()
-    r, J = residual_and_jacobian(x, bearing, m, lam, flow)
+    ps, lam, cd, k = (bearing.supply_pressure, bearing.line_feed_factor, bearing.discharge_coefficient,
+                      adiabatic_exponent)
+    v = np.asarray(v, dtype=float)
+    a = np.abs(v)
+    d = DEFICIT_SCALE
+    u = v * a / (a + d)
+    du = a * (a + 2.0 * d) / (a + d) ** 2                    # du/dv
+    if np.any(u >= 1.0):
+        raise ReynoldsConvergenceError("the hole pressure became zero or negative (P_d <= 0) during "
+                                       "the Newton iteration")
+    pd = ps * (1.0 - u)
+    pd_minus_1 = (ps - 1.0) - ps * u
+    pc2 = 1.0 + pd_minus_1 * (pd + 1.0) / lam                # P_c² − 1 = (P_d² − 1)/λ
+    if np.any(pc2 <= 0.0):
+        raise ReynoldsConvergenceError("the line-source pressure became imaginary (P_c² <= 0) during "
+                                       "the Newton iteration")
+    pc = np.sqrt(pc2)
+    dpd = -ps * du
+    dpc = pd * dpd / (lam * pc)
+    fwd = u >= 0.0
+    # the restrictor's own deficit: u forward (supply -> film), 1 − P̄s/P_d = −u/(1 − u) reversed
+    w = np.where(fwd, u, -u / (1.0 - u))
+    dw = np.where(fwd, du, -du / (1.0 - u) ** 2)             # dw/dv (negative when reversed)
+    choked = w > 1.0 - critical_pressure_ratio(k)
+    M, slope = subcritical_flow(np.where(choked, 0.5, w), cd, k)
+    M = np.where(choked, choked_flow(cd, k), M)
+    # dM/dv = −dM/dr · dw/dv, which tends to ±C_D √(2/d) where the flow stops (−dM/dr = +inf, dw/dv = 0)
+    with np.errstate(invalid="ignore"):
+        dM = np.where(choked, 0.0, np.where(w > 0.0, -slope * dw, np.where(fwd, cd, -cd) * math.sqrt(2.0 / d)))
+    flux = np.where(fwd, ps * M, -pd * M)
+    dflux = np.where(fwd, ps * dM, -(dpd * M + pd * dM))
+    area = m.h if bearing.feed == "inherent" else np.ones_like(v)
+    half = 0.5 * bearing.feeding_parameter
+    return pc, dpc, half * flux * area, half * dflux * area, pd
+
+
+def deficit_of(bearing: ReynoldsBearing, pc: np.ndarray) -> np.ndarray:
+    """The unknown v of :func:`feed_in_deficit` at line-source pressures P_c (its inverse, for a start)."""
+    pd = np.sqrt(1.0 + bearing.line_feed_factor * (np.asarray(pc, dtype=float) ** 2 - 1.0))
+    u = 1.0 - pd / bearing.supply_pressure
+    a = np.abs(u)
+    return np.sign(u) * 0.5 * (a + np.sqrt(a * a + 4.0 * a * DEFICIT_SCALE))
+
+
+def _newton(x0, bearing, m, lam, flow, tol, max_iter, where):
+    """:func:`newton_solve`, also returning the unknowns it iterates on (see there)."""
+    nt = m.theta.size
+    fed = flow is not None
+
+    def state(y):
+        """(P at the unknown nodes, residual, Jacobian in y) at the iterate y; raises beyond the physical range."""
+        if not fed:
+            r, J = residual_and_jacobian(y, bearing, m, lam, None)
+            return y, r, J
+        pc, dpc, src, dsrc, _ = feed_in_deficit(bearing, m, y[:nt])
+        x = y.copy()
+        x[:nt] = pc
+        r, J = residual_and_jacobian(x, bearing, m, lam, flow, feed_unknown=(src, dsrc, dpc))
+        return x, r, J
+
+    y = x0.copy()
+    if fed:
+        y[:nt] = deficit_of(bearing, x0[:nt])
+    x, r, J = state(y)
     norm = float(np.max(np.abs(r)))
     for it in range(1, max_iter + 1):
         if norm <= tol:
-            return x, it - 1, norm
-        dx = spsolve(J, -r)
-        if not np.all(np.isfinite(dx)):
+            return x, y, it - 1, norm
+        dy = spsolve(J, -r)
+        if not np.all(np.isfinite(dy)):
             raise ReynoldsConvergenceError(f"Newton step is not finite ({where}); "
                                            f"max residual {norm:.3e}")
         t = 1.0
         while True:
-            xt = x + t * dx
-            if np.all(xt > 0.0):
-                try:
-                    rt, Jt = residual_and_jacobian(xt, bearing, m, lam, flow)
-                    nt_ = float(np.max(np.abs(rt)))
-                except ReynoldsConvergenceError:
-                    nt_ = math.inf
-                if nt_ < (1.0 - 1e-4 * t) * norm or nt_ <= tol:
-                    break
+            yt = y + t * dy
+            try:
+                xt, rt, Jt = state(yt)
+                nt_ = float(np.max(np.abs(rt))) if np.all(xt > 0.0) else math.inf
+            except ReynoldsConvergenceError:
+                nt_ = math.inf
+            if nt_ < (1.0 - 1e-4 * t) * norm or nt_ <= tol:
+                break
             t *= 0.5
             if t < 1e-4:
                 raise ReynoldsConvergenceError(
                     f"Newton line search failed ({where}) after {it} iterations; "
                     f"max residual {norm:.3e} > tolerance {tol:.1e}")
-        x, r, J, norm = xt, rt, Jt, nt_
+        y, x, r, J, norm = yt, xt, rt, Jt, nt_
     if norm <= tol:
-        return x, max_iter, norm
+        return x, y, max_iter, norm
     raise ReynoldsConvergenceError(
         f"Newton did not converge ({where}) in {max_iter} iterations; max residual "
         f"{norm:.3e} > tolerance {tol:.1e}")
+
+
+def newton_solve(x0, bearing, m, lam, flow, tol, max_iter, where):
+    """Newton's method with a backtracking line search on :func:`residual_and_jacobian`, from ``x0``.
+
+    ``x0`` and the result hold P at the unknown nodes.  For a fed bearing the feed-plane nodes are
+    iterated in the unknown v of :func:`feed_in_deficit` instead of P_c, in which the feed's source
+    is smooth where the flow through the restrictor stops.  Returns ``(x, iterations, max residual)``;
+    raises :class:`ReynoldsConvergenceError` naming the residual reached and ``where`` when it does not
+    converge.
+    """
+    x, _, its, norm = _newton(x0, bearing, m, lam, flow, tol, max_iter, where)
+    return x, its, norm
 
 
 def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricity: float,
@@ -470,7 +611,7 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
     m0 = concentric_mesh(bearing, 0.0, grid)
     p0 = concentric_profile(bearing, m0.zeta[:nz])
     x = np.tile(p0[:, None], (1, nt)).ravel()
-    x, its, norm = newton_solve(x, bearing, m0, lam, flow, scale_tol, max_iter, "ε = 0")
+    x, y, its, norm = _newton(x, bearing, m0, lam, flow, scale_tol, max_iter, "ε = 0")
     if eps == 0.0:
         m = m0
     else:
@@ -479,15 +620,16 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
             target = min(eps, done + step)
             m = concentric_mesh(bearing, target, grid)
             try:
-                xn, its, norm = newton_solve(x, bearing, m, lam, flow, scale_tol, max_iter,
-                                        f"ε = {target:.6g}, Λ = {lam:g}")
+                xn, yn, its, norm = _newton(x, bearing, m, lam, flow, scale_tol, max_iter,
+                                            f"ε = {target:.6g}, Λ = {lam:g}")
             except ReynoldsConvergenceError:
                 n_steps += 1
                 if n_steps > max_continuation or step < 1e-4:
                     raise
                 step *= 0.5
                 continue
-            x, done = xn, target
+            x, y, done = xn, yn, target
+            step *= 2.0                     # a step that converged: try a longer one next
             n_steps += 1
             if n_steps > max_continuation:
                 raise ReynoldsConvergenceError(
@@ -496,7 +638,10 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
     P = np.ones((nt, nz + 1))
     P[:, :nz] = x.reshape(nz, nt).T
     fr, ft = film_forces(P, m.theta, m.zeta)
-    s, _, pd = feed_source(bearing, m, P[:, 0], flow)
+    if flow is None:
+        s, _, pd = feed_source(bearing, m, P[:, 0], flow)
+    else:       # from the deficit Newton converged in, which P_c holds to round-off only near ambient
+        _, _, s, _, pd = feed_in_deficit(bearing, m, y[:nt])
     return ReynoldsSolution(
         bearing=bearing, compressibility=lam, eccentricity=eps, grid=grid,
         theta=m.theta, zeta=m.zeta, pressure=P, radial_force=fr, tangential_force=ft,

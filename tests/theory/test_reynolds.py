@@ -38,6 +38,87 @@ def test_analytic_jacobian_matches_finite_differences(restrictor, ps, lf):
     assert np.abs(J.toarray() - Jn).max() < 1e-6 * np.abs(Jn).max()
 
 
+def _feed_state(b, m, lam, v, x):
+    """Residual and Jacobian with the feed-plane unknowns v (as the Newton solver iterates them)."""
+    pc, dpc, s, ds, _ = R.feed_in_deficit(b, m, v)
+    x = x.copy()
+    x[:v.size] = pc
+    return R.residual_and_jacobian(x, b, m, 2.3, R.restrictor_flow(b), feed_unknown=(s, ds, dpc))
+
+
+@pytest.mark.parametrize("restrictor,ps,lf", [("orifice", 1.0 + 1e-6, 1.5), ("inherent", 5.0, 1.0)])
+def test_jacobian_in_the_feed_deficit_matches_finite_differences(restrictor, ps, lf):
+    # feed-plane unknowns on both sides of the point where the flow stops, one of them there, one choked
+    b = R.ReynoldsBearing(0.8, ps, 1.0, restrictor, line_feed_factor=lf)
+    g = R.ReynoldsGrid(24, 6)
+    m = R.concentric_mesh(b, 0.45, g)
+    rng = np.random.default_rng(2)
+    x = rng.uniform(1.1, 1.6, g.n_theta * g.n_zeta)
+    v = rng.choice([-1.0, 1.0], g.n_theta) * rng.uniform(0.5, 1.0, g.n_theta) * rng.choice([1e-6, 1e-4, 1e-2, 0.3],
+                                                                                          g.n_theta)
+    v[:2] = (0.9, -0.9)
+    _, J = _feed_state(b, m, 2.3, v, x)
+    y = np.concatenate([v, x[v.size:]])
+    Jn = np.zeros((y.size, y.size))
+    for k in range(y.size):
+        h = 1e-4 * abs(v[k]) if k < v.size else 1e-6
+        e = np.zeros_like(y)
+        e[k] = h
+        rp = _feed_state(b, m, 2.3, (y + e)[:v.size], np.concatenate([x[:v.size], (y + e)[v.size:]]))[0]
+        rm = _feed_state(b, m, 2.3, (y - e)[:v.size], np.concatenate([x[:v.size], (y - e)[v.size:]]))[0]
+        Jn[:, k] = (rp - rm) / (2 * h)
+    assert np.abs(J.toarray() - Jn).max() < 1e-5 * np.abs(Jn).max()
+
+
+@pytest.mark.parametrize("restrictor", ["orifice", "inherent"])
+def test_feed_source_is_smooth_where_the_flow_stops(restrictor):
+    # in P the source's slope is infinite there (M ≈ C_D √(2u)); in the Newton unknown v it is finite and
+    # the same from both sides: ½ Λs P̄s C_D √(2/d) (times H for the inherent restrictor)
+    b = R.ReynoldsBearing(1.0, 3.0, 2.0, restrictor, discharge_coefficient=0.7)
+    m = R.concentric_mesh(b, 0.3, R.ReynoldsGrid(24, 6))
+    v = np.array([-1e-9, -1e-100, 0.0, 1e-100, 1e-9] + [0.0] * 19)
+    _, _, s, ds, pd = R.feed_in_deficit(b, m, v)
+    area = m.h[:5] if restrictor == "inherent" else 1.0
+    limit = 0.5 * 2.0 * 3.0 * 0.7 * math.sqrt(2.0 / R.DEFICIT_SCALE) * area
+    assert np.allclose(ds[:5], limit, rtol=1e-4, atol=0.0)
+    assert np.all(np.sign(s[:5]) == [-1, -1, 0, 1, 1]) and np.all(np.diff(s[:5]) >= 0)
+    assert pd[2] == 3.0
+
+
+@pytest.mark.parametrize("ps", [1.0 + 1e-13, 1.0 + 1e-7, 1.001])
+@pytest.mark.parametrize("lam", [0.5, 3.0])
+def test_supply_just_above_ambient_is_solved(ps, lam):
+    # Newton on P failed here: the feed plane settles where a restrictor's flow stops (within 1e-13 of P̄s
+    # at ε = 0, with the flow reversed round part of the feed line at ε > 0)
+    s = R.solve_reynolds(R.ReynoldsBearing(1.0, ps, 1.0), lam, 0.3, COARSE)
+    assert s.residual_norm <= 1e-10 * max(1.0, lam)
+    assert s.feed_flow == pytest.approx(s.end_flow, rel=1e-9, abs=1e-12)
+
+
+@pytest.mark.parametrize("ps", [1.0 + 1e-7, 1.0 + 1e-5, 1.001])
+def test_concentric_feed_just_above_ambient_against_closed_form(ps):
+    # the hole pressure 2e-14 to 2e-6 below the supply: still forward flow, the closed form's (eq. 2.3.24)
+    b = R.ReynoldsBearing(1.0, ps, 1.0)
+    c = R.solve_reynolds(b, 0.5, 0.0, COARSE)
+    fp = feeding.feed_plane_solution(ps, 1.0, 1.0, "orifice", 1.0)
+    assert np.abs(c.pressure[:, 0] - fp.feed_plane_pressure).max() < 1e-13
+    assert np.all(c.hole_pressure < ps)
+    assert c.feed_flow == pytest.approx(2 * math.pi * fp.source_strength, rel=1e-6)
+
+
+def test_supply_just_above_ambient_approaches_two_hydrodynamic_half_bearings():
+    # a feed plane held at P̄s -> 1 by ever larger restrictors (Λs) splits the film into two hydrodynamic
+    # bearings of half the length, ambient at both ends (the linearized film's limit, FilmParameters); the
+    # restrictor's deficit, and so the gap, falls as 1/Λs².  At Λs = 1 the full film is far from it.
+    lam, eps = 3.0, 0.3
+    half = R.solve_reynolds(R.ReynoldsBearing(0.25), lam, eps, R.ReynoldsGrid(36, 6)).load
+    ratio = [R.solve_reynolds(R.ReynoldsBearing(0.5, 1.0 + 1e-9, ls), lam, eps, R.ReynoldsGrid(36, 12)).load / half
+             for ls in (1.0, 30.0, 300.0)]
+    assert ratio[0] == pytest.approx(1.8, abs=0.05)
+    assert 0.0 < ratio[2] - 1.0 < 2e-4
+    assert (ratio[1] - 1.0) / (ratio[2] - 1.0) == pytest.approx(100.0, rel=0.1)
+
+
 @pytest.mark.parametrize("restrictor", ["orifice", "inherent"])
 @pytest.mark.parametrize("ps,lf", [(2.0, 1.0), (5.0, 1.0), (2.0, 1.5), (5.0, 1.5)])
 def test_hydrostatic_concentric_against_closed_form(restrictor, ps, lf):
