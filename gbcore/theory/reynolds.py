@@ -263,8 +263,8 @@ def residual_and_jacobian(x: np.ndarray, bearing, m: Mesh, lam: float, flow, wan
     bearing); with ``want_jac`` False only the residual is formed.  ``feed_unknown``, if given, is
     ``(s, ds/dq, dP_c/dq)``: the feed-plane source and its derivatives in another unknown q of the
     feed-plane nodes, in place of :func:`feed_source`'s (``x`` still holds P there; the Jacobian's
-    feed-plane columns are then derivatives in q: the Newton solver's q is the restrictor's deficit
-    of :func:`feed_in_deficit`).
+    feed-plane columns are then derivatives in q: the Newton solver's q is the v of
+    :func:`feed_in_deficit`).
     """
     nt, nz = m.theta.size, m.w.size
     P = np.ones((nt, nz + 1))

@@ -70,6 +70,23 @@ def test_jacobian_in_the_feed_deficit_matches_finite_differences(restrictor, ps,
     assert np.abs(J.toarray() - Jn).max() < 1e-5 * np.abs(Jn).max()
 
 
+@pytest.mark.parametrize("restrictor,lf", [("orifice", 1.0), ("inherent", 1.5)])
+def test_feed_in_deficit_is_the_feed_source(restrictor, lf):
+    # the two forms of the restrictor (in P_c for the dynamic film and the orbits, in v for Newton) agree:
+    # forward, reversed and choked both ways
+    b = R.ReynoldsBearing(1.0, 2.0, 1.5, restrictor, discharge_coefficient=0.8, line_feed_factor=lf)
+    m = R.concentric_mesh(b, 0.4, R.ReynoldsGrid(24, 6))
+    v = np.linspace(-0.9, 0.9, 24)
+    pc, dpc, s, ds, pd = R.feed_in_deficit(b, m, v)
+    s_p, ds_p, pd_p = R.feed_source(b, m, pc, R.restrictor_flow(b))
+    u, rstar = 1.0 - pd / 2.0, feeding.critical_pressure_ratio()
+    assert u.min() < 1.0 - 1.0 / rstar and u.max() > 1.0 - rstar          # choked reversed, choked forward
+    assert np.allclose(pd, pd_p, rtol=1e-14, atol=0.0)
+    assert np.allclose(s, s_p, rtol=1e-12, atol=0.0)
+    assert np.allclose(ds, ds_p * dpc, rtol=1e-9, atol=1e-12)
+    assert np.allclose(R.deficit_of(b, pc), v, rtol=1e-12, atol=1e-15)
+
+
 @pytest.mark.parametrize("restrictor", ["orifice", "inherent"])
 def test_feed_source_is_smooth_where_the_flow_stops(restrictor):
     # in P the source's slope is infinite there (M ≈ C_D √(2u)); in the Newton unknown v it is finite and
