@@ -392,7 +392,7 @@ def quantised_png(fig, dpi: int = STATIC_DPI, colours: int = STATIC_COLOURS) -> 
     again here: the pixels are the same, byte for byte, at 80 % of the time.)
     The canvas draws on a renderer shared by every figure of the same size
     drawn in the process, which keeps the measured extents of their texts
-    (the same pixels again, at 87 % of the time of a new renderer per figure).
+    (the same pixels again, in about 90 % of the time of a new renderer per figure).
     """
     import matplotlib.pyplot as plt
     import numpy as np
