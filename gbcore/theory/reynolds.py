@@ -519,6 +519,7 @@ def _newton(x0, bearing, m, lam, flow, tol, max_iter, where):
         y[:nt] = deficit_of(bearing, x0[:nt])
     x, r, J = state(y)
     norm = float(np.max(np.abs(r)))
+    merit = float(np.dot(r, r))
     for it in range(1, max_iter + 1):
         if norm <= tol:
             return x, y, it - 1, norm
@@ -531,17 +532,19 @@ def _newton(x0, bearing, m, lam, flow, tol, max_iter, where):
             yt = y + t * dy
             try:
                 xt, rt, Jt = state(yt)
-                nt_ = float(np.max(np.abs(rt))) if np.all(xt > 0.0) else math.inf
+                ok = np.all(xt > 0.0)
+                nt_ = float(np.max(np.abs(rt))) if ok else math.inf
+                mt = float(np.dot(rt, rt)) if ok else math.inf
             except ReynoldsConvergenceError:
-                nt_ = math.inf
-            if nt_ < (1.0 - 1e-4 * t) * norm or nt_ <= tol:
+                nt_ = mt = math.inf
+            if mt < (1.0 - 2e-4 * t) * merit or nt_ <= tol:
                 break
             t *= 0.5
             if t < 1e-4:
                 raise ReynoldsConvergenceError(
                     f"Newton line search failed ({where}) after {it} iterations; "
                     f"max residual {norm:.3e} > tolerance {tol:.1e}")
-        y, x, r, J, norm = yt, xt, rt, Jt, nt_
+        y, x, r, J, norm, merit = yt, xt, rt, Jt, nt_, mt
     if norm <= tol:
         return x, y, max_iter, norm
     raise ReynoldsConvergenceError(
@@ -552,7 +555,10 @@ def _newton(x0, bearing, m, lam, flow, tol, max_iter, where):
 def newton_solve(x0, bearing, m, lam, flow, tol, max_iter, where):
     """Newton's method with a backtracking line search on :func:`residual_and_jacobian`, from ``x0``.
 
-    ``x0`` and the result hold P at the unknown nodes.  For a fed bearing the feed-plane nodes are
+    A step is halved until the residual's sum of squares falls (Armijo's condition), and the
+    iteration stops when the residual's largest entry is within ``tol``.  (A line search on that
+    largest entry stalled in steps of a few per cent where the flow through the feed line reverses
+    with the supply just above ambient.)  ``x0`` and the result hold P at the unknown nodes.  For a fed bearing the feed-plane nodes are
     iterated in the unknown v of :func:`feed_in_deficit` instead of P_c, in which the feed's source
     is smooth where the flow through the restrictor stops.  Returns ``(x, iterations, max residual)``;
     raises :class:`ReynoldsConvergenceError` naming the residual reached and ``where`` when it does not
@@ -560,6 +566,12 @@ def newton_solve(x0, bearing, m, lam, flow, tol, max_iter, where):
     """
     x, _, its, norm = _newton(x0, bearing, m, lam, flow, tol, max_iter, where)
     return x, its, norm
+
+
+def _line_feed_floor(bearing: ReynoldsBearing) -> float:
+    """The lowest line-source pressure with a real hole pressure, √(1 − 1/λ) (0 for λ ≤ 1 or no feed)."""
+    lam = bearing.line_feed_factor
+    return 0.0 if bearing.hydrodynamic or lam <= 1.0 else math.sqrt(1.0 - 1.0 / lam)
 
 
 def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricity: float,
@@ -622,9 +634,16 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
             try:
                 xn, yn, its, norm = _newton(x, bearing, m, lam, flow, scale_tol, max_iter,
                                             f"ε = {target:.6g}, Λ = {lam:g}")
-            except ReynoldsConvergenceError:
+            except ReynoldsConvergenceError as exc:
                 n_steps += 1
                 if n_steps > max_continuation or step < 1e-4:
+                    floor = _line_feed_floor(bearing)
+                    if x[:nt].min() < floor * (1.0 + 1e-2):
+                        raise ReynoldsConvergenceError(
+                            f"{exc}: at ε = {done:.6g} the film at the feed line is down to P_c = {x[:nt].min():.4g}, "
+                            f"where the hole pressure of the line-feed relation P_d² = 1 + λ(P_c² − 1) reaches zero "
+                            f"(λ = {bearing.line_feed_factor:g} > 1 has no real P_d below P_c = √(1 − 1/λ) = {floor:.4g}): "
+                            "the line-feed correction does not reach a film this far below ambient") from exc
                     raise
                 step *= 0.5
                 continue

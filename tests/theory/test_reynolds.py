@@ -112,6 +112,15 @@ def test_supply_just_above_ambient_is_solved(ps, lam):
     assert s.feed_flow == pytest.approx(s.end_flow, rel=1e-9, abs=1e-12)
 
 
+def test_feed_line_flowing_both_ways_just_above_ambient_converges():
+    # a line search on the residual's largest entry crept here in steps of a few per cent (30 iterations at
+    # ε = 1.8e-4); on its sum of squares Newton converges
+    b = R.ReynoldsBearing(0.64, 1.0001, 0.063, "inherent", 0.71, 0.55)
+    s = R.solve_reynolds(b, 11.7, 0.12, R.ReynoldsGrid(48, 12))
+    assert s.hole_pressure.max() > b.supply_pressure > s.hole_pressure.min()
+    assert s.feed_flow == pytest.approx(s.end_flow, rel=1e-8, abs=1e-12)
+
+
 @pytest.mark.parametrize("ps", [1.0 + 1e-7, 1.0 + 1e-5, 1.001])
 def test_concentric_feed_just_above_ambient_against_closed_form(ps):
     # the hole pressure 2e-14 to 2e-6 below the supply: still forward flow, the closed form's (eq. 2.3.24)
@@ -270,6 +279,17 @@ def test_newton_that_does_not_converge_raises_naming_its_residual():
         R.solve_reynolds(R.ReynoldsBearing(1.0, 5.0, 1.0), 5.0, 0.6, COARSE, max_iter=1,
                          max_continuation=3)
     assert isinstance(info.value, ValueError)
+
+
+def test_line_feed_factor_above_one_has_a_floor_and_the_error_says_so():
+    # P_d² = 1 + λ(P_c² − 1) has no real hole pressure below P_c = √(1 − 1/λ) when λ > 1; a film that would fall
+    # further at the feed line (here λ = 0.9 gives 0.70 < 0.7746) has no solution, and the message says why
+    b = R.ReynoldsBearing(0.3, 1.0 + 1e-9, 0.4, line_feed_factor=2.5, discharge_coefficient=0.7)
+    with pytest.raises(R.ReynoldsConvergenceError, match=r"line-feed .* √\(1 − 1/λ\) = 0\.7746"):
+        R.solve_reynolds(b, 27.0, 0.56, COARSE)
+    lower = R.solve_reynolds(R.ReynoldsBearing(0.3, 1.0 + 1e-9, 0.4, line_feed_factor=0.9, discharge_coefficient=0.7),
+                             27.0, 0.56, COARSE)
+    assert lower.pressure[:, 0].min() < math.sqrt(1.0 - 1.0 / 2.5)
 
 
 def test_validity_limit_brackets_the_threshold():
