@@ -134,7 +134,9 @@ class _DeferredModule(types.ModuleType):
     """A stand-in for a module that imports the real one on its first attribute access and forwards to it.
 
     (:class:`importlib.util.LazyLoader` cannot do this on Python 3.11: the import statement itself reads the
-    module's ``__spec__``, which makes it load.)
+    module's ``__spec__``, which makes it load.)  It holds the module's ``__spec__``, ``__file__`` and, for a
+    package, ``__path__``, so that code that only looks at where modules are (hypothesis scans every module's
+    ``__file__``; :func:`inspect.getmodule` too) does not import it.
     """
 
     def __getattr__(self, attr):
@@ -155,6 +157,9 @@ def _import_lazily(name: str) -> None:
         return
     stand_in = _DeferredModule(name)
     stand_in.__spec__ = spec
+    stand_in.__file__ = spec.origin
+    if spec.submodule_search_locations is not None:
+        stand_in.__path__ = list(spec.submodule_search_locations)
     sys.modules[name] = stand_in
 
 

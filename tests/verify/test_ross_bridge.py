@@ -46,7 +46,10 @@ def test_ross_is_imported_lazily():
 def test_ross_defers_what_gbcore_never_uses_and_loads_it_on_first_use():
     # in a fresh interpreter: after ROSS's import its unused dependencies are stand-ins; the first use of one
     # imports the real module, which then answers as if it had been imported directly
-    code = ("import sys; from gbcore.verify import ross_bridge as rb; rb.import_ross()\n"
+    # (where a stand-in's module is, which hypothesis reads of every module in sys.modules, loads nothing)
+    code = ("import sys, inspect; from gbcore.verify import ross_bridge as rb; rb.import_ross()\n"
+            "assert all(getattr(sys.modules[n], '__file__', None) for n in rb.LAZY_DEPENDENCIES)\n"
+            "inspect.getmodule(None)\n"
             "print(sorted(n for n in rb.LAZY_DEPENDENCIES if type(sys.modules[n]).__name__ == '_DeferredModule'))\n"
             "import nbformat\n"
             "nb = nbformat.v4.new_notebook(); nbformat.validate(nb)\n"
