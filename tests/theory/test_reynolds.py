@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
+from hypothesis import given, settings, strategies as st
 
 from gbcore.verify import derivation
 from gbcore.theory import feeding, film
@@ -290,6 +291,25 @@ def test_line_feed_factor_above_one_has_a_floor_and_the_error_says_so():
     lower = R.solve_reynolds(R.ReynoldsBearing(0.3, 1.0 + 1e-9, 0.4, line_feed_factor=0.9, discharge_coefficient=0.7),
                              27.0, 0.56, COARSE)
     assert lower.pressure[:, 0].min() < math.sqrt(1.0 - 1.0 / 2.5)
+
+
+@settings(max_examples=30, deadline=None)
+@given(excess=st.floats(-12.0, 1.3), feeding=st.floats(-2.0, 1.5), inherent=st.booleans(),
+       line_feed=st.floats(-0.5, 0.6), cd=st.floats(0.3, 1.0), ld=st.floats(-0.7, 0.5),
+       lam=st.floats(-2.0, 2.0), eps=st.floats(0.0, 0.95))
+def test_every_fed_film_is_solved_or_is_beyond_the_line_feed_floor(excess, feeding, inherent, line_feed, cd, ld, lam,
+                                                                   eps):
+    # P̄s − 1 from 1e-12 to 20, Λs 0.01-30, λ 0.3-4, L/D 0.2-3, Λ 0.01-100, ε up to 0.95: Newton converges, or the
+    # film needs a hole pressure the line-feed relation does not have (λ > 1), and the message says so
+    b = R.ReynoldsBearing(10**ld, 1.0 + 10**excess, 10**feeding, "inherent" if inherent else "orifice", cd,
+                          10**line_feed)
+    try:
+        s = R.solve_reynolds(b, 10**lam, eps, R.ReynoldsGrid(24, 6))
+    except R.ReynoldsConvergenceError as exc:
+        assert b.line_feed_factor > 1.0 and "line-feed correction does not reach" in str(exc), str(exc)
+    else:
+        assert s.residual_norm <= 1e-10 * max(1.0, b.supply_pressure**2, 10**lam)
+        assert np.isfinite(s.load) and np.all(s.pressure > 0.0)
 
 
 def test_validity_limit_brackets_the_threshold():
