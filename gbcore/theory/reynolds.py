@@ -22,7 +22,9 @@ mass balance of a **line source** (thesis eq. 2.3.16),
       \\begin{cases}1 & \\text{orifice}\\\\ H & \\text{inherent (curtain area} \\propto h)\\end{cases}
 
 with :math:`P_d^2-1 = \\lambda\\,(P_c^2-1)` pointwise in θ (:math:`P_c = P(\\theta, 0)`, λ the
-line-feed factor of eq. 2.3.25a; λ = 1 is the bare line source).  The discrete feed holes are
+line-feed factor of eq. 2.3.25a; λ = 1 is the bare line source; for λ > 1 there is no real
+:math:`P_d` where :math:`P_c < \\sqrt{1-1/\\lambda}`, and a film that asks for one has no solution
+in this model: the solver says so).  The discrete feed holes are
 replaced by a continuous line source, exactly the idealisation of the linearized ph theory
 (section 2.3.2), so that the two can be compared on equal terms: the gap between them is the
 linearization alone.  Discrete holes are *not* modelled here.
