@@ -656,12 +656,23 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
                 raise ReynoldsConvergenceError(
                     f"ε-continuation needed more than {max_continuation} steps "
                     f"(reached ε = {done:.6g} of {eps:.6g}); max residual {norm:.3e}")
+    return solution_of(bearing, lam, eps, grid, m, x, y, its, norm)
+
+
+def solution_of(bearing: ReynoldsBearing, lam: float, eps: float, grid: ReynoldsGrid, m: Mesh, x: np.ndarray,
+                y: np.ndarray, iterations: int, residual_norm: float) -> ReynoldsSolution:
+    """The :class:`ReynoldsSolution` of a converged Newton state (P at the unknown nodes ``x``, its unknowns ``y``).
+
+    The feed flow and the hole pressure come from the unknowns Newton converged in (:func:`feed_in_deficit`),
+    which the feed-line pressure P_c holds to round-off only: near ambient supply the deficit is ~1e-14.
+    """
+    nt, nz = grid.n_theta, grid.n_zeta
     P = np.ones((nt, nz + 1))
     P[:, :nz] = x.reshape(nz, nt).T
     fr, ft = film_forces(P, m.theta, m.zeta)
-    if flow is None:
-        s, _, pd = feed_source(bearing, m, P[:, 0], flow)
-    else:       # from the deficit Newton converged in, which P_c holds to round-off only near ambient
+    if bearing.hydrodynamic:
+        s, _, pd = feed_source(bearing, m, P[:, 0], None)
+    else:
         _, _, s, _, pd = feed_in_deficit(bearing, m, y[:nt])
     return ReynoldsSolution(
         bearing=bearing, compressibility=lam, eccentricity=eps, grid=grid,
@@ -670,4 +681,4 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
         attitude_angle=math.atan2(-ft, fr) if eps > 0.0 else math.nan,
         feed_flow=float(np.sum(s) * m.dtheta),
         end_flow=end_flow(P, m.theta, m.zeta, eps), hole_pressure=pd,
-        iterations=its, residual_norm=norm)
+        iterations=iterations, residual_norm=residual_norm)

@@ -76,7 +76,7 @@ from scipy.sparse.linalg import splu
 from . import film as _film
 from .checks import check_number
 from .reynolds import (ReynoldsBearing, ReynoldsConvergenceError, ReynoldsGrid, ReynoldsSolution, feed_source,
-                       restrictor_flow, Mesh, newton_solve, residual_and_jacobian, end_flow, film_forces, solve_reynolds)
+                       restrictor_flow, Mesh, newton_solve, residual_and_jacobian, solve_reynolds, solution_of, _newton)
 
 __all__ = ["BOOK_GRID", "FilmLinearization", "FullFilm", "FullFilmThreshold", "bearing_of", "linearize",
            "full_dynamic_coefficients", "full_film_impedance", "general_mesh", "thickness_derivative",
@@ -227,20 +227,10 @@ def steady_from(bearing: ReynoldsBearing, compressibility: float, eccentricity: 
     flow = None if bearing.hydrodynamic else restrictor_flow(bearing)
     scale = tol * max(1.0, bearing.supply_pressure ** 2, lam)
     try:
-        x, its, norm = newton_solve(np.asarray(x0, float), bearing, m, lam, flow, scale, 30, f"ε = {eps:g}, Λ = {lam:g}")
+        x, y, its, norm = _newton(np.asarray(x0, float), bearing, m, lam, flow, scale, 30, f"ε = {eps:g}, Λ = {lam:g}")
     except ReynoldsConvergenceError:
         return solve_reynolds(bearing, lam, eps, grid, tol=tol)
-    nt, nz = grid.n_theta, grid.n_zeta
-    P = np.ones((nt, nz + 1))
-    P[:, :nz] = x.reshape(nz, nt).T
-    fr, ft = film_forces(P, m.theta, m.zeta)
-    src, _, pd = feed_source(bearing, m, P[:, 0], flow)
-    return ReynoldsSolution(
-        bearing=bearing, compressibility=lam, eccentricity=eps, grid=grid, theta=m.theta, zeta=m.zeta,
-        pressure=P, radial_force=fr, tangential_force=ft, load=math.hypot(fr, ft),
-        attitude_angle=math.atan2(-ft, fr) if eps > 0.0 else math.nan,
-        feed_flow=float(np.sum(src) * m.dtheta), end_flow=end_flow(P, m.theta, m.zeta, eps), hole_pressure=pd,
-        iterations=its, residual_norm=norm)
+    return solution_of(bearing, lam, eps, grid, m, x, y, its, norm)
 
 
 # --------------------------------------------------------------------------- the linearized full film
