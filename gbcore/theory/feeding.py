@@ -75,9 +75,8 @@ def subcritical_flow(deficit, discharge_coefficient: float, adiabatic_exponent: 
 
     r^(2/k) − r^((k+1)/k) = r^(2/k) (1 − r^((k−1)/k)) is computed from log(1 − u) with
     ``log1p`` and ``expm1``, so that it does not cancel as r → 1 (the supply pressure just
-    above ambient), where M ≈ C_D √(2u) → 0 and dM/dr → −∞.  The public functions and the
-    feed-plane solution call it after checking their arguments; so does the orbit integrator
-    (``gbcore.theory.transient.restrictor_flow_fast``), at every stage.
+    above ambient), where M ≈ C_D √(2u) → 0 and dM/dr → −∞.  The public functions call it
+    after checking their arguments; :func:`flow_of_deficit` adds the choked branch.
 
     Parameters
     ----------
@@ -105,6 +104,27 @@ def subcritical_flow(deficit, discharge_coefficient: float, adiabatic_exponent: 
         slope = (cd**2 * k / (k - 1.0) * np.exp(log_r * (2.0 / k - 1.0))
                  * (2.0 / k - (k + 1.0) / k * (1.0 - gap)) / m)
     return m, np.where(u > 0.0, slope, -np.inf)
+
+
+def flow_of_deficit(deficit, discharge_coefficient: float, adiabatic_exponent: float, without_sqrt_k: bool = False):
+    """M and dM/dr of :func:`flow_function` at r = 1 − ``deficit``, both branches, unchecked.
+
+    Sub-critical (:func:`subcritical_flow`) while the deficit is below 1 − r*, choked (M*,
+    :func:`choked_flow`, and slope 0) from there on: the one place that chooses the branch by
+    the deficit, for the callers that work in it (the feed-plane solution, the full film's
+    feed line, the orbit integrator's fast flow).
+
+    Examples
+    --------
+    >>> m, slope = flow_of_deficit([1e-6, 0.9], 1.0, 1.4)
+    >>> bool(m[1] == choked_flow(1.0, 1.4)), float(slope[1])
+    (True, 0.0)
+    """
+    u = np.asarray(deficit, dtype=float)
+    choked = u >= 1.0 - critical_pressure_ratio(adiabatic_exponent)
+    m, slope = subcritical_flow(np.where(choked, 0.0, u), discharge_coefficient, adiabatic_exponent)
+    return (np.where(choked, choked_flow(discharge_coefficient, adiabatic_exponent, without_sqrt_k), m),
+            np.where(choked, 0.0, slope))
 
 
 def flow_function(pressure_ratio, discharge_coefficient: float = 1.0, adiabatic_exponent: float = 1.4,
@@ -325,7 +345,7 @@ def feed_plane_solution(supply_pressure: float, length_to_diameter: float, feedi
         ps2_rise = (ps - 1.0) * (ps + 1.0)
 
         def flow(u: float) -> float:
-            return float(subcritical_flow(u, cd, k)[0]) if u < 1.0 - rstar else mstar
+            return float(flow_of_deficit(u, cd, k, choked_without_sqrt_k)[0])
 
         def balance(u: float) -> float:
             return (ps2_rise - ps * ps * u * (2.0 - u)) / (lam * d) - lam_s * ps * flow(u)

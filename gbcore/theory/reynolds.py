@@ -59,8 +59,7 @@ import scipy.sparse as sp
 from scipy.sparse.linalg import spsolve
 
 from .checks import check_number
-from .feeding import (FEED_TYPES, choked_flow, critical_pressure_ratio, feed_plane_solution, flow_function,
-                      flow_function_slope, subcritical_flow)
+from .feeding import FEED_TYPES, feed_plane_solution, flow_function, flow_function_slope, flow_of_deficit
 
 __all__ = [
     "ReynoldsBearing", "ReynoldsGrid", "ReynoldsSolution", "ReynoldsConvergenceError",
@@ -479,12 +478,10 @@ def feed_in_deficit(bearing: ReynoldsBearing, m: Mesh, v: np.ndarray, adiabatic_
     # the restrictor's own deficit: u forward (supply -> film), 1 − P̄s/P_d = −u/(1 − u) reversed
     w = np.where(fwd, u, -u / (1.0 - u))
     dw = np.where(fwd, du, -du / (1.0 - u) ** 2)             # dw/dv (negative when reversed)
-    choked = w > 1.0 - critical_pressure_ratio(k)
-    M, slope = subcritical_flow(np.where(choked, 0.5, w), cd, k)
-    M = np.where(choked, choked_flow(cd, k), M)
+    M, slope = flow_of_deficit(w, cd, k)
     # dM/dv = −dM/dr · dw/dv, which tends to ±C_D √(2/d) where the flow stops (−dM/dr = +inf, dw/dv = 0)
     with np.errstate(invalid="ignore"):
-        dM = np.where(choked, 0.0, np.where(w > 0.0, -slope * dw, np.where(fwd, cd, -cd) * math.sqrt(2.0 / d)))
+        dM = np.where(w > 0.0, -slope * dw, np.where(fwd, cd, -cd) * math.sqrt(2.0 / d))
     flux = np.where(fwd, ps * M, -pd * M)
     dflux = np.where(fwd, ps * dM, -(dpd * M + pd * dM))
     area = m.h if bearing.feed == "inherent" else np.ones_like(v)

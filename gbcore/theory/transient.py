@@ -61,7 +61,7 @@ import scipy.sparse as sp
 from scipy.integrate import solve_ivp
 
 from .checks import check_choice, check_integer, check_number
-from .feeding import subcritical_flow
+from .feeding import flow_of_deficit
 from .reynolds import ReynoldsGrid, residual_and_jacobian
 from .reynolds_dynamic import (FullFilm, ModeEigenvalue, force_rows, general_mesh, least_stable_mode,
                                thickness_derivative)
@@ -84,14 +84,10 @@ def restrictor_flow_fast(discharge_coefficient: float, k: float = 1.4):
     validation of the public functions (the integrator calls it at every stage).
     """
     cd = float(discharge_coefficient)
-    rstar = (2.0 / (k + 1.0)) ** (k / (k - 1.0))
-    mstar = cd * math.sqrt(k * (2.0 / (k + 1.0)) ** ((k + 1.0) / (k - 1.0)))
 
     def f(r):
         r = np.minimum(np.asarray(r, dtype=float), 1.0 - 1e-13)
-        sub = r > rstar
-        m, slope = subcritical_flow(np.where(sub, 1.0 - r, 0.5 * (1.0 - rstar)), cd, k)
-        return np.where(sub, m, mstar), np.where(sub, slope, 0.0)
+        return flow_of_deficit(1.0 - r, cd, k)
 
     return f
 
