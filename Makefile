@@ -51,14 +51,17 @@ $(VENDOR): js/package.json js/package-lock.json js/widgets-compat.js
 	@touch $@
 
 # Execute every notebook (as many at a time as there are cores) and build the HTML into _build/html; -W turns a
-# warning or a notebook error into a failed build (book/build.py says how).
-book: $(STAMP) $(VENDOR)
+# warning or a notebook error into a failed build (book/build.py says how).  The set-up's two parts, the Python
+# environment and the page JavaScript, are made at the same time (both mostly wait on downloads and the disk).
+book:
+	@$(MAKE) --no-print-directory -j2 env vendor
 	$(BIN)/python book/build.py
 
 # The book from the notebooks' stored outputs, executing nothing: what `make test` hands the browser tests,
 # after nbval has re-executed every notebook and found its outputs unchanged (executing them a second time
 # would show the same pages).
-book-stored: $(STAMP) $(VENDOR)
+book-stored:
+	@$(MAKE) --no-print-directory -j2 env vendor
 	$(BIN)/python book/build.py --stored
 
 # The whole suite: pytest, then nbval, then the browser tests.  What does not need the cores runs beside them:
