@@ -13,6 +13,7 @@ import os
 
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
+os.environ["GBCORE_CACHE"] = "off"                    # time the computations, not the results cache
 
 import time  # noqa: E402
 
@@ -27,7 +28,7 @@ DAMPING = (0.0, 0.001, 0.003, 0.01, 0.03, 0.1)
 
 def main() -> None:
     t0 = time.perf_counter()
-    base = a2.fig4_system()          # includes the (cached) Fig. 4 calibration
+    base = a2.fig4_system()          # includes the Fig. 4 calibration
     t1 = time.perf_counter()
     best = float("inf")
     for _ in range(3):              # best of 3 repeats

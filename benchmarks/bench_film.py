@@ -31,6 +31,7 @@ import os
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ["GBCORE_CACHE"] = "off"                    # time the computations, not the results cache
 
 import argparse  # noqa: E402
 import cProfile  # noqa: E402

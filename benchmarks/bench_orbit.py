@@ -20,6 +20,7 @@ import time
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ["GBCORE_CACHE"] = "off"                    # time the computations, not the results cache
 
 from gbcore.theory import reynolds as rey  # noqa: E402
 from gbcore.theory import transient as tr  # noqa: E402

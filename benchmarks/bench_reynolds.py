@@ -5,10 +5,13 @@ grid of the comparison table to run in under 60 s on one core.
 """
 from __future__ import annotations
 
+import os
 import time
 
-from gbcore.theory import reynolds as R
-from gbcore.verify import linearization as lin
+os.environ["GBCORE_CACHE"] = "off"                    # time the computations, not the results cache
+
+from gbcore.theory import reynolds as R  # noqa: E402
+from gbcore.verify import linearization as lin  # noqa: E402
 
 
 def _time(fn, repeat=1):

@@ -16,6 +16,7 @@ import os
 import time
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ["GBCORE_CACHE"] = "off"                    # time the computations, not the results cache
 
 import numpy as np  # noqa: E402
 

@@ -16,6 +16,7 @@ import os
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("MPLBACKEND", "Agg")
+os.environ["GBCORE_CACHE"] = "off"                    # time the computations, not the results cache
 
 from gbcore.views.widgets.ausman import zones_explorer  # noqa: E402
 from gbcore.views.widgets.film import film_explorer  # noqa: E402
