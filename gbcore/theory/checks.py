@@ -136,9 +136,19 @@ def check_bool(name: str, value) -> bool:
     return bool(value)
 
 
-def check_range(name: str, rng, *, low: float = 0.0, low_open: bool = True) -> tuple[float, float]:
-    """A window ``(lo, hi)`` of finite numbers with low < lo < hi (default: 0 < lo < hi), or ValueError."""
-    bound = f"{low:g} {'<' if low_open else '<='} LO < HI"
+def check_range(name: str, rng, *, low: float = 0.0, low_open: bool = True,
+                high: float | None = None) -> tuple[float, float]:
+    """A window ``(lo, hi)`` of finite numbers with low < lo < hi (default: 0 < lo < hi), and hi <= ``high`` if given,
+    or ValueError.
+
+    >>> check_range("lambda_range", (0.2, 8))
+    (0.2, 8.0)
+    >>> check_range("lambda_range", (0.2, 1e9), high=1e4)
+    Traceback (most recent call last):
+    ...
+    ValueError: lambda_range must be a pair (LO, HI) with 0 < LO < HI <= 10000, both finite; got (0.2, 1000000000.0)
+    """
+    bound = f"{low:g} {'<' if low_open else '<='} LO < HI" + ("" if high is None else f" <= {high:g}")
     try:
         lo, hi = rng
     except (TypeError, ValueError):
@@ -146,14 +156,23 @@ def check_range(name: str, rng, *, low: float = 0.0, low_open: bool = True) -> t
     if not (_is_real(lo) and _is_real(hi)):
         raise ValueError(f"{name} must be a pair (LO, HI) with {bound}; got {rng!r}")
     lo, hi = float(lo), float(hi)
-    if not (math.isfinite(lo) and math.isfinite(hi)) or lo < low or (low_open and lo == low) or hi <= lo:
+    if (not (math.isfinite(lo) and math.isfinite(hi)) or lo < low or (low_open and lo == low) or hi <= lo
+            or (high is not None and hi > high)):
         raise ValueError(f"{name} must be a pair (LO, HI) with {bound}, both finite; got {rng!r}")
     return lo, hi
 
 
 def check_array(name: str, value, *, low: float | None = 0.0, high: float | None = None,
                 low_open: bool = False, high_open: bool = False) -> np.ndarray:
-    """``value`` as a float ndarray, or ValueError unless every element is finite and in the range."""
+    """``value`` as a float ndarray, or ValueError unless every element is finite and in the range.
+
+    >>> check_array("compressibility Λ", [0.5, 2.0], high=1e4)
+    array([0.5, 2. ])
+    >>> check_array("compressibility Λ", np.geomspace(1.0, 1e5, 11), high=1e4)
+    Traceback (most recent call last):
+    ...
+    ValueError: compressibility Λ must be a number or an array of numbers in [0, 10000]; got an array with 2 element(s) outside, e.g. 31622.8
+    """
     rng = describe(low, high, low_open, high_open, kind="numbers")
     try:
         a = np.asarray(value, dtype=float)
@@ -170,7 +189,7 @@ def check_array(name: str, value, *, low: float | None = 0.0, high: float | None
         if a.ndim == 0:
             raise ValueError(f"{name} must be a number or an array of {rng}; got {float(a)!r}")
         shown = value if a.size <= 6 else f"an array with {int(np.sum(bad))} element(s) outside, e.g. " \
-                                         f"{a[bad].flat[0]!r}"
+                                         f"{float(a[bad].flat[0]):g}"
         raise ValueError(f"{name} must be a number or an array of {rng}; got {shown!r}"
                          if a.size <= 6 else f"{name} must be a number or an array of {rng}; got {shown}")
     return a

@@ -44,6 +44,7 @@ def run(capsys, *args):
 
 
 def assert_refused(capsys, args, option):
+    """Assert one clear error line naming ``option``, exit status 2, within 10 s; the line."""
     code, out, err, dt = run(capsys, *args)
     lines = [ln for ln in err.splitlines() if ln.strip()]
     assert code == 2, (args, code, out, err)
@@ -51,6 +52,7 @@ def assert_refused(capsys, args, option):
     assert "Traceback" not in err and "error" in lines[0], (args, err)
     assert option in lines[0], (args, option, err)
     assert dt < 10.0, (args, dt)
+    return lines[0]
 
 
 # (arguments, the option the error line must name)
@@ -196,6 +198,13 @@ def test_a_real_process_exits_2_without_a_traceback(args, option):
     r = cli(*args, timeout=30)
     assert r.returncode == 2 and "Traceback" not in r.stderr and option in r.stderr, r.stderr
     assert len(r.stderr.strip().splitlines()) == 1 and r.stdout == ""
+
+
+@pytest.mark.parametrize("sub", ["threshold", "map"])
+def test_a_speed_window_beyond_the_film_states_the_bound_and_the_window(capsys, sub):
+    # (it was refused by the film, which named one point of the search's own grid, as numpy's repr)
+    line = assert_refused(capsys, (sub, "--lambda-range", "0.2", "2e4"), "--lambda-range")
+    assert "HI <= 10000" in line and "[0.2, 20000.0]" in line and "np.float64" not in line, line
 
 
 def test_bad_csv_files_follow_one_rule(capsys, tmp_path):

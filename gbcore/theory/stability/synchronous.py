@@ -6,6 +6,7 @@ import math
 import numpy as np
 
 from ..checks import check_range as _check_range
+from ..film import MAX_COMPRESSIBILITY
 from .loaded_film import LoadedFilm
 from .system import SupportedRotor, mode_impedances
 
@@ -24,7 +25,7 @@ def synchronous_whirl_speeds(film: LoadedFilm, rotor: SupportedRotor, lambda_ran
     """
     from scipy.optimize import brentq
 
-    lo, hi = _check_range("lambda_range", lambda_range)
+    lo, hi = _check_range("lambda_range", lambda_range, high=MAX_COMPRESSIBILITY)
 
     def kf(lam):
         Z = film.impedance(lam, 1.0)
