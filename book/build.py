@@ -100,7 +100,9 @@ class Execution:
         self.times: dict[str, float] = {}
         self.failed: list[str] = []
         self.done = {p.name: threading.Event() for p in paths}
-        self._thread = threading.Thread(target=self._run, name="execute notebooks")
+        # (a daemon: when the build fails elsewhere and the kernels are stopped, the thread that waited on them
+        # ends with the process instead of holding it open)
+        self._thread = threading.Thread(target=self._run, name="execute notebooks", daemon=True)
         self._pool = None
 
     def start(self) -> "Execution":
@@ -155,10 +157,10 @@ class Execution:
         self._stop_unless(name in self.times)
 
     def cancel(self) -> None:
-        """Stop every kernel (the build failed elsewhere)."""
+        """Stop every kernel (the build failed elsewhere).  Not waiting for the thread: a pool's results, once it
+        is terminated, never come."""
         if self._pool is not None:
             self._pool.terminate()
-        self._thread.join()
 
     def finish(self) -> None:
         """Block until every notebook has executed; record their times (the longest so far of each)."""
