@@ -38,7 +38,7 @@ def register(sub) -> None:
 def run(args) -> dict:
     from ..theory import stability as st
     from ..theory.checks import check_number, check_range
-    from ..theory.film import MAX_COMPRESSIBILITY
+    from ..theory.film import check_lambda_range
 
     check_output_path("--out", args.out)
     if not 1 <= len(args.cp) <= MAX_CURVES:
@@ -51,7 +51,7 @@ def run(args) -> dict:
     if kp_range[1] > 1e6 or kp_range[0] < 1e-6:
         raise ValueError(f"kp_range must lie within [1e-06, 1e+06] (a support stiffer than 10⁶ film units is rigid); "
                          f"got {tuple(args.kp_range)}")
-    lam_range = check_range("lambda_range", args.lambda_range, high=MAX_COMPRESSIBILITY)
+    lam_range = check_lambda_range(args.lambda_range)
     gam_range = check_range("gamma_range", args.gamma_range)
     grid = st.ImpedanceGrid.build(film, lam_range, gam_range)
     rows, curves, unresolved = [], [], []

@@ -83,10 +83,10 @@ def run(args) -> dict:
     from ..theory import film as _film
     from ..theory import stability as st
     from ..theory.checks import check_range
-    from ..theory.film import MAX_COMPRESSIBILITY
+    from ..theory.film import check_lambda_range
 
     params = film_from_options(args)
-    lo, hi = check_range("lambda_range", args.lambda_range, high=MAX_COMPRESSIBILITY)
+    lo, hi = check_lambda_range(args.lambda_range)
     glo, ghi = check_range("gamma_range", args.gamma_range)
     # the rotor's inputs are checked before the film is computed: a bad one is refused at once
     rotor = st.SupportedRotor(args.rotor_mass, args.mass_ratio, args.kp, args.cp)

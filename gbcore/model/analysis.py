@@ -310,7 +310,7 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
                              "give lambda_range instead")
         lo, hi = search_window(groups, speed_rpm, max_speed_rpm) if groups.rpm_per_compressibility else (0.05, 3.0)
     else:
-        lo, hi = check_range("lambda_range", lambda_range, high=_film.MAX_COMPRESSIBILITY)
+        lo, hi = _film.check_lambda_range(lambda_range)
     glo, ghi = check_range("gamma_range", gamma_range)
 
     params = groups.film_parameters(variant, increments)

@@ -51,7 +51,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .checks import check_array, check_bool, check_choice, check_integer, check_number, check_positive
+from .checks import check_array, check_bool, check_choice, check_integer, check_number, check_positive, check_range
 from .feeding import FEED_TYPES, FeedPlaneSolution, feed_plane_solution
 from .gfunctions import bicomplex_parts, g_functions, march, ode_coefficients
 
@@ -157,6 +157,15 @@ MAX_COMPRESSIBILITY = 1.0e4
 MAX_GAMMA = 1.0e4
 #: a steady film force below this (in units of p_aLD) is no force: the attitude angle is undefined
 ZERO_FORCE = 1e-12
+
+
+def check_lambda_range(lambda_range) -> tuple[float, float]:
+    """A window of Λ for a search, ``(lo, hi)`` with 0 < lo < hi <= :data:`MAX_COMPRESSIBILITY`, or ValueError.
+
+    >>> check_lambda_range((0.2, 8))
+    (0.2, 8.0)
+    """
+    return check_range("lambda_range", lambda_range, high=MAX_COMPRESSIBILITY)
 
 @dataclass(frozen=True)
 class FilmParameters:

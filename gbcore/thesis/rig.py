@@ -341,7 +341,7 @@ def threshold_at(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
     """
     s = _check_support(rig_support)
     p = check_non_negative("gauge_psi", gauge_psi, "psig")
-    lr = check_range("lambda_range", lambda_range, high=_film.MAX_COMPRESSIBILITY)
+    lr = _film.check_lambda_range(lambda_range)
     gr = check_range("gamma_range", gamma_range)
     return _threshold_cached(s, p, groups, variant, table, gas, lr, gr)
 

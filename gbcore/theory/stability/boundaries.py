@@ -16,7 +16,7 @@ import numpy as np
 
 from ..checks import check_number as _check
 from ..checks import check_range as _check_range
-from ..film import MAX_COMPRESSIBILITY
+from ..film import check_lambda_range
 from .loaded_film import LoadedFilm, impedance_at
 from .system import WHIRL_SENSES, SupportedRotor, mode_shape, null_vector
 from .mode_kernel import mode_function_point
@@ -244,7 +244,7 @@ def trace_boundaries(film: LoadedFilm, rotor_mass: float, mass_ratio: float, sup
     """
     cp = _check("support_damping C̄p", support_damping)
     klo, khi = _check_range("kp_range", kp_range)
-    lo, hi = _check_range("lambda_range", lambda_range, high=MAX_COMPRESSIBILITY)
+    lo, hi = check_lambda_range(lambda_range)
     glo, ghi = _check_range("gamma_range", gamma_range)
     if grid is None or grid.film is not film:
         grid = ImpedanceGrid.build(film, (lo, hi), (glo, ghi))

@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from ..checks import check_range as _check_range
-from ..film import MAX_COMPRESSIBILITY
+from ..film import check_lambda_range
 from .loaded_film import LoadedFilm
 from .system import SupportedRotor, mode_impedances
 
@@ -25,7 +25,7 @@ def synchronous_whirl_speeds(film: LoadedFilm, rotor: SupportedRotor, lambda_ran
     """
     from scipy.optimize import brentq
 
-    lo, hi = _check_range("lambda_range", lambda_range, high=MAX_COMPRESSIBILITY)
+    lo, hi = check_lambda_range(lambda_range)
 
     def kf(lam):
         Z = film.impedance(lam, 1.0)

@@ -35,7 +35,7 @@ import numpy as np
 
 from ..checks import check_number as _check
 from ..checks import check_range as _check_range
-from ..film import MAX_COMPRESSIBILITY
+from ..film import check_lambda_range
 from .loaded_film import LoadedFilm, impedance_at
 from .mode_kernel import mode_function_point
 from .system import (WHIRL_SENSES, SupportedRotor, mode_functions, mode_functions_of_eigen_impedances,
@@ -188,7 +188,7 @@ class ImpedanceGrid:
 
     @classmethod
     def build(cls, film: LoadedFilm, lambda_range, gamma_range=(0.02, 1.5)) -> "ImpedanceGrid":
-        lo, hi = _check_range("lambda_range", lambda_range, high=MAX_COMPRESSIBILITY)
+        lo, hi = check_lambda_range(lambda_range)
         glo, ghi = _check_range("gamma_range", gamma_range)
         lam = grid_lines(lo, hi, LAMBDA_RATIO, MIN_LINES[0])
         gam = grid_lines(glo, ghi, GAMMA_RATIO, MIN_LINES[1])
@@ -502,7 +502,7 @@ def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gam
     -------
     ThresholdSearch
     """
-    lo, hi = _check_range("lambda_range", lambda_range, high=MAX_COMPRESSIBILITY)
+    lo, hi = check_lambda_range(lambda_range)
     glo, ghi = _check_range("gamma_range", gamma_range)
     if grid is None or grid.film is not film or grid.compressibility[0] > lo * (1 + 1e-12) \
             or grid.compressibility[-1] < hi * (1 - 1e-12) or grid.gamma[0] > glo * (1 + 1e-12) \
