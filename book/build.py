@@ -1,8 +1,8 @@
-"""Build the book: every notebook executed, as many at a time as there are cores, then every page rendered.
+"""Build the book: every notebook executed, as many at a time as there are cores, while Sphinx reads the other pages.
 
 Run from the repository root (``make book`` and ``make book-stored`` do)::
 
-    .venv/bin/python book/build.py            # execute every notebook, then build _build/html
+    .venv/bin/python book/build.py            # execute every notebook and build _build/html
     .venv/bin/python book/build.py --stored   # build from the notebooks' stored outputs, executing none
     .venv/bin/python book/build.py --in-place # execute every notebook and store its outputs in it, building nothing
 
