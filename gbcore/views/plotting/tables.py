@@ -150,29 +150,68 @@ def comparison(rows, digits: int = 4) -> markdown:
     return markdown("\n".join(out))
 
 
-def verdict(rows) -> markdown:
-    """One sentence for a figure caption: how many of the figure's ledger entries agree, and which differ.
+#: how a caption names ledger rows that are not predictions (and so not evidence): one of a kind, several
+KIND_PHRASES = {"calibration": ("a calibration", "calibrations"), "input": ("an input", "inputs"),
+                "identity": ("a check of the book's solvers", "checks of the book's solvers")}
+_PLURAL_STATUS = {"agrees": "agree", "differs": "differ"}
 
-    ``rows`` are (label, entry) pairs as for :func:`comparison`.
+
+def verdict(rows) -> markdown:
+    """One or two sentences for a figure caption: how the figure's predictions compare with the thesis, and which
+    of its other ledger entries (calibrations, inputs, identities) are shown but not counted.
+
+    ``rows`` are (label, entry) pairs as for :func:`comparison`.  Only an entry of kind ``prediction`` is judged
+    against the thesis; each of the others is named with its kind and status.
+
+    >>> from types import SimpleNamespace as E
+    >>> print(verdict([("onset", E(status="agrees", kind="prediction")),
+    ...                ("cessation", E(status="differs", kind="prediction")),
+    ...                ("the fitted onset", E(status="agrees", kind="calibration"))]))
+    Against the thesis (2 predictions): agrees on onset; differs on cessation. Not counted as evidence: the fitted onset (a calibration, agrees).
+    >>> print(verdict([("load W̄", E(status="agrees", kind="input")), ("mass ratio m̄", E(status="agrees", kind="input"))]))
+    No prediction of the thesis is judged here. Not counted as evidence: load W̄ and mass ratio m̄ (inputs, both agree).
     """
     rows = list(rows)
-    agree = [lab for lab, e in rows if e.status == "agrees"]
-    differ = [lab for lab, e in rows if e.status == "differs"]
-    other = [lab for lab, e in rows if e.status not in ("agrees", "differs")]
-    parts = []
-    if agree:
-        parts.append(f"agrees on {_join(agree)}")
-    if differ:
-        parts.append(f"differs on {_join(differ)}")
-    if other:
-        parts.append(f"cannot judge {_join(other)}")
-    n = len(rows)
-    head = f"Against the thesis ({n} ledger {'entry' if n == 1 else 'entries'}): "
-    return markdown(head + "; ".join(parts) + ".")
+    predictions = [(lab, e) for lab, e in rows if getattr(e, "kind", "prediction") == "prediction"]
+    others = [(lab, e) for lab, e in rows if getattr(e, "kind", "prediction") != "prediction"]
+    sentences = []
+    if predictions:
+        parts = []
+        for status, phrase in (("agrees", "agrees on"), ("differs", "differs on")):
+            labels = [lab for lab, e in predictions if e.status == status]
+            if labels:
+                parts.append(f"{phrase} {_join(labels)}")
+        unjudged = [lab for lab, e in predictions if e.status not in ("agrees", "differs")]
+        if unjudged:
+            parts.append(f"cannot judge {_join(unjudged)}")
+        n = len(predictions)
+        sentences.append(f"Against the thesis ({n} {'prediction' if n == 1 else 'predictions'}): "
+                         + "; ".join(parts) + ".")
+    else:
+        sentences.append("No prediction of the thesis is judged here.")
+    if others:
+        groups: dict[tuple[str, str], list[str]] = {}
+        for lab, e in others:
+            groups.setdefault((e.kind, e.status), []).append(lab)
+        named = []
+        for (kind, status), labels in groups.items():
+            one, several = KIND_PHRASES.get(kind, (kind, kind))
+            if len(labels) == 1:
+                named.append(f"{_lower(labels[0])} ({one}, {status})")
+            else:
+                every = "both" if len(labels) == 2 else "all"
+                named.append(f"{_join(labels)} ({several}, {every} {_PLURAL_STATUS.get(status, status)})")
+        sentences.append("Not counted as evidence: " + "; ".join(named) + ".")
+    return markdown(" ".join(sentences))
+
+
+def _lower(label: str) -> str:
+    """A label as it reads inside a sentence ("Load W̄" → "load W̄"; "ERROR column", "K̄p" unchanged)."""
+    return label[0].lower() + label[1:] if label[:1].isupper() and not label[1:2].isupper() else label
 
 
 def _join(items) -> str:
-    items = [i[0].lower() + i[1:] if i[:1].isupper() and not i[1:2].isupper() else i for i in items]
+    items = [_lower(i) for i in items]
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
