@@ -30,3 +30,13 @@ def test_rows_of_one_kind_and_status_are_named_together():
 
 def test_a_caption_of_predictions_alone_has_one_sentence():
     assert verdict([row("Onset", "agrees")]) == "Against the thesis (1 prediction): agrees on onset."
+
+
+def test_a_check_of_the_books_solvers_shows_no_thesis_value():
+    from gbcore.views.plotting.tables import comparison
+
+    e = SimpleNamespace(status="agrees", kind="identity", thesis=None, book=2.6e-11, unit="", note="", id="ross.x")
+    p = SimpleNamespace(status="agrees", kind="prediction", thesis=0.53, book=0.5319, unit="", note="", id="a.y")
+    text = comparison([("ROSS gap", e), ("onset", p)])
+    assert "- **ROSS gap.** The book's check: 2.6e-11 — **agrees**." in text
+    assert "- **onset.** Thesis: 0.53; this book: 0.5319 — **agrees**." in text

@@ -134,7 +134,8 @@ def comparison(rows, digits: int = 4) -> markdown:
     ----------
     rows : sequence of (label, entry)
         A short label of the claim and its ledger entry (:func:`gbcore.ledger.entry`).
-        Only the entry's top-level fields are read (thesis, book, unit, status, note, id).
+        Only the entry's top-level fields are read (thesis, book, unit, status, note, id, kind); a check of the
+        book's solvers (kind ``identity``) with no thesis value shows the book's value alone.
     digits : int
         Significant digits of the numbers.
     """
@@ -144,7 +145,10 @@ def comparison(rows, digits: int = 4) -> markdown:
         thesis, book = _value(e.thesis, unit, digits), _value(e.book, unit, digits)
         note = (e.note or "").strip()
         note = note[0].upper() + note[1:] if note else ""
-        out.append(f"- **{label}.** Thesis: {thesis}; this book: {book} — {status_word(e.status)}."
+        # (a check of the book's own solvers has no thesis value to print)
+        values = (f"the book's check: {book}" if getattr(e, "kind", "prediction") == "identity" and e.thesis is None
+                  else f"Thesis: {thesis}; this book: {book}")
+        out.append(f"- **{label}.** {values[0].upper()}{values[1:]} — {status_word(e.status)}."
                    + (f" {note}{'' if note.endswith('.') else '.'}" if note else "")
                    + f" <small>(ledger <code>{html.escape(e.id)}</code>)</small>")
     return markdown("\n".join(out))
