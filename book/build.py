@@ -128,14 +128,14 @@ class Execution:
                     if error is not None:
                         self.failed.append(name)
                         print(f"{name}: FAILED after {seconds:.1f} s\n{error}", flush=True)
-                    elif self.in_place:
-                        nbformat.write(nb, path)
                     else:
-                        record = cache.add_nb_to_project(path)
-                        cache.cache_notebook_bundle(CacheBundleIn(nb, record.uri,
-                                                                  data={"execution_seconds": seconds}),
-                                                    check_validity=False, overwrite=True)
-                    if error is None:
+                        if self.in_place:
+                            nbformat.write(nb, path)
+                        else:
+                            record = cache.add_nb_to_project(path)
+                            cache.cache_notebook_bundle(CacheBundleIn(nb, record.uri,
+                                                                      data={"execution_seconds": seconds}),
+                                                        check_validity=False, overwrite=True)
                         print(f"executed {name} in {seconds:.1f} s{' (outputs stored)' if self.in_place else ''}",
                               flush=True)
                     self.done[name].set()
