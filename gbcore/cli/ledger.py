@@ -1,10 +1,11 @@
 """``python -m gbcore ledger``: the reproducibility ledger, computed now.
 
-``--json`` prints one object per row (the reference model's verdict at the top level,
-every model's under ``verdicts``); ``--summary`` prints the counts of the predictions per
-chapter × model × status, with calibrations, inputs and identities counted apart
-(``--summary --json``: the same as an object, key ``by_model``).  ``--chapter``,
-``--kind``, ``--model`` and ``--id`` filter.
+``--json`` prints one object per row (the clean theory's verdict at the top level, every
+judge's under ``verdicts``); ``--summary`` prints the headline (the predictions by outcome,
+each count split into quantitative and qualitative), the counts per chapter × judge × status,
+and the rows of every other kind counted apart (``--summary --json``: the same as an object,
+keys ``headline``, ``by_model``, ``kinds``, ``models`` with each judge's fitted parameters and
+``chapters``).  ``--chapter``, ``--kind``, ``--model`` and ``--id`` filter.
 """
 from __future__ import annotations
 
@@ -19,11 +20,11 @@ def register(sub) -> None:
     p = add_subcommand(sub, "ledger")
     p.add_argument("--chapter", choices=list(_ledger.CHAPTERS) + ["ross"], help="only this chapter's rows")
     p.add_argument("--kind", choices=list(_ledger.KINDS), help="only rows of this kind")
-    p.add_argument("--model", choices=list(_ledger.MODELS),
+    p.add_argument("--model", choices=list(_ledger.JUDGES),
                    help="only rows this model judges, with its verdict alone under 'verdicts'")
     p.add_argument("--id", help="only this row (an id such as design.Q)")
     p.add_argument("--summary", action="store_true",
-                   help="counts of the predictions per chapter × model × status instead of the rows")
+                   help="the headline and the counts of the predictions per chapter × judge × status instead of the rows")
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
 
@@ -54,19 +55,19 @@ def run(args):
 
 
 def _entry(r: dict) -> _ledger.Entry:
-    verdicts = {m: _ledger.Verdict(m, v["book"], v["status"], v["expected_status"], v["note"], v["sample"])
+    verdicts = {m: _ledger.Ruling(m, v["book"], v["status"], v["expected_status"], v["note"], v["sample"])
                 for m, v in r["verdicts"].items()}
     return _ledger.Entry(r["id"], r["chapter"], r["source"], r["thesis"], r["book"], r["unit"], r["tolerance"],
                          r["tolerance_kind"], r["tolerance_why"], r["status"], r["expected_status"], r["note"],
-                         r["kind"], r["quote"], r["ocr"], r["ocr_note"], r["datum"], tuple(r["figures"]), verdicts)
+                         r["kind"], r["quote"], r["ocr"], r["ocr_note"], r["datum"], tuple(r["figures"]), verdicts,
+                         r["form"], r["measured"], r["calibrated_by"] or "")
 
 
 def fmt(result) -> str:
     if isinstance(result, dict):
         return _ledger.format_summary(result)
     entries = [_entry(r) for r in result]
-    models = sorted({m for e in entries for m in e.verdicts}, key=list(_ledger.MODELS).index)
-    preds = [e for e in entries if e.kind == "prediction"]
-    n_agree = sum(e.status == "agrees" for e in preds)
-    return (_ledger.format_table(entries, models) + f"\n\n{len(entries)} entries ({len(preds)} predictions: "
-            f"{n_agree} agree with the clean theory); '*' marks a verdict on the evidence a model was built on")
+    models = sorted({m for e in entries for m in e.verdicts}, key=list(_ledger.JUDGES).index)
+    return (_ledger.format_table(entries, models) + f"\n\n{len(entries)} entries; "
+            + _ledger.format_headline(_ledger.headline(entries))
+            + "\n'*' marks a verdict on the evidence a model was built on")

@@ -1,13 +1,19 @@
 """The reproducibility ledger: one row per claim of the thesis, judged live by each model that can judge it.
 
-:mod:`.registry` holds the machinery (declaring a claim, comparing it, counting, tables);
-:mod:`.claims` lists the claim modules, one per chapter.
+:mod:`.registry` declares and judges claims; :mod:`.compute` computes the whole ledger; :mod:`.counts`
+counts it (the headline); :mod:`.text` and :mod:`.html` print it; :mod:`.claims` lists the claim modules,
+one per chapter.
 """
-from .registry import (ALIASES, CHAPTERS, KINDS, MODELS, STATUSES, Claim, Entry, Judge, Verdict, chapter_anchor,
-                       claim, compare, declared, duplicated_data, entry, evaluate, figures_in, format_summary, format_table,
-                       format_value, html_contents, html_table, id_pattern, known_ids, ledger, same, summary)
+from .compute import ledger
+from .counts import chapter_verdict, duplicated_data, format_headline, format_summary, headline, summary
+from .html import chapter_anchor, html_contents, html_table
+from .registry import (ALIASES, CHAPTERS, FORMS, JUDGE_FITTED, JUDGES, KIND_TEXT, KINDS, STATUSES, Claim, Entry,
+                       Judge, Ruling, claim, compare, declared, entry, evaluate, figures_in, id_pattern, known_ids,
+                       same)
+from .text import format_table, format_value
 
-__all__ = ["ALIASES", "CHAPTERS", "KINDS", "MODELS", "STATUSES", "Claim", "Entry", "Judge", "Verdict",
-           "chapter_anchor", "claim", "compare", "declared", "duplicated_data", "entry", "evaluate", "figures_in", "format_summary",
-           "format_table", "format_value", "html_contents", "html_table", "id_pattern", "known_ids", "ledger", "same",
+__all__ = ["ALIASES", "CHAPTERS", "FORMS", "JUDGE_FITTED", "JUDGES", "KIND_TEXT", "KINDS", "STATUSES", "Claim",
+           "Entry", "Judge", "Ruling", "chapter_anchor", "chapter_verdict", "claim", "compare", "declared",
+           "duplicated_data", "entry", "evaluate", "figures_in", "format_headline", "format_summary", "format_table",
+           "format_value", "headline", "html_contents", "html_table", "id_pattern", "known_ids", "ledger", "same",
            "summary"]

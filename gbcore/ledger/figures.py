@@ -6,7 +6,7 @@ ledger's rows (each row names the figures its source cites, :attr:`gbcore.ledger
 """
 from __future__ import annotations
 
-from .registry import MODELS, Entry
+from .registry import JUDGES, Entry
 
 #: thesis figure -> (book page, section of that page); the measured figures whose points the OCR lost say so
 FIGURE_PAGES: dict[str, tuple[str, str]] = {
@@ -64,7 +64,7 @@ def figure_index(entries: list[Entry]) -> list[dict]:
         rows = [e for e in entries if fig in e.figures]
         preds = [e for e in rows if e.kind == "prediction"]
         counts = {}
-        for m in MODELS:
+        for m in JUDGES:
             c = {"agrees": 0, "differs": 0, "not checkable": 0, "evidence": 0, "judged": 0}
             for e in preds:
                 v = e.verdicts.get(m)

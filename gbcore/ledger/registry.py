@@ -7,10 +7,23 @@ of :mod:`gbcore.ledger.claims`; its book value is the return value of the
 decorated function, called once per model (``fn(model)``).  Nothing here is
 typed in.
 
-What a row is (``kind``)
-------------------------
-* ``"prediction"`` — a statement the book can test: only these count in a headline;
+What a row is (``kind``, :data:`KIND_TEXT`)
+-------------------------------------------
+* ``"prediction"`` — a statement whose truth depends on the thesis' theory or its measurements:
+  only these count in the headline, each with its ``form`` (``"quantitative"``: a number with a
+  tolerance; ``"qualitative"``: a trend, a sign, an ordering) and, with ``measured=True``, judged
+  against a measurement rather than against a number the thesis computed;
+* ``"arithmetic"`` — the thesis' own numbers recomputed from its own inputs (a normalisation, a
+  worked example, a unit conversion): the same under every model, so it tests the book's reading
+  of the thesis, not the theory;
+* ``"method"`` — the numerical method checking itself, or checked by the book's own second solver;
+* ``"simulation"`` — a conclusion drawn from synthetic data whose noise the book chose: never
+  scored as reproduced (``not checkable`` when the thesis' own evidence is lost);
+* ``"derived"`` — a number the thesis derives from rows scored elsewhere (a ratio of two of them):
+  shown, not scored again;
 * ``"calibration"`` — a number the book *fitted* a parameter to (it shows the fit, never agreement);
+* ``"calibrated"`` — what a model gives after such a fit (``calibrated_by`` names the fit): shown
+  beside the prediction made at the thesis' own inputs, never counted;
 * ``"input"`` — a number the thesis chose or read, which the book only uses or restates;
 * ``"identity"`` — a check of the book's own code against an independent computation
   (ROSS, eigenvalues, exact identities): no thesis value, the gap is shown.
@@ -34,6 +47,8 @@ The reference verdict is also the row's top-level ``book``, ``status`` and ``not
 Comparison rules
 ----------------
 * number against number: ``|book - thesis| <= tol`` (absolute) or ``<= tol * |thesis|`` (relative);
+  a number against a ``[min, max]`` book range with ``within=True`` (a statement that values lie
+  near one number over a stretch): every value within the tolerance of it;
 * ``[low, high]`` thesis range against a number: ``low - t <= book <= high + t``
   (relative tolerances scale with the range's ends); range against range: each end as a number,
   or, for a statement that values lie in a range (``within=True``), both ends inside it;
@@ -70,18 +85,41 @@ CHAPTERS: dict[str, str] = {
 #: the first edition's chapter names that still select rows (``ledger("ross")``)
 _CHAPTER_ALIASES = {"ross": ("verify", "ross.")}
 
-#: what a row is
-KINDS = ("prediction", "calibration", "input", "identity")
+#: what a row is, and what it tests, in one sentence each (the ledger page shows these)
+KIND_TEXT: dict[str, str] = {
+    "prediction": "a statement whose truth depends on the thesis' theory or its measurements; only these are "
+                  "evidence, and only these enter the headline",
+    "arithmetic": "the thesis' own numbers recomputed from its own inputs; the same under every model, it checks "
+                  "the book's reading of the thesis, not the theory",
+    "method": "the numerical method checking itself, or checked by the book's own second solver",
+    "simulation": "a conclusion drawn from synthetic data whose noise the book chose; never scored as reproduced",
+    "derived": "a number the thesis derives from rows scored elsewhere; shown, not scored again",
+    "calibration": "a number the book fitted a parameter to; it shows the fit, never agreement",
+    "calibrated": "what a model gives after a parameter was fitted to other data; shown beside the prediction "
+                  "made at the thesis' own inputs, never counted",
+    "input": "a number the thesis chose or read, which the book only uses or restates",
+    "identity": "a check of the book's own code against an independent computation; no thesis value",
+}
+KINDS = tuple(KIND_TEXT)
+#: a prediction's form
+FORMS = ("quantitative", "qualitative")
 #: a verdict's status
 STATUSES = ("agrees", "differs", "not checkable")
-#: the models that judge rows, in the order the book shows them
-MODELS: dict[str, str] = {
+#: the models that judge rows (the ledger's judges), in the order the book shows them
+JUDGES: dict[str, str] = {
     "reference": "the clean theory (Lund's linearized ph film as the book rebuilds it)",
     "thesis program": "the thesis' program reconstructed: choked flow without √k and film coefficients taken "
                       "at ε₀ → 0 (Appendix II: the gyroscopic sign the paper's results need); no fitted "
                       "continuous parameter",
     "printout fit": "the reconstruction with the squeeze factor κ fitted to the ERROR column of Fig. 3.3.1 "
                     "(a calibration: it judges only rows it was not fitted to)",
+}
+#: the parameters each judge fitted to the thesis' data (an empty list: none; the model is judged at the
+#: thesis' own inputs)
+JUDGE_FITTED: dict[str, tuple] = {
+    "reference": (),
+    "thesis program": (),
+    "printout fit": ("κ, the squeeze factor, fitted to the ERROR column of Fig. 3.3.1",),
 }
 #: how a thesis value came through the OCR
 OCR_STATES = ("as printed", "reconstructed", "lost")
@@ -142,6 +180,9 @@ class Claim:
     figures: tuple = ()
     within: bool = False
     fitted: Callable[[str], dict] | None = field(default=None, compare=False, repr=False)
+    form: str | None = None
+    measured: bool = False
+    calibrated_by: str = ""
 
     @property
     def expect(self) -> str:
@@ -155,7 +196,7 @@ class Claim:
 
 
 @dataclass(frozen=True)
-class Verdict:
+class Ruling:
     """One model's live verdict on a claim."""
 
     model: str
@@ -197,8 +238,11 @@ class Entry:
     datum: str = ""
     figures: tuple = ()
     verdicts: dict = field(default_factory=dict)
+    form: str | None = None
+    measured: bool = False
+    calibrated_by: str = ""
 
-    def verdict(self, model: str) -> Verdict | None:
+    def verdict(self, model: str) -> Ruling | None:
         """This row's verdict by ``model`` (None if the model does not judge it)."""
         return self.verdicts.get(model)
 
@@ -207,7 +251,7 @@ class Entry:
 
         ``models`` restricts ``verdicts`` to those models (the top level stays the reference's).
         """
-        v = {m: self.verdicts[m].as_dict(self.tolerance) for m in MODELS
+        v = {m: self.verdicts[m].as_dict(self.tolerance) for m in JUDGES
              if m in self.verdicts and (models is None or m in models)}
         return {
             "id": self.id, "chapter": self.chapter, "kind": self.kind, "source": self.source,
@@ -215,7 +259,8 @@ class Entry:
             "ocr_note": self.ocr_note, "book": _jsonable(self.book), "tolerance": self.tolerance,
             "tolerance_kind": self.tolerance_kind, "tolerance_why": self.why, "status": self.status,
             "expected_status": self.expect, "note": self.note, "datum": self.datum,
-            "figures": list(self.figures), "verdicts": v,
+            "figures": list(self.figures), "form": self.form, "measured": self.measured,
+            "calibrated_by": self.calibrated_by or None, "verdicts": v,
         }
 
 
@@ -264,7 +309,8 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
           why: str = "", expect: str = "agrees", note: str = "", models: dict | None = None,
           ocr: str = "as printed", ocr_note: str = "", datum: str = "", figures=None,
           replaces: tuple = (), within: bool = False, sample: str | None = None,
-          fitted: Callable[[str], dict] | None = None) -> Callable:
+          fitted: Callable[[str], dict] | None = None, form: str | None = None, measured: bool = False,
+          calibrated_by: str = "") -> Callable:
     """Declare a ledger row; the decorated function ``fn(model)`` computes the book value for a model.
 
     Parameters
@@ -282,8 +328,8 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
         The thesis' own words (a short quote).
     unit : str
         Unit of the value ("" for dimensionless).
-    kind : {"prediction", "calibration", "input", "identity"}
-        Required: what the row is (only predictions count in a headline).
+    kind : str
+        Required: what the row is, one of :data:`KINDS` (only predictions count in the headline).
     tolerance : float or None
         Allowed gap (None for qualitative claims).
     tolerance_kind : {"relative", "absolute"}
@@ -312,6 +358,14 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
     fitted : callable, optional
         For a calibration: ``fitted(model)`` returns the fitted parameters by name (shown with
         each verdict as ``fitted``).
+    form : {"quantitative", "qualitative"}, optional
+        A prediction's form; by default qualitative for a sentence (``thesis`` a str), else
+        quantitative.  Only predictions have one.
+    measured : bool
+        A prediction judged against the thesis' measurement (not against a number it computed):
+        the same book value may then also be scored against the thesis' computed value.
+    calibrated_by : str
+        For a ``"calibrated"`` row: the id of the calibration row whose fitted parameter it uses.
     """
     if chapter not in CHAPTERS:
         raise ValueError(f"chapter must be one of {list(CHAPTERS)}; got {chapter!r}")
@@ -331,13 +385,28 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
         raise ValueError(f"claim {id!r}: only an identity has no thesis value")
     if not id.startswith(chapter + ".") and not (chapter == "verify" and "." in id):
         raise ValueError(f"claim {id!r}: ids are '<chapter>.<name>' (chapter {chapter!r})")
+    if kind == "prediction":
+        form = form or ("qualitative" if isinstance(thesis, str) else "quantitative")
+        if form not in FORMS:
+            raise ValueError(f"claim {id!r}: form must be one of {FORMS}; got {form!r}")
+        if form == "quantitative" and isinstance(thesis, str):
+            raise ValueError(f"claim {id!r}: a quantitative prediction needs a number with a tolerance, not a sentence")
+    elif form is not None or measured:
+        raise ValueError(f"claim {id!r}: only a prediction has a form and may be measured (kind {kind!r})")
+    if (kind == "calibrated") != bool(calibrated_by):
+        raise ValueError(f"claim {id!r}: a 'calibrated' row, and only one, names its calibration (calibrated_by)")
+    if kind == "simulation":
+        specs = [expect] + [j.expect if isinstance(j, Judge) else (j[0] if isinstance(j, tuple) else expect)
+                            for j in (models or {}).values()]
+        if any(e == "agrees" for e in specs):
+            raise ValueError(f"claim {id!r}: a simulation is never scored as reproduced (expect 'not checkable')")
     ref = Judge(expect, note, sample or ("in" if kind == "calibration" else "out"))
     if models is None:
         models = {} if kind == "identity" else {"thesis program": same()}
     judges = {"reference": ref}
     for m, spec in models.items():
-        if m not in MODELS or m == "reference":
-            raise ValueError(f"claim {id!r}: models must be among {list(MODELS)[1:]}; got {m!r}")
+        if m not in JUDGES or m == "reference":
+            raise ValueError(f"claim {id!r}: models must be among {list(JUDGES)[1:]}; got {m!r}")
         j = _judge(m, spec, ref)
         if j.expect not in STATUSES or j.sample not in ("in", "out"):
             raise ValueError(f"claim {id!r}, model {m!r}: expect in {STATUSES}, sample 'in' or 'out'")
@@ -350,7 +419,8 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
         if id in _REGISTRY:
             raise ValueError(f"duplicate ledger id {id!r}")
         _REGISTRY[id] = Claim(id, chapter, source, thesis, unit, tolerance, tolerance_kind, why, kind,
-                              quote, judges, fn, ocr, ocr_note, datum or id, figs, within, fitted)
+                              quote, judges, fn, ocr, ocr_note, datum or id, figs, within, fitted, form,
+                              measured, calibrated_by)
         for old in replaces:
             ALIASES[old] = id
         return fn
@@ -375,7 +445,9 @@ def compare(thesis: Any, book: Any, tolerance: float | None, kind: str, within: 
             raise TypeError("a qualitative claim's function must return (text, holds)")
         return None if book[1] is None else bool(book[1])
     if isinstance(book, (list, tuple)) and not isinstance(thesis, (list, tuple)):
-        raise TypeError("a numeric claim's function must return a number")
+        if not within:
+            raise TypeError("a numeric claim's function must return a number (or a [min, max] range with within=True)")
+        return all(math.isfinite(float(b)) and _within(b, thesis, tolerance, kind) for b in book)
     values = book if isinstance(book, (list, tuple)) else [book]
     if any(v is None or not math.isfinite(float(v)) for v in values):
         return False
@@ -423,7 +495,7 @@ def _fitted(c: Claim, model: str):
     return _fitted_value(c.id, model) if _REGISTRY.get(c.id) is c else c.fitted(model)
 
 
-def _verdict(c: Claim, model: str, values: dict) -> Verdict:
+def _verdict(c: Claim, model: str, values: dict) -> Ruling:
     j = c.judges[model]
     try:
         src = j.same_as or model
@@ -431,6 +503,8 @@ def _verdict(c: Claim, model: str, values: dict) -> Verdict:
             values[src] = _value(c, src)
         book = values[src]
         status = _status(compare(c.thesis, book, c.tolerance, c.tolerance_kind, c.within))
+        if c.kind == "simulation":      # what the book's own synthetic data show is never the thesis reproduced
+            status = "not checkable"
         note = j.note
         fitted = _fitted(c, src)
     except Exception as exc:  # a failed computation is reported, never hidden
@@ -438,16 +512,17 @@ def _verdict(c: Claim, model: str, values: dict) -> Verdict:
         note = f"computation failed: {type(exc).__name__}: {' '.join(str(exc).split())}"
     if isinstance(book, tuple) and isinstance(c.thesis, str):
         book = book[0]
-    return Verdict(model, book, status, j.expect, note, j.sample, fitted)
+    return Ruling(model, book, status, j.expect, note, j.sample, fitted)
 
 
 def evaluate(c: Claim) -> Entry:
     """Compute one declared claim now: every model's live book value and status (a failure is reported)."""
     values: dict = {}
-    verdicts = {m: _verdict(c, m, values) for m in MODELS if m in c.judges}
+    verdicts = {m: _verdict(c, m, values) for m in JUDGES if m in c.judges}
     r = verdicts["reference"]
     return Entry(c.id, c.chapter, c.source, c.thesis, r.book, c.unit, c.tolerance, c.tolerance_kind, c.why,
-                 r.status, r.expect, r.note, c.kind, c.quote, c.ocr, c.ocr_note, c.datum, c.figures, verdicts)
+                 r.status, r.expect, r.note, c.kind, c.quote, c.ocr, c.ocr_note, c.datum, c.figures, verdicts,
+                 c.form, c.measured, c.calibrated_by)
 
 
 def declared(chapter: str | None = None) -> list[Claim]:
@@ -459,93 +534,6 @@ def declared(chapter: str | None = None) -> list[Claim]:
         chap, prefix = _CHAPTER_ALIASES[chapter]
         return [c for c in claims if c.chapter == chap and c.id.startswith(prefix)]
     return [c for c in claims if chapter is None or c.chapter == chapter]
-
-
-#: claims computed by a second process when the ledger is computed cold: the ROSS cross-checks (ROSS's import
-#: and the five thresholds, ~13 s) and the full film's checks (its transient orbits, ~4 s), so that the two
-#: processes take about as long (~17 s each, against ~21 s for all the other claims in one process)
-PARALLEL_PREFIXES = ("ross.", "verify.full_film.")
-#: set to "0" to compute every claim in this process
-WORKERS_ENV = "GBCORE_LEDGER_WORKERS"
-
-
-def _worker_main(argv=None) -> int:
-    """Entry point of the worker process: compute the named claims' values into the shared disk cache."""
-    import sys
-
-    ids = list(sys.argv[1:] if argv is None else argv)
-    _load_claims()
-    for i in ids:
-        c = _REGISTRY.get(i)
-        if c is None:
-            continue
-        for m, j in c.judges.items():
-            if j.same_as is None:
-                try:
-                    _book_value(i, m)
-                except Exception:  # the main process computes it again and reports the failure
-                    pass
-    return 0
-
-
-def _cached(c: Claim) -> bool:
-    """Whether every model value of a claim is already in the disk cache."""
-    from ..theory import cache as _cache
-
-    root = cache_dir()
-    if root is None:
-        return False
-    try:
-        return all((root / "ledger-claim" / f"{_cache._key('ledger-claim', (c.id, m), {})}.pkl").exists()
-                   for m in c.judges if c.judges[m].same_as is None)
-    except Exception:
-        return False
-
-
-def _start_worker(ids: list):
-    """A fresh interpreter computing ``ids`` into the disk cache (None if it cannot be started)."""
-    import subprocess
-    import sys
-
-    try:
-        return subprocess.Popen([sys.executable, "-c", "import sys; from gbcore.ledger.registry import "
-                                 "_worker_main; sys.exit(_worker_main())", *ids],
-                                stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    except OSError:
-        return None
-
-
-def worker_claims(claims: list[Claim]) -> list[str]:
-    """The ids of ``claims`` that :func:`ledger` hands to a second process: those of :data:`PARALLEL_PREFIXES`
-    not yet in the disk cache, when this process has other claims to compute meanwhile (else none: a worker
-    would only make this process wait, and import ROSS a second time where this one goes on to use it)."""
-    if cache_dir() is None or (os.cpu_count() or 1) < 2 or os.environ.get(WORKERS_ENV) == "0":
-        return []
-    todo = [c for c in claims if not _cached(c)]
-    heavy = [c.id for c in todo if c.id.startswith(PARALLEL_PREFIXES)]
-    return heavy if len(heavy) < len(todo) else []
-
-
-def ledger(chapter: str | None = None) -> list[Entry]:
-    """Compute the ledger now: every claim's live book values and statuses.
-
-    With the disk cache on and more than one CPU, the claims of :data:`PARALLEL_PREFIXES`
-    (ROSS, with its import, and the full film's transient orbits) are computed by a second Python process while
-    this one computes the rest (``worker_claims``); their values reach this process through the cache (a
-    claim the worker could not compute is computed, and its failure reported, here).
-    """
-    claims = declared(chapter)
-    heavy = worker_claims(claims)
-    worker = _start_worker(heavy) if heavy else None
-    try:
-        done = {c.id: evaluate(c) for c in claims if worker is None or c.id not in heavy}
-        if worker is not None:
-            worker.wait()
-        return [done[c.id] if c.id in done else evaluate(c) for c in claims]
-    finally:
-        if worker is not None and worker.poll() is None:
-            worker.kill()
-            worker.wait()
 
 
 def known_ids() -> list[str]:
@@ -571,127 +559,6 @@ def entry(id: str) -> Entry:
     return evaluate(_REGISTRY[key])
 
 
-# --------------------------------------------------------------------------- each datum once
-
-
-def _fingerprint(book: Any):
-    if book is None:
-        return None
-    if isinstance(book, str):
-        return ("text", book)
-    if isinstance(book, (list, tuple)):
-        parts = [_fingerprint(b) for b in book]
-        return None if any(p is None for p in parts) else ("list", tuple(parts))
-    try:
-        v = float(book)
-    except (TypeError, ValueError):
-        return None
-    return ("number", float(f"{v:.12g}")) if math.isfinite(v) else None
-
-
-def duplicated_data(entries: list[Entry]) -> list[tuple[str, str, str]]:
-    """Pairs of predictions that score one datum twice: ``(id, id, why)``.
-
-    Two predictions score the same datum when they declare the same ``datum``, or when
-    their clean-theory book values coincide (to 12 significant figures, or the same
-    text): one number of the book judged against two statements of the thesis.
-    """
-    preds = [e for e in entries if e.kind == "prediction"]
-    out, by_datum, by_value = [], {}, {}
-    for e in preds:
-        if e.datum in by_datum:
-            out.append((by_datum[e.datum], e.id, f"the same datum {e.datum!r}"))
-        by_datum.setdefault(e.datum, e.id)
-        fp = _fingerprint(e.book)
-        if fp is not None and e.status != "not checkable":
-            if fp in by_value:
-                out.append((by_value[fp], e.id, f"the same book value {format_value(e.book)}"))
-            by_value.setdefault(fp, e.id)
-    return out
-
-
-# --------------------------------------------------------------------------- counts
-
-
-def _bucket(e: Entry, model: str) -> str:
-    v = e.verdicts.get(model)
-    if v is None:
-        return "not judged"
-    if v.sample == "in":
-        return "evidence"
-    return v.status
-
-
-def summary(entries: list[Entry]) -> dict:
-    """Counts of the predictions per model × chapter × status, and of the other kinds apart.
-
-    ``by_model[model][chapter]`` counts ``agrees``, ``differs`` and ``not checkable``
-    (out-of-sample verdicts), ``evidence`` (the model was built on the claim) and
-    ``not judged``; ``by_model[model]["total"]`` sums the chapters.  ``headline``
-    partitions the predictions once: reproduced by the clean theory; reproduced only
-    by the reconstructed program, out of sample; accounted for only by the hypothesis
-    the claim itself motivated; not reproduced; not checkable.
-    """
-    preds = [e for e in entries if e.kind == "prediction"]
-    buckets = ("agrees", "differs", "not checkable", "evidence", "not judged")
-    by_model = {}
-    for m in MODELS:
-        per = {}
-        for chap in CHAPTERS:
-            rows = [e for e in preds if e.chapter == chap]
-            if rows:
-                per[chap] = {b: sum(_bucket(e, m) == b for e in rows) for b in buckets}
-        per["total"] = {b: sum(d[b] for d in per.values()) for b in buckets}
-        by_model[m] = per
-    head = {"predictions": len(preds), "clean theory": 0, "reconstructed program": 0,
-            "only by the hypothesis built on it": 0, "not reproduced": 0, "not checkable": 0}
-    lists = {k: [] for k in head if k != "predictions"}
-    for e in preds:
-        ref = e.verdicts["reference"]
-        prog = e.verdicts.get("thesis program")
-        if ref.status == "not checkable":
-            k = "not checkable"
-        elif ref.status == "agrees":
-            k = "clean theory"
-        elif prog is not None and prog.status == "agrees" and prog.sample == "out":
-            k = "reconstructed program"
-        elif prog is not None and prog.status == "agrees":
-            k = "only by the hypothesis built on it"
-        else:
-            k = "not reproduced"
-        head[k] += 1
-        lists[k].append(e.id)
-    others = {}
-    for kind in ("calibration", "input", "identity"):
-        rows = [e for e in entries if e.kind == kind]
-        others[kind] = {"n": len(rows), "agrees": sum(e.status == "agrees" for e in rows),
-                        "differs": sum(e.status == "differs" for e in rows), "ids": [e.id for e in rows]}
-    return {"headline": head, "headline_ids": lists, "by_model": by_model, "calibrations": others["calibration"],
-            "inputs": others["input"], "identities": others["identity"],
-            "models": dict(MODELS), "chapters": dict(CHAPTERS)}
-
-
-def format_summary(s: dict) -> str:
-    """Plain-text form of :func:`summary`."""
-    h = s["headline"]
-    lines = [f"{h['predictions']} predictions: {h['clean theory']} reproduced by the clean theory, "
-             f"{h['reconstructed program']} more by the reconstructed program (out of sample), "
-             f"{h['only by the hypothesis built on it']} only by the hypothesis built on them, "
-             f"{h['not reproduced']} not reproduced, {h['not checkable']} not checkable (data lost)"]
-    cols = ("agrees", "differs", "not checkable", "evidence", "not judged")
-    for m, per in s["by_model"].items():
-        lines.append(f"\n{m}:")
-        lines.append(f"  {'chapter':<10} " + " ".join(f"{c:>13}" for c in cols))
-        for chap, d in per.items():
-            lines.append(f"  {chap:<10} " + " ".join(f"{d[c]:>13}" for c in cols))
-    for k in ("calibrations", "inputs", "identities"):
-        d = s[k]
-        lines.append(f"\n{k}: {d['n']} ({d['agrees']} agree, {d['differs']} differ), listed apart")
-    return "\n".join(lines)
-
-
-# --------------------------------------------------------------------------- text and HTML
-
 
 def _jsonable(v: Any) -> Any:
     if isinstance(v, tuple):
@@ -707,154 +574,3 @@ def _jsonable(v: Any) -> Any:
     if hasattr(v, "item"):  # numpy scalar
         return _jsonable(v.item())
     return v
-
-
-def format_value(v: Any, digits: int = 4) -> str:
-    """Short text form of a thesis or book value for tables."""
-    if v is None:
-        return "—"
-    if isinstance(v, str):
-        return v
-    if isinstance(v, (list, tuple)):
-        if len(v) > 6:
-            return "[" + ", ".join(format_value(x, 3) for x in v[:3]) + f", … ({len(v)} values)]"
-        return "[" + ", ".join(format_value(x, digits) for x in v) + "]"
-    try:
-        return f"{float(v):.{digits}g}"
-    except (TypeError, ValueError):
-        return str(v)
-
-
-def _tol_text(e: Entry) -> str:
-    if e.tolerance is None:
-        return ""
-    return f"±{e.tolerance:g}" + ("" if e.tolerance_kind == "absolute" else " rel")
-
-
-def format_table(entries: list[Entry], models=None) -> str:
-    """Plain-text table of ledger entries, grouped by chapter, one status column per model."""
-    ms = [m for m in MODELS if models is None or m in models]
-    short = {"reference": "ref", "thesis program": "prog", "printout fit": "fit"}
-    lines = []
-    for chap, title in CHAPTERS.items():
-        rows = [e for e in entries if e.chapter == chap]
-        if not rows:
-            continue
-        lines.append(f"== {title}")
-        w = max(len(e.id) for e in rows)
-        for e in rows:
-            st = "  ".join(f"{short[m]}:{_short_status(e, m):<8}" for m in ms)
-            lines.append(f"  {e.id:<{w}}  {e.kind[:5]:<5}  {st}  thesis {format_value(e.thesis):<12} "
-                         f"book {format_value(e.book):<12} {e.unit:<6} {_tol_text(e):<10} {e.source}")
-            if e.note:
-                lines.append(f"  {'':<{w}}  {e.note}")
-    return "\n".join(lines)
-
-
-def _short_status(e: Entry, m: str) -> str:
-    v = e.verdicts.get(m)
-    if v is None:
-        return "—"
-    s = {"agrees": "agrees", "differs": "differs", "not checkable": "no data"}[v.status]
-    return s + ("*" if v.sample == "in" else "")
-
-
-_COLOURS = {"agrees": "#1a7f37", "differs": "#b35900", "not checkable": "#6e7781"}
-_HEADERS = {"reference": "clean theory", "thesis program": "program", "printout fit": "printout fit"}
-
-
-def chapter_anchor(chapter: str) -> str:
-    """The HTML id of a chapter's group on the ledger page."""
-    return f"ledger-{chapter}"
-
-
-def html_contents(entries: list[Entry]) -> str:
-    """An HTML list of links to each chapter's group of :func:`html_table`, with its counts."""
-    import html
-
-    items = []
-    for chap, title in CHAPTERS.items():
-        rows = [e for e in entries if e.chapter == chap]
-        if rows:
-            p = [e for e in rows if e.kind == "prediction"]
-            n = sum(e.status == "agrees" for e in p)
-            items.append(f"<li><a href='#{chapter_anchor(chap)}'>{html.escape(title)}</a> — {len(rows)} rows, "
-                         f"{len(p)} predictions ({n} reproduced by the clean theory)</li>")
-    return "<ul class='ledger-contents'>" + "".join(items) + "</ul>"
-
-
-def html_table(entries: list[Entry], numbers: dict | None = None) -> str:
-    """HTML tables of ledger entries, one per chapter, for the book's ledger page.
-
-    Each entry is one row (number, id, one status cell per model, kind, thesis, book, tolerance)
-    and a second, full-width row with the source, the thesis' words and the notes.  The status cells
-    come right after the id, so they stay in view on a narrow page.  ``numbers`` maps ids to the
-    numbers of the overview figure.
-    """
-    import html
-
-    def esc(v: Any) -> str:
-        return html.escape(format_value(v))
-
-    style = ("<style>table.ledger{font-size:0.78em;border-collapse:collapse;width:100% !important;"
-             "table-layout:fixed !important}"
-             "table.ledger td,table.ledger th{padding:2px 4px;vertical-align:top;overflow-wrap:anywhere}"
-             "table.ledger col.n{width:4%}table.ledger col.id{width:21%}table.ledger col.st{width:9%}"
-             "table.ledger col.kind{width:8%}table.ledger col.tol{width:8%}table.ledger col.val{width:16%}"
-             "table.ledger tr.note td{color:#444;border-bottom:1px solid #ddd;padding-bottom:6px}"
-             "table.ledger code{font-size:0.95em}table.ledger .in{font-style:italic}</style>")
-    parts = [style]
-    for chap, title in CHAPTERS.items():
-        rows = [e for e in entries if e.chapter == chap]
-        if not rows:
-            continue
-        preds = [e for e in rows if e.kind == "prediction"]
-        kinds = {k: sum(e.kind == k for e in rows) for k in KINDS}
-        parts.append(f"<h3 id='{chapter_anchor(chap)}'>{html.escape(title)}</h3><p>{len(rows)} rows: "
-                     + ", ".join(f"{n} {k}{'s' if n != 1 else ''}" for k, n in kinds.items() if n)
-                     + f". Of the {len(preds)} predictions the clean theory reproduces "
-                     f"{sum(e.status == 'agrees' for e in preds)}.</p>")
-        parts.append("<table class='ledger'><colgroup><col class='n'><col class='id'>"
-                     + "<col class='st'>" * len(MODELS)
-                     + "<col class='kind'><col class='val'><col class='val'><col class='tol'></colgroup><thead><tr><th>#</th><th>id</th>"
-                     + "".join(f"<th>{_HEADERS.get(m, m)}</th>" for m in MODELS)
-                     + "<th>kind</th><th>thesis</th><th>book (clean theory)</th><th>tolerance</th>"
-                       "</tr></thead><tbody>")
-        for e in rows:
-            unit = f" {html.escape(e.unit)}" if e.unit else ""
-            cells = []
-            for m in MODELS:
-                v = e.verdicts.get(m)
-                if v is None:
-                    cells.append("<td>—</td>")
-                    continue
-                label = {"agrees": "agrees", "differs": "differs", "not checkable": "no data"}[v.status]
-                cls = " class='in'" if v.sample == "in" else ""
-                tip = html.escape(f"{m}: {format_value(v.book)} — {v.note}", quote=True)
-                cells.append(f"<td{cls} title=\"{tip}\" style='color:{_COLOURS[v.status]};font-weight:bold'>"
-                             f"{label}{' (evidence)' if v.sample == 'in' else ''}</td>")
-            ocr = " <em>(OCR reconstructed)</em>" if e.ocr == "reconstructed" else (
-                " <em>(lost in the OCR)</em>" if e.ocr == "lost" else "")
-            num = "" if numbers is None or e.id not in numbers else str(numbers[e.id])
-            parts.append(
-                f"<tr><td>{num}</td><td><code>{html.escape(e.id)}</code></td>{''.join(cells)}"
-                f"<td>{e.kind}</td><td>{esc(e.thesis)}{unit if e.thesis is not None else ''}{ocr}</td>"
-                f"<td>{esc(e.book)}{unit}</td><td title=\"{html.escape(e.why, quote=True)}\">{_tol_text(e)}</td>"
-                "</tr>")
-            notes = [f"<b>{html.escape(e.source)}</b>"]
-            if e.quote:
-                notes.append(f"<em>“{html.escape(e.quote)}”</em>")
-            for m in MODELS:
-                v = e.verdicts.get(m)
-                if v is not None and (m == "reference" or v.note != SAME_NOTE):
-                    fit = "" if not v.fitted else " [fitted: " + ", ".join(
-                        f"{html.escape(k)} = {format_value(x)}" for k, x in v.fitted.items()) + "]"
-                    notes.append(f"<b>{html.escape(m)}</b>: {html.escape(v.note)}{fit}"
-                                 + ("" if m == "reference" else f" ({esc(v.book)}{unit})"))
-            if e.ocr_note:
-                notes.append(f"<b>OCR</b>: {html.escape(e.ocr_note)}")
-            if e.why:
-                notes.append(f"<b>tolerance</b>: {html.escape(e.why)}")
-            parts.append(f"<tr class='note'><td></td><td colspan='{len(MODELS) + 5}'>{' — '.join(notes)}</td></tr>")
-        parts.append("</tbody></table>")
-    return "\n".join(parts)

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from gbcore import ledger
-from gbcore.ledger import registry
+from gbcore.ledger import compute, counts, registry
 from gbcore.theory.cache import CACHE_ENV
 from tests.helpers import ROOT, publish_results
 
@@ -102,6 +102,11 @@ def test_duplicate_detector_catches_a_datum_scored_twice():
     assert not ledger.duplicated_data([e, other])
     same_datum = registry.Entry(**{**other.__dict__, "datum": e.datum})
     assert ledger.duplicated_data([e, same_datum])
+    # one book value against the thesis' computed number and against its measurement: two data, once each
+    observed = registry.Entry(**{**e.__dict__, "id": "rig.observed", "datum": "rig.observed", "measured": True})
+    assert not ledger.duplicated_data([e, observed])
+    assert ledger.duplicated_data([e, observed, registry.Entry(**{**observed.__dict__, "id": "rig.observed2",
+                                                                   "datum": "rig.observed2"})])
 
 
 def test_every_difference_and_every_verdict_has_a_note():
@@ -141,12 +146,13 @@ def test_evidence_is_marked_in_sample():
 
 def test_calibrations_show_what_they_fitted():
     cd = entries()["rig.cd_calibration"]
-    assert cd.kind == "calibration"
+    assert cd.kind == "calibration" and cd.thesis == 0.6
     for m in ("reference", "thesis program"):
-        assert 0.3 < cd.verdicts[m].fitted["C_D"] < 1.2
+        # the calibration row holds the fitted C_D itself, and shows the fit beside it
+        assert 0.3 < cd.verdicts[m].book == cd.verdicts[m].fitted["C_D"] < 1.2
+        assert len(cd.verdicts[m].fitted["synchronous Hz after the fit"]) == 4
     assert entries()["stability.printout.kappa_fit"].verdicts["printout fit"].fitted["κ"] > 2.0
-    # and the prediction that the C_D of the thesis matches is judged with the same fitted value
-    assert entries()["rig.cd_0p6_matches_film_stiffness"].book == cd.verdicts["reference"].fitted["C_D"]
+    assert ledger.entry("rig.cd_0p6_matches_film_stiffness").id == "rig.cd_calibration"
 
 
 def test_reconstructed_ocr_values_are_flagged():
@@ -154,20 +160,133 @@ def test_reconstructed_ocr_values_are_flagged():
     assert k.ocr == "reconstructed" and "7.1954" in k.ocr_note
     assert entries()["stability.printout.kp4.threshold"].ocr == "reconstructed"
     assert abs(k.thesis[-1] - 7.1954e-03) < 1e-12
+    # a lost exponent or a garbled symbol is never "as printed": the row says what the OCR shows and the reading
+    for cid, shown in (("design.c_over_k", "0.9 x 10 sec"), ("ausman.base.mass_ratio", "Wi1 = 0.1"),
+                       ("orings.c_over_k_within_required", "1.7 x 10 see"),
+                       ("orings.worked_example.c_energy", "8.1 x 10 in"), ("rig.line_feed_factor", "= 1.46"),
+                       ("rig.probe_accuracy_fraction", "loop in"), ("orings.viton_static_stiffness", "x 10 lbf/in"),
+                       ("stability.printout.kp10.threshold", "THRESHOLD")):
+        c = registry._REGISTRY[cid]
+        assert c.ocr == "reconstructed" and shown in c.ocr_note, cid
 
 
-def test_headline_counts_predictions_only():
-    s = ledger.summary(list(entries().values()))
+def test_headline_counts_predictions_only_split_by_form():
+    rows = list(entries().values())
+    s = ledger.summary(rows)
     h = s["headline"]
-    parts = ("clean theory", "reconstructed program", "only by the hypothesis built on it", "not reproduced",
-             "not checkable")
-    assert sum(h[k] for k in parts) == h["predictions"]
-    assert h["predictions"] == sum(e.kind == "prediction" for e in entries().values())
-    for kind, key in (("calibration", "calibrations"), ("input", "inputs"), ("identity", "identities")):
-        assert s[key]["n"] == sum(e.kind == kind for e in entries().values())
-        assert not set(s[key]["ids"]) & {i for ids in s["headline_ids"].values() for i in ids}
+    preds = [e for e in rows if e.kind == "prediction"]
+    assert h["predictions"]["total"] == len(preds)
+    for form in ledger.FORMS:
+        assert h["predictions"][form] == sum(e.form == form for e in preds)
+        assert sum(h[k][form] for k in counts.OUTCOMES) == h["predictions"][form]
+    for k in counts.OUTCOMES:
+        assert h[k]["total"] == h[k]["quantitative"] + h[k]["qualitative"] == len(s["headline_ids"][k])
+        assert all(entries()[i].kind == "prediction" for i in s["headline_ids"][k])
+    for kind in ledger.KINDS[1:]:
+        assert s["kinds"][kind]["n"] == sum(e.kind == kind for e in rows)
+        assert not set(s["kinds"][kind]["ids"]) & {i for ids in s["headline_ids"].values() for i in ids}
     for m, per in s["by_model"].items():
-        assert sum(per["total"].values()) == h["predictions"], m
+        assert sum(per["total"].values()) == h["predictions"]["total"], m
+    # a qualitative row is a sentence; a quantitative one a number with a tolerance
+    for e in preds:
+        assert (e.form == "qualitative") == isinstance(e.thesis, str), e.id
+        assert e.form == "qualitative" or e.tolerance is not None, e.id
+    assert all(e.form is None for e in rows if e.kind != "prediction")
+
+
+def test_summary_names_each_judge_and_what_it_fitted():
+    s = ledger.summary(list(entries().values()))
+    assert set(s["models"]) == set(ledger.JUDGES)
+    assert s["models"]["thesis program"]["fitted"] == [] and s["models"]["reference"]["fitted"] == []
+    assert s["models"]["printout fit"]["fitted"] and "κ" in s["models"]["printout fit"]["fitted"][0]
+    for d in s["models"].values():
+        assert d["description"]
+    for chap, d in s["chapters"].items():
+        assert d["verdict"] in ("reproduces", "partly reproduces", "does not reproduce", "cannot be checked")
+
+
+#: rows whose kind says what they test (a reviewer's reading of each against the thesis)
+NAMED_KINDS = {
+    "arithmetic": ("design.Q", "design.damping_fraction_kp1_cp10", "design.c_over_k", "orings.table.kp",
+                   "orings.table.cp", "orings.worked_example.c_bandwidth", "orings.worked_example.c_energy",
+                   "orings.worked_example.k", "orings.c_over_k_within_required", "rig.turbine_estimate",
+                   "rig.max_speed_low_efficiency", "rig.feeding_parameter", "rig.Q", "rig.line_feed_factor"),
+    "method": ("film.axial_steps_10_to_100", "reynolds.valid_to_0p4"),
+    "simulation": ("orings.energy_always_below", "orings.energy_less_consistent"),
+    "derived": ("stability.s343.gain",),
+    "calibration": ("rig.cd_calibration", "stability.printout.kappa_fit"),
+    "calibrated": ("rig.viton_threshold_45psig_calibrated", "rig.viton_threshold_55psig_calibrated"),
+    "prediction": ("rig.viton_threshold_45psig", "rig.viton_threshold_55psig", "rig.silicon_gamma_45psig",
+                   "rig.silicon_gamma_45psig_observed", "rig.viton_stable_42500_45psig",
+                   "stability.s343.upper_boundary_lambda", "orings.viton_no_peak", "orings.viton_phase_90_at_250",
+                   "rig.whirl_well_below_half_speed", "film.printout_eps0_kp4"),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(NAMED_KINDS))
+def test_named_rows_have_their_kind(kind):
+    for cid in NAMED_KINDS[kind]:
+        assert registry._REGISTRY[cid].kind == kind, cid
+
+
+@pytest.mark.parametrize("cid", [c.id for c in CLAIMS if c.kind == "arithmetic"])
+def test_arithmetic_is_the_same_under_every_judge(cid):
+    # the thesis' own numbers from its own inputs: every judge computes them itself, and they must coincide
+    c = registry._REGISTRY[cid]
+    values = {m: c.compute(m) for m in c.judges}
+    ref = values["reference"]
+    for m, v in values.items():
+        assert counts._fingerprint(v) == counts._fingerprint(ref), (cid, m, v, ref)
+    assert all(j.same_as == "reference" for m, j in c.judges.items() if m != "reference"), cid
+
+
+def test_a_simulation_is_never_agrees():
+    sims = [e for e in entries().values() if e.kind == "simulation"]
+    assert sims and all(v.status == "not checkable" for e in sims for v in e.verdicts.values())
+    # even when the synthetic data bear the statement out, and the registry refuses to declare otherwise
+    c = registry.Claim("orings.sim", "orings", "s", "a statement", "", None, "relative", "w", "simulation", "q",
+                       {"reference": ledger.Judge("not checkable", "n")}, lambda model: ("it holds", True))
+    assert ledger.evaluate(c).status == "not checkable"
+    with pytest.raises(ValueError, match="simulation"):
+        ledger.claim("orings.sim2", chapter="orings", kind="simulation", source="s", thesis="a statement",
+                     expect="agrees")
+
+
+def test_calibrated_rows_name_their_calibration_and_are_never_counted():
+    rows = list(entries().values())
+    ids = {i for ids in ledger.summary(rows)["headline_ids"].values() for i in ids}
+    for e in rows:
+        if e.kind == "calibrated":
+            assert entries()[e.calibrated_by].kind == "calibration" and e.id not in ids, e.id
+    with pytest.raises(ValueError, match="calibrated_by"):
+        ledger.claim("rig.cal2", chapter="rig", kind="calibrated", source="s", thesis=1.0, tolerance=0.1)
+
+
+def test_rig_predictions_are_made_at_the_thesis_inputs():
+    # C_D = 0.6 and the groups section 6.1 prints, for every judge; the calibrated rig only in rows of its own
+    from gbcore.thesis import program, rig
+    from gbcore.thesis.cases import RIG_GROUPS
+
+    assert RIG_GROUPS.discharge_coefficient == 0.6 and RIG_GROUPS.feeding_parameter == 0.82
+    assert RIG_GROUPS.rotor_mass == 1920.0
+    for p, lo, hi in ((45.0, 36000.0, 37500.0), (55.0, 41500.0, 43000.0)):
+        e = entries()[f"rig.viton_threshold_{p:g}psig"]
+        for m, v in e.verdicts.items():
+            want = rig.threshold_at("viton 60", p, RIG_GROUPS, program.variant(m)).speed_rpm
+            assert v.book == pytest.approx(want, rel=1e-12), (e.id, m)
+        assert lo < e.book < hi and e.status == "differs"
+        cal = entries()[f"rig.viton_threshold_{p:g}psig_calibrated"]
+        assert cal.book != e.book and cal.calibrated_by == "rig.cd_calibration"
+    g = entries()["rig.silicon_gamma_45psig"]
+    assert g.book == entries()["rig.silicon_gamma_45psig_observed"].book
+    assert entries()["rig.silicon_gamma_45psig_observed"].measured
+
+
+def test_measurements_are_judged_by_every_judge():
+    for cid in ("rig.silicon_gamma_45psig_observed", "rig.viton_stable_42500_45psig", "rig.synchronous_65psig"):
+        e = entries()[cid]
+        assert e.measured and e.kind == "prediction"
+        assert set(e.verdicts) == set(ledger.JUDGES), cid
 
 
 def test_compare_rules():
@@ -226,7 +345,7 @@ def test_json_is_strict_and_keeps_the_first_edition_keys():
 
 
 def test_first_edition_ids_still_find_their_row():
-    assert ledger.entry("rig.silicon_gamma_45psig_observed").id == "rig.silicon_gamma_45psig"
+    assert ledger.entry("rig.silicon_gamma_45psig_predicted").id == "rig.silicon_gamma_45psig"
     assert ledger.entry("stability.printout.kp10.L0.60.gamma").id == "stability.printout.gamma"
     assert [c.id for c in ledger.declared("ross")] == [c.id for c in CLAIMS if c.id.startswith("ross.")]
 
@@ -254,8 +373,9 @@ def test_cli_json_and_filters(capsys, monkeypatch):
     assert rows and all(set(r["verdicts"]) == {"printout fit"} for r in rows)
     assert main(["ledger", "--summary", "--json"]) == 0
     s = json.loads(capsys.readouterr().out)
-    assert set(s["by_model"]) == set(ledger.MODELS) and "headline" in s
-    assert s["by_model"]["reference"]["total"]["agrees"] == s["headline"]["clean theory"]
+    assert set(s["by_model"]) == set(ledger.JUDGES) and "headline" in s
+    assert s["by_model"]["reference"]["total"]["agrees"] == s["headline"]["clean theory"]["total"]
+    assert s["models"]["thesis program"]["fitted"] == []
 
 
 @pytest.mark.parametrize("bad", ["", "nope", "design"])
@@ -279,27 +399,27 @@ def test_cli_table_and_summary():
     assert "design.Q" in out.stdout and "entries" in out.stdout
     out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--chapter", "design", "--summary"],
                          capture_output=True, text=True, check=True)
-    assert "predictions" in out.stdout and "inputs" in out.stdout
+    assert "predictions" in out.stdout and "input: " in out.stdout and "quantitative" in out.stdout
 
 
 def test_second_process_only_when_this_one_has_other_claims(tmp_path, monkeypatch):
     """The ROSS and full-film claims go to a second process only beside other work, never with the cache off."""
     monkeypatch.setenv(CACHE_ENV, str(tmp_path))                      # an empty cache: nothing computed yet
     monkeypatch.setattr(os, "cpu_count", lambda: 2)
-    monkeypatch.delenv(registry.WORKERS_ENV, raising=False)
+    monkeypatch.delenv(compute.WORKERS_ENV, raising=False)
     every = registry.declared()
-    heavy = [c.id for c in every if c.id.startswith(registry.PARALLEL_PREFIXES)]
+    heavy = [c.id for c in every if c.id.startswith(compute.PARALLEL_PREFIXES)]
     assert heavy and len(heavy) < len(every)
-    assert registry.worker_claims(every) == heavy
+    assert compute.worker_claims(every) == heavy
     # the ROSS chapter alone: every claim is the worker's kind, so this process computes them itself
     ross = registry.declared("ross")
-    assert ross and all(c.id.startswith(registry.PARALLEL_PREFIXES) for c in ross)
-    assert registry.worker_claims(ross) == []
-    monkeypatch.setenv(registry.WORKERS_ENV, "0")
-    assert registry.worker_claims(every) == []
-    monkeypatch.delenv(registry.WORKERS_ENV)
+    assert ross and all(c.id.startswith(compute.PARALLEL_PREFIXES) for c in ross)
+    assert compute.worker_claims(ross) == []
+    monkeypatch.setenv(compute.WORKERS_ENV, "0")
+    assert compute.worker_claims(every) == []
+    monkeypatch.delenv(compute.WORKERS_ENV)
     monkeypatch.setattr(os, "cpu_count", lambda: 1)
-    assert registry.worker_claims(every) == []
+    assert compute.worker_claims(every) == []
     monkeypatch.setattr(os, "cpu_count", lambda: 2)
     monkeypatch.setenv(CACHE_ENV, "off")
-    assert registry.worker_claims(every) == []
+    assert compute.worker_claims(every) == []

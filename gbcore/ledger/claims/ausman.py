@@ -64,14 +64,15 @@ for _id, _field, _val, _ocr in (
         ("inertia_ratio", "mass_ratio", 0.1, "'7:' = 0.1': I' = I_B/I_R (the conical system's ratio)")):
     claim(f"ausman.base.{_id}", chapter="ausman", source=f"{_SRC}, Results", kind="input", thesis=_val,
           quote=_ocr.split("'")[1] if "'" in _ocr else "", tolerance=1e-12, tolerance_kind="absolute",
-          why="as read (exact)", ocr="reconstructed" if _id == "F0" else "as printed",
-          ocr_note=f"OCR {_ocr}", note="an input: the value gbcore's Fig. 4 system uses, read from the OCR")(
+          why="as read (exact)", ocr="reconstructed",
+          ocr_note=f"the OCR prints {_ocr}: the symbol is read from its place in the list of the paper's parameters", note="an input: the value gbcore's Fig. 4 system uses, read from the OCR")(
         (lambda model, f=_field: getattr(a2.fig4_system(), f)) if _field else (lambda model: a2.PAPER_MASS_RATIO))
 
 
-@claim("ausman.base.S_over_H2", chapter="ausman", source=f"{_SRC}, Results", kind="input", thesis=0.454,
+@claim("ausman.base.S_over_H2", chapter="ausman", ocr="reconstructed", source=f"{_SRC}, Results", kind="input", thesis=0.454,
        quote="Si/H2 = 0.454", tolerance=1e-12, tolerance_kind="absolute", why="as read (exact)",
-       ocr_note="OCR 'Si/H2 = 0.454', read as Ω/H² = m_R p_a C⁵/(36 π μ² R⁴ D L)",
+       ocr_note="the OCR prints 'Si/H2 = 0.454': the symbol is read as the paper's Ω/H² = m_R p_a C⁵/(36 π μ² R⁴ D L) "
+                "from its nomenclature",
        note="an input: used for translatory whirl (Figs 9-10)")
 def _s_over_h2(model) -> float:
     return a2.PAPER_CYLINDRICAL_PARAMETER

@@ -23,7 +23,7 @@ def _load(model) -> float:
     return DESIGN_BEARING.groups().load
 
 
-@claim("design.Q", chapter="design", kind="prediction", source="Fig. 3.3.1 (MASS PARAM 524.9000); section 3.4 (524)",
+@claim("design.Q", chapter="design", kind="arithmetic", source="Fig. 3.3.1 (MASS PARAM 524.9000); section 3.4 (524)",
        quote="Dimensionless rotor mass (Q) = 524", thesis=524.9, tolerance=0.005, why=_MU_WHY,
        note="tests the reconstructed normalisation Q = 2 m_r p_a C⁵/(μ² R⁴ L D) with m_r = 2.96 lbf / g and "
             "air's μ at 20 °C")
@@ -38,7 +38,7 @@ def _mass_ratio(model) -> float:
     return DESIGN_BEARING.groups().mass_ratio
 
 
-@claim("design.damping_fraction_kp1_cp10", chapter="design", kind="prediction", source="section 4.1",
+@claim("design.damping_fraction_kp1_cp10", chapter="design", kind="arithmetic", source="section 4.1",
        quote="Based on the rotor mass and K̄p = 1.0, C̄p = 10 corresponds to a damping rate of about 15 per cent "
              "of the critical rate",
        thesis=0.15, tolerance=0.01, tolerance_kind="absolute", why="the thesis says 'about 15 per cent'",
@@ -53,7 +53,8 @@ def _c_over_k(ratio: float) -> float:
 
 _RATIOS = ((2, 25.0, 5.6e-4), (5, 7.0, 1.6e-4), (10, 4.0, 0.9e-4))
 
-claim("design.c_over_k", chapter="design", kind="prediction", source="section 4.1",
+claim("design.c_over_k", chapter="design", ocr="reconstructed",
+      ocr_note="the OCR prints '5.6, 1.6 and 0.9 x 10 sec': the exponent is lost; read as × 10⁻⁴ s, the only reading that makes c/k over C̄p/K̄p the same at the three pressures (0.224-0.229e-4 s)", kind="arithmetic", source="section 4.1",
       quote="taking C̄p = 10, C̄p/K̄p = 25, 7 and 4 at P̄s = 2, 5 and 10 respectively. Translated into actual "
             "coefficients these represent ratios of 5.6, 1.6 and 0.9 × 10⁻⁴ sec respectively.",
       thesis=[r[2] for r in _RATIOS], unit="s", tolerance=0.05e-4, tolerance_kind="absolute",

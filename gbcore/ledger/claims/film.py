@@ -111,6 +111,21 @@ claim("film.printout_eps0", chapter="film", kind="prediction", source="Fig. 3.3.
       replaces=("film.printout_eps0.choked_without_sqrt_k",))(
     lambda model: list(printout_eccentricity(_key(model))))
 
+
+
+def _eps_kp4(model: str) -> list:
+    eps = film.eccentricity_for_load(design(5.0, film.VARIANTS[_key(model)]), np.array([1.1, 1.2]), 0.2).eccentricity
+    return [float(e) for e in eps]
+
+
+claim("film.printout_eps0_kp4", chapter="film", kind="prediction", source="Fig. 3.3.1 (ECC RATIO, Λ = 1.10-1.20, K̄p = 4)",
+      quote="ECC RATIO ... 1.10 0.134 ... 1.20 0.134", thesis=[0.134, 0.134], within=True, tolerance=0.0015,
+      tolerance_kind="absolute", why=_EPS_WHY + "; only the two values the K̄p = 10 block does not print (at "
+      "Λ = 0.90-1.00 the K̄p = 4 block repeats it: ε0 does not depend on the support)", expect="differs",
+      note="ε0 at W̄ = 0.2, P̄s = 5 at Λ = 1.1 and 1.2: the clean film is stiffer, ε0 about 0.013 below the printout's",
+      models={"thesis program": Judge("agrees", "part of P1's evidence (the printout's ε0 column): with choked flow "
+                                                "without √k the locus runs through it; not a test", "in")})(_eps_kp4)
+
 # --------------------------------------------------------------------------- Fig. 3.3.2: Lund's loads
 
 
@@ -152,7 +167,7 @@ def _axial_steps(model: str) -> tuple[str, bool]:
             f"P̄s = 2, ε0 = 0.5: {100 * gaps[1]:.2f} %; P̄s = 5, ε0 = 0.1: {100 * gaps[2]:.2f} %)", worst < 0.01)
 
 
-claim("film.axial_steps_10_to_100", chapter="film", kind="prediction", source="section 3.3",
+claim("film.axial_steps_10_to_100", chapter="film", kind="method", source="section 3.3",
       quote="The division of bearing length in the numerical computation was increased from 10 to 100 with no "
             "significant effect.",
       thesis="10 → 100 axial steps: no significant effect on the load",

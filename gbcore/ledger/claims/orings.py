@@ -13,15 +13,15 @@ import numpy as np
 from ...thesis.cases import DESIGN_BEARING, RIG_BEARING
 from ..registry import claim
 from ...model.supports import ORING_TABLE, VITON_60, ViscousSupport, loss_factor
-from ...thesis.oring_tests import (WORKED_EXAMPLE, fig513_points, forced_response, frequency_laws,
-                                   reduction_error_study, support_at)
+from ...thesis.oring_tests import (THESIS_APPARATUS, WORKED_EXAMPLE, fig513_points, forced_response, frequency_laws,
+                                   reduction_error_study, resonance_frequency, support_at)
 
 _WHY = ("k and c were read off the curves of Fig. 5.1.3 to 2-3 significant figures; "
         "1 % covers that reading and the thesis' rounding of K̄p and C̄p")
 
 _TABLE = list(ORING_TABLE.values())
 
-claim("orings.table.kp", chapter="orings", kind="prediction", source="section 6.1 table",
+claim("orings.table.kp", chapter="orings", kind="arithmetic", source="section 6.1 table",
       quote="Stiffness lbf/in ... K̄p: 75° Silicon 5,400 0.95; 60° Nitrile 17,300 3.06; 75° 15,800 2.80; "
             "90° 29,000 5.13",
       thesis=[p.thesis_kp for p in _TABLE], tolerance=0.01, why=_WHY,
@@ -30,7 +30,7 @@ claim("orings.table.kp", chapter="orings", kind="prediction", source="section 6.
       replaces=tuple(f"orings.{p.material.replace(' ', '_')}.kp" for p in _TABLE))(
     lambda model: [p.support_stiffness(RIG_BEARING) for p in _TABLE])
 
-claim("orings.table.cp", chapter="orings", kind="prediction", source="section 6.1 table; section 6.3 (Viton)",
+claim("orings.table.cp", chapter="orings", kind="arithmetic", source="section 6.1 table; section 6.3 (Viton)",
       quote="Damping lbf s/in ... C̄p: 0.83 11.1; 5.40 72.4; 6.20 83.3; 6.40 86.0 (6.1); the damping rate was "
             "estimated to be 11.6 lbf s/in at 250 c/s ... C̄p = 156 (6.3)",
       thesis=[p.thesis_cp for p in _TABLE] + [VITON_60.thesis_cp], tolerance=0.01, why=_WHY,
@@ -48,12 +48,82 @@ claim("orings.viton_60.kp", chapter="orings", source=VITON_60.source, kind="inpu
     lambda model: VITON_60.support_stiffness(RIG_BEARING))
 
 
+# --------------------------------------------------------------------------- the Viton tests of section 5.1.3
+
+_VITON_TEST = ("The response of the Viton rings do not conform to the behaviour of the other materials. The response "
+               "continues to increase down to 15 c/s, with no peak, and the force and displacement are found to have "
+               "a phase difference of 90° at 250 c/s for the 60° shore.")
+#: the Viton tests: one test per ring "with a weight of 10 lbf and a constant force of 0.457 lbf" (section 5.1.3)
+_VITON_RIG = THESIS_APPARATUS.with_weight(10.0, 0.457)
+_VITON_WHY = ("the 60° Viton as section 6.3 models it (k = 15,800 lbf/in, c = 11.6 lbf s/in per ring), one degree of freedom on the apparatus of section 5.1.2 with the 10 lbf weight")
+
+
+def _viton_response(f):
+    return forced_response(f, VITON_60.stiffness_lbf_in, VITON_60.damping_lbf_s_in, _VITON_RIG.equivalent_mass(),
+                           _VITON_RIG.equivalent_force())
+
+
+def _viton_no_peak(model) -> tuple[str, bool]:
+    f = np.geomspace(15.0, 2000.0, 4001)
+    a = _viton_response(f).amplitude_in
+    i = int(np.argmax(a))
+    rising = i == 0
+    return ((f"the response falls from 15 c/s, with no peak" if rising else
+             f"a resonance peak at {f[i]:.0f} c/s, {a[i] / a[0]:.1f} times the response at 15 c/s"), rising)
+
+
+claim("orings.viton_no_peak", chapter="orings", kind="prediction", measured=True, source="section 5.1.3 (60° Viton)",
+      quote=_VITON_TEST, thesis="the Viton's response keeps rising as the frequency falls to 15 c/s, with no peak",
+      why="'no peak': the largest response of 15-2000 c/s at 15 c/s; " + _VITON_WHY, expect="differs",
+      note="the constant k and c the thesis gives the Viton in section 6.3 put a clear resonance on the apparatus: "
+           "they cannot describe the Viton it measured, whose stiffness must fall steeply at low frequency")(
+    _viton_no_peak)
+
+
+def _viton_phase(model) -> float:
+    return resonance_frequency(ViscousSupport(VITON_60.stiffness_lbf_in, VITON_60.damping_lbf_s_in),
+                               _VITON_RIG.equivalent_mass())
+
+
+claim("orings.viton_phase_90_at_250", chapter="orings", kind="prediction", measured=True,
+      source="section 5.1.3 (60° Viton)", quote=_VITON_TEST, thesis=250.0, unit="c/s", tolerance=0.1,
+      why="printed as a round 250 c/s: ±10 %; the frequency of 90° phase lag of " + _VITON_WHY, expect="differs",
+      note="90° of phase falls at the natural frequency, 89 c/s with the section 6.3 stiffness: the measured 250 c/s "
+           "needs a ring about eight times stiffer at that frequency")(_viton_phase)
+
+claim("orings.viton_static_stiffness", chapter="orings", kind="prediction", measured=True,
+      source="section 5.1.3 (Viton, static test)",
+      quote="A static stiffness test was also carried out and the material was found to be quite anelastic. ... The "
+            "stiffness of the 60° and 75° O-rings on this basis are estimated to be about 3 and 6 × 10³ lbf/in "
+            "respectively.",
+      thesis="static stiffness of about 3 × 10³ lbf/in (60° Viton) and 6 × 10³ lbf/in (75°)", ocr="reconstructed",
+      ocr_note="the OCR prints 'about 3 and 6 x 10 lbf/in': the exponent is lost; read as 10³, below the dynamic "
+               "stiffnesses of the section 6.1 table (5,400-29,000 lbf/in), as a rubber's static stiffness is",
+      expect="not checkable",
+      note="neither the thesis nor the book has a model of the anelastic rubber's static stiffness, and the test "
+           "readings are not in the OCR")(
+    lambda model: ("no model of the static stiffness; the readings are lost", None))
+
+
+@claim("orings.viton_damping_energy", chapter="orings", kind="arithmetic", source="sections 5.1.3 and 6.3 (60° Viton)",
+       quote="Using equation 5.1.2 the damping rate works out at about 11.5 lbf s/in for the 60° shore.",
+       thesis=156.0, tolerance=0.01, why=_WHY + "; the section 6.3 C̄p = 156 of the Viton, which 6.3 bases on "
+       "'11.6 lbf s/in at 250 c/s'",
+       expect="differs",
+       note="C̄p of 11.5 lbf s/in (section 5.1.3's figure) in the rig's groups is 154.3, 1.1 % below the 156 that "
+            "section 6.3 gives for its 11.6: the thesis' two figures for one damping differ by a little more than "
+            "their rounding")
+def _viton_cp(model) -> float:
+    return VITON_60.support_damping(RIG_BEARING) * 11.5 / VITON_60.damping_lbf_s_in
+
+
 # --------------------------------------------------------------------------- worked example, 5.1.3
 
 _WE = "section 5.1.3 (60° nitrile worked example)"
 
 
-@claim("orings.worked_example.c_bandwidth", chapter="orings", kind="prediction", source=f"{_WE}, eq. 5.1.1",
+@claim("orings.worked_example.c_bandwidth", chapter="orings", ocr="reconstructed",
+      ocr_note="the OCR prints the lever ratio as '(H)' and 7.8 appears nowhere; read as (a + b)/a = 7.8/6.0 from a = 6.0 in, b = 1.8 in, which also gives eq. 5.1.3's 12,800", kind="arithmetic", source=f"{_WE}, eq. 5.1.1",
        quote="From equation 5.1.1 c = 11.55 × (7.8/6.0)² × 2π × 21.5/386 = 6.8 lbf s/in", thesis=6.8,
        unit="lbf s/in", tolerance=0.05, tolerance_kind="absolute", why="printed to 2 significant figures",
        note="c = M(l_m/a)²Δω = 11.55 lb/g × (7.8/6.0)² × 2π × 21.5 c/s")
@@ -61,7 +131,8 @@ def _c_bandwidth(model) -> float:
     return WORKED_EXAMPLE.damping_bandwidth()
 
 
-@claim("orings.worked_example.c_energy", chapter="orings", kind="prediction", source=f"{_WE}, eq. 5.1.2",
+@claim("orings.worked_example.c_energy", chapter="orings", ocr="reconstructed",
+      ocr_note="the OCR prints '2 x 0.915 x 10' and '8.1 x 10 in': both exponents are lost; read as 10⁴ and 8.1 × 10⁻⁴ in, with which the expression gives 4.49, not the printed 4.25 (a factor lost in the OCR, or a slip of the thesis)", kind="arithmetic", source=f"{_WE}, eq. 5.1.2",
        quote="From equation 5.1.2 c = 2 × 0.915 × 10⁴/(8.1 × 2π × 80) = 4.25 lbf s/in", thesis=4.25,
        unit="lbf s/in", tolerance=0.005, tolerance_kind="absolute", why="printed to 3 significant figures",
        expect="differs",
@@ -71,7 +142,8 @@ def _c_energy(model) -> float:
     return WORKED_EXAMPLE.damping_energy()
 
 
-@claim("orings.worked_example.k", chapter="orings", kind="prediction", source=f"{_WE}, eq. 5.1.3",
+@claim("orings.worked_example.k", chapter="orings", ocr="reconstructed",
+      ocr_note="the OCR prints 'It = (2n 180)2 x 11.55 x(H)2/386 = 12,800': read as k = (2π × 80)² × 11.55 × (7.8/6.0)²/386, the lever ratio reconstructed as for eq. 5.1.1", kind="arithmetic", source=f"{_WE}, eq. 5.1.3",
        quote="From equation 5.1.3 k = (2π × 80)² × 11.55 × (7.8/6.0)²/386 = 12,800 lbf/in", thesis=12800.0,
        unit="lbf/in", tolerance=50.0, tolerance_kind="absolute", why="printed to 3 significant figures (12,800)",
        note="k = M(l_m/a)²ω₀² = 11.55 lb/g × (7.8/6.0)² × (2π × 80 c/s)²")
@@ -91,7 +163,7 @@ def _peak_gap(zeta: float = 0.2) -> tuple[float, float]:
     return float(1.0 - f[i] / fn), float(r.amplitude_in[i] / rn - 1.0)
 
 
-@claim("orings.natural_and_peak_frequency", chapter="orings", kind="prediction", source="section 5.1.1",
+@claim("orings.natural_and_peak_frequency", chapter="orings", kind="method", source="section 5.1.1",
        quote="x0 may be taken as the peak amplitude, since the natural frequency and frequency of maximum amplitude "
              "are very close for damping rates up to 0.2 of critical",
        thesis="natural frequency and frequency of maximum amplitude very close up to 0.2 of critical damping",
@@ -124,7 +196,8 @@ def _kerr(model) -> tuple[str, None]:
     return (f"the thesis' own O-rings: {100 * min(z):.0f}-{100 * max(z):.0f} % of critical", None)
 
 
-@claim("orings.c_over_k_within_required", chapter="orings", kind="prediction", source="section 4.1",
+@claim("orings.c_over_k_within_required", chapter="orings", ocr="reconstructed",
+      ocr_note="the OCR prints '1.07 - 1.7 x 10 see': the exponent is lost; read as × 10⁻⁴ s, the only exponent that puts Kerr's ratios inside the required 0.9-5.6 × 10⁻⁴ s", kind="arithmetic", source="section 4.1",
        quote="The actual damping/stiffness ratios varied between 1.07 - 1.7 × 10⁻⁴ sec, which were within the range "
              "required.",
        thesis="the O-rings' damping/stiffness ratios (Kerr: 1.07-1.7e-4 s) lie within the range "
@@ -157,7 +230,7 @@ def _sub_bearings(model) -> tuple[str, None]:
 
 # --------------------------------------------------------------------------- Fig. 5.1.3 trend
 
-@claim("orings.fig513_trend", chapter="orings", kind="prediction", source="section 5.1.3, Fig. 5.1.3",
+@claim("orings.fig513_trend", chapter="orings", kind="arithmetic", source="section 5.1.3, Fig. 5.1.3",
        quote="These results show the characteristic increase in stiffness and decrease in damping as the frequency "
              "of loading is increased.",
        thesis="stiffness increases and damping decreases as the frequency of loading increases",
@@ -218,11 +291,13 @@ _QUOTE = ("The estimate of the damping rate by the latter method is found to giv
           "reliable.")
 
 
-@claim("orings.energy_always_below", chapter="orings", kind="prediction", source="section 5.1.3", quote=_QUOTE,
+@claim("orings.energy_always_below", chapter="orings", kind="simulation", source="section 5.1.3", quote=_QUOTE,
        thesis="the energy method (5.1.2) gives damping always below the bandwidth method (5.1.1)",
-       why="'always' read as in at least 95 % of the curves; " + _STUDY,
-       note="the rubber's stiffness rises with frequency and widens the resonance, so 5.1.1 reads high; for a "
-            "viscous O-ring the two would straddle each other")
+       why="'always' read as in at least 95 % of the curves; " + _STUDY, expect="not checkable",
+       note="not checkable: the thesis' own estimates (Fig. 5.1.2) are not in the OCR, and the book's synthetic "
+            "curves, whose noise it chose, show only that the statement is consistent: the rubber's stiffness rises "
+            "with frequency and widens the resonance, so 5.1.1 reads high; for a viscous O-ring the two would "
+            "straddle each other")
 def _always_below(model) -> tuple[str, bool]:
     s = energy_vs_bandwidth_calibrated()
     v, r = s["viscous"], s["rubber"]
@@ -231,11 +306,13 @@ def _always_below(model) -> tuple[str, bool]:
             "O-ring", r["fraction_energy_below"] >= 0.95)
 
 
-@claim("orings.energy_less_consistent", chapter="orings", kind="prediction", source="section 5.1.3", quote=_QUOTE,
+@claim("orings.energy_less_consistent", chapter="orings", kind="simulation", source="section 5.1.3", quote=_QUOTE,
        thesis="the energy method gives results which are less consistent than the bandwidth method",
        why="'less consistent' read as a larger coefficient of variation of the estimates; " + _STUDY,
-       note="with the calibration error the thesis blames, the energy estimate scatters more; with reading errors "
-            "alone it would scatter about half as much as the bandwidth one")
+       expect="not checkable",
+       note="not checkable: the thesis' own estimates (Fig. 5.1.2) are not in the OCR; in the book's synthetic "
+            "curves the energy estimate scatters more only with the calibration error the thesis blames (with "
+            "reading errors alone it would scatter about half as much as the bandwidth one)")
 def _less_consistent(model) -> tuple[str, bool]:
     r = energy_vs_bandwidth_calibrated()["rubber"]
     r0 = energy_vs_bandwidth()["rubber"]

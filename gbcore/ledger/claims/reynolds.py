@@ -39,7 +39,7 @@ def _valid(model) -> tuple[str, bool]:
     return text, g[worst] >= 0.4
 
 
-claim("reynolds.valid_to_0p4", chapter="reynolds", kind="prediction", source="section 2.2.1",
+claim("reynolds.valid_to_0p4", chapter="reynolds", kind="method", source="section 2.2.1",
       quote="The 'linearized ph' equilibrium solution partially retains the nonlinear influence of eccentricity "
             "ratio and is valid for the stability of a loaded bearing (ε ≤ 0.4 say) over the entire range of Λ.",
       thesis="the linearized ph solution is valid up to ε = 0.4 over the range of Λ (self-acting bearing)",

@@ -1,14 +1,17 @@
 """Ledger: the test rig (chapter 4, Table I) and theory against experiment (chapters 5 and 6).
 
-The rig is *calibrated where it should be*: its groups come from Table I with air at room
-temperature (section 4.3: the supply air passes along 50 ft of pipe and is not cooled), and
-the one parameter of the film the thesis itself calibrated, the restrictors' C_D, is fitted
-to the synchronous whirl frequencies measured at 65 psig (the section 6.1 table), for each
-model separately (:func:`gbcore.thesis.rig.calibrate_discharge_coefficient`).  That fit is a
-calibration row; the thresholds, frequency ratios and the other predictions are then judged
-out of sample under it.  Fig. 5.4.1's and Fig. 6.3.1's measured points are not in the OCR
-text as numbers: the experiment enters only through the statements of sections 5.3, 5.4,
-6.1 and 6.3 that survive, and the statements that need the lost points are not checkable.
+Every prediction is judged where the thesis made it: at the thesis' own inputs, the groups
+section 6.1 prints (Λs = 0.82, W̄ = 0.195, λ = 1.46, Q = 1920, m̄ = 0.385) with C_D = 0.6
+(section 6.2), :data:`gbcore.thesis.cases.RIG_GROUPS`, for every judge.  The groups recomputed
+from Table I (air at room temperature: section 4.3, the supply air passes along 50 ft of pipe
+and is not cooled) are arithmetic rows.  A C_D fitted to the synchronous whirl frequencies
+measured at 65 psig (the section 6.1 table), for each judge separately
+(:func:`gbcore.thesis.rig.calibrate_discharge_coefficient`), is a calibration row holding the
+fitted C_D; what the calibrated rig then gives for the Viton thresholds is shown in rows of
+kind ``calibrated``, never counted.  Fig. 5.4.1's and Fig. 6.3.1's measured points are not in
+the OCR text as numbers: the experiment enters through the statements and the few measured
+numbers of sections 5.3, 5.4, 6.1 and 6.3 that survive, and the statements that need the lost
+points are not checkable.
 """
 from __future__ import annotations
 
@@ -21,6 +24,7 @@ from ...model.supports import ORING_TABLE
 from ...theory import film
 from ...thesis import maps as ds
 from ...thesis import program, rig, turbine
+from ...thesis.cases import RIG_GROUPS
 from ..registry import Judge, claim
 
 _PRESSURES = (30.0, 40.0, 50.0, 60.0, 70.0, 80.0)
@@ -39,18 +43,24 @@ def calibration(model: str) -> rig.DischargeCalibration:
 
 
 def _threshold(model: str, support, psig: float) -> rig.RigThreshold:
+    """A judge's threshold at the thesis' own inputs (the printed groups, C_D = 0.6)."""
+    return rig.threshold_at(support, psig, RIG_GROUPS, _V(model))
+
+
+def _threshold_calibrated(model: str, support, psig: float) -> rig.RigThreshold:
+    """A judge's threshold on the rig calibrated for it (Table I groups, C_D fitted)."""
     return rig.threshold_at(support, psig, calibration(model).groups, _V(model))
 
 
 def _sync(model: str, support, psig: float) -> dict:
-    return rig.synchronous_speeds(support, psig, calibration(model).groups, _V(model))
+    return rig.synchronous_speeds(support, psig, RIG_GROUPS, _V(model))
 
 
 # --------------------------------------------------------------------------- section 6.1: the groups
 
 _S61 = "section 6.1 ('Estimated from the data in Table I')"
 
-claim("rig.feeding_parameter", chapter="rig", kind="prediction", source="section 6.1 (Λs = 6μNd√(ℜT)/(paC²))",
+claim("rig.feeding_parameter", chapter="rig", kind="arithmetic", source="section 6.1 (Λs = 6μNd√(ℜT)/(paC²))",
       quote="The feeding parameter becomes Λs = 6μNd√(ℜT)/(paC²) = 0.82 based on the average radial clearance of "
             "0.0013 in.",
       thesis=0.82, tolerance=0.005, tolerance_kind="absolute", why="printed to 2 decimals", expect="differs",
@@ -58,121 +68,161 @@ claim("rig.feeding_parameter", chapter="rig", kind="prediction", source="section
            "section 4.3: the air was not cooled after 50 ft of pipe) gives 0.780, 4.8 % low; 0.82 needs μ√T 5.1 % "
            "larger than room-temperature air has, or C = 0.00127 in")(lambda model: _groups().feeding_parameter)
 
-claim("rig.load", chapter="rig", source="section 6.1 (W̄ = W/(paLD))", kind="input", quote="W̄ = 0.195",
+claim("rig.load", chapter="rig", ocr="reconstructed",
+      ocr_note="the OCR prints '= 0.195 PaLD': the symbol W̄ and 'W/' are lost; read from the order of the list before it (feeding parameter, dimensionless load, line feed factor)", source="section 6.1 (W̄ = W/(paLD))", kind="input", quote="W̄ = 0.195",
       thesis=0.195, tolerance=0.009, why="Table I gives the rotor mass to 2 figures (5.7 lb, ±0.9 %)",
       note="an input: W̄ = 2.85 lbf/(14.7 psi × 1 in²) = 0.194 with half the 5.7 lb rotor per bearing")(
     lambda model: _groups().load)
 
-claim("rig.line_feed_factor", chapter="rig", kind="prediction", source="section 6.1", quote="λ = 1.46", thesis=1.46,
+claim("rig.line_feed_factor", chapter="rig", ocr="reconstructed",
+      ocr_note="the OCR prints '= 1.46' with no symbol: read as λ, the third of the list 'feeding parameter, dimensionless load and line feed correction factor'", kind="arithmetic", source="section 6.1", quote="λ = 1.46", thesis=1.46,
       tolerance=0.005, tolerance_kind="absolute", why="printed to 2 decimals", expect="differs",
       note="the source/sink formula 2.3.25a with N = 8, a = d/2 = 0.00675 in, L/D = 1 gives 1.556; 1.46 needs "
            "d = 0.0198 in; the restrictors are choked from 35 to 80 psig, where λ has no effect")(
     lambda model: _groups().line_feed_factor)
 
-claim("rig.Q", chapter="rig", kind="prediction", source="section 6.1", quote="Q = 2mr paC⁵/(μ²R⁴LD) = 1920", thesis=1920.0,
+claim("rig.Q", chapter="rig", ocr="reconstructed",
+      ocr_note="the OCR prints 'Q = = 1920' with the fraction garbled; the formula Q = 2 m_r p_a C⁵/(μ² R⁴ L D) is the book's reading of the nomenclature, not printed here", kind="arithmetic", source="section 6.1", quote="Q = 1920", thesis=1920.0,
       tolerance=0.01, why="Table I's 5.7 lb carries ±0.9 % and μ = 2.62e-9 reyn ±0.2 %", expect="differs",
       note="Q from Table I is 1878, 2.2 % low; 1920 needs a 5.83 lb rotor, or μ = 2.59e-9 reyn (1.1 % lower, "
            "the opposite of what Λs asks)")(lambda model: _groups().rotor_mass)
 
-claim("rig.mass_ratio", chapter="rig", source="section 6.1", kind="input", quote="m̄ = mb/mr = 0.385",
+claim("rig.mass_ratio", chapter="rig", ocr="reconstructed",
+      ocr_note="the OCR prints 'mb = •= 0.385': the symbol m̄ and '/mr' are lost; read from the sentence ('bearing/rotor mass')", source="section 6.1", kind="input", quote="m̄ = mb/mr = 0.385",
       thesis=0.385, tolerance=0.005, why="printed to 3 figures; Table I's 5.7 lb (±0.9 %) leaves the last digit open",
       note="an input: m̄ = 1.1 lb / 2.85 lb = 0.386")(lambda model: _groups().mass_ratio)
 
-# --------------------------------------------------------------------------- the calibration of C_D
+# --------------------------------------------------------------------------- the synchronous whirl and C_D
 
 _MEASURED = [ORING_TABLE[m].frequency_hz for m in ORING_TABLE]
+_SYNC_QUOTE = ("the synchronous whirl speeds were estimated for each O-ring material at a representative bearing supply "
+               "pressure of 65 lbf/in²: 75° Silicon 128, 60° Nitrile 158, 75° 155, 90° 167")
+_SYNC_SRC = "section 6.1 table (synchronous frequencies estimated from Fig. 5.4.1 at 65 psig)"
+_SYNC_WHY = "read by the thesis off its measured points of Fig. 5.4.1, taken as ±2.5 %"
+
+
+def _sync_table(model: str) -> list:
+    return [_sync(model, m, rig.SYNCHRONOUS_TABLE_PSIG)["translational_lower"] / 60.0 for m in ORING_TABLE]
+
+
+claim("rig.synchronous_65psig", chapter="rig", kind="prediction", measured=True, source=_SYNC_SRC, quote=_SYNC_QUOTE,
+      thesis=_MEASURED, unit="Hz", tolerance=0.025, why=_SYNC_WHY, expect="differs",
+      note="at the thesis' own inputs (C_D = 0.6) the clean theory's film is too soft: every material's synchronous "
+           "whirl is predicted 5-9 % below the measured frequency",
+      models={"thesis program": Judge("differs", "out of sample: 20-27 % below the measured frequencies (choked flow "
+                                                 "without √k passes less air)"),
+              "printout fit": Judge("differs", "out of sample: as the program")},
+      replaces=tuple(f"rig.synchronous_65psig.{m.replace(' ', '_')}" for m in ORING_TABLE))(_sync_table)
 
 
 def _cal_note(model: str) -> str:
     return {"reference": "C_D fitted to the four measured synchronous frequencies (one parameter, four data; Table I "
-                         "groups, room-temperature air): every material within 2 % after the fit",
-            "thesis program": "the same fit with the program's film: a larger C_D, because choked flow without √k "
-                              "passes less air; the same quality of fit",
-            "printout fit": "the same fit with the printout fit's film"}[model]
-
-
-claim("rig.cd_calibration", chapter="rig", kind="calibration",
-      source="section 6.1 table (synchronous frequencies estimated from Fig. 5.4.1 at 65 psig)",
-      quote="the synchronous whirl speeds were estimated for each O-ring material at a representative bearing supply "
-            "pressure of 65 lbf/in²: 75° Silicon 128, 60° Nitrile 158, 75° 155, 90° 167",
-      thesis=_MEASURED, unit="Hz", tolerance=0.025,
-      why="read by the thesis off its measured points of Fig. 5.4.1, taken as ±2.5 %",
-      note=_cal_note("reference"),
-      models={"thesis program": Judge("agrees", _cal_note("thesis program"), "in"),
-              "printout fit": Judge("agrees", _cal_note("printout fit"), "in")},
-      fitted=lambda model: {"C_D": calibration(model).discharge_coefficient,
-                            "rms misfit": calibration(model).rms_log_misfit},
-      replaces=tuple(f"rig.synchronous_65psig.{m.replace(' ', '_')}" for m in ORING_TABLE))(
-    lambda model: [calibration(model).computed_hz[m] for m in ORING_TABLE])
+                         "groups, room-temperature air): every material within 2 % after the fit, at C_D = 0.73, "
+                         "nearer the 0.8 the thesis tried than its 0.6",
+            "thesis program": "the same fit with the program's film needs C_D = 0.98: far from 0.6; the program "
+                              "matches chapter 6 only with this fitted C_D",
+            "printout fit": "the same fit with the printout fit's film: far from 0.6"}[model]
 
 
 def _cd(model: str) -> float:
     return calibration(model).discharge_coefficient
 
 
-claim("rig.cd_0p6_matches_film_stiffness", chapter="rig", kind="prediction", source="section 6.2, Fig. 6.2.1",
+claim("rig.cd_calibration", chapter="rig", kind="calibration", source="section 6.2, Fig. 6.2.1; " + _SYNC_SRC,
       quote="The theoretical curve for CD = 0.6 agrees sufficiently well with the experimental curves to justify the "
             "use of this value of discharge coefficient in the subsequent estimates of threshold speed.",
       thesis=0.6, tolerance=0.1, tolerance_kind="absolute",
       why="the measured stiffness of Fig. 6.2.1 is not in the OCR; the synchronous frequencies measured on the same "
-          "rig are set by the same film, so the C_D they imply is compared with 0.6; ±0.1, half the spacing of the "
-          "values the thesis tried (1.0, 0.8, 0.6)",
-      expect="differs",
-      note="the synchronous whirl implies C_D = 0.73 with the clean theory: nearer the 0.8 the thesis tried than 0.6",
-      models={"thesis program": Judge("differs", "out of sample: with the program's film the synchronous whirl "
-                                                 "implies C_D = 0.98, far from 0.6"),
-              "printout fit": Judge("differs", "out of sample: far from 0.6")})(_cd)
+          "rig are set by the same film, so the C_D they imply is set beside the thesis' 0.6; ±0.1, half the spacing "
+          "of the values the thesis tried (1.0, 0.8, 0.6)",
+      expect="differs", note=_cal_note("reference"),
+      models={"thesis program": Judge("differs", _cal_note("thesis program"), "in"),
+              "printout fit": Judge("differs", _cal_note("printout fit"), "in")},
+      fitted=lambda model: {"C_D": calibration(model).discharge_coefficient,
+                            "rms misfit": calibration(model).rms_log_misfit,
+                            "synchronous Hz after the fit": [calibration(model).computed_hz[m] for m in ORING_TABLE]},
+      replaces=("rig.cd_0p6_matches_film_stiffness",))(_cd)
 
 # --------------------------------------------------------------------------- section 6.3: predictions
 
 _VITON = ("With these support conditions (K̄p = 2.80 and C̄p = 156) the computed threshold speeds at ps = 45 and 55 "
           "lbf/in², are 40,000 and 50,000 r.p.m. respectively, which are in reasonable agreement with the "
           "experimental evidence.")
-_RPM_WHY = "printed as round thousands, read as ±2,500 rpm (nearest 5,000); the calibrated rig, out of sample"
+_RPM_WHY = "printed as round thousands, read as ±2,500 rpm (nearest 5,000)"
+_CAL_WHY = _RPM_WHY + "; the rig calibrated for each judge (C_D fitted to the synchronous whirl), shown, not counted"
 
-claim("rig.viton_threshold_45psig", chapter="rig", kind="prediction", source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)",
-      quote=_VITON, thesis=40000.0, unit="rpm", tolerance=2500.0, tolerance_kind="absolute", why=_RPM_WHY,
-      figures=("6.3.1",),
-      note="the calibrated clean theory gives 41,900 rpm (with the printed groups and C_D = 0.6 it would give "
-           "36,700); the experiment ran stable to the rig's top speed, 42,500 rpm (sections 5.4, 7), a lower bound "
-           "that both this and the thesis' 40,000 fall just short of",
-      models={"thesis program": Judge("agrees", "out of sample: 40,700 rpm"),
-              "printout fit": Judge("agrees", "out of sample: 42,400 rpm")},
-      replaces=("rig.viton_stable_42500_45psig",))(
-    lambda model: _threshold(model, "viton 60", 45.0).speed_rpm)
 
-claim("rig.viton_threshold_55psig", chapter="rig", kind="prediction", source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)",
-      quote=_VITON, thesis=50000.0, unit="rpm", tolerance=2500.0, tolerance_kind="absolute", why=_RPM_WHY,
-      figures=("6.3.1",),
-      note="the calibrated clean theory gives 49,300 rpm",
-      models={"thesis program": Judge("agrees", "out of sample: 50,000 rpm"),
-              "printout fit": Judge("agrees", "out of sample: 51,800 rpm")})(
-    lambda model: _threshold(model, "viton 60", 55.0).speed_rpm)
+def _viton(psig: float, calibrated: bool):
+    f = _threshold_calibrated if calibrated else _threshold
+    return lambda model: f(model, "viton 60", psig).speed_rpm
+
+
+for _p, _n, _notes in ((45.0, 40000.0, ("36,700", "24,500", "26,000")), (55.0, 50000.0, ("42,200", "28,800", "30,400"))):
+    claim(f"rig.viton_threshold_{_p:g}psig", chapter="rig", kind="prediction",
+          source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)", quote=_VITON, thesis=_n, unit="rpm",
+          tolerance=2500.0, tolerance_kind="absolute", why=_RPM_WHY + "; at the thesis' own inputs (C_D = 0.6, the "
+          "groups section 6.1 prints)", figures=("6.3.1",), expect="differs",
+          note=f"at the thesis' own inputs the clean theory gives {_notes[0]} rpm, below the thesis' {_n:,.0f}",
+          models={"thesis program": Judge("differs", f"out of sample: {_notes[1]} rpm at C_D = 0.6; the program "
+                                                     "reaches the thesis' value only with a fitted C_D (0.98)"),
+                  "printout fit": Judge("differs", f"out of sample: {_notes[2]} rpm")})(_viton(_p, False))
+    claim(f"rig.viton_threshold_{_p:g}psig_calibrated", chapter="rig", kind="calibrated",
+          calibrated_by="rig.cd_calibration", source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)", quote=_VITON,
+          thesis=_n, unit="rpm", tolerance=2500.0, tolerance_kind="absolute", why=_CAL_WHY, figures=("6.3.1",),
+          note="the clean theory on the calibrated rig (Table I groups, C_D = 0.73)",
+          models={"thesis program": Judge("agrees", "the program on its calibrated rig (C_D = 0.98)"),
+                  "printout fit": Judge("agrees", "the printout fit on its calibrated rig")})(_viton(_p, True))
+
+claim("rig.viton_stable_42500_45psig", chapter="rig", kind="prediction", measured=True,
+      source="sections 5.4 and 7 (experiment)",
+      quote="For one material in particular, called Viton, the bearing is stable up to the maximum speed of the test "
+            "rig (42,500 r.p.m.) at the lowest supply pressure (45 lbf/in²)",
+      thesis="on 60° Viton at 45 psig the bearing ran stable to the rig's top speed, 42,500 rpm",
+      why="a measured lower bound: the predicted threshold at the thesis' own inputs must lie at or above 42,500 rpm",
+      figures=("6.3.1",), expect="differs",
+      note="the clean theory at the thesis' inputs puts the threshold at 36,700 rpm, below the speed the rig reached "
+           "stable (the thesis' own 40,000 also lies below it)",
+      models={"thesis program": Judge("differs", "out of sample: 24,500 rpm"),
+              "printout fit": Judge("differs", "out of sample: 26,000 rpm")})(
+    lambda model: ((lambda n: (f"threshold at 45 psig {n:,.0f} rpm against 42,500 rpm run stable", n >= 42500.0))(
+        _threshold(model, "viton 60", 45.0).speed_rpm)))
+
+_SILICON = ("At ps = 45 lbf/in² the predicted threshold frequency ratio of 0.21 for the 75° Silicon O-rings compares "
+            "with the observed value of 0.25.")
+
+
+def _silicon_gamma(model: str) -> float:
+    return _threshold(model, "silicon 75", 45.0).gamma
+
 
 claim("rig.silicon_gamma_45psig", chapter="rig", kind="prediction", source="sections 5.4 and 6.3 (75° silicon, 45 psig)",
-      quote="At ps = 45 lbf/in² the predicted threshold frequency ratio of 0.21 for the 75° Silicon O-rings compares "
-            "with the observed value of 0.25.",
-      thesis=0.21, tolerance=0.005, tolerance_kind="absolute", figures=("6.3.1",),
-      why="the thesis' prediction, printed to 2 decimals (its observation, 0.25, was read off an oscilloscope and "
-          "is the same datum seen from the experiment: not scored twice)",
-      expect="differs",
-      note="the calibrated clean theory gives γ = 0.202 at the threshold, below both the thesis' 0.21 and the "
-           "observed 0.25",
-      models={"thesis program": Judge("agrees", "out of sample: γ = 0.210"),
-              "printout fit": Judge("differs", "out of sample: 0.202, as the clean theory")},
-      replaces=("rig.silicon_gamma_45psig_predicted", "rig.silicon_gamma_45psig_observed"))(
-    lambda model: _threshold(model, "silicon 75", 45.0).gamma)
+      quote=_SILICON, thesis=0.21, tolerance=0.005, tolerance_kind="absolute", figures=("6.3.1",),
+      why="the thesis' prediction, printed to 2 decimals; at the thesis' own inputs", expect="differs",
+      note="the clean theory at the thesis' inputs gives γ = 0.224 at the threshold, above the thesis' 0.21",
+      models={"thesis program": Judge("differs", "out of sample: γ = 0.316"),
+              "printout fit": Judge("differs", "out of sample: γ = 0.298")},
+      replaces=("rig.silicon_gamma_45psig_predicted",))(_silicon_gamma)
 
-claim("rig.viton_whirl_ratio_45psig", chapter="rig", kind="prediction",
+claim("rig.silicon_gamma_45psig_observed", chapter="rig", kind="prediction", measured=True,
+      source="sections 5.4 and 6.3 (75° silicon, 45 psig; experiment)", quote=_SILICON, thesis=0.25,
+      tolerance=0.005, tolerance_kind="absolute", figures=("6.3.1",),
+      why="the observed ratio, printed to 2 decimals (read off the oscilloscope; no uncertainty is given)",
+      expect="differs",
+      note="the clean theory at the thesis' inputs gives γ = 0.224, below the observed 0.25 (the thesis' own "
+           "prediction, 0.21, is further below)",
+      models={"thesis program": Judge("differs", "out of sample: γ = 0.316, above the observation"),
+              "printout fit": Judge("differs", "out of sample: γ = 0.298, above the observation")})(_silicon_gamma)
+
+claim("rig.viton_whirl_ratio_45psig", chapter="rig", kind="prediction", measured=True,
       source="sections 5.4 and 7 (experiment, Fig. 5.4.1)",
       quote="For one material in particular, called Viton, the bearing is stable up to the maximum speed of the test "
             "rig (42,500 r.p.m.) at the lowest supply pressure (45 lbf/in²), which is 5.2 times the corresponding "
             "synchronous whirl speed.",
       thesis=5.2, tolerance=0.05, tolerance_kind="absolute", why="printed to 2 figures", expect="differs",
-      note="42,500 rpm over the calibrated rig's synchronous whirl speed on Viton at 45 psig: the 5.2 implies a "
-           "measured synchronous speed of 8,170 rpm; the book's is higher",
-      models={"thesis program": Judge("differs", "out of sample"),
-              "printout fit": Judge("differs", "out of sample")})(
+      note="42,500 rpm over the synchronous whirl speed predicted at the thesis' inputs on Viton at 45 psig: the "
+           "5.2 implies a measured synchronous speed of 8,170 rpm; the book's is higher (5.02)",
+      models={"thesis program": Judge("differs", "out of sample: 5.67 (a softer film, a lower synchronous speed)"),
+              "printout fit": Judge("differs", "out of sample: 5.66")})(
     lambda model: turbine.RIG_MAXIMUM_SPEED_RPM / _sync(model, "viton 60", 45.0)["translational_lower"])
 
 
@@ -185,7 +235,7 @@ def _conical(model: str) -> list:
     return [min(r), max(r)]
 
 
-claim("rig.conical_to_translational", chapter="rig", kind="prediction", source="section 5.4 (experiment, Fig. 5.4.1)",
+claim("rig.conical_to_translational", chapter="rig", kind="prediction", measured=True, source="section 5.4 (experiment, Fig. 5.4.1)",
       quote="The speeds of the latter are always found to be in the range 1.75 - 1.80 times the former, for a given "
             "pressure.",
       thesis=[1.75, 1.80], tolerance=0.02, tolerance_kind="absolute", within=True,
@@ -195,6 +245,34 @@ claim("rig.conical_to_translational", chapter="rig", kind="prediction", source="
            "gyroscopic stiffening is neglected (Table I gives no polar moment)",
       models={"thesis program": Judge("differs", "out of sample"),
               "printout fit": Judge("differs", "out of sample")})(_conical)
+
+
+
+def _below_half(model: str) -> tuple[str, bool]:
+    g = []
+    for sup in rig.FIG_631_SUPPORTS:
+        for p in _PRESSURES:
+            t = _threshold(model, sup, p)
+            if t.gamma is not None:
+                g.append(t.gamma)
+    g = np.array(g)
+    return (f"whirl frequency ratio at threshold {g.min():.2f}-{g.max():.2f} over the six supports of Fig. 6.3.1, "
+            f"30-80 psig ({g.size} thresholds)", bool(np.all(g <= 0.4)))
+
+
+claim("rig.whirl_well_below_half_speed", chapter="rig", kind="prediction", measured=True,
+      source="section 5.4 (experiment)",
+      quote="In general no attempt was made to measure the frequency of the instability on the oscilloscope, due to "
+            "the risk of a rub. The frequency was well below half-speed",
+      thesis="the whirl frequency at the onset of instability was well below half the rotor speed",
+      why="'well below half-speed' read as a whirl frequency ratio γ ≤ 0.4 at every threshold of the rig (the six "
+          "supports of Fig. 6.3.1, 30-80 psig), predicted at the thesis' own inputs",
+      expect="differs",
+      note="on the five O-ring supports the predicted thresholds whirl at 0.15-0.37 of the rotor speed, well below "
+           "half; on the rigid support at 0.40-0.46, not 'well below'",
+      models={"thesis program": Judge("differs", "out of sample: 0.21-0.47 on the O-rings, exactly half on the rigid "
+                                                 "support"),
+              "printout fit": Judge("differs", "out of sample: up to 0.46")})(_below_half)
 
 # --------------------------------------------------------------------------- chapters 5 and 6: experiment
 
@@ -220,14 +298,14 @@ claim("rig.orings_raise_threshold", chapter="rig", kind="prediction", source="se
       quote="The effect of the O-rings is clearly seen to bring about some substantial increases in threshold speed.",
       thesis="with certain O-ring materials the threshold speed is substantially higher than on the rigid bearing",
       why="'substantial' read as at least 25 % above the rigid bearing's threshold for at least one material at every "
-          "pressure (45, 60, 80 psig); the theory, calibrated rig (the measured points are not in the OCR)",
+          "pressure (45, 60, 80 psig); the theory at the thesis' own inputs (the measured points are not in the OCR)",
       note="every O-ring raises the threshold; silicon, Viton and the 75° nitrile by half or more",
       models={"thesis program": Judge("agrees", "out of sample"),
               "printout fit": Judge("agrees", "out of sample")})(_substantial)
 
 
 def _stiffer(model: str) -> tuple[str, bool]:
-    g = calibration(model).groups
+    g = RIG_GROUPS
     v = _V(model)
     rows, ok = [], False
     for p in (45.0, 65.0):
@@ -247,7 +325,7 @@ claim("rig.stable_with_support_stiffer_than_film", chapter="rig", kind="predicti
             "stiffness, thus overcoming a possible design objection",
       thesis="a support substantially stiffer than the gas film still raises the threshold",
       why="'substantially higher' read as at least 1.5 times the hydrostatic film stiffness at that pressure, and the "
-          "raise as at least 25 % over the rigid bearing, for some O-ring at 45 or 65 psig (calibrated rig)",
+          "raise as at least 25 % over the rigid bearing, for some O-ring at 45 or 65 psig (the thesis' own inputs)",
       note="the nitrile and Viton O-rings are 4-8 times stiffer than the rig's hydrostatic film at 45 psig and still "
            "raise the threshold by 15-90 %",
       models={"thesis program": Judge("agrees", "out of sample"),
@@ -272,7 +350,7 @@ claim("rig.unstable_frequency_near_synchronous", chapter="rig", kind="prediction
             "taken as similar to the synchronous whirl speed and to be independent of the actual threshold speed.",
       thesis="near threshold the whirl frequency is about the synchronous whirl frequency, whatever the threshold speed",
       why="'similar' read as within ±20 % of the translational synchronous whirl frequency, on every O-ring at every "
-          "pressure from 30 to 80 psig (calibrated rig), while the threshold speed itself varies about twofold",
+          "pressure from 30 to 80 psig (the thesis' own inputs), while the threshold speed itself varies about twofold",
       note="the approximation the thesis used to pick each O-ring's k and c holds",
       models={"thesis program": Judge("agrees", "out of sample"),
               "printout fit": Judge("agrees", "out of sample")})(_near_sync)
@@ -285,7 +363,7 @@ def _slope(curve) -> float:
 
 
 def _steepen(model: str) -> tuple[str, bool]:
-    g, v = calibration(model).groups, _V(model)
+    g, v = RIG_GROUPS, _V(model)
     rows, ok = [], True
     for m in ("silicon 75", "nitrile 75"):
         fixed = [rig.threshold_at(m, p, g, v) for p in _PRESSURES]
@@ -308,8 +386,10 @@ claim("rig.frequency_dependent_support_steepens", chapter="rig", kind="predictio
       expect="differs",
       note="the opposite: at low pressure the whirl is slower, the rubber softer and more damping, which raises the "
            "low-pressure thresholds and flattens both curves",
-      models={"thesis program": Judge("differs", "out of sample: flatter too"),
-              "printout fit": Judge("differs", "out of sample: flatter too")})(_steepen)
+      models={"thesis program": Judge("agrees", "out of sample: at the thesis' inputs k and c at the synchronous "
+                                                "frequency steepen both curves a little (silicon 380 → 396 rpm/psi, "
+                                                "75° nitrile 336 → 340)"),
+              "printout fit": Judge("agrees", "out of sample: a little steeper, as the program")})(_steepen)
 
 
 def _whirl_ratio_pressure(model: str) -> tuple[str, bool]:
@@ -349,7 +429,7 @@ claim("rig.pressure_raises_whirl_ratio", chapter="rig", kind="prediction", sourc
 
 def _linear(model: str) -> tuple[str, bool]:
     eps = np.array([0.01, 0.1, 0.2, 0.3, 0.4, 0.5])
-    g, v = calibration(model).groups, _V(model)
+    g, v = RIG_GROUPS, _V(model)
     out, worst = [], 0.0
     for p in (30.0, 80.0):
         params = rig.case_groups("rigid", p, g).film_parameters(v)
@@ -394,10 +474,34 @@ claim("rig.theory_overestimates_except_rigid", chapter="rig", kind="prediction",
       models={"thesis program": Judge("not checkable", "the measured thresholds are lost")})(
     lambda model: ("the measured thresholds are not in the OCR", None))
 
+# --------------------------------------------------------------------------- chapter 4: the clearance and the probes
+
+claim("rig.first_clearance_near_nominal", chapter="rig", kind="arithmetic", source="section 4.2.4",
+      quote="The mean radial clearance of each bearing, given by half the difference between the rotor and bush sizes, "
+            "was found to be 0.00056 in, which was close to the nominal design value of 0.0006 in.",
+      thesis="the measured mean radial clearance, 0.00056 in, was close to the nominal 0.0006 in",
+      why="'close' read as within 10 % of the nominal value (the clearance before the bearings were re-ground to "
+          "the 0.0013 in of the tests, section 5.2)",
+      note="0.00056 in is 6.7 % below the nominal 0.0006 in")(
+    lambda model: ((lambda r: (f"{100 * r:.1f} % below the nominal clearance", r <= 0.10))((0.0006 - 0.00056) / 0.0006)))
+
+#: the probes' stated accuracy, in (section 4.4.1; the OCR prints 'loop in')
+_PROBE_ACCURACY_IN = 100e-6
+
+claim("rig.probe_accuracy_fraction", chapter="rig", kind="arithmetic", source="section 4.4.1",
+      quote="The probes which were used have a peak to peak amplitude range of 0.005 in and a stated accuracy of "
+            "100 μin (about 8 per cent of the bearing radial clearance).",
+      thesis=0.08, tolerance=0.005, tolerance_kind="absolute", ocr="reconstructed",
+      ocr_note="the OCR prints the accuracy as 'loop in': read as 100 μin (1, 0, 0 read as l, o, o and μ as p); "
+               "that is 7.7 % of the tests' 0.0013 in, 18 % of the first clearance, 0.00056 in",
+      why="'about 8 per cent', one figure: ±0.5 %; against the mean clearance of the tests (Table I, 0.0013 in)",
+      note="100 μin over the mean clearance of Table I's two bearings (0.00128 and 0.00132 in)")(
+    lambda model: _PROBE_ACCURACY_IN / rig.TABLE_I.mean_clearance_in)
+
 # --------------------------------------------------------------------------- section 4.2.2: the turbine
 
 
-@claim("rig.turbine_estimate", chapter="rig", kind="prediction", source="section 4.2.2",
+@claim("rig.turbine_estimate", chapter="rig", kind="arithmetic", source="section 4.2.2",
        quote="Estimates for the test rig showed that the bearing power loss was very small and that the turbine speed "
              "was close to the 'runaway' speed i.e. u → Vj, indicating a probable maximum speed in excess of "
              "100,000 r.p.m.",
@@ -414,7 +518,7 @@ def _turbine(model) -> tuple[str, bool]:
             f"{100 * loss:.1f} % of the turbine's peak power", n > 100000.0 and frac > 0.9 and loss < 0.1)
 
 
-@claim("rig.max_speed_low_efficiency", chapter="rig", kind="prediction", source="section 5.4",
+@claim("rig.max_speed_low_efficiency", chapter="rig", kind="arithmetic", source="section 5.4",
        quote="The maximum speed obtained on the test rig was 42,500 r.p.m. ... The Petroff Equation has previously "
              "been found to give reliable estimates of bearing power loss, which implies a much lower turbine "
              "efficiency than that assumed in the design.",

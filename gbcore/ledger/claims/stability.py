@@ -79,7 +79,7 @@ def _kappa_fit(model: str) -> list:
     return _error_column(model)
 
 
-for _i, _tag, _tol, _ocr in ((0, "kp10", 0.002, "as printed"), (1, "kp4", 0.005, "reconstructed")):
+for _i, _tag, _tol in ((0, "kp10", 0.002), (1, "kp4", 0.005)):
     _b = po.PRINTOUT[_i]
     claim(f"stability.printout.{_tag}.threshold", chapter="stability", kind="prediction",
           source=f"Fig. 3.3.1 (K̄p = {_b.support_stiffness:g}, C̄p = 10)",
@@ -88,8 +88,10 @@ for _i, _tag, _tol, _ocr in ((0, "kp10", 0.002, "as printed"), (1, "kp4", 0.005,
           why="the printed ERROR column interpolated linearly to its sign change (the quadratic through three rows "
               "moves it by < 0.0003); ε0 fed in to 3 decimals moves it by "
               + ("about 0.0004" if _i == 0 else "about 0.003 (ERROR rises slowly here)"),
-          ocr=_ocr, ocr_note="" if _i == 0 else "interpolated through the reconstructed last ERROR, +7.1954e-03 "
-                                                "(+7.1954e-02 would put it at 1.121)",
+          ocr="reconstructed",
+          ocr_note="the printout prints no threshold number, only the word THRESHOLD between two rows; the value is "
+                   "the printed ERROR column interpolated to zero" + ("" if _i == 0 else ", through the last ERROR, "
+                   "whose exponent the OCR lost ('7.1954aJ'), read as +7.1954e-03 (+7.1954e-02 would put it at 1.121)"),
           expect="differs",
           note=("the clean theory's own threshold (ε0 from W̄ = 0.2) lies 0.012 above the printout's: inside the "
                 "printed bracket 0.95-1.00, outside the interpolated value" if _i == 0 else
@@ -189,6 +191,12 @@ def _upper(model: str) -> float:
     return _upper_at(_crossover(model), _V(model))
 
 
+def _upper_below_035(model: str) -> list:
+    """[min, max] of the upper boundary's Λ over K̄p from the map's 0.1 to the thesis' 0.35 (P̄s = 5, C̄p = 1)."""
+    lam = [_upper_at(k, _V(model)) for k in np.geomspace(ds.KP_RANGE[0], 0.35, 12)]
+    return [min(lam), max(lam)]
+
+
 def _rigid_threshold(model: str) -> float:
     lf = ds.loaded_film(5.0, _V(model))
     found = [t for t in st.thresholds(lf, st.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, math.inf, 0.0), (0.2, 5.0))
@@ -201,14 +209,14 @@ _S343 = ("for values of K̄p below about 0.35 the speed of the rotor is limited 
          "the value becomes asymptotic at about Λ = 1.0. The threshold is thus increased by a factor of about 4.")
 
 claim("stability.s343.upper_boundary_lambda", chapter="stability", kind="prediction", source="section 3.4.3 (Fig. 3.4.8, C̄p = 1)",
-      quote=_S343, thesis=4.0, tolerance=0.5, tolerance_kind="absolute",
-      why="'Λ ≈ 4', read off a map: ±0.5; evaluated where the thesis puts it, at the crossover, where the upper "
-          "boundary starts to limit the speed (each model's own crossover)",
+      quote=_S343, thesis=4.0, tolerance=0.5, tolerance_kind="absolute", within=True,
+      why="'Λ ≈ 4', read off a map: ±0.5; evaluated where the thesis puts it, 'for values of K̄p below about 0.35': "
+          "the whole upper boundary from the map's K̄p = 0.1 to 0.35 within 4 ± 0.5 (book: [min, max] there)",
       expect="differs",
-      note="the clean theory's upper boundary is at Λ = 4.66 at its crossover K̄p = 0.475 (4.53 at the thesis' 0.35)",
-      models={"thesis program": Judge("agrees", "out of sample: Λ = 4.22 at the program's crossover K̄p = 0.40"),
-              "printout fit": Judge("differs", "out of sample: Λ = 4.54 at the fit's crossover K̄p = 0.40, just "
-                                               "above 'Λ ≈ 4' (±0.5)")})(_upper)
+      note="the clean theory's upper boundary runs at Λ = 4.24-4.53 over K̄p = 0.1-0.35, its top at K̄p = 0.35 just "
+           "above 4 ± 0.5 (its own crossover, where the boundary starts to limit the speed, is K̄p = 0.475: the next row)",
+      models={"thesis program": Judge("agrees", "out of sample: Λ = 3.87-4.16 over K̄p = 0.1-0.35"),
+              "printout fit": Judge("agrees", "out of sample: Λ = 4.17-4.48 over K̄p = 0.1-0.35")})(_upper_below_035)
 
 claim("stability.s343.crossover_kp", chapter="stability", kind="prediction", source="section 3.4.3 (Fig. 3.4.8, C̄p = 1)",
       quote=_S343, thesis=0.35, tolerance=0.05, tolerance_kind="absolute",
@@ -224,9 +232,10 @@ claim("stability.s343.rigid_limit", chapter="stability", kind="prediction", sour
                                                  "rigid-support threshold to 0.885"),
               "printout fit": Judge("agrees", "out of sample: 0.971")})(_rigid_threshold)
 
-claim("stability.s343.gain", chapter="stability", kind="prediction", source="section 3.4.3 (Fig. 3.4.8, C̄p = 1)", quote=_S343,
+claim("stability.s343.gain", chapter="stability", kind="derived", source="section 3.4.3 (Fig. 3.4.8, C̄p = 1)", quote=_S343,
       thesis=4.0, tolerance=0.5, tolerance_kind="absolute",
-      why="'a factor of about 4': ±0.5; the best threshold (the upper boundary at the crossover) over the rigid one",
+      why="'a factor of about 4': ±0.5; the best threshold (the upper boundary at the crossover) over the rigid one: "
+          "the ratio of two rows scored above (the upper boundary and the rigid limit), shown, not scored again",
       expect="differs",
       note="the clean theory's gain is 4.85 at its crossover: both its upper boundary (4.66) and its rigid limit "
            "(0.96) are on the side that raises it",

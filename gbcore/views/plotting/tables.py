@@ -156,7 +156,12 @@ def comparison(rows, digits: int = 4) -> markdown:
 
 #: how a caption names ledger rows that are not predictions (and so not evidence): one of a kind, several
 KIND_PHRASES = {"calibration": ("a calibration", "calibrations"), "input": ("an input", "inputs"),
-                "identity": ("a check of the book's solvers", "checks of the book's solvers")}
+                "identity": ("a check of the book's solvers", "checks of the book's solvers"),
+                "arithmetic": ("arithmetic on the thesis' own inputs", "arithmetic on the thesis' own inputs"),
+                "method": ("a check of the numerical method", "checks of the numerical method"),
+                "simulation": ("a simulation with noise the book chose", "simulations with noise the book chose"),
+                "derived": ("derived from rows scored elsewhere", "derived from rows scored elsewhere"),
+                "calibrated": ("the calibrated model, not counted", "the calibrated model, not counted")}
 _PLURAL_STATUS = {"agrees": "agree", "differs": "differ"}
 
 
@@ -228,11 +233,13 @@ def count_phrase(entries, whom: str = "the thesis") -> markdown:
     entries = list(entries)
     pred = [e for e in entries if getattr(e, "kind", "prediction") == "prediction"]
     n = {s: sum(e.status == s for e in pred) for s in ("agrees", "differs", "not checkable")}
-    parts = [f"{n['agrees']} {'agrees' if n['agrees'] == 1 else 'agree'} with {whom}",
-             f"{n['differs']} {'differs' if n['differs'] == 1 else 'differ'}"]
+    q = {s: sum(e.status == s and getattr(e, "form", None) == "quantitative" for e in pred) for s in n}
+    parts = [f"{n['agrees']} {'agrees' if n['agrees'] == 1 else 'agree'} with {whom} ({q['agrees']} of them "
+             f"quantitative)", f"{n['differs']} {'differs' if n['differs'] == 1 else 'differ'}"]
     if n["not checkable"]:
         parts.append(f"{n['not checkable']} cannot be judged")
     head = f"{len(pred)} {'is a prediction' if len(pred) == 1 else 'are predictions'}"
     rest = len(entries) - len(pred)
-    tail = f"; the other {rest} are inputs, calibrations or identities, not evidence" if rest else ""
+    tail = (f"; the other {rest} are arithmetic on the thesis' own inputs, checks of the method, inputs, "
+            "calibrations or simulations, not evidence") if rest else ""
     return markdown(head + ": " + ", ".join(parts[:-1]) + " and " + parts[-1] + tail)
