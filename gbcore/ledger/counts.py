@@ -65,7 +65,9 @@ OUTCOME_TEXT = {
 _BUCKETS = ("agrees", "differs", "not checkable", "evidence", "not judged")
 
 
-def _bucket(e: Entry, model: str) -> str:
+def bucket(e: Entry, model: str) -> str:
+    """Where a judge's ruling on a row counts: its status, ``"evidence"`` (the judge was built on the row) or
+    ``"not judged"``."""
     v = e.verdicts.get(model)
     if v is None:
         return "not judged"
@@ -143,7 +145,7 @@ def summary(entries: list[Entry]) -> dict:
         for chap in CHAPTERS:
             rows = [e for e in preds if e.chapter == chap]
             if rows:
-                per[chap] = {b: sum(_bucket(e, m) == b for e in rows) for b in _BUCKETS}
+                per[chap] = {b: sum(bucket(e, m) == b for e in rows) for b in _BUCKETS}
         per["total"] = {b: sum(d[b] for d in per.values()) for b in _BUCKETS}
         by_model[m] = per
     kinds = {}

@@ -63,13 +63,11 @@ of :mod:`gbcore.theory.cache`; a failed computation is reported, never cached.
 """
 from __future__ import annotations
 
-import math
-import os
-import re
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
-from ..theory.cache import cache_dir, disk_cached
+from ..theory.cache import disk_cached
+from .values import _jsonable, _status, compare, figures_in
 
 #: chapters in book order, with the modules that declare their claims
 CHAPTERS: dict[str, str] = {
@@ -280,30 +278,6 @@ def _judge(model: str, spec, ref: Judge) -> Judge:
                      f"got {spec!r}")
 
 
-_FIG = re.compile(r"(?:(II),? )?Figs?\.? ?((?:\d+\.)*\d+)(?:\s*(?:-|–|to|and)\s*((?:\d+\.)*\d+))?")
-
-
-def figures_in(source: str) -> tuple:
-    """The thesis figures a source string names ("Fig. 3.3.1", "Figs 3.4.7-3.4.9"; Appendix II's as "II-4")."""
-    appendix = "Appendix II" in source
-    out = []
-    for m in _FIG.finditer(source):
-        a, b = m.group(2), m.group(3)
-        pre = "II-" if (appendix or m.group(1)) and "." not in a else ""
-        if b is None:
-            out.append(pre + a)
-            continue
-        ha, hb = a.rsplit(".", 1) if "." in a else ("", a), b.rsplit(".", 1) if "." in b else ("", b)
-        stem = ha[0] + "." if ha[0] else ""
-        for n in range(int(ha[1]), int(hb[1]) + 1):
-            out.append(pre + stem + str(n))
-    seen = []
-    for f in out:
-        if f not in seen:
-            seen.append(f)
-    return tuple(seen)
-
-
 def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: str = "", unit: str = "",
           tolerance: float | None = None, tolerance_kind: str = "relative",
           why: str = "", expect: str = "agrees", note: str = "", models: dict | None = None,
@@ -433,46 +407,6 @@ def _load_claims() -> None:
     from .claims import MODULES  # noqa: F401  (importing the package registers every claim)
 
 
-def _within(book: float, thesis: float, tol: float, kind: str) -> bool:
-    allowed = tol * abs(thesis) if kind == "relative" else tol
-    return abs(float(book) - float(thesis)) <= allowed * (1.0 + 1e-12)
-
-
-def compare(thesis: Any, book: Any, tolerance: float | None, kind: str, within: bool = False):
-    """Whether ``book`` agrees with ``thesis`` under the rules of this module (None: not checkable)."""
-    if isinstance(thesis, str):
-        if not (isinstance(book, tuple) and len(book) == 2):
-            raise TypeError("a qualitative claim's function must return (text, holds)")
-        return None if book[1] is None else bool(book[1])
-    if isinstance(book, (list, tuple)) and not isinstance(thesis, (list, tuple)):
-        if not within:
-            raise TypeError("a numeric claim's function must return a number (or a [min, max] range with within=True)")
-        return all(math.isfinite(float(b)) and _within(b, thesis, tolerance, kind) for b in book)
-    values = book if isinstance(book, (list, tuple)) else [book]
-    if any(v is None or not math.isfinite(float(v)) for v in values):
-        return False
-    if thesis is None:                                     # an identity: the gap itself
-        return 0.0 <= float(book) <= tolerance * (1.0 + 1e-12)
-    if isinstance(thesis, (list, tuple)):
-        if len(thesis) != 2:
-            if not isinstance(book, (list, tuple)) or len(book) != len(thesis):
-                raise TypeError("a column claim's function must return a column of the same length")
-            return all(_within(b, t, tolerance, kind) for b, t in zip(book, thesis))
-        lo, hi = thesis
-        t_lo = tolerance * abs(lo) if kind == "relative" else tolerance
-        t_hi = tolerance * abs(hi) if kind == "relative" else tolerance
-        if isinstance(book, (list, tuple)):
-            if within:
-                return all(lo - t_lo * (1 + 1e-12) <= float(b) <= hi + t_hi * (1 + 1e-12) for b in book)
-            return _within(book[0], lo, tolerance, kind) and _within(book[1], hi, tolerance, kind)
-        return lo - t_lo <= float(book) <= hi + t_hi
-    return _within(book, thesis, tolerance, kind)
-
-
-def _status(holds) -> str:
-    return "not checkable" if holds is None else ("agrees" if holds else "differs")
-
-
 @disk_cached("ledger-claim")
 def _book_value(claim_id: str, model: str):
     """The book value of a declared claim for one model, computed once per code version (:mod:`gbcore.theory.cache`)."""
@@ -495,7 +429,7 @@ def _fitted(c: Claim, model: str):
     return _fitted_value(c.id, model) if _REGISTRY.get(c.id) is c else c.fitted(model)
 
 
-def _verdict(c: Claim, model: str, values: dict) -> Ruling:
+def _ruling(c: Claim, model: str, values: dict) -> Ruling:
     j = c.judges[model]
     try:
         src = j.same_as or model
@@ -518,7 +452,7 @@ def _verdict(c: Claim, model: str, values: dict) -> Ruling:
 def evaluate(c: Claim) -> Entry:
     """Compute one declared claim now: every model's live book value and status (a failure is reported)."""
     values: dict = {}
-    verdicts = {m: _verdict(c, m, values) for m in JUDGES if m in c.judges}
+    verdicts = {m: _ruling(c, m, values) for m in JUDGES if m in c.judges}
     r = verdicts["reference"]
     return Entry(c.id, c.chapter, c.source, c.thesis, r.book, c.unit, c.tolerance, c.tolerance_kind, c.why,
                  r.status, r.expect, r.note, c.kind, c.quote, c.ocr, c.ocr_note, c.datum, c.figures, verdicts,
@@ -557,20 +491,3 @@ def entry(id: str) -> Entry:
     if key not in _REGISTRY:
         raise ValueError(f"no ledger entry {id!r}: {id_pattern()}")
     return evaluate(_REGISTRY[key])
-
-
-
-def _jsonable(v: Any) -> Any:
-    if isinstance(v, tuple):
-        return [_jsonable(x) for x in v]
-    if isinstance(v, list):
-        return [_jsonable(x) for x in v]
-    if isinstance(v, dict):
-        return {str(k): _jsonable(x) for k, x in v.items()}
-    if isinstance(v, bool) or v is None or isinstance(v, (int, str)):
-        return v
-    if isinstance(v, float):
-        return v if math.isfinite(v) else None
-    if hasattr(v, "item"):  # numpy scalar
-        return _jsonable(v.item())
-    return v

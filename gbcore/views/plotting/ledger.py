@@ -7,6 +7,7 @@ It takes already-computed :class:`gbcore.ledger.Entry` rows.
 from __future__ import annotations
 
 import math
+from ...ledger.counts import bucket
 
 #: colour of each verdict in the overview
 COLOURS = {"agrees": "#2da44e", "differs": "#e16f24", "not checkable": "#8c959f", "evidence": "#9ecbff",
@@ -22,13 +23,6 @@ CHAPTER_SHORT = {"design": "Design", "film": "Ch. 3, film", "reynolds": "Ch. 2",
                  "verify": "Verification"}
 #: width of a character of a 9-pt bold title, inches (for the blocks' widths)
 _CHAR_IN = 0.085
-
-
-def _bucket(entry, model: str) -> str:
-    v = entry.verdicts.get(model)
-    if v is None:
-        return "not judged"
-    return "evidence" if v.sample == "in" else v.status
 
 
 def _layout(groups: list, per_line: int) -> list:
@@ -98,7 +92,7 @@ def plot_overview(entries, numbers: dict, chapters: dict, models, kind: str = "p
             for j, e in enumerate(rows):
                 cx = x + j * cell
                 for m_i, m in enumerate(models):
-                    b = _bucket(e, m)
+                    b = bucket(e, m)
                     ax.add_patch(Rectangle((cx, y0 + (1 + m_i) * cell), cell * 0.94, cell * 0.94,
                                            facecolor=COLOURS[b], edgecolor="#57606a", linewidth=0.4))
                 n = numbers.get(e.id)
