@@ -110,14 +110,18 @@ def headline(entries: list[Entry]) -> dict:
 
 def chapter_verdict(entries: list[Entry]) -> str:
     """One word for a set of rows (a chapter): ``"reproduces"``, ``"partly reproduces"``,
-    ``"does not reproduce"`` or ``"cannot be checked"``, from its predictions' clean-theory outcomes.
+    ``"does not reproduce"``, ``"cannot be checked"`` (every prediction rests on lost data) or
+    ``"makes no prediction"`` (its rows are arithmetic, checks, inputs or calibrations), from its
+    predictions' clean-theory outcomes.
 
     Examples
     --------
     >>> chapter_verdict([])
-    'cannot be checked'
+    'makes no prediction'
     """
     h = headline(entries)
+    if h["predictions"]["total"] == 0:
+        return "makes no prediction"
     judged = h["predictions"]["total"] - h["not checkable"]["total"]
     if judged == 0:
         return "cannot be checked"

@@ -202,7 +202,8 @@ def test_summary_names_each_judge_and_what_it_fitted():
     for d in s["models"].values():
         assert d["description"]
     for chap, d in s["chapters"].items():
-        assert d["verdict"] in ("reproduces", "partly reproduces", "does not reproduce", "cannot be checked")
+        assert d["verdict"] in ("reproduces", "partly reproduces", "does not reproduce", "cannot be checked",
+                                "makes no prediction")
 
 
 #: rows whose kind says what they test (a reviewer's reading of each against the thesis)
