@@ -10,7 +10,8 @@ drop-down list), reads the setting back from the control's readout, and compares
 * the figure's pixels with the figure drawn here from that view (same plotting function, same PNG palette).
 
 It also checks what the page promises: the count of states it holds, the wording of the static form, no request
-to another host, at most 8 MB loaded, and a first paint within 3 s.
+to another host, at most 8 MB loaded, and a first paint recorded (how soon it comes is a benchmark:
+``benchmarks/bench_first_paint.py``; a duration is never asserted here).
 """
 from __future__ import annotations
 
@@ -37,7 +38,6 @@ from .conftest import SCREENSHOTS
 
 VIEWPORT = {"width": 1280, "height": 1000}
 MAX_PAGE_BYTES = 8 * 1024 * 1024
-MAX_FIRST_PAINT_MS = 3000
 KNOWN_THEME_ERRORS = {"Identifier 'THEBE_JS_URL' has already been declared"}
 
 
@@ -200,7 +200,7 @@ def test_static_explorer_answers_with_gbcore_values(browser, book_url, notebook)
         ex.locator("img").first.wait_for(state="visible", timeout=15_000)
         ready_s = time.perf_counter() - t0
         first_paint = pg.evaluate("() => (performance.getEntriesByName('first-contentful-paint')[0] || {}).startTime")
-        assert first_paint is not None and first_paint < MAX_FIRST_PAINT_MS, f"first paint at {first_paint} ms"
+        assert first_paint is not None, "the page never painted its content"
         assert "gbcore-static" in (ex.get_attribute("class") or ""), "the page shows the live form, not the static"
 
         # the page says how many states it holds, and where any value is to be had
