@@ -8,8 +8,10 @@ VENDOR := _vendor/.stamp
 NBVAL  := --nbval --nbval-sanitize-with notebooks/nbval-sanitize.cfg --nbval-current-env -n 2 --dist loadfile \
           -p tests.nbval_order --no-loadscope-reorder
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
-# Python writes each module's byte-code on its first import into .venv (uv installs none): where the machine
-# sets PYTHONDONTWRITEBYTECODE, every process of the tests would compile scipy, matplotlib, ... from source again.
+# The environment is installed with its byte-code (uv's --compile-bytecode, below), so that a process starts as
+# fast whether or not the shell sets PYTHONDONTWRITEBYTECODE (without it every process would compile scipy, numba,
+# matplotlib, ... from source again: a CLI map 3.4 s instead of 1.5 s).  gbcore's own modules (installed
+# editable) are byte-compiled on first import, so the variable is unset for what make runs.
 unexport PYTHONDONTWRITEBYTECODE
 # nbval compares every number a notebook prints with the one stored from the run that executed it (to nine decimals),
 # and a few of those numbers hold fewer digits than that on another CPU: a gap of a few 1e-12 between two solvers is
@@ -31,11 +33,14 @@ vendor: $(VENDOR)
 
 # The virtual environment: created if missing, reinstalled when the pins or the package change.  The pins are
 # installed by uv (pinned in environment.txt itself), which downloads and unpacks in parallel: ~6 s on a fresh
-# machine against ~80 s for pip.  Modules are byte-compiled on first import, as each is needed (see above).
-$(STAMP): environment.txt pyproject.toml
+# machine against ~80 s for pip.  Every installed module is byte-compiled at installation (see above): uv compiles
+# the whole site-packages when it installs into it, and compileall then compiles what an environment made before
+# this rule holds without byte-code (~5 s when there is nothing left to compile).
+$(STAMP): environment.txt pyproject.toml Makefile
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet "$$(grep '^uv==' environment.txt)"
-	$(BIN)/uv pip install --quiet --python $(BIN)/python -r environment.txt
+	$(BIN)/uv pip install --quiet --compile-bytecode --python $(BIN)/python -r environment.txt
+	$(BIN)/python -m compileall -q -j 0 "$$($(BIN)/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')" > /dev/null
 	$(BIN)/uv pip install --quiet --python $(BIN)/python --no-deps -e .
 	$(BIN)/python -m ipykernel install --sys-prefix --name python3 >/dev/null
 	@touch $@

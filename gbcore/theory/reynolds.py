@@ -55,8 +55,6 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.linalg import spsolve
 
 from .checks import check_number
 from .feeding import FEED_TYPES, feed_plane_solution, flow_function, flow_function_slope, flow_of_deficit
@@ -318,7 +316,9 @@ def residual_and_jacobian(x: np.ndarray, bearing, m: Mesh, lam: float, flow, wan
         feed = np.arange(nt)
         V = np.concatenate([V * scale[R_cols], -m.dtheta * ds_dq * inv_area[:nt]])
         R_rows, R_cols = np.concatenate([R_rows, feed]), np.concatenate([R_cols, feed])
-    J = sp.csc_matrix((V, (R_rows, R_cols)), shape=(nt * nz, nt * nz))
+    from scipy.sparse import csc_matrix          # imported where used: the command line starts without scipy
+
+    J = csc_matrix((V, (R_rows, R_cols)), shape=(nt * nz, nt * nz))
     return r, J
 
 
@@ -499,6 +499,8 @@ def deficit_of(bearing: ReynoldsBearing, pc: np.ndarray) -> np.ndarray:
 
 def _newton(x0, bearing, m, lam, flow, tol, max_iter, where):
     """:func:`newton_solve`, also returning the unknowns it iterates on (see there)."""
+    from scipy.sparse.linalg import spsolve       # imported where used: the command line starts without scipy
+
     nt = m.theta.size
     fed = flow is not None
 

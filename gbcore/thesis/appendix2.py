@@ -15,7 +15,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq, least_squares
 
 from ..theory.ausman import DEFAULT_H_RANGE, WhirlSystem, classify_zones, rigid_onset, whirl_zones
 from ..theory.checks import check_number
@@ -82,6 +81,8 @@ def calibrate_rigid_conical_parameter(load_parameter: float = PAPER_LOAD_PARAMET
     def f(ly):
         o = rigid_onset(WhirlSystem("conical", F0, math.exp(ly), gyroscopic_ratio=gyroscopic_ratio))
         return (o if o is not None else DEFAULT_H_RANGE[1]) - tgt
+
+    from scipy.optimize import brentq             # imported where used: the command line starts without scipy
 
     try:
         ly = brentq(f, math.log(1e-3), math.log(10.0), xtol=1e-12)
@@ -158,6 +159,8 @@ def calibrate_conical_fig4(load_parameter: float = PAPER_LOAD_PARAMETER,
             for v in np.geomspace(0.001, 0.03, 7)]
     costs = [float(np.sum(resid(p) ** 2)) for p in grid]
     p0 = np.array(grid[int(np.argmin(costs))])
+    from scipy.optimize import least_squares
+
     sol = least_squares(resid, p0, diff_step=1e-3, x_scale=1.0, xtol=1e-10, ftol=1e-12)
     if not sol.success:
         raise ValueError(f"Fig. 4 calibration did not converge: {sol.message}")

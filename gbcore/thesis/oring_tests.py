@@ -28,7 +28,6 @@ import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..model import units
 from ..theory.checks import check_non_negative, check_positive
@@ -280,6 +279,8 @@ def resonance_frequency(support: SupportModel, equivalent_mass: float,
 
     def g(f: float) -> float:
         return float(support.stiffness(np.asarray(f))) - m * (_TWO_PI * f) ** 2
+
+    from scipy.optimize import brentq
 
     lo, hi = bracket_hz
     if g(lo) * g(hi) > 0:

@@ -12,7 +12,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..checks import check_array, check_integer, check_number
 
@@ -144,6 +143,8 @@ class JournalPosition:
 
 def _eps_from_load_scalar(F0: float, H: float) -> float:
     """ε0 on the locus of F0 at one H (Brent's method on the closed form)."""
+    from scipy.optimize import brentq             # imported where used: the command line starts without scipy
+
     def f(e):
         E = math.sqrt(1.0 - e * e)
         return e * H * math.sqrt(H * H + E * E) / (E * (1.0 + E) * (1.0 + H * H)) - F0

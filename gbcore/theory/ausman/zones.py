@@ -5,7 +5,6 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import brentq, linear_sum_assignment
 
 from ..cache import disk_cached
 from ..checks import check_integer, check_range
@@ -28,6 +27,8 @@ def track_roots(system: WhirlSystem, h_grid) -> np.ndarray:
     h = _h_array("h_grid", h_grid)
     if h.ndim != 1 or h.size < 2 or np.any(np.diff(h) <= 0):
         raise ValueError("h_grid must be a strictly increasing 1-D array of at least 2 values of H")
+    from scipy.optimize import linear_sum_assignment  # imported where used: the command line starts without scipy
+
     r = roots(system, h)
     out = np.empty_like(r)
     out[0] = r[0]
@@ -83,6 +84,8 @@ def _nearest_root(system, H, target):
 
 def _bisect_crossing(system, h_a, h_b, r_a, r_b, xtol=1e-10):
     """H in (h_a, h_b) where the branch through r_a, r_b has Re σ = 0; returns (H, σ)."""
+    from scipy.optimize import brentq
+
     la, lb = math.log(h_a), math.log(h_b)
 
     def branch_root(lh):
