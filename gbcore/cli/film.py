@@ -13,10 +13,9 @@ from __future__ import annotations
 from ..thesis.cases import (DESIGN_AXIAL_INCREMENTS, DESIGN_DISCHARGE_COEFFICIENT, DESIGN_FEEDING_PARAMETER,
                             DESIGN_LINE_FEED_FACTOR)
 from ..theory.feeding import FEED_TYPES
+from ..theory.film import MAX_INCREMENTS
 from . import add_json_flag, add_subcommand, check_size
 
-#: the largest number of axial increments a command accepts (the thesis used 10; 100 converges)
-MAX_INCREMENTS = 2000
 
 #: which option sets which parameter of the film (the error messages name the parameter)
 FILM_OPTIONS = {"supply_pressure": "--ps", "length_to_diameter": "--ld", "feeding_parameter": "--feed-param",

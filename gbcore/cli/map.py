@@ -28,7 +28,7 @@ def register(sub) -> None:
     p.add_argument("--kp-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.1, 100.0),
                    help="support stiffness window (0 < LO < HI); default 0.1 100")
     p.add_argument("--lambda-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.1, 10.0),
-                   help="compressibility number window (0 < LO < HI <= 10000); default 0.1 10")
+                   help="compressibility number window (0 < LO < HI <= 10000, HI/LO <= 1e6); default 0.1 10")
     p.add_argument("--out", help="CSV file for the traced points (one row per point; a blank 'segment' "
                                  "change marks a new curve, an end 'gap' a failed continuation)")
     add_json_flag(p)
@@ -52,7 +52,7 @@ def run(args) -> dict:
         raise ValueError(f"kp_range must lie within [1e-06, 1e+06] (a support stiffer than 10⁶ film units is rigid); "
                          f"got {tuple(args.kp_range)}")
     lam_range = check_lambda_range(args.lambda_range)
-    gam_range = check_range("gamma_range", args.gamma_range)
+    gam_range = st.check_gamma_range(args.gamma_range)
     grid = st.ImpedanceGrid.build(film, lam_range, gam_range)
     rows, curves, unresolved = [], [], []
     for cp in cps:

@@ -34,7 +34,7 @@ def add_rotor_arguments(p, with_kp: bool = True) -> None:
                        help="support stiffness K̄p (>= 0, or 'inf' for a rigid support); default 10")
         p.add_argument("--cp", type=float, default=10.0, help="support damping C̄p (>= 0); default 10")
     p.add_argument("--gamma-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.02, 1.5),
-                   help="frequency ratios γ searched (0 < LO < HI <= 10000); default 0.02 1.5")
+                   help="frequency ratios γ searched (0 < LO < HI <= 10000, HI/LO <= 1e6); default 0.02 1.5")
 
 
 def loaded_film(args, params, lambda_range=None):
@@ -69,7 +69,7 @@ def register(sub) -> None:
     add_film_arguments(p)
     add_rotor_arguments(p)
     p.add_argument("--lambda-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.2, 8.0),
-                   help="range of compressibility number Λ searched (0 < LO < HI <= 10000); default 0.2 8")
+                   help="range of compressibility number Λ searched (0 < LO < HI <= 10000, HI/LO <= 1e6); default 0.2 8")
     p.add_argument("--film", choices=("linearized", "full"), default="linearized",
                    help="the film: Lund's linearized ph (default) or the full Reynolds equation, each threshold "
                         "polished from the linearized one (reference theory only; a second or so per threshold)")
@@ -82,12 +82,11 @@ def run(args) -> dict:
 
     from ..theory import film as _film
     from ..theory import stability as st
-    from ..theory.checks import check_range
     from ..theory.film import check_lambda_range
 
     params = film_from_options(args)
     lo, hi = check_lambda_range(args.lambda_range)
-    glo, ghi = check_range("gamma_range", args.gamma_range)
+    glo, ghi = st.check_gamma_range(args.gamma_range)
     # the rotor's inputs are checked before the film is computed: a bad one is refused at once
     rotor = st.SupportedRotor(args.rotor_mass, args.mass_ratio, args.kp, args.cp)
     film = loaded_film(args, params, (lo, hi))

@@ -37,7 +37,7 @@ from functools import lru_cache
 
 from ..theory import film as _film
 from ..theory import stability as _st
-from ..theory.checks import check_choice, check_positive, check_range
+from ..theory.checks import check_choice, check_positive
 from .bearing import Bearing, Groups, model_variant
 from . import units
 
@@ -311,7 +311,7 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
         lo, hi = search_window(groups, speed_rpm, max_speed_rpm) if groups.rpm_per_compressibility else (0.05, 3.0)
     else:
         lo, hi = _film.check_lambda_range(lambda_range)
-    glo, ghi = check_range("gamma_range", gamma_range)
+    glo, ghi = _st.check_gamma_range(gamma_range)
 
     params = groups.film_parameters(variant, increments)
     rotor = groups.rotor()

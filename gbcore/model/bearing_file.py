@@ -53,7 +53,7 @@ File format
 
     [model]                       # optional
     variant = "reference"         # a key of gbcore.model.bearing.MODELS; the clean theory by default
-    increments = 10               # axial increments of the G-function march
+    increments = 10               # axial increments of the G-function march (1 to 2000)
 """
 from __future__ import annotations
 
@@ -61,6 +61,7 @@ import tomllib
 from pathlib import Path
 
 from ..theory.checks import check_number
+from ..theory.film import MAX_INCREMENTS
 from . import units
 from .bearing import MODELS, Bearing, Gas, Support
 from .supports import ORINGS_PER_BEARING, oring
@@ -120,15 +121,16 @@ def _string(d: dict, table: str | None, key: str, choices=None, *, required: boo
     return v
 
 
-def _integer(d: dict, table: str, key: str, *, required: bool = True, default=None) -> int:
+def _integer(d: dict, table: str, key: str, *, required: bool = True, default=None, high: int | None = None) -> int:
     name = _where(table, key)
+    valid = "a whole number >= 1" if high is None else f"a whole number in [1, {high}]"
     if key not in d:
         if required:
-            raise ValueError(f"{name} is missing (a whole number >= 1)")
+            raise ValueError(f"{name} is missing ({valid})")
         return default
     v = d[key]
-    if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-        raise ValueError(f"{name} must be a whole number >= 1; got {v!r}")
+    if isinstance(v, bool) or not isinstance(v, int) or v < 1 or (high is not None and v > high):
+        raise ValueError(f"{name} must be {valid}; got {v!r}")
     return int(v)
 
 
@@ -266,7 +268,7 @@ def parse_bearing(doc: dict, source: str = "") -> Bearing:
 
     m = tables["model"]
     model = _string(m, "model", "variant", tuple(MODELS), required=False, default="reference")
-    increments = _integer(m, "model", "increments", required=False, default=10)
+    increments = _integer(m, "model", "increments", required=False, default=10, high=MAX_INCREMENTS)
 
     title = doc.get("title", source or "bearing")
     note = doc.get("note", "")

@@ -137,9 +137,12 @@ def check_bool(name: str, value) -> bool:
 
 
 def check_range(name: str, rng, *, low: float = 0.0, low_open: bool = True,
-                high: float | None = None) -> tuple[float, float]:
+                high: float | None = None, max_ratio: float | None = None) -> tuple[float, float]:
     """A window ``(lo, hi)`` of finite numbers with low < lo < hi (default: 0 < lo < hi), and hi <= ``high`` if given,
     or ValueError.
+
+    With ``max_ratio`` (for a window searched on a geometric grid, whose size grows as log(hi/lo)), hi/lo must
+    not exceed it either.
 
     >>> check_range("lambda_range", (0.2, 8))
     (0.2, 8.0)
@@ -147,8 +150,13 @@ def check_range(name: str, rng, *, low: float = 0.0, low_open: bool = True,
     Traceback (most recent call last):
     ...
     ValueError: lambda_range must be a pair (LO, HI) with 0 < LO < HI <= 10000, both finite; got (0.2, 1000000000.0)
+    >>> check_range("gamma_range", (1e-300, 1.5), max_ratio=1e6)
+    Traceback (most recent call last):
+    ...
+    ValueError: gamma_range must be a pair (LO, HI) with 0 < LO < HI, HI/LO <= 1e+06, both finite; got (1e-300, 1.5)
     """
-    bound = f"{low:g} {'<' if low_open else '<='} LO < HI" + ("" if high is None else f" <= {high:g}")
+    bound = (f"{low:g} {'<' if low_open else '<='} LO < HI" + ("" if high is None else f" <= {high:g}")
+             + ("" if max_ratio is None else f", HI/LO <= {max_ratio:g}"))
     try:
         lo, hi = rng
     except (TypeError, ValueError):
@@ -157,7 +165,7 @@ def check_range(name: str, rng, *, low: float = 0.0, low_open: bool = True,
         raise ValueError(f"{name} must be a pair (LO, HI) with {bound}; got {rng!r}")
     lo, hi = float(lo), float(hi)
     if (not (math.isfinite(lo) and math.isfinite(hi)) or lo < low or (low_open and lo == low) or hi <= lo
-            or (high is not None and hi > high)):
+            or (high is not None and hi > high) or (max_ratio is not None and hi > max_ratio * lo)):
         raise ValueError(f"{name} must be a pair (LO, HI) with {bound}, both finite; got {rng!r}")
     return lo, hi
 

@@ -155,6 +155,10 @@ MAX_LINE_FEED_FACTOR = 100.0
 #: G-function march does not resolve the film beyond them (the thesis' maps stop at Λ = 10 to 40)
 MAX_COMPRESSIBILITY = 1.0e4
 MAX_GAMMA = 1.0e4
+#: the widest window (hi/lo) of Λ or γ a search takes (six decades: a few hundred geometric grid lines)
+MAX_WINDOW_RATIO = 1.0e6
+#: the most axial increments of the G-function march (the thesis used 10; 100 converges)
+MAX_INCREMENTS = 2000
 #: a steady film force below this (in units of p_aLD) is no force: the attitude angle is undefined
 ZERO_FORCE = 1e-12
 
@@ -162,10 +166,13 @@ ZERO_FORCE = 1e-12
 def check_lambda_range(lambda_range) -> tuple[float, float]:
     """A window of Λ for a search, ``(lo, hi)`` with 0 < lo < hi <= :data:`MAX_COMPRESSIBILITY`, or ValueError.
 
+    The ratio hi/lo is at most :data:`MAX_WINDOW_RATIO`: a search's geometric grid grows as log(hi/lo), and a
+    window down to Λ = 1e-300 would take minutes to say nothing more than one from 1e-6.
+
     >>> check_lambda_range((0.2, 8))
     (0.2, 8.0)
     """
-    return check_range("lambda_range", lambda_range, high=MAX_COMPRESSIBILITY)
+    return check_range("lambda_range", lambda_range, high=MAX_COMPRESSIBILITY, max_ratio=MAX_WINDOW_RATIO)
 
 @dataclass(frozen=True)
 class FilmParameters:
@@ -224,7 +231,7 @@ class FilmParameters:
                      high=MAX_LINE_FEED_FACTOR)
         check_number("discharge_coefficient C_D", self.discharge_coefficient, low=0.0, low_open=True, high=1.0)
         check_number("adiabatic_exponent k", self.adiabatic_exponent, low=1.0, low_open=True)
-        check_integer("increments m", self.increments)
+        check_integer("increments m", self.increments, high=MAX_INCREMENTS)   # the cap keeps a march from hanging
         if not isinstance(self.variant, ModelVariant):
             raise ValueError(f"variant must be a ModelVariant; got {self.variant!r}")
 

@@ -113,6 +113,9 @@ CASES = [
     (("threshold", "--lambda-range", "0.2", "1e300"), "--lambda-range"),
     (("threshold", "--gamma-range", "0.5", "0.1"), "--gamma-range"),
     (("threshold", "--gamma-range", "0.02", "1e300"), "--gamma-range"),
+    (("threshold", "--gamma-range", "1e-300", "1.5"), "--gamma-range"),       # 28,000 γ lines: 97 s
+    (("threshold", "--lambda-range", "1e-300", "8"), "--lambda-range"),
+    (("map", "--gamma-range", "1e-9", "1.5"), "--gamma-range"),
     (("threshold", "--ps", "0.9"), "--ps"),
     (("threshold", "--film", "exact"), "--film"),
     (("threshold", "--film", "full", "--variant", "printout"), "--variant"),
@@ -260,3 +263,50 @@ def test_valid_film_commands_print_strict_json(capsys, ps, ld, lam, eps):
     assert code == 0, err
     d = json.loads(out, parse_constant=lambda c: pytest.fail(f"non-strict JSON constant {c}"))
     assert d["valid"] == (eps <= 0.3)
+
+
+# --------------------------------------------------------------------------- design files
+
+def design_file(path, edits: dict) -> str:
+    """``examples/rig.toml`` with ``edits`` ({"table.key": TOML value text}) applied, written to ``path``."""
+    lines, table, done = [], None, set()
+    for line in (EXAMPLES / "rig.toml").read_text().splitlines():
+        if line.startswith("["):
+            lines += [f"{k.split('.')[1]} = {v}" for k, v in edits.items() if k.split(".")[0] == table
+                      and k not in done]
+            done |= {k for k in edits if k.split(".")[0] == table}
+            table = line.strip("[] ")
+        key = line.split("=")[0].strip()
+        if f"{table}.{key}" in edits and "=" in line:
+            line = f"{key} = {edits[f'{table}.{key}']}"
+            done.add(f"{table}.{key}")
+        lines.append(line)
+    lines += [f"{k.split('.')[1]} = {v}" for k, v in edits.items() if k.split(".")[0] == table and k not in done]
+    done |= {k for k in edits if k.split(".")[0] == table}
+    for k in sorted(set(edits) - done):
+        lines += [f"[{k.split('.')[0]}]", f"{k.split('.')[1]} = {edits[k]}"]
+    path.write_text("\n".join(lines) + "\n")
+    return str(path)
+
+
+def test_design_file_edits_land_in_their_table(tmp_path):
+    import tomllib
+
+    doc = tomllib.loads(open(design_file(tmp_path / "d.toml", {"rotor.load": "7.0", "operation.speed": "1.0",
+                                                               "model.increments": "12"})).read())
+    assert doc["rotor"]["load"] == 7.0 and doc["operation"]["speed"] == 1.0 and doc["model"]["increments"] == 12
+    assert doc["rotor"]["mass_per_bearing"] == 2.85 and doc["operation"]["max_speed"] == 100000.0
+
+
+#: (edits of examples/rig.toml, what the one error line must name): file keys, never an internal group
+FILE_CASES = [
+    ({"model.increments": "1000000000"}, "model.increments"),
+    ({"model.increments": "0"}, "model.increments"),
+]
+
+
+@pytest.mark.parametrize("edits,name", FILE_CASES, ids=[",".join(f"{k}={v}" for k, v in e.items())[:60]
+                                                       for e, _ in FILE_CASES])
+def test_a_bad_design_file_names_its_key(capsys, tmp_path, edits, name):
+    line = assert_refused(capsys, ("design", design_file(tmp_path / "bad.toml", edits)), name)
+    assert "[" in line or "must" in line or "valid" in line, line          # and says what is valid

@@ -120,3 +120,30 @@ def test_a_nearly_neutral_mode_does_not_leave_the_window_unresolved(ps, kp_index
     assert result.thresholds
     for t in result.thresholds:
         assert _eigen_gap(lf, rotor, t) < 1e-7 * max(1.0, t.gamma)
+
+
+# --------------------------------------------------------------------------- no hang: sizes bounded at the source
+
+def test_a_window_wider_than_six_decades_is_refused_before_any_grid_is_built():
+    lf = _film(5.0)
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, 10.0, 10.0)
+    for kw, name in (({"lambda_range": (0.2, 8.0), "gamma_range": (1e-300, 1.5)}, "gamma_range"),
+                     ({"lambda_range": (1e-300, 8.0), "gamma_range": (0.02, 1.5)}, "lambda_range")):
+        with pytest.raises(ValueError, match=rf"{name} must be .*HI/LO <= 1e\+06"):
+            stab.search_thresholds(lf, rotor, **kw)
+        with pytest.raises(ValueError, match=name):
+            stab.ImpedanceGrid.build(lf, kw["lambda_range"], kw["gamma_range"])
+    # six decades are still a window
+    assert stab.check_gamma_range((1.5e-6, 1.5)) == (1.5e-6, 1.5)
+
+
+def test_increments_are_bounded_in_the_python_api_as_on_the_command_line():
+    import gbcore
+    from tests.helpers import EXAMPLES
+
+    with pytest.raises(ValueError, match=r"increments m must be a whole number in \[1, 2000\]; got 1000000000"):
+        film.FilmParameters(5.0, 1.0, 1.0, increments=10**9)
+    bearing = gbcore.Bearing.from_toml(EXAMPLES / "rig.toml")
+    with pytest.raises(ValueError, match=r"increments .*\[1, 2000\]"):
+        gbcore.analyse(bearing, increments=10**9)
+    assert film.FilmParameters(5.0, 1.0, 1.0, increments=film.MAX_INCREMENTS).increments == 2000

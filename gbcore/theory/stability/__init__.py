@@ -23,8 +23,8 @@ from .synchronous import rigid_critical_mass, synchronous_whirl_speeds
 from .system import (WHIRL_SENSES, ModeShape, SupportedRotor, determinant, mode_functions,
                      mode_functions_of_eigen_impedances, mode_impedances, mode_shape, null_vector, required_support,
                      rotor_inertia, state_matrix, support_impedance, system_matrix)
-from .thresholds import (ImpedanceGrid, Threshold, ThresholdSearch, ThresholdSearchError, grid_lines, is_stable,
-                         search_thresholds, thresholds)
+from .thresholds import (ImpedanceGrid, Threshold, ThresholdSearch, ThresholdSearchError, check_gamma_range,
+                         grid_lines, is_stable, search_thresholds, thresholds)
 
 __all__ = [
     "BoundaryCurve", "BoundaryMap", "Unresolved", "trace_boundaries", "LoadedFilm", "rigid_critical_mass",
@@ -32,4 +32,5 @@ __all__ = [
     "mode_functions_of_eigen_impedances", "mode_impedances", "mode_shape", "null_vector", "required_support",
     "rotor_inertia", "state_matrix", "support_impedance", "system_matrix", "ImpedanceGrid", "Threshold",
     "ThresholdSearch", "ThresholdSearchError", "is_stable", "search_thresholds", "thresholds", "grid_lines",
+    "check_gamma_range",
 ]

@@ -35,7 +35,7 @@ import numpy as np
 
 from ..checks import check_number as _check
 from ..checks import check_range as _check_range
-from ..film import check_lambda_range
+from ..film import MAX_GAMMA, MAX_WINDOW_RATIO, check_lambda_range
 from .loaded_film import LoadedFilm, impedance_at
 from .mode_kernel import mode_function_point
 from .system import (WHIRL_SENSES, SupportedRotor, mode_functions, mode_functions_of_eigen_impedances,
@@ -146,6 +146,18 @@ def _zero_crossings(values, axis):
     return (np.sign(a) != np.sign(b)) & np.isfinite(a) & np.isfinite(b)
 
 
+def check_gamma_range(gamma_range) -> tuple[float, float]:
+    """A window of γ for a search, ``(lo, hi)`` with 0 < lo < hi <= MAX_GAMMA and hi/lo <= MAX_WINDOW_RATIO.
+
+    The grid of the search is geometric (:func:`grid_lines`): its size grows as log(hi/lo), so the ratio is
+    bounded as for Λ (:func:`gbcore.theory.film.check_lambda_range`).
+
+    >>> check_gamma_range((0.02, 1.5))
+    (0.02, 1.5)
+    """
+    return _check_range("gamma_range", gamma_range, high=MAX_GAMMA, max_ratio=MAX_WINDOW_RATIO)
+
+
 #: largest ratio of neighbouring grid lines in Λ and in γ (the grids are geometric: 4 % and 2.5 % apart)
 LAMBDA_RATIO = 1.04
 GAMMA_RATIO = 1.025
@@ -189,7 +201,7 @@ class ImpedanceGrid:
     @classmethod
     def build(cls, film: LoadedFilm, lambda_range, gamma_range=(0.02, 1.5)) -> "ImpedanceGrid":
         lo, hi = check_lambda_range(lambda_range)
-        glo, ghi = _check_range("gamma_range", gamma_range)
+        glo, ghi = check_gamma_range(gamma_range)
         lam = grid_lines(lo, hi, LAMBDA_RATIO, MIN_LINES[0])
         gam = grid_lines(glo, ghi, GAMMA_RATIO, MIN_LINES[1])
         Z, bad = film.impedance_where_defined(lam[:, None], gam[None, :])
@@ -503,7 +515,7 @@ def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gam
     ThresholdSearch
     """
     lo, hi = check_lambda_range(lambda_range)
-    glo, ghi = _check_range("gamma_range", gamma_range)
+    glo, ghi = check_gamma_range(gamma_range)
     if grid is None or grid.film is not film or grid.compressibility[0] > lo * (1 + 1e-12) \
             or grid.compressibility[-1] < hi * (1 - 1e-12) or grid.gamma[0] > glo * (1 + 1e-12) \
             or grid.gamma[-1] < ghi * (1 - 1e-12):
