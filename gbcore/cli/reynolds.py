@@ -4,6 +4,7 @@ from __future__ import annotations
 import math
 
 from ..theory import reynolds as _rey
+from ..theory.checks import check_number
 from ..verify import linearization as _lin
 from . import add_json_flag, add_subcommand, check_size
 
@@ -12,7 +13,10 @@ MAX_N_THETA, MAX_N_ZETA = 512, 128
 #: which option sets which parameter
 OPTIONS = {"length_to_diameter": "--ld", "supply_pressure": "--ps", "feeding_parameter": "--lambda-s",
            "feed": "--feed", "line_feed_factor": "--line-feed-factor", "discharge_coefficient": "--cd",
-           "compressibility": "--lam", "eccentricity": "--eps", "n_theta": "--n-theta", "n_zeta": "--n-zeta"}
+           "compressibility": "--lam", "eccentricity": "--eps", "n_theta": "--n-theta", "n_zeta": "--n-zeta",
+           "tol": "--tol"}
+#: the range of Newton tolerances a command takes (below 1e-14 the residual's round-off decides anyway)
+TOL_RANGE = (1e-14, 1e-4)
 
 
 def register(sub) -> None:
@@ -31,6 +35,9 @@ def register(sub) -> None:
                    help=f"circumferential nodes, 24 to {MAX_N_THETA}")
     p.add_argument("--n-zeta", type=int, default=_lin.COMPARISON_GRID.n_zeta,
                    help=f"axial intervals over 0 <= ζ <= L/D, 6 to {MAX_N_ZETA}")
+    p.add_argument("--tol", type=float, default=1e-10,
+                   help=f"Newton tolerance on the residual, relative to its scale (max(1, P̄s², Λ); never below "
+                        f"the round-off of its own terms), {TOL_RANGE[0]:g} to {TOL_RANGE[1]:g}; default 1e-10")
     p.add_argument("--linearized", action="store_true",
                    help="also print the linearized ph load and attitude (gbcore.theory.film, m = 100)")
     add_json_flag(p)
@@ -43,15 +50,16 @@ def run(args) -> dict:
     bearing = _rey.ReynoldsBearing(args.ld, ps, lam_s, args.feed, args.cd, args.line_feed_factor)
     check_size("--n-theta", args.n_theta, MAX_N_THETA, low=24)
     check_size("--n-zeta", args.n_zeta, MAX_N_ZETA, low=6)
+    tol = check_number("tol", args.tol, low=TOL_RANGE[0], high=TOL_RANGE[1])
     grid = _rey.ReynoldsGrid(args.n_theta, args.n_zeta)
-    s = _rey.solve_reynolds(bearing, args.lam, args.eps, grid)
+    s = _rey.solve_reynolds(bearing, args.lam, args.eps, grid, tol=tol)
     att = s.attitude_angle
     out = {"ld": args.ld, "ps": ps, "lambda_s": lam_s, "feed": args.feed,
            "line_feed_factor": args.line_feed_factor, "lam": args.lam, "eps": args.eps,
            "load": s.load, "attitude_deg": None if math.isnan(att) else math.degrees(att),
            "radial_force": s.radial_force, "tangential_force": s.tangential_force,
            "feed_flow": s.feed_flow, "end_flow": s.end_flow,
-           "grid": [grid.n_theta, grid.n_zeta], "newton_residual": s.residual_norm}
+           "grid": [grid.n_theta, grid.n_zeta], "tol": tol, "newton_residual": s.residual_norm}
     if args.linearized:
         if args.eps <= 0.0:
             raise ValueError("--linearized needs --eps > 0 (valid range: 0 < ε < 1)")

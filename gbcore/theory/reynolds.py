@@ -521,8 +521,9 @@ def _newton(x0, bearing, m, lam, flow, tol, max_iter, where):
     x, r, J = state(y)
     norm = float(np.max(np.abs(r)))
     merit = float(np.dot(r, r))
+    limit = max(tol, roundoff_floor(J, y))
     for it in range(1, max_iter + 1):
-        if norm <= tol:
+        if norm <= limit:
             return x, y, it - 1, norm
         dy = spsolve(J, -r)
         if not np.all(np.isfinite(dy)):
@@ -538,19 +539,36 @@ def _newton(x0, bearing, m, lam, flow, tol, max_iter, where):
                 mt = float(np.dot(rt, rt)) if ok else math.inf
             except ReynoldsConvergenceError:
                 nt_ = mt = math.inf
-            if mt < (1.0 - 2e-4 * t) * merit or nt_ <= tol:
+            if mt < (1.0 - 2e-4 * t) * merit or (nt_ < math.inf and nt_ <= max(tol, roundoff_floor(Jt, yt))):
                 break
             t *= 0.5
             if t < 1e-4:
                 raise ReynoldsConvergenceError(
                     f"Newton line search failed ({where}) after {it} iterations; "
-                    f"max residual {norm:.3e} > tolerance {tol:.1e}")
+                    f"max residual {norm:.3e} > tolerance {limit:.1e}")
         y, x, r, J, norm, merit = yt, xt, rt, Jt, nt_, mt
-    if norm <= tol:
+        limit = max(tol, roundoff_floor(J, y))
+    if norm <= limit:
         return x, y, max_iter, norm
     raise ReynoldsConvergenceError(
         f"Newton did not converge ({where}) in {max_iter} iterations; max residual "
-        f"{norm:.3e} > tolerance {tol:.1e}")
+        f"{norm:.3e} > tolerance {limit:.1e}")
+
+
+#: the residual is resolved to this many machine epsilons of the size of the terms it is the sum of
+ROUNDOFF_EPSILONS = 16.0
+
+
+def roundoff_floor(J, y) -> float:
+    """The smallest residual Newton can resolve at the iterate ``y``: the round-off of the residual's own terms.
+
+    Each entry of the residual is a sum of flux terms (about Σ_j abs(J_ij y_j) in size) that nearly cancel;
+    round-off leaves ``ROUNDOFF_EPSILONS`` machine epsilons of that size in the sum.  On a short bearing the
+    axial terms grow as 1/Δζ² (L/D = 0.05 on 24 axial intervals: about 3e6, a floor of 1.1e-8), so that a
+    fixed tolerance of 1e-10 cannot be met there however good the solution; the stopping test is the larger of
+    the requested tolerance and this floor, which for L/D >= 0.5 lies far below it (about 3e-11).
+    """
+    return ROUNDOFF_EPSILONS * float(np.finfo(float).eps) * float(np.max(abs(J) @ np.abs(y)))
 
 
 def newton_solve(x0, bearing, m, lam, flow, tol, max_iter, where):
@@ -592,7 +610,9 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
         Finite-volume grid.
     tol : float
         Newton tolerance on the max-norm of the residual (the PDE's flux divergence per
-        unit area, times max(1, P̄_s², Λ)).
+        unit area, times max(1, P̄_s², Λ)), relative to the residual's scale: never below the
+        round-off of the residual's own terms (:func:`roundoff_floor`), which on a short bearing
+        (its axial terms grow as 1/Δζ²) exceeds 1e-10.
     max_iter : int
         Newton iterations per continuation step.
     max_continuation : int

@@ -133,6 +133,9 @@ CASES = [
     (("reynolds", "--lam", "1", "--eps", "0.3", "--n-theta", "12"), "--n-theta"),
     (("reynolds", "--lam", "1", "--eps", "0.0", "--linearized"), "--linearized"),
     (("reynolds", "--eps", "0.3"), "--lam"),
+    (("reynolds", "--lam", "1", "--eps", "0.3", "--tol", "0"), "--tol"),
+    (("reynolds", "--lam", "1", "--eps", "0.3", "--tol", "nan"), "--tol"),
+    (("reynolds", "--lam", "1", "--eps", "0.3", "--tol", "0.5"), "--tol"),
     # oring
     (("oring", "show", "--material", "rubber"), "--material"),
     (("oring", "show", "--weight", "3"), "--weight"),

@@ -340,3 +340,47 @@ def test_cli_bad_input_exit_2(args, word):
     r = _cli(*args)
     assert r.returncode == 2
     assert word in r.stderr and "Traceback" not in r.stderr
+
+
+# --------------------------------------------------------------------------- short bearings: a tolerance relative to the residual's scale
+
+@pytest.mark.parametrize("ld, lam, eps, beyond_1e_10", [(0.05, 0.001, 0.5, True), (0.05, 0.001, 0.3, True),
+                                                       (0.1, 0.01, 0.5, False)])
+def test_a_short_bearing_converges_to_the_short_bearing_theory(ld, lam, eps, beyond_1e_10):
+    """L/D <= 0.1 at small Λ: Newton reaches the round-off of the residual's terms (they grow as 1/Δζ², and a
+    fixed 1e-10 was out of reach: it stalled at 1.05-1.2e-10), and the load is that of the short-bearing
+    (Ocvirk) theory of the same equation at small Λ, P = 1 + p with ∂/∂ζ(H³ ∂p/∂ζ) = Λ dH/dθ:
+    W̄ = (π/6) Λ (L/D)² ε/(1 − ε²)^{3/2} at 90° attitude, to within the neglected circumferential flow (~ (L/D)²)."""
+    grid = R.ReynoldsGrid(R.ReynoldsGrid().n_theta, 24)
+    s = R.solve_reynolds(R.ReynoldsBearing(ld, 1.0, 0.0, "orifice", 1.0, 1.0), lam, eps, grid)
+    short = math.pi / 6.0 * lam * ld ** 2 * eps / (1.0 - eps ** 2) ** 1.5
+    assert abs(s.load / short - 1.0) < 1.5 * ld ** 2, (s.load, short)        # 0.30 % at L/D = 0.05, 0.96 % at 0.1
+    assert abs(math.degrees(s.attitude_angle) - 90.0) < 0.01
+    assert (s.residual_norm > 1e-10) == beyond_1e_10      # where the old fixed tolerance could not be met
+
+
+def test_the_roundoff_floor_is_that_of_the_residuals_terms_and_below_the_tolerance_on_long_bearings():
+    floors = {}
+    for ld in (0.05, 1.0):
+        b = R.ReynoldsBearing(ld, 1.0, 0.0, "orifice", 1.0, 1.0)
+        grid = R.ReynoldsGrid(R.ReynoldsGrid().n_theta, 24)
+        s = R.solve_reynolds(b, 1e-3 if ld < 1 else 1.0, 0.5, grid)
+        m = R.concentric_mesh(b, 0.5, grid)
+        x = s.pressure[:, :grid.n_zeta].T.ravel()
+        r, J = R.residual_and_jacobian(x, b, m, s.compressibility, None)
+        floors[ld] = R.roundoff_floor(J, x)
+        assert np.max(np.abs(r)) <= max(1e-10 * max(1.0, s.compressibility), floors[ld])
+    assert floors[1.0] < 1e-10 < floors[0.05]        # unchanged where 1e-10 is reachable; the floor where not
+    # doubling the solution doubles the terms and so the floor
+    assert R.roundoff_floor(J, 2.0 * x) == pytest.approx(2.0 * floors[1.0], rel=1e-12)
+
+
+def test_the_command_takes_a_tolerance():
+    from tests.helpers import cli_json
+
+    d = cli_json("reynolds", "--ld", "0.05", "--lam", "0.001", "--eps", "0.5", "--n-zeta", "24")
+    assert d["tol"] == 1e-10 and d["load"] > 0
+    loose = cli_json("reynolds", "--lam", "1", "--eps", "0.3", "--tol", "1e-5")
+    tight = cli_json("reynolds", "--lam", "1", "--eps", "0.3", "--tol", "1e-12")
+    assert tight["newton_residual"] <= 1e-12 < 1e-5 and loose["newton_residual"] <= 1e-5
+    assert loose["load"] == pytest.approx(tight["load"], rel=1e-4)
