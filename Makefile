@@ -92,7 +92,7 @@ test: $(STAMP)
 # The unit tests, and the numpydoc examples of the front door and the model layer (run as doctests).
 DOCTESTS := gbcore/__init__.py gbcore/model gbcore/theory/checks.py gbcore/theory/cache.py gbcore/theory/feeding.py \
             gbcore/theory/film.py \
-            gbcore/theory/reynolds.py gbcore/thesis/cases.py gbcore/views/plotting/tables.py
+            gbcore/theory/reynolds.py gbcore/theory/stability/validity.py gbcore/thesis/cases.py gbcore/views/plotting/tables.py
 
 # (-p no:nbval: the notebook plugin's import, ~2 s in every test process, is not needed here.)
 pytest: $(STAMP)

@@ -28,7 +28,7 @@ def register(sub) -> None:
     p.add_argument("--kp-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.1, 100.0),
                    help="support stiffness window (0 < LO < HI); default 0.1 100")
     p.add_argument("--lambda-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.1, 10.0),
-                   help="compressibility number window (0 < LO < HI <= 10000, HI/LO <= 1e6); default 0.1 10")
+                   help="compressibility number window (0 < LO < HI <= 10000, HI/LO <= 1e13); default 0.1 10")
     p.add_argument("--out", help="CSV file for the traced points (one row per point; a blank 'segment' "
                                  "change marks a new curve, an end 'gap' a failed continuation)")
     add_json_flag(p)
@@ -39,13 +39,13 @@ def run(args) -> dict:
     from ..theory import stability as st
     from ..theory.checks import check_number, check_range
     from ..theory.film import check_lambda_range
+    from ..theory.stability.validity import validity_along
 
     check_output_path("--out", args.out)
     if not 1 <= len(args.cp) <= MAX_CURVES:
         raise ValueError(f"--cp takes 1 to {MAX_CURVES} values; got {len(args.cp)}")
     cps = [check_number("support_damping C̄p", c) for c in args.cp]
     params = film_from_options(args)
-    film = loaded_film(args, params)
     st.SupportedRotor(args.rotor_mass, args.mass_ratio, 1.0, 0.0)          # checks Q and m̄
     kp_range = check_range("kp_range", args.kp_range)
     if kp_range[1] > 1e6 or kp_range[0] < 1e-6:
@@ -53,7 +53,10 @@ def run(args) -> dict:
                          f"got {tuple(args.kp_range)}")
     lam_range = check_lambda_range(args.lambda_range)
     gam_range = st.check_gamma_range(args.gamma_range)
+    film = loaded_film(args, params, lam_range)
     grid = st.ImpedanceGrid.build(film, lam_range, gam_range)
+    # judged over every Λ line of the map's grid, whatever boundaries are traced
+    validity = validity_along(film, grid.compressibility)
     rows, curves, unresolved = [], [], []
     for cp in cps:
         bmap = st.trace_boundaries(film, args.rotor_mass, args.mass_ratio, cp, kp_range, lam_range, gam_range,
@@ -75,8 +78,11 @@ def run(args) -> dict:
             w.writeheader()
             w.writerows(rows)
     return {"cp": cps, "variant": args.variant, "out": args.out, "curves": curves, "points": rows,
-            "unresolved": unresolved, "valid": not unresolved,
-            "warnings": [f"C̄p = {u['cp']:g}: near K̄p = {u['kp']:.4g}: {u['message']}" for u in unresolved]}
+            "unresolved": unresolved, "valid": not unresolved and validity.valid,
+            "max_eps0": validity.max_eccentricity,
+            "beyond_validity_lambda": [list(b) for b in validity.beyond],
+            "warnings": [f"C̄p = {u['cp']:g}: near K̄p = {u['kp']:.4g}: {u['message']}" for u in unresolved]
+            + list(validity.warnings)}
 
 
 def fmt(out: dict) -> str:
@@ -92,4 +98,5 @@ def fmt(out: dict) -> str:
                      f"{u['message']}")
     if out["out"]:
         lines.append(f"  points written to {out['out']}")
+    lines += [f"  NOT VALID: {w}" for w in out["warnings"] if w.startswith("for Λ in")]
     return "\n".join(lines)

@@ -34,33 +34,26 @@ def add_rotor_arguments(p, with_kp: bool = True) -> None:
                        help="support stiffness K̄p (>= 0, or 'inf' for a rigid support); default 10")
         p.add_argument("--cp", type=float, default=10.0, help="support damping C̄p (>= 0); default 10")
     p.add_argument("--gamma-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.02, 1.5),
-                   help="frequency ratios γ searched (0 < LO < HI <= 10000, HI/LO <= 1e6); default 0.02 1.5")
+                   help="frequency ratios γ searched (0 < LO < HI <= 10000, HI/LO <= 1e13); default 0.02 1.5")
 
 
 def loaded_film(args, params, lambda_range=None):
     """The film along the speed line at the load of ``--load`` (checked as load W̄ > 0).
 
-    With ``lambda_range``, a load that the film cannot carry anywhere in it (ε0 would reach 1 at
-    each of nine speeds spread over the window) is refused as a bad ``--load``, with the load that
-    puts ε0 at 0.99 at the window's top speed as a guide, instead of a search that finds nothing
-    it can represent.
+    With ``lambda_range``, a load that the film cannot carry anywhere in it (ε0 would exceed
+    :data:`gbcore.theory.stability.validity.MAX_CARRIED_ECCENTRICITY` at each of nine speeds spread
+    over the window) is refused as a bad ``--load``, naming the film's capacity at the window's top
+    speed, instead of a search that finds nothing it can represent.
     """
     import numpy as np
 
-    from ..theory import film as _film
     from ..theory import stability as st
     from ..theory.checks import check_positive
+    from ..theory.stability.validity import check_load_carried
 
     lf = st.LoadedFilm(params, load=check_positive("load W̄", args.load))
     if lambda_range is not None:
-        lo, hi = lambda_range
-        lam = np.geomspace(lo, hi, 9)
-        _, bad = lf.impedance_where_defined(lam, np.ones_like(lam))
-        if np.all(bad):
-            guide = float(_film.steady_state(params, hi, 0.99).load)
-            raise ValueError(f"--load: the film cannot carry W̄ = {args.load:g} anywhere in Λ [{lo:g}, {hi:g}] "
-                             f"(ε0 would reach 1); valid: 0 < W̄ below the film's capacity "
-                             f"(W̄ = {guide:.3g} puts ε0 at 0.99 at Λ = {hi:g})")
+        check_load_carried(lf, np.geomspace(*lambda_range, 9), name="--load: W̄")
     return lf
 
 
@@ -69,7 +62,7 @@ def register(sub) -> None:
     add_film_arguments(p)
     add_rotor_arguments(p)
     p.add_argument("--lambda-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.2, 8.0),
-                   help="range of compressibility number Λ searched (0 < LO < HI <= 10000, HI/LO <= 1e6); default 0.2 8")
+                   help="range of compressibility number Λ searched (0 < LO < HI <= 10000, HI/LO <= 1e13); default 0.2 8")
     p.add_argument("--film", choices=("linearized", "full"), default="linearized",
                    help="the film: Lund's linearized ph (default) or the full Reynolds equation, each threshold "
                         "polished from the linearized one (reference theory only; a second or so per threshold)")
@@ -80,7 +73,6 @@ def register(sub) -> None:
 def run(args) -> dict:
     import math
 
-    from ..theory import film as _film
     from ..theory import stability as st
     from ..theory.film import check_lambda_range
 
@@ -98,13 +90,15 @@ def run(args) -> dict:
 
         found = full_film_thresholds(params, rotor, (lo, hi), (glo, ghi), load=args.load)
         rows = [t.as_dict() for t in found]
-        eps = []                                  # no linearization to be outside of
+        valid, warnings, judged = True, [], {}    # no linearization to be outside of
     else:
-        found = st.thresholds(film, rotor, (lo, hi), (glo, ghi))
-        rows = [t.as_dict() for t in found]
-        eps = [t.eccentricity for t in found]
-    valid, warnings = _film.validity(eps) if eps else (True, [])
+        search = st.search_thresholds(film, rotor, (lo, hi), (glo, ghi)).checked()
+        rows = [t.as_dict() for t in search.thresholds]
+        # judged over every Λ line searched, not only at the thresholds found (a window with none in it
+        # where the linearization fails has shown nothing)
+        valid, warnings, judged = search.validity.valid, list(search.validity.warnings), search.validity.as_dict()
     out.update({"thresholds": rows, "valid": valid, "warnings": warnings})
+    out.update({k: v for k, v in judged.items() if k != "valid"})
     return out
 
 
@@ -114,7 +108,8 @@ def fmt(out: dict) -> str:
              f"γ in [{out['gamma_range'][0]:g}, {out['gamma_range'][1]:g}] (variant {out['variant']}, "
              f"{out['film']} film)"]
     if not out["thresholds"]:
-        lines.append("  no threshold in the window (every part of it was searched)")
+        lines.append("  no threshold in the window (every part of it was searched)"
+                     + ("" if out["valid"] else ", but the linearized film does not hold there: see below"))
     for t in out["thresholds"]:
         extra = f"  ({t['gap_percent']:+.2f} % from the linearized film)" if "gap_percent" in t else ""
         lines.append(f"  Λ = {t['lambda']:.6f}  γ = {t['gamma']:.6f}  {t['kind']:<9} {t['whirl']:<8} "

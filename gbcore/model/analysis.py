@@ -319,6 +319,7 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
         lf = grid.film
     else:
         lf, grid = _film_and_grid(params, groups.load, (lo, hi), (glo, ghi))
+    _check_load(lf, groups, bearing, (lo, hi), speed_rpm, compressibility)
     search = _st.search_thresholds(lf, rotor, (lo, hi), (glo, ghi), grid=grid)
     if search.unresolved:
         raise _st.ThresholdSearchError("threshold search: " + "; ".join(search.problems()),
@@ -379,10 +380,35 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
     eps_seen = [] if film == "full" else (
         [t.eccentricity for t in out] + ([verdict.eccentricity] if verdict is not None else []))
     film_valid, film_warnings = _film.validity(eps_seen) if eps_seen else (True, [])
+    if film != "full":                  # judged over every Λ searched too, not only where something was found
+        film_valid = film_valid and search.validity.valid
+        film_warnings = list(search.validity.warnings) + film_warnings
     valid = film_valid and search.complete
     return Analysis(groups, bearing, variant.name + ("" if film == "linearized" else ", full film"), (lo, hi),
                     (glo, ghi), tuple(out), sync, verdict,
                     tuple(warnings + film_warnings), valid)
+
+
+def _check_load(lf, groups: Groups, bearing, window: tuple, speed_rpm, compressibility) -> None:
+    """Refuse a load the film cannot carry in the window, or at the operating point: never "stable" there.
+
+    (:func:`gbcore.theory.stability.validity.check_load_carried`; for a bearing the message names the load
+    as a design file gives it, rotor.load, or the rotor's weight when the file gives none, in its units.)
+    """
+    import numpy as np
+
+    from ..theory.stability.validity import check_load_carried
+
+    name, unit = "load W̄", None
+    if bearing is not None:
+        name = "load W̄ (rotor.load; by default the rotor's weight)"
+        per = bearing.gas.ambient_pressure * bearing.length * bearing.diameter     # N per W̄ = W/(p_a L D)
+        unit = (per / units.NEWTON_PER_LBF, "lbf") if bearing.unit_system == "inch" else (per, "N")
+    check_load_carried(lf, np.geomspace(*window, 9), name=name, unit=unit)
+    if speed_rpm is not None or compressibility is not None:
+        lam = groups.compressibility(speed_rpm) if speed_rpm is not None else compressibility
+        where = f"the operating speed, {speed_rpm:,.0f} rpm (Λ = {lam:.4g})" if speed_rpm is not None else ""
+        check_load_carried(lf, [lam], name=name, where=where, unit=unit)
 
 
 def format_report(out: dict) -> str:

@@ -150,10 +150,10 @@ def check_range(name: str, rng, *, low: float = 0.0, low_open: bool = True,
     Traceback (most recent call last):
     ...
     ValueError: lambda_range must be a pair (LO, HI) with 0 < LO < HI <= 10000, both finite; got (0.2, 1000000000.0)
-    >>> check_range("gamma_range", (1e-300, 1.5), max_ratio=1e6)
+    >>> check_range("gamma_range", (1e-300, 1.5), max_ratio=1e13)
     Traceback (most recent call last):
     ...
-    ValueError: gamma_range must be a pair (LO, HI) with 0 < LO < HI, HI/LO <= 1e+06, both finite; got (1e-300, 1.5)
+    ValueError: gamma_range must be a pair (LO, HI) with 0 < LO < HI, HI/LO <= 1e+13, both finite; got (1e-300, 1.5)
     """
     bound = (f"{low:g} {'<' if low_open else '<='} LO < HI" + ("" if high is None else f" <= {high:g}")
              + ("" if max_ratio is None else f", HI/LO <= {max_ratio:g}"))

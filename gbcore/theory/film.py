@@ -155,8 +155,8 @@ MAX_LINE_FEED_FACTOR = 100.0
 #: G-function march does not resolve the film beyond them (the thesis' maps stop at Λ = 10 to 40)
 MAX_COMPRESSIBILITY = 1.0e4
 MAX_GAMMA = 1.0e4
-#: the widest window (hi/lo) of Λ or γ a search takes (six decades: a few hundred geometric grid lines)
-MAX_WINDOW_RATIO = 1.0e6
+#: the widest window (hi/lo) of Λ or γ a search takes (thirteen decades: at most ~1,200 geometric grid lines)
+MAX_WINDOW_RATIO = 1.0e13
 #: the most axial increments of the G-function march (the thesis used 10; 100 converges)
 MAX_INCREMENTS = 2000
 #: a steady film force below this (in units of p_aLD) is no force: the attitude angle is undefined
@@ -167,7 +167,7 @@ def check_lambda_range(lambda_range) -> tuple[float, float]:
     """A window of Λ for a search, ``(lo, hi)`` with 0 < lo < hi <= :data:`MAX_COMPRESSIBILITY`, or ValueError.
 
     The ratio hi/lo is at most :data:`MAX_WINDOW_RATIO`: a search's geometric grid grows as log(hi/lo), and a
-    window down to Λ = 1e-300 would take minutes to say nothing more than one from 1e-6.
+    window down to Λ = 1e-300 (17,000 lines) would take minutes to say nothing more than one from 1e-12.
 
     >>> check_lambda_range((0.2, 8))
     (0.2, 8.0)

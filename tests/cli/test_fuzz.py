@@ -115,7 +115,7 @@ CASES = [
     (("threshold", "--gamma-range", "0.02", "1e300"), "--gamma-range"),
     (("threshold", "--gamma-range", "1e-300", "1.5"), "--gamma-range"),       # 28,000 γ lines: 97 s
     (("threshold", "--lambda-range", "1e-300", "8"), "--lambda-range"),
-    (("map", "--gamma-range", "1e-9", "1.5"), "--gamma-range"),
+    (("map", "--gamma-range", "1e-14", "1.5"), "--gamma-range"),
     (("threshold", "--ps", "0.9"), "--ps"),
     (("threshold", "--film", "exact"), "--film"),
     (("threshold", "--film", "full", "--variant", "printout"), "--variant"),
@@ -303,6 +303,8 @@ def test_design_file_edits_land_in_their_table(tmp_path):
 
 #: (edits of examples/rig.toml, what the one error line must name): file keys, never an internal group
 FILE_CASES = [
+    ({"rotor.load": "1e6"}, "rotor.load"),                  # was "ε0 = 1.000: STABLE"
+    ({"rotor.load": "150", "operation.max_speed": "1e6"}, "rotor.load"),
     ({"model.increments": "1000000000"}, "model.increments"),
     ({"model.increments": "0"}, "model.increments"),
 ]

@@ -124,17 +124,18 @@ def test_a_nearly_neutral_mode_does_not_leave_the_window_unresolved(ps, kp_index
 
 # --------------------------------------------------------------------------- no hang: sizes bounded at the source
 
-def test_a_window_wider_than_six_decades_is_refused_before_any_grid_is_built():
+def test_a_window_wider_than_thirteen_decades_is_refused_before_any_grid_is_built():
     lf = _film(5.0)
     rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, 10.0, 10.0)
     for kw, name in (({"lambda_range": (0.2, 8.0), "gamma_range": (1e-300, 1.5)}, "gamma_range"),
                      ({"lambda_range": (1e-300, 8.0), "gamma_range": (0.02, 1.5)}, "lambda_range")):
-        with pytest.raises(ValueError, match=rf"{name} must be .*HI/LO <= 1e\+06"):
+        with pytest.raises(ValueError, match=rf"{name} must be .*HI/LO <= 1e\+13"):
             stab.search_thresholds(lf, rotor, **kw)
         with pytest.raises(ValueError, match=name):
             stab.ImpedanceGrid.build(lf, kw["lambda_range"], kw["gamma_range"])
-    # six decades are still a window
-    assert stab.check_gamma_range((1.5e-6, 1.5)) == (1.5e-6, 1.5)
+    # thirteen decades are still a window (about 1,200 lines of γ: seconds, where 1e-300 took 97 s)
+    assert stab.check_gamma_range((1.5e-13, 1.5)) == (1.5e-13, 1.5)
+    assert film.check_lambda_range((1e-12, 5.0)) == (1e-12, 5.0)
 
 
 def test_increments_are_bounded_in_the_python_api_as_on_the_command_line():

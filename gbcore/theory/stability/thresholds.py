@@ -40,6 +40,7 @@ from .loaded_film import LoadedFilm, impedance_at
 from .mode_kernel import mode_function_point
 from .system import (WHIRL_SENSES, SupportedRotor, mode_functions, mode_functions_of_eigen_impedances,
                      mode_impedances, mode_shape, null_vector)
+from .validity import SearchValidity, runs, validity_along
 
 # --------------------------------------------------------------------------- thresholds
 
@@ -456,6 +457,10 @@ class ThresholdSearch:
         or the thesis' march is ill-conditioned): not searched.
     lambda_range, gamma_range : tuple
         The window.
+    validity : SearchValidity or None
+        Whether ε₀ stays where the linearized film holds on every Λ line searched, and where it does not
+        (:func:`gbcore.theory.stability.validity.validity_along`): a window searched beyond it has not shown
+        that the bearing is stable, whatever was found.
     """
 
     thresholds: tuple
@@ -463,11 +468,21 @@ class ThresholdSearch:
     undefined: tuple
     lambda_range: tuple
     gamma_range: tuple
+    validity: SearchValidity | None = None
 
     @property
     def complete(self) -> bool:
         """True when the whole window was searched and every candidate resolved."""
         return not self.unresolved and not self.undefined
+
+    def checked(self) -> "ThresholdSearch":
+        """This search, or ThresholdSearchError when part of its window was not searched or not resolved."""
+        if not self.complete:
+            where = self.undefined[0] if self.undefined else self.unresolved[0][0]
+            gam = None if self.undefined else 0.5 * sum(self.unresolved[0][1])
+            raise ThresholdSearchError("threshold search: " + "; ".join(self.problems()), 0.5 * sum(where), gam,
+                                       self.thresholds)
+        return self
 
     def problems(self) -> list[str]:
         """One sentence per part of the window that was not searched or not resolved."""
@@ -480,17 +495,7 @@ class ThresholdSearch:
 
 def _intervals(values: np.ndarray, mask: np.ndarray) -> tuple:
     """Contiguous runs of ``values`` where ``mask`` holds, as (first, last) pairs."""
-    out, start, prev = [], None, None
-    for v, m in zip(values, mask):
-        if m and start is None:
-            start = v
-        if not m and start is not None:
-            out.append((float(start), float(prev)))
-            start = None
-        prev = v
-    if start is not None:
-        out.append((float(start), float(prev)))
-    return tuple(out)
+    return tuple((float(values[a]), float(values[b])) for a, b in runs(mask))
 
 
 def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_range=(0.02, 1.5),
@@ -559,7 +564,8 @@ def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gam
                              shape.sleeve_energy_share, float(film.eccentricity(lr)), float(abs(hr))))
     inside = (lam >= lo * (1 - 1e-12)) & (lam <= hi * (1 + 1e-12))
     undefined = _intervals(lam[inside], np.any(bad, axis=1)[inside])
-    return ThresholdSearch(tuple(out), tuple(unresolved), undefined, (lo, hi), (glo, ghi))
+    validity = validity_along(film, np.sort(np.concatenate([lam[inside], [t.compressibility for t in out]])))
+    return ThresholdSearch(tuple(out), tuple(unresolved), undefined, (lo, hi), (glo, ghi), validity)
 
 
 def thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_range=(0.02, 1.5),
@@ -582,13 +588,7 @@ def thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_rang
         cannot represent the state there) or a candidate root did not converge:
         the message says where, and ``.found`` holds the thresholds that were resolved.
     """
-    result = search_thresholds(film, rotor, lambda_range, gamma_range, grid)
-    if not result.complete:
-        where = result.undefined[0] if result.undefined else result.unresolved[0][0]
-        gam = None if result.undefined else 0.5 * sum(result.unresolved[0][1])
-        raise ThresholdSearchError("threshold search: " + "; ".join(result.problems()), 0.5 * sum(where), gam,
-                                   result.thresholds)
-    return list(result.thresholds)
+    return list(search_thresholds(film, rotor, lambda_range, gamma_range, grid).checked().thresholds)
 
 
 def is_stable(film: LoadedFilm, rotor: SupportedRotor, compressibility: float, found=None,
