@@ -40,7 +40,9 @@ def publish_results(computed: Path) -> int:
     if target == "off" or not computed.is_dir():
         return 0
     n = 0
-    for path in computed.rglob("*.pkl"):
+    from gbcore.theory.cache import ENTRY_SUFFIX
+
+    for path in computed.rglob(f"*{ENTRY_SUFFIX}"):
         dest = Path(target) / path.relative_to(computed)
         if dest.exists():
             continue

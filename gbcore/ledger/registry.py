@@ -489,17 +489,10 @@ def _worker_main(argv=None) -> int:
 
 
 def _cached(c: Claim) -> bool:
-    """Whether every model value of a claim is already in the disk cache."""
-    from ..theory import cache as _cache
+    """Whether every model value of a claim is already in the disk cache (as entries that pass its checks)."""
+    from ..theory.cache import is_cached
 
-    root = cache_dir()
-    if root is None:
-        return False
-    try:
-        return all((root / "ledger-claim" / f"{_cache._key('ledger-claim', (c.id, m), {})}.pkl").exists()
-                   for m in c.judges if c.judges[m].same_as is None)
-    except Exception:
-        return False
+    return all(is_cached("ledger-claim", (c.id, m), {}) for m in c.judges if c.judges[m].same_as is None)
 
 
 def _start_worker(ids: list):

@@ -18,6 +18,17 @@ The ledger, the book's notebooks and the command line share it.  It lives in
 the result is computed.  The test suite turns the cache off, so that what is
 under test always runs in full.
 
+The cache trusts nothing it did not write.  An entry is a header and a payload
+(:data:`ENTRY_SUFFIX` files): the header carries the entry's name and key, the
+payload's length and an HMAC-SHA256 of the key and the payload under a secret
+of the user's own (:func:`secret`: a file of random bytes readable by its owner
+only, ``$XDG_CONFIG_HOME/gbcore/cache-secret``, never in the cache directory
+itself).  The payload is unpickled only after all of that has been verified, so
+a file dropped into a shared cache directory, a truncated or altered entry, or
+an entry copied to another key is never read: it is ignored, recomputed and
+replaced, with one :class:`CacheWarning` saying why.  (Pickle, which can run
+code as it loads, is thus given only bytes this user's gbcore wrote.)
+
 .. rubric:: Examples
 
 >>> import os, tempfile
@@ -33,22 +44,36 @@ under test always runs in full.
 """
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
+import hmac
 import importlib.metadata
+import json
 import os
 import pickle
 import platform
+import secrets
 import tempfile
+import warnings
 from pathlib import Path
 
-__all__ = ["cache_dir", "source_hash", "disk_cached", "clear", "ARITHMETIC_ENV", "CACHE_ENV"]
+__all__ = ["cache_dir", "source_hash", "disk_cached", "is_cached", "clear", "secret", "CacheWarning",
+           "ARITHMETIC_ENV", "CACHE_ENV", "ENTRY_SUFFIX"]
 
 #: the environment variable that names the cache directory ("off" disables the cache)
 CACHE_ENV = "GBCORE_CACHE"
 _PACKAGE = Path(__file__).resolve().parents[1]
 #: environment variables that choose the SIMD kernels numpy and OpenBLAS compute with (part of every key)
 ARITHMETIC_ENV = ("NPY_DISABLE_CPU_FEATURES", "OPENBLAS_CORETYPE")
+#: the file name ending of a cache entry
+ENTRY_SUFFIX = ".entry"
+#: the first line of every entry (the format's version)
+_MAGIC = b"gbcore-cache 2\n"
+
+
+class CacheWarning(UserWarning):
+    """An entry of the results cache failed its checks: it was ignored, recomputed and replaced."""
 
 
 def cache_dir() -> Path | None:
@@ -89,8 +114,116 @@ def _key(name: str, args: tuple, kwargs: dict) -> str:
     return h.hexdigest()
 
 
+def _secret_path() -> Path:
+    base = os.environ.get("XDG_CONFIG_HOME") or str(Path.home() / ".config")
+    return Path(base) / "gbcore" / "cache-secret"
+
+
+def secret() -> bytes | None:
+    """The user's secret that signs cache entries (created on first use), or None when it cannot be trusted.
+
+    It is a file of 32 random bytes, owned by this user and readable by nobody else; a file that is not
+    (another owner, or readable or writable by group or others) is not trusted, and the cache is then not
+    used.  It lies outside any cache directory, so that sharing a cache never shares the secret.
+    """
+    path = _secret_path()
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+            with os.fdopen(fd, "wb") as f:
+                f.write(secrets.token_bytes(32))
+        except FileExistsError:
+            pass
+        st = os.stat(path, follow_symlinks=False)
+        if (hasattr(os, "getuid") and st.st_uid != os.getuid()) or st.st_mode & 0o077 or not path.is_file():
+            return None
+        value = path.read_bytes()
+    except OSError:
+        return None
+    return value if len(value) == 32 else None
+
+
+def _signature(key: str, payload: bytes, sec: bytes) -> str:
+    return hmac.new(sec, key.encode() + b"\0" + payload, hashlib.sha256).hexdigest()
+
+
+def _path(root: Path, name: str, key: str) -> Path:
+    return root / name.replace("/", "_") / f"{key}{ENTRY_SUFFIX}"
+
+
+def _verified_payload(path: Path, name: str, key: str, sec: bytes) -> bytes | None:
+    """The payload of the entry at ``path`` once its header, key, length and signature are verified.
+
+    None when there is no entry; ValueError saying what failed when there is one that fails.
+    """
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        return None
+    if not data.startswith(_MAGIC):
+        raise ValueError("not an entry of this cache's format")
+    head, sep, payload = data[len(_MAGIC):].partition(b"\n")
+    try:
+        header = json.loads(head) if sep else None
+    except (ValueError, UnicodeDecodeError):
+        header = None
+    if not isinstance(header, dict):
+        raise ValueError("its header cannot be read")
+    if header.get("name") != name or header.get("key") != key:
+        raise ValueError("it carries another key than the one it is stored under")
+    if header.get("length") != len(payload):
+        raise ValueError(f"its payload holds {len(payload)} bytes, not the {header.get('length')} it declares")
+    if not hmac.compare_digest(str(header.get("hmac", "")), _signature(key, payload, sec)):
+        raise ValueError("its checksum does not match its payload (altered, or not written by this user)")
+    return payload
+
+
+def _write(path: Path, name: str, key: str, value, sec: bytes) -> None:
+    payload = pickle.dumps(value, protocol=4)
+    header = json.dumps({"name": name, "key": key, "length": len(payload),
+                         "hmac": _signature(key, payload, sec)}).encode()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(_MAGIC + header + b"\n" + payload)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+
+
+def is_cached(name: str, args: tuple = (), kwargs: dict | None = None) -> bool:
+    """Whether the result of ``name`` for these arguments is in the cache, as an entry that passes its checks.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> os.environ["GBCORE_CACHE"] = tempfile.mkdtemp()
+    >>> @disk_cached("cube")
+    ... def cube(x):
+    ...     return x ** 3
+    >>> is_cached("cube", (2,)), cube(2), is_cached("cube", (2,))
+    (False, 8, True)
+    >>> os.environ["GBCORE_CACHE"] = "off"
+    """
+    root, sec = cache_dir(), secret()
+    if root is None or sec is None:
+        return False
+    try:
+        key = _key(name, tuple(args), dict(kwargs or {}))
+        return _verified_payload(_path(root, name, key), name, key, sec) is not None
+    except (ValueError, OSError, pickle.PicklingError, TypeError, AttributeError):
+        return False
+
+
 def disk_cached(name: str):
     """Decorator: store the function's result on disk, once per code version and arguments.
+
+    An entry that fails its checks (see the module docstring) is ignored, recomputed and replaced, with one
+    :class:`CacheWarning`.
 
     Parameters
     ----------
@@ -101,25 +234,26 @@ def disk_cached(name: str):
         @functools.wraps(fn)
         def wrapper(*args, **kwargs):
             root = cache_dir()
-            if root is None:
+            sec = secret() if root is not None else None
+            if sec is None:
                 return fn(*args, **kwargs)
             try:
                 key = _key(name, args, kwargs)
             except (pickle.PicklingError, TypeError, AttributeError):
                 return fn(*args, **kwargs)
-            path = root / name.replace("/", "_") / f"{key}.pkl"
+            path = _path(root, name, key)
             try:
-                with open(path, "rb") as f:
-                    return pickle.load(f)
-            except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError, ValueError):
-                pass
+                payload = _verified_payload(path, name, key, sec)
+                if payload is not None:
+                    return pickle.loads(payload)
+            except ValueError as exc:
+                warnings.warn(f"results cache: the entry {path} was ignored and is recomputed and replaced: {exc}",
+                              CacheWarning, stacklevel=2)
+            except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError):
+                pass                    # unreadable, or signed by this user for code that has since changed
             value = fn(*args, **kwargs)
             try:
-                path.parent.mkdir(parents=True, exist_ok=True)
-                fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-                with os.fdopen(fd, "wb") as f:
-                    pickle.dump(value, f, protocol=4)
-                os.replace(tmp, path)
+                _write(path, name, key, value, sec)
             except (OSError, pickle.PicklingError, TypeError, AttributeError):
                 pass
             return value
@@ -136,7 +270,7 @@ def clear() -> int:
     if root is None or not root.exists():
         return 0
     n = 0
-    for path in root.rglob("*.pkl"):
+    for path in root.rglob(f"*{ENTRY_SUFFIX}"):
         try:
             path.unlink()
             n += 1
