@@ -35,9 +35,24 @@ def run(args) -> dict:
     from ..model.analysis import analyse
     from ..model.bearing import Bearing
 
+    from ..theory.film import MAX_COMPRESSIBILITY
+
     if args.speed is not None and (not math.isfinite(args.speed) or args.speed <= 0):
         raise ValueError(f"--speed must be a positive speed in rpm; got {args.speed!r}")
-    return analyse(Bearing.from_toml(args.file), speed_rpm=args.speed, film=args.film).as_dict()
+    bearing = Bearing.from_toml(args.file)
+    # the top of the search is the file's max_speed, else twice the operating speed: beyond Λ = 10⁴ the film
+    # is not resolved, and the message names the speed that put it there
+    top = bearing.groups().speed_rpm_at(MAX_COMPRESSIBILITY)
+    speed = args.speed if args.speed is not None else bearing.speed_rpm
+    if bearing.max_speed_rpm is not None and bearing.max_speed_rpm > top:
+        raise ValueError(f"{args.file}: operation.max_speed = {bearing.max_speed_rpm:g} rpm is beyond what this "
+                         f"bearing's film resolves (Λ = {MAX_COMPRESSIBILITY:g}); valid: 0 < max_speed <= {top:.6g} rpm")
+    if bearing.max_speed_rpm is None and speed is not None and 2.0 * speed > top:
+        where = "--speed" if args.speed is not None else f"{args.file}: operation.speed"
+        raise ValueError(f"{where} = {speed:g} rpm: the search up to twice it is beyond what this bearing's film "
+                         f"resolves (Λ = {MAX_COMPRESSIBILITY:g}); valid: 0 < speed <= {top / 2.0:.6g} rpm "
+                         "(or give operation.max_speed)")
+    return analyse(bearing, speed_rpm=args.speed, film=args.film).as_dict()
 
 
 def fmt(out: dict) -> str:

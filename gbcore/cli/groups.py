@@ -14,6 +14,14 @@ _DEFAULTS = {"length": 1.0, "diameter": 1.0, "clearance": 0.001, "rotor_weight":
              "viscosity": 2.62e-9, "ambient": 14.7}
 
 
+#: the kind of physical value each option is (its range: gbcore.model.bearing_file.physical_range), and units
+_KINDS = {"--length": "length", "--diameter": "length", "--clearance": "length", "--rotor-weight": "force",
+          "--bearing-weight": "force", "--viscosity": "viscosity", "--ambient": "pressure", "--speed": "rpm",
+          "--supply": "gauge", "--support-stiffness": "stiffness", "--support-damping": "damping"}
+_UNITS = {"length": "in", "force": "lbf", "viscosity": "reyn", "pressure": "psi", "rpm": "rpm", "gauge": "psig",
+          "stiffness": "lbf/in", "damping": "lbf s/in"}
+
+
 def register(sub) -> None:
     d = _DEFAULTS
     p = add_subcommand(sub, "groups")
@@ -38,8 +46,16 @@ def run(args) -> dict:
     import math
 
     from ..model.bearing import Bearing, Support
-    from ..theory.checks import check_positive
+    from ..model.bearing_file import physical_range
+    from ..theory.checks import check_number, check_positive
 
+    # each option within the physical range of its kind, in the options' units (the design file's ranges)
+    for option, kind in _KINDS.items():
+        value = getattr(args, option.lstrip("-").replace("-", "_"))
+        if value is not None:
+            lo, hi = physical_range(kind, "inch")
+            check_number(option, value, low=lo, high=hi, low_open=lo == 0.0 and kind != "gauge", allow_inf=(
+                option == "--support-stiffness"), unit=_UNITS[kind])
     # the clearance's valid range follows from the diameter: a pair out of range names both options
     d = check_positive("diameter", args.diameter, "in")
     c = args.clearance

@@ -73,11 +73,14 @@ def run(args) -> dict:
         return {"action": "table", "source": TABLE_I.source, "rows": TABLE_I.rows(),
                 "mean_clearance_in": TABLE_I.mean_clearance_in}
     if args.action == "groups":
-        if not math.isfinite(args.temperature) or args.temperature <= -273.15:
-            raise ValueError(f"--temperature must be above -273.15 °C; got {args.temperature!r}")
+        from ..model.bearing_file import physical_range
+        from ..theory.checks import check_number
+
+        check_number("--temperature", args.temperature, low=-273.15, low_open=True,
+                     high=physical_range("temperature")[1], unit="°C")
         if args.viscosity is not None:
-            if not math.isfinite(args.viscosity) or args.viscosity <= 0:
-                raise ValueError(f"--viscosity must be a positive viscosity in reyn; got {args.viscosity!r}")
+            lo, hi = physical_range("viscosity", "inch")
+            check_number("--viscosity", args.viscosity, low=lo, high=hi, unit="reyn")
             gas = Gas.air(args.temperature, viscosity=args.viscosity * units.PASCAL_SECOND_PER_REYN)
         elif args.temperature == 20.0:
             gas = AIR

@@ -61,7 +61,7 @@ import tomllib
 from pathlib import Path
 
 from ..theory.checks import check_number
-from ..theory.film import MAX_INCREMENTS
+from ..theory.film import MAX_INCREMENTS, MAX_LINE_FEED_FACTOR
 from . import units
 from .bearing import MODELS, Bearing, Gas, Support
 from .supports import ORINGS_PER_BEARING, oring
@@ -77,6 +77,31 @@ UNIT_SYSTEMS = {
 }
 #: gauge supply-pressure units
 SUPPLY_UNITS = ("psig", "bar")
+
+#: the physical values a bearing may take, in SI, by kind of field: far beyond any gas bearing, but within
+#: what the dimensionless groups can be computed from (1e-300 m or 1e300 lb overflow them, or divide by zero)
+PHYSICAL_RANGES_SI = {"length": (1e-7, 100.0), "mass": (0.0, 1e6), "force": (0.0, 1e9), "viscosity": (1e-9, 1.0),
+                      "pressure": (1.0, 1e9), "gauge": (0.0, 1e9), "stiffness": (0.0, 1e12),
+                      "damping": (0.0, 1e9), "temperature": (-units.ZERO_CELSIUS_K, 5000.0), "rpm": (0.0, 1e8)}
+#: what one unit of each kind of field is in SI, in the inch-lbf system (°C and rpm are the same in both)
+_INCH_IN_SI = {"length": units.METRE_PER_INCH, "mass": units.KG_PER_LB, "force": units.NEWTON_PER_LBF,
+               "viscosity": units.PASCAL_SECOND_PER_REYN, "pressure": units.PASCAL_PER_PSI,
+               "gauge": units.PASCAL_PER_PSI, "stiffness": units.NEWTON_PER_LBF / units.METRE_PER_INCH,
+               "damping": units.NEWTON_PER_LBF / units.METRE_PER_INCH, "temperature": 1.0, "rpm": 1.0}
+#: the most feed holes and O-rings a bearing may have
+MAX_FEED_HOLES, MAX_ORINGS = 1000, 100
+
+
+def physical_range(kind: str, system: str = "SI") -> tuple[float, float]:
+    """The (low, high) a field of ``kind`` may take, in the units of ``system`` ("SI" or "inch").
+
+    >>> [float(f"{x:.4g}") for x in physical_range("length", "inch")]
+    [3.937e-06, 3937.0]
+    """
+    lo, hi = PHYSICAL_RANGES_SI[kind]
+    f = 1.0 if system == "SI" else _INCH_IN_SI[kind]
+    return lo / f, hi / f
+
 
 _TABLES = {
     "bearing": ("diameter", "length", "clearance", "feed", "feed_holes", "feed_hole_diameter",
@@ -97,14 +122,16 @@ def _where(table: str | None, key: str) -> str:
 
 
 def _number(d: dict, table: str, key: str, unit: str, *, required: bool = True, positive: bool = True,
-            default=None):
-    """A number from ``d[key]``: missing, not a number, negative (or zero when ``positive``) is an error."""
+            default=None, within: tuple[float, float] | None = None):
+    """A number from ``d[key]``: missing, not a number, negative (or zero when ``positive``) is an error, and so is
+    one outside ``within`` (low, high: a physical range, :func:`physical_range`)."""
     name = _where(table, key)
     if key not in d:
         if required:
             raise ValueError(f"{name} is missing{(' (' + unit + ')') if unit else ''}")
         return default
-    return check_number(name, d[key], low=0.0, low_open=positive, unit=unit)
+    low, high = (0.0, None) if within is None else (max(0.0, within[0]) if positive else within[0], within[1])
+    return check_number(name, d[key], low=low, low_open=positive and low == 0.0, high=high, unit=unit)
 
 
 def _string(d: dict, table: str | None, key: str, choices=None, *, required: bool = True, default=None) -> str:
@@ -193,39 +220,47 @@ def parse_bearing(doc: dict, source: str = "") -> Bearing:
     tables = {name: _table(doc, name, name in _REQUIRED_TABLES) for name in _TABLES}
 
     b = tables["bearing"]
-    diameter = _number(b, "bearing", "diameter", u["length"])
-    bl = _number(b, "bearing", "length", u["length"])
-    clearance = _number(b, "bearing", "clearance", u["length"])
+    within = {kind: physical_range(kind, system) for kind in PHYSICAL_RANGES_SI}
+    diameter = _number(b, "bearing", "diameter", u["length"], within=within["length"])
+    bl = _number(b, "bearing", "length", u["length"], within=within["length"])
+    clearance = _number(b, "bearing", "clearance", u["length"], within=within["length"])
+    if clearance < 0.5e-6 * diameter:
+        raise ValueError(f"bearing.clearance ({b['clearance']!r} {u['length']}) must be at least 1e-6 of the journal "
+                         f"radius (valid range: [{0.5e-6 * diameter:g}, {diameter / 2.0:g}) {u['length']})")
     if clearance >= diameter / 2.0:
         raise ValueError(f"bearing.clearance ({b['clearance']!r} {u['length']}) must be much smaller than the "
                          f"journal radius (valid range: < {diameter / 2.0:g} {u['length']})")
     feed = _string(b, "bearing", "feed", ("inherent", "orifice"))
-    holes = _integer(b, "bearing", "feed_holes")
-    hole_d = _number(b, "bearing", "feed_hole_diameter", u["length"])
+    holes = _integer(b, "bearing", "feed_holes", high=MAX_FEED_HOLES)
+    hole_d = _number(b, "bearing", "feed_hole_diameter", u["length"], within=within["length"])
     cd = _number(b, "bearing", "discharge_coefficient", "")
     if cd > 1.0:
         raise ValueError(f"bearing.discharge_coefficient must be a number in (0, 1]; got {b['discharge_coefficient']!r}")
-    lam = _number(b, "bearing", "line_feed_factor", "", required=False)
+    lam = _number(b, "bearing", "line_feed_factor", "", required=False, within=(0.0, MAX_LINE_FEED_FACTOR))
 
     g = tables["gas"]
-    mu = _number(g, "gas", "viscosity", u["viscosity"])
+    mu = _number(g, "gas", "viscosity", u["viscosity"], within=within["viscosity"])
     mu = mu if si else mu * units.PASCAL_SECOND_PER_REYN
     if "temperature" not in g:
         raise ValueError("gas.temperature is missing (°C)")
     temp = check_number("gas.temperature", g["temperature"], low=-units.ZERO_CELSIUS_K, low_open=True, unit="°C")
+    check_number("gas.temperature", temp, low=-units.ZERO_CELSIUS_K, high=within["temperature"][1], unit="°C")
     pa_default = units.AMBIENT_PSI * (units.PASCAL_PER_PSI if si else 1.0)
-    pa = _number(g, "gas", "ambient_pressure", u["pressure"] + " absolute", required=False, default=pa_default)
+    pa = _number(g, "gas", "ambient_pressure", u["pressure"] + " absolute", required=False, default=pa_default,
+                 within=within["pressure"])
     pa = pa if si else pa * units.PASCAL_PER_PSI
 
     s = tables["supply"]
     supply_unit = _string(s, "supply", "unit", SUPPLY_UNITS, required=False, default="bar" if si else "psig")
-    p = _number(s, "supply", "pressure", supply_unit)
+    gauge_range = physical_range("gauge", "SI")
+    per_unit = units.PASCAL_PER_BAR if supply_unit == "bar" else units.PASCAL_PER_PSI
+    p = _number(s, "supply", "pressure", supply_unit, within=(0.0, gauge_range[1] / per_unit))
     gauge = p * (units.PASCAL_PER_BAR if supply_unit == "bar" else units.PASCAL_PER_PSI)
 
     r = tables["rotor"]
-    rotor_mass = mass(_number(r, "rotor", "mass_per_bearing", u["mass"]))
-    sleeve_mass = mass(_number(r, "rotor", "bearing_mass", u["mass"]))
-    load = _number(r, "rotor", "load", u["force"], required=False, positive=False)
+    rotor_mass = mass(_number(r, "rotor", "mass_per_bearing", u["mass"], within=within["mass"]))
+    sleeve_mass = mass(_number(r, "rotor", "bearing_mass", u["mass"], within=within["mass"]))
+    load = _number(r, "rotor", "load", u["force"], required=False, positive=False, within=within["force"])
     load_n = None if load is None else (load if si else load * units.NEWTON_PER_LBF)
 
     sp = tables["support"]
@@ -243,12 +278,12 @@ def parse_bearing(doc: dict, source: str = "") -> Bearing:
         except ValueError as exc:
             raise ValueError(f"support.material: {exc}") from None
         support = Support.from_orings(name, _integer(sp, "support", "o_rings", required=False,
-                                                     default=ORINGS_PER_BEARING))
+                                                     default=ORINGS_PER_BEARING, high=MAX_ORINGS))
     elif chosen == ["stiffness"]:
         if "o_rings" in sp:
             raise ValueError("support.o_rings applies only with support.material")
-        k = _number(sp, "support", "stiffness", u["stiffness"])
-        c = _number(sp, "support", "damping", u["damping"], positive=False)
+        k = _number(sp, "support", "stiffness", u["stiffness"], within=within["stiffness"])
+        c = _number(sp, "support", "damping", u["damping"], positive=False, within=within["damping"])
         label = f"stiffness {k:g} {u['stiffness']}, damping {c:g} {u['damping']}"
         support = Support(k, c, label) if si else Support(units.si_from_lbf_per_in(k),
                                                          units.si_from_lbf_s_per_in(c), label)
@@ -261,8 +296,8 @@ def parse_bearing(doc: dict, source: str = "") -> Bearing:
         support = Support.rigid_support()
 
     op = tables["operation"]
-    speed = _number(op, "operation", "speed", "rpm", required=False)
-    max_speed = _number(op, "operation", "max_speed", "rpm", required=False)
+    speed = _number(op, "operation", "speed", "rpm", required=False, within=within["rpm"])
+    max_speed = _number(op, "operation", "max_speed", "rpm", required=False, within=within["rpm"])
     if speed is not None and max_speed is not None and max_speed <= speed:
         raise ValueError(f"operation.max_speed ({max_speed:g} rpm) must exceed operation.speed ({speed:g} rpm)")
 
@@ -285,6 +320,45 @@ def parse_bearing(doc: dict, source: str = "") -> Bearing:
                    source=source, unit_system=system)
 
 
+#: the file keys each dimensionless group (as its checks name it) is formed from: a group out of its range is
+#: reported as those keys' fault (sections 2.3, 3.2 and 3.4 define the groups)
+GROUP_KEYS = {
+    "rotor_mass Q": ("rotor.mass_per_bearing", "gas.ambient_pressure", "gas.viscosity", "bearing.clearance",
+                     "bearing.diameter", "bearing.length"),
+    "feeding_parameter Λ": ("bearing.feed_holes", "bearing.feed_hole_diameter", "bearing.clearance",
+                            "gas.viscosity", "gas.temperature", "gas.ambient_pressure", "bearing.diameter",
+                            "bearing.length"),
+    "supply_pressure P̄_s": ("supply.pressure", "gas.ambient_pressure"),
+    "length_to_diameter L/D": ("bearing.length", "bearing.diameter"),
+    "mass_ratio m̄": ("rotor.bearing_mass", "rotor.mass_per_bearing"),
+    "support_stiffness K̄p": ("support.stiffness", "support.o_rings", "bearing.clearance", "gas.ambient_pressure",
+                             "bearing.diameter", "bearing.length"),
+    "support_damping C̄p": ("support.damping", "support.o_rings", "bearing.clearance", "gas.ambient_pressure",
+                           "gas.viscosity", "bearing.diameter", "bearing.length"),
+    "line_feed_factor λ": ("bearing.line_feed_factor", "bearing.feed_holes", "bearing.feed_hole_diameter"),
+    "load W̄": ("rotor.load", "rotor.mass_per_bearing", "gas.ambient_pressure", "bearing.diameter",
+               "bearing.length"),
+}
+
+
+def check_groups(bearing: Bearing) -> Bearing:
+    """``bearing``, once its dimensionless groups have been formed; a group out of its range (or one that cannot
+    be computed) is a ValueError naming the file keys it is formed from (:data:`GROUP_KEYS`), not the group alone."""
+    try:
+        groups = bearing.groups()
+        groups.film_parameters()
+        groups.rotor()
+    except (ValueError, ArithmeticError) as exc:
+        message = " ".join(str(exc).split())
+        keys = next((k for g, k in GROUP_KEYS.items() if message.startswith(g)), None)
+        if keys is None:
+            keys = sorted({k for ks in GROUP_KEYS.values() for k in ks})
+            message = f"the dimensionless groups cannot be computed ({type(exc).__name__}: {message})"
+        raise ValueError(f"{', '.join(keys)}: together these values give {message}; each key's own range "
+                         "holds, but not the group they form (see gbcore.model.bearing_file)") from None
+    return bearing
+
+
 def load_bearing(path) -> Bearing:
     """Read and validate a design TOML file (:func:`parse_bearing`); errors name the file and the field."""
     p = Path(path)
@@ -299,6 +373,6 @@ def load_bearing(path) -> Bearing:
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"{p}: invalid TOML: {exc}") from None
     try:
-        return parse_bearing(doc, source=p.stem)
+        return check_groups(parse_bearing(doc, source=p.stem))
     except ValueError as exc:
         raise ValueError(f"{p}: {exc}") from None

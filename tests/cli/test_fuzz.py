@@ -170,11 +170,21 @@ CASES = [
     (("rig", "turbine", "--efficiency", "0"), "--efficiency"),
     (("rig", "turbine", "--material", "viton 60"), "--material"),
     (("rig", "launch"), "action"),
+    (("rig", "groups", "--temperature", "1e308"), "--temperature"),           # printed an errno tuple
+    (("rig", "groups", "--viscosity", "1e-300"), "--viscosity"),
+    (("groups", "--length", "1e-308"), "--length"),                            # "float division by zero"
+    (("groups", "--diameter", "1e308"), "--diameter"),
+    (("groups", "--viscosity", "1e-300"), "--viscosity"),
+    (("groups", "--viscosity", "1e300"), "--viscosity"),
+    (("groups", "--ambient", "1e-300"), "--ambient"),
+    (("groups", "--rotor-weight", "1e300"), "--rotor-weight"),
+    (("groups", "--supply", "1e300", "--json"), "--supply"),
+    (("groups", "--support-damping", "1e300", "--json"), "--support-damping"),
     # design
     (("design", "/nonexistent.toml"), "design file"),
     (("design", EXAMPLES / "rig.toml", "--speed", "-3"), "--speed"),
     (("design", EXAMPLES / "rig.toml", "--speed", "nan"), "--speed"),
-    (("design", EXAMPLES / "rig.toml", "--speed", "1e9"), "max_speed"),
+    (("design", EXAMPLES / "rig.toml", "--speed", "1e9"), "--speed"),
     # orbit
     (("orbit", "--lambda", "1.0", "--amplitude", "1.0"), "--amplitude"),
     (("orbit", "--lambda", "1.0", "--periods", "0"), "--periods"),
@@ -283,6 +293,8 @@ def design_file(path, edits: dict) -> str:
         if f"{table}.{key}" in edits and "=" in line:
             line = f"{key} = {edits[f'{table}.{key}']}"
             done.add(f"{table}.{key}")
+            if edits[f"{table}.{key}"] == "REMOVE":        # the key left out of the file
+                continue
         lines.append(line)
     lines += [f"{k.split('.')[1]} = {v}" for k, v in edits.items() if k.split(".")[0] == table and k not in done]
     done |= {k for k in edits if k.split(".")[0] == table}
@@ -303,6 +315,30 @@ def test_design_file_edits_land_in_their_table(tmp_path):
 
 #: (edits of examples/rig.toml, what the one error line must name): file keys, never an internal group
 FILE_CASES = [
+    ({"operation.max_speed": "1e9"}, "operation.max_speed"),              # blamed lambda_range
+    ({"bearing.diameter": "10", "bearing.length": "10", "bearing.clearance": "0.0002",
+      "operation.max_speed": "5e6"}, "operation.max_speed"),             # beyond Λ = 10⁴ for this bearing
+    ({"bearing.diameter": "10", "bearing.length": "10", "bearing.clearance": "0.0002", "operation.speed": "3e6",
+      "operation.max_speed": "REMOVE"}, "operation.speed"),
+    ({"rotor.mass_per_bearing": "1e300"}, "rotor.mass_per_bearing"),      # named the group rotor_mass Q
+    ({"rotor.mass_per_bearing": "1e6", "bearing.clearance": "0.01"}, "rotor.mass_per_bearing"),
+    ({"bearing.feed_hole_diameter": "1e300"}, "bearing.feed_hole_diameter"),  # named feeding_parameter Λ_s
+    ({"bearing.feed_holes": "1000000000000000"}, "bearing.feed_holes"),
+    ({"bearing.diameter": "1e300"}, "bearing.diameter"),
+    ({"bearing.diameter": "1e-300", "bearing.clearance": "1e-301"}, "bearing.diameter"),  # division by zero
+    ({"bearing.length": "1e300"}, "bearing.length"),
+    ({"bearing.length": "100", "bearing.diameter": "0.001", "bearing.clearance": "0.0001"}, "bearing.length"),
+    ({"bearing.clearance": "1e-300"}, "bearing.clearance"),
+    ({"bearing.clearance": "0.0000004"}, "bearing.clearance"),
+    ({"bearing.line_feed_factor": "1e300"}, "bearing.line_feed_factor"),
+    ({"gas.viscosity": "1e-300"}, "gas.viscosity"),                       # float division by zero
+    ({"gas.viscosity": "1e300"}, "gas.viscosity"),                        # an errno tuple
+    ({"gas.temperature": "1e308"}, "gas.temperature"),                    # named feeding_parameter Λs
+    ({"gas.ambient_pressure": "1e300"}, "gas.ambient_pressure"),          # named rotor_mass Q
+    ({"supply.pressure": "1e300"}, "supply.pressure"),                    # named supply_pressure P̄_s
+    ({"rotor.bearing_mass": "1e300"}, "rotor.bearing_mass"),              # named mass_ratio m̄
+    ({"rotor.load": "1e300"}, "rotor.load"),
+    ({"support.o_rings": "1000000000000"}, "support.o_rings"),            # named support_stiffness K̄p
     ({"rotor.load": "1e6"}, "rotor.load"),                  # was "ε0 = 1.000: STABLE"
     ({"rotor.load": "150", "operation.max_speed": "1e6"}, "rotor.load"),
     ({"model.increments": "1000000000"}, "model.increments"),
@@ -315,3 +351,31 @@ FILE_CASES = [
 def test_a_bad_design_file_names_its_key(capsys, tmp_path, edits, name):
     line = assert_refused(capsys, ("design", design_file(tmp_path / "bad.toml", edits)), name)
     assert "[" in line or "must" in line or "valid" in line, line          # and says what is valid
+
+
+#: every numeric key of a design file, and values from the absurd to the plausible
+_FILE_KEYS = ["bearing.diameter", "bearing.length", "bearing.clearance", "bearing.feed_holes",
+              "bearing.feed_hole_diameter", "bearing.discharge_coefficient", "bearing.line_feed_factor",
+              "gas.viscosity", "gas.temperature", "gas.ambient_pressure", "supply.pressure",
+              "rotor.mass_per_bearing", "rotor.bearing_mass", "rotor.load", "support.o_rings",
+              "operation.speed", "operation.max_speed", "model.increments"]
+_FILE_VALUES = ["1e308", "1e300", "1e30", "1e9", "1e6", "1000", "3", "1", "0.01", "1e-6", "1e-30", "1e-300", "0",
+                "-1", "nan", "inf", "1000000000000", "7"]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.tuples(st.sampled_from(_FILE_KEYS), st.sampled_from(_FILE_VALUES)), min_size=1, max_size=2,
+                unique_by=lambda kv: kv[0]))
+def test_any_design_file_is_answered_strictly_or_refused_naming_a_key_it_changed(capsys, tmp_path_factory, edits):
+    edits = dict(edits)
+    path = design_file(tmp_path_factory.mktemp("fuzz") / "d.toml", edits)
+    code, out, err, dt = run(capsys, "design", path, "--json")
+    assert dt < 30.0 and "Traceback" not in err, (edits, dt, err)
+    if code == 0:
+        json.loads(out, parse_constant=lambda c: pytest.fail(f"{edits}: non-strict JSON constant {c}"))
+        return
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert code == 2 and len(lines) == 1, (edits, code, err)
+    named = [k for k in edits if k in lines[0]]
+    # the line names a key the file changed (or, for a load the film cannot carry, the load it gave)
+    assert named or "rotor.load" in lines[0] or "invalid TOML" in lines[0], (edits, lines[0])
