@@ -148,3 +148,26 @@ def test_increments_are_bounded_in_the_python_api_as_on_the_command_line():
     with pytest.raises(ValueError, match=r"increments .*\[1, 2000\]"):
         gbcore.analyse(bearing, increments=10**9)
     assert film.FilmParameters(5.0, 1.0, 1.0, increments=film.MAX_INCREMENTS).increments == 2000
+
+
+# --------------------------------------------------------------------------- window edges on a shared grid
+
+@pytest.mark.parametrize("edge", ["top", "bottom"])
+def test_a_threshold_just_inside_the_window_is_found_on_a_shared_wider_grid(edge):
+    """The maps and the analysis hand the search a grid wider than its window: a threshold between the last grid
+    line inside the window and the window's edge lies in a cell that needs the line just outside, and is found
+    as on a grid of the window's own (the search keeps one line beyond each edge)."""
+    lf = _film(5.0)
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, 10.0, 10.0)
+    (t,) = [t for t in stab.thresholds(lf, rotor, (0.4, 2.5)) if t.kind == "onset"]
+    grid = stab.ImpedanceGrid.build(lf, (0.2, 8.0))
+    lines = grid.compressibility
+    below = lines[lines < t.compressibility].max()
+    above = lines[lines > t.compressibility].min()
+    assert below < t.compressibility < above
+    # the window's edge between the threshold and the grid line beyond it
+    window = ((0.3, 0.5 * (t.compressibility + above)) if edge == "top"
+              else (0.5 * (below + t.compressibility), 3.0))
+    found = stab.search_thresholds(lf, rotor, window, grid=grid).thresholds
+    assert any(_same(f, t) for f in found), (window, found)
+    assert any(_same(f, t) for f in stab.search_thresholds(lf, rotor, window).thresholds)
