@@ -171,3 +171,46 @@ def test_a_threshold_just_inside_the_window_is_found_on_a_shared_wider_grid(edge
     found = stab.search_thresholds(lf, rotor, window, grid=grid).thresholds
     assert any(_same(f, t) for f in found), (window, found)
     assert any(_same(f, t) for f in stab.search_thresholds(lf, rotor, window).thresholds)
+
+
+# --------------------------------------------------------------------------- a fold, against a dense scan
+
+#: the support stiffness where the design bearing's forward rotor-mode boundary at C̄p = 10 turns (a fold in K̄p:
+#: two thresholds, an onset and a cessation, just above it; none just below), found by bisection on the search
+FOLD_KP = 1.829641159138
+
+
+def _dense_roots(lf, rotor, lam, gam, k=0):
+    """Roots of h_k by brute force on a dense grid: on each Λ line the crossings of Im h = 0 in γ, Re h
+    interpolated there, and the Λ where that changes sign along the branch (independent of the search's cells,
+    Newton steps and winding numbers)."""
+    Z = lf.impedance(lam[:, None], gam[None, :])
+    h = stab.mode_functions(Z, lam[:, None], gam[None, :], rotor)[..., k]
+    branch = []
+    for i in range(lam.size):
+        im, re = h[i].imag, h[i].real
+        j = np.nonzero(np.sign(im[:-1]) != np.sign(im[1:]))[0]
+        assert j.size <= 1, "one branch of Im h = 0 in the box"
+        if j.size:
+            t = im[j[0]] / (im[j[0]] - im[j[0] + 1])
+            branch.append((lam[i], re[j[0]] + t * (re[j[0] + 1] - re[j[0]])))
+    lb, rb = np.array(branch).T
+    s = np.nonzero(np.sign(rb[:-1]) != np.sign(rb[1:]))[0]
+    return [(lb[i] + rb[i] / (rb[i] - rb[i + 1]) * (lb[i + 1] - lb[i])) for i in s], lb[1] - lb[0]
+
+
+@pytest.mark.parametrize("offset, pair", [(1e-7, True), (1e-8, True), (1e-10, True), (-1e-8, False)])
+def test_a_narrow_fold_is_found_as_a_dense_scan_finds_it(offset, pair):
+    lf = _film(5.0)
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, FOLD_KP * (1 + offset), 10.0)
+    lam, gam = np.linspace(5.035, 5.056, 1051), np.linspace(0.0703, 0.0709, 1201)
+    dense, step = _dense_roots(lf, rotor, lam, gam)
+    found = [t for t in stab.search_thresholds(lf, rotor, (0.2, 8.0)).thresholds
+             if t.whirl == "forward" and 5.035 < t.compressibility < 5.056]
+    assert len(dense) == (2 if pair else 0)
+    assert len(found) == len(dense), (found, dense)
+    assert [t.kind for t in found] == (["onset", "cessation"] if pair else [])
+    # where the pair lies: the scan's own error grows as the fold closes (Re h along the branch is nearly
+    # tangent to zero there, and it is interpolated linearly in γ), so the pair is located to a fraction of its gap
+    for t, x in zip(found, dense):
+        assert abs(t.compressibility - x) < max(step, 0.3 * abs(dense[-1] - dense[0])), (t.compressibility, dense)
