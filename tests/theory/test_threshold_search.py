@@ -120,3 +120,97 @@ def test_a_nearly_neutral_mode_does_not_leave_the_window_unresolved(ps, kp_index
     assert result.thresholds
     for t in result.thresholds:
         assert _eigen_gap(lf, rotor, t) < 1e-7 * max(1.0, t.gamma)
+
+
+# --------------------------------------------------------------------------- no hang: sizes bounded at the source
+
+def test_a_window_wider_than_thirteen_decades_is_refused_before_any_grid_is_built():
+    lf = _film(5.0)
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, 10.0, 10.0)
+    for kw, name in (({"lambda_range": (0.2, 8.0), "gamma_range": (1e-300, 1.5)}, "gamma_range"),
+                     ({"lambda_range": (1e-300, 8.0), "gamma_range": (0.02, 1.5)}, "lambda_range")):
+        with pytest.raises(ValueError, match=rf"{name} must be .*HI/LO <= 1e\+13"):
+            stab.search_thresholds(lf, rotor, **kw)
+        with pytest.raises(ValueError, match=name):
+            stab.ImpedanceGrid.build(lf, kw["lambda_range"], kw["gamma_range"])
+    # thirteen decades are still a window (about 1,200 lines of γ: seconds, where 1e-300 took 97 s)
+    assert stab.check_gamma_range((1.5e-13, 1.5)) == (1.5e-13, 1.5)
+    assert film.check_lambda_range((1e-12, 5.0)) == (1e-12, 5.0)
+
+
+def test_increments_are_bounded_in_the_python_api_as_on_the_command_line():
+    import gbcore
+    from tests.helpers import EXAMPLES
+
+    with pytest.raises(ValueError, match=r"increments m must be a whole number in \[1, 2000\]; got 1000000000"):
+        film.FilmParameters(5.0, 1.0, 1.0, increments=10**9)
+    bearing = gbcore.Bearing.from_toml(EXAMPLES / "rig.toml")
+    with pytest.raises(ValueError, match=r"increments .*\[1, 2000\]"):
+        gbcore.analyse(bearing, increments=10**9)
+    assert film.FilmParameters(5.0, 1.0, 1.0, increments=film.MAX_INCREMENTS).increments == 2000
+
+
+# --------------------------------------------------------------------------- window edges on a shared grid
+
+@pytest.mark.parametrize("edge", ["top", "bottom"])
+def test_a_threshold_just_inside_the_window_is_found_on_a_shared_wider_grid(edge):
+    """The maps and the analysis hand the search a grid wider than its window: a threshold between the last grid
+    line inside the window and the window's edge lies in a cell that needs the line just outside, and is found
+    as on a grid of the window's own (the search keeps one line beyond each edge)."""
+    lf = _film(5.0)
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, 10.0, 10.0)
+    (t,) = [t for t in stab.thresholds(lf, rotor, (0.4, 2.5)) if t.kind == "onset"]
+    grid = stab.ImpedanceGrid.build(lf, (0.2, 8.0))
+    lines = grid.compressibility
+    below = lines[lines < t.compressibility].max()
+    above = lines[lines > t.compressibility].min()
+    assert below < t.compressibility < above
+    # the window's edge between the threshold and the grid line beyond it
+    window = ((0.3, 0.5 * (t.compressibility + above)) if edge == "top"
+              else (0.5 * (below + t.compressibility), 3.0))
+    found = stab.search_thresholds(lf, rotor, window, grid=grid).thresholds
+    assert any(_same(f, t) for f in found), (window, found)
+    assert any(_same(f, t) for f in stab.search_thresholds(lf, rotor, window).thresholds)
+
+
+# --------------------------------------------------------------------------- a fold, against a dense scan
+
+#: the support stiffness where the design bearing's forward rotor-mode boundary at C̄p = 10 turns (a fold in K̄p:
+#: two thresholds, an onset and a cessation, just above it; none just below), found by bisection on the search
+FOLD_KP = 1.829641159138
+
+
+def _dense_roots(lf, rotor, lam, gam, k=0):
+    """Roots of h_k by brute force on a dense grid: on each Λ line the crossings of Im h = 0 in γ, Re h
+    interpolated there, and the Λ where that changes sign along the branch (independent of the search's cells,
+    Newton steps and winding numbers)."""
+    Z = lf.impedance(lam[:, None], gam[None, :])
+    h = stab.mode_functions(Z, lam[:, None], gam[None, :], rotor)[..., k]
+    branch = []
+    for i in range(lam.size):
+        im, re = h[i].imag, h[i].real
+        j = np.nonzero(np.sign(im[:-1]) != np.sign(im[1:]))[0]
+        assert j.size <= 1, "one branch of Im h = 0 in the box"
+        if j.size:
+            t = im[j[0]] / (im[j[0]] - im[j[0] + 1])
+            branch.append((lam[i], re[j[0]] + t * (re[j[0] + 1] - re[j[0]])))
+    lb, rb = np.array(branch).T
+    s = np.nonzero(np.sign(rb[:-1]) != np.sign(rb[1:]))[0]
+    return [(lb[i] + rb[i] / (rb[i] - rb[i + 1]) * (lb[i + 1] - lb[i])) for i in s], lb[1] - lb[0]
+
+
+@pytest.mark.parametrize("offset, pair", [(1e-7, True), (1e-8, True), (1e-10, True), (-1e-8, False)])
+def test_a_narrow_fold_is_found_as_a_dense_scan_finds_it(offset, pair):
+    lf = _film(5.0)
+    rotor = stab.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, FOLD_KP * (1 + offset), 10.0)
+    lam, gam = np.linspace(5.035, 5.056, 1051), np.linspace(0.0703, 0.0709, 1201)
+    dense, step = _dense_roots(lf, rotor, lam, gam)
+    found = [t for t in stab.search_thresholds(lf, rotor, (0.2, 8.0)).thresholds
+             if t.whirl == "forward" and 5.035 < t.compressibility < 5.056]
+    assert len(dense) == (2 if pair else 0)
+    assert len(found) == len(dense), (found, dense)
+    assert [t.kind for t in found] == (["onset", "cessation"] if pair else [])
+    # where the pair lies: the scan's own error grows as the fold closes (Re h along the branch is nearly
+    # tangent to zero there, and it is interpolated linearly in γ), so the pair is located to a fraction of its gap
+    for t, x in zip(found, dense):
+        assert abs(t.compressibility - x) < max(step, 0.3 * abs(dense[-1] - dense[0])), (t.compressibility, dense)
