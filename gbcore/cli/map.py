@@ -2,7 +2,10 @@
 
 ``--cp`` takes one or several support dampings; all are traced in one call on
 one shared film grid.  ``--out`` writes the traced points as CSV (checked before
-anything is computed).
+anything is computed).  ``--film full`` maps the full Reynolds film instead: every
+threshold of the full film on the speed lines of ``--kp-count`` support stiffnesses
+spread over ``--kp-range``, the film shared by all of them
+(:func:`gbcore.theory.full_film_search.full_film_map`).
 """
 from __future__ import annotations
 
@@ -31,8 +34,53 @@ def register(sub) -> None:
                    help="compressibility number window (0 < LO < HI <= 10000); default 0.1 10")
     p.add_argument("--out", help="CSV file for the traced points (one row per point; a blank 'segment' "
                                  "change marks a new curve, an end 'gap' a failed continuation)")
+    add_full_film_arguments(p)
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
+
+
+#: the most speed lines one full-film map searches
+MAX_KP_COUNT = 64
+
+
+def add_full_film_arguments(p) -> None:
+    """``--film`` and ``--kp-count`` (the full-film map)."""
+    p.add_argument("--film", choices=("linearized", "full"), default="linearized",
+                   help="the film: Lund's linearized ph, traced by continuation (default), or the full Reynolds "
+                        "equation, searched on --kp-count speed lines (reference theory only; about a minute)")
+    p.add_argument("--kp-count", type=int, default=12,
+                   help=f"with --film full: speed lines searched, log-spaced over --kp-range (2 to {MAX_KP_COUNT}); "
+                        "default 12")
+
+
+def run_full_film(args, cps, params, kp_range, lam_range, gam_range) -> dict:
+    """``map --film full``: the full film's thresholds over K̄p, one shared film for every C̄p and K̄p."""
+    import numpy as np
+
+    from ..theory.full_film_search import FullFilmScan, full_film_map
+    from . import check_size
+
+    n = check_size("--kp-count", args.kp_count, MAX_KP_COUNT, low=2)
+    kps = np.geomspace(kp_range[0], kp_range[1], n)
+    scan = FullFilmScan.build(params, lam_range, gam_range, load=args.load)
+    rows, curves, unresolved = [], [], []
+    for cp in cps:
+        m = full_film_map(params, args.rotor_mass, args.mass_ratio, cp, kps, lam_range, gam_range, scan=scan)
+        for c in m.curves:
+            i = len(curves)
+            label = "upper" if np.mean([md.startswith("bearing") for md in c["mode"]]) > 0.5 else "lower"
+            curves.append({"segment": i, "cp": cp, "boundary": label, "whirl": c["whirl"],
+                           "ends": ["sampled", "sampled"], "n_points": len(c["kp"]), "kp_min": min(c["kp"]),
+                           "kp_max": max(c["kp"]), "lambda_min": min(c["lambda"]), "lambda_max": max(c["lambda"])})
+            rows += [{"segment": i, "boundary": label, "whirl": c["whirl"], "cp": cp, "kp": k, "lambda": lam,
+                      "gamma": g, "kind": kd, "mode": md, "eps0": e}
+                     for k, lam, g, kd, md, e in zip(c["kp"], c["lambda"], c["gamma"], c["kind"], c["mode"],
+                                                     c["eps0"])]
+        unresolved += [{"cp": cp, "kp": float(k), "message": "; ".join(s.problems())}
+                       for k, s in zip(m.support_stiffness, m.searches) if not s.complete]
+    return {"cp": cps, "variant": args.variant, "film": "full", "out": args.out, "kp": [float(k) for k in kps],
+            "curves": curves, "points": rows, "unresolved": unresolved, "valid": not unresolved,
+            "warnings": [f"C̄p = {u['cp']:g}, K̄p = {u['kp']:.4g}: {u['message']}" for u in unresolved]}
 
 
 def run(args) -> dict:
@@ -53,6 +101,10 @@ def run(args) -> dict:
                          f"got {tuple(args.kp_range)}")
     lam_range = check_lambda_range(args.lambda_range)
     gam_range = check_range("gamma_range", args.gamma_range)
+    if args.film == "full":
+        out = run_full_film(args, cps, params, kp_range, lam_range, gam_range)
+        _write_points(args.out, out["points"])
+        return out
     grid = st.ImpedanceGrid.build(film, lam_range, gam_range)
     rows, curves, unresolved = [], [], []
     for cp in cps:
@@ -68,28 +120,33 @@ def run(args) -> dict:
             rows += [{"segment": i, **r} for r in c.as_rows()]
         unresolved += [{"cp": cp, "kp": u.support_stiffness, "lambda": u.compressibility, "gamma": u.gamma,
                         "message": u.message} for u in bmap.unresolved]
-    if args.out:
-        with open(args.out, "w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=["segment", "boundary", "whirl", "cp", "kp", "lambda", "gamma",
-                                               "kind", "mode"])
-            w.writeheader()
-            w.writerows(rows)
+    _write_points(args.out, rows)
     return {"cp": cps, "variant": args.variant, "out": args.out, "curves": curves, "points": rows,
             "unresolved": unresolved, "valid": not unresolved,
             "warnings": [f"C̄p = {u['cp']:g}: near K̄p = {u['kp']:.4g}: {u['message']}" for u in unresolved]}
 
 
+def _write_points(path, rows) -> None:
+    if path:
+        with open(path, "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=["segment", "boundary", "whirl", "cp", "kp", "lambda", "gamma",
+                                               "kind", "mode"], extrasaction="ignore")
+            w.writeheader()
+            w.writerows(rows)
+
+
 def fmt(out: dict) -> str:
-    lines = [f"C̄p = {', '.join(format(c, 'g') for c in out['cp'])} (variant {out['variant']}): "
-             f"{len(out['curves'])} boundary curve(s)"]
+    lines = [f"C̄p = {', '.join(format(c, 'g') for c in out['cp'])} (variant {out['variant']}"
+             f"{', full film' if out.get('film') == 'full' else ''}): {len(out['curves'])} boundary curve(s)"]
     for c in out["curves"]:
         gap = " — GAP at an end (continuation failed)" if "gap" in c["ends"] else ""
+        gap += " (sampled on the K̄p speed lines)" if "sampled" in c["ends"] else ""
         lines.append(f"  [{c['segment']}] C̄p = {c['cp']:g} {c['boundary']:<5} {c['whirl']:<8} {c['n_points']:>4} "
                      f"points, K̄p {c['kp_min']:.4g}-{c['kp_max']:.4g}, Λ {c['lambda_min']:.4g}-"
                      f"{c['lambda_max']:.4g}{gap}")
     for u in out["unresolved"]:
-        lines.append(f"  UNRESOLVED at C̄p = {u['cp']:g} near K̄p = {u['kp']:.4g}, Λ = {u['lambda']:.4g}: "
-                     f"{u['message']}")
+        at = f", Λ = {u['lambda']:.4g}" if "lambda" in u else ""
+        lines.append(f"  UNRESOLVED at C̄p = {u['cp']:g} near K̄p = {u['kp']:.4g}{at}: {u['message']}")
     if out["out"]:
         lines.append(f"  points written to {out['out']}")
     return "\n".join(lines)

@@ -6,7 +6,8 @@ m̄ = 0.1, the printout's K̄p = C̄p = 10); ε0 follows the load ``--load`` at 
 The search resolves every threshold in the window however wide
 (:func:`gbcore.theory.stability.search_thresholds`); a part of the window it
 cannot search or resolve is an error that says where, never "no threshold".
-``--film full`` polishes each threshold on the full Reynolds equation instead
+``--film full`` searches the full Reynolds equation's own characteristic function
+over the window instead, each threshold polished and grid-extrapolated
 (:func:`gbcore.theory.reynolds_dynamic.full_film_thresholds`, reference theory only).
 """
 from __future__ import annotations
@@ -71,8 +72,8 @@ def register(sub) -> None:
     p.add_argument("--lambda-range", nargs=2, type=float, metavar=("LO", "HI"), default=(0.2, 8.0),
                    help="range of compressibility number Λ searched (0 < LO < HI <= 10000); default 0.2 8")
     p.add_argument("--film", choices=("linearized", "full"), default="linearized",
-                   help="the film: Lund's linearized ph (default) or the full Reynolds equation, each threshold "
-                        "polished from the linearized one (reference theory only; a second or so per threshold)")
+                   help="the film: Lund's linearized ph (default) or the full Reynolds equation, searched over the "
+                        "window on its own (reference theory only; 5-20 s)")
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
 

@@ -318,6 +318,19 @@ class FilmLinearization:
         ddx = lu.solve(rhs)
         return -(self.rows @ dx).astype(complex), -(self.rows @ ddx).astype(complex)
 
+    def impedances(self, s) -> np.ndarray:
+        """Z̄(s) at many s (any shape), shape s.shape + (2, 2), complex: :meth:`impedance` at each.
+
+        One sparse factorisation per s; at s = 0 the steady Jacobian's (cached).  (An
+        eigendecomposition shared by every s was tried: on a loaded machine its dense
+        O(N³) step cost more than the sparse solves it saves, already at N = 144.)
+        """
+        s = np.asarray(s, dtype=complex)
+        out = np.empty(s.shape + (2, 2), dtype=complex)
+        for idx in np.ndindex(s.shape):
+            out[idx] = self.impedance(s[idx])
+        return out
+
     def coefficients(self, gamma: float) -> tuple[np.ndarray, np.ndarray]:
         """(K̄, C̄), real 2 × 2, at the frequency ratio γ ≥ 0: Z̄(jγ) = K̄ + jγC̄.
 
@@ -445,6 +458,12 @@ class FullFilm:
 
     # ---- steady state
     def _guess(self, lam: float) -> float:
+        if len(self._eps) >= 2:             # the two nearest full-film balances, linear in log Λ
+            (l0, e0), (l1, e1) = sorted(self._eps.items(), key=lambda kv: abs(math.log(kv[0] / lam)))[:2]
+            if l0 != l1:
+                t = math.log(lam / l0) / math.log(l1 / l0)
+                if abs(t) <= 2.0:
+                    return min(max(e0 + t * (e1 - e0), 1e-6), 0.98)
         lin = float(_film.eccentricity_for_load(self.params, lam, self.load).eccentricity)
         if not self._eps:
             return lin
@@ -534,6 +553,27 @@ class FullFilm:
         """The steady full solution at Λ and its ε₀."""
         return self.linearization(compressibility).steady
 
+    def impedance_where_defined(self, compressibility, gamma):
+        """Z̄ at broadcast (Λ, γ), NaN where the full film has no load-carrying steady state, and the mask of those points.
+
+        The interface of :meth:`gbcore.theory.stability.LoadedFilm.impedance_where_defined`, so that
+        :class:`gbcore.theory.stability.ImpedanceGrid` and :func:`gbcore.theory.stability.search_thresholds`
+        search the full film itself.  Each distinct Λ costs one load balance (cached) and one Schur form
+        shared by all its γ (:meth:`FilmLinearization.impedances`).
+        """
+        lam, gam = np.broadcast_arrays(np.asarray(compressibility, float), np.asarray(gamma))
+        out = np.full(lam.shape + (2, 2), np.nan, dtype=complex)
+        bad = np.zeros(lam.shape, dtype=bool)
+        for v in np.unique(lam):
+            sel = lam == v
+            try:
+                lin = self.linearization(float(v))
+            except ValueError:                    # no load balance (ReynoldsConvergenceError is one too)
+                bad[sel] = True
+                continue
+            out[sel] = lin.impedances(1j * gam[sel].astype(complex))
+        return out, bad
+
     def impedance(self, compressibility, gamma) -> np.ndarray:
         """Z̄ = K̄ + jγC̄ (..., 2, 2) at broadcast (Λ, γ); Python's 1j is the time unit j.
 
@@ -551,7 +591,7 @@ class FullFilm:
 
 @dataclass(frozen=True)
 class FullFilmThreshold:
-    """A threshold of the full film, polished from the linearized one (see :func:`polish_threshold`).
+    """A threshold of the full film (see :func:`polish_threshold` and :func:`full_film_thresholds`).
 
     Attributes
     ----------
@@ -566,7 +606,9 @@ class FullFilmThreshold:
     residual : float
         :math:`|h|` at the polished root (normalised mode function).
     linearized_compressibility, linearized_gamma, linearized_eccentricity : float
-        The linearized threshold it started from.
+        The linearized threshold it is compared with (the one it started from, or for a threshold
+        found by the full film's own search the nearest linearized one of its whirl sense and kind;
+        NaN when there is none).
     gap_percent : float
         100 (Λ_lin/Λ_full − 1): positive when the linearized theory puts the threshold too high.
     iterations : int
@@ -600,15 +642,23 @@ class FullFilmThreshold:
     grid_compressibility: tuple = ()
 
     def as_dict(self) -> dict:
-        """The keys of ``Threshold.as_dict()`` (:class:`gbcore.theory.stability.Threshold`), plus the linearized start and the gap."""
+        """The keys of ``Threshold.as_dict()`` (:class:`gbcore.theory.stability.Threshold`), plus the linearized
+        counterpart and the gap (None when the full-film threshold has no linearized counterpart)."""
         return {"lambda": self.compressibility, "gamma": self.gamma, "kind": self.kind,
                 "mode": f"{self.mode}/{self.branch}", "whirl": self.whirl,
                 "sleeve_energy_share": self.sleeve_energy_share, "eps0": self.eccentricity,
                 "residual": self.residual, "film": "full",
-                "lambda_linearized": self.linearized_compressibility, "gamma_linearized": self.linearized_gamma,
-                "eps0_linearized": self.linearized_eccentricity, "gap_percent": self.gap_percent,
+                "lambda_linearized": _finite_or_none(self.linearized_compressibility),
+                "gamma_linearized": _finite_or_none(self.linearized_gamma),
+                "eps0_linearized": _finite_or_none(self.linearized_eccentricity),
+                "gap_percent": _finite_or_none(self.gap_percent),
                 "grid": list(self.grid), "extrapolated": self.extrapolated,
                 "lambda_on_grids": [float(v) for v in self.grid_compressibility]}
+
+
+def _finite_or_none(v):
+    v = float(v)
+    return v if math.isfinite(v) else None
 
 
 def _mode_values(film, rotor, k, lam, gam, hl, hg):
@@ -744,13 +794,17 @@ def converged_threshold(params, rotor, start, *, load: float | None = None, eps0
 
 def full_film_thresholds(params, rotor, lambda_range, gamma_range=(0.02, 1.5), *, load: float | None = None,
                          eps0: float | None = None, grid: ReynoldsGrid = BOOK_GRID,
-                         increments: int = 100, extrapolate: bool = True) -> list[FullFilmThreshold]:
-    """Every threshold of the full film in ``lambda_range``: the linearized ones, each polished by Newton.
+                         increments: int = 100, extrapolate: bool = True, scan=None) -> list[FullFilmThreshold]:
+    """Every threshold of the full film in ``lambda_range``, found by a search of the full film itself.
 
-    The linearized thresholds (:func:`gbcore.theory.stability.thresholds` on a
-    :class:`~gbcore.theory.stability.LoadedFilm` of ``params`` with ``increments`` axial
-    steps) locate the roots; :func:`polish_threshold` moves each onto the full film.  This
-    is what ``python -m gbcore threshold --film full`` computes.
+    :func:`gbcore.theory.full_film_search.search_full_film`: the full film's mode functions are
+    scanned over the (Λ, γ) window on the grid of twice the spacing of ``grid`` (marching squares,
+    refinement of suspect cells, winding numbers), each root is polished onto ``grid`` by Newton
+    (:func:`polish_threshold`) and Richardson-extrapolated; the linearized thresholds
+    (:func:`gbcore.theory.stability.thresholds` with ``increments`` axial steps) are polished too,
+    as a cross-check, and give each root its linearized counterpart.  A window that holds a
+    full-film threshold and no linearized one finds it.  This is what
+    ``python -m gbcore threshold --film full`` computes.
 
     Parameters
     ----------
@@ -764,32 +818,33 @@ def full_film_thresholds(params, rotor, lambda_range, gamma_range=(0.02, 1.5), *
     grid : ReynoldsGrid
         Grid of the full film.
     increments : int
-        m of the linearized film that seeds the search (100: its own discretisation out of the gap).
+        m of the linearized film whose thresholds seed the polish.
     extrapolate : bool
-        Richardson-extrapolate each threshold from ``grid`` and its half grid
-        (:func:`converged_threshold`; default) instead of reporting ``grid`` alone.
+        Richardson-extrapolate each threshold from ``grid`` and its half grid (default) instead of
+        reporting ``grid`` alone.
+    scan : gbcore.theory.full_film_search.FullFilmScan, optional
+        Films and grids shared between supports (then the film arguments are taken from it).
 
     Returns
     -------
-    list of FullFilmThreshold, sorted by Λ.  A linearized threshold whose full-film
-    counterpart leaves ``lambda_range`` is dropped.
-    """
-    from .stability import LoadedFilm, thresholds
+    list of FullFilmThreshold, sorted by Λ.
 
-    bearing_of(params)
-    p = dataclasses.replace(params, increments=int(increments))
-    lf = LoadedFilm(p, load=load, eps0=eps0)
-    ff = FullFilm(p, load=load, eps0=eps0, grid=grid)
-    lo, hi = lambda_range
-    out = []
-    for t in thresholds(lf, rotor, lambda_range, gamma_range):
-        if extrapolate:
-            r = converged_threshold(p, rotor, t, load=load, eps0=eps0, grid=grid)
-        else:
-            r = polish_threshold(ff, rotor, t)
-        if lo <= r.compressibility <= hi:
-            out.append(r)
-    return sorted(out, key=lambda r: r.compressibility)
+    Raises
+    ------
+    gbcore.theory.stability.ThresholdSearchError
+        When part of the window could not be searched (no load-carrying steady state) or resolved:
+        the message says where, and ``.found`` holds the thresholds that were resolved.
+    """
+    from .full_film_search import search_full_film
+    from .stability import ThresholdSearchError
+
+    r = search_full_film(params, rotor, lambda_range, gamma_range, load=load, eps0=eps0, grid=grid,
+                         increments=increments, extrapolate=extrapolate, scan=scan)
+    if not r.complete:
+        where = r.undefined[0] if r.undefined else r.lambda_range
+        raise ThresholdSearchError("full-film threshold search: " + "; ".join(r.problems()), 0.5 * sum(where), None,
+                                   r.thresholds)
+    return list(r.thresholds)
 
 
 # --------------------------------------------------------------------------- eigenvalues of the linear system
