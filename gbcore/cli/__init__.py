@@ -46,6 +46,9 @@ SUBCOMMANDS: dict[str, str] = {
               "a TOML file (inch-lbf or SI)",
     "orbit": "a whirl orbit integrated in time on the full, transient Reynolds film: growth per period, whirl "
              "ratio, amplitude or contact (dimensionless; beyond the thesis)",
+    "validity": "where the thesis' linearized theory decides the answer: full-film against linearized first onsets "
+                "over P̄s, W̄ and the supports of section 3.4, and the orbit cross-check (dimensionless; beyond the "
+                "thesis)",
 }
 
 
@@ -85,6 +88,8 @@ def _module(name: str):
         from . import design as module
     elif name == "orbit":
         from . import orbit as module
+    elif name == "validity":
+        from . import validity as module
     else:
         raise KeyError(name)
     return module

@@ -7,7 +7,8 @@ characteristic function — the mode functions h_k(Λ, γ) of the 4 × 4 system 
 the full film's impedance Z̄(Λ, γ) (:class:`gbcore.theory.reynolds_dynamic.FullFilm`) — is
 searched in its own right, with the machinery of
 :func:`gbcore.theory.stability.search_thresholds`: h on a geometric (Λ, γ) grid, marching
-squares for the cells where the zero line of Im h is crossed by Re h = 0, cells where both
+squares for the cells where the zero line of Im h is crossed by Re h = 0 (on a grid 5 % apart in
+Λ and 6 % in γ, :data:`SCAN_RATIOS`), cells where both
 zero lines pass (or pass close to a corner) refined 6 × 6 down to three levels so that a
 narrow fold is not missed, a 2-D Newton polish in every marked cell, and the winding
 number of h round any cell no solver can resolve (the argument principle).
@@ -43,12 +44,30 @@ from .checks import check_number, check_range
 from .film import check_lambda_range
 from .reynolds import ReynoldsGrid
 
-__all__ = ["SCAN_MARGIN", "FullFilmScan", "FullFilmSearch", "search_full_film", "FullFilmMap", "full_film_map"]
+__all__ = ["SCAN_MARGIN", "SCAN_RATIOS", "scan_grid", "FullFilmScan", "FullFilmSearch", "search_full_film", "FullFilmMap", "full_film_map"]
 
 #: factor by which the scanned window is widened each way in Λ and γ (covers the scan grid's error)
 SCAN_MARGIN = 1.12
 #: relative distance in Λ and γ under which two polished roots of one whirl sense are the same root
 SAME_ROOT = 1e-6
+
+
+#: ratios of neighbouring scan lines in Λ and γ, and the fewest lines: coarser than the linearized film's grid
+#: (4 % and 2.5 %), for every line of the full film costs a load balance and each node a sparse solve; the
+#: full film's mode functions are smooth on this scale, and cells where a zero line passes close to a corner
+#: are refined as on the linearized grid
+SCAN_RATIOS = (1.05, 1.06)
+SCAN_LINES = (21, 31)
+
+
+def scan_grid(film: rd.FullFilm, lambda_range, gamma_range):
+    """The full film's impedance on the geometric scan grid (:data:`SCAN_RATIOS`), as an ImpedanceGrid."""
+    from .stability import ImpedanceGrid, grid_lines
+
+    lam = grid_lines(*lambda_range, SCAN_RATIOS[0], SCAN_LINES[0])
+    gam = grid_lines(*gamma_range, SCAN_RATIOS[1], SCAN_LINES[1])
+    Z, bad = film.impedance_where_defined(lam[:, None], gam[None, :])
+    return ImpedanceGrid(film, lam, gam, Z, bad)
 
 
 @dataclass(frozen=True)
@@ -107,7 +126,7 @@ class FullFilmScan:
         wide = (lo / SCAN_MARGIN, hi * SCAN_MARGIN)
         gwide = (glo / SCAN_MARGIN, ghi * SCAN_MARGIN)
         lf = LoadedFilm(p, load=load, eps0=eps0)
-        return cls(p, load, eps0, fine, coarse, ImpedanceGrid.build(coarse, wide, gwide), lf,
+        return cls(p, load, eps0, fine, coarse, scan_grid(coarse, wide, gwide), lf,
                    ImpedanceGrid.build(lf, wide, gwide), (lo, hi), (glo, ghi), bool(extrapolate))
 
     @property
@@ -236,7 +255,7 @@ def search_full_film(params, rotor, lambda_range=None, gamma_range=(0.02, 1.5), 
     --------
     >>> from gbcore.verify.full_film import design_case
     >>> c = design_case()
-    >>> r = search_full_film(c.params, c.rotor, (0.9, 1.05), load=c.load)
+    >>> r = search_full_film(c.params, c.rotor, (0.9, 1.05), (0.1, 0.8), load=c.load)
     >>> [(round(t.compressibility, 3), t.kind) for t in r.thresholds], r.complete
     ([(0.975, 'onset')], True)
     """
@@ -365,9 +384,9 @@ def full_film_map(params, rotor_mass: float, mass_ratio: float, support_damping:
     --------
     >>> from gbcore.verify.full_film import design_case
     >>> c = design_case()
-    >>> m = full_film_map(c.params, 524.9, 0.1, 10.0, [5.0, 10.0], (0.8, 1.2), load=0.2)
+    >>> m = full_film_map(c.params, 524.9, 0.1, 10.0, [10.0, 40.0], (0.8, 1.3), (0.1, 0.8), load=0.2)
     >>> [round(v, 3) for v in m.curves[0]["lambda"]]
-    [0.95, 0.975]
+    [0.975, 0.945]
     """
     from .stability import SupportedRotor
 

@@ -265,6 +265,7 @@ class FilmLinearization:
     modes: np.ndarray = field(repr=False)
     rows: np.ndarray = field(repr=False)
     _lu0: list = field(default_factory=list, repr=False)
+    _pattern: list = field(default_factory=list, repr=False)
 
     @property
     def compressibility(self) -> float:
@@ -276,9 +277,31 @@ class FilmLinearization:
 
     def _system(self, s):
         lam = self.compressibility
-        A = self.jacobian + sp.diags(2.0 * lam * s * self.film)
+        pattern = self._diagonal()
+        if pattern is None or s == 0:
+            A = self.jacobian + sp.diags(2.0 * lam * s * self.film)
+        else:                                   # J_P's own CSC arrays, s added on the diagonal: no sparse sum
+            J, k = pattern
+            data = J.data.astype(complex)
+            data[k] += 2.0 * lam * s * self.film
+            A = sp.csc_matrix((data, J.indices, J.indptr), shape=J.shape)
         b = -(self.thickness + 2.0 * lam * s * self.pressure[:, None] * self.modes)
         return A, b
+
+    def _diagonal(self):
+        """(J_P in sorted CSC, the positions of its diagonal in ``data``), or None if a diagonal entry is not stored."""
+        if not self._pattern:
+            J = self.jacobian.tocsc(copy=True)
+            J.sort_indices()
+            n = J.shape[0]
+            k = np.full(n, -1)
+            for j in range(n):
+                lo, hi = J.indptr[j], J.indptr[j + 1]
+                hit = np.nonzero(J.indices[lo:hi] == j)[0]
+                if hit.size:
+                    k[j] = lo + hit[0]
+            self._pattern.append((J, k) if np.all(k >= 0) else None)
+        return self._pattern[0]
 
     def _lu(self, s):
         if s == 0.0:

@@ -1,0 +1,108 @@
+"""Figures of the full film against the thesis' linearized theory: the validity map, a map of section 3.4, orbits.
+
+Every function takes results already computed (:mod:`gbcore.verify.validity_map`,
+:mod:`gbcore.verify.orbit_threshold`, :mod:`gbcore.thesis.maps`), draws them and returns the
+figure.  Text is 9 pt or larger.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import DAMPING_COLOURS, MODE_STYLES, PRESSURE_COLOURS, colour, new_axes, plain_log_axis, proxy
+
+_FS_SMALL = 9.5
+_LOAD_MARKERS = {0.1: "o", 0.2: "s", 0.4: "^"}
+
+
+def validity_map(vmap, percents=(5.0, 10.0)):
+    """The gap 100 (Λ_lin/Λ_full − 1) of the first onset against ε₀ at the full film's threshold.
+
+    Colour: P̄s; marker: W̄; each point one support.  Dotted lines at ``percents``, and a star where
+    the gap first reaches each (:meth:`gbcore.verify.validity_map.ValidityMap.crossing`).
+    """
+    fig, ax = new_axes(height=4.0)
+    pressures = sorted({p.supply_pressure for p in vmap.points})
+    loads = sorted({p.load for p in vmap.points})
+    for p in vmap.points:
+        if not math.isfinite(p.gap_percent):
+            continue
+        ax.plot(p.eccentricity_full, p.gap_percent, _LOAD_MARKERS.get(p.load, "D"),
+                color=colour(PRESSURE_COLOURS, p.supply_pressure), ms=7, mfc="none" if not p.complete else None)
+    for pc in percents:
+        ax.axhline(pc, color="k", lw=0.8, ls=":")
+        ax.text(0.01, pc, f"{pc:g} %", transform=ax.get_yaxis_transform(), ha="left", va="bottom",
+                fontsize=_FS_SMALL)
+        e = vmap.crossing(pc)
+        if math.isfinite(e):
+            ax.plot([e], [pc], "*", color="k", ms=13, zorder=5)
+            ax.annotate(f"ε₀ = {e:.2f}", (e, pc), xytext=(8, -14), textcoords="offset points", fontsize=_FS_SMALL)
+    ax.axhline(0.0, color="k", lw=0.6)
+    ax.set_xlabel("steady eccentricity ratio ε₀ at the full film's threshold")
+    ax.set_ylabel("gap 100 (Λ_lin/Λ_full − 1), %")
+    handles = [proxy(f"P̄s = {ps:g}", color=colour(PRESSURE_COLOURS, ps), lw=2.5) for ps in pressures]
+    handles += [proxy(f"W̄ = {w:g}", ls="none", marker=_LOAD_MARKERS.get(w, "D"), ms=7) for w in loads]
+    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), frameon=False, fontsize=_FS_SMALL)
+    return fig
+
+
+def _full_curves(ax, full_maps):
+    for cp, m in full_maps.items():
+        col = colour(DAMPING_COLOURS, cp)
+        for c in m.curves:
+            mode = "bearing" if np.mean([md.startswith("bearing") for md in c["mode"]]) > 0.5 else "rotor"
+            ax.plot(c["kp"], c["lambda"], MODE_STYLES[mode], marker="o", ms=4, color=col, lw=1.5)
+
+
+def map_against_linearized(linearized_maps: dict, full_maps: dict, kp_range, lambda_range):
+    """A map of section 3.4 on the linearized film (left, traced) and on the full film (right, sampled speed lines).
+
+    ``linearized_maps``: {C̄p: BoundaryMap} (:func:`gbcore.thesis.maps.boundaries`); ``full_maps``:
+    {C̄p: FullFilmMap} (:func:`gbcore.verify.validity_map.figure_map`).  On the right the
+    linearized curves are repeated in thin grey for comparison.
+    """
+    from .stability import plot_stability_map
+
+    fig, axes = new_axes(ncols=2, height=4.2)
+    a0, a1 = axes[0]
+    plot_stability_map(linearized_maps, ax=a0, kp_range=kp_range, lambda_range=lambda_range, legend=None)
+    for curves in linearized_maps.values():
+        for c in curves:
+            a1.plot(c.support_stiffness, c.compressibility, "-", color="0.75", lw=1.0, zorder=1)
+    _full_curves(a1, full_maps)
+    a1.set_xscale("log")
+    a1.set_xlim(*kp_range)
+    a1.set_ylim(0.0, lambda_range[1])
+    plain_log_axis(a1, "x")
+    a1.set_xlabel("support stiffness K̄p")
+    a0.set_title("linearized film", fontsize=10)
+    a1.set_title("full film (grey: linearized)", fontsize=10)
+    handles = [proxy(f"C̄p = {cp:g}", color=colour(DAMPING_COLOURS, cp), lw=2.5) for cp in full_maps]
+    handles += [proxy("solid: rotor mode"), proxy("dashed: bearing mode", ls="--")]
+    fig.legend(handles=handles, loc="outside lower center", ncol=4, frameon=False, fontsize=_FS_SMALL)
+    return fig
+
+
+def orbit_cross_check(results):
+    """Growth per whirl period of each orbit against Λ, one panel per case, with the three thresholds marked.
+
+    ``results``: :class:`gbcore.verify.orbit_threshold.OrbitThreshold` objects.
+    """
+    fig, axes = new_axes(ncols=len(results), height=3.6)
+    axes = np.atleast_2d(axes)
+    for ax, r in zip(axes[0], results):
+        lam, g = np.array(r.orbits).T
+        order = np.argsort(lam)
+        ax.plot(lam[order], g[order], "o-", color="C0", ms=5, label="orbits (growth per whirl period)")
+        ax.axhline(0.0, color="k", lw=0.6)
+        ax.axvline(r.full_film, color="C1", lw=1.6, label="full film's threshold")
+        ax.axvline(r.linearized, color="C2", lw=1.6, ls="--", label="linearized threshold")
+        ax.plot([r.compressibility], [0.0], "*", color="k", ms=13, zorder=5, label="orbit threshold")
+        ax.set_title(f"{r.label} (ε₀ = {r.eccentricity:.2f})", fontsize=10)
+        ax.set_xlabel("compressibility number Λ")
+        ax.tick_params(labelsize=_FS_SMALL)
+    axes[0][0].set_ylabel("growth per whirl period")
+    fig.legend(*axes[0][0].get_legend_handles_labels(), loc="outside lower center", ncol=2, frameon=False,
+               fontsize=_FS_SMALL)
+    return fig
