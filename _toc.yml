@@ -19,6 +19,8 @@ parts:
       - file: notebooks/design
       - file: notebooks/appendix2_ausman
       - file: notebooks/ch7_beyond
+        sections:
+          - file: notebooks/ch7b_full_film
   - caption: The reproducibility ledger
     chapters:
       - file: notebooks/ledger

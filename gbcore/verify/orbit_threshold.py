@@ -87,10 +87,15 @@ class OrbitThreshold:
 
 
 def _growth(case: Case, film: rd.FullFilm, lam: float, periods: float, rtol: float) -> float:
-    o = tr.orbit(film, case.rotor, lam, periods, 0.01, rtol=rtol)
-    if not o.valid:
-        raise ValueError(f"{case.label}: the orbit at Λ = {lam:.6g} did not give a growth rate ({o.message})")
-    return float(o.growth_per_period)
+    """Growth per whirl period of the orbit at Λ; a run the integrator fails is repeated at a tenth of ``rtol``
+    (a rejected step can overflow under the orbit's strict floating-point checks), then with Radau."""
+    messages = []
+    for method, tol in (("BDF", rtol), ("BDF", 0.1 * rtol), ("Radau", rtol)):
+        o = tr.orbit(film, case.rotor, lam, periods, 0.01, rtol=tol, method=method)
+        if o.valid:
+            return float(o.growth_per_period)
+        messages.append(f"{method} at rtol {tol:g}: {o.message}")
+    raise ValueError(f"{case.label}: the orbit at Λ = {lam:.6g} did not give a growth rate ({'; '.join(messages)})")
 
 
 @disk_cached("orbit-threshold")
