@@ -118,7 +118,8 @@ def fmt(out: dict) -> str:
     if not out["thresholds"]:
         lines.append("  no threshold in the window (every part of it was searched)")
     for t in out["thresholds"]:
-        extra = f"  ({t['gap_percent']:+.2f} % from the linearized film)" if "gap_percent" in t else ""
+        extra = (f"  ({t['gap_percent']:+.2f} % from the linearized film)" if t.get("gap_percent") is not None
+                 else "  (no linearized counterpart)" if "gap_percent" in t else "")
         lines.append(f"  Λ = {t['lambda']:.6f}  γ = {t['gamma']:.6f}  {t['kind']:<9} {t['whirl']:<8} "
                      f"{t['mode']:<14} ε0 = {t['eps0']:.4f}{extra}")
     for w in out["warnings"]:
