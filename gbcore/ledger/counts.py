@@ -132,6 +132,17 @@ def chapter_verdict(entries: list[Entry]) -> str:
     return "partly reproduces"
 
 
+def full_film_verdicts(entries: list[Entry]) -> dict:
+    """How many of the predictions the full film judges keep the clean theory's verdict under it.
+
+    ``{"judged": n, "same": k, "changed": [ids]}``: the predictions with a ``full film`` ruling, those
+    whose status is the clean theory's, and the ids of the others.
+    """
+    rows = [e for e in entries if e.kind == "prediction" and "full film" in e.verdicts]
+    changed = [e.id for e in rows if e.verdicts["full film"].status != e.verdicts["reference"].status]
+    return {"judged": len(rows), "same": len(rows) - len(changed), "changed": changed}
+
+
 def summary(entries: list[Entry]) -> dict:
     """The headline, the counts per judge × chapter × status, the other kinds apart, and the judges.
 
@@ -164,6 +175,7 @@ def summary(entries: list[Entry]) -> dict:
             chapters[chap] = {"title": title, "verdict": chapter_verdict(rows), "headline": headline(rows)}
     return {"headline": headline(entries),
             "headline_ids": {k: [e.id for e in preds if outcome(e) == k] for k in OUTCOMES},
+            "full_film": full_film_verdicts(entries),
             "by_model": by_model, "kinds": kinds,
             "models": {m: {"description": d, "fitted": list(JUDGE_FITTED[m])} for m, d in JUDGES.items()},
             "chapters": chapters}
@@ -187,7 +199,10 @@ def format_headline(h: dict) -> str:
 
 def format_summary(s: dict) -> str:
     """Plain-text form of :func:`summary`."""
-    lines = [format_headline(s["headline"])]
+    ff = s["full_film"]
+    lines = [format_headline(s["headline"]),
+             f"Under the full film {ff['same']} of the {ff['judged']} predictions it judges keep the clean theory's "
+             f"verdict" + (f"; changed: {', '.join(ff['changed'])}" if ff["changed"] else "")]
     for m, per in s["by_model"].items():
         fitted = s["models"][m]["fitted"]
         lines.append(f"\n{m} (fitted: {', '.join(fitted) if fitted else 'nothing'}):")

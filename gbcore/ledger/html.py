@@ -7,7 +7,8 @@ from .registry import CHAPTERS, JUDGES, KINDS, SAME_NOTE, Entry
 from .text import _tol_text, format_value
 
 _COLOURS = {"agrees": "#1a7f37", "differs": "#b35900", "not checkable": "#6e7781"}
-_HEADERS = {"reference": "clean theory", "thesis program": "program", "printout fit": "printout fit"}
+_HEADERS = {"reference": "clean theory", "thesis program": "program", "printout fit": "printout fit",
+            "full film": "full film"}
 
 
 def chapter_anchor(chapter: str) -> str:

@@ -111,6 +111,9 @@ JUDGES: dict[str, str] = {
                       "continuous parameter",
     "printout fit": "the reconstruction with the squeeze factor κ fitted to the ERROR column of Fig. 3.3.1 "
                     "(a calibration: it judges only rows it was not fitted to)",
+    "full film": "the full Reynolds equation's film, with no linearization in ε₀ (the book's own solver, "
+                 "48 × 12 grid, Richardson-extrapolated), searched by its own characteristic function at the "
+                 "thesis' own inputs; it judges the thresholds it can compute",
 }
 #: the parameters each judge fitted to the thesis' data (an empty list: none; the model is judged at the
 #: thesis' own inputs)
@@ -118,6 +121,7 @@ JUDGE_FITTED: dict[str, tuple] = {
     "reference": (),
     "thesis program": (),
     "printout fit": ("κ, the squeeze factor, fitted to the ERROR column of Fig. 3.3.1",),
+    "full film": (),
 }
 #: how a thesis value came through the OCR
 OCR_STATES = ("as printed", "reconstructed", "lost")

@@ -30,7 +30,7 @@ def _tol_text(e: Entry) -> str:
 def format_table(entries: list[Entry], models=None) -> str:
     """Plain-text table of ledger entries, grouped by chapter, one status column per model."""
     ms = [m for m in JUDGES if models is None or m in models]
-    short = {"reference": "ref", "thesis program": "prog", "printout fit": "fit"}
+    short = {"reference": "ref", "thesis program": "prog", "printout fit": "fit", "full film": "full"}
     lines = []
     for chap, title in CHAPTERS.items():
         rows = [e for e in entries if e.chapter == chap]

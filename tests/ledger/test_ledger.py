@@ -409,9 +409,13 @@ def test_second_process_only_when_this_one_has_other_claims(tmp_path, monkeypatc
     monkeypatch.setattr(os, "cpu_count", lambda: 2)
     monkeypatch.delenv(compute.WORKERS_ENV, raising=False)
     every = registry.declared()
-    heavy = [c.id for c in every if c.id.startswith(compute.PARALLEL_PREFIXES)]
+    heavy = [c.id for c in every if c.id.startswith(compute.PARALLEL_PREFIXES) or compute.PARALLEL_JUDGE in c.judges]
     assert heavy and len(heavy) < len(every)
     assert compute.worker_claims(every) == heavy
+    # of a claim the full film judges, the worker computes only that judge's value
+    tasks = compute.worker_tasks(every)
+    assert ("rig.viton_threshold_45psig", "full film") in tasks
+    assert ("rig.viton_threshold_45psig", "reference") not in tasks
     # the ROSS chapter alone: every claim is the worker's kind, so this process computes them itself
     ross = registry.declared("ross")
     assert ross and all(c.id.startswith(compute.PARALLEL_PREFIXES) for c in ross)
@@ -424,3 +428,28 @@ def test_second_process_only_when_this_one_has_other_claims(tmp_path, monkeypatc
     monkeypatch.setattr(os, "cpu_count", lambda: 2)
     monkeypatch.setenv(CACHE_ENV, "off")
     assert compute.worker_claims(every) == []
+
+
+def test_the_full_film_judges_the_thresholds_it_can_compute():
+    # a third judge with no fitted parameter, at the thesis' own inputs; the headline says how many keep their verdict
+    from gbcore.thesis import full_film as ff
+    from gbcore.thesis.cases import RIG_GROUPS
+    from gbcore.thesis import rig
+
+    rows = list(entries().values())
+    judged = [e for e in rows if "full film" in e.verdicts]
+    assert {e.id for e in judged} >= {"stability.printout.kp10.threshold", "stability.s343.rigid_limit",
+                                      "rig.viton_threshold_45psig", "rig.silicon_gamma_45psig_observed"}
+    assert all(e.kind == "prediction" for e in judged)
+    e = entries()["rig.viton_threshold_45psig"]
+    rpm, gamma, eps = ff.rig_first_onset("viton 60", 45.0)
+    assert e.verdicts["full film"].book == rpm
+    # the rig's threshold sits where the linearization is weak (ε₀ ≈ 0.3), below the clean theory's
+    assert 0.25 < eps < 0.4 and rpm < e.book
+    lin = rig.threshold_at("viton 60", 45.0, RIG_GROUPS)
+    assert lin.speed_rpm == e.book
+    s = ledger.summary(rows)
+    assert s["models"]["full film"]["fitted"] == []
+    ffv = s["full_film"]
+    assert ffv["judged"] == len(judged) and ffv["same"] + len(ffv["changed"]) == ffv["judged"]
+    assert ffv["changed"] == [e.id for e in judged if e.verdicts["full film"].status != e.status]

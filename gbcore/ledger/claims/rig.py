@@ -23,6 +23,7 @@ from ...model.bearing import Groups
 from ...model.supports import ORING_TABLE
 from ...theory import film
 from ...thesis import maps as ds
+from ...thesis import full_film as ff
 from ...thesis import program, rig, turbine
 from ...thesis.cases import RIG_GROUPS
 from ..registry import Judge, claim
@@ -152,12 +153,21 @@ _RPM_WHY = "printed as round thousands, read as ±2,500 rpm (nearest 5,000)"
 _CAL_WHY = _RPM_WHY + "; the rig calibrated for each judge (C_D fitted to the synchronous whirl), shown, not counted"
 
 
+def _onset_rpm(model: str, support: str, psig: float) -> float:
+    """A judge's threshold speed at the thesis' own inputs (the full film's own search for the full film)."""
+    if model == "full film":
+        return ff.rig_first_onset(support, psig)[0]
+    return _threshold(model, support, psig).speed_rpm
+
+
 def _viton(psig: float, calibrated: bool):
-    f = _threshold_calibrated if calibrated else _threshold
-    return lambda model: f(model, "viton 60", psig).speed_rpm
+    if calibrated:
+        return lambda model: _threshold_calibrated(model, "viton 60", psig).speed_rpm
+    return lambda model: _onset_rpm(model, "viton 60", psig)
 
 
-for _p, _n, _notes in ((45.0, 40000.0, ("36,700", "24,500", "26,000")), (55.0, 50000.0, ("42,200", "28,800", "30,400"))):
+for _p, _n, _notes in ((45.0, 40000.0, ("36,700", "24,500", "26,000", "33,600")),
+                       (55.0, 50000.0, ("42,200", "28,800", "30,400", "39,000"))):
     claim(f"rig.viton_threshold_{_p:g}psig", chapter="rig", kind="prediction",
           source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)", quote=_VITON, thesis=_n, unit="rpm",
           tolerance=2500.0, tolerance_kind="absolute", why=_RPM_WHY + "; at the thesis' own inputs (C_D = 0.6, the "
@@ -165,7 +175,9 @@ for _p, _n, _notes in ((45.0, 40000.0, ("36,700", "24,500", "26,000")), (55.0, 5
           note=f"at the thesis' own inputs the clean theory gives {_notes[0]} rpm, below the thesis' {_n:,.0f}",
           models={"thesis program": Judge("differs", f"out of sample: {_notes[1]} rpm at C_D = 0.6; the program "
                                                      "reaches the thesis' value only with a fitted C_D (0.98)"),
-                  "printout fit": Judge("differs", f"out of sample: {_notes[2]} rpm")})(_viton(_p, False))
+                  "printout fit": Judge("differs", f"out of sample: {_notes[2]} rpm"),
+                  "full film": Judge("differs", f"{_notes[3]} rpm: the full film (ε₀ ≈ 0.3 there) puts the "
+                                                "threshold lower still")})(_viton(_p, False))
     claim(f"rig.viton_threshold_{_p:g}psig_calibrated", chapter="rig", kind="calibrated",
           calibrated_by="rig.cd_calibration", source="section 6.3 (60° Viton, K̄p = 2.80, C̄p = 156)", quote=_VITON,
           thesis=_n, unit="rpm", tolerance=2500.0, tolerance_kind="absolute", why=_CAL_WHY, figures=("6.3.1",),
@@ -183,15 +195,18 @@ claim("rig.viton_stable_42500_45psig", chapter="rig", kind="prediction", measure
       note="the clean theory at the thesis' inputs puts the threshold at 36,700 rpm, below the speed the rig reached "
            "stable (the thesis' own 40,000 also lies below it)",
       models={"thesis program": Judge("differs", "out of sample: 24,500 rpm"),
-              "printout fit": Judge("differs", "out of sample: 26,000 rpm")})(
+              "printout fit": Judge("differs", "out of sample: 26,000 rpm"),
+              "full film": Judge("differs", "33,600 rpm")})(
     lambda model: ((lambda n: (f"threshold at 45 psig {n:,.0f} rpm against 42,500 rpm run stable", n >= 42500.0))(
-        _threshold(model, "viton 60", 45.0).speed_rpm)))
+        _onset_rpm(model, "viton 60", 45.0))))
 
 _SILICON = ("At ps = 45 lbf/in² the predicted threshold frequency ratio of 0.21 for the 75° Silicon O-rings compares "
             "with the observed value of 0.25.")
 
 
 def _silicon_gamma(model: str) -> float:
+    if model == "full film":
+        return ff.rig_first_onset("silicon 75", 45.0)[1]
     return _threshold(model, "silicon 75", 45.0).gamma
 
 
@@ -200,7 +215,8 @@ claim("rig.silicon_gamma_45psig", chapter="rig", kind="prediction", source="sect
       why="the thesis' prediction, printed to 2 decimals; at the thesis' own inputs", expect="differs",
       note="the clean theory at the thesis' inputs gives γ = 0.224 at the threshold, above the thesis' 0.21",
       models={"thesis program": Judge("differs", "out of sample: γ = 0.316"),
-              "printout fit": Judge("differs", "out of sample: γ = 0.298")},
+              "printout fit": Judge("differs", "out of sample: γ = 0.298"),
+              "full film": Judge("differs", "γ = 0.247, above the thesis' 0.21")},
       replaces=("rig.silicon_gamma_45psig_predicted",))(_silicon_gamma)
 
 claim("rig.silicon_gamma_45psig_observed", chapter="rig", kind="prediction", measured=True,
@@ -211,7 +227,9 @@ claim("rig.silicon_gamma_45psig_observed", chapter="rig", kind="prediction", mea
       note="the clean theory at the thesis' inputs gives γ = 0.224, below the observed 0.25 (the thesis' own "
            "prediction, 0.21, is further below)",
       models={"thesis program": Judge("differs", "out of sample: γ = 0.316, above the observation"),
-              "printout fit": Judge("differs", "out of sample: γ = 0.298, above the observation")})(_silicon_gamma)
+              "printout fit": Judge("differs", "out of sample: γ = 0.298, above the observation"),
+              "full film": Judge("agrees", "γ = 0.247: the full film meets the observed 0.25 where the linearized "
+                                           "theories do not")})(_silicon_gamma)
 
 claim("rig.viton_whirl_ratio_45psig", chapter="rig", kind="prediction", measured=True,
       source="sections 5.4 and 7 (experiment, Fig. 5.4.1)",

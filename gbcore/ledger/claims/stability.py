@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import math
 from functools import lru_cache
+from types import SimpleNamespace
 
 import numpy as np
 
 from ...theory import stability as st
 from ...thesis import maps as ds
+from ...thesis import full_film as ff
 from ...thesis import printout as po
 from ...thesis import program
 from ...thesis.cases import DESIGN_ROTOR_MASS
@@ -99,9 +101,13 @@ for _i, _tag, _tol in ((0, "kp10", 0.002), (1, "kp4", 0.005)):
                 "bracket 1.10-1.20"),
           models={"thesis program": Judge("differs", "the program (κ = 2) puts the onset too early, "
                                                      + ("below the bracket 0.95-1.00" if _i == 0 else
-                                                        "inside the bracket 1.10-1.20 but below its interpolation"))},
+                                                        "inside the bracket 1.10-1.20 but below its interpolation")),
+                  "full film": Judge("differs", "the full film's onset: " + (
+                      "0.975, inside the printed bracket 0.95-1.00 but 0.008 above the interpolated value" if _i == 0
+                      else "1.317, beyond the printed bracket 1.10-1.20, as the clean theory's"))},
           replaces=(f"stability.printout.fit.{_tag}.threshold",))(
-        lambda model, i=_i: po.own_threshold(_V(model), i).compressibility)
+        lambda model, i=_i: (ff.design_first_onset(po.PRINTOUT[i].support_stiffness, 10.0)[0] if model == "full film"
+                             else po.own_threshold(_V(model), i).compressibility))
 
 # ----------------------------------------------------------------------------------------- section 3.3
 
@@ -192,12 +198,20 @@ def _upper(model: str) -> float:
 
 
 def _upper_below_035(model: str) -> list:
-    """[min, max] of the upper boundary's Λ over K̄p from the map's 0.1 to the thesis' 0.35 (P̄s = 5, C̄p = 1)."""
-    lam = [_upper_at(k, _V(model)) for k in np.geomspace(ds.KP_RANGE[0], 0.35, 12)]
+    """[min, max] of the upper boundary's Λ over K̄p from the map's 0.1 to the thesis' 0.35 (P̄s = 5, C̄p = 1).
+
+    The full film's is the first onset on four speed lines (below the crossover the upper boundary is the first
+    threshold of each)."""
+    if model == "full film":
+        lam = [ff.design_first_onset(float(k), 1.0)[0] for k in np.geomspace(ds.KP_RANGE[0], 0.35, 4)]
+    else:
+        lam = [_upper_at(k, _V(model)) for k in np.geomspace(ds.KP_RANGE[0], 0.35, 12)]
     return [min(lam), max(lam)]
 
 
 def _rigid_threshold(model: str) -> float:
+    if model == "full film":
+        return ff.design_first_onset(math.inf, 0.0)[0]
     lf = ds.loaded_film(5.0, _V(model))
     found = [t for t in st.thresholds(lf, st.SupportedRotor(DESIGN_ROTOR_MASS, 0.1, math.inf, 0.0), (0.2, 5.0))
              if t.whirl == "forward" and t.kind == "onset"]
@@ -216,7 +230,9 @@ claim("stability.s343.upper_boundary_lambda", chapter="stability", kind="predict
       note="the clean theory's upper boundary runs at Λ = 4.24-4.53 over K̄p = 0.1-0.35, its top at K̄p = 0.35 just "
            "above 4 ± 0.5 (its own crossover, where the boundary starts to limit the speed, is K̄p = 0.475: the next row)",
       models={"thesis program": Judge("agrees", "out of sample: Λ = 3.87-4.16 over K̄p = 0.1-0.35"),
-              "printout fit": Judge("agrees", "out of sample: Λ = 4.17-4.48 over K̄p = 0.1-0.35")})(_upper_below_035)
+              "printout fit": Judge("agrees", "out of sample: Λ = 4.17-4.48 over K̄p = 0.1-0.35"),
+              "full film": Judge("differs", "Λ = 4.24-4.52 over K̄p = 0.1-0.35, as the clean theory: its top just "
+                                            "above 4 ± 0.5")})(_upper_below_035)
 
 claim("stability.s343.crossover_kp", chapter="stability", kind="prediction", source="section 3.4.3 (Fig. 3.4.8, C̄p = 1)",
       quote=_S343, thesis=0.35, tolerance=0.05, tolerance_kind="absolute",
@@ -230,7 +246,9 @@ claim("stability.s343.rigid_limit", chapter="stability", kind="prediction", sour
       note="P̄s = 5: the lower boundary's limit as K̄p → ∞ is the rigid-support threshold",
       models={"thesis program": Judge("differs", "out of sample: the softer film (choked flow without √k) lowers the "
                                                  "rigid-support threshold to 0.885"),
-              "printout fit": Judge("agrees", "out of sample: 0.971")})(_rigid_threshold)
+              "printout fit": Judge("agrees", "out of sample: 0.971"),
+              "full film": Judge("agrees", "0.958: the full film's rigid-support onset, as the clean theory's")})(
+    _rigid_threshold)
 
 claim("stability.s343.gain", chapter="stability", kind="derived", source="section 3.4.3 (Fig. 3.4.8, C̄p = 1)", quote=_S343,
       thesis=4.0, tolerance=0.5, tolerance_kind="absolute",
@@ -342,6 +360,10 @@ claim("stability.s61.threshold_gamma_low_damping", chapter="stability", kind="pr
 
 
 def _onsets(ps, kp, cp, model, mb=0.1) -> dict:
+    """Each mode's first onset on a speed line of the design bearing (the full film's by its own search)."""
+    if model == "full film":
+        return {m: SimpleNamespace(compressibility=lam, gamma=gam, mode=m)
+                for m, (lam, gam) in ff.design_onsets(ps, kp, cp, mb).items()}
     return {t.mode: t for t in ds.speed_line(ps, kp, cp, mb, variant=_V(model)) if t.kind == "onset"}
 
 
@@ -368,11 +390,13 @@ claim("stability.s61.damping_lowers_gamma", chapter="stability", kind="predictio
           "C̄p = 0 → 0.1 → 1 → 10 where the onset exists (the rise in speed is stability.ch7.rise_with_damping)",
       note="damping lowers γ of both modes on every support",
       models={"thesis program": Judge("agrees", "out of sample: the same"),
-              "printout fit": Judge("agrees", "out of sample: the same")})(_damping_lowers_gamma)
+              "printout fit": Judge("agrees", "out of sample: the same"),
+              "full film": Judge("agrees", "the same on the full film")})(_damping_lowers_gamma)
 
 
 def _two(model: str) -> tuple[str, bool]:
-    ts = [t for t in ds.speed_line(5.0, 1.0, 0.0, variant=_V(model)) if t.kind == "onset"]
+    ts = (sorted(_onsets(5.0, 1.0, 0.0, model).values(), key=lambda t: t.compressibility) if model == "full film"
+          else [t for t in ds.speed_line(5.0, 1.0, 0.0, variant=_V(model)) if t.kind == "onset"])
     modes = sorted({t.mode for t in ts})
     return (f"onsets at Λ = {', '.join(f'{t.compressibility:.3f} ({t.mode})' for t in ts)}",
             modes == ["bearing", "rotor"])
@@ -384,7 +408,8 @@ claim("stability.ch7.two_thresholds", chapter="stability", kind="prediction", so
       thesis="two threshold speeds in translational whirl",
       note="P̄s = 5, K̄p = 1, C̄p = 0: onsets of the rotor mode and of the bearing mode on one speed line",
       models={"thesis program": Judge("agrees", "out of sample: the same two onsets"),
-              "printout fit": Judge("agrees", "out of sample: the same two onsets")})(_two)
+              "printout fit": Judge("agrees", "out of sample: the same two onsets"),
+              "full film": Judge("agrees", "the same on the full film")})(_two)
 
 
 def _damping(model: str) -> tuple[str, bool]:
@@ -399,7 +424,8 @@ claim("stability.ch7.rise_with_damping", chapter="stability", kind="prediction",
       thesis="both threshold speeds increase with support damping",
       note="P̄s = 5, K̄p = 1: rotor and bearing onsets at C̄p = 0 against C̄p = 1",
       models={"thesis program": Judge("agrees", "out of sample: the same"),
-              "printout fit": Judge("agrees", "out of sample: the same")})(_damping)
+              "printout fit": Judge("agrees", "out of sample: the same"),
+              "full film": Judge("agrees", "the same on the full film")})(_damping)
 
 
 def _pressure(model: str) -> tuple[str, bool]:
@@ -416,7 +442,8 @@ claim("stability.ch7.rise_with_pressure", chapter="stability", kind="prediction"
       thesis="an increase in supply pressure increases both threshold speeds",
       note="K̄p = 1, C̄p = 0: rotor and bearing onsets at P̄s = 2, 5, 10",
       models={"thesis program": Judge("agrees", "out of sample: the same"),
-              "printout fit": Judge("agrees", "out of sample: the same")})(_pressure)
+              "printout fit": Judge("agrees", "out of sample: the same"),
+              "full film": Judge("agrees", "the same on the full film")})(_pressure)
 
 
 def _mass(model: str) -> tuple[str, bool]:
@@ -439,4 +466,5 @@ claim("stability.ch7.bearing_mass", chapter="stability", kind="prediction", sour
       why="P̄s = 5, K̄p = 1, at C̄p = 0 and 1: the bearing-mode onset for m̄ = 0.2, 0.1, 0.05",
       note="the bearing-mode onset rises as the sleeve gets lighter",
       models={"thesis program": Judge("agrees", "out of sample: the same"),
-              "printout fit": Judge("agrees", "out of sample: the same")})(_mass)
+              "printout fit": Judge("agrees", "out of sample: the same"),
+              "full film": Judge("agrees", "the same on the full film")})(_mass)

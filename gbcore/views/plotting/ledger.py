@@ -16,7 +16,8 @@ COLOURS = {"agrees": "#2da44e", "differs": "#e16f24", "not checkable": "#8c959f"
 LABELS = {"agrees": "agrees", "differs": "differs", "not checkable": "not checkable (data lost)",
           "evidence": "the model's own evidence (not a test)", "not judged": "not judged by this model"}
 #: short model names for the row labels
-SHORT = {"reference": "clean theory", "thesis program": "program", "printout fit": "printout fit"}
+SHORT = {"reference": "clean theory", "thesis program": "program", "printout fit": "printout fit",
+         "full film": "full film"}
 #: short chapter names for the block titles
 CHAPTER_SHORT = {"design": "Design", "film": "Ch. 3, film", "reynolds": "Ch. 2", "stability": "Ch. 3, stability",
                  "orings": "Ch. 5, O-rings", "rig": "Chs 4-6, the rig", "ausman": "Appendix II",
