@@ -25,20 +25,20 @@ and :mod:`gbcore.cli` (``python -m gbcore``).
 """
 __version__ = "0.2.0"
 
-__all__ = ["Bearing", "Groups", "Gas", "Support", "analyse", "Analysis", "ThresholdSpeed", "Verdict", "MODELS"]
+__all__ = ["Bearing", "Groups", "Gas", "Support", "analyse", "Analysis", "ThresholdSpeed", "OperatingVerdict",
+           "FILM_MODELS", "sweep", "Sweep"]
 
 _FRONT_DOOR = {"Bearing": "bearing", "Groups": "bearing", "Gas": "bearing", "Support": "bearing",
-               "MODELS": "bearing", "analyse": "analysis", "Analysis": "analysis", "ThresholdSpeed": "analysis",
-               "Verdict": "analysis"}
+               "FILM_MODELS": "film_models", "analyse": "analysis", "Analysis": "analysis",
+               "ThresholdSpeed": "analysis", "OperatingVerdict": "analysis", "sweep": "sweep", "Sweep": "sweep"}
 
 
 def __getattr__(name):
     """The front-door names, imported on first use (so that ``python -m gbcore`` starts at once)."""
     if name in _FRONT_DOOR:
-        if _FRONT_DOOR[name] == "bearing":
-            from .model import bearing as module
-        else:
-            from .model import analysis as module
+        import importlib
+
+        module = importlib.import_module(f".model.{_FRONT_DOOR[name]}", __name__)
         value = getattr(module, name)
         globals()[name] = value
         return value

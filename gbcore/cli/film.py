@@ -10,6 +10,9 @@ it says so.
 """
 from __future__ import annotations
 
+import argparse
+import sys
+
 from ..thesis.cases import (DESIGN_AXIAL_INCREMENTS, DESIGN_DISCHARGE_COEFFICIENT, DESIGN_FEEDING_PARAMETER,
                             DESIGN_LINE_FEED_FACTOR)
 from ..theory.feeding import FEED_TYPES
@@ -21,7 +24,7 @@ MAX_INCREMENTS = 2000
 #: which option sets which parameter of the film (the error messages name the parameter)
 FILM_OPTIONS = {"supply_pressure": "--ps", "length_to_diameter": "--ld", "feeding_parameter": "--feed-param",
                 "feed": "--feed", "line_feed_factor": "--line-feed", "discharge_coefficient": "--cd",
-                "increments": "--increments", "model": "--variant", "pressure_ratio": "--ps"}
+                "increments": "--increments", "film_model": "--film-model", "pressure_ratio": "--ps"}
 OPTIONS = {**FILM_OPTIONS, "compressibility": "--lambda", "gamma": "--gamma", "eps0": "--eps", "load": "--load"}
 
 
@@ -52,9 +55,24 @@ def add_film_arguments(p) -> None:
                    help="orifice discharge coefficient CD (> 0); default 1.0")
     p.add_argument("--increments", type=int, default=DESIGN_AXIAL_INCREMENTS,
                    help=f"axial increments m of the G-function integration (1 to {MAX_INCREMENTS}); default 10")
-    p.add_argument("--variant", default="reference",
-                   help="model variant: reference (default), choked-without-sqrt-k, concentric, "
-                        "frozen-film, printout")
+    add_film_model_argument(p, default="reference")
+
+
+class _DeprecatedFlag(argparse.Action):
+    """Stores like the option it stands for and says once, on stderr, that its name is old."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        if option_string == "--variant":
+            print("gbcore: --variant is deprecated: name the film model with --film-model", file=sys.stderr)
+        setattr(namespace, self.dest, values)
+
+
+def add_film_model_argument(p, default=None, prefix: str = "") -> None:
+    """``--film-model NAME`` (a key of :data:`gbcore.model.film_models.FILM_MODELS`; ``--variant`` still works)."""
+    from ..model.film_models import FILM_MODELS
+
+    p.add_argument("--film-model", "--variant", dest="film_model", default=default, action=_DeprecatedFlag,
+                   help=f"{prefix}film model: {', '.join(FILM_MODELS)} (default reference)")
 
 
 def film_from_options(args):
@@ -62,12 +80,13 @@ def film_from_options(args):
 
     Every value is checked by the film itself; only the size of ``--increments`` is capped here.
     """
-    from ..model.bearing import model_variant
+    from ..model.film_models import resolve_film_model
     from ..theory import film
 
     check_size("--increments", args.increments, MAX_INCREMENTS)
     return film.FilmParameters(args.ps, args.ld, args.feed_param, args.feed, args.line_feed, args.cd,
-                               increments=args.increments, variant=model_variant(args.variant))
+                               increments=args.increments, variant=resolve_film_model(args.film_model,
+                                                                                      "--film-model"))
 
 
 def run(args) -> dict:
@@ -89,7 +108,7 @@ def run(args) -> dict:
     valid, warnings = film.validity(eps0)
     return {"ps": args.ps, "ld": args.ld, "feed_param": args.feed_param, "feed": args.feed,
             "line_feed": args.line_feed, "cd": args.cd, "lambda": lam, "gamma": gamma,
-            "variant": args.variant, "eps0": eps0, "load": float(st.load),
+            "film_model": args.film_model, "eps0": eps0, "load": float(st.load),
             "attitude_deg": None if np.isnan(st.attitude_deg) else float(st.attitude_deg),
             "K": [[float(x) for x in row] for row in k], "C": [[float(x) for x in row] for row in c],
             "valid": valid, "warnings": warnings}
@@ -98,7 +117,7 @@ def run(args) -> dict:
 def fmt(out: dict) -> str:
     att = "— (no film force: no load line)" if out["attitude_deg"] is None else f"{out['attitude_deg']:.4f} deg"
     lines = [f"P̄s = {out['ps']:g}, L/D = {out['ld']:g}, Λs = {out['feed_param']:g} ({out['feed']}), "
-             f"λ = {out['line_feed']:g}, CD = {out['cd']:g}, variant {out['variant']}",
+             f"λ = {out['line_feed']:g}, CD = {out['cd']:g}, film model {out['film_model']}",
              f"Λ = {out['lambda']:g}, γ = {out['gamma']:g}",
              f"  eps0         = {out['eps0']:.6f}",
              f"  load W̄       = {out['load']:.6f}",

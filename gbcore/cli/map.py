@@ -74,13 +74,13 @@ def run(args) -> dict:
                                                "kind", "mode"])
             w.writeheader()
             w.writerows(rows)
-    return {"cp": cps, "variant": args.variant, "out": args.out, "curves": curves, "points": rows,
+    return {"cp": cps, "film_model": args.film_model, "out": args.out, "curves": curves, "points": rows,
             "unresolved": unresolved, "valid": not unresolved,
             "warnings": [f"C̄p = {u['cp']:g}: near K̄p = {u['kp']:.4g}: {u['message']}" for u in unresolved]}
 
 
 def fmt(out: dict) -> str:
-    lines = [f"C̄p = {', '.join(format(c, 'g') for c in out['cp'])} (variant {out['variant']}): "
+    lines = [f"C̄p = {', '.join(format(c, 'g') for c in out['cp'])} (film model {out['film_model']}): "
              f"{len(out['curves'])} boundary curve(s)"]
     for c in out["curves"]:
         gap = " — GAP at an end (continuation failed)" if "gap" in c["ends"] else ""

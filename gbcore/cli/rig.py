@@ -4,7 +4,7 @@
 * ``rig groups [--temperature C] [--viscosity REYN]``: the section 6.1 groups
   computed from Table I against the thesis' values, and the single assumption
   that would close each gap;
-* ``rig thresholds [--material M] [--psig P ...] [--groups thesis|table] [--variant V]``:
+* ``rig thresholds [--material M] [--psig P ...] [--groups thesis|table] [--film-model M]``:
   threshold speeds (rpm), whirl frequencies (Hz) and synchronous speeds
   against supply pressure (Fig. 6.3.1);
 * ``rig turbine [--efficiency ETA]``: the drive-turbine estimate of section 4.2.2.
@@ -14,17 +14,18 @@ from __future__ import annotations
 import math
 
 from . import add_json_flag, add_subcommand
+from .film import add_film_model_argument
 
 ACTIONS = ("table", "groups", "thresholds", "turbine")
 #: the options of each action, with their defaults (an option given to another action is an error)
 ACTION_OPTIONS = {"groups": {"temperature": 20.0, "viscosity": None},
                   "thresholds": {"material": "viton 60", "psig": [45.0, 55.0], "group_set": "thesis",
-                                 "variant": "reference"},
+                                 "film_model": "reference"},
                   "turbine": {"efficiency": 1.0}}
 #: which option sets which parameter
 OPTIONS = {"gauge_psi": "--psig", "efficiency": "--efficiency", "DriveTurbine.efficiency": "--efficiency",
            "gas temperature": "--temperature", "gas viscosity": "--viscosity", "material": "--material",
-           "model": "--variant"}
+           "film_model": "--film-model"}
 #: the most supply pressures of one call
 MAX_PRESSURES = 50
 
@@ -42,9 +43,7 @@ def register(sub) -> None:
                    help="thresholds: supply pressures, psig (default 45 55)")
     p.add_argument("--groups", dest="group_set", choices=("thesis", "table"),
                    help="thresholds: the groups section 6.1 prints (default) or those computed from Table I")
-    p.add_argument("--variant",
-                   help="thresholds: film model variant (reference, choked-without-sqrt-k, concentric, "
-                        "frozen-film, printout)")
+    add_film_model_argument(p, prefix="thresholds: ")
     p.add_argument("--efficiency", type=float, help="turbine: turbine efficiency in (0, 1] (default 1)")
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
@@ -64,7 +63,7 @@ def _options_of(args) -> None:
 def run(args) -> dict:
     from ..model import units
     from ..model.bearing import AIR, Gas
-    from ..theory import film
+    from ..model.film_models import resolve_film_model
     from ..thesis import rig, turbine
     from ..thesis.cases import RIG_GROUPS, TABLE_I
 
@@ -93,8 +92,7 @@ def run(args) -> dict:
                           "gap_percent": 100.0 * (getattr(g, k) / getattr(t, k) - 1.0)} for k in keys],
                 "gap_closers": dict(c.__dict__)}
     if args.action == "thresholds":
-        if args.variant not in film.VARIANTS:
-            raise ValueError(f"--variant must be one of {sorted(film.VARIANTS)}; got {args.variant!r}")
+        film_model = resolve_film_model(args.film_model, "--film-model")
         if len(args.psig) > MAX_PRESSURES:
             raise ValueError(f"--psig takes at most {MAX_PRESSURES} pressures; got {len(args.psig)}")
         for p in args.psig:
@@ -102,13 +100,13 @@ def run(args) -> dict:
                 raise ValueError(f"--psig must be supply pressures in (0, 1000] psig; got {p!r}")
         s = rig.support(args.material)
         groups = RIG_GROUPS if args.group_set == "thesis" else rig.table_groups()
-        rows = [rig.threshold_at(s, p, groups=groups, variant=film.VARIANTS[args.variant]).as_dict()
+        rows = [rig.threshold_at(s, p, groups=groups, film_model=film_model).as_dict()
                 for p in args.psig]
         for r in rows:
             r.pop("thresholds")
         return {"action": "thresholds", "support": s.name, "kp": s.support_stiffness if math.isfinite(
             s.support_stiffness) else None, "cp": s.support_damping, "groups": args.group_set,
-            "variant": args.variant, "rows": rows}
+            "film_model": args.film_model, "rows": rows}
     # turbine
     if not math.isfinite(args.efficiency) or not 0 < args.efficiency <= 1:
         raise ValueError(f"--efficiency must lie in (0, 1]; got {args.efficiency!r}")
@@ -150,7 +148,7 @@ def fmt(out: dict) -> str:
         return "\n".join(lines)
     if a == "thresholds":
         lines = [f"{out['support']} (K̄p = {out['kp']}, C̄p = {out['cp']:.4g}); groups {out['groups']}, "
-                 f"variant {out['variant']}",
+                 f"film model {out['film_model']}",
                  f"  {'psig':>6} {'threshold rpm':>14} {'whirl Hz':>9} {'gamma':>7} {'sync rpm':>9} {'ratio':>6}"]
         for r in out["rows"]:
             sync = r["synchronous_rpm"].get("lower")

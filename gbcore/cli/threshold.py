@@ -18,7 +18,7 @@ from .film import FILM_OPTIONS, add_film_arguments, film_from_options
 #: which option sets which parameter of the rotor, the support and the search
 ROTOR_OPTIONS = {"load": "--load", "rotor_mass": "--Q", "mass_ratio": "--mass-ratio", "support_stiffness": "--kp",
                  "support_damping": "--cp", "gamma_range": "--gamma-range", "lambda_range": "--lambda-range",
-                 "compressibility": "--lambda-range", "gamma": "--gamma-range", "params.variant": "--variant"}
+                 "compressibility": "--lambda-range", "gamma": "--gamma-range", "params.variant": "--film-model"}
 OPTIONS = {**FILM_OPTIONS, **ROTOR_OPTIONS}
 
 
@@ -93,7 +93,7 @@ def run(args) -> dict:
     film = loaded_film(args, params, (lo, hi))
     out = {"lambda_range": [lo, hi], "gamma_range": [glo, ghi],
            "kp": args.kp if math.isfinite(args.kp) else "inf", "cp": args.cp, "Q": args.rotor_mass,
-           "mass_ratio": args.mass_ratio, "load": args.load, "variant": args.variant, "film": args.film}
+           "mass_ratio": args.mass_ratio, "load": args.load, "film_model": args.film_model, "film": args.film}
     if args.film == "full":
         from ..theory.reynolds_dynamic import full_film_thresholds
 
@@ -112,7 +112,7 @@ def run(args) -> dict:
 def fmt(out: dict) -> str:
     lines = [f"K̄p = {out['kp']}, C̄p = {out['cp']:g}, Q = {out['Q']:g}, m̄ = {out['mass_ratio']:g}, "
              f"W̄ = {out['load']:g}; Λ in [{out['lambda_range'][0]:g}, {out['lambda_range'][1]:g}], "
-             f"γ in [{out['gamma_range'][0]:g}, {out['gamma_range'][1]:g}] (variant {out['variant']}, "
+             f"γ in [{out['gamma_range'][0]:g}, {out['gamma_range'][1]:g}] (film model {out['film_model']}, "
              f"{out['film']} film)"]
     if not out["thresholds"]:
         lines.append("  no threshold in the window (every part of it was searched)")

@@ -31,59 +31,48 @@ In groups alone (no physical speed scale), with a Λ window:
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import warnings
+from contextlib import contextmanager
+from dataclasses import dataclass, field, fields
 from functools import lru_cache
-
 
 from ..theory import film as _film
 from ..theory import stability as _st
 from ..theory.checks import check_choice, check_positive, check_range
-from .bearing import Bearing, Groups, model_variant
+from .bearing import Bearing, Groups
+from .film_models import resolve_film_model
 from . import units
 
-__all__ = ["analyse", "Analysis", "ThresholdSpeed", "Verdict", "DEFAULT_GAMMA_RANGE", "search_window"]
+__all__ = ["analyse", "Analysis", "ThresholdSpeed", "OperatingVerdict", "DEFAULT_GAMMA_RANGE", "search_window",
+           "find_thresholds", "synchronous_speeds", "operating_verdict", "analysis_warnings", "CompilationNotice"]
 
 #: γ window of the threshold search (whirl ratios 1/γ from 0.67 to 50)
 DEFAULT_GAMMA_RANGE = (0.02, 1.5)
 
 
+@_st.composes("threshold", _st.Threshold)
 @dataclass(frozen=True)
 class ThresholdSpeed:
     """One threshold of translatory whirl, in Λ and, where the speed scale is known, in rpm and Hz.
 
     Attributes
     ----------
-    compressibility : float
-        Λ at the threshold.
-    gamma : float
-        Frequency ratio γ = ν/ω (whirl ratio 1/γ).
-    kind : str
-        "onset" (unstable just above) or "cessation" (stable just above).
-    whirl : str
-        "forward" or "backward".
-    mode : str
-        "rotor" or "bearing" (which mass carries most kinetic energy).
-    branch : str
-        "lower" (journal and sleeve in phase) or "upper" (anti-phase).
-    eccentricity : float
-        ε_0 at the threshold.
-    sleeve_energy_share : float
-        The sleeve's share of the mode's kinetic energy.
-    residual : float
-        :math:`|h|` at the polished root relative to the scale of its terms.
+    threshold : gbcore.theory.stability.Threshold
+        The threshold itself (dimensionless): its fields read as attributes of this record
+        (``compressibility`` Λ, ``gamma`` γ = ν/ω, ``kind`` "onset" or "cessation", ``whirl``, ``mode``,
+        ``branch``, ``eccentricity`` ε₀, ``sleeve_energy_share``, ``residual``).
     speed_rpm, whirl_frequency_hz : float or None
         Journal speed (rpm) and whirl frequency γN/60 (Hz); None without a speed scale.
+
+    Examples
+    --------
+    >>> t = _st.Threshold(1.0, 0.5, "onset", "forward", "rotor", "lower", 0.1, 0.2, 0.0)
+    >>> ts = ThresholdSpeed(t, 60000.0, 500.0)
+    >>> ts.compressibility, ts.kind, ts.whirl_frequency_hz
+    (1.0, 'onset', 500.0)
     """
 
-    compressibility: float
-    gamma: float
-    kind: str
-    whirl: str
-    mode: str
-    branch: str
-    eccentricity: float
-    sleeve_energy_share: float
-    residual: float
+    threshold: _st.Threshold
     speed_rpm: float | None = None
     whirl_frequency_hz: float | None = None
 
@@ -95,8 +84,10 @@ class ThresholdSpeed:
 
 
 @dataclass(frozen=True)
-class Verdict:
+class OperatingVerdict:
     """Stability at an operating speed, and the margin to the threshold that would change it.
+
+    (The ledger's verdict on a claim is another thing: :mod:`gbcore.ledger`.)
 
     Attributes
     ----------
@@ -143,7 +134,7 @@ class Analysis:
         The dimensionless groups analysed.
     bearing : Bearing or None
         The physical bearing, when one was given.
-    model : str
+    film_model : str
         Name of the film model (``"reference"``: the clean theory).
     lambda_range : tuple
         (lowest, highest) Λ searched.
@@ -153,7 +144,7 @@ class Analysis:
         Every threshold in the window, by Λ.
     synchronous_compressibility : dict
         {"lower": Λ, "upper": Λ}: the rigid-body synchronous whirl speeds (None where absent).
-    verdict : Verdict or None
+    verdict : OperatingVerdict or None
         At the operating speed, when one was given.
     warnings : tuple of str
         What the numbers rest on and where they may be off (a part of the window not searched, a state
@@ -165,25 +156,35 @@ class Analysis:
 
     groups: Groups
     bearing: Bearing | None
-    model: str
+    film_model: str
     lambda_range: tuple
     gamma_range: tuple
     thresholds: tuple
     synchronous_compressibility: dict
-    verdict: Verdict | None = None
+    verdict: OperatingVerdict | None = None
     warnings: tuple = field(default_factory=tuple)
     valid: bool = True
 
     @property
     def first_onset(self) -> ThresholdSpeed | None:
-        """The lowest onset of instability in the window (None: stable throughout)."""
+        """The lowest onset of instability in the window (None: no onset up to :attr:`searched_to_rpm`)."""
         return next((t for t in self.thresholds if t.kind == "onset"), None)
 
     @property
     def first_onset_rpm(self) -> float | None:
-        """Speed of :attr:`first_onset`, rpm (None when stable throughout or without a speed scale)."""
+        """Speed of :attr:`first_onset`, rpm.
+
+        None means "no onset up to :attr:`searched_to_rpm`" (the search went no higher), or no speed scale.
+        """
         t = self.first_onset
         return None if t is None else t.speed_rpm
+
+    @property
+    def searched_to_rpm(self) -> float | None:
+        """How far the threshold search went: the speed at the top of the window, rpm (None without a
+        speed scale; the window's top as Λ is ``lambda_range[1]``)."""
+        rpm = self.search_rpm
+        return None if rpm is None else rpm[1]
 
     @property
     def search_rpm(self) -> tuple | None:
@@ -205,11 +206,13 @@ class Analysis:
         b = self.bearing
         return {
             "title": b.title if b else self.groups.source, "units": b.unit_system if b else None,
-            "variant": self.model, "support": b.support.label if b else None,
+            "file": (b.source or None) if b else None,
+            "film_model": self.film_model, "support": b.support.label if b else None,
             "supply_gauge_psi": b.supply_gauge_pressure / units.PASCAL_PER_PSI if b else None,
             "groups": self.groups.as_dict(),
             "search_rpm": None if self.search_rpm is None else list(self.search_rpm),
             "search_lambda": list(self.lambda_range),
+            "searched_to_rpm": self.searched_to_rpm,
             "thresholds": [t.as_dict() for t in self.thresholds],
             "first_onset_rpm": self.first_onset_rpm,
             "synchronous": {k: (None if v is None else {"speed_rpm": v, "whirl_frequency_hz": v / 60.0})
@@ -223,8 +226,45 @@ class Analysis:
         return format_report(self.as_dict())
 
 
+class CompilationNotice(UserWarning):
+    """Said once per process when an analysis must first compile the film kernels (numba, cached on disk)."""
+
+
+_compilation_announced = False
+
+
+@contextmanager
+def _compilation_notice():
+    """Warn once (:class:`CompilationNotice`) if numba really compiles a kernel (not a load from its cache)."""
+    if _compilation_announced:
+        yield
+        return
+    from numba.core import event
+
+    class _Once(event.Listener):
+        def on_start(self, ev):
+            global _compilation_announced
+            if not _compilation_announced:
+                _compilation_announced = True
+                warnings.warn("gbcore: compiling the film and mode kernels (numba) for this machine, once; "
+                              "this takes a few seconds and is cached on disk", CompilationNotice, stacklevel=2)
+
+        def on_end(self, ev):
+            pass
+
+    with event.install_listener("numba:compile", _Once()):
+        yield
+
+
 def search_window(groups: Groups, speed_rpm: float | None, max_speed_rpm: float | None) -> tuple[float, float]:
-    """The Λ window of the threshold search: up to max_speed, else 2 × the operating speed, else Λ = 3."""
+    """The Λ window of the threshold search: up to max_speed, else 2 × the operating speed, else Λ = 3.
+
+    Examples
+    --------
+    >>> from gbcore.thesis.cases import design_groups
+    >>> search_window(design_groups().with_(rpm_per_compressibility=60000.0), 30000.0, None)
+    (0.02, 1.0)
+    """
     if max_speed_rpm is not None:
         hi = groups.compressibility(max_speed_rpm)
     elif speed_rpm is not None:
@@ -240,11 +280,150 @@ def _film_and_grid(params: _film.FilmParameters, load: float, lambda_range: tupl
     return lf, _st.ImpedanceGrid.build(lf, lambda_range, gamma_range)
 
 
-def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibility: float | None = None,
+def _threshold_of(t) -> _st.Threshold:
+    """``t`` as the one threshold record (a full-film threshold carries the same fields and more)."""
+    if isinstance(t, _st.Threshold):
+        return t
+    return _st.Threshold(*(getattr(t, f.name) for f in fields(_st.Threshold)))
+
+
+def find_thresholds(groups: Groups, params: _film.FilmParameters, window: tuple, gamma_window: tuple,
+                    grid: _st.ImpedanceGrid | None = None, film: str = "linearized"):
+    """Every threshold in the window (search, section 3.3), in Λ and, with a speed scale, rpm and Hz.
+
+    Returns ``(loaded film, search, thresholds)``: the :class:`~gbcore.theory.stability.LoadedFilm`,
+    the :class:`~gbcore.theory.stability.ThresholdSearch` (what was searched) and a tuple of
+    :class:`ThresholdSpeed`; ``film="full"`` polishes each on the full Reynolds equation.
+    Raises :class:`~gbcore.theory.stability.ThresholdSearchError` when a root could not be resolved.
+
+    Examples
+    --------
+    >>> from gbcore.thesis.cases import design_groups
+    >>> g = design_groups(support_stiffness=10.0, support_damping=10.0)
+    >>> _, search, found = find_thresholds(g, g.film_parameters(), (0.4, 2.5), DEFAULT_GAMMA_RANGE)
+    >>> search.complete, [(round(t.compressibility, 3), t.kind) for t in found][:1]
+    (True, [(0.979, 'onset')])
+    """
+    rotor = groups.rotor()
+    if grid is not None and grid.film.params == params and grid.film.load == (groups.load or None):
+        lf = grid.film
+    else:
+        lf, grid = _film_and_grid(params, groups.load, window, gamma_window)
+    search = _st.search_thresholds(lf, rotor, window, gamma_window, grid=grid)
+    if search.unresolved:
+        raise _st.ThresholdSearchError("threshold search: " + "; ".join(search.problems()),
+                                       0.5 * sum(search.unresolved[0][0]), 0.5 * sum(search.unresolved[0][1]),
+                                       search.thresholds)
+    found = list(search.thresholds)
+    if film == "full":
+        from ..theory.reynolds_dynamic import full_film_thresholds
+
+        found = full_film_thresholds(params, rotor, window, gamma_window, load=groups.load if groups.load > 0
+                                     else None, eps0=None if groups.load > 0 else 0.0)
+    out = []
+    for t in found:
+        rpm = None if groups.rpm_per_compressibility is None else groups.speed_rpm_at(t.compressibility)
+        out.append(ThresholdSpeed(_threshold_of(t), rpm,
+                                  None if rpm is None else t.gamma * units.frequency_hz_from_rpm(rpm)))
+    return lf, search, tuple(out)
+
+
+def synchronous_speeds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, window: tuple) -> dict:
+    """The rigid-body synchronous whirl speeds as Λ, {"lower", "upper"} (Fig. 3.4.15), looked for up to
+    the top of the window or Λ = 3, whichever is higher."""
+    return _st.synchronous_whirl_speeds(film, rotor, (window[0], max(window[1], 3.0)), n=80)
+
+
+def operating_verdict(groups: Groups, film: _st.LoadedFilm, search, thresholds: tuple, compressibility: float,
+                      speed_rpm: float | None = None) -> OperatingVerdict:
+    """Stability at Λ = ``compressibility`` (the speed ``speed_rpm``, if given), by counting the onsets and
+    cessations below it, and the margin to the nearest onset.
+
+    ``search`` is the :class:`~gbcore.theory.stability.ThresholdSearch` that found ``thresholds``; a part of
+    the window below the operating point that could not be searched makes the verdict undecidable
+    (ValueError).
+    """
+    lam = compressibility
+    below = [(a, b) for a, b in search.undefined if a <= lam]
+    if below:
+        raise ValueError(f"the film cannot represent the state for Λ in [{below[0][0]:.4g}, {below[0][1]:.4g}] "
+                         f"(it cannot carry the load there), so the stability at Λ = {lam:.4g} cannot be "
+                         "decided by counting the thresholds below it")
+    stable = _st.is_stable(film, groups.rotor(), lam, found=[t.threshold for t in thresholds])
+    onsets = [t.compressibility for t in thresholds if t.kind == "onset"]
+    if stable:
+        nearest = min((x for x in onsets if x > lam), default=None)
+    else:
+        nearest = max(x for x in onsets if x < lam)
+    scaled = groups.rpm_per_compressibility is not None
+
+    def to_rpm(x):
+        return None if x is None or not scaled else groups.speed_rpm_at(x)
+
+    near_rpm = to_rpm(nearest)
+    margin = None if near_rpm is None or speed_rpm is None else near_rpm - speed_rpm
+    pct = None if margin is None else 100.0 * margin / speed_rpm
+    return OperatingVerdict(None if speed_rpm is None else float(speed_rpm), float(lam),
+                            float(film.eccentricity(lam)), bool(stable), near_rpm, margin, pct,
+                            to_rpm(search.lambda_range[1]) if (stable and nearest is None) else None, nearest)
+
+
+def analysis_warnings(groups: Groups, bearing: Bearing | None, params: _film.FilmParameters, search,
+                      thresholds: tuple, verdict: OperatingVerdict | None, film: str) -> tuple[tuple, bool]:
+    """What the numbers rest on and where they may be off, and whether the result is valid: ``(warnings, valid)``.
+
+    A part of the window not searched, the full film's limits, O-ring data used away from where they were
+    measured, unchoked restrictors, and a state beyond :data:`gbcore.theory.film.VALID_ECCENTRICITY`.
+    """
+    out = list(search.problems())
+    if film == "full":
+        out.append("full Reynolds film: every threshold of the linearized film polished on the full equation; "
+                   "the synchronous speeds and the operating eccentricity are the linearized film's")
+    if bearing is not None and "O-ring" in bearing.support.label:
+        out.append("O-ring properties are the thesis' measurements on its own BS 225 rings near 130-250 Hz; "
+                   "another ring size or frequency needs its own k and c")
+    if groups.supply_pressure > 1.0 and groups.feeding_parameter > 0 and not params.feed_solution().choked:
+        out.append("the restrictors are not choked: the line-feed factor λ affects the result")
+    eps_seen = [] if film == "full" else (
+        [t.eccentricity for t in thresholds] + ([verdict.eccentricity] if verdict is not None else []))
+    film_valid, film_warnings = _film.validity(eps_seen) if eps_seen else (True, [])
+    return tuple(out + list(film_warnings)), film_valid and search.complete
+
+
+def _operating_point(groups: Groups, speed_rpm, compressibility, max_speed_rpm, lambda_range, gamma_range):
+    """Check the operating point and the window; returns (Λ window, γ window, operating Λ or None)."""
+    if speed_rpm is not None and compressibility is not None:
+        raise ValueError("give the operating point as speed_rpm or as compressibility, not both")
+    if compressibility is not None:
+        check_positive("compressibility Λ", compressibility)
+    if speed_rpm is not None:
+        check_positive("speed_rpm", speed_rpm, "rpm")
+        if max_speed_rpm is not None and lambda_range is None and max_speed_rpm <= speed_rpm:
+            raise ValueError(f"speed_rpm ({speed_rpm:g}) must be below the top of the search, max_speed_rpm "
+                             f"({max_speed_rpm:g} rpm)")
+    if max_speed_rpm is not None:
+        check_positive("max_speed_rpm", max_speed_rpm, "rpm")
+    if lambda_range is None:
+        if groups.rpm_per_compressibility is None and (speed_rpm is not None or max_speed_rpm is not None):
+            raise ValueError("speeds in rpm need a physical bearing (these groups carry no speed scale); "
+                             "give lambda_range instead")
+        window = search_window(groups, speed_rpm, max_speed_rpm) if groups.rpm_per_compressibility else (0.05, 3.0)
+    else:
+        window = _film.check_lambda_range(lambda_range)
+    lam = groups.compressibility(speed_rpm) if speed_rpm is not None else compressibility
+    return tuple(window), check_range("gamma_range", gamma_range), lam
+
+
+def analyse(subject, speed_rpm: float | None = None, film_model=None, *, compressibility: float | None = None,
             max_speed_rpm: float | None = None,
             lambda_range=None, gamma_range=DEFAULT_GAMMA_RANGE, increments: int | None = None,
-            synchronous: bool = True, grid: _st.ImpedanceGrid | None = None, film: str = "linearized") -> Analysis:
+            synchronous: bool = True, grid: _st.ImpedanceGrid | None = None, film: str = "linearized",
+            **deprecated) -> Analysis:
     """Every threshold of a bearing, its synchronous whirl speeds and the stability of an operating speed.
+
+    The pieces, each a function of this module: the window (:func:`search_window`), the search
+    (:func:`find_thresholds`, section 3.3), the synchronous speeds (:func:`synchronous_speeds`), the
+    verdict (:func:`operating_verdict`) and the warnings (:func:`analysis_warnings`).
 
     Parameters
     ----------
@@ -252,11 +431,11 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
         The bearing (its :meth:`~gbcore.model.bearing.Bearing.groups` are formed once) or its groups.
     speed_rpm : float, optional
         Operating speed, rpm; default the bearing's ``speed_rpm``.
+    film_model : str or ModelVariant, optional
+        The film model (a key of :data:`gbcore.model.film_models.FILM_MODELS`); default the bearing's
+        ``film_model``, or "reference" (the clean theory).  (``model=`` is its old name, still accepted.)
     compressibility : float, optional
         The operating point as Λ instead (for groups without a speed scale); not with ``speed_rpm``.
-    model : str or ModelVariant, optional
-        The film model (a key of :data:`gbcore.model.bearing.MODELS`); default the bearing's ``model``, or
-        "reference" (the clean theory).
     max_speed_rpm : float, optional
         Top of the search, rpm; default the bearing's ``max_speed_rpm``, else 2 × the operating speed, else Λ = 3.
     lambda_range : (float, float), optional
@@ -280,109 +459,44 @@ def analyse(subject, speed_rpm: float | None = None, model=None, *, compressibil
     Returns
     -------
     Analysis
+        Its ``first_onset_rpm`` is None when there is no onset up to ``searched_to_rpm``.
     """
+    film_model = _deprecated_model(film_model, deprecated)
     if isinstance(subject, Bearing):
         bearing, groups = subject, subject.groups()
         speed_rpm = subject.speed_rpm if speed_rpm is None else speed_rpm
         max_speed_rpm = subject.max_speed_rpm if max_speed_rpm is None else max_speed_rpm
-        model = subject.model if model is None else model
+        film_model = subject.film_model if film_model is None else film_model
         increments = subject.increments if increments is None else increments
     elif isinstance(subject, Groups):
         bearing, groups = None, subject
     else:
         raise ValueError(f"subject must be a Bearing or Groups; got {type(subject).__name__}")
-    variant = model_variant("reference" if model is None else model)
-    increments = 10 if increments is None else increments
-    if speed_rpm is not None and compressibility is not None:
-        raise ValueError("give the operating point as speed_rpm or as compressibility, not both")
-    if compressibility is not None:
-        check_positive("compressibility Λ", compressibility)
-    if speed_rpm is not None:
-        check_positive("speed_rpm", speed_rpm, "rpm")
-        if max_speed_rpm is not None and lambda_range is None and max_speed_rpm <= speed_rpm:
-            raise ValueError(f"speed_rpm ({speed_rpm:g}) must be below the top of the search, max_speed_rpm "
-                             f"({max_speed_rpm:g} rpm)")
-    if max_speed_rpm is not None:
-        check_positive("max_speed_rpm", max_speed_rpm, "rpm")
-    if lambda_range is None:
-        if groups.rpm_per_compressibility is None and (speed_rpm is not None or max_speed_rpm is not None):
-            raise ValueError("speeds in rpm need a physical bearing (these groups carry no speed scale); "
-                             "give lambda_range instead")
-        lo, hi = search_window(groups, speed_rpm, max_speed_rpm) if groups.rpm_per_compressibility else (0.05, 3.0)
-    else:
-        lo, hi = _film.check_lambda_range(lambda_range)
-    glo, ghi = check_range("gamma_range", gamma_range)
-
-    params = groups.film_parameters(variant, increments)
-    rotor = groups.rotor()
-    if grid is not None and grid.film.params == params and grid.film.load == (groups.load or None):
-        lf = grid.film
-    else:
-        lf, grid = _film_and_grid(params, groups.load, (lo, hi), (glo, ghi))
-    search = _st.search_thresholds(lf, rotor, (lo, hi), (glo, ghi), grid=grid)
-    if search.unresolved:
-        raise _st.ThresholdSearchError("threshold search: " + "; ".join(search.problems()),
-                                       0.5 * sum(search.unresolved[0][0]), 0.5 * sum(search.unresolved[0][1]),
-                                       search.thresholds)
-    found = list(search.thresholds)
+    variant = resolve_film_model("reference" if film_model is None else film_model)
+    window, gamma_window, lam = _operating_point(groups, speed_rpm, compressibility, max_speed_rpm, lambda_range,
+                                                 gamma_range)
     check_choice("film", film, ("linearized", "full"))
-    if film == "full":
-        from ..theory.reynolds_dynamic import full_film_thresholds
+    params = groups.film_parameters(variant, 10 if increments is None else increments)
+    with _compilation_notice():
+        lf, search, found = find_thresholds(groups, params, window, gamma_window, grid, film)
+        sync = (synchronous_speeds(lf, groups.rotor(), window) if synchronous else {"lower": None, "upper": None})
+        verdict = None if lam is None else operating_verdict(groups, lf, search, found, lam, speed_rpm)
+    notes, valid = analysis_warnings(groups, bearing, params, search, found, verdict, film)
+    return Analysis(groups, bearing, variant.name + ("" if film == "linearized" else ", full film"), window,
+                    gamma_window, found, sync, verdict, notes, valid)
 
-        found = full_film_thresholds(params, rotor, (lo, hi), (glo, ghi), load=groups.load if groups.load > 0
-                                     else None, eps0=None if groups.load > 0 else 0.0)
-    scale = groups.rpm_per_compressibility
-    out = []
-    for t in found:
-        rpm = None if scale is None else groups.speed_rpm_at(t.compressibility)
-        out.append(ThresholdSpeed(t.compressibility, t.gamma, t.kind, t.whirl, t.mode, t.branch, t.eccentricity,
-                                  t.sleeve_energy_share, t.residual, rpm,
-                                  None if rpm is None else t.gamma * units.frequency_hz_from_rpm(rpm)))
-    sync = (_st.synchronous_whirl_speeds(lf, rotor, (lo, max(hi, 3.0)), n=80) if synchronous
-            else {"lower": None, "upper": None})
 
-    warnings = list(search.problems())
-    if film == "full":
-        warnings.append("full Reynolds film: every threshold of the linearized film polished on the full equation; "
-                        "the synchronous speeds and the operating eccentricity are the linearized film's")
-    if bearing is not None and "O-ring" in bearing.support.label:
-        warnings.append("O-ring properties are the thesis' measurements on its own BS 225 rings near 130-250 Hz; "
-                        "another ring size or frequency needs its own k and c")
-    if groups.supply_pressure > 1.0 and groups.feeding_parameter > 0 and not params.feed_solution().choked:
-        warnings.append("the restrictors are not choked: the line-feed factor λ affects the result")
-
-    verdict = None
-    if speed_rpm is not None or compressibility is not None:
-        lam = groups.compressibility(speed_rpm) if speed_rpm is not None else compressibility
-        below = [(a, b) for a, b in search.undefined if a <= lam]
-        if below:
-            raise ValueError(f"the film cannot represent the state for Λ in [{below[0][0]:.4g}, {below[0][1]:.4g}] "
-                             f"(it cannot carry the load there), so the stability at Λ = {lam:.4g} cannot be "
-                             "decided by counting the thresholds below it")
-        stable = _st.is_stable(lf, rotor, lam, found=found)
-        onsets = [t.compressibility for t in out if t.kind == "onset"]
-        if stable:
-            above = [x for x in onsets if x > lam]
-            nearest = min(above) if above else None
-        else:
-            nearest = max(x for x in onsets if x < lam)
-        to_rpm = (lambda x: None if x is None else groups.speed_rpm_at(x)) if scale is not None else (lambda x: None)
-        if speed_rpm is not None:
-            near_rpm = to_rpm(nearest)
-            margin = None if near_rpm is None else near_rpm - speed_rpm
-            pct = None if margin is None else 100.0 * margin / speed_rpm
-        else:
-            near_rpm, margin, pct = to_rpm(nearest), None, None
-        verdict = Verdict(None if speed_rpm is None else float(speed_rpm), float(lam), float(lf.eccentricity(lam)),
-                          bool(stable), near_rpm, margin, pct,
-                          to_rpm(hi) if (stable and nearest is None) else None, nearest)
-    eps_seen = [] if film == "full" else (
-        [t.eccentricity for t in out] + ([verdict.eccentricity] if verdict is not None else []))
-    film_valid, film_warnings = _film.validity(eps_seen) if eps_seen else (True, [])
-    valid = film_valid and search.complete
-    return Analysis(groups, bearing, variant.name + ("" if film == "linearized" else ", full film"), (lo, hi),
-                    (glo, ghi), tuple(out), sync, verdict,
-                    tuple(warnings + film_warnings), valid)
+def _deprecated_model(film_model, deprecated: dict):
+    """``film_model``, or the value given under its old name ``model`` (with a DeprecationWarning)."""
+    if set(deprecated) - {"model"}:
+        raise TypeError(f"analyse() got an unexpected keyword argument {sorted(set(deprecated) - {'model'})[0]!r}")
+    if "model" not in deprecated:
+        return film_model
+    if film_model is not None:
+        raise ValueError("give the film model as film_model (model is its old name), not both")
+    warnings.warn("analyse(model=...) is deprecated: name the film model film_model=", DeprecationWarning,
+                  stacklevel=3)
+    return deprecated["model"]
 
 
 def format_report(out: dict) -> str:
@@ -391,8 +505,8 @@ def format_report(out: dict) -> str:
     kp = "rigid" if g["support_stiffness"] is None else f"{g['support_stiffness']:.3f}"
     lines = [out["title"],
              f"  support: {out['support']}",
-             f"  supply {out['supply_gauge_psi']:.2f} psig; theory variant: {out['variant']} "
-             f"(file in {out['units']} units)",
+             f"  supply {out['supply_gauge_psi']:.2f} psig; film model: {out['film_model']} "
+             + (f"(file in {out['units']} units)" if out.get("file") else f"(given in {out['units']} units)"),
              f"  groups: Ps = {g['supply_pressure']:.4f}, Λs = {g['feeding_parameter']:.4f}, "
              f"λ = {g['line_feed_factor']:.3f}, CD = {g['discharge_coefficient']:.2f}, "
              f"L/D = {g['length_to_diameter']:.3f}",
@@ -400,10 +514,12 @@ def format_report(out: dict) -> str:
              f"Kp = {kp}, Cp = {g['support_damping']:.3f}",
              f"  thresholds searched {out['search_rpm'][0]:,.0f}-{out['search_rpm'][1]:,.0f} rpm:"]
     if not out["thresholds"]:
-        lines.append("    none: stable over the whole window")
+        lines.append(f"    none: no threshold up to {out['searched_to_rpm']:,.0f} rpm (the top of the search)")
     for t in out["thresholds"]:
         lines.append(f"    {t['speed_rpm']:>10,.0f} rpm  {t['kind']:<9}  whirl {t['whirl_frequency_hz']:8.1f} Hz "
                      f"(γ = {t['gamma']:.3f}, {t['whirl']} {t['mode']} mode)")
+    if out["thresholds"] and out["first_onset_rpm"] is None:
+        lines.append(f"    no onset up to {out['searched_to_rpm']:,.0f} rpm (the top of the search)")
     for k in ("lower", "upper"):
         s = out["synchronous"].get(k)
         if s is not None:

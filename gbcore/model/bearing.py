@@ -54,20 +54,12 @@ from ..theory import stability as _st
 from ..theory.checks import check_choice, check_integer, check_number, check_positive
 from ..theory.feeding import FEED_TYPES, line_feed_factor as _source_sink_line_feed_factor
 from . import units
+from .film_models import FILM_MODELS, resolve_film_model, unknown_film_model
 
-__all__ = ["Gas", "Support", "Bearing", "Groups", "AIR", "model_variant", "MODELS"]
+__all__ = ["Gas", "Support", "Bearing", "Groups", "AIR"]
 
-#: the film models an analysis can use, by name: the clean theory ("reference") and the named hypotheses
-MODELS = _film.VARIANTS
 #: the highest speed a bearing is asked about, rpm (far above any gas bearing's)
 MAX_SPEED_RPM = 1.0e8
-
-
-def model_variant(model) -> _film.ModelVariant:
-    """The :class:`gbcore.theory.film.ModelVariant` named ``model`` (a key of :data:`MODELS`), or ``model`` itself."""
-    if isinstance(model, _film.ModelVariant):
-        return model
-    return MODELS[check_choice("model", model, tuple(MODELS))]
 
 
 # =========================================================================== gas
@@ -228,8 +220,9 @@ class Bearing:
         Static load per bearing, N (>= 0; None: the rotor's weight m_r g).
     speed_rpm, max_speed_rpm : float or None
         Operating speed and top of the threshold search, rpm (the defaults of an analysis).
-    model : str
-        Film model of an analysis by default (a key of :data:`MODELS`; "reference" is the clean theory).
+    film_model : str
+        Film model of an analysis by default (a key of :data:`gbcore.model.film_models.FILM_MODELS`;
+        "reference" is the clean theory).
     increments : int
         Axial increments m of the G-function march (the thesis: 10).
     title, note, source : str
@@ -254,7 +247,7 @@ class Bearing:
     load: float | None = None
     speed_rpm: float | None = None
     max_speed_rpm: float | None = None
-    model: str = "reference"
+    film_model: str = "reference"
     increments: int = 10
     title: str = ""
     note: str = ""
@@ -297,7 +290,8 @@ class Bearing:
             if self.speed_rpm is not None and self.max_speed_rpm <= self.speed_rpm:
                 raise ValueError(f"max_speed_rpm ({self.max_speed_rpm:g}) must exceed the operating speed "
                                  f"({self.speed_rpm:g} rpm)")
-        check_choice("model", self.model, tuple(MODELS))
+        if not isinstance(self.film_model, str) or self.film_model not in FILM_MODELS:
+            raise ValueError(unknown_film_model(self.film_model))
         check_integer("increments m", self.increments)
         check_choice("unit_system", self.unit_system, ("SI", "inch"))
 
@@ -312,7 +306,7 @@ class Bearing:
         the supply, absolute for ambient), viscosity in reyn (default 2.62e-9), temperature in °C.
 
         Other keyword arguments (``feed``, ``feed_holes``, ``feeding_parameter``, ``discharge_coefficient``,
-        ``line_feed_factor``, ``speed_rpm``, ``model``, ``title``, ...) are those of :class:`Bearing`.
+        ``line_feed_factor``, ``speed_rpm``, ``film_model``, ``title``, ...) are those of :class:`Bearing`.
         """
         # at most 1 reyn (about 7000 Pa s, far above any lubricant); far beyond it μ² overflows in Q
         mu = units.AIR_VISCOSITY_REYN if viscosity is None else check_number("viscosity", viscosity, low=0.0,
@@ -557,20 +551,20 @@ class Groups:
         """True for a rigid support (K̄_p = ∞)."""
         return math.isinf(self.support_stiffness)
 
-    def film_parameters(self, model="reference", increments: int = 10) -> _film.FilmParameters:
-        """The film of these groups (:class:`gbcore.theory.film.FilmParameters`) under a model (a key of
-        :data:`MODELS` or a :class:`~gbcore.theory.film.ModelVariant`)."""
+    def film_parameters(self, film_model="reference", increments: int = 10) -> _film.FilmParameters:
+        """The film of these groups (:class:`gbcore.theory.film.FilmParameters`) under a film model (a key of
+        :data:`gbcore.model.film_models.FILM_MODELS` or a :class:`~gbcore.theory.film.ModelVariant`)."""
         return _film.FilmParameters(self.supply_pressure, self.length_to_diameter, self.feeding_parameter,
                                     self.feed, self.line_feed_factor, self.discharge_coefficient,
-                                    self.adiabatic_exponent, increments, model_variant(model))
+                                    self.adiabatic_exponent, increments, resolve_film_model(film_model))
 
     def rotor(self) -> _st.SupportedRotor:
         """The rotor, sleeve and support (:class:`gbcore.theory.stability.SupportedRotor`)."""
         return _st.SupportedRotor(self.rotor_mass, self.mass_ratio, self.support_stiffness, self.support_damping)
 
-    def loaded_film(self, model="reference", increments: int = 10) -> _st.LoadedFilm:
+    def loaded_film(self, film_model="reference", increments: int = 10) -> _st.LoadedFilm:
         """The film along a speed line, ε_0 from the load W̄ at each Λ (ε_0 = 0 for W̄ = 0)."""
-        params = self.film_parameters(model, increments)
+        params = self.film_parameters(film_model, increments)
         return _st.LoadedFilm(params, load=self.load) if self.load > 0 else _st.LoadedFilm(params, eps0=0.0)
 
     def speed_rpm_at(self, compressibility: float) -> float:

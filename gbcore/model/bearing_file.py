@@ -52,17 +52,19 @@ File format
     max_speed = 100000.0          # top of the threshold search, rpm (default 2 × speed, or Λ = 3)
 
     [model]                       # optional
-    variant = "reference"         # a key of gbcore.model.bearing.MODELS; the clean theory by default
+    film_model = "reference"      # a key of gbcore.model.film_models.FILM_MODELS; the clean theory by default
     increments = 10               # axial increments of the G-function march
 """
 from __future__ import annotations
 
 import tomllib
+import warnings
 from pathlib import Path
 
 from ..theory.checks import check_number
 from . import units
-from .bearing import MODELS, Bearing, Gas, Support
+from .bearing import Bearing, Gas, Support
+from .film_models import FILM_MODELS, unknown_film_model
 from .supports import ORINGS_PER_BEARING, oring
 
 __all__ = ["UNIT_SYSTEMS", "SUPPLY_UNITS", "load_bearing", "parse_bearing"]
@@ -85,7 +87,7 @@ _TABLES = {
     "rotor": ("mass_per_bearing", "bearing_mass", "load"),
     "support": ("material", "o_rings", "stiffness", "damping", "rigid"),
     "operation": ("speed", "max_speed"),
-    "model": ("variant", "increments"),
+    "model": ("film_model", "variant", "increments"),
 }
 _TOP_KEYS = ("title", "units", "note")
 _REQUIRED_TABLES = ("bearing", "gas", "supply", "rotor", "support")
@@ -265,7 +267,13 @@ def parse_bearing(doc: dict, source: str = "") -> Bearing:
         raise ValueError(f"operation.max_speed ({max_speed:g} rpm) must exceed operation.speed ({speed:g} rpm)")
 
     m = tables["model"]
-    model = _string(m, "model", "variant", tuple(MODELS), required=False, default="reference")
+    key = "variant" if "variant" in m else "film_model"    # "variant": the key's old name, still read
+    if key == "variant":
+        warnings.warn("model.variant is deprecated: name the film model model.film_model", DeprecationWarning,
+                      stacklevel=3)
+    model = _string(m, "model", key, required=False, default="reference")
+    if model not in FILM_MODELS:
+        raise ValueError(unknown_film_model(model, f"model.{key}"))
     increments = _integer(m, "model", "increments", required=False, default=10)
 
     title = doc.get("title", source or "bearing")
@@ -279,7 +287,7 @@ def parse_bearing(doc: dict, source: str = "") -> Bearing:
                    rotor_mass=rotor_mass, sleeve_mass=sleeve_mass, supply_gauge_pressure=gauge, feed=feed,
                    feed_holes=holes, feed_hole_diameter=length(hole_d), discharge_coefficient=cd,
                    line_feed_factor=lam, support=support, gas=gas, load=load_n, speed_rpm=speed,
-                   max_speed_rpm=max_speed, model=model, increments=increments, title=title, note=note,
+                   max_speed_rpm=max_speed, film_model=model, increments=increments, title=title, note=note,
                    source=source, unit_system=system)
 
 

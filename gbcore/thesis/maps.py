@@ -68,7 +68,7 @@ def speed_line(supply_pressure: float, kp: float, cp: float, mass_ratio: float =
                variant: _film.ModelVariant = _film.REFERENCE) -> tuple:
     """Every threshold on the speed line of one support, Λ in the map window (through :func:`~gbcore.model.analysis.analyse`)."""
     g = design_groups(supply_pressure, kp, cp, mass_ratio)
-    return analyse(g, model=variant, lambda_range=lambda_window(supply_pressure), gamma_range=GAMMA_RANGE,
+    return analyse(g, film_model=variant, lambda_range=lambda_window(supply_pressure), gamma_range=GAMMA_RANGE,
                    grid=impedance_grid(supply_pressure, variant), synchronous=False).thresholds
 
 

@@ -30,13 +30,17 @@ from .cases import design_groups
 
 # --------------------------------------------------------------------------- the thesis' procedure
 
+@_st.composes("point", _st.PlanePoint)
 @dataclass(frozen=True)
 class PrintoutRow:
-    """One row of the thesis' procedure (section 3.3): γ where Im Δ first changes sign, and ERROR = Re Δ."""
+    """One row of the thesis' procedure (section 3.3): γ where Im Δ first changes sign, and ERROR = Re Δ.
 
-    compressibility: float
+    ``point`` holds Λ and that γ (None where Im Δ does not change sign), read as ``compressibility`` and
+    ``gamma``.
+    """
+
+    point: _st.PlanePoint
     eccentricity: float
-    gamma: float | None
     error: float | None
 
 
@@ -63,12 +67,12 @@ def thesis_procedure(params: _film.FilmParameters, rotor: _st.SupportedRotor, co
         vals = _st.determinant(_film.film_impedance(params, lam, eps, gs), lam, gs, rotor).imag
         hit = np.nonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))[0]
         if len(hit) == 0:
-            rows.append(PrintoutRow(lam, eps, None, None))
+            rows.append(PrintoutRow(_st.PlanePoint(lam, None), eps, None))
             continue
         k = hit[0]
         g = brentq(im, gs[k], gs[k + 1], xtol=1e-13)
         err = _st.determinant(_film.film_impedance(params, lam, eps, g), lam, g, rotor).real
-        rows.append(PrintoutRow(lam, eps, float(g), float(err)))
+        rows.append(PrintoutRow(_st.PlanePoint(lam, float(g)), eps, float(err)))
     return rows
 
 
@@ -162,7 +166,7 @@ def own_threshold(variant: _film.ModelVariant = _film.REFERENCE, block_index: in
     The first onset of :func:`gbcore.model.analysis.analyse` for 0.4 <= Λ <= 2.5
     (a :class:`gbcore.model.analysis.ThresholdSpeed`).
     """
-    onset = analyse(printout_groups(PRINTOUT[block_index]), model=variant, lambda_range=(0.4, 2.5),
+    onset = analyse(printout_groups(PRINTOUT[block_index]), film_model=variant, lambda_range=(0.4, 2.5),
                     synchronous=False).first_onset
     if onset is None:
         raise ValueError(f"no onset for printout block {block_index} with variant {variant.name!r}")

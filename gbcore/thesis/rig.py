@@ -20,9 +20,9 @@ Contents
   :func:`synchronous_speeds`, :func:`conical_rotor`);
 * the drive turbine is :mod:`gbcore.thesis.turbine`.
 
-Theory variant
---------------
-Every function takes ``variant`` (a :class:`gbcore.theory.film.ModelVariant`) and
+Film model
+----------
+Every function takes ``film_model`` (a :class:`gbcore.theory.film.ModelVariant`) and
 defaults to :data:`gbcore.theory.film.REFERENCE`, the clean theory: isentropic
 choked flow with √k, the ε_0-dependent coefficients 2.3.33-2.3.36 and the
 Reynolds squeeze term 2γΛ, with **inherent** compensation (curtain area
@@ -40,7 +40,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..model import units
-from ..model.analysis import analyse
+from ..model.analysis import ThresholdSpeed, analyse
 from ..model.bearing import AIR, Gas, Groups
 from ..model.supports import oring
 from ..theory import film as _film
@@ -187,7 +187,7 @@ def support(material: str, values: str = "thesis", table: RigTable = TABLE_I, ga
 
 
 def film_stiffness_lbf_in(gauge_psi, discharge_coefficient: float = 0.6, groups: Groups = RIG_GROUPS,
-                          variant: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I, gas: Gas = AIR):
+                          film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I, gas: Gas = AIR):
     """Hydrostatic film stiffness of one rig bearing in lbf/in against supply pressure (Fig. 6.2.1).
 
     K̄ = kC/(p_aLD) at Λ = 0, ε_0 → 0 (:func:`gbcore.theory.film.hydrostatic_stiffness`),
@@ -211,7 +211,7 @@ def film_stiffness_lbf_in(gauge_psi, discharge_coefficient: float = 0.6, groups:
     ps = np.atleast_1d(np.asarray(gauge_psi, dtype=float))
     out = np.array([units.lbf_per_in_from_si(b.support_stiffness_from_parameter(_film.hydrostatic_stiffness(
         groups.with_(supply_pressure=units.supply_pressure_ratio(float(p), pa_psi),
-                     discharge_coefficient=cd).film_parameters(variant)))) for p in ps])
+                     discharge_coefficient=cd).film_parameters(film_model)))) for p in ps])
     return out if np.ndim(gauge_psi) else float(out[0])
 
 
@@ -234,6 +234,7 @@ def case_groups(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS, tabl
                         rpm_per_compressibility=table.bearing(gas).speed_rpm_at(1.0))
 
 
+@_st.composes("onset", ThresholdSpeed)
 @dataclass(frozen=True)
 class RigThreshold:
     """The threshold of whirl of one rig bearing at one supply pressure (one point of Fig. 6.3.1).
@@ -244,16 +245,13 @@ class RigThreshold:
         Supply pressure, psig.
     support : str
         Support name.
-    variant : str
-        Name of the film model variant.
-    compressibility, gamma : float or None
-        Λ and γ = ν/ω at the first onset of instability (None: stable over the window).
-    speed_rpm : float or None
-        The threshold speed, rpm.
-    whirl_frequency_hz : float or None
-        γ × speed/60, Hz.
-    whirl, mode : str or None
-        Sense and mode of the unstable whirl (see :class:`gbcore.theory.stability.Threshold`).
+    film_model : str
+        Name of the film model.
+    onset : gbcore.model.analysis.ThresholdSpeed or None
+        The first onset of instability (None: none up to ``max_speed_rpm``).  Its fields read as
+        attributes, None without an onset: ``compressibility`` and ``gamma`` (Λ and γ = ν/ω),
+        ``speed_rpm`` (the threshold speed, rpm), ``whirl_frequency_hz`` (γ × speed/60, Hz), ``whirl`` and
+        ``mode`` (see :class:`gbcore.theory.stability.Threshold`), ...
     lambda_range : tuple
         The Λ window searched.
     max_speed_rpm : float
@@ -266,13 +264,8 @@ class RigThreshold:
 
     gauge_psi: float
     support: str
-    variant: str
-    compressibility: float | None
-    gamma: float | None
-    speed_rpm: float | None
-    whirl_frequency_hz: float | None
-    whirl: str | None
-    mode: str | None
+    film_model: str
+    onset: ThresholdSpeed | None
     lambda_range: tuple
     max_speed_rpm: float
     thresholds: tuple = field(repr=False)
@@ -285,7 +278,7 @@ class RigThreshold:
         return None if self.speed_rpm is None or not s else self.speed_rpm / s
 
     def as_dict(self) -> dict:
-        return {"gauge_psi": self.gauge_psi, "support": self.support, "variant": self.variant,
+        return {"gauge_psi": self.gauge_psi, "support": self.support, "film_model": self.film_model,
                 "lambda": self.compressibility, "gamma": self.gamma, "speed_rpm": self.speed_rpm,
                 "whirl_frequency_hz": self.whirl_frequency_hz, "whirl": self.whirl, "mode": self.mode,
                 "max_speed_rpm": self.max_speed_rpm, "synchronous_rpm": dict(self.synchronous_rpm),
@@ -302,22 +295,15 @@ def _check_support(rig_support) -> RigSupport:
 
 
 @lru_cache(maxsize=512)
-def _threshold_cached(rig_support: RigSupport, gauge_psi: float, groups: Groups, variant: _film.ModelVariant,
+def _threshold_cached(rig_support: RigSupport, gauge_psi: float, groups: Groups, film_model: _film.ModelVariant,
                       table: RigTable, gas: Gas, lambda_range: tuple, gamma_range: tuple) -> RigThreshold:
     g = case_groups(rig_support, gauge_psi, groups, table, gas)
-    a = analyse(g, model=variant, lambda_range=lambda_range, gamma_range=gamma_range)
-    onset = a.first_onset
-    if onset is None:
-        lam = gam = rpm = hz = whirl = mode = None
-    else:
-        lam, gam, rpm, hz = onset.compressibility, onset.gamma, onset.speed_rpm, onset.whirl_frequency_hz
-        whirl, mode = onset.whirl, onset.mode
-    return RigThreshold(float(gauge_psi), rig_support.name, variant.name, lam, gam, rpm, hz, whirl, mode,
-                        lambda_range, g.speed_rpm_at(lambda_range[1]), a.thresholds, a.synchronous_rpm)
+    a = analyse(g, film_model=film_model, lambda_range=lambda_range, gamma_range=gamma_range)
+    return RigThreshold(float(gauge_psi), rig_support.name, film_model.name, a.first_onset, lambda_range, g.speed_rpm_at(lambda_range[1]), a.thresholds, a.synchronous_rpm)
 
 
 def threshold_at(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
-                 variant: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
+                 film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
                  gas: Gas = AIR, lambda_range=DEFAULT_LAMBDA_RANGE,
                  gamma_range=DEFAULT_GAMMA_RANGE) -> RigThreshold:
     """Threshold speed (rpm) of a rig bearing at one supply pressure (psig): one point of Fig. 6.3.1.
@@ -336,14 +322,14 @@ def threshold_at(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
         Supply pressure, psig (>= 0).
     groups : Groups
         :data:`gbcore.thesis.cases.RIG_GROUPS` (default) or :func:`table_groups`.
-    variant : gbcore.theory.film.ModelVariant
+    film_model : gbcore.theory.film.ModelVariant
         :data:`gbcore.theory.film.REFERENCE` (default) or a named hypothesis.
     """
     s = _check_support(rig_support)
     p = check_non_negative("gauge_psi", gauge_psi, "psig")
     lr = _film.check_lambda_range(lambda_range)
     gr = check_range("gamma_range", gamma_range)
-    return _threshold_cached(s, p, groups, variant, table, gas, lr, gr)
+    return _threshold_cached(s, p, groups, film_model, table, gas, lr, gr)
 
 
 def threshold_curve(rig_support, pressures_psig, **kw) -> list[RigThreshold]:
@@ -398,10 +384,10 @@ def conical_rotor(groups: Groups, rig_support, table: RigTable = TABLE_I,
 
 
 @lru_cache(maxsize=256)
-def _sync_cached(s: RigSupport, gauge_psi: float, groups: Groups, variant: _film.ModelVariant,
+def _sync_cached(s: RigSupport, gauge_psi: float, groups: Groups, film_model: _film.ModelVariant,
                  table: RigTable, gas: Gas, polar: float) -> dict:
     g = case_groups(s, gauge_psi, groups, table, gas)
-    lf = g.loaded_film(variant)
+    lf = g.loaded_film(film_model)
     rng = (0.01, 3.0)
     tr = _st.synchronous_whirl_speeds(lf, g.rotor(), rng, n=80)
     co = _st.synchronous_whirl_speeds(lf, conical_rotor(g, s, table, polar), rng, n=80)
@@ -411,7 +397,7 @@ def _sync_cached(s: RigSupport, gauge_psi: float, groups: Groups, variant: _film
 
 
 def synchronous_speeds(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
-                       variant: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
+                       film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
                        gas: Gas = AIR, polar_inertia_lb_in2: float = 0.0) -> dict:
     """Rigid-body synchronous whirl speeds of the rig in rpm, translational and conical (section 5.4).
 
@@ -426,7 +412,7 @@ def synchronous_speeds(rig_support, gauge_psi: float, groups: Groups = RIG_GROUP
     s = _check_support(rig_support)
     p = check_non_negative("gauge_psi", gauge_psi, "psig")
     ip = check_non_negative("polar_inertia_lb_in2", polar_inertia_lb_in2, "lb in²")
-    return dict(_sync_cached(s, p, groups, variant, table, gas, ip))
+    return dict(_sync_cached(s, p, groups, film_model, table, gas, ip))
 
 
 # =========================================================================== C_D calibrated on the synchronous whirl
@@ -448,7 +434,7 @@ class DischargeCalibration:
         Root mean square of ln(f_model/f_measured) over the materials at the fit.
     measured_hz, computed_hz : dict
         Material -> translational synchronous whirl frequency (Hz), measured and at the fitted C_D.
-    variant : str
+    film_model : str
         Name of the film model the fit was made with.
     groups : Groups
         The groups with the fitted C_D (the calibrated rig).
@@ -460,20 +446,20 @@ class DischargeCalibration:
     rms_log_misfit: float
     measured_hz: dict
     computed_hz: dict
-    variant: str
+    film_model: str
     groups: Groups = field(repr=False)
     gauge_psi: float = SYNCHRONOUS_TABLE_PSIG
 
 
-def _table_synchronous_hz(groups: Groups, variant: _film.ModelVariant, table: RigTable, gas: Gas) -> dict:
+def _table_synchronous_hz(groups: Groups, film_model: _film.ModelVariant, table: RigTable, gas: Gas) -> dict:
     from ..model.supports import ORING_TABLE
 
-    return {m: synchronous_speeds(m, SYNCHRONOUS_TABLE_PSIG, groups, variant, table, gas)["translational_lower"]
+    return {m: synchronous_speeds(m, SYNCHRONOUS_TABLE_PSIG, groups, film_model, table, gas)["translational_lower"]
             / 60.0 for m in ORING_TABLE}
 
 
 @lru_cache(maxsize=16)
-def calibrate_discharge_coefficient(variant: _film.ModelVariant = _film.REFERENCE, groups: Groups | None = None,
+def calibrate_discharge_coefficient(film_model: _film.ModelVariant = _film.REFERENCE, groups: Groups | None = None,
                                     table: RigTable = TABLE_I, gas: Gas = AIR,
                                     bounds: tuple = (0.3, 1.2)) -> DischargeCalibration:
     """The C_D at which the rig's translational synchronous whirl matches the section 6.1 table (a calibration).
@@ -487,7 +473,7 @@ def calibrate_discharge_coefficient(variant: _film.ModelVariant = _film.REFERENC
 
     Parameters
     ----------
-    variant : gbcore.theory.film.ModelVariant
+    film_model : gbcore.theory.film.ModelVariant
         The film model the fit is made with.
     groups : Groups, optional
         The rig's groups; by default those computed from Table I with ``gas``
@@ -509,24 +495,24 @@ def calibrate_discharge_coefficient(variant: _film.ModelVariant = _film.REFERENC
     measured = {m: p.frequency_hz for m, p in ORING_TABLE.items()}
 
     def misfit(cd):
-        f = _table_synchronous_hz(base.with_(discharge_coefficient=float(cd)), variant, table, gas)
+        f = _table_synchronous_hz(base.with_(discharge_coefficient=float(cd)), film_model, table, gas)
         return float(np.mean([math.log(f[m] / measured[m]) ** 2 for m in measured]))
 
     res = minimize_scalar(misfit, bounds=(lo, hi), method="bounded", options={"xatol": 1e-5})
     cd = float(res.x)
     if not res.success or min(cd - lo, hi - cd) < 1e-3:
         raise ValueError(f"calibrate_discharge_coefficient: no interior best C_D in [{lo:g}, {hi:g}] "
-                         f"({res.message}); the model {variant.name!r} cannot match the table")
+                         f"({res.message}); the model {film_model.name!r} cannot match the table")
     g = base.with_(discharge_coefficient=cd, source=f"{base.source}; C_D fitted to the section 6.1 synchronous "
-                                                     f"whirl ({variant.name})")
-    return DischargeCalibration(cd, math.sqrt(misfit(cd)), measured, _table_synchronous_hz(g, variant, table, gas),
-                                variant.name, g)
+                                                     f"whirl ({film_model.name})")
+    return DischargeCalibration(cd, math.sqrt(misfit(cd)), measured, _table_synchronous_hz(g, film_model, table, gas),
+                                film_model.name, g)
 
 
-def calibrated_groups(variant: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
+def calibrated_groups(film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
                       gas: Gas = AIR) -> Groups:
     """The rig's groups from Table I with room-temperature air and the C_D of :func:`calibrate_discharge_coefficient`."""
-    return calibrate_discharge_coefficient(variant, None, table, gas).groups
+    return calibrate_discharge_coefficient(film_model, None, table, gas).groups
 
 
 # =========================================================================== O-rings at the frequency they meet
@@ -534,7 +520,7 @@ def calibrated_groups(variant: _film.ModelVariant = _film.REFERENCE, table: RigT
 
 @lru_cache(maxsize=256)
 def frequency_dependent_support(material: str, gauge_psi: float, groups: Groups = RIG_GROUPS,
-                                variant: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
+                                film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
                                 gas: Gas = AIR, iterations: int = 30) -> RigSupport:
     """The support of an O-ring material with k and c taken at the rig's own synchronous whirl frequency.
 
@@ -557,7 +543,7 @@ def frequency_dependent_support(material: str, gauge_psi: float, groups: Groups 
     for _ in range(int(iterations)):
         kp, cp = support_parameters(float(model.stiffness(f)), float(model.damping(f)), b, n)
         s = RigSupport(f"{material} at {f:.1f} c/s", kp, cp, f"k, c at the synchronous whirl ({gauge_psi:g} psig)")
-        f_new = synchronous_speeds(s, gauge_psi, groups, variant, table, gas)["translational_lower"] / 60.0
+        f_new = synchronous_speeds(s, gauge_psi, groups, film_model, table, gas)["translational_lower"] / 60.0
         if abs(f_new - f) <= 1e-6 * f:
             return s
         f = f_new

@@ -586,39 +586,44 @@ def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
                      f"in {max_iter} steps (last γ = {g:.12g}, |f(γ) − γ| = {abs(residual):.3g})")
 
 
+@_st.composes("threshold", _st.Threshold)
 @dataclass(frozen=True)
 class RossThreshold:
     """A threshold found by ROSS: where the selected mode's log decrement crosses zero.
 
     Attributes
     ----------
-    compressibility : float
-        Λ at the threshold.
-    gamma : float
-        γ = ω_d/ω of the mode there.
+    threshold : gbcore.theory.stability.Threshold
+        The threshold's own record: Λ, γ = ω_d/ω of the mode, kind ("onset": the log decrement falls
+        through zero as Λ rises, or "cessation"), the mode's whirl, mode ("rotor" or "bearing", which forward
+        mode, :func:`select_mode`), branch and sleeve energy share from its eigenvector, ε₀ there, and as
+        residual the magnitude of ROSS's log decrement at the root (zero to the solver's precision).  Its
+        fields read as attributes (``t.compressibility``, ``t.gamma``, ``t.kind``, ``t.mode``, ...).
     angular_speed : float
         Journal speed ω there, rad/s (of the bearing that set the scales).
     speed_rpm : float
         The same in rev/min.
-    kind : str
-        "onset" (log decrement falls through zero as Λ rises) or "cessation".
     keyed : str
         "frequency" (film at the mode's own γ) or "speed" (film tabulated against
         shaft speed at γ = 1, ROSS's default use).
-    mode : str
-        "rotor" or "bearing": which forward mode (:func:`select_mode`).
     log_dec : float
         ROSS's log decrement of the mode at the returned Λ (zero to the solver's precision).
     """
 
-    compressibility: float
-    gamma: float
+    threshold: _st.Threshold
     angular_speed: float
     speed_rpm: float
-    kind: str
     keyed: str
-    mode: str
     log_dec: float
+
+    @classmethod
+    def of_mode(cls, film: _st.LoadedFilm, root: float, m: "RossMode", mode: str, kind: str, keyed: str,
+                omega: float) -> "RossThreshold":
+        """The threshold at Λ = ``root`` of the ROSS mode ``m`` there, selected as ``mode`` (journal speed
+        ``omega``, rad/s)."""
+        t = _st.Threshold(float(root), m.gamma, kind, m.whirl, mode, m.branch, m.sleeve_energy_share,
+                          float(film.eccentricity(root)), abs(m.log_dec))
+        return cls(t, omega, omega * 60.0 / (2.0 * math.pi), keyed, m.log_dec)
 
     def as_dict(self) -> dict:
         return {"lambda": self.compressibility, "gamma": self.gamma, "omega_rad_s": self.angular_speed,
@@ -688,8 +693,7 @@ def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_brack
     log_dec(root)
     m = settled[root]
     omega = physical_system(rotor, bearing).angular_speed(root)
-    return RossThreshold(root, m.gamma, omega, omega * 60.0 / (2.0 * math.pi),
-                         "onset" if f_lo > 0 else "cessation", "frequency", mode, m.log_dec)
+    return RossThreshold.of_mode(film, root, m, mode, "onset" if f_lo > 0 else "cessation", "frequency", omega)
 
 
 # --------------------------------------------------------------------------- speed-keyed: the ROSS default
@@ -767,8 +771,7 @@ def speed_keyed_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lamb
                       rtol=4 * np.finfo(float).eps)
         omega = system.angular_speed(root)
         m = mode_at(root)
-        out.append(RossThreshold(float(root), m.gamma, omega, omega * 60.0 / (2.0 * math.pi),
-                                 "onset" if ld[i] > 0 else "cessation", "speed", mode, m.log_dec))
+        out.append(RossThreshold.of_mode(film, root, m, mode, "onset" if ld[i] > 0 else "cessation", "speed", omega))
     return out
 
 
@@ -817,6 +820,7 @@ def fixed_gamma_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lamb
 
 # --------------------------------------------------------------------------- why the keying matters
 
+@_st.composes("point", _st.PlanePoint)
 @dataclass(frozen=True)
 class KeyingComparison:
     """What the forward mode's film looks like at its own whirl frequency and when keyed to γ = 1.
@@ -829,16 +833,15 @@ class KeyingComparison:
 
     Attributes
     ----------
-    compressibility, gamma : float
-        Λ and the mode's γ.
+    point : PlanePoint
+        Λ and the mode's γ (read as ``compressibility`` and ``gamma``).
     stiffness_own, damping_own, stiffness_synchronous, damping_synchronous : ndarray (2, 2)
         K̄, C̄ at γ and at γ = 1.
     forward_impedance_own, forward_impedance_keyed : complex
         z_f of K̄(γ) + jγC̄(γ) and of K̄(1) + jγC̄(1) (1j = time unit j).
     """
 
-    compressibility: float
-    gamma: float
+    point: _st.PlanePoint
     stiffness_own: np.ndarray
     damping_own: np.ndarray
     stiffness_synchronous: np.ndarray
@@ -867,18 +870,19 @@ def keying_comparison(film: _st.LoadedFilm, compressibility: float, gamma: float
     K1, C1 = _film.dynamic_coefficients(film.params, lam, eps, 1.0)
     z_own = _st.mode_impedances(K + 1j * gam * C)[0]
     z_key = _st.mode_impedances(K1 + 1j * gam * C1)[0]
-    return KeyingComparison(lam, gam, K, C, K1, C1, complex(z_own), complex(z_key))
+    return KeyingComparison(_st.PlanePoint(lam, gam), K, C, K1, C1, complex(z_own), complex(z_key))
 
 
 # --------------------------------------------------------------------------- speed-keyed stability maps
 
+@_st.composes("point", _st.PlanePoint)
 @dataclass(frozen=True)
 class MapPoint:
-    """One threshold of a speed-keyed stability map at fixed C̄_p (dimensionless)."""
+    """One threshold of a speed-keyed stability map at fixed C̄_p (dimensionless): Λ and the mode's γ there
+    (``point``, read as ``compressibility`` and ``gamma``), of a ``kind``."""
 
     support_stiffness: float   #: K̄_p
-    compressibility: float     #: Λ at the threshold
-    gamma: float               #: the mode's γ there
+    point: _st.PlanePoint      #: Λ at the threshold and the mode's γ there
     kind: str                  #: "onset" or "cessation"
 
 
@@ -906,5 +910,5 @@ def speed_keyed_map(film: _st.LoadedFilm, rotor_mass: float, mass_ratio: float, 
                     for t in speed_keyed_thresholds(film, rotor, lambda_grid, mode, bearing)]
         else:
             rows = fixed_gamma_thresholds(film, rotor, lambda_grid, 1.0, mode)
-        out += [MapPoint(float(kp), lam, gam, kind) for lam, gam, kind in rows]
+        out += [MapPoint(float(kp), _st.PlanePoint(lam, gam), kind) for lam, gam, kind in rows]
     return out

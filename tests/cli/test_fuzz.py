@@ -89,7 +89,7 @@ CASES = [
     (("film", "--cd", "-0.5", "--eps", "0.1"), "--cd"),
     (("film", "--increments", "0", "--eps", "0.1"), "--increments"),
     (("film", "--increments", "2.5", "--eps", "0.1"), "--increments"),
-    (("film", "--variant", "tuned", "--eps", "0.1"), "--variant"),
+    (("film", "--film-model", "tuned", "--eps", "0.1"), "--film-model"),
     (("film", "--lambda", "-1", "--eps", "0.1"), "--lambda"),
     (("film", "--lambda", "1e300", "--eps", "0.1"), "--lambda"),
     (("film", "--gamma", "-0.1", "--eps", "0.1"), "--gamma"),
@@ -115,7 +115,7 @@ CASES = [
     (("threshold", "--gamma-range", "0.02", "1e300"), "--gamma-range"),
     (("threshold", "--ps", "0.9"), "--ps"),
     (("threshold", "--film", "exact"), "--film"),
-    (("threshold", "--film", "full", "--variant", "printout"), "--variant"),
+    (("threshold", "--film", "full", "--film-model", "printout"), "--film-model"),
     # map
     (("map", "--cp", "-1"), "--cp"),
     (("map", "--kp-range", "10", "1"), "--kp-range"),
@@ -160,7 +160,7 @@ CASES = [
     (("rig", "thresholds", "--material", "rubber"), "--material"),
     (("rig", "thresholds", "--psig", "-5"), "--psig"),
     (("rig", "thresholds", "--psig", "1e300"), "--psig"),
-    (("rig", "thresholds", "--variant", "tuned"), "--variant"),
+    (("rig", "thresholds", "--film-model", "tuned"), "--film-model"),
     (("rig", "turbine", "--efficiency", "0"), "--efficiency"),
     (("rig", "turbine", "--material", "viton 60"), "--material"),
     (("rig", "launch"), "action"),
@@ -260,3 +260,11 @@ def test_valid_film_commands_print_strict_json(capsys, ps, ld, lam, eps):
     assert code == 0, err
     d = json.loads(out, parse_constant=lambda c: pytest.fail(f"non-strict JSON constant {c}"))
     assert d["valid"] == (eps <= 0.3)
+
+
+def test_the_old_film_model_option_still_works_and_says_it_is_old(capsys):
+    code, out, err, _ = run(capsys, "film", "--variant", "printout", "--eps", "0.1", "--json")
+    assert code == 0, err
+    assert "--variant is deprecated" in err and "--film-model" in err
+    new_code, new_out, _, _ = run(capsys, "film", "--film-model", "printout", "--eps", "0.1", "--json")
+    assert new_code == 0 and new_out == out and '"film_model": "printout"' in out

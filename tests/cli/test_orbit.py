@@ -44,7 +44,7 @@ def test_orbit_text_output():
     (("--amplitude", "1.0"), "--amplitude"), (("--amplitude", "0"), "--amplitude"),
     (("--amplitude", "-0.1"), "--amplitude"), (("--periods", "0"), "--periods"),
     (("--periods", "-5"), "--periods"), (("--n-theta", "400"), "192"), (("--n-zeta", "100"), "48"),
-    (("--n-theta", "12"), "--n-theta"), (("--lambda", "0"), "--lambda"), (("--variant", "printout"), "variant"),
+    (("--n-theta", "12"), "--n-theta"), (("--lambda", "0"), "--lambda"), (("--film-model", "printout"), "film"),
 ])
 def test_bad_input_exit_2_one_line(args, word):
     argv = ["orbit"] if "--lambda" in args else ["orbit", "--lambda", "1.0"]

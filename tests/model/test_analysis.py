@@ -164,7 +164,8 @@ def test_negative_field_is_named(rig_doc, table, key):
     ("bearing", "clearance", "0.0013", r"bearing\.clearance must be a number"),
     ("bearing", "colour", "red", r"unknown key bearing\.colour"),
     ("gas", "temperature", -300.0, r"gas\.temperature must be a number > -273\.15"),
-    ("model", "variant", "tuned", r"model\.variant must be one of"),
+    ("model", "variant", "tuned", r"model\.variant must be one of the film models \['reference'"),
+    ("model", "film_model", "tuned", r"model\.film_model must be one of the film models \['reference'"),
     ("support", "stiffness", 1000.0, "exactly one of"),
 ])
 def test_bad_values_are_named(rig_doc, table, key, value, match):

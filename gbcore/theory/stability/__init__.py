@@ -13,12 +13,14 @@ Modules, one job each:
 * ``thresholds`` (the module) — every threshold on a speed line (:func:`thresholds`,
   :func:`is_stable`);
 * :mod:`gbcore.theory.stability.synchronous` — synchronous whirl speeds and the rigid-support critical mass;
-* :mod:`gbcore.theory.stability.boundaries` — stability boundaries at fixed C̄_p traced through folds.
+* :mod:`gbcore.theory.stability.boundaries` — stability boundaries at fixed C̄_p traced through folds;
+* :mod:`gbcore.theory.stability.records` — a point of the (Λ, γ) plane, and records composing a record.
 
 The names below are the public interface; each lives in exactly one of those modules.
 """
 from .boundaries import BoundaryCurve, BoundaryMap, Unresolved, trace_boundaries
 from .loaded_film import LoadedFilm
+from .records import PlanePoint, composes
 from .synchronous import rigid_critical_mass, synchronous_whirl_speeds
 from .system import (WHIRL_SENSES, ModeShape, SupportedRotor, determinant, mode_functions,
                      mode_functions_of_eigen_impedances, mode_impedances, mode_shape, null_vector, required_support,
@@ -32,4 +34,5 @@ __all__ = [
     "mode_functions_of_eigen_impedances", "mode_impedances", "mode_shape", "null_vector", "required_support",
     "rotor_inertia", "state_matrix", "support_impedance", "system_matrix", "ImpedanceGrid", "Threshold",
     "ThresholdSearch", "ThresholdSearchError", "is_stable", "search_thresholds", "thresholds", "grid_lines",
+    "PlanePoint", "composes",
 ]

@@ -20,6 +20,7 @@ from ..film import check_lambda_range
 from .loaded_film import LoadedFilm, impedance_at
 from .system import WHIRL_SENSES, SupportedRotor, mode_shape, null_vector
 from .mode_kernel import mode_function_point
+from .records import PlanePoint, composes
 from .thresholds import ImpedanceGrid, ThresholdSearchError, thresholds
 
 # --------------------------------------------------------------------------- stability maps
@@ -70,13 +71,16 @@ class BoundaryCurve:
                                          self.kind, self.mode)]
 
 
+@composes("point", PlanePoint)
 @dataclass(frozen=True)
 class Unresolved:
-    """A place where the threshold search could not converge (a map marks it, never draws through it)."""
+    """A place where the threshold search could not converge (a map marks it, never draws through it).
+
+    ``compressibility`` and ``gamma`` read those of ``point``.
+    """
 
     support_stiffness: float
-    compressibility: float
-    gamma: float
+    point: PlanePoint
     message: str
 
 
@@ -258,7 +262,7 @@ def trace_boundaries(film: LoadedFilm, rotor_mass: float, mass_ratio: float, sup
         try:
             seeds = thresholds(film, rotor, (lo, hi), (glo, ghi), grid=grid)
         except ThresholdSearchError as exc:
-            unresolved.append(Unresolved(float(kp), exc.compressibility, exc.gamma, str(exc)))
+            unresolved.append(Unresolved(float(kp), PlanePoint(exc.compressibility, exc.gamma), str(exc)))
             seeds = exc.found
         for th in seeds:
             k = WHIRL_SENSES.index(th.whirl)

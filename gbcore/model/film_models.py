@@ -1,0 +1,61 @@
+"""The film models an analysis can use, by name: one name (``film_model``) and one home.
+
+A film model is a :class:`gbcore.theory.film.ModelVariant`: the clean theory
+(``"reference"``) or one of the named reconstructions of the thesis' program.
+Everything outside the ledger names it ``film_model`` (the bearing's field, the
+analysis, the rig, the command line); :func:`unknown_film_model` builds the one
+message for a name that is not one.
+
+Examples
+--------
+>>> sorted(FILM_MODELS)
+['choked-without-sqrt-k', 'concentric', 'frozen-film', 'printout', 'reference']
+>>> resolve_film_model("printout").name
+'printout hypothesis (H1+H2)'
+>>> resolve_film_model("lund")
+Traceback (most recent call last):
+...
+ValueError: film_model must be one of the film models ['reference', 'choked-without-sqrt-k', 'concentric', 'frozen-film', 'printout']; got 'lund'
+"""
+from __future__ import annotations
+
+from ..theory import film as _film
+
+__all__ = ["FILM_MODELS", "resolve_film_model", "unknown_film_model"]
+
+#: the film models by name: the clean theory ("reference") and the named hypotheses
+FILM_MODELS = _film.VARIANTS
+
+
+def unknown_film_model(value, name: str = "film_model") -> str:
+    """The one message for a film model name that is not one: the parameter, its value and the valid names.
+
+    Parameters
+    ----------
+    value
+        What was given.
+    name : str
+        The parameter as the caller knows it (``"film_model"``, ``"--film-model"``, a file key).
+
+    Examples
+    --------
+    >>> unknown_film_model("x", "--film-model")
+    "--film-model must be one of the film models ['reference', 'choked-without-sqrt-k', 'concentric', 'frozen-film', 'printout']; got 'x'"
+    """
+    return f"{name} must be one of the film models {list(FILM_MODELS)}; got {value!r}"
+
+
+def resolve_film_model(film_model, name: str = "film_model") -> _film.ModelVariant:
+    """The :class:`~gbcore.theory.film.ModelVariant` named ``film_model`` (a key of :data:`FILM_MODELS`), or
+    ``film_model`` itself when it is one; ValueError (:func:`unknown_film_model`) otherwise.
+
+    Examples
+    --------
+    >>> resolve_film_model("reference").is_reference
+    True
+    """
+    if isinstance(film_model, _film.ModelVariant):
+        return film_model
+    if not isinstance(film_model, str) or film_model not in FILM_MODELS:
+        raise ValueError(unknown_film_model(film_model, name))
+    return FILM_MODELS[film_model]
