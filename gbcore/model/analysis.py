@@ -301,7 +301,7 @@ def find_thresholds(groups: Groups, params: _film.FilmParameters, window: tuple,
     >>> from gbcore.thesis.cases import design_groups
     >>> g = design_groups(support_stiffness=10.0, support_damping=10.0)
     >>> _, search, found = find_thresholds(g, g.film_parameters(), (0.4, 2.5), DEFAULT_GAMMA_RANGE)
-    >>> search.complete, [(round(t.compressibility, 3), t.kind) for t in found][:1]
+    >>> search.complete, [(float(round(t.compressibility, 3)), t.kind) for t in found][:1]
     (True, [(0.979, 'onset')])
     """
     rotor = groups.rotor()

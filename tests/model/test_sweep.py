@@ -1,0 +1,60 @@
+"""gbcore.sweep: one quantity varied, each point exactly gbcore.analyse of the changed bearing."""
+import math
+
+import pytest
+
+import gbcore
+from gbcore.model.bearing import Bearing
+
+RIG = "examples/rig.toml"
+
+
+def _same(a, b):
+    return (a is None and b is None) or (a is not None and b is not None and a == b) or (
+        isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b))
+
+
+@pytest.mark.parametrize("quantity,values", [
+    ("support_damping", [1500.0, 6000.0]),
+    ("support_stiffness", [2.0e6, 1.0e7]),
+    ("clearance", [30e-6, 36e-6]),
+])
+def test_each_point_is_analyse_of_the_changed_bearing(quantity, values):
+    b = Bearing.from_toml(RIG)
+    s = gbcore.sweep(b, speed_rpm=30000, **{quantity: values})
+    frame = s.to_frame()
+    assert len(frame) == len(values) and list(frame[quantity]) == values
+    for i, v in enumerate(values):
+        if quantity.startswith("support_"):
+            field = quantity.removeprefix("support_")
+            import dataclasses
+            changed = b.with_(support=dataclasses.replace(b.support, **{field: v}))
+        else:
+            changed = b.with_(**{quantity: v})
+        a = gbcore.analyse(changed, speed_rpm=30000)
+        assert [t.compressibility for t in s.analyses[i].thresholds] == [t.compressibility for t in a.thresholds]
+        row = frame.iloc[i]
+        assert _same(row["first_onset_rpm"], a.first_onset_rpm) or (a.first_onset_rpm is None
+                                                                     and math.isnan(row["first_onset_rpm"]))
+        assert row["searched_to_rpm"] == a.searched_to_rpm
+        assert bool(row["stable"]) == a.verdict.stable and row["margin_rpm"] == a.verdict.margin_rpm
+
+
+def test_the_damping_moves_the_onset_and_plot_returns_axes():
+    import matplotlib
+    matplotlib.use("Agg")
+    s = gbcore.sweep(Bearing.from_toml(RIG), speed_rpm=30000, support_damping=[2000.0, 8000.0])
+    onset = list(s.to_frame()["first_onset_rpm"])
+    assert onset[0] < 30000 < onset[1]                 # unstable at 30,000 rpm with too little damping
+    ax = s.plot()
+    assert ax.get_ylabel() == "speed, rpm" and len(ax.lines) == 3
+
+
+@pytest.mark.parametrize("kw,match", [
+    ({}, "exactly one quantity"), ({"colour": [1]}, "exactly one quantity"),
+    ({"clearance": [1e-5], "length": [0.02]}, "exactly one quantity"), ({"clearance": []}, "at least one value"),
+    ({"clearance": [-1.0]}, "clearance"),
+])
+def test_bad_sweeps_are_named(kw, match):
+    with pytest.raises(ValueError, match=match):
+        gbcore.sweep(Bearing.from_toml(RIG), **kw)
