@@ -53,6 +53,7 @@ from ..theory import film as _film
 from ..theory import stability as _st
 from ..theory.checks import check_choice, check_integer, check_number, check_positive
 from ..theory.feeding import FEED_TYPES, line_feed_factor as _source_sink_line_feed_factor
+from . import groups_si as _si
 from . import units
 from .film_models import FILM_MODELS, resolve_film_model, unknown_film_model
 
@@ -373,7 +374,7 @@ class Bearing:
         """ω in rad/s at compressibility number Λ: ω = Λ p_a C²/(6 μ R²)."""
         lam = check_number("compressibility Λ", compressibility)
         g = self.gas
-        return lam * g.ambient_pressure * self.clearance**2 / (6.0 * g.viscosity * self.radius**2)
+        return _si.angular_speed(lam, self.radius, self.clearance, g.viscosity, g.ambient_pressure)
 
     def speed_rpm_at(self, compressibility: float) -> float:
         """Journal speed in rpm at compressibility number Λ."""
@@ -383,41 +384,41 @@ class Bearing:
         """Compressibility number Λ = 6 μ ω/p_a (R/C)² at a speed in rpm (>= 0)."""
         omega = check_number("speed_rpm", speed_rpm, high=MAX_SPEED_RPM, unit="rpm") * 2.0 * math.pi / 60.0
         g = self.gas
-        return 6.0 * g.viscosity * omega / g.ambient_pressure * (self.radius / self.clearance) ** 2
+        return _si.compressibility(omega, self.radius, self.clearance, g.viscosity, g.ambient_pressure)
 
     # ------------------------------------------------------------------ groups
 
     def support_stiffness_parameter(self, stiffness: float) -> float:
         """K̄_p = k_p C/(p_a L D) for a stiffness in N/m (inf stays inf)."""
         k = check_number("support stiffness k_p", stiffness, allow_inf=True, unit="N/m")
-        return math.inf if math.isinf(k) else k * self.clearance / (self.gas.ambient_pressure * self.length
-                                                                     * self.diameter)
+        return _si.support_stiffness(k, self.length, self.diameter, self.clearance, self.gas.ambient_pressure)
 
     def support_damping_parameter(self, damping: float) -> float:
         """C̄_p = 2 c_p C³/(μ R² L D) for a damping in N s/m."""
         c = check_number("support damping c_p", damping, unit="N s/m")
-        return 2.0 * c * self.clearance**3 / (self.gas.viscosity * self.radius**2 * self.length * self.diameter)
+        return _si.support_damping(c, self.length, self.diameter, self.clearance, self.gas.viscosity)
 
     def support_stiffness_from_parameter(self, kp: float) -> float:
         """k_p in N/m from K̄_p (the inverse of :meth:`support_stiffness_parameter`)."""
-        return check_number("K̄p", kp, allow_inf=True) * self.gas.ambient_pressure * self.length * self.diameter \
-            / self.clearance
+        return _si.support_stiffness_from_group(check_number("K̄p", kp, allow_inf=True), self.length, self.diameter,
+                                                self.clearance, self.gas.ambient_pressure)
 
     def support_damping_from_parameter(self, cp: float) -> float:
         """c_p in N s/m from C̄_p (the inverse of :meth:`support_damping_parameter`)."""
-        return check_number("C̄p", cp) * self.gas.viscosity * self.radius**2 * self.length * self.diameter \
-            / (2.0 * self.clearance**3)
+        return _si.support_damping_from_group(check_number("C̄p", cp), self.length, self.diameter, self.clearance,
+                                              self.gas.viscosity)
 
     def damping_to_stiffness_time(self, cp_over_kp: float) -> float:
         """The dimensional ratio c_p/k_p in seconds from C̄_p/K̄_p (section 4.1): (C̄_p/K̄_p) μ R²/(2 C² p_a)."""
         r = check_number("cp_over_kp C̄p/K̄p", cp_over_kp)
-        return r * self.gas.viscosity * self.radius**2 / (2.0 * self.clearance**2 * self.gas.ambient_pressure)
+        return _si.damping_to_stiffness_time(r, self.radius, self.clearance, self.gas.viscosity,
+                                             self.gas.ambient_pressure)
 
     def rotor_mass_from_parameter(self, q: float) -> float:
         """m_r in kg from Q (the inverse of the rotor-mass group)."""
         g = self.gas
-        return check_positive("Q", q) * g.viscosity**2 * self.radius**4 * self.length * self.diameter \
-            / (2.0 * g.ambient_pressure * self.clearance**5)
+        return _si.rotor_mass_from_group(check_positive("Q", q), self.length, self.diameter, self.clearance,
+                                         g.viscosity, g.ambient_pressure)
 
     def feeding_parameter_value(self) -> float:
         """Λ_s: as given, or from the holes (orifice 6μNa²√(ℜT)/(p_aC³), inherent 6μNd√(ℜT)/(p_aC²))."""
@@ -426,11 +427,8 @@ class Bearing:
         if self.feed_holes is None or self.feed_hole_diameter is None:
             return 0.0
         g = self.gas
-        srt = math.sqrt(g.gas_constant * g.temperature)
-        n, d, c = self.feed_holes, self.feed_hole_diameter, self.clearance
-        if self.feed == "orifice":
-            return 6.0 * g.viscosity * n * (d / 2.0) ** 2 * srt / (g.ambient_pressure * c**3)
-        return 6.0 * g.viscosity * n * d * srt / (g.ambient_pressure * c**2)
+        return _si.feeding_parameter(self.feed, self.feed_holes, self.feed_hole_diameter, self.clearance,
+                                     g.viscosity, g.ambient_pressure, math.sqrt(g.gas_constant * g.temperature))
 
     def line_feed_factor_value(self) -> float:
         """λ: as given, else the source/sink value of 2.3.25a from the holes, else 1 (no correction)."""
@@ -445,7 +443,7 @@ class Bearing:
         """The thesis' dimensionless groups of this bearing, computed once (see the module table)."""
         g = self.gas
         pa, mu = g.ambient_pressure, g.viscosity
-        L, D, C, R = self.length, self.diameter, self.clearance, self.radius
+        L, D, C = self.length, self.diameter, self.clearance
         return Groups(
             supply_pressure=(self.supply_gauge_pressure + pa) / pa,
             length_to_diameter=L / D,
@@ -453,8 +451,8 @@ class Bearing:
             feed=self.feed,
             line_feed_factor=self.line_feed_factor_value(),
             discharge_coefficient=self.discharge_coefficient,
-            load=self.static_load / (pa * L * D),
-            rotor_mass=2.0 * self.rotor_mass * pa * C**5 / (mu**2 * R**4 * L * D),
+            load=_si.load(self.static_load, L, D, pa),
+            rotor_mass=_si.rotor_mass(self.rotor_mass, L, D, C, mu, pa),
             mass_ratio=self.sleeve_mass / self.rotor_mass,
             support_stiffness=self.support_stiffness_parameter(self.support.stiffness),
             support_damping=self.support_damping_parameter(self.support.damping),

@@ -1,6 +1,7 @@
-"""The one place where physical units meet the thesis' dimensionless groups.
+"""The thesis' inch-lbf-s units: conversions to SI, and the groups from inch data (through SI).
 
-Everything else in ``gbcore`` is dimensionless.  The thesis works in the
+The groups are computed in one place, in SI (:mod:`gbcore.model.groups_si`); the
+functions here check their inch arguments, convert them and call it.  Everything else in ``gbcore`` is dimensionless.  The thesis works in the
 inch-pound-force-second system, and so do the functions here unless their name
 ends in ``_si``: lengths in inches (in), forces in pound-force (lbf), masses
 given as *weights* in lbf (converted with standard gravity), pressures in
@@ -32,6 +33,7 @@ import math
 
 
 from ..theory.checks import check_array, check_non_negative, check_positive
+from . import groups_si as _si
 
 #: metres per inch
 METRE_PER_INCH = 0.0254
@@ -62,6 +64,9 @@ GRAVITY_SI = STANDARD_GRAVITY_SI
 KG_PER_LB = NEWTON_PER_LBF / GRAVITY_SI
 #: 0 °C in kelvin
 ZERO_CELSIUS_K = 273.15
+#: N/m per lbf/in (also N s/m per lbf s/in) and kg per lbf s²/in: the inch layer's conversions to SI
+_N_M_PER_LBF_IN = NEWTON_PER_LBF / METRE_PER_INCH
+_KG_PER_LBF_S2_IN = NEWTON_PER_LBF / METRE_PER_INCH
 
 
 def _finite_values(name: str, value):
@@ -97,7 +102,8 @@ def compressibility_number(speed_rpm: float, radius_in: float, clearance_in: flo
     C = check_positive("clearance_in", clearance_in, "in")
     mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
-    return 6.0 * mu * omega / pa * (R / C) ** 2
+    return _si.compressibility(omega, R * METRE_PER_INCH, C * METRE_PER_INCH, mu * PASCAL_SECOND_PER_REYN,
+                               pa * PASCAL_PER_PSI)
 
 
 def speed_rpm_from_compressibility(compressibility: float, radius_in: float, clearance_in: float,
@@ -112,7 +118,8 @@ def speed_rpm_from_compressibility(compressibility: float, radius_in: float, cle
     C = check_positive("clearance_in", clearance_in, "in")
     mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
-    omega = lam * pa * C**2 / (6.0 * mu * R**2)
+    omega = _si.angular_speed(lam, R * METRE_PER_INCH, C * METRE_PER_INCH, mu * PASCAL_SECOND_PER_REYN,
+                              pa * PASCAL_PER_PSI)
     return omega * 60.0 / (2.0 * math.pi)
 
 
@@ -138,8 +145,8 @@ def rotor_mass_parameter(rotor_weight_lbf: float, length_in: float, diameter_in:
     C = check_positive("clearance_in", clearance_in, "in")
     mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
-    R = D / 2.0
-    return 2.0 * m * pa * C**5 / (mu**2 * R**4 * L * D)
+    return _si.rotor_mass(m * _KG_PER_LBF_S2_IN, L * METRE_PER_INCH, D * METRE_PER_INCH, C * METRE_PER_INCH,
+                          mu * PASCAL_SECOND_PER_REYN, pa * PASCAL_PER_PSI)
 
 
 def load_parameter(load_lbf: float, length_in: float, diameter_in: float,
@@ -149,7 +156,7 @@ def load_parameter(load_lbf: float, length_in: float, diameter_in: float,
     L = check_positive("length_in", length_in, "in")
     D = check_positive("diameter_in", diameter_in, "in")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
-    return W / (pa * L * D)
+    return _si.load(W * NEWTON_PER_LBF, L * METRE_PER_INCH, D * METRE_PER_INCH, pa * PASCAL_PER_PSI)
 
 
 def mass_ratio(bearing_weight_lbf: float, rotor_weight_lbf: float) -> float:
@@ -172,7 +179,8 @@ def support_stiffness_parameter(stiffness_lbf_in: float, length_in: float, diame
     D = check_positive("diameter_in", diameter_in, "in")
     C = check_positive("clearance_in", clearance_in, "in")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
-    return k * C / (pa * L * D)
+    return _si.support_stiffness(k * _N_M_PER_LBF_IN, L * METRE_PER_INCH, D * METRE_PER_INCH, C * METRE_PER_INCH,
+                                 pa * PASCAL_PER_PSI)
 
 
 def support_damping_parameter(damping_lbf_s_in: float, length_in: float, diameter_in: float,
@@ -188,16 +196,20 @@ def support_damping_parameter(damping_lbf_s_in: float, length_in: float, diamete
     D = check_positive("diameter_in", diameter_in, "in")
     C = check_positive("clearance_in", clearance_in, "in")
     mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
-    R = D / 2.0
-    return 2.0 * c * C**3 / (mu * R**2 * L * D)
+    return _si.support_damping(c * _N_M_PER_LBF_IN, L * METRE_PER_INCH, D * METRE_PER_INCH, C * METRE_PER_INCH,
+                               mu * PASCAL_SECOND_PER_REYN)
 
 
 def support_stiffness_from_parameter(kp: float, length_in: float, diameter_in: float,
                                      clearance_in: float, ambient_psi: float = AMBIENT_PSI) -> float:
     """Support stiffness in lbf/in from K̄_p; inverse of :func:`support_stiffness_parameter`."""
     k = check_non_negative("kp", kp)
-    return k * check_positive("ambient_psi", ambient_psi, "psi") * check_positive("length_in", length_in, "in") \
-        * check_positive("diameter_in", diameter_in, "in") / check_positive("clearance_in", clearance_in, "in")
+    L = check_positive("length_in", length_in, "in")
+    D = check_positive("diameter_in", diameter_in, "in")
+    C = check_positive("clearance_in", clearance_in, "in")
+    pa = check_positive("ambient_psi", ambient_psi, "psi")
+    return _si.support_stiffness_from_group(k, L * METRE_PER_INCH, D * METRE_PER_INCH, C * METRE_PER_INCH,
+                                            pa * PASCAL_PER_PSI) / _N_M_PER_LBF_IN
 
 
 def support_damping_from_parameter(cp: float, length_in: float, diameter_in: float,
@@ -208,7 +220,8 @@ def support_damping_from_parameter(cp: float, length_in: float, diameter_in: flo
     D = check_positive("diameter_in", diameter_in, "in")
     C = check_positive("clearance_in", clearance_in, "in")
     mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
-    return c * mu * (D / 2.0) ** 2 * L * D / (2.0 * C**3)
+    return _si.support_damping_from_group(c, L * METRE_PER_INCH, D * METRE_PER_INCH, C * METRE_PER_INCH,
+                                          mu * PASCAL_SECOND_PER_REYN) / _N_M_PER_LBF_IN
 
 
 def damping_to_stiffness_time(cp_over_kp: float, radius_in: float, clearance_in: float,
@@ -223,7 +236,8 @@ def damping_to_stiffness_time(cp_over_kp: float, radius_in: float, clearance_in:
     C = check_positive("clearance_in", clearance_in, "in")
     mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
-    return r * mu * R**2 / (2.0 * C**2 * pa)
+    return _si.damping_to_stiffness_time(r, R * METRE_PER_INCH, C * METRE_PER_INCH, mu * PASCAL_SECOND_PER_REYN,
+                                         pa * PASCAL_PER_PSI)
 
 
 def support_damping_fraction_of_critical(kp: float, cp: float, rotor_mass_param: float) -> float:
@@ -255,7 +269,8 @@ def angular_speed_from_compressibility(compressibility: float, radius_in: float,
     C = check_positive("clearance_in", clearance_in, "in")
     mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
-    return lam * pa * C**2 / (6.0 * mu * R**2)
+    return _si.angular_speed(lam, R * METRE_PER_INCH, C * METRE_PER_INCH, mu * PASCAL_SECOND_PER_REYN,
+                             pa * PASCAL_PER_PSI)
 
 
 def rotor_mass_from_parameter(rotor_mass_param: float, length_in: float, diameter_in: float,
@@ -272,7 +287,8 @@ def rotor_mass_from_parameter(rotor_mass_param: float, length_in: float, diamete
     C = check_positive("clearance_in", clearance_in, "in")
     mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
-    return q * mu**2 * (D / 2.0) ** 4 * L * D / (2.0 * pa * C**5)
+    return _si.rotor_mass_from_group(q, L * METRE_PER_INCH, D * METRE_PER_INCH, C * METRE_PER_INCH,
+                                     mu * PASCAL_SECOND_PER_REYN, pa * PASCAL_PER_PSI) / _KG_PER_LBF_S2_IN
 
 
 def film_stiffness_from_coefficient(stiffness_coefficient, length_in: float, diameter_in: float,
@@ -288,7 +304,8 @@ def film_stiffness_from_coefficient(stiffness_coefficient, length_in: float, dia
     D = check_positive("diameter_in", diameter_in, "in")
     C = check_positive("clearance_in", clearance_in, "in")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
-    return k * (pa * L * D / C)
+    return _si.film_stiffness(k, L * METRE_PER_INCH, D * METRE_PER_INCH, C * METRE_PER_INCH,
+                              pa * PASCAL_PER_PSI) / _N_M_PER_LBF_IN
 
 
 def film_damping_from_coefficient(damping_coefficient, compressibility: float, length_in: float,
@@ -308,7 +325,8 @@ def film_damping_from_coefficient(damping_coefficient, compressibility: float, l
     D = check_positive("diameter_in", diameter_in, "in")
     C = check_positive("clearance_in", clearance_in, "in")
     mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
-    return c * (6.0 * mu * (D / 2.0) ** 2 * L * D / (lam * C**3))
+    return _si.film_damping(c, lam, L * METRE_PER_INCH, D * METRE_PER_INCH, C * METRE_PER_INCH,
+                            mu * PASCAL_SECOND_PER_REYN) / _N_M_PER_LBF_IN
 
 
 def si_from_lbf_per_in(stiffness_lbf_in):
@@ -369,11 +387,9 @@ def feeding_parameter(kind: str, n_holes: int, hole_diameter_in: float, clearanc
     C = check_positive("clearance_in", clearance_in, "in")
     mu = check_positive("viscosity_reyn", viscosity_reyn, "reyn")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
-    srt = sqrt_gas_constant_temperature(temperature_c)
-    if kind == "orifice":
-        a = d / 2.0
-        return 6.0 * mu * n_holes * a**2 * srt / (pa * C**3)
-    return 6.0 * mu * n_holes * d * srt / (pa * C**2)
+    srt = sqrt_gas_constant_temperature(temperature_c) * METRE_PER_INCH
+    return _si.feeding_parameter(kind, n_holes, d * METRE_PER_INCH, C * METRE_PER_INCH, mu * PASCAL_SECOND_PER_REYN,
+                                 pa * PASCAL_PER_PSI, srt)
 
 
 # --------------------------------------------------------------------------- SI helpers

@@ -1,0 +1,110 @@
+"""The thesis' dimensionless groups from SI quantities: the one place they are computed.
+
+:class:`gbcore.model.bearing.Bearing` forms its :class:`~gbcore.model.bearing.Groups`
+with these functions; the inch-lbf functions of :mod:`gbcore.model.units` convert
+their arguments to SI and call them (they compute nothing of their own).  Inputs
+are SI (m, kg, N, Pa, Pa s, rad/s, N/m, N s/m) and already checked by the caller.
+
+=================================  ================================================  ==========
+group (thesis symbol)              definition (SI)                                    source
+=================================  ================================================  ==========
+compressibility number Λ           6 μ ω / p_a (R/C)²                                 nomenclature
+feeding parameter Λ_s              orifice 6 μ N a² √(ℜT)/(p_a C³);                   section 6.1
+                                   inherent 6 μ N d √(ℜT)/(p_a C²)
+load W̄                             W / (p_a L D)                                      section 3.4
+rotor mass Q                       2 m_r p_a C⁵ / (μ² R⁴ L D)                         section 3.4
+support stiffness K̄_p              k_p C / (p_a L D)                                  section 4.1
+support damping C̄_p                2 c_p C³ / (μ R² L D)                              section 4.1
+=================================  ================================================  ==========
+
+Examples
+--------
+The thesis' rig (R = 0.5 in, C = 0.0013 in, μ = 2.62e-9 reyn, p_a = 14.7 psi) at 60,365 rpm is Λ = 1:
+
+>>> import math
+>>> R, C, mu, pa = 0.0127, 3.302e-5, 1.8064e-5, 101352.9
+>>> round(compressibility(60365 * 2 * math.pi / 60, R, C, mu, pa), 3)
+1.0
+"""
+from __future__ import annotations
+
+import math
+
+__all__ = ["compressibility", "angular_speed", "load", "rotor_mass", "rotor_mass_from_group", "support_stiffness",
+           "support_stiffness_from_group", "support_damping", "support_damping_from_group",
+           "damping_to_stiffness_time", "feeding_parameter", "film_stiffness", "film_damping"]
+
+
+def compressibility(omega, radius, clearance, viscosity, ambient_pressure):
+    """Λ = 6 μ ω/p_a (R/C)² (nomenclature) at the journal speed ω, rad/s."""
+    return 6.0 * viscosity * omega / ambient_pressure * (radius / clearance) ** 2
+
+
+def angular_speed(lam, radius, clearance, viscosity, ambient_pressure):
+    """ω in rad/s at Λ: ω = Λ p_a C²/(6 μ R²), the inverse of :func:`compressibility`."""
+    return lam * ambient_pressure * clearance**2 / (6.0 * viscosity * radius**2)
+
+
+def load(force, length, diameter, ambient_pressure):
+    """W̄ = W/(p_a L D) (section 3.4)."""
+    return force / (ambient_pressure * length * diameter)
+
+
+def rotor_mass(mass, length, diameter, clearance, viscosity, ambient_pressure):
+    """Q = 2 m_r p_a C⁵/(μ² R⁴ L D) (section 3.4); equivalently 72 m_r C ω²/(Λ² p_a L D), the mass term
+    γ²Λ²Q/72 of eq. 3.2.4."""
+    r = diameter / 2.0
+    return 2.0 * mass * ambient_pressure * clearance**5 / (viscosity**2 * r**4 * length * diameter)
+
+
+def rotor_mass_from_group(q, length, diameter, clearance, viscosity, ambient_pressure):
+    """m_r from Q, the inverse of :func:`rotor_mass`."""
+    r = diameter / 2.0
+    return q * viscosity**2 * r**4 * length * diameter / (2.0 * ambient_pressure * clearance**5)
+
+
+def support_stiffness(stiffness, length, diameter, clearance, ambient_pressure):
+    """K̄_p = k_p C/(p_a L D) (section 4.1); infinity (a rigid support) stays infinity."""
+    return math.inf if math.isinf(stiffness) else stiffness * clearance / (ambient_pressure * length * diameter)
+
+
+def support_stiffness_from_group(kp, length, diameter, clearance, ambient_pressure):
+    """k_p from K̄_p, the inverse of :func:`support_stiffness`."""
+    return kp * ambient_pressure * length * diameter / clearance
+
+
+def support_damping(damping, length, diameter, clearance, viscosity):
+    """C̄_p = 2 c_p C³/(μ R² L D) (section 4.1); equivalently 12 c_p C ω/(Λ p_a L D), the term jγΛC̄_p/12
+    of eq. 3.2.4."""
+    r = diameter / 2.0
+    return 2.0 * damping * clearance**3 / (viscosity * r**2 * length * diameter)
+
+
+def support_damping_from_group(cp, length, diameter, clearance, viscosity):
+    """c_p from C̄_p, the inverse of :func:`support_damping`."""
+    r = diameter / 2.0
+    return cp * viscosity * r**2 * length * diameter / (2.0 * clearance**3)
+
+
+def damping_to_stiffness_time(cp_over_kp, radius, clearance, viscosity, ambient_pressure):
+    """c_p/k_p in seconds from C̄_p/K̄_p (section 4.1): (C̄_p/K̄_p) μ R²/(2 C² p_a)."""
+    return cp_over_kp * viscosity * radius**2 / (2.0 * clearance**2 * ambient_pressure)
+
+
+def feeding_parameter(kind, holes, hole_diameter, clearance, viscosity, ambient_pressure, sqrt_rt):
+    """Λ_s (nomenclature, section 6.1): orifice 6 μ N a² √(ℜT)/(p_a C³) (a the hole radius), inherent
+    6 μ N d √(ℜT)/(p_a C²) (curtain area π d h); ``sqrt_rt`` is √(ℜT), m/s."""
+    if kind == "orifice":
+        return 6.0 * viscosity * holes * (hole_diameter / 2.0) ** 2 * sqrt_rt / (ambient_pressure * clearance**3)
+    return 6.0 * viscosity * holes * hole_diameter * sqrt_rt / (ambient_pressure * clearance**2)
+
+
+def film_stiffness(coefficient, length, diameter, clearance, ambient_pressure):
+    """Film stiffness k from the dimensionless K̄ = k C/(p_a L D) (eqs 2.3.29-2.3.36)."""
+    return coefficient * (ambient_pressure * length * diameter / clearance)
+
+
+def film_damping(coefficient, lam, length, diameter, clearance, viscosity):
+    """Film damping c from C̄ = c C ω/(p_a L D) at Λ: c = 6 μ R² L D C̄/(Λ C³)."""
+    r = diameter / 2.0
+    return coefficient * (6.0 * viscosity * r**2 * length * diameter / (lam * clearance**3))
