@@ -47,6 +47,7 @@ The thesis' rig bearing on two 60° Viton O-rings at 45 psig:
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field, replace
 
 from ..theory import film as _film
@@ -61,6 +62,30 @@ __all__ = ["Gas", "Support", "Bearing", "Groups", "AIR"]
 
 #: the highest speed a bearing is asked about, rpm (far above any gas bearing's)
 MAX_SPEED_RPM = 1.0e8
+
+
+# =========================================================================== pint at the door
+
+#: the SI unit of each field a Bearing or a Support takes as a pint Quantity
+SI_UNITS = {"diameter": "m", "length": "m", "clearance": "m", "rotor_mass": "kg", "sleeve_mass": "kg",
+            "supply_gauge_pressure": "Pa", "feed_hole_diameter": "m", "load": "N", "speed_rpm": "rpm",
+            "max_speed_rpm": "rpm", "stiffness": "N/m", "damping": "N*s/m"}
+#: below this gauge supply (Pa) a fed bearing was probably given in bar or psi
+LOW_SUPPLY_PA = 1000.0
+
+
+def _to_si(record) -> None:
+    """Replace every pint Quantity among ``record``'s fields by its magnitude in SI (:data:`SI_UNITS`);
+    ValueError naming the field, its value and the unit expected for a wrong dimension."""
+    for name, unit in SI_UNITS.items():
+        value = getattr(record, name, None)
+        if not (hasattr(value, "magnitude") and hasattr(value, "dimensionality") and hasattr(value, "to")):
+            continue
+        try:
+            si = value.to(unit).magnitude
+        except Exception:       # pint's DimensionalityError (pint is imported only by the caller)
+            raise ValueError(f"{name} must be a quantity in {unit} (or one convertible to it); got {value}") from None
+        object.__setattr__(record, name, float(si))
 
 
 # =========================================================================== gas
@@ -136,12 +161,16 @@ class Support:
     damping : float
         c_p, N s/m (>= 0).
     label : str
-        Where the values came from.
+        Where the values came from (default: the values themselves).
+
+    ``stiffness`` and ``damping`` may be pint Quantities (converted to N/m and N s/m).
 
     Examples
     --------
     >>> Support.rigid_support().rigid
     True
+    >>> Support(2.0e6, 500.0).label
+    'stiffness 2e+06 N/m, damping 500 N s/m'
     >>> round(Support.from_orings("viton 60").stiffness)      # N/m: 2 × 15,800 lbf/in
     5534008
     """
@@ -151,8 +180,12 @@ class Support:
     label: str = ""
 
     def __post_init__(self):
-        check_number("support stiffness k_p", self.stiffness, allow_inf=True, unit="N/m")
-        check_number("support damping c_p", self.damping, unit="N s/m")
+        _to_si(self)
+        k = check_number("support stiffness k_p", self.stiffness, allow_inf=True, unit="N/m")
+        c = check_number("support damping c_p", self.damping, unit="N s/m")
+        if not self.label:
+            object.__setattr__(self, "label", "rigid (sleeve fixed)" if math.isinf(k) and c == 0.0
+                               else f"stiffness {k:g} N/m, damping {c:g} N s/m")
 
     @property
     def rigid(self) -> bool:
@@ -210,7 +243,8 @@ class Bearing:
     feeding_parameter : float or None
         Λ_s given directly (as section 3.4 gives it) instead of from the holes.
     discharge_coefficient : float
-        C_D in (0, 1].
+        C_D in (0, 1]; default 1.0 (the ideal restrictor of the design study of section 3.4).  The thesis'
+        rig (chapter 6) uses 0.6: give it explicitly for a real restrictor.
     line_feed_factor : float or None
         λ of eq. 2.3.25a; None: the source/sink value from the holes.
     support : Support
@@ -229,6 +263,25 @@ class Bearing:
     title, note, source : str
     unit_system : {"SI", "inch"}
         The units the bearing was given in (for reports; the values here are SI).
+
+    Every dimensional field may be a pint Quantity (``3 * ureg.bar``, ``25 * ureg.mm``): it is converted to
+    SI (:data:`SI_UNITS`), and one of the wrong dimension is refused naming the field.  A fed bearing whose
+    supply is below 1 kPa gauge warns that it was probably given in bar or psi.
+
+    Examples
+    --------
+    >>> import pint
+    >>> ureg = pint.UnitRegistry()
+    >>> b = Bearing(diameter=25 * ureg.mm, length=25 * ureg.mm, clearance=33 * ureg.um, rotor_mass=1.3,
+    ...             sleeve_mass=0.5, supply_gauge_pressure=3 * ureg.bar, feed="inherent", feed_holes=8,
+    ...             feed_hole_diameter=0.34 * ureg.mm, discharge_coefficient=0.6)
+    >>> b.diameter, b.supply_gauge_pressure
+    (0.025, 300000.0)
+    >>> Bearing(diameter=25 * ureg.mm, length=25 * ureg.mm, clearance=33 * ureg.kg, rotor_mass=1.3,
+    ...         sleeve_mass=0.5)
+    Traceback (most recent call last):
+    ...
+    ValueError: clearance must be a quantity in m (or one convertible to it); got 33 kilogram
     """
 
     diameter: float
@@ -256,6 +309,7 @@ class Bearing:
     unit_system: str = "SI"
 
     def __post_init__(self):
+        _to_si(self)
         d = check_positive("diameter D", self.diameter, "m")
         check_positive("length L", self.length, "m")
         check_number("clearance C (between 1e-6 of the journal radius and the radius)", self.clearance,
@@ -276,6 +330,10 @@ class Bearing:
             raise ValueError("an externally pressurised bearing needs feed_holes and feed_hole_diameter "
                              "(or its feeding_parameter Λ_s)")
         check_number("discharge_coefficient C_D", self.discharge_coefficient, low=0.0, low_open=True, high=1.0)
+        if 0.0 < self.supply_gauge_pressure < LOW_SUPPLY_PA:
+            warnings.warn(f"supply_gauge_pressure = {self.supply_gauge_pressure:g} Pa is below 1 kPa gauge: was it "
+                          "given in bar or psi? (it is in Pa; a pint Quantity such as 3 * ureg.bar is converted)",
+                          UserWarning, stacklevel=3)
         if self.line_feed_factor is not None:
             check_positive("line_feed_factor λ", self.line_feed_factor)
         if not isinstance(self.support, Support):
