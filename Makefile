@@ -84,10 +84,8 @@ test: $(STAMP)
 	  test $$status -eq 0 || exit $$status; \
 	  $(MAKE) --no-print-directory browser-tests-only
 
-# The unit tests, and the numpydoc examples of the front door and the model layer (run as doctests).
-DOCTESTS := gbcore/__init__.py gbcore/model gbcore/theory/checks.py gbcore/theory/cache.py gbcore/theory/feeding.py \
-            gbcore/theory/film.py \
-            gbcore/theory/reynolds.py gbcore/thesis/cases.py gbcore/views/plotting/tables.py
+# The unit tests, and the numpydoc examples of every module of gbcore and of the README (run as doctests).
+DOCTESTS := gbcore README.md --doctest-glob=README.md
 
 # (-p no:nbval: the notebook plugin's import, ~2 s in every test process, is not needed here.)
 pytest: $(STAMP)
