@@ -421,45 +421,34 @@ def analyse(subject, speed_rpm: float | None = None, film_model=None, *, compres
             **deprecated) -> Analysis:
     """Every threshold of a bearing, its synchronous whirl speeds and the stability of an operating speed.
 
-    The pieces, each a function of this module: the window (:func:`search_window`), the search
-    (:func:`find_thresholds`, section 3.3), the synchronous speeds (:func:`synchronous_speeds`), the
-    verdict (:func:`operating_verdict`) and the warnings (:func:`analysis_warnings`).
+    In pieces: the window (:func:`search_window`), the search (:func:`find_thresholds`, section 3.3), the
+    synchronous speeds (:func:`synchronous_speeds`), the verdict (:func:`operating_verdict`), the warnings
+    (:func:`analysis_warnings`).  Returns an :class:`Analysis`; its ``first_onset_rpm`` None means no onset
+    up to ``searched_to_rpm``.
 
     Parameters
     ----------
     subject : Bearing or Groups
         The bearing (its :meth:`~gbcore.model.bearing.Bearing.groups` are formed once) or its groups.
-    speed_rpm : float, optional
-        Operating speed, rpm; default the bearing's ``speed_rpm``.
+    speed_rpm, compressibility : float, optional
+        The operating point in rpm (default the bearing's ``speed_rpm``) or, for groups without a speed
+        scale, as Λ; not both.
     film_model : str or ModelVariant, optional
-        The film model (a key of :data:`gbcore.model.film_models.FILM_MODELS`); default the bearing's
-        ``film_model``, or "reference" (the clean theory).  (``model=`` is its old name, still accepted.)
-    compressibility : float, optional
-        The operating point as Λ instead (for groups without a speed scale); not with ``speed_rpm``.
+        A key of :data:`gbcore.model.film_models.FILM_MODELS`; default the bearing's, or "reference" (the
+        clean theory).  ``model=`` is its old name, still accepted with a DeprecationWarning.
     max_speed_rpm : float, optional
         Top of the search, rpm; default the bearing's ``max_speed_rpm``, else 2 × the operating speed, else Λ = 3.
-    lambda_range : (float, float), optional
-        The Λ window instead (``max_speed_rpm`` is then ignored).
-    gamma_range : (float, float)
-        The γ window.
+    lambda_range, gamma_range : (float, float)
+        The Λ window instead of ``max_speed_rpm``; the γ window.
     increments : int, optional
         Axial increments of the G-function march; default the bearing's (10).
     synchronous : bool
         Whether to find the synchronous whirl speeds.
     grid : ImpedanceGrid, optional
-        A film impedance grid to reuse (built for the same film; the stability maps share one per
-        pressure); by default one is built (and cached) for the window.
+        A film impedance grid of the same film to reuse; by default one is built (and cached) for the window.
     film : {"linearized", "full"}
-        "linearized" (default): Lund's linearized ph film of the thesis.  "full": each threshold is
-        polished on the full Reynolds equation from the linearized one
-        (:func:`gbcore.theory.reynolds_dynamic.full_film_thresholds`, the reference model only; about
-        a second per threshold); a threshold the linearized film does not have is not found.  The
-        synchronous speeds and the operating ε₀ stay those of the linearized film.
-
-    Returns
-    -------
-    Analysis
-        Its ``first_onset_rpm`` is None when there is no onset up to ``searched_to_rpm``.
+        Lund's linearized film (default), or each threshold polished on the full Reynolds equation
+        (:func:`gbcore.theory.reynolds_dynamic.full_film_thresholds`; the synchronous speeds and ε₀ stay linearized).
     """
     film_model = _deprecated_model(film_model, deprecated)
     if isinstance(subject, Bearing):
