@@ -489,26 +489,50 @@ def _deprecated_model(film_model, deprecated: dict):
 
 
 def format_report(out: dict) -> str:
-    """A short text report of an :class:`Analysis` (given as its ``as_dict()``)."""
+    """A short text report of an :class:`Analysis` (given as its ``as_dict()``): speeds in rpm, or as Λ for
+    groups without a speed scale.
+
+    Examples
+    --------
+    >>> from gbcore.thesis.cases import design_groups
+    >>> g = design_groups(support_stiffness=10.0, support_damping=10.0).with_(rpm_per_compressibility=None)
+    >>> a = analyse(g, lambda_range=(0.4, 2.5), compressibility=1.0)
+    >>> print("\\n".join(format_report(a.as_dict()).splitlines()[4:7]))
+      thresholds searched Λ = 0.4-2.5:
+            Λ = 0.9795  onset     (γ = 0.448, forward rotor mode)
+      at (Λ = 1.0000, ε0 = 0.122): UNSTABLE; last onset at Λ = 0.9795
+    """
     g = out["groups"]
+    top_lam = out["search_lambda"][1]
+
+    def at(rpm, lam) -> str:
+        return f"Λ = {lam:.4g}" if rpm is None else f"{rpm:,.0f} rpm"
+
     kp = "rigid" if g["support_stiffness"] is None else f"{g['support_stiffness']:.3f}"
-    lines = [out["title"],
-             f"  support: {out['support']}",
-             f"  supply {out['supply_gauge_psi']:.2f} psig; film model: {out['film_model']} "
-             + (f"(file in {out['units']} units)" if out.get("file") else f"(given in {out['units']} units)"),
-             f"  groups: Ps = {g['supply_pressure']:.4f}, Λs = {g['feeding_parameter']:.4f}, "
-             f"λ = {g['line_feed_factor']:.3f}, CD = {g['discharge_coefficient']:.2f}, "
-             f"L/D = {g['length_to_diameter']:.3f}",
-             f"          W = {g['load']:.4f}, Q = {g['rotor_mass']:.2f}, m = {g['mass_ratio']:.4f}, "
-             f"Kp = {kp}, Cp = {g['support_damping']:.3f}",
-             f"  thresholds searched {out['search_rpm'][0]:,.0f}-{out['search_rpm'][1]:,.0f} rpm:"]
+    lines = [out["title"]]
+    if out["supply_gauge_psi"] is not None:
+        lines += [f"  support: {out['support']}",
+                  f"  supply {out['supply_gauge_psi']:.2f} psig; film model: {out['film_model']} "
+                  + (f"(file in {out['units']} units)" if out.get("file") else f"(given in {out['units']} units)")]
+    else:
+        lines.append(f"  film model: {out['film_model']} (given as dimensionless groups)")
+    lines += [f"  groups: Ps = {g['supply_pressure']:.4f}, Λs = {g['feeding_parameter']:.4f}, "
+              f"λ = {g['line_feed_factor']:.3f}, CD = {g['discharge_coefficient']:.2f}, "
+              f"L/D = {g['length_to_diameter']:.3f}",
+              f"          W = {g['load']:.4f}, Q = {g['rotor_mass']:.2f}, m = {g['mass_ratio']:.4f}, "
+              f"Kp = {kp}, Cp = {g['support_damping']:.3f}"]
+    rpm = out["search_rpm"]
+    hi = at(None if rpm is None else rpm[1], top_lam)
+    lines.append(f"  thresholds searched Λ = {out['search_lambda'][0]:.4g}-{top_lam:.4g}:" if rpm is None
+                 else f"  thresholds searched {rpm[0]:,.0f}-{rpm[1]:,.0f} rpm:")
     if not out["thresholds"]:
-        lines.append(f"    none: no threshold up to {out['searched_to_rpm']:,.0f} rpm (the top of the search)")
+        lines.append(f"    none: no threshold up to {hi} (the top of the search)")
     for t in out["thresholds"]:
-        lines.append(f"    {t['speed_rpm']:>10,.0f} rpm  {t['kind']:<9}  whirl {t['whirl_frequency_hz']:8.1f} Hz "
+        whirl = "" if t["whirl_frequency_hz"] is None else f"  whirl {t['whirl_frequency_hz']:8.1f} Hz"
+        lines.append(f"    {at(t['speed_rpm'], t['lambda']):>14}  {t['kind']:<9}{whirl} "
                      f"(γ = {t['gamma']:.3f}, {t['whirl']} {t['mode']} mode)")
-    if out["thresholds"] and out["first_onset_rpm"] is None:
-        lines.append(f"    no onset up to {out['searched_to_rpm']:,.0f} rpm (the top of the search)")
+    if out["thresholds"] and not any(t["kind"] == "onset" for t in out["thresholds"]):
+        lines.append(f"    no onset up to {hi} (the top of the search)")
     for k in ("lower", "upper"):
         s = out["synchronous"].get(k)
         if s is not None:
@@ -516,16 +540,19 @@ def format_report(out: dict) -> str:
     op = out["operating"]
     if op is not None:
         state = "STABLE" if op["stable"] else "UNSTABLE"
-        if op["margin_rpm"] is None:
-            margin = f"no threshold up to {op['stable_to_rpm']:,.0f} rpm"
+        near = op["nearest_threshold_lambda"]
+        if near is None:
+            margin = f"no threshold up to {hi}"
+        elif op["margin_rpm"] is None:
+            margin = f"{'next' if op['stable'] else 'last'} onset at {at(op['nearest_threshold_rpm'], near)}"
         elif op["stable"]:
             margin = (f"next threshold {op['nearest_threshold_rpm']:,.0f} rpm, margin {op['margin_rpm']:+,.0f} rpm "
                       f"({op['margin_percent']:+.1f} %)")
         else:
             margin = (f"threshold {op['nearest_threshold_rpm']:,.0f} rpm lies below, margin "
                       f"{op['margin_rpm']:+,.0f} rpm ({op['margin_percent']:+.1f} %)")
-        lines.append(f"  at {op['speed_rpm']:,.0f} rpm (Λ = {op['lambda']:.4f}, ε0 = {op['eps0']:.3f}): "
-                     f"{state}; {margin}")
+        where = "" if op["speed_rpm"] is None else f"{op['speed_rpm']:,.0f} rpm "
+        lines.append(f"  at {where}(Λ = {op['lambda']:.4f}, ε0 = {op['eps0']:.3f}): {state}; {margin}")
     if not out.get("valid", True):
         lines.append("  CAUTION: part of this result lies where the theory is not trusted (see the notes below)")
     for w in out["warnings"]:

@@ -82,3 +82,12 @@ def test_a_first_analyse_that_compiles_says_so_once(tmp_path):
     runs = [subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env,
                            cwd=Path(__file__).resolve().parents[2]) for _ in range(2)]
     assert [r.stdout.strip() for r in runs] == ["1", "0"], [r.stderr[-500:] for r in runs]
+
+
+def test_the_report_of_groups_without_a_speed_scale_speaks_in_lambda():
+    from gbcore.thesis.cases import design_groups
+
+    g = design_groups(support_stiffness=10.0, support_damping=10.0).with_(rpm_per_compressibility=None)
+    text = gbcore.analyse(g, lambda_range=(0.4, 0.9), compressibility=0.5).report()
+    assert "thresholds searched Λ = 0.4-0.9:" in text and "no threshold up to Λ = 0.9" in text
+    assert "psig" not in text and "rpm" not in text
