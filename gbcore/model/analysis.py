@@ -104,6 +104,12 @@ class OperatingVerdict:
         For a stable speed with no onset above it in the window: the top of the window, rpm.
     nearest_threshold_compressibility : float or None
         The nearest threshold as Λ (always known, with or without a speed scale).
+
+    Examples
+    --------
+    >>> v = OperatingVerdict(30000.0, 0.497, 0.321, True, 35399.0, 5399.0, 18.0, None, 0.586)
+    >>> v.as_dict()["margin_rpm"], v.as_dict()["nearest_threshold_lambda"]
+    (5399.0, 0.586)
     """
 
     speed_rpm: float | None
@@ -152,6 +158,13 @@ class Analysis:
     valid : bool
         False when the whole window could not be searched, or a threshold or the operating point lies
         beyond :data:`gbcore.theory.film.VALID_ECCENTRICITY`; the warnings say why.
+
+    Examples
+    --------
+    >>> import gbcore
+    >>> a = gbcore.analyse(gbcore.Bearing.from_toml("examples/rig.toml"), speed_rpm=10000, max_speed_rpm=20000)
+    >>> a.first_onset_rpm is None, a.searched_to_rpm          # no onset up to 20,000 rpm
+    (True, 20000.0)
     """
 
     groups: Groups
@@ -227,7 +240,17 @@ class Analysis:
 
 
 class CompilationNotice(UserWarning):
-    """Said once per process when an analysis must first compile the film kernels (numba, cached on disk)."""
+    """Said once per process when an analysis must first compile the film kernels (numba, cached on disk).
+
+    Examples
+    --------
+    Silenced like any warning:
+
+    >>> import warnings
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore", CompilationNotice)
+    ...     warnings.warn("compiling", CompilationNotice)      # (nothing is shown)
+    """
 
 
 _compilation_announced = False
@@ -330,7 +353,18 @@ def find_thresholds(groups: Groups, params: _film.FilmParameters, window: tuple,
 
 def synchronous_speeds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, window: tuple) -> dict:
     """The rigid-body synchronous whirl speeds as Λ, {"lower", "upper"} (Fig. 3.4.15), looked for up to
-    the top of the window or Λ = 3, whichever is higher."""
+    the top of the window or Λ = 3, whichever is higher.
+
+    Examples
+    --------
+    >>> import gbcore
+    >>> b = gbcore.Bearing.from_toml("examples/rig.toml")
+    >>> g = b.groups()
+    >>> film, search, found = find_thresholds(g, g.film_parameters(), search_window(g, 30000.0, None),
+    ...                                       DEFAULT_GAMMA_RANGE)
+    >>> {k: round(v, 4) for k, v in synchronous_speeds(film, g.rotor(), search.lambda_range).items()}
+    {'lower': 0.1402, 'upper': 0.5952}
+    """
     return _st.synchronous_whirl_speeds(film, rotor, (window[0], max(window[1], 3.0)), n=80)
 
 
@@ -342,6 +376,17 @@ def operating_verdict(groups: Groups, film: _st.LoadedFilm, search, thresholds: 
     ``search`` is the :class:`~gbcore.theory.stability.ThresholdSearch` that found ``thresholds``; a part of
     the window below the operating point that could not be searched makes the verdict undecidable
     (ValueError).
+
+    Examples
+    --------
+    >>> import gbcore
+    >>> b = gbcore.Bearing.from_toml("examples/rig.toml")
+    >>> g = b.groups()
+    >>> film, search, found = find_thresholds(g, g.film_parameters(), search_window(g, 30000.0, None),
+    ...                                       DEFAULT_GAMMA_RANGE)
+    >>> v = operating_verdict(g, film, search, found, g.compressibility(30000.0), 30000.0)
+    >>> v.stable, round(v.nearest_threshold_rpm), round(v.margin_percent, 1)
+    (True, 35399, 18.0)
     """
     lam = compressibility
     below = [(a, b) for a, b in search.undefined if a <= lam]
@@ -374,6 +419,18 @@ def analysis_warnings(groups: Groups, bearing: Bearing | None, params: _film.Fil
 
     A part of the window not searched, the full film's limits, O-ring data used away from where they were
     measured, unchoked restrictors, and a state beyond :data:`gbcore.theory.film.VALID_ECCENTRICITY`.
+
+    Examples
+    --------
+    >>> import gbcore
+    >>> b = gbcore.Bearing.from_toml("examples/rig.toml")
+    >>> g = b.groups()
+    >>> film, search, found = find_thresholds(g, g.film_parameters(), search_window(g, 30000.0, None),
+    ...                                       DEFAULT_GAMMA_RANGE)
+    >>> v = operating_verdict(g, film, search, found, g.compressibility(30000.0), 30000.0)
+    >>> notes, valid = analysis_warnings(g, b, g.film_parameters(), search, found, v, "linearized")
+    >>> valid, [" ".join(n.split()[:4]) for n in notes]      # ε₀ lies above where the linearized film is trusted
+    (False, ['O-ring properties are the', 'ε0 = 0.321 exceeds'])
     """
     out = list(search.problems())
     if film == "full":

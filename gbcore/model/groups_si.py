@@ -36,75 +36,155 @@ __all__ = ["compressibility", "angular_speed", "load", "rotor_mass", "rotor_mass
 
 
 def compressibility(omega, radius, clearance, viscosity, ambient_pressure):
-    """Λ = 6 μ ω/p_a (R/C)² (nomenclature) at the journal speed ω, rad/s."""
+    """Λ = 6 μ ω/p_a (R/C)² (nomenclature) at the journal speed ω, rad/s.
+
+    Examples
+    --------
+    >>> round(compressibility(6321.4, 0.0127, 3.302e-5, 1.8064e-5, 101352.9), 4)     # the rig at 60,365 rpm
+    1.0
+    """
     return 6.0 * viscosity * omega / ambient_pressure * (radius / clearance) ** 2
 
 
 def angular_speed(lam, radius, clearance, viscosity, ambient_pressure):
-    """ω in rad/s at Λ: ω = Λ p_a C²/(6 μ R²), the inverse of :func:`compressibility`."""
+    """ω in rad/s at Λ: ω = Λ p_a C²/(6 μ R²), the inverse of :func:`compressibility`.
+
+    Examples
+    --------
+    >>> round(angular_speed(1.0, 0.0127, 3.302e-5, 1.8064e-5, 101352.9) * 60 / (2 * math.pi))   # rpm at Λ = 1
+    60366
+    """
     return lam * ambient_pressure * clearance**2 / (6.0 * viscosity * radius**2)
 
 
 def load(force, length, diameter, ambient_pressure):
-    """W̄ = W/(p_a L D) (section 3.4)."""
+    """W̄ = W/(p_a L D) (section 3.4).
+
+    Examples
+    --------
+    >>> round(load(12.677, 0.0254, 0.0254, 101352.9), 4)          # the rig: 2.85 lbf on a 1 in × 1 in bearing
+    0.1939
+    """
     return force / (ambient_pressure * length * diameter)
 
 
 def rotor_mass(mass, length, diameter, clearance, viscosity, ambient_pressure):
     """Q = 2 m_r p_a C⁵/(μ² R⁴ L D) (section 3.4); equivalently 72 m_r C ω²/(Λ² p_a L D), the mass term
-    γ²Λ²Q/72 of eq. 3.2.4."""
+    γ²Λ²Q/72 of eq. 3.2.4.
+
+    Examples
+    --------
+    >>> round(rotor_mass(1.2927, 0.0254, 0.0254, 3.302e-5, 1.8064e-5, 101352.9), 1)   # the rig's Q
+    1878.2
+    """
     r = diameter / 2.0
     return 2.0 * mass * ambient_pressure * clearance**5 / (viscosity**2 * r**4 * length * diameter)
 
 
 def rotor_mass_from_group(q, length, diameter, clearance, viscosity, ambient_pressure):
-    """m_r from Q, the inverse of :func:`rotor_mass`."""
+    """m_r from Q, the inverse of :func:`rotor_mass`.
+
+    Examples
+    --------
+    >>> round(rotor_mass_from_group(1878.2, 0.0254, 0.0254, 3.302e-5, 1.8064e-5, 101352.9), 4)   # kg
+    1.2927
+    """
     r = diameter / 2.0
     return q * viscosity**2 * r**4 * length * diameter / (2.0 * ambient_pressure * clearance**5)
 
 
 def support_stiffness(stiffness, length, diameter, clearance, ambient_pressure):
-    """K̄_p = k_p C/(p_a L D) (section 4.1); infinity (a rigid support) stays infinity."""
+    """K̄_p = k_p C/(p_a L D) (section 4.1); infinity (a rigid support) stays infinity.
+
+    Examples
+    --------
+    >>> round(support_stiffness(5.534e6, 0.0254, 0.0254, 3.302e-5, 101352.9), 3)   # two Viton O-rings
+    2.795
+    >>> support_stiffness(math.inf, 0.0254, 0.0254, 3.302e-5, 101352.9)
+    inf
+    """
     return math.inf if math.isinf(stiffness) else stiffness * clearance / (ambient_pressure * length * diameter)
 
 
 def support_stiffness_from_group(kp, length, diameter, clearance, ambient_pressure):
-    """k_p from K̄_p, the inverse of :func:`support_stiffness`."""
+    """k_p from K̄_p, the inverse of :func:`support_stiffness`.
+
+    Examples
+    --------
+    >>> round(support_stiffness_from_group(2.795, 0.0254, 0.0254, 3.302e-5, 101352.9) / 1e6, 3)   # MN/m
+    5.535
+    """
     return kp * ambient_pressure * length * diameter / clearance
 
 
 def support_damping(damping, length, diameter, clearance, viscosity):
     """C̄_p = 2 c_p C³/(μ R² L D) (section 4.1); equivalently 12 c_p C ω/(Λ p_a L D), the term jγΛC̄_p/12
-    of eq. 3.2.4."""
+    of eq. 3.2.4.
+
+    Examples
+    --------
+    >>> round(support_damping(4062.9, 0.0254, 0.0254, 3.302e-5, 1.8064e-5), 1)   # two Viton O-rings
+    155.6
+    """
     r = diameter / 2.0
     return 2.0 * damping * clearance**3 / (viscosity * r**2 * length * diameter)
 
 
 def support_damping_from_group(cp, length, diameter, clearance, viscosity):
-    """c_p from C̄_p, the inverse of :func:`support_damping`."""
+    """c_p from C̄_p, the inverse of :func:`support_damping`.
+
+    Examples
+    --------
+    >>> round(support_damping_from_group(155.6, 0.0254, 0.0254, 3.302e-5, 1.8064e-5))   # N s/m
+    4062
+    """
     r = diameter / 2.0
     return cp * viscosity * r**2 * length * diameter / (2.0 * clearance**3)
 
 
 def damping_to_stiffness_time(cp_over_kp, radius, clearance, viscosity, ambient_pressure):
-    """c_p/k_p in seconds from C̄_p/K̄_p (section 4.1): (C̄_p/K̄_p) μ R²/(2 C² p_a)."""
+    """c_p/k_p in seconds from C̄_p/K̄_p (section 4.1): (C̄_p/K̄_p) μ R²/(2 C² p_a).
+
+    Examples
+    --------
+    >>> round(damping_to_stiffness_time(155.6 / 2.795, 0.0127, 3.302e-5, 1.8064e-5, 101352.9) * 1e3, 3)   # ms
+    0.734
+    """
     return cp_over_kp * viscosity * radius**2 / (2.0 * clearance**2 * ambient_pressure)
 
 
 def feeding_parameter(kind, holes, hole_diameter, clearance, viscosity, ambient_pressure, sqrt_rt):
     """Λ_s (nomenclature, section 6.1): orifice 6 μ N a² √(ℜT)/(p_a C³) (a the hole radius), inherent
-    6 μ N d √(ℜT)/(p_a C²) (curtain area π d h); ``sqrt_rt`` is √(ℜT), m/s."""
+    6 μ N d √(ℜT)/(p_a C²) (curtain area π d h); ``sqrt_rt`` is √(ℜT), m/s.
+
+    Examples
+    --------
+    >>> round(feeding_parameter("inherent", 8, 3.429e-4, 3.302e-5, 1.8064e-5, 101352.9, math.sqrt(287.05 * 293.15)), 4)
+    0.7805
+    """
     if kind == "orifice":
         return 6.0 * viscosity * holes * (hole_diameter / 2.0) ** 2 * sqrt_rt / (ambient_pressure * clearance**3)
     return 6.0 * viscosity * holes * hole_diameter * sqrt_rt / (ambient_pressure * clearance**2)
 
 
 def film_stiffness(coefficient, length, diameter, clearance, ambient_pressure):
-    """Film stiffness k from the dimensionless K̄ = k C/(p_a L D) (eqs 2.3.29-2.3.36)."""
+    """Film stiffness k from the dimensionless K̄ = k C/(p_a L D) (eqs 2.3.29-2.3.36).
+
+    Examples
+    --------
+    >>> round(film_stiffness(1.0, 0.0254, 0.0254, 3.302e-5, 101352.9) / 1e6, 3)   # MN/m per unit K̄
+    1.98
+    """
     return coefficient * (ambient_pressure * length * diameter / clearance)
 
 
 def film_damping(coefficient, lam, length, diameter, clearance, viscosity):
-    """Film damping c from C̄ = c C ω/(p_a L D) at Λ: c = 6 μ R² L D C̄/(Λ C³)."""
+    """Film damping c from C̄ = c C ω/(p_a L D) at Λ: c = 6 μ R² L D C̄/(Λ C³).
+
+    Examples
+    --------
+    >>> round(film_damping(1.0, 1.0, 0.0254, 0.0254, 3.302e-5, 1.8064e-5))          # N s/m per unit C̄ at Λ = 1
+    313
+    """
     r = diameter / 2.0
     return coefficient * (6.0 * viscosity * r**2 * length * diameter / (lam * clearance**3))

@@ -49,6 +49,15 @@ class Sweep:
         :func:`~gbcore.model.analysis.analyse` at each value.
     speed_rpm : float or None
         The operating speed of every point.
+
+    Examples
+    --------
+    >>> import gbcore
+    >>> b = gbcore.Bearing.from_toml("examples/rig.toml")
+    >>> s = sweep(b, speed_rpm=30000, supply_gauge_pressure=[2.5e5, 3.5e5])      # Pa gauge
+    >>> s.quantity, len(s.analyses), s.analyses[1] == gbcore.analyse(b.with_(supply_gauge_pressure=3.5e5),
+    ...                                                               speed_rpm=30000)
+    ('supply_gauge_pressure', 2, True)
     """
 
     quantity: str
@@ -115,6 +124,18 @@ def sweep(bearing: Bearing, speed_rpm: float | None = None, **quantity) -> Sweep
     -------
     Sweep
         Point by point equal to :func:`~gbcore.model.analysis.analyse` of the changed bearing.
+
+    Examples
+    --------
+    >>> import gbcore
+    >>> b = gbcore.Bearing.from_toml("examples/rig.toml")
+    >>> f = sweep(b, speed_rpm=30000, support_stiffness=[2.0e6, 2.0e7]).to_frame()     # N/m
+    >>> [round(x) for x in f["first_onset_rpm"]], list(f["stable"])   # the softer support whirls later
+    ([63226, 22824], [True, False])
+    >>> sweep(b, colour=[1])  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: sweep takes exactly one quantity, one of [...]; got ['colour']
     """
     if not isinstance(bearing, Bearing):
         raise ValueError(f"bearing must be a Bearing; got {type(bearing).__name__}")

@@ -37,6 +37,11 @@ class PlanePoint:
         Λ = 6μω/p_a (R/C)² (nomenclature).
     gamma : float or None
         γ = ν/ω, the whirl frequency ratio (None where it is not known).
+
+    Examples
+    --------
+    >>> PlanePoint(2.0, None)
+    PlanePoint(compressibility=2.0, gamma=None)
     """
 
     compressibility: float
@@ -48,6 +53,16 @@ def composes(attribute: str, record: type):
 
     The class must not declare those fields itself.  When ``attribute`` holds None (no threshold found),
     each of them reads None.  A record that itself composes another shows that one's fields too.
+
+    Examples
+    --------
+    >>> from dataclasses import dataclass
+    >>> @composes("point", PlanePoint)
+    ... @dataclass(frozen=True)
+    ... class Maybe:
+    ...     point: PlanePoint | None
+    >>> Maybe(None).gamma is None, Maybe(PlanePoint(1.0, 0.5)).gamma
+    (True, 0.5)
     """
     names = [f.name for f in fields(record)] + list(getattr(record, "_composed_fields", ()))
 
