@@ -28,6 +28,21 @@ In groups alone (no physical speed scale), with a Λ window:
 >>> t = a.first_onset
 >>> float(round(t.compressibility, 3)), t.kind, t.mode
 (0.979, 'onset', 'rotor')
+
+The pieces one by one, on the rig (what :func:`analyse` does in order):
+
+>>> b = Bearing.from_toml("examples/rig.toml")
+>>> g = b.groups()
+>>> window = search_window(g, 30000.0, None)
+>>> film, search, found = find_thresholds(g, g.film_parameters(), window, DEFAULT_GAMMA_RANGE)
+>>> {k: round(v, 4) for k, v in synchronous_speeds(film, g.rotor(), window).items()}
+{'lower': 0.1402, 'upper': 0.5952}
+>>> v = operating_verdict(g, film, search, found, g.compressibility(30000.0), 30000.0)
+>>> v.stable, round(v.nearest_threshold_rpm), round(v.margin_percent, 1)
+(True, 35399, 18.0)
+>>> notes, valid = analysis_warnings(g, b, g.film_parameters(), search, found, v, "linearized")
+>>> valid, [" ".join(n.split()[:4]) for n in notes]      # ε₀ lies above where the linearized film is trusted
+(False, ['O-ring properties are the', 'ε0 = 0.321 exceeds'])
 """
 from __future__ import annotations
 
@@ -355,15 +370,7 @@ def synchronous_speeds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, window: 
     """The rigid-body synchronous whirl speeds as Λ, {"lower", "upper"} (Fig. 3.4.15), looked for up to
     the top of the window or Λ = 3, whichever is higher.
 
-    Examples
-    --------
-    >>> import gbcore
-    >>> b = gbcore.Bearing.from_toml("examples/rig.toml")
-    >>> g = b.groups()
-    >>> film, search, found = find_thresholds(g, g.film_parameters(), search_window(g, 30000.0, None),
-    ...                                       DEFAULT_GAMMA_RANGE)
-    >>> {k: round(v, 4) for k, v in synchronous_speeds(film, g.rotor(), search.lambda_range).items()}
-    {'lower': 0.1402, 'upper': 0.5952}
+    (The module's examples show it at work.)
     """
     return _st.synchronous_whirl_speeds(film, rotor, (window[0], max(window[1], 3.0)), n=80)
 
@@ -377,16 +384,7 @@ def operating_verdict(groups: Groups, film: _st.LoadedFilm, search, thresholds: 
     the window below the operating point that could not be searched makes the verdict undecidable
     (ValueError).
 
-    Examples
-    --------
-    >>> import gbcore
-    >>> b = gbcore.Bearing.from_toml("examples/rig.toml")
-    >>> g = b.groups()
-    >>> film, search, found = find_thresholds(g, g.film_parameters(), search_window(g, 30000.0, None),
-    ...                                       DEFAULT_GAMMA_RANGE)
-    >>> v = operating_verdict(g, film, search, found, g.compressibility(30000.0), 30000.0)
-    >>> v.stable, round(v.nearest_threshold_rpm), round(v.margin_percent, 1)
-    (True, 35399, 18.0)
+    (The module's examples show it at work.)
     """
     lam = compressibility
     below = [(a, b) for a, b in search.undefined if a <= lam]
@@ -420,17 +418,7 @@ def analysis_warnings(groups: Groups, bearing: Bearing | None, params: _film.Fil
     A part of the window not searched, the full film's limits, O-ring data used away from where they were
     measured, unchoked restrictors, and a state beyond :data:`gbcore.theory.film.VALID_ECCENTRICITY`.
 
-    Examples
-    --------
-    >>> import gbcore
-    >>> b = gbcore.Bearing.from_toml("examples/rig.toml")
-    >>> g = b.groups()
-    >>> film, search, found = find_thresholds(g, g.film_parameters(), search_window(g, 30000.0, None),
-    ...                                       DEFAULT_GAMMA_RANGE)
-    >>> v = operating_verdict(g, film, search, found, g.compressibility(30000.0), 30000.0)
-    >>> notes, valid = analysis_warnings(g, b, g.film_parameters(), search, found, v, "linearized")
-    >>> valid, [" ".join(n.split()[:4]) for n in notes]      # ε₀ lies above where the linearized film is trusted
-    (False, ['O-ring properties are the', 'ε0 = 0.321 exceeds'])
+    (The module's examples show it at work.)
     """
     out = list(search.problems())
     if film == "full":

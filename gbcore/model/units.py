@@ -77,7 +77,13 @@ def _finite_values(name: str, value):
 # --------------------------------------------------------------------------- speed
 
 def angular_speed_from_rpm(speed_rpm: float) -> float:
-    """Angular speed ω in rad/s from a speed in rev/min (rpm >= 0)."""
+    """Angular speed ω in rad/s from a speed in rev/min (rpm >= 0).
+
+    Examples
+    --------
+    >>> round(angular_speed_from_rpm(60.0), 6)
+    6.283185
+    """
     return check_non_negative("speed_rpm", speed_rpm, "rpm") * 2.0 * math.pi / 60.0
 
 
@@ -96,6 +102,11 @@ def compressibility_number(speed_rpm: float, radius_in: float, clearance_in: flo
         Gas viscosity μ, reyn (lbf s/in²).
     ambient_psi : float
         Ambient pressure p_a, psi (absolute).
+
+    Examples
+    --------
+    >>> round(compressibility_number(60365.0, 0.5, 0.0013), 4)
+    1.0
     """
     omega = angular_speed_from_rpm(speed_rpm)
     R = check_positive("radius_in", radius_in, "in")
@@ -112,6 +123,11 @@ def speed_rpm_from_compressibility(compressibility: float, radius_in: float, cle
     """Speed in rpm at compressibility number Λ; the inverse of :func:`compressibility_number`.
 
     N = (60 / 2π) Λ p_a C² / (6 μ R²)   (thesis chapter 6).
+
+    Examples
+    --------
+    >>> round(speed_rpm_from_compressibility(1.0, 0.5, 0.0013))
+    60365
     """
     lam = check_non_negative("compressibility", compressibility)
     R = check_positive("radius_in", radius_in, "in")
@@ -126,7 +142,13 @@ def speed_rpm_from_compressibility(compressibility: float, radius_in: float, cle
 # --------------------------------------------------------------------------- masses and loads
 
 def mass_from_weight(weight_lbf: float) -> float:
-    """Mass in lbf s²/in from a weight in lbf (standard gravity)."""
+    """Mass in lbf s²/in from a weight in lbf (standard gravity).
+
+    Examples
+    --------
+    >>> round(mass_from_weight(386.0885826771654), 6)
+    1.0
+    """
     return check_positive("weight_lbf", weight_lbf, "lbf") / GRAVITY_IN_S2
 
 
@@ -138,6 +160,11 @@ def rotor_mass_parameter(rotor_weight_lbf: float, length_in: float, diameter_in:
     Equivalently Q = 72 m_r C ω² / (Λ² p_a L D), which is how the mass term
     γ²Λ²Q/72 of eq. 3.2.4 arises.  ``rotor_weight_lbf`` is the rotor weight
     carried by one bearing, lbf; lengths in in; viscosity in reyn; p_a in psi.
+
+    Examples
+    --------
+    >>> round(rotor_mass_parameter(2.85, 1.0, 1.0, 0.0013), 2)
+    1878.19
     """
     m = mass_from_weight(rotor_weight_lbf)
     L = check_positive("length_in", length_in, "in")
@@ -151,7 +178,13 @@ def rotor_mass_parameter(rotor_weight_lbf: float, length_in: float, diameter_in:
 
 def load_parameter(load_lbf: float, length_in: float, diameter_in: float,
                    ambient_psi: float = AMBIENT_PSI) -> float:
-    """Dimensionless load per bearing W̄ = W / (p_a L D) (thesis W̄, section 3.4). Load in lbf, lengths in in."""
+    """Dimensionless load per bearing W̄ = W / (p_a L D) (thesis W̄, section 3.4). Load in lbf, lengths in in.
+
+    Examples
+    --------
+    >>> round(load_parameter(2.85, 1.0, 1.0), 4)
+    0.1939
+    """
     W = check_non_negative("load_lbf", load_lbf, "lbf")
     L = check_positive("length_in", length_in, "in")
     D = check_positive("diameter_in", diameter_in, "in")
@@ -160,7 +193,13 @@ def load_parameter(load_lbf: float, length_in: float, diameter_in: float,
 
 
 def mass_ratio(bearing_weight_lbf: float, rotor_weight_lbf: float) -> float:
-    """Mass ratio m_b / m_r (thesis m̄), both weights per bearing in lbf."""
+    """Mass ratio m_b / m_r (thesis m̄), both weights per bearing in lbf.
+
+    Examples
+    --------
+    >>> round(mass_ratio(1.1, 2.85), 4)
+    0.386
+    """
     return check_positive("bearing_weight_lbf", bearing_weight_lbf, "lbf") / check_positive(
         "rotor_weight_lbf", rotor_weight_lbf, "lbf")
 
@@ -173,6 +212,11 @@ def support_stiffness_parameter(stiffness_lbf_in: float, length_in: float, diame
 
     ``stiffness_lbf_in`` is the total radial stiffness of the support of one
     bearing (both O-rings), lbf/in.
+
+    Examples
+    --------
+    >>> round(support_stiffness_parameter(31600.0, 1.0, 1.0, 0.0013), 3)
+    2.795
     """
     k = check_non_negative("stiffness_lbf_in", stiffness_lbf_in, "lbf/in")
     L = check_positive("length_in", length_in, "in")
@@ -190,6 +234,11 @@ def support_damping_parameter(damping_lbf_s_in: float, length_in: float, diamete
     Equivalently C̄_p = 12 c_p C ω / (Λ p_a L D), which gives the term
     jγΛC̄_p/12 of eq. 3.2.4.  ``damping_lbf_s_in`` is the total viscous damping of
     the support of one bearing, lbf s/in.
+
+    Examples
+    --------
+    >>> round(support_damping_parameter(23.2, 1.0, 1.0, 0.0013), 1)
+    155.6
     """
     c = check_non_negative("damping_lbf_s_in", damping_lbf_s_in, "lbf s/in")
     L = check_positive("length_in", length_in, "in")
@@ -202,7 +251,13 @@ def support_damping_parameter(damping_lbf_s_in: float, length_in: float, diamete
 
 def support_stiffness_from_parameter(kp: float, length_in: float, diameter_in: float,
                                      clearance_in: float, ambient_psi: float = AMBIENT_PSI) -> float:
-    """Support stiffness in lbf/in from K̄_p; inverse of :func:`support_stiffness_parameter`."""
+    """Support stiffness in lbf/in from K̄_p; inverse of :func:`support_stiffness_parameter`.
+
+    Examples
+    --------
+    >>> round(support_stiffness_from_parameter(2.7946, 1.0, 1.0, 0.0013))
+    31600
+    """
     k = check_non_negative("kp", kp)
     L = check_positive("length_in", length_in, "in")
     D = check_positive("diameter_in", diameter_in, "in")
@@ -214,7 +269,13 @@ def support_stiffness_from_parameter(kp: float, length_in: float, diameter_in: f
 
 def support_damping_from_parameter(cp: float, length_in: float, diameter_in: float,
                                    clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN) -> float:
-    """Support damping in lbf s/in from C̄_p; inverse of :func:`support_damping_parameter`."""
+    """Support damping in lbf s/in from C̄_p; inverse of :func:`support_damping_parameter`.
+
+    Examples
+    --------
+    >>> round(support_damping_from_parameter(155.63, 1.0, 1.0, 0.0013), 2)
+    23.2
+    """
     c = check_non_negative("cp", cp)
     L = check_positive("length_in", length_in, "in")
     D = check_positive("diameter_in", diameter_in, "in")
@@ -230,6 +291,11 @@ def damping_to_stiffness_time(cp_over_kp: float, radius_in: float, clearance_in:
     """Dimensional ratio c_p/k_p in seconds from the dimensionless ratio C̄_p/K̄_p (section 4.1).
 
     c/k = (C̄_p/K̄_p) μ R² / (2 C² p_a).
+
+    Examples
+    --------
+    >>> round(damping_to_stiffness_time(155.63 / 2.7946, 0.5, 0.0013) * 1e3, 4)
+    0.7341
     """
     r = check_non_negative("cp_over_kp", cp_over_kp)
     R = check_positive("radius_in", radius_in, "in")
@@ -246,6 +312,11 @@ def support_damping_fraction_of_critical(kp: float, cp: float, rotor_mass_param:
     In the dimensionless equations of motion (3.2.4) the support contributes
     K̄_p + jγΛC̄_p/12 and the rotor inertia γ²Λ²Q/72; the critical damping of
     that oscillator gives ζ = (C̄_p/12) / (2 √(K̄_p Q / 72)).
+
+    Examples
+    --------
+    >>> round(support_damping_fraction_of_critical(2.7946, 155.63, 1878.19), 3)
+    0.759
     """
     k = check_positive("kp", kp)
     c = check_non_negative("cp", cp)
@@ -263,6 +334,11 @@ def angular_speed_from_compressibility(compressibility: float, radius_in: float,
     The inverse of :func:`compressibility_number` in rad/s (not rpm).  This is the
     time scale of Λ: the dimensionless time of eq. 3.2.4 is τ = ωt.  Lengths in in,
     viscosity in reyn, p_a in psi.
+
+    Examples
+    --------
+    >>> round(angular_speed_from_compressibility(1.0, 0.5, 0.0013), 1)
+    6321.4
     """
     lam = check_non_negative("compressibility", compressibility)
     R = check_positive("radius_in", radius_in, "in")
@@ -280,6 +356,11 @@ def rotor_mass_from_parameter(rotor_mass_param: float, length_in: float, diamete
 
     m_r = Q μ² R⁴ L D / (2 p_a C⁵)  (section 3.4).  Lengths in in, viscosity in
     reyn, p_a in psi.
+
+    Examples
+    --------
+    >>> round(rotor_mass_from_parameter(1878.19, 1.0, 1.0, 0.0013) * GRAVITY_IN_S2, 3)
+    2.85
     """
     q = check_positive("rotor_mass_param", rotor_mass_param)
     L = check_positive("length_in", length_in, "in")
@@ -298,6 +379,11 @@ def film_stiffness_from_coefficient(stiffness_coefficient, length_in: float, dia
     Any sign (cross-coupled terms are negative as often as not); a float or a
     numpy array (e.g. the 2×2 matrix of :func:`gbcore.theory.film.dynamic_coefficients`).
     Lengths in in, p_a in psi.
+
+    Examples
+    --------
+    >>> round(film_stiffness_from_coefficient(1.0, 1.0, 1.0, 0.0013))
+    11308
     """
     k = _finite_values("stiffness_coefficient", stiffness_coefficient)
     L = check_positive("length_in", length_in, "in")
@@ -318,6 +404,11 @@ def film_damping_from_coefficient(damping_coefficient, compressibility: float, l
     at a higher speed.  (The support's C̄_p is normalised without ω; a film C̄
     acts like a support C̄_p = 12 C̄/Λ, cf. eq. 3.2.4.)  Any sign; a float or a
     numpy array.  Lengths in in, viscosity in reyn; Λ > 0.
+
+    Examples
+    --------
+    >>> float(round(film_damping_from_coefficient(1.0, 1.0, 1.0, 1.0, 0.0013), 4))
+    1.7888
     """
     c = _finite_values("damping_coefficient", damping_coefficient)
     lam = check_positive("compressibility", compressibility)
@@ -330,31 +421,61 @@ def film_damping_from_coefficient(damping_coefficient, compressibility: float, l
 
 
 def si_from_lbf_per_in(stiffness_lbf_in):
-    """Stiffness in N/m from lbf/in (float or array); inverse of :func:`lbf_per_in_from_si`."""
+    """Stiffness in N/m from lbf/in (float or array); inverse of :func:`lbf_per_in_from_si`.
+
+    Examples
+    --------
+    >>> float(round(si_from_lbf_per_in(1.0), 3))
+    175.127
+    """
     return _finite_values("stiffness_lbf_in", stiffness_lbf_in) * (NEWTON_PER_LBF / METRE_PER_INCH)
 
 
 def si_from_lbf_s_per_in(damping_lbf_s_in):
-    """Damping in N s/m from lbf s/in (float or array); inverse of :func:`lbf_s_per_in_from_si`."""
+    """Damping in N s/m from lbf s/in (float or array); inverse of :func:`lbf_s_per_in_from_si`.
+
+    Examples
+    --------
+    >>> float(round(si_from_lbf_s_per_in(1.0), 3))
+    175.127
+    """
     return _finite_values("damping_lbf_s_in", damping_lbf_s_in) * (NEWTON_PER_LBF / METRE_PER_INCH)
 
 
 def kg_from_lbf_s2_per_in(mass_lbf_s2_in: float) -> float:
-    """Mass in kg from lbf s²/in (1 lbf s²/in = 175.1 kg)."""
+    """Mass in kg from lbf s²/in (1 lbf s²/in = 175.1 kg).
+
+    Examples
+    --------
+    >>> round(kg_from_lbf_s2_per_in(1.0), 2)
+    175.13
+    """
     return check_positive("mass_lbf_s2_in", mass_lbf_s2_in, "lbf s²/in") * (NEWTON_PER_LBF / METRE_PER_INCH)
 
 
 # --------------------------------------------------------------------------- pressures and feeding
 
 def supply_pressure_ratio(gauge_psi: float, ambient_psi: float = AMBIENT_PSI) -> float:
-    """Supply pressure ratio P̄_s = (p_gauge + p_a) / p_a from a gauge pressure in psig (chapter 6)."""
+    """Supply pressure ratio P̄_s = (p_gauge + p_a) / p_a from a gauge pressure in psig (chapter 6).
+
+    Examples
+    --------
+    >>> round(supply_pressure_ratio(45.0), 4)
+    4.0612
+    """
     g = check_non_negative("gauge_psi", gauge_psi, "psig")
     pa = check_positive("ambient_psi", ambient_psi, "psi")
     return (g + pa) / pa
 
 
 def gauge_psi_from_ratio(ratio: float, ambient_psi: float = AMBIENT_PSI) -> float:
-    """Gauge pressure in psig from the supply pressure ratio P̄_s (>= 1)."""
+    """Gauge pressure in psig from the supply pressure ratio P̄_s (>= 1).
+
+    Examples
+    --------
+    >>> round(gauge_psi_from_ratio(supply_pressure_ratio(45.0)), 10)
+    45.0
+    """
     r = check_positive("ratio", ratio)
     if r < 1.0:
         raise ValueError(f"ratio must be >= 1 (supply at or above ambient); got {ratio!r}")
@@ -363,7 +484,13 @@ def gauge_psi_from_ratio(ratio: float, ambient_psi: float = AMBIENT_PSI) -> floa
 
 def sqrt_gas_constant_temperature(temperature_c: float = 20.0,
                                   gas_constant_si: float = AIR_GAS_CONSTANT_SI) -> float:
-    """√(ℜT) in in/s for a gas at ``temperature_c`` °C (ℜ in J/(kg K))."""
+    """√(ℜT) in in/s for a gas at ``temperature_c`` °C (ℜ in J/(kg K)).
+
+    Examples
+    --------
+    >>> round(sqrt_gas_constant_temperature(20.0), 1)
+    11420.6
+    """
     t = float(temperature_c) + 273.15
     check_positive("absolute temperature", t, "K")
     return math.sqrt(check_positive("gas_constant_si", gas_constant_si, "J/(kg K)") * t) / METRE_PER_INCH
@@ -378,6 +505,11 @@ def feeding_parameter(kind: str, n_holes: int, hole_diameter_in: float, clearanc
     inherent: Λ_s = 6 μ N d √(ℜT) / (p_a C²), d = hole diameter (curtain area π d h).
 
     ``kind`` is ``"orifice"`` or ``"inherent"``; lengths in in, viscosity in reyn, p_a in psi.
+
+    Examples
+    --------
+    >>> round(feeding_parameter('inherent', 8, 0.0135, 0.0013), 4)
+    0.7805
     """
     if kind not in ("orifice", "inherent"):
         raise ValueError(f"kind must be 'orifice' or 'inherent'; got {kind!r}")
@@ -395,42 +527,90 @@ def feeding_parameter(kind: str, n_holes: int, hole_diameter_in: float, clearanc
 # --------------------------------------------------------------------------- SI helpers
 
 def si_from_inch(length_in: float) -> float:
-    """Length in metres from inches."""
+    """Length in metres from inches.
+
+    Examples
+    --------
+    >>> si_from_inch(1.0)
+    0.0254
+    """
     return float(length_in) * METRE_PER_INCH
 
 
 def inch_from_si(length_m: float) -> float:
-    """Length in inches from metres."""
+    """Length in inches from metres.
+
+    Examples
+    --------
+    >>> inch_from_si(0.0254)
+    1.0
+    """
     return float(length_m) / METRE_PER_INCH
 
 
 def psi_from_pascal(pressure_pa: float) -> float:
-    """Pressure in psi from Pa."""
+    """Pressure in psi from Pa.
+
+    Examples
+    --------
+    >>> round(psi_from_pascal(101352.9322), 4)
+    14.7
+    """
     return float(pressure_pa) / PASCAL_PER_PSI
 
 
 def reyn_from_pascal_second(viscosity_pa_s: float) -> float:
-    """Viscosity in reyn (lbf s/in²) from Pa s."""
+    """Viscosity in reyn (lbf s/in²) from Pa s.
+
+    Examples
+    --------
+    >>> round(reyn_from_pascal_second(1.8064e-5) * 1e9, 3)
+    2.62
+    """
     return float(viscosity_pa_s) / PASCAL_SECOND_PER_REYN
 
 
 def lbf_from_newton(force_n: float) -> float:
-    """Force in lbf from N."""
+    """Force in lbf from N.
+
+    Examples
+    --------
+    >>> round(lbf_from_newton(4.4482216152605), 12)
+    1.0
+    """
     return float(force_n) / NEWTON_PER_LBF
 
 
 def lbf_per_in_from_si(stiffness_n_m: float) -> float:
-    """Stiffness in lbf/in from N/m."""
+    """Stiffness in lbf/in from N/m.
+
+    Examples
+    --------
+    >>> round(lbf_per_in_from_si(si_from_lbf_per_in(31600.0)), 9)
+    31600.0
+    """
     return float(stiffness_n_m) * METRE_PER_INCH / NEWTON_PER_LBF
 
 
 def lbf_s_per_in_from_si(damping_n_s_m: float) -> float:
-    """Damping in lbf s/in from N s/m."""
+    """Damping in lbf s/in from N s/m.
+
+    Examples
+    --------
+    >>> round(lbf_s_per_in_from_si(4062.94), 3)
+    23.2
+    """
     return float(damping_n_s_m) * METRE_PER_INCH / NEWTON_PER_LBF
 
 
 def weight_lbf_from_kg(mass_kg: float) -> float:
-    """Weight in lbf of a mass in kg under standard gravity."""
+    """Weight in lbf of a mass in kg under standard gravity.
+
+    Examples
+    --------
+    >>> round(weight_lbf_from_kg(1.0), 4)
+    2.2046
+    """
     return float(mass_kg) * STANDARD_GRAVITY_SI / NEWTON_PER_LBF
 
 
@@ -452,6 +632,11 @@ def air_viscosity_reyn(temperature_c: float) -> float:
     μ = μ_ref (T/T_ref)^{3/2} (T_ref + S)/(T + S) with μ_ref = 1.716e-5 Pa s at
     T_ref = 273.15 K and S = 110.4 K.  At 20 °C this gives 2.63e-9 reyn, within
     0.4 % of :data:`AIR_VISCOSITY_REYN`, the value the thesis' own numbers imply.
+
+    Examples
+    --------
+    >>> round(air_viscosity_reyn(20.0) * 1e9, 3)
+    2.63
     """
     t = float(temperature_c) + 273.15
     check_positive("absolute temperature", t, "K")
@@ -461,22 +646,46 @@ def air_viscosity_reyn(temperature_c: float) -> float:
 
 
 def frequency_hz_from_rpm(speed_rpm: float) -> float:
-    """Frequency in Hz (c/s) of a speed in rev/min (>= 0)."""
+    """Frequency in Hz (c/s) of a speed in rev/min (>= 0).
+
+    Examples
+    --------
+    >>> frequency_hz_from_rpm(60000.0)
+    1000.0
+    """
     return check_non_negative("speed_rpm", speed_rpm, "rpm") / 60.0
 
 
 def gauge_psi_from_bar(gauge_bar: float) -> float:
-    """Gauge pressure in psig from a gauge pressure in bar (>= 0)."""
+    """Gauge pressure in psig from a gauge pressure in bar (>= 0).
+
+    Examples
+    --------
+    >>> round(gauge_psi_from_bar(3.0), 3)
+    43.511
+    """
     return check_non_negative("gauge_bar", gauge_bar, "bar") * PASCAL_PER_BAR / PASCAL_PER_PSI
 
 
 def cubic_in_per_s_from_cfm(flow_cfm: float) -> float:
-    """Volumetric flow in in³/s from cubic feet per minute (>= 0)."""
+    """Volumetric flow in in³/s from cubic feet per minute (>= 0).
+
+    Examples
+    --------
+    >>> round(cubic_in_per_s_from_cfm(1.0), 4)
+    28.8
+    """
     return check_non_negative("flow_cfm", flow_cfm, "ft³/min") * CUBIC_INCH_PER_CUBIC_FOOT / 60.0
 
 
 def watt_from_in_lbf_per_s(power_in_lbf_s: float) -> float:
-    """Power in W from in lbf/s."""
+    """Power in W from in lbf/s.
+
+    Examples
+    --------
+    >>> round(watt_from_in_lbf_per_s(1.0), 4)
+    0.113
+    """
     return float(power_in_lbf_s) * WATT_PER_IN_LBF_PER_S
 
 
@@ -485,11 +694,22 @@ def gas_density(pressure_psi: float, temperature_c: float = 20.0,
     """Density ρ = p/(ℜT) of a perfect gas, in lbf s²/in⁴ (the inch-lbf-s mass unit per in³).
 
     ``pressure_psi`` absolute; ℜT from :func:`sqrt_gas_constant_temperature` (in²/s²).
+
+    Examples
+    --------
+    >>> round(gas_density(14.7) * 1e8, 3)
+    11.27
     """
     p = check_positive("pressure_psi", pressure_psi, "psi")
     return p / sqrt_gas_constant_temperature(temperature_c, gas_constant_si) ** 2
 
 
 def mass_lbf_s2_in_from_kg(mass_kg: float) -> float:
-    """Mass in lbf s²/in from kg (1 lbf s²/in = 175.1 kg)."""
+    """Mass in lbf s²/in from kg (1 lbf s²/in = 175.1 kg).
+
+    Examples
+    --------
+    >>> round(mass_lbf_s2_in_from_kg(175.12683524647636), 6)
+    1.0
+    """
     return float(mass_kg) * METRE_PER_INCH / NEWTON_PER_LBF
