@@ -30,8 +30,8 @@ __all__ = ["sweep", "Sweep", "SUPPORT_QUANTITIES"]
 
 #: the support's quantities a sweep may vary (SI: N/m and N s/m), besides the bearing's own fields
 SUPPORT_QUANTITIES = {"support_stiffness": "stiffness", "support_damping": "damping"}
-#: the fields of a bearing a sweep may not vary (they are not numbers of the bearing)
-_NOT_SWEPT = ("support", "gas", "title", "note", "source", "unit_system")
+#: the fields of a bearing a sweep does not vary (not numbers of the bearing; the speed is the sweep's own argument)
+_NOT_SWEPT = ("support", "gas", "title", "note", "source", "unit_system", "speed_rpm")
 
 
 @dataclass(frozen=True)
@@ -81,7 +81,10 @@ class Sweep:
                          "margin_percent": None if op is None else op.margin_percent,
                          "whirl_frequency_hz": None if t is None else t.whirl_frequency_hz,
                          "mode": None if t is None else t.mode, "valid": a.valid})
-        return pd.DataFrame(rows)
+        frame = pd.DataFrame(rows)
+        for column in ("first_onset_rpm", "searched_to_rpm", "margin_rpm", "margin_percent", "whirl_frequency_hz"):
+            frame[column] = frame[column].astype(float)          # None (no onset, no speed) as NaN
+        return frame
 
     def plot(self, ax=None):
         """The first onset speed against the quantity (pandas' plotting, on matplotlib); returns the Axes.
