@@ -1,4 +1,5 @@
 """gbcore.sweep: one quantity varied, each point exactly gbcore.analyse of the changed bearing."""
+import dataclasses
 import math
 
 import pytest
@@ -7,11 +8,6 @@ import gbcore
 from gbcore.model.bearing import Bearing
 
 RIG = "examples/rig.toml"
-
-
-def _same(a, b):
-    return (a is None and b is None) or (a is not None and b is not None and a == b) or (
-        isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b))
 
 
 @pytest.mark.parametrize("quantity,values", [
@@ -26,16 +22,14 @@ def test_each_point_is_analyse_of_the_changed_bearing(quantity, values):
     assert len(frame) == len(values) and list(frame[quantity]) == values
     for i, v in enumerate(values):
         if quantity.startswith("support_"):
-            field = quantity.removeprefix("support_")
-            import dataclasses
-            changed = b.with_(support=dataclasses.replace(b.support, **{field: v}))
+            changed = b.with_(support=dataclasses.replace(b.support, **{quantity.removeprefix("support_"): v}))
         else:
             changed = b.with_(**{quantity: v})
         a = gbcore.analyse(changed, speed_rpm=30000)
         assert [t.compressibility for t in s.analyses[i].thresholds] == [t.compressibility for t in a.thresholds]
         row = frame.iloc[i]
-        assert _same(row["first_onset_rpm"], a.first_onset_rpm) or (a.first_onset_rpm is None
-                                                                     and math.isnan(row["first_onset_rpm"]))
+        got = row["first_onset_rpm"]
+        assert (a.first_onset_rpm is None and math.isnan(got)) or got == a.first_onset_rpm
         assert row["searched_to_rpm"] == a.searched_to_rpm
         assert bool(row["stable"]) == a.verdict.stable and row["margin_rpm"] == a.verdict.margin_rpm
 
@@ -58,3 +52,9 @@ def test_the_damping_moves_the_onset_and_plot_returns_axes():
 def test_bad_sweeps_are_named(kw, match):
     with pytest.raises(ValueError, match=match):
         gbcore.sweep(Bearing.from_toml(RIG), **kw)
+
+
+def test_no_onset_up_to_the_top_of_the_search_is_nan_beside_searched_to_rpm():
+    b = Bearing.from_toml(RIG).with_(speed_rpm=None, max_speed_rpm=20000.0)
+    f = gbcore.sweep(b, support_damping=[3000.0]).to_frame()
+    assert math.isnan(f["first_onset_rpm"][0]) and f["searched_to_rpm"][0] == pytest.approx(20000.0)
