@@ -1,13 +1,17 @@
 """gbcore: the physics of D. A. Boffey's thesis on flexibly supported gas journal bearings.
 
-The front door is two names:
+The front door is three names:
 
 * :class:`Bearing` — one gas journal bearing with its rotor share and its
   support, in physical units (SI inside; :meth:`Bearing.from_inch` and
   :meth:`Bearing.from_toml` for the thesis' units and the design-file format);
   :meth:`Bearing.groups` gives its dimensionless :class:`Groups`;
 * :func:`analyse` — every threshold of translatory whirl, the synchronous whirl
-  speeds and the stability of an operating speed, as an :class:`Analysis`.
+  speeds and the stability of an operating speed, as an :class:`Analysis`
+  (its verdict an :class:`OperatingVerdict`; the film model by name, a key of
+  :data:`FILM_MODELS`);
+* :func:`sweep` — the analysis of a bearing at each value of one quantity, as a
+  :class:`Sweep` (``to_frame()``, ``plot()``).
 
 >>> import gbcore
 >>> b = gbcore.Bearing.from_toml("examples/rig.toml")     # one bearing of the thesis' rig, on Viton O-rings
