@@ -362,7 +362,7 @@ def find_thresholds(groups: Groups, params: _film.FilmParameters, window: tuple,
     for t in found:
         rpm = None if groups.rpm_per_compressibility is None else groups.speed_rpm_at(t.compressibility)
         out.append(ThresholdSpeed(_threshold_of(t), rpm,
-                                  None if rpm is None else t.gamma * units.frequency_hz_from_rpm(rpm)))
+                                  None if rpm is None else float(t.gamma * units.frequency_hz_from_rpm(rpm))))
     return lf, search, tuple(out)
 
 

@@ -61,6 +61,12 @@ def table_groups(table: RigTable = TABLE_I, gas: Gas = AIR, discharge_coefficien
     formula :func:`gbcore.theory.feeding.line_feed_factor` with a = d/2.  The
     supply pressure and support are those of :data:`~gbcore.thesis.cases.RIG_GROUPS`
     (set them per case with :meth:`~gbcore.model.bearing.Groups.with_`).
+
+    Examples
+    --------
+    >>> g = table_groups()                      # Table I, air at 20 °C, C_D = 0.6
+    >>> round(g.feeding_parameter, 4), round(g.rotor_mass, 1)
+    (0.7805, 1878.2)
     """
     g = table.bearing(gas, discharge_coefficient=discharge_coefficient).groups()
     return g.with_(supply_pressure=RIG_GROUPS.supply_pressure, support_stiffness=RIG_GROUPS.support_stiffness,
@@ -166,6 +172,11 @@ def support(material: str, values: str = "thesis", table: RigTable = TABLE_I, ga
         times the O-rings per bearing, through :mod:`gbcore.model.units` with the
         rig's mean clearance and ``gas`` (they agree within 1 %, see the
         ``orings`` ledger).
+
+    Examples
+    --------
+    >>> support("viton 60")
+    RigSupport(name='viton 60', support_stiffness=2.8, support_damping=156.0, source='thesis section 6.3')
     """
     if values not in ("thesis", "computed"):
         raise ValueError(f"values must be 'thesis' or 'computed'; got {values!r}")
@@ -204,6 +215,11 @@ def film_stiffness_lbf_in(gauge_psi, discharge_coefficient: float = 0.6, groups:
     Returns
     -------
     float or ndarray, lbf/in.
+
+    Examples
+    --------
+    >>> [round(k) for k in film_stiffness_lbf_in([45.0])]       # lbf/in at 45 psig
+    [6234]
     """
     cd = check_positive("discharge_coefficient", discharge_coefficient)
     b = table.bearing(gas)
@@ -226,7 +242,14 @@ DEFAULT_GAMMA_RANGE = (0.02, 1.5)
 def case_groups(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS, table: RigTable = TABLE_I,
                 gas: Gas = AIR) -> Groups:
     """The groups of one case of Fig. 6.3.1: ``groups`` at a supply pressure (psig) on a support, with the
-    speed scale of the rig bearing in ``gas``."""
+    speed scale of the rig bearing in ``gas``.
+
+    Examples
+    --------
+    >>> g = case_groups("viton 60", 45.0)
+    >>> round(g.supply_pressure, 4), g.support_stiffness, g.support_damping
+    (4.0612, 2.8, 156.0)
+    """
     s = _check_support(rig_support)
     p = check_non_negative("gauge_psi", gauge_psi, "psig")
     return groups.with_(supply_pressure=units.supply_pressure_ratio(p, gas.ambient_pressure / units.PASCAL_PER_PSI),
@@ -324,6 +347,12 @@ def threshold_at(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
         :data:`gbcore.thesis.cases.RIG_GROUPS` (default) or :func:`table_groups`.
     film_model : gbcore.theory.film.ModelVariant
         :data:`gbcore.theory.film.REFERENCE` (default) or a named hypothesis.
+
+    Examples
+    --------
+    >>> t = threshold_at("viton 60", 45.0)                  # the section 6.1 groups, the clean theory
+    >>> round(t.speed_rpm), round(t.whirl_frequency_hz, 1), t.mode, t.film_model, round(t.whirl_ratio, 2)
+    (36658, 146.1, 'rotor', 'reference', 4.33)
     """
     s = _check_support(rig_support)
     p = check_non_negative("gauge_psi", gauge_psi, "psig")
@@ -333,7 +362,13 @@ def threshold_at(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
 
 
 def threshold_curve(rig_support, pressures_psig, **kw) -> list[RigThreshold]:
-    """:func:`threshold_at` for each supply pressure (psig): one curve of Fig. 6.3.1."""
+    """:func:`threshold_at` for each supply pressure (psig): one curve of Fig. 6.3.1.
+
+    Examples
+    --------
+    >>> [round(t.speed_rpm) for t in threshold_curve("viton 60", [45.0, 55.0])]
+    [36658, 42190]
+    """
     return [threshold_at(rig_support, float(p), **kw) for p in np.atleast_1d(pressures_psig)]
 
 
@@ -408,6 +443,11 @@ def synchronous_speeds(rig_support, gauge_psi: float, groups: Groups = RIG_GROUP
     ``conical_upper`` (rpm; None where a mode has no synchronous speed below
     Λ = 3).  The O-ring properties are held at their tabulated values (the
     thesis' "fixed mean values"), although rubber stiffens with frequency.
+
+    Examples
+    --------
+    >>> {k: round(v) for k, v in synchronous_speeds("viton 60", 45.0).items()}
+    {'translational_lower': 8464, 'translational_upper': 35696, 'conical_lower': 15113, 'conical_upper': 36577}
     """
     s = _check_support(rig_support)
     p = check_non_negative("gauge_psi", gauge_psi, "psig")
@@ -485,6 +525,11 @@ def calibrate_discharge_coefficient(film_model: _film.ModelVariant = _film.REFER
     Returns
     -------
     DischargeCalibration
+
+    Examples
+    --------
+    >>> round(calibrate_discharge_coefficient().discharge_coefficient, 3)
+    0.728
     """
     from scipy.optimize import minimize_scalar
 
@@ -511,7 +556,13 @@ def calibrate_discharge_coefficient(film_model: _film.ModelVariant = _film.REFER
 
 def calibrated_groups(film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
                       gas: Gas = AIR) -> Groups:
-    """The rig's groups from Table I with room-temperature air and the C_D of :func:`calibrate_discharge_coefficient`."""
+    """The rig's groups from Table I with room-temperature air and the C_D of :func:`calibrate_discharge_coefficient`.
+
+    Examples
+    --------
+    >>> round(calibrated_groups().discharge_coefficient, 3)
+    0.728
+    """
     return calibrate_discharge_coefficient(film_model, None, table, gas).groups
 
 
