@@ -37,6 +37,11 @@ class PrintoutRow:
 
     ``point`` holds Λ and that γ (None where Im Δ does not change sign), read as ``compressibility`` and
     ``gamma``.
+
+    Examples
+    --------
+    >>> PrintoutRow(_st.PlanePoint(0.9, None), 0.12, None).gamma is None       # Im Δ kept its sign
+    True
     """
 
     point: _st.PlanePoint

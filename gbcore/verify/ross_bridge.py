@@ -608,6 +608,13 @@ class RossThreshold:
         shaft speed at γ = 1, ROSS's default use).
     log_dec : float
         ROSS's log decrement of the mode at the returned Λ (zero to the solver's precision).
+
+    Examples
+    --------
+    >>> t = _st.Threshold(1.0, 0.45, "onset", "forward", "rotor", "lower", 0.1, 0.12, 0.0)
+    >>> r = RossThreshold(t, 1000.0, 9549.3, "frequency", 0.0)
+    >>> r.compressibility, r.kind, r.as_dict()["rpm"]
+    (1.0, 'onset', 9549.3)
     """
 
     threshold: _st.Threshold
@@ -839,6 +846,15 @@ class KeyingComparison:
         K̄, C̄ at γ and at γ = 1.
     forward_impedance_own, forward_impedance_keyed : complex
         z_f of K̄(γ) + jγC̄(γ) and of K̄(1) + jγC̄(1) (1j = time unit j).
+
+    Examples
+    --------
+    The design film at Λ = 1, γ = 0.45: at its own frequency the film feeds the whirl, keyed to γ = 1 it damps it:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> k = keying_comparison(design_groups().loaded_film(), 1.0, 0.45)
+    >>> k.compressibility, k.gamma, round(k.effective_damping_own, 4), round(k.effective_damping_keyed, 4)
+    (1.0, 0.45, -0.022, 0.012)
     """
 
     point: _st.PlanePoint
@@ -879,7 +895,14 @@ def keying_comparison(film: _st.LoadedFilm, compressibility: float, gamma: float
 @dataclass(frozen=True)
 class MapPoint:
     """One threshold of a speed-keyed stability map at fixed C̄_p (dimensionless): Λ and the mode's γ there
-    (``point``, read as ``compressibility`` and ``gamma``), of a ``kind``."""
+    (``point``, read as ``compressibility`` and ``gamma``), of a ``kind``.
+
+    Examples
+    --------
+    >>> p = MapPoint(10.0, _st.PlanePoint(1.1, 0.48), "onset")
+    >>> p.compressibility, p.gamma, p.kind
+    (1.1, 0.48, 'onset')
+    """
 
     support_stiffness: float   #: K̄_p
     point: _st.PlanePoint      #: Λ at the threshold and the mode's γ there

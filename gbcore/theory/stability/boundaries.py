@@ -77,6 +77,12 @@ class Unresolved:
     """A place where the threshold search could not converge (a map marks it, never draws through it).
 
     ``compressibility`` and ``gamma`` read those of ``point``.
+
+    Examples
+    --------
+    >>> u = Unresolved(3.0, PlanePoint(1.2, 0.45), "no convergence")
+    >>> u.compressibility, u.gamma
+    (1.2, 0.45)
     """
 
     support_stiffness: float
