@@ -83,7 +83,9 @@ def _to_si(record) -> None:
             continue
         try:
             si = value.to(unit).magnitude
-        except Exception:       # pint's DimensionalityError (pint is imported only by the caller)
+        except Exception as exc:      # pint's DimensionalityError (pint itself is imported only by the caller)
+            if type(exc).__name__ != "DimensionalityError":
+                raise
             raise ValueError(f"{name} must be a quantity in {unit} (or one convertible to it); got {value}") from None
         object.__setattr__(record, name, float(si))
 
