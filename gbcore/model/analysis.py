@@ -284,8 +284,10 @@ def _compilation_notice():
             global _compilation_announced
             if not _compilation_announced:
                 _compilation_announced = True
-                warnings.warn("gbcore: compiling the film and mode kernels (numba) for this machine, once; "
-                              "this takes a few seconds and is cached on disk", CompilationNotice, stacklevel=2)
+                # one line, from "gbcore" (not from the numba frame that triggers it)
+                warnings.warn_explicit("compiling the film and mode kernels (numba) for this machine, once; this "
+                                       "takes a few seconds and is cached on disk", CompilationNotice, "gbcore", 0,
+                                       module="gbcore")
 
         def on_end(self, ev):
             pass
