@@ -55,7 +55,7 @@ from ..theory import film as _film
 from ..theory import stability as _st
 from ..theory.checks import check_choice, check_positive, check_range
 from .bearing import Bearing, Groups
-from .film_models import resolve_film_model
+from .film_models import renamed_keyword, resolve_film_model
 from . import units
 
 __all__ = ["analyse", "Analysis", "ThresholdSpeed", "OperatingVerdict", "DEFAULT_GAMMA_RANGE", "search_window",
@@ -461,11 +461,11 @@ def _operating_point(groups: Groups, speed_rpm, compressibility, max_speed_rpm, 
     return tuple(window), check_range("gamma_range", gamma_range), lam
 
 
+@renamed_keyword("model")
 def analyse(subject, speed_rpm: float | None = None, film_model=None, *, compressibility: float | None = None,
-            max_speed_rpm: float | None = None,
-            lambda_range=None, gamma_range=DEFAULT_GAMMA_RANGE, increments: int | None = None,
-            synchronous: bool = True, grid: _st.ImpedanceGrid | None = None, film: str = "linearized",
-            **deprecated) -> Analysis:
+            max_speed_rpm: float | None = None, lambda_range=None, gamma_range=DEFAULT_GAMMA_RANGE,
+            increments: int | None = None, synchronous: bool = True, grid: _st.ImpedanceGrid | None = None,
+            film: str = "linearized") -> Analysis:
     """Every threshold of a bearing, its synchronous whirl speeds and the stability of an operating speed.
 
     In pieces: the window (:func:`search_window`), the search (:func:`find_thresholds`, section 3.3), the
@@ -497,7 +497,6 @@ def analyse(subject, speed_rpm: float | None = None, film_model=None, *, compres
         Lund's linearized film (default), or each threshold polished on the full Reynolds equation
         (:func:`gbcore.theory.reynolds_dynamic.full_film_thresholds`; the synchronous speeds and ε₀ stay linearized).
     """
-    film_model = _deprecated_model(film_model, deprecated)
     if isinstance(subject, Bearing):
         bearing, groups = subject, subject.groups()
         speed_rpm = subject.speed_rpm if speed_rpm is None else speed_rpm
@@ -520,19 +519,6 @@ def analyse(subject, speed_rpm: float | None = None, film_model=None, *, compres
     notes, valid = analysis_warnings(groups, bearing, params, search, found, verdict, film)
     return Analysis(groups, bearing, variant.name + ("" if film == "linearized" else ", full film"), window,
                     gamma_window, found, sync, verdict, notes, valid)
-
-
-def _deprecated_model(film_model, deprecated: dict):
-    """``film_model``, or the value given under its old name ``model`` (with a DeprecationWarning)."""
-    if set(deprecated) - {"model"}:
-        raise TypeError(f"analyse() got an unexpected keyword argument {sorted(set(deprecated) - {'model'})[0]!r}")
-    if "model" not in deprecated:
-        return film_model
-    if film_model is not None:
-        raise ValueError("give the film model as film_model (model is its old name), not both")
-    warnings.warn("analyse(model=...) is deprecated: name the film model film_model=", DeprecationWarning,
-                  stacklevel=3)
-    return deprecated["model"]
 
 
 def format_report(out: dict) -> str:

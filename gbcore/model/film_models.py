@@ -19,9 +19,12 @@ ValueError: film_model must be one of the film models ['reference', 'choked-with
 """
 from __future__ import annotations
 
+import functools
+import warnings
+
 from ..theory import film as _film
 
-__all__ = ["FILM_MODELS", "resolve_film_model", "unknown_film_model"]
+__all__ = ["FILM_MODELS", "resolve_film_model", "unknown_film_model", "renamed_keyword"]
 
 #: the film models by name: the clean theory ("reference") and the named hypotheses
 FILM_MODELS = _film.VARIANTS
@@ -59,3 +62,34 @@ def resolve_film_model(film_model, name: str = "film_model") -> _film.ModelVaria
     if not isinstance(film_model, str) or film_model not in FILM_MODELS:
         raise ValueError(unknown_film_model(film_model, name))
     return FILM_MODELS[film_model]
+
+
+def renamed_keyword(old: str, new: str = "film_model"):
+    """Decorator: the keyword ``new`` of a function still taken under its old name ``old``, with a
+    DeprecationWarning (giving both is an error).
+
+    Examples
+    --------
+    >>> @renamed_keyword("variant")
+    ... def f(x, film_model="reference"):
+    ...     return film_model
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as w:
+    ...     warnings.simplefilter("always")
+    ...     f(1, variant="printout"), w[0].category.__name__
+    ('printout', 'DeprecationWarning')
+    """
+    def decorate(func):
+        @functools.wraps(func)
+        def wrapper(*args, **kwargs):
+            if old in kwargs:
+                if new in kwargs:
+                    raise ValueError(f"give the film model as {new} ({old} is its old name), not both")
+                warnings.warn(f"{func.__name__}({old}=...) is deprecated: name the film model {new}=",
+                              DeprecationWarning, stacklevel=2)
+                kwargs[new] = kwargs.pop(old)
+            return func(*args, **kwargs)
+
+        return wrapper
+
+    return decorate

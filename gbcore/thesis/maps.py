@@ -2,8 +2,8 @@
 
 Design bearing (section 3.4): L = D = 1 in, C = 0.001 in, Λ_s = 1, λ = 1.5,
 C_D = 1, orifice feed, 10 axial increments, W̄ = 0.2, Q = 524.9, m̄ = 0.1.
-Everything is dimensionless.  Each function takes the model variant (the
-clean reference theory by default) so the book can show both.
+Everything is dimensionless.  Each function takes the film model (``film_model``, a
+:class:`~gbcore.theory.film.ModelVariant`; the clean reference theory by default) so the book can show both.
 """
 from __future__ import annotations
 
@@ -15,6 +15,7 @@ import numpy as np
 from ..theory import film as _film
 from ..theory import stability as _st
 from ..model.analysis import ThresholdSpeed, analyse
+from ..model.film_models import renamed_keyword
 from .cases import DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS, design_groups
 
 #: supply pressures of Figs 3.4.6-3.4.9 (1 = hydrodynamic)
@@ -36,15 +37,17 @@ def lambda_window(supply_pressure: float) -> tuple:
 
 
 @lru_cache(maxsize=16)
-def loaded_film(supply_pressure: float, variant: _film.ModelVariant = _film.REFERENCE) -> _st.LoadedFilm:
+@renamed_keyword("variant")
+def loaded_film(supply_pressure: float, film_model: _film.ModelVariant = _film.REFERENCE) -> _st.LoadedFilm:
     """The design bearing's film at W̄ = 0.2 (ε₀ from the load at each Λ)."""
-    return design_groups(supply_pressure).loaded_film(variant)
+    return design_groups(supply_pressure).loaded_film(film_model)
 
 
 @lru_cache(maxsize=16)
-def impedance_grid(supply_pressure: float, variant: _film.ModelVariant = _film.REFERENCE) -> _st.ImpedanceGrid:
+@renamed_keyword("variant")
+def impedance_grid(supply_pressure: float, film_model: _film.ModelVariant = _film.REFERENCE) -> _st.ImpedanceGrid:
     """The film impedance on the map's (Λ, γ) grid, computed once per pressure."""
-    return _st.ImpedanceGrid.build(loaded_film(supply_pressure, variant), lambda_window(supply_pressure),
+    return _st.ImpedanceGrid.build(loaded_film(supply_pressure, film_model), lambda_window(supply_pressure),
                                    GAMMA_RANGE)
 
 
@@ -54,37 +57,41 @@ def rotor(kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO) -> _st.Su
 
 
 @lru_cache(maxsize=128)
+@renamed_keyword("variant")
 def boundaries(supply_pressure: float, support_damping: float, mass_ratio: float = DESIGN_MASS_RATIO,
-               variant: _film.ModelVariant = _film.REFERENCE) -> _st.BoundaryMap:
+               film_model: _film.ModelVariant = _film.REFERENCE) -> _st.BoundaryMap:
     """Traced stability boundaries at one C̄_p (one curve family of Figs 3.4.6-3.4.10), with any unresolved places."""
-    lf = loaded_film(supply_pressure, variant)
+    lf = loaded_film(supply_pressure, film_model)
     return _st.trace_boundaries(lf, DESIGN_ROTOR_MASS, mass_ratio, support_damping, KP_RANGE,
                                 lambda_window(supply_pressure), GAMMA_RANGE,
-                                grid=impedance_grid(supply_pressure, variant))
+                                grid=impedance_grid(supply_pressure, film_model))
 
 
 @lru_cache(maxsize=256)
+@renamed_keyword("variant")
 def speed_line(supply_pressure: float, kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO,
-               variant: _film.ModelVariant = _film.REFERENCE) -> tuple:
+               film_model: _film.ModelVariant = _film.REFERENCE) -> tuple:
     """Every threshold on the speed line of one support, Λ in the map window (through :func:`~gbcore.model.analysis.analyse`)."""
     g = design_groups(supply_pressure, kp, cp, mass_ratio)
-    return analyse(g, film_model=variant, lambda_range=lambda_window(supply_pressure), gamma_range=GAMMA_RANGE,
-                   grid=impedance_grid(supply_pressure, variant), synchronous=False).thresholds
+    return analyse(g, film_model=film_model, lambda_range=lambda_window(supply_pressure), gamma_range=GAMMA_RANGE,
+                   grid=impedance_grid(supply_pressure, film_model), synchronous=False).thresholds
 
 
+@renamed_keyword("variant")
 def first_onset(supply_pressure: float, kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO,
-                mode: str | None = None, variant: _film.ModelVariant = _film.REFERENCE) -> ThresholdSpeed | None:
+                mode: str | None = None, film_model: _film.ModelVariant = _film.REFERENCE) -> ThresholdSpeed | None:
     """The lowest onset on a speed line (optionally of one mode, "rotor" or "bearing")."""
-    for t in speed_line(supply_pressure, kp, cp, mass_ratio, variant):
+    for t in speed_line(supply_pressure, kp, cp, mass_ratio, film_model):
         if t.kind == "onset" and (mode is None or t.mode == mode):
             return t
     return None
 
 
+@renamed_keyword("variant")
 def fold_stiffness(supply_pressure: float, support_damping: float, label: str = "lower",
-                   mass_ratio: float = DESIGN_MASS_RATIO, variant: _film.ModelVariant = _film.REFERENCE):
+                   mass_ratio: float = DESIGN_MASS_RATIO, film_model: _film.ModelVariant = _film.REFERENCE):
     """Smallest K̄_p reached by a boundary (where it folds back), or None if it leaves the window first."""
-    for c in boundaries(supply_pressure, support_damping, mass_ratio, variant):
+    for c in boundaries(supply_pressure, support_damping, mass_ratio, film_model):
         if c.label == label:
             i = int(np.argmin(c.support_stiffness))
             if 0 < i < len(c.support_stiffness) - 1:
@@ -102,10 +109,11 @@ class SynchronousCurves:
 
 
 @lru_cache(maxsize=32)
+@renamed_keyword("variant")
 def synchronous_curves(supply_pressure: float, mass_ratio: float = DESIGN_MASS_RATIO, n: int = 25,
-                       variant: _film.ModelVariant = _film.REFERENCE) -> SynchronousCurves:
+                       film_model: _film.ModelVariant = _film.REFERENCE) -> SynchronousCurves:
     """Synchronous whirl speeds Λ of both modes at n log-spaced K̄_p (NaN where a mode has none in range)."""
-    lf = loaded_film(supply_pressure, variant)
+    lf = loaded_film(supply_pressure, film_model)
     kps = np.geomspace(*KP_RANGE, n)
     lo, up = [], []
     for kp in kps:
@@ -117,13 +125,14 @@ def synchronous_curves(supply_pressure: float, mass_ratio: float = DESIGN_MASS_R
 
 
 @lru_cache(maxsize=8)
+@renamed_keyword("variant")
 def lund_check(supply_pressure: float, eps0: float, n: int = 30,
-               variant: _film.ModelVariant = _film.REFERENCE):
+               film_model: _film.ModelVariant = _film.REFERENCE):
     """Fig. 3.3.3: Lund's threshold parameter M C ω²/((p_s − p_a)LD) against Λ on a rigid support, fixed ε₀.
 
     Returns (Λ, γ, parameter) arrays; NaN where the rigid system has no threshold.
     """
-    lf = _st.LoadedFilm(design_groups(supply_pressure).film_parameters(variant), eps0=eps0)
+    lf = _st.LoadedFilm(design_groups(supply_pressure).film_parameters(film_model), eps0=eps0)
     lam = np.linspace(0.25, 10.0, n)
     g, m = _st.rigid_critical_mass(lf, lam)
     return lam, g, m / (g**2 * (supply_pressure - 1.0))

@@ -91,3 +91,4 @@ def test_the_report_of_groups_without_a_speed_scale_speaks_in_lambda():
     text = gbcore.analyse(g, lambda_range=(0.4, 0.9), compressibility=0.5).report()
     assert "thresholds searched Λ = 0.4-0.9:" in text and "no threshold up to Λ = 0.9" in text
     assert "psig" not in text and "rpm" not in text
+
