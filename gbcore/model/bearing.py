@@ -66,10 +66,11 @@ MAX_SPEED_RPM = 1.0e8
 
 # =========================================================================== pint at the door
 
-#: the SI unit of each field a Bearing or a Support takes as a pint Quantity
+#: the SI unit of each field a Bearing, a Support or a Gas takes as a pint Quantity
 SI_UNITS = {"diameter": "m", "length": "m", "clearance": "m", "rotor_mass": "kg", "sleeve_mass": "kg",
             "supply_gauge_pressure": "Pa", "feed_hole_diameter": "m", "load": "N", "speed_rpm": "rpm",
-            "max_speed_rpm": "rpm", "stiffness": "N/m", "damping": "N*s/m"}
+            "max_speed_rpm": "rpm", "stiffness": "N/m", "damping": "N*s/m", "viscosity": "Pa*s",
+            "temperature": "K", "ambient_pressure": "Pa", "gas_constant": "J/(kg*K)"}
 #: below this gauge supply (Pa) a fed bearing was probably given in bar or psi
 LOW_SUPPLY_PA = 1000.0
 
@@ -109,6 +110,8 @@ class Gas:
         Specific gas constant ℜ, J/(kg K) (287.05 for air).
     name : str
 
+    Each value may be a pint Quantity (converted to SI; a temperature in °C as ``Q_(20, "degC")``).
+
     Examples
     --------
     >>> Gas.air(20.0).temperature
@@ -122,6 +125,7 @@ class Gas:
     name: str = ""
 
     def __post_init__(self):
+        _to_si(self)
         check_positive("gas viscosity μ", self.viscosity, "Pa s")
         check_positive("gas temperature T", self.temperature, "K")
         check_positive("ambient pressure p_a", self.ambient_pressure, "Pa")

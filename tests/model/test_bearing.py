@@ -62,3 +62,12 @@ def test_a_hand_built_support_has_a_label_and_the_report_reads_no_file():
 def test_the_discharge_coefficient_default_is_stated():
     assert Bearing.__dataclass_fields__["discharge_coefficient"].default == 1.0
     assert "default 1.0" in Bearing.__doc__ and "0.6" in Bearing.__doc__
+
+
+def test_a_gas_takes_quantities_too():
+    from gbcore.model.bearing import Gas
+
+    g = Gas(viscosity=0.018 * U.mPa * U.s, temperature=U.Quantity(20.0, "degC"), ambient_pressure=1.0 * U.atm)
+    assert (g.viscosity, g.temperature, g.ambient_pressure) == pytest.approx((1.8e-5, 293.15, 101325.0))
+    with pytest.raises(ValueError, match="^temperature must be a quantity in K"):
+        Gas(viscosity=1.8e-5, temperature=3 * U.m)
