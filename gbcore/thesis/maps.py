@@ -32,14 +32,26 @@ GAMMA_RANGE = (0.02, 1.5)
 
 
 def lambda_window(supply_pressure: float) -> tuple:
-    """The Λ window of a map at this supply pressure."""
+    """The Λ window of a map at this supply pressure.
+
+    Examples
+    --------
+    >>> lambda_window(1.0), lambda_window(5.0)        # the hydrodynamic map starts at Λ = 0.3
+    ((0.3, 10.0), (0.1, 10.0))
+    """
     return LAMBDA_RANGE_HYDRODYNAMIC if supply_pressure == 1.0 else LAMBDA_RANGE
 
 
 @lru_cache(maxsize=16)
 @renamed_keyword("variant")
 def loaded_film(supply_pressure: float, film_model: _film.ModelVariant = _film.REFERENCE) -> _st.LoadedFilm:
-    """The design bearing's film at W̄ = 0.2 (ε₀ from the load at each Λ)."""
+    """The design bearing's film at W̄ = 0.2 (ε₀ from the load at each Λ).
+
+    Examples
+    --------
+    >>> round(float(loaded_film(5.0).eccentricity(1.0)), 4)       # ε₀ at Λ = 1, P̄s = 5
+    0.1219
+    """
     return design_groups(supply_pressure).loaded_film(film_model)
 
 
@@ -52,7 +64,13 @@ def impedance_grid(supply_pressure: float, film_model: _film.ModelVariant = _fil
 
 
 def rotor(kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO) -> _st.SupportedRotor:
-    """The design rotor (Q = 524.9) on a support."""
+    """The design rotor (Q = 524.9) on a support.
+
+    Examples
+    --------
+    >>> rotor(10.0, 1.0)
+    SupportedRotor(rotor_mass=524.9, mass_ratio=0.1, support_stiffness=10.0, support_damping=1.0)
+    """
     return design_groups(support_stiffness=kp, support_damping=cp, mass_ratio=mass_ratio).rotor()
 
 
@@ -71,7 +89,13 @@ def boundaries(supply_pressure: float, support_damping: float, mass_ratio: float
 @renamed_keyword("variant")
 def speed_line(supply_pressure: float, kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO,
                film_model: _film.ModelVariant = _film.REFERENCE) -> tuple:
-    """Every threshold on the speed line of one support, Λ in the map window (through :func:`~gbcore.model.analysis.analyse`)."""
+    """Every threshold on the speed line of one support, Λ in the map window (through :func:`~gbcore.model.analysis.analyse`).
+
+    Examples
+    --------
+    >>> [(float(round(t.compressibility, 3)), t.kind) for t in speed_line(5.0, 10.0, 10.0)]
+    [(0.979, 'onset')]
+    """
     g = design_groups(supply_pressure, kp, cp, mass_ratio)
     return analyse(g, film_model=film_model, lambda_range=lambda_window(supply_pressure), gamma_range=GAMMA_RANGE,
                    grid=impedance_grid(supply_pressure, film_model), synchronous=False).thresholds
@@ -80,7 +104,14 @@ def speed_line(supply_pressure: float, kp: float, cp: float, mass_ratio: float =
 @renamed_keyword("variant")
 def first_onset(supply_pressure: float, kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO,
                 mode: str | None = None, film_model: _film.ModelVariant = _film.REFERENCE) -> ThresholdSpeed | None:
-    """The lowest onset on a speed line (optionally of one mode, "rotor" or "bearing")."""
+    """The lowest onset on a speed line (optionally of one mode, "rotor" or "bearing").
+
+    Examples
+    --------
+    >>> t = first_onset(5.0, 10.0, 10.0)
+    >>> float(round(t.compressibility, 4)), float(round(t.gamma, 3)), t.mode
+    (0.9795, 0.448, 'rotor')
+    """
     for t in speed_line(supply_pressure, kp, cp, mass_ratio, film_model):
         if t.kind == "onset" and (mode is None or t.mode == mode):
             return t
@@ -90,7 +121,13 @@ def first_onset(supply_pressure: float, kp: float, cp: float, mass_ratio: float 
 @renamed_keyword("variant")
 def fold_stiffness(supply_pressure: float, support_damping: float, label: str = "lower",
                    mass_ratio: float = DESIGN_MASS_RATIO, film_model: _film.ModelVariant = _film.REFERENCE):
-    """Smallest K̄_p reached by a boundary (where it folds back), or None if it leaves the window first."""
+    """Smallest K̄_p reached by a boundary (where it folds back), or None if it leaves the window first.
+
+    Examples
+    --------
+    >>> round(fold_stiffness(5.0, 1.0, "lower"), 3)           # the lower boundary at C̄p = 1 folds back here
+    0.475
+    """
     for c in boundaries(supply_pressure, support_damping, mass_ratio, film_model):
         if c.label == label:
             i = int(np.argmin(c.support_stiffness))
@@ -112,7 +149,13 @@ class SynchronousCurves:
 @renamed_keyword("variant")
 def synchronous_curves(supply_pressure: float, mass_ratio: float = DESIGN_MASS_RATIO, n: int = 25,
                        film_model: _film.ModelVariant = _film.REFERENCE) -> SynchronousCurves:
-    """Synchronous whirl speeds Λ of both modes at n log-spaced K̄_p (NaN where a mode has none in range)."""
+    """Synchronous whirl speeds Λ of both modes at n log-spaced K̄_p (NaN where a mode has none in range).
+
+    Examples
+    --------
+    >>> [float(x) for x in synchronous_curves(5.0, n=5).lower.round(3)]   # Λ at 5 K̄p from 0.1 to 100
+    [0.109, 0.233, 0.383, 0.456, 0.473]
+    """
     lf = loaded_film(supply_pressure, film_model)
     kps = np.geomspace(*KP_RANGE, n)
     lo, up = [], []
