@@ -46,6 +46,8 @@ SUBCOMMANDS: dict[str, str] = {
               "a TOML file (inch-lbf or SI)",
     "orbit": "a whirl orbit integrated in time on the full, transient Reynolds film: growth per period, whirl "
              "ratio, amplitude or contact (dimensionless; beyond the thesis)",
+    "sweep": "a bearing of a TOML file analysed at each value of one quantity: first onset (rpm), stability and "
+             "margin per value (SI)",
 }
 
 
@@ -85,6 +87,8 @@ def _module(name: str):
         from . import design as module
     elif name == "orbit":
         from . import orbit as module
+    elif name == "sweep":
+        from . import sweep as module
     else:
         raise KeyError(name)
     return module

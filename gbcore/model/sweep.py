@@ -65,23 +65,26 @@ class Sweep:
     analyses: tuple
     speed_rpm: float | None = None
 
-    def to_frame(self):
-        """A :class:`pandas.DataFrame`, one row per value: the value, ``first_onset_rpm`` (NaN: no onset up to
-        ``searched_to_rpm``), ``searched_to_rpm``, ``stable`` and ``margin_rpm``/``margin_percent`` at the
-        operating speed (None without one), the onset's whirl frequency (Hz) and mode, and ``valid``."""
-        import pandas as pd
-
-        rows = []
+    def rows(self) -> list[dict]:
+        """One dict per value: the value, ``first_onset_rpm`` (None: no onset up to ``searched_to_rpm``),
+        ``searched_to_rpm``, ``stable`` and ``margin_rpm``/``margin_percent`` at the operating speed (None
+        without one), the onset's whirl frequency (Hz) and mode, and ``valid``."""
+        out = []
         for v, a in zip(self.values, self.analyses):
             t, op = a.first_onset, a.verdict
-            rows.append({self.quantity: v, "first_onset_rpm": a.first_onset_rpm,
-                         "searched_to_rpm": a.searched_to_rpm,
-                         "stable": None if op is None else op.stable,
-                         "margin_rpm": None if op is None else op.margin_rpm,
-                         "margin_percent": None if op is None else op.margin_percent,
-                         "whirl_frequency_hz": None if t is None else t.whirl_frequency_hz,
-                         "mode": None if t is None else t.mode, "valid": a.valid})
-        frame = pd.DataFrame(rows)
+            out.append({self.quantity: v, "first_onset_rpm": a.first_onset_rpm, "searched_to_rpm": a.searched_to_rpm,
+                        "stable": None if op is None else op.stable,
+                        "margin_rpm": None if op is None else op.margin_rpm,
+                        "margin_percent": None if op is None else op.margin_percent,
+                        "whirl_frequency_hz": None if t is None else t.whirl_frequency_hz,
+                        "mode": None if t is None else t.mode, "valid": a.valid})
+        return out
+
+    def to_frame(self):
+        """:meth:`rows` as a :class:`pandas.DataFrame`, one row per value (None in a number column as NaN)."""
+        import pandas as pd
+
+        frame = pd.DataFrame(self.rows())
         for column in ("first_onset_rpm", "searched_to_rpm", "margin_rpm", "margin_percent", "whirl_frequency_hz"):
             frame[column] = frame[column].astype(float)          # None (no onset, no speed) as NaN
         return frame
@@ -138,14 +141,16 @@ def sweep(bearing: Bearing, speed_rpm: float | None = None, **quantity) -> Sweep
     >>> sweep(b, colour=[1])  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    ValueError: sweep takes exactly one quantity, one of [...]; got ['colour']
+    ValueError: quantity must be one of ['diameter', ...]; got 'colour'
     """
     if not isinstance(bearing, Bearing):
         raise ValueError(f"bearing must be a Bearing; got {type(bearing).__name__}")
     names = tuple(f.name for f in fields(Bearing) if f.name not in _NOT_SWEPT) + tuple(SUPPORT_QUANTITIES)
-    if len(quantity) != 1 or next(iter(quantity)) not in names:
+    if len(quantity) != 1:
         raise ValueError(f"sweep takes exactly one quantity, one of {list(names)}; got {sorted(quantity)}")
     (name, values), = quantity.items()
+    if name not in names:
+        raise ValueError(f"quantity must be one of {list(names)}; got {name!r}")
     values = tuple(values) if not isinstance(values, str) else (values,)
     if not values:
         raise ValueError(f"{name} needs at least one value")

@@ -45,7 +45,7 @@ def test_the_damping_moves_the_onset_and_plot_returns_axes():
 
 
 @pytest.mark.parametrize("kw,match", [
-    ({}, "exactly one quantity"), ({"colour": [1]}, "exactly one quantity"),
+    ({}, "exactly one quantity"), ({"colour": [1]}, r"quantity must be one of \['diameter'.*; got 'colour'"),
     ({"clearance": [1e-5], "length": [0.02]}, "exactly one quantity"), ({"clearance": []}, "at least one value"),
     ({"clearance": [-1.0]}, "clearance"),
 ])
