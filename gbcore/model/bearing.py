@@ -414,7 +414,14 @@ class Bearing:
         return parse_bearing(document, source)
 
     def with_(self, **changes) -> "Bearing":
-        """A copy with some fields changed (validated again)."""
+        """A copy with some fields changed (validated again; pint Quantities converted to SI).
+
+        Examples
+        --------
+        >>> b = Bearing(diameter=0.0254, length=0.0254, clearance=33e-6, rotor_mass=1.3, sleeve_mass=0.5)
+        >>> b.with_(clearance=30e-6).clearance, b.with_(film_model="printout").film_model
+        (3e-05, 'printout')
+        """
         return replace(self, **changes)
 
     # ------------------------------------------------------------------ dimensions
