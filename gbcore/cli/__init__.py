@@ -49,6 +49,8 @@ SUBCOMMANDS: dict[str, str] = {
     "validity": "where the thesis' linearized theory decides the answer: full-film against linearized first onsets "
                 "over P̄s, W̄ and the supports of section 3.4, and the orbit cross-check (dimensionless; beyond the "
                 "thesis)",
+    "sweep": "a bearing of a TOML file analysed at each value of one quantity: first onset (rpm), stability and "
+             "margin per value (SI)",
 }
 
 
@@ -90,6 +92,8 @@ def _module(name: str):
         from . import orbit as module
     elif name == "validity":
         from . import validity as module
+    elif name == "sweep":
+        from . import sweep as module
     else:
         raise KeyError(name)
     return module

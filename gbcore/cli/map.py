@@ -78,7 +78,7 @@ def run_full_film(args, cps, params, kp_range, lam_range, gam_range) -> dict:
                                                      c["eps0"])]
         unresolved += [{"cp": cp, "kp": float(k), "message": "; ".join(s.problems())}
                        for k, s in zip(m.support_stiffness, m.searches) if not s.complete]
-    return {"cp": cps, "variant": args.variant, "film": "full", "out": args.out, "kp": [float(k) for k in kps],
+    return {"cp": cps, "film_model": args.film_model, "film": "full", "out": args.out, "kp": [float(k) for k in kps],
             "curves": curves, "points": rows, "unresolved": unresolved, "valid": not unresolved,
             "warnings": [f"C̄p = {u['cp']:g}, K̄p = {u['kp']:.4g}: {u['message']}" for u in unresolved]}
 
@@ -124,7 +124,7 @@ def run(args) -> dict:
         unresolved += [{"cp": cp, "kp": u.support_stiffness, "lambda": u.compressibility, "gamma": u.gamma,
                         "message": u.message} for u in bmap.unresolved]
     _write_points(args.out, rows)
-    return {"cp": cps, "variant": args.variant, "out": args.out, "curves": curves, "points": rows,
+    return {"cp": cps, "film_model": args.film_model, "out": args.out, "curves": curves, "points": rows,
             "unresolved": unresolved, "valid": not unresolved and validity.valid,
             "max_eps0": validity.max_eccentricity,
             "beyond_validity_lambda": [list(b) for b in validity.beyond],
@@ -142,7 +142,7 @@ def _write_points(path, rows) -> None:
 
 
 def fmt(out: dict) -> str:
-    lines = [f"C̄p = {', '.join(format(c, 'g') for c in out['cp'])} (variant {out['variant']}"
+    lines = [f"C̄p = {', '.join(format(c, 'g') for c in out['cp'])} (film model {out['film_model']}"
              f"{', full film' if out.get('film') == 'full' else ''}): {len(out['curves'])} boundary curve(s)"]
     for c in out["curves"]:
         gap = " — GAP at an end (continuation failed)" if "gap" in c["ends"] else ""

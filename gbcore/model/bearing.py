@@ -47,27 +47,48 @@ The thesis' rig bearing on two 60° Viton O-rings at 45 psig:
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field, replace
 
 from ..theory import film as _film
 from ..theory import stability as _st
 from ..theory.checks import check_choice, check_integer, check_number, check_positive
 from ..theory.feeding import FEED_TYPES, line_feed_factor as _source_sink_line_feed_factor
+from . import groups_si as _si
 from . import units
+from .film_models import FILM_MODELS, resolve_film_model, unknown_film_model
 
-__all__ = ["Gas", "Support", "Bearing", "Groups", "AIR", "model_variant", "MODELS"]
+__all__ = ["Gas", "Support", "Bearing", "Groups", "AIR"]
 
-#: the film models an analysis can use, by name: the clean theory ("reference") and the named hypotheses
-MODELS = _film.VARIANTS
 #: the highest speed a bearing is asked about, rpm (far above any gas bearing's)
 MAX_SPEED_RPM = 1.0e8
 
 
-def model_variant(model) -> _film.ModelVariant:
-    """The :class:`gbcore.theory.film.ModelVariant` named ``model`` (a key of :data:`MODELS`), or ``model`` itself."""
-    if isinstance(model, _film.ModelVariant):
-        return model
-    return MODELS[check_choice("model", model, tuple(MODELS))]
+# =========================================================================== pint at the door
+
+#: the SI unit of each field a Bearing, a Support or a Gas takes as a pint Quantity
+SI_UNITS = {"diameter": "m", "length": "m", "clearance": "m", "rotor_mass": "kg", "sleeve_mass": "kg",
+            "supply_gauge_pressure": "Pa", "feed_hole_diameter": "m", "load": "N", "speed_rpm": "rpm",
+            "max_speed_rpm": "rpm", "stiffness": "N/m", "damping": "N*s/m", "viscosity": "Pa*s",
+            "temperature": "K", "ambient_pressure": "Pa", "gas_constant": "J/(kg*K)"}
+#: below this gauge supply (Pa) a fed bearing was probably given in bar or psi
+LOW_SUPPLY_PA = 1000.0
+
+
+def _to_si(record) -> None:
+    """Replace every pint Quantity among ``record``'s fields by its magnitude in SI (:data:`SI_UNITS`);
+    ValueError naming the field, its value and the unit expected for a wrong dimension."""
+    for name, unit in SI_UNITS.items():
+        value = getattr(record, name, None)
+        if not (hasattr(value, "magnitude") and hasattr(value, "dimensionality") and hasattr(value, "to")):
+            continue
+        try:
+            si = value.to(unit).magnitude
+        except Exception as exc:      # pint's DimensionalityError (pint itself is imported only by the caller)
+            if type(exc).__name__ != "DimensionalityError":
+                raise
+            raise ValueError(f"{name} must be a quantity in {unit} (or one convertible to it); got {value}") from None
+        object.__setattr__(record, name, float(si))
 
 
 # =========================================================================== gas
@@ -89,6 +110,8 @@ class Gas:
         Specific gas constant ℜ, J/(kg K) (287.05 for air).
     name : str
 
+    Each value may be a pint Quantity (converted to SI; a temperature in °C as ``Q_(20, "degC")``).
+
     Examples
     --------
     >>> Gas.air(20.0).temperature
@@ -102,6 +125,7 @@ class Gas:
     name: str = ""
 
     def __post_init__(self):
+        _to_si(self)
         check_positive("gas viscosity μ", self.viscosity, "Pa s")
         check_positive("gas temperature T", self.temperature, "K")
         check_positive("ambient pressure p_a", self.ambient_pressure, "Pa")
@@ -143,12 +167,16 @@ class Support:
     damping : float
         c_p, N s/m (>= 0).
     label : str
-        Where the values came from.
+        Where the values came from (default: the values themselves).
+
+    ``stiffness`` and ``damping`` may be pint Quantities (converted to N/m and N s/m).
 
     Examples
     --------
     >>> Support.rigid_support().rigid
     True
+    >>> Support(2.0e6, 500.0).label
+    'stiffness 2e+06 N/m, damping 500 N s/m'
     >>> round(Support.from_orings("viton 60").stiffness)      # N/m: 2 × 15,800 lbf/in
     5534008
     """
@@ -158,8 +186,12 @@ class Support:
     label: str = ""
 
     def __post_init__(self):
-        check_number("support stiffness k_p", self.stiffness, allow_inf=True, unit="N/m")
-        check_number("support damping c_p", self.damping, unit="N s/m")
+        _to_si(self)
+        k = check_number("support stiffness k_p", self.stiffness, allow_inf=True, unit="N/m")
+        c = check_number("support damping c_p", self.damping, unit="N s/m")
+        if not self.label:
+            object.__setattr__(self, "label", "rigid (sleeve fixed)" if math.isinf(k) and c == 0.0
+                               else f"stiffness {k:g} N/m, damping {c:g} N s/m")
 
     @property
     def rigid(self) -> bool:
@@ -217,7 +249,8 @@ class Bearing:
     feeding_parameter : float or None
         Λ_s given directly (as section 3.4 gives it) instead of from the holes.
     discharge_coefficient : float
-        C_D in (0, 1].
+        C_D in (0, 1]; default 1.0 (the ideal restrictor of the design study of section 3.4).  The thesis'
+        rig (chapter 6) uses 0.6: give it explicitly for a real restrictor.
     line_feed_factor : float or None
         λ of eq. 2.3.25a; None: the source/sink value from the holes.
     support : Support
@@ -228,13 +261,33 @@ class Bearing:
         Static load per bearing, N (>= 0; None: the rotor's weight m_r g).
     speed_rpm, max_speed_rpm : float or None
         Operating speed and top of the threshold search, rpm (the defaults of an analysis).
-    model : str
-        Film model of an analysis by default (a key of :data:`MODELS`; "reference" is the clean theory).
+    film_model : str
+        Film model of an analysis by default (a key of :data:`gbcore.model.film_models.FILM_MODELS`;
+        "reference" is the clean theory).
     increments : int
         Axial increments m of the G-function march (the thesis: 10).
     title, note, source : str
     unit_system : {"SI", "inch"}
         The units the bearing was given in (for reports; the values here are SI).
+
+    Every dimensional field may be a pint Quantity (``3 * ureg.bar``, ``25 * ureg.mm``): it is converted to
+    SI (:data:`SI_UNITS`), and one of the wrong dimension is refused naming the field.  A fed bearing whose
+    supply is below 1 kPa gauge warns that it was probably given in bar or psi.
+
+    Examples
+    --------
+    >>> import pint
+    >>> ureg = pint.UnitRegistry()
+    >>> b = Bearing(diameter=25 * ureg.mm, length=25 * ureg.mm, clearance=33 * ureg.um, rotor_mass=1.3,
+    ...             sleeve_mass=0.5, supply_gauge_pressure=3 * ureg.bar, feed="inherent", feed_holes=8,
+    ...             feed_hole_diameter=0.34 * ureg.mm, discharge_coefficient=0.6)
+    >>> b.diameter, b.supply_gauge_pressure
+    (0.025, 300000.0)
+    >>> Bearing(diameter=25 * ureg.mm, length=25 * ureg.mm, clearance=33 * ureg.kg, rotor_mass=1.3,
+    ...         sleeve_mass=0.5)
+    Traceback (most recent call last):
+    ...
+    ValueError: clearance must be a quantity in m (or one convertible to it); got 33 kilogram
     """
 
     diameter: float
@@ -254,7 +307,7 @@ class Bearing:
     load: float | None = None
     speed_rpm: float | None = None
     max_speed_rpm: float | None = None
-    model: str = "reference"
+    film_model: str = "reference"
     increments: int = 10
     title: str = ""
     note: str = ""
@@ -262,6 +315,7 @@ class Bearing:
     unit_system: str = "SI"
 
     def __post_init__(self):
+        _to_si(self)
         d = check_positive("diameter D", self.diameter, "m")
         check_positive("length L", self.length, "m")
         check_number("clearance C (between 1e-6 of the journal radius and the radius)", self.clearance,
@@ -282,6 +336,10 @@ class Bearing:
             raise ValueError("an externally pressurised bearing needs feed_holes and feed_hole_diameter "
                              "(or its feeding_parameter Λ_s)")
         check_number("discharge_coefficient C_D", self.discharge_coefficient, low=0.0, low_open=True, high=1.0)
+        if 0.0 < self.supply_gauge_pressure < LOW_SUPPLY_PA:
+            warnings.warn(f"supply_gauge_pressure = {self.supply_gauge_pressure:g} Pa is below 1 kPa gauge: was it "
+                          "given in bar or psi? (it is in Pa; a pint Quantity such as 3 * ureg.bar is converted)",
+                          UserWarning, stacklevel=3)
         if self.line_feed_factor is not None:
             check_positive("line_feed_factor λ", self.line_feed_factor)
         if not isinstance(self.support, Support):
@@ -297,7 +355,8 @@ class Bearing:
             if self.speed_rpm is not None and self.max_speed_rpm <= self.speed_rpm:
                 raise ValueError(f"max_speed_rpm ({self.max_speed_rpm:g}) must exceed the operating speed "
                                  f"({self.speed_rpm:g} rpm)")
-        check_choice("model", self.model, tuple(MODELS))
+        if not isinstance(self.film_model, str) or self.film_model not in FILM_MODELS:
+            raise ValueError(unknown_film_model(self.film_model))
         check_integer("increments m", self.increments)
         check_choice("unit_system", self.unit_system, ("SI", "inch"))
 
@@ -312,7 +371,7 @@ class Bearing:
         the supply, absolute for ambient), viscosity in reyn (default 2.62e-9), temperature in °C.
 
         Other keyword arguments (``feed``, ``feed_holes``, ``feeding_parameter``, ``discharge_coefficient``,
-        ``line_feed_factor``, ``speed_rpm``, ``model``, ``title``, ...) are those of :class:`Bearing`.
+        ``line_feed_factor``, ``speed_rpm``, ``film_model``, ``title``, ...) are those of :class:`Bearing`.
         """
         # at most 1 reyn (about 7000 Pa s, far above any lubricant); far beyond it μ² overflows in Q
         mu = units.AIR_VISCOSITY_REYN if viscosity is None else check_number("viscosity", viscosity, low=0.0,
@@ -355,7 +414,14 @@ class Bearing:
         return parse_bearing(document, source)
 
     def with_(self, **changes) -> "Bearing":
-        """A copy with some fields changed (validated again)."""
+        """A copy with some fields changed (validated again; pint Quantities converted to SI).
+
+        Examples
+        --------
+        >>> b = Bearing(diameter=0.0254, length=0.0254, clearance=33e-6, rotor_mass=1.3, sleeve_mass=0.5)
+        >>> b.with_(clearance=30e-6).clearance, b.with_(film_model="printout").film_model
+        (3e-05, 'printout')
+        """
         return replace(self, **changes)
 
     # ------------------------------------------------------------------ dimensions
@@ -379,7 +445,7 @@ class Bearing:
         """ω in rad/s at compressibility number Λ: ω = Λ p_a C²/(6 μ R²)."""
         lam = check_number("compressibility Λ", compressibility)
         g = self.gas
-        return lam * g.ambient_pressure * self.clearance**2 / (6.0 * g.viscosity * self.radius**2)
+        return _si.angular_speed(lam, self.radius, self.clearance, g.viscosity, g.ambient_pressure)
 
     def speed_rpm_at(self, compressibility: float) -> float:
         """Journal speed in rpm at compressibility number Λ."""
@@ -389,41 +455,41 @@ class Bearing:
         """Compressibility number Λ = 6 μ ω/p_a (R/C)² at a speed in rpm (>= 0)."""
         omega = check_number("speed_rpm", speed_rpm, high=MAX_SPEED_RPM, unit="rpm") * 2.0 * math.pi / 60.0
         g = self.gas
-        return 6.0 * g.viscosity * omega / g.ambient_pressure * (self.radius / self.clearance) ** 2
+        return _si.compressibility(omega, self.radius, self.clearance, g.viscosity, g.ambient_pressure)
 
     # ------------------------------------------------------------------ groups
 
     def support_stiffness_parameter(self, stiffness: float) -> float:
         """K̄_p = k_p C/(p_a L D) for a stiffness in N/m (inf stays inf)."""
         k = check_number("support stiffness k_p", stiffness, allow_inf=True, unit="N/m")
-        return math.inf if math.isinf(k) else k * self.clearance / (self.gas.ambient_pressure * self.length
-                                                                     * self.diameter)
+        return _si.support_stiffness(k, self.length, self.diameter, self.clearance, self.gas.ambient_pressure)
 
     def support_damping_parameter(self, damping: float) -> float:
         """C̄_p = 2 c_p C³/(μ R² L D) for a damping in N s/m."""
         c = check_number("support damping c_p", damping, unit="N s/m")
-        return 2.0 * c * self.clearance**3 / (self.gas.viscosity * self.radius**2 * self.length * self.diameter)
+        return _si.support_damping(c, self.length, self.diameter, self.clearance, self.gas.viscosity)
 
     def support_stiffness_from_parameter(self, kp: float) -> float:
         """k_p in N/m from K̄_p (the inverse of :meth:`support_stiffness_parameter`)."""
-        return check_number("K̄p", kp, allow_inf=True) * self.gas.ambient_pressure * self.length * self.diameter \
-            / self.clearance
+        return _si.support_stiffness_from_group(check_number("K̄p", kp, allow_inf=True), self.length, self.diameter,
+                                                self.clearance, self.gas.ambient_pressure)
 
     def support_damping_from_parameter(self, cp: float) -> float:
         """c_p in N s/m from C̄_p (the inverse of :meth:`support_damping_parameter`)."""
-        return check_number("C̄p", cp) * self.gas.viscosity * self.radius**2 * self.length * self.diameter \
-            / (2.0 * self.clearance**3)
+        return _si.support_damping_from_group(check_number("C̄p", cp), self.length, self.diameter, self.clearance,
+                                              self.gas.viscosity)
 
     def damping_to_stiffness_time(self, cp_over_kp: float) -> float:
         """The dimensional ratio c_p/k_p in seconds from C̄_p/K̄_p (section 4.1): (C̄_p/K̄_p) μ R²/(2 C² p_a)."""
         r = check_number("cp_over_kp C̄p/K̄p", cp_over_kp)
-        return r * self.gas.viscosity * self.radius**2 / (2.0 * self.clearance**2 * self.gas.ambient_pressure)
+        return _si.damping_to_stiffness_time(r, self.radius, self.clearance, self.gas.viscosity,
+                                             self.gas.ambient_pressure)
 
     def rotor_mass_from_parameter(self, q: float) -> float:
         """m_r in kg from Q (the inverse of the rotor-mass group)."""
         g = self.gas
-        return check_positive("Q", q) * g.viscosity**2 * self.radius**4 * self.length * self.diameter \
-            / (2.0 * g.ambient_pressure * self.clearance**5)
+        return _si.rotor_mass_from_group(check_positive("Q", q), self.length, self.diameter, self.clearance,
+                                         g.viscosity, g.ambient_pressure)
 
     def feeding_parameter_value(self) -> float:
         """Λ_s: as given, or from the holes (orifice 6μNa²√(ℜT)/(p_aC³), inherent 6μNd√(ℜT)/(p_aC²))."""
@@ -432,11 +498,8 @@ class Bearing:
         if self.feed_holes is None or self.feed_hole_diameter is None:
             return 0.0
         g = self.gas
-        srt = math.sqrt(g.gas_constant * g.temperature)
-        n, d, c = self.feed_holes, self.feed_hole_diameter, self.clearance
-        if self.feed == "orifice":
-            return 6.0 * g.viscosity * n * (d / 2.0) ** 2 * srt / (g.ambient_pressure * c**3)
-        return 6.0 * g.viscosity * n * d * srt / (g.ambient_pressure * c**2)
+        return _si.feeding_parameter(self.feed, self.feed_holes, self.feed_hole_diameter, self.clearance,
+                                     g.viscosity, g.ambient_pressure, math.sqrt(g.gas_constant * g.temperature))
 
     def line_feed_factor_value(self) -> float:
         """λ: as given, else the source/sink value of 2.3.25a from the holes, else 1 (no correction)."""
@@ -451,7 +514,7 @@ class Bearing:
         """The thesis' dimensionless groups of this bearing, computed once (see the module table)."""
         g = self.gas
         pa, mu = g.ambient_pressure, g.viscosity
-        L, D, C, R = self.length, self.diameter, self.clearance, self.radius
+        L, D, C = self.length, self.diameter, self.clearance
         return Groups(
             supply_pressure=(self.supply_gauge_pressure + pa) / pa,
             length_to_diameter=L / D,
@@ -459,8 +522,8 @@ class Bearing:
             feed=self.feed,
             line_feed_factor=self.line_feed_factor_value(),
             discharge_coefficient=self.discharge_coefficient,
-            load=self.static_load / (pa * L * D),
-            rotor_mass=2.0 * self.rotor_mass * pa * C**5 / (mu**2 * R**4 * L * D),
+            load=_si.load(self.static_load, L, D, pa),
+            rotor_mass=_si.rotor_mass(self.rotor_mass, L, D, C, mu, pa),
             mass_ratio=self.sleeve_mass / self.rotor_mass,
             support_stiffness=self.support_stiffness_parameter(self.support.stiffness),
             support_damping=self.support_damping_parameter(self.support.damping),
@@ -557,20 +620,20 @@ class Groups:
         """True for a rigid support (K̄_p = ∞)."""
         return math.isinf(self.support_stiffness)
 
-    def film_parameters(self, model="reference", increments: int = 10) -> _film.FilmParameters:
-        """The film of these groups (:class:`gbcore.theory.film.FilmParameters`) under a model (a key of
-        :data:`MODELS` or a :class:`~gbcore.theory.film.ModelVariant`)."""
+    def film_parameters(self, film_model="reference", increments: int = 10) -> _film.FilmParameters:
+        """The film of these groups (:class:`gbcore.theory.film.FilmParameters`) under a film model (a key of
+        :data:`gbcore.model.film_models.FILM_MODELS` or a :class:`~gbcore.theory.film.ModelVariant`)."""
         return _film.FilmParameters(self.supply_pressure, self.length_to_diameter, self.feeding_parameter,
                                     self.feed, self.line_feed_factor, self.discharge_coefficient,
-                                    self.adiabatic_exponent, increments, model_variant(model))
+                                    self.adiabatic_exponent, increments, resolve_film_model(film_model))
 
     def rotor(self) -> _st.SupportedRotor:
         """The rotor, sleeve and support (:class:`gbcore.theory.stability.SupportedRotor`)."""
         return _st.SupportedRotor(self.rotor_mass, self.mass_ratio, self.support_stiffness, self.support_damping)
 
-    def loaded_film(self, model="reference", increments: int = 10) -> _st.LoadedFilm:
+    def loaded_film(self, film_model="reference", increments: int = 10) -> _st.LoadedFilm:
         """The film along a speed line, ε_0 from the load W̄ at each Λ (ε_0 = 0 for W̄ = 0)."""
-        params = self.film_parameters(model, increments)
+        params = self.film_parameters(film_model, increments)
         return _st.LoadedFilm(params, load=self.load) if self.load > 0 else _st.LoadedFilm(params, eps0=0.0)
 
     def speed_rpm_at(self, compressibility: float) -> float:
