@@ -7,7 +7,9 @@ The front door is two names:
   :meth:`Bearing.from_toml` for the thesis' units and the design-file format);
   :meth:`Bearing.groups` gives its dimensionless :class:`Groups`;
 * :func:`analyse` — every threshold of translatory whirl, the synchronous whirl
-  speeds and the stability of an operating speed, as an :class:`Analysis`.
+  speeds and the stability of an operating speed, as an :class:`Analysis`;
+* :func:`tolerance_study` — the same under manufacturing tolerance: the unstable
+  fraction at the operating speed, the onset quantiles and the Sobol indices.
 
 >>> import gbcore
 >>> b = gbcore.Bearing.from_toml("examples/rig.toml")     # one bearing of the thesis' rig, on Viton O-rings
@@ -25,7 +27,8 @@ and :mod:`gbcore.cli` (``python -m gbcore``).
 """
 __version__ = "0.2.0"
 
-__all__ = ["Bearing", "Groups", "Gas", "Support", "analyse", "Analysis", "ThresholdSpeed", "Verdict", "MODELS"]
+__all__ = ["Bearing", "Groups", "Gas", "Support", "analyse", "Analysis", "ThresholdSpeed", "Verdict", "MODELS",
+           "tolerance_study"]
 
 _FRONT_DOOR = {"Bearing": "bearing", "Groups": "bearing", "Gas": "bearing", "Support": "bearing",
                "MODELS": "bearing", "analyse": "analysis", "Analysis": "analysis", "ThresholdSpeed": "analysis",
@@ -34,6 +37,11 @@ _FRONT_DOOR = {"Bearing": "bearing", "Groups": "bearing", "Gas": "bearing", "Sup
 
 def __getattr__(name):
     """The front-door names, imported on first use (so that ``python -m gbcore`` starts at once)."""
+    if name == "tolerance_study":
+        from .model.tolerance import tolerance_study
+
+        globals()[name] = tolerance_study
+        return tolerance_study
     if name in _FRONT_DOOR:
         if _FRONT_DOOR[name] == "bearing":
             from .model import bearing as module

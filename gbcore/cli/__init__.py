@@ -46,6 +46,7 @@ SUBCOMMANDS: dict[str, str] = {
               "a TOML file (inch-lbf or SI)",
     "orbit": "a whirl orbit integrated in time on the full, transient Reynolds film: growth per period, whirl "
              "ratio, amplitude or contact (dimensionless; beyond the thesis)",
+    "tolerance": "a design file's [tolerances]: unstable fraction, onset quantiles and Sobol indices (rpm; on Dask)",
 }
 
 
@@ -85,6 +86,8 @@ def _module(name: str):
         from . import design as module
     elif name == "orbit":
         from . import orbit as module
+    elif name == "tolerance":
+        from . import tolerance as module
     else:
         raise KeyError(name)
     return module

@@ -1,0 +1,12 @@
+"""Design under manufacturing tolerance: Monte Carlo and Sobol sensitivity of the whirl onset, on Dask.
+
+* :mod:`.spec` — the ``[tolerances]`` table of a design file;
+* :mod:`.sampling` — the designs (SALib's Saltelli scheme);
+* :mod:`.design` — one design's first onset and verdict, continued from the nominal design;
+* :mod:`.store` — the chunk files of a study (Parquet, resumable);
+* :mod:`.result` — the statistics;
+* :mod:`.study` — :func:`tolerance_study`, the designs as Dask tasks.
+"""
+from .study import tolerance_study
+
+__all__ = ["tolerance_study"]

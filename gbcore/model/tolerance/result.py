@@ -1,0 +1,188 @@
+"""The statistics of a tolerance study: unstable fraction, onset quantiles and Sobol indices.
+
+* **Unstable fraction** at the operating speed: the share of the Monte Carlo
+  draws (rows A and B of the Saltelli groups, :mod:`.sampling`) that are
+  unstable there, with Wilson's score interval (95 %).
+* **Onset quantiles** p05, p50, p95 of the first onset speed, as order
+  statistics of the same draws.  A design with no onset up to the top of its
+  search (``searched_to_rpm``) is *censored*: its onset is only known to be at
+  least that speed.  It enters the order as +∞; a quantile that falls among
+  the censored designs is reported as ``None`` with ``at_least_rpm``, the
+  lowest speed any of them was searched to.
+* **Sobol indices** S1 (first order) and ST (total) of the first onset speed
+  for each toleranced quantity, with SALib's bootstrap confidence intervals
+  (95 %, seeded).  A censored onset enters as its ``searched_to_rpm`` (the
+  indices are then those of the onset capped at the top of the search: the
+  study says how many were); a Saltelli group with a failed design is left
+  out of the indices whole (and counted).
+* **Failures**: every design that could not be decided, counted, with its
+  reason; none is dropped silently.
+
+>>> round(wilson_interval(0, 100)[1], 4), [round(x, 4) for x in wilson_interval(50, 100)]
+(0.037, [0.4038, 0.5962])
+"""
+from __future__ import annotations
+
+import math
+from collections import Counter
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .sampling import base_rows, group_size
+
+__all__ = ["StudyResult", "wilson_interval", "sobol_indices", "summarise", "CONFIDENCE"]
+
+#: the confidence level of every interval
+CONFIDENCE = 0.95
+#: SALib's bootstrap resamples for the confidence intervals of the Sobol indices
+RESAMPLES = 200
+
+
+def wilson_interval(k: int, n: int, confidence: float = CONFIDENCE) -> tuple[float, float]:
+    """Wilson's score interval for a binomial fraction k/n."""
+    if n <= 0:
+        return (math.nan, math.nan)
+    from scipy.stats import norm
+
+    z = float(norm.ppf(0.5 + confidence / 2.0))
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return (max(0.0, centre - half), min(1.0, centre + half))
+
+
+def sobol_indices(problem: dict, y: np.ndarray, seed: int) -> dict:
+    """S1 and ST with their confidence half-widths for each quantity of a SALib problem, from outputs ``y`` in
+    SALib's Saltelli order (second-order indices not computed): {name: {"S1", "S1_conf", "ST", "ST_conf"}}."""
+    from SALib.analyze import sobol
+
+    res = sobol.analyze(problem, np.asarray(y, float), calc_second_order=False, num_resamples=RESAMPLES,
+                        conf_level=CONFIDENCE, seed=seed)
+    return {name: {"S1": float(res["S1"][i]), "S1_conf": float(res["S1_conf"][i]),
+                   "ST": float(res["ST"][i]), "ST_conf": float(res["ST_conf"][i])}
+            for i, name in enumerate(problem["names"])}
+
+
+def _none(x):
+    return None if x is None or (isinstance(x, float) and not math.isfinite(x)) else x
+
+
+@dataclass(frozen=True)
+class StudyResult:
+    """What :func:`gbcore.model.tolerance.study.tolerance_study` finds (speeds in rpm).
+
+    Attributes
+    ----------
+    title : str
+    operating_rpm : float
+    samples, designs : int
+        N (Saltelli groups) and the designs N(D + 2).
+    seed : int
+    tolerances : dict
+        Each quantity's distribution.
+    draws : int
+        The Monte Carlo draws decided (rows A and B without the failed ones).
+    unstable, unstable_fraction, unstable_ci : int, float, (float, float)
+        Unstable draws at the operating speed, their share and its Wilson interval.
+    onset_quantiles : dict
+        {"p05"|"p50"|"p95": {"rpm": float or None, "at_least_rpm": float or None}}.
+    censored : int
+        Draws with no onset in their search (onset ≥ ``searched_to_rpm``).
+    sobol : dict or None
+        {quantity: {"S1", "S1_conf", "ST", "ST_conf"}} of the first onset speed; None (with
+        ``sobol_note``) when they cannot be formed.
+    sobol_groups : int
+        The Saltelli groups the indices rest on.
+    failed : int
+        Designs that could not be decided; ``failures`` counts them by reason.
+    paths : dict
+        How the designs were decided: {"continued": n, "full": n, "failed": n}.
+    nominal : dict
+        The nominal design's first onset and verdict.
+    frame : pandas.DataFrame
+        Every design: sample index, factors and results (:func:`.study.design_frame`).
+    """
+
+    title: str
+    operating_rpm: float
+    samples: int
+    designs: int
+    seed: int
+    tolerances: dict
+    draws: int
+    unstable: int
+    unstable_fraction: float
+    unstable_ci: tuple
+    onset_quantiles: dict
+    censored: int
+    sobol: dict | None
+    sobol_groups: int
+    sobol_note: str
+    failed: int
+    failures: dict
+    paths: dict
+    nominal: dict = field(default_factory=dict)
+    frame: object = field(default=None, repr=False, compare=False)
+
+    def as_dict(self) -> dict:
+        """JSON-ready (no NaN: a missing number is None); without the per-design ``frame``."""
+        d = {k: getattr(self, k) for k in self.__dataclass_fields__ if k != "frame"}
+        d["unstable_fraction"] = _none(self.unstable_fraction)
+        d["unstable_ci"] = [_none(x) for x in self.unstable_ci]
+        return d
+
+
+def _quantiles(onset: np.ndarray, searched: np.ndarray) -> dict:
+    out = {}
+    key = np.where(np.isnan(onset), np.inf, onset)
+    censored_from = float(searched[np.isnan(onset)].min()) if np.isnan(onset).any() else None
+    for name, q in (("p05", 0.05), ("p50", 0.50), ("p95", 0.95)):
+        if not key.size:
+            out[name] = {"rpm": None, "at_least_rpm": None}
+            continue
+        v = float(np.quantile(key, q, method="inverted_cdf"))
+        out[name] = {"rpm": v, "at_least_rpm": None} if math.isfinite(v) else {"rpm": None,
+                                                                              "at_least_rpm": censored_from}
+    return out
+
+
+def summarise(frame, tolerances, problem: dict, samples: int, seed: int, title: str, operating_rpm: float,
+              nominal: dict) -> StudyResult:
+    """The statistics of a complete study from its designs' results (a DataFrame indexed by sample, in order)."""
+    n = len(frame)
+    ok = frame["path"].to_numpy() != "failed"
+    base = base_rows(n, tolerances)
+    draws = base & ok
+    stable = frame["stable"].to_numpy()[draws].astype(bool)
+    onset = frame["onset_rpm"].to_numpy(float)
+    searched = frame["searched_to_rpm"].to_numpy(float)
+    k = int((~stable).sum())
+    m = int(draws.sum())
+    groups_ok = ok.reshape(-1, group_size(tolerances)).all(axis=1)
+    y = np.where(np.isnan(onset), searched, onset).reshape(-1, group_size(tolerances))[groups_ok].ravel()
+    sobol, note = None, ""
+    if groups_ok.sum() < 2:
+        note = "fewer than two Saltelli groups without a failed design"
+    elif np.ptp(y) == 0.0:
+        note = "the first onset speed is the same in every design: it has no variance to apportion"
+    else:
+        sobol = sobol_indices(problem, y, seed)
+        censored_all = int(np.isnan(onset)[np.repeat(groups_ok, group_size(tolerances))].sum())
+        if censored_all:
+            note = (f"{censored_all} designs had no onset in their search and enter as the top of it "
+                    "(the indices are those of the onset capped there)")
+    if int(groups_ok.sum()) < len(groups_ok):
+        note = (note + "; " if note else "") + (f"{len(groups_ok) - int(groups_ok.sum())} Saltelli groups with a "
+                                                "failed design left out")
+    failures = Counter(frame["error"].to_numpy()[~ok].tolist())
+    paths = Counter(frame["path"].tolist())
+    return StudyResult(
+        title=title, operating_rpm=float(operating_rpm), samples=int(samples), designs=n, seed=int(seed),
+        tolerances={t.key: t.as_dict() for t in tolerances}, draws=m, unstable=k,
+        unstable_fraction=k / m if m else math.nan, unstable_ci=wilson_interval(k, m),
+        onset_quantiles=_quantiles(onset[draws], searched[draws]), censored=int(np.isnan(onset[draws]).sum()),
+        sobol=sobol, sobol_groups=int(groups_ok.sum()), sobol_note=note, failed=int((~ok).sum()),
+        failures=dict(sorted(failures.items())), paths={p: int(paths.get(p, 0)) for p in ("continued", "full",
+                                                                                          "failed")},
+        nominal=nominal, frame=frame)
