@@ -15,8 +15,12 @@ from __future__ import annotations
 
 from . import add_json_flag, add_subcommand, check_size
 
+#: Saltelli groups per chunk by default (gbcore.model.tolerance.study.DEFAULT_CHUNK_GROUPS, not imported at start)
+DEFAULT_CHUNK_GROUPS = 64
+
 #: which option sets which parameter
-OPTIONS = {"samples": "--samples", "seed": "--seed", "scheduler": "--scheduler", "workers": "--workers"}
+OPTIONS = {"samples": "--samples", "seed": "--seed", "scheduler": "--scheduler", "workers": "--workers",
+           "chunk_groups": "--chunk-groups"}
 
 
 def register(sub) -> None:
@@ -34,6 +38,9 @@ def register(sub) -> None:
                         "'synchronous': in this process")
     p.add_argument("--workers", type=int, default=2, help="workers of the LocalCluster (default 2)")
     p.add_argument("--out", metavar="DIR", help="directory for the results in Parquet chunks (resumable)")
+    p.add_argument("--chunk-groups", type=int, default=DEFAULT_CHUNK_GROUPS,
+                   help=f"Saltelli groups per chunk, a task and a file (default {DEFAULT_CHUNK_GROUPS}; part of "
+                        "the study's identity in --out)")
     add_json_flag(p)
     p.set_defaults(func=run, format=fmt)
 
@@ -43,7 +50,7 @@ def run(args) -> dict:
 
     check_size("--workers", args.workers, 256)
     return tolerance_study(args.file, samples=args.samples, seed=args.seed, scheduler=args.scheduler,
-                           workers=args.workers, out=args.out).as_dict()
+                           workers=args.workers, out=args.out, chunk_groups=args.chunk_groups).as_dict()
 
 
 def _rpm(q: dict) -> str:
