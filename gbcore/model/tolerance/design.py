@@ -28,18 +28,20 @@ as :func:`gbcore.theory.stability.is_stable` does for the full search.
 """
 from __future__ import annotations
 
+import cmath
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ...theory import stability as _st
+from ...theory.stability.mode_kernel import mode_function_point
 from ..analysis import DEFAULT_GAMMA_RANGE, search_window
 
 __all__ = ["DesignResult", "Start", "evaluate", "nominal_start", "RESULT_COLUMNS"]
 
 #: points per side of the window's boundary for the winding number, to start with, and at most in all
-BOUNDARY_POINTS = (48, 6000)
+BOUNDARY_POINTS = (12, 6000)
 #: Newton iterations of a continuation, and its convergence tolerance (the full search's: 1e-12 relative)
 NEWTON_ITERATIONS, NEWTON_TOL = 60, 1e-12
 
@@ -122,30 +124,34 @@ def _h(film, rotor, lam, gam):
 
 
 def _newton(film, rotor, k, lam, gam, window):
-    """Λ, γ and the Jacobian J of (Re h_k, Im h_k) at the root of h_k reached from (Λ, γ) by damped Newton."""
-    (lo, hi), (glo, ghi) = window
-    span = np.array([0.25 * lam, 0.25 * gam])
+    """Λ, γ and the Jacobian J of (Re h_k, Im h_k) at the root of h_k reached from (Λ, γ) by damped Newton.
+
+    Each step takes Z̄ at the point and the four of a central-difference Jacobian in one call of the film's
+    quick path (:meth:`gbcore.theory.stability.LoadedFilm.impedance_at`) and h_k there in plain complex
+    arithmetic (:func:`gbcore.theory.stability.mode_kernel.mode_function_point`), as the full search polishes.
+    """
+    span = (0.25 * lam, 0.25 * gam)
     for _ in range(NEWTON_ITERATIONS):
         hl, hg = 1e-6 * max(1.0, abs(lam)), 1e-6 * max(1.0, abs(gam))
         L = np.array([lam, lam + hl, lam - hl, lam, lam])
         G = np.array([gam, gam, gam, gam + hg, gam - hg])
-        _, h, bad = _h(film, rotor, L, G)
-        h = h[:, k]
-        if np.any(bad) or not np.all(np.isfinite(h)):
+        Z = film.impedance_at(L, G)
+        h = [mode_function_point(Z[i], L[i], G[i], rotor, k) for i in range(5)]
+        if not all(cmath.isfinite(v) for v in h):
             raise _Fallback("film undefined on the continuation path")
         dl, dg = (h[1] - h[2]) / (2 * hl), (h[3] - h[4]) / (2 * hg)
-        J = np.array([[dl.real, dg.real], [dl.imag, dg.imag]])
-        try:
-            step = np.linalg.solve(J, -np.array([h[0].real, h[0].imag]))
-        except np.linalg.LinAlgError:
-            raise _Fallback("singular Jacobian") from None
-        shrink = max(1.0, float(np.max(np.abs(step) / span)))
-        lam, gam = lam + step[0] / shrink, gam + step[1] / shrink
+        a, b, c, d = dl.real, dg.real, dl.imag, dg.imag
+        det = a * d - b * c
+        if det == 0.0 or not math.isfinite(det):
+            raise _Fallback("singular Jacobian")
+        fr, fi = h[0].real, h[0].imag
+        s0, s1 = (-d * fr + b * fi) / det, (c * fr - a * fi) / det
+        shrink = max(1.0, abs(s0) / span[0], abs(s1) / span[1])
+        lam, gam = lam + s0 / shrink, gam + s1 / shrink
         if not (lam > 0.0 and gam > 0.0):
             raise _Fallback("continuation left the quadrant")
-        if shrink == 1.0 and abs(step[0]) < NEWTON_TOL * max(1.0, abs(lam)) \
-                and abs(step[1]) < NEWTON_TOL * max(1.0, abs(gam)):
-            return lam, gam, J
+        if shrink == 1.0 and abs(s0) < NEWTON_TOL * max(1.0, abs(lam)) and abs(s1) < NEWTON_TOL * max(1.0, abs(gam)):
+            return lam, gam, det
     raise _Fallback("continuation did not converge")
 
 
@@ -193,13 +199,13 @@ def _continued(bearing, start: Start):
     window = ((lo, hi), tuple(DEFAULT_GAMMA_RANGE))
     roots = []
     for lam0, gam0, k in start.roots:
-        lam, gam, J = _newton(film, rotor, k, lam0, gam0, window)
+        lam, gam, det = _newton(film, rotor, k, lam0, gam0, window)
         if not (lo <= lam <= hi and window[1][0] <= gam <= window[1][1]):
             raise _Fallback("a threshold left the window")
         if any(k == r[3] and abs(lam - r[0]) < 1e-7 * max(1, lam) and abs(gam - r[1]) < 1e-7 * max(1, gam)
                for r in roots):
             raise _Fallback("two thresholds merged")
-        roots.append((lam, gam, float(np.linalg.det(J)), k))
+        roots.append((lam, gam, det, k))
     expected = [sum(1 if r[2] > 0 else -1 for r in roots if r[3] == k) for k in range(2)]
     if list(_window_windings(film, rotor, window)) != expected:
         raise _Fallback("the winding numbers round the window disagree with the continued thresholds")

@@ -9,7 +9,8 @@ running scheduler whose address is given (``tcp://HOST:PORT``), or in this
 process (``scheduler="synchronous"``).  Every design's result depends on the
 design alone, so the same seed gives the same answer however and wherever the
 chunks run.  Each worker loads the compiled film kernel once, when it starts
-(:class:`WarmKernels`), never per task.
+(:class:`WarmKernels`), never per task; the workers of the LocalCluster are
+forked from this process, which has loaded them already.
 
 With ``out``, every chunk is written to that directory as it finishes
 (:class:`.store.ChunkStore`), and a study started again with the same
@@ -85,8 +86,16 @@ def _client(scheduler, workers: int):
     from distributed import Client, LocalCluster
 
     if scheduler is None:
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                               silence_logs=logging.ERROR)
+        import multiprocessing
+
+        import dask
+
+        # forked from this process, the workers start with its modules and compiled kernels in memory (in
+        # about a second, against ten or more for a fresh interpreter that imports and loads them again)
+        method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
+        with dask.config.set({"distributed.worker.multiprocessing-method": method}):
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                                   silence_logs=logging.ERROR)
         return Client(cluster), cluster
     if not isinstance(scheduler, str) or "://" not in scheduler:
         raise ValueError(f"scheduler must be an address such as tcp://HOST:PORT, or 'synchronous'; "
