@@ -17,6 +17,8 @@ parts:
       - file: notebooks/ch5_orings
       - file: notebooks/ch6_rig
       - file: notebooks/design
+        sections:
+          - file: notebooks/design_tolerance
       - file: notebooks/appendix2_ausman
       - file: notebooks/ch7_beyond
   - caption: The reproducibility ledger

@@ -125,6 +125,11 @@ class StudyResult:
     nominal: dict = field(default_factory=dict)
     frame: object = field(default=None, repr=False, compare=False)
 
+    def draws_frame(self):
+        """The rows of :attr:`frame` the Monte Carlo statistics rest on: rows A and B, failed designs aside."""
+        f = self.frame
+        return f[base_rows(len(f), tuple(self.tolerances)) & (f["path"] != "failed").to_numpy()]
+
     def as_dict(self) -> dict:
         """JSON-ready (no NaN: a missing number is None); without the per-design ``frame``."""
         d = {k: getattr(self, k) for k in self.__dataclass_fields__ if k != "frame"}
