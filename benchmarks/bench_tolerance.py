@@ -14,14 +14,15 @@ Run from the repository root (the full study: N = 16384, 114,688 designs)::
 3. The same designs' results in the study's chunks against the baseline's: the largest relative difference
    of the first onset speed and of the margin, and any verdict that differs.
 
-Prints the machine (``lscpu``), the load (``uptime``) before and after, the wall time per design of each and
-their ratio.  A duration is never asserted.
+Prints the machine (``lscpu``), the load (``uptime``) before and after, the wall and CPU time per design of
+each (the study's CPU with its worker processes) and their ratios.  A duration is never asserted.
 """
 from __future__ import annotations
 
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -49,9 +50,12 @@ def main() -> None:
         out = Path(tmp) / "study"
         cmd = [sys.executable, "-m", "gbcore", "tolerance", str(FILE), "--samples", str(args.samples), "--seed",
                "1", "--workers", str(args.workers), "--out", str(out), "--json"]
+        cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
         r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
         wall = time.perf_counter() - t0
+        cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = (cpu1.ru_utime + cpu1.ru_stime) - (cpu0.ru_utime + cpu0.ru_stime)
         if r.returncode:
             sys.exit(f"the study failed: {r.stderr.strip()}")
         study = json.loads(r.stdout)
@@ -69,9 +73,10 @@ def main() -> None:
     x = sampling.factors(tol, args.samples, 1)
     pick = np.unique(np.linspace(0, n - 1, args.baseline).round().astype(int))
     gbcore.analyse(nominal, synchronous=False)                       # warm-up: the kernels loaded
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     base = [gbcore.analyse(apply_factors(nominal, tol, x[i]), synchronous=False) for i in pick]
     per_base = (time.perf_counter() - t0) / len(pick)
+    cpu_base = (time.process_time() - c0) / len(pick)
     worst_onset = worst_margin = 0.0
     verdicts = 0
     for i, a in zip(pick, base):
@@ -84,10 +89,11 @@ def main() -> None:
     per_study = wall / n
     print(f"load after the baseline: {_sh('uptime')}")
     print(f"study: {n:,} designs (N = {args.samples}, {args.workers} workers) in {wall:.1f} s wall, whole process: "
-          f"{1e3 * per_study:.2f} ms per design; paths {study['paths']}, failed {study['failed']}")
-    print(f"baseline: gbcore.analyse on {len(pick)} of the same designs, one core: {1e3 * per_base:.1f} ms per "
-          "design")
-    print(f"ratio (baseline / study, wall per design): {per_base / per_study:.1f}x")
+          f"{1e3 * per_study:.2f} ms per design; CPU {cpu:.1f} s (its workers included), {1e3 * cpu / n:.2f} ms per "
+          f"design; paths {study['paths']}, failed {study['failed']}")
+    print(f"baseline: gbcore.analyse on {len(pick)} of the same designs, one core: {1e3 * per_base:.1f} ms wall, "
+          f"{1e3 * cpu_base:.1f} ms CPU per design")
+    print(f"ratio (baseline / study, per design): wall {per_base / per_study:.1f}x, CPU {cpu_base / (cpu / n):.1f}x")
     print(f"agreement on those designs: onset {worst_onset:.1e}, margin {worst_margin:.1e} (largest relative "
           f"difference), verdicts that differ: {verdicts}")
     print(f"unstable fraction {study['unstable_fraction']:.4f} (95 % {study['unstable_ci'][0]:.4f}-"

@@ -49,7 +49,7 @@ NEWTON_ITERATIONS, NEWTON_TOL = 60, 1e-12
 @dataclass(frozen=True)
 class Start:
     """The nominal design's thresholds, from which every design's are continued: (Λ, γ, k) per threshold,
-    k the whirl sense (0 forward, 1 backward), and its Λ window."""
+    k the whirl sense (0 forward, 1 backward); and the nominal design's Λ window (for reference)."""
 
     roots: tuple
     lambda_range: tuple
@@ -123,7 +123,7 @@ def _h(film, rotor, lam, gam):
     return Z, h, bad
 
 
-def _newton(film, rotor, k, lam, gam, window):
+def _newton(film, rotor, k, lam, gam):
     """Λ, γ and the Jacobian J of (Re h_k, Im h_k) at the root of h_k reached from (Λ, γ) by damped Newton.
 
     Each step takes Z̄ at the point and the four of a central-difference Jacobian in one call of the film's
@@ -199,7 +199,7 @@ def _continued(bearing, start: Start):
     window = ((lo, hi), tuple(DEFAULT_GAMMA_RANGE))
     roots = []
     for lam0, gam0, k in start.roots:
-        lam, gam, det = _newton(film, rotor, k, lam0, gam0, window)
+        lam, gam, det = _newton(film, rotor, k, lam0, gam0)
         if not (lo <= lam <= hi and window[1][0] <= gam <= window[1][1]):
             raise _Fallback("a threshold left the window")
         if any(k == r[3] and abs(lam - r[0]) < 1e-7 * max(1, lam) and abs(gam - r[1]) < 1e-7 * max(1, gam)

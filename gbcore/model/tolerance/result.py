@@ -95,7 +95,8 @@ class StudyResult:
     sobol_groups : int
         The Saltelli groups the indices rest on.
     failed : int
-        Designs that could not be decided; ``failures`` counts them by reason.
+        Designs that could not be decided; ``failures`` counts them by reason, ``failed_samples`` lists each
+        (sample index, reason).
     paths : dict
         How the designs were decided: {"continued": n, "full": n, "failed": n}.
     nominal : dict
@@ -122,6 +123,7 @@ class StudyResult:
     failed: int
     failures: dict
     paths: dict
+    failed_samples: tuple = ()
     nominal: dict = field(default_factory=dict)
     frame: object = field(default=None, repr=False, compare=False)
 
@@ -188,6 +190,9 @@ def summarise(frame, tolerances, problem: dict, samples: int, seed: int, title: 
         unstable_fraction=k / m if m else math.nan, unstable_ci=wilson_interval(k, m),
         onset_quantiles=_quantiles(onset[draws], searched[draws]), censored=int(np.isnan(onset[draws]).sum()),
         sobol=sobol, sobol_groups=int(groups_ok.sum()), sobol_note=note, failed=int((~ok).sum()),
-        failures=dict(sorted(failures.items())), paths={p: int(paths.get(p, 0)) for p in ("continued", "full",
+        failures=dict(sorted(failures.items())),
+        failed_samples=tuple((int(i), str(e)) for i, e in zip(frame["sample"].to_numpy()[~ok],
+                                                              frame["error"].to_numpy()[~ok])),
+        paths={p: int(paths.get(p, 0)) for p in ("continued", "full",
                                                                                           "failed")},
         nominal=nominal, frame=frame)
