@@ -46,11 +46,19 @@ def register(sub) -> None:
 
 
 def run(args) -> dict:
+    import sys
+    import warnings
+
     from ..model.tolerance import tolerance_study
 
     check_size("--workers", args.workers, 256)
-    return tolerance_study(args.file, samples=args.samples, seed=args.seed, scheduler=args.scheduler,
-                           workers=args.workers, out=args.out, chunk_groups=args.chunk_groups).as_dict()
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", UserWarning)
+        out = tolerance_study(args.file, samples=args.samples, seed=args.seed, scheduler=args.scheduler,
+                              workers=args.workers, out=args.out, chunk_groups=args.chunk_groups).as_dict()
+    for w in caught:                       # e.g. chunk files of another study in --out: one line each
+        print(f"gbcore tolerance: warning: {' '.join(str(w.message).split())}", file=sys.stderr)
+    return out
 
 
 def _rpm(q: dict) -> str:

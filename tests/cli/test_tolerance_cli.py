@@ -48,3 +48,15 @@ def test_bad_options_are_one_line_naming_the_option(capsys, args, option):
     assert main(["tolerance", str(EXAMPLES / "rig-tolerances.toml"), *args]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and option in err, err
+
+
+def test_a_foreign_chunk_in_out_is_one_warning_line(tmp_path, capsys):
+    args = ["tolerance", str(EXAMPLES / "rig-tolerances.toml"), "--samples", "2", "--scheduler", "synchronous",
+            "--chunk-groups", "1", "--json"]
+    assert main(args + ["--seed", "1", "--out", str(tmp_path / "a")]) == 0
+    assert main(args + ["--seed", "2", "--out", str(tmp_path / "b")]) == 0
+    (tmp_path / "b" / "chunk-000000.parquet").rename(tmp_path / "a" / "chunk-000000.parquet")
+    capsys.readouterr()
+    assert main(args + ["--seed", "1", "--out", str(tmp_path / "a")]) == 0
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "warning" in err and "chunk-000000.parquet" in err, err
