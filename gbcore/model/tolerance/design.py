@@ -41,7 +41,7 @@ from ..analysis import DEFAULT_GAMMA_RANGE, search_window
 __all__ = ["DesignResult", "Start", "evaluate", "nominal_start", "RESULT_COLUMNS"]
 
 #: points per side of the window's boundary for the winding number, to start with, and at most in all
-BOUNDARY_POINTS = (12, 6000)
+BOUNDARY_POINTS = (24, 6000)
 #: Newton iterations of a continuation, and its convergence tolerance (the full search's: 1e-12 relative)
 NEWTON_ITERATIONS, NEWTON_TOL = 60, 1e-12
 
