@@ -54,6 +54,32 @@ def test_every_design_of_a_sample_equals_analyse(rig):
     assert paths == {"continued"}
 
 
+def test_designs_whose_thresholds_change_in_number_fall_back_and_still_equal_analyse(tmp_path):
+    """The turbocharger with wide support tolerances: on some designs a threshold appears in the window (the
+    winding numbers disagree) or the continuation fails; those go through the full search, and every design
+    still gives analyse's answer."""
+    f = tmp_path / "turbo.toml"
+    f.write_text((EXAMPLES / "turbocharger.toml").read_text() + """
+[tolerances]
+clearance = { distribution = "normal", relative_sd = 0.05, truncate_sd = 3.0 }
+support_stiffness = { distribution = "uniform", relative_half_width = 0.4 }
+support_damping = { distribution = "uniform", relative_half_width = 0.5 }
+""")
+    nominal, tol = load_study_file(f)
+    start = nominal_start(gbcore.analyse(nominal))
+    paths = []
+    for x in sampling.factors(tol, samples=2, seed=2):
+        design = apply_factors(nominal, tol, x)
+        r, a = evaluate(design, start), gbcore.analyse(design)
+        paths.append(r.path)
+        assert r.stable == a.verdict.stable and r.thresholds == len(a.thresholds)
+        if a.first_onset is None:
+            assert math.isnan(r.onset_rpm)
+        else:
+            assert _rel(r.onset_rpm, a.first_onset_rpm) < 1e-6
+    assert "continued" in paths and "full" in paths, paths
+
+
 def test_a_start_that_misses_a_threshold_falls_back_on_the_full_search(rig):
     """Continued from no threshold at all, the window's winding number gives the missing onset away."""
     nominal, tol, _ = rig
