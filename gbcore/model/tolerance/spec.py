@@ -177,8 +177,6 @@ def apply_factors(nominal: Bearing, tolerances, factors) -> Bearing:
         if "support" in change:
             field, value = change.pop("support")
             support[field] = value
-        if "gas" in change and "gas" in kw:
-            raise ValueError("the gas is toleranced twice")
         kw.update(change)
     if support:
         kw["support"] = _support(nominal, **support)

@@ -9,7 +9,7 @@ running scheduler whose address is given (``tcp://HOST:PORT``), or in this
 process (``scheduler="synchronous"``).  Every design's result depends on the
 design alone, so the same seed gives the same answer however and wherever the
 chunks run.  Each worker loads the compiled film kernel once, when it starts
-(:class:`WarmKernels`), never per task; the workers of the LocalCluster are
+(:class:`.worker.WarmKernels`), never per task; the workers of the LocalCluster are
 forked from this process, which has loaded them already.
 
 With ``out``, every chunk is written to that directory as it finishes
@@ -34,33 +34,10 @@ from .design import RESULT_COLUMNS, evaluate, nominal_start
 from .result import StudyResult, summarise
 from .spec import Tolerance, apply_factors, load_study_file, parse_tolerances
 
-__all__ = ["tolerance_study", "design_frame", "WarmKernels", "DEFAULT_CHUNK_GROUPS"]
+__all__ = ["tolerance_study", "design_frame", "DEFAULT_CHUNK_GROUPS"]
 
 #: Saltelli groups per chunk (a chunk of the rig with five tolerances: 448 designs, about a second of CPU)
 DEFAULT_CHUNK_GROUPS = 64
-
-
-def _warm():
-    """Load the compiled film kernel in this process (from numba's on-disk cache, compiled once per machine)."""
-    from ...theory import film
-
-    film._kernel()
-    return True
-
-
-try:
-    from distributed.diagnostics.plugin import WorkerPlugin as _WorkerPlugin
-except ImportError:          # pragma: no cover - distributed is a pinned dependency
-    _WorkerPlugin = object
-
-
-class WarmKernels(_WorkerPlugin):
-    """A Dask worker plugin: each worker loads the compiled kernels once, as it starts."""
-
-    name = "gbcore-warm-kernels"
-
-    def setup(self, worker):
-        _warm()
 
 
 def design_frame(nominal, tolerances, start, first: int, x: np.ndarray):
@@ -192,7 +169,9 @@ def tolerance_study(subject, tolerances=None, *, samples: int = 1024, seed: int 
     bar = _progress(n, sum(len(held[c]) for c in held), progress)
     try:
         if scheduler == "synchronous":
-            _warm()
+            from .worker import warm
+
+            warm()
             for c in missing:
                 frame = design_frame(nominal, tol, start, int(chunks[c][0][0]), chunks[c][1])
                 held[c] = frame
@@ -201,6 +180,8 @@ def tolerance_study(subject, tolerances=None, *, samples: int = 1024, seed: int 
                 bar.update(len(frame))
         elif missing:
             from distributed import as_completed
+
+            from .worker import WarmKernels
 
             client, cluster = _client(scheduler, workers)
             try:
