@@ -12,6 +12,8 @@ The front door is three names:
   :data:`FILM_MODELS`);
 * :func:`sweep` — the analysis of a bearing at each value of one quantity, as a
   :class:`Sweep` (``to_frame()``, ``plot()``).
+* :func:`tolerance_study` — the same under manufacturing tolerance: the unstable
+  fraction at the operating speed, the onset quantiles and the Sobol indices.
 
 >>> import gbcore
 >>> b = gbcore.Bearing.from_toml("examples/rig.toml")     # one bearing of the thesis' rig, on Viton O-rings
@@ -30,11 +32,12 @@ and :mod:`gbcore.cli` (``python -m gbcore``).
 __version__ = "0.2.0"
 
 __all__ = ["Bearing", "Groups", "Gas", "Support", "analyse", "Analysis", "ThresholdSpeed", "OperatingVerdict",
-           "FILM_MODELS", "sweep", "Sweep"]
+           "FILM_MODELS", "sweep", "Sweep", "tolerance_study"]
 
 _FRONT_DOOR = {"Bearing": "bearing", "Groups": "bearing", "Gas": "bearing", "Support": "bearing",
                "FILM_MODELS": "film_models", "analyse": "analysis", "Analysis": "analysis",
-               "ThresholdSpeed": "analysis", "OperatingVerdict": "analysis", "sweep": "sweep", "Sweep": "sweep"}
+               "ThresholdSpeed": "analysis", "OperatingVerdict": "analysis", "sweep": "sweep", "Sweep": "sweep",
+               "tolerance_study": "tolerance"}
 
 
 def __getattr__(name):

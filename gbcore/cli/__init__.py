@@ -51,6 +51,7 @@ SUBCOMMANDS: dict[str, str] = {
                 "thesis)",
     "sweep": "a bearing of a TOML file analysed at each value of one quantity: first onset (rpm), stability and "
              "margin per value (SI)",
+    "tolerance": "a design file's [tolerances]: unstable fraction, onset quantiles and Sobol indices (rpm; on Dask)",
 }
 
 
@@ -94,6 +95,8 @@ def _module(name: str):
         from . import validity as module
     elif name == "sweep":
         from . import sweep as module
+    elif name == "tolerance":
+        from . import tolerance as module
     else:
         raise KeyError(name)
     return module
