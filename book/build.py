@@ -5,6 +5,7 @@ Run from the repository root (``make book`` and ``make book-stored`` do)::
     .venv/bin/python book/build.py            # execute every notebook and build _build/html
     .venv/bin/python book/build.py --stored   # build from the notebooks' stored outputs, executing none
     .venv/bin/python book/build.py --in-place # execute every notebook and store its outputs in it, building nothing
+    .venv/bin/python book/build.py --in-place notebooks/ch5_orings.ipynb   # the same for the notebooks named
 
 Jupyter Book 1 executes the notebooks one after another while Sphinx reads the pages.  Here they are
 executed in parallel, each in its own kernel and in its own folder exactly as Jupyter Book executes them
@@ -48,7 +49,8 @@ def notebooks() -> list[Path]:
     import yaml
 
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
-    files = [c["file"] for part in toc["parts"] for c in part["chapters"]]
+    files = [f for part in toc["parts"] for c in part["chapters"]
+             for f in [c["file"]] + [s["file"] for s in c.get("sections", [])]]
     return [ROOT / f"{f}.ipynb" for f in files if (ROOT / f"{f}.ipynb").exists()]
 
 
@@ -222,12 +224,22 @@ def main() -> None:
     mode.add_argument("--stored", action="store_true", help="build from the stored outputs, executing nothing")
     mode.add_argument("--in-place", action="store_true",
                       help="execute every notebook and store its outputs in it, building nothing")
+    ap.add_argument("only", nargs="*", metavar="NOTEBOOK",
+                    help="with --in-place: execute only these notebooks of the table of contents")
     a = ap.parse_args()
     os.chdir(ROOT)
+    if a.only and not a.in_place:
+        ap.error("a list of notebooks goes with --in-place only")
     if a.stored:
         build("off")
         return
     paths = notebooks()
+    if a.only:
+        wanted = {Path(n).resolve() for n in a.only}
+        unknown = wanted - {p.resolve() for p in paths}
+        if unknown:
+            ap.error(f"not notebooks of the table of contents: {', '.join(sorted(map(str, unknown)))}")
+        paths = [p for p in paths if p.resolve() in wanted]
     execution = Execution(paths, max(1, min(os.cpu_count() or 1, len(paths))), in_place=a.in_place).start()
     if a.in_place:
         execution.finish()

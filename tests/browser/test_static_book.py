@@ -3,7 +3,9 @@
 Every page of the table of contents loads from the local server alone, its maths is typeset and no
 raw TeX is left in its prose, every figure has a caption and every image a real alternative text, no
 table or display equation is wider than its column unless it scrolls with every column reachable,
-each chapter's explorer is visible from its saved widget state.  Under ``make screenshots``
+each chapter's explorer is visible from its saved widget state, MathJax reports no error, no caption is
+a list of ledger labels, every chapter's Overview ends with its verdict and no page is taller than its
+limit at 1280 px.  Under ``make screenshots``
 (``GBCORE_SCREENSHOTS=1``) a screenshot of each whole page is saved under _build/screenshots/ with the
 theme's sticky header released (so that it is not pasted over the page where the test scrolled to).
 """
@@ -27,6 +29,45 @@ MAX_SCREENSHOT_PX = 60_000
 #: Jupyter Book 1 and sphinx-thebe both write the (unused: launch buttons are off) thebe settings
 #: into every page, so the second `const THEBE_JS_URL` is a redeclaration.
 KNOWN_THEME_ERRORS = {"Identifier 'THEBE_JS_URL' has already been declared"}
+
+#: the tallest a page may be at 1280 px (a reader scrolls it): the ledger page, and every other page
+LEDGER_PAGE = "notebooks/ledger"
+MAX_LEDGER_PX = 15_000
+MAX_PAGE_PX = 20_000
+#: the part of the table of contents whose chapters each open with an Overview ending in the verdict line
+CHAPTERS_PART = "The thesis, chapter by chapter"
+
+#: MathJax 3's error nodes (e.g. "\\tag not allowed in split environment"), with their messages
+MATHJAX_ERRORS_JS = """() => [...document.querySelectorAll('mjx-merror, [data-mjx-error]')]
+  .map(e => e.getAttribute('data-mjx-error') || e.getAttribute('title') || e.textContent.trim()).slice(0, 5)"""
+
+#: the figure captions' text as a reader reads it (maths included, as its TeX source)
+CAPTIONS_JS = """() => [...document.querySelectorAll('article.bd-article figcaption')].map(c => {
+  const copy = c.cloneNode(true);
+  copy.querySelectorAll('mjx-container').forEach(m => m.replaceWith(' '));
+  return copy.textContent.replace(/\\s+/g, ' ').trim();
+})"""
+
+#: what a caption built by listing ledger labels reads like: the phrases of that list, or a ledger id
+LEDGER_LABEL_CAPTION = (r"\b(agrees|differs) on\b|\bcannot judge\b|Against the thesis \(\d+ predictions?\)"
+                        r"|Not counted as evidence|\((an? [a-z' ]+|[a-z' ]+s), (agrees|differs|both agree|all agree)\)"
+                        r"|\b(design|film|reynolds|stability|orings|rig|ausman|verify)\.[a-z0-9_]+(\.[a-z0-9_]+)*\b")
+
+#: whether the first section of the page (its Overview) holds the verdict line (.chapter-verdict)
+VERDICT_JS = """() => {
+  const top = document.querySelector('article.bd-article section');
+  const first = top && top.querySelector(':scope > section');
+  if (!first) return 'the page has no section under its title';
+  const h = first.querySelector('h2');
+  if (!h || !/^Overview/.test(h.textContent.trim())) return `its first section is not an Overview: ${h && h.textContent}`;
+  const v = first.querySelector('.chapter-verdict');
+  if (!v) return 'its Overview has no verdict line (.chapter-verdict)';
+  if (!/Verdict:/.test(v.textContent)) return `its verdict line says no verdict: ${v.textContent.trim().slice(0, 80)}`;
+  return '';
+}"""
+
+#: the page's height as a reader scrolls it
+HEIGHT_JS = "() => document.documentElement.scrollHeight"
 
 #: TeX that means maths was not typeset: a dollar sign or a TeX command, in text a reader sees
 RAW_TEX = r"\$|\\(frac|pi|bar|mathrm|varepsilon|Lambda|gamma|partial|left|right|begin|end|sqrt|qquad|cdot)\b"
@@ -105,6 +146,21 @@ def toc_pages() -> list[str]:
     return pages
 
 
+def chapter_pages() -> list[str]:
+    """The chapters (not their sections) of the part :data:`CHAPTERS_PART` of the table of contents."""
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    return [ch["file"] for part in toc.get("parts", []) if part.get("caption") == CHAPTERS_PART
+            for ch in part.get("chapters", [])]
+
+
+def height_limit(page: str) -> int:
+    return MAX_LEDGER_PX if page == LEDGER_PAGE else MAX_PAGE_PX
+
+
+def ledger_label_captions(captions: list[str]) -> list[str]:
+    return [c[:160] for c in captions if re.search(LEDGER_LABEL_CAPTION, c)]
+
+
 def source_of(page: str) -> str:
     """The page's prose: a markdown file, or the markdown cells of a notebook."""
     if (ROOT / (page + ".md")).exists():
@@ -114,6 +170,7 @@ def source_of(page: str) -> str:
 
 
 PAGES = toc_pages()
+CHAPTERS = chapter_pages()
 
 
 def screenshot(pg, page: str) -> None:
@@ -177,6 +234,14 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
             outputs = pg.eval_on_selector_all(".cell_output", "els => els.map(e => e.textContent)")
             first = nums.splitlines()[0]
             assert any(first in o for o in outputs), f"{first!r} is not among the printed cell outputs"
+        if has_maths:
+            merrors = pg.evaluate(MATHJAX_ERRORS_JS)
+            assert not merrors, f"MathJax errors: {merrors}"
+        if page in CHAPTERS:
+            missing = pg.evaluate(VERDICT_JS)
+            assert not missing, f"the chapter's Overview has no verdict: {missing}"
+        listed = ledger_label_captions(pg.evaluate(CAPTIONS_JS))
+        assert not listed, f"captions that list ledger labels instead of saying what they show: {listed[:3]}"
         raw = [t for t in pg.evaluate(PROSE_TEXT_JS) if re.search(RAW_TEX, t)]
         assert not raw, f"raw TeX left in the prose: {raw[:5]}"
         figures = pg.evaluate(FIGURES_JS)
@@ -186,6 +251,8 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
         assert not too_wide, f"wider than the column and not scrollable to every column: {too_wide[:5]}"
         if FULL_PAGE_SCREENSHOTS:
             screenshot(pg, page)
+        height = pg.evaluate(HEIGHT_JS)
+        assert height <= height_limit(page), f"the page is {height:,} px tall at 1280 px, over {height_limit(page):,}"
     finally:
         ctx.close()
     assert not foreign, f"requests to another host: {foreign}"
@@ -194,7 +261,9 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
 
 
 def test_the_checks_catch_what_they_must(browser, book_url):
-    """The checks above fail on a page with raw TeX, an uncaptioned figure and a table cut off by the column."""
+    """The checks above fail on a page with raw TeX, an uncaptioned figure, a table or a display equation cut off
+    by the column, a MathJax error, a caption that lists ledger labels, a chapter without its verdict and a page
+    taller than its limit."""
     ctx = browser.new_context(viewport=VIEWPORT)
     pg = ctx.new_page()
     try:
@@ -210,5 +279,29 @@ def test_the_checks_catch_what_they_must(browser, book_url):
         figures = pg.evaluate(FIGURES_JS)
         assert figures["uncaptioned"] and figures["bad_alt"], "an uncaptioned image not caught"
         assert pg.evaluate(OVERFLOW_JS), "a table cut off by the column not caught"
+        # the introduction has no Overview and so no verdict: the check says so
+        assert pg.evaluate(VERDICT_JS), "a page without an Overview's verdict not caught"
+        pg.evaluate("""() => {
+          const a = document.querySelector('article.bd-article');
+          a.querySelectorAll('div[style="overflow:hidden"]').forEach(d => d.remove());
+          a.insertAdjacentHTML('beforeend', '<mjx-container display="true" style="display:block;width:3000px">'
+            + '<mjx-merror data-mjx-error="\\\\tag not allowed in split environment">x</mjx-merror></mjx-container>'
+            + '<figure><img src="y.png" alt="a figure"><figcaption>Against the thesis (2 predictions): agrees on '
+            + 'viton threshold at 45 psig; cannot judge experiment within 10 per cent.</figcaption></figure>'
+            + '<div style="height:25000px"></div>');
+        }""")
+        assert pg.evaluate(MATHJAX_ERRORS_JS), "a MathJax error not caught"
+        assert any("mjx-container" in w for w in pg.evaluate(OVERFLOW_JS)), "a display equation too wide not caught"
+        assert ledger_label_captions(pg.evaluate(CAPTIONS_JS)), "a caption listing ledger labels not caught"
+        assert pg.evaluate(HEIGHT_JS) > height_limit(PAGES[0]), "a page taller than its limit not caught"
+        # a sentence caption passes, and so does a verdict line in an Overview
+        assert not ledger_label_captions(["Fig. 3.4.8 rebuilt: the thesis' threshold speeds, which the book's "
+                                          "reproduce within 5 per cent."])
+        pg.evaluate("""() => {
+          const top = document.querySelector('article.bd-article section');
+          top.insertAdjacentHTML('afterbegin', '<h1>t</h1><section><h2>Overview</h2>'
+            + '<div class="chapter-verdict"><p>Verdict: reproduces</p></div></section>');
+        }""")
+        assert not pg.evaluate(VERDICT_JS), f"a verdict in the Overview not found: {pg.evaluate(VERDICT_JS)}"
     finally:
         ctx.close()

@@ -1,35 +1,58 @@
-"""The captions' verdicts (gbcore.views.plotting.tables.verdict): only predictions are judged against the thesis."""
+"""The captions' verdicts (gbcore.views.plotting.tables.verdict): sentences, and only predictions are judged."""
 from __future__ import annotations
 
+import re
 from types import SimpleNamespace
 
 from gbcore.views.plotting.tables import verdict
 
 
-def row(label, status, kind="prediction"):
-    return label, SimpleNamespace(status=status, kind=kind)
+def row(label, status, kind="prediction", thesis=None, book=None, unit=""):
+    return label, SimpleNamespace(status=status, kind=kind, thesis=thesis, book=book, unit=unit)
 
 
-def test_only_predictions_are_judged_against_the_thesis():
-    text = verdict([row("onset", "agrees"), row("the fitted cessation", "agrees", "calibration"),
-                    row("load W̄", "agrees", "input"), row("cessation", "differs"),
-                    row("a ROSS threshold", "agrees", "identity"), row("a lost datum", "not checkable")])
-    judged, rest = text.split(" Not counted as evidence: ")
-    assert judged == ("Against the thesis (3 predictions): agrees on onset; differs on cessation; "
-                      "cannot judge a lost datum.")
-    assert rest == ("the fitted cessation (a calibration, agrees); load W̄ (an input, agrees); "
-                    "a ROSS threshold (a check of the book's solvers, agrees).")
+def test_each_prediction_is_a_sentence_with_the_thesis_value_and_the_books():
+    text = verdict([row("onset speed", "agrees", thesis=0.53, book=0.5319),
+                    row("cessation speed", "differs", thesis=1.2, book=1.5, unit="krpm"),
+                    row("the viton curve", "differs", thesis="it flattens above 40 psig", book="")])
+    assert text == ("Onset speed: the thesis gives 0.53, the book 0.5319; they agree. "
+                    "Cessation speed: the thesis gives 1.2 krpm, the book 1.5 krpm; they do not agree. "
+                    "The thesis says that it flattens above 40 psig; the book does not agree.")
 
 
-def test_rows_of_one_kind_and_status_are_named_together():
-    text = verdict([row("onset", "agrees", "calibration"), row("cessation", "agrees", "calibration"),
-                    row("overlap", "agrees", "calibration"), row("ERROR column", "differs", "calibration")])
-    assert text == ("No prediction of the thesis is judged here. Not counted as evidence: onset, cessation and "
-                    "overlap (calibrations, all agree); ERROR column (a calibration, differs).")
+def test_only_predictions_are_judged_and_the_others_are_named_as_not_evidence():
+    text = verdict([row("onset", "agrees", thesis="x"), row("the fitted cessation", "agrees", "calibration"),
+                    row("load W̄", "agrees", "input"), row("lost datum", "not checkable", thesis=1.0),
+                    row("ROSS threshold", "agrees", "identity")])
+    assert text == ("The thesis says that x; the book agrees. Lost datum: the thesis gives 1, which cannot be "
+                    "checked, as the data to check it did not survive. The fitted cessation is a calibration, shown but "
+                    "not counted as evidence. The load W̄ is an input, shown but not counted as evidence. The ROSS "
+                    "threshold is a check of the book's own solvers, shown but not counted as evidence.")
 
 
-def test_a_caption_of_predictions_alone_has_one_sentence():
-    assert verdict([row("Onset", "agrees")]) == "Against the thesis (1 prediction): agrees on onset."
+def test_many_predictions_are_summarised_naming_the_ones_that_do_not_agree():
+    rows = [row(f"point {i}", "agrees", thesis=1.0, book=1.0) for i in range(4)]
+    rows += [row("kerr's speed", "differs", thesis=2.0, book=3.0), row("marsh's orbit", "not checkable")]
+    assert verdict(rows) == ("Of the 6 predictions of the thesis this figure tests, the book reproduces 4 and 1 "
+                             "cannot be checked; the comparison with the thesis sets out each one.")
+
+
+def test_plain_text_symbols_become_maths_and_proper_nouns_capitals():
+    text = verdict([row("the c_D = 0.6 fit of the viton rings", "agrees", thesis=0.6, book=0.61)])
+    assert text.startswith("$C_D$ = 0.6 fit of the Viton rings: the thesis gives 0.6")
+
+
+def test_a_figure_without_predictions_says_so():
+    text = verdict([row("onset", "agrees", "calibration"), row("cessation", "agrees", "calibration")])
+    assert text == ("This figure tests no prediction of the thesis. The onset and the cessation are calibrations, "
+                    "shown but not counted as evidence.")
+
+
+def test_no_caption_reads_as_a_list_of_ledger_labels():
+    text = verdict([row("onset", "agrees", thesis=1.0, book=1.0), row("cessation", "differs", thesis=1.0, book=2.0),
+                    row("fit", "agrees", "calibration")])
+    assert not re.search(r"agrees on|differs on|cannot judge|Not counted as evidence|\(a calibration, agrees\)", text)
+    assert all(s[:1].isupper() for s in re.split(r"(?<=\.) ", text))
 
 
 def test_a_check_of_the_books_solvers_shows_no_thesis_value():
@@ -38,5 +61,6 @@ def test_a_check_of_the_books_solvers_shows_no_thesis_value():
     e = SimpleNamespace(status="agrees", kind="identity", thesis=None, book=2.6e-11, unit="", note="", id="ross.x")
     p = SimpleNamespace(status="agrees", kind="prediction", thesis=0.53, book=0.5319, unit="", note="", id="a.y")
     text = comparison([("ROSS gap", e), ("onset", p)])
-    assert "- **ROSS gap.** The book's check: 2.6e-11 — **agrees**." in text
-    assert "- **onset.** Thesis: 0.53; this book: 0.5319 — **agrees**." in text
+    assert "- <span title=\"ledger row ross.x\">**ROSS gap.**</span> The book's check: 2.6e-11 — **agrees**." in text
+    assert "- <span title=\"ledger row a.y\">**onset.**</span> Thesis: 0.53; this book: 0.5319 — **agrees**." in text
+    assert "ross.x" not in text.replace('title="ledger row ross.x"', "")

@@ -148,75 +148,125 @@ def comparison(rows, digits: int = 4) -> markdown:
         # (a check of the book's own solvers has no thesis value to print)
         values = (f"the book's check: {book}" if getattr(e, "kind", "prediction") == "identity" and e.thesis is None
                   else f"Thesis: {thesis}; this book: {book}")
-        out.append(f"- **{label}.** {values[0].upper()}{values[1:]} — {status_word(e.status)}."
-                   + (f" {note}{'' if note.endswith('.') else '.'}" if note else "")
-                   + f" <small>(ledger <code>{html.escape(e.id)}</code>)</small>")
+        # (the ledger row's id is in the label's tooltip, not in the text)
+        out.append(f"- <span title=\"ledger row {html.escape(e.id, quote=True)}\">**{_proper(label)}.**</span> "
+                   f"{values[0].upper()}{values[1:]} — {status_word(e.status)}."
+                   + (f" {_symbols(note)}{'' if note.endswith('.') else '.'}" if note else ""))
     return markdown("\n".join(out))
 
 
 #: how a caption names ledger rows that are not predictions (and so not evidence): one of a kind, several
 KIND_PHRASES = {"calibration": ("a calibration", "calibrations"), "input": ("an input", "inputs"),
-                "identity": ("a check of the book's solvers", "checks of the book's solvers")}
-_PLURAL_STATUS = {"agrees": "agree", "differs": "differ"}
+                "identity": ("a check of the book's own solvers", "checks of the book's own solvers")}
+#: proper nouns as a label may type them in lower case
+PROPER_NOUNS = {"viton": "Viton", "lund": "Lund", "lund's": "Lund's", "ross": "ROSS", "kerr": "Kerr",
+                "kerr's": "Kerr's", "marsh": "Marsh", "marsh's": "Marsh's", "ausman": "Ausman", "boffey": "Boffey"}
+#: a caption judges at most this many predictions one by one, with their numbers; more are summarised
+SENTENCES_AT_MOST = 3
+
+
+def _prediction_sentence(label: str, e) -> str:
+    """One prediction as a sentence: what the thesis says and whether the book agrees.
+
+    A qualitative prediction (its thesis value a statement) quotes the statement; a quantitative one gives the
+    thesis' number and the book's after its label.
+    """
+    thesis = getattr(e, "thesis", None)
+    agrees = e.status == "agrees"
+    lost = "the data to check it did not survive"
+    if isinstance(thesis, str) and thesis.strip():
+        said = f"The thesis says that {_symbols(thesis.strip().rstrip('.'))}"
+        if e.status == "not checkable":
+            return f"{said}; this cannot be checked, as {lost}."
+        return f"{said}; the book {'agrees' if agrees else 'does not agree'}."
+    head = label[0].upper() + label[1:]
+    if thesis is None or not hasattr(e, "book"):
+        if e.status == "not checkable":
+            return f"{head}: this cannot be checked, as {lost}."
+        return f"{head}: the book {'agrees with' if agrees else 'does not agree with'} the thesis."
+    unit = getattr(e, "unit", "") or ""
+    values = f"the thesis gives {_value(thesis, unit)}"
+    if e.status == "not checkable":
+        return f"{head}: {values}, which cannot be checked, as {lost}."
+    return f"{head}: {values}, the book {_value(e.book, unit)}; they {'agree' if agrees else 'do not agree'}."
 
 
 def verdict(rows) -> markdown:
-    """One or two sentences for a figure caption: how the figure's predictions compare with the thesis, and which
-    of its other ledger entries (calibrations, inputs, identities) are shown but not counted.
+    """Sentences for a figure caption: what the thesis says of each prediction the figure tests and whether the
+    book agrees; the other ledger rows it shows (calibrations, inputs, checks of the book's solvers) are named
+    as not evidence.
 
-    ``rows`` are (label, entry) pairs as for :func:`comparison`.  Only an entry of kind ``prediction`` is judged
-    against the thesis; each of the others is named with its kind and status.
+    ``rows`` are (label, entry) pairs as for :func:`comparison`; a label is a noun phrase ("threshold speed at
+    45 psig").  Only an entry of kind ``prediction`` is judged against the thesis.  Up to
+    :data:`SENTENCES_AT_MOST` predictions get a sentence each (with the numbers, for a quantitative one); more
+    are summarised by their counts, the ones that do not agree named.
 
     >>> from types import SimpleNamespace as E
-    >>> print(verdict([("onset", E(status="agrees", kind="prediction")),
-    ...                ("cessation", E(status="differs", kind="prediction")),
-    ...                ("the fitted onset", E(status="agrees", kind="calibration"))]))
-    Against the thesis (2 predictions): agrees on onset; differs on cessation. Not counted as evidence: the fitted onset (a calibration, agrees).
+    >>> print(verdict([("onset speed", E(status="agrees", kind="prediction", thesis=0.53, book=0.5319, unit="")),
+    ...                ("viton curve", E(status="differs", kind="prediction", thesis="it flattens", book="")),
+    ...                ("fitted onset", E(status="agrees", kind="calibration"))]))
+    Onset speed: the thesis gives 0.53, the book 0.5319; they agree. The thesis says that it flattens; the book does not agree. The fitted onset is a calibration, shown but not counted as evidence.
     >>> print(verdict([("load W̄", E(status="agrees", kind="input")), ("mass ratio m̄", E(status="agrees", kind="input"))]))
-    No prediction of the thesis is judged here. Not counted as evidence: load W̄ and mass ratio m̄ (inputs, both agree).
+    This figure tests no prediction of the thesis. The load W̄ and the mass ratio m̄ are inputs, shown but not counted as evidence.
     """
-    rows = list(rows)
+    rows = [(_proper(lab), e) for lab, e in rows]
     predictions = [(lab, e) for lab, e in rows if getattr(e, "kind", "prediction") == "prediction"]
     others = [(lab, e) for lab, e in rows if getattr(e, "kind", "prediction") != "prediction"]
-    sentences = []
-    if predictions:
-        parts = []
-        for status, phrase in (("agrees", "agrees on"), ("differs", "differs on")):
-            labels = [lab for lab, e in predictions if e.status == status]
-            if labels:
-                parts.append(f"{phrase} {_join(labels)}")
-        unjudged = [lab for lab, e in predictions if e.status not in ("agrees", "differs")]
-        if unjudged:
-            parts.append(f"cannot judge {_join(unjudged)}")
-        n = len(predictions)
-        sentences.append(f"Against the thesis ({n} {'prediction' if n == 1 else 'predictions'}): "
-                         + "; ".join(parts) + ".")
+    if not predictions:
+        sentences = ["This figure tests no prediction of the thesis."]
+    elif len(predictions) <= SENTENCES_AT_MOST:
+        sentences = [_prediction_sentence(_lower(lab), e) for lab, e in predictions]
     else:
-        sentences.append("No prediction of the thesis is judged here.")
+        n = len(predictions)
+        agree = sum(e.status == "agrees" for _, e in predictions)
+        lost = sum(e.status == "not checkable" for _, e in predictions)
+        sentences = [f"Of the {n} predictions of the thesis this figure tests, the book reproduces {agree}"
+                     + (f" and {lost} cannot be checked" if lost else "")
+                     + "; the comparison with the thesis sets out each one."]
     if others:
-        groups: dict[tuple[str, str], list[str]] = {}
+        groups: dict[str, list[str]] = {}
         for lab, e in others:
-            groups.setdefault((e.kind, e.status), []).append(lab)
-        named = []
-        for (kind, status), labels in groups.items():
-            one, several = KIND_PHRASES.get(kind, (kind, kind))
-            if len(labels) == 1:
-                named.append(f"{_lower(labels[0])} ({one}, {status})")
-            else:
-                every = "both" if len(labels) == 2 else "all"
-                named.append(f"{_join(labels)} ({several}, {every} {_PLURAL_STATUS.get(status, status)})")
-        sentences.append("Not counted as evidence: " + "; ".join(named) + ".")
-    return markdown(" ".join(sentences))
+            groups.setdefault(e.kind, []).append(lab)
+        for kind, labels in groups.items():
+            one, several = KIND_PHRASES.get(kind, (kind, kind + "s"))
+            subject = "the " + _join(labels, " the ")
+            sentences.append(f"{subject[0].upper()}{subject[1:]} {'is ' + one if len(labels) == 1 else 'are ' + several}, shown but not "
+                             "counted as evidence.")
+    text = " ".join(sentences)
+    return markdown(text[0].upper() + text[1:])
+
+
+#: symbols typed in plain text, as the book's prose writes them (maths)
+SYMBOLS = {"C_D": "$C_D$", "c_D": "$C_D$", "f_n": "$f_n$"}
+
+
+def _symbols(text: str) -> str:
+    """Plain-text symbols in maths ("C_D = 0.6" → "$C_D$ = 0.6")."""
+    import re
+
+    return re.sub(r"(?<![$\w])(" + "|".join(map(re.escape, SYMBOLS)) + r")(?![\w$])", lambda m: SYMBOLS[m.group(1)], text)
+
+
+def _proper(label: str) -> str:
+    """A label with its proper nouns capitalised and no leading article ("the viton threshold" → "Viton threshold")."""
+    label = label[4:] if label[:4].lower() == "the " else label
+    return _symbols(" ".join(PROPER_NOUNS.get(w, w) for w in label.split(" ")))
 
 
 def _lower(label: str) -> str:
-    """A label as it reads inside a sentence ("Load W̄" → "load W̄"; "ERROR column", "K̄p" unchanged)."""
+    """A label as it reads inside a sentence ("Load W̄" → "load W̄"; "ERROR column", "K̄p", "Viton" unchanged)."""
+    if label.split(" ")[0] in PROPER_NOUNS.values():
+        return label
     return label[0].lower() + label[1:] if label[:1].isupper() and not label[1:2].isupper() else label
 
 
-def _join(items) -> str:
+def _join(items, article: str = "") -> str:
+    """"a, b and c"; with ``article`` (" the ") each item after the first is preceded by it."""
     items = [_lower(i) for i in items]
-    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+    if len(items) == 1:
+        return items[0]
+    rest = [article.strip() + " " + i if article else i for i in items[1:]]
+    return ", ".join([items[0]] + rest[:-1]) + " and " + rest[-1]
 
 
 def count_phrase(entries, whom: str = "the thesis") -> markdown:
