@@ -56,10 +56,11 @@ sphinx:
     myst_heading_anchors: 3
     # Markdown that a notebook cell prints (the comparisons with the thesis) is read as MyST.
     nb_render_markdown_format: myst
-    # The book's figures are numbered through the book ("Figure 12"; the thesis' own are "Fig. 3.4.8") and
-    # cross-referenced with {numref}.
-    numfig: true
-    numfig_format: {figure: "Figure %s", table: "Table %s", code-block: "Listing %s", section: "Section %s"}
+    # One numbering of the figures, written in each caption: a figure that rebuilds one of the thesis' carries the
+    # thesis' number ("Fig. 3.4.8", "Appendix II Fig. 4"), the book's own figures "Figure B.1", "Figure B.2", ... in
+    # book order; Sphinx numbers nothing (no book-wide "Figure 15"), and a reference names its figure
+    # ({ref}`Fig. 3.4.8 <fig-3-4-8>`).
+    numfig: false
     # API reference: one page (book/api.md), signatures without type hints (the numpydoc sections carry
     # the types), members in source order, no member tables of their own.
     autosummary_generate: false

@@ -5,9 +5,6 @@ parts:
   - caption: How to read this book
     chapters:
       - file: book/nomenclature
-      - file: book/checks
-      - file: book/how-to-reproduce
-      - file: book/code
   - caption: The thesis, chapter by chapter
     chapters:
       - file: notebooks/ch2_reynolds
@@ -25,6 +22,11 @@ parts:
       - file: book/thesis-program
   - caption: Back matter
     chapters:
+      - file: book/references
+  - caption: For maintainers
+    chapters:
+      - file: book/checks
+      - file: book/how-to-reproduce
+      - file: book/code
       - file: book/performance
       - file: book/api
-      - file: book/references

@@ -1,0 +1,91 @@
+"""The ledger page's short tables: one per chapter, one line per claim, that fit the text column.
+
+Each line holds the claim's number (as in the heat map), what the thesis says (its words shortened; the full
+words, the source and every model's note in the tooltip), the thesis' value, the clean theory's, and one
+verdict per model; the ledger id is the last column, small.  Built from :class:`gbcore.ledger.registry.Entry`
+objects alone.
+"""
+from __future__ import annotations
+
+import html
+
+__all__ = ["chapter_tables", "CLAIM_CHARS"]
+
+#: a claim's words are cut to this many characters in the table (the whole in its tooltip)
+CLAIM_CHARS = 90
+_WORDS = {"agrees": "agrees", "differs": "differs", "not checkable": "no data"}
+_COLOURS = {"agrees": "#1a7f37", "differs": "#b35900", "not checkable": "#6e7781"}
+_HEADERS = {"reference": "clean theory", "thesis program": "program", "printout fit": "fit"}
+_STYLE = ("<style>table.ledger-short{font-size:0.8em;border-collapse:collapse;width:100%;margin-bottom:1em}"
+          "table.ledger-short th{white-space:nowrap;text-align:left;padding:2px 5px;border-bottom:1.5px solid #444;"
+          "word-break:keep-all;hyphens:none}"
+          "table.ledger-short td{padding:2px 5px;vertical-align:top;border-bottom:1px solid #e4e4e4}"
+          "table.ledger-short td.v{white-space:nowrap;font-weight:600}"
+          "table.ledger-short td.id{font-size:0.85em;color:#666;overflow-wrap:anywhere}"
+          "table.ledger-short td.n{color:#666}</style>")
+
+
+def _short(text: str, n: int = CLAIM_CHARS) -> str:
+    text = " ".join(text.split())
+    return text if len(text) <= n else text[: n - 1].rsplit(" ", 1)[0] + " …"
+
+
+def _value(v, unit: str) -> str:
+    from ...ledger.registry import format_value
+
+    s = format_value(v, 3)
+    if isinstance(v, str):
+        return _short(s, 40)
+    return f"{s} {unit}".strip() if v is not None and unit else s
+
+
+def _line(e, number, models) -> str:
+    esc = html.escape
+    tip = [e.source, e.quote] + [f"{m}: {v.note}" for m, v in e.verdicts.items() if v.note]
+    claim = e.quote or (e.thesis if isinstance(e.thesis, str) else e.source)
+    cells = [f"<td class='n'>{number}</td>",
+             f"<td title=\"{esc(' — '.join(t for t in tip if t), quote=True)}\">{esc(_short(claim))}"
+             + (f" <i>({esc(e.kind)})</i>" if e.kind != "prediction" else "") + "</td>",
+             f"<td>{esc(_value(e.thesis, e.unit))}</td>", f"<td>{esc(_value(e.book, e.unit))}</td>"]
+    for m in models:
+        v = e.verdicts.get(m)
+        if v is None:
+            cells.append("<td class='v'>—</td>")
+        else:
+            word = "evidence" if v.sample == "in" else _WORDS[v.status]
+            cells.append(f"<td class='v' style='color:{_COLOURS[v.status]}'>{word}</td>")
+    cells.append(f"<td class='id'>{esc(e.id)}</td>")
+    return "<tr>" + "".join(cells) + "</tr>"
+
+
+def chapter_tables(entries, numbers: dict | None = None) -> str:
+    """HTML: for each chapter of the ledger, a heading (the anchor the chapters link to), a count and a short table.
+
+    Parameters
+    ----------
+    entries : list of gbcore.ledger.registry.Entry
+        The ledger's rows (:func:`gbcore.ledger.registry.ledger`).
+    numbers : dict, optional
+        Each row's number in the heat map, by id (default: its place in ``entries``, from 1).
+    """
+    from ...ledger.registry import CHAPTERS, MODELS, chapter_anchor
+
+    numbers = numbers or {e.id: i + 1 for i, e in enumerate(entries)}
+    head = ("<tr><th>#</th><th>the thesis says</th><th>thesis</th><th>book</th>"
+            + "".join(f"<th>{_HEADERS.get(m, m)}</th>" for m in MODELS) + "<th>ledger id</th></tr>")
+    parts = [_STYLE]
+    for chap, title in CHAPTERS.items():
+        rows = [e for e in entries if e.chapter == chap]
+        if not rows:
+            continue
+        preds = [e for e in rows if e.kind == "prediction"]
+        n = sum(e.status == "agrees" for e in preds)
+        count = (f"The clean theory reproduces {n} of its {len(preds)} predictions"
+                 if preds else "No prediction of the thesis: checks of the book's own solvers")
+        others = len(rows) - len(preds)
+        count += f"; {others} other rows (calibrations, inputs, checks) are not evidence." if others else "."
+        parts.append(f"<h3 id='{chapter_anchor(chap)}'>{html.escape(title)}</h3><p>{count}</p>"
+                     f"<div style='overflow-x:auto;max-width:100%'><table class='ledger-short'><thead>{head}</thead>"
+                     "<tbody>" + "".join(_line(e, numbers.get(e.id, ""), MODELS) for e in rows)
+                     + "</tbody></table></div>")
+    return "\n".join(parts)
