@@ -30,3 +30,11 @@ parts:
       - file: book/code
       - file: book/performance
       - file: book/api
+        sections:
+          - file: book/api/theory
+          - file: book/api/model
+          - file: book/api/thesis
+          - file: book/api/verify
+          - file: book/api/ledger
+          - file: book/api/views
+          - file: book/api/cli
