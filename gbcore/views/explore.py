@@ -329,9 +329,9 @@ class ORingTestView(_View):
 
     def key_numbers(self) -> dict:
         r = self.reduction
-        return {"natural frequency f_n (c/s)": _fmt(self.natural_frequency_hz, ".2f"),
-                "model k at f_n (lbf/in)": _fmt(self.true_stiffness_lbf_in, ".0f"),
-                "model c at f_n (lbf s/in)": _fmt(self.true_damping_lbf_s_in, ".3f"),
+        return {"natural frequency fₙ (c/s)": _fmt(self.natural_frequency_hz, ".2f"),
+                "model k at fₙ (lbf/in)": _fmt(self.true_stiffness_lbf_in, ".0f"),
+                "model c at fₙ (lbf s/in)": _fmt(self.true_damping_lbf_s_in, ".3f"),
                 "peak frequency f0 (c/s)": "not reduced" if r is None else _fmt(r.resonance_hz, ".2f"),
                 "k by eq. 5.1.3 (lbf/in)": "not reduced" if r is None else _fmt(r.stiffness_lbf_in, ".0f"),
                 "c by bandwidth, eq. 5.1.1 (lbf s/in)": "not reduced" if r is None else
@@ -374,7 +374,7 @@ def oring_test_view(material: str = "nitrile 60", loading_weight_lbf: float = 10
     try:
         red, message = _orings.reduce_resonance_curve(f, readings, ap), ""
     except _orings.ResonanceCurveError as exc:
-        red, message = None, f"these readings cannot be reduced ({exc.reason}): {exc}"
+        red, message = None, f"these readings cannot be reduced: {exc}"
     return ORingTestView(support_name(material), w, nz, int(seed), float(fn), float(support.stiffness(np.asarray(fn))),
                          float(support.damping(np.asarray(fn))), f, readings, f_curve, curve, red, message)
 

@@ -67,7 +67,7 @@ def stability_owner(s, got):
 def oring_owner(s, got):
     sup = o.support_at(s["material"])
     fn = o.resonance_frequency(sup, o.THESIS_APPARATUS.with_weight(s["loading_weight_lbf"]).equivalent_mass())
-    assert got["natural frequency f_n (c/s)"] == f"{fn:.2f}"
+    assert got["natural frequency fₙ (c/s)"] == f"{fn:.2f}"
 
 
 def rig_owner(s, got):

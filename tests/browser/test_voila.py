@@ -105,9 +105,9 @@ def test_oring_explorer_live(browser, voila):
         assert weight == pytest.approx(11.0)
         support = o.support_at("nitrile 60")
         fn = o.resonance_frequency(support, o.THESIS_APPARATUS.with_weight(weight).equivalent_mass())
-        got = wait_for_number(ex, "natural frequency f_n (c/s)", f"{fn:.2f}")
-        assert got["natural frequency f_n (c/s)"] != parse_summary(text0)["natural frequency f_n (c/s)"]
-        assert got["model k at f_n (lbf/in)"] == f"{float(support.stiffness(np.asarray(fn))):.0f}"
+        got = wait_for_number(ex, "natural frequency fₙ (c/s)", f"{fn:.2f}")
+        assert got["natural frequency fₙ (c/s)"] != parse_summary(text0)["natural frequency fₙ (c/s)"]
+        assert got["model k at fₙ (lbf/in)"] == f"{float(support.stiffness(np.asarray(fn))):.0f}"
         assert_figure_changed(ex, src0, png0)
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(SCREENSHOTS / "voila__ch5_orings.png"))

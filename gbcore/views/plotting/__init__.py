@@ -83,7 +83,8 @@ def tick_label(v: float, _pos=None) -> str:
 
 
 def plain_log_axis(ax, axis: str = "y") -> None:
-    """Label a log axis with plain numbers; over less than 1.5 decades label 1-2-5 steps, under one decade 1-2-3-5.
+    """Label a log axis with plain numbers; over less than 1.5 decades label 1-2-5 steps, under one decade 1-2-3-5,
+    and denser steps (up to every integer step) wherever fewer than three labels would fall on the axis.
 
     Call it after the data and the limits are set.  (matplotlib's default labels a
     short log axis with minor ticks such as "4×10⁰".)
@@ -98,14 +99,37 @@ def plain_log_axis(ax, axis: str = "y") -> None:
     if lo <= 0:
         return
     decades = math.log10(hi / lo)
-    if decades < 1.0:
-        a.set_major_locator(LogLocator(base=10.0, subs=(1.0, 2.0, 3.0, 5.0)))
-    elif decades < 1.5:
-        a.set_major_locator(LogLocator(base=10.0, subs=(1.0, 2.0, 5.0)))
-    else:
-        a.set_major_locator(LogLocator(base=10.0, subs=(1.0,)))
+    # the sparsest steps that suit the range, made denser until at least three ticks fall inside it
+    steps = [(1.0,), (1.0, 2.0, 5.0), (1.0, 2.0, 3.0, 5.0), tuple(float(k) for k in range(1, 10))]
+    first = 0 if decades >= 1.5 else 1 if decades >= 1.0 else 2
+
+    def inside(subs) -> int:
+        e0, e1 = math.floor(math.log10(lo)), math.ceil(math.log10(hi))
+        return sum(lo * (1 - 1e-9) <= m * 10.0**e <= hi * (1 + 1e-9) for e in range(e0, e1 + 1) for m in subs)
+
+    subs = next((st for st in steps[first:] if inside(st) >= 3), steps[-1])
+    a.set_major_locator(LogLocator(base=10.0, subs=subs))
     a.set_major_formatter(FuncFormatter(tick_label))
     a.set_minor_formatter(NullFormatter())
+
+
+#: plain-text spellings a figure or a caption shows as a reader reads them: symbols in maths (mathtext, or MyST in a
+#: caption), a trade name capitalised
+READER_SPELLINGS = {"C_D": "$C_D$", "c_D": "$C_D$", "f_n": "$f_n$", "P0": "$P_0$", "viton": "Viton"}
+
+
+def reader_label(text: str) -> str:
+    """A label as a figure or a caption shows it ("viton 60, C_D = 0.6" → "Viton 60, $C_D$ = 0.6").
+
+    A spelling already in maths (``$C_D$``) or inside a longer word is left as it is.
+
+    >>> reader_label("viton 60, the thesis' printed groups and C_D = 0.6 ($C_D$ again)")
+    "Viton 60, the thesis' printed groups and $C_D$ = 0.6 ($C_D$ again)"
+    """
+    import re
+
+    words = "|".join(map(re.escape, READER_SPELLINGS))
+    return re.sub(rf"(?<![$\w])({words})(?![\w$])", lambda m: READER_SPELLINGS[m.group(1)], text)
 
 
 def proxy(label: str, color="k", ls="-", marker=None, **kw):

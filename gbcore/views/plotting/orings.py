@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import new_axes, plain_log_axis
+from . import new_axes, plain_log_axis, reader_label
 
 
 def plot_resonance_curves(curves, ax=None, phase_ax=None):
@@ -19,9 +19,9 @@ def plot_resonance_curves(curves, ax=None, phase_ax=None):
     fig = ax.figure
     for label, r in curves:
         m = material_of(label)
-        line, = ax.plot(r.frequency_hz, r.amplitude_in * 1e4, label=label, color=MATERIAL_COLOURS.get(m))
+        line, = ax.plot(r.frequency_hz, r.amplitude_in * 1e4, label=reader_label(label), color=MATERIAL_COLOURS.get(m))
         if phase_ax is not None:
-            phase_ax.plot(r.frequency_hz, np.degrees(r.phase_rad), color=line.get_color(), label=label)
+            phase_ax.plot(r.frequency_hz, np.degrees(r.phase_rad), color=line.get_color(), label=reader_label(label))
     ax.set_xlabel("frequency, c/s")
     ax.set_ylabel("amplitude at the pickup, 10⁻⁴ in")
     ax.set_title("amplitude")
@@ -65,9 +65,9 @@ def plot_frequency_trend(points, laws=None, ax=None):
         m = markers.get(p.material, "x")
         col = MATERIAL_COLOURS.get(p.material)
         if p.stiffness_lbf_in is not None:
-            axk.loglog(p.frequency_hz, p.stiffness_lbf_in, m, color=col, ms=6, label=f"{p.material} ({p.source})")
+            axk.loglog(p.frequency_hz, p.stiffness_lbf_in, m, color=col, ms=6, label=reader_label(f"{p.material} ({p.source})"))
         if p.damping_lbf_s_in is not None:
-            axc.loglog(p.frequency_hz, p.damping_lbf_s_in, m, color=col, ms=6, label=f"{p.material} ({p.source})")
+            axc.loglog(p.frequency_hz, p.damping_lbf_s_in, m, color=col, ms=6, label=reader_label(f"{p.material} ({p.source})"))
     if laws is not None:
         f = np.geomspace(50.0, 300.0, 100)
         klaw, claw = laws
@@ -134,11 +134,11 @@ def plot_oring_test(view, ax=None):
     ax.plot(view.curve_frequency_hz, view.curve_in * 1e4, "-", color="0.45", lw=1.2, label="model response")
     ax.plot(view.frequency_hz, view.readings_in * 1e4, "o", color="tab:blue", ms=5,
             label=f"readings (noise {100 * view.noise:.0f} %)")
-    ax.axvline(view.natural_frequency_hz, color="0.6", ls=":", lw=1, label="natural frequency f_n")
+    ax.axvline(view.natural_frequency_hz, color="0.6", ls=":", lw=1, label="natural frequency $f_n$")
     r = view.reduction
     if r is not None:
         level = r.peak_amplitude_in / np.sqrt(2.0) * 1e4
-        ax.plot([r.resonance_hz], [r.peak_amplitude_in * 1e4], "*", color="tab:red", ms=12, label="peak f0")
+        ax.plot([r.resonance_hz], [r.peak_amplitude_in * 1e4], "*", color="tab:red", ms=12, label="peak $f_0$")
         ax.hlines(level, r.lower_hz, r.upper_hz, color="tab:red", lw=2,
                   label=f"half-power band Δf = {r.bandwidth_hz:.2f} c/s")
         ax.text(0.02, 0.96, f"k (5.1.3) = {r.stiffness_lbf_in:,.0f} lbf/in\n"
@@ -150,6 +150,7 @@ def plot_oring_test(view, ax=None):
     ax.set_xlabel("frequency, c/s")
     ax.set_ylabel("amplitude at the pickup, 10⁻⁴ in")
     ax.set_ylim(bottom=0.0)
-    ax.set_title(f"Resonance test: {view.material}, {view.loading_weight_lbf:g} lbf loading weight")
-    ax.legend(loc="upper right")
+    ax.set_title(f"Resonance test: {reader_label(view.material)}, {view.loading_weight_lbf:g} lbf loading weight")
+    # (below the axes: inside, it covered the curve of a soft ring, Viton's, whose peak lies to the right)
+    fig.legend(loc="outside lower center", ncol=3, frameon=False)
     return fig

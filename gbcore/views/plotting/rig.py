@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from . import new_axes, plain_log_axis
+from . import new_axes, plain_log_axis, reader_label
 
 _STYLE = {"silicon 75": ("tab:green", "D"), "nitrile 60": ("tab:blue", "o"), "nitrile 75": ("tab:orange", "s"),
           "nitrile 90": ("tab:purple", "^"), "viton 60": ("tab:red", "v"), "rigid (Araldite)": ("k", "x")}
@@ -35,7 +35,7 @@ def plot_film_stiffness(pressures_psig, curves: dict, ax=None):
     fig = ax.figure
     for (cd, k), ls in zip(curves.items(), ("-", "--", "-.", ":")):
         ax.plot(pressures_psig, np.asarray(k) / 1e3, ls, marker="o", ms=3, lw=2.2 if cd == 0.6 else 1.4,
-                label=f"C_D = {cd:.1f}" + (" (adopted by the thesis)" if cd == 0.6 else ""))
+                label=f"$C_D$ = {cd:.1f}" + (" (adopted by the thesis)" if cd == 0.6 else ""))
     ax.set_xlabel("bearing supply pressure, psig")
     ax.set_ylabel("hydrostatic film stiffness, 10³ lbf/in")
     ax.legend()
@@ -62,17 +62,20 @@ def plot_threshold_speeds(curves: dict, thesis_points=(), bounds=(), dashed: dic
     if ax is None:
         fig, ax = new_axes(height=5.2)
     fig = ax.figure
+    names = list(curves)
     for name, pts in curves.items():
         colour, marker = _STYLE.get(name, (None, "o"))
         p = [t.gauge_psi for t in pts]
         n = [np.nan if t.speed_rpm is None else t.speed_rpm / 1e3 for t in pts]
-        line, = ax.plot(p, n, marker=marker, ms=4, color=colour, label=name)
+        line, = ax.plot(p, n, marker=marker, ms=4, color=colour, label=reader_label(name))
         if synchronous:
-            ax.plot(p, [t.synchronous_rpm["lower"] / 1e3 for t in pts], ls=":", lw=0.9, color=line.get_color())
+            # (each with its support's marker, as its threshold curve: the six lie close together)
+            ax.plot(p, [t.synchronous_rpm["lower"] / 1e3 for t in pts], ls=":", lw=1.5, color=line.get_color(),
+                    marker=marker, ms=3.5, markevery=(names.index(name) % 3, 3), mfc="white")
     for name, pts in (dashed or {}).items():
         p = [t.gauge_psi for t in pts]
         n = [np.nan if t.speed_rpm is None else t.speed_rpm / 1e3 for t in pts]
-        ax.plot(p, n, ls="--", color="0.4", label=name)
+        ax.plot(p, n, ls="--", color="0.4", label=reader_label(name))
     for psig, rpm, label in thesis_points:
         ax.plot([psig], [rpm / 1e3], marker="*", ms=13, mfc="none", mec="tab:red", ls="none", label=label)
     for psig, rpm, label in bounds:
@@ -85,7 +88,8 @@ def plot_threshold_speeds(curves: dict, thesis_points=(), bounds=(), dashed: dic
     handles, labels = ax.get_legend_handles_labels()
     if synchronous:
         from . import proxy
-        handles.append(proxy("dotted: lower synchronous whirl speed", color="0.3", ls=":", lw=1.0))
+        handles.append(proxy("dotted, open markers: lower synchronous whirl speed", color="0.3", ls=":", lw=1.5,
+                             marker="o", ms=3.5, mfc="white"))
     fig.legend(handles=handles, loc="outside lower center", ncol=2, frameon=False)
     return fig
 
@@ -142,7 +146,8 @@ def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = Non
     pre = f"{label}: " if label else ""
     line, = ax.plot(x, first, "-", lw=1.5, color=None if label else "tab:red", label=f"{pre}first onset of whirl")
     c = line.get_color()
-    ax.plot(xs_on, ys_on, "o", color=c, ms=5, ls="none", label=f"{pre}onset")
+    # (smaller dots on a fine grid, where they follow the curve point by point)
+    ax.plot(xs_on, ys_on, "o", color=c, ms=5 if len(x) <= 12 else 3, ls="none", label=f"{pre}onset")
     if xs_off:
         ax.plot(xs_off, ys_off, "o", mfc="none", color=c, ms=7, ls="none", label=f"{pre}cessation")
     if xs_up:
@@ -179,13 +184,13 @@ def plot_rig_explorer(view, ax=None):
                                 (view.rigid_curve, "rigid (Araldite)", "k", "x", "--")):
         p = [t.gauge_psi for t in pts]
         n = [np.nan if t.speed_rpm is None else t.speed_rpm / 1e3 for t in pts]
-        ax.plot(p, n, ls=ls, marker=m, ms=4, color=c, label=f"{name}: threshold")
+        ax.plot(p, n, ls=ls, marker=m, ms=4, color=c, label=f"{reader_label(name)}: threshold")
         ax.plot(p, [finite_or_nan(t.synchronous_rpm.get("lower")) / 1e3 for t in pts], ls=":", lw=0.9, color=c,
-                label=f"{name}: synchronous (lower)")
+                label=f"{reader_label(name)}: synchronous (lower)")
         top = [t.max_speed_rpm / 1e3 for t, v in zip(pts, n) if np.isnan(v)]
         if top:
             ax.plot([t.gauge_psi for t, v in zip(pts, n) if np.isnan(v)], top, "^", color=c, ls="none",
-                    label=f"{name}: stable up to the search limit")
+                    label=f"{reader_label(name)}: stable up to the search limit")
     t = view.point
     ax.axvline(view.gauge_psi, color="0.6", lw=0.8, ls="-.")
     if t.speed_rpm is not None:
@@ -194,6 +199,7 @@ def plot_rig_explorer(view, ax=None):
     ax.set_xlabel("bearing supply pressure, psig")
     ax.set_ylabel("speed, 10³ rpm")
     ax.set_ylim(bottom=0)
-    ax.set_title(f"Rig threshold of whirl on {view.support.name} (clean theory, C_D = 0.6)")
-    ax.legend(loc="upper left")
+    ax.set_title(f"Rig threshold of whirl on {reader_label(view.support.name)} (clean theory, $C_D$ = 0.6)")
+    # (below the axes: inside, it covered the rigid bearing's curves)
+    fig.legend(loc="outside lower center", ncol=2, frameon=False)
     return fig

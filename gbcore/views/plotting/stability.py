@@ -21,6 +21,9 @@ END_MARKS = {
 }
 
 
+#: the 2 × synchronous whirl speed lines of the maps: black dotted with a small dot every few points, on top
+SYNC_STYLE = dict(ls=":", color="k", lw=1.6, marker="o", ms=2.5, markevery=0.08, zorder=5)
+
 def _colour(cp):
     return colour(DAMPING_COLOURS, cp)
 
@@ -98,8 +101,9 @@ def plot_stability_map(curves_by_cp: dict, ax=None, synchronous=None, title: str
             ax.plot(u.support_stiffness, y, "X", color=col, ms=9, mec="k", zorder=6)
             unresolved = True
     if synchronous is not None and is_lambda:
-        ax.plot(synchronous.support_stiffness, 2 * synchronous.lower, ":", color="0.45", lw=1.4)
-        ax.plot(synchronous.support_stiffness, 2 * synchronous.upper, ":", color="0.45", lw=1.4)
+        # (black, with a sparse marker, on top: distinguishable from the dashed boundaries they run beside)
+        for line in (synchronous.lower, synchronous.upper):
+            ax.plot(synchronous.support_stiffness, 2 * line, **SYNC_STYLE)
     ax.set_xscale("log")
     ax.set_xlim(*kp_range)
     plain_log_axis(ax, "x")
@@ -115,7 +119,7 @@ def plot_stability_map(curves_by_cp: dict, ax=None, synchronous=None, title: str
         handles = [proxy(f"C̄p = {cp:g}", color=_colour(cp), lw=2.5) for cp in curves_by_cp]
         handles += [proxy(MODE_LABELS[m], ls=MODE_STYLES[m]) for m in ("rotor", "bearing") if m in used_modes]
         if synchronous is not None and is_lambda:
-            handles.append(proxy("dotted: 2 × synchronous whirl speed", color="0.45", ls=":"))
+            handles.append(proxy("dotted with dots: 2 × synchronous whirl speed", **SYNC_STYLE))
         for why in ("gamma", "lambda", "gap"):
             if why in used_ends:
                 handles.append(proxy(END_MARKS[why][1], ls="none", marker=END_MARKS[why][0], mfc="white",
@@ -289,7 +293,7 @@ def plot_stability_explorer(view, ax=None):
                        kp_range=(0.1, 100.0), lambda_range=tuple(view.lambda_window), legend=None)
     ax.axvline(view.support_stiffness, color="0.6", lw=0.8, ls="-.")
     handles = [proxy(MODE_LABELS["rotor"]), proxy(MODE_LABELS["bearing"], ls="--"),
-               proxy("dotted: 2 × synchronous whirl speed", color="0.45", ls=":")]
+               proxy("dotted with dots: 2 × synchronous whirl speed", **SYNC_STYLE)]
     if view.onset is not None:
         ax.plot(view.support_stiffness, view.onset.compressibility, "D", color="k", ms=7)
         handles.append(proxy(f"first onset at K̄p = {view.support_stiffness:.3g}", ls="none", marker="D", ms=7))

@@ -13,6 +13,8 @@ from __future__ import annotations
 import html
 from dataclasses import dataclass, field
 
+from . import reader_label
+
 __all__ = ["Table", "comparison", "verdict", "ledger_link", "markdown", "status_word", "count_phrase"]
 
 _CSS = ("border-collapse:collapse;font-size:0.82em;line-height:1.35;margin:0.2em 0 0.6em 0;"
@@ -151,7 +153,7 @@ def comparison(rows, digits: int = 4) -> markdown:
         # (the ledger row's id is in the label's tooltip, not in the text)
         out.append(f"- <span title=\"ledger row {html.escape(e.id, quote=True)}\">**{_proper(label)}.**</span> "
                    f"{values[0].upper()}{values[1:]} — {status_word(e.status)}."
-                   + (f" {_symbols(note)}{'' if note.endswith('.') else '.'}" if note else ""))
+                   + (f" {reader_label(note)}{'' if note.endswith('.') else '.'}" if note else ""))
     return markdown("\n".join(out))
 
 
@@ -175,7 +177,7 @@ def _prediction_sentence(label: str, e) -> str:
     agrees = e.status == "agrees"
     lost = "the data to check it did not survive"
     if isinstance(thesis, str) and thesis.strip():
-        said = f"The thesis says that {_symbols(thesis.strip().rstrip('.'))}"
+        said = f"The thesis says that {reader_label(thesis.strip().rstrip('.'))}"
         if e.status == "not checkable":
             return f"{said}; this cannot be checked, as {lost}."
         return f"{said}; the book {'agrees' if agrees else 'does not agree'}."
@@ -236,21 +238,10 @@ def verdict(rows) -> markdown:
     return markdown(text[0].upper() + text[1:])
 
 
-#: symbols typed in plain text, as the book's prose writes them (maths)
-SYMBOLS = {"C_D": "$C_D$", "c_D": "$C_D$", "f_n": "$f_n$"}
-
-
-def _symbols(text: str) -> str:
-    """Plain-text symbols in maths ("C_D = 0.6" → "$C_D$ = 0.6")."""
-    import re
-
-    return re.sub(r"(?<![$\w])(" + "|".join(map(re.escape, SYMBOLS)) + r")(?![\w$])", lambda m: SYMBOLS[m.group(1)], text)
-
-
 def _proper(label: str) -> str:
     """A label with its proper nouns capitalised and no leading article ("the viton threshold" → "Viton threshold")."""
     label = label[4:] if label[:4].lower() == "the " else label
-    return _symbols(" ".join(PROPER_NOUNS.get(w, w) for w in label.split(" ")))
+    return reader_label(" ".join(PROPER_NOUNS.get(w, w) for w in label.split(" ")))
 
 
 def _lower(label: str) -> str:
