@@ -115,21 +115,22 @@ def plain_log_axis(ax, axis: str = "y") -> None:
 
 #: plain-text spellings a figure or a caption shows as a reader reads them: symbols in maths (mathtext, or MyST in a
 #: caption), a trade name capitalised
-READER_SPELLINGS = {"C_D": "$C_D$", "c_D": "$C_D$", "f_n": "$f_n$", "P0": "$P_0$", "viton": "Viton"}
+_SPELLINGS = {"C_D": "$C_D$", "c_D": "$C_D$", "f_n": "$f_n$", "P0": "$P_0$", "viton": "Viton"}
 
 
 def reader_label(text: str) -> str:
-    """A label as a figure or a caption shows it ("viton 60, C_D = 0.6" → "Viton 60, $C_D$ = 0.6").
+    """A label as a figure or a caption shows it: plain-text symbols (``C_D``, ``f_n``, ``P0``) in maths, the
+    trade name Viton capitalised.
 
-    A spelling already in maths (``$C_D$``) or inside a longer word is left as it is.
+    A spelling already in maths, or inside a longer word, is left as it is.
 
     >>> reader_label("viton 60, the thesis' printed groups and C_D = 0.6 ($C_D$ again)")
     "Viton 60, the thesis' printed groups and $C_D$ = 0.6 ($C_D$ again)"
     """
     import re
 
-    words = "|".join(map(re.escape, READER_SPELLINGS))
-    return re.sub(rf"(?<![$\w])({words})(?![\w$])", lambda m: READER_SPELLINGS[m.group(1)], text)
+    words = "|".join(map(re.escape, _SPELLINGS))
+    return re.sub(rf"(?<![$\w])({words})(?![\w$])", lambda m: _SPELLINGS[m.group(1)], text)
 
 
 def proxy(label: str, color="k", ls="-", marker=None, **kw):

@@ -12,14 +12,19 @@ import html
 __all__ = ["chapter_tables", "CLAIM_CHARS"]
 
 #: a claim's words are cut to this many characters in the table (the whole in its tooltip)
-CLAIM_CHARS = 90
+CLAIM_CHARS = 80
 _WORDS = {"agrees": "agrees", "differs": "differs", "not checkable": "no data"}
 _COLOURS = {"agrees": "#1a7f37", "differs": "#b35900", "not checkable": "#6e7781"}
 _HEADERS = {"reference": "clean theory", "thesis program": "program", "printout fit": "fit"}
-_STYLE = ("<style>table.ledger-short{font-size:0.8em;border-collapse:collapse;width:100%;margin-bottom:1em}"
+_STYLE = ("<style>table.ledger-short{font-size:0.78em;line-height:1.3;border-collapse:collapse;width:100%;"
+          "margin-bottom:1em;table-layout:fixed}"
+          "table.ledger-short col.n{width:4%}table.ledger-short col.claim{width:40%}"
+          "table.ledger-short col.val{width:11%}table.ledger-short col.v{width:8.5%}"
+          "table.ledger-short col.id{width:17%}"
           "table.ledger-short th{white-space:nowrap;text-align:left;padding:2px 5px;border-bottom:1.5px solid #444;"
           "word-break:keep-all;hyphens:none}"
-          "table.ledger-short td{padding:2px 5px;vertical-align:top;border-bottom:1px solid #e4e4e4}"
+          "table.ledger-short td{padding:2px 4px;vertical-align:top;border-bottom:1px solid #e4e4e4;"
+          "overflow-wrap:break-word}"
           "table.ledger-short td.v{white-space:nowrap;font-weight:600}"
           "table.ledger-short td.id{font-size:0.85em;color:#666;overflow-wrap:anywhere}"
           "table.ledger-short td.n{color:#666}</style>")
@@ -64,13 +69,15 @@ def chapter_tables(entries, numbers: dict | None = None) -> str:
     Parameters
     ----------
     entries : list of gbcore.ledger.registry.Entry
-        The ledger's rows (:func:`gbcore.ledger.registry.ledger`).
+        The ledger's rows (``gbcore.ledger.registry.ledger``).
     numbers : dict, optional
         Each row's number in the heat map, by id (default: its place in ``entries``, from 1).
     """
     from ...ledger.registry import CHAPTERS, MODELS, chapter_anchor
 
     numbers = numbers or {e.id: i + 1 for i, e in enumerate(entries)}
+    cols = ("<colgroup><col class='n'><col class='claim'><col class='val'><col class='val'>"
+            + "<col class='v'>" * len(MODELS) + "<col class='id'></colgroup>")
     head = ("<tr><th>#</th><th>the thesis says</th><th>thesis</th><th>book</th>"
             + "".join(f"<th>{_HEADERS.get(m, m)}</th>" for m in MODELS) + "<th>ledger id</th></tr>")
     parts = [_STYLE]
@@ -85,7 +92,7 @@ def chapter_tables(entries, numbers: dict | None = None) -> str:
         others = len(rows) - len(preds)
         count += f"; {others} other rows (calibrations, inputs, checks) are not evidence." if others else "."
         parts.append(f"<h3 id='{chapter_anchor(chap)}'>{html.escape(title)}</h3><p>{count}</p>"
-                     f"<div style='overflow-x:auto;max-width:100%'><table class='ledger-short'><thead>{head}</thead>"
+                     f"<div style='overflow-x:auto;max-width:100%'><table class='ledger-short'>{cols}<thead>{head}</thead>"
                      "<tbody>" + "".join(_line(e, numbers.get(e.id, ""), MODELS) for e in rows)
                      + "</tbody></table></div>")
     return "\n".join(parts)

@@ -200,7 +200,7 @@ def verdict(rows) -> markdown:
 
     ``rows`` are (label, entry) pairs as for :func:`comparison`; a label is a noun phrase ("threshold speed at
     45 psig").  Only an entry of kind ``prediction`` is judged against the thesis.  Up to
-    :data:`SENTENCES_AT_MOST` predictions get a sentence each (with the numbers, for a quantitative one); more
+    ``SENTENCES_AT_MOST`` predictions get a sentence each (with the numbers, for a quantitative one); more
     are summarised by their counts, the ones that do not agree named.
 
     >>> from types import SimpleNamespace as E

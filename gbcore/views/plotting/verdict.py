@@ -1,6 +1,6 @@
 """A chapter's one-line verdict, shown at the end of its Overview: does the book reproduce the thesis here?
 
-The line is computed from the chapter's ledger rows (:func:`gbcore.ledger.registry.ledger`), never typed in:
+The line is computed from the chapter's ledger rows (``gbcore.ledger.registry.ledger``), never typed in:
 only rows of kind ``prediction`` are evidence, and a prediction *reproduces* when the clean theory agrees
 with the thesis (the reference verdict).  A prediction whose thesis value is a sentence (a string) is
 qualitative; one whose thesis value is a number, a range or a column is quantitative.

@@ -46,7 +46,7 @@ class Explorer(w.VBox):
     title : str
         One line above the controls.
     note : str
-        A line under the title saying how the explorer works here (HTML; default :data:`~gbcore.views.widgets.LIVE_NOTE`).
+        A line under the title saying how the explorer works here (HTML; default ``LIVE_NOTE``).
 
     Attributes
     ----------
@@ -96,7 +96,7 @@ class Explorer(w.VBox):
         self.update()
 
     def set_busy(self) -> None:
-        """Put the busy indicator in the status line (visible once :data:`~gbcore.views.widgets.BUSY_AFTER_S` has passed)."""
+        """Put the busy indicator in the status line (visible once ``BUSY_AFTER_S`` has passed)."""
         self.status.value = _BUSY_HTML.format(delay=BUSY_AFTER_S)
 
     def _show_message(self, text: str) -> None:

@@ -81,7 +81,7 @@ class State:
     values : dict
         Keyword of the view function -> value (the whole setting, fixed keywords included).
     png : bytes
-        The figure (PNG, palette of :data:`~gbcore.views.widgets.STATIC_COLOURS`); empty when the setting has no solution.
+        The figure (PNG, palette of ``STATIC_COLOURS``); empty when the setting has no solution.
     summary : str
         The view's ``summary()`` (what the explorer prints); empty when the setting has no solution.
     message : str
