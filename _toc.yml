@@ -10,6 +10,8 @@ parts:
       - file: notebooks/ch2_reynolds
       - file: notebooks/ch3a_gas_film
       - file: notebooks/ch3b_stability
+        sections:
+          - file: notebooks/ch3b_frequency
       - file: notebooks/ch3c_ross
       - file: notebooks/ch5_orings
       - file: notebooks/ch6_rig

@@ -22,8 +22,8 @@ the same system is integrated in time, nonlinearly:
 
   .. math::
 
-      \\frac{\\Lambda^2 Q}{72}X_2'' = F(P) - F_0,\\qquad
-      \\bar m\\frac{\\Lambda^2 Q}{72}X_1'' + \\frac{\\Lambda\\bar C_p}{12}X_1' + \\bar K_p X_1 = -(F(P) - F_0),
+      \\frac{\\Lambda^2 Q}{72}X_2'' &= F(P) - F_0,\\\\
+      \\bar m\\frac{\\Lambda^2 Q}{72}X_1'' + \\frac{\\Lambda\\bar C_p}{12}X_1' + \\bar K_p X_1 &= -(F(P) - F_0),
 
   with F the film force on the journal ÷ p_aLD (the pressure integral) and F₀ its
   steady value, which the static load balances; e = (ε₀ + X₂ − X₁, Y₂ − Y₁).

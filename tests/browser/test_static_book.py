@@ -30,10 +30,12 @@ MAX_SCREENSHOT_PX = 60_000
 #: into every page, so the second `const THEBE_JS_URL` is a redeclaration.
 KNOWN_THEME_ERRORS = {"Identifier 'THEBE_JS_URL' has already been declared"}
 
-#: the tallest a page may be at 1280 px (a reader scrolls it): the ledger page, and every other page
+#: the tallest a page may be at 1280 px (a reader scrolls it): the ledger page, and every other page but the API
+#: reference's pages (one per layer of the package: a reference is searched, not read through)
 LEDGER_PAGE = "notebooks/ledger"
 MAX_LEDGER_PX = 15_000
 MAX_PAGE_PX = 20_000
+API_PAGES = "book/api/"
 #: the part of the table of contents whose chapters each open with an Overview ending in the verdict line
 CHAPTERS_PART = "The thesis, chapter by chapter"
 
@@ -62,6 +64,8 @@ VERDICT_JS = """() => {
   if (!h || !/^Overview/.test(h.textContent.trim())) return `its first section is not an Overview: ${h && h.textContent}`;
   const v = first.querySelector('.chapter-verdict');
   if (!v) return 'its Overview has no verdict line (.chapter-verdict)';
+  const last = [...first.children].filter(e => e.textContent.trim()).pop();
+  if (!last.contains(v)) return `its Overview does not end with the verdict line: ${last.textContent.trim().slice(0, 80)}`;
   if (!/Verdict:/.test(v.textContent)) return `its verdict line says no verdict: ${v.textContent.trim().slice(0, 80)}`;
   return '';
 }"""
@@ -102,11 +106,15 @@ OVERFLOW_JS = """() => {
   for (const el of article.querySelectorAll('table, mjx-container[display="true"]')) {
     if (el.closest('.cell_input, .highlight, .gbcore-explorer')) continue;
     const r = el.getBoundingClientRect();
-    const wide = r.right > right || el.scrollWidth > el.clientWidth + 1 && getComputedStyle(el).overflowX === 'visible';
+    // (MathJax lets a display equation scroll inside its own box: its content is wider than the box)
+    const maths = el.tagName.toLowerCase() === 'mjx-container';
+    const wide = r.right > right || el.scrollWidth > el.clientWidth + 1
+                 && (maths || getComputedStyle(el).overflowX === 'visible');
     if (!wide) continue;
     const box = scroller(el);
-    // inside a scrolling box every column can be reached by scrolling it: the box must span the whole element
-    if (box && box.scrollWidth >= el.scrollWidth - 1) continue;
+    // inside a scrolling box every column of a table can be reached by scrolling it: the box must span the whole
+    // table; a display equation must fit the column (a reader should not scroll sideways through maths)
+    if (el.tagName.toLowerCase() === 'table' && box && box.scrollWidth >= el.scrollWidth - 1) continue;
     bad.push(`${el.tagName.toLowerCase()} ${Math.round(r.width)} px wide, column ends at ${Math.round(right - r.left)} px: `
              + (el.textContent || '').trim().slice(0, 60));
   }
@@ -153,7 +161,9 @@ def chapter_pages() -> list[str]:
             for ch in part.get("chapters", [])]
 
 
-def height_limit(page: str) -> int:
+def height_limit(page: str) -> int | None:
+    if page.startswith(API_PAGES):
+        return None
     return MAX_LEDGER_PX if page == LEDGER_PAGE else MAX_PAGE_PX
 
 
@@ -251,8 +261,8 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
         assert not too_wide, f"wider than the column and not scrollable to every column: {too_wide[:5]}"
         if FULL_PAGE_SCREENSHOTS:
             screenshot(pg, page)
-        height = pg.evaluate(HEIGHT_JS)
-        assert height <= height_limit(page), f"the page is {height:,} px tall at 1280 px, over {height_limit(page):,}"
+        height, limit = pg.evaluate(HEIGHT_JS), height_limit(page)
+        assert limit is None or height <= limit, f"the page is {height:,} px tall at 1280 px, over {limit:,}"
     finally:
         ctx.close()
     assert not foreign, f"requests to another host: {foreign}"
@@ -292,6 +302,11 @@ def test_the_checks_catch_what_they_must(browser, book_url):
         }""")
         assert pg.evaluate(MATHJAX_ERRORS_JS), "a MathJax error not caught"
         assert any("mjx-container" in w for w in pg.evaluate(OVERFLOW_JS)), "a display equation too wide not caught"
+        pg.evaluate("""() => document.querySelectorAll('mjx-merror').forEach(e => e.parentElement.remove())""")
+        pg.evaluate("""() => document.querySelector('article.bd-article').insertAdjacentHTML('beforeend',
+          '<mjx-container display="true" style="display:block;overflow-x:auto;max-width:100%">'
+          + '<span style="display:inline-block;width:2500px">x</span></mjx-container>')""")
+        assert any("mjx-container" in w for w in pg.evaluate(OVERFLOW_JS)), "an equation scrolling in its box not caught"
         assert ledger_label_captions(pg.evaluate(CAPTIONS_JS)), "a caption listing ledger labels not caught"
         assert pg.evaluate(HEIGHT_JS) > height_limit(PAGES[0]), "a page taller than its limit not caught"
         # a sentence caption passes, and so does a verdict line in an Overview
