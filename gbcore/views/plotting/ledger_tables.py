@@ -87,10 +87,12 @@ def chapter_tables(entries, numbers: dict | None = None) -> str:
             continue
         preds = [e for e in rows if e.kind == "prediction"]
         n = sum(e.status == "agrees" for e in preds)
-        count = (f"The clean theory reproduces {n} of its {len(preds)} predictions"
+        count = (f"The clean theory reproduces {n} of its {len(preds)} "
+                 f"{'prediction' if len(preds) == 1 else 'predictions'}"
                  if preds else "No prediction of the thesis: checks of the book's own solvers")
         others = len(rows) - len(preds)
-        count += f"; {others} other rows (calibrations, inputs, checks) are not evidence." if others else "."
+        count += (f"; {others} other {'row' if others == 1 else 'rows'} (calibrations, inputs, checks) "
+                  f"{'is' if others == 1 else 'are'} not evidence." if others else ".")
         parts.append(f"<h3 id='{chapter_anchor(chap)}'>{html.escape(title)}</h3><p>{count}</p>"
                      f"<div style='overflow-x:auto;max-width:100%'><table class='ledger-short'>{cols}<thead>{head}</thead>"
                      "<tbody>" + "".join(_line(e, numbers.get(e.id, ""), MODELS) for e in rows)
