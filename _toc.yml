@@ -5,14 +5,13 @@ parts:
   - caption: How to read this book
     chapters:
       - file: book/nomenclature
-      - file: book/checks
-      - file: book/how-to-reproduce
-      - file: book/code
   - caption: The thesis, chapter by chapter
     chapters:
       - file: notebooks/ch2_reynolds
       - file: notebooks/ch3a_gas_film
       - file: notebooks/ch3b_stability
+        sections:
+          - file: notebooks/ch3b_frequency
       - file: notebooks/ch3c_ross
       - file: notebooks/ch5_orings
       - file: notebooks/ch6_rig
@@ -29,6 +28,19 @@ parts:
       - file: book/thesis-program
   - caption: Back matter
     chapters:
+      - file: book/references
+  - caption: For maintainers
+    chapters:
+      - file: book/checks
+      - file: book/how-to-reproduce
+      - file: book/code
       - file: book/performance
       - file: book/api
-      - file: book/references
+        sections:
+          - file: book/api/theory
+          - file: book/api/model
+          - file: book/api/thesis
+          - file: book/api/verify
+          - file: book/api/ledger
+          - file: book/api/views
+          - file: book/api/cli
