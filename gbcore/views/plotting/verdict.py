@@ -1,9 +1,9 @@
 """A chapter's one-line verdict, shown at the end of its Overview: does the book reproduce the thesis here?
 
-The line is computed from the chapter's ledger rows (``gbcore.ledger.registry.ledger``), never typed in:
-only rows of kind ``prediction`` are evidence, and a prediction *reproduces* when the clean theory agrees
-with the thesis (the reference verdict).  A prediction whose thesis value is a sentence (a string) is
-qualitative; one whose thesis value is a number, a range or a column is quantitative.
+The line is computed from the chapter's ledger rows (:func:`gbcore.ledger.compute.ledger`), never typed
+in, with the ledger's own counts (:func:`gbcore.ledger.counts.headline`): only rows of kind ``prediction``
+are evidence, each quantitative or qualitative, and a prediction *reproduces* when the clean theory agrees
+with the thesis (the reference verdict).
 """
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import html
 
 from IPython.display import Markdown
 
-__all__ = ["chapter_verdict_markdown", "verdict_word", "KEY_FIGURES"]
+__all__ = ["chapter_verdict_markdown", "KEY_FIGURES"]
 
 #: each chapter's key figure: the HTML id of its figure (``:name:`` of the ``glue:figure``) and the page it is on
 KEY_FIGURES = {
@@ -24,6 +24,7 @@ KEY_FIGURES = {
     "design": ("design.html#fig-design-turbo-damping", "the threshold against support damping"),
     "ausman": ("appendix2_ausman.html#fig-a2-4", "Fig. 4, the two stability zones"),
     "verify": ("ch7_beyond.html#fig-beyond-error-map", "the full film against the linearized threshold"),
+    "full film": ("ch7b_full_film.html#fig-ch7b-validity", "the validity map of the linearized theory"),
 }
 
 
@@ -34,17 +35,24 @@ class _Verdict(Markdown):
         return self.data
 
 
-def verdict_word(reproduced: int, judged: int, predictions: int) -> str:
-    """reproduces / partly reproduces / does not reproduce / cannot be checked.
+def _count(d: dict) -> str:
+    return f"{d['quantitative']} quantitative, {d['qualitative']} qualitative"
 
-    >>> verdict_word(3, 3, 3), verdict_word(1, 4, 5), verdict_word(0, 2, 2), verdict_word(0, 0, 2)
-    ('reproduces', 'partly reproduces', 'does not reproduce', 'cannot be checked')
-    """
-    if judged == 0:
-        return "cannot be checked"
-    if reproduced == predictions:
-        return "reproduces"
-    return "partly reproduces" if reproduced else "does not reproduce"
+
+def _others(entries) -> str:
+    """What a chapter's rows that are not predictions are, counted by kind ("12 arithmetic on the thesis'
+    own inputs (10 agree), 2 checks of the method")."""
+    from .tables import KIND_PHRASES
+
+    parts = []
+    for kind in ("arithmetic", "method", "simulation", "derived", "calibration", "calibrated", "input", "identity"):
+        rows = [e for e in entries if e.kind == kind]
+        if rows:
+            one, several = KIND_PHRASES[kind]
+            agree = sum(e.status == "agrees" for e in rows)
+            parts.append(f"{len(rows)} {several if len(rows) > 1 else one.removeprefix('a ').removeprefix('an ')}"
+                         f" ({agree} agree)")
+    return ", ".join(parts)
 
 
 def chapter_verdict_markdown(chapter: str) -> Markdown:
@@ -53,33 +61,39 @@ def chapter_verdict_markdown(chapter: str) -> Markdown:
     Parameters
     ----------
     chapter : str
-        A chapter of the ledger (:data:`gbcore.ledger.registry.CHAPTERS`, or ``"ross"``).
+        A chapter of the ledger (:data:`gbcore.ledger.registry.CHAPTERS`, or ``"ross"``), or ``"full film"``
+        (the thesis' predictions judged again on the full film: how many keep their verdict).
 
     Returns
     -------
     IPython.display.Markdown
-        "**Verdict:** <word> — N of M predictions reproduce (q quantitative, k qualitative) …" and a link to
-        the chapter's key figure; a chapter with no prediction of the thesis (the book's own checks) says so
-        and how many of its checks agree.
+        "**Verdict:** <word> — N of M predictions reproduce (q quantitative, k qualitative) …" (the word of
+        :func:`gbcore.ledger.counts.chapter_verdict`) and a link to the chapter's key figure; a chapter with no
+        prediction of the thesis says so and what its rows are instead.
     """
-    from ...ledger.registry import ledger, summary
+    from ...ledger import counts
+    from ...ledger.compute import ledger
 
+    if chapter == "full film":
+        ff = counts.full_film_verdicts(ledger())
+        text = (f"**Verdict:** on the full film, {ff['same']} of the {ff['judged']} predictions of the thesis it "
+                f"can judge keep the clean theory's verdict")
+        href, label = KEY_FIGURES["full film"]
+        return _Verdict(f'<div class="chapter-verdict">\n\n{text} — key figure: <a href="{html.escape(href)}">'
+                        f'{html.escape(label)}</a>.\n\n</div>')
     entries = ledger(chapter)
-    head = summary(entries)["headline"]
-    preds = [e for e in entries if e.kind == "prediction"]
-    reproduced = [e for e in preds if e.status == "agrees"]
-    qualitative = sum(isinstance(e.thesis, str) for e in reproduced)
-    m, n = head["predictions"], len(reproduced)
+    head = counts.headline(entries)
+    word = counts.chapter_verdict(entries)
+    m = head["predictions"]["total"]
     if m:
-        word = verdict_word(n, m - head["not checkable"], m)
-        text = (f"**Verdict:** {word} — {n} of {m} predictions reproduce ({n - qualitative} quantitative, "
-                f"{qualitative} qualitative)")
-        if head["not checkable"]:
-            text += f"; {head['not checkable']} cannot be checked (the thesis' data are lost)"
+        rep, lost = head["clean theory"], head["not checkable"]
+        text = (f"**Verdict:** {word} — {rep['total']} of {m} predictions reproduce ({_count(rep)}; of all "
+                f"{m}: {_count(head['predictions'])})")
+        if lost["total"]:
+            text += f"; {lost['total']} cannot be checked (the thesis' data are lost)"
     else:
-        checks = [e for e in entries if e.kind == "identity"]
-        text = (f"**Verdict:** no prediction of the thesis is judged here — "
-                f"{sum(e.status == 'agrees' for e in checks)} of {len(checks)} checks of the book's own solvers agree")
+        text = (f"**Verdict:** the chapter {word} of the thesis' theory to test — its rows are {_others(entries)}, "
+                "none of them evidence")
     href, label = KEY_FIGURES.get(chapter, ("", ""))
     link = f" — key figure: <a href=\"{html.escape(href)}\">{html.escape(label)}</a>" if href else ""
     return _Verdict(f'<div class="chapter-verdict">\n\n{text}{link}.\n\n</div>')
