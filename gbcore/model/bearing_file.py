@@ -53,7 +53,7 @@ File format
 
     [model]                       # optional
     film_model = "reference"      # a key of gbcore.model.film_models.FILM_MODELS; the clean theory by default
-    increments = 10               # axial increments of the G-function march (1 to 2000)
+    increments = 10               # axial increments of the G-function march (1 to 20000)
 """
 from __future__ import annotations
 

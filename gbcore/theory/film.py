@@ -157,8 +157,9 @@ MAX_COMPRESSIBILITY = 1.0e4
 MAX_GAMMA = 1.0e4
 #: the widest window (hi/lo) of Λ or γ a search takes (thirteen decades: at most ~1,200 geometric grid lines)
 MAX_WINDOW_RATIO = 1.0e13
-#: the most axial increments of the G-function march (the thesis used 10; 100 converges)
-MAX_INCREMENTS = 2000
+#: the most axial increments of the G-function march (the thesis used 10; 100 converges; a long bearing of
+#: L/D = 16 needs about 6,400 to reach its long-bearing limit; a march of 20,000 takes well under a second)
+MAX_INCREMENTS = 20000
 #: a steady film force below this (in units of p_aLD) is no force: the attitude angle is undefined
 ZERO_FORCE = 1e-12
 

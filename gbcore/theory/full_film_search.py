@@ -70,13 +70,11 @@ def scan_grid(film: rd.FullFilm, lambda_range, gamma_range):
     return ImpedanceGrid(film, lam, gam, Z, bad)
 
 
-@dataclass(frozen=True)
-class _NoReference:
+def _no_reference():
     """The linearized reference of a full-film threshold with no linearized counterpart: NaN."""
+    from types import SimpleNamespace
 
-    compressibility: float = math.nan
-    gamma: float = math.nan
-    eccentricity: float = math.nan
+    return SimpleNamespace(compressibility=math.nan, gamma=math.nan, eccentricity=math.nan)
 
 
 @dataclass(frozen=True, eq=False)
@@ -202,7 +200,7 @@ def _linearized_reference(scan: FullFilmScan, rotor, root):
     near = [t for t in _linearized_thresholds(scan, rotor) if t.whirl == root.whirl and t.kind == root.kind
             and abs(math.log(t.compressibility / root.compressibility)) < math.log(1.5)]
     if not near:
-        return _NoReference()
+        return _no_reference()
     return min(near, key=lambda t: abs(math.log(t.compressibility / root.compressibility)))
 
 

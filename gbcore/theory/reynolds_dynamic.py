@@ -74,6 +74,8 @@ import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
 from . import film as _film
+from .stability.records import composes
+from .stability.thresholds import Threshold
 from .checks import check_number
 from .reynolds import (ReynoldsBearing, ReynoldsConvergenceError, ReynoldsGrid, ReynoldsSolution, feed_source,
                        restrictor_flow, Mesh, newton_solve, residual_and_jacobian, solve_reynolds, solution_of, _newton)
@@ -612,22 +614,18 @@ class FullFilm:
 
 # --------------------------------------------------------------------------- thresholds of the full film
 
+@composes("threshold", Threshold)
 @dataclass(frozen=True)
 class FullFilmThreshold:
     """A threshold of the full film (see :func:`polish_threshold` and :func:`full_film_thresholds`).
 
     Attributes
     ----------
-    compressibility, gamma : float
-        Λ and γ at the threshold of the full film.
-    kind : str
-        "onset" (det J < 0 of (Re h, Im h) in (Λ, γ)) or "cessation".
-    whirl, mode, branch, sleeve_energy_share
-        As :class:`gbcore.theory.stability.Threshold`.
-    eccentricity : float
-        ε₀ of the full load balance at the threshold.
-    residual : float
-        :math:`|h|` at the polished root (normalised mode function).
+    threshold : gbcore.theory.stability.Threshold
+        The threshold's own record (its fields read through this one: ``compressibility``, ``gamma``, ``kind``
+        — "onset" when det J < 0 of (Re h, Im h) in (Λ, γ), else "cessation" —, ``whirl``, ``mode``,
+        ``branch``, ``sleeve_energy_share``, ``eccentricity``, ε₀ of the full load balance, and ``residual``,
+        :math:`|h|` at the polished root).
     linearized_compressibility, linearized_gamma, linearized_eccentricity : float
         The linearized threshold it is compared with (the one it started from, or for a threshold
         found by the full film's own search the nearest linearized one of its whirl sense and kind;
@@ -646,15 +644,7 @@ class FullFilmThreshold:
         Λ on each grid used, finest first.
     """
 
-    compressibility: float
-    gamma: float
-    kind: str
-    whirl: str
-    mode: str
-    branch: str
-    sleeve_energy_share: float
-    eccentricity: float
-    residual: float
+    threshold: Threshold
     linearized_compressibility: float
     linearized_gamma: float
     linearized_eccentricity: float
@@ -663,6 +653,13 @@ class FullFilmThreshold:
     grid: tuple
     extrapolated: bool = False
     grid_compressibility: tuple = ()
+
+    @classmethod
+    def of(cls, compressibility, gamma, kind, whirl, mode, branch, sleeve_energy_share, eccentricity, residual,
+           *rest, **kw) -> "FullFilmThreshold":
+        """A full-film threshold from the fields of its :class:`~gbcore.theory.stability.Threshold` and its own."""
+        return cls(Threshold(compressibility, gamma, kind, whirl, mode, branch, sleeve_energy_share, eccentricity,
+                             residual), *rest, **kw)
 
     def as_dict(self) -> dict:
         """The keys of ``Threshold.as_dict()`` (:class:`gbcore.theory.stability.Threshold`), plus the linearized
@@ -764,7 +761,7 @@ def polish_threshold(film: FullFilm, rotor, start, tol: float = 1e-7, max_iter: 
     kind = "onset" if np.linalg.det(J) < 0 else "cessation"
     ref = start if linearized is None else linearized
     ref_lam, ref_gam, ref_eps = _reference(ref)
-    return FullFilmThreshold(float(lam), float(gam), kind, WHIRL_SENSES[k], shape.mode, shape.branch,
+    return FullFilmThreshold.of(float(lam), float(gam), kind, WHIRL_SENSES[k], shape.mode, shape.branch,
                              shape.sleeve_energy_share, float(film.eccentricity(lam)), res,
                              ref_lam, ref_gam, ref_eps, 100.0 * (ref_lam / lam - 1.0), it,
                              (film.grid.n_theta, film.grid.n_zeta), False, (float(lam),))
@@ -797,7 +794,8 @@ def extrapolate(fine: FullFilmThreshold, coarse: FullFilmThreshold) -> FullFilmT
     lam = fine.compressibility + (fine.compressibility - coarse.compressibility) / 3.0
     gam = fine.gamma + (fine.gamma - coarse.gamma) / 3.0
     eps = fine.eccentricity + (fine.eccentricity - coarse.eccentricity) / 3.0
-    return dataclasses.replace(fine, compressibility=lam, gamma=gam, eccentricity=eps,
+    return dataclasses.replace(fine, threshold=dataclasses.replace(fine.threshold, compressibility=lam, gamma=gam,
+                                                                   eccentricity=eps),
                                gap_percent=100.0 * (fine.linearized_compressibility / lam - 1.0),
                                iterations=fine.iterations + coarse.iterations, extrapolated=True,
                                grid_compressibility=(fine.compressibility, coarse.compressibility))

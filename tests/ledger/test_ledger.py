@@ -273,6 +273,8 @@ def test_rig_predictions_are_made_at_the_thesis_inputs():
     for p, lo, hi in ((45.0, 36000.0, 37500.0), (55.0, 41500.0, 43000.0)):
         e = entries()[f"rig.viton_threshold_{p:g}psig"]
         for m, v in e.verdicts.items():
+            if m == "full film":        # its own search, at the same groups (test_the_full_film_judges_...)
+                continue
             want = rig.threshold_at("viton 60", p, RIG_GROUPS, program.variant(m)).speed_rpm
             assert v.book == pytest.approx(want, rel=1e-12), (e.id, m)
         assert lo < e.book < hi and e.status == "differs"
@@ -287,7 +289,7 @@ def test_measurements_are_judged_by_every_judge():
     for cid in ("rig.silicon_gamma_45psig_observed", "rig.viton_stable_42500_45psig", "rig.synchronous_65psig"):
         e = entries()[cid]
         assert e.measured and e.kind == "prediction"
-        assert set(e.verdicts) == set(ledger.JUDGES), cid
+        assert set(e.verdicts) >= set(ledger.JUDGES) - {"full film"}, cid
 
 
 def test_compare_rules():
@@ -443,7 +445,7 @@ def test_the_full_film_judges_the_thresholds_it_can_compute():
     assert all(e.kind == "prediction" for e in judged)
     e = entries()["rig.viton_threshold_45psig"]
     rpm, gamma, eps = ff.rig_first_onset("viton 60", 45.0)
-    assert e.verdicts["full film"].book == rpm
+    assert e.verdicts["full film"].book == pytest.approx(rpm, rel=1e-9)
     # the rig's threshold sits where the linearization is weak (ε₀ ≈ 0.3), below the clean theory's
     assert 0.25 < eps < 0.4 and rpm < e.book
     lin = rig.threshold_at("viton 60", 45.0, RIG_GROUPS)

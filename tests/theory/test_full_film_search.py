@@ -54,7 +54,7 @@ def test_threshold_film_full_cli_finds_what_the_linearized_window_lacks():
 
 
 def test_a_root_without_linearized_counterpart_is_json_safe():
-    t = rd.FullFilmThreshold(1.0, 0.5, "onset", "forward", "rotor", "lower", 0.0, 0.1, 0.0, float("nan"),
+    t = rd.FullFilmThreshold.of(1.0, 0.5, "onset", "forward", "rotor", "lower", 0.0, 0.1, 0.0, float("nan"),
                              float("nan"), float("nan"), float("nan"), 1, (48, 12))
     d = t.as_dict()
     assert d["lambda_linearized"] is None and d["gap_percent"] is None
@@ -96,9 +96,9 @@ def test_map_film_full_cli():
 def test_threshold_text_output_of_a_root_without_linearized_counterpart():
     from gbcore.cli import threshold as cli_threshold
 
-    t = rd.FullFilmThreshold(1.0, 0.5, "onset", "forward", "rotor", "lower", 0.0, 0.1, 0.0, float("nan"),
+    t = rd.FullFilmThreshold.of(1.0, 0.5, "onset", "forward", "rotor", "lower", 0.0, 0.1, 0.0, float("nan"),
                              float("nan"), float("nan"), float("nan"), 1, (48, 12))
     out = {"kp": 10.0, "cp": 10.0, "Q": 524.9, "mass_ratio": 0.1, "load": 0.2, "lambda_range": [0.5, 2.0],
-           "gamma_range": [0.02, 1.5], "variant": "reference", "film": "full", "thresholds": [t.as_dict()],
+           "gamma_range": [0.02, 1.5], "film_model": "reference", "film": "full", "thresholds": [t.as_dict()],
            "warnings": []}
     assert "no linearized counterpart" in cli_threshold.fmt(out)

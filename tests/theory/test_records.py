@@ -11,8 +11,6 @@ PACKAGE = Path(__file__).resolve().parents[2] / "gbcore"
 ALLOWED = {
     "gbcore/theory/stability/thresholds.py::Threshold",          # the threshold record
     "gbcore/theory/stability/records.py::PlanePoint",            # a point of the (Λ, γ) plane that is no threshold
-    # pending: the full-film threshold is being rewritten elsewhere; the lead converts it to compose Threshold
-    "gbcore/theory/reynolds_dynamic.py::FullFilmThreshold",
 }
 
 

@@ -142,12 +142,12 @@ def test_increments_are_bounded_in_the_python_api_as_on_the_command_line():
     import gbcore
     from tests.helpers import EXAMPLES
 
-    with pytest.raises(ValueError, match=r"increments m must be a whole number in \[1, 2000\]; got 1000000000"):
+    with pytest.raises(ValueError, match=r"increments m must be a whole number in \[1, 20000\]; got 1000000000"):
         film.FilmParameters(5.0, 1.0, 1.0, increments=10**9)
     bearing = gbcore.Bearing.from_toml(EXAMPLES / "rig.toml")
-    with pytest.raises(ValueError, match=r"increments .*\[1, 2000\]"):
+    with pytest.raises(ValueError, match=r"increments .*\[1, 20000\]"):
         gbcore.analyse(bearing, increments=10**9)
-    assert film.FilmParameters(5.0, 1.0, 1.0, increments=film.MAX_INCREMENTS).increments == 2000
+    assert film.FilmParameters(5.0, 1.0, 1.0, increments=film.MAX_INCREMENTS).increments == 20000
 
 
 # --------------------------------------------------------------------------- window edges on a shared grid

@@ -2,7 +2,7 @@
 import html
 import re
 
-from gbcore.ledger.registry import chapter_anchor, ledger
+from gbcore.ledger import chapter_anchor, ledger
 from gbcore.views.plotting.ledger_tables import CLAIM_CHARS, chapter_tables
 
 

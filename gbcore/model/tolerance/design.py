@@ -193,7 +193,7 @@ def _window_windings(film, rotor, window) -> tuple[int, int]:
 def _continued(bearing, start: Start):
     """The design's thresholds by continuation and the window check: (groups, film, rotor, window, roots)."""
     groups = bearing.groups()
-    film = groups.loaded_film(bearing.model, bearing.increments)
+    film = groups.loaded_film(bearing.film_model, bearing.increments)
     rotor = groups.rotor()
     lo, hi = search_window(groups, bearing.speed_rpm, bearing.max_speed_rpm)
     window = ((lo, hi), tuple(DEFAULT_GAMMA_RANGE))

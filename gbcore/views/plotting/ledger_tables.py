@@ -36,7 +36,7 @@ def _short(text: str, n: int = CLAIM_CHARS) -> str:
 
 
 def _value(v, unit: str) -> str:
-    from ...ledger.registry import format_value
+    from ...ledger import format_value
 
     s = format_value(v, 3)
     if isinstance(v, str):
@@ -73,13 +73,13 @@ def chapter_tables(entries, numbers: dict | None = None) -> str:
     numbers : dict, optional
         Each row's number in the heat map, by id (default: its place in ``entries``, from 1).
     """
-    from ...ledger.registry import CHAPTERS, MODELS, chapter_anchor
+    from ...ledger import CHAPTERS, JUDGES, chapter_anchor
 
     numbers = numbers or {e.id: i + 1 for i, e in enumerate(entries)}
     cols = ("<colgroup><col class='n'><col class='claim'><col class='val'><col class='val'>"
-            + "<col class='v'>" * len(MODELS) + "<col class='id'></colgroup>")
+            + "<col class='v'>" * len(JUDGES) + "<col class='id'></colgroup>")
     head = ("<tr><th>#</th><th>the thesis says</th><th>thesis</th><th>book</th>"
-            + "".join(f"<th>{_HEADERS.get(m, m)}</th>" for m in MODELS) + "<th>ledger id</th></tr>")
+            + "".join(f"<th>{_HEADERS.get(m, m)}</th>" for m in JUDGES) + "<th>ledger id</th></tr>")
     parts = [_STYLE]
     for chap, title in CHAPTERS.items():
         rows = [e for e in entries if e.chapter == chap]
@@ -95,6 +95,6 @@ def chapter_tables(entries, numbers: dict | None = None) -> str:
                   f"{'is' if others == 1 else 'are'} not evidence." if others else ".")
         parts.append(f"<h3 id='{chapter_anchor(chap)}'>{html.escape(title)}</h3><p>{count}</p>"
                      f"<div style='overflow-x:auto;max-width:100%'><table class='ledger-short'>{cols}<thead>{head}</thead>"
-                     "<tbody>" + "".join(_line(e, numbers.get(e.id, ""), MODELS) for e in rows)
+                     "<tbody>" + "".join(_line(e, numbers.get(e.id, ""), JUDGES) for e in rows)
                      + "</tbody></table></div>")
     return "\n".join(parts)
