@@ -66,6 +66,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
+from ..model.film_models import LEDGER_JUDGES
 from ..theory.cache import disk_cached
 from .values import _jsonable, _status, compare, figures_in
 
@@ -103,7 +104,8 @@ KINDS = tuple(KIND_TEXT)
 FORMS = ("quantitative", "qualitative")
 #: a verdict's status
 STATUSES = ("agrees", "differs", "not checkable")
-#: the models that judge rows (the ledger's judges), in the order the book shows them
+#: the models that judge rows (the ledger's judges), in the order the book shows them; their names have one home,
+#: :data:`gbcore.model.film_models.LEDGER_JUDGES`, so that a film model's error can name them too
 JUDGES: dict[str, str] = {
     "reference": "the clean theory (Lund's linearized ph film as the book rebuilds it)",
     "thesis program": "the thesis' program reconstructed: choked flow without √k and film coefficients taken "
@@ -115,6 +117,7 @@ JUDGES: dict[str, str] = {
                  "48 × 12 grid, Richardson-extrapolated), searched by its own characteristic function at the "
                  "thesis' own inputs; it judges the thresholds it can compute",
 }
+assert tuple(JUDGES) == LEDGER_JUDGES, "the ledger's judges and their names in gbcore.model.film_models differ"
 #: the parameters each judge fitted to the thesis' data (an empty list: none; the model is judged at the
 #: thesis' own inputs)
 JUDGE_FITTED: dict[str, tuple] = {

@@ -24,10 +24,13 @@ import warnings
 
 from ..theory import film as _film
 
-__all__ = ["FILM_MODELS", "resolve_film_model", "unknown_film_model", "renamed_keyword"]
+__all__ = ["FILM_MODELS", "LEDGER_JUDGES", "resolve_film_model", "unknown_film_model", "renamed_keyword"]
 
 #: the film models by name: the clean theory ("reference") and the named hypotheses
 FILM_MODELS = _film.VARIANTS
+#: the names of the ledger's judges (:data:`gbcore.ledger.registry.JUDGES` describes them): models that judge the
+#: thesis' claims, which are not film models (a judge may use several film models, or the full film)
+LEDGER_JUDGES = ("reference", "thesis program", "printout fit", "full film")
 
 
 def unknown_film_model(value, name: str = "film_model") -> str:
@@ -44,8 +47,13 @@ def unknown_film_model(value, name: str = "film_model") -> str:
     --------
     >>> unknown_film_model("x", "--film-model")
     "--film-model must be one of the film models ['reference', 'choked-without-sqrt-k', 'concentric', 'frozen-film', 'printout']; got 'x'"
+    >>> unknown_film_model("thesis program").split("; ")[1]
+    "got 'thesis program', a judge of the ledger (its judges are 'reference', 'thesis program', 'printout fit', 'full film')"
     """
-    return f"{name} must be one of the film models {list(FILM_MODELS)}; got {value!r}"
+    msg = f"{name} must be one of the film models {list(FILM_MODELS)}; got {value!r}"
+    if value in LEDGER_JUDGES:
+        msg += ", a judge of the ledger (its judges are " + ", ".join(repr(j) for j in LEDGER_JUDGES) + ")"
+    return msg
 
 
 def resolve_film_model(film_model, name: str = "film_model") -> _film.ModelVariant:
