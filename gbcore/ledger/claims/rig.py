@@ -417,8 +417,8 @@ def _whirl_ratio_pressure(model: str) -> tuple[str, bool]:
         for cp in (0.0, 1.0):
             r = []
             for ps in (2.0, 5.0, 10.0):
-                t = ds.first_onset(ps, kp, cp, mode="rotor", variant=v)
-                sc = ds.synchronous_curves(ps, variant=v)
+                t = ds.first_onset(ps, kp, cp, mode="rotor", film_model=v)
+                sc = ds.synchronous_curves(ps, film_model=v)
                 fin = np.isfinite(sc.lower)
                 sync = float(np.interp(np.log(kp), np.log(sc.support_stiffness[fin]), sc.lower[fin]))
                 r.append(np.nan if t is None else t.compressibility / sync)

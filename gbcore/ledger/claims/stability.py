@@ -118,7 +118,7 @@ def _low_speed(model: str) -> tuple[str, bool]:
     for ps in (2.0, 5.0, 10.0):
         for kp in (0.3, 1.0, 3.0, 10.0):
             for cp in (0.0, 1.0, 10.0):
-                ts = ds.speed_line(ps, kp, cp, variant=v)
+                ts = ds.speed_line(ps, kp, cp, film_model=v)
                 n += 1
                 if ts and ts[0].kind != "onset":
                     bad.append(f"P̄s = {ps:g}, K̄p = {kp:g}, C̄p = {cp:g}")
@@ -142,7 +142,7 @@ def _lund_gaps(model: str) -> dict:
     out = {}
     for ps, eps in ((2.0, 0.1), (5.0, 0.1), (2.0, 0.5)):
         lam, _, ref = ds.lund_check(ps, eps)
-        _, _, mod = ds.lund_check(ps, eps, variant=_V(model))
+        _, _, mod = ds.lund_check(ps, eps, film_model=_V(model))
         ok = np.isfinite(ref) & np.isfinite(mod)
         out[(ps, eps)] = (lam[ok], np.abs(mod[ok] / ref[ok] - 1.0))
     return out
@@ -182,7 +182,7 @@ claim("stability.lund_check_fig333", chapter="stability", kind="prediction", sou
 
 
 def _upper_at(kp: float, variant, ps: float = 5.0, cp: float = 1.0) -> float:
-    for c in ds.boundaries(ps, cp, variant=variant):
+    for c in ds.boundaries(ps, cp, film_model=variant):
         if c.label == "upper":
             o = np.argsort(c.support_stiffness)
             return float(np.interp(math.log(kp), np.log(c.support_stiffness[o]), c.compressibility[o]))
@@ -190,7 +190,7 @@ def _upper_at(kp: float, variant, ps: float = 5.0, cp: float = 1.0) -> float:
 
 
 def _crossover(model: str) -> float:
-    return ds.fold_stiffness(5.0, 1.0, "lower", variant=_V(model))
+    return ds.fold_stiffness(5.0, 1.0, "lower", film_model=_V(model))
 
 
 def _upper(model: str) -> float:
@@ -274,7 +274,7 @@ claim("stability.s343.stable_all_speeds_kp", chapter="stability", kind="predicti
                                                  "outside 1.4 ± 0.1)"),
               "printout fit": Judge("differs", "out of sample: 1.55")},
       replaces=("stability.s41.cp_over_kp_ps5",))(
-    lambda model: ds.fold_stiffness(5.0, 10.0, "lower", variant=_V(model)))
+    lambda model: ds.fold_stiffness(5.0, 10.0, "lower", film_model=_V(model)))
 
 # ------------------------------------------------------------------------------------ section 4.1
 
@@ -286,7 +286,7 @@ for _ps, _ratio, _notes in ((2.0, 25.0, ("18.4", "20.4", "20.4")), (10.0, 4.0, (
           note=f"C̄p/K̄p at the fold of the lower boundary for C̄p = 10, P̄s = {_ps:g}: {_notes[0]}, well below",
           models={"thesis program": Judge("differs", f"out of sample: {_notes[1]}, closer but outside 10 %"),
                   "printout fit": Judge("differs", f"out of sample: {_notes[2]}")})(
-        lambda model, ps=_ps: 10.0 / ds.fold_stiffness(ps, 10.0, "lower", variant=_V(model)))
+        lambda model, ps=_ps: 10.0 / ds.fold_stiffness(ps, 10.0, "lower", film_model=_V(model)))
 
 # ------------------------------------------------------------------------------ chapters 6.1 and 7
 
@@ -295,9 +295,9 @@ for _ps, _ratio, _notes in ((2.0, 25.0, ("18.4", "20.4", "20.4")), (10.0, 4.0, (
 def boundary_ratios(ps: float, model: str) -> dict:
     """Threshold Λ over the same mode's synchronous whirl speed along the C̄p = 0 boundaries."""
     v = _V(model)
-    sc = ds.synchronous_curves(ps, variant=v)
+    sc = ds.synchronous_curves(ps, film_model=v)
     out = {}
-    for c in ds.boundaries(ps, 0.0, variant=v):
+    for c in ds.boundaries(ps, 0.0, film_model=v):
         syn = sc.lower if c.label == "lower" else sc.upper
         ok = np.isfinite(syn)
         out[c.label] = c.compressibility / np.interp(np.log(c.support_stiffness), np.log(sc.support_stiffness[ok]),
@@ -340,7 +340,7 @@ def _gamma_low(model: str) -> list:
     """[min, max] of the threshold γ at P̄s = 2, then at 5, then at 10 (both C̄p = 0 boundaries)."""
     out = []
     for ps in (2.0, 5.0, 10.0):
-        g = np.concatenate([c.gamma for c in ds.boundaries(ps, 0.0, variant=_V(model))])
+        g = np.concatenate([c.gamma for c in ds.boundaries(ps, 0.0, film_model=_V(model))])
         out += [float(g.min()), float(g.max())]
     return out
 
@@ -364,7 +364,7 @@ def _onsets(ps, kp, cp, model, mb=0.1) -> dict:
     if model == "full film":
         return {m: SimpleNamespace(compressibility=lam, gamma=gam, mode=m)
                 for m, (lam, gam) in ff.design_onsets(ps, kp, cp, mb).items()}
-    return {t.mode: t for t in ds.speed_line(ps, kp, cp, mb, variant=_V(model)) if t.kind == "onset"}
+    return {t.mode: t for t in ds.speed_line(ps, kp, cp, mb, film_model=_V(model)) if t.kind == "onset"}
 
 
 def _damping_lowers_gamma(model: str) -> tuple[str, bool]:
@@ -396,7 +396,7 @@ claim("stability.s61.damping_lowers_gamma", chapter="stability", kind="predictio
 
 def _two(model: str) -> tuple[str, bool]:
     ts = (sorted(_onsets(5.0, 1.0, 0.0, model).values(), key=lambda t: t.compressibility) if model == "full film"
-          else [t for t in ds.speed_line(5.0, 1.0, 0.0, variant=_V(model)) if t.kind == "onset"])
+          else [t for t in ds.speed_line(5.0, 1.0, 0.0, film_model=_V(model)) if t.kind == "onset"])
     modes = sorted({t.mode for t in ts})
     return (f"onsets at Λ = {', '.join(f'{t.compressibility:.3f} ({t.mode})' for t in ts)}",
             modes == ["bearing", "rotor"])
