@@ -1,0 +1,99 @@
+"""The command line's entry point: :func:`main` parses, runs the subcommand asked for and prints its result
+(see :mod:`gbcore.cli`)."""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+
+from . import SUBCOMMANDS
+from .helpers import _not_finite, _Parser, add_subcommand, name_option
+
+
+def _module(name: str):
+    """The module of subcommand ``name``, imported now (and only now)."""
+    if name == "ledger":
+        from . import ledger as module
+    elif name == "groups":
+        from . import groups as module
+    elif name == "film":
+        from . import film as module
+    elif name == "threshold":
+        from . import threshold as module
+    elif name == "map":
+        from . import map as module
+    elif name == "reynolds":
+        from . import reynolds as module
+    elif name == "oring":
+        from . import oring as module
+    elif name == "ausman":
+        from . import ausman as module
+    elif name == "rig":
+        from . import rig as module
+    elif name == "design":
+        from . import design as module
+    elif name == "orbit":
+        from . import orbit as module
+    elif name == "sweep":
+        from . import sweep as module
+    else:
+        raise KeyError(name)
+    return module
+
+
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The argument parser; with ``only``, the full parser of that subcommand alone is built."""
+    parser = _Parser(
+        prog="python -m gbcore",
+        description="gbcore: Boffey's gas-bearing stability thesis, rebuilt. "
+                    "Every subcommand takes --json for machine-readable output.")
+    sub = parser.add_subparsers(dest="command", metavar="SUBCOMMAND", required=True, parser_class=_Parser)
+    for name in SUBCOMMANDS:
+        if only is None or name == only:
+            _module(name).register(sub)
+        else:
+            add_subcommand(sub, name)
+    return parser
+
+
+def _chosen(argv: list[str]) -> str | None:
+    """The subcommand named on the command line (the first word that is one), or None."""
+    return next((a for a in argv if a in SUBCOMMANDS), None)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    chosen = _chosen(argv)
+    parser = build_parser(only=chosen) if chosen is not None else build_parser(only="")
+    args = parser.parse_args(argv)
+    options = getattr(_module(args.command), "OPTIONS", {})
+    import numpy as np
+
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise"):
+            result = args.func(args)
+        bad = _not_finite(result)
+        if bad is not None:
+            raise ValueError(f"the result {bad} is not a finite number: an input lies outside the range the "
+                             "theory can compute")
+        text = (json.dumps(result, indent=2, ensure_ascii=False, allow_nan=False) if getattr(args, "json", False)
+                else args.format(result))
+    except FloatingPointError as exc:
+        print(f"gbcore {args.command}: error: the computation {exc} (numpy): an input lies outside the range "
+              "the theory can compute", file=sys.stderr)
+        return 2
+    except (ValueError, OverflowError, ZeroDivisionError) as exc:  # bad input, or a solver that could not resolve
+        message = " ".join(str(exc).split())
+        print(f"gbcore {args.command}: error: {name_option(message, options)}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # a defect of gbcore, not of the input: one line, and a distinct exit status
+        print(f"gbcore {args.command}: internal error ({type(exc).__name__}): {' '.join(str(exc).split())}; "
+              "this is a bug of gbcore", file=sys.stderr)
+        return 1
+    try:
+        print(text)
+        sys.stdout.flush()
+    except BrokenPipeError:  # the reader stopped early (``| head``): not an error of the command
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    return 0
