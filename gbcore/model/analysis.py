@@ -42,7 +42,7 @@ The pieces one by one, on the rig (what :func:`analyse` does in order):
 (True, 35399, 18.0)
 >>> notes, valid = analysis_warnings(g, b, g.film_parameters(), search, found, v, "linearized")
 >>> valid, [" ".join(n.split()[:4]) for n in notes]      # ε₀ lies above where the linearized film is trusted
-(False, ['O-ring properties are the', 'ε0 = 0.321 exceeds'])
+(False, ['O-ring properties are the', 'for Λ in [0.01988,', 'ε0 = 0.321 exceeds'])
 """
 from __future__ import annotations
 
