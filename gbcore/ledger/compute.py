@@ -91,7 +91,7 @@ def worker_claims(claims: list[Claim]) -> list[str]:
 def ledger(chapter: str | None = None) -> list[Entry]:
     """Compute the ledger now: every claim's live book values and statuses.
 
-    With the disk cache on and more than one CPU, the values of :func:`worker_tasks` (ROSS, with its import, the
+    With the disk cache on and more than one CPU, the values of ``worker_tasks`` (ROSS, with its import, the
     full film's transient orbits and the full-film judge's searches) are computed by a second Python process
     while this one computes the rest; their values reach this process through the cache (a value the worker
     could not compute is computed, and its failure reported, here).

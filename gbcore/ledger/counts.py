@@ -99,7 +99,7 @@ def headline(entries: list[Entry]) -> dict:
     """The predictions counted once each by outcome, each count split by form.
 
     ``{"predictions": {"quantitative", "qualitative", "total"}, outcome: {...}, ...}`` over
-    :data:`OUTCOMES`; only rows of kind ``"prediction"`` enter.
+    ``OUTCOMES``; only rows of kind ``"prediction"`` enter.
     """
     preds = [e for e in entries if e.kind == "prediction"]
     head = {"predictions": _split(preds)}

@@ -7,8 +7,8 @@ of :mod:`gbcore.ledger.claims`; its book value is the return value of the
 decorated function, called once per model (``fn(model)``).  Nothing here is
 typed in.
 
-What a row is (``kind``, :data:`KIND_TEXT`)
--------------------------------------------
+What a row is (``kind``, ``KIND_TEXT``)
+---------------------------------------
 * ``"prediction"`` — a statement whose truth depends on the thesis' theory or its measurements:
   only these count in the headline, each with its ``form`` (``"quantitative"``: a number with a
   tolerance; ``"qualitative"``: a trend, a sign, an ordering) and, with ``measured=True``, judged
@@ -310,7 +310,7 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
     unit : str
         Unit of the value ("" for dimensionless).
     kind : str
-        Required: what the row is, one of :data:`KINDS` (only predictions count in the headline).
+        Required: what the row is, one of ``KINDS`` (only predictions count in the headline).
     tolerance : float or None
         Allowed gap (None for qualitative claims).
     tolerance_kind : {"relative", "absolute"}

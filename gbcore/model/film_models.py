@@ -6,8 +6,8 @@ Everything outside the ledger names it ``film_model`` (the bearing's field, the
 analysis, the rig, the command line); :func:`unknown_film_model` builds the one
 message for a name that is not one.
 
-Examples
---------
+For example:
+
 >>> sorted(FILM_MODELS)
 ['choked-without-sqrt-k', 'concentric', 'frozen-film', 'printout', 'reference']
 >>> resolve_film_model("printout").name
@@ -28,7 +28,7 @@ __all__ = ["FILM_MODELS", "LEDGER_JUDGES", "resolve_film_model", "unknown_film_m
 
 #: the film models by name: the clean theory ("reference") and the named hypotheses
 FILM_MODELS = _film.VARIANTS
-#: the names of the ledger's judges (:data:`gbcore.ledger.registry.JUDGES` describes them): models that judge the
+#: the names of the ledger's judges (``gbcore.ledger.registry.JUDGES`` describes them): models that judge the
 #: thesis' claims, which are not film models (a judge may use several film models, or the full film)
 LEDGER_JUDGES = ("reference", "thesis program", "printout fit", "full film")
 

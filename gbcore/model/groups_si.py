@@ -17,8 +17,8 @@ support stiffness K̄_p              k_p C / (p_a L D)                          
 support damping C̄_p                2 c_p C³ / (μ R² L D)                              section 4.1
 =================================  ================================================  ==========
 
-Examples
---------
+For example:
+
 The thesis' rig (R = 0.5 in, C = 0.0013 in, μ = 2.62e-9 reyn, p_a = 14.7 psi) at 60,365 rpm is Λ = 1:
 
 >>> import math

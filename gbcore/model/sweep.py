@@ -6,8 +6,8 @@ The quantity is a field of :class:`gbcore.model.bearing.Bearing` (``clearance``,
 of the bearing with that one value changed.  Points that share their film (a
 change of the support alone) share its impedance grid, built once.
 
-Examples
---------
+For example:
+
 The rig bearing (its O-rings give 4,063 N s/m) with less and more support damping:
 
 >>> import gbcore

@@ -21,7 +21,7 @@ error.  Each scanned root is then polished onto the requested grid by Newton
 (:func:`gbcore.theory.reynolds_dynamic.polish_threshold`) and, by default,
 Richardson-extrapolated from the two grids (:func:`gbcore.theory.reynolds_dynamic.extrapolate`).
 The linearized thresholds are polished too (seeds); one the scan did not find is added and
-named in :attr:`FullFilmSearch.seeded_only`.  Anything the scan could not search or
+named in ``FullFilmSearch.seeded_only``.  Anything the scan could not search or
 resolve is reported, never dropped: :func:`gbcore.theory.reynolds_dynamic.full_film_thresholds`
 raises on it.
 

@@ -90,12 +90,12 @@ class ValidityMap:
         return rd.ThresholdSweep("validity map", *a, self.grid, True)
 
     def crossing(self, percent: float, supply_pressure: float | None = None) -> float:
-        """ε₀ (full film, at its threshold) where |gap| first reaches ``percent``, the points ordered by ε₀
+        """ε₀ (full film, at its threshold) where ``|gap|`` first reaches ``percent``, the points ordered by ε₀
         (:func:`gbcore.theory.reynolds_dynamic.gap_crossing`, linear between neighbours); inf if never."""
         return rd.gap_crossing(self._sweep(supply_pressure), percent)
 
     def largest_agreeing(self, percent: float) -> float:
-        """The largest ε₀ of a point whose |gap| is below ``percent`` (NaN if none)."""
+        """The largest ε₀ of a point whose ``|gap|`` is below ``percent`` (NaN if none)."""
         e = [p.eccentricity_full for p in self.points if abs(p.gap_percent) < percent]
         return max(e) if e else math.nan
 

@@ -5,7 +5,7 @@
 * :mod:`.design` — one design's first onset and verdict, continued from the nominal design;
 * :mod:`.store` — the chunk files of a study (Parquet, resumable);
 * :mod:`.result` — the statistics;
-* :mod:`.worker` — what a Dask worker loads once;
+* ``worker`` — what a Dask worker loads once;
 * :mod:`.study` — :func:`tolerance_study`, the designs as Dask tasks.
 """
 from .study import tolerance_study

@@ -1,6 +1,6 @@
 """One toleranced design: its first onset and its verdict at the operating speed, found cheaply.
 
-:func:`gbcore.analyse` searches the whole (Λ, γ) window of every design afresh:
+:func:`~gbcore.model.analysis.analyse` searches the whole (Λ, γ) window of every design afresh:
 an impedance grid of some 17,500 film evaluations, marching squares on it and
 a refinement of every suspect cell.  Designs of a tolerance study differ from
 the nominal design by a few per cent, so their thresholds lie close to the
@@ -15,13 +15,13 @@ nominal ones.  :func:`evaluate` therefore
    the sum over the roots inside of sign(det J) (−1 an onset, +1 a cessation);
    the boundary is sampled adaptively until no step turns the phase of
    :math:`h_k` by more than π/2;
-3. **falls back** on :func:`gbcore.analyse` itself (the full search) for the
+3. **falls back** on :func:`~gbcore.model.analysis.analyse` itself (the full search) for the
    design whenever a continuation fails, two continued roots merge, a root
    leaves the window, or the winding numbers disagree with the roots found.
 
 A pair of an onset and a cessation born inside the window leaves the winding
 number unchanged and is the one thing step 2 cannot see; the tests hold this
-path to :func:`gbcore.analyse` on every design of a sample (1e-6 relative).
+path to :func:`~gbcore.model.analysis.analyse` on every design of a sample (1e-6 relative).
 
 The verdict at the operating speed counts onsets minus cessations below it,
 as :func:`gbcore.theory.stability.is_stable` does for the full search.
@@ -56,7 +56,7 @@ class Start:
 
 
 def nominal_start(analysis) -> Start:
-    """The :class:`Start` of a nominal design from its :func:`gbcore.analyse` result."""
+    """The :class:`Start` of a nominal design from its :func:`~gbcore.model.analysis.analyse` result."""
     roots = tuple((float(t.compressibility), float(t.gamma), _st.WHIRL_SENSES.index(t.whirl))
                   for t in analysis.thresholds)
     return Start(roots, tuple(float(x) for x in analysis.lambda_range))
@@ -90,7 +90,7 @@ class DesignResult:
     thresholds : int
         How many thresholds lie in the window.
     path : str
-        "continued" (the fast path) or "full" (:func:`gbcore.analyse`), "failed" when neither could decide.
+        "continued" (the fast path) or "full" (:func:`~gbcore.model.analysis.analyse`), "failed" when neither could decide.
     error : str
         Why the design failed ("" otherwise).
     """
@@ -213,7 +213,7 @@ def _continued(bearing, start: Start):
 
 
 def _from_roots(bearing, groups, film, rotor, window, roots) -> DesignResult:
-    """The result of a design from its thresholds (Λ, γ, det J, k), as :func:`gbcore.analyse` forms its verdict."""
+    """The result of a design from its thresholds (Λ, γ, det J, k), as :func:`~gbcore.model.analysis.analyse` forms its verdict."""
     onsets = [r for r in roots if r[2] < 0]
     lam_op = groups.compressibility(bearing.speed_rpm)
     unstable = sum(1 if r[2] < 0 else -1 for r in roots if r[0] < lam_op) > 0
@@ -237,7 +237,7 @@ def _from_roots(bearing, groups, film, rotor, window, roots) -> DesignResult:
 
 
 def _full(bearing) -> DesignResult:
-    """The result of a design from :func:`gbcore.analyse` (the full search)."""
+    """The result of a design from :func:`~gbcore.model.analysis.analyse` (the full search)."""
     from ..analysis import analyse
 
     a = analyse(bearing, synchronous=False)
@@ -254,7 +254,7 @@ def _full(bearing) -> DesignResult:
 def evaluate(bearing, start: Start | None = None) -> DesignResult:
     """The first onset and the verdict at the operating speed of one design (``bearing``, with its
     ``speed_rpm``): continued from ``start`` (the nominal design's thresholds) where the window check allows,
-    else by :func:`gbcore.analyse`.  A design that neither can decide is returned with ``path="failed"`` and
+    else by :func:`~gbcore.model.analysis.analyse`.  A design that neither can decide is returned with ``path="failed"`` and
     its ``error``; nothing is raised.
 
     Examples

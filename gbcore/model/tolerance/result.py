@@ -128,7 +128,7 @@ class StudyResult:
     frame: object = field(default=None, repr=False, compare=False)
 
     def draws_frame(self):
-        """The rows of :attr:`frame` the Monte Carlo statistics rest on: rows A and B, failed designs aside."""
+        """The rows of ``frame`` the Monte Carlo statistics rest on: rows A and B, failed designs aside."""
         f = self.frame
         return f[base_rows(len(f), tuple(self.tolerances)) & (f["path"] != "failed").to_numpy()]
 

@@ -1,13 +1,13 @@
 """The designs of a study: SALib's Saltelli scheme on a scrambled Sobol' sequence.
 
 One set of samples serves both ends of the study.  SALib's
-:func:`SALib.sample.sobol.sample` (``calc_second_order=False``) lays out N
+``SALib.sample.sobol.sample`` (``calc_second_order=False``) lays out N
 groups of D + 2 designs (D the toleranced quantities): the base designs A and
 B, and the D designs AB_i that are A with the i-th quantity taken from B.  The
 rows A and B are 2N draws of the tolerances' joint distribution (the Monte
 Carlo statistics are taken on them); all N(D + 2) rows give Saltelli's and
 Jansen's estimators of the first-order and total Sobol indices
-(:func:`SALib.analyze.sobol.analyze`).  The seed scrambles the sequence: the
+(``SALib.analyze.sobol.analyze``).  The seed scrambles the sequence: the
 same seed gives the same designs, bit for bit.
 
 >>> from gbcore.model.tolerance.spec import parse_tolerances

@@ -186,7 +186,7 @@ def apply_factors(nominal: Bearing, tolerances, factors) -> Bearing:
 def load_study_file(path) -> tuple[Bearing, tuple[Tolerance, ...]]:
     """The nominal bearing and its tolerances from a design file with a ``[tolerances]`` table.
 
-    The bearing is read as :meth:`gbcore.Bearing.from_toml` reads it (the ``[tolerances]`` table aside); it
+    The bearing is read as :meth:`~gbcore.model.bearing.Bearing.from_toml` reads it (the ``[tolerances]`` table aside); it
     needs an operating speed (``[operation] speed``), at which the study gives its verdict.
     """
     p = Path(path)

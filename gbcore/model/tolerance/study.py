@@ -2,14 +2,14 @@
 
 :func:`tolerance_study` samples the designs (:mod:`.sampling`), decides each
 (:func:`.design.evaluate`: the first onset of whirl and the verdict at the
-operating speed, with the physics of :func:`gbcore.analyse`), and forms the
+operating speed, with the physics of :func:`~gbcore.model.analysis.analyse`), and forms the
 statistics (:mod:`.result`).  The designs run in chunks as Dask tasks
 (dask.distributed): on a ``LocalCluster`` of this machine by default, on any
 running scheduler whose address is given (``tcp://HOST:PORT``), or in this
 process (``scheduler="synchronous"``).  Every design's result depends on the
 design alone, so the same seed gives the same answer however and wherever the
 chunks run.  Each worker loads the compiled film kernel once, when it starts
-(:class:`.worker.WarmKernels`), never per task; the workers of the LocalCluster are
+(``worker.WarmKernels``), never per task; the workers of the LocalCluster are
 forked from this process, which has loaded them already.
 
 With ``out``, every chunk is written to that directory as it finishes

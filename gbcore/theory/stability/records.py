@@ -8,8 +8,8 @@ field and shows its fields as read-only attributes through :func:`composes` (``r
 ``record.threshold.gamma``), so that no second class declares ``compressibility`` and ``gamma``
 (``tests/theory/test_records.py`` holds it).
 
-Examples
---------
+For example:
+
 >>> from dataclasses import dataclass
 >>> @composes("point", PlanePoint)
 ... @dataclass(frozen=True)
@@ -75,7 +75,7 @@ def composes(attribute: str, record: type):
                 inner = getattr(self, attribute)
                 return None if inner is None else getattr(inner, _name)
 
-            setattr(cls, name, property(get, doc=f"``{attribute}.{name}`` (see :class:`{record.__name__}`)."))
+            setattr(cls, name, property(get, doc=f"``{attribute}.{name}``: a field of the ``{record.__name__}`` this record holds."))
         cls._composed_fields = tuple(names)
         return cls
 

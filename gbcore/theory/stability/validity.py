@@ -66,7 +66,7 @@ def runs(mask) -> list[tuple[int, int]]:
 
 
 def eccentricity_where_defined(film, compressibility) -> np.ndarray:
-    """ε₀ of a :class:`LoadedFilm` at each Λ, NaN where the film cannot carry the load (or is undefined)."""
+    """ε₀ of a :class:`~gbcore.theory.stability.LoadedFilm` at each Λ, NaN where the film cannot carry the load (or is undefined)."""
     lam = np.atleast_1d(np.asarray(compressibility, float))
     _, bad = film.impedance_where_defined(lam, np.ones_like(lam))
     eps = np.full(lam.shape, np.nan)

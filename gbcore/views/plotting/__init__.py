@@ -5,10 +5,10 @@ Each plotting function takes already-computed gbcore results (or computes them
 through gbcore), draws on a given or new :class:`matplotlib.axes.Axes`, and
 returns the figure, so that a notebook stays thin and a widget can redraw it.
 
-The book's style is set here, in one place (:data:`BOOK_STYLE`, applied by
-:func:`new_axes`): DejaVu Sans (shipped with matplotlib, so the figures are the
-same on every machine), text of 9.5 pt or more, PNG at :data:`DPI` dots per inch,
-and figures :data:`COLUMN_WIDTH_IN` inches wide, the width of the book's text
+The book's style is set here, in one place (:data:`~gbcore.views.plotting.style.BOOK_STYLE`, applied by
+:func:`~gbcore.views.plotting.style.new_axes`): DejaVu Sans (shipped with matplotlib, so the figures are the
+same on every machine), text of 9.5 pt or more, PNG at :data:`~gbcore.views.plotting.style.DPI` dots per inch,
+and figures :data:`~gbcore.views.plotting.style.COLUMN_WIDTH_IN` inches wide, the width of the book's text
 column at 1280 px, so that a figure is shown at its own size and its text at its
 own point size.
 """

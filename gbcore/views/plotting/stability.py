@@ -1,7 +1,7 @@
 """Figures of chapter 3's stability analysis (Figs 3.3.1, 3.3.3, 3.4.6-3.4.16).
 
 One figure per thesis figure.  On every map the colour is the support damping C̄p
-(:data:`~gbcore.views.plotting.DAMPING_COLOURS`), the line style the whirl mode
+(:data:`~gbcore.views.plotting.style.DAMPING_COLOURS`), the line style the whirl mode
 (solid: the lower boundary, a rotor mode; dashed: the upper boundary, a bearing
 mode), and every end of a curve that is not on the frame of the window is marked
 with the reason it ends.

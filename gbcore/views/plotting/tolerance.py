@@ -1,7 +1,7 @@
 """Figures of the design page's tolerance section: the onset speeds of a study and its Sobol indices.
 
 Each function takes a :class:`gbcore.model.tolerance.result.StudyResult`
-(:func:`gbcore.tolerance_study`) and draws it; speeds in rpm.
+(:func:`~gbcore.model.tolerance.study.tolerance_study`) and draws it; speeds in rpm.
 """
 from __future__ import annotations
 
