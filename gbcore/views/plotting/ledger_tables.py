@@ -86,15 +86,24 @@ def chapter_tables(entries, numbers: dict | None = None) -> str:
         if not rows:
             continue
         preds = [e for e in rows if e.kind == "prediction"]
+        others = [e for e in rows if e.kind != "prediction"]
         n = sum(e.status == "agrees" for e in preds)
         count = (f"The clean theory reproduces {n} of its {len(preds)} "
                  f"{'prediction' if len(preds) == 1 else 'predictions'}"
-                 if preds else "No prediction of the thesis: checks of the book's own solvers")
-        others = len(rows) - len(preds)
-        count += (f"; {others} other {'row' if others == 1 else 'rows'} (calibrations, inputs, checks) "
-                  f"{'is' if others == 1 else 'are'} not evidence." if others else ".")
+                 if preds else "No prediction of the thesis")
+        kinds = sorted({e.kind for e in others}, key=[e.kind for e in rows].index)
+        count += (f"; {len(others)} other {'row' if len(others) == 1 else 'rows'} ({', '.join(kinds)}) "
+                  f"{'is' if len(others) == 1 else 'are'} not evidence, in the fold below the table." if others
+                  else ".")
+
+        def table(items):
+            return (f"<div style='overflow-x:auto;max-width:100%'><table class='ledger-short'>{cols}<thead>{head}"
+                    "</thead><tbody>" + "".join(_line(e, numbers.get(e.id, ""), JUDGES) for e in items)
+                    + "</tbody></table></div>")
+
         parts.append(f"<h3 id='{chapter_anchor(chap)}'>{html.escape(title)}</h3><p>{count}</p>"
-                     f"<div style='overflow-x:auto;max-width:100%'><table class='ledger-short'>{cols}<thead>{head}</thead>"
-                     "<tbody>" + "".join(_line(e, numbers.get(e.id, ""), JUDGES) for e in rows)
-                     + "</tbody></table></div>")
+                     + (table(preds) if preds else "")
+                     + (f"<details><summary>The {len(others)} {'row' if len(others) == 1 else 'rows'} that "
+                        f"{'is' if len(others) == 1 else 'are'} not evidence ({', '.join(kinds)})</summary>"
+                        + table(others) + "</details>" if others else ""))
     return "\n".join(parts)
