@@ -190,6 +190,8 @@ def _upper_at(kp: float, variant, ps: float = 5.0, cp: float = 1.0) -> float:
 
 
 def _crossover(model: str) -> float:
+    if model == "full film":
+        return ff.fold_stiffness(5.0, 1.0, "lower")
     return ds.fold_stiffness(5.0, 1.0, "lower", film_model=_V(model))
 
 
@@ -239,7 +241,9 @@ claim("stability.s343.crossover_kp", chapter="stability", kind="prediction", sou
       why="'about 0.35', read off a log-scale map: ±0.05", expect="differs",
       note="K̄p below which the upper boundary limits the speed = where the lower boundary folds back: 0.475",
       models={"thesis program": Judge("differs", "out of sample: 0.401, just outside 'about 0.35' (±0.05)"),
-              "printout fit": Judge("differs", "out of sample: 0.401, just outside 'about 0.35' (±0.05)")})(_crossover)
+              "printout fit": Judge("differs", "out of sample: 0.401, just outside 'about 0.35' (±0.05)"),
+              "full film": Judge("differs", "0.474, the fold of its traced lower boundary (at Λ = 4.9): the clean "
+                                            "theory's, 0.475")})(_crossover)
 
 claim("stability.s343.rigid_limit", chapter="stability", kind="prediction", source="section 3.4.3 (Fig. 3.4.8)", quote=_S343,
       thesis=1.0, tolerance=0.1, tolerance_kind="absolute", why="'asymptotic at about Λ = 1.0': ±0.1",
@@ -272,12 +276,19 @@ claim("stability.s343.stable_all_speeds_kp", chapter="stability", kind="predicti
       note="K̄p below which the folded lower boundary leaves the system stable at all speeds: 1.83 (C̄p/K̄p = 5.5)",
       models={"thesis program": Judge("differs", "out of sample: 1.55 (C̄p/K̄p = 6.5, inside section 4.1's '7' but "
                                                  "outside 1.4 ± 0.1)"),
-              "printout fit": Judge("differs", "out of sample: 1.55")},
+              "printout fit": Judge("differs", "out of sample: 1.55"),
+              "full film": Judge("differs", "1.83, the fold of its traced lower boundary (at Λ = 5.0): the clean "
+                                            "theory's")},
       replaces=("stability.s41.cp_over_kp_ps5",))(
-    lambda model: ds.fold_stiffness(5.0, 10.0, "lower", film_model=_V(model)))
+    lambda model: (ff.fold_stiffness(5.0, 10.0, "lower") if model == "full film"
+                   else ds.fold_stiffness(5.0, 10.0, "lower", film_model=_V(model))))
 
 # ------------------------------------------------------------------------------------ section 4.1
 
+_FULL_S41 = {2.0: Judge("agrees", "23.9: at P̄s = 2 the bearing runs eccentric (ε0 = 0.33 at the fold), and the "
+                                   "full film's lower boundary folds back at K̄p = 0.418 and Λ = 1.31, the clean "
+                                   "theory's at 0.544 and Λ = 2.09"),
+             10.0: Judge("differs", "2.90, as the clean theory's 2.91: at P̄s = 10 the bearing runs near-concentric")}
 for _ps, _ratio, _notes in ((2.0, 25.0, ("18.4", "20.4", "20.4")), (10.0, 4.0, ("2.91", "3.45", "3.45"))):
     claim(f"stability.s41.cp_over_kp_ps{_ps:g}", chapter="stability", kind="prediction", source="section 4.1 (Figs 3.4.6-3.4.9)",
           quote="taking C̄p = 10, C̄p/K̄p = 25, 7 and 4 at P̄s = 2, 5 and 10 respectively",
@@ -285,15 +296,21 @@ for _ps, _ratio, _notes in ((2.0, 25.0, ("18.4", "20.4", "20.4")), (10.0, 4.0, (
           why="ratios quoted to 1-2 figures from the log-scale maps: 10 %", expect="differs",
           note=f"C̄p/K̄p at the fold of the lower boundary for C̄p = 10, P̄s = {_ps:g}: {_notes[0]}, well below",
           models={"thesis program": Judge("differs", f"out of sample: {_notes[1]}, closer but outside 10 %"),
-                  "printout fit": Judge("differs", f"out of sample: {_notes[2]}")})(
-        lambda model, ps=_ps: 10.0 / ds.fold_stiffness(ps, 10.0, "lower", film_model=_V(model)))
+                  "printout fit": Judge("differs", f"out of sample: {_notes[2]}"), "full film": _FULL_S41[_ps]})(
+        lambda model, ps=_ps: 10.0 / (ff.fold_stiffness(ps, 10.0, "lower", kp_count=0) if model == "full film"
+                                      else ds.fold_stiffness(ps, 10.0, "lower", film_model=_V(model))))
 
 # ------------------------------------------------------------------------------ chapters 6.1 and 7
 
 
 @lru_cache(maxsize=None)
 def boundary_ratios(ps: float, model: str) -> dict:
-    """Threshold Λ over the same mode's synchronous whirl speed along the C̄p = 0 boundaries."""
+    """Threshold Λ over the same mode's synchronous whirl speed along the C̄p = 0 boundaries.
+
+    The full film's at its traced curves' thresholds on 12 K̄p (its own synchronous whirl at each)."""
+    if model == "full film":
+        return {c["label"]: np.array([lam / ff.synchronous_speeds(ps, k)[c["label"]]
+                                      for k, lam in zip(c["kp"], c["lambda"])]) for c in ff.design_curves(ps, 0.0)}
     v = _V(model)
     sc = ds.synchronous_curves(ps, film_model=v)
     out = {}
@@ -331,7 +348,10 @@ claim("stability.twice_synchronous", chapter="stability", kind="prediction", sou
                                                  "synchronous (1.76-2.00)"),
               "printout fit": Judge("differs", "out of sample: at P̄s = 5 and 10 every ratio is 2.06-2.19, above "
                                                "twice as the thesis says; only the upper boundary at P̄s = 2 falls to "
-                                               "1.90")},
+                                               "1.90"),
+              "full film": Judge("differs", "its traced C̄p = 0 boundaries on 12 K̄p each, over its own synchronous "
+                                            "whirl: 1.80-3.35 at P̄s = 2, 1.91-2.31 at 5, 1.96-2.84 at 10; as the "
+                                            "clean theory, the upper boundary lies below twice synchronous")},
       replaces=("stability.s61.whirl_ratio_low_damping", "stability.ch7.twice_synchronous",
                 "stability.s343.boundaries_above_twice_synchronous", "rig.low_damping_whirl_ratio"))(_twice)
 
@@ -340,7 +360,8 @@ def _gamma_low(model: str) -> list:
     """[min, max] of the threshold γ at P̄s = 2, then at 5, then at 10 (both C̄p = 0 boundaries)."""
     out = []
     for ps in (2.0, 5.0, 10.0):
-        g = np.concatenate([c.gamma for c in ds.boundaries(ps, 0.0, film_model=_V(model))])
+        g = (np.concatenate([c["gamma"] for c in ff.design_curves(ps, 0.0)]) if model == "full film" else
+             np.concatenate([c.gamma for c in ds.boundaries(ps, 0.0, film_model=_V(model))]))
         out += [float(g.min()), float(g.max())]
     return out
 
@@ -355,7 +376,10 @@ claim("stability.s61.threshold_gamma_low_damping", chapter="stability", kind="pr
            "0.31-0.40 on soft supports",
       models={"thesis program": Judge("agrees", "out of sample: coefficients at ε0 → 0 put every undamped "
                                                 "threshold at γ = 0.50"),
-              "printout fit": Judge("agrees", "out of sample: every undamped threshold at γ = 0.456")},
+              "printout fit": Judge("agrees", "out of sample: every undamped threshold at γ = 0.456"),
+              "full film": Judge("differs", "its traced C̄p = 0 boundaries, on 12 K̄p each: 0.30-0.50 at P̄s = 2, "
+                                            "0.43-0.50 at 5, 0.35-0.50 at 10; as the clean theory, the lower one "
+                                            "falls below 0.45 on soft supports")},
       replaces=("rig.low_damping_gamma",))(_gamma_low)
 
 
