@@ -34,6 +34,11 @@ latex:
 sphinx:
   # The API reference (book/api.md): autodoc and autosummary read the docstrings, numpydoc their format.
   extra_extensions: [sphinx.ext.autodoc, sphinx.ext.autosummary, numpydoc]
+  # (numfig off for good: Jupyter Book's LaTeX extension turns it on again on every build; glue_figure: a figure
+  # pasted from another page's glued image, the introduction's heat map; see each file)
+  local_extensions:
+    numfig_off: book/_ext
+    glue_figure: book/_ext
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true

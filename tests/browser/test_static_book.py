@@ -4,8 +4,8 @@ Every page of the table of contents loads from the local server alone, its maths
 raw TeX is left in its prose, every figure has a caption and every image a real alternative text, no
 table or display equation is wider than its column unless it scrolls with every column reachable,
 each chapter's explorer is visible from its saved widget state, MathJax reports no error, no caption is
-a list of ledger labels, every chapter's Overview ends with its verdict and no page is taller than its
-limit at 1280 px.  Under ``make screenshots``
+a list of ledger labels or carries a book-wide figure number, every chapter's Overview ends with its
+verdict and no page is taller than its limit at 1280 px.  Under ``make screenshots``
 (``GBCORE_SCREENSHOTS=1``) a screenshot of each whole page is saved under _build/screenshots/ with the
 theme's sticky header released (so that it is not pasted over the page where the test scrolled to).
 """
@@ -69,6 +69,10 @@ VERDICT_JS = """() => {
   if (!/Verdict:/.test(v.textContent)) return `its verdict line says no verdict: ${v.textContent.trim().slice(0, 80)}`;
   return '';
 }"""
+
+#: the numbers Sphinx writes in front of a caption ("Fig. 15"): a book-wide numbering beside the caption's own
+SPHINX_NUMBERS_JS = """() => [...document.querySelectorAll('article.bd-article .caption-number')]
+  .map(e => e.textContent.trim()).slice(0, 5)"""
 
 #: the page's height as a reader scrolls it
 HEIGHT_JS = "() => document.documentElement.scrollHeight"
@@ -250,6 +254,8 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
         if page in CHAPTERS:
             missing = pg.evaluate(VERDICT_JS)
             assert not missing, f"the chapter's Overview has no verdict: {missing}"
+        numbered = pg.evaluate(SPHINX_NUMBERS_JS)
+        assert not numbered, f"captions with a book-wide number in front of their own: {numbered}"
         listed = ledger_label_captions(pg.evaluate(CAPTIONS_JS))
         assert not listed, f"captions that list ledger labels instead of saying what they show: {listed[:3]}"
         raw = [t for t in pg.evaluate(PROSE_TEXT_JS) if re.search(RAW_TEX, t)]
@@ -296,7 +302,8 @@ def test_the_checks_catch_what_they_must(browser, book_url):
           a.querySelectorAll('div[style="overflow:hidden"]').forEach(d => d.remove());
           a.insertAdjacentHTML('beforeend', '<mjx-container display="true" style="display:block;width:3000px">'
             + '<mjx-merror data-mjx-error="\\\\tag not allowed in split environment">x</mjx-merror></mjx-container>'
-            + '<figure><img src="y.png" alt="a figure"><figcaption>Against the thesis (2 predictions): agrees on '
+            + '<figure><img src="y.png" alt="a figure"><figcaption><span class="caption-number">Fig. 15 </span>'
+            + 'Against the thesis (2 predictions): agrees on '
             + 'viton threshold at 45 psig; cannot judge experiment within 10 per cent.</figcaption></figure>'
             + '<div style="height:25000px"></div>');
         }""")
@@ -308,6 +315,7 @@ def test_the_checks_catch_what_they_must(browser, book_url):
           + '<span style="display:inline-block;width:2500px">x</span></mjx-container>')""")
         assert any("mjx-container" in w for w in pg.evaluate(OVERFLOW_JS)), "an equation scrolling in its box not caught"
         assert ledger_label_captions(pg.evaluate(CAPTIONS_JS)), "a caption listing ledger labels not caught"
+        assert pg.evaluate(SPHINX_NUMBERS_JS) == ["Fig. 15"], "a book-wide figure number not caught"
         assert pg.evaluate(HEIGHT_JS) > height_limit(PAGES[0]), "a page taller than its limit not caught"
         # a sentence caption passes, and so does a verdict line in an Overview
         assert not ledger_label_captions(["Fig. 3.4.8 rebuilt: the thesis' threshold speeds, which the book's "
