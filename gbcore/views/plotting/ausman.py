@@ -18,12 +18,12 @@ def plot_locus(load_parameters=(0.05, 0.1, 0.2, 0.4, 0.8), h_values=None, ax=Non
     for F0 in load_parameters:
         s = a.journal_position(F0, h)
         ax.plot(s.eccentricity * np.sin(s.attitude), s.eccentricity * np.cos(s.attitude),
-                label=f"F0 = {F0:g}")
+                label=f"$F_0$ = {F0:g}")
         for hm in (0.1, 1.0, 10.0):
             sm = a.journal_position(F0, hm)
             ax.plot(sm.eccentricity * np.sin(sm.attitude), sm.eccentricity * np.cos(sm.attitude), "k.", ms=4)
-    ax.set_xlabel("ε0 sin φ0 (towards rotation)")
-    ax.set_ylabel("ε0 cos φ0 (along the load)")
+    ax.set_xlabel("ε₀ sin φ₀ (towards rotation)")
+    ax.set_ylabel("ε₀ cos φ₀ (along the load)")
     ax.set_aspect("equal")
     ax.set_xlim(0, 1.02)
     ax.set_ylim(0, 1.02)
@@ -82,24 +82,54 @@ def plot_zone_boundaries(curves, ax=None, title="", xlabel="stiffness ratio τ'"
     return fig
 
 
-def plot_argand(system, h_grid, branches, ax=None, marks=(0.53, 1.0, 2.0, 3.7, 6.0, 10.0)):
-    """Fig. 5: Argand diagram of the critical roots σ along H (tracked branches)."""
+def plot_argand(system, h_grid, branches, ax=None, marks=(0.53, 1.0, 2.0, 3.7, 6.0, 10.0), xlim=None, ylim=None):
+    """Fig. 5: Argand diagram of the critical roots σ along H (tracked branches), each branch's points labelled
+    by their H in ``marks``; ``xlim``/``ylim`` the window (set before the labels are kept apart)."""
     if ax is None:
         fig, ax = new_axes(height=4.6)
     fig = ax.figure
     tr = a.track_roots(system, h_grid)
+    labels = []
     for j, label in branches:
         ax.plot(tr[:, j].real, tr[:, j].imag, "-", label=label)
         for hm in marks:
             k = int(np.argmin(np.abs(np.log(np.asarray(h_grid) / hm))))
             ax.plot(tr[k, j].real, tr[k, j].imag, "k.", ms=4)
-            ax.annotate(f"{hm:g}", (tr[k, j].real, tr[k, j].imag), fontsize=9.5,
-                        textcoords="offset points", xytext=(3, 3))
+            labels.append(ax.annotate(f"{hm:g}", (tr[k, j].real, tr[k, j].imag), fontsize=9.5,
+                                      textcoords="offset points", xytext=(3, 3)))
     ax.axvline(0, color="k", lw=0.8)
     ax.set_xlabel("Re σ (growth rate / ω)")
     ax.set_ylabel("Im σ (whirl ratio)")
     ax.legend(title="labels: H", loc="upper left")
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+    _separate_labels(fig, labels)
     return fig
+
+
+def _separate_labels(fig, labels) -> None:
+    """Move each point label that would overlap one placed before it to the lower left of its point
+    (where two branches pass close together, their labels would print over each other)."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    placed = []
+
+    def ax_contains(t):
+        # (matplotlib draws no annotation of a point outside its axes)
+        return bool(t.axes.bbox.contains(*t.axes.transData.transform(t.xy)))
+
+    for t in labels:
+        if not ax_contains(t):
+            continue
+        box = t.get_window_extent(renderer)
+        if any(box.overlaps(b) for b in placed):
+            t.set_position((-3, -3))
+            t.set_horizontalalignment("right")
+            t.set_verticalalignment("top")
+            box = t.get_window_extent(renderer)
+        placed.append(box)
 
 
 def plot_zones_explorer(view):
@@ -128,9 +158,7 @@ def plot_zones_explorer(view):
     ax.set_ylim(-min(top, 0.3), max(0.02, min(top, 0.3)))
     ax.set_xlabel("compressibility number H")
     ax.set_ylabel("Re σ (growth rate / ω)")
-    if view.lower is not None or view.upper is not None:
-        ax.legend(loc="lower left")
-    else:
+    if view.lower is None and view.upper is None:
         ax.text(0.02, 0.04, "no whirl zone in this range of H", transform=ax.transAxes, fontsize=9)
     s = view.system
     ax.set_title(f"τ' = {s.stiffness:.4g}, ν' = {s.damping:.4g}, I' = {s.mass_ratio:g}")
@@ -148,6 +176,8 @@ def plot_zones_explorer(view):
     plain_log_axis(axm, "x")
     plain_log_axis(axm, "y")
     plain_log_axis(ax, "x")
-    axm.legend(loc="upper left")
+    # (one legend below both panels: inside, it covered the growth rates and the zone ends)
+    handles = ax.get_legend_handles_labels()[0] + axm.get_legend_handles_labels()[0]
+    fig.legend(handles=handles, loc="outside lower center", ncol=4, frameon=False)
     axm.set_title(f"zone ends (ν' = {s.damping:.4g}, I' = {s.mass_ratio:g})")
     return fig

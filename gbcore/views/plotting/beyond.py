@@ -46,7 +46,7 @@ def error_map(sweeps, crossings=(), percent: float = 5.0):
             fontsize=_FS_SMALL)
     a1.axhline(0.0, color="k", lw=0.6)
     _style(a0, "steady eccentricity ratio ε₀ at the threshold", "threshold Λ (first onset)")
-    _style(a1, "steady eccentricity ratio ε₀ (full film)", "gap 100 (Λ_lin/Λ_full − 1), %")
+    _style(a1, "steady eccentricity ratio ε₀ (full film)", r"gap 100 ($\Lambda_\mathrm{lin}/\Lambda_\mathrm{full}$ − 1), %")
     fig.legend(*a0.get_legend_handles_labels(), loc="outside lower center", ncol=2, frameon=False,
                fontsize=_FS_SMALL)
     return fig
@@ -73,7 +73,6 @@ def _orbit_panel(ax, o, title: str):
     ax.yaxis.set_major_locator(MaxNLocator(5))
     ax.set_title(title, fontsize=_FS)
     _style(ax, "x (along the line of centres), clearances", "y (90° ahead), clearances")
-    ax.legend(fontsize=_FS_SMALL, loc="upper right")
 
 
 def orbits(below, above):
@@ -87,6 +86,8 @@ def orbits(below, above):
     a0, a1, a2 = _span_bottom(fig, axes)
     _orbit_panel(a0, below, f"Λ = {below.compressibility:g}: {below.outcome}")
     _orbit_panel(a1, above, f"Λ = {above.compressibility:g}: {above.outcome}")
+    # (one legend for both orbits, above them: inside a panel it covered the journal's spiral)
+    fig.legend(*a0.get_legend_handles_labels(), loc="outside upper center", ncol=2, frameon=False, fontsize=_FS_SMALL)
     for k, o in enumerate((below, above)):
         n = np.arange(len(o.amplitude_history))
         a2.semilogy(n, o.amplitude_history, "o", ms=3, color=f"C{k + 1}",
@@ -141,10 +142,9 @@ def contact(o, eps0: float | None = None):
     a0.plot([e0], [0.0], "k+", ms=10, label=f"steady, ε₀ = {e0:.3f}")
     a0.set_aspect("equal")
     a0.set_xlim(-1.15, 1.15)
-    a0.set_ylim(-1.1, 1.75)
-    a0.set_title(f"Λ = {o.compressibility:g}: {o.outcome}, H_min = {o.min_film:.2f}", fontsize=_FS)
-    _style(a0, "e_x, clearances", "e_y, clearances")
-    a0.legend(fontsize=_FS_SMALL, loc="upper left", handlelength=1.4, borderaxespad=0.2)
+    a0.set_ylim(-1.15, 1.15)
+    a0.set_title(rf"Λ = {o.compressibility:g}: {o.outcome}, $H_\mathrm{{min}}$ = {o.min_film:.2f}", fontsize=_FS)
+    _style(a0, "$e_x$, clearances", "$e_y$, clearances")
     n = np.arange(len(o.amplitude_history))
     a1.semilogy(n, o.amplitude_history, "o-", ms=3, color="C1", label="orbit")
     if o.linear is not None and len(n):
@@ -152,7 +152,9 @@ def contact(o, eps0: float | None = None):
                     label=f"linear: {o.linear.growth_per_period:+.3f}/period")
     _style(a1, "whirl periods", "RMS amplitude of journal and sleeve, clearances")
     plain_log_axis(a1, "y")
-    a1.legend(fontsize=_FS_SMALL)
+    # (below both panels: inside the left one it covered the clearance circle and the orbit)
+    handles = a0.get_legend_handles_labels()[0] + a1.get_legend_handles_labels()[0]
+    fig.legend(handles=handles, loc="outside lower center", ncol=3, frameon=False, fontsize=_FS_SMALL)
     return fig
 
 
@@ -171,15 +173,21 @@ def convergence(grid_conv, limit_conv, rtols, rtol_growth, linear_growth):
     a0.axhline(grid_conv.linearized, color="C3", ls="--", label="linearized, m = 100")
     a0.set_xlim(left=-0.2)
     _style(a0, "(grid spacing / spacing of 48 × 12)²", "threshold Λ")
-    a0.legend(fontsize=_FS_SMALL)
+    # (head room above the data for the legend: inside the data's range it covered the linearized threshold)
+    lo, hi = a0.get_ylim()
+    a0.set_ylim(lo, hi + 0.7 * (hi - lo))
+    a0.legend(fontsize=_FS_SMALL, loc="upper right")
     n = np.array([g[0] for g in limit_conv.grids], float)
     a1.loglog(n, limit_conv.gap_m100, "o-", color="C0", label="Lund with m = 100")
     a1.loglog(n, limit_conv.gap_m10, "s--", color="C1", mfc="none", label="Lund with m = 10")
     a1.loglog(n, 0.5 * limit_conv.gap_m100[0] * (n / n[0]) ** -2, "k:", lw=1.0, label="slope −2")
-    _style(a1, "circumferential nodes n_θ (n_ζ = n_θ/4)", "ε₀ → 0 gap, max|Z̄_full − Z̄_Lund|/max|Z̄|")
+    _style(a1, r"circumferential nodes $n_\theta$ ($n_\zeta = n_\theta/4$)",
+           r"ε₀ → 0 gap, max|$\bar Z_\mathrm{full} - \bar Z_\mathrm{Lund}$|/max|$\bar Z$|")
     plain_log_axis(a1, "x")
+    lo, hi = a1.get_ylim()
+    a1.set_ylim(lo, hi * (hi / lo) ** 0.7)
     plain_log_axis(a1, "y")
-    a1.legend(fontsize=_FS_SMALL)
+    a1.legend(fontsize=_FS_SMALL, loc="upper right")
     a2.semilogx(rtols, rtol_growth, "o-", color="C0", label="orbit")
     a2.axhline(linear_growth, color="C3", ls="--", label="eigenvalue")
     _style(a2, "integrator relative tolerance", "growth per whirl period")

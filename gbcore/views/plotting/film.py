@@ -32,7 +32,7 @@ def plot_load_curves(compressibility, curves: dict, ax=None, title: str = "", co
         ax.plot(compressibility, load, "--" if label in dashed else "-", label=label,
                 color=(colours or {}).get(label))
     ax.set_xlabel("compressibility number Λ")
-    ax.set_ylabel("dimensionless load W̄ = W/(p_a L D)")
+    ax.set_ylabel("dimensionless load W̄ = W/($p_a$ L D)")
     ax.set_xlim(left=0.0)
     ax.set_ylim(bottom=0.0)
     ax.legend()
@@ -54,10 +54,10 @@ def plot_locus(compressibility: dict, eccentricity: dict, attitude_deg: dict, lo
         ax1.plot(compressibility[label], eccentricity[label], label=label, color=col)
         ax2.plot(compressibility[label], attitude_deg[label], label=label, color=col)
     ax1.set_xlabel("compressibility number Λ")
-    ax1.set_ylabel(f"eccentricity ratio ε0 at W̄ = {load:g}")
+    ax1.set_ylabel(f"eccentricity ratio ε₀ at W̄ = {load:g}")
     ax1.set_ylim(bottom=0.0)
     ax2.set_xlabel("compressibility number Λ")
-    ax2.set_ylabel("attitude angle φ0, deg")
+    ax2.set_ylabel("attitude angle φ₀, deg")
     ax2.set_ylim(bottom=0.0)
     fig.legend(*ax1.get_legend_handles_labels(), loc="outside upper center", ncol=len(eccentricity), frameon=False)
     return fig
@@ -81,7 +81,7 @@ def plot_coefficients(abscissa, stiffness, damping, xlabel: str, title: str, axe
     for idx, lab in ENTRY_LABELS.items():
         ax_k.plot(abscissa, stiffness[:, idx[0], idx[1]], _STYLES[idx], color=_ENTRY_COLOURS[idx], label=f"K̄{lab}")
         ax_c.plot(abscissa, damping[:, idx[0], idx[1]], _STYLES[idx], color=_ENTRY_COLOURS[idx], label=f"C̄{lab}")
-    for ax, name in ((ax_k, "stiffness K̄ = kC/(p_a L D)"), (ax_c, "damping C̄ = cCω/(p_a L D)")):
+    for ax, name in ((ax_k, "stiffness K̄ = kC/($p_a$ L D)"), (ax_c, "damping C̄ = cCω/($p_a$ L D)")):
         ax.set_xlabel(xlabel)
         ax.set_ylabel(name)
         ax.axhline(0.0, color="k", lw=0.6)
@@ -123,7 +123,7 @@ def plot_hydrostatic_stiffness(supply_pressure, curves: dict, thesis_point=None)
     if thesis_point is not None:
         ax.plot(*thesis_point, "ko", ms=7, label=f"thesis, section 3.4.3 (P̄s = {thesis_point[0]:g}: {thesis_point[1]:g})")
     ax.set_xlabel("supply pressure ratio P̄s")
-    ax.set_ylabel("hydrostatic film stiffness K̄ (Λ = 0, ε0 → 0)")
+    ax.set_ylabel("hydrostatic film stiffness K̄ (Λ = 0, ε₀ → 0)")
     ax.set_xlim(left=1.0)
     ax.set_ylim(bottom=0.0)
     ax.legend()
@@ -137,9 +137,9 @@ def plot_variant_eccentricity(compressibility, curves: dict, printout=None):
         ax.plot(compressibility, eps, ls, label=label)
     if printout is not None:
         lam, eps = printout
-        ax.plot(lam, eps, "ks", ms=5, label="ε0 fed into the printout (Fig. 3.3.1)")
+        ax.plot(lam, eps, "ks", ms=5, label="ε₀ fed into the printout (Fig. 3.3.1)")
     ax.set_xlabel("compressibility number Λ")
-    ax.set_ylabel("eccentricity ratio ε0 at W̄ = 0.2")
+    ax.set_ylabel("eccentricity ratio ε₀ at W̄ = 0.2")
     ax.legend()
     return fig
 
@@ -173,7 +173,7 @@ def plot_film_explorer(view):
     for ax in axs[1]:
         ax.axvline(1.0, color="0.5", lw=0.8, ls=":")
     kind = "self-acting" if p.hydrodynamic else f"P̄s = {p.supply_pressure:g}, Λs = {p.feeding_parameter:g}"
-    fig.suptitle(f"Gas-film coefficients: {kind}, L/D = {p.length_to_diameter:g}, ε0 = {view.eccentricity:g}")
+    fig.suptitle(f"Gas-film coefficients: {kind}, L/D = {p.length_to_diameter:g}, ε₀ = {view.eccentricity:g}")
     entry_legend(fig, "lower")     # above the axes it would sit on the title
     return fig
 

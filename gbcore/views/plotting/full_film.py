@@ -40,7 +40,7 @@ def validity_map(vmap, percents=(5.0, 10.0)):
             ax.annotate(f"ε₀ = {e:.2f}", (e, pc), xytext=(8, -14), textcoords="offset points", fontsize=_FS_SMALL)
     ax.axhline(0.0, color="k", lw=0.6)
     ax.set_xlabel("steady eccentricity ratio ε₀ at the full film's threshold")
-    ax.set_ylabel("gap 100 (Λ_lin/Λ_full − 1), %")
+    ax.set_ylabel(r"gap 100 ($\Lambda_\mathrm{lin}/\Lambda_\mathrm{full}$ − 1), %")
     handles = [proxy(f"P̄s = {ps:g}", color=colour(PRESSURE_COLOURS, ps), lw=2.5) for ps in pressures]
     handles += [proxy(f"W̄ = {w:g}", ls="none", marker=_LOAD_MARKERS.get(w, "D"), ms=7) for w in loads]
     fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), frameon=False, fontsize=_FS_SMALL)

@@ -65,14 +65,14 @@ def plot_frequency_trend(points, laws=None, ax=None):
         m = markers.get(p.material, "x")
         col = MATERIAL_COLOURS.get(p.material)
         if p.stiffness_lbf_in is not None:
-            axk.loglog(p.frequency_hz, p.stiffness_lbf_in, m, color=col, ms=6, label=reader_label(f"{p.material} ({p.source})"))
+            axk.loglog(p.frequency_hz, p.stiffness_lbf_in, m, color=col, ms=6, label=reader_label(f"{p.material}: {p.source}"))
         if p.damping_lbf_s_in is not None:
-            axc.loglog(p.frequency_hz, p.damping_lbf_s_in, m, color=col, ms=6, label=reader_label(f"{p.material} ({p.source})"))
+            axc.loglog(p.frequency_hz, p.damping_lbf_s_in, m, color=col, ms=6, label=reader_label(f"{p.material}: {p.source}"))
     if laws is not None:
         f = np.geomspace(50.0, 300.0, 100)
         klaw, claw = laws
-        axk.loglog(f, klaw(f), "k--", lw=1, label=f"60° nitrile: k ∝ f^{klaw.exponent:.2f}")
-        axc.loglog(f, claw(f), "k--", lw=1, label=f"60° nitrile: c ∝ f^{claw.exponent:.2f}")
+        axk.loglog(f, klaw(f), "k--", lw=1, label=f"60° nitrile: $k \\propto f^{{{klaw.exponent:.2f}}}$")
+        axc.loglog(f, claw(f), "k--", lw=1, label=f"60° nitrile: $c \\propto f^{{{claw.exponent:.2f}}}$")
     axk.set_xlabel("frequency, c/s")
     axk.set_ylabel("stiffness of one O-ring, lbf/in")
     axc.set_xlabel("frequency, c/s")
@@ -141,16 +141,16 @@ def plot_oring_test(view, ax=None):
         ax.plot([r.resonance_hz], [r.peak_amplitude_in * 1e4], "*", color="tab:red", ms=12, label="peak $f_0$")
         ax.hlines(level, r.lower_hz, r.upper_hz, color="tab:red", lw=2,
                   label=f"half-power band Δf = {r.bandwidth_hz:.2f} c/s")
-        ax.text(0.02, 0.96, f"k (5.1.3) = {r.stiffness_lbf_in:,.0f} lbf/in\n"
-                f"c (5.1.1, bandwidth) = {r.damping_bandwidth_lbf_s_in:.2f} lbf s/in\n"
-                f"c (5.1.2, energy) = {r.damping_energy_lbf_s_in:.2f} lbf s/in",
-                transform=ax.transAxes, va="top", family="monospace")
+        # (in the title, not over the curve: a text block inside the axes covered the peak or the line of f_n)
+        reduced = (f"k (5.1.3) = {r.stiffness_lbf_in:,.0f} lbf/in; c = {r.damping_bandwidth_lbf_s_in:.2f} (5.1.1, "
+                   f"bandwidth), {r.damping_energy_lbf_s_in:.2f} lbf s/in (5.1.2, energy)")
     else:
-        ax.text(0.02, 0.96, "no clear peak: not reduced", transform=ax.transAxes, va="top", color="tab:red")
+        reduced = "no clear peak: not reduced"
     ax.set_xlabel("frequency, c/s")
     ax.set_ylabel("amplitude at the pickup, 10⁻⁴ in")
     ax.set_ylim(bottom=0.0)
-    ax.set_title(f"Resonance test: {reader_label(view.material)}, {view.loading_weight_lbf:g} lbf loading weight")
+    ax.set_title(f"Resonance test: {reader_label(view.material)}, {view.loading_weight_lbf:g} lbf loading weight\n"
+                 + reduced)
     # (below the axes: inside, it covered the curve of a soft ring, Viton's, whose peak lies to the right)
     fig.legend(loc="outside lower center", ncol=3, frameon=False)
     return fig

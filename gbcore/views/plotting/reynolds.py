@@ -18,7 +18,7 @@ def pressure_field(solution, ax=None):
     th = np.degrees(np.append(solution.theta, 2 * np.pi))
     P = np.vstack([solution.pressure, solution.pressure[:1]])
     cs = ax.contourf(th, solution.zeta, P.T, levels=24, cmap="viridis")
-    fig.colorbar(cs, ax=ax, label="P = p/p_a")
+    fig.colorbar(cs, ax=ax, label="P = p/$p_a$")
     ax.set_xlabel("θ from the maximum film, deg (direction of rotation →)")
     ax.set_ylabel("ζ = z/R (feed plane at 0)")
     b = solution.bearing
@@ -50,8 +50,8 @@ def comparison(table, axes=None):
         axes[1].plot(c.eccentricity, c.load_gap_percent, "-o", color=col, ms=3)
         axes[2].plot(c.eccentricity, c.attitude_full_deg, "-o", color=col, ms=3)
         axes[2].plot(c.eccentricity, c.attitude_linearized_deg, "--", color=col)
-    axes[0].set_ylabel("load W̄ = W/(p_a L D)")
-    axes[1].set_ylabel("load gap 100 (W̄_lin/W̄_full − 1), %")
+    axes[0].set_ylabel("load W̄ = W/($p_a$ L D)")
+    axes[1].set_ylabel(r"load gap 100 ($\bar W_\mathrm{lin}/\bar W_\mathrm{full}$ − 1), %")
     axes[2].set_ylabel("attitude φ₀, deg")
     for ax in axes:
         ax.set_xlabel("eccentricity ratio ε₀")

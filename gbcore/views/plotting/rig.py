@@ -46,6 +46,10 @@ def plot_threshold_speeds(curves: dict, thesis_points=(), bounds=(), dashed: dic
                           synchronous: bool = True):
     """Threshold speed against supply pressure, one curve per support (cf. Fig. 6.3.1).
 
+    The synchronous whirl speeds, which lie within a few thousand rpm of one another, are drawn in a
+    panel of their own below the thresholds, on a scale that keeps the six apart (on the thresholds'
+    scale they would be one band).
+
     Parameters
     ----------
     curves : dict
@@ -57,21 +61,26 @@ def plot_threshold_speeds(curves: dict, thesis_points=(), bounds=(), dashed: dic
     dashed : dict, optional
         Further curves (e.g. another theory variant) drawn dashed, name -> list of RigThreshold.
     synchronous : bool
-        Also draw the lower translational synchronous whirl speed of each support (thin dotted).
+        Also draw the lower translational synchronous whirl speed of each support (dotted, open markers),
+        in a second panel below ``ax`` (made only when ``ax`` is None).
     """
+    sync_ax = None
     if ax is None:
-        fig, ax = new_axes(height=5.2)
+        if synchronous:
+            fig, axes = new_axes(nrows=2, height=6.4, sharex=True, gridspec_kw={"height_ratios": [3.0, 1.3]})
+            ax, sync_ax = axes[0, 0], axes[1, 0]
+        else:
+            fig, ax = new_axes(height=5.2)
     fig = ax.figure
-    names = list(curves)
+    sync_ax = sync_ax or ax
     for name, pts in curves.items():
         colour, marker = _STYLE.get(name, (None, "o"))
         p = [t.gauge_psi for t in pts]
         n = [np.nan if t.speed_rpm is None else t.speed_rpm / 1e3 for t in pts]
         line, = ax.plot(p, n, marker=marker, ms=4, color=colour, label=reader_label(name))
         if synchronous:
-            # (each with its support's marker, as its threshold curve: the six lie close together)
-            ax.plot(p, [t.synchronous_rpm["lower"] / 1e3 for t in pts], ls=":", lw=1.5, color=line.get_color(),
-                    marker=marker, ms=3.5, markevery=(names.index(name) % 3, 3), mfc="white")
+            sync_ax.plot(p, [t.synchronous_rpm["lower"] / 1e3 for t in pts], ls=":", lw=1.5, color=line.get_color(),
+                         marker=marker, ms=4, mfc="white")
     for name, pts in (dashed or {}).items():
         p = [t.gauge_psi for t in pts]
         n = [np.nan if t.speed_rpm is None else t.speed_rpm / 1e3 for t in pts]
@@ -82,14 +91,19 @@ def plot_threshold_speeds(curves: dict, thesis_points=(), bounds=(), dashed: dic
         ax.annotate("", xy=(psig, rpm / 1e3 + 6), xytext=(psig, rpm / 1e3),
                     arrowprops=dict(arrowstyle="->", color="tab:red"))
         ax.plot([psig], [rpm / 1e3], marker="_", ms=14, mew=2, color="tab:red", ls="none", label=label)
-    ax.set_xlabel("bearing supply pressure, psig")
     ax.set_ylabel("threshold speed, 10³ rpm")
     ax.set_ylim(bottom=0)
+    if sync_ax is not ax:
+        sync_ax.set_ylabel("synchronous whirl,\n10³ rpm")
+    else:
+        ax.set_xlabel("bearing supply pressure, psig")
+    sync_ax.set_xlabel("bearing supply pressure, psig")
     handles, labels = ax.get_legend_handles_labels()
     if synchronous:
         from . import proxy
-        handles.append(proxy("dotted, open markers: lower synchronous whirl speed", color="0.3", ls=":", lw=1.5,
-                             marker="o", ms=3.5, mfc="white"))
+        where = ", lower panel" if sync_ax is not ax else ""
+        handles.append(proxy(f"lower synchronous whirl speed (dotted, open markers{where})", color="0.3", ls=":",
+                             lw=1.5, marker="o", ms=4, mfc="white"))
     fig.legend(handles=handles, loc="outside lower center", ncol=2, frameon=False)
     return fig
 
@@ -116,7 +130,8 @@ def plot_turbine_balance(speeds_rpm, turbine_powers: dict, friction_w, marks=(),
     plain_log_axis(ax, "y")
     ax.set_xlabel("rotor speed, 10³ rpm")
     ax.set_ylabel("power, W")
-    ax.legend(loc="lower right")
+    # (below the axes: inside, the turbine curves fell through it on their way down to runaway)
+    fig.legend(loc="outside lower center", ncol=2, frameon=False)
     return fig
 
 

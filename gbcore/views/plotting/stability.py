@@ -73,8 +73,8 @@ def plot_stability_map(curves_by_cp: dict, ax=None, synchronous=None, title: str
     (:data:`END_MARKS`), a place where the threshold search did not converge
     (``BoundaryMap.unresolved``) with a filled X.  ``synchronous`` (a
     :class:`gbcore.thesis.maps.SynchronousCurves`) adds twice the rigid-body
-    synchronous whirl speeds, dotted grey (the thesis' correlation).  ``legend`` is
-    "outside" (right of the axes), "inside" or None.
+    synchronous whirl speeds, black, dotted with dots (the thesis' correlation).  ``legend`` is
+    "outside" (colours above the axes, line styles below), "inside" or None.
     """
     kp_range, lambda_range, gamma_range = _windows(kp_range, lambda_range, gamma_range)
     if ax is None:
@@ -228,7 +228,7 @@ def plot_lund_check(cases, ax=None, colours=None):
     ax.set_yscale("log")
     plain_log_axis(ax, "y")
     ax.set_xlabel("compressibility number Λ")
-    ax.set_ylabel("M C ω² / ((p_s − p_a) L D)")
+    ax.set_ylabel("M C ω² / (($p_s - p_a$) L D)")
     ax.legend()
     return fig
 
@@ -302,5 +302,6 @@ def plot_stability_explorer(view, ax=None):
     handles.append(proxy("operating point (" + ("unknown" if view.stable is None else
                                                 "stable" if view.stable else "unstable") + ")",
                          ls="none", marker="o", color=c, mec="k", ms=10))
-    ax.legend(handles=handles, loc="best")
+    # (below the axes: inside, it covered the threshold curve wherever the sliders put it)
+    fig.legend(handles=handles, loc="outside lower center", ncol=2, frameon=False)
     return fig

@@ -11,6 +11,7 @@ book number in them is typed by hand.
 from __future__ import annotations
 
 import html
+import re
 from dataclasses import dataclass, field
 
 from . import reader_label
@@ -23,6 +24,19 @@ _CSS = ("border-collapse:collapse;font-size:0.82em;line-height:1.35;margin:0.2em
 
 def _cell(v) -> str:
     return v if isinstance(v, str) else format(v)
+
+
+#: a one-letter symbol with a plain-text subscript (C_D, f_n, k_ROSS, Z_full), not part of a longer identifier
+_SUBSCRIPT = re.compile(r"(?<![\w\\.-])([A-Za-z])_([A-Za-z0-9θζ]{1,6})\b")
+
+
+def subscripted(text: str) -> str:
+    """HTML-escaped ``text`` with each plain-text subscript written as one (``C_D`` → C<sub>D</sub>).
+
+    >>> subscripted("C_D = 0.6, P_d/P_s < 0.528, case ps2_kp3_cp1")
+    'C<sub>D</sub> = 0.6, P<sub>d</sub>/P<sub>s</sub> &lt; 0.528, case ps2_kp3_cp1'
+    """
+    return _SUBSCRIPT.sub(r"\1<sub>\2</sub>", html.escape(text))
 
 
 @dataclass
@@ -82,7 +96,7 @@ class Table:
         return self.text()
 
     def _repr_html_(self) -> str:
-        esc = html.escape
+        esc = subscripted
         ta = {"l": "left", "r": "right"}
         head = "".join(f"<th style='text-align:{ta[a]};padding:3px 8px;border-bottom:1.5px solid #444;"
                        f"vertical-align:bottom'>{esc(c)}</th>" for c, a in zip(self.columns, self.align))
