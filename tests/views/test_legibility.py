@@ -4,7 +4,7 @@ no two point labels printed over each other, and symbols written as symbols (no 
 The figures are those of :mod:`tests.views.test_figures` (the book's figure functions on small synthetic inputs)
 and the explorers' figures, drawn from real views at the states the static pages open with.  A line counts as
 covered where any point of it, drawn as it is drawn (its segments sampled every pixel, or its markers), falls
-inside a legend's frame or a text block placed in axes coordinates.
+inside a legend's frame or a text placed on the axes (a point's label, an annotation, may touch its point).
 """
 from __future__ import annotations
 
@@ -107,7 +107,7 @@ def _line_points(line) -> np.ndarray:
 
 
 def covered(fig) -> list[str]:
-    """What each in-axes legend or axes-placed text block covers: one line per covered line of data."""
+    """What each in-axes legend or text (not a point's label) covers: one entry per covered line of data."""
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
     out = []
@@ -116,8 +116,9 @@ def covered(fig) -> list[str]:
         boxes = []
         if ax.get_legend() is not None:
             boxes.append(("legend", ax.get_legend().get_frame().get_window_extent(renderer)))
+        # (every text but a point's label, an annotation, which sits at the point it labels)
         boxes += [(f"text {t.get_text()[:30]!r}", t.get_window_extent(renderer)) for t in ax.texts
-                  if t.get_transform() == ax.transAxes and t.get_text().strip()]
+                  if not isinstance(t, matplotlib.text.Annotation) and t.get_text().strip()]
         for name, box in boxes:
             x0, y0, x1, y1 = box.x0 + EDGE_PX, box.y0 + EDGE_PX, box.x1 - EDGE_PX, box.y1 - EDGE_PX
             for line in ax.get_lines():

@@ -64,10 +64,13 @@ def plot_frequency_trend(points, laws=None, ax=None):
     for p in points:
         m = markers.get(p.material, "x")
         col = MATERIAL_COLOURS.get(p.material)
+        # (a worked example open, so that it is told from the same material's table point)
+        style = dict(color=col, ms=6, mfc="white" if "worked example" in p.source else col, mew=1.5,
+                     label=reader_label(f"{p.material}: {p.source}"))
         if p.stiffness_lbf_in is not None:
-            axk.loglog(p.frequency_hz, p.stiffness_lbf_in, m, color=col, ms=6, label=reader_label(f"{p.material}: {p.source}"))
+            axk.loglog(p.frequency_hz, p.stiffness_lbf_in, m, **style)
         if p.damping_lbf_s_in is not None:
-            axc.loglog(p.frequency_hz, p.damping_lbf_s_in, m, color=col, ms=6, label=reader_label(f"{p.material}: {p.source}"))
+            axc.loglog(p.frequency_hz, p.damping_lbf_s_in, m, **style)
     if laws is not None:
         f = np.geomspace(50.0, 300.0, 100)
         klaw, claw = laws

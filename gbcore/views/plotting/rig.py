@@ -126,7 +126,8 @@ def plot_turbine_balance(speeds_rpm, turbine_powers: dict, friction_w, marks=(),
     ax.set_ylim(1.0, 3.0 * top)
     for rpm, label in marks:
         ax.axvline(rpm / 1e3, color="0.5", ls=":", lw=1)
-        ax.text(rpm / 1e3, ax.get_ylim()[1] * 0.9, " " + label, rotation=90, va="top")
+        # (above the frame: written along the line inside it, a label crossed the curves)
+        ax.text(rpm / 1e3, 1.01, label, transform=ax.get_xaxis_transform(), ha="center", va="bottom")
     plain_log_axis(ax, "y")
     ax.set_xlabel("rotor speed, 10³ rpm")
     ax.set_ylabel("power, W")
