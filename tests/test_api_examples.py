@@ -1,0 +1,81 @@
+"""The API reference: every module of gbcore opens its page with an example, and the pages are the ones
+book/api/generate.py writes (one per module, each listed in the table of contents under its layer).
+
+The examples themselves run as doctests (``pytest --doctest-modules gbcore``); here it is checked that they
+are there, as numpydoc ``Examples`` sections holding at least one ``>>>`` line.
+"""
+from __future__ import annotations
+
+import ast
+import importlib.util
+import warnings
+from pathlib import Path
+
+import pytest
+from numpydoc.docscrape import NumpyDocString
+
+ROOT = Path(__file__).resolve().parents[1]
+MODULES = sorted((ROOT / "gbcore").rglob("*.py"))
+
+#: the front door's public functions and classes (``gbcore``'s own names, the records they return, the ledger's
+#: entry points and the command line's), each of which shows itself in use
+FRONT_DOOR = ["gbcore.model.bearing.Bearing", "gbcore.model.bearing.Groups", "gbcore.model.analysis.analyse",
+              "gbcore.model.analysis.Analysis", "gbcore.model.analysis.ThresholdSpeed",
+              "gbcore.model.analysis.OperatingVerdict", "gbcore.model.sweep.sweep", "gbcore.model.sweep.Sweep",
+              "gbcore.model.tolerance.study.tolerance_study", "gbcore.theory.stability.records.Threshold",
+              "gbcore.ledger.compute.ledger", "gbcore.ledger.counts.summary", "gbcore.cli.app.main",
+              "gbcore.cli.app.build_parser"]
+
+
+def examples(doc: str | None) -> list[str]:
+    """The lines of a docstring's numpydoc Examples section (a module's own headed sections, which numpydoc
+    does not know, are ignored)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        return NumpyDocString(doc or "")["Examples"]
+
+
+def has_example(doc: str | None) -> bool:
+    return any(line.lstrip().startswith(">>>") for line in examples(doc))
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_every_module_docstring_has_an_examples_section(path):
+    doc = ast.get_docstring(ast.parse(path.read_text()))
+    assert doc, "the module has no docstring"
+    assert has_example(doc), "the module's docstring has no numpydoc Examples section with a '>>>' line"
+
+
+@pytest.mark.parametrize("name", FRONT_DOOR)
+def test_every_front_door_name_has_an_example(name):
+    module, attr = name.rsplit(".", 1)
+    obj = getattr(importlib.import_module(module), attr)
+    assert has_example(obj.__doc__), f"{name} has no numpydoc Examples section with a '>>>' line"
+
+
+def test_the_check_finds_a_missing_example():
+    assert not has_example('"""One line.\n\nNotes\n-----\n>>> 1\n"""')
+    assert not has_example("A summary.\n\nExamples\n--------\nprose only, no doctest\n")
+    assert has_example("A summary.\n\nExamples\n--------\n>>> 1 + 1\n2\n")
+
+
+def generator():
+    spec = importlib.util.spec_from_file_location("api_generate", ROOT / "book" / "api" / "generate.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_api_pages_are_the_generated_ones():
+    """One page per module, each listed in the table of contents under its layer: run book/api/generate.py
+    after adding, removing or moving a module."""
+    gen = generator()
+    pages = gen.pages()
+    on_disk = {p: p.read_text() for p in (ROOT / "book" / "api").glob("*.md")}
+    stale = sorted(str(p.relative_to(ROOT)) for p in set(pages) | set(on_disk) if pages.get(p) != on_disk.get(p))
+    assert not stale, f"pages not as book/api/generate.py writes them: {stale[:5]}"
+    assert (ROOT / "_toc.yml").read_text() == gen.toc_text(), "_toc.yml's API part is not the generated one"
+    documented = {p.stem for p in pages} - set(gen.LAYERS)
+    modules = {".".join(p.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__") for p in MODULES}
+    layers = {f"gbcore.{layer}" for layer in gen.LAYERS}
+    assert documented == modules - layers - {"gbcore", "gbcore.__main__"}
