@@ -7,4 +7,12 @@
 * :mod:`.stability` — the rotor–sleeve–support system of chapter 3 and its thresholds (eqs 3.2.1-3.2.4);
 * :mod:`.reynolds` — the full, nonlinear steady Reynolds equation (eq. 2.1.11), resting on feeding only;
 * :mod:`.ausman` — Appendix II: Ausman's film of a long self-acting bearing and its whirl zones.
+
+Examples
+--------
+>>> from gbcore.theory.film import FilmParameters, steady_state
+>>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+>>> s = steady_state(p, compressibility=1.0, eps0=0.1)     # Λ = 1, ε0 = 0.1
+>>> round(float(s.load), 4), round(float(s.attitude_deg), 1)
+(0.1634, 3.9)
 """

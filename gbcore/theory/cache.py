@@ -41,6 +41,17 @@ code as it loads, is thus given only bytes this user's gbcore wrote.)
 >>> square(3), square(3), len(calls)
 (9, 9, 1)
 >>> os.environ["GBCORE_CACHE"] = "off"
+
+Examples
+--------
+>>> import os, tempfile
+>>> from gbcore.theory.cache import disk_cached, is_cached
+>>> os.environ["GBCORE_CACHE"] = tempfile.mkdtemp()
+>>> @disk_cached("square")
+... def square(x):
+...     return x * x
+>>> square(3), is_cached("square", (3,)), is_cached("square", (4,))
+(9, True, False)
 """
 from __future__ import annotations
 

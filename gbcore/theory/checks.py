@@ -24,6 +24,16 @@ ValueError: load W̄ must be a number > 0; got -1.0
 'orifice'
 >>> check_range("lambda_range", (0.2, 8.0))
 (0.2, 8.0)
+
+Examples
+--------
+>>> from gbcore.theory.checks import check_positive
+>>> check_positive("length_to_diameter", 1)
+1.0
+>>> check_positive("length_to_diameter", -1.0)
+Traceback (most recent call last):
+    ...
+ValueError: length_to_diameter must be a number > 0; got -1.0
 """
 from __future__ import annotations
 

@@ -24,6 +24,13 @@ half-length (ζ = z/R runs from the feed plane ζ = 0 to the end ζ = δ).
 
 The hydrodynamic (self-acting) bearing is the case P̄_s = 1: there is no flow
 and P_0 ≡ 1.
+
+Examples
+--------
+>>> from gbcore.theory.feeding import feed_plane_solution
+>>> f = feed_plane_solution(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+>>> round(f.feed_plane_pressure, 4), f.choked
+(2.1032, True)
 """
 from __future__ import annotations
 

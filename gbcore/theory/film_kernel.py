@@ -32,6 +32,15 @@ squares numpy scalars, and scipy's Brent iteration.  The tests
 sweep; on the machines this was built on they agree exactly.
 
 The time unit j is Python's ``1j`` in Z̄, as in :func:`gbcore.theory.film.film_impedance`.
+
+Examples
+--------
+>>> from gbcore.theory.film import FilmParameters
+>>> from gbcore.theory.film_kernel import evaluate
+>>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+>>> r = evaluate(p, [1.0], gamma=[0.5], eps0=0.1)
+>>> r.impedance.shape
+(1, 2, 2)
 """
 from __future__ import annotations
 

@@ -31,6 +31,15 @@ Channel "+" is the forward-whirl channel (E = 1 + iΛ(1 − κγ)/P_0 loses its
 shear term at γ = 1/κ = 1/2), channel "−" the backward one.  Arrays of G_1
 and G_2 carry the channel as their *leading* axis of length 2, in the order
 (+, −); :data:`CHANNEL_J` holds the value j takes in each.
+
+Examples
+--------
+>>> from gbcore.theory.feeding import feed_plane_solution
+>>> from gbcore.theory.gfunctions import g_functions
+>>> feed = feed_plane_solution(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+>>> g = g_functions(feed, length_to_diameter=1.0, compressibility=1.0, gamma=0.5)
+>>> g.zeta.shape, round(float(g.p0[0]), 4)
+((11,), 2.1032)
 """
 from __future__ import annotations
 

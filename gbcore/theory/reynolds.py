@@ -48,6 +48,14 @@ line search, from the concentric solution, with automatic continuation in ε if 
 step fails; on the feed line the unknown is not P but a variable that goes as the square
 root of the restrictor's pressure deficit where that is small (:func:`feed_in_deficit`), in
 which the source is smooth where a restrictor's flow stops.
+
+Examples
+--------
+>>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
+>>> b = ReynoldsBearing(length_to_diameter=1.0, supply_pressure=5.0, feeding_parameter=1.0)
+>>> s = solve_reynolds(b, compressibility=1.0, eccentricity=0.2, grid=ReynoldsGrid(36, 12))
+>>> round(s.load, 4), round(s.attitude_angle, 4)
+(0.337, 0.0661)
 """
 from __future__ import annotations
 

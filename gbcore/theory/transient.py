@@ -49,6 +49,18 @@ The steady equilibrium is a fixed point of the integrated system:
 >>> system = OrbitSystem(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), 1.0)
 >>> bool(abs(system.rhs(0.0, system.equilibrium())).max() < 1e-9)
 True
+
+Examples
+--------
+>>> from gbcore.theory.film import FilmParameters
+>>> from gbcore.theory.reynolds import ReynoldsGrid
+>>> from gbcore.theory.reynolds_dynamic import FullFilm
+>>> from gbcore.theory.stability import SupportedRotor
+>>> from gbcore.theory.transient import orbit
+>>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2, grid=ReynoldsGrid(24, 6))
+>>> o = orbit(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), compressibility=1.2, periods=2.0)
+>>> bool(o.growth_per_period > 0), round(float(o.whirl_ratio), 1)       # above the onset the orbit grows
+(True, 0.4)
 """
 from __future__ import annotations
 

@@ -38,6 +38,13 @@ the paper's base case and the open calibrations of the parameters the OCR lost a
 
 Modules: :mod:`gbcore.theory.ausman.film` (Ausman's film), :mod:`gbcore.theory.ausman.system` (the whirl
 system and its polynomial), ``roots`` (its roots), :mod:`gbcore.theory.ausman.zones` (zones and maps).
+
+Examples
+--------
+>>> from gbcore.theory.ausman import journal_position
+>>> j = journal_position(load_parameter=0.1, compressibility=1.0)
+>>> round(float(j.eccentricity), 4), round(float(j.attitude), 4)
+(0.2721, 0.7662)
 """
 from .film import (FilmCoefficients, JournalPosition, film_force, film_force_quadrature, dynamic_impedance, film_partials,
                    load_from_eccentricity, perturbation_coefficients, small_eccentricity_impedance, journal_position)

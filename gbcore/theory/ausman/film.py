@@ -4,6 +4,12 @@ Dimensionless, in the paper's groups (see :mod:`gbcore.theory.ausman`): the
 steady journal position for a load F0 at compressibility number H, the film's
 partial derivatives and its perturbation (impedance) coefficients at a complex
 exponent σ.
+
+Examples
+--------
+>>> from gbcore.theory.ausman.film import dynamic_impedance
+>>> dynamic_impedance(load_parameter=0.1, compressibility=1.0, sigma=0.5j).shape
+(2, 2)
 """
 from __future__ import annotations
 

@@ -1,4 +1,11 @@
-"""Roots of the Appendix II characteristic polynomial: companion matrix, state space, or Bairstow as the paper did."""
+"""Roots of the Appendix II characteristic polynomial: companion matrix, state space, or Bairstow as the paper did.
+
+Examples
+--------
+>>> from gbcore.theory.ausman.roots import bairstow
+>>> sorted(round(float(r.real), 6) for r in bairstow([1.0, -3.0, 2.0]))     # x² - 3x + 2
+[1.0, 2.0]
+"""
 from __future__ import annotations
 
 import math

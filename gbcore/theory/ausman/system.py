@@ -3,6 +3,13 @@
 A :class:`WhirlSystem` holds the paper's groups (fixed as H varies); its
 4×4 polynomial matrix in σ, the 10th-order (6th for a rigid support)
 characteristic polynomial and the equivalent first-order state matrix.
+
+Examples
+--------
+>>> from gbcore.theory.ausman.system import WhirlSystem, characteristic_polynomial
+>>> s = WhirlSystem("translatory", load_parameter=0.2, inertia_parameter=0.1)      # a rigid support
+>>> characteristic_polynomial(s, compressibility=1.0).shape
+(7,)
 """
 from __future__ import annotations
 

@@ -7,6 +7,17 @@ threshold polish and the boundary tracer's corrector evaluate them a few points
 at a time, thousands of times.  On whole grids the numpy form is used, with the
 film's eigen-impedances computed once per grid
 (:attr:`gbcore.theory.stability.ImpedanceGrid.eigen_impedances`).
+
+Examples
+--------
+>>> import numpy as np
+>>> from gbcore.theory.stability import SupportedRotor, mode_functions
+>>> from gbcore.theory.stability.mode_kernel import mode_function_point
+>>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+>>> Z = np.array([[2.0 + 1.0j, 0.5], [-0.5, 2.0 + 1.0j]])      # a film impedance Z̄ = K̄ + jγC̄
+>>> f = mode_function_point(Z, 1.0, 0.5, rotor, 0)              # the same number as numpy's path
+>>> round(f.real, 6), round(f.imag, 6), bool(np.isclose(f, mode_functions(Z, 1.0, 0.5, rotor)[0], rtol=1e-12))
+(-0.046666, 0.089985, True)
 """
 from __future__ import annotations
 

@@ -19,6 +19,13 @@ For example:
 >>> m = Marked(PlanePoint(1.5, 0.4), "here")
 >>> m.compressibility, m.gamma, m.label
 (1.5, 0.4, 'here')
+
+Examples
+--------
+>>> from gbcore.theory.stability.records import PlanePoint
+>>> p = PlanePoint(compressibility=1.1, gamma=0.48)
+>>> p.compressibility, p.gamma
+(1.1, 0.48)
 """
 from __future__ import annotations
 

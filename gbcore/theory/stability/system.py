@@ -20,6 +20,15 @@ a number complex in the *time* unit j (Python's ``1j``).  It factorises into
 one function per whirl sense (:func:`~gbcore.theory.stability.mode_functions`), whose zeros are the
 thresholds (:func:`~gbcore.theory.stability.thresholds`).  The time-domain form
 of the same system is :func:`~gbcore.theory.stability.state_matrix`.
+
+Examples
+--------
+>>> from gbcore.theory.stability import SupportedRotor, determinant
+>>> import numpy as np
+>>> rotor = SupportedRotor(rotor_mass=524.9, mass_ratio=0.1, support_stiffness=10.0, support_damping=10.0)
+>>> Z = np.array([[2.0 + 1.0j, 0.5], [-0.5, 2.0 + 1.0j]])      # a film impedance Z̄ = K̄ + jγC̄
+>>> complex(np.round(determinant(Z, 1.0, 0.5, rotor), 3))
+(-43.791-35.772j)
 """
 from __future__ import annotations
 

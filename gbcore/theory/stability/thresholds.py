@@ -24,6 +24,15 @@ The mode of each threshold is read off the null vector of the 4×4 matrix:
 bearing (whether the sleeve carries more or less than half of the kinetic
 energy), ``branch`` lower or upper (journal and sleeve in phase or in
 anti-phase).
+
+Examples
+--------
+>>> from gbcore.theory.film import FilmParameters
+>>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, search_thresholds
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+>>> s = search_thresholds(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), (0.4, 2.5))
+>>> [round(float(t.gamma), 3) for t in s.thresholds], s.unresolved
+([0.448], ())
 """
 from __future__ import annotations
 

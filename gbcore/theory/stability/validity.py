@@ -10,6 +10,16 @@ search looks at rather than only of the thresholds it finds:
 * :func:`check_load_carried` — can the film carry the load at all: a load that
   puts ε₀ beyond :data:`MAX_CARRIED_ECCENTRICITY` everywhere asked about is
   refused, naming the load and the film's capacity, never answered "stable".
+
+Examples
+--------
+>>> from gbcore.theory.film import FilmParameters
+>>> from gbcore.theory.stability import LoadedFilm
+>>> from gbcore.theory.stability.validity import validity_along
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+>>> v = validity_along(film, [0.2, 1.0, 8.0])
+>>> v.valid, round(v.max_eccentricity, 3)
+(True, 0.123)
 """
 from __future__ import annotations
 
