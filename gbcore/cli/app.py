@@ -47,7 +47,15 @@ def _module(name: str):
 
 
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
-    """The argument parser; with ``only``, the full parser of that subcommand alone is built."""
+    """The argument parser; with ``only``, the full parser of that subcommand alone is built.
+
+    Examples
+    --------
+    >>> from gbcore.cli.app import build_parser
+    >>> args = build_parser("design").parse_args(["design", "examples/rig.toml", "--speed", "30000"])
+    >>> args.speed
+    30000.0
+    """
     parser = _Parser(
         prog="python -m gbcore",
         description="gbcore: Boffey's gas-bearing stability thesis, rebuilt. "
@@ -67,6 +75,31 @@ def _chosen(argv: list[str]) -> str | None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """``python -m gbcore SUBCOMMAND ...``: parse ``argv``, run the subcommand asked for and print its result.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after ``python -m gbcore`` (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status: 0, or 2 after bad input (one line on stderr naming the option, its value and the valid
+        range).
+
+    Examples
+    --------
+    >>> from gbcore.cli.app import main
+    >>> main(["groups", "--rotor-weight", "2.85"])          # the design bearing's groups, another rotor weight
+                    load = 0.193878
+                       Q = 505.851
+              mass_ratio = 0.10386
+      length_to_diameter = 1
+    0
+    >>> main(["groups", "--clearance", "-1"])               # bad input: one line on stderr, exit status 2
+    2
+    """
     argv = sys.argv[1:] if argv is None else list(argv)
     chosen = _chosen(argv)
     parser = build_parser(only=chosen) if chosen is not None else build_parser(only="")

@@ -95,6 +95,13 @@ def ledger(chapter: str | None = None) -> list[Entry]:
     full film's transient orbits and the full-film judge's searches) are computed by a second Python process
     while this one computes the rest; their values reach this process through the cache (a value the worker
     could not compute is computed, and its failure reported, here).
+
+    Examples
+    --------
+    >>> from gbcore.ledger.compute import ledger
+    >>> rows = ledger("design")
+    >>> len(rows) > 0, sorted({e.chapter for e in rows})
+    (True, ['design'])
     """
     claims = declared(chapter)
     tasks = worker_tasks(claims)

@@ -152,6 +152,14 @@ def summary(entries: list[Entry]) -> dict:
     on the claim) and ``not judged``; ``by_model[judge]["total"]`` sums the chapters.  ``kinds``
     counts the rows of every other kind (never evidence).  ``models`` describes each judge and
     lists the parameters it fitted (empty: judged at the thesis' own inputs).
+
+    Examples
+    --------
+    >>> from gbcore.ledger.compute import ledger
+    >>> from gbcore.ledger.counts import summary
+    >>> s = summary(ledger("design"))
+    >>> sorted(s)[:4]
+    ['by_model', 'chapters', 'full_film', 'headline']
     """
     preds = [e for e in entries if e.kind == "prediction"]
     by_model = {}

@@ -8,4 +8,12 @@
 * :mod:`.bearing_file` — a bearing described in a TOML file (the design file);
 * :mod:`.analysis` — the one stability pipeline: thresholds in rpm and Hz, synchronous speeds, a verdict;
 * :mod:`.sweep` — the analysis repeated over the values of one quantity.
+
+Examples
+--------
+>>> from gbcore.model.bearing import Bearing
+>>> b = Bearing.from_toml("examples/rig.toml")
+>>> g = b.groups()
+>>> round(g.supply_pressure, 3), round(g.support_stiffness, 3)
+(4.061, 2.795)
 """

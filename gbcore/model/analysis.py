@@ -43,6 +43,14 @@ The pieces one by one, on the rig (what :func:`analyse` does in order):
 >>> notes, valid = analysis_warnings(g, b, g.film_parameters(), search, found, v, "linearized")
 >>> valid, [" ".join(n.split()[:4]) for n in notes]      # ε₀ lies above where the linearized film is trusted
 (False, ['O-ring properties are the', 'for Λ in [0.01988,', 'ε0 = 0.321 exceeds'])
+
+Examples
+--------
+>>> from gbcore.model.analysis import analyse
+>>> from gbcore.model.bearing import Bearing
+>>> a = analyse(Bearing.from_toml("examples/rig.toml"), speed_rpm=30000)
+>>> round(a.first_onset_rpm), a.verdict.stable, round(a.verdict.margin_rpm)
+(35399, True, 5399)
 """
 from __future__ import annotations
 
@@ -504,6 +512,15 @@ def analyse(subject, speed_rpm: float | None = None, film_model=None, *, compres
     film : {"linearized", "full"}
         Lund's linearized film (default), or each threshold polished on the full Reynolds equation
         (:func:`gbcore.theory.reynolds_dynamic.full_film_thresholds`; the synchronous speeds and ε₀ stay linearized).
+
+    Examples
+    --------
+    >>> import gbcore
+    >>> a = gbcore.analyse(gbcore.Bearing.from_toml("examples/rig.toml"), speed_rpm=30000)
+    >>> [(round(t.speed_rpm), t.kind, t.mode) for t in a.thresholds]
+    [(35399, 'onset', 'rotor')]
+    >>> round(a.first_onset_rpm), a.verdict.stable, round(a.verdict.margin_rpm)
+    (35399, True, 5399)
     """
     if isinstance(subject, Bearing):
         bearing, groups = subject, subject.groups()

@@ -43,6 +43,13 @@ The thesis' rig bearing on two 60° Viton O-rings at 45 psig:
 (4.0612, 2.795, 155.6)
 >>> round(g.speed_rpm_at(1.0))          # rpm at compressibility number Λ = 1
 60365
+
+Examples
+--------
+>>> from gbcore.model.bearing import Bearing
+>>> b = Bearing.from_toml("examples/rig.toml")           # the thesis' rig, in inch-lbf
+>>> round(b.diameter, 4), round(b.groups().rotor_mass, 1)
+(0.0254, 1878.2)
 """
 from __future__ import annotations
 

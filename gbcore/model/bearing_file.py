@@ -54,6 +54,13 @@ File format
     [model]                       # optional
     film_model = "reference"      # a key of gbcore.model.film_models.FILM_MODELS; the clean theory by default
     increments = 10               # axial increments of the G-function march (1 to 20000)
+
+Examples
+--------
+>>> from gbcore.model.bearing_file import load_bearing
+>>> b = load_bearing("examples/rig.toml")
+>>> round(b.clearance * 1e6, 2), b.support.label                # m × 1e6, the support's label
+(33.02, '2 × viton 60 O-ring (thesis section 6.3, at 250 Hz)')
 """
 from __future__ import annotations
 

@@ -16,6 +16,12 @@ For example:
 Traceback (most recent call last):
 ...
 ValueError: film_model must be one of the film models ['reference', 'choked-without-sqrt-k', 'concentric', 'frozen-film', 'printout']; got 'lund'
+
+Examples
+--------
+>>> from gbcore.model.film_models import FILM_MODELS, resolve_film_model
+>>> list(FILM_MODELS)[:2], resolve_film_model("reference").is_reference
+(['reference', 'choked-without-sqrt-k'], True)
 """
 from __future__ import annotations
 

@@ -25,6 +25,14 @@ The thesis' rig (R = 0.5 in, C = 0.0013 in, μ = 2.62e-9 reyn, p_a = 14.7 psi) a
 >>> R, C, mu, pa = 0.0127, 3.302e-5, 1.8064e-5, 101352.9
 >>> round(compressibility(60365 * 2 * math.pi / 60, R, C, mu, pa), 3)
 1.0
+
+Examples
+--------
+>>> from gbcore.model.groups_si import compressibility, load
+>>> round(compressibility(6321.4, 0.0127, 3.302e-5, 1.8064e-5, 101352.9), 4)   # Λ of the rig at 60,365 rpm
+1.0
+>>> round(load(12.677, 0.0254, 0.0254, 101352.9), 4)                             # W̄ of its 2.85 lbf
+0.1939
 """
 from __future__ import annotations
 

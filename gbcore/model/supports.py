@@ -12,6 +12,13 @@ The table lists, for each O-ring material, the synchronous whirl frequency at
 which its dynamic properties were read off Fig. 5.1.3, and the stiffness and
 damping of **one** O-ring; each rig bearing sits in **two** O-rings, so the
 support of one bearing has twice these values.
+
+Examples
+--------
+>>> from gbcore.model.supports import oring
+>>> p = oring("viton 60")
+>>> p.material, p.stiffness_lbf_in, p.damping_lbf_s_in
+('viton 60', 15800.0, 11.6)
 """
 from __future__ import annotations
 

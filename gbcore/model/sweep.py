@@ -18,6 +18,14 @@ The rig bearing (its O-rings give 4,063 N s/m) with less and more support dampin
 ['support_damping', 'first_onset_rpm', 'searched_to_rpm', 'stable']
 >>> [round(x) for x in f["first_onset_rpm"]], list(f["stable"]), list(f["searched_to_rpm"])
 ([29550, 35648], [False, True], [100000.0, 100000.0])
+
+Examples
+--------
+>>> from gbcore.model.bearing import Bearing
+>>> from gbcore.model.sweep import sweep
+>>> s = sweep(Bearing.from_toml("examples/rig.toml"), speed_rpm=30000, support_damping=[2000.0, 4000.0])  # N s/m
+>>> [round(a.first_onset_rpm) for a in s.analyses]
+[29550, 35301]
 """
 from __future__ import annotations
 

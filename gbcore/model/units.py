@@ -26,6 +26,14 @@ feeding parameter (Λ_s)           orifice: 6 μ N a² √(ℜT) / (p_a C³);
 Four independent thesis numbers (Q = 524.9 of the printout, the O-ring table,
 "15 per cent of critical" and the c/k ratios of section 4.1) agree on one air
 viscosity, :data:`AIR_VISCOSITY_REYN` = 2.62e-9 reyn, which is the default.
+
+Examples
+--------
+>>> from gbcore.model.units import compressibility_number, speed_rpm_from_compressibility
+>>> round(compressibility_number(60365.0, radius_in=0.5, clearance_in=0.0013), 4)     # the rig at 60,365 rpm
+1.0
+>>> round(speed_rpm_from_compressibility(0.5, radius_in=0.5, clearance_in=0.0013))
+30182
 """
 from __future__ import annotations
 

@@ -7,6 +7,13 @@
 * :mod:`.result` — the statistics;
 * ``worker`` — what a Dask worker loads once;
 * :mod:`.study` — :func:`tolerance_study`, the designs as Dask tasks.
+
+Examples
+--------
+>>> from gbcore.model.tolerance.spec import load_study_file
+>>> nominal, tolerances = load_study_file("examples/rig-tolerances.toml")
+>>> [t.key for t in tolerances]
+['clearance', 'supply_pressure', 'discharge_coefficient', 'support_stiffness', 'support_damping']
 """
 from .study import tolerance_study
 

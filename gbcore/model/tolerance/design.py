@@ -25,6 +25,14 @@ path to :func:`~gbcore.model.analysis.analyse` on every design of a sample (1e-6
 
 The verdict at the operating speed counts onsets minus cessations below it,
 as :func:`gbcore.theory.stability.is_stable` does for the full search.
+
+Examples
+--------
+>>> from gbcore.model.bearing import Bearing
+>>> from gbcore.model.tolerance.design import evaluate
+>>> r = evaluate(Bearing.from_toml("examples/rig.toml"))
+>>> round(r.onset_rpm)
+35399
 """
 from __future__ import annotations
 

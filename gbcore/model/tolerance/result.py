@@ -20,6 +20,12 @@
 
 >>> round(wilson_interval(0, 100)[1], 4), [round(x, 4) for x in wilson_interval(50, 100)]
 (0.037, [0.4038, 0.5962])
+
+Examples
+--------
+>>> from gbcore.model.tolerance.result import wilson_interval
+>>> [round(x, 3) for x in wilson_interval(5, 100)]        # 5 unstable designs of 100
+[0.022, 0.112]
 """
 from __future__ import annotations
 

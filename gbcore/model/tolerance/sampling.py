@@ -15,6 +15,14 @@ same seed gives the same designs, bit for bit.
 >>> x = factors(tol, samples=8, seed=1)
 >>> x.shape, bool(((x > 0.9) & (x < 1.1)).all())
 ((24, 1), True)
+
+Examples
+--------
+>>> from gbcore.model.tolerance.spec import load_study_file
+>>> from gbcore.model.tolerance.sampling import factors, problem
+>>> nominal, tolerances = load_study_file("examples/rig-tolerances.toml")
+>>> problem(tolerances)["num_vars"], factors(tolerances, samples=8, seed=0).shape
+(5, (56, 5))
 """
 from __future__ import annotations
 

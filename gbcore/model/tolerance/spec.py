@@ -24,6 +24,13 @@ that no design of a study can be non-physical.  Every error names the key.
 >>> t, = parse_tolerances({"clearance": {"distribution": "normal", "relative_sd": 0.03, "truncate_sd": 3}})
 >>> t.key, t.low, t.high
 ('clearance', 0.91, 1.09)
+
+Examples
+--------
+>>> from gbcore.model.tolerance.spec import parse_tolerances
+>>> t = parse_tolerances({"clearance": {"distribution": "normal", "relative_sd": 0.02, "truncate_sd": 3.0}})
+>>> t
+(Tolerance(key='clearance', distribution='normal', width=0.02, truncate_sd=3.0),)
 """
 from __future__ import annotations
 

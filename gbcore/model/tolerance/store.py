@@ -14,6 +14,12 @@ A chunk is taken only when its study id, its sample indices and its factors
 twice or taken from another study; chunk files that fail the check are left
 alone and named in one warning.  A directory whose ``study.json`` describes
 another study is refused.
+
+Examples
+--------
+>>> from gbcore.model.tolerance.store import study_id
+>>> study_id({"samples": 8, "seed": 0}) == study_id({"seed": 0, "samples": 8})
+True
 """
 from __future__ import annotations
 

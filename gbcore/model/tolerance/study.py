@@ -20,6 +20,13 @@ arguments computes only the chunks that are missing.
 >>> s = gbcore.tolerance_study("examples/rig-tolerances.toml", samples=4, seed=1, scheduler="synchronous")
 >>> s.designs, s.failed, 0.0 <= s.unstable_fraction <= 1.0
 (28, 0, True)
+
+Examples
+--------
+>>> from gbcore.model.tolerance.study import tolerance_study
+>>> r = tolerance_study("examples/rig-tolerances.toml", samples=2, seed=0, scheduler="synchronous", progress=False)
+>>> r.samples, r.designs, round(r.operating_rpm)
+(2, 14, 30000)
 """
 from __future__ import annotations
 
@@ -123,6 +130,13 @@ def tolerance_study(subject, tolerances=None, *, samples: int = 1024, seed: int 
     -------
     StudyResult
         Its ``frame`` holds every design's factors and results.
+
+    Examples
+    --------
+    >>> from gbcore.model.tolerance.study import tolerance_study
+    >>> r = tolerance_study("examples/rig-tolerances.toml", samples=8, seed=0, scheduler="synchronous", progress=False)
+    >>> r.designs, r.unstable_fraction, sorted(r.sobol)[:2]
+    (56, 0.0, ['clearance', 'discharge_coefficient'])
     """
     from ..analysis import analyse
     from ..bearing import Bearing

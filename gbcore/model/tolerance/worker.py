@@ -4,6 +4,12 @@
 (:func:`gbcore.model.tolerance.study.tolerance_study`): every worker, those that
 join later included, loads the kernel as it starts, from numba's on-disk cache
 (compiled once per machine), so that no task pays for it.
+
+Examples
+--------
+>>> from gbcore.model.tolerance.worker import warm
+>>> warm()                      # the film kernel is loaded (from numba's cache once it is compiled)
+True
 """
 from __future__ import annotations
 

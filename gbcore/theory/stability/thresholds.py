@@ -71,6 +71,15 @@ class Threshold:
         ε₀ at the threshold.
     residual : float
         abs(Δ) at the polished root relative to the scale of its terms.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, thresholds
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> t = thresholds(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), (0.4, 2.5))[0]
+    >>> t.kind, t.whirl, t.mode, round(float(t.compressibility), 3), round(float(t.gamma), 3)
+    ('onset', 'forward', 'rotor', 0.979, 0.448)
     """
 
     compressibility: float
