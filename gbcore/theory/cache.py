@@ -46,12 +46,17 @@ Examples
 --------
 >>> import os, tempfile
 >>> from gbcore.theory.cache import disk_cached, is_cached
->>> os.environ["GBCORE_CACHE"] = tempfile.mkdtemp()
+>>> saved = os.environ.get("GBCORE_CACHE")
+>>> os.environ["GBCORE_CACHE"] = tempfile.mkdtemp()          # a cache of its own for this example
 >>> @disk_cached("square")
 ... def square(x):
 ...     return x * x
 >>> square(3), is_cached("square", (3,)), is_cached("square", (4,))
 (9, True, False)
+>>> if saved is None:                                          # the cache as it was
+...     del os.environ["GBCORE_CACHE"]
+... else:
+...     os.environ["GBCORE_CACHE"] = saved
 """
 from __future__ import annotations
 

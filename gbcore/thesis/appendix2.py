@@ -7,6 +7,13 @@ inertia parameter from "approximately H = 0.6"
 (:func:`calibrate_rigid_conical_parameter`) and the conical support of Fig. 4
 from the four numbers of its narrative (:func:`calibrate_conical_fig4`).
 The physics is :mod:`gbcore.theory.ausman`.
+
+Examples
+--------
+>>> from gbcore.thesis.appendix2 import fig4_system
+>>> s = fig4_system(stiffness=1.0, damping=0.5, inertia_parameter=0.5)   # the paper's Fig. 4 system
+>>> s.mode, s.load_parameter, s.mass_ratio
+('conical', 0.2, 0.1)
 """
 from __future__ import annotations
 

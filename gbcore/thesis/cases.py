@@ -13,6 +13,13 @@
 Nothing here is computed: these are the thesis' data.  Groups computed from the
 physical data (``DESIGN_BEARING.groups()``) are compared with the printed ones in
 the ledger.
+
+Examples
+--------
+>>> from gbcore.thesis.cases import TABLE_I, design_groups
+>>> g = design_groups()                                   # section 3.4's design bearing
+>>> g.supply_pressure, g.load, g.rotor_mass, TABLE_I.rotor_weight_lbf
+(5.0, 0.2, 524.9, 5.7)
 """
 from __future__ import annotations
 

@@ -11,6 +11,12 @@ each first onset is kept in the results cache.
 The first onset is the lowest threshold of the window; a window that opens unstable (its lowest
 threshold a cessation), or a search that could not resolve part of it, is an error, never a
 missing onset.
+
+Examples
+--------
+>>> from gbcore.thesis.full_film import DESIGN_WINDOW, RIG_WINDOW, design_first_onset
+>>> DESIGN_WINDOW, RIG_WINDOW                             # the Λ windows searched on the full film
+((0.2, 10.0), (0.05, 3.0))
 """
 from __future__ import annotations
 

@@ -4,6 +4,13 @@ Design bearing (section 3.4): L = D = 1 in, C = 0.001 in, Λ_s = 1, λ = 1.5,
 C_D = 1, orifice feed, 10 axial increments, W̄ = 0.2, Q = 524.9, m̄ = 0.1.
 Everything is dimensionless.  Each function takes the film model (``film_model``, a
 :class:`~gbcore.theory.film.ModelVariant`; the clean reference theory by default) so the book can show both.
+
+Examples
+--------
+>>> from gbcore.thesis.maps import first_onset
+>>> t = first_onset(5.0, 10.0, 10.0)                      # P̄s = 5, K̄p = 10, C̄p = 10
+>>> round(float(t.compressibility), 3), t.mode
+(0.979, 'rotor')
 """
 from __future__ import annotations
 

@@ -21,6 +21,13 @@ lbf/in, damping in lbf s/in, frequencies in c/s = Hz).
 * a Monte-Carlo study of the two damping reductions under measurement error
   (:func:`reduction_error_study`);
 * the O-ring table of section 6.1 recomputed for the rig (:func:`oring_table_rows`).
+
+Examples
+--------
+>>> from gbcore.thesis.oring_tests import damping_from_bandwidth, stiffness_from_resonance
+>>> m = 0.05                                             # equivalent mass, lbf s²/in
+>>> round(stiffness_from_resonance(m, 250.0)), round(damping_from_bandwidth(m, 30.0), 2)   # lbf/in, lbf s/in
+(123370, 9.42)
 """
 from __future__ import annotations
 

@@ -12,6 +12,12 @@ exponents are those printed ("-6.5947 -1" is −6.5947e−01); the last entry
 that continues the steady rise of the column.
 
 Everything here is dimensionless (thesis groups).
+
+Examples
+--------
+>>> from gbcore.thesis.printout import PRINTOUT, printed_threshold
+>>> len(PRINTOUT), round(printed_threshold(0), 3)          # Λ where the printed ERROR of block 1 changes sign
+(2, 0.967)
 """
 from __future__ import annotations
 

@@ -20,6 +20,12 @@ no physical derivation; κ is *fitted* to the ERROR column of Fig. 3.3.1
 
 :func:`variant` gives the film model of each of the ledger's model names.  Everything
 here is dimensionless.
+
+Examples
+--------
+>>> from gbcore.thesis.program import HYPOTHESES, variant
+>>> [h.key for h in HYPOTHESES][:4], variant("reference").is_reference
+(['P1', 'P2', 'A1', 'P3'], True)
 """
 from __future__ import annotations
 

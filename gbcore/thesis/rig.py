@@ -30,6 +30,12 @@ Reynolds squeeze term 2γΛ, with **inherent** compensation (curtain area
 condition) and C_D = 0.6 (section 6.2).  With the thesis' λ = 1.46 the
 restrictors are choked over the whole range 30-80 psig, so λ has no effect on
 the chapter-6 results (the source/sink λ = 1.556 just unchokes them at 30 psig).
+
+Examples
+--------
+>>> from gbcore.thesis.rig import threshold_curve
+>>> [round(t.speed_rpm) for t in threshold_curve("viton 60", [45.0, 55.0])]       # rpm at 45 and 55 psig
+[36658, 42190]
 """
 from __future__ import annotations
 

@@ -4,6 +4,14 @@ Petroff's friction of the concentric bearings (:func:`petroff_power_loss`)
 against the power of the impulse air turbine (:class:`DriveTurbine`), the speed
 at which they balance (:func:`turbine_balance_speed`) and the turbine efficiency
 the rig's 42,500 rpm implies (:func:`efficiency_for_speed`).
+
+Examples
+--------
+>>> from gbcore.thesis.turbine import petroff_power_loss, turbine_balance_speed
+>>> round(petroff_power_loss(30000.0, 1.0, 1.0, 0.0013), 2)     # in lbf/s of one bearing at 30,000 rpm
+15.62
+>>> round(turbine_balance_speed())                                # rpm
+171020
 """
 from __future__ import annotations
 

@@ -39,6 +39,13 @@ reduction rules.
 
 Everything is dimensionless in the thesis' groups after step 4.  sympy is imported only
 by this module; nothing else in gbcore imports it.
+
+Examples
+--------
+>>> from gbcore.verify.derivation import velocity_profiles
+>>> v = velocity_profiles()                               # eqs 2.1.5-2.1.6: Couette plus Poiseuille
+>>> str(v["u"])
+'U_0 - U_0*y/h + U_h*y/h - h*p_x*y/(2*mu) + p_x*y**2/(2*mu)'
 """
 from __future__ import annotations
 

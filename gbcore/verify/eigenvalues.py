@@ -4,6 +4,16 @@
 frequency-domain mode functions; here the same system (eqs 3.2.1-3.2.4) is
 written in first-order form (:func:`gbcore.theory.stability.state_matrix`) and
 its eigenvalues are followed in Λ until one crosses the imaginary axis.
+
+Examples
+--------
+>>> from gbcore.theory.film import FilmParameters
+>>> from gbcore.theory.stability import LoadedFilm, SupportedRotor
+>>> from gbcore.verify.eigenvalues import modal_threshold
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+>>> lam, gam = modal_threshold(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), (0.9, 1.1), 0.45)
+>>> round(float(lam), 3), round(float(gam), 3)            # the determinant's threshold: 0.979, 0.448
+(0.979, 0.448)
 """
 from __future__ import annotations
 

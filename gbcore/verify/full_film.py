@@ -25,6 +25,14 @@ loads; everything is dimensionless.
 
 >>> static_limit_gap() < 1e-8
 True
+
+Examples
+--------
+>>> from gbcore.theory.reynolds import ReynoldsGrid
+>>> from gbcore.verify.full_film import static_limit_gap
+>>> gap = static_limit_gap(eps0=0.3, compressibility=1.0, grid=ReynoldsGrid(24, 6))
+>>> gap < 1e-3                                           # the dynamic coefficients at γ → 0 are the static slopes
+True
 """
 from __future__ import annotations
 

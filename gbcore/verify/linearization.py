@@ -4,6 +4,14 @@ The same dimensionless bearing, the same line-feed model: the full steady
 solution of :mod:`gbcore.theory.reynolds` against the steady force of
 :mod:`gbcore.theory.film`, so that the gap between them is the linearization
 alone.
+
+Examples
+--------
+>>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
+>>> from gbcore.verify.linearization import compare_with_linearized
+>>> c = compare_with_linearized(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, [0.1, 0.5], grid=ReynoldsGrid(36, 12))
+>>> [round(float(g), 1) for g in c.load_gap_percent]      # % gap of the linearized load: small at ε0 = 0.1
+[-0.1, 3.0]
 """
 from __future__ import annotations
 

@@ -60,6 +60,12 @@ different question (the stability of a rotor whose bearing would respond to
 every whirl as it does to a synchronous one) and moves the threshold.
 
 ROSS is imported lazily (:func:`import_ross`): ``import gbcore`` never imports it.
+
+Examples
+--------
+>>> from gbcore.verify.ross_bridge import log_decrement
+>>> round(log_decrement(-1.0 + 100.0j), 4)                # a decaying mode's logarithmic decrement
+0.0628
 """
 from __future__ import annotations
 

@@ -16,6 +16,13 @@ The chapter's studies (:func:`modes_at`, :func:`keyed_map_study`, :func:`keyed_t
 :func:`keying`, :func:`spline_check`) take plain arguments and return plain results, so that
 they, like both solvers' thresholds, are computed once per code version
 (:mod:`gbcore.theory.cache`); the tests turn the cache off and run everything in full.
+
+Examples
+--------
+>>> from gbcore.verify.ross_cases import CASES_BY_ID
+>>> c = CASES_BY_ID["ps2_kp3_cp1_rotor_onset"]
+>>> c.figure, c.supply_pressure, c.support_stiffness, c.support_damping, c.lambda_bracket
+('Fig. 3.4.7', 2.0, 3.0, 1.0, (0.45, 0.75))
 """
 from __future__ import annotations
 

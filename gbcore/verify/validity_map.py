@@ -13,6 +13,13 @@ Each bearing (P̄s, W̄) is one :class:`~gbcore.theory.full_film_search.FullFilm
 four supports, over Λ from 0.1 (the maps' lowest speed) to the highest linearized onset × 1.2, so
 that the first onset of the full film is the lowest in the maps' window however far below the
 linearized one it lies; the results are cached on disk.  Everything is dimensionless.
+
+Examples
+--------
+>>> from gbcore.verify.validity_map import bearing_points
+>>> p, = bearing_points(5.0, 0.2, supports=((10.0, 10.0),))     # the design bearing, K̄p = C̄p = 10
+>>> round(p.gap_percent, 1)                                     # % gap of the full film's first onset
+0.5
 """
 from __future__ import annotations
 
