@@ -3,6 +3,13 @@
 :mod:`.registry` declares and judges claims; :mod:`.compute` computes the whole ledger; :mod:`.counts`
 counts it (the headline); :mod:`.text` and :mod:`.html` print it; :mod:`.claims` lists the claim modules,
 one per chapter.
+
+Examples
+--------
+>>> from gbcore.ledger import entry
+>>> e = entry("design.Q")                                 # the rotor mass group Q of section 3.4
+>>> e.thesis, round(e.book, 1), e.status
+(524.9, 525.4, 'agrees')
 """
 from .compute import ledger
 from .counts import chapter_verdict, duplicated_data, format_headline, format_summary, headline, summary

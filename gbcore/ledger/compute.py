@@ -3,6 +3,12 @@
 :func:`ledger` is what ``python -m gbcore ledger`` and the book call.  Computed cold, it hands the
 claims of :data:`PARALLEL_PREFIXES` to a fresh interpreter that fills the shared results cache
 (:mod:`gbcore.theory.cache`) while this process computes the others.
+
+Examples
+--------
+>>> from gbcore.ledger.compute import ledger
+>>> [(e.id, e.status) for e in ledger("design")][:2]
+[('design.load', 'agrees'), ('design.Q', 'agrees')]
 """
 from __future__ import annotations
 

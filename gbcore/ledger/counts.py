@@ -1,4 +1,13 @@
-"""Counting the ledger: each datum scored once, and the headline of the predictions by form and outcome."""
+"""Counting the ledger: each datum scored once, and the headline of the predictions by form and outcome.
+
+Examples
+--------
+>>> from gbcore.ledger.counts import chapter_verdict, headline
+>>> from gbcore.ledger.registry import entry
+>>> rows = [entry("film.below_lund"), entry("design.Q")]      # a prediction (differs) and an arithmetic check
+>>> headline(rows)["predictions"]["total"], chapter_verdict(rows)
+(1, 'does not reproduce')
+"""
 from __future__ import annotations
 
 import math

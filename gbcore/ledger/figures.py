@@ -3,6 +3,12 @@
 :data:`FIGURE_PAGES` maps every figure of the thesis (Appendix II's as ``"II-4"``) to the
 book page that redraws it and the section there; :func:`figure_index` joins it with the
 ledger's rows (each row names the figures its source cites, :attr:`gbcore.ledger.Entry.figures`).
+
+Examples
+--------
+>>> from gbcore.ledger.figures import figure_label
+>>> figure_label("3.4.8"), figure_label("II.4")
+('Fig. 3.4.8', 'Fig. II.4')
 """
 from __future__ import annotations
 

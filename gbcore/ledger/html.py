@@ -1,4 +1,12 @@
-"""The ledger's HTML tables, for the book's ledger page."""
+"""The ledger's HTML tables, for the book's ledger page.
+
+Examples
+--------
+>>> from gbcore.ledger.compute import ledger
+>>> from gbcore.ledger.html import chapter_anchor, html_table
+>>> chapter_anchor("design"), html_table(ledger("design")).startswith("<")
+('ledger-design', True)
+"""
 from __future__ import annotations
 
 from typing import Any

@@ -60,6 +60,14 @@ Comparison rules
 
 Book values are computed once per version of gbcore's source through the disk cache
 of :mod:`gbcore.theory.cache`; a failed computation is reported, never cached.
+
+Examples
+--------
+>>> from gbcore.ledger.registry import declared, entry
+>>> [c.id for c in declared("design")][:3]
+['design.load', 'design.Q', 'design.mass_ratio']
+>>> entry("rig.feeding_parameter").status                 # Λs of the rig: the thesis' 0.82 against 0.78
+'differs'
 """
 from __future__ import annotations
 

@@ -1,4 +1,11 @@
-"""Plain-text forms of ledger values and tables."""
+"""Plain-text forms of ledger values and tables.
+
+Examples
+--------
+>>> from gbcore.ledger.text import format_value
+>>> format_value(525.3750961930092), format_value([0.000557, 0.000156])
+('525.4', '[0.000557, 0.000156]')
+"""
 from __future__ import annotations
 
 from typing import Any

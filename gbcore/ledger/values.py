@@ -1,5 +1,12 @@
 """How a ledger row's book value is compared with the thesis, how its figures are read from its source, and its
-JSON form (the rules of :mod:`gbcore.ledger.registry`'s docstring)."""
+JSON form (the rules of :mod:`gbcore.ledger.registry`'s docstring).
+
+Examples
+--------
+>>> from gbcore.ledger.values import compare
+>>> compare(524.9, 525.375, 0.005, "relative"), compare(0.82, 0.780, 0.02, "relative")   # within 0.5 %, 2 %
+(True, False)
+"""
 from __future__ import annotations
 
 import math

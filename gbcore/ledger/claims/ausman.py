@@ -7,6 +7,13 @@ zones and the upper zone's cessation), are calibration rows, the parameters read
 are inputs, and only the rest are predictions.  Every model shares these computations (the
 paper's long-bearing film is Ausman's), except in Fig. 8: the reconstructed program carries
 the gyroscopic sign the paper's result needs (:data:`gbcore.thesis.program.PAPER_GYROSCOPIC_SIGN`).
+
+Examples
+--------
+>>> from gbcore.ledger.registry import entry
+>>> e = entry("ausman.base.inertia_ratio")
+>>> e.thesis, e.book, e.status
+(0.1, 0.1, 'agrees')
 """
 from __future__ import annotations
 

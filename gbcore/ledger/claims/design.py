@@ -3,6 +3,13 @@
 The design bearing's load and mass ratio are inputs (the thesis chose the weights to give
 them); Q, the damping fraction and the c/k times test the normalisations the book
 reconstructed (none of them involves the film model).
+
+Examples
+--------
+>>> from gbcore.ledger.registry import entry
+>>> e = entry("design.c_over_k")                          # the support's c/k times, s
+>>> e.thesis, [round(x, 5) for x in e.book], e.status
+([0.00056, 0.00016, 9e-05], [0.00056, 0.00016, 9e-05], 'agrees')
 """
 from __future__ import annotations
 

@@ -6,6 +6,13 @@ without √k, P1, and coefficients at ε₀ → 0, P2).  The hydrostatic stiffne
 the printout's ε₀ are the evidence P1 was built on: the program's verdicts on them are
 marked in-sample.  Lund's 1967 curves (Figs 3.3.2-3.3.3) are not in the thesis: the
 clean theory, which is Lund's theory as the book rebuilds it, stands in for them.
+
+Examples
+--------
+>>> from gbcore.ledger.registry import entry
+>>> e = entry("film.below_lund")
+>>> e.thesis, e.book, e.status
+(0.1, 0.0, 'differs')
 """
 from __future__ import annotations
 

@@ -2,6 +2,12 @@
 
 None of these numbers involves the gas film, so the reconstructed thesis program
 shares every value of the clean theory.
+
+Examples
+--------
+>>> from gbcore.ledger.registry import entry
+>>> entry("orings.c_over_k_within_required").status
+'agrees'
 """
 from __future__ import annotations
 

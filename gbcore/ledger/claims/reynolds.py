@@ -8,6 +8,12 @@ solution (the size of gap the thesis itself calls notable: its loads were "about
 cent below Lund's"), and reads the statement as "valid at least up to ε = 0.4".  The
 statement is about the self-acting bearing; the hybrid cases of the chapter-2 comparison
 (:func:`gbcore.verify.linearization.comparison_cases`) are reported with it, not scored.
+
+Examples
+--------
+>>> from gbcore.ledger.registry import declared
+>>> [(c.id, c.source) for c in declared("reynolds")]
+[('reynolds.valid_to_0p4', 'section 2.2.1')]
 """
 from __future__ import annotations
 

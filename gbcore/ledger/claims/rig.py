@@ -12,6 +12,13 @@ kind ``calibrated``, never counted.  Fig. 5.4.1's and Fig. 6.3.1's measured poin
 the OCR text as numbers: the experiment enters through the statements and the few measured
 numbers of sections 5.3, 5.4, 6.1 and 6.3 that survive, and the statements that need the lost
 points are not checkable.
+
+Examples
+--------
+>>> from gbcore.ledger.registry import entry
+>>> e = entry("rig.Q")                                    # Q of the rig: printed 1920, recomputed from Table I
+>>> e.thesis, round(e.book), e.status
+(1920.0, 1878, 'differs')
 """
 from __future__ import annotations
 

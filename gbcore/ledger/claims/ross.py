@@ -5,6 +5,12 @@ gbcore's determinant solver and ROSS's eigen-solver, with ROSS's root sought wit
 of gbcore's (:func:`gbcore.verify.ross_cases.bracketed_gap`), against a tolerance of 1e-4.
 ROSS is imported only when a row is computed; if it cannot be, the row reports the
 ImportError (status "differs"), never an agreement.  It checks the solver, not the thesis.
+
+Examples
+--------
+>>> from gbcore.ledger.registry import declared
+>>> [c.id for c in declared("verify") if c.id.startswith("ross.")][:2]
+['ross.ps2_kp3_cp1_rotor_onset', 'ross.ps2_kp3_cp1_bearing_onset']
 """
 from __future__ import annotations
 

@@ -6,6 +6,13 @@ printout fit (the program with κ fitted to Fig. 3.3.1's ERROR column) judges ev
 it was not fitted to.  The printout's γ column is the evidence for the coefficients at
 ε₀ → 0, and its ERROR column is what κ was fitted to; the printout's thresholds are where
 that column changes sign.  Everything else here is out of sample for all three models.
+
+Examples
+--------
+>>> from gbcore.ledger.registry import declared
+>>> ids = [c.id for c in declared("stability")]
+>>> len(ids) > 10, ids[0]
+(True, 'stability.printout.gamma')
 """
 from __future__ import annotations
 

@@ -5,6 +5,13 @@ theory satisfies exactly, with the gap shown against a tolerance set by the prec
 the computation can reach (round-off, a finite difference, a grid).  None of them is
 agreement with the thesis, and none counts in a headline.  The ROSS cross-checks are in
 :mod:`gbcore.ledger.claims.ross`.
+
+Examples
+--------
+>>> from gbcore.ledger.registry import entry
+>>> e = entry("verify.full_film.attitude_identity")
+>>> e.status, e.book < 1e-3
+('agrees', True)
 """
 from __future__ import annotations
 
