@@ -21,6 +21,13 @@ groups, as :mod:`gbcore.theory.film` and :mod:`gbcore.theory.stability`); the O-
 is in inch-lbf-s (as :mod:`gbcore.thesis.oring_tests`); the rig view takes psig and
 returns rpm and Hz (as :mod:`gbcore.thesis.rig`); the Appendix II view uses the
 paper's groups (as :mod:`gbcore.theory.ausman`).
+
+Examples
+--------
+>>> from gbcore.views.explore import film_view
+>>> v = film_view(supply_pressure=5.0, eccentricity=0.1, compressibility=1.0)
+>>> v.eccentricity, v.compressibility, type(v.params).__name__
+(0.1, 1.0, 'FilmParameters')
 """
 from __future__ import annotations
 

@@ -11,6 +11,15 @@ same on every machine), text of 9.5 pt or more, PNG at :data:`~gbcore.views.plot
 and figures :data:`~gbcore.views.plotting.style.COLUMN_WIDTH_IN` inches wide, the width of the book's text
 column at 1280 px, so that a figure is shown at its own size and its text at its
 own point size.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from gbcore.views.plotting.film import plot_load_curves
+>>> fig = plot_load_curves([0.5, 1.0, 2.0], {"P̄s = 5": [0.15, 0.16, 0.17]}, title="load against Λ")
+>>> [ax.get_title() for ax in fig.axes]
+['load against Λ']
+>>> plt.close(fig)
 """
 from __future__ import annotations
 

@@ -1,4 +1,14 @@
-"""Figures of Appendix II (the 1969 paper): Figs 3-10, drawn from :mod:`gbcore.theory.ausman` results."""
+"""Figures of Appendix II (the 1969 paper): Figs 3-10, drawn from :mod:`gbcore.theory.ausman` results.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from gbcore.views.plotting.ausman import plot_locus
+>>> fig = plot_locus(load_parameters=(0.1, 0.2))           # Fig. 3: the journal's locus as H rises
+>>> type(fig).__name__
+'Figure'
+>>> plt.close(fig)
+"""
 from __future__ import annotations
 
 import numpy as np

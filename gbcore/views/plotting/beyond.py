@@ -3,6 +3,22 @@
 Every function takes results already computed by :mod:`gbcore.verify.full_film` (or
 :mod:`gbcore.theory.transient`), draws them and returns the figure.  Text is 9 pt or
 larger.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from gbcore.theory.film import FilmParameters
+>>> from gbcore.theory.reynolds import ReynoldsGrid
+>>> from gbcore.theory.reynolds_dynamic import FullFilm
+>>> from gbcore.theory.stability import SupportedRotor
+>>> from gbcore.theory.transient import orbit
+>>> from gbcore.views.plotting.beyond import contact
+>>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2, grid=ReynoldsGrid(24, 6))
+>>> o = orbit(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), compressibility=1.2, periods=2.0)
+>>> fig = contact(o)                                      # where the growing whirl goes
+>>> type(fig).__name__
+'Figure'
+>>> plt.close(fig)
 """
 from __future__ import annotations
 

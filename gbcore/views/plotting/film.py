@@ -2,6 +2,16 @@
 
 Each function takes results already computed by :mod:`gbcore.theory.film` (all
 dimensionless), draws them and returns the figure.  No physics here.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from gbcore.views.plotting.film import coefficient_rows, plot_film_explorer
+>>> from gbcore.views.explore import film_view
+>>> fig = plot_film_explorer(film_view())
+>>> len(fig.axes) > 1
+True
+>>> plt.close(fig)
 """
 from __future__ import annotations
 

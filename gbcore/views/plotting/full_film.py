@@ -3,6 +3,17 @@
 Every function takes results already computed (:mod:`gbcore.verify.validity_map`,
 :mod:`gbcore.verify.orbit_threshold`, :mod:`gbcore.thesis.maps`), draws them and returns the
 figure.  Text is 9 pt or larger.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from gbcore.verify.validity_map import ValidityMap, bearing_points
+>>> from gbcore.views.plotting.full_film import validity_map
+>>> points = bearing_points(5.0, 0.2, supports=((10.0, 10.0),))
+>>> fig = validity_map(ValidityMap(points=points, grid=(48, 12)))
+>>> type(fig).__name__
+'Figure'
+>>> plt.close(fig)
 """
 from __future__ import annotations
 

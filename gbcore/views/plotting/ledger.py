@@ -3,6 +3,17 @@
 :func:`plot_overview` draws one block per chapter: a column per prediction (numbered as
 in the ledger's table) and a row per model, each cell coloured by that model's verdict.
 It takes already-computed :class:`gbcore.ledger.Entry` rows.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from gbcore.ledger.registry import entry
+>>> from gbcore.views.plotting.ledger import plot_overview
+>>> rows = [entry("film.below_lund")]
+>>> fig = plot_overview(rows, {"film.below_lund": 1}, {"film": "The gas film"}, ["reference"])
+>>> type(fig).__name__
+'Figure'
+>>> plt.close(fig)
 """
 from __future__ import annotations
 

@@ -4,6 +4,14 @@ Each line holds the claim's number (as in the heat map), what the thesis says (i
 words, the source and every model's note in the tooltip), the thesis' value, the clean theory's, and one
 verdict per model; the ledger id is the last column, small.  Built from :class:`gbcore.ledger.registry.Entry`
 objects alone.
+
+Examples
+--------
+>>> from gbcore.ledger.registry import entry
+>>> from gbcore.views.plotting.ledger_tables import chapter_tables
+>>> html = chapter_tables([entry("design.Q"), entry("film.below_lund")])
+>>> html.count("<table")
+2
 """
 from __future__ import annotations
 

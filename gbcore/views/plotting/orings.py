@@ -1,5 +1,16 @@
 """Figures of chapter 5.1: resonance curves (Fig. 5.1.2), the frequency trend (Fig. 5.1.3)
-and the energy-versus-bandwidth study.  Inch-lbf-s units, as :mod:`gbcore.thesis.oring_tests`."""
+and the energy-versus-bandwidth study.  Inch-lbf-s units, as :mod:`gbcore.thesis.oring_tests`.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from gbcore.thesis.oring_tests import fig513_points
+>>> from gbcore.views.plotting.orings import plot_frequency_trend
+>>> fig = plot_frequency_trend(fig513_points())           # Fig. 5.1.3: stiffness and damping against frequency
+>>> type(fig).__name__
+'Figure'
+>>> plt.close(fig)
+"""
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,16 @@
-"""Figures of chapter 2: the full Reynolds solution and its comparison with the linearized ph theory."""
+"""Figures of chapter 2: the full Reynolds solution and its comparison with the linearized ph theory.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
+>>> from gbcore.views.plotting.reynolds import pressure_field
+>>> s = solve_reynolds(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, 0.2, grid=ReynoldsGrid(36, 12))
+>>> fig = pressure_field(s)
+>>> type(fig).__name__
+'Figure'
+>>> plt.close(fig)
+"""
 from __future__ import annotations
 
 import numpy as np

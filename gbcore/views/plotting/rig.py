@@ -3,6 +3,17 @@
 Each function takes results already computed by :mod:`gbcore.thesis.rig` or
 :func:`gbcore.model.analysis.analyse` and draws them; speeds in rpm, pressures in psig,
 stiffness in lbf/in, power in W.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from gbcore.thesis.rig import film_stiffness_lbf_in
+>>> from gbcore.views.plotting.rig import plot_film_stiffness
+>>> psig = [30.0, 45.0, 60.0]
+>>> fig = plot_film_stiffness(psig, {0.6: film_stiffness_lbf_in(psig)})    # Fig. 6.2.1
+>>> type(fig).__name__
+'Figure'
+>>> plt.close(fig)
 """
 from __future__ import annotations
 

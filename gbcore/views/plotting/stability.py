@@ -5,6 +5,12 @@ One figure per thesis figure.  On every map the colour is the support damping C�
 (solid: the lower boundary, a rotor mode; dashed: the upper boundary, a bearing
 mode), and every end of a curve that is not on the frame of the window is marked
 with the reason it ends.
+
+Examples
+--------
+>>> from gbcore.views.plotting.stability import mass_colours, pressure_label
+>>> pressure_label(1.0), pressure_label(5.0), list(mass_colours([0.1, 0.5]))
+('hydrodynamic', 'P̄s = 5', ['m̄ = 0.1', 'm̄ = 0.5'])
 """
 from __future__ import annotations
 

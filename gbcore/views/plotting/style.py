@@ -1,4 +1,13 @@
-"""The book's figure style and the helpers every figure module shares (re-exported by :mod:`gbcore.views.plotting`)."""
+"""The book's figure style and the helpers every figure module shares (re-exported by :mod:`gbcore.views.plotting`).
+
+Examples
+--------
+>>> from gbcore.views.plotting.style import new_axes, tick_label
+>>> fig, axes = new_axes(ncols=2)
+>>> axes.shape, tick_label(0.5), tick_label(20000.0)
+((1, 2), '0.5', '20000')
+>>> import matplotlib.pyplot as plt; plt.close(fig)
+"""
 from __future__ import annotations
 
 #: width of the book's text column at a 1280 px window, inches (672 CSS px at 96 px/in)

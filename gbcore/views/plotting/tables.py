@@ -7,6 +7,17 @@ re-executed; so a table's numbers are checked on every build even when the page
 folds it away.  :func:`comparison` and :func:`verdict` turn ledger entries into the
 Markdown of the book's "against the thesis" boxes and figure captions, so that no
 book number in them is typed by hand.
+
+Examples
+--------
+>>> from gbcore.views.plotting.tables import Table
+>>> t = Table(("Λ", "ε0"), [(0.5, 0.1231), (1.0, 0.1219)], caption="the design bearing at W̄ = 0.2")
+>>> print(t.text())
+the design bearing at W̄ = 0.2
+Λ        ε0
+---  ------
+0.5  0.1231
+1.0  0.1219
 """
 from __future__ import annotations
 

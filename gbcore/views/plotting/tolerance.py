@@ -2,6 +2,17 @@
 
 Each function takes a :class:`gbcore.model.tolerance.result.StudyResult`
 (:func:`~gbcore.model.tolerance.study.tolerance_study`) and draws it; speeds in rpm.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from gbcore.model.tolerance.study import tolerance_study
+>>> from gbcore.views.plotting.tolerance import plot_onset_histogram
+>>> study = tolerance_study("examples/rig-tolerances.toml", samples=2, seed=0, scheduler="synchronous", progress=False)
+>>> fig = plot_onset_histogram(study)
+>>> type(fig).__name__
+'Figure'
+>>> plt.close(fig)
 """
 from __future__ import annotations
 

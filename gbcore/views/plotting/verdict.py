@@ -4,6 +4,13 @@ The line is computed from the chapter's ledger rows (:func:`gbcore.ledger.comput
 in, with the ledger's own counts (:func:`gbcore.ledger.counts.headline`): only rows of kind ``prediction``
 are evidence, each quantitative or qualitative, and a prediction *reproduces* when the clean theory agrees
 with the thesis (the reference verdict).
+
+Examples
+--------
+>>> from gbcore.views.plotting.verdict import chapter_verdict_markdown
+>>> md = chapter_verdict_markdown("design")                # Markdown, shown at the end of the chapter's Overview
+>>> md.data.startswith('<div class="chapter-verdict">'), "makes no prediction" in md.data
+(True, True)
 """
 from __future__ import annotations
 

@@ -47,6 +47,14 @@ Two forms of every explorer:
 
 :func:`live_kernel` tells which form a kernel should show; each explorer
 module's ``*_for_page`` function returns that one.
+
+Examples
+--------
+>>> from gbcore.views.widgets import live_kernel, slider
+>>> live_kernel()                                         # no reader's kernel behind this process
+False
+>>> slider("Λ", 1.0, 0.1, 5.0, 0.1).value
+1.0
 """
 from .live import BUSY_AFTER_S, LIVE_NOTE, Explorer, dropdown, figure_png, log_slider, selection, slider
 from .mode import MODE_ENV, for_page, live_kernel

@@ -1,4 +1,11 @@
-"""Explorer of Appendix II (the 1969 paper): conical whirl zones against support stiffness, damping, inertia ratio."""
+"""Explorer of Appendix II (the 1969 paper): conical whirl zones against support stiffness, damping, inertia ratio.
+
+Examples
+--------
+>>> from gbcore.views.widgets.ausman import static_axes
+>>> [(a.keyword, len(a.values)) for a in static_axes()]   # the static page's states: τ' × ν'
+[('stiffness', 6), ('damping', 4)]
+"""
 from __future__ import annotations
 
 from .. import explore

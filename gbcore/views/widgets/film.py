@@ -1,4 +1,12 @@
-"""Explorer of chapter 3, part 1: the gas-film coefficients against Λ and γ (dimensionless)."""
+"""Explorer of chapter 3, part 1: the gas-film coefficients against Λ and γ (dimensionless).
+
+Examples
+--------
+>>> from gbcore.views.widgets.film import film_explorer
+>>> e = film_explorer()                                   # the live form: sliders that recompute with gbcore
+>>> sorted(e.controls)[:3]
+['compressibility', 'eccentricity', 'feeding_parameter']
+"""
 from __future__ import annotations
 
 from .. import explore

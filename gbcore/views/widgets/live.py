@@ -1,4 +1,11 @@
-"""The live form of an explorer: controls that recompute the figure and the numbers with gbcore."""
+"""The live form of an explorer: controls that recompute the figure and the numbers with gbcore.
+
+Examples
+--------
+>>> from gbcore.views.widgets.live import dropdown, log_slider
+>>> log_slider("K̄p", 10.0, -1.0, 2.0).value, dropdown("support", ["viton 60", "nitrile 60"], "viton 60").value
+(10.0, 'viton 60')
+"""
 from __future__ import annotations
 
 import html

@@ -1,4 +1,11 @@
-"""Which form of an explorer a kernel shows: live (a reader behind it) or precomputed (a page being executed)."""
+"""Which form of an explorer a kernel shows: live (a reader behind it) or precomputed (a page being executed).
+
+Examples
+--------
+>>> from gbcore.views.widgets.mode import for_page
+>>> for_page(lambda **kw: "live", lambda **kw: "static")     # executed outside a reader's kernel: the static form
+'static'
+"""
 from __future__ import annotations
 
 import os

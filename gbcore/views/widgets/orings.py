@@ -1,4 +1,12 @@
-"""Explorer of chapter 5: the O-ring resonance test and its two reductions (inch-lbf-s)."""
+"""Explorer of chapter 5: the O-ring resonance test and its two reductions (inch-lbf-s).
+
+Examples
+--------
+>>> from gbcore.views.widgets.orings import oring_explorer
+>>> e = oring_explorer()
+>>> sorted(e.controls)
+['loading_weight_lbf', 'material', 'noise', 'seed']
+"""
 from __future__ import annotations
 
 import ipywidgets as w

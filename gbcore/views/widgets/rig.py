@@ -1,4 +1,11 @@
-"""Explorer of chapter 6: the rig's threshold speed against supply pressure for a chosen support (rpm, psig)."""
+"""Explorer of chapter 6: the rig's threshold speed against supply pressure for a chosen support (rpm, psig).
+
+Examples
+--------
+>>> from gbcore.views.widgets.rig import static_axes
+>>> [a.keyword for a in static_axes()]                    # the static page's states: support × supply pressure
+['material', 'gauge_psi']
+"""
 from __future__ import annotations
 
 import ipywidgets as w

@@ -1,4 +1,12 @@
-"""Explorer of chapter 3, part 2: the stability map at one support damping, with an operating point."""
+"""Explorer of chapter 3, part 2: the stability map at one support damping, with an operating point.
+
+Examples
+--------
+>>> from gbcore.views.widgets.stability import stability_explorer
+>>> e = stability_explorer()
+>>> sorted(e.controls)[:3]
+['compressibility', 'mass_ratio', 'rotor_mass']
+"""
 from __future__ import annotations
 
 from .. import explore

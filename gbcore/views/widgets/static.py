@@ -1,4 +1,12 @@
-"""The precomputed form of an explorer, for the static book: every state computed when the page executes."""
+"""The precomputed form of an explorer, for the static book: every state computed when the page executes.
+
+Examples
+--------
+>>> from gbcore.views.widgets.static import Axis
+>>> a = Axis("supply_pressure", "P̄s", (2.0, 5.0, 10.0))
+>>> a.keyword, a.values
+('supply_pressure', (2.0, 5.0, 10.0))
+"""
 from __future__ import annotations
 
 import functools
