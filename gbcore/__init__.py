@@ -1,6 +1,6 @@
 """gbcore: the physics of D. A. Boffey's thesis on flexibly supported gas journal bearings.
 
-The front door is three names:
+The front door is four names:
 
 * :class:`Bearing` — one gas journal bearing with its rotor share and its
   support, in physical units (SI inside; :meth:`Bearing.from_inch` and
@@ -15,12 +15,6 @@ The front door is three names:
 * :func:`tolerance_study` — the same under manufacturing tolerance: the unstable
   fraction at the operating speed, the onset quantiles and the Sobol indices.
 
->>> import gbcore
->>> b = gbcore.Bearing.from_toml("examples/rig.toml")     # one bearing of the thesis' rig, on Viton O-rings
->>> a = gbcore.analyse(b, speed_rpm=30000)
->>> round(a.first_onset_rpm), a.first_onset.mode, a.verdict.stable
-(35399, 'rotor', True)
-
 The package is built in layers, each importing only those below it:
 :mod:`gbcore.theory` (the dimensionless physics), :mod:`gbcore.model`
 (physical units: the bearing, its supports, the analysis), :mod:`gbcore.thesis`
@@ -28,6 +22,17 @@ The package is built in layers, each importing only those below it:
 :mod:`gbcore.ledger` (the reproducibility ledger), :mod:`gbcore.views`
 (figures and explorers; the only layer that imports matplotlib or ipywidgets)
 and :mod:`gbcore.cli` (``python -m gbcore``).
+
+Examples
+--------
+>>> import gbcore
+>>> b = gbcore.Bearing.from_toml("examples/rig.toml")     # one bearing of the thesis' rig, on Viton O-rings
+>>> a = gbcore.analyse(b, speed_rpm=30000)
+>>> round(a.first_onset_rpm), a.first_onset.mode, a.verdict.stable
+(35399, 'rotor', True)
+>>> s = gbcore.sweep(b, speed_rpm=30000, support_damping=[2000.0, 4000.0])       # N s/m
+>>> [round(x.first_onset_rpm) for x in s.analyses]
+[29550, 35301]
 """
 __version__ = "0.2.0"
 

@@ -22,7 +22,7 @@ MODULES = sorted((ROOT / "gbcore").rglob("*.py"))
 FRONT_DOOR = ["gbcore.model.bearing.Bearing", "gbcore.model.bearing.Groups", "gbcore.model.analysis.analyse",
               "gbcore.model.analysis.Analysis", "gbcore.model.analysis.ThresholdSpeed",
               "gbcore.model.analysis.OperatingVerdict", "gbcore.model.sweep.sweep", "gbcore.model.sweep.Sweep",
-              "gbcore.model.tolerance.study.tolerance_study", "gbcore.theory.stability.records.Threshold",
+              "gbcore.model.tolerance.study.tolerance_study", "gbcore.theory.stability.thresholds.Threshold",
               "gbcore.ledger.compute.ledger", "gbcore.ledger.counts.summary", "gbcore.cli.app.main",
               "gbcore.cli.app.build_parser"]
 

@@ -16,6 +16,18 @@ so that the line names the option.  The solvers run under numpy's error state
 (an overflow or an invalid value is an error, never a silent NaN), and the
 output is strict: a result that is not finite is an error, and the JSON holds
 no ``NaN`` or ``Infinity``.
+
+Examples
+--------
+>>> from gbcore.cli import SUBCOMMANDS, main
+>>> list(SUBCOMMANDS)[:4]
+['ledger', 'groups', 'film', 'threshold']
+>>> main(["groups"])                                      # the design bearing's groups (section 3.4); exit status 0
+                load = 0.201361
+                   Q = 525.375
+          mass_ratio = 0.1
+  length_to_diameter = 1
+0
 """
 from __future__ import annotations
 

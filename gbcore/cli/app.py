@@ -1,5 +1,13 @@
 """The command line's entry point: :func:`main` parses, runs the subcommand asked for and prints its result
-(see :mod:`gbcore.cli`)."""
+(see :mod:`gbcore.cli`).
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> p = build_parser("rig")                               # the parser of one subcommand, the others not imported
+>>> p.parse_args(["rig", "table"]).command
+'rig'
+"""
 from __future__ import annotations
 
 import argparse

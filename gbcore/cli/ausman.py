@@ -3,6 +3,13 @@
 All inputs are the paper's dimensionless groups (nomenclature page of Appendix II; see
 :mod:`gbcore.theory.ausman`): loading parameter F0, Ω/H² (translatory) or Y/H² (conical), mass
 ratio m' or inertia ratio I', stiffness k' or τ', damping c' or ν', gyroscopic ratio I_P/I_R.
+
+Examples
+--------
+>>> from gbcore.cli import main
+>>> main(["ausman", "steady", "--load-param", "0.1", "--H", "1.0"])     # Appendix II's journal position
+F0 = 0.1, H = 1:  eps0 = 0.272119, attitude = 43.8983 deg from the load line
+0
 """
 from __future__ import annotations
 

@@ -7,6 +7,14 @@ threshold speed in rpm with its whirl frequency in Hz, the synchronous whirl
 speeds and, for an operating speed, whether the bearing is stable there and
 the margin to the nearest threshold.  A missing or negative value, an unknown
 unit, material or key is one error line naming the field, exit status 2.
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> from gbcore.cli.design import run
+>>> out = run(build_parser("design").parse_args(["design", "examples/rig.toml", "--speed", "30000"]))
+>>> round(out["first_onset_rpm"]), out["operating"]["stable"]
+(35399, True)
 """
 from __future__ import annotations
 

@@ -7,6 +7,22 @@ steady line of centres, y 90° ahead in the sense of rotation.  The answer
 carries ``valid`` and ``warnings``: beyond the eccentricity where the
 linearized film is known to be off (:data:`gbcore.theory.film.VALID_ECCENTRICITY`)
 it says so.
+
+Examples
+--------
+>>> from gbcore.cli import main
+>>> main(["film", "--ps", "5", "--lambda", "1", "--gamma", "0.5", "--eps", "0.1"])
+P̄s = 5, L/D = 1, Λs = 1 (orifice), λ = 1.5, CD = 1, film model reference
+Λ = 1, γ = 0.5
+  eps0         = 0.100000
+  load W̄       = 0.163406
+  attitude     = 3.8960 deg
+  (x along the line of centres, y 90° ahead in the sense of rotation)
+  K  = [[ 1.669827  0.103591]
+        [-0.104188  1.645072]]
+  C  = [[ 0.208302 -0.064168]
+        [ 0.063846  0.207257]]
+0
 """
 from __future__ import annotations
 

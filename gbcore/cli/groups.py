@@ -1,4 +1,15 @@
-"""``python -m gbcore groups``: dimensionless groups from dimensional data (inch-lbf units)."""
+"""``python -m gbcore groups``: dimensionless groups from dimensional data (inch-lbf units).
+
+Examples
+--------
+>>> from gbcore.cli import main
+>>> main(["groups", "--clearance", "0.0013"])            # inch
+                load = 0.201361
+                   Q = 1950.68
+          mass_ratio = 0.1
+  length_to_diameter = 1
+0
+"""
 from __future__ import annotations
 
 from . import add_json_flag, add_subcommand

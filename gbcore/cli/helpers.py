@@ -1,5 +1,16 @@
 """The command line's shared helpers: the parser, the common flags and the checks of sizes, paths and
-results (see :mod:`gbcore.cli`)."""
+results (see :mod:`gbcore.cli`).
+
+Examples
+--------
+>>> from gbcore.cli.helpers import check_size
+>>> check_size("--points", 240, cap=5000, low=20)
+240
+>>> check_size("--points", 10, cap=5000, low=20)
+Traceback (most recent call last):
+    ...
+ValueError: --points must be a whole number in [20, 5000] (the cap keeps the command to a reasonable time and memory); got 10
+"""
 from __future__ import annotations
 
 import argparse

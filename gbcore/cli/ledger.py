@@ -6,6 +6,14 @@ each count split into quantitative and qualitative), the counts per chapter × j
 and the rows of every other kind counted apart (``--summary --json``: the same as an object,
 keys ``headline``, ``by_model``, ``kinds``, ``models`` with each judge's fitted parameters and
 ``chapters``).  ``--chapter``, ``--kind``, ``--model`` and ``--id`` filter.
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> from gbcore.cli.ledger import run
+>>> rows = run(build_parser("ledger").parse_args(["ledger", "--chapter", "design"]))
+>>> [(r["id"], r["status"]) for r in rows][:2]
+[('design.load', 'agrees'), ('design.Q', 'agrees')]
 """
 from __future__ import annotations
 

@@ -6,6 +6,15 @@ anything is computed).  ``--film full`` maps the full Reynolds film instead: eve
 threshold of the full film on the speed lines of ``--kp-count`` support stiffnesses
 spread over ``--kp-range``, the film shared by all of them
 (:func:`gbcore.theory.full_film_search.full_film_map`).
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> from gbcore.cli.map import run
+>>> argv = ["map", "--cp", "10", "--kp-range", "5", "20", "--lambda-range", "0.5", "2"]
+>>> out = run(build_parser("map").parse_args(argv))
+>>> [(c["whirl"], c["cp"]) for c in out["curves"]]
+[('forward', 10.0)]
 """
 from __future__ import annotations
 

@@ -9,6 +9,15 @@ design bearing of section 3.4 on K̄p = C̄p = 10, whose linearized threshold is
 accepted for symmetry with ``threshold`` and not used.  Reports the growth per whirl
 period (positive: the whirl grows), the whirl ratio ν/ω, the final amplitude and whether
 the run is valid; contact of the journal with the bearing ends the run and is reported.
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> from gbcore.cli.orbit import run
+>>> argv = ["orbit", "--lambda", "1.2", "--periods", "6", "--n-theta", "24", "--n-zeta", "6"]
+>>> out = run(build_parser("orbit").parse_args(argv))
+>>> out["outcome"], round(out["whirl_ratio"], 2)
+('grows', 0.36)
 """
 from __future__ import annotations
 

@@ -8,6 +8,15 @@ resonance curve (section 5.1.1), in inch-lbf-s units.
   (columns frequency in c/s and amplitude in in) reduced to k and c by the bandwidth
   (5.1.1) and energy (5.1.2) methods and eq. 5.1.3.  A curve with fewer than 5 points or
   no clear peak is reported as such (``status``), not reduced to a number.
+
+Examples
+--------
+>>> from gbcore.cli import main
+>>> main(["oring", "--material", "viton 60"])
+material      f c/s  k lbf/in c lbf s/in     Kp      Cp thesis Kp thesis Cp    eta  source
+viton 60        250     15800      11.60  2.795  155.63      2.80     156.0  1.153  thesis section 6.3
+Kp, Cp: 2 O-rings per bearing, C = 0.0013 in, mu = 2.62e-09 reyn
+0
 """
 from __future__ import annotations
 

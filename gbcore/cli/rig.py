@@ -8,6 +8,14 @@
   threshold speeds (rpm), whirl frequencies (Hz) and synchronous speeds
   against supply pressure (Fig. 6.3.1);
 * ``rig turbine [--efficiency ETA]``: the drive-turbine estimate of section 4.2.2.
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> from gbcore.cli.rig import run
+>>> out = run(build_parser("rig").parse_args(["rig", "table"]))       # Table I of the thesis
+>>> out["action"], round(out["mean_clearance_in"], 5)
+('table', 0.0013)
 """
 from __future__ import annotations
 

@@ -6,6 +6,15 @@ value of one quantity (:func:`gbcore.model.sweep.sweep`): a field of the bearing
 ``support_damping``, in SI (m, Pa, N/m, N s/m, ...).  One row per value: the first
 onset speed (none up to the top of the search, which is given), stability and margin
 at the operating speed, the whirl frequency and mode of the onset.
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> from gbcore.cli.sweep import run
+>>> argv = ["sweep", "examples/rig.toml", "support_damping", "2000", "4000", "--speed", "30000"]      # N s/m
+>>> out = run(build_parser("sweep").parse_args(argv))
+>>> [round(r["first_onset_rpm"]) for r in out["rows"]]
+[29550, 35301]
 """
 from __future__ import annotations
 

@@ -9,6 +9,14 @@ cannot search or resolve is an error that says where, never "no threshold".
 ``--film full`` searches the full Reynolds equation's own characteristic function
 over the window instead, each threshold polished and grid-extrapolated
 (:func:`gbcore.theory.reynolds_dynamic.full_film_thresholds`, reference theory only).
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> from gbcore.cli.threshold import run
+>>> out = run(build_parser("threshold").parse_args(["threshold", "--kp", "10", "--cp", "10"]))
+>>> [(t["kind"], round(float(t["lambda"]), 3)) for t in out["thresholds"]]
+[('onset', 0.979)]
 """
 from __future__ import annotations
 

@@ -10,6 +10,16 @@ running scheduler given by ``--scheduler tcp://HOST:PORT``; with ``--out`` the
 results are kept in Parquet chunks and a run started again with the same
 command computes only what is missing.  A progress bar is drawn on stderr when
 it is a terminal.
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> from gbcore.cli.tolerance import run
+>>> args = build_parser("tolerance").parse_args(["tolerance", "examples/rig-tolerances.toml", "--samples", "2",
+...                                              "--scheduler", "synchronous"])
+>>> out = run(args)
+>>> out["designs"], 0.0 <= out["unstable_fraction"] <= 1.0
+(14, True)
 """
 from __future__ import annotations
 

@@ -6,6 +6,13 @@ full Reynolds film against that of the linearized film over P̄s ∈ {2, 5, 10},
 (about two minutes cold; cached on disk).  ``--orbits`` adds the orbit cross-check
 (:func:`gbcore.verify.orbit_threshold.orbit_cross_check`): the speed where transient whirl
 orbits turn from decaying to growing, against the full film's threshold.
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> args = build_parser("validity").parse_args(["validity", "--json"])    # run(args) computes the whole map
+>>> args.command, args.orbits, args.json
+('validity', False, True)
 """
 from __future__ import annotations
 

@@ -58,9 +58,9 @@ Examples
 >>> from gbcore.theory.stability import SupportedRotor
 >>> from gbcore.theory.transient import orbit
 >>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2, grid=ReynoldsGrid(24, 6))
->>> o = orbit(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), compressibility=1.2, periods=2.0)
->>> bool(o.growth_per_period > 0), round(float(o.whirl_ratio), 1)       # above the onset the orbit grows
-(True, 0.4)
+>>> o = orbit(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), compressibility=1.2, periods=6.0)
+>>> o.outcome, round(float(o.whirl_ratio), 2)          # above the onset (Λ = 0.979) the orbit grows
+('grows', 0.36)
 """
 from __future__ import annotations
 

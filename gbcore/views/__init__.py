@@ -7,9 +7,9 @@
 Examples
 --------
 >>> import matplotlib.pyplot as plt
->>> from gbcore.views.explore import stability_view
->>> from gbcore.views.plotting.stability import plot_stability_explorer
->>> fig = plot_stability_explorer(stability_view(supply_pressure=5.0, support_damping=1.0))   # the explorer's figure
+>>> from gbcore.views.explore import film_view
+>>> from gbcore.views.plotting.film import plot_film_explorer
+>>> fig = plot_film_explorer(film_view(supply_pressure=2.0))      # the film explorer's figure at P̄s = 2
 >>> type(fig).__name__
 'Figure'
 >>> plt.close(fig)

@@ -10,10 +10,9 @@ the gyroscopic sign the paper's result needs (:data:`gbcore.thesis.program.PAPER
 
 Examples
 --------
->>> from gbcore.ledger.registry import entry
->>> e = entry("ausman.base.inertia_ratio")
->>> e.thesis, e.book, e.status
-(0.1, 0.1, 'agrees')
+>>> from gbcore.ledger.registry import declared
+>>> [c.id for c in declared("ausman")][:3]
+['ausman.base.F0', 'ausman.base.mass_ratio', 'ausman.base.inertia_ratio']
 """
 from __future__ import annotations
 

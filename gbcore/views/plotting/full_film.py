@@ -7,12 +7,14 @@ figure.  Text is 9 pt or larger.
 Examples
 --------
 >>> import matplotlib.pyplot as plt
->>> from gbcore.verify.validity_map import ValidityMap, bearing_points
->>> from gbcore.views.plotting.full_film import validity_map
->>> points = bearing_points(5.0, 0.2, supports=((10.0, 10.0),))
->>> fig = validity_map(ValidityMap(points=points, grid=(48, 12)))
->>> type(fig).__name__
-'Figure'
+>>> from gbcore.theory.film import FilmParameters
+>>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
+>>> from gbcore.views.plotting.full_film import map_against_linearized
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+>>> curves = trace_boundaries(film, 524.9, 0.1, 10.0, kp_range=(5.0, 20.0), lambda_range=(0.5, 2.0), n_seeds=2)
+>>> fig = map_against_linearized({10.0: curves}, {}, (5.0, 20.0), (0.5, 2.0))   # no full-film map drawn here
+>>> len(fig.axes)
+2
 >>> plt.close(fig)
 """
 from __future__ import annotations
