@@ -30,7 +30,8 @@ Examples
 >>> a = gbcore.analyse(b, speed_rpm=30000)
 >>> round(a.first_onset_rpm), a.first_onset.mode, a.verdict.stable
 (35399, 'rotor', True)
->>> s = gbcore.sweep(b, speed_rpm=30000, support_damping=[2000.0, 4000.0])       # N s/m
+>>> # N s/m
+>>> s = gbcore.sweep(b, speed_rpm=30000, support_damping=[2000.0, 4000.0])
 >>> [round(x.first_onset_rpm) for x in s.analyses]
 [29550, 35301]
 """

@@ -3,7 +3,8 @@
 Examples
 --------
 >>> import subprocess, sys
->>> r = subprocess.run([sys.executable, "-m", "gbcore", "groups", "--clearance", "-1"], capture_output=True, text=True)
+>>> r = subprocess.run([sys.executable, "-m", "gbcore", "groups", "--clearance",
+...                     "-1"], capture_output=True, text=True)
 >>> r.returncode, r.stderr.strip()
 (2, 'gbcore groups: error: --clearance must be a number in [3.93701e-06, 3937.01] (in); got -1.0')
 """

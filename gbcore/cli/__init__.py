@@ -22,7 +22,8 @@ Examples
 >>> from gbcore.cli import SUBCOMMANDS, main
 >>> list(SUBCOMMANDS)[:4]
 ['ledger', 'groups', 'film', 'threshold']
->>> main(["groups"])                                      # the design bearing's groups (section 3.4); exit status 0
+>>> # the design bearing's groups (section 3.4); exit status 0
+>>> main(["groups"])
                 load = 0.201361
                    Q = 525.375
           mass_ratio = 0.1

@@ -1,10 +1,11 @@
-"""The command line's entry point: :func:`main` parses, runs the subcommand asked for and prints its result
+"""The command line's entry point: :func:`~gbcore.cli.main` parses, runs the subcommand asked for and prints its result
 (see :mod:`gbcore.cli`).
 
 Examples
 --------
 >>> from gbcore.cli.app import build_parser
->>> p = build_parser("rig")                               # the parser of one subcommand, the others not imported
+>>> # the parser of one subcommand, the others not imported
+>>> p = build_parser("rig")
 >>> p.parse_args(["rig", "table"]).command
 'rig'
 """

@@ -7,7 +7,8 @@ ratio m' or inertia ratio I', stiffness k' or τ', damping c' or ν', gyroscopic
 Examples
 --------
 >>> from gbcore.cli import main
->>> main(["ausman", "steady", "--load-param", "0.1", "--H", "1.0"])     # Appendix II's journal position
+>>> # Appendix II's journal position
+>>> main(["ausman", "steady", "--load-param", "0.1", "--H", "1.0"])
 F0 = 0.1, H = 1:  eps0 = 0.272119, attitude = 43.8983 deg from the load line
 0
 """

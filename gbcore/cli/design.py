@@ -12,7 +12,8 @@ Examples
 --------
 >>> from gbcore.cli.app import build_parser
 >>> from gbcore.cli.design import run
->>> out = run(build_parser("design").parse_args(["design", "examples/rig.toml", "--speed", "30000"]))
+>>> out = run(build_parser("design").parse_args(["design", "examples/rig.toml",
+...     "--speed", "30000"]))
 >>> round(out["first_onset_rpm"]), out["operating"]["stable"]
 (35399, True)
 """

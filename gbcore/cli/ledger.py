@@ -11,7 +11,8 @@ Examples
 --------
 >>> from gbcore.cli.app import build_parser
 >>> from gbcore.cli.ledger import run
->>> rows = run(build_parser("ledger").parse_args(["ledger", "--chapter", "design"]))
+>>> rows = run(build_parser("ledger").parse_args(["ledger", "--chapter",
+...     "design"]))
 >>> [(r["id"], r["status"]) for r in rows][:2]
 [('design.load', 'agrees'), ('design.Q', 'agrees')]
 """

@@ -11,7 +11,8 @@ Examples
 --------
 >>> from gbcore.cli.app import build_parser
 >>> from gbcore.cli.map import run
->>> argv = ["map", "--cp", "10", "--kp-range", "5", "20", "--lambda-range", "0.5", "2"]
+>>> argv = ["map", "--cp", "10", "--kp-range", "5", "20", "--lambda-range",
+...         "0.5", "2"]
 >>> out = run(build_parser("map").parse_args(argv))
 >>> [(c["whirl"], c["cp"]) for c in out["curves"]]
 [('forward', 10.0)]

@@ -14,7 +14,8 @@ Examples
 --------
 >>> from gbcore.cli.app import build_parser
 >>> from gbcore.cli.orbit import run
->>> argv = ["orbit", "--lambda", "1.2", "--periods", "6", "--n-theta", "24", "--n-zeta", "6"]
+>>> argv = ["orbit", "--lambda", "1.2", "--periods", "6", "--n-theta", "24",
+...         "--n-zeta", "6"]
 >>> out = run(build_parser("orbit").parse_args(argv))
 >>> out["outcome"], round(out["whirl_ratio"], 2)
 ('grows', 0.36)

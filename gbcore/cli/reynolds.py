@@ -3,7 +3,8 @@
 Examples
 --------
 >>> from gbcore.cli import main
->>> main(["reynolds", "--ps", "5", "--lam", "1", "--eps", "0.2", "--n-theta", "36", "--n-zeta", "12"])
+>>> main(["reynolds", "--ps", "5", "--lam", "1", "--eps", "0.2", "--n-theta",
+...       "36", "--n-zeta", "12"])
 full Reynolds equation, L/D = 1, P̄s = 5, Λs = 1 (orifice, λ = 1), Λ = 1, ε = 0.2
   load W̄          = 0.33701
   attitude φ0     = 3.789 deg

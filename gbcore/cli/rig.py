@@ -13,7 +13,8 @@ Examples
 --------
 >>> from gbcore.cli.app import build_parser
 >>> from gbcore.cli.rig import run
->>> out = run(build_parser("rig").parse_args(["rig", "table"]))       # Table I of the thesis
+>>> # Table I of the thesis
+>>> out = run(build_parser("rig").parse_args(["rig", "table"]))
 >>> out["action"], round(out["mean_clearance_in"], 5)
 ('table', 0.0013)
 """

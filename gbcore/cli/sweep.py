@@ -11,7 +11,9 @@ Examples
 --------
 >>> from gbcore.cli.app import build_parser
 >>> from gbcore.cli.sweep import run
->>> argv = ["sweep", "examples/rig.toml", "support_damping", "2000", "4000", "--speed", "30000"]      # N s/m
+>>> # N s/m
+>>> argv = ["sweep", "examples/rig.toml", "support_damping", "2000", "4000",
+...         "--speed", "30000"]
 >>> out = run(build_parser("sweep").parse_args(argv))
 >>> [round(r["first_onset_rpm"]) for r in out["rows"]]
 [29550, 35301]

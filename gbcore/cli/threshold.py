@@ -14,7 +14,8 @@ Examples
 --------
 >>> from gbcore.cli.app import build_parser
 >>> from gbcore.cli.threshold import run
->>> out = run(build_parser("threshold").parse_args(["threshold", "--kp", "10", "--cp", "10"]))
+>>> out = run(build_parser("threshold").parse_args(["threshold", "--kp", "10",
+...     "--cp", "10"]))
 >>> [(t["kind"], round(float(t["lambda"]), 3)) for t in out["thresholds"]]
 [('onset', 0.979)]
 """

@@ -2,8 +2,8 @@
 
 A design file with a ``[tolerances]`` table (``examples/rig-tolerances.toml``;
 the format: :mod:`gbcore.model.tolerance.spec`) is studied under its
-tolerances (:func:`gbcore.tolerance_study`): the unstable fraction at the
-operating speed with its confidence interval, the onset quantiles, the Sobol
+tolerances (:func:`gbcore.tolerance_study <gbcore.model.tolerance.study.tolerance_study>`): the
+unstable fraction at the operating speed with its confidence interval, the onset quantiles, the Sobol
 indices of the onset speed and every failed design with its reason.  The
 designs run on a Dask LocalCluster of ``--workers`` processes, or on the
 running scheduler given by ``--scheduler tcp://HOST:PORT``; with ``--out`` the
@@ -15,8 +15,8 @@ Examples
 --------
 >>> from gbcore.cli.app import build_parser
 >>> from gbcore.cli.tolerance import run
->>> args = build_parser("tolerance").parse_args(["tolerance", "examples/rig-tolerances.toml", "--samples", "2",
-...                                              "--scheduler", "synchronous"])
+>>> argv = ["tolerance", "examples/rig-tolerances.toml", "--samples", "2", "--scheduler", "synchronous"]
+>>> args = build_parser("tolerance").parse_args(argv)
 >>> out = run(args)
 >>> out["designs"], 0.0 <= out["unstable_fraction"] <= 1.0
 (14, True)

@@ -10,7 +10,8 @@ orbits turn from decaying to growing, against the full film's threshold.
 Examples
 --------
 >>> from gbcore.cli.app import build_parser
->>> args = build_parser("validity").parse_args(["validity", "--json"])    # run(args) computes the whole map
+>>> # run(args) computes the whole map
+>>> args = build_parser("validity").parse_args(["validity", "--json"])
 >>> args.command, args.orbits, args.json
 ('validity', False, True)
 """

@@ -7,7 +7,8 @@ one per chapter.
 Examples
 --------
 >>> from gbcore.ledger import entry
->>> e = entry("design.Q")                                 # the rotor mass group Q of section 3.4
+>>> # the rotor mass group Q of section 3.4
+>>> e = entry("design.Q")
 >>> e.thesis, round(e.book, 1), e.status
 (524.9, 525.4, 'agrees')
 """

@@ -4,7 +4,8 @@ Examples
 --------
 >>> from gbcore.ledger.counts import chapter_verdict, headline
 >>> from gbcore.ledger.registry import entry
->>> rows = [entry("film.below_lund"), entry("design.Q")]      # a prediction (differs) and an arithmetic check
+>>> # a prediction (differs) and an arithmetic check
+>>> rows = [entry("film.below_lund"), entry("design.Q")]
 >>> headline(rows)["predictions"]["total"], chapter_verdict(rows)
 (1, 'does not reproduce')
 """

@@ -66,7 +66,8 @@ Examples
 >>> from gbcore.ledger.registry import declared, entry
 >>> [c.id for c in declared("design")][:3]
 ['design.load', 'design.Q', 'design.mass_ratio']
->>> entry("rig.feeding_parameter").status                 # Λs of the rig: the thesis' 0.82 against 0.78
+>>> # Λs of the rig: the thesis' 0.82 against 0.78
+>>> entry("rig.feeding_parameter").status
 'differs'
 """
 from __future__ import annotations

@@ -4,7 +4,9 @@ JSON form (the rules of :mod:`gbcore.ledger.registry`'s docstring).
 Examples
 --------
 >>> from gbcore.ledger.values import compare
->>> compare(524.9, 525.375, 0.005, "relative"), compare(0.82, 0.780, 0.02, "relative")   # within 0.5 %, 2 %
+>>> # within 0.5 %, 2 %
+>>> compare(524.9, 525.375, 0.005, "relative"), compare(0.82, 0.780, 0.02,
+...     "relative")
 (True, False)
 """
 from __future__ import annotations

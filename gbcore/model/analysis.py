@@ -14,8 +14,8 @@ of a rigid rotor in flexibly supported sleeves, chapter 3) and carries its
 limits: a rigid rotor, translatory (cylindrical) whirl only, an isoelastic
 support with viscous damping.
 
-.. rubric:: Examples
-
+Examples
+--------
 >>> from gbcore import Bearing, analyse
 >>> a = analyse(Bearing.from_toml("examples/rig.toml"), speed_rpm=30000)
 >>> round(a.verdict.margin_rpm), round(a.verdict.margin_percent, 1)
@@ -43,14 +43,6 @@ The pieces one by one, on the rig (what :func:`analyse` does in order):
 >>> notes, valid = analysis_warnings(g, b, g.film_parameters(), search, found, v, "linearized")
 >>> valid, [" ".join(n.split()[:4]) for n in notes]      # ε₀ lies above where the linearized film is trusted
 (False, ['O-ring properties are the', 'for Λ in [0.01988,', 'ε0 = 0.321 exceeds'])
-
-Examples
---------
->>> from gbcore.model.analysis import analyse
->>> from gbcore.model.bearing import Bearing
->>> a = analyse(Bearing.from_toml("examples/rig.toml"), speed_rpm=30000)
->>> round(a.first_onset_rpm), a.verdict.stable, round(a.verdict.margin_rpm)
-(35399, True, 5399)
 """
 from __future__ import annotations
 

@@ -29,8 +29,8 @@ support stiffness K̄_p              k_p C / (p_a L D)                          
 support damping C̄_p                2 c_p C³ / (μ R² L D)                              section 4.1
 =================================  ================================================  ==========
 
-.. rubric:: Examples
-
+Examples
+--------
 The thesis' rig bearing on two 60° Viton O-rings at 45 psig:
 
 >>> from gbcore.model.bearing import Bearing, Gas, Support
@@ -44,10 +44,9 @@ The thesis' rig bearing on two 60° Viton O-rings at 45 psig:
 >>> round(g.speed_rpm_at(1.0))          # rpm at compressibility number Λ = 1
 60365
 
-Examples
---------
 >>> from gbcore.model.bearing import Bearing
->>> b = Bearing.from_toml("examples/rig.toml")           # the thesis' rig, in inch-lbf
+>>> # the thesis' rig, in inch-lbf
+>>> b = Bearing.from_toml("examples/rig.toml")
 >>> round(b.diameter, 4), round(b.groups().rotor_mass, 1)
 (0.0254, 1878.2)
 """

@@ -59,7 +59,8 @@ Examples
 --------
 >>> from gbcore.model.bearing_file import load_bearing
 >>> b = load_bearing("examples/rig.toml")
->>> round(b.clearance * 1e6, 2), b.support.label                # m × 1e6, the support's label
+>>> # m × 1e6, the support's label
+>>> round(b.clearance * 1e6, 2), b.support.label
 (33.02, '2 × viton 60 O-ring (thesis section 6.3, at 250 Hz)')
 """
 from __future__ import annotations

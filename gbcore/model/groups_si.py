@@ -29,9 +29,11 @@ The thesis' rig (R = 0.5 in, C = 0.0013 in, μ = 2.62e-9 reyn, p_a = 14.7 psi) a
 Examples
 --------
 >>> from gbcore.model.groups_si import compressibility, load
->>> round(compressibility(6321.4, 0.0127, 3.302e-5, 1.8064e-5, 101352.9), 4)   # Λ of the rig at 60,365 rpm
+>>> # Λ of the rig at 60,365 rpm
+>>> round(compressibility(6321.4, 0.0127, 3.302e-5, 1.8064e-5, 101352.9), 4)
 1.0
->>> round(load(12.677, 0.0254, 0.0254, 101352.9), 4)                             # W̄ of its 2.85 lbf
+>>> # W̄ of its 2.85 lbf
+>>> round(load(12.677, 0.0254, 0.0254, 101352.9), 4)
 0.1939
 """
 from __future__ import annotations

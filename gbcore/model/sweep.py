@@ -1,4 +1,5 @@
-"""A bearing analysed over the values of one quantity: :func:`sweep` and its :class:`Sweep`.
+"""A bearing analysed over the values of one quantity: :func:`~gbcore.model.sweep.sweep` and its
+:class:`~gbcore.model.sweep.Sweep`.
 
 The quantity is a field of :class:`gbcore.model.bearing.Bearing` (``clearance``,
 ``supply_gauge_pressure``, ...) or the support's ``support_stiffness`` (N/m) or
@@ -23,7 +24,9 @@ Examples
 --------
 >>> from gbcore.model.bearing import Bearing
 >>> from gbcore.model.sweep import sweep
->>> s = sweep(Bearing.from_toml("examples/rig.toml"), speed_rpm=30000, support_damping=[2000.0, 4000.0])  # N s/m
+>>> # N s/m
+>>> s = sweep(Bearing.from_toml("examples/rig.toml"), speed_rpm=30000,
+...           support_damping=[2000.0, 4000.0])
 >>> [round(a.first_onset_rpm) for a in s.analyses]
 [29550, 35301]
 """

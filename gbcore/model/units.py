@@ -29,8 +29,10 @@ viscosity, :data:`AIR_VISCOSITY_REYN` = 2.62e-9 reyn, which is the default.
 
 Examples
 --------
->>> from gbcore.model.units import compressibility_number, speed_rpm_from_compressibility
->>> round(compressibility_number(60365.0, radius_in=0.5, clearance_in=0.0013), 4)     # the rig at 60,365 rpm
+>>> from gbcore.model.units import compressibility_number
+>>> from gbcore.model.units import speed_rpm_from_compressibility
+>>> # the rig at 60,365 rpm
+>>> round(compressibility_number(60365.0, radius_in=0.5, clearance_in=0.0013), 4)
 1.0
 >>> round(speed_rpm_from_compressibility(0.5, radius_in=0.5, clearance_in=0.0013))
 30182

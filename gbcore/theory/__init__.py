@@ -11,7 +11,8 @@
 Examples
 --------
 >>> from gbcore.theory.film import FilmParameters, steady_state
->>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+>>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0,
+...                    feeding_parameter=1.0)
 >>> s = steady_state(p, compressibility=1.0, eps0=0.1)     # Λ = 1, ε0 = 0.1
 >>> round(float(s.load), 4), round(float(s.attitude_deg), 1)
 (0.1634, 3.9)

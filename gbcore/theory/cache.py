@@ -29,8 +29,8 @@ an entry copied to another key is never read: it is ignored, recomputed and
 replaced, with one :class:`CacheWarning` saying why.  (Pickle, which can run
 code as it loads, is thus given only bytes this user's gbcore wrote.)
 
-.. rubric:: Examples
-
+Examples
+--------
 >>> import os, tempfile
 >>> os.environ["GBCORE_CACHE"] = tempfile.mkdtemp()
 >>> calls = []
@@ -41,22 +41,6 @@ code as it loads, is thus given only bytes this user's gbcore wrote.)
 >>> square(3), square(3), len(calls)
 (9, 9, 1)
 >>> os.environ["GBCORE_CACHE"] = "off"
-
-Examples
---------
->>> import os, tempfile
->>> from gbcore.theory.cache import disk_cached, is_cached
->>> saved = os.environ.get("GBCORE_CACHE")
->>> os.environ["GBCORE_CACHE"] = tempfile.mkdtemp()          # a cache of its own for this example
->>> @disk_cached("square")
-... def square(x):
-...     return x * x
->>> square(3), is_cached("square", (3,)), is_cached("square", (4,))
-(9, True, False)
->>> if saved is None:                                          # the cache as it was
-...     del os.environ["GBCORE_CACHE"]
-... else:
-...     os.environ["GBCORE_CACHE"] = saved
 """
 from __future__ import annotations
 

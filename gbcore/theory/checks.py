@@ -10,8 +10,8 @@ thesis' cases, the command line); the command line only maps parameter names
 to its option names.  Numbers must be real numbers (``int``, ``float`` or a
 numpy scalar, never ``bool`` or a string); arrays must hold finite numbers.
 
-.. rubric:: Examples
-
+Examples
+--------
 >>> check_number("load W̄", 0.2, low=0.0, low_open=True)
 0.2
 >>> check_number("load W̄", -1.0, low=0.0, low_open=True)
@@ -24,16 +24,6 @@ ValueError: load W̄ must be a number > 0; got -1.0
 'orifice'
 >>> check_range("lambda_range", (0.2, 8.0))
 (0.2, 8.0)
-
-Examples
---------
->>> from gbcore.theory.checks import check_positive
->>> check_positive("length_to_diameter", 1)
-1.0
->>> check_positive("length_to_diameter", -1.0)
-Traceback (most recent call last):
-    ...
-ValueError: length_to_diameter must be a number > 0; got -1.0
 """
 from __future__ import annotations
 

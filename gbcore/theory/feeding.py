@@ -28,7 +28,8 @@ and P_0 ≡ 1.
 Examples
 --------
 >>> from gbcore.theory.feeding import feed_plane_solution
->>> f = feed_plane_solution(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+>>> f = feed_plane_solution(supply_pressure=5.0, length_to_diameter=1.0,
+...                         feeding_parameter=1.0)
 >>> round(f.feed_plane_pressure, 4), f.choked
 (2.1032, True)
 """

@@ -46,7 +46,8 @@ the last bit on the machines this was built on, and the tests hold them to 1e-12
 Examples
 --------
 >>> from gbcore.theory.film import FilmParameters, dynamic_coefficients
->>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+>>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0,
+...                    feeding_parameter=1.0)
 >>> K, C = dynamic_coefficients(p, compressibility=1.0, eps0=0.1, gamma=0.5)
 >>> K.shape, round(float(K[0, 0]), 4)         # K̄xx
 ((2, 2), 1.6698)

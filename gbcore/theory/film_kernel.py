@@ -37,7 +37,8 @@ Examples
 --------
 >>> from gbcore.theory.film import FilmParameters
 >>> from gbcore.theory.film_kernel import evaluate
->>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+>>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0,
+...                    feeding_parameter=1.0)
 >>> r = evaluate(p, [1.0], gamma=[0.5], eps0=0.1)
 >>> r.impedance.shape
 (1, 2, 2)

@@ -37,8 +37,10 @@ Examples
 >>> from gbcore.theory.full_film_search import search_full_film
 >>> from gbcore.theory.reynolds import ReynoldsGrid
 >>> from gbcore.theory.stability import SupportedRotor
->>> p, rotor = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), SupportedRotor(524.9, 0.1, 10.0, 10.0)
->>> r = search_full_film(p, rotor, (0.95, 1.0), (0.4, 0.5), load=0.2, grid=ReynoldsGrid(24, 6), extrapolate=False)
+>>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)
+>>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+>>> r = search_full_film(p, rotor, (0.95, 1.0), (0.4, 0.5), load=0.2,
+...                      grid=ReynoldsGrid(24, 6), extrapolate=False)
 >>> [(round(t.compressibility, 2), t.kind) for t in r.thresholds]
 [(0.96, 'onset')]
 """

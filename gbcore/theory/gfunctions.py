@@ -36,7 +36,8 @@ Examples
 --------
 >>> from gbcore.theory.feeding import feed_plane_solution
 >>> from gbcore.theory.gfunctions import g_functions
->>> feed = feed_plane_solution(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+>>> feed = feed_plane_solution(supply_pressure=5.0, length_to_diameter=1.0,
+...                            feeding_parameter=1.0)
 >>> g = g_functions(feed, length_to_diameter=1.0, compressibility=1.0, gamma=0.5)
 >>> g.zeta.shape, round(float(g.p0[0]), 4)
 ((11,), 2.1032)

@@ -51,9 +51,12 @@ which the source is smooth where a restrictor's flow stops.
 
 Examples
 --------
->>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
->>> b = ReynoldsBearing(length_to_diameter=1.0, supply_pressure=5.0, feeding_parameter=1.0)
->>> s = solve_reynolds(b, compressibility=1.0, eccentricity=0.2, grid=ReynoldsGrid(36, 12))
+>>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
+>>> from gbcore.theory.reynolds import solve_reynolds
+>>> b = ReynoldsBearing(length_to_diameter=1.0, supply_pressure=5.0,
+...                     feeding_parameter=1.0)
+>>> s = solve_reynolds(b, compressibility=1.0, eccentricity=0.2,
+...                    grid=ReynoldsGrid(36, 12))
 >>> round(s.load, 4), round(s.attitude_angle, 4)
 (0.337, 0.0661)
 """

@@ -55,20 +55,19 @@ and C̄ is the exact limit dZ̄/ds at s = 0.
 
 Everything is dimensionless in the thesis' groups.
 
-.. rubric:: Examples
-
+Examples
+--------
 >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
 >>> lin = linearize(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, 0.0, ReynoldsGrid(24, 6))
 >>> K, C = lin.coefficients(0.5)
 >>> bool(abs(K[0, 0] - K[1, 1]) < 1e-9 and abs(K[0, 1] + K[1, 0]) < 1e-9)   # isotropic at ε₀ = 0
 True
 
-Examples
---------
 >>> from gbcore.theory.film import FilmParameters
 >>> from gbcore.theory.reynolds import ReynoldsGrid
 >>> from gbcore.theory.reynolds_dynamic import full_dynamic_coefficients
->>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+>>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0,
+...                    feeding_parameter=1.0)
 >>> K, C = full_dynamic_coefficients(p, 1.0, 0.2, [0.5], grid=ReynoldsGrid(24, 6))
 >>> K.shape
 (1, 2, 2)

@@ -37,8 +37,8 @@ start and can be set against the eigenvalue.  Contact (:math:`1 - |e|` reaching 
 
 Everything is dimensionless in the thesis' groups.
 
-.. rubric:: Examples
-
+Examples
+--------
 The steady equilibrium is a fixed point of the integrated system:
 
 >>> from gbcore.theory.film import FilmParameters
@@ -50,16 +50,17 @@ The steady equilibrium is a fixed point of the integrated system:
 >>> bool(abs(system.rhs(0.0, system.equilibrium())).max() < 1e-9)
 True
 
-Examples
---------
 >>> from gbcore.theory.film import FilmParameters
 >>> from gbcore.theory.reynolds import ReynoldsGrid
 >>> from gbcore.theory.reynolds_dynamic import FullFilm
 >>> from gbcore.theory.stability import SupportedRotor
 >>> from gbcore.theory.transient import orbit
->>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2, grid=ReynoldsGrid(24, 6))
->>> o = orbit(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), compressibility=1.2, periods=6.0)
->>> o.outcome, round(float(o.whirl_ratio), 2)          # above the onset (Λ = 0.979) the orbit grows
+>>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                 load=0.2, grid=ReynoldsGrid(24, 6))
+>>> o = orbit(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), compressibility=1.2,
+...           periods=6.0)
+>>> # above the onset (Λ = 0.979) the orbit grows
+>>> o.outcome, round(float(o.whirl_ratio), 2)
 ('grows', 0.36)
 """
 from __future__ import annotations

@@ -11,7 +11,9 @@ Examples
 --------
 >>> from gbcore.thesis.cases import design_groups
 >>> from gbcore.model.analysis import analyse
->>> a = analyse(design_groups(support_stiffness=10.0, support_damping=10.0), lambda_range=(0.4, 2.5))
->>> round(float(a.first_onset.compressibility), 3)        # the design bearing of section 3.4 (K̄p = C̄p = 10)
+>>> a = analyse(design_groups(support_stiffness=10.0, support_damping=10.0),
+...             lambda_range=(0.4, 2.5))
+>>> # the design bearing of section 3.4 (K̄p = C̄p = 10)
+>>> round(float(a.first_onset.compressibility), 3)
 0.979
 """

@@ -11,7 +11,8 @@ The physics is :mod:`gbcore.theory.ausman`.
 Examples
 --------
 >>> from gbcore.thesis.appendix2 import fig4_system
->>> s = fig4_system(stiffness=1.0, damping=0.5, inertia_parameter=0.5)   # the paper's Fig. 4 system
+>>> # the paper's Fig. 4 system
+>>> s = fig4_system(stiffness=1.0, damping=0.5, inertia_parameter=0.5)
 >>> s.mode, s.load_parameter, s.mass_ratio
 ('conical', 0.2, 0.1)
 """

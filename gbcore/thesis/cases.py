@@ -17,7 +17,8 @@ the ledger.
 Examples
 --------
 >>> from gbcore.thesis.cases import TABLE_I, design_groups
->>> g = design_groups()                                   # section 3.4's design bearing
+>>> # section 3.4's design bearing
+>>> g = design_groups()
 >>> g.supply_pressure, g.load, g.rotor_mass, TABLE_I.rotor_weight_lbf
 (5.0, 0.2, 524.9, 5.7)
 """

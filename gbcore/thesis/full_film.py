@@ -14,8 +14,10 @@ missing onset.
 
 Examples
 --------
->>> from gbcore.thesis.full_film import DESIGN_WINDOW, RIG_WINDOW, design_first_onset
->>> DESIGN_WINDOW, RIG_WINDOW                             # the Λ windows searched on the full film
+>>> from gbcore.thesis.full_film import DESIGN_WINDOW, RIG_WINDOW
+>>> from gbcore.thesis.full_film import design_first_onset
+>>> # the Λ windows searched on the full film
+>>> DESIGN_WINDOW, RIG_WINDOW
 ((0.2, 10.0), (0.05, 3.0))
 """
 from __future__ import annotations

@@ -8,7 +8,8 @@ Everything is dimensionless.  Each function takes the film model (``film_model``
 Examples
 --------
 >>> from gbcore.thesis.maps import first_onset
->>> t = first_onset(5.0, 10.0, 10.0)                      # P̄s = 5, K̄p = 10, C̄p = 10
+>>> # P̄s = 5, K̄p = 10, C̄p = 10
+>>> t = first_onset(5.0, 10.0, 10.0)
 >>> round(float(t.compressibility), 3), t.mode
 (0.979, 'rotor')
 """

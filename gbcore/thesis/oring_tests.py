@@ -24,9 +24,13 @@ lbf/in, damping in lbf s/in, frequencies in c/s = Hz).
 
 Examples
 --------
->>> from gbcore.thesis.oring_tests import damping_from_bandwidth, stiffness_from_resonance
->>> m = 0.05                                             # equivalent mass, lbf s²/in
->>> round(stiffness_from_resonance(m, 250.0)), round(damping_from_bandwidth(m, 30.0), 2)   # lbf/in, lbf s/in
+>>> from gbcore.thesis.oring_tests import damping_from_bandwidth
+>>> from gbcore.thesis.oring_tests import stiffness_from_resonance
+>>> # equivalent mass, lbf s²/in
+>>> m = 0.05
+>>> k = stiffness_from_resonance(m, 250.0)          # at a 250 Hz resonance
+>>> c = damping_from_bandwidth(m, 30.0)             # of a 30 Hz bandwidth
+>>> round(k), round(c, 2)                           # lbf/in, lbf s/in
 (123370, 9.42)
 """
 from __future__ import annotations

@@ -16,7 +16,8 @@ Everything here is dimensionless (thesis groups).
 Examples
 --------
 >>> from gbcore.thesis.printout import PRINTOUT, printed_threshold
->>> len(PRINTOUT), round(printed_threshold(0), 3)          # Λ where the printed ERROR of block 1 changes sign
+>>> # Λ where the printed ERROR of block 1 changes sign
+>>> len(PRINTOUT), round(printed_threshold(0), 3)
 (2, 0.967)
 """
 from __future__ import annotations

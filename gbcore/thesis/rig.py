@@ -34,7 +34,8 @@ the chapter-6 results (the source/sink λ = 1.556 just unchokes them at 30 psig)
 Examples
 --------
 >>> from gbcore.thesis.rig import threshold_curve
->>> [round(t.speed_rpm) for t in threshold_curve("viton 60", [45.0, 55.0])]       # rpm at 45 and 55 psig
+>>> # rpm at 45 and 55 psig
+>>> [round(t.speed_rpm) for t in threshold_curve("viton 60", [45.0, 55.0])]
 [36658, 42190]
 """
 from __future__ import annotations

@@ -8,7 +8,8 @@ the rig's 42,500 rpm implies (:func:`efficiency_for_speed`).
 Examples
 --------
 >>> from gbcore.thesis.turbine import petroff_power_loss, turbine_balance_speed
->>> round(petroff_power_loss(30000.0, 1.0, 1.0, 0.0013), 2)     # in lbf/s of one bearing at 30,000 rpm
+>>> # in lbf/s of one bearing at 30,000 rpm
+>>> round(petroff_power_loss(30000.0, 1.0, 1.0, 0.0013), 2)
 15.62
 >>> round(turbine_balance_speed())                                # rpm
 171020

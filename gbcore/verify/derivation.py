@@ -43,7 +43,8 @@ by this module; nothing else in gbcore imports it.
 Examples
 --------
 >>> from gbcore.verify.derivation import velocity_profiles
->>> v = velocity_profiles()                               # eqs 2.1.5-2.1.6: Couette plus Poiseuille
+>>> # eqs 2.1.5-2.1.6: Couette plus Poiseuille
+>>> v = velocity_profiles()
 >>> str(v["u"])
 'U_0 - U_0*y/h + U_h*y/h - h*p_x*y/(2*mu) + p_x*y**2/(2*mu)'
 """

@@ -10,9 +10,12 @@ Examples
 >>> from gbcore.theory.film import FilmParameters
 >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor
 >>> from gbcore.verify.eigenvalues import modal_threshold
->>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
->>> lam, gam = modal_threshold(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), (0.9, 1.1), 0.45)
->>> round(float(lam), 3), round(float(gam), 3)            # the determinant's threshold: 0.979, 0.448
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                   load=0.2)
+>>> lam, gam = modal_threshold(film, SupportedRotor(524.9, 0.1, 10.0, 10.0),
+...                            (0.9, 1.1), 0.45)
+>>> # the determinant's threshold: 0.979, 0.448
+>>> round(float(lam), 3), round(float(gam), 3)
 (0.979, 0.448)
 """
 from __future__ import annotations

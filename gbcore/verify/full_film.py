@@ -21,17 +21,9 @@ The two cases are the design bearing of section 3.4 on the printout's support (K
 C̄_p = 10) and the chapter-6 rig at 45 psig on 60° Viton O-rings, both with their own
 loads; everything is dimensionless.
 
-.. rubric:: Examples
-
->>> static_limit_gap() < 1e-8
-True
-
 Examples
 --------
->>> from gbcore.theory.reynolds import ReynoldsGrid
->>> from gbcore.verify.full_film import static_limit_gap
->>> gap = static_limit_gap(eps0=0.3, compressibility=1.0, grid=ReynoldsGrid(24, 6))
->>> gap < 1e-3                                           # the dynamic coefficients at γ → 0 are the static slopes
+>>> static_limit_gap() < 1e-8
 True
 """
 from __future__ import annotations

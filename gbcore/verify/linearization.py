@@ -9,8 +9,10 @@ Examples
 --------
 >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
 >>> from gbcore.verify.linearization import compare_with_linearized
->>> c = compare_with_linearized(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, [0.1, 0.5], grid=ReynoldsGrid(36, 12))
->>> [round(float(g), 1) for g in c.load_gap_percent]      # % gap of the linearized load: small at ε0 = 0.1
+>>> c = compare_with_linearized(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, [0.1, 0.5],
+...                             grid=ReynoldsGrid(36, 12))
+>>> # % gap of the linearized load: small at ε0 = 0.1
+>>> [round(float(g), 1) for g in c.load_gap_percent]
 [-0.1, 3.0]
 """
 from __future__ import annotations

@@ -10,18 +10,12 @@ the linearization is weak (the rig at 45 psig, ε₀ ≈ 0.31).
 
 Everything is dimensionless.
 
-.. rubric:: Examples
-
->>> from gbcore.verify.full_film import design_case
->>> r = orbit_threshold(design_case())            # doctest: +SKIP
->>> abs(r.gap_percent) < 2                        # doctest: +SKIP
-True
-
 Examples
 --------
 >>> from gbcore.verify.full_film import design_case
 >>> from gbcore.verify.orbit_threshold import orbit_threshold
->>> t = orbit_threshold(design_case(), periods=8.0, bracket=(0.9, 1.05), width=0.1)
+>>> t = orbit_threshold(design_case(), periods=8.0, bracket=(0.9, 1.05),
+...                     width=0.1)
 >>> round(t.compressibility, 2), len(t.orbits)
 (0.96, 3)
 """

@@ -64,7 +64,8 @@ ROSS is imported lazily (:func:`import_ross`): ``import gbcore`` never imports i
 Examples
 --------
 >>> from gbcore.verify.ross_bridge import log_decrement
->>> round(log_decrement(-1.0 + 100.0j), 4)                # a decaying mode's logarithmic decrement
+>>> # a decaying mode's logarithmic decrement
+>>> round(log_decrement(-1.0 + 100.0j), 4)
 0.0628
 """
 from __future__ import annotations

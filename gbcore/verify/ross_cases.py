@@ -21,8 +21,8 @@ Examples
 --------
 >>> from gbcore.verify.ross_cases import CASES_BY_ID
 >>> c = CASES_BY_ID["ps2_kp3_cp1_rotor_onset"]
->>> c.figure, c.supply_pressure, c.support_stiffness, c.support_damping, c.lambda_bracket
-('Fig. 3.4.7', 2.0, 3.0, 1.0, (0.45, 0.75))
+>>> c.figure, c.supply_pressure, c.support_stiffness, c.support_damping
+('Fig. 3.4.7', 2.0, 3.0, 1.0)
 """
 from __future__ import annotations
 

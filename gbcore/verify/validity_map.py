@@ -17,8 +17,10 @@ linearized one it lies; the results are cached on disk.  Everything is dimension
 Examples
 --------
 >>> from gbcore.verify.validity_map import bearing_points
->>> p, = bearing_points(5.0, 0.2, supports=((10.0, 10.0),))     # the design bearing, K̄p = C̄p = 10
->>> round(p.gap_percent, 1)                                     # % gap of the full film's first onset
+>>> # the design bearing, K̄p = C̄p = 10
+>>> p, = bearing_points(5.0, 0.2, supports=((10.0, 10.0),))
+>>> # % gap of the full film's first onset
+>>> round(p.gap_percent, 1)
 0.5
 """
 from __future__ import annotations

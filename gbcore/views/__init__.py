@@ -9,7 +9,8 @@ Examples
 >>> import matplotlib.pyplot as plt
 >>> from gbcore.views.explore import film_view
 >>> from gbcore.views.plotting.film import plot_film_explorer
->>> fig = plot_film_explorer(film_view(supply_pressure=2.0))      # the film explorer's figure at P̄s = 2
+>>> # the film explorer's figure at P̄s = 2
+>>> fig = plot_film_explorer(film_view(supply_pressure=2.0))
 >>> type(fig).__name__
 'Figure'
 >>> plt.close(fig)

@@ -7,7 +7,8 @@ reconstructed (none of them involves the film model).
 Examples
 --------
 >>> from gbcore.ledger.registry import entry
->>> e = entry("design.c_over_k")                          # the support's c/k times, s
+>>> # the support's c/k times, s
+>>> e = entry("design.c_over_k")
 >>> e.thesis, [round(x, 5) for x in e.book], e.status
 ([0.00056, 0.00016, 9e-05], [0.00056, 0.00016, 9e-05], 'agrees')
 """

@@ -43,7 +43,7 @@ def design(supply_pressure: float = 5.0, variant: film.ModelVariant = film.REFER
 
 @lru_cache(maxsize=None)
 def hydrostatic(supply_pressure: float, variant_key: str = "reference") -> float:
-    """Hydrostatic film stiffness of the design bearing (cached); ``variant_key`` a key of :data:`film.VARIANTS`."""
+    """Hydrostatic film stiffness of the design bearing (cached); ``variant_key`` a key of :data:`gbcore.theory.film.VARIANTS`."""
     return film.hydrostatic_stiffness(design(supply_pressure, film.VARIANTS[variant_key]))
 
 

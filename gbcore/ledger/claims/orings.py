@@ -263,7 +263,7 @@ CALIBRATION_ERROR = math.hypot(DISPLACEMENT_CALIBRATION, FORCE_CALIBRATION)
 @lru_cache(maxsize=None)
 def energy_vs_bandwidth() -> dict:
     """Summaries of the Monte-Carlo reduction study with reading errors only (cached): viscous O-ring with the
-    worked example's k and c, and the frequency-dependent 60° nitrile of :func:`support_at`."""
+    worked example's k and c, and the frequency-dependent 60° nitrile of :func:`~gbcore.thesis.oring_tests.support_at`."""
     w = WORKED_EXAMPLE
     viscous = ViscousSupport(w.stiffness(), w.damping_bandwidth())
     rubber = support_at("nitrile 60")
@@ -273,11 +273,11 @@ def energy_vs_bandwidth() -> dict:
 
 @lru_cache(maxsize=None)
 def energy_vs_bandwidth_calibrated(calibration_error: float = CALIBRATION_ERROR) -> dict:
-    """The same study with the per-test force and displacement calibration error (:data:`CALIBRATION_ERROR`).
+    """The same study with the per-test force and displacement calibration error (``CALIBRATION_ERROR``).
 
     Both errors scale the amplitudes of one resonance curve by one factor, which the bandwidth
     method (a ratio) does not see and the energy method (absolute force over absolute
-    amplitude) does; they enter as :func:`reduction_error_study`'s per-curve ``force_error``.
+    amplitude) does; they enter as :func:`~gbcore.thesis.oring_tests.reduction_error_study`'s per-curve ``force_error``.
     """
     w = WORKED_EXAMPLE
     viscous = ViscousSupport(w.stiffness(), w.damping_bandwidth())

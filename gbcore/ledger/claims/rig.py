@@ -16,7 +16,8 @@ points are not checkable.
 Examples
 --------
 >>> from gbcore.ledger.registry import entry
->>> e = entry("rig.Q")                                    # Q of the rig: printed 1920, recomputed from Table I
+>>> # Q of the rig: printed 1920, recomputed from Table I
+>>> e = entry("rig.Q")
 >>> e.thesis, round(e.book), e.status
 (1920.0, 1878, 'differs')
 """

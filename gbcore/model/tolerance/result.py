@@ -24,7 +24,8 @@
 Examples
 --------
 >>> from gbcore.model.tolerance.result import wilson_interval
->>> [round(x, 3) for x in wilson_interval(5, 100)]        # 5 unstable designs of 100
+>>> # 5 unstable designs of 100
+>>> [round(x, 3) for x in wilson_interval(5, 100)]
 [0.022, 0.112]
 """
 from __future__ import annotations

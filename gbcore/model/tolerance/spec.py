@@ -18,19 +18,12 @@ The quantity at both ends of its range must make a valid bearing (C_D ≤ 1, a
 clearance below the radius, ...): that is checked when the table is read, so
 that no design of a study can be non-physical.  Every error names the key.
 
-.. rubric:: Examples
-
+Examples
+--------
 >>> from gbcore.model.tolerance.spec import parse_tolerances
 >>> t, = parse_tolerances({"clearance": {"distribution": "normal", "relative_sd": 0.03, "truncate_sd": 3}})
 >>> t.key, t.low, t.high
 ('clearance', 0.91, 1.09)
-
-Examples
---------
->>> from gbcore.model.tolerance.spec import parse_tolerances
->>> t = parse_tolerances({"clearance": {"distribution": "normal", "relative_sd": 0.02, "truncate_sd": 3.0}})
->>> t
-(Tolerance(key='clearance', distribution='normal', width=0.02, truncate_sd=3.0),)
 """
 from __future__ import annotations
 

@@ -24,7 +24,8 @@ arguments computes only the chunks that are missing.
 Examples
 --------
 >>> from gbcore.model.tolerance.study import tolerance_study
->>> r = tolerance_study("examples/rig-tolerances.toml", samples=2, seed=0, scheduler="synchronous", progress=False)
+>>> r = tolerance_study("examples/rig-tolerances.toml", samples=2, seed=0,
+...                     scheduler="synchronous", progress=False)
 >>> r.samples, r.designs, round(r.operating_rpm)
 (2, 14, 30000)
 """

@@ -8,7 +8,8 @@ join later included, loads the kernel as it starts, from numba's on-disk cache
 Examples
 --------
 >>> from gbcore.model.tolerance.worker import warm
->>> warm()                      # the film kernel is loaded (from numba's cache once it is compiled)
+>>> # the film kernel is loaded (from numba's cache once it is compiled)
+>>> warm()
 True
 """
 from __future__ import annotations

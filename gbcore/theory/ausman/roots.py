@@ -3,7 +3,8 @@
 Examples
 --------
 >>> from gbcore.theory.ausman.roots import bairstow
->>> sorted(round(float(r.real), 6) for r in bairstow([1.0, -3.0, 2.0]))     # x² - 3x + 2
+>>> # x² - 3x + 2
+>>> sorted(round(float(r.real), 6) for r in bairstow([1.0, -3.0, 2.0]))
 [1.0, 2.0]
 """
 from __future__ import annotations

@@ -7,7 +7,8 @@ characteristic polynomial and the equivalent first-order state matrix.
 Examples
 --------
 >>> from gbcore.theory.ausman.system import WhirlSystem, characteristic_polynomial
->>> s = WhirlSystem("translatory", load_parameter=0.2, inertia_parameter=0.1)      # a rigid support
+>>> # a rigid support
+>>> s = WhirlSystem("translatory", load_parameter=0.2, inertia_parameter=0.1)
 >>> characteristic_polynomial(s, compressibility=1.0).shape
 (7,)
 """

@@ -5,7 +5,8 @@ Examples
 >>> from gbcore.theory.ausman.system import WhirlSystem
 >>> from gbcore.theory.ausman.zones import whirl_zones
 >>> s = WhirlSystem("translatory", load_parameter=0.2, inertia_parameter=0.1)
->>> [round(z.onset, 3) for z in whirl_zones(s, h_range=(0.2, 16.0), n=40, energy=False)]
+>>> [round(z.onset, 3) for z in whirl_zones(s, h_range=(0.2, 16.0), n=40,
+...                                         energy=False)]
 [1.755, 10.094]
 """
 from __future__ import annotations

@@ -22,9 +22,12 @@ Examples
 --------
 >>> from gbcore.theory.film import FilmParameters
 >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, thresholds
->>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
->>> rotor = SupportedRotor(rotor_mass=524.9, mass_ratio=0.1, support_stiffness=10.0, support_damping=10.0)
->>> [(t.kind, t.mode, round(float(t.compressibility), 3)) for t in thresholds(film, rotor, (0.4, 2.5))]
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                   load=0.2)
+>>> rotor = SupportedRotor(rotor_mass=524.9, mass_ratio=0.1,
+...                        support_stiffness=10.0, support_damping=10.0)
+>>> [(t.kind, t.mode, round(float(t.compressibility), 3))
+...  for t in thresholds(film, rotor, (0.4, 2.5))]
 [('onset', 'rotor', 0.979)]
 """
 from .boundaries import BoundaryCurve, BoundaryMap, Unresolved, trace_boundaries

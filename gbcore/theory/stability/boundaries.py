@@ -11,8 +11,10 @@ Examples
 --------
 >>> from gbcore.theory.film import FilmParameters
 >>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
->>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
->>> curves = trace_boundaries(film, 524.9, 0.1, support_damping=10.0, kp_range=(5.0, 20.0),
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                   load=0.2)
+>>> curves = trace_boundaries(film, 524.9, 0.1, support_damping=10.0,
+...                           kp_range=(5.0, 20.0),
 ...                          lambda_range=(0.5, 2.0), n_seeds=2)
 >>> [(c.whirl, len(c.support_stiffness) > 2) for c in curves]
 [('forward', True)]

@@ -4,8 +4,10 @@ Examples
 --------
 >>> from gbcore.theory.film import FilmParameters
 >>> from gbcore.theory.stability import LoadedFilm
->>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
->>> [round(float(e), 4) for e in film.eccentricity([0.5, 1.0, 2.0])]      # ε0 follows the load W̄ = 0.2
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                   load=0.2)
+>>> # ε0 follows the load W̄ = 0.2
+>>> [round(float(e), 4) for e in film.eccentricity([0.5, 1.0, 2.0])]
 [0.1231, 0.1219, 0.118]
 """
 from __future__ import annotations

@@ -14,9 +14,12 @@ Examples
 >>> from gbcore.theory.stability import SupportedRotor, mode_functions
 >>> from gbcore.theory.stability.mode_kernel import mode_function_point
 >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
->>> Z = np.array([[2.0 + 1.0j, 0.5], [-0.5, 2.0 + 1.0j]])      # a film impedance Z̄ = K̄ + jγC̄
->>> f = mode_function_point(Z, 1.0, 0.5, rotor, 0)              # the same number as numpy's path
->>> round(f.real, 6), round(f.imag, 6), bool(np.isclose(f, mode_functions(Z, 1.0, 0.5, rotor)[0], rtol=1e-12))
+>>> # a film impedance Z̄ = K̄ + jγC̄
+>>> Z = np.array([[2.0 + 1.0j, 0.5], [-0.5, 2.0 + 1.0j]])
+>>> # the same number as numpy's path
+>>> f = mode_function_point(Z, 1.0, 0.5, rotor, 0)
+>>> same = np.isclose(f, mode_functions(Z, 1.0, 0.5, rotor)[0], rtol=1e-12)
+>>> round(f.real, 6), round(f.imag, 6), bool(same)
 (-0.046666, 0.089985, True)
 """
 from __future__ import annotations

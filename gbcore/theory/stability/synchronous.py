@@ -3,10 +3,14 @@
 Examples
 --------
 >>> from gbcore.theory.film import FilmParameters
->>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, synchronous_whirl_speeds
->>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
->>> speeds = synchronous_whirl_speeds(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), n=40)
->>> {k: round(v, 3) for k, v in speeds.items()}          # Λ of the two synchronous whirl speeds
+>>> from gbcore.theory.stability import LoadedFilm, SupportedRotor
+>>> from gbcore.theory.stability import synchronous_whirl_speeds
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                   load=0.2)
+>>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+>>> speeds = synchronous_whirl_speeds(film, rotor, n=40)
+>>> # Λ of the two synchronous whirl speeds
+>>> {k: round(v, 3) for k, v in speeds.items()}
 {'lower': 0.441, 'upper': 4.065}
 """
 from __future__ import annotations

@@ -25,8 +25,10 @@ Examples
 --------
 >>> from gbcore.theory.stability import SupportedRotor, determinant
 >>> import numpy as np
->>> rotor = SupportedRotor(rotor_mass=524.9, mass_ratio=0.1, support_stiffness=10.0, support_damping=10.0)
->>> Z = np.array([[2.0 + 1.0j, 0.5], [-0.5, 2.0 + 1.0j]])      # a film impedance Z̄ = K̄ + jγC̄
+>>> rotor = SupportedRotor(rotor_mass=524.9, mass_ratio=0.1,
+...                        support_stiffness=10.0, support_damping=10.0)
+>>> # a film impedance Z̄ = K̄ + jγC̄
+>>> Z = np.array([[2.0 + 1.0j, 0.5], [-0.5, 2.0 + 1.0j]])
 >>> complex(np.round(determinant(Z, 1.0, 0.5, rotor), 3))
 (-43.791-35.772j)
 """

@@ -28,9 +28,12 @@ anti-phase).
 Examples
 --------
 >>> from gbcore.theory.film import FilmParameters
->>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, search_thresholds
->>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
->>> s = search_thresholds(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), (0.4, 2.5))
+>>> from gbcore.theory.stability import LoadedFilm, SupportedRotor
+>>> from gbcore.theory.stability import search_thresholds
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                   load=0.2)
+>>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+>>> s = search_thresholds(film, rotor, (0.4, 2.5))
 >>> [round(float(t.gamma), 3) for t in s.thresholds], s.unresolved
 ([0.448], ())
 """

@@ -16,7 +16,8 @@ Examples
 >>> from gbcore.theory.film import FilmParameters
 >>> from gbcore.theory.stability import LoadedFilm
 >>> from gbcore.theory.stability.validity import validity_along
->>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                   load=0.2)
 >>> v = validity_along(film, [0.2, 1.0, 8.0])
 >>> v.valid, round(v.max_eccentricity, 3)
 (True, 0.123)

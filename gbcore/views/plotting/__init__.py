@@ -16,7 +16,8 @@ Examples
 --------
 >>> import matplotlib.pyplot as plt
 >>> from gbcore.views.plotting.film import plot_load_curves
->>> fig = plot_load_curves([0.5, 1.0, 2.0], {"P̄s = 5": [0.15, 0.16, 0.17]}, title="load against Λ")
+>>> fig = plot_load_curves([0.5, 1.0, 2.0], {"P̄s = 5": [0.15, 0.16, 0.17]},
+...                        title="load against Λ")
 >>> [ax.get_title() for ax in fig.axes]
 ['load against Λ']
 >>> plt.close(fig)

@@ -4,7 +4,8 @@ Examples
 --------
 >>> import matplotlib.pyplot as plt
 >>> from gbcore.views.plotting.ausman import plot_locus
->>> fig = plot_locus(load_parameters=(0.1, 0.2))           # Fig. 3: the journal's locus as H rises
+>>> # Fig. 3: the journal's locus as H rises
+>>> fig = plot_locus(load_parameters=(0.1, 0.2))
 >>> type(fig).__name__
 'Figure'
 >>> plt.close(fig)

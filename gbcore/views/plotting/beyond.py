@@ -13,9 +13,12 @@ Examples
 >>> from gbcore.theory.stability import SupportedRotor
 >>> from gbcore.theory.transient import orbit
 >>> from gbcore.views.plotting.beyond import contact
->>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2, grid=ReynoldsGrid(24, 6))
->>> o = orbit(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), compressibility=1.2, periods=6.0)
->>> fig = contact(o)                                      # where the growing whirl goes
+>>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                 load=0.2, grid=ReynoldsGrid(24, 6))
+>>> o = orbit(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), compressibility=1.2,
+...           periods=6.0)
+>>> # where the growing whirl goes
+>>> fig = contact(o)
 >>> type(fig).__name__
 'Figure'
 >>> plt.close(fig)

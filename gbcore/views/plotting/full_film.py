@@ -10,9 +10,12 @@ Examples
 >>> from gbcore.theory.film import FilmParameters
 >>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
 >>> from gbcore.views.plotting.full_film import map_against_linearized
->>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
->>> curves = trace_boundaries(film, 524.9, 0.1, 10.0, kp_range=(5.0, 20.0), lambda_range=(0.5, 2.0), n_seeds=2)
->>> fig = map_against_linearized({10.0: curves}, {}, (5.0, 20.0), (0.5, 2.0))   # no full-film map drawn here
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                   load=0.2)
+>>> curves = trace_boundaries(film, 524.9, 0.1, 10.0, kp_range=(5.0, 20.0),
+...                           lambda_range=(0.5, 2.0), n_seeds=2)
+>>> # no full-film map drawn here
+>>> fig = map_against_linearized({10.0: curves}, {}, (5.0, 20.0), (0.5, 2.0))
 >>> len(fig.axes)
 2
 >>> plt.close(fig)

@@ -10,7 +10,8 @@ Examples
 >>> from gbcore.ledger.registry import entry
 >>> from gbcore.views.plotting.ledger import plot_overview
 >>> rows = [entry("film.below_lund")]
->>> fig = plot_overview(rows, {"film.below_lund": 1}, {"film": "The gas film"}, ["reference"])
+>>> fig = plot_overview(rows, {"film.below_lund": 1}, {"film": "The gas film"},
+...                     ["reference"])
 >>> type(fig).__name__
 'Figure'
 >>> plt.close(fig)

@@ -6,7 +6,8 @@ Examples
 >>> import matplotlib.pyplot as plt
 >>> from gbcore.thesis.oring_tests import fig513_points
 >>> from gbcore.views.plotting.orings import plot_frequency_trend
->>> fig = plot_frequency_trend(fig513_points())           # Fig. 5.1.3: stiffness and damping against frequency
+>>> # Fig. 5.1.3: stiffness and damping against frequency
+>>> fig = plot_frequency_trend(fig513_points())
 >>> type(fig).__name__
 'Figure'
 >>> plt.close(fig)

@@ -3,9 +3,11 @@
 Examples
 --------
 >>> import matplotlib.pyplot as plt
->>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
+>>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
+>>> from gbcore.theory.reynolds import solve_reynolds
 >>> from gbcore.views.plotting.reynolds import pressure_field
->>> s = solve_reynolds(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, 0.2, grid=ReynoldsGrid(36, 12))
+>>> s = solve_reynolds(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, 0.2,
+...                    grid=ReynoldsGrid(36, 12))
 >>> fig = pressure_field(s)
 >>> type(fig).__name__
 'Figure'

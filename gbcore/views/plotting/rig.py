@@ -10,7 +10,8 @@ Examples
 >>> from gbcore.thesis.rig import film_stiffness_lbf_in
 >>> from gbcore.views.plotting.rig import plot_film_stiffness
 >>> psig = [30.0, 45.0, 60.0]
->>> fig = plot_film_stiffness(psig, {0.6: film_stiffness_lbf_in(psig)})    # Fig. 6.2.1
+>>> # Fig. 6.2.1
+>>> fig = plot_film_stiffness(psig, {0.6: film_stiffness_lbf_in(psig)})
 >>> type(fig).__name__
 'Figure'
 >>> plt.close(fig)

@@ -10,9 +10,12 @@ Examples
 >>> from gbcore.theory.film import FilmParameters
 >>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
 >>> from gbcore.views.plotting.ross import plot_keyed_thresholds
->>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
->>> curves = trace_boundaries(film, 524.9, 0.1, 10.0, kp_range=(5.0, 20.0), lambda_range=(0.5, 2.0), n_seeds=2)
->>> fig = plot_keyed_thresholds(curves, {}, [], title="the film at the whirl frequency alone")
+>>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
+...                   load=0.2)
+>>> curves = trace_boundaries(film, 524.9, 0.1, 10.0, kp_range=(5.0, 20.0),
+...                           lambda_range=(0.5, 2.0), n_seeds=2)
+>>> fig = plot_keyed_thresholds(curves, {}, [],
+...                             title="the film at the whirl frequency alone")
 >>> type(fig).__name__
 'Figure'
 >>> plt.close(fig)

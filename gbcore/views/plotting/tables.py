@@ -11,7 +11,8 @@ book number in them is typed by hand.
 Examples
 --------
 >>> from gbcore.views.plotting.tables import Table
->>> t = Table(("Λ", "ε0"), [(0.5, 0.1231), (1.0, 0.1219)], caption="the design bearing at W̄ = 0.2")
+>>> t = Table(("Λ", "ε0"), [(0.5, 0.1231), (1.0, 0.1219)],
+...           caption="the design bearing at W̄ = 0.2")
 >>> print(t.text())
 the design bearing at W̄ = 0.2
 Λ        ε0

@@ -8,7 +8,8 @@ Examples
 >>> import matplotlib.pyplot as plt
 >>> from gbcore.model.tolerance.study import tolerance_study
 >>> from gbcore.views.plotting.tolerance import plot_onset_histogram
->>> study = tolerance_study("examples/rig-tolerances.toml", samples=2, seed=0, scheduler="synchronous", progress=False)
+>>> study = tolerance_study("examples/rig-tolerances.toml", samples=2, seed=0,
+...                         scheduler="synchronous", progress=False)
 >>> fig = plot_onset_histogram(study)
 >>> type(fig).__name__
 'Figure'

@@ -8,9 +8,12 @@ with the thesis (the reference verdict).
 Examples
 --------
 >>> from gbcore.views.plotting.verdict import chapter_verdict_markdown
->>> md = chapter_verdict_markdown("design")                # Markdown, shown at the end of the chapter's Overview
->>> md.data.startswith('<div class="chapter-verdict">'), "makes no prediction" in md.data
-(True, True)
+>>> # Markdown, shown at the end of the chapter's Overview
+>>> md = chapter_verdict_markdown("design")
+>>> md.data.startswith('<div class="chapter-verdict">')
+True
+>>> "makes no prediction" in md.data
+True
 """
 from __future__ import annotations
 

@@ -51,7 +51,8 @@ module's ``*_for_page`` function returns that one.
 Examples
 --------
 >>> from gbcore.views.widgets import live_kernel, slider
->>> live_kernel()                                         # no reader's kernel behind this process
+>>> # no reader's kernel behind this process
+>>> live_kernel()
 False
 >>> slider("Λ", 1.0, 0.1, 5.0, 0.1).value
 1.0

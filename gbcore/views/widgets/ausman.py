@@ -3,7 +3,8 @@
 Examples
 --------
 >>> from gbcore.views.widgets.ausman import static_axes
->>> [(a.keyword, len(a.values)) for a in static_axes()]   # the static page's states: τ' × ν'
+>>> # the static page's states: τ' × ν'
+>>> [(a.keyword, len(a.values)) for a in static_axes()]
 [('stiffness', 6), ('damping', 4)]
 """
 from __future__ import annotations

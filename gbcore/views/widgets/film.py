@@ -3,7 +3,8 @@
 Examples
 --------
 >>> from gbcore.views.widgets.film import film_explorer
->>> e = film_explorer()                                   # the live form: sliders that recompute with gbcore
+>>> # the live form: sliders that recompute with gbcore
+>>> e = film_explorer()
 >>> sorted(e.controls)[:3]
 ['compressibility', 'eccentricity', 'feeding_parameter']
 """

@@ -3,7 +3,8 @@
 Examples
 --------
 >>> from gbcore.views.widgets.live import dropdown, log_slider
->>> log_slider("K̄p", 10.0, -1.0, 2.0).value, dropdown("support", ["viton 60", "nitrile 60"], "viton 60").value
+>>> choice = dropdown("support", ["viton 60", "nitrile 60"], "viton 60")
+>>> log_slider("K̄p", 10.0, -1.0, 2.0).value, choice.value
 (10.0, 'viton 60')
 """
 from __future__ import annotations

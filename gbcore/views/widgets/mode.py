@@ -3,7 +3,8 @@
 Examples
 --------
 >>> from gbcore.views.widgets.mode import for_page
->>> for_page(lambda **kw: "live", lambda **kw: "static")     # executed outside a reader's kernel: the static form
+>>> # executed outside a reader's kernel: the static form
+>>> for_page(lambda **kw: "live", lambda **kw: "static")
 'static'
 """
 from __future__ import annotations

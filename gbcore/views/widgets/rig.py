@@ -3,7 +3,8 @@
 Examples
 --------
 >>> from gbcore.views.widgets.rig import static_axes
->>> [a.keyword for a in static_axes()]                    # the static page's states: support × supply pressure
+>>> # the static page's states: support × supply pressure
+>>> [a.keyword for a in static_axes()]
 ['material', 'gauge_psi']
 """
 from __future__ import annotations
