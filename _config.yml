@@ -34,6 +34,9 @@ latex:
 sphinx:
   # The API reference (book/api.md): autodoc and autosummary read the docstrings, numpydoc their format.
   extra_extensions: [sphinx.ext.autodoc, sphinx.ext.autosummary, numpydoc]
+  # A module docstring's Examples (and other numpydoc sections) drawn as numpydoc draws a function's: a rubric.
+  local_extensions:
+    module_sections: book/api
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
@@ -61,8 +64,9 @@ sphinx:
     # book order; Sphinx numbers nothing (no book-wide "Figure 15"), and a reference names its figure
     # ({ref}`Fig. 3.4.8 <fig-3-4-8>`).
     numfig: false
-    # API reference: one page (book/api.md), signatures without type hints (the numpydoc sections carry
-    # the types), members in source order, no member tables of their own.
+    # API reference: one page per module, written by book/api/generate.py and listed in _toc.yml (autosummary
+    # only draws the layer pages' tables of modules and generates nothing), signatures without type hints (the
+    # numpydoc sections carry the types), members in source order, no member tables of their own.
     autosummary_generate: false
     autodoc_typehints: none
     autodoc_member_order: bysource

@@ -79,3 +79,13 @@ def test_the_api_pages_are_the_generated_ones():
     modules = {".".join(p.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__") for p in MODULES}
     layers = {f"gbcore.{layer}" for layer in gen.LAYERS}
     assert documented == modules - layers - {"gbcore", "gbcore.__main__"}
+
+
+def test_a_module_docstrings_examples_section_is_drawn_as_a_rubric():
+    """(a section of its own on every module page would be a duplicate target named "examples")"""
+    spec = importlib.util.spec_from_file_location("module_sections", ROOT / "book" / "api" / "module_sections.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    lines = ["Text.", "", "Discretisation", "--------------", "A grid.", "", "Examples", "--------", ">>> 1", "1"]
+    assert module.rubrics(lines) == ["Text.", "", "Discretisation", "--------------", "A grid.", "",
+                                     ".. rubric:: Examples", "", ">>> 1", "1"]

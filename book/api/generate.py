@@ -135,8 +135,10 @@ def automodule(module: str) -> str:
     return "```{eval-rst}\n" + "\n".join(lines) + "\n```\n"
 
 
-def table(names: list[str]) -> str:
-    return "```{eval-rst}\n.. autosummary::\n\n" + "".join(f"   {n}\n" for n in names) + "```\n"
+def table(names: list[str], current: str | None = None) -> str:
+    """An autosummary table of ``names`` (relative to the page's module, or to ``current``)."""
+    head = f".. currentmodule:: {current}\n\n" if current else ""
+    return "```{eval-rst}\n" + head + ".. autosummary::\n\n" + "".join(f"   {n}\n" for n in names) + "```\n"
 
 
 def relative(modules: list[str]) -> list[str]:
@@ -150,8 +152,9 @@ def module_page(module: str) -> str:
     if short in DOCUMENTED_BY_PACKAGE.get(package, []):
         names = reexported(module)
         if names:
+            # (the table is read in its package, where its names and the names their summaries cite are documented)
             text += (f"\nIts public names are imported by {{py:mod}}`{package}` and documented on its page:\n\n"
-                     + table([f"{package}.{n}" for n in names]))
+                     + table(names, current=package))
     if is_package(module):
         text += "\n## Its modules\n\n" + table(relative(submodules(module)))
     return text
@@ -168,7 +171,9 @@ def layer_page(layer: str) -> str:
 def toc_entries(package: str, indent: str) -> str:
     text = ""
     for module in submodules(package):
-        text += f"{indent}- file: book/api/{page_name(module)}\n"
+        # (in the navigation a module is named relative to its package, under which it is listed: the full
+        # names, all alike in their first words, would be cut off where they differ)
+        text += f"{indent}- file: book/api/{page_name(module)}\n{indent}  title: {module.rsplit('.', 1)[1]}\n"
         if is_package(module):
             text += f"{indent}  sections:\n" + toc_entries(module, indent + "    ")
     return text

@@ -22,7 +22,7 @@ from .conftest import FULL_PAGE_SCREENSHOTS, ROOT, SCREENSHOTS
 
 EXPLORER_HEADING = "## Explore it yourself"
 VIEWPORT = {"width": 1280, "height": 900}
-#: a full-page screenshot taller than this is clipped to its top (the API reference is very long)
+#: a full-page screenshot taller than this is clipped to its top (a guard: no page should be as tall)
 MAX_SCREENSHOT_PX = 60_000
 
 #: JavaScript errors of the theme that break nothing the book uses, allowed by exact text:
@@ -30,12 +30,11 @@ MAX_SCREENSHOT_PX = 60_000
 #: into every page, so the second `const THEBE_JS_URL` is a redeclaration.
 KNOWN_THEME_ERRORS = {"Identifier 'THEBE_JS_URL' has already been declared"}
 
-#: the tallest a page may be at 1280 px (a reader scrolls it): the ledger page, and every other page but the API
-#: reference's pages (one per layer of the package: a reference is searched, not read through)
+#: the tallest a page may be at 1280 px (a reader scrolls it): the ledger page, and every other page (the API
+#: reference's pages included: one per module of the package)
 LEDGER_PAGE = "notebooks/ledger"
 MAX_LEDGER_PX = 15_000
 MAX_PAGE_PX = 20_000
-API_PAGES = "book/api/"
 #: the part of the table of contents whose chapters each open with an Overview ending in the verdict line
 CHAPTERS_PART = "The thesis, chapter by chapter"
 
@@ -145,12 +144,17 @@ RELEASE_STICKY_CSS = (".bd-header-article, header.bd-header, .bd-header { positi
 
 
 def toc_pages() -> list[str]:
+    """Every page of the table of contents, sections of sections included (the API reference's module pages)."""
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
     pages = [toc["root"]]
+
+    def walk(entries):
+        for e in entries:
+            pages.append(e["file"])
+            walk(e.get("sections", []))
+
     for part in toc.get("parts", []):
-        for ch in part.get("chapters", []):
-            pages.append(ch["file"])
-            pages += [s["file"] for s in ch.get("sections", [])]
+        walk(part.get("chapters", []))
     return pages
 
 
@@ -161,9 +165,7 @@ def chapter_pages() -> list[str]:
             for ch in part.get("chapters", [])]
 
 
-def height_limit(page: str) -> int | None:
-    if page.startswith(API_PAGES):
-        return None
+def height_limit(page: str) -> int:
     return MAX_LEDGER_PX if page == LEDGER_PAGE else MAX_PAGE_PX
 
 
@@ -262,7 +264,7 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
         if FULL_PAGE_SCREENSHOTS:
             screenshot(pg, page)
         height, limit = pg.evaluate(HEIGHT_JS), height_limit(page)
-        assert limit is None or height <= limit, f"the page is {height:,} px tall at 1280 px, over {limit:,}"
+        assert height <= limit, f"the page is {height:,} px tall at 1280 px, over {limit:,}"
     finally:
         ctx.close()
     assert not foreign, f"requests to another host: {foreign}"
