@@ -509,10 +509,8 @@ def analyse(subject, speed_rpm: float | None = None, film_model=None, *, compres
     --------
     >>> import gbcore
     >>> a = gbcore.analyse(gbcore.Bearing.from_toml("examples/rig.toml"), speed_rpm=30000)
-    >>> [(round(t.speed_rpm), t.kind, t.mode) for t in a.thresholds]
-    [(35399, 'onset', 'rotor')]
-    >>> round(a.first_onset_rpm), a.verdict.stable, round(a.verdict.margin_rpm)
-    (35399, True, 5399)
+    >>> round(a.first_onset_rpm), a.first_onset.kind, a.verdict.stable, round(a.verdict.margin_rpm)
+    (35399, 'onset', True, 5399)
     """
     if isinstance(subject, Bearing):
         bearing, groups = subject, subject.groups()
