@@ -35,10 +35,12 @@ sphinx:
   # The API reference (book/api.md): autodoc and autosummary read the docstrings, numpydoc their format.
   extra_extensions: [sphinx.ext.autodoc, sphinx.ext.autosummary, numpydoc]
   # (numfig off for good: Jupyter Book's LaTeX extension turns it on again on every build; glue_figure: a figure
-  # pasted from another page's glued image, the introduction's heat map; see each file)
+  # pasted from another page's glued image, the introduction's heat map; module_sections: a module docstring's
+  # Examples (and other numpydoc sections) drawn as numpydoc draws a function's, a rubric; see each file)
   local_extensions:
     numfig_off: book/_ext
     glue_figure: book/_ext
+    module_sections: book/api
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
@@ -66,8 +68,9 @@ sphinx:
     # book order; Sphinx numbers nothing (no book-wide "Figure 15"), and a reference names its figure
     # ({ref}`Fig. 3.4.8 <fig-3-4-8>`).
     numfig: false
-    # API reference: one page (book/api.md), signatures without type hints (the numpydoc sections carry
-    # the types), members in source order, no member tables of their own.
+    # API reference: one page per module, written by book/api/generate.py and listed in _toc.yml (autosummary
+    # only draws the layer pages' tables of modules and generates nothing), signatures without type hints (the
+    # numpydoc sections carry the types), members in source order, no member tables of their own.
     autosummary_generate: false
     autodoc_typehints: none
     autodoc_member_order: bysource

@@ -3,6 +3,12 @@
 :func:`ledger` is what ``python -m gbcore ledger`` and the book call.  Computed cold, it hands the
 claims of :data:`PARALLEL_PREFIXES` to a fresh interpreter that fills the shared results cache
 (:mod:`gbcore.theory.cache`) while this process computes the others.
+
+Examples
+--------
+>>> from gbcore.ledger.compute import ledger
+>>> [(e.id, e.status) for e in ledger("design")][:2]
+[('design.load', 'agrees'), ('design.Q', 'agrees')]
 """
 from __future__ import annotations
 
@@ -95,6 +101,13 @@ def ledger(chapter: str | None = None) -> list[Entry]:
     full film's transient orbits and the full-film judge's searches) are computed by a second Python process
     while this one computes the rest; their values reach this process through the cache (a value the worker
     could not compute is computed, and its failure reported, here).
+
+    Examples
+    --------
+    >>> from gbcore.ledger.compute import ledger
+    >>> rows = ledger("design")
+    >>> len(rows) > 0, sorted({e.chapter for e in rows})
+    (True, ['design'])
     """
     claims = declared(chapter)
     tasks = worker_tasks(claims)

@@ -1,4 +1,14 @@
-"""Counting the ledger: each datum scored once, and the headline of the predictions by form and outcome."""
+"""Counting the ledger: each datum scored once, and the headline of the predictions by form and outcome.
+
+Examples
+--------
+>>> from gbcore.ledger.counts import chapter_verdict, headline
+>>> from gbcore.ledger.registry import entry
+>>> # a prediction (differs) and an arithmetic check
+>>> rows = [entry("film.below_lund"), entry("design.Q")]
+>>> headline(rows)["predictions"]["total"], chapter_verdict(rows)
+(1, 'does not reproduce')
+"""
 from __future__ import annotations
 
 import math
@@ -152,6 +162,14 @@ def summary(entries: list[Entry]) -> dict:
     on the claim) and ``not judged``; ``by_model[judge]["total"]`` sums the chapters.  ``kinds``
     counts the rows of every other kind (never evidence).  ``models`` describes each judge and
     lists the parameters it fitted (empty: judged at the thesis' own inputs).
+
+    Examples
+    --------
+    >>> from gbcore.ledger.compute import ledger
+    >>> from gbcore.ledger.counts import summary
+    >>> s = summary(ledger("design"))
+    >>> sorted(s)[:4]
+    ['by_model', 'chapters', 'full_film', 'headline']
     """
     preds = [e for e in entries if e.kind == "prediction"]
     by_model = {}

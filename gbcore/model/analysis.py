@@ -14,8 +14,8 @@ of a rigid rotor in flexibly supported sleeves, chapter 3) and carries its
 limits: a rigid rotor, translatory (cylindrical) whirl only, an isoelastic
 support with viscous damping.
 
-.. rubric:: Examples
-
+Examples
+--------
 >>> from gbcore import Bearing, analyse
 >>> a = analyse(Bearing.from_toml("examples/rig.toml"), speed_rpm=30000)
 >>> round(a.verdict.margin_rpm), round(a.verdict.margin_percent, 1)
@@ -504,6 +504,13 @@ def analyse(subject, speed_rpm: float | None = None, film_model=None, *, compres
     film : {"linearized", "full"}
         Lund's linearized film (default), or each threshold polished on the full Reynolds equation
         (:func:`gbcore.theory.reynolds_dynamic.full_film_thresholds`; the synchronous speeds and ε₀ stay linearized).
+
+    Examples
+    --------
+    >>> import gbcore
+    >>> a = gbcore.analyse(gbcore.Bearing.from_toml("examples/rig.toml"), speed_rpm=30000)
+    >>> round(a.first_onset_rpm), a.first_onset.kind, a.verdict.stable, round(a.verdict.margin_rpm)
+    (35399, 'onset', True, 5399)
     """
     if isinstance(subject, Bearing):
         bearing, groups = subject, subject.groups()

@@ -12,6 +12,14 @@ each first onset is kept in the results cache.
 The first onset is the lowest threshold of the window; a window that opens unstable (its lowest
 threshold a cessation), or a search that could not resolve part of it, is an error, never a
 missing onset.
+
+Examples
+--------
+>>> from gbcore.thesis.full_film import DESIGN_WINDOW, RIG_WINDOW
+>>> from gbcore.thesis.full_film import design_first_onset
+>>> # the Λ windows searched on the full film
+>>> DESIGN_WINDOW, RIG_WINDOW
+((0.2, 10.0), (0.05, 3.0))
 """
 from __future__ import annotations
 
