@@ -1,20 +1,25 @@
-"""Computing the whole ledger: the claims in this process, and the slowest in a second one.
+"""Computing the whole ledger: the claims in this process, and the slowest shared with a second one.
 
 :func:`ledger` is what ``python -m gbcore ledger`` and the book call.  Computed cold, it hands the
-claims of :data:`PARALLEL_PREFIXES` to a fresh interpreter that fills the shared results cache
-(:mod:`gbcore.theory.cache`) while this process computes the others.
+values of :func:`worker_tasks` to a fresh interpreter that fills the shared results cache
+(:mod:`gbcore.theory.cache`) while this process computes the others; when this process is done
+with its own, it takes the worker's tasks from the other end of the list.  Each task is claimed
+by creating a file of its own (:func:`claim_task`), so that no value is computed twice, whatever
+the number of tasks and however their costs fall.
 """
 from __future__ import annotations
 
 import os
+import shutil
+import tempfile
 
 from ..theory.cache import cache_dir
 from .registry import Claim, Entry, _book_value, _load_claims, _REGISTRY, declared, evaluate
 
-#: claims computed by a second process when the ledger is computed cold: the ROSS cross-checks (ROSS's import
-#: and the five thresholds, ~13 s) and the full film's checks (its transient orbits, ~4 s); the second process
-#: also computes every value of the ``full film`` judge (its own searches, ~50 s), so that this one computes the
-#: rest meanwhile
+#: claims shared with a second process when the ledger is computed cold: the ROSS cross-checks (ROSS's import
+#: and the five thresholds, ~13 s) and the full film's checks (its transient orbits, ~4 s); with every value of
+#: the ``full film`` judge (its own searches, ~50 s) they are the second process's list, which this one joins
+#: from the other end once the rest is computed
 PARALLEL_PREFIXES = ("ross.", "verify.full_film.")
 #: the judge whose values the second process computes for every claim
 PARALLEL_JUDGE = "full film"
@@ -26,15 +31,32 @@ def _own_judges(c: Claim) -> list[str]:
     return [m for m, j in c.judges.items() if j.same_as is None]
 
 
+def claim_task(claims_dir: str, n: int) -> bool:
+    """Claim task ``n`` of a ledger's shared list: True for the one process that creates its claim file first.
+
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     claim_task(d, 3), claim_task(d, 3), claim_task(d, 4)
+    (True, False, True)
+    """
+    try:
+        os.close(os.open(os.path.join(claims_dir, f"{int(n)}.claimed"), os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+    except FileExistsError:
+        return False
+    return True
+
+
 def _worker_main(argv=None) -> int:
-    """Entry point of the worker process: compute the named ``id<TAB>judge`` values into the shared disk cache."""
+    """Entry point of the worker process: ``CLAIMS_DIR id<TAB>judge ...``; computes, from the front of the list,
+    every value it can claim (:func:`claim_task`) into the shared disk cache."""
     import sys
 
-    tasks = list(sys.argv[1:] if argv is None else argv)
+    args = list(sys.argv[1:] if argv is None else argv)
+    claims_dir, tasks = args[0], args[1:]
     _load_claims()
-    for task in tasks:
+    for n, task in enumerate(tasks):
         i, _, m = task.partition("\t")
-        if i in _REGISTRY:
+        if i in _REGISTRY and claim_task(claims_dir, n):
             try:
                 _book_value(i, m)
             except Exception:  # the main process computes it again and reports the failure
@@ -50,15 +72,16 @@ def _cached(c: Claim, judges=None) -> bool:
     return all(is_cached("ledger-claim", (c.id, m), {}) for m in (judges or _own_judges(c)))
 
 
-def _start_worker(tasks: list):
-    """A fresh interpreter computing ``tasks`` (``(id, judge)`` pairs) into the disk cache (None if it cannot be
-    started)."""
+def _start_worker(claims_dir: str, tasks: list):
+    """A fresh interpreter computing the ``tasks`` (``(id, judge)`` pairs) it claims in ``claims_dir`` into the
+    disk cache (None if it cannot be started)."""
     import subprocess
     import sys
 
     try:
         return subprocess.Popen([sys.executable, "-c", "import sys; from gbcore.ledger.compute import "
-                                 "_worker_main; sys.exit(_worker_main())", *(f"{i}\t{m}" for i, m in tasks)],
+                                 "_worker_main; sys.exit(_worker_main())", claims_dir,
+                                 *(f"{i}\t{m}" for i, m in tasks)],
                                 stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     except OSError:
         return None
@@ -92,14 +115,16 @@ def ledger(chapter: str | None = None) -> list[Entry]:
     """Compute the ledger now: every claim's live book values and statuses.
 
     With the disk cache on and more than one CPU, the values of ``worker_tasks`` (ROSS, with its import, the
-    full film's transient orbits and the full-film judge's searches) are computed by a second Python process
-    while this one computes the rest; their values reach this process through the cache (a value the worker
-    could not compute is computed, and its failure reported, here).
+    full film's transient orbits and the full-film judge's searches) are shared with a second Python process:
+    it takes them from the front of the list while this one computes the rest, and then takes them from the
+    back, each claimed once (:func:`claim_task`).  The worker's values reach this process through the cache (a
+    value the worker could not compute is computed, and its failure reported, here).
     """
     claims = declared(chapter)
     tasks = worker_tasks(claims)
     waiting = {i for i, _ in tasks}
-    worker = _start_worker(tasks) if tasks else None
+    claims_dir = tempfile.mkdtemp(prefix="gbcore-ledger-") if tasks else None
+    worker = _start_worker(claims_dir, tasks) if tasks else None
     try:
         done = {}
         for c in claims:
@@ -108,14 +133,24 @@ def ledger(chapter: str | None = None) -> list[Entry]:
             else:                 # this process's share of a claim the worker also computes for
                 for m in _own_judges(c):
                     if (c.id, m) not in tasks:
-                        try:
-                            _book_value(c.id, m)
-                        except Exception:   # evaluate() below computes it again and reports the failure
-                            pass
+                        _try_value(c.id, m)
         if worker is not None:
+            for n in reversed(range(len(tasks))):      # the worker's tasks it has not yet claimed, from the back
+                if worker.poll() is None and claim_task(claims_dir, n):
+                    _try_value(*tasks[n])
             worker.wait()
         return [done[c.id] if c.id in done else evaluate(c) for c in claims]
     finally:
         if worker is not None and worker.poll() is None:
             worker.kill()
             worker.wait()
+        if claims_dir is not None:
+            shutil.rmtree(claims_dir, ignore_errors=True)
+
+
+def _try_value(claim_id: str, judge: str) -> None:
+    """Compute one value into the cache; a failure is left for :func:`evaluate` to compute again and report."""
+    try:
+        _book_value(claim_id, judge)
+    except Exception:
+        pass
