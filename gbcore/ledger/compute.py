@@ -121,7 +121,9 @@ def ledger(chapter: str | None = None) -> list[Entry]:
     value the worker could not compute is computed, and its failure reported, here).
     """
     claims = declared(chapter)
-    tasks = worker_tasks(claims)
+    # the worker's own kind first (ROSS, with its import), so that this process, joining from the back, need not
+    # import ROSS too
+    tasks = sorted(worker_tasks(claims), key=lambda t: not t[0].startswith(PARALLEL_PREFIXES))
     waiting = {i for i, _ in tasks}
     claims_dir = tempfile.mkdtemp(prefix="gbcore-ledger-") if tasks else None
     worker = _start_worker(claims_dir, tasks) if tasks else None
