@@ -2,10 +2,10 @@
 
 ``--cp`` takes one or several support dampings; all are traced in one call on
 one shared film grid.  ``--out`` writes the traced points as CSV (checked before
-anything is computed).  ``--film full`` maps the full Reynolds film instead: every
-threshold of the full film on the speed lines of ``--kp-count`` support stiffnesses
-spread over ``--kp-range``, the film shared by all of them
-(:func:`gbcore.theory.full_film_search.full_film_map`).
+anything is computed).  ``--film full`` maps the full Reynolds film instead: its threshold
+curves traced through folds (:func:`gbcore.theory.full_film_trace.trace_full_film`), each
+reported at ``--kp-count`` support stiffnesses spread over ``--kp-range`` and at its folds
+in K̄p, one scan of the film shared by every C̄p.
 """
 from __future__ import annotations
 
@@ -46,41 +46,42 @@ MAX_KP_COUNT = 64
 def add_full_film_arguments(p) -> None:
     """``--film`` and ``--kp-count`` (the full-film map)."""
     p.add_argument("--film", choices=("linearized", "full"), default="linearized",
-                   help="the film: Lund's linearized ph, traced by continuation (default), or the full Reynolds "
-                        "equation, searched on --kp-count speed lines (reference theory only; about a minute)")
+                   help="the film: Lund's linearized ph (default) or the full Reynolds equation (reference theory "
+                        "only; about a minute a curve); both traced by continuation through folds")
     p.add_argument("--kp-count", type=int, default=12,
-                   help=f"with --film full: speed lines searched, log-spaced over --kp-range (2 to {MAX_KP_COUNT}); "
-                        "default 12")
+                   help=f"with --film full: the K̄p, log-spaced over --kp-range, at which each traced curve's "
+                        f"thresholds are polished and reported (2 to {MAX_KP_COUNT}); default 12")
 
 
 def run_full_film(args, cps, params, kp_range, lam_range, gam_range) -> dict:
-    """``map --film full``: the full film's thresholds over K̄p, one shared film for every C̄p and K̄p."""
+    """``map --film full``: the full film's threshold curves traced through folds, one shared scan for every C̄p."""
     import numpy as np
 
-    from ..theory.full_film_search import FullFilmScan, full_film_map
+    from ..theory.full_film_search import FullFilmScan
+    from ..theory.full_film_trace import trace_full_film
     from . import check_size
 
     n = check_size("--kp-count", args.kp_count, MAX_KP_COUNT, low=2)
     kps = np.geomspace(kp_range[0], kp_range[1], n)
     scan = FullFilmScan.build(params, lam_range, gam_range, load=args.load)
-    rows, curves, unresolved = [], [], []
+    rows, curves, folds, unresolved = [], [], [], []
     for cp in cps:
-        m = full_film_map(params, args.rotor_mass, args.mass_ratio, cp, kps, lam_range, gam_range, scan=scan)
-        for c in m.curves:
+        tr = trace_full_film(scan, args.rotor_mass, args.mass_ratio, cp, kp_range, kps)
+        for c in tr:
             i = len(curves)
-            label = "upper" if np.mean([md.startswith("bearing") for md in c["mode"]]) > 0.5 else "lower"
-            curves.append({"segment": i, "cp": cp, "boundary": label, "whirl": c["whirl"],
-                           "ends": ["sampled", "sampled"], "n_points": len(c["kp"]), "kp_min": min(c["kp"]),
-                           "kp_max": max(c["kp"]), "lambda_min": min(c["lambda"]), "lambda_max": max(c["lambda"])})
-            rows += [{"segment": i, "boundary": label, "whirl": c["whirl"], "cp": cp, "kp": k, "lambda": lam,
-                      "gamma": g, "kind": kd, "mode": md, "eps0": e}
-                     for k, lam, g, kd, md, e in zip(c["kp"], c["lambda"], c["gamma"], c["kind"], c["mode"],
-                                                     c["eps0"])]
-        unresolved += [{"cp": cp, "kp": float(k), "message": "; ".join(s.problems())}
-                       for k, s in zip(m.support_stiffness, m.searches) if not s.complete]
+            path = c.path
+            curves.append({"segment": i, "cp": cp, "boundary": c.label, "whirl": c.whirl, "ends": list(c.ends),
+                           "n_points": len(c.thresholds), "kp_min": float(path[:, 2].min()),
+                           "kp_max": float(path[:, 2].max()), "lambda_min": float(path[:, 0].min()),
+                           "lambda_max": float(path[:, 0].max()), "folds": [f.as_dict() for f in c.folds]})
+            folds += [{"segment": i, "cp": cp, "boundary": c.label, **f.as_dict()} for f in c.folds]
+            rows += [{"segment": i, "boundary": c.label, "whirl": c.whirl, "cp": cp, "kp": float(k),
+                      "lambda": t.compressibility, "gamma": t.gamma, "kind": t.kind, "mode": f"{t.mode}/{t.branch}",
+                      "eps0": t.eccentricity} for k, t in zip(c.support_stiffness, c.thresholds)]
+        unresolved += [{"cp": cp, "message": p} for p in tr.problems()]
     return {"cp": cps, "film_model": args.film_model, "film": "full", "out": args.out, "kp": [float(k) for k in kps],
-            "curves": curves, "points": rows, "unresolved": unresolved, "valid": not unresolved,
-            "warnings": [f"C̄p = {u['cp']:g}, K̄p = {u['kp']:.4g}: {u['message']}" for u in unresolved]}
+            "curves": curves, "points": rows, "folds": folds, "unresolved": unresolved, "valid": not unresolved,
+            "warnings": [f"C̄p = {u['cp']:g}: {u['message']}" for u in unresolved]}
 
 
 def run(args) -> dict:
@@ -146,11 +147,15 @@ def fmt(out: dict) -> str:
              f"{', full film' if out.get('film') == 'full' else ''}): {len(out['curves'])} boundary curve(s)"]
     for c in out["curves"]:
         gap = " — GAP at an end (continuation failed)" if "gap" in c["ends"] else ""
-        gap += " (sampled on the K̄p speed lines)" if "sampled" in c["ends"] else ""
         lines.append(f"  [{c['segment']}] C̄p = {c['cp']:g} {c['boundary']:<5} {c['whirl']:<8} {c['n_points']:>4} "
                      f"points, K̄p {c['kp_min']:.4g}-{c['kp_max']:.4g}, Λ {c['lambda_min']:.4g}-"
                      f"{c['lambda_max']:.4g}{gap}")
+        lines += [f"      fold in K̄p ({f['turn']}) at K̄p = {f['kp']:.6g}, Λ = {f['lambda']:.6g}, γ = {f['gamma']:.4g}"
+                  for f in c.get("folds", [])]
     for u in out["unresolved"]:
+        if "kp" not in u:
+            lines.append(f"  UNRESOLVED at C̄p = {u['cp']:g}: {u['message']}")
+            continue
         at = f", Λ = {u['lambda']:.4g}" if "lambda" in u else ""
         lines.append(f"  UNRESOLVED at C̄p = {u['cp']:g} near K̄p = {u['kp']:.4g}{at}: {u['message']}")
     if out["out"]:

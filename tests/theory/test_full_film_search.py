@@ -88,6 +88,10 @@ def test_map_film_full_cli():
                    "--lambda-range", "0.8", "1.3", "--gamma-range", *map(str, GAMMAS), timeout=300)
     assert out["film"] == "full" and out["valid"] and len(out["points"]) == 2
     assert all(0.8 <= p["lambda"] <= 1.3 for p in out["points"])
+    # traced: one curve crossing the window, ended by the window at both ends, no fold inside it
+    (c,) = out["curves"]
+    assert c["ends"] == ["domain", "domain"] and c["folds"] == [] and out["folds"] == []
+    assert c["kp_min"] <= 5.0 and c["kp_max"] >= 20.0
     bad = cli("map", "--film", "full", "--kp-count", "1")
     assert bad.returncode == 2 and "--kp-count" in bad.stderr and "Traceback" not in bad.stderr
 
