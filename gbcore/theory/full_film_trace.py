@@ -104,6 +104,9 @@ class FullFilmCurve:
     positions, fold_positions : ndarray
         Where each threshold and each fold lies along ``path`` (a fractional index: 2.5 is halfway from
         point 2 to point 3), to draw the curve through both in order.
+    edges : tuple of (position, K̄_p, Λ)
+        Where the curve leaves the window through one of its Λ bounds (on the fine grid at that Λ,
+        extrapolated as the folds): the ends of the curve as drawn.
     unresolved : tuple of str
         Points of the curve that could not be polished onto the fine grid, or folds that could not be
         located, each in words.
@@ -119,13 +122,15 @@ class FullFilmCurve:
     ends: tuple
     positions: np.ndarray
     fold_positions: np.ndarray
+    edges: tuple = ()
     unresolved: tuple = ()
 
     def line(self) -> tuple:
         """(K̄p, Λ) of the thresholds and folds in order along the curve: the curve as drawn."""
         pts = sorted([(p, t.compressibility, k) for p, t, k in zip(self.positions, self.thresholds,
                                                                       self.support_stiffness)]
-                     + [(p, f.compressibility, f.support_stiffness) for p, f in zip(self.fold_positions, self.folds)])
+                     + [(p, f.compressibility, f.support_stiffness) for p, f in zip(self.fold_positions, self.folds)]
+                     + [(p, lam, k) for p, k, lam in self.edges])
         return np.array([k for _, _, k in pts]), np.array([lam for _, lam, _ in pts])
 
     @property
@@ -428,6 +433,16 @@ def _report(scan, q, mb, cp, whirl, pts, ends, kps) -> FullFilmCurve:
             except ValueError as exc:
                 unresolved.append(f"the fold near K̄p = {path[i, 2]:.6g}, Λ = {path[i, 0]:.6g} could not be "
                                   f"located ({exc})")
+    edges = []
+    (lo, hi) = scan.lambda_range
+    for i, j in ((0, 1), (len(path) - 1, len(path) - 2)):
+        bound = lo if path[i, 0] < lo else hi if path[i, 0] > hi else None
+        if bound is None or len(path) < 2:
+            continue
+        try:
+            edges.append(_edge(scan, q, mb, cp, whirl, path[j], path[i], bound, float(i)))
+        except ValueError as exc:
+            unresolved.append(f"where the curve leaves the window at Λ = {bound:g} ({exc})")
     from .stability.system import mode_shape, null_vector
 
     modes = []
@@ -435,4 +450,20 @@ def _report(scan, q, mb, cp, whirl, pts, ends, kps) -> FullFilmCurve:
         r = _rotor(q, mb, float(kp), cp)
         modes.append(mode_shape(null_vector(scan.coarse.impedance(lam, gam), lam, gam, r), mb).mode)
     return FullFilmCurve(float(cp), whirl, path, tuple(modes), np.array(at), tuple(found), tuple(folds), tuple(ends),
-                         np.array(where), np.array(fold_where), tuple(unresolved))
+                         np.array(where), np.array(fold_where), tuple(edges), tuple(unresolved))
+
+
+def _edge(scan, q, mb, cp, whirl, inside, outside, lam, position) -> tuple:
+    """(position, K̄p, Λ) of the curve at the window's bound Λ = ``lam``, between two traced points."""
+    from .stability.system import WHIRL_SENSES
+
+    k = WHIRL_SENSES.index(whirl)
+    t = (lam - inside[0]) / (outside[0] - inside[0])
+    gam = inside[1] + t * (outside[1] - inside[1])
+    u = math.log10(inside[2]) + t * (math.log10(outside[2]) - math.log10(inside[2]))
+    gc, uc = _at_lambda(scan.coarse, lam, gam, u, q, mb, cp, k)
+    if scan.coarse is scan.fine:
+        return position, 10.0 ** uc, lam
+    gf, uf = _at_lambda(scan.fine, lam, gc, uc, q, mb, cp, k)
+    kf, kc = 10.0 ** uf, 10.0 ** uc
+    return position, (kf + (kf - kc) / 3.0 if scan.extrapolate else kf), lam
