@@ -47,20 +47,25 @@ def validity_map(vmap, percents=(5.0, 10.0)):
     return fig
 
 
-def _full_curves(ax, full_maps):
-    for cp, m in full_maps.items():
+def _full_curves(ax, full_curves):
+    for cp, curves in full_curves.items():
         col = colour(DAMPING_COLOURS, cp)
-        for c in m.curves:
+        for c in curves:
             mode = "bearing" if np.mean([md.startswith("bearing") for md in c["mode"]]) > 0.5 else "rotor"
-            ax.plot(c["kp"], c["lambda"], MODE_STYLES[mode], marker="o", ms=4, color=col, lw=1.5)
+            kp, lam = c["line"]
+            ax.plot(kp, lam, MODE_STYLES[mode], color=col, lw=1.5)
+            ax.plot(c["kp"], c["lambda"], "o", ms=4, color=col)
+            for f in c["folds"]:
+                ax.plot([f["kp"]], [f["lambda"]], "D", ms=7, mfc="white", mec=col, mew=1.5, zorder=5)
 
 
-def map_against_linearized(linearized_maps: dict, full_maps: dict, kp_range, lambda_range):
-    """A map of section 3.4 on the linearized film (left, traced) and on the full film (right, sampled speed lines).
+def map_against_linearized(linearized_maps: dict, full_curves: dict, kp_range, lambda_range):
+    """A map of section 3.4 on the linearized film (left) and on the full film (right), both traced through folds.
 
-    ``linearized_maps``: {C̄p: BoundaryMap} (:func:`gbcore.thesis.maps.boundaries`); ``full_maps``:
-    {C̄p: FullFilmMap} (:func:`gbcore.verify.validity_map.figure_map`).  On the right the
-    linearized curves are repeated in thin grey for comparison.
+    ``linearized_maps``: {C̄p: BoundaryMap} (:func:`gbcore.thesis.maps.boundaries`); ``full_curves``:
+    {C̄p: traced curves} (:func:`gbcore.thesis.full_film.design_curves`): circles are the thresholds
+    polished on the full film, open diamonds its folds in K̄p.  On the right the linearized curves are
+    repeated in thin grey for comparison.
     """
     from .stability import plot_stability_map
 
@@ -70,7 +75,7 @@ def map_against_linearized(linearized_maps: dict, full_maps: dict, kp_range, lam
     for curves in linearized_maps.values():
         for c in curves:
             a1.plot(c.support_stiffness, c.compressibility, "-", color="0.75", lw=1.0, zorder=1)
-    _full_curves(a1, full_maps)
+    _full_curves(a1, full_curves)
     a1.set_xscale("log")
     a1.set_xlim(*kp_range)
     a1.set_ylim(0.0, lambda_range[1])
@@ -78,9 +83,10 @@ def map_against_linearized(linearized_maps: dict, full_maps: dict, kp_range, lam
     a1.set_xlabel("support stiffness K̄p")
     a0.set_title("linearized film", fontsize=10)
     a1.set_title("full film (grey: linearized)", fontsize=10)
-    handles = [proxy(f"C̄p = {cp:g}", color=colour(DAMPING_COLOURS, cp), lw=2.5) for cp in full_maps]
-    handles += [proxy("solid: rotor mode"), proxy("dashed: bearing mode", ls="--")]
-    fig.legend(handles=handles, loc="outside lower center", ncol=4, frameon=False, fontsize=_FS_SMALL)
+    handles = [proxy(f"C̄p = {cp:g}", color=colour(DAMPING_COLOURS, cp), lw=2.5) for cp in full_curves]
+    handles += [proxy("solid: rotor mode"), proxy("dashed: bearing mode", ls="--"),
+                proxy("fold in K̄p", ls="none", marker="D", ms=7, mfc="white")]
+    fig.legend(handles=handles, loc="outside lower center", ncol=3, frameon=False, fontsize=_FS_SMALL)
     return fig
 
 
