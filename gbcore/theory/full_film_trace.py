@@ -26,6 +26,20 @@ Three steps:
    of thresholds at fixed K̄_p is not defined there.
 
 Everything is dimensionless in the thesis' groups.
+
+Examples
+--------
+One curve of the design bearing (P̄s = 5, C̄p = 10) traced over K̄p = 5-20 and reported at both ends:
+
+>>> from gbcore.theory.full_film_search import FullFilmScan
+>>> from gbcore.verify.full_film import design_case
+>>> c = design_case()
+>>> scan = FullFilmScan.build(c.params, (0.8, 1.3), (0.1, 0.8), load=c.load)
+>>> (curve,) = trace_full_film(scan, 524.9, 0.1, 10.0, (5.0, 20.0), [5.0, 20.0], n_seeds=1)
+>>> [(float(k), round(t.compressibility, 3)) for k, t in zip(curve.support_stiffness, curve.thresholds)]
+[(20.0, 0.943), (5.0, 1.163)]
+>>> curve.folds, curve.ends          # no fold in this window: the curve leaves it at both ends
+((), ('domain', 'domain'))
 """
 from __future__ import annotations
 
@@ -346,15 +360,7 @@ def trace_full_film(scan: ffs.FullFilmScan, rotor_mass: float, mass_ratio: float
 
     Examples
     --------
-    >>> from gbcore.theory.full_film_search import FullFilmScan
-    >>> from gbcore.verify.full_film import design_case
-    >>> c = design_case()
-    >>> scan = FullFilmScan.build(c.params, (0.8, 1.3), (0.1, 0.8), load=c.load)
-    >>> (curve,) = trace_full_film(scan, 524.9, 0.1, 10.0, (5.0, 20.0), [5.0, 20.0], n_seeds=1)
-    >>> [(float(k), round(t.compressibility, 3)) for k, t in zip(curve.support_stiffness, curve.thresholds)]
-    [(20.0, 0.943), (5.0, 1.163)]
-    >>> curve.folds, curve.ends          # no fold in this window: the curve leaves it at both ends
-    ((), ('domain', 'domain'))
+    The module's example traces one curve of the design bearing.
     """
     from .stability import SupportedRotor
 
