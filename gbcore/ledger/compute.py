@@ -4,7 +4,7 @@
 values of :func:`worker_tasks` to a fresh interpreter that fills the shared results cache
 (:mod:`gbcore.theory.cache`) while this process computes the others; when this process is done
 with its own, it takes the worker's tasks from the other end of the list.  Each task is claimed
-by creating a file of its own (:func:`claim_task`), so that no value is computed twice, whatever
+by creating a file of its own (:func:`gbcore.ledger.compute.claim_task`), so that no value is computed twice, whatever
 the number of tasks and however their costs fall.
 
 Examples
@@ -54,7 +54,7 @@ def claim_task(claims_dir: str, n: int) -> bool:
 
 def _worker_main(argv=None) -> int:
     """Entry point of the worker process: ``CLAIMS_DIR id<TAB>judge ...``; computes, from the front of the list,
-    every value it can claim (:func:`claim_task`) into the shared disk cache."""
+    every value it can claim (:func:`gbcore.ledger.compute.claim_task`) into the shared disk cache."""
     import sys
 
     args = list(sys.argv[1:] if argv is None else argv)
@@ -123,7 +123,7 @@ def ledger(chapter: str | None = None) -> list[Entry]:
     With the disk cache on and more than one CPU, the values of ``worker_tasks`` (ROSS, with its import, the
     full film's transient orbits and the full-film judge's searches) are shared with a second Python process:
     it takes them from the front of the list while this one computes the rest, and then takes them from the
-    back, each claimed once (:func:`claim_task`).  The worker's values reach this process through the cache (a
+    back, each claimed once (:func:`gbcore.ledger.compute.claim_task`).  The worker's values reach this process through the cache (a
     value the worker could not compute is computed, and its failure reported, here).
 
     Examples

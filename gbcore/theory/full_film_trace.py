@@ -88,6 +88,7 @@ class FullFilmFold:
     grid_support_stiffness: tuple
 
     def as_dict(self) -> dict:
+        """The fold as plain numbers (JSON-ready): ``kp``, ``lambda``, ``gamma``, ``turn``, ``whirl``, ``kp_on_grids``."""
         return {"kp": float(self.support_stiffness), "lambda": float(self.compressibility), "gamma": float(self.gamma),
                 "turn": self.turn, "whirl": self.whirl,
                 "kp_on_grids": [float(k) for k in self.grid_support_stiffness]}
