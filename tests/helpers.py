@@ -1,6 +1,9 @@
-"""What several test files share: the repository root and one way to run the command line."""
+"""What several test files share: the repository root and two ways to run the command line (in this process, and
+in a real one)."""
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import os
 import shutil
@@ -16,16 +19,50 @@ EXAMPLES = ROOT / "examples"
 
 
 def cli(*args: str, timeout: float = 120.0) -> subprocess.CompletedProcess:
+    """``python -m gbcore ARGS...`` run in this process: the exit status, stdout and stderr it would give.
+
+    The command line's entry point :func:`gbcore.cli.main` is called with standard output and error captured
+    (argparse's exits, ``--help`` and a usage error, are its ``SystemExit``) from the repository root, as the
+    real command would run there; ``timeout`` is kept for the call's signature (a command in this process is
+    not stopped).  What only a real process shows (its start-up, a traceback the interpreter prints, the exit
+    status ``python -m gbcore`` returns) is checked once per subcommand with :func:`cli_process`.
+    """
+    from gbcore.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    here = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            try:
+                code = main([str(a) for a in args])
+            except SystemExit as exc:
+                code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    finally:
+        os.chdir(here)
+    return subprocess.CompletedProcess(["gbcore", *map(str, args)], code, out.getvalue(), err.getvalue())
+
+
+def cli_process(*args: str, timeout: float = 120.0) -> subprocess.CompletedProcess:
     """``python -m gbcore ARGS...`` in a fresh process (stdout and stderr captured as text)."""
     return subprocess.run([sys.executable, "-m", "gbcore", *map(str, args)], capture_output=True, text=True,
                           timeout=timeout, cwd=ROOT)
 
 
 def cli_json(*args: str, timeout: float = 120.0):
-    """The parsed JSON of a successful ``python -m gbcore ARGS... --json`` (asserts exit status 0)."""
+    """The parsed JSON of a successful ``python -m gbcore ARGS... --json`` (in this process; asserts exit status 0),
+    read strictly: a ``NaN`` or an ``Infinity`` in it is an error."""
     r = cli(*args, "--json", timeout=timeout)
     assert r.returncode == 0, r.stderr
-    return json.loads(r.stdout)
+    return strict_json(r.stdout)
+
+
+def strict_json(text: str):
+    """``json.loads`` that refuses ``NaN``, ``Infinity`` and ``-Infinity`` (which Python's reader accepts)."""
+    def refuse(name):
+        raise ValueError(f"the JSON holds {name}")
+
+    return json.loads(text, parse_constant=refuse)
 
 
 def publish_results(computed: Path) -> int:

@@ -1,8 +1,8 @@
 """Bad input on every subcommand: exit status 2, one error line naming the option, no traceback, no hang.
 
-Most cases run ``gbcore.cli.main`` in this process (fast); a few run ``python -m gbcore`` in a subprocess,
-to see the real exit status and standard error.  Every value of a pool of bad ones goes into every numeric
-option of five subcommands (306 cases); hypothesis draws valid film inputs.  Whenever a command succeeds its
+Every case runs ``gbcore.cli.main`` in this process (fast); ``tests/cli/test_app_process.py`` runs each
+subcommand once as a real ``python -m gbcore``, to see the real exit status and standard error.  Every value of
+a pool of bad ones goes into every numeric option of five subcommands (306 cases); hypothesis draws valid film inputs.  Whenever a command succeeds its
 JSON must be strict (no NaN or Infinity).
 """
 from __future__ import annotations
@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from gbcore.cli import main
-from tests.helpers import EXAMPLES, cli
+from tests.helpers import EXAMPLES
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -202,18 +202,6 @@ def test_there_are_enough_cases():
 @pytest.mark.parametrize("args,option", CASES, ids=[" ".join(map(str, a))[:60] for a, _ in CASES])
 def test_bad_input_is_one_clear_line(capsys, args, option):
     assert_refused(capsys, args, option)
-
-
-@pytest.mark.parametrize("args,option", [
-    (("groups", "--json", "--clearance", "1e-300", "--speed", "30000"), "--clearance"),
-    (("threshold", "--Q", "1e300"), "--Q"),
-    (("film", "--ps", "abc", "--eps", "0.1"), "--ps"),
-    (("design", str(EXAMPLES / "rig.toml"), "--speed", "-3"), "--speed"),
-])
-def test_a_real_process_exits_2_without_a_traceback(args, option):
-    r = cli(*args, timeout=30)
-    assert r.returncode == 2 and "Traceback" not in r.stderr and option in r.stderr, r.stderr
-    assert len(r.stderr.strip().splitlines()) == 1 and r.stdout == ""
 
 
 @pytest.mark.parametrize("sub", ["threshold", "map"])

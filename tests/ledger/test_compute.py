@@ -14,9 +14,7 @@ from gbcore import ledger
 from gbcore.ledger import compute, counts, registry
 from gbcore.theory.cache import CACHE_ENV
 from tests.helpers import ROOT, publish_results
-
-#: the declared claims (cheap: nothing is computed at collection time)
-CLAIMS = ledger.declared()
+from tests.ledger.test_registry import CLAIMS
 IDS = [c.id for c in CLAIMS]
 VERDICTS = [(c.id, m) for c in CLAIMS for m in c.judges]
 
@@ -292,49 +290,6 @@ def test_measurements_are_judged_by_every_judge():
         assert set(e.verdicts) >= set(ledger.JUDGES) - {"full film"}, cid
 
 
-def test_compare_rules():
-    assert ledger.compare(1.0, 1.004, 0.005, "absolute")
-    assert not ledger.compare(1.0, 1.006, 0.005, "absolute")
-    assert ledger.compare(100.0, 100.4, 0.005, "relative")
-    assert not ledger.compare(100.0, 100.6, 0.005, "relative")
-    assert ledger.compare([0.45, 0.50], 0.47, 0.0, "absolute")
-    assert not ledger.compare([0.45, 0.50], 0.52, 0.01, "absolute")
-    assert ledger.compare([1.0, 2.0], [1.01, 1.99], 0.02, "absolute")
-    assert not ledger.compare([0.45, 0.50], [0.5, 0.5], 0.005, "absolute")              # ends matched
-    assert ledger.compare([0.45, 0.50], [0.5, 0.5], 0.005, "absolute", within=True)     # values inside
-    assert not ledger.compare([0.45, 0.50], [0.3, 0.5], 0.005, "absolute", within=True)
-    assert ledger.compare([1.0, 2.0, 3.0], [1.0, 2.001, 3.0], 0.002, "absolute")        # a column
-    assert not ledger.compare([1.0, 2.0, 3.0], [1.0, 2.01, 3.0], 0.002, "absolute")
-    assert ledger.compare(None, 7e-13, 1e-4, "absolute")                                 # an identity's gap
-    assert not ledger.compare(None, 2e-4, 1e-4, "absolute")
-    assert not ledger.compare(1.0, float("nan"), 0.5, "absolute")
-    assert ledger.compare("stable", ("stable", True), None, "relative")
-    assert not ledger.compare("stable", ("unstable", False), None, "relative")
-    assert ledger.compare("stable", ("lost", None), None, "relative") is None
-
-
-def test_claim_validation():
-    with pytest.raises(ValueError, match="chapter"):
-        ledger.claim("x.y", chapter="nope", kind="prediction", source="s", thesis=1.0, tolerance=0.1)
-    with pytest.raises(ValueError, match="tolerance"):
-        ledger.claim("design.x", chapter="design", kind="prediction", source="s", thesis=1.0)
-    with pytest.raises(ValueError, match="expect"):
-        ledger.claim("design.x", chapter="design", kind="prediction", source="s", thesis=1.0, tolerance=0.1,
-                     expect="maybe")
-    with pytest.raises(ValueError, match="identity"):
-        ledger.claim("verify.x", chapter="verify", kind="identity", source="s", thesis=0.0, tolerance=0.1)
-    with pytest.raises(ValueError, match="models"):
-        ledger.claim("design.x", chapter="design", kind="prediction", source="s", thesis=1.0, tolerance=0.1,
-                     models={"oracle": ("agrees", "n")})
-
-
-def test_failed_computation_is_reported_not_hidden():
-    c = registry.Claim("design.fail", "design", "s", 1.0, "", 0.1, "absolute", "w", "prediction", "q",
-                       {"reference": ledger.Judge("agrees", "n")}, lambda model: 1 / 0)
-    e = ledger.evaluate(c)
-    assert e.status == "differs" and "ZeroDivisionError" in e.note
-
-
 def test_json_is_strict_and_keeps_the_first_edition_keys():
     rows = [e.as_dict() for e in entries().values()]
     text = json.dumps(rows, allow_nan=False)
@@ -345,18 +300,6 @@ def test_json_is_strict_and_keeps_the_first_edition_keys():
         assert r["verdicts"]["reference"]["status"] == r["status"]
         for v in r["verdicts"].values():
             assert {"book", "status", "tolerance", "note"} <= set(v)
-
-
-def test_first_edition_ids_still_find_their_row():
-    assert ledger.entry("rig.silicon_gamma_45psig_predicted").id == "rig.silicon_gamma_45psig"
-    assert ledger.entry("stability.printout.kp10.L0.60.gamma").id == "stability.printout.gamma"
-    assert [c.id for c in ledger.declared("ross")] == [c.id for c in CLAIMS if c.id.startswith("ross.")]
-
-
-def test_figures_are_read_from_sources():
-    assert ledger.figures_in("Figs 3.4.7-3.4.9") == ("3.4.7", "3.4.8", "3.4.9")
-    assert ledger.figures_in("Appendix II (1969 paper), Figs 9-10") == ("II-9", "II-10")
-    assert ledger.figures_in("section 3.3, Fig. 3.3.2") == ("3.3.2",)
 
 
 def test_cli_json_and_filters(capsys, monkeypatch):
@@ -379,30 +322,6 @@ def test_cli_json_and_filters(capsys, monkeypatch):
     assert set(s["by_model"]) == set(ledger.JUDGES) and "headline" in s
     assert s["by_model"]["reference"]["total"]["agrees"] == s["headline"]["clean theory"]["total"]
     assert s["models"]["thesis program"]["fitted"] == []
-
-
-@pytest.mark.parametrize("bad", ["", "nope", "design"])
-def test_cli_unknown_or_empty_id_is_one_line_and_exit_2(bad):
-    out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--id", bad], capture_output=True, text=True)
-    assert out.returncode == 2
-    lines = out.stderr.strip().splitlines()
-    assert len(lines) == 1 and "--id" in lines[0] and "<chapter>.<name>" in lines[0]
-
-
-def test_cli_json_subprocess_one_chapter():
-    out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--chapter", "design", "--json"],
-                         capture_output=True, text=True, check=True)
-    rows = json.loads(out.stdout)
-    assert {r["chapter"] for r in rows} == {"design"}
-
-
-def test_cli_table_and_summary():
-    out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--chapter", "design"],
-                         capture_output=True, text=True, check=True)
-    assert "design.Q" in out.stdout and "entries" in out.stdout
-    out = subprocess.run([sys.executable, "-m", "gbcore", "ledger", "--chapter", "design", "--summary"],
-                         capture_output=True, text=True, check=True)
-    assert "predictions" in out.stdout and "input: " in out.stdout and "quantitative" in out.stdout
 
 
 def test_second_process_only_when_this_one_has_other_claims(tmp_path, monkeypatch):

@@ -1,6 +1,5 @@
 """The front door: a Bearing from TOML in physical units, validation of every field, analyse() in rpm, margins, CLI."""
 import copy
-import json
 import math
 import tomllib
 
@@ -12,7 +11,7 @@ from gbcore.model.bearing import Bearing, Support
 from gbcore.thesis.cases import TABLE_I
 from gbcore.thesis import rig
 from gbcore.theory import stability as st
-from tests.helpers import ROOT, cli
+from tests.helpers import ROOT
 
 RIG = ROOT / "examples" / "rig.toml"
 TURBO = ROOT / "examples" / "turbocharger.toml"
@@ -212,50 +211,6 @@ def test_rigid_and_explicit_supports(rig_doc):
     doc["support"] = {"stiffness": 31600.0, "damping": 23.2}
     d = Bearing.from_dict(doc)
     assert d.groups().support_stiffness == pytest.approx(31600.0 * 0.0013 / 14.7, rel=1e-12)
-
-
-# --------------------------------------------------------------------------- CLI
-
-
-def _run(*args):
-    return cli("design", *args)
-
-
-def test_cli_json_and_text():
-    r = _run(str(RIG), "--json", "--speed", "40000")
-    assert r.returncode == 0, r.stderr
-    out = json.loads(r.stdout)
-    assert out["operating"]["speed_rpm"] == 40000.0 and out["operating"]["stable"] is False
-    assert out["first_onset_rpm"] == pytest.approx(35400, abs=100)
-    r = _run(str(TURBO))
-    assert r.returncode == 0, r.stderr
-    assert "STABLE" in r.stdout and "rpm" in r.stdout and "Hz" in r.stdout
-
-
-def test_cli_bad_file_exit_2_names_the_field(tmp_path):
-    doc = RIG.read_text().replace("clearance = 0.0013", "clearance = -0.0013")
-    f = tmp_path / "neg.toml"
-    f.write_text(doc)
-    r = _run(str(f))
-    assert r.returncode == 2 and "bearing.clearance" in r.stderr and "Traceback" not in r.stderr
-    r = _run(str(RIG), "--speed", "-3")
-    assert r.returncode == 2 and "--speed" in r.stderr
-
-
-# --------------------------------------------------------------------------- the front door
-
-
-@pytest.mark.parametrize("path", [RIG, TURBO], ids=["rig", "turbocharger"])
-def test_front_door_equals_the_design_cli(path):
-    """gbcore.analyse(Bearing.from_toml(F), speed_rpm=S).first_onset_rpm is what `design F --speed S` prints."""
-    speed = 30000.0 if path == RIG else 80000.0
-    lib = gbcore.analyse(gbcore.Bearing.from_toml(path), speed_rpm=speed)
-    r = _run(str(path), "--speed", str(speed), "--json")
-    assert r.returncode == 0, r.stderr
-    out = json.loads(r.stdout)
-    assert lib.first_onset_rpm is not None
-    assert out["first_onset_rpm"] == lib.first_onset_rpm
-    assert out["operating"]["margin_rpm"] == lib.verdict.margin_rpm
 
 
 def test_the_rig_chapter_and_the_front_door_are_one_pipeline():

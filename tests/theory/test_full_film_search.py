@@ -1,7 +1,5 @@
 """The full film searched on its own: windows with a full-film threshold and no linearized one, maps, bad input."""
 import dataclasses
-
-import numpy as np
 import pytest
 
 from gbcore.theory import full_film_search as fs
@@ -9,7 +7,6 @@ from gbcore.theory import reynolds_dynamic as rd
 from gbcore.theory import stability as st
 from gbcore.theory.reynolds import ReynoldsGrid
 from gbcore.verify import full_film as ff
-from tests.helpers import cli, cli_json
 
 GAMMAS = (0.1, 0.8)
 #: windows between each bearing's full-film onset and its linearized one (computed with both films):
@@ -44,15 +41,6 @@ def test_a_window_with_a_full_film_threshold_and_no_linearized_one_finds_it(name
     assert t.gamma == pytest.approx(ref.gamma, rel=1e-6)
 
 
-def test_threshold_film_full_cli_finds_what_the_linearized_window_lacks():
-    lo, hi = WINDOWS["design"]
-    lin = cli_json("threshold", "--lambda-range", lo, hi)
-    full = cli_json("threshold", "--film", "full", "--lambda-range", lo, hi)
-    assert lin["thresholds"] == [] and lin["valid"]
-    assert len(full["thresholds"]) == 1 and full["valid"]
-    assert full["thresholds"][0]["lambda_linearized"] > hi
-
-
 def test_a_root_without_linearized_counterpart_is_json_safe():
     t = rd.FullFilmThreshold.of(1.0, 0.5, "onset", "forward", "rotor", "lower", 0.0, 0.1, 0.0, float("nan"),
                              float("nan"), float("nan"), float("nan"), 1, (48, 12))
@@ -81,15 +69,6 @@ def test_the_map_is_the_point_by_point_thresholds():
         (t,) = rd.full_film_thresholds(c.params, rotor, window, GAMMAS, load=c.load)
         assert lam == pytest.approx(t.compressibility, rel=1e-6)
         assert gam == pytest.approx(t.gamma, rel=1e-6)
-
-
-def test_map_film_full_cli():
-    out = cli_json("map", "--film", "full", "--cp", "10", "--kp-range", "5", "20", "--kp-count", "2",
-                   "--lambda-range", "0.8", "1.3", "--gamma-range", *map(str, GAMMAS), timeout=300)
-    assert out["film"] == "full" and out["valid"] and len(out["points"]) == 2
-    assert all(0.8 <= p["lambda"] <= 1.3 for p in out["points"])
-    bad = cli("map", "--film", "full", "--kp-count", "1")
-    assert bad.returncode == 2 and "--kp-count" in bad.stderr and "Traceback" not in bad.stderr
 
 
 

@@ -1,5 +1,4 @@
 """The full nonlinear Reynolds solver: discretisation, conservation, limits, bad input, CLI."""
-import json
 import math
 
 import numpy as np
@@ -11,7 +10,6 @@ from gbcore.verify import derivation
 from gbcore.theory import feeding, film
 from gbcore.theory import reynolds as R
 from gbcore.verify import linearization as lin
-from tests.helpers import cli
 
 COARSE = R.ReynoldsGrid(36, 8)
 
@@ -319,29 +317,6 @@ def test_validity_limit_brackets_the_threshold():
     assert abs(below) < 10.0 < abs(above)
 
 
-def _cli(*args):
-    return cli("reynolds", *args)
-
-
-def test_cli_json_matches_solver():
-    r = _cli("--ps", "5", "--lam", "1", "--eps", "0.3", "--linearized", "--json")
-    assert r.returncode == 0, r.stderr
-    d = json.loads(r.stdout)
-    s = R.solve_reynolds(R.ReynoldsBearing(1.0, 5.0, 1.0), 1.0, 0.3, lin.COMPARISON_GRID)
-    assert d["load"] == pytest.approx(s.load, rel=1e-12)
-    assert d["attitude_deg"] == pytest.approx(math.degrees(s.attitude_angle), rel=1e-12)
-    assert abs(d["load_gap_percent"]) < 5
-
-
-@pytest.mark.parametrize("args,word", [(("--lam", "1", "--eps", "1.2"), "eccentricity"),
-                                       (("--ps", "0.5", "--lam", "1", "--eps", "0.2"), "supply_pressure"),
-                                       (("--lam", "1", "--eps", "0.2", "--n-zeta", "2"), "n-zeta")])
-def test_cli_bad_input_exit_2(args, word):
-    r = _cli(*args)
-    assert r.returncode == 2
-    assert word in r.stderr and "Traceback" not in r.stderr
-
-
 # --------------------------------------------------------------------------- short bearings: a tolerance relative to the residual's scale
 
 @pytest.mark.parametrize("ld, lam, eps, beyond_1e_10", [(0.05, 0.001, 0.5, True), (0.05, 0.001, 0.3, True),
@@ -373,14 +348,3 @@ def test_the_roundoff_floor_is_that_of_the_residuals_terms_and_below_the_toleran
     assert floors[1.0] < 1e-10 < floors[0.05]        # unchanged where 1e-10 is reachable; the floor where not
     # doubling the solution doubles the terms and so the floor
     assert R.roundoff_floor(J, 2.0 * x) == pytest.approx(2.0 * floors[1.0], rel=1e-12)
-
-
-def test_the_command_takes_a_tolerance():
-    from tests.helpers import cli_json
-
-    d = cli_json("reynolds", "--ld", "0.05", "--lam", "0.001", "--eps", "0.5", "--n-zeta", "24")
-    assert d["tol"] == 1e-10 and d["load"] > 0
-    loose = cli_json("reynolds", "--lam", "1", "--eps", "0.3", "--tol", "1e-5")
-    tight = cli_json("reynolds", "--lam", "1", "--eps", "0.3", "--tol", "1e-12")
-    assert tight["newton_residual"] <= 1e-12 < 1e-5 and loose["newton_residual"] <= 1e-5
-    assert loose["load"] == pytest.approx(tight["load"], rel=1e-4)

@@ -1,5 +1,4 @@
 """The test rig (chapter 4) and theory against experiment (chapter 6): data, groups, thresholds, turbine."""
-import json
 import math
 from dataclasses import replace
 
@@ -13,7 +12,6 @@ from gbcore.thesis.cases import RIG_GROUPS, TABLE_I
 from gbcore.model import units
 from gbcore.theory.feeding import line_feed_factor
 from gbcore.verify import eigenvalues as eig
-from tests.helpers import cli
 
 # --------------------------------------------------------------------------- Table I and the groups
 
@@ -236,30 +234,3 @@ def test_turbine_power_jet_and_balance():
     assert turbine.efficiency_for_speed(42500.0) == pytest.approx(0.022, abs=0.001)
     with pytest.raises(ValueError, match="efficiency"):
         replace(tb, efficiency=1.5)
-
-
-# --------------------------------------------------------------------------- CLI
-
-
-def _run(*args):
-    return cli("rig", *args)
-
-
-def test_cli_groups_and_thresholds_json():
-    r = _run("groups", "--json")
-    assert r.returncode == 0, r.stderr
-    rows = {x["group"]: x for x in json.loads(r.stdout)["rows"]}
-    assert rows["feeding_parameter"]["table"] == pytest.approx(rig.table_groups().feeding_parameter)
-    r = _run("thresholds", "--material", "viton 60", "--psig", "45", "--json")
-    assert r.returncode == 0, r.stderr
-    row = json.loads(r.stdout)["rows"][0]
-    assert row["speed_rpm"] == pytest.approx(rig.threshold_at("viton 60", 45.0).speed_rpm, rel=1e-9)
-
-
-def test_cli_bad_input_exit_2():
-    r = _run("thresholds", "--material", "rubber")
-    assert r.returncode == 2 and "material" in r.stderr and "Traceback" not in r.stderr
-    r = _run("turbine", "--efficiency", "1.5")
-    assert r.returncode == 2 and "--efficiency" in r.stderr
-    r = _run("thresholds", "--psig", "-5")
-    assert r.returncode == 2 and "--psig" in r.stderr

@@ -266,7 +266,7 @@ def test_bad_input():
 
 
 def test_ledger_entries_fail_loudly_without_ross():
-    # (that the ROSS rows agree, within cr.AGREEMENT, is checked on the whole ledger: tests/ledger/test_ledger.py)
+    # (that the ROSS rows agree, within cr.AGREEMENT, is checked on the whole ledger: tests/ledger/test_compute.py)
     # without ROSS an entry is a reported failure, never an agreement
     code = ("import sys; sys.modules['ross'] = None\n"
             "from gbcore import ledger\n"

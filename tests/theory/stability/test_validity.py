@@ -82,7 +82,7 @@ def test_a_load_beyond_the_films_capacity_is_refused_with_the_capacity():
 
 
 def test_a_design_whose_load_the_film_cannot_carry_is_never_stable(tmp_path):
-    from tests.cli.test_fuzz import design_file
+    from tests.cli.test_app_fuzz import design_file
 
     huge = design_file(tmp_path / "huge.toml", {"rotor.load": "1e6"})
     with pytest.raises(ValueError, match=r"rotor\.load.* = 68027.2 \(1e\+06 lbf\) cannot be carried .*capacity"):
@@ -97,7 +97,7 @@ def test_a_design_whose_load_the_film_cannot_carry_is_never_stable(tmp_path):
 
 @pytest.mark.parametrize("load_lbf", [2.85, 30.0, 60.0, 90.0])
 def test_a_verdict_of_stable_rests_on_a_carried_load(tmp_path, load_lbf):
-    from tests.cli.test_fuzz import design_file
+    from tests.cli.test_app_fuzz import design_file
 
     path = design_file(tmp_path / "d.toml", {"rotor.load": repr(load_lbf)})
     try:
