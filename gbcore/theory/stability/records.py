@@ -6,7 +6,7 @@ A threshold's fields are declared once, by :class:`gbcore.theory.stability.Thres
 evaluated there) by :class:`PlanePoint`.  A record that adds its own fields to one of them holds it as a
 field and shows its fields as read-only attributes through :func:`composes` (``record.gamma`` is
 ``record.threshold.gamma``), so that no second class declares ``compressibility`` and ``gamma``
-(``tests/theory/test_records.py`` holds it).
+(``tests/theory/stability/test_records.py`` holds it).
 
 For example:
 
