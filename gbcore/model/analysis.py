@@ -515,18 +515,18 @@ def analyse(subject, speed_rpm: float | None = None, film_model=None, *, compres
         bearing, groups = None, subject
     else:
         raise ValueError(f"subject must be a Bearing or Groups; got {type(subject).__name__}")
-    variant = resolve_film_model("reference" if film_model is None else film_model)
+    model = resolve_film_model("reference" if film_model is None else film_model)
     window, gamma_window, lam = _operating_point(groups, speed_rpm, compressibility, max_speed_rpm, lambda_range,
                                                  gamma_range)
     check_choice("film", film, ("linearized", "full"))
-    params = groups.film_parameters(variant, 10 if increments is None else increments)
+    params = groups.film_parameters(model, 10 if increments is None else increments)
     with _compilation_notice():
         lf, search, found = find_thresholds(groups, params, window, gamma_window, grid, film, bearing=bearing,
                                             speed_rpm=speed_rpm, compressibility=compressibility)
         sync = (synchronous_speeds(lf, groups.rotor(), window) if synchronous else {"lower": None, "upper": None})
         verdict = None if lam is None else operating_verdict(groups, lf, search, found, lam, speed_rpm)
     notes, valid = analysis_warnings(groups, bearing, params, search, found, verdict, film)
-    return Analysis(groups, bearing, variant.name + ("" if film == "linearized" else ", full film"), window,
+    return Analysis(groups, bearing, model.name + ("" if film == "linearized" else ", full film"), window,
                     gamma_window, found, sync, verdict, notes, valid)
 
 

@@ -24,7 +24,8 @@ import warnings
 
 from ..theory import film as _film
 
-__all__ = ["FILM_MODELS", "LEDGER_JUDGES", "resolve_film_model", "unknown_film_model", "renamed_keyword"]
+__all__ = ["FILM_MODELS", "LEDGER_JUDGES", "resolve_film_model", "unknown_film_model", "renamed_keyword",
+           "deprecated_alias"]
 
 #: the film models by name: the clean theory ("reference") and the named hypotheses
 FILM_MODELS = _film.VARIANTS
@@ -101,3 +102,27 @@ def renamed_keyword(old: str, new: str = "film_model"):
         return wrapper
 
     return decorate
+
+
+def deprecated_alias(func, old: str):
+    """The function ``func`` under its old name ``old``: the same call, with a DeprecationWarning naming the new one.
+
+    Examples
+    --------
+    >>> def film_model_name(v):
+    ...     return v
+    >>> variant_name = deprecated_alias(film_model_name, "variant_name")
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as w:
+    ...     warnings.simplefilter("always")
+    ...     variant_name("printout"), str(w[0].message)
+    ('printout', 'variant_name is deprecated: call film_model_name')
+    """
+    @functools.wraps(func)
+    def alias(*args, **kwargs):
+        warnings.warn(f"{old} is deprecated: call {func.__name__}", DeprecationWarning, stacklevel=2)
+        return func(*args, **kwargs)
+
+    alias.__name__ = alias.__qualname__ = old
+    alias.__doc__ = f"Deprecated: the old name of :func:`{func.__module__}.{func.__name__}`."
+    return alias

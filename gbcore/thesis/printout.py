@@ -24,6 +24,7 @@ import numpy as np
 from ..theory import film as _film
 from ..theory import stability as _st
 from ..model.analysis import analyse
+from ..model.film_models import deprecated_alias, renamed_keyword
 from ..model.bearing import Groups
 from .cases import design_groups
 
@@ -125,12 +126,21 @@ def printout_rotor(block: PrintoutBlock) -> _st.SupportedRotor:
 
 @dataclass(frozen=True)
 class PrintoutComparison:
-    """A model's rows for one printout block, with the printed ε₀ fed in as the thesis did."""
+    """A film model's rows for one printout block, with the printed ε₀ fed in as the thesis did."""
 
     block: PrintoutBlock
-    variant: _film.ModelVariant
+    film_model: _film.ModelVariant
     gamma: np.ndarray
     error: np.ndarray
+
+    @property
+    def variant(self) -> _film.ModelVariant:
+        """Deprecated: the old name of :attr:`film_model`."""
+        import warnings
+
+        warnings.warn("PrintoutComparison.variant is deprecated: read PrintoutComparison.film_model",
+                      DeprecationWarning, stacklevel=2)
+        return self.film_model
 
     @property
     def gamma_gap(self) -> np.ndarray:
@@ -147,8 +157,9 @@ class PrintoutComparison:
         return None
 
 
+@renamed_keyword("variant")
 @lru_cache(maxsize=64)
-def compare(variant: _film.ModelVariant = _film.REFERENCE, block_index: int = 0,
+def compare(film_model: _film.ModelVariant = _film.REFERENCE, block_index: int = 0,
             gamma_start: float = 0.2) -> PrintoutComparison:
     """Run the thesis' procedure (:func:`thesis_procedure`) on a printout block.
 
@@ -157,24 +168,25 @@ def compare(variant: _film.ModelVariant = _film.REFERENCE, block_index: int = 0,
     say 0.4"; 0.2 lies below every printed γ).
     """
     block = PRINTOUT[block_index]
-    rows = thesis_procedure(design_groups().film_parameters(variant), printout_rotor(block), block.compressibility,
+    rows = thesis_procedure(design_groups().film_parameters(film_model), printout_rotor(block), block.compressibility,
                                 block.eccentricity, gamma_start=gamma_start)
     if any(r.gamma is None for r in rows):
-        raise ValueError(f"thesis procedure found no sign change of Im Δ for variant {variant.name!r}")
-    return PrintoutComparison(block, variant, np.array([r.gamma for r in rows]),
+        raise ValueError(f"thesis procedure found no sign change of Im Δ for the film model {film_model.name!r}")
+    return PrintoutComparison(block, film_model, np.array([r.gamma for r in rows]),
                               np.array([r.error for r in rows]))
 
 
-def own_threshold(variant: _film.ModelVariant = _film.REFERENCE, block_index: int = 0):
-    """The model's own threshold for a printout block, with ε₀ from the load W̄ = 0.2 (not fed in).
+@renamed_keyword("variant")
+def own_threshold(film_model: _film.ModelVariant = _film.REFERENCE, block_index: int = 0):
+    """The film model's own threshold for a printout block, with ε₀ from the load W̄ = 0.2 (not fed in).
 
     The first onset of :func:`gbcore.model.analysis.analyse` for 0.4 <= Λ <= 2.5
     (a :class:`gbcore.model.analysis.ThresholdSpeed`).
     """
-    onset = analyse(printout_groups(PRINTOUT[block_index]), film_model=variant, lambda_range=(0.4, 2.5),
+    onset = analyse(printout_groups(PRINTOUT[block_index]), film_model=film_model, lambda_range=(0.4, 2.5),
                     synchronous=False).first_onset
     if onset is None:
-        raise ValueError(f"no onset for printout block {block_index} with variant {variant.name!r}")
+        raise ValueError(f"no onset for printout block {block_index} with the film model {film_model.name!r}")
     return onset
 
 
@@ -208,11 +220,15 @@ def fit_squeeze_factor(base: _film.ModelVariant = _film.PRINTOUT_HYPOTHESIS) -> 
     return float(res.x), float(np.sqrt(res.fun))
 
 
-def fitted_variant() -> _film.ModelVariant:
-    """The printout hypothesis (H1 + H2) with the fitted κ of :func:`fit_squeeze_factor` (H3)."""
+def fitted_film_model() -> _film.ModelVariant:
+    """The film model of the printout hypothesis (H1 + H2) with the fitted κ of :func:`fit_squeeze_factor` (H3)."""
     kappa, _ = fit_squeeze_factor()
     return dataclasses.replace(_film.PRINTOUT_HYPOTHESIS, squeeze_factor=kappa,
                                name=f"printout fit (H1+H2, κ = {kappa:.3f})")
+
+
+#: deprecated: the old name of :func:`fitted_film_model`
+fitted_variant = deprecated_alias(fitted_film_model, "fitted_variant")
 
 
 def printed_threshold(block_index: int = 0, order: int = 1) -> float:

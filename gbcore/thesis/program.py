@@ -18,16 +18,17 @@ no physical derivation; κ is *fitted* to the ERROR column of Fig. 3.3.1
 (:func:`gbcore.thesis.printout.fit_squeeze_factor`).  P1 + P2 + P3 is the **printout fit**
 (:func:`printout_fit`), a calibration, never evidence.
 
-:func:`variant` gives the film model of each of the ledger's model names.  Everything
+:func:`film_model_of` gives the film model of each of the ledger's model names.  Everything
 here is dimensionless.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..model.film_models import deprecated_alias
 from ..theory import film as _film
 
-__all__ = ["PROGRAM", "HYPOTHESES", "Hypothesis", "MODEL_NAMES", "variant", "printout_fit",
+__all__ = ["PROGRAM", "HYPOTHESES", "Hypothesis", "MODEL_NAMES", "film_model_of", "printout_fit",
            "PAPER_GYROSCOPIC_SIGN"]
 
 #: the reconstructed program: P1 and P2 together, κ = 2 (the Reynolds equation)
@@ -100,19 +101,25 @@ HYPOTHESES = (
         ("stability.printout.kappa_fit", "stability.printout.kp10.threshold", "stability.printout.kp4.threshold"),
         "Weakens the forward-whirl cross-coupling against the damping. No derivation gives it; other changes "
         "of the forward channel fit the printout almost as well.",
-        True, "gbcore.thesis.printout.fitted_variant()"),
+        True, "gbcore.thesis.printout.fitted_film_model()"),
 )
 
 
 def printout_fit() -> _film.ModelVariant:
-    """P1 + P2 + P3: the program with κ fitted to Fig. 3.3.1's ERROR column (:func:`gbcore.thesis.printout.fitted_variant`)."""
-    from .printout import fitted_variant
+    """P1 + P2 + P3: the program with κ fitted to Fig. 3.3.1's ERROR column (:func:`gbcore.thesis.printout.fitted_film_model`)."""
+    from .printout import fitted_film_model
 
-    return fitted_variant()
+    return fitted_film_model()
 
 
-def variant(model: str) -> _film.ModelVariant:
-    """The film model of a ledger model name: "reference", "thesis program" or "printout fit"."""
+def film_model_of(model: str) -> _film.ModelVariant:
+    """The film model of a ledger model name: "reference", "thesis program" or "printout fit".
+
+    Examples
+    --------
+    >>> film_model_of("thesis program") is PROGRAM
+    True
+    """
     if model == "reference":
         return _film.REFERENCE
     if model == "thesis program":
@@ -120,3 +127,7 @@ def variant(model: str) -> _film.ModelVariant:
     if model == "printout fit":
         return printout_fit()
     raise ValueError(f"model must be one of {MODEL_NAMES}; got {model!r}")
+
+
+#: deprecated: the old name of :func:`film_model_of`
+variant = deprecated_alias(film_model_of, "variant")

@@ -273,7 +273,7 @@ def test_rig_predictions_are_made_at_the_thesis_inputs():
         for m, v in e.verdicts.items():
             if m == "full film":        # its own search, at the same groups (test_the_full_film_judges_...)
                 continue
-            want = rig.threshold_at("viton 60", p, RIG_GROUPS, program.variant(m)).speed_rpm
+            want = rig.threshold_at("viton 60", p, RIG_GROUPS, program.film_model_of(m)).speed_rpm
             assert v.book == pytest.approx(want, rel=1e-12), (e.id, m)
         assert lo < e.book < hi and e.status == "differs"
         cal = entries()[f"rig.viton_threshold_{p:g}psig_calibrated"]

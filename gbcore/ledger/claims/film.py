@@ -26,24 +26,24 @@ _LUND_LAMBDA = np.linspace(0.25, 5.0, 20)
 LUND_CURVES = ((2.0, 0.1), (2.0, 0.5), (5.0, 0.1))
 
 
-def design(supply_pressure: float = 5.0, variant: film.ModelVariant = film.REFERENCE,
+def design(supply_pressure: float = 5.0, film_model: film.ModelVariant = film.REFERENCE,
            line_feed_factor: float = DESIGN_LINE_FEED_FACTOR, increments: int = 10) -> film.FilmParameters:
     """The film of the design bearing (section 3.4) at a supply pressure ratio."""
     g = design_groups(line_feed_factor=line_feed_factor).with_(supply_pressure=supply_pressure,
                                                                feeding_parameter=DESIGN_FEEDING_PARAMETER)
-    return g.film_parameters(variant, increments)
+    return g.film_parameters(film_model, increments)
 
 
 @lru_cache(maxsize=None)
-def hydrostatic(supply_pressure: float, variant_key: str = "reference") -> float:
-    """Hydrostatic film stiffness of the design bearing (cached); ``variant_key`` a key of :data:`film.VARIANTS`."""
-    return film.hydrostatic_stiffness(design(supply_pressure, film.VARIANTS[variant_key]))
+def hydrostatic(supply_pressure: float, film_model: str = "reference") -> float:
+    """Hydrostatic film stiffness of the design bearing (cached); ``film_model`` a key of :data:`film.VARIANTS`."""
+    return film.hydrostatic_stiffness(design(supply_pressure, film.VARIANTS[film_model]))
 
 
 @lru_cache(maxsize=None)
-def printout_eccentricity(variant_key: str) -> tuple[float, float]:
+def printout_eccentricity(film_model: str) -> tuple[float, float]:
     """(lowest, highest) ε0 at W̄ = 0.2, P̄s = 5 over Λ = 0.60 ... 1.00 (Fig. 3.3.1's input)."""
-    eps = film.eccentricity_for_load(design(5.0, film.VARIANTS[variant_key]), _PRINTOUT_LAMBDA, 0.2).eccentricity
+    eps = film.eccentricity_for_load(design(5.0, film.VARIANTS[film_model]), _PRINTOUT_LAMBDA, 0.2).eccentricity
     return float(eps.min()), float(eps.max())
 
 
@@ -156,7 +156,7 @@ claim("film.below_lund", chapter="film", kind="prediction", source="section 3.3,
 
 def _axial_steps(model: str) -> tuple[str, bool]:
     """Largest change of the steady load from m = 10 to m = 100 axial steps, Fig. 3.3.2's conditions."""
-    v = program.variant(model)
+    v = program.film_model_of(model)
     gaps = []
     for ps, e in LUND_CURVES:
         w10 = film.steady_state(design(ps, v, increments=10), _LUND_LAMBDA, e).load
@@ -215,7 +215,7 @@ claim("film.hydrostatic_stiffness_linear_above_ps5", chapter="film", kind="predi
 
 def _closing(model: str) -> tuple[str, bool]:
     """Spread of ε0 at W̄ = 0.2 across the hydrodynamic bearing and P̄s = 2, 5, 10 against Λ (Fig. 3.4.1)."""
-    v = program.variant(model)
+    v = program.film_model_of(model)
     lam = np.linspace(0.3, 10.0, 40)
     curves = [film.eccentricity_for_load(design_groups(1.0).film_parameters(v), lam, 0.2).eccentricity]
     curves += [film.eccentricity_for_load(design(ps, v), lam, 0.2).eccentricity for ps in (2.0, 5.0, 10.0)]
@@ -238,7 +238,7 @@ claim("film.eps0_curves_close_together", chapter="film", kind="prediction", sour
 
 def _frequency_dependence(model: str) -> tuple[str, bool]:
     """Change of the direct coefficients over 0 ≤ γ ≤ 2 at P̄s = 2, ε0 = 0.2, Λ = 5 and 10 (Fig. 3.4.5)."""
-    p = design(2.0, program.variant(model))
+    p = design(2.0, program.film_model_of(model))
     g = np.linspace(0.0, 2.0, 41)
     parts, worst = [], np.inf
     for lam in (5.0, 10.0):

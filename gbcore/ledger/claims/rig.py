@@ -29,7 +29,7 @@ from ...thesis.cases import RIG_GROUPS
 from ..registry import Judge, claim
 
 _PRESSURES = (30.0, 40.0, 50.0, 60.0, 70.0, 80.0)
-_V = program.variant
+_V = program.film_model_of
 
 
 @lru_cache(maxsize=1)

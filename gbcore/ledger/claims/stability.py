@@ -23,7 +23,7 @@ from ...thesis import program
 from ...thesis.cases import DESIGN_ROTOR_MASS
 from ..registry import Judge, claim
 
-_V = program.variant
+_V = program.film_model_of
 
 # ----------------------------------------------------------------------------------------- Fig. 3.3.1
 

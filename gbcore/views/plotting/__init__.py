@@ -16,4 +16,4 @@ from __future__ import annotations
 
 from .style import (COLUMN_WIDTH_IN, DPI, MIN_FONT_PT, BOOK_STYLE, apply_style, new_axes, tick_label,
                     plain_log_axis, reader_label, proxy, DAMPING_COLOURS, PRESSURE_COLOURS,
-                    MASS_COLOURS, MODE_STYLES, MODE_LABELS, colour, variant_label)  # noqa: F401
+                    MASS_COLOURS, MODE_STYLES, MODE_LABELS, colour, film_model_label, variant_label)  # noqa: F401

@@ -1,4 +1,4 @@
-"""Figures of chapter 3, part 1: the gas film (Figs 3.3.2, 3.4.1-3.4.5 and the model variants).
+"""Figures of chapter 3, part 1: the gas film (Figs 3.3.2, 3.4.1-3.4.5 and the film models).
 
 Each function takes results already computed by :mod:`gbcore.theory.film` (all
 dimensionless), draws them and returns the figure.  No physics here.
@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...model.film_models import deprecated_alias
 from . import PRESSURE_COLOURS, colour, new_axes, proxy
 
 #: labels of the 2 × 2 coefficient entries, in [row, col] order (x along the line of centres)
@@ -116,7 +117,7 @@ def plot_frequency_dependence(gamma, cases: dict, title: str):
 
 
 def plot_hydrostatic_stiffness(supply_pressure, curves: dict, thesis_point=None):
-    """Hydrostatic film stiffness (Λ = 0, ε0 → 0) against P̄s, one line per labelled variant."""
+    """Hydrostatic film stiffness (Λ = 0, ε0 → 0) against P̄s, one line per labelled film model."""
     fig, ax = new_axes(height=4.0)
     for (label, k), ls in zip(curves.items(), ("-", "--", "-.", ":")):
         ax.plot(supply_pressure, k, ls, label=label)
@@ -130,8 +131,8 @@ def plot_hydrostatic_stiffness(supply_pressure, curves: dict, thesis_point=None)
     return fig
 
 
-def plot_variant_eccentricity(compressibility, curves: dict, printout=None):
-    """ε0 at the design load against Λ for each variant, with the printout's input ε0 as points."""
+def plot_film_model_eccentricity(compressibility, curves: dict, printout=None):
+    """ε0 at the design load against Λ for each film model, with the printout's input ε0 as points."""
     fig, ax = new_axes(height=4.0)
     for (label, eps), ls in zip(curves.items(), ("-", "--", "-.", ":")):
         ax.plot(compressibility, eps, ls, label=label)
@@ -142,6 +143,10 @@ def plot_variant_eccentricity(compressibility, curves: dict, printout=None):
     ax.set_ylabel("eccentricity ratio ε0 at W̄ = 0.2")
     ax.legend()
     return fig
+
+
+#: deprecated: the old name of :func:`plot_film_model_eccentricity`
+plot_variant_eccentricity = deprecated_alias(plot_film_model_eccentricity, "plot_variant_eccentricity")
 
 
 def coefficient_rows(abscissa, stiffness, damping, name: str = "Λ", digits: int = 4) -> str:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import (DAMPING_COLOURS, MASS_COLOURS, MODE_LABELS, MODE_STYLES, PRESSURE_COLOURS, colour, new_axes,
-               plain_log_axis, proxy, variant_label)
+               plain_log_axis, proxy, film_model_label)
 
 #: why a traced curve ends, as the legends say it (the frame itself needs no mark)
 END_MARKS = {
@@ -202,7 +202,7 @@ def plot_printout(comparisons, ax=None):
             ax.plot(b.compressibility, b.error, markers.get(b.support_stiffness, "D"), color="k", mfc="none",
                     ms=6, ls="none", label=f"printout, K̄p = {b.support_stiffness:g}")
             done.add(b.support_stiffness)
-        name = variant_label(comp.variant)
+        name = film_model_label(comp.film_model)
         col = _VARIANT_COLOURS.get(name, "#9467bd" if name.startswith("printout fit") else None)
         ax.plot(b.compressibility, comp.error, styles.get(b.support_stiffness, "-"), lw=1.5, color=col,
                 label=f"{name}, K̄p = {b.support_stiffness:g}")

@@ -1,6 +1,8 @@
 """The book's figure style and the helpers every figure module shares (re-exported by :mod:`gbcore.views.plotting`)."""
 from __future__ import annotations
 
+from ...model.film_models import deprecated_alias
+
 #: width of the book's text column at a 1280 px window, inches (672 CSS px at 96 px/in)
 COLUMN_WIDTH_IN = 7.0
 #: resolution of the book's PNG figures, dots per inch
@@ -146,12 +148,12 @@ def colour(palette: dict, value, default=None):
         return default
 
 
-def variant_label(variant) -> str:
+def film_model_label(film_model) -> str:
     """A reader's name for a film model (:class:`gbcore.theory.film.ModelVariant`), as the book's pages use it."""
-    choked = getattr(variant, "choked_flow_without_sqrt_k", False)
-    concentric = getattr(variant, "concentric_coefficients", False)
-    kappa = getattr(variant, "squeeze_factor", 2.0)
-    if getattr(variant, "frozen_film", False):
+    choked = getattr(film_model, "choked_flow_without_sqrt_k", False)
+    concentric = getattr(film_model, "concentric_coefficients", False)
+    kappa = getattr(film_model, "squeeze_factor", 2.0)
+    if getattr(film_model, "frozen_film", False):
         return "frozen film"
     if choked and concentric:
         return "thesis program" if kappa == 2.0 else f"printout fit (κ = {kappa:.3f})"
@@ -160,3 +162,7 @@ def variant_label(variant) -> str:
     if concentric:
         return "coefficients at ε₀ → 0"
     return "clean theory" if kappa == 2.0 else f"clean theory, κ = {kappa:.3f}"
+
+
+#: deprecated: the old name of :func:`film_model_label`
+variant_label = deprecated_alias(film_model_label, "variant_label")

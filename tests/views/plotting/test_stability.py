@@ -109,7 +109,7 @@ def test_printout():
               NS(support_stiffness=4.0, compressibility=lam, error=-0.07 + 0.07 * (lam - 0.6))]
     clean = NS(choked_flow_without_sqrt_k=False, concentric_coefficients=False, frozen_film=False, squeeze_factor=2.0)
     fit = NS(choked_flow_without_sqrt_k=True, concentric_coefficients=True, frozen_film=False, squeeze_factor=2.19)
-    comps = [NS(block=b, variant=v, error=b.error * s) for v, s in ((clean, 0.85), (fit, 1.0)) for b in blocks]
+    comps = [NS(block=b, film_model=v, error=b.error * s) for v, s in ((clean, 0.85), (fit, 1.0)) for b in blocks]
     return ps.plot_printout(comps)
 
 
