@@ -23,3 +23,12 @@ def test_at_least_three_labels(lo, hi):
 
 def test_reader_label_writes_symbols_in_maths_once():
     assert reader_label("C_D = 0.6, f_n and $C_D$; P0c stays") == "$C_D$ = 0.6, $f_n$ and $C_D$; P0c stays"
+
+
+def test_the_old_name_of_the_film_model_label_warns_and_gives_the_same_label():
+    from gbcore.theory import film
+    from gbcore.views.plotting import film_model_label, variant_label
+
+    with pytest.warns(DeprecationWarning, match="variant_label is deprecated: call film_model_label"):
+        old = variant_label(film.PRINTOUT_HYPOTHESIS)
+    assert old == film_model_label(film.PRINTOUT_HYPOTHESIS) == "thesis program"
