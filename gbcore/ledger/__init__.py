@@ -8,12 +8,12 @@ from .compute import ledger
 from .counts import chapter_verdict, duplicated_data, format_headline, format_summary, headline, summary
 from .html import chapter_anchor, html_contents, html_table
 from .registry import (ALIASES, CHAPTERS, FORMS, JUDGE_FITTED, JUDGES, KIND_TEXT, KINDS, STATUSES, Claim, Entry,
-                       Judge, Ruling, claim, compare, declared, entry, evaluate, figures_in, id_pattern, known_ids,
-                       same)
+                       Judge, Row, Ruling, claim, compare, declare, declared, entry, evaluate, figures_in, id_pattern,
+                       known_ids, row, same)
 from .text import format_table, format_value
 
 __all__ = ["ALIASES", "CHAPTERS", "FORMS", "JUDGE_FITTED", "JUDGES", "KIND_TEXT", "KINDS", "STATUSES", "Claim",
-           "Entry", "Judge", "Ruling", "chapter_anchor", "chapter_verdict", "claim", "compare", "declared",
+           "Entry", "Judge", "Row", "Ruling", "chapter_anchor", "chapter_verdict", "claim", "compare", "declare", "declared",
            "duplicated_data", "entry", "evaluate", "figures_in", "format_headline", "format_summary", "format_table",
-           "format_value", "headline", "html_contents", "html_table", "id_pattern", "known_ids", "ledger", "same",
-           "summary"]
+           "format_value", "headline", "html_contents", "html_table", "id_pattern", "known_ids", "ledger", "row",
+           "same", "summary"]

@@ -3,9 +3,9 @@
 Each row pairs a statement of the thesis (a number, a range or a sentence, with
 its own words in ``quote``) with the values the book computes **now**, live,
 from :mod:`gbcore`.  A row is declared with :func:`claim` in one of the modules
-of :mod:`gbcore.ledger.claims`; its book value is the return value of the
-decorated function, called once per model (``fn(model)``).  Nothing here is
-typed in.
+of :mod:`gbcore.ledger.claims`, which hold their rows as tables (:func:`row`,
+:func:`declare`); its book value is the return value of the row's function,
+called once per model (``fn(model)``).  Nothing here is typed in.
 
 What a row is (``kind``, ``KIND_TEXT``)
 ---------------------------------------
@@ -407,6 +407,41 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
         return fn
 
     return register
+
+
+@dataclass(frozen=True)
+class Row:
+    """One claim of a table of claims: its id, the function of its book value, and its own keywords of :func:`claim`.
+
+    A claim module declares the claims that share a shape as a tuple of rows and registers them with
+    :func:`declare`, which gives each row the keywords the table shares; a row's own keywords win.
+    """
+
+    id: str
+    compute: Callable[[str], Any] = field(repr=False)
+    keywords: dict = field(default_factory=dict)
+
+
+def row(id: str, compute: Callable[[str], Any], **keywords) -> Row:
+    """A :class:`Row`: ``row(id, fn, thesis=..., note=...)`` reads as the :func:`claim` it declares."""
+    return Row(id, compute, keywords)
+
+
+def declare(rows, **shared) -> None:
+    """Register a table of claims, in its order: :func:`claim` ``(row.id, **shared, **row.keywords)(row.compute)``.
+
+    Examples
+    --------
+    >>> declare((row("design.example_a", lambda model: 1.0, thesis=1.0), row("design.example_b", lambda model: 2.0,
+    ...          thesis=2.0, note="its own note")), chapter="design", kind="input", source="section 3.4",
+    ...         tolerance=0.0, tolerance_kind="absolute", note="the shared note")
+    >>> [(_REGISTRY[i].thesis, _REGISTRY[i].note) for i in ("design.example_a", "design.example_b")]
+    [(1.0, 'the shared note'), (2.0, 'its own note')]
+    >>> for i in ("design.example_a", "design.example_b"):
+    ...     del _REGISTRY[i]
+    """
+    for r in rows:
+        claim(r.id, **{**shared, **r.keywords})(r.compute)
 
 
 def _load_claims() -> None:

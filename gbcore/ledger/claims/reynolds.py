@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from ..registry import Judge, claim
+from ..registry import Judge, declare, row
 from ...verify import linearization
 
 _THRESHOLD = 10.0   # per cent load gap that ends "valid"
@@ -39,16 +39,18 @@ def _valid(model) -> tuple[str, bool]:
     return text, g[worst] >= 0.4
 
 
-claim("reynolds.valid_to_0p4", chapter="reynolds", kind="method", source="section 2.2.1",
-      quote="The 'linearized ph' equilibrium solution partially retains the nonlinear influence of eccentricity "
-            "ratio and is valid for the stability of a loaded bearing (ε ≤ 0.4 say) over the entire range of Λ.",
-      thesis="the linearized ph solution is valid up to ε = 0.4 over the range of Λ (self-acting bearing)",
-      why="'valid' read as the linearized steady load within 10 % of the full Reynolds solution, and the "
-          "statement as 'at least up to ε = 0.4', at Λ = 1 and 5, L/D = 1",
-      note="linearized ph load against the full Reynolds equation; the attitude gap at ε = 0.4 is already 7-12°. "
-           "On the hybrid bearing at P̄s = 2 (unchoked orifice, where 2.3.17 linearizes the flow too) the load gap "
-           "reaches 10 % near ε = 0.3",
-      models={"thesis program": Judge("agrees", "the same: the self-acting bearing has no orifice, and the "
-                                                "steady load keeps its ε dependence in the program")},
-      replaces=("reynolds.validity_eps_hydrodynamic", "reynolds.valid_to_0p4_hydrodynamic",
-                "reynolds.valid_to_0p4_hybrid_ps5", "reynolds.valid_to_0p4_hybrid_ps2"))(_valid)
+declare((
+    row("reynolds.valid_to_0p4", _valid, kind="method", source="section 2.2.1",
+        quote="The 'linearized ph' equilibrium solution partially retains the nonlinear influence of eccentricity "
+              "ratio and is valid for the stability of a loaded bearing (ε ≤ 0.4 say) over the entire range of Λ.",
+        thesis="the linearized ph solution is valid up to ε = 0.4 over the range of Λ (self-acting bearing)",
+        why="'valid' read as the linearized steady load within 10 % of the full Reynolds solution, and the "
+            "statement as 'at least up to ε = 0.4', at Λ = 1 and 5, L/D = 1",
+        note="linearized ph load against the full Reynolds equation; the attitude gap at ε = 0.4 is already 7-12°. "
+             "On the hybrid bearing at P̄s = 2 (unchoked orifice, where 2.3.17 linearizes the flow too) the load gap "
+             "reaches 10 % near ε = 0.3",
+        models={"thesis program": Judge("agrees", "the same: the self-acting bearing has no orifice, and the "
+                                                  "steady load keeps its ε dependence in the program")},
+        replaces=("reynolds.validity_eps_hydrodynamic", "reynolds.valid_to_0p4_hydrodynamic",
+                  "reynolds.valid_to_0p4_hybrid_ps5", "reynolds.valid_to_0p4_hybrid_ps2")),
+), chapter="reynolds")

@@ -9,15 +9,15 @@ ImportError (status "differs"), never an agreement.  It checks the solver, not t
 from __future__ import annotations
 
 from ...verify.ross_cases import AGREEMENT, CASES, LOAD, MASS_RATIO, ROTOR_MASS, bracketed_gap
-from ..registry import claim
+from ..registry import declare, row
 
-for _c in CASES:
-    claim(f"ross.{_c.id}", chapter="verify", kind="identity",
-          source=f"gbcore's determinant solver against ROSS's state matrix: the design bearing at {_c.label()}",
-          thesis=None, tolerance=AGREEMENT, tolerance_kind="absolute", figures=(),
-          why="1e-4 relative in Λ and γ; both solvers converge to ~1e-11, so a model mismatch of any size would show",
-          note=f"relative gap max(|ΔΛ|/Λ, |Δγ|/γ) of the {_c.mode}-mode {_c.kind} at P̄s = {_c.supply_pressure:g}, "
-               f"K̄p = {_c.support_stiffness:g}, C̄p = {_c.support_damping:g} (Q = {ROTOR_MASS:g}, "
-               f"W̄ = {LOAD:g}, m̄ = {MASS_RATIO:g}), the same clean film in both; a check of the solver, "
-               "not of the thesis")(
-        lambda model, i=_c.id: bracketed_gap(i))
+declare((
+    row(f"ross.{c.id}", lambda model, i=c.id: bracketed_gap(i),
+        source=f"gbcore's determinant solver against ROSS's state matrix: the design bearing at {c.label()}",
+        note=f"relative gap max(|ΔΛ|/Λ, |Δγ|/γ) of the {c.mode}-mode {c.kind} at P̄s = {c.supply_pressure:g}, "
+             f"K̄p = {c.support_stiffness:g}, C̄p = {c.support_damping:g} (Q = {ROTOR_MASS:g}, "
+             f"W̄ = {LOAD:g}, m̄ = {MASS_RATIO:g}), the same clean film in both; a check of the solver, "
+             "not of the thesis")
+    for c in CASES),
+    chapter="verify", kind="identity", thesis=None, tolerance=AGREEMENT, tolerance_kind="absolute", figures=(),
+    why="1e-4 relative in Λ and γ; both solvers converge to ~1e-11, so a model mismatch of any size would show")
