@@ -154,13 +154,16 @@ def test_state_png_is_the_figure_savefig_draws(no_reader):
 
     from gbcore.views.widgets import STATIC_DPI, figure_png, palette_png, quantised_png
 
+    import matplotlib.pyplot as plt
+
+    open_before = set(plt.get_fignums())     # what other tests of this process left open is not this test's
     view = explore.film_view(supply_pressure=2.0, eccentricity=0.3)
     png = quantised_png(film_plot.plot_film_explorer(view))
     reference = Image.open(io.BytesIO(figure_png(film_plot.plot_film_explorer(view), dpi=STATIC_DPI))).convert("RGB")
     got = Image.open(io.BytesIO(png))
     assert got.mode == "P" and got.size == reference.size
     assert png == palette_png(reference), "not the pixels savefig draws"
-    assert not matplotlib.pyplot.get_fignums(), "a figure was left open"
+    assert set(plt.get_fignums()) == open_before, "a figure was left open"
 
 
 def test_shared_renderer_keeps_nothing_of_the_last_figure(no_reader):
