@@ -24,7 +24,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 _TH = "gbcore/theory/stability/thresholds.py"
 _HARD = ("tests/theory/stability/test_thresholds_hard_cases.py",)
-_SEARCH = ("tests/theory/test_threshold_search.py",)
+_SEARCH = ("tests/theory/stability/test_thresholds_search.py",)
 _SAME = "abs(lr - f[0]) < 1e-7 * max(1, lr) and abs(gr - f[1]) < 1e-7 * max(1, gr)"
 
 
@@ -51,7 +51,7 @@ CATALOGUE = (
            "il = np.arange(max(il[0] - 1, 0), min(il[-1] + 1, lam.size))", _SEARCH),
     Mutant("design_Q_tolerance_0.5", "gbcore/ledger/claims/design.py",
            "thesis=524.9, tolerance=0.005, why=_MU_WHY", "thesis=524.9, tolerance=0.5, why=_MU_WHY",
-           ("tests/ledger/claims/test_tolerance_reasons.py", "tests/ledger/test_ledger_mutants.py")),
+           ("tests/ledger/test_registry_tolerance_reasons.py", "tests/ledger/test_values_mutants.py")),
 )
 
 

@@ -1,7 +1,8 @@
 """What a reader must be able to see on every figure of the book: no legend or text block laid over the data,
 no two point labels printed over each other, and symbols written as symbols (no raw ``p_a`` or ``C_D``).
 
-The figures are those of :mod:`tests.views.test_figures` (the book's figure functions on small synthetic inputs)
+The figures are those of the image comparisons under ``tests/views/plotting`` (the book's figure functions on
+small synthetic inputs)
 and the explorers' figures, drawn from real views at the states the static pages open with.  A line counts as
 covered where any point of it, drawn as it is drawn (its segments sampled every pixel, or its markers), falls
 inside a legend's frame or a text placed on the axes (a point's label, an annotation, may touch its point).
@@ -19,7 +20,11 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from . import test_figures as tf  # noqa: E402
+import importlib  # noqa: E402
+from types import SimpleNamespace  # noqa: E402
+import pkgutil  # noqa: E402
+
+from . import plotting as _plotting_tests  # noqa: E402
 
 #: a label's symbol written in plain text with an underscore (p_a, C_D, Λ_lin, n_θ), outside $...$ maths
 RAW_SUBSCRIPT = re.compile(r"(?<![\w\\])[^\W\d_]{1,3}_[^\W_]")
@@ -28,10 +33,14 @@ EDGE_PX = 2.0
 
 
 def _synthetic():
-    """The book's figure functions on the synthetic inputs of test_figures (name -> function)."""
-    return {n: f for n, f in vars(tf).items()
-            if n.startswith("test_") and callable(f) and any(m.name == "mpl_image_compare"
-                                                             for m in getattr(f, "pytestmark", []))}
+    """The book's figure functions on the synthetic inputs of the image comparisons (name -> function)."""
+    out = {}
+    for info in pkgutil.iter_modules(_plotting_tests.__path__):
+        mod = importlib.import_module(f"{_plotting_tests.__name__}.{info.name}")
+        out.update({n: f for n, f in vars(mod).items()
+                    if n.startswith("test_") and callable(f) and any(m.name == "mpl_image_compare"
+                                                                     for m in getattr(f, "pytestmark", []))})
+    return out
 
 
 def _explorers():
@@ -54,9 +63,9 @@ def _orbit(n=400, growth=0.03):
     t = np.linspace(0.0, 40 * np.pi, n)
     r = 0.01 * np.exp(growth * t / (2 * np.pi))
     journal = np.stack([r * np.cos(t), r * np.sin(t)], 1)
-    return tf.NS(journal=journal, sleeve=0.2 * journal, compressibility=1.14, outcome="grows", min_film=0.02,
+    return SimpleNamespace(journal=journal, sleeve=0.2 * journal, compressibility=1.14, outcome="grows", min_film=0.02,
                  eccentricity=0.12, amplitude_history=0.01 * np.exp(growth * np.arange(20)),
-                 growth_per_period=growth, linear=tf.NS(growth_per_period=growth))
+                 growth_per_period=growth, linear=SimpleNamespace(growth_per_period=growth))
 
 
 def _chapter7():
@@ -65,9 +74,9 @@ def _chapter7():
     below = _orbit(growth=-0.03)
     contact = _orbit(growth=0.35)
     contact.journal = contact.journal / np.abs(contact.journal).max() * 0.95
-    grid = tf.NS(grids=[(24, 6), (48, 12), (96, 24)], compressibility=[0.9557, 0.9700, 0.9735],
+    grid = SimpleNamespace(grids=[(24, 6), (48, 12), (96, 24)], compressibility=[0.9557, 0.9700, 0.9735],
                  extrapolated=[0.9748], linearized=0.9796)
-    limit = tf.NS(grids=[(24, 6), (48, 12), (96, 24)], gap_m100=np.array([6e-3, 1.6e-3, 4e-4]),
+    limit = SimpleNamespace(grids=[(24, 6), (48, 12), (96, 24)], gap_m100=np.array([6e-3, 1.6e-3, 4e-4]),
                   gap_m10=np.array([5.3e-3, 5e-4, 8e-4]))
     return {
         "orbits": lambda: beyond.orbits(below, _orbit()),

@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 
 from gbcore.theory import stability as stab
 from gbcore.thesis.cases import DESIGN_ROTOR_MASS
-from tests.theory.test_threshold_search import FOLD_KP, _dense_roots, _film, _same
+from tests.theory.stability.test_thresholds_search import FOLD_KP, _dense_roots, _film, _same
 
 WINDOW = (0.2, 8.0)
 
