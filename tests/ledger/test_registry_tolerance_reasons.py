@@ -87,17 +87,9 @@ def test_the_reasons_are_read():
     assert reason_allows(zeta) == pytest.approx(0.01)
 
 
-#: rows whose tolerance is wider than anything their reason names (found by this test; the reasons or the
-#: tolerances are for the rows' authors to mend): strict, so that a mended row must leave this list
-UNACCOUNTED = {
-    "stability.printout.kp10.threshold": "0.002 against < 0.0003 + about 0.0004 (+ 0.0005 for ε0's 3 decimals)",
-    "stability.printout.kp4.threshold": "0.005 against < 0.0003 + about 0.003 (+ 0.0005 for ε0's 3 decimals)",
-    "rig.conical_to_translational": "0.02 against ratios printed to 2 decimals (0.005)",
-}
 
 
-@pytest.mark.parametrize("c", [pytest.param(c, marks=pytest.mark.xfail(strict=True, reason=UNACCOUNTED[c.id]))
-                               if c.id in UNACCOUNTED else c for c in ROWS], ids=[c.id for c in ROWS])
+@pytest.mark.parametrize("c", ROWS, ids=[c.id for c in ROWS])
 def test_a_tolerance_never_exceeds_what_its_reason_accounts_for(c):
     allowed = reason_allows(c)
     assert c.tolerance <= allowed * (1 + 1e-9), (c.id, c.tolerance, c.tolerance_kind, allowed, c.why)

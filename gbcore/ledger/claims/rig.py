@@ -397,8 +397,9 @@ declare((
                 "printout fit": Judge("differs", "out of sample: 5.66")}),
     row("rig.conical_to_translational", _conical, measured=True, source="section 5.4 (experiment, Fig. 5.4.1)",
         quote="The speeds of the latter are always found to be in the range 1.75 - 1.80 times the former, for a given "
-              "pressure.", thesis=[1.75, 1.80], tolerance=0.02, tolerance_kind="absolute", within=True,
-        why="every ratio inside the range; the ratios are printed to 2 decimals from measured speeds of maximum amplitude",
+              "pressure.", thesis=[1.75, 1.80], tolerance=0.005, tolerance_kind="absolute", within=True,
+        why="every ratio inside the range, its ends printed to 2 decimals (±0.005); the scatter of the measured speeds "
+            "of maximum amplitude behind them is not given",
         expect="differs",
         note="range over the six supports and 30-80 psig: nitrile and Viton near 1.8, silicon only about 1.65; the "
              "O-ring properties are held at the translational frequency although rubber stiffens with frequency, and "

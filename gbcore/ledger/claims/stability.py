@@ -57,7 +57,7 @@ def _kappa_fit(model: str) -> list:
 
 def _printout_thresholds():
     """The two thresholds of Fig. 3.3.1, one per support stiffness of the printout."""
-    for _i, _tag, _tol in ((0, "kp10", 0.002), (1, "kp4", 0.005)):
+    for _i, _tag, _tol in ((0, "kp10", 0.001), (1, "kp4", 0.0035)):
         _b = po.PRINTOUT[_i]
         yield row(f"stability.printout.{_tag}.threshold",
             lambda model, i=_i: (ff.design_first_onset(po.PRINTOUT[i].support_stiffness, 10.0)[0] if model == "full film"
@@ -67,7 +67,8 @@ def _printout_thresholds():
             thesis=po.printed_threshold(_i), tolerance=_tol, tolerance_kind="absolute",
             why="the printed ERROR column interpolated linearly to its sign change (the quadratic through three rows "
                 "moves it by < 0.0003); ε0 fed in to 3 decimals moves it by "
-                + ("about 0.0004" if _i == 0 else "about 0.003 (ERROR rises slowly here)"), ocr="reconstructed",
+                + ("about 0.0004: together < 0.001" if _i == 0 else "about 0.003 (ERROR rises slowly here): together < 0.0035"),
+            ocr="reconstructed",
             ocr_note="the printout prints no threshold number, only the word THRESHOLD between two rows; the value is "
                      "the printed ERROR column interpolated to zero" + ("" if _i == 0 else ", through the last ERROR, "
                      "whose exponent the OCR lost ('7.1954aJ'), read as +7.1954e-03 (+7.1954e-02 would put it at 1.121)"),
