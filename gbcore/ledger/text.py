@@ -1,22 +1,56 @@
 """Plain-text forms of ledger values and tables."""
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from .registry import CHAPTERS, JUDGES, Entry
 
+_SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def format_number(x: float, digits: int = 4) -> str:
+    """A number as a reader reads it: ``digits`` significant digits, never in e-notation.
+
+    A number of 1,000 or more up to a billion is written whole with thousands separators (a speed of
+    36,658 rpm, not 3.666e+04 rpm: rounding it to ``digits`` would only hide digits); a very small or very
+    large one as a power of ten.
+
+    >>> [format_number(v) for v in (0.3083, 40000.0, 36658.4, 1920.0, 8.91e-05, -2.5e-13, 0.0, 2.6e10)]
+    ['0.3083', '40,000', '36,658', '1,920', '8.91 × 10⁻⁵', '−2.5 × 10⁻¹³', '0', '2.6 × 10¹⁰']
+    """
+    if not math.isfinite(x):
+        return str(x)
+    if x == 0:
+        return "0"
+    if 1e3 <= abs(x) < 1e9:
+        return f"{round(x):,}".replace("-", "−")
+    if 1e-3 <= abs(x) < 1e3:
+        return f"{x:.{digits}g}".replace("-", "−")
+    mantissa, exponent = f"{x:.{digits}e}".split("e")
+    mantissa = mantissa.rstrip("0").rstrip(".")
+    return f"{mantissa} × 10{str(int(exponent)).translate(_SUPERSCRIPTS)}".replace("-", "−", 1)
+
+
 def format_value(v: Any, digits: int = 4) -> str:
-    """Short text form of a thesis or book value for tables."""
+    """Short text form of a thesis or book value for tables and sentences: a number by :func:`format_number`,
+    a two-value range as "lo to hi", a short column comma-separated.
+
+    >>> format_value([0.45, 0.5]), format_value(40000), format_value([0.3083, 0.5, 0.3949]), format_value(None)
+    ('0.45 to 0.5', '40,000', '0.3083, 0.5, 0.3949', '—')
+    """
     if v is None:
         return "—"
     if isinstance(v, str):
         return v
     if isinstance(v, (list, tuple)):
+        if len(v) == 2:
+            return f"{format_value(v[0], digits)} to {format_value(v[1], digits)}"
         if len(v) > 6:
-            return "[" + ", ".join(format_value(x, 3) for x in v[:3]) + f", … ({len(v)} values)]"
-        return "[" + ", ".join(format_value(x, digits) for x in v) + "]"
+            return ", ".join(format_value(x, 3) for x in v[:3]) + f", … ({len(v)} values)"
+        return ", ".join(format_value(x, digits) for x in v)
     try:
-        return f"{float(v):.{digits}g}"
+        return format_number(float(v), digits)
     except (TypeError, ValueError):
         return str(v)
 

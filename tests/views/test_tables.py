@@ -61,6 +61,6 @@ def test_a_check_of_the_books_solvers_shows_no_thesis_value():
     e = SimpleNamespace(status="agrees", kind="identity", thesis=None, book=2.6e-11, unit="", note="", id="ross.x")
     p = SimpleNamespace(status="agrees", kind="prediction", thesis=0.53, book=0.5319, unit="", note="", id="a.y")
     text = comparison([("ROSS gap", e), ("onset", p)])
-    assert "- <span title=\"ledger row ross.x\">**ROSS gap.**</span> The book's check: 2.6e-11 — **agrees**." in text
-    assert "- <span title=\"ledger row a.y\">**onset.**</span> Thesis: 0.53; this book: 0.5319 — **agrees**." in text
+    assert "- <span title=\"ledger row ross.x\">**ROSS gap.**</span> The book's check: 2.6 × 10⁻¹¹ — **agrees**." in text
+    assert "- <span title=\"ledger row a.y\">**Onset.**</span> Thesis: 0.53; this book: 0.5319 — **agrees**." in text
     assert "ross.x" not in text.replace('title="ledger row ross.x"', "")

@@ -102,7 +102,11 @@ def plain_log_axis(ax, axis: str = "y") -> None:
 
 #: plain-text spellings a figure or a caption shows as a reader reads them: symbols in maths (mathtext, or MyST in a
 #: caption), a trade name capitalised
-_SPELLINGS = {"C_D": "$C_D$", "c_D": "$C_D$", "f_n": "$f_n$", "P0": "$P_0$", "viton": "Viton"}
+_SPELLINGS = {"C_D": "$C_D$", "c_D": "$C_D$", "f_n": "$f_n$", "P0": "$P_0$", "viton": "Viton",
+              "ε0": r"$\varepsilon_0$", "φ0": r"$\varphi_0$", "I_P": "$I_P$", "I_R": "$I_R$", "m_R": "$m_R$",
+              "f_t": "$f_t$", "f_r": "$f_r$", "l_m": "$l_m$", "g_orbit": r"$g_\mathrm{orbit}$",
+              "g_linear": r"$g_\mathrm{linear}$", "Λ_lin": r"$\Lambda_\mathrm{lin}$",
+              "Λ_full": r"$\Lambda_\mathrm{full}$"}
 
 
 def reader_label(text: str) -> str:
@@ -113,6 +117,9 @@ def reader_label(text: str) -> str:
 
     >>> reader_label("viton 60, the thesis' printed groups and C_D = 0.6 ($C_D$ again)")
     "Viton 60, the thesis' printed groups and $C_D$ = 0.6 ($C_D$ again)"
+    >>> print(reader_label("I_P/I_R = 0.2 at ε0 = 0.3"))
+    $I_P$/$I_R$ = 0.2 at $\\varepsilon_0$ = 0.3
+
     """
     import re
 

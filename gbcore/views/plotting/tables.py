@@ -22,21 +22,37 @@ _CSS = ("border-collapse:collapse;font-size:0.82em;line-height:1.35;margin:0.2em
         "font-variant-numeric:tabular-nums")
 
 
+#: the trade name as a material key spells it ("viton 60"), written as a reader reads it
+_TRADE_NAME = re.compile(r"\bviton\b")
+
+
 def _cell(v) -> str:
     return v if isinstance(v, str) else format(v)
 
 
-#: a one-letter symbol with a plain-text subscript (C_D, f_n, k_ROSS, Z_full), not part of a longer identifier
-_SUBSCRIPT = re.compile(r"(?<![\w\\.-])([A-Za-z])_([A-Za-z0-9θζ]{1,6})\b")
+#: a one-letter symbol with a plain-text subscript (C_D, f_n, k_ROSS, Z_full, Λ_lin), not part of a longer identifier
+_SUBSCRIPT = re.compile(r"(?<![\w\\.-])([A-Za-zΑ-Ωα-ω])_([A-Za-z0-9θζ]{1,6})\b")
+#: a Greek symbol with a plain-text digit subscript (ε0, φ0, ω0)
+_GREEK_DIGIT = re.compile(r"(?<![\w\\.-])([α-ω])(\d)\b")
 
 
 def subscripted(text: str) -> str:
     """HTML-escaped ``text`` with each plain-text subscript written as one (``C_D`` → C<sub>D</sub>).
 
-    >>> subscripted("C_D = 0.6, P_d/P_s < 0.528, case ps2_kp3_cp1")
-    'C<sub>D</sub> = 0.6, P<sub>d</sub>/P<sub>s</sub> &lt; 0.528, case ps2_kp3_cp1'
+    >>> subscripted("C_D = 0.6, P_d/P_s < 0.528, ε0 = 0.1, Λ_lin, case ps2_kp3_cp1")
+    'C<sub>D</sub> = 0.6, P<sub>d</sub>/P<sub>s</sub> &lt; 0.528, ε<sub>0</sub> = 0.1, Λ<sub>lin</sub>, case ps2_kp3_cp1'
     """
-    return _SUBSCRIPT.sub(r"\1<sub>\2</sub>", html.escape(text))
+    text = _SUBSCRIPT.sub(r"\1<sub>\2</sub>", html.escape(text))
+    return _GREEK_DIGIT.sub(r"\1<sub>\2</sub>", text)
+
+
+def capitalised(text: str) -> str:
+    """``text`` with its first letter a capital, unless that letter is a symbol (a Greek γ stays γ, not Γ).
+
+    >>> capitalised("threshold speed"), capitalised("γ at the threshold")
+    ('Threshold speed', 'γ at the threshold')
+    """
+    return text[0].upper() + text[1:] if text[:1].isascii() else text
 
 
 @dataclass
@@ -66,7 +82,7 @@ class Table:
 
     def __post_init__(self):
         self.columns = tuple(str(c) for c in self.columns)
-        self._strings = [[_cell(v) for v in r] for r in self.rows]
+        self._strings = [[_TRADE_NAME.sub("Viton", _cell(v)) for v in r] for r in self.rows]
         n = len(self.columns)
         for r in self._strings:
             if len(r) != n:
@@ -160,13 +176,13 @@ def comparison(rows, digits: int = 4) -> markdown:
         unit = getattr(e, "unit", "") or ""
         thesis, book = _value(e.thesis, unit, digits), _value(e.book, unit, digits)
         note = (e.note or "").strip()
-        note = note[0].upper() + note[1:] if note else ""
+        note = capitalised(note) if note else ""
         # (a check of the book's own solvers has no thesis value to print)
         values = (f"the book's check: {book}" if getattr(e, "kind", "prediction") == "identity" and e.thesis is None
                   else f"Thesis: {thesis}; this book: {book}")
         # (the ledger row's id is in the label's tooltip, not in the text)
-        out.append(f"- <span title=\"ledger row {html.escape(e.id, quote=True)}\">**{_proper(label)}.**</span> "
-                   f"{values[0].upper()}{values[1:]} — {status_word(e.status)}."
+        out.append(f"- <span title=\"ledger row {html.escape(e.id, quote=True)}\">**{capitalised(_proper(label))}.**</span> "
+                   f"{capitalised(values)} — {status_word(e.status)}."
                    + (f" {reader_label(note)}{'' if note.endswith('.') else '.'}" if note else ""))
     return markdown("\n".join(out))
 
@@ -174,11 +190,11 @@ def comparison(rows, digits: int = 4) -> markdown:
 #: how a caption names ledger rows that are not predictions (and so not evidence): one of a kind, several
 KIND_PHRASES = {"calibration": ("a calibration", "calibrations"), "input": ("an input", "inputs"),
                 "identity": ("a check of the book's own solvers", "checks of the book's own solvers"),
-                "arithmetic": ("arithmetic on the thesis' own inputs", "arithmetic on the thesis' own inputs"),
+                "arithmetic": ("a calculation on the thesis' own inputs", "calculations on the thesis' own inputs"),
                 "method": ("a check of the numerical method", "checks of the numerical method"),
                 "simulation": ("a simulation with noise the book chose", "simulations with noise the book chose"),
-                "derived": ("derived from rows scored elsewhere", "derived from rows scored elsewhere"),
-                "calibrated": ("the calibrated model, not counted", "the calibrated model, not counted")}
+                "derived": ("a value derived from rows scored elsewhere", "values derived from rows scored elsewhere"),
+                "calibrated": ("a value of the calibrated model", "values of the calibrated model")}
 #: proper nouns as a label may type them in lower case
 PROPER_NOUNS = {"viton": "Viton", "lund": "Lund", "lund's": "Lund's", "ross": "ROSS", "kerr": "Kerr",
                 "kerr's": "Kerr's", "marsh": "Marsh", "marsh's": "Marsh's", "ausman": "Ausman", "boffey": "Boffey"}
@@ -200,7 +216,7 @@ def _prediction_sentence(label: str, e) -> str:
         if e.status == "not checkable":
             return f"{said}; this cannot be checked, as {lost}."
         return f"{said}; the book {'agrees' if agrees else 'does not agree'}."
-    head = label[0].upper() + label[1:]
+    head = capitalised(label)
     if thesis is None or not hasattr(e, "book"):
         if e.status == "not checkable":
             return f"{head}: this cannot be checked, as {lost}."
@@ -251,10 +267,10 @@ def verdict(rows) -> markdown:
         for kind, labels in groups.items():
             one, several = KIND_PHRASES.get(kind, (kind, kind + "s"))
             subject = "the " + _join(labels, " the ")
-            sentences.append(f"{subject[0].upper()}{subject[1:]} {'is ' + one if len(labels) == 1 else 'are ' + several}, shown but not "
+            sentences.append(f"{capitalised(subject)} {'is ' + one if len(labels) == 1 else 'are ' + several}, shown but not "
                              "counted as evidence.")
     text = " ".join(sentences)
-    return markdown(text[0].upper() + text[1:])
+    return markdown(capitalised(text))
 
 
 def _proper(label: str) -> str:
@@ -295,6 +311,12 @@ def count_phrase(entries, whom: str = "the thesis") -> markdown:
         parts.append(f"{n['not checkable']} cannot be judged")
     head = f"{len(pred)} {'is a prediction' if len(pred) == 1 else 'are predictions'}"
     rest = len(entries) - len(pred)
-    tail = (f"; the other {rest} are arithmetic on the thesis' own inputs, checks of the method, inputs, "
-            "calibrations or simulations, not evidence") if rest else ""
+    kinds: dict[str, int] = {}
+    for e in entries:
+        if getattr(e, "kind", "prediction") != "prediction":
+            kinds[e.kind] = kinds.get(e.kind, 0) + 1
+    named = [KIND_PHRASES.get(k, (k, k + "s"))[0] if c == 1 else f"{c} {KIND_PHRASES.get(k, (k, k + 's'))[1]}"
+             for k, c in kinds.items()]
+    tail = (f"; the other {'row is' if rest == 1 else f'{rest} rows are'} not evidence "
+            f"({_join(named, '') if len(named) > 1 else named[0]})") if rest else ""
     return markdown(head + ": " + ", ".join(parts[:-1]) + " and " + parts[-1] + tail)

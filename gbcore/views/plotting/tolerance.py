@@ -48,7 +48,7 @@ def plot_sobol(study, ax=None):
     y = np.arange(len(items))
     for off, key, colour in ((-0.2, "S1", "tab:blue"), (0.2, "ST", "tab:orange")):
         ax.barh(y + off, [v[key] for _, v in items], height=0.38, xerr=[v[f"{key}_conf"] for _, v in items],
-                color=colour, capsize=3, label="first order S1" if key == "S1" else "total ST")
+                color=colour, capsize=3, label=r"first order $S_1$" if key == "S1" else r"total $S_T$")
     ax.set_yticks(y, names)
     ax.invert_yaxis()
     ax.axvline(0.0, color="k", lw=0.8)
