@@ -8,6 +8,15 @@
   threshold speeds (rpm), whirl frequencies (Hz) and synchronous speeds
   against supply pressure (Fig. 6.3.1);
 * ``rig turbine [--efficiency ETA]``: the drive-turbine estimate of section 4.2.2.
+
+Examples
+--------
+>>> from gbcore.cli.app import build_parser
+>>> from gbcore.cli.rig import run
+>>> # Table I of the thesis
+>>> out = run(build_parser("rig").parse_args(["rig", "table"]))
+>>> out["action"], round(out["mean_clearance_in"], 5)
+('table', 0.0013)
 """
 from __future__ import annotations
 

@@ -29,8 +29,8 @@ an entry copied to another key is never read: it is ignored, recomputed and
 replaced, with one :class:`CacheWarning` saying why.  (Pickle, which can run
 code as it loads, is thus given only bytes this user's gbcore wrote.)
 
-.. rubric:: Examples
-
+Examples
+--------
 >>> import os, tempfile
 >>> os.environ["GBCORE_CACHE"] = tempfile.mkdtemp()
 >>> calls = []

@@ -21,8 +21,8 @@ The two cases are the design bearing of section 3.4 on the printout's support (K
 C̄_p = 10) and the chapter-6 rig at 45 psig on 60° Viton O-rings, both with their own
 loads; everything is dimensionless.
 
-.. rubric:: Examples
-
+Examples
+--------
 >>> static_limit_gap() < 1e-8
 True
 """

@@ -6,6 +6,13 @@ without √k, P1, and coefficients at ε₀ → 0, P2).  The hydrostatic stiffne
 the printout's ε₀ are the evidence P1 was built on: the program's verdicts on them are
 marked in-sample.  Lund's 1967 curves (Figs 3.3.2-3.3.3) are not in the thesis: the
 clean theory, which is Lund's theory as the book rebuilds it, stands in for them.
+
+Examples
+--------
+>>> from gbcore.ledger.registry import entry
+>>> e = entry("film.below_lund")
+>>> e.thesis, e.book, e.status
+(0.1, 0.0, 'differs')
 """
 from __future__ import annotations
 
@@ -36,7 +43,7 @@ def design(supply_pressure: float = 5.0, variant: film.ModelVariant = film.REFER
 
 @lru_cache(maxsize=None)
 def hydrostatic(supply_pressure: float, variant_key: str = "reference") -> float:
-    """Hydrostatic film stiffness of the design bearing (cached); ``variant_key`` a key of :data:`film.VARIANTS`."""
+    """Hydrostatic film stiffness of the design bearing (cached); ``variant_key`` a key of :data:`gbcore.theory.film.VARIANTS`."""
     return film.hydrostatic_stiffness(design(supply_pressure, film.VARIANTS[variant_key]))
 
 

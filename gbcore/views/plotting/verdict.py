@@ -4,6 +4,16 @@ The line is computed from the chapter's ledger rows (:func:`gbcore.ledger.comput
 in, with the ledger's own counts (:func:`gbcore.ledger.counts.headline`): only rows of kind ``prediction``
 are evidence, each quantitative or qualitative, and a prediction *reproduces* when the clean theory agrees
 with the thesis (the reference verdict).
+
+Examples
+--------
+>>> from gbcore.views.plotting.verdict import chapter_verdict_markdown
+>>> # Markdown, shown at the end of the chapter's Overview
+>>> md = chapter_verdict_markdown("design")
+>>> md.data.startswith('<div class="chapter-verdict">')
+True
+>>> "makes no prediction" in md.data
+True
 """
 from __future__ import annotations
 

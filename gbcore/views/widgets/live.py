@@ -1,4 +1,12 @@
-"""The live form of an explorer: controls that recompute the figure and the numbers with gbcore."""
+"""The live form of an explorer: controls that recompute the figure and the numbers with gbcore.
+
+Examples
+--------
+>>> from gbcore.views.widgets.live import dropdown, log_slider
+>>> choice = dropdown("support", ["viton 60", "nitrile 60"], "viton 60")
+>>> log_slider("K̄p", 10.0, -1.0, 2.0).value, choice.value
+(10.0, 'viton 60')
+"""
 from __future__ import annotations
 
 import html
