@@ -40,7 +40,7 @@ def format_number(x: float, digits: int = 4) -> str:
 
 
 def format_value(v: Any, digits: int = 4) -> str:
-    """Short text form of a thesis or book value for tables and sentences: a number by :func:`format_number`,
+    """Short text form of a thesis or book value for tables and sentences: a number by ``format_number``,
     a two-value range as "lo to hi", a short column comma-separated.
 
     >>> format_value([0.45, 0.5]), format_value(40000), format_value([0.3083, 0.5, 0.3949]), format_value(None)
