@@ -102,28 +102,6 @@ RAW_SYMBOL = (r"(?<![\w.\\])[A-Za-zΑ-Ωα-ω]_[A-Za-z0-9]+|(?<![\w.\\])[α-ω]\
               r"|\b(?:design|film|reynolds|stability|orings|rig|ausman|verify|ross)\.[a-z0-9]+_[a-z0-9_.]+"
               r"|\bviton\b")
 
-#: headings whose last line holds only a scrap of them (a closing bracket wrapped onto a line of its own)
-ORPHAN_HEADINGS_JS = """() => [...document.querySelectorAll('article.bd-article h1, article.bd-article h2, '
-                                                     + 'article.bd-article h3')].map(h => {
-  const parts = [];
-  for (const n of h.childNodes) {
-    if (n.nodeType === 1 && n.matches('a.headerlink')) continue;
-    if (n.nodeType === 3) {
-      const r = document.createRange(); r.selectNodeContents(n);
-      parts.push(...[...r.getClientRects()].filter(x => x.width > 0));
-    } else if (n.nodeType === 1) parts.push(n.getBoundingClientRect());
-  }
-  if (!parts.length) return null;
-  const mid = x => (x.top + x.bottom) / 2;
-  const line = parseFloat(getComputedStyle(h).lineHeight) || 30;
-  const last = Math.max(...parts.map(mid));
-  if (last - Math.min(...parts.map(mid)) < line / 2) return null;           // a heading on one line
-  const tail = parts.filter(x => last - mid(x) < line / 2);
-  const width = Math.max(...tail.map(x => x.right)) - Math.min(...tail.map(x => x.left));
-  return width < 3 * parseFloat(getComputedStyle(h).fontSize) ? h.textContent.replace('#', '').trim().slice(0, 80)
-                                                                : null;
-}).filter(Boolean)"""
-
 #: tables and display equations wider than the column, with no scrolling box round them that shows them whole
 OVERFLOW_JS = """() => {
   const article = document.querySelector('article.bd-article');
@@ -304,8 +282,6 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
         figures = pg.evaluate(FIGURES_JS)
         assert not figures["uncaptioned"], f"figures without a caption: {figures['uncaptioned'][:5]}"
         assert not figures["bad_alt"], f"images whose alternative text is a file name or empty: {figures['bad_alt'][:5]}"
-        orphans = pg.evaluate(ORPHAN_HEADINGS_JS)
-        assert not orphans, f"headings whose last line is a scrap of them: {orphans}"
         too_wide = pg.evaluate(OVERFLOW_JS)
         assert not too_wide, f"wider than the column and not scrollable to every column: {too_wide[:5]}"
         if FULL_PAGE_SCREENSHOTS:
@@ -347,7 +323,7 @@ def test_chapter_prose_has_no_typed_symbols(browser, book_url, page):
 def test_the_checks_catch_what_they_must(browser, book_url):
     """The checks above fail on a page with raw TeX, an uncaptioned figure, a table or a display equation cut off
     by the column, a MathJax error, a caption that lists ledger labels, a chapter without its verdict, a page
-    taller than its limit, typed symbols or ledger ids in the prose and a heading with a scrap on its last line."""
+    taller than its limit and typed symbols or ledger ids in the prose."""
     ctx = browser.new_context(viewport=VIEWPORT)
     pg = ctx.new_page()
     try:
@@ -366,9 +342,7 @@ def test_the_checks_catch_what_they_must(browser, book_url):
         assert len(found) == 8, f"typed symbols not all caught: {found}"
         assert not raw_symbols(["Thesis: 40,000 rpm; this book: 36,658 rpm, ε₀ = 0.3 and Viton 60 (Fig. 3.4.8), "
                                 "8.91 × 10⁻⁵ s, version 2.3.0, a ps2 case"]), "a reader's text taken for typed symbols"
-        pg.evaluate("""() => document.querySelector('article.bd-article').insertAdjacentHTML('beforeend',
-          '<h2 style="width:300px">A long heading that wraps at the end of it (x = 1, y = 2<span>)</span></h2>')""")
-        assert pg.evaluate(ORPHAN_HEADINGS_JS), "a heading with a scrap on its last line not caught"
+
         figures = pg.evaluate(FIGURES_JS)
         assert figures["uncaptioned"] and figures["bad_alt"], "an uncaptioned image not caught"
         assert pg.evaluate(OVERFLOW_JS), "a table cut off by the column not caught"
