@@ -94,6 +94,14 @@ PROSE_TEXT_JS = """() => {
   return out;
 }"""
 
+#: plain text where a reader should meet a symbol, a number or a word of the book, in the prose of a chapter (code
+#: and typeset maths are not prose): a one-letter symbol with a typed subscript (C_D, f_n, I_P, Λ_lin), a Greek
+#: symbol with a typed digit (ε0), a number in e-notation above one ("4e+04 rpm"), a ledger row's id
+#: ("rig.viton_threshold_45psig") and the trade name Viton in lower case
+RAW_SYMBOL = (r"(?<![\w.\\])[A-Za-zΑ-Ωα-ω]_[A-Za-z0-9]+|(?<![\w.\\])[α-ω]\d\b|\b\d(?:\.\d+)?e\+\d+\b"
+              r"|\b(?:design|film|reynolds|stability|orings|rig|ausman|verify|ross)\.[a-z0-9]+_[a-z0-9_.]+"
+              r"|\bviton\b")
+
 #: tables and display equations wider than the column, with no scrolling box round them that shows them whole
 OVERFLOW_JS = """() => {
   const article = document.querySelector('article.bd-article');
@@ -185,8 +193,17 @@ def source_of(page: str) -> str:
     return "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown")
 
 
+def raw_symbols(texts: list[str]) -> list[str]:
+    """The pieces of prose (with a little context) that :data:`RAW_SYMBOL` finds."""
+    return [t[max(0, m.start() - 30):m.end() + 20] for t in texts for m in re.finditer(RAW_SYMBOL, t)]
+
+
 PAGES = toc_pages()
 CHAPTERS = chapter_pages()
+#: the chapters and their sections (the thesis read chapter by chapter)
+CHAPTER_PAGES = [s for part in yaml.safe_load((ROOT / "_toc.yml").read_text()).get("parts", [])
+                 if part.get("caption") == CHAPTERS_PART for ch in part.get("chapters", [])
+                 for s in [ch["file"]] + [x["file"] for x in ch.get("sections", [])]]
 
 
 def screenshot(pg, page: str) -> None:
@@ -278,10 +295,35 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
     assert not errors, f"JavaScript errors: {errors}"
 
 
+#: chapters whose comparison boxes still print the ledger's own text as it is typed (a qualitative value with ε0,
+#: I_P/I_R or "viton 60", chapter 6's note naming the row it repeats by its id): fixed in the ledger's claim texts
+#: and by reading the boxes' values as labels, after which these pages pass (strict: an xpass fails)
+LEDGER_TEXT_PENDING = {"notebooks/ch3a_gas_film", "notebooks/ch3b_stability", "notebooks/ch5_orings",
+                       "notebooks/ch6_rig", "notebooks/appendix2_ausman",
+                       # (its table and figure are redrawn when its owner re-executes it)
+                       "notebooks/ch7b_full_film"}
+
+
+@pytest.mark.parametrize("page", [pytest.param(p, marks=pytest.mark.xfail(
+    strict=True, reason="the ledger's texts as typed, pending their rewrite")) if p in LEDGER_TEXT_PENDING else p
+    for p in CHAPTER_PAGES])
+def test_chapter_prose_has_no_typed_symbols(browser, book_url, page):
+    """A chapter's prose (code and maths apart) shows symbols as symbols, numbers without e-notation above one,
+    no ledger id and the trade name Viton capitalised (:data:`RAW_SYMBOL`)."""
+    ctx = browser.new_context(viewport=VIEWPORT)
+    pg = ctx.new_page()
+    try:
+        pg.goto(f"{book_url}/{page}.html", wait_until="load", timeout=60_000)
+        typed = raw_symbols(pg.evaluate(PROSE_TEXT_JS))
+    finally:
+        ctx.close()
+    assert not typed, f"typed symbols, e-notation or ledger ids in the prose: {typed[:6]}"
+
+
 def test_the_checks_catch_what_they_must(browser, book_url):
     """The checks above fail on a page with raw TeX, an uncaptioned figure, a table or a display equation cut off
-    by the column, a MathJax error, a caption that lists ledger labels, a chapter without its verdict and a page
-    taller than its limit."""
+    by the column, a MathJax error, a caption that lists ledger labels, a chapter without its verdict, a page
+    taller than its limit and typed symbols or ledger ids in the prose."""
     ctx = browser.new_context(viewport=VIEWPORT)
     pg = ctx.new_page()
     try:
@@ -294,6 +336,13 @@ def test_the_checks_catch_what_they_must(browser, book_url):
             + '</tr></table></div>');
         }""")
         assert [t for t in pg.evaluate(PROSE_TEXT_JS) if re.search(RAW_TEX, t)], "raw TeX not caught"
+        typed = ("Thesis: 4e+04 rpm; this book: 3.666e+04 rpm. With C_D = 0.6, I_P/I_R = 0.2 and ε0 = 0.3 the "
+                 "viton 60 is already scored with rig.viton_threshold_45psig.")
+        found = raw_symbols([typed])
+        assert len(found) == 8, f"typed symbols not all caught: {found}"
+        assert not raw_symbols(["Thesis: 40,000 rpm; this book: 36,658 rpm, ε₀ = 0.3 and Viton 60 (Fig. 3.4.8), "
+                                "8.91 × 10⁻⁵ s, version 2.3.0, a ps2 case"]), "a reader's text taken for typed symbols"
+
         figures = pg.evaluate(FIGURES_JS)
         assert figures["uncaptioned"] and figures["bad_alt"], "an uncaptioned image not caught"
         assert pg.evaluate(OVERFLOW_JS), "a table cut off by the column not caught"
