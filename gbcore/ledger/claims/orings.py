@@ -274,7 +274,7 @@ declare((
         thesis="natural frequency and frequency of maximum amplitude very close up to 0.2 of critical damping",
         why="'very close' read as within 5 % in frequency, and the peak amplitude within 5 % of the response at the "
             "natural frequency, at 0.2 of critical",
-        note="the single-degree-of-freedom response of the apparatus (gbcore.thesis.oring_tests.forced_response)"),
+        note="the single-degree-of-freedom response of the apparatus"),
     row("orings.kerr_fraction_of_critical", _kerr, kind="prediction", source="section 4.1 (Kerr [22])",
         quote="The results indicated rates between 3.6 per cent (30° shore hardness) and 12.8 per cent (70°) of "
               "critical.", thesis="Kerr's decay tests: 3.6-12.8 per cent of critical damping", expect="not checkable",

@@ -489,7 +489,7 @@ declare((
         thesis="experiment confirms the predicted threshold speeds generally to within 10 per cent", ocr="lost",
         ocr_note="Fig. 6.3.1's and Fig. 5.4.1's measured thresholds are not in the OCR text", expect="not checkable",
         note="the one measured threshold number that survives is a lower bound (Viton stable to 42,500 rpm at 45 "
-             "psig), already scored with rig.viton_threshold_45psig",
+             "psig), already scored as the Viton threshold at 45 psig",
         models=_THRESHOLDS_LOST),
     row("rig.theory_overestimates_except_rigid", lambda model: ("the measured thresholds are not in the OCR", None),
         source="section 6.3, Fig. 6.3.1",

@@ -186,7 +186,8 @@ def comparison(rows, digits: int = 4) -> markdown:
     out = []
     for label, e in rows:
         unit = getattr(e, "unit", "") or ""
-        thesis, book = _value(e.thesis, unit, digits), _value(e.book, unit, digits)
+        thesis, book = (reader_label(x) if isinstance(v, str) else x
+                        for v, x in ((e.thesis, _value(e.thesis, unit, digits)), (e.book, _value(e.book, unit, digits))))
         note = (e.note or "").strip()
         note = capitalised(note) if note else ""
         # (a check of the book's own solvers has no thesis value to print)
