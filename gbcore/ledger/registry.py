@@ -3,8 +3,8 @@
 Each row pairs a statement of the thesis (a number, a range or a sentence, with
 its own words in ``quote``) with the values the book computes **now**, live,
 from :mod:`gbcore`.  A row is declared with :func:`claim` in one of the modules
-of :mod:`gbcore.ledger.claims`, which hold their rows as tables (:func:`row`,
-:func:`declare`); its book value is the return value of the row's function,
+of :mod:`gbcore.ledger.claims`, which hold their rows as tables (``row``,
+``declare``); its book value is the return value of the row's function,
 called once per model (``fn(model)``).  Nothing here is typed in.
 
 What a row is (``kind``, ``KIND_TEXT``)

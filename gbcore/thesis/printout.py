@@ -142,7 +142,7 @@ class PrintoutComparison:
 
     @property
     def variant(self) -> _film.ModelVariant:
-        """Deprecated: the old name of :attr:`film_model`."""
+        """Deprecated: the old name of ``film_model``."""
         import warnings
 
         warnings.warn("PrintoutComparison.variant is deprecated: read PrintoutComparison.film_model",

@@ -1,8 +1,8 @@
 """Ledger claims, one module per chapter (see :mod:`gbcore.ledger`), listed here explicitly.
 
 Each module declares its entries as tables of claims: a tuple of
-:func:`gbcore.ledger.registry.row` records, one per claim, registered in order by
-:func:`gbcore.ledger.registry.declare` with the keywords of :func:`gbcore.ledger.registry.claim`
+``gbcore.ledger.registry.row`` records, one per claim, registered in order by
+``gbcore.ledger.registry.declare`` with the keywords of :func:`gbcore.ledger.registry.claim`
 that the table shares (its chapter, and a kind or a verdict where every row has it).  The
 module names are the keys of :data:`gbcore.ledger.registry.CHAPTERS`, except that the
 verification chapter (``"verify"``) holds both :mod:`.ross` and :mod:`.verify`.
