@@ -295,18 +295,7 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
     assert not errors, f"JavaScript errors: {errors}"
 
 
-#: chapters whose comparison boxes still print the ledger's own text as it is typed (a qualitative value with ε0,
-#: I_P/I_R or "viton 60", chapter 6's note naming the row it repeats by its id): fixed in the ledger's claim texts
-#: and by reading the boxes' values as labels, after which these pages pass (strict: an xpass fails)
-LEDGER_TEXT_PENDING = {"notebooks/ch3a_gas_film", "notebooks/ch3b_stability", "notebooks/ch5_orings",
-                       "notebooks/ch6_rig", "notebooks/appendix2_ausman",
-                       # (its table and figure are redrawn when its owner re-executes it)
-                       "notebooks/ch7b_full_film"}
-
-
-@pytest.mark.parametrize("page", [pytest.param(p, marks=pytest.mark.xfail(
-    strict=True, reason="the ledger's texts as typed, pending their rewrite")) if p in LEDGER_TEXT_PENDING else p
-    for p in CHAPTER_PAGES])
+@pytest.mark.parametrize("page", CHAPTER_PAGES)
 def test_chapter_prose_has_no_typed_symbols(browser, book_url, page):
     """A chapter's prose (code and maths apart) shows symbols as symbols, numbers without e-notation above one,
     no ledger id and the trade name Viton capitalised (:data:`RAW_SYMBOL`)."""

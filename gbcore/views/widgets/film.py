@@ -19,7 +19,7 @@ TITLE = "Gas-film coefficients (chapter 3): move a slider, the figure and the nu
 
 #: the states of the static page: supply pressure × eccentricity (the design bearing's other groups)
 STATIC_AXES = (Axis("supply_pressure", "supply pressure P̄s", (1.0, 2.0, 3.0, 4.0, 5.0, 7.0, 10.0), ".1f"),
-               Axis("eccentricity", "eccentricity ε0", (0.05, 0.1, 0.2, 0.4, 0.6), ".2f"))
+               Axis("eccentricity", "eccentricity ε₀", (0.05, 0.1, 0.2, 0.4, 0.6), ".2f"))
 
 
 def film_explorer(supply_pressure: float = 5.0, length_to_diameter: float = 1.0, feeding_parameter: float = 1.0,
@@ -35,7 +35,7 @@ def film_explorer(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
         "supply_pressure": slider("supply pressure P̄s", supply_pressure, 1.0, 10.0, 0.5, ".1f"),
         "length_to_diameter": slider("L/D", length_to_diameter, 0.5, 2.0, 0.25, ".2f"),
         "feeding_parameter": slider("feeding parameter Λs", feeding_parameter, 0.0, 5.0, 0.1, ".1f"),
-        "eccentricity": slider("eccentricity ε0", eccentricity, 0.05, 0.8, 0.05, ".2f"),
+        "eccentricity": slider("eccentricity ε₀", eccentricity, 0.05, 0.8, 0.05, ".2f"),
         "compressibility": slider("Λ of the γ sweep", compressibility, 0.1, 10.0, 0.1, ".1f"),
     }
     return Explorer(controls, explore.film_view, _plot.plot_film_explorer,

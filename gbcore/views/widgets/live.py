@@ -170,6 +170,9 @@ def selection(description: str, options, value, costly: bool = True) -> w.Select
 
 
 def dropdown(description: str, options, value) -> w.Dropdown:
-    """A drop-down list (changes once per choice, so never continuous)."""
-    return w.Dropdown(options=list(options), value=value, description=description, style=_STYLE,
+    """A drop-down list (changes once per choice, so never continuous); a name shows as a reader spells it."""
+    from ..plotting.style import reader_label
+
+    labelled = [(reader_label(o), o) if isinstance(o, str) else o for o in options]
+    return w.Dropdown(options=labelled, value=value, description=description, style=_STYLE,
                       layout=w.Layout(width="320px"))

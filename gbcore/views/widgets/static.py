@@ -19,6 +19,7 @@ import ipywidgets as w
 from ipywidgets.widgets.widget_string import HTMLStyle as _HTMLStyle
 
 from ...theory.cache import disk_cached
+from ..plotting.style import reader_label
 from .live import _STYLE
 
 #: resolution of a precomputed figure: the explorers' figures are 7 in wide, the text column 672 px
@@ -66,10 +67,10 @@ class Axis:
             raise ValueError(f"axis {self.keyword}: kind must be 'slider' or 'dropdown', not {self.kind!r}")
 
     def readouts(self) -> tuple:
-        """The text shown for each value."""
+        """The text shown for each value (a name as a reader spells it: ``"viton 60"`` shows as Viton 60)."""
         if self.labels is not None:
             return tuple(self.labels)
-        return tuple(v if isinstance(v, str) else format(v, self.fmt) for v in self.values)
+        return tuple(reader_label(v) if isinstance(v, str) else format(v, self.fmt) for v in self.values)
 
     def index(self, value) -> int:
         """The position of ``value`` among the values (a ValueError if the page does not hold it)."""

@@ -57,7 +57,7 @@ def no_reader(monkeypatch):
 
 
 SMALL_FILM = (Axis("supply_pressure", "supply pressure P̄s", (2.0, 5.0), ".1f"),
-              Axis("eccentricity", "eccentricity ε0", (0.1, 0.3, 0.5), ".2f"))
+              Axis("eccentricity", "eccentricity ε₀", (0.1, 0.3, 0.5), ".2f"))
 
 
 def stacks_and_links(ex: StaticExplorer):
