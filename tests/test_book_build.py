@@ -70,3 +70,15 @@ def test_a_build_failing_elsewhere_stops_the_kernels_at_once(build, tmp_path):
     cancel.join(timeout=10)                 # (it once waited for results a terminated pool never sends)
     assert not cancel.is_alive() and time.perf_counter() - t < 5.0
     assert "slow.ipynb" not in execution.times
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "notebooks").glob("*.ipynb")), ids=lambda p: p.stem)
+def test_no_stored_output_shows_a_reader_a_warning(path):
+    """A warning or an error a cell wrote (a deprecation, a runtime warning, a traceback) is printed on the page a
+    reader sees: none is stored in a notebook of the book."""
+    nb = json.loads(path.read_text())
+    written = [(i, "".join(o.get("text", "")) or o.get("ename", ""))
+               for i, c in enumerate(nb["cells"]) if c["cell_type"] == "code"
+               for o in c.get("outputs", [])
+               if o.get("output_type") == "error" or o.get("name") == "stderr"]
+    assert not written, f"cells that show the reader a warning or an error: {[(i, t[:120]) for i, t in written]}"
