@@ -82,7 +82,7 @@ LOW_SUPPLY_PA = 1000.0
 
 
 def _to_si(record) -> None:
-    """Replace every pint Quantity among ``record``'s fields by its magnitude in SI (:data:`SI_UNITS`);
+    """Replace every pint Quantity among ``record``'s fields by its magnitude in SI (``SI_UNITS``);
     ValueError naming the field, its value and the unit expected for a wrong dimension."""
     for name, unit in SI_UNITS.items():
         value = getattr(record, name, None)
@@ -104,6 +104,8 @@ def _to_si(record) -> None:
 class Gas:
     """The gas in the film (SI).
 
+    Each value may be a pint Quantity (converted to SI; a temperature in °C as ``Q_(20, "degC")``).
+
     Attributes
     ----------
     viscosity : float
@@ -115,8 +117,7 @@ class Gas:
     gas_constant : float
         Specific gas constant ℜ, J/(kg K) (287.05 for air).
     name : str
-
-    Each value may be a pint Quantity (converted to SI; a temperature in °C as ``Q_(20, "degC")``).
+        A label for reports (empty by default).
 
     Examples
     --------
@@ -175,6 +176,8 @@ class Support:
     label : str
         Where the values came from (default: the values themselves).
 
+    Notes
+    -----
     ``stiffness`` and ``damping`` may be pint Quantities (converted to N/m and N s/m).
 
     Examples
@@ -276,8 +279,10 @@ class Bearing:
     unit_system : {"SI", "inch"}
         The units the bearing was given in (for reports; the values here are SI).
 
+    Notes
+    -----
     Every dimensional field may be a pint Quantity (``3 * ureg.bar``, ``25 * ureg.mm``): it is converted to
-    SI (:data:`SI_UNITS`), and one of the wrong dimension is refused naming the field.  A fed bearing whose
+    SI (``SI_UNITS``), and one of the wrong dimension is refused naming the field.  A fed bearing whose
     supply is below 1 kPa gauge warns that it was probably given in bar or psi.
 
     Examples

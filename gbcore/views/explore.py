@@ -158,6 +158,8 @@ def film_view(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
     compressibility : float
         Λ of the frequency sweep and of the printed point values, in (0, 50].
 
+    Notes
+    -----
     Every number is :func:`gbcore.theory.film.dynamic_coefficients`,
     :func:`gbcore.theory.film.steady_state` and :func:`gbcore.theory.film.hydrostatic_stiffness`.
     """
@@ -274,6 +276,8 @@ def stability_view(supply_pressure: float = 5.0, support_damping: float = 1.0,
     support_stiffness, compressibility : float
         The operating point: K̄_p in [0.1, 100] and Λ inside the map's window.
 
+    Notes
+    -----
     The boundaries are :func:`gbcore.theory.stability.trace_boundaries` (cached per
     (P̄_s, C̄_p, m̄, Q)); the threshold at the operating support is
     :func:`gbcore.theory.stability.thresholds` on its speed line, its stability
@@ -444,6 +448,8 @@ def zones_view(stiffness: float | None = None, damping: float | None = None,
     inertia_ratio : float
         I' = I_B/I_R in [0.005, 2] (paper: 0.1).
 
+    Notes
+    -----
     Zones are :func:`gbcore.theory.ausman.whirl_zones` over 0.2 <= H <= 16, split by
     :func:`gbcore.theory.ausman.classify_zones`; the map beside them is
     :func:`gbcore.theory.ausman.stability_map` over ``n_map`` log-spaced τ' in

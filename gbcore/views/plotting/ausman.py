@@ -53,6 +53,8 @@ def plot_zone_boundaries(curves, ax=None, title="", xlabel="stiffness ratio τ'"
     colours : dict, optional
         Label -> colour, so that one parameter value keeps its colour across figures.
 
+    Notes
+    -----
     Solid lines bound the lower zone (a rotor mode), dashed ones the upper zone (a
     bearing mode); each zone is unstable between its onset and its cessation.  Squares
     at the bottom mark supports stable at every H scanned.  A zone whose boundary
