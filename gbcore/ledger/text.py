@@ -3,8 +3,8 @@
 Examples
 --------
 >>> from gbcore.ledger.text import format_value
->>> format_value(525.3750961930092), format_value([0.000557, 0.000156])
-('525.4', '[0.000557, 0.000156]')
+>>> format_value(525.3750961930092), format_value(8.912e-5), format_value([0.95, 3.06, 2.8])
+('525.4', '8.912 × 10⁻⁵', '0.95, 3.06, 2.8')
 """
 from __future__ import annotations
 

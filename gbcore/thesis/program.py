@@ -23,8 +23,8 @@ here is dimensionless.
 
 Examples
 --------
->>> from gbcore.thesis.program import HYPOTHESES, variant
->>> [h.key for h in HYPOTHESES][:4], variant("reference").is_reference
+>>> from gbcore.thesis.program import HYPOTHESES, film_model_of
+>>> [h.key for h in HYPOTHESES][:4], film_model_of("reference").is_reference
 (['P1', 'P2', 'A1', 'P3'], True)
 """
 from __future__ import annotations
