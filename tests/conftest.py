@@ -7,6 +7,8 @@ runs nbval next) read those values instead of computing them a second time.  The
 reads that cache.
 """
 import os
+import shutil
+import tempfile
 
 from gbcore.theory.cache import CACHE_ENV, cache_dir
 
@@ -17,3 +19,15 @@ if RESULTS_CACHE_ENV not in os.environ:
     _user = cache_dir()
     os.environ[RESULTS_CACHE_ENV] = "off" if _user is None else str(_user)
 os.environ[CACHE_ENV] = "off"
+
+#: a directory the processes of one run share (the cold ledger of ``tests.helpers.cold_ledger``), made by the
+#: first process and removed by it when the run ends
+SHARED_ENV = "GBCORE_TESTS_SHARED"
+_OWNS_SHARED = SHARED_ENV not in os.environ
+if _OWNS_SHARED:
+    os.environ[SHARED_ENV] = tempfile.mkdtemp(prefix="gbcore-tests-")
+
+
+def pytest_sessionfinish(session):
+    if _OWNS_SHARED and not hasattr(session.config, "workerinput"):
+        shutil.rmtree(os.environ[SHARED_ENV], ignore_errors=True)

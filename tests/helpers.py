@@ -3,6 +3,7 @@ in a real one)."""
 from __future__ import annotations
 
 import contextlib
+import functools
 import io
 import json
 import os
@@ -93,3 +94,41 @@ def publish_results(computed: Path) -> int:
         except OSError:
             pass
     return n
+
+
+#: what the fresh interpreter of :func:`cold_ledger` runs: the whole ledger, pickled to the file named by its argument
+_COLD_LEDGER = ("import pickle, sys\nfrom gbcore import ledger\nrows = ledger.ledger()\n"
+                "with open(sys.argv[1], 'wb') as f:\n    pickle.dump(rows, f)\n")
+
+
+@functools.lru_cache(maxsize=1)
+def cold_ledger() -> tuple:
+    """The whole ledger, computed once per test run and cold, as a reader's first ``ledger`` computes it.
+
+    A fresh interpreter computes it with an empty results cache of its own (so nothing is read that this run did
+    not compute, and the ROSS rows come from the second process the ledger starts); its results are then left in
+    the user's cache for the notebooks (:func:`publish_results`).  The test processes of one run share it: the
+    first to ask computes it under a lock, and the others wait for it and read what it wrote, so that the suite
+    computes the ledger once however its files are spread over the processes.
+    """
+    import fcntl
+    import pickle
+
+    # (the run's shared directory, made and removed by tests/conftest.py)
+    shared = Path(os.environ.get("GBCORE_TESTS_SHARED") or tempfile.mkdtemp(prefix="gbcore-tests-"))
+    rows_file = shared / "rows.pkl"
+    with open(shared / "lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            if not rows_file.exists():
+                with tempfile.TemporaryDirectory() as tmp:
+                    tmp = Path(tmp)
+                    r = subprocess.run([sys.executable, "-c", _COLD_LEDGER, str(tmp / "rows.pkl")],
+                                       capture_output=True, text=True, timeout=900, cwd=ROOT,
+                                       env={**os.environ, "GBCORE_CACHE": str(tmp / "cache")})
+                    assert r.returncode == 0, r.stderr[-4000:]
+                    os.replace(tmp / "rows.pkl", rows_file)
+                    publish_results(tmp / "cache")
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+    return tuple(pickle.loads(rows_file.read_bytes()))

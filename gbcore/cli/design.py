@@ -53,14 +53,16 @@ def run(args) -> dict:
     # is not resolved, and the message names the speed that put it there
     top = bearing.groups().speed_rpm_at(MAX_COMPRESSIBILITY)
     speed = args.speed if args.speed is not None else bearing.speed_rpm
+    # (what sets that speed, named by the file's keys: Λ = 6μω/p_a (R/C)²)
+    scale = (f"Λ = {MAX_COMPRESSIBILITY:g} at {top:.6g} rpm, set by bearing.diameter, bearing.clearance, gas.viscosity "
+             "and gas.ambient_pressure")
     if bearing.max_speed_rpm is not None and bearing.max_speed_rpm > top:
         raise ValueError(f"{args.file}: operation.max_speed = {bearing.max_speed_rpm:g} rpm is beyond what this "
-                         f"bearing's film resolves (Λ = {MAX_COMPRESSIBILITY:g}); valid: 0 < max_speed <= {top:.6g} rpm")
+                         f"bearing's film resolves ({scale}); valid: 0 < max_speed <= {top:.6g} rpm")
     if bearing.max_speed_rpm is None and speed is not None and 2.0 * speed > top:
         where = "--speed" if args.speed is not None else f"{args.file}: operation.speed"
         raise ValueError(f"{where} = {speed:g} rpm: the search up to twice it is beyond what this bearing's film "
-                         f"resolves (Λ = {MAX_COMPRESSIBILITY:g}); valid: 0 < speed <= {top / 2.0:.6g} rpm "
-                         "(or give operation.max_speed)")
+                         f"resolves ({scale}); valid: 0 < speed <= {top / 2.0:.6g} rpm (or give operation.max_speed)")
     return analyse(bearing, speed_rpm=args.speed, film=args.film).as_dict()
 
 

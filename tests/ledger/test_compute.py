@@ -1,45 +1,21 @@
 """The ledger is the book's spine: its declared verdicts must hold live, for every model, in both directions."""
-import functools
 import json
 import os
-import pickle
-import subprocess
-import sys
-import tempfile
-from pathlib import Path
 
 import pytest
 
 from gbcore import ledger
 from gbcore.ledger import compute, counts, registry
 from gbcore.theory.cache import CACHE_ENV
-from tests.helpers import ROOT, publish_results
+from tests.helpers import cold_ledger
 from tests.ledger.test_registry import CLAIMS
 IDS = [c.id for c in CLAIMS]
 VERDICTS = [(c.id, m) for c in CLAIMS for m in c.judges]
 
 
-#: what the fresh interpreter runs: the whole ledger, pickled to the file named by its argument
-_COMPUTE = ("import pickle, sys\nfrom gbcore import ledger\nrows = ledger.ledger()\n"
-            "with open(sys.argv[1], 'wb') as f:\n    pickle.dump(rows, f)\n")
-
-
-@functools.lru_cache(maxsize=1)
 def entries() -> dict:
-    """The whole ledger, computed once per test run and cold, as a reader's first ``ledger`` computes it.
-
-    A fresh interpreter computes it with an empty results cache of its own (so nothing is read that this
-    run did not compute, and the ROSS rows come from the second process the ledger starts); its results
-    are then left in the user's cache for the notebooks (``tests/helpers.publish_results``).
-    """
-    with tempfile.TemporaryDirectory() as tmp:
-        tmp = Path(tmp)
-        r = subprocess.run([sys.executable, "-c", _COMPUTE, str(tmp / "rows.pkl")], capture_output=True,
-                           text=True, timeout=900, cwd=ROOT, env={**os.environ, CACHE_ENV: str(tmp / "cache")})
-        assert r.returncode == 0, r.stderr[-4000:]
-        rows = pickle.loads((tmp / "rows.pkl").read_bytes())
-        publish_results(tmp / "cache")
-    return {e.id: e for e in rows}
+    """The whole ledger, computed cold once per test run (``tests.helpers.cold_ledger``), by id."""
+    return {e.id: e for e in cold_ledger()}
 
 
 def test_ids_unique_and_chapters_known():

@@ -3,10 +3,22 @@ import re
 
 import pytest
 
-from gbcore.ledger import counts
-from gbcore.ledger.compute import ledger
+from gbcore.ledger import compute, counts
 from gbcore.ledger.registry import CHAPTERS
 from gbcore.views.plotting.verdict import KEY_FIGURES, chapter_verdict_markdown
+from tests.helpers import cold_ledger
+
+
+def ledger(chapter=None):
+    """The ledger's rows (of one chapter), as the run's one cold computation of it gave them."""
+    return [e for e in cold_ledger() if chapter is None or e.chapter == chapter]
+
+
+@pytest.fixture(autouse=True)
+def _the_runs_ledger(monkeypatch):
+    """The verdict line reads the rows this run computed once (the same rows a fresh ``ledger()`` gives), so
+    that the counts are checked against the whole live ledger without computing it a second time."""
+    monkeypatch.setattr(compute, "ledger", ledger)
 
 
 @pytest.mark.parametrize("chapter", ["design", "reynolds", "stability", "rig"])
