@@ -100,7 +100,7 @@ def film_from_options(args):
 
     check_size("--increments", args.increments, MAX_INCREMENTS)
     return film.FilmParameters(args.ps, args.ld, args.feed_param, args.feed, args.line_feed, args.cd,
-                               increments=args.increments, variant=resolve_film_model(args.film_model,
+                               increments=args.increments, film_model=resolve_film_model(args.film_model,
                                                                                       "--film-model"))
 
 

@@ -28,7 +28,7 @@ from .film import FILM_OPTIONS, add_film_arguments, film_from_options
 #: which option sets which parameter of the rotor, the support and the search
 ROTOR_OPTIONS = {"load": "--load", "rotor_mass": "--Q", "mass_ratio": "--mass-ratio", "support_stiffness": "--kp",
                  "support_damping": "--cp", "gamma_range": "--gamma-range", "lambda_range": "--lambda-range",
-                 "compressibility": "--lambda-range", "gamma": "--gamma-range", "params.variant": "--film-model"}
+                 "compressibility": "--lambda-range", "gamma": "--gamma-range", "params.film_model": "--film-model"}
 OPTIONS = {**FILM_OPTIONS, **ROTOR_OPTIONS}
 
 

@@ -488,7 +488,7 @@ def analyse(subject, speed_rpm: float | None = None, film_model=None, *, compres
     speed_rpm, compressibility : float, optional
         The operating point in rpm (default the bearing's ``speed_rpm``) or, for groups without a speed
         scale, as Λ; not both.
-    film_model : str or ModelVariant, optional
+    film_model : str or FilmModel, optional
         A key of :data:`gbcore.model.film_models.FILM_MODELS`; default the bearing's, or "reference" (the
         clean theory).  ``model=`` is its old name, still accepted with a DeprecationWarning.
     max_speed_rpm : float, optional

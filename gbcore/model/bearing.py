@@ -633,7 +633,7 @@ class Groups:
 
     def film_parameters(self, film_model="reference", increments: int = 10) -> _film.FilmParameters:
         """The film of these groups (:class:`gbcore.theory.film.FilmParameters`) under a film model (a key of
-        :data:`gbcore.model.film_models.FILM_MODELS` or a :class:`~gbcore.theory.film.ModelVariant`)."""
+        :data:`gbcore.model.film_models.FILM_MODELS` or a :class:`~gbcore.theory.film.FilmModel`)."""
         return _film.FilmParameters(self.supply_pressure, self.length_to_diameter, self.feeding_parameter,
                                     self.feed, self.line_feed_factor, self.discharge_coefficient,
                                     self.adiabatic_exponent, increments, resolve_film_model(film_model))

@@ -1,6 +1,6 @@
 """The film models an analysis can use, by name: one name (``film_model``) and one home.
 
-A film model is a :class:`gbcore.theory.film.ModelVariant`: the clean theory
+A film model is a :class:`gbcore.theory.film.FilmModel`: the clean theory
 (``"reference"``) or one of the named reconstructions of the thesis' program.
 Everything outside the ledger names it ``film_model`` (the bearing's field, the
 analysis, the rig, the command line); :func:`unknown_film_model` builds the one
@@ -34,7 +34,7 @@ __all__ = ["FILM_MODELS", "LEDGER_JUDGES", "resolve_film_model", "unknown_film_m
            "deprecated_alias"]
 
 #: the film models by name: the clean theory ("reference") and the named hypotheses
-FILM_MODELS = _film.VARIANTS
+FILM_MODELS = _film.FILM_MODELS
 #: the names of the ledger's judges (``gbcore.ledger.registry.JUDGES`` describes them): models that judge the
 #: thesis' claims, which are not film models (a judge may use several film models, or the full film)
 LEDGER_JUDGES = ("reference", "thesis program", "printout fit", "full film")
@@ -63,8 +63,8 @@ def unknown_film_model(value, name: str = "film_model") -> str:
     return msg
 
 
-def resolve_film_model(film_model, name: str = "film_model") -> _film.ModelVariant:
-    """The :class:`~gbcore.theory.film.ModelVariant` named ``film_model`` (a key of :data:`FILM_MODELS`), or
+def resolve_film_model(film_model, name: str = "film_model") -> _film.FilmModel:
+    """The :class:`~gbcore.theory.film.FilmModel` named ``film_model`` (a key of :data:`FILM_MODELS`), or
     ``film_model`` itself when it is one; ValueError (:func:`unknown_film_model`) otherwise.
 
     Examples
@@ -72,7 +72,7 @@ def resolve_film_model(film_model, name: str = "film_model") -> _film.ModelVaria
     >>> resolve_film_model("reference").is_reference
     True
     """
-    if isinstance(film_model, _film.ModelVariant):
+    if isinstance(film_model, _film.FilmModel):
         return film_model
     if not isinstance(film_model, str) or film_model not in FILM_MODELS:
         raise ValueError(unknown_film_model(film_model, name))

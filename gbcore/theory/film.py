@@ -28,7 +28,7 @@ come from :func:`dynamic_coefficients`.
 The reference theory and the hypotheses
 ---------------------------------------
 The default (:data:`REFERENCE`) is the clean theory reconstructed in the
-book.  :class:`ModelVariant` holds named switches for the hypotheses about
+book.  :class:`FilmModel` holds named switches for the hypotheses about
 what the thesis' own programme may have done differently (the book's page on
 the thesis program, and :mod:`gbcore.thesis.program`); they are never the default.
 
@@ -55,6 +55,7 @@ Examples
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -85,10 +86,10 @@ def _use_kernel(engine) -> bool:
         return False
     raise ValueError(f"engine must be one of {ENGINES}; got {engine!r}")
 
-# --------------------------------------------------------------------------- model variants
+# --------------------------------------------------------------------------- film models
 
 @dataclass(frozen=True)
-class ModelVariant:
+class FilmModel:
     """Switches for the hypotheses about the thesis' programme (:mod:`gbcore.thesis.program`); the defaults are the clean theory.
 
     Attributes
@@ -123,8 +124,8 @@ class ModelVariant:
 
     def __post_init__(self):
         for f in ("choked_flow_without_sqrt_k", "concentric_coefficients", "frozen_film"):
-            check_bool(f"ModelVariant.{f}", getattr(self, f))
-        check_positive("ModelVariant.squeeze_factor κ (2 is the Reynolds equation)", self.squeeze_factor)
+            check_bool(f"FilmModel.{f}", getattr(self, f))
+        check_positive("FilmModel.squeeze_factor κ (2 is the Reynolds equation)", self.squeeze_factor)
 
     @property
     def is_reference(self) -> bool:
@@ -134,19 +135,19 @@ class ModelVariant:
 
 
 #: the clean reference theory (the default everywhere)
-REFERENCE = ModelVariant()
+REFERENCE = FilmModel()
 #: choked flow without √k alone
-CHOKED_WITHOUT_SQRT_K = ModelVariant(choked_flow_without_sqrt_k=True, name="choked M* without √k (H1)")
+CHOKED_WITHOUT_SQRT_K = FilmModel(choked_flow_without_sqrt_k=True, name="choked M* without √k (H1)")
 #: the coefficients without their ε_0 dependence (at ε₀ → 0) alone
-CONCENTRIC_COEFFICIENTS = ModelVariant(concentric_coefficients=True, name="concentric coefficients (H2)")
+CONCENTRIC_COEFFICIENTS = FilmModel(concentric_coefficients=True, name="concentric coefficients (H2)")
 #: the frozen-film simplification (not a hypothesis the printout supports)
-FROZEN_FILM = ModelVariant(frozen_film=True, name="frozen film")
+FROZEN_FILM = FilmModel(frozen_film=True, name="frozen film")
 #: the thesis program (:data:`gbcore.thesis.program.PROGRAM`): both of the above together, with the Reynolds
 #: squeeze factor κ = 2; the printout fit fits κ on top of it with ``dataclasses.replace``.
-PRINTOUT_HYPOTHESIS = ModelVariant(choked_flow_without_sqrt_k=True, concentric_coefficients=True,
+PRINTOUT_HYPOTHESIS = FilmModel(choked_flow_without_sqrt_k=True, concentric_coefficients=True,
                                    name="printout hypothesis (H1+H2)")
-#: every named variant, by a short key
-VARIANTS = {"reference": REFERENCE, "choked-without-sqrt-k": CHOKED_WITHOUT_SQRT_K,
+#: every named film model, by a short key
+FILM_MODELS = {"reference": REFERENCE, "choked-without-sqrt-k": CHOKED_WITHOUT_SQRT_K,
             "concentric": CONCENTRIC_COEFFICIENTS, "frozen-film": FROZEN_FILM,
             "printout": PRINTOUT_HYPOTHESIS}
 
@@ -216,7 +217,7 @@ class FilmParameters:
         k (> 1); 1.4 for air.
     increments : int
         m, axial steps of the G-function integration (the thesis: 10).
-    variant : ModelVariant
+    film_model : FilmModel
         :data:`REFERENCE` (default) or a documented hypothesis.
     """
 
@@ -228,7 +229,7 @@ class FilmParameters:
     discharge_coefficient: float = 1.0
     adiabatic_exponent: float = 1.4
     increments: int = 10
-    variant: ModelVariant = field(default=REFERENCE)
+    film_model: FilmModel = field(default=REFERENCE)
 
     def __post_init__(self):
         check_number("supply_pressure P̄_s (p_s/p_a, absolute; 1 = hydrodynamic)", self.supply_pressure, low=1.0,
@@ -242,8 +243,15 @@ class FilmParameters:
         check_number("discharge_coefficient C_D", self.discharge_coefficient, low=0.0, low_open=True, high=1.0)
         check_number("adiabatic_exponent k", self.adiabatic_exponent, low=1.0, low_open=True)
         check_integer("increments m", self.increments, high=MAX_INCREMENTS)   # the cap keeps a march from hanging
-        if not isinstance(self.variant, ModelVariant):
-            raise ValueError(f"variant must be a ModelVariant; got {self.variant!r}")
+        if not isinstance(self.film_model, FilmModel):
+            raise ValueError(f"film_model must be a FilmModel; got {self.film_model!r}")
+
+    @property
+    def variant(self) -> FilmModel:
+        """Deprecated: the old name of ``film_model``."""
+        warnings.warn("FilmParameters.variant is deprecated: read FilmParameters.film_model", DeprecationWarning,
+                      stacklevel=2)
+        return self.film_model
 
     @property
     def hydrodynamic(self) -> bool:
@@ -259,7 +267,7 @@ class FilmParameters:
 def _feed_solution(p: FilmParameters) -> FeedPlaneSolution:
     return feed_plane_solution(p.supply_pressure, p.length_to_diameter, p.feeding_parameter, p.feed,
                                p.line_feed_factor, p.discharge_coefficient, p.adiabatic_exponent,
-                               p.variant.choked_flow_without_sqrt_k)
+                               p.film_model.choked_flow_without_sqrt_k)
 
 
 def _check_params(params) -> FilmParameters:
@@ -317,7 +325,7 @@ def _steady_integrals(params: FilmParameters, compressibility: np.ndarray):
     """(π/δ)∫(P_0 − G_0^r) dζ and (π/δ)∫G_0^i dζ: f_r0 = ε/(η(1+η))·A, f_t0 = ε/(1+η)·B."""
     delta = params.length_to_diameter
     g = g_functions(params.feed_solution(), delta, compressibility, 0.0, params.increments,
-                    params.variant.squeeze_factor)
+                    params.film_model.squeeze_factor)
     ig0 = g.integral(g.g0)
     ip0 = g.integral(g.p0)
     return math.pi / delta * (ip0 - ig0.real), math.pi / delta * ig0.imag
@@ -467,7 +475,7 @@ def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
     gam = check_array("gamma γ (frequency ratio)", gamma, high=MAX_GAMMA)
     lam_g, gam_g = np.broadcast_arrays(lam, gam)
     delta = p.length_to_diameter
-    v = p.variant
+    v = p.film_model
     feed = p.feed_solution()
     g = g_functions(feed, delta, lam_g, gam_g, p.increments, v.squeeze_factor)
     ip0 = g.integral(g.p0)
@@ -647,3 +655,15 @@ def validity(eps0) -> tuple[bool, list[str]]:
                    "comparison with the full Reynolds equation finds the linearized load within 10 %; "
                    "the linearized film is less accurate here (see the chapters on the Reynolds equation "
                    "and beyond the thesis)"]
+
+
+#: the old names of :class:`FilmModel` and :data:`FILM_MODELS`, still read (with a warning)
+_RENAMED = {"ModelVariant": "FilmModel", "VARIANTS": "FILM_MODELS"}
+
+
+def __getattr__(name):
+    if name in _RENAMED:
+        warnings.warn(f"gbcore.theory.film.{name} is deprecated: use {_RENAMED[name]}", DeprecationWarning,
+                      stacklevel=2)
+        return globals()[_RENAMED[name]]
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -616,8 +616,8 @@ class FilmConstants:
         start of the march for the feed-plane condition u'(0) = a + a_1 u(0) (2.3.39; α of the
         profiles forced with the constant a, β of every profile, from
         :func:`gbcore.theory.gfunctions.march_start`), the step, the trapezoidal
-        ∫_0^δ P_0 dζ, the squeeze factor, π/δ, the variant switches
-        (:class:`gbcore.theory.film.ModelVariant`; the choked-flow hypothesis only
+        ∫_0^δ P_0 dζ, the squeeze factor, π/δ, the film model's switches
+        (:class:`gbcore.theory.film.FilmModel`; the choked-flow hypothesis only
         changes the feed solution), whether numpy fuses complex products here,
         the exponent 2 of C ``pow`` (read at run time so that the compiler
         cannot turn pow(x, 2) into x·x), and the largest growth of the march
@@ -634,7 +634,7 @@ def film_constants(params) -> FilmConstants:
     feed = params.feed_solution()
     delta = float(params.length_to_diameter)
     m = int(params.increments)
-    v = params.variant
+    v = params.film_model
     zeta = np.linspace(0.0, delta, m + 1)
     p0 = feed.concentric_pressure(zeta, delta)
     step = delta / m

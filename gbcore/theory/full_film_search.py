@@ -240,7 +240,7 @@ def search_full_film(params, rotor, lambda_range=None, gamma_range=(0.02, 1.5), 
     Parameters
     ----------
     params : gbcore.theory.film.FilmParameters
-        Clean reference variant (:func:`gbcore.theory.reynolds_dynamic.bearing_of`).
+        The clean film model (:func:`gbcore.theory.reynolds_dynamic.bearing_of`).
     rotor : gbcore.theory.stability.SupportedRotor
     lambda_range, gamma_range : (float, float)
         The window (as :func:`gbcore.theory.stability.thresholds`).

@@ -116,8 +116,8 @@ def bearing_of(params) -> ReynoldsBearing:
         return params
     if not isinstance(params, _film.FilmParameters):
         raise ValueError(f"params must be a FilmParameters or a ReynoldsBearing; got {type(params).__name__}")
-    if not params.variant.is_reference:
-        raise ValueError(f"params.variant = {params.variant.name!r}: the full Reynolds film models the clean "
+    if not params.film_model.is_reference:
+        raise ValueError(f"params.film_model = {params.film_model.name!r}: the full Reynolds film models the clean "
                          "theory only (valid: gbcore.theory.film.REFERENCE)")
     if params.adiabatic_exponent != 1.4:
         raise ValueError(f"params.adiabatic_exponent = {params.adiabatic_exponent!r}: the full film uses k = 1.4 "
@@ -459,7 +459,7 @@ class FullFilm:
     Parameters
     ----------
     params : gbcore.theory.film.FilmParameters
-        The film (clean reference variant); its ``increments`` only set the linearized
+        The film (the clean film model); its ``increments`` only set the linearized
         starting guess of the load balance.
     load : float, optional
         W̄ = W/(p_aLD) > 0.
@@ -839,7 +839,7 @@ def full_film_thresholds(params, rotor, lambda_range, gamma_range=(0.02, 1.5), *
     Parameters
     ----------
     params : gbcore.theory.film.FilmParameters
-        Clean reference variant.
+        The clean film model.
     rotor : gbcore.theory.stability.SupportedRotor
     lambda_range, gamma_range : (float, float)
         The window searched (as :func:`gbcore.theory.stability.thresholds`).

@@ -3,7 +3,7 @@
 Design bearing (section 3.4): L = D = 1 in, C = 0.001 in, Λ_s = 1, λ = 1.5,
 C_D = 1, orifice feed, 10 axial increments, W̄ = 0.2, Q = 524.9, m̄ = 0.1.
 Everything is dimensionless.  Each function takes the film model (``film_model``, a
-:class:`~gbcore.theory.film.ModelVariant`; the clean reference theory by default) so the book can show both.
+:class:`~gbcore.theory.film.FilmModel`; the clean reference theory by default) so the book can show both.
 
 Examples
 --------
@@ -52,7 +52,7 @@ def lambda_window(supply_pressure: float) -> tuple:
 
 @lru_cache(maxsize=16)
 @renamed_keyword("variant")
-def loaded_film(supply_pressure: float, film_model: _film.ModelVariant = _film.REFERENCE) -> _st.LoadedFilm:
+def loaded_film(supply_pressure: float, film_model: _film.FilmModel = _film.REFERENCE) -> _st.LoadedFilm:
     """The design bearing's film at W̄ = 0.2 (ε₀ from the load at each Λ).
 
     Examples
@@ -65,7 +65,7 @@ def loaded_film(supply_pressure: float, film_model: _film.ModelVariant = _film.R
 
 @lru_cache(maxsize=16)
 @renamed_keyword("variant")
-def impedance_grid(supply_pressure: float, film_model: _film.ModelVariant = _film.REFERENCE) -> _st.ImpedanceGrid:
+def impedance_grid(supply_pressure: float, film_model: _film.FilmModel = _film.REFERENCE) -> _st.ImpedanceGrid:
     """The film impedance on the map's (Λ, γ) grid, computed once per pressure."""
     return _st.ImpedanceGrid.build(loaded_film(supply_pressure, film_model), lambda_window(supply_pressure),
                                    GAMMA_RANGE)
@@ -85,7 +85,7 @@ def rotor(kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO) -> _st.Su
 @lru_cache(maxsize=128)
 @renamed_keyword("variant")
 def boundaries(supply_pressure: float, support_damping: float, mass_ratio: float = DESIGN_MASS_RATIO,
-               film_model: _film.ModelVariant = _film.REFERENCE) -> _st.BoundaryMap:
+               film_model: _film.FilmModel = _film.REFERENCE) -> _st.BoundaryMap:
     """Traced stability boundaries at one C̄_p (one curve family of Figs 3.4.6-3.4.10), with any unresolved places."""
     lf = loaded_film(supply_pressure, film_model)
     return _st.trace_boundaries(lf, DESIGN_ROTOR_MASS, mass_ratio, support_damping, KP_RANGE,
@@ -96,7 +96,7 @@ def boundaries(supply_pressure: float, support_damping: float, mass_ratio: float
 @lru_cache(maxsize=256)
 @renamed_keyword("variant")
 def speed_line(supply_pressure: float, kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO,
-               film_model: _film.ModelVariant = _film.REFERENCE) -> tuple:
+               film_model: _film.FilmModel = _film.REFERENCE) -> tuple:
     """Every threshold on the speed line of one support, Λ in the map window (through :func:`~gbcore.model.analysis.analyse`).
 
     Examples
@@ -111,7 +111,7 @@ def speed_line(supply_pressure: float, kp: float, cp: float, mass_ratio: float =
 
 @renamed_keyword("variant")
 def first_onset(supply_pressure: float, kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO,
-                mode: str | None = None, film_model: _film.ModelVariant = _film.REFERENCE) -> ThresholdSpeed | None:
+                mode: str | None = None, film_model: _film.FilmModel = _film.REFERENCE) -> ThresholdSpeed | None:
     """The lowest onset on a speed line (optionally of one mode, "rotor" or "bearing").
 
     Examples
@@ -128,7 +128,7 @@ def first_onset(supply_pressure: float, kp: float, cp: float, mass_ratio: float 
 
 @renamed_keyword("variant")
 def fold_stiffness(supply_pressure: float, support_damping: float, label: str = "lower",
-                   mass_ratio: float = DESIGN_MASS_RATIO, film_model: _film.ModelVariant = _film.REFERENCE):
+                   mass_ratio: float = DESIGN_MASS_RATIO, film_model: _film.FilmModel = _film.REFERENCE):
     """Smallest K̄_p reached by a boundary (where it folds back), or None if it leaves the window first.
 
     Examples
@@ -156,7 +156,7 @@ class SynchronousCurves:
 @lru_cache(maxsize=32)
 @renamed_keyword("variant")
 def synchronous_curves(supply_pressure: float, mass_ratio: float = DESIGN_MASS_RATIO, n: int = 25,
-                       film_model: _film.ModelVariant = _film.REFERENCE) -> SynchronousCurves:
+                       film_model: _film.FilmModel = _film.REFERENCE) -> SynchronousCurves:
     """Synchronous whirl speeds Λ of both modes at n log-spaced K̄_p (NaN where a mode has none in range).
 
     Examples
@@ -178,7 +178,7 @@ def synchronous_curves(supply_pressure: float, mass_ratio: float = DESIGN_MASS_R
 @lru_cache(maxsize=8)
 @renamed_keyword("variant")
 def lund_check(supply_pressure: float, eps0: float, n: int = 30,
-               film_model: _film.ModelVariant = _film.REFERENCE):
+               film_model: _film.FilmModel = _film.REFERENCE):
     """Fig. 3.3.3: Lund's threshold parameter M C ω²/((p_s − p_a)LD) against Λ on a rigid support, fixed ε₀.
 
     Returns (Λ, γ, parameter) arrays; NaN where the rigid system has no threshold.

@@ -136,12 +136,12 @@ class PrintoutComparison:
     """A film model's rows for one printout block, with the printed ε₀ fed in as the thesis did."""
 
     block: PrintoutBlock
-    film_model: _film.ModelVariant
+    film_model: _film.FilmModel
     gamma: np.ndarray
     error: np.ndarray
 
     @property
-    def variant(self) -> _film.ModelVariant:
+    def variant(self) -> _film.FilmModel:
         """Deprecated: the old name of ``film_model``."""
         import warnings
 
@@ -166,7 +166,7 @@ class PrintoutComparison:
 
 @renamed_keyword("variant")
 @lru_cache(maxsize=64)
-def compare(film_model: _film.ModelVariant = _film.REFERENCE, block_index: int = 0,
+def compare(film_model: _film.FilmModel = _film.REFERENCE, block_index: int = 0,
             gamma_start: float = 0.2) -> PrintoutComparison:
     """Run the thesis' procedure (:func:`thesis_procedure`) on a printout block.
 
@@ -184,7 +184,7 @@ def compare(film_model: _film.ModelVariant = _film.REFERENCE, block_index: int =
 
 
 @renamed_keyword("variant")
-def own_threshold(film_model: _film.ModelVariant = _film.REFERENCE, block_index: int = 0):
+def own_threshold(film_model: _film.FilmModel = _film.REFERENCE, block_index: int = 0):
     """The film model's own threshold for a printout block, with ε₀ from the load W̄ = 0.2 (not fed in).
 
     The first onset of :func:`gbcore.model.analysis.analyse` for 0.4 <= Λ <= 2.5
@@ -198,7 +198,7 @@ def own_threshold(film_model: _film.ModelVariant = _film.REFERENCE, block_index:
 
 
 @lru_cache(maxsize=4)
-def fit_squeeze_factor(base: _film.ModelVariant = _film.PRINTOUT_HYPOTHESIS) -> tuple[float, float]:
+def fit_squeeze_factor(base: _film.FilmModel = _film.PRINTOUT_HYPOTHESIS) -> tuple[float, float]:
     """Hypothesis 3 of the notes (§9): the squeeze factor κ that best fits the 14 printed ERROR values.
 
     A one-parameter least-squares fit (:func:`scipy.optimize.minimize_scalar`,
@@ -227,7 +227,7 @@ def fit_squeeze_factor(base: _film.ModelVariant = _film.PRINTOUT_HYPOTHESIS) -> 
     return float(res.x), float(np.sqrt(res.fun))
 
 
-def fitted_film_model() -> _film.ModelVariant:
+def fitted_film_model() -> _film.FilmModel:
     """The film model of the printout hypothesis (H1 + H2) with the fitted κ of :func:`fit_squeeze_factor` (H3)."""
     kappa, _ = fit_squeeze_factor()
     return dataclasses.replace(_film.PRINTOUT_HYPOTHESIS, squeeze_factor=kappa,

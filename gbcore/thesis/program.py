@@ -7,9 +7,9 @@ slightly different.  Each difference the evidence supports is a named hypothesis
 program** (:data:`PROGRAM`), with no fitted continuous parameter:
 
 * **P1, choked flow without √k** — the choked orifice flow M* = C_D (2/(k+1))^((k+1)/(2(k−1)))
-  = 0.5787 C_D instead of 0.6847 C_D (:attr:`~gbcore.theory.film.ModelVariant.choked_flow_without_sqrt_k`);
+  = 0.5787 C_D instead of 0.6847 C_D (:attr:`~gbcore.theory.film.FilmModel.choked_flow_without_sqrt_k`);
 * **P2, coefficients at ε₀ → 0** — the dynamic coefficients 2.3.33-2.3.36 evaluated as if ε₀ → 0
-  (:attr:`~gbcore.theory.film.ModelVariant.concentric_coefficients`);
+  (:attr:`~gbcore.theory.film.FilmModel.concentric_coefficients`);
 * **A1, the gyroscopic sign of Appendix II** — the 1969 paper's conical equations (5)-(6) with
   the I_P ω terms of the opposite sign (``gyroscopic_sign="reversed"`` of :mod:`gbcore.theory.ausman`).
 
@@ -84,7 +84,7 @@ HYPOTHESES = (
         "Only a choked restrictor's flow (the design bearing at P̄s = 5 and 10; the rig's inherent restrictors "
         "from 30 psig): as if Λs were divided by √1.4. It softens the hydrostatic film by about 11 % at P̄s = 5; "
         "unchoked feeds (P̄s = 2) are unchanged.",
-        False, "gbcore.theory.film.ModelVariant(choked_flow_without_sqrt_k=True)"),
+        False, "gbcore.theory.film.FilmModel(choked_flow_without_sqrt_k=True)"),
     Hypothesis(
         "P2", "film coefficients at ε₀ → 0",
         "The program evaluates the dynamic coefficients 2.3.33-2.3.36 without their ε₀ dependence, as if the "
@@ -92,7 +92,7 @@ HYPOTHESES = (
         ("stability.printout.gamma",),
         "The film the whirl meets becomes isotropic at every load; the steady locus is unchanged. With no "
         "support damping the threshold whirl ratio is then exactly γ = 1/2.",
-        False, "gbcore.theory.film.ModelVariant(concentric_coefficients=True)"),
+        False, "gbcore.theory.film.FilmModel(concentric_coefficients=True)"),
     Hypothesis(
         "A1", "the gyroscopic sign of Appendix II",
         "The 1969 paper's conical equations carry the rotor's gyroscopic terms I_P ω with the sign opposite "
@@ -111,14 +111,14 @@ HYPOTHESES = (
 )
 
 
-def printout_fit() -> _film.ModelVariant:
+def printout_fit() -> _film.FilmModel:
     """P1 + P2 + P3: the program with κ fitted to Fig. 3.3.1's ERROR column (:func:`gbcore.thesis.printout.fitted_film_model`)."""
     from .printout import fitted_film_model
 
     return fitted_film_model()
 
 
-def film_model_of(model: str) -> _film.ModelVariant:
+def film_model_of(model: str) -> _film.FilmModel:
     """The film model of a ledger model name: "reference", "thesis program" or "printout fit".
 
     Examples

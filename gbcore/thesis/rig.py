@@ -22,7 +22,7 @@ Contents
 
 Film model
 ----------
-Every function takes ``film_model`` (a :class:`gbcore.theory.film.ModelVariant`) and
+Every function takes ``film_model`` (a :class:`gbcore.theory.film.FilmModel`) and
 defaults to :data:`gbcore.theory.film.REFERENCE`, the clean theory: isentropic
 choked flow with √k, the ε_0-dependent coefficients 2.3.33-2.3.36 and the
 Reynolds squeeze term 2γΛ, with **inherent** compensation (curtain area
@@ -205,7 +205,7 @@ def support(material: str, values: str = "thesis", table: RigTable = TABLE_I, ga
 
 
 def film_stiffness_lbf_in(gauge_psi, discharge_coefficient: float = 0.6, groups: Groups = RIG_GROUPS,
-                          film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I, gas: Gas = AIR):
+                          film_model: _film.FilmModel = _film.REFERENCE, table: RigTable = TABLE_I, gas: Gas = AIR):
     """Hydrostatic film stiffness of one rig bearing in lbf/in against supply pressure (Fig. 6.2.1).
 
     K̄ = kC/(p_aLD) at Λ = 0, ε_0 → 0 (:func:`gbcore.theory.film.hydrostatic_stiffness`),
@@ -325,7 +325,7 @@ def _check_support(rig_support) -> RigSupport:
 
 
 @lru_cache(maxsize=512)
-def _threshold_cached(rig_support: RigSupport, gauge_psi: float, groups: Groups, film_model: _film.ModelVariant,
+def _threshold_cached(rig_support: RigSupport, gauge_psi: float, groups: Groups, film_model: _film.FilmModel,
                       table: RigTable, gas: Gas, lambda_range: tuple, gamma_range: tuple) -> RigThreshold:
     g = case_groups(rig_support, gauge_psi, groups, table, gas)
     a = analyse(g, film_model=film_model, lambda_range=lambda_range, gamma_range=gamma_range)
@@ -333,7 +333,7 @@ def _threshold_cached(rig_support: RigSupport, gauge_psi: float, groups: Groups,
 
 
 def threshold_at(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
-                 film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
+                 film_model: _film.FilmModel = _film.REFERENCE, table: RigTable = TABLE_I,
                  gas: Gas = AIR, lambda_range=DEFAULT_LAMBDA_RANGE,
                  gamma_range=DEFAULT_GAMMA_RANGE) -> RigThreshold:
     """Threshold speed (rpm) of a rig bearing at one supply pressure (psig): one point of Fig. 6.3.1.
@@ -352,7 +352,7 @@ def threshold_at(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
         Supply pressure, psig (>= 0).
     groups : Groups
         :data:`gbcore.thesis.cases.RIG_GROUPS` (default) or :func:`table_groups`.
-    film_model : gbcore.theory.film.ModelVariant
+    film_model : gbcore.theory.film.FilmModel
         :data:`gbcore.theory.film.REFERENCE` (default) or a named hypothesis.
 
     Examples
@@ -426,7 +426,7 @@ def conical_rotor(groups: Groups, rig_support, table: RigTable = TABLE_I,
 
 
 @lru_cache(maxsize=256)
-def _sync_cached(s: RigSupport, gauge_psi: float, groups: Groups, film_model: _film.ModelVariant,
+def _sync_cached(s: RigSupport, gauge_psi: float, groups: Groups, film_model: _film.FilmModel,
                  table: RigTable, gas: Gas, polar: float) -> dict:
     g = case_groups(s, gauge_psi, groups, table, gas)
     lf = g.loaded_film(film_model)
@@ -439,7 +439,7 @@ def _sync_cached(s: RigSupport, gauge_psi: float, groups: Groups, film_model: _f
 
 
 def synchronous_speeds(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
-                       film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
+                       film_model: _film.FilmModel = _film.REFERENCE, table: RigTable = TABLE_I,
                        gas: Gas = AIR, polar_inertia_lb_in2: float = 0.0) -> dict:
     """Rigid-body synchronous whirl speeds of the rig in rpm, translational and conical (section 5.4).
 
@@ -498,7 +498,7 @@ class DischargeCalibration:
     gauge_psi: float = SYNCHRONOUS_TABLE_PSIG
 
 
-def _table_synchronous_hz(groups: Groups, film_model: _film.ModelVariant, table: RigTable, gas: Gas) -> dict:
+def _table_synchronous_hz(groups: Groups, film_model: _film.FilmModel, table: RigTable, gas: Gas) -> dict:
     from ..model.supports import ORING_TABLE
 
     return {m: synchronous_speeds(m, SYNCHRONOUS_TABLE_PSIG, groups, film_model, table, gas)["translational_lower"]
@@ -506,7 +506,7 @@ def _table_synchronous_hz(groups: Groups, film_model: _film.ModelVariant, table:
 
 
 @lru_cache(maxsize=16)
-def calibrate_discharge_coefficient(film_model: _film.ModelVariant = _film.REFERENCE, groups: Groups | None = None,
+def calibrate_discharge_coefficient(film_model: _film.FilmModel = _film.REFERENCE, groups: Groups | None = None,
                                     table: RigTable = TABLE_I, gas: Gas = AIR,
                                     bounds: tuple = (0.3, 1.2)) -> DischargeCalibration:
     """The C_D at which the rig's translational synchronous whirl matches the section 6.1 table (a calibration).
@@ -520,7 +520,7 @@ def calibrate_discharge_coefficient(film_model: _film.ModelVariant = _film.REFER
 
     Parameters
     ----------
-    film_model : gbcore.theory.film.ModelVariant
+    film_model : gbcore.theory.film.FilmModel
         The film model the fit is made with.
     groups : Groups, optional
         The rig's groups; by default those computed from Table I with ``gas``
@@ -561,7 +561,7 @@ def calibrate_discharge_coefficient(film_model: _film.ModelVariant = _film.REFER
                                 film_model.name, g)
 
 
-def calibrated_groups(film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
+def calibrated_groups(film_model: _film.FilmModel = _film.REFERENCE, table: RigTable = TABLE_I,
                       gas: Gas = AIR) -> Groups:
     """The rig's groups from Table I with room-temperature air and the C_D of :func:`calibrate_discharge_coefficient`.
 
@@ -578,7 +578,7 @@ def calibrated_groups(film_model: _film.ModelVariant = _film.REFERENCE, table: R
 
 @lru_cache(maxsize=256)
 def frequency_dependent_support(material: str, gauge_psi: float, groups: Groups = RIG_GROUPS,
-                                film_model: _film.ModelVariant = _film.REFERENCE, table: RigTable = TABLE_I,
+                                film_model: _film.FilmModel = _film.REFERENCE, table: RigTable = TABLE_I,
                                 gas: Gas = AIR, iterations: int = 30) -> RigSupport:
     """The support of an O-ring material with k and c taken at the rig's own synchronous whirl frequency.
 

@@ -85,13 +85,13 @@ def reynolds_bearing(params: film.FilmParameters) -> ReynoldsBearing:
     """The full-equation counterpart of a linearized film's :class:`~gbcore.theory.film.FilmParameters`.
 
     Only the clean reference theory has one (adiabatic exponent 1.4, the
-    :data:`gbcore.theory.film.REFERENCE` variant); anything else is a ValueError.
+    :data:`gbcore.theory.film.REFERENCE` film model); anything else is a ValueError.
     """
     if not isinstance(params, film.FilmParameters):
         raise ValueError(f"params must be a FilmParameters; got {type(params).__name__}")
-    if not params.variant.is_reference:
-        raise ValueError(f"params.variant = {params.variant.name!r}: the full Reynolds solver "
-                         "models the clean theory only (variant must be film.REFERENCE)")
+    if not params.film_model.is_reference:
+        raise ValueError(f"params.film_model = {params.film_model.name!r}: the full Reynolds solver "
+                         "models the clean theory only (film_model must be film.REFERENCE)")
     if params.adiabatic_exponent != 1.4:
         raise ValueError(f"params.adiabatic_exponent = {params.adiabatic_exponent!r}: the full "
                          "solver uses k = 1.4 (valid range: 1.4)")
@@ -114,7 +114,7 @@ def compare_with_linearized(bearing: ReynoldsBearing, compressibility: float, ec
     ----------
     bearing : ReynoldsBearing
         Dimensionless bearing; the linearized theory gets the identical
-        :class:`gbcore.theory.film.FilmParameters` (clean reference variant).
+        :class:`gbcore.theory.film.FilmParameters` (the clean film model).
     compressibility : float
         Λ ≥ 0.
     eccentricities : sequence of float

@@ -6,7 +6,7 @@ import pytest
 
 from gbcore.theory import film
 from gbcore.theory.film import (CHOKED_WITHOUT_SQRT_K, CONCENTRIC_COEFFICIENTS, FROZEN_FILM, PRINTOUT_HYPOTHESIS,
-                         REFERENCE, FilmParameters, ModelVariant)
+                         REFERENCE, FilmParameters, FilmModel)
 
 DESIGN = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)
 CASES = {
@@ -14,7 +14,7 @@ CASES = {
     "Ps=2 orifice (unchoked)": FilmParameters(2.0, 1.0, 1.0, line_feed_factor=1.5),
     "Ps=5 orifice (choked)": DESIGN,
     "Ps=3 inherent": FilmParameters(3.0, 0.8, 0.82, "inherent", 1.46, 0.6),
-    "Ps=5 H1": dataclasses.replace(DESIGN, variant=CHOKED_WITHOUT_SQRT_K),
+    "Ps=5 H1": dataclasses.replace(DESIGN, film_model=CHOKED_WITHOUT_SQRT_K),
 }
 
 
@@ -31,7 +31,7 @@ CASES = {
     (dict(adiabatic_exponent=1.0), "adiabatic_exponent"),
     (dict(increments=0), "increments"),
     (dict(increments=2.5), "increments"),
-    (dict(variant="reference"), "variant"),
+    (dict(film_model="reference"), "film_model"),
 ])
 def test_film_parameters_validation(kw, match):
     args = dict(supply_pressure=2.0, length_to_diameter=1.0, feeding_parameter=1.0)
@@ -41,13 +41,13 @@ def test_film_parameters_validation(kw, match):
 
 
 def test_model_variant_validation_and_reference_default():
-    assert FilmParameters(2.0, 1.0, 1.0).variant is REFERENCE and REFERENCE.is_reference
+    assert FilmParameters(2.0, 1.0, 1.0).film_model is REFERENCE and REFERENCE.is_reference
     for v in (CHOKED_WITHOUT_SQRT_K, CONCENTRIC_COEFFICIENTS, FROZEN_FILM, PRINTOUT_HYPOTHESIS):
         assert not v.is_reference
     with pytest.raises(ValueError, match="squeeze_factor"):
-        ModelVariant(squeeze_factor=0.0)
+        FilmModel(squeeze_factor=0.0)
     with pytest.raises(ValueError, match="frozen_film"):
-        ModelVariant(frozen_film=1)
+        FilmModel(frozen_film=1)
 
 
 @pytest.mark.parametrize("call", [
@@ -93,7 +93,7 @@ def test_zero_frequency_coefficients_are_derivatives_of_the_steady_force(name, e
 
 
 def test_frozen_film_variant_breaks_the_derivative_identity():
-    p = dataclasses.replace(DESIGN, variant=FROZEN_FILM)
+    p = dataclasses.replace(DESIGN, film_model=FROZEN_FILM)
     h = 1e-6
     k, _ = film.dynamic_coefficients(p, 1.0, 0.3, 0.0)
     dfr = (film.steady_state(p, 1.0, 0.3 + h).radial_force - film.steady_state(p, 1.0, 0.3 - h).radial_force)
@@ -208,7 +208,7 @@ def test_hydrostatic_stiffness_isotropic_and_uncoupled():
 
 def test_hydrostatic_stiffness_design_bearing_reference_and_hypothesis_one():
     ref = film.hydrostatic_stiffness(DESIGN)
-    h1 = film.hydrostatic_stiffness(dataclasses.replace(DESIGN, variant=CHOKED_WITHOUT_SQRT_K))
+    h1 = film.hydrostatic_stiffness(dataclasses.replace(DESIGN, film_model=CHOKED_WITHOUT_SQRT_K))
     # thesis section 3.4.3: "corresponds to Kp = 1.43"; hypothesis 1 reproduces it to its print
     assert h1 == pytest.approx(1.43, abs=0.005)
     # the clean theory is honestly ~12 % stiffer: pin the gap (book value 1.601 to 3 decimals)
@@ -243,7 +243,7 @@ def test_stiffness_continuous_across_choking():
 # --------------------------------------------------------------------------- variants
 
 def test_concentric_variant_equals_reference_at_zero_eccentricity_and_is_isotropic():
-    pc = dataclasses.replace(DESIGN, variant=CONCENTRIC_COEFFICIENTS)
+    pc = dataclasses.replace(DESIGN, film_model=CONCENTRIC_COEFFICIENTS)
     kr, cr = film.dynamic_coefficients(DESIGN, 1.0, 0.0, 0.6)
     kc, cc = film.dynamic_coefficients(pc, 1.0, 0.3, 0.6)
     np.testing.assert_allclose(kc, kr, rtol=1e-14)
@@ -253,11 +253,11 @@ def test_concentric_variant_equals_reference_at_zero_eccentricity_and_is_isotrop
 
 
 def test_squeeze_factor_variant():
-    same = dataclasses.replace(DESIGN, variant=ModelVariant(squeeze_factor=2.0))
+    same = dataclasses.replace(DESIGN, film_model=FilmModel(squeeze_factor=2.0))
     k1, c1 = film.dynamic_coefficients(same, 1.0, 0.2, 0.5)
     k0, c0 = film.dynamic_coefficients(DESIGN, 1.0, 0.2, 0.5)
     np.testing.assert_array_equal(k1, k0)
-    strong = dataclasses.replace(DESIGN, variant=ModelVariant(squeeze_factor=2.4))
+    strong = dataclasses.replace(DESIGN, film_model=FilmModel(squeeze_factor=2.4))
     k2, c2 = film.dynamic_coefficients(strong, 1.0, 0.2, 0.5)
     assert np.abs(c2 - c0).max() > 1e-3
     # κγ enters only through the product: κ = 2.4 at γ equals κ = 2 at 1.2γ (same G1, G2)
@@ -269,7 +269,7 @@ def test_squeeze_factor_variant():
 def test_printout_eccentricity_with_hypothesis_one():
     # Fig. 3.3.1 feeds in ε0 = 0.136 ... 0.135 for Λ = 0.6 ... 1.0 at W = 0.2, Ps = 5
     lam = np.linspace(0.6, 1.0, 9)
-    h1 = film.eccentricity_for_load(dataclasses.replace(DESIGN, variant=CHOKED_WITHOUT_SQRT_K), lam, 0.2)
+    h1 = film.eccentricity_for_load(dataclasses.replace(DESIGN, film_model=CHOKED_WITHOUT_SQRT_K), lam, 0.2)
     ref = film.eccentricity_for_load(DESIGN, lam, 0.2)
     assert np.all(np.abs(h1.eccentricity - 0.1355) < 0.0025)
     assert np.all(ref.eccentricity < 0.125)   # the clean film is stiffer: honest gap of ~0.013
@@ -294,3 +294,26 @@ def test_long_bearing_impedance_matches_ausman_small_eccentricity_form():
         ausman = np.pi / 2 * (2 * lam * jv * gam - 1j * lam) / (1 + 2 * lam * jv * gam - 1j * lam)
         np.testing.assert_allclose(a - 1j * b, ausman, atol=1e-6)
     assert c[0, 0, 0] < 0 < c[2, 0, 0]   # negative direct damping at low γ is part of the theory
+
+
+def test_the_old_names_of_the_film_model_still_read_and_say_they_are_old():
+    with pytest.warns(DeprecationWarning, match="FilmParameters.film_model"):
+        assert FilmParameters(2.0, 1.0, 1.0).variant is REFERENCE
+    with pytest.warns(DeprecationWarning, match="use FilmModel"):
+        assert film.ModelVariant is FilmModel
+    with pytest.warns(DeprecationWarning, match="use FILM_MODELS"):
+        assert film.VARIANTS is film.FILM_MODELS
+    with pytest.raises(AttributeError, match="no attribute 'Variants'"):
+        film.Variants
+
+
+def test_gbcore_itself_uses_only_the_new_names():
+    """One name per concept: outside the aliases that keep old code running, the package says film model."""
+    import pathlib
+    import re
+
+    root = pathlib.Path(film.__file__).resolve().parents[1]
+    old = re.compile(r"\bModelVariant\b|(?<![A-Z_])VARIANTS\b|\.variant\.")
+    used = [f"{p.relative_to(root)}:{i}" for p in root.rglob("*.py")
+            for i, line in enumerate(p.read_text().splitlines(), 1) if old.search(line) and "_RENAMED" not in line]
+    assert not used, used

@@ -15,15 +15,15 @@ import numpy as np
 import pytest
 
 from gbcore.theory import film, film_kernel
-from gbcore.theory.film import VARIANTS, FilmParameters, ModelVariant
+from gbcore.theory.film import FILM_MODELS, FilmParameters, FilmModel
 from gbcore.theory.stability import LoadedFilm
 
 RTOL = 1e-12
 FLOOR = 1e-13
 
-ALL_VARIANTS = dict(VARIANTS)
+ALL_VARIANTS = dict(FILM_MODELS)
 ALL_VARIANTS["kappa-2.4"] = dataclasses.replace(film.REFERENCE, squeeze_factor=2.4, name="κ = 2.4")
-ALL_VARIANTS["frozen+concentric+kappa"] = ModelVariant(concentric_coefficients=True, frozen_film=True,
+ALL_VARIANTS["frozen+concentric+kappa"] = FilmModel(concentric_coefficients=True, frozen_film=True,
                                                        squeeze_factor=1.7, name="all switches")
 
 PRESSURES = (1.0, 2.0, 5.0, 10.0)
@@ -212,7 +212,7 @@ def test_invalid_inputs_give_the_reference_messages(args):
 
 @pytest.mark.parametrize("params", [FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5),
                                     FilmParameters(1.0, 1.0, 0.0),
-                                    FilmParameters(2.0, 0.7, 0.5, "inherent", variant=film.PRINTOUT_HYPOTHESIS)])
+                                    FilmParameters(2.0, 0.7, 0.5, "inherent", film_model=film.PRINTOUT_HYPOTHESIS)])
 def test_loaded_film_takes_eps0_and_impedance_from_one_pass(params):
     lf = LoadedFilm(params, load=0.2)
     lam = np.linspace(0.5, 10.0, 9)

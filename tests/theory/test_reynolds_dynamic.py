@@ -188,8 +188,8 @@ def test_gap_crossing_interpolates():
 # --------------------------------------------------------------------------- bad input
 
 def test_bad_input():
-    with pytest.raises(ValueError, match="variant"):
-        rd.bearing_of(dataclasses.replace(DESIGN, variant=film.CONCENTRIC_COEFFICIENTS))
+    with pytest.raises(ValueError, match="film_model"):
+        rd.bearing_of(dataclasses.replace(DESIGN, film_model=film.CONCENTRIC_COEFFICIENTS))
     with pytest.raises(ValueError, match="exactly one"):
         rd.FullFilm(DESIGN, load=0.2, eps0=0.1)
     with pytest.raises(ValueError, match="compressibility"):

@@ -33,7 +33,7 @@ _LUND_LAMBDA = np.linspace(0.25, 5.0, 20)
 LUND_CURVES = ((2.0, 0.1), (2.0, 0.5), (5.0, 0.1))
 
 
-def design(supply_pressure: float = 5.0, film_model: film.ModelVariant = film.REFERENCE,
+def design(supply_pressure: float = 5.0, film_model: film.FilmModel = film.REFERENCE,
            line_feed_factor: float = DESIGN_LINE_FEED_FACTOR, increments: int = 10) -> film.FilmParameters:
     """The film of the design bearing (section 3.4) at a supply pressure ratio."""
     g = design_groups(line_feed_factor=line_feed_factor).with_(supply_pressure=supply_pressure,
@@ -43,14 +43,14 @@ def design(supply_pressure: float = 5.0, film_model: film.ModelVariant = film.RE
 
 @lru_cache(maxsize=None)
 def hydrostatic(supply_pressure: float, film_model: str = "reference") -> float:
-    """Hydrostatic film stiffness of the design bearing (cached); ``film_model`` a key of :data:`gbcore.theory.film.VARIANTS`."""
-    return film.hydrostatic_stiffness(design(supply_pressure, film.VARIANTS[film_model]))
+    """Hydrostatic film stiffness of the design bearing (cached); ``film_model`` a key of :data:`gbcore.theory.film.FILM_MODELS`."""
+    return film.hydrostatic_stiffness(design(supply_pressure, film.FILM_MODELS[film_model]))
 
 
 @lru_cache(maxsize=None)
 def printout_eccentricity(film_model: str) -> tuple[float, float]:
     """(lowest, highest) ε0 at W̄ = 0.2, P̄s = 5 over Λ = 0.60 ... 1.00 (Fig. 3.3.1's input)."""
-    eps = film.eccentricity_for_load(design(5.0, film.VARIANTS[film_model]), _PRINTOUT_LAMBDA, 0.2).eccentricity
+    eps = film.eccentricity_for_load(design(5.0, film.FILM_MODELS[film_model]), _PRINTOUT_LAMBDA, 0.2).eccentricity
     return float(eps.min()), float(eps.max())
 
 
@@ -102,7 +102,7 @@ _EPS_WHY = ("printed to 3 decimals and, by section 3.3 ('new values of ε0 and �
 
 
 def _eps_kp4(model: str) -> list:
-    eps = film.eccentricity_for_load(design(5.0, film.VARIANTS[_key(model)]), np.array([1.1, 1.2]), 0.2).eccentricity
+    eps = film.eccentricity_for_load(design(5.0, film.FILM_MODELS[_key(model)]), np.array([1.1, 1.2]), 0.2).eccentricity
     return [float(e) for e in eps]
 
 

@@ -71,7 +71,7 @@ def plot_threshold_speeds(curves: dict, thesis_points=(), bounds=(), dashed: dic
     bounds : iterable of (psig, rpm, label)
         Experimental lower bounds (stable at that speed), drawn as upward arrows.
     dashed : dict, optional
-        Further curves (e.g. another theory variant) drawn dashed, name -> list of RigThreshold.
+        Further curves (e.g. another film model) drawn dashed, name -> list of RigThreshold.
     synchronous : bool
         Also draw the lower translational synchronous whirl speed of each support (dotted, open markers),
         in a second panel below ``ax`` (made only when ``ax`` is None).

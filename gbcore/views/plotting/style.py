@@ -165,7 +165,7 @@ def colour(palette: dict, value, default=None):
 
 
 def film_model_label(film_model) -> str:
-    """A reader's name for a film model (:class:`gbcore.theory.film.ModelVariant`), as the book's pages use it."""
+    """A reader's name for a film model (:class:`gbcore.theory.film.FilmModel`), as the book's pages use it."""
     choked = getattr(film_model, "choked_flow_without_sqrt_k", False)
     concentric = getattr(film_model, "concentric_coefficients", False)
     kappa = getattr(film_model, "squeeze_factor", 2.0)
