@@ -201,6 +201,8 @@ parts:
                 title: html
               - file: book/api/gbcore.ledger.figures
                 title: figures
+              - file: book/api/gbcore.ledger.judging
+                title: judging
           - file: book/api/views
             sections:
               - file: book/api/gbcore.views.plotting

@@ -1,6 +1,6 @@
 """The reproducibility ledger: one row per claim of the thesis, judged live by each model that can judge it.
 
-:mod:`.registry` declares and judges claims; :mod:`.compute` computes the whole ledger; :mod:`.counts`
+:mod:`.registry` declares claims and :mod:`.judging` judges them; :mod:`.compute` computes the whole ledger; :mod:`.counts`
 counts it (the headline); :mod:`.text` and :mod:`.html` print it; :mod:`.claims` lists the claim modules,
 one per chapter.
 
@@ -15,10 +15,11 @@ Examples
 from .compute import ledger
 from .counts import chapter_verdict, duplicated_data, format_headline, format_summary, headline, summary
 from .html import chapter_anchor, html_contents, html_table
+from .judging import evaluate
 from .registry import (ALIASES, CHAPTERS, FORMS, JUDGE_FITTED, JUDGES, KIND_TEXT, KINDS, STATUSES, Claim, Entry,
-                       Judge, Row, Ruling, claim, compare, declare, declared, entry, evaluate, figures_in, id_pattern,
-                       known_ids, row, same)
+                       Judge, Row, Ruling, claim, declare, declared, entry, id_pattern, known_ids, row, same)
 from .text import format_table, format_value
+from .values import compare, figures_in
 
 __all__ = ["ALIASES", "CHAPTERS", "FORMS", "JUDGE_FITTED", "JUDGES", "KIND_TEXT", "KINDS", "STATUSES", "Claim",
            "Entry", "Judge", "Row", "Ruling", "chapter_anchor", "chapter_verdict", "claim", "compare", "declare", "declared",

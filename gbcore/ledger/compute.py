@@ -20,7 +20,8 @@ import shutil
 import tempfile
 
 from ..theory.cache import cache_dir
-from .registry import Claim, Entry, _book_value, _load_claims, _REGISTRY, declared, evaluate
+from .judging import _book_value, evaluate
+from .registry import Claim, Entry, _load_claims, _REGISTRY, declared
 
 #: claims shared with a second process when the ledger is computed cold: the ROSS cross-checks (ROSS's import
 #: and the five thresholds, ~13 s) and the full film's checks (its transient orbits, ~4 s); with every value of

@@ -44,22 +44,8 @@ that moves a number across its tolerance fails the tests in both directions.
 The reference verdict is also the row's top-level ``book``, ``status`` and ``note``
 (the keys of the first edition, which scripts read).
 
-Comparison rules
-----------------
-* number against number: ``|book - thesis| <= tol`` (absolute) or ``<= tol * |thesis|`` (relative);
-  a number against a ``[min, max]`` book range with ``within=True`` (a statement that values lie
-  near one number over a stretch): every value within the tolerance of it;
-* ``[low, high]`` thesis range against a number: ``low - t <= book <= high + t``
-  (relative tolerances scale with the range's ends); range against range: each end as a number,
-  or, for a statement that values lie in a range (``within=True``), both ends inside it;
-* a column (a list of more than two values) against a column of the same length: every
-  element as a number;
-* an identity (thesis ``None``): the gap ``0 <= book <= tol``;
-* a qualitative claim (a string): the function returns ``(text, holds)``; ``holds`` True
-  agrees, False differs, None means the data to check it did not survive ("not checkable").
-
-Book values are computed once per version of gbcore's source through the disk cache
-of :mod:`gbcore.theory.cache`; a failed computation is reported, never cached.
+How a book value is compared with the thesis is the rule set of :mod:`gbcore.ledger.values`, and how a row is
+judged now, every judge's value and status, is :func:`gbcore.ledger.judging.evaluate`.
 
 Examples
 --------
@@ -76,8 +62,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable
 
 from ..model.film_models import LEDGER_JUDGES
-from ..theory.cache import disk_cached
-from .values import _jsonable, _status, compare, figures_in
+from .values import _jsonable, figures_in
 
 #: chapters in book order, with the modules that declare their claims
 CHAPTERS: dict[str, str] = {
@@ -458,58 +443,6 @@ def _load_claims() -> None:
     from .claims import MODULES  # noqa: F401  (importing the package registers every claim)
 
 
-@disk_cached("ledger-claim")
-def _book_value(claim_id: str, model: str):
-    """The book value of a declared claim for one model, computed once per code version (:mod:`gbcore.theory.cache`)."""
-    return _REGISTRY[claim_id].compute(model)
-
-
-@disk_cached("ledger-fitted")
-def _fitted_value(claim_id: str, model: str):
-    """The fitted parameters of a calibration row for one model, computed once per code version."""
-    return _REGISTRY[claim_id].fitted(model)
-
-
-def _value(c: Claim, model: str):
-    return _book_value(c.id, model) if _REGISTRY.get(c.id) is c else c.compute(model)
-
-
-def _fitted(c: Claim, model: str):
-    if c.fitted is None:
-        return None
-    return _fitted_value(c.id, model) if _REGISTRY.get(c.id) is c else c.fitted(model)
-
-
-def _ruling(c: Claim, model: str, values: dict) -> Ruling:
-    j = c.judges[model]
-    try:
-        src = j.same_as or model
-        if src not in values:
-            values[src] = _value(c, src)
-        book = values[src]
-        status = _status(compare(c.thesis, book, c.tolerance, c.tolerance_kind, c.within))
-        if c.kind == "simulation":      # what the book's own synthetic data show is never the thesis reproduced
-            status = "not checkable"
-        note = j.note
-        fitted = _fitted(c, src)
-    except Exception as exc:  # a failed computation is reported, never hidden
-        book, status, fitted = None, "differs", None
-        note = f"computation failed: {type(exc).__name__}: {' '.join(str(exc).split())}"
-    if isinstance(book, tuple) and isinstance(c.thesis, str):
-        book = book[0]
-    return Ruling(model, book, status, j.expect, note, j.sample, fitted)
-
-
-def evaluate(c: Claim) -> Entry:
-    """Compute one declared claim now: every model's live book value and status (a failure is reported)."""
-    values: dict = {}
-    verdicts = {m: _ruling(c, m, values) for m in JUDGES if m in c.judges}
-    r = verdicts["reference"]
-    return Entry(c.id, c.chapter, c.source, c.thesis, r.book, c.unit, c.tolerance, c.tolerance_kind, c.why,
-                 r.status, r.expect, r.note, c.kind, c.quote, c.ocr, c.ocr_note, c.datum, c.figures, verdicts,
-                 c.form, c.measured, c.calibrated_by)
-
-
 def declared(chapter: str | None = None) -> list[Claim]:
     """All declared claims (optionally of one chapter), in book order: by chapter, then as declared."""
     _load_claims()
@@ -541,4 +474,6 @@ def entry(id: str) -> Entry:
     key = ALIASES.get(id, id)
     if key not in _REGISTRY:
         raise ValueError(f"no ledger entry {id!r}: {id_pattern()}")
+    from .judging import evaluate
+
     return evaluate(_REGISTRY[key])

@@ -1,5 +1,19 @@
 """How a ledger row's book value is compared with the thesis, how its figures are read from its source, and its
-JSON form (the rules of :mod:`gbcore.ledger.registry`'s docstring).
+JSON form.
+
+The comparison rules:
+
+* number against number: ``|book - thesis| <= tol`` (absolute) or ``<= tol * |thesis|`` (relative);
+  a number against a ``[min, max]`` book range with ``within=True`` (a statement that values lie
+  near one number over a stretch): every value within the tolerance of it;
+* ``[low, high]`` thesis range against a number: ``low - t <= book <= high + t``
+  (relative tolerances scale with the range's ends); range against range: each end as a number,
+  or, for a statement that values lie in a range (``within=True``), both ends inside it;
+* a column (a list of more than two values) against a column of the same length: every
+  element as a number;
+* an identity (thesis ``None``): the gap ``0 <= book <= tol``;
+* a qualitative claim (a string): the function returns ``(text, holds)``; ``holds`` True
+  agrees, False differs, None means the data to check it did not survive ("not checkable").
 
 Examples
 --------

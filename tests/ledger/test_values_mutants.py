@@ -13,7 +13,7 @@ import re
 import pytest
 
 from gbcore import ledger
-from gbcore.ledger import compute, registry
+from gbcore.ledger import compute, judging
 
 CLAIMS = ledger.declared()
 #: the numeric rows with one thesis number and a tolerance (the rows a moved value can be judged on)
@@ -28,7 +28,7 @@ def _allowed(c) -> float:
 def _status_with(c, book: float, model: str) -> str:
     """The status the ledger gives row ``c`` for ``model`` when its book value is ``book``."""
     moved = dataclasses.replace(c, compute=lambda _m: book, fitted=None)
-    return registry._ruling(moved, model, {}).status
+    return judging._ruling(moved, model, {}).status
 
 
 def test_there_are_numeric_rows_to_judge():
@@ -90,11 +90,11 @@ def test_a_planted_cache_entry_cannot_turn_a_row(tmp_path, monkeypatch):
     monkeypatch.setenv(cache.CACHE_ENV, str(tmp_path / "cache"))
     monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
     c = next(c for c in CLAIMS if c.id == "design.load")
-    assert registry.evaluate(c).verdicts["reference"].status == "agrees"
+    assert judging.evaluate(c).verdicts["reference"].status == "agrees"
     assert compute._cached(c)
     (entry,) = (tmp_path / "cache" / "ledger-claim").glob(f"*{cache.ENTRY_SUFFIX}")
     entry.write_bytes(pickle.dumps(math.inf))
     assert not compute._cached(c)
     with pytest.warns(cache.CacheWarning):
-        assert registry.evaluate(c).verdicts["reference"].status == "agrees"
+        assert judging.evaluate(c).verdicts["reference"].status == "agrees"
     assert compute._cached(c)
