@@ -29,8 +29,9 @@ def register(sub) -> None:
     p = add_subcommand(sub, "ledger")
     p.add_argument("--chapter", choices=list(_ledger.CHAPTERS) + ["ross"], help="only this chapter's rows")
     p.add_argument("--kind", choices=list(_ledger.KINDS), help="only rows of this kind")
-    p.add_argument("--model", choices=list(_ledger.JUDGES),
-                   help="only rows this model judges, with its verdict alone under 'verdicts'")
+    p.add_argument("--model", metavar="JUDGE",
+                   help="only rows this judge of the ledger judges (" + ", ".join(_ledger.JUDGES)
+                   + "), with its verdict alone under 'verdicts'")
     p.add_argument("--id", help="only this row (an id such as design.Q)")
     p.add_argument("--summary", action="store_true",
                    help="the headline and the counts of the predictions per chapter × judge × status instead of the rows")
@@ -40,6 +41,11 @@ def register(sub) -> None:
 
 def _rows(args) -> list:
     import numpy as np
+
+    from ..model.film_models import unknown_judge
+
+    if args.model is not None and args.model not in _ledger.JUDGES:
+        raise ValueError(unknown_judge(args.model, "--model"))
 
     with np.errstate(all="ignore"):      # the claims handle non-finite values themselves
         if args.id is not None:

@@ -15,7 +15,7 @@ For example:
 >>> resolve_film_model("lund")
 Traceback (most recent call last):
 ...
-ValueError: film_model must be one of the film models ['reference', 'choked-without-sqrt-k', 'concentric', 'frozen-film', 'printout']; got 'lund'
+ValueError: film_model must be one of the film models ['reference', 'choked-without-sqrt-k', 'concentric', 'frozen-film', 'printout']; got 'lund' (the ledger's judges, 'reference', 'thesis program', 'printout fit' and 'full film', are not film models)
 
 Examples
 --------
@@ -30,14 +30,17 @@ import warnings
 
 from ..theory import film as _film
 
-__all__ = ["FILM_MODELS", "LEDGER_JUDGES", "resolve_film_model", "unknown_film_model", "renamed_keyword",
-           "deprecated_alias"]
+__all__ = ["FILM_MODELS", "LEDGER_JUDGES", "resolve_film_model", "unknown_film_model", "unknown_judge",
+           "renamed_keyword", "deprecated_alias"]
 
 #: the film models by name: the clean theory ("reference") and the named hypotheses
 FILM_MODELS = _film.FILM_MODELS
 #: the names of the ledger's judges (``gbcore.ledger.registry.JUDGES`` describes them): models that judge the
 #: thesis' claims, which are not film models (a judge may use several film models, or the full film)
 LEDGER_JUDGES = ("reference", "thesis program", "printout fit", "full film")
+#: the judges as a phrase of the messages
+_JUDGES_TEXT = ("the ledger's judges, " + ", ".join(repr(j) for j in LEDGER_JUDGES[:-1])
+                + f" and {LEDGER_JUDGES[-1]!r}")
 
 
 def unknown_film_model(value, name: str = "film_model") -> str:
@@ -53,14 +56,30 @@ def unknown_film_model(value, name: str = "film_model") -> str:
     Examples
     --------
     >>> unknown_film_model("x", "--film-model")
-    "--film-model must be one of the film models ['reference', 'choked-without-sqrt-k', 'concentric', 'frozen-film', 'printout']; got 'x'"
+    "--film-model must be one of the film models ['reference', 'choked-without-sqrt-k', 'concentric', 'frozen-film', 'printout']; got 'x' (the ledger's judges, 'reference', 'thesis program', 'printout fit' and 'full film', are not film models)"
     >>> unknown_film_model("thesis program").split("; ")[1]
-    "got 'thesis program', a judge of the ledger (its judges are 'reference', 'thesis program', 'printout fit', 'full film')"
+    "got 'thesis program', a judge of the ledger (the ledger's judges, 'reference', 'thesis program', 'printout fit' and 'full film', are not film models)"
     """
     msg = f"{name} must be one of the film models {list(FILM_MODELS)}; got {value!r}"
     if value in LEDGER_JUDGES:
-        msg += ", a judge of the ledger (its judges are " + ", ".join(repr(j) for j in LEDGER_JUDGES) + ")"
-    return msg
+        msg += ", a judge of the ledger"
+    return msg + f" ({_JUDGES_TEXT}, are not film models)"
+
+
+def unknown_judge(value, name: str = "model") -> str:
+    """The one message for a ledger judge that is not one: the parameter, its value, the judges and the film
+    models (which are not judges).
+
+    Examples
+    --------
+    >>> unknown_judge("printout", "--model")
+    "--model must be one of the ledger's judges ['reference', 'thesis program', 'printout fit', 'full film']; got 'printout', a film model (the film models, 'reference', 'choked-without-sqrt-k', 'concentric', 'frozen-film' and 'printout', are chosen with --film-model, not judged)"
+    """
+    msg = f"{name} must be one of the ledger's judges {list(LEDGER_JUDGES)}; got {value!r}"
+    if value in FILM_MODELS:
+        msg += ", a film model"
+    names = [repr(k) for k in FILM_MODELS]
+    return msg + f" (the film models, {', '.join(names[:-1])} and {names[-1]}, are chosen with --film-model, not judged)"
 
 
 def resolve_film_model(film_model, name: str = "film_model") -> _film.FilmModel:
