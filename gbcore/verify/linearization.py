@@ -26,7 +26,9 @@ import numpy as np
 from ..theory import film
 from ..theory.cache import disk_cached
 from ..theory.checks import check_number, check_positive
+from ..model.film_models import deprecated_alias
 from ..theory.reynolds import ReynoldsBearing, ReynoldsGrid, ReynoldsSolution, solve_reynolds
+from ..theory.reynolds_dynamic import bearing_of
 
 # --------------------------------------------------------------------------- against the linearized theory
 
@@ -81,22 +83,9 @@ def linearized_parameters(bearing: ReynoldsBearing, increments: int = COMPARISON
                                increments=increments)
 
 
-def reynolds_bearing(params: film.FilmParameters) -> ReynoldsBearing:
-    """The full-equation counterpart of a linearized film's :class:`~gbcore.theory.film.FilmParameters`.
-
-    Only the clean reference theory has one (adiabatic exponent 1.4, the
-    :data:`gbcore.theory.film.REFERENCE` film model); anything else is a ValueError.
-    """
-    if not isinstance(params, film.FilmParameters):
-        raise ValueError(f"params must be a FilmParameters; got {type(params).__name__}")
-    if not params.film_model.is_reference:
-        raise ValueError(f"params.film_model = {params.film_model.name!r}: the full Reynolds solver "
-                         "models the clean theory only (film_model must be film.REFERENCE)")
-    if params.adiabatic_exponent != 1.4:
-        raise ValueError(f"params.adiabatic_exponent = {params.adiabatic_exponent!r}: the full "
-                         "solver uses k = 1.4 (valid range: 1.4)")
-    return ReynoldsBearing(params.length_to_diameter, params.supply_pressure, params.feeding_parameter,
-                           params.feed, params.discharge_coefficient, params.line_feed_factor)
+#: the old name of :func:`gbcore.theory.reynolds_dynamic.bearing_of`, the one home of a film's full-equation
+#: counterpart (still callable, with a warning)
+reynolds_bearing = deprecated_alias(bearing_of, "reynolds_bearing")
 
 
 @lru_cache(maxsize=4096)

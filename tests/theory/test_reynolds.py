@@ -236,15 +236,6 @@ def test_small_eccentricity_limit_is_the_linearized_theory(label):
     assert abs(c.load_gap_percent[1]) > 5 * abs(c.load_gap_percent[0])
 
 
-def test_from_film_round_trip_and_other_film_models_rejected():
-    p = film.FilmParameters(5.0, 1.0, 1.0, "inherent", 1.5, 0.8)
-    b = lin.reynolds_bearing(p)
-    assert (b.supply_pressure, b.length_to_diameter, b.feeding_parameter, b.feed,
-            b.line_feed_factor, b.discharge_coefficient) == (5.0, 1.0, 1.0, "inherent", 1.5, 0.8)
-    with pytest.raises(ValueError, match="film_model"):
-        lin.reynolds_bearing(film.FilmParameters(5.0, 1.0, 1.0, film_model=film.PRINTOUT_HYPOTHESIS))
-
-
 @pytest.mark.parametrize("kwargs,match", [
     ({"eccentricity": 1.0}, "eccentricity"),
     ({"eccentricity": 1.3}, "eccentricity"),

@@ -187,6 +187,20 @@ def test_gap_crossing_interpolates():
 
 # --------------------------------------------------------------------------- bad input
 
+def test_a_films_full_equation_counterpart_keeps_its_groups_and_its_old_name_warns():
+    p = film.FilmParameters(5.0, 1.0, 1.0, "inherent", 1.5, 0.8)
+    b = rd.bearing_of(p)
+    assert (b.supply_pressure, b.length_to_diameter, b.feeding_parameter, b.feed,
+            b.line_feed_factor, b.discharge_coefficient) == (5.0, 1.0, 1.0, "inherent", 1.5, 0.8)
+    assert rd.bearing_of(b) is b
+    from gbcore.verify import linearization as lin
+
+    with pytest.warns(DeprecationWarning, match="bearing_of"):
+        assert lin.reynolds_bearing(p) == b
+    with pytest.raises(ValueError, match="film_model"):
+        rd.bearing_of(film.FilmParameters(5.0, 1.0, 1.0, film_model=film.PRINTOUT_HYPOTHESIS))
+
+
 def test_bad_input():
     with pytest.raises(ValueError, match="film_model"):
         rd.bearing_of(dataclasses.replace(DESIGN, film_model=film.CONCENTRIC_COEFFICIENTS))
