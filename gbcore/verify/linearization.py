@@ -26,9 +26,7 @@ import numpy as np
 from ..theory import film
 from ..theory.cache import disk_cached
 from ..theory.checks import check_number, check_positive
-from ..model.film_models import deprecated_alias
 from ..theory.reynolds import ReynoldsBearing, ReynoldsGrid, ReynoldsSolution, solve_reynolds
-from ..theory.reynolds_dynamic import bearing_of
 
 # --------------------------------------------------------------------------- against the linearized theory
 
@@ -83,9 +81,16 @@ def linearized_parameters(bearing: ReynoldsBearing, increments: int = COMPARISON
                                increments=increments)
 
 
-#: the old name of :func:`gbcore.theory.reynolds_dynamic.bearing_of`, the one home of a film's full-equation
-#: counterpart (still callable, with a warning)
-reynolds_bearing = deprecated_alias(bearing_of, "reynolds_bearing")
+def reynolds_bearing(params):
+    """Deprecated: the old name of :func:`gbcore.theory.reynolds_dynamic.bearing_of`, the one home of a film's
+    full-equation counterpart (imported when called: the full film's module loads scipy's sparse solvers)."""
+    import warnings
+
+    from ..theory.reynolds_dynamic import bearing_of
+
+    warnings.warn("reynolds_bearing is deprecated: call gbcore.theory.reynolds_dynamic.bearing_of",
+                  DeprecationWarning, stacklevel=2)
+    return bearing_of(params)
 
 
 @lru_cache(maxsize=4096)
