@@ -31,3 +31,12 @@ if _OWNS_SHARED:
 def pytest_sessionfinish(session):
     if _OWNS_SHARED and not hasattr(session.config, "workerinput"):
         shutil.rmtree(os.environ[SHARED_ENV], ignore_errors=True)
+
+
+# Property tests draw the same examples on every run (a run that fails can be run again and fails again; a CI run
+# does not fail on a case no earlier run met); ``pytest --hypothesis-profile=explore`` draws new ones, more of them.
+from hypothesis import settings  # noqa: E402
+
+settings.register_profile("repeatable", derandomize=True)
+settings.register_profile("explore", derandomize=False, max_examples=500)
+settings.load_profile("repeatable")

@@ -353,6 +353,7 @@ _FILE_VALUES = ["1e308", "1e300", "1e30", "1e9", "1e6", "1000", "3", "1", "0.01"
 @given(st.lists(st.tuples(st.sampled_from(_FILE_KEYS), st.sampled_from(_FILE_VALUES)), min_size=1, max_size=2,
                 unique_by=lambda kv: kv[0]))
 @example([("bearing.diameter", "1000")])     # a bearing so large that its film is unresolved below max_speed
+@example([("rotor.bearing_mass", "1e-300")])  # a sleeve so light that its mode's frequency overflowed a product
 def test_any_design_file_is_answered_strictly_or_refused_naming_a_key_it_changed(capsys, tmp_path_factory, edits):
     edits = dict(edits)
     path = design_file(tmp_path_factory.mktemp("fuzz") / "d.toml", edits)

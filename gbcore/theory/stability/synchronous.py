@@ -65,7 +65,8 @@ def synchronous_whirl_speeds(film: LoadedFilm, rotor: SupportedRotor, lambda_ran
         vals = lams**2 * rotor.rotor_mass / 72.0 - modes(k_scan)[idx]
         root = None
         for a, b, fa, fb in zip(lams[:-1], lams[1:], vals[:-1], vals[1:]):
-            if np.isfinite(fa) and np.isfinite(fb) and fa * fb < 0:
+            # a sign change, read from the signs (the product of two huge values overflows: a sleeve of 1e-300 lb)
+            if np.isfinite(fa) and np.isfinite(fb) and fa != 0 and fb != 0 and (fa < 0) != (fb < 0):
                 root = brentq(f, a, b, xtol=1e-14, rtol=4 * np.finfo(float).eps)
                 break
         out[name] = root
