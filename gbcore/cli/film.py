@@ -44,6 +44,17 @@ OPTIONS = {**FILM_OPTIONS, "compressibility": "--lambda", "gamma": "--gamma", "e
 
 
 def register(sub) -> None:
+    """Add the ``film`` subcommand, its options and its ``run`` and ``fmt``, to the subparsers ``sub``.
+
+    Examples
+    --------
+    >>> import argparse
+    >>> parser = argparse.ArgumentParser(prog="gbcore")
+    >>> register(parser.add_subparsers(dest="command"))
+    >>> args = parser.parse_args(["film", "--eps", "0.1"])
+    >>> args.compressibility, args.gamma, args.eps, args.load, args.func is run
+    (1.0, 1.0, 0.1, None, True)
+    """
     p = add_subcommand(sub, "film")
     add_film_arguments(p)
     p.add_argument("--lambda", dest="compressibility", type=float, default=1.0,
@@ -57,7 +68,19 @@ def register(sub) -> None:
 
 
 def add_film_arguments(p) -> None:
-    """The options that describe one bearing film (shared by ``film``, ``threshold``, ``map`` and ``orbit``)."""
+    """The options that describe one bearing film (shared by ``film``, ``threshold``, ``map`` and ``orbit``).
+
+    Examples
+    --------
+    Unset options take the design bearing's values (section 3.4):
+
+    >>> import argparse
+    >>> p = argparse.ArgumentParser()
+    >>> add_film_arguments(p)
+    >>> args = p.parse_args(["--ps", "2", "--feed", "inherent"])
+    >>> args.ps, args.feed, args.line_feed, args.increments, args.film_model
+    (2.0, 'inherent', 1.5, 10, 'reference')
+    """
     p.add_argument("--ps", type=float, default=5.0,
                    help="supply pressure ratio P̄s = ps/pa, absolute (>= 1; 1 = hydrodynamic); default 5")
     p.add_argument("--ld", type=float, default=1.0, help="length-to-diameter ratio L/D (> 0); default 1")
@@ -83,7 +106,16 @@ class _DeprecatedFlag(argparse.Action):
 
 
 def add_film_model_argument(p, default=None, prefix: str = "") -> None:
-    """``--film-model NAME`` (a key of :data:`gbcore.model.film_models.FILM_MODELS`; ``--variant`` still works)."""
+    """``--film-model NAME`` (a key of :data:`gbcore.model.film_models.FILM_MODELS`; ``--variant`` still works).
+
+    Examples
+    --------
+    >>> import argparse
+    >>> p = argparse.ArgumentParser()
+    >>> add_film_model_argument(p, default="reference")
+    >>> p.parse_args(["--film-model", "printout"]).film_model, p.parse_args([]).film_model
+    ('printout', 'reference')
+    """
     from ..model.film_models import FILM_MODELS
 
     p.add_argument("--film-model", "--variant", dest="film_model", default=default, action=_DeprecatedFlag,
@@ -94,6 +126,19 @@ def film_from_options(args):
     """The :class:`gbcore.theory.film.FilmParameters` of the options of :func:`add_film_arguments`.
 
     Every value is checked by the film itself; only the size of ``--increments`` is capped here.
+
+    Examples
+    --------
+    >>> import argparse
+    >>> p = argparse.ArgumentParser()
+    >>> add_film_arguments(p)
+    >>> params = film_from_options(p.parse_args(["--ps", "2", "--film-model", "printout"]))
+    >>> params.supply_pressure, params.line_feed_factor, params.film_model.name
+    (2.0, 1.5, 'printout hypothesis (H1+H2)')
+    >>> film_from_options(p.parse_args(["--increments", "0"]))
+    Traceback (most recent call last):
+    ...
+    ValueError: --increments must be a whole number in [1, 20000] (the cap keeps the command to a reasonable time and memory); got 0
     """
     from ..model.film_models import resolve_film_model
     from ..theory import film
@@ -105,6 +150,19 @@ def film_from_options(args):
 
 
 def run(args) -> dict:
+    """The ``film`` subcommand: the steady state and K̄, C̄ of the film at the options' Λ, γ and ε0 (or load).
+
+    Examples
+    --------
+    With ``--load``, ε0 is solved for:
+
+    >>> from gbcore.cli.app import build_parser
+    >>> out = run(build_parser("film").parse_args(["film", "--lambda", "1", "--load", "0.2"]))
+    >>> round(out["eps0"], 4), round(out["attitude_deg"], 2), out["valid"]
+    (0.1219, 3.89, True)
+    >>> [round(k, 4) for k in out["K"][0]]
+    [1.7297, 0.0844]
+    """
     import numpy as np
 
     from ..theory import film
@@ -130,6 +188,20 @@ def run(args) -> dict:
 
 
 def fmt(out: dict) -> str:
+    """The text that ``film`` prints for a result of :func:`run`.
+
+    Examples
+    --------
+    Beyond the eccentricity where the linearized film holds, the text says so:
+
+    >>> from gbcore.cli.app import build_parser
+    >>> out = run(build_parser("film").parse_args(["film", "--lambda", "2", "--gamma", "0.5", "--eps", "0.5"]))
+    >>> text = fmt(out).splitlines()
+    >>> text[3]
+    '  load W̄       = 1.036024'
+    >>> text[-1][:40]
+    '  NOT VALID: ε0 = 0.500 exceeds 0.3, the'
+    """
     att = "— (no film force: no load line)" if out["attitude_deg"] is None else f"{out['attitude_deg']:.4f} deg"
     lines = [f"P̄s = {out['ps']:g}, L/D = {out['ld']:g}, Λs = {out['feed_param']:g} ({out['feed']}), "
              f"λ = {out['line_feed']:g}, CD = {out['cd']:g}, film model {out['film_model']}",

@@ -33,6 +33,17 @@ MAX_CURVES = 20
 
 
 def register(sub) -> None:
+    """Add the ``map`` subcommand, its options and its ``run`` and ``fmt``, to the subparsers ``sub``.
+
+    Examples
+    --------
+    >>> import argparse
+    >>> parser = argparse.ArgumentParser(prog="gbcore")
+    >>> register(parser.add_subparsers(dest="command"))
+    >>> args = parser.parse_args(["map", "--cp", "5", "20"])
+    >>> args.cp, args.kp_range, args.film, args.func is run
+    ([5.0, 20.0], (0.1, 100.0), 'linearized', True)
+    """
     p = add_subcommand(sub, "map")
     add_film_arguments(p)
     add_rotor_arguments(p, with_kp=False)
@@ -54,7 +65,17 @@ MAX_KP_COUNT = 64
 
 
 def add_full_film_arguments(p) -> None:
-    """``--film`` and ``--kp-count`` (the full-film map)."""
+    """``--film`` and ``--kp-count`` (the full-film map).
+
+    Examples
+    --------
+    >>> import argparse
+    >>> p = argparse.ArgumentParser()
+    >>> add_full_film_arguments(p)
+    >>> args = p.parse_args(["--film", "full", "--kp-count", "4"])
+    >>> args.film, args.kp_count, p.parse_args([]).film
+    ('full', 4, 'linearized')
+    """
     p.add_argument("--film", choices=("linearized", "full"), default="linearized",
                    help="the film: Lund's linearized ph (default) or the full Reynolds equation (reference theory "
                         "only; about a minute a curve); both traced by continuation through folds")
@@ -64,7 +85,32 @@ def add_full_film_arguments(p) -> None:
 
 
 def run_full_film(args, cps, params, kp_range, lam_range, gam_range) -> dict:
-    """``map --film full``: the full film's threshold curves traced through folds, one shared scan for every C̄p."""
+    """``map --film full``: the full film's threshold curves traced through folds, one shared scan for every C̄p.
+
+    Examples
+    --------
+    The arguments are those :func:`run` has checked.  Even the smallest map (two K̄p, a narrow window) solves
+    the full Reynolds film some thousand times, a few seconds, so that call is not run here:
+
+    >>> from gbcore.cli.app import build_parser
+    >>> from gbcore.cli.film import film_from_options
+    >>> argv = ["map", "--film", "full", "--cp", "10", "--kp-range", "5", "20", "--kp-count", "2"]
+    >>> args = build_parser("map").parse_args(argv)
+    >>> params = film_from_options(args)
+    >>> out = run_full_film(args, [10.0], params, (5.0, 20.0), (0.8, 1.3), (0.1, 0.8))  # doctest: +SKIP
+    >>> [(c["whirl"], c["ends"]) for c in out["curves"]]  # doctest: +SKIP
+    [('forward', ['domain', 'domain'])]
+    >>> [round(p["lambda"], 3) for p in out["points"]]  # doctest: +SKIP
+    [0.943, 1.163]
+
+    A bad ``--kp-count`` is refused before anything is computed:
+
+    >>> args.kp_count = 1
+    >>> run_full_film(args, [10.0], params, (5.0, 20.0), (0.8, 1.3), (0.1, 0.8))
+    Traceback (most recent call last):
+    ...
+    ValueError: --kp-count must be a whole number in [2, 64] (the cap keeps the command to a reasonable time and memory); got 1
+    """
     import numpy as np
 
     from ..theory.full_film_search import FullFilmScan
@@ -95,6 +141,23 @@ def run_full_film(args, cps, params, kp_range, lam_range, gam_range) -> dict:
 
 
 def run(args) -> dict:
+    """The ``map`` subcommand: the stability boundaries at each ``--cp``, written to ``--out`` as CSV if given.
+
+    Examples
+    --------
+    Two support dampings on one shared film grid, the points written to a CSV file:
+
+    >>> import os, tempfile
+    >>> from gbcore.cli.app import build_parser
+    >>> path = os.path.join(tempfile.mkdtemp(), "boundaries.csv")
+    >>> argv = ["map", "--cp", "5", "20", "--kp-range", "5", "20", "--lambda-range", "0.5", "2", "--out", path]
+    >>> out = run(build_parser("map").parse_args(argv))
+    >>> [(c["cp"], c["boundary"], c["whirl"]) for c in out["curves"]], out["valid"]
+    ([(5.0, 'lower', 'forward'), (20.0, 'lower', 'forward')], True)
+    >>> with open(path) as fh:
+    ...     print(fh.readline().strip())
+    segment,boundary,whirl,cp,kp,lambda,gamma,kind,mode
+    """
     from ..theory import stability as st
     from ..theory.checks import check_number, check_range
     from ..theory.film import check_lambda_range
@@ -153,6 +216,16 @@ def _write_points(path, rows) -> None:
 
 
 def fmt(out: dict) -> str:
+    """The text that ``map`` prints for a result of :func:`run`: one line per traced curve.
+
+    Examples
+    --------
+    >>> from gbcore.cli.app import build_parser
+    >>> argv = ["map", "--cp", "10", "--kp-range", "5", "20", "--lambda-range", "0.5", "2"]
+    >>> print(fmt(run(build_parser("map").parse_args(argv))))
+    C̄p = 10 (film model reference): 1 boundary curve(s)
+      [0] C̄p = 10 lower forward    45 points, K̄p 4.94-20.65, Λ 0.9472-1.177
+    """
     lines = [f"C̄p = {', '.join(format(c, 'g') for c in out['cp'])} (film model {out['film_model']}"
              f"{', full film' if out.get('film') == 'full' else ''}): {len(out['curves'])} boundary curve(s)"]
     for c in out["curves"]:

@@ -33,7 +33,23 @@ OPTIONS = {**FILM_OPTIONS, **ROTOR_OPTIONS}
 
 
 def add_rotor_arguments(p, with_kp: bool = True) -> None:
-    """Load, rotor and support options shared by ``threshold``, ``map`` and ``orbit``."""
+    """Load, rotor and support options shared by ``threshold``, ``map`` and ``orbit``.
+
+    Examples
+    --------
+    Unset options take the design bearing's values; ``map`` leaves out ``--kp`` and ``--cp``:
+
+    >>> import argparse
+    >>> p = argparse.ArgumentParser()
+    >>> add_rotor_arguments(p)
+    >>> args = p.parse_args(["--kp", "inf", "--Q", "1920"])
+    >>> args.rotor_mass, args.mass_ratio, args.kp, args.cp, args.gamma_range
+    (1920.0, 0.1, inf, 10.0, (0.02, 1.5))
+    >>> q = argparse.ArgumentParser()
+    >>> add_rotor_arguments(q, with_kp=False)
+    >>> hasattr(q.parse_args([]), "kp")
+    False
+    """
     p.add_argument("--load", type=float, default=DESIGN_LOAD, help=f"load W̄ = W/(pa L D) (> 0); default {DESIGN_LOAD:g}")
     p.add_argument("--Q", dest="rotor_mass", type=float, default=DESIGN_ROTOR_MASS,
                    help=f"rotor mass parameter Q (> 0); default {DESIGN_ROTOR_MASS:g}")
@@ -54,6 +70,20 @@ def loaded_film(args, params, lambda_range=None):
     :data:`gbcore.theory.stability.validity.MAX_CARRIED_ECCENTRICITY` at each of nine speeds spread
     over the window) is refused as a bad ``--load``, naming the film's capacity at the window's top
     speed, instead of a search that finds nothing it can represent.
+
+    Examples
+    --------
+    >>> from gbcore.cli.app import build_parser
+    >>> from gbcore.cli.film import film_from_options
+    >>> args = build_parser("threshold").parse_args(["threshold", "--load", "0.2"])
+    >>> film = loaded_film(args, film_from_options(args))
+    >>> round(float(film.eccentricity(1.0)), 4)          # ε0 at Λ = 1
+    0.1219
+    >>> heavy = build_parser("threshold").parse_args(["threshold", "--load", "1e5"])
+    >>> loaded_film(heavy, film_from_options(heavy), (0.2, 8.0))
+    Traceback (most recent call last):
+    ...
+    ValueError: --load: W̄ = 100000 cannot be carried by the film at Λ in [0.2, 8] (ε0 would exceed 0.99); valid: 0 < W̄ <= the film's capacity, W̄ = 25 at Λ = 8
     """
     import numpy as np
 
@@ -68,6 +98,17 @@ def loaded_film(args, params, lambda_range=None):
 
 
 def register(sub) -> None:
+    """Add the ``threshold`` subcommand, its options and its ``run`` and ``fmt``, to the subparsers ``sub``.
+
+    Examples
+    --------
+    >>> import argparse
+    >>> parser = argparse.ArgumentParser(prog="gbcore")
+    >>> register(parser.add_subparsers(dest="command"))
+    >>> args = parser.parse_args(["threshold", "--lambda-range", "0.5", "2"])
+    >>> args.lambda_range, args.kp, args.film, args.func is run
+    ([0.5, 2.0], 10.0, 'linearized', True)
+    """
     p = add_subcommand(sub, "threshold")
     add_film_arguments(p)
     add_rotor_arguments(p)
@@ -81,6 +122,21 @@ def register(sub) -> None:
 
 
 def run(args) -> dict:
+    """The ``threshold`` subcommand: every threshold of the speed line in ``--lambda-range``, and its validity.
+
+    Examples
+    --------
+    On a rigid support the design bearing's onset comes at Λ = 0.961, a little below the 0.979 of the
+    printout's support (K̄p = C̄p = 10):
+
+    >>> from gbcore.cli.app import build_parser
+    >>> out = run(build_parser("threshold").parse_args(["threshold", "--kp", "inf", "--cp", "0"]))
+    >>> [(t["kind"], t["whirl"], round(float(t["lambda"]), 3), round(float(t["gamma"]), 3))
+    ...  for t in out["thresholds"]]
+    [('onset', 'forward', 0.961, 0.493)]
+    >>> out["kp"], out["valid"]
+    ('inf', True)
+    """
     import math
 
     from ..theory import stability as st
@@ -113,6 +169,16 @@ def run(args) -> dict:
 
 
 def fmt(out: dict) -> str:
+    """The text that ``threshold`` prints for a result of :func:`run`.
+
+    Examples
+    --------
+    >>> from gbcore.cli.app import build_parser
+    >>> out = run(build_parser("threshold").parse_args(["threshold", "--lambda-range", "0.2", "0.8"]))
+    >>> print(fmt(out))
+    K̄p = 10.0, C̄p = 10, Q = 524.9, m̄ = 0.1, W̄ = 0.2; Λ in [0.2, 0.8], γ in [0.02, 1.5] (film model reference, linearized film)
+      no threshold in the window (every part of it was searched)
+    """
     lines = [f"K̄p = {out['kp']}, C̄p = {out['cp']:g}, Q = {out['Q']:g}, m̄ = {out['mass_ratio']:g}, "
              f"W̄ = {out['load']:g}; Λ in [{out['lambda_range'][0]:g}, {out['lambda_range'][1]:g}], "
              f"γ in [{out['gamma_range'][0]:g}, {out['gamma_range'][1]:g}] (film model {out['film_model']}, "

@@ -41,6 +41,8 @@ def _own_judges(c: Claim) -> list[str]:
 def claim_task(claims_dir: str, n: int) -> bool:
     """Claim task ``n`` of a ledger's shared list: True for the one process that creates its claim file first.
 
+    Examples
+    --------
     >>> import tempfile
     >>> with tempfile.TemporaryDirectory() as d:
     ...     claim_task(d, 3), claim_task(d, 3), claim_task(d, 4)
@@ -98,7 +100,32 @@ def worker_tasks(claims: list[Claim]) -> list[tuple[str, str]]:
     """The ``(id, judge)`` values of ``claims`` that :func:`ledger` hands to a second process: every judge of the
     claims of :data:`PARALLEL_PREFIXES` and the :data:`PARALLEL_JUDGE` of the others, those not yet in the disk
     cache, when this process has other values to compute meanwhile (else none: a worker would only make this
-    process wait, and import ROSS a second time where this one goes on to use it)."""
+    process wait, and import ROSS a second time where this one goes on to use it).
+
+    Examples
+    --------
+    The design chapter, a ROSS cross-check and a threshold the full film judges, on a fresh cache and two
+    CPUs: the ROSS check and the full film's value go to the second process, the rest stay here.
+
+    >>> import os, tempfile
+    >>> from unittest import mock
+    >>> from gbcore.ledger.registry import declared
+    >>> claims = (declared("design") + declared("ross")[:1]
+    ...           + [c for c in declared("stability") if c.id == "stability.printout.kp10.threshold"])
+    >>> fresh = dict(GBCORE_CACHE=tempfile.mkdtemp(), XDG_CONFIG_HOME=tempfile.mkdtemp())
+    >>> with mock.patch.dict(os.environ, fresh), mock.patch("os.cpu_count", return_value=2):
+    ...     worker_tasks(claims)
+    [('ross.ps2_kp3_cp1_rotor_onset', 'reference'), ('stability.printout.kp10.threshold', 'full film')]
+
+    With the cache off (as in the test suite), or ``GBCORE_LEDGER_WORKERS=0``, nothing is shared:
+
+    >>> with mock.patch.dict(os.environ, GBCORE_CACHE="off"):
+    ...     worker_tasks(claims)
+    []
+    >>> with mock.patch.dict(os.environ, fresh, GBCORE_LEDGER_WORKERS="0"):
+    ...     worker_tasks(claims)
+    []
+    """
     if cache_dir() is None or (os.cpu_count() or 1) < 2 or os.environ.get(WORKERS_ENV) == "0":
         return []
     tasks, rest = [], 0
@@ -114,7 +141,20 @@ def worker_tasks(claims: list[Claim]) -> list[tuple[str, str]]:
 
 
 def worker_claims(claims: list[Claim]) -> list[str]:
-    """The ids of the claims one of whose values :func:`worker_tasks` hands to the second process."""
+    """The ids of the claims one of whose values :func:`worker_tasks` hands to the second process.
+
+    Examples
+    --------
+    On a fresh cache and two CPUs, of the design chapter and one ROSS cross-check:
+
+    >>> import os, tempfile
+    >>> from unittest import mock
+    >>> from gbcore.ledger.registry import declared
+    >>> fresh = dict(GBCORE_CACHE=tempfile.mkdtemp(), XDG_CONFIG_HOME=tempfile.mkdtemp())
+    >>> with mock.patch.dict(os.environ, fresh), mock.patch("os.cpu_count", return_value=2):
+    ...     worker_claims(declared("design") + declared("ross")[:1])
+    ['ross.ps2_kp3_cp1_rotor_onset']
+    """
     return list(dict.fromkeys(i for i, _ in worker_tasks(claims)))
 
 

@@ -43,6 +43,20 @@ def duplicated_data(entries: list[Entry]) -> list[tuple[str, str, str]]:
     text): one number of the book judged against two statements of the thesis.  One
     book value may be judged once against a number the thesis computed and once against
     its measurement (``measured=True``): those are two data.
+
+    Examples
+    --------
+    A prediction and a copy of it under another id score the same datum, with the same book value:
+
+    >>> from dataclasses import replace
+    >>> from gbcore.ledger.registry import entry
+    >>> e = entry("film.below_lund")
+    >>> for pair in duplicated_data([e, replace(e, id="film.below_lund_again")]):
+    ...     print(pair)
+    ('film.below_lund', 'film.below_lund_again', "the same datum 'film.below_lund'")
+    ('film.below_lund', 'film.below_lund_again', 'the same book value 0')
+    >>> duplicated_data([e, entry("film.hydrostatic_stiffness_ps5")])
+    []
     """
     preds = [e for e in entries if e.kind == "prediction"]
     out, by_datum, by_value = [], {}, {}
@@ -77,7 +91,18 @@ _BUCKETS = ("agrees", "differs", "not checkable", "evidence", "not judged")
 
 def bucket(e: Entry, model: str) -> str:
     """Where a judge's ruling on a row counts: its status, ``"evidence"`` (the judge was built on the row) or
-    ``"not judged"``."""
+    ``"not judged"``.
+
+    Examples
+    --------
+    The hydrostatic stiffness 1.43: the clean theory differs, the reconstructed program was built on it,
+    and the full film does not judge it.
+
+    >>> from gbcore.ledger.registry import entry
+    >>> e = entry("film.hydrostatic_stiffness_ps5")
+    >>> bucket(e, "reference"), bucket(e, "thesis program"), bucket(e, "full film")
+    ('differs', 'evidence', 'not judged')
+    """
     v = e.verdicts.get(model)
     if v is None:
         return "not judged"
@@ -87,7 +112,17 @@ def bucket(e: Entry, model: str) -> str:
 
 
 def outcome(e: Entry) -> str:
-    """The headline outcome of one prediction (one of :data:`OUTCOMES`)."""
+    """The headline outcome of one prediction (one of :data:`OUTCOMES`).
+
+    Examples
+    --------
+    The 10 % load shortfall is reproduced by neither judge; the hydrostatic stiffness 1.43 only by the
+    reconstructed program, which was built on it:
+
+    >>> from gbcore.ledger.registry import entry
+    >>> outcome(entry("film.below_lund")), outcome(entry("film.hydrostatic_stiffness_ps5"))
+    ('not reproduced', 'only by the hypothesis built on it')
+    """
     ref = e.verdicts["reference"]
     prog = e.verdicts.get("thesis program")
     if ref.status == "not checkable":
@@ -110,6 +145,17 @@ def headline(entries: list[Entry]) -> dict:
 
     ``{"predictions": {"quantitative", "qualitative", "total"}, outcome: {...}, ...}`` over
     ``OUTCOMES``; only rows of kind ``"prediction"`` enter.
+
+    Examples
+    --------
+    Two predictions and an arithmetic check (which does not enter):
+
+    >>> from gbcore.ledger.registry import entry
+    >>> h = headline([entry("film.below_lund"), entry("film.hydrostatic_stiffness_ps5"), entry("design.Q")])
+    >>> h["predictions"]
+    {'quantitative': 2, 'qualitative': 0, 'total': 2}
+    >>> h["not reproduced"]["total"], h["only by the hypothesis built on it"]["total"], h["clean theory"]["total"]
+    (1, 1, 0)
     """
     preds = [e for e in entries if e.kind == "prediction"]
     head = {"predictions": _split(preds)}
@@ -147,6 +193,19 @@ def full_film_verdicts(entries: list[Entry]) -> dict:
 
     ``{"judged": n, "same": k, "changed": [ids]}``: the predictions with a ``full film`` ruling, those
     whose status is the clean theory's, and the ids of the others.
+
+    Examples
+    --------
+    A prediction with a full-film ruling added by hand (the full film's own rulings take a minute to
+    compute) that agrees where the clean theory differs, beside one the full film does not judge:
+
+    >>> from dataclasses import replace
+    >>> from gbcore.ledger.registry import Ruling, entry
+    >>> e = entry("film.below_lund")
+    >>> full = Ruling("full film", 0.1, "agrees", "agrees", "")
+    >>> judged = replace(e, id="film.below_lund_full", verdicts={**e.verdicts, "full film": full})
+    >>> full_film_verdicts([e, judged])
+    {'judged': 1, 'same': 0, 'changed': ['film.below_lund_full']}
     """
     rows = [e for e in entries if e.kind == "prediction" and "full film" in e.verdicts]
     changed = [e.id for e in rows if e.verdicts["full film"].status != e.verdicts["reference"].status]
@@ -216,7 +275,27 @@ def format_headline(h: dict) -> str:
 
 
 def format_summary(s: dict) -> str:
-    """Plain-text form of :func:`summary`."""
+    """Plain-text form of :func:`summary`.
+
+    Examples
+    --------
+    The summary of two predictions and an arithmetic check: the headline sentence, then a table per judge,
+    then the other kinds of row.
+
+    >>> from gbcore.ledger.registry import entry
+    >>> rows = [entry("film.below_lund"), entry("film.hydrostatic_stiffness_ps5"), entry("design.Q")]
+    >>> lines = format_summary(summary(rows)).splitlines()
+    >>> lines[0][:47]
+    '2 (2 quantitative, 0 qualitative) predictions: '
+    >>> for line in lines[8:12] + lines[-2:]:
+    ...     print(line)
+    thesis program (fitted: nothing):
+      chapter           agrees       differs not checkable      evidence    not judged
+      film                   0             1             0             1             0
+      total                  0             1             0             1             0
+    not evidence, listed apart:
+      arithmetic: 1 (1 agree, 0 differ)
+    """
     ff = s["full_film"]
     lines = [format_headline(s["headline"]),
              f"Under the full film {ff['same']} of the {ff['judged']} predictions it judges keep the clean theory's "

@@ -54,7 +54,13 @@ FIGURE_PAGES: dict[str, tuple[str, str]] = {
 
 
 def figure_label(fig: str) -> str:
-    """How the book names a thesis figure ("Fig. 3.3.1", "App. II Fig. 4")."""
+    """How the book names a thesis figure ("Fig. 3.3.1", "App. II Fig. 4").
+
+    Examples
+    --------
+    >>> figure_label("3.3.1"), figure_label("II-4")
+    ('Fig. 3.3.1', 'App. II Fig. 4')
+    """
     return f"App. II Fig. {fig[3:]}" if fig.startswith("II-") else f"Fig. {fig}"
 
 
@@ -64,6 +70,21 @@ def figure_index(entries: list[Entry]) -> list[dict]:
     ``verdicts[model]`` counts, over the *predictions* citing the figure, the out-of-sample
     ``agrees``/``differs``/``not checkable`` and the ``evidence`` rows; ``other`` lists the
     calibrations and inputs that cite it.
+
+    Examples
+    --------
+    One prediction citing Fig. 3.3.2, built by hand (:func:`gbcore.ledger.compute.ledger` gives the real rows),
+    judged by the clean theory only:
+
+    >>> from gbcore.ledger.registry import Ruling
+    >>> e = Entry(id="film.below_lund", chapter="film", source="section 3.3, Fig. 3.3.2", thesis=0.1, book=0.0,
+    ...           unit="", tolerance=0.03, tolerance_kind="absolute", why="", status="differs", expect="differs",
+    ...           note="", figures=("3.3.2",), verdicts={"reference": Ruling("reference", 0.0, "differs", "differs", "")})
+    >>> fig = next(f for f in figure_index([e]) if f["figure"] == "3.3.2")
+    >>> fig["label"], fig["doc"], fig["predictions"]
+    ('Fig. 3.3.2', 'notebooks/ch3a_gas_film', ['film.below_lund'])
+    >>> fig["verdicts"]["reference"], fig["verdicts"]["thesis program"]["judged"]
+    ({'agrees': 0, 'differs': 1, 'not checkable': 0, 'evidence': 0, 'judged': 1}, 0)
     """
     out = []
     for fig, (doc, section) in FIGURE_PAGES.items():

@@ -20,12 +20,25 @@ _HEADERS = {"reference": "clean theory", "thesis program": "program", "printout 
 
 
 def chapter_anchor(chapter: str) -> str:
-    """The HTML id of a chapter's group on the ledger page."""
+    """The HTML id of a chapter's group on the ledger page.
+
+    Examples
+    --------
+    >>> chapter_anchor("rig"), f"<a href='#{chapter_anchor('rig')}'>"
+    ('ledger-rig', "<a href='#ledger-rig'>")
+    """
     return f"ledger-{chapter}"
 
 
 def html_contents(entries: list[Entry]) -> str:
-    """An HTML list of links to each chapter's group of :func:`html_table`, with its counts."""
+    """An HTML list of links to each chapter's group of :func:`html_table`, with its counts.
+
+    Examples
+    --------
+    >>> from gbcore.ledger.registry import entry
+    >>> print(html_contents([entry("design.load"), entry("design.Q")]))
+    <ul class='ledger-contents'><li><a href='#ledger-design'>Design bearing and support groups (sections 3.4, 4.1)</a> — 2 rows, 0 predictions (0 reproduced by the clean theory)</li></ul>
+    """
     import html
 
     items = []
@@ -46,6 +59,19 @@ def html_table(entries: list[Entry], numbers: dict | None = None) -> str:
     and a second, full-width row with the source, the thesis' words and the notes.  The status cells
     come right after the id, so they stay in view on a narrow page.  ``numbers`` maps ids to the
     numbers of the overview figure.
+
+    Examples
+    --------
+    Two rows of the design chapter, the first numbered 1 as in the overview figure: one table under its
+    chapter's heading, and two table rows per entry.
+
+    >>> import re
+    >>> from gbcore.ledger.registry import entry
+    >>> page = html_table([entry("design.load"), entry("design.Q")], numbers={"design.load": 1})
+    >>> re.findall("<h3 id='(.*?)'>", page), page.count("<table"), page.count("<tr><td>"), page.count("<tr class='note'>")
+    (['ledger-design'], 1, 2, 2)
+    >>> "<tr><td>1</td><td><code>design.load</code></td>" in page
+    True
     """
     import html
 

@@ -62,7 +62,23 @@ def _ruling(c: Claim, model: str, values: dict) -> Ruling:
 
 
 def evaluate(c: Claim) -> Entry:
-    """Compute one declared claim now: every model's live book value and status (a failure is reported)."""
+    """Compute one declared claim now: every model's live book value and status (a failure is reported).
+
+    Examples
+    --------
+    >>> from dataclasses import replace
+    >>> from gbcore.ledger.registry import declared
+    >>> q = declared("design")[1]
+    >>> e = evaluate(q)
+    >>> e.id, e.status, list(e.verdicts), round(e.verdicts["thesis program"].book, 1)
+    ('design.Q', 'agrees', ['reference', 'thesis program'], 525.4)
+
+    A computation that fails is reported in the row, not raised:
+
+    >>> e = evaluate(replace(q, compute=lambda model: 1 / 0))
+    >>> e.status, e.note
+    ('differs', 'computation failed: ZeroDivisionError: division by zero')
+    """
     values: dict = {}
     verdicts = {m: _ruling(c, m, values) for m in JUDGES if m in c.judges}
     r = verdicts["reference"]

@@ -140,6 +140,18 @@ class Judge:
         "in" when the claim is part of the evidence the model was built on (not a test).
     same_as : str or None
         The model whose value this one shares (the model's hypotheses do not enter the number).
+
+    Examples
+    --------
+    A verdict declared by hand, and the one a claim module declares for the reconstructed program on the
+    hydrostatic stiffness it was built on:
+
+    >>> j = Judge("differs", "the clean film is stiffer")
+    >>> j.expect, j.sample, j.same_as
+    ('differs', 'out', None)
+    >>> c = next(c for c in declared("film") if c.id == "film.hydrostatic_stiffness_ps5")
+    >>> c.judges["thesis program"].expect, c.judges["thesis program"].sample
+    ('agrees', 'in')
     """
 
     expect: str
@@ -153,13 +165,33 @@ SAME_NOTE = "the same number as the clean theory: the reconstructed program's hy
 
 
 def same(note: str = SAME_NOTE) -> str:
-    """Marker for ``models={...}``: this model shares the reference's value and verdict."""
+    """Marker for ``models={...}``: this model shares the reference's value and verdict.
+
+    Examples
+    --------
+    >>> same("the film does not enter this number")
+    'same:the film does not enter this number'
+    >>> # the program's verdict on Q, declared with same(): it takes the reference's value
+    >>> declared("design")[1].judges["thesis program"].same_as
+    'reference'
+    """
     return "same:" + note
 
 
 @dataclass(frozen=True)
 class Claim:
-    """A declared ledger row, before its book values are computed."""
+    """A declared ledger row, before its book values are computed.
+
+    Examples
+    --------
+    The design bearing's rotor mass group Q, as declared, and its book value computed for one model:
+
+    >>> c = declared("design")[1]
+    >>> c.id, c.thesis, c.kind, c.expect, c.figures
+    ('design.Q', 524.9, 'arithmetic', 'agrees', ('3.3.1',))
+    >>> round(c.compute("reference"), 1)
+    525.4
+    """
 
     id: str
     chapter: str
@@ -196,7 +228,17 @@ class Claim:
 
 @dataclass(frozen=True)
 class Ruling:
-    """One model's live verdict on a claim."""
+    """One model's live verdict on a claim.
+
+    Examples
+    --------
+    >>> r = Ruling("reference", 525.375, "agrees", "agrees", "Q recomputed from the groups")
+    >>> d = r.as_dict(0.005)
+    >>> d["book"], d["status"], d["tolerance"], d["sample"]
+    (525.375, 'agrees', 0.005, 'out')
+    >>> entry("design.Q").verdicts["thesis program"].status
+    'agrees'
+    """
 
     model: str
     book: Any
@@ -216,7 +258,17 @@ class Ruling:
 
 @dataclass(frozen=True)
 class Entry:
-    """A ledger row with its live verdicts; the top-level book, status and note are the reference's."""
+    """A ledger row with its live verdicts; the top-level book, status and note are the reference's.
+
+    Examples
+    --------
+    >>> e = entry("design.Q")
+    >>> e.thesis, round(e.book, 1), e.status, e.verdict("thesis program").status, e.verdict("full film")
+    (524.9, 525.4, 'agrees', 'agrees', None)
+    >>> d = e.as_dict(models=["reference"])
+    >>> d["id"], list(d["verdicts"])
+    ('design.Q', ['reference'])
+    """
 
     id: str
     chapter: str
@@ -341,6 +393,26 @@ def claim(id: str, *, chapter: str, kind: str, source: str, thesis: Any, quote: 
         the same book value may then also be scored against the thesis' computed value.
     calibrated_by : str
         For a ``"calibrated"`` row: the id of the calibration row whose fitted parameter it uses.
+
+    Examples
+    --------
+    Declare a row (here an input of the design chapter), read it back, and remove it again:
+
+    >>> @claim("design.example_half", chapter="design", kind="input", source="section 3.4", thesis=0.5,
+    ...        tolerance=0.01, tolerance_kind="absolute", note="one half")
+    ... def _half(model):
+    ...     return 1.0 / 2.0
+    >>> c = _REGISTRY["design.example_half"]
+    >>> c.thesis, c.compute("reference"), list(c.judges)
+    (0.5, 0.5, ['reference', 'thesis program'])
+    >>> del _REGISTRY["design.example_half"]
+
+    A declaration that breaks a rule is refused:
+
+    >>> claim("design.example_bad", chapter="design", kind="input", source="section 3.4", thesis=0.5)
+    Traceback (most recent call last):
+        ...
+    ValueError: claim 'design.example_bad': a numeric thesis value (or an identity's gap) needs a tolerance
     """
     if chapter not in CHAPTERS:
         raise ValueError(f"chapter must be one of {list(CHAPTERS)}; got {chapter!r}")
@@ -409,6 +481,14 @@ class Row:
 
     A claim module declares the claims that share a shape as a tuple of rows and registers them with
     :func:`declare`, which gives each row the keywords the table shares; a row's own keywords win.
+
+    Examples
+    --------
+    >>> def half(model):
+    ...     return 0.5
+    >>> r = Row("design.example_half", half, {"thesis": 0.5, "note": "one half"})
+    >>> r.id, r.compute("reference"), r.keywords["thesis"]
+    ('design.example_half', 0.5, 0.5)
     """
 
     id: str
@@ -417,7 +497,16 @@ class Row:
 
 
 def row(id: str, compute: Callable[[str], Any], **keywords) -> Row:
-    """A :class:`Row`: ``row(id, fn, thesis=..., note=...)`` reads as the :func:`claim` it declares."""
+    """A :class:`Row`: ``row(id, fn, thesis=..., note=...)`` reads as the :func:`claim` it declares.
+
+    Examples
+    --------
+    >>> def half(model):
+    ...     return 0.5
+    >>> r = row("design.example_half", half, thesis=0.5, note="one half")
+    >>> r.keywords, r == Row("design.example_half", half, {"thesis": 0.5, "note": "one half"})
+    ({'thesis': 0.5, 'note': 'one half'}, True)
+    """
     return Row(id, compute, keywords)
 
 
@@ -444,7 +533,16 @@ def _load_claims() -> None:
 
 
 def declared(chapter: str | None = None) -> list[Claim]:
-    """All declared claims (optionally of one chapter), in book order: by chapter, then as declared."""
+    """All declared claims (optionally of one chapter), in book order: by chapter, then as declared.
+
+    Examples
+    --------
+    >>> [c.id for c in declared("design")][:2], declared()[0].chapter
+    (['design.load', 'design.Q'], 'design')
+    >>> # a chapter name of the first edition still selects its rows
+    >>> declared("ross")[0].id
+    'ross.ps2_kp3_cp1_rotor_onset'
+    """
     _load_claims()
     order = {k: i for i, k in enumerate(CHAPTERS)}
     claims = sorted(_REGISTRY.values(), key=lambda c: order[c.chapter])
@@ -455,19 +553,48 @@ def declared(chapter: str | None = None) -> list[Claim]:
 
 
 def known_ids() -> list[str]:
-    """Every declared id, sorted."""
+    """Every declared id, sorted.
+
+    Examples
+    --------
+    >>> ids = known_ids()
+    >>> ids == sorted(ids), "design.Q" in ids, len(ids) == len(declared())
+    (True, True, True)
+    """
     _load_claims()
     return sorted(_REGISTRY)
 
 
 def id_pattern() -> str:
-    """How ledger ids look, for error messages."""
+    """How ledger ids look, for error messages.
+
+    Examples
+    --------
+    >>> import textwrap
+    >>> print(textwrap.fill(id_pattern(), 80))
+    ids are '<chapter>.<name>' with chapter one of design, film, reynolds,
+    stability, orings, rig, ausman, verify (e.g. design.Q; `python -m gbcore ledger
+    --json` lists them)
+    """
     return ("ids are '<chapter>.<name>' with chapter one of " + ", ".join(CHAPTERS)
             + " (e.g. design.Q; `python -m gbcore ledger --json` lists them)")
 
 
 def entry(id: str) -> Entry:
-    """Compute one ledger entry by id (an id of the first edition finds the row that now carries it)."""
+    """Compute one ledger entry by id (an id of the first edition finds the row that now carries it).
+
+    Examples
+    --------
+    >>> entry("design.Q").status
+    'agrees'
+    >>> # an id of the first edition: the row that now carries it
+    >>> entry("design.c_over_k_ps5").id
+    'design.c_over_k'
+    >>> entry("Q")                                              # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+        ...
+    ValueError: no ledger entry 'Q': ids are '<chapter>.<name>' with chapter one of design, film, ...
+    """
     _load_claims()
     if not isinstance(id, str) or not id.strip():
         raise ValueError(f"a ledger id must be given; got {id!r}: {id_pattern()}")

@@ -23,6 +23,8 @@ def format_number(x: float, digits: int = 4) -> str:
     36,658 rpm, not 3.666e+04 rpm: rounding it to ``digits`` would only hide digits); a very small or very
     large one as a power of ten.
 
+    Examples
+    --------
     >>> [format_number(v) for v in (0.3083, 40000.0, 36658.4, 1920.0, 8.91e-05, -2.5e-13, 0.0, 2.6e10)]
     ['0.3083', '40,000', '36,658', '1,920', '8.91 × 10⁻⁵', '−2.5 × 10⁻¹³', '0', '2.6 × 10¹⁰']
     """
@@ -43,6 +45,8 @@ def format_value(v: Any, digits: int = 4) -> str:
     """Short text form of a thesis or book value for tables and sentences: a number by ``format_number``,
     a two-value range as "lo to hi", a short column comma-separated.
 
+    Examples
+    --------
     >>> format_value([0.45, 0.5]), format_value(40000), format_value([0.3083, 0.5, 0.3949]), format_value(None)
     ('0.45 to 0.5', '40,000', '0.3083, 0.5, 0.3949', '—')
     """
@@ -69,7 +73,27 @@ def _tol_text(e: Entry) -> str:
 
 
 def format_table(entries: list[Entry], models=None) -> str:
-    """Plain-text table of ledger entries, grouped by chapter, one status column per model."""
+    """Plain-text table of ledger entries, grouped by chapter, one status column per model.
+
+    Examples
+    --------
+    A row built by hand (:func:`gbcore.ledger.registry.entry` computes real ones), with the clean theory's
+    column only: the chapter's title, then the row (id, kind, status, thesis and book values, tolerance,
+    source) and its note.
+
+    >>> from gbcore.ledger.registry import Ruling
+    >>> e = Entry(id="design.Q", chapter="design", source="section 3.4", thesis=524.9, book=525.375, unit="",
+    ...           tolerance=0.005, tolerance_kind="relative", why="", status="agrees", expect="agrees",
+    ...           note="Q recomputed from the groups", kind="arithmetic",
+    ...           verdicts={"reference": Ruling("reference", 525.375, "agrees", "agrees", "")})
+    >>> lines = format_table([e], models=["reference"]).splitlines()
+    >>> lines[0]
+    '== Design bearing and support groups (sections 3.4, 4.1)'
+    >>> lines[1].split()
+    ['design.Q', 'arithmetic', 'ref:agrees', 'thesis', '524.9', 'book', '525.4', '±0.005', 'rel', 'section', '3.4']
+    >>> lines[2].strip()
+    'Q recomputed from the groups'
+    """
     ms = [m for m in JUDGES if models is None or m in models]
     short = {"reference": "ref", "thesis program": "prog", "printout fit": "fit", "full film": "full"}
     lines = []

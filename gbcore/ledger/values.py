@@ -34,7 +34,15 @@ _FIG = re.compile(r"(?:(II),? )?Figs?\.? ?((?:\d+\.)*\d+)(?:\s*(?:-|–|to|and)\
 
 
 def figures_in(source: str) -> tuple:
-    """The thesis figures a source string names ("Fig. 3.3.1", "Figs 3.4.7-3.4.9"; Appendix II's as "II-4")."""
+    """The thesis figures a source string names ("Fig. 3.3.1", "Figs 3.4.7-3.4.9"; Appendix II's as "II-4").
+
+    Examples
+    --------
+    >>> figures_in("section 3.3, Fig. 3.3.2"), figures_in("Figs 3.4.7-3.4.9")
+    (('3.3.2',), ('3.4.7', '3.4.8', '3.4.9'))
+    >>> figures_in("Appendix II, Figs 9 and 10"), figures_in("section 4.1")
+    (('II-9', 'II-10'), ())
+    """
     appendix = "Appendix II" in source
     out = []
     for m in _FIG.finditer(source):
@@ -60,7 +68,23 @@ def _within(book: float, thesis: float, tol: float, kind: str) -> bool:
 
 
 def compare(thesis: Any, book: Any, tolerance: float | None, kind: str, within: bool = False):
-    """Whether ``book`` agrees with ``thesis`` under the rules of this module (None: not checkable)."""
+    """Whether ``book`` agrees with ``thesis`` under the rules of this module (None: not checkable).
+
+    Examples
+    --------
+    A number within an absolute tolerance, a number inside a range, an identity's gap, and a
+    qualitative claim whose data are lost:
+
+    >>> compare(0.10, 0.12, 0.03, "absolute"), compare([0.45, 0.5], 0.52, 0.05, "relative")
+    (True, True)
+    >>> compare(None, 1e-9, 1e-6, "absolute"), compare("it rises", ("no data", None), None, "relative")
+    (True, None)
+
+    With ``within=True`` both ends of a book range must lie inside the thesis' range:
+
+    >>> compare([0.134, 0.134], [0.121, 0.122], 0.0015, "absolute", within=True)
+    False
+    """
     if isinstance(thesis, str):
         if not (isinstance(book, tuple) and len(book) == 2):
             raise TypeError("a qualitative claim's function must return (text, holds)")

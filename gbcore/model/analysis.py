@@ -377,7 +377,18 @@ def synchronous_speeds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, window: 
     """The rigid-body synchronous whirl speeds as Λ, {"lower", "upper"} (Fig. 3.4.15), looked for up to
     the top of the window or Λ = 3, whichever is higher.
 
-    (The module's examples show it at work.)
+    Examples
+    --------
+    The design case of section 3.4, its film carrying the static load; only the lower synchronous speed
+    lies below Λ = 3:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> from gbcore.theory.stability import LoadedFilm
+    >>> g = design_groups(support_stiffness=10.0, support_damping=10.0)
+    >>> film = LoadedFilm(g.film_parameters(), load=g.load)
+    >>> sync = synchronous_speeds(film, g.rotor(), (0.4, 2.5))
+    >>> {k: (None if v is None else round(float(v), 3)) for k, v in sync.items()}
+    {'lower': 0.441, 'upper': None}
     """
     return _st.synchronous_whirl_speeds(film, rotor, (window[0], max(window[1], 3.0)), n=80)
 
@@ -391,7 +402,23 @@ def operating_verdict(groups: Groups, film: _st.LoadedFilm, search, thresholds: 
     the window below the operating point that could not be searched makes the verdict undecidable
     (ValueError).
 
-    (The module's examples show it at work.)
+    Examples
+    --------
+    The design case of section 3.4 has one onset, near Λ = 0.98 (about 35,000 rpm); 21,000 rpm lies
+    below it:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> g = design_groups(support_stiffness=10.0, support_damping=10.0)
+    >>> film, search, found = find_thresholds(g, g.film_parameters(), (0.4, 2.5), DEFAULT_GAMMA_RANGE)
+    >>> v = operating_verdict(g, film, search, found, g.compressibility(21000.0), 21000.0)
+    >>> v.stable, round(v.nearest_threshold_rpm), round(v.margin_rpm), round(v.margin_percent, 1)
+    (True, 34985, 13985, 66.6)
+
+    Above the onset the verdict turns, and the margin is negative:
+
+    >>> v = operating_verdict(g, film, search, found, g.compressibility(42000.0), 42000.0)
+    >>> v.stable, round(v.margin_rpm)
+    (False, -7015)
     """
     lam = compressibility
     below = [(a, b) for a, b in search.undefined if a <= lam]
@@ -425,7 +452,24 @@ def analysis_warnings(groups: Groups, bearing: Bearing | None, params: _film.Fil
     A part of the window not searched, the full film's limits, O-ring data used away from where they were
     measured, unchoked restrictors, and a state beyond :data:`gbcore.theory.film.VALID_ECCENTRICITY`.
 
-    (The module's examples show it at work.)
+    Examples
+    --------
+    The design case of section 3.4, as groups: the whole window was searched and the film stays where
+    it is trusted, so there is nothing to say:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> g = design_groups(support_stiffness=10.0, support_damping=10.0)
+    >>> params = g.film_parameters()
+    >>> film, search, found = find_thresholds(g, params, (0.4, 2.5), DEFAULT_GAMMA_RANGE)
+    >>> v = operating_verdict(g, film, search, found, 0.6)
+    >>> analysis_warnings(g, None, params, search, found, v, "linearized")
+    ((), True)
+
+    With the full Reynolds film the result says what was and was not polished:
+
+    >>> notes, valid = analysis_warnings(g, None, params, search, found, v, "full")
+    >>> valid, notes[0][:40]
+    (True, 'full Reynolds film: every threshold of t')
     """
     out = list(search.problems())
     if film == "full":

@@ -105,6 +105,8 @@ MAX_FEED_HOLES, MAX_ORINGS = 1000, 100
 def physical_range(kind: str, system: str = "SI") -> tuple[float, float]:
     """The (low, high) a field of ``kind`` may take, in the units of ``system`` ("SI" or "inch").
 
+    Examples
+    --------
     >>> [float(f"{x:.4g}") for x in physical_range("length", "inch")]
     [3.937e-06, 3937.0]
     """
@@ -359,7 +361,22 @@ GROUP_KEYS = {
 
 def check_groups(bearing: Bearing) -> Bearing:
     """``bearing``, once its dimensionless groups have been formed; a group out of its range (or one that cannot
-    be computed) is a ValueError naming the file keys it is formed from (:data:`GROUP_KEYS`), not the group alone."""
+    be computed) is a ValueError naming the file keys it is formed from (:data:`GROUP_KEYS`), not the group alone.
+
+    Examples
+    --------
+    >>> b = load_bearing("examples/rig.toml")
+    >>> check_groups(b) is b
+    True
+
+    A million kilograms on the one-inch rig bearing: each field is within its own range, but the mass group
+    Q they form is not:
+
+    >>> check_groups(b.with_(rotor_mass=1e6))
+    Traceback (most recent call last):
+    ...
+    ValueError: rotor.mass_per_bearing, gas.ambient_pressure, ...: together these values give rotor_mass Q must be a number in (0, 1e+09]; got ...
+    """
     try:
         groups = bearing.groups()
         groups.film_parameters()
@@ -376,7 +393,28 @@ def check_groups(bearing: Bearing) -> Bearing:
 
 
 def load_bearing(path) -> Bearing:
-    """Read and validate a design TOML file (:func:`parse_bearing`); errors name the file and the field."""
+    """Read and validate a design TOML file (:func:`parse_bearing`); errors name the file and the field.
+
+    Examples
+    --------
+    >>> b = load_bearing("examples/rig.toml")
+    >>> b.unit_system, b.speed_rpm, b.support.label
+    ('inch', 30000.0, '2 × viton 60 O-ring (thesis section 6.3, at 250 Hz)')
+    >>> round(b.diameter * 1000, 2)              # 1 in, held in SI (mm here)
+    25.4
+
+    A field out of range is reported with the file and the key:
+
+    >>> import pathlib, tempfile
+    >>> text = pathlib.Path("examples/rig.toml").read_text().replace("clearance = 0.0013", "clearance = -1")
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     bad = pathlib.Path(d) / "bad.toml"
+    ...     _ = bad.write_text(text)
+    ...     load_bearing(bad)
+    Traceback (most recent call last):
+    ...
+    ValueError: .../bad.toml: bearing.clearance must be a number in [3.93701e-06, 3937.01] (in); got -1
+    """
     p = Path(path)
     try:
         text = p.read_bytes()

@@ -61,6 +61,19 @@ class ORingProperties:
         The dimensionless support values the thesis prints for this material.
     source : str
         Where the thesis states the values.
+
+    Examples
+    --------
+    The 75° Nitrile ring of the section 6.1 table, and the support of one rig bearing (two rings):
+
+    >>> from gbcore.thesis.cases import RIG_BEARING
+    >>> p = oring("nitrile 75")
+    >>> p.frequency_hz, p.stiffness_lbf_in, p.damping_lbf_s_in
+    (155.0, 15800.0, 6.2)
+    >>> round(p.support_stiffness(RIG_BEARING), 3), p.thesis_kp, round(p.support_damping(RIG_BEARING), 1), p.thesis_cp
+    (2.795, 2.8, 83.2, 83.3)
+    >>> round(p.loss_factor(), 3), f"{p.damping_to_stiffness_s():.2e}"
+    (0.382, '3.92e-04')
     """
 
     material: str
@@ -106,7 +119,20 @@ VITON_60 = ORingProperties("viton 60", 250.0, 15800.0, 11.6, 2.80, 156.0, "thesi
 
 
 def oring(material: str) -> ORingProperties:
-    """Look up a material of the section 6.1 table, or ``"viton 60"`` (section 6.3)."""
+    """Look up a material of the section 6.1 table, or ``"viton 60"`` (section 6.3).
+
+    Case, spaces and a degree sign do not matter.
+
+    Examples
+    --------
+    >>> p = oring("Nitrile 90°")
+    >>> p.material, p.stiffness_lbf_in, p.frequency_hz
+    ('nitrile 90', 29000.0, 167.0)
+    >>> oring("butyl 70")
+    Traceback (most recent call last):
+    ...
+    ValueError: material must be one of ['nitrile 60', 'nitrile 75', 'nitrile 90', 'silicon 75', 'viton 60']; got 'butyl 70'
+    """
     key = " ".join(material.lower().replace("°", " ").split())
     table = dict(ORING_TABLE)
     table[VITON_60.material] = VITON_60
@@ -132,6 +158,16 @@ def support_parameters(stiffness_lbf_in: float, damping_lbf_s_in: float,
     bearing : gbcore.model.bearing.Bearing
     n_rings : int
         O-rings per bearing (2 in the rig).
+
+    Examples
+    --------
+    One 75° Nitrile ring's measured values on the rig bearing, two rings (the rig) and one:
+
+    >>> from gbcore.thesis.cases import RIG_BEARING
+    >>> [round(x, 3) for x in support_parameters(15800.0, 6.2, RIG_BEARING)]
+    [2.795, 83.184]
+    >>> [round(x, 3) for x in support_parameters(15800.0, 6.2, RIG_BEARING, n_rings=1)]
+    [1.397, 41.592]
     """
     if isinstance(n_rings, bool) or int(n_rings) != n_rings or n_rings < 1:
         raise ValueError(f"n_rings must be a whole number >= 1; got {n_rings!r}")
@@ -145,6 +181,14 @@ def loss_factor(stiffness_lbf_in: float, damping_lbf_s_in: float, frequency_hz: 
     """Loss factor η = c ω / k of an equivalent viscous element at frequency f (inch-lbf-s).
 
     At the resonance of a mass on that element the damping is η/2 of critical.
+
+    Examples
+    --------
+    One 60° Viton ring at 250 c/s (section 6.3): its damping ratio at resonance is about 0.58:
+
+    >>> eta = loss_factor(15800.0, 11.6, 250.0)
+    >>> round(eta, 3), round(eta / 2, 3)
+    (1.153, 0.577)
     """
     return check_non_negative("damping_lbf_s_in", damping_lbf_s_in, "lbf s/in") * _TWO_PI * check_positive(
         "frequency_hz", frequency_hz, "c/s") / check_positive("stiffness_lbf_in", stiffness_lbf_in, "lbf/in")
@@ -158,6 +202,15 @@ def springpot_exponent(loss_factor_value: float) -> float:
     Kramers-Kronig relations tie a slowly varying loss factor to a storage-stiffness
     slope of about (2/π) η; a measured stiffness that rises much faster than this
     is not explained by the measured loss alone.
+
+    Examples
+    --------
+    The 75° Nitrile ring's loss factor, 0.382 at 155 c/s, allows a stiffness rising about as f^0.23:
+
+    >>> round(springpot_exponent(0.382), 3)
+    0.232
+    >>> springpot_exponent(0.0)          # no loss, no dispersion
+    0.0
     """
     eta = check_non_negative("loss_factor", loss_factor_value)
     return 2.0 / math.pi * math.atan(eta)
@@ -166,7 +219,20 @@ def springpot_exponent(loss_factor_value: float) -> float:
 # =========================================================================== support models
 
 class SupportModel(Protocol):
-    """An O-ring model: stiffness and equivalent viscous damping as functions of frequency."""
+    """An O-ring model: stiffness and equivalent viscous damping as functions of frequency.
+
+    Any object with ``stiffness(frequency_hz)`` (lbf/in) and ``damping(frequency_hz)`` (lbf s/in) will do.
+
+    Examples
+    --------
+    A viscous and a hysteretic ring alike at 250 c/s part company at half that frequency:
+
+    >>> models = [ViscousSupport(15800.0, 11.6), HystereticSupport(15800.0, 1.153)]
+    >>> def eta(m: SupportModel, f):
+    ...     return round(loss_factor(float(m.stiffness(f)), float(m.damping(f)), f), 3)
+    >>> [eta(m, 250.0) for m in models], [eta(m, 125.0) for m in models]
+    ([1.153, 1.153], [0.577, 1.153])
+    """
 
     def stiffness(self, frequency_hz): ...
 
@@ -175,7 +241,17 @@ class SupportModel(Protocol):
 
 @dataclass(frozen=True)
 class PowerLaw:
-    """A power law y(f) = value (f/reference_hz)^exponent (units of ``value``; f in c/s)."""
+    """A power law y(f) = value (f/reference_hz)^exponent (units of ``value``; f in c/s).
+
+    Examples
+    --------
+    A stiffness of 15,000 lbf/in at 200 c/s, rising as f^0.3:
+
+    >>> import numpy as np
+    >>> law = PowerLaw(200.0, 15000.0, 0.3)
+    >>> np.round(law([100.0, 200.0, 400.0]), 1)
+    array([12183.8, 15000. , 18467.2])
+    """
 
     reference_hz: float
     value: float
@@ -194,7 +270,14 @@ class PowerLaw:
 
 @dataclass(frozen=True)
 class ViscousSupport:
-    """Linear spring k (lbf/in) and viscous damper c (lbf s/in), independent of frequency."""
+    """Linear spring k (lbf/in) and viscous damper c (lbf s/in), independent of frequency.
+
+    Examples
+    --------
+    >>> s = ViscousSupport(15800.0, 11.6)       # one 60° Viton ring (section 6.3)
+    >>> s.stiffness([100.0, 250.0]), s.damping([100.0, 250.0])
+    (array([15800., 15800.]), array([11.6, 11.6]))
+    """
 
     stiffness_lbf_in: float
     damping_lbf_s_in: float
@@ -215,6 +298,13 @@ class HystereticSupport:
     """Hysteretic (structural) damping: complex stiffness k(1 + iη), inch-lbf-s.
 
     The equivalent viscous damping is c(f) = η k/ω, falling as 1/f.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> s = HystereticSupport(15800.0, 0.5)
+    >>> s.stiffness([100.0, 250.0]), np.round(s.damping([100.0, 250.0]), 3)
+    (array([15800., 15800.]), array([12.573,  5.029]))
     """
 
     stiffness_lbf_in: float
@@ -234,7 +324,17 @@ class HystereticSupport:
 
 @dataclass(frozen=True)
 class PowerLawSupport:
-    """Frequency-dependent O-ring: k(f) and c(f) each a :class:`PowerLaw` (lbf/in, lbf s/in)."""
+    """Frequency-dependent O-ring: k(f) and c(f) each a :class:`PowerLaw` (lbf/in, lbf s/in).
+
+    Examples
+    --------
+    Stiffness rising as f^0.3 and damping falling as f^-0.5 about 200 c/s:
+
+    >>> import numpy as np
+    >>> s = PowerLawSupport(PowerLaw(200.0, 15000.0, 0.3), PowerLaw(200.0, 10.0, -0.5))
+    >>> np.round(s.stiffness([100.0, 400.0]), 1), np.round(s.damping([100.0, 400.0]), 3)
+    (array([12183.8, 18467.2]), array([14.142,  7.071]))
+    """
 
     stiffness_law: PowerLaw
     damping_law: PowerLaw
@@ -261,6 +361,16 @@ def fit_power_law(frequency_hz, values, reference_hz: float | None = None) -> tu
     (PowerLaw, int)
         The fitted law and the residual degrees of freedom (points − 2; zero means the
         two parameters are determined by the data, not tested by it).
+
+    Examples
+    --------
+    Three stiffnesses that follow f^0.3 exactly:
+
+    >>> import numpy as np
+    >>> f = np.array([100.0, 200.0, 400.0])
+    >>> law, dof = fit_power_law(f, 15000.0 * (f / 200.0) ** 0.3)
+    >>> round(law.reference_hz, 6), round(law.value, 1), round(law.exponent, 3), dof
+    (200.0, 15000.0, 0.3, 1)
     """
     f = np.asarray(frequency_hz, dtype=float).ravel()
     y = np.asarray(values, dtype=float).ravel()

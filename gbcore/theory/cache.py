@@ -73,11 +73,47 @@ _MAGIC = b"gbcore-cache 2\n"
 
 
 class CacheWarning(UserWarning):
-    """An entry of the results cache failed its checks: it was ignored, recomputed and replaced."""
+    """An entry of the results cache failed its checks: it was ignored, recomputed and replaced.
+
+    Examples
+    --------
+    A truncated entry is not read: the result is computed again, with one warning saying why.
+
+    >>> import os, tempfile, warnings
+    >>> from pathlib import Path
+    >>> from unittest import mock
+    >>> root = tempfile.mkdtemp()
+    >>> @disk_cached("double")
+    ... def double(x):
+    ...     return 2 * x
+    >>> with mock.patch.dict(os.environ, GBCORE_CACHE=root, XDG_CONFIG_HOME=tempfile.mkdtemp()):
+    ...     first = double(21)
+    ...     entry, = Path(root).rglob("*" + ENTRY_SUFFIX)
+    ...     _ = entry.write_bytes(entry.read_bytes()[:-1])
+    ...     with warnings.catch_warnings(record=True) as caught:
+    ...         warnings.simplefilter("always")
+    ...         again = double(21)
+    >>> first, again, caught[0].category.__name__
+    (42, 42, 'CacheWarning')
+    >>> str(caught[0].message).rsplit(": ", 1)[1]
+    'its payload holds 4 bytes, not the 5 it declares'
+    """
 
 
 def cache_dir() -> Path | None:
-    """The cache directory, or None when the cache is off."""
+    """The cache directory, or None when the cache is off.
+
+    Examples
+    --------
+    >>> import os
+    >>> from unittest import mock
+    >>> with mock.patch.dict(os.environ, GBCORE_CACHE="/tmp/my-gbcore-cache"):
+    ...     print(cache_dir())
+    /tmp/my-gbcore-cache
+    >>> with mock.patch.dict(os.environ, GBCORE_CACHE="off"):
+    ...     print(cache_dir())
+    None
+    """
     value = os.environ.get(CACHE_ENV)
     if value is not None and value.strip().lower() in ("off", "0", "no", "false", ""):
         return None
@@ -89,7 +125,16 @@ def cache_dir() -> Path | None:
 
 @functools.lru_cache(maxsize=1)
 def source_hash() -> str:
-    """SHA-256 of gbcore's source (every .py file, path and bytes), of the versions it runs on and of :data:`ARITHMETIC_ENV`."""
+    """SHA-256 of gbcore's source (every .py file, path and bytes), of the versions it runs on and of :data:`ARITHMETIC_ENV`.
+
+    Examples
+    --------
+    A hexadecimal digest, computed once per process:
+
+    >>> h = source_hash()
+    >>> len(h), h == source_hash(), set(h) <= set("0123456789abcdef")
+    (64, True, True)
+    """
     h = hashlib.sha256()
     for path in sorted(_PACKAGE.rglob("*.py")):
         h.update(str(path.relative_to(_PACKAGE)).encode())
@@ -125,6 +170,20 @@ def secret() -> bytes | None:
     It is a file of 32 random bytes, owned by this user and readable by nobody else; a file that is not
     (another owner, or readable or writable by group or others) is not trusted, and the cache is then not
     used.  It lies outside any cache directory, so that sharing a cache never shares the secret.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from pathlib import Path
+    >>> from unittest import mock
+    >>> config = tempfile.mkdtemp()
+    >>> with mock.patch.dict(os.environ, XDG_CONFIG_HOME=config):
+    ...     key = secret()
+    ...     same = secret() == key
+    >>> len(key), same
+    (32, True)
+    >>> oct(Path(config, "gbcore", "cache-secret").stat().st_mode & 0o777)
+    '0o600'
     """
     path = _secret_path()
     try:
@@ -229,6 +288,25 @@ def disk_cached(name: str):
     ----------
     name : str
         A stable name for the function's results (part of the key and the directory).
+
+    Examples
+    --------
+    The second call with the same arguments reads the stored result; ``uncached`` always computes.
+
+    >>> import os, tempfile
+    >>> from unittest import mock
+    >>> @disk_cached("hypot")
+    ... def hypot(a, b):
+    ...     print("computing")
+    ...     return (a * a + b * b) ** 0.5
+    >>> env = {"GBCORE_CACHE": tempfile.mkdtemp(), "XDG_CONFIG_HOME": tempfile.mkdtemp()}
+    >>> with mock.patch.dict(os.environ, env):
+    ...     print(hypot(3, 4), hypot(3, 4))
+    computing
+    5.0 5.0
+    >>> hypot.uncached(3, 4)
+    computing
+    5.0
     """
     def decorate(fn):
         @functools.wraps(fn)
@@ -265,7 +343,21 @@ def disk_cached(name: str):
 
 
 def clear() -> int:
-    """Remove every cached result; returns how many files were removed."""
+    """Remove every cached result; returns how many files were removed.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from unittest import mock
+    >>> @disk_cached("square")
+    ... def square(x):
+    ...     return x * x
+    >>> env = {"GBCORE_CACHE": tempfile.mkdtemp(), "XDG_CONFIG_HOME": tempfile.mkdtemp()}
+    >>> with mock.patch.dict(os.environ, env):
+    ...     _ = square(2), square(3)
+    ...     print(clear(), clear())
+    2 0
+    """
     root = cache_dir()
     if root is None or not root.exists():
         return 0

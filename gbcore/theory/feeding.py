@@ -49,7 +49,15 @@ FEED_TYPES = ("orifice", "inherent")
 # --------------------------------------------------------------------------- orifice flow function
 
 def critical_pressure_ratio(adiabatic_exponent: float = 1.4) -> float:
-    """Critical (choking) pressure ratio r* = (2/(k+1))^(k/(k−1)) (thesis nomenclature; 0.5283 for k = 1.4)."""
+    """Critical (choking) pressure ratio r* = (2/(k+1))^(k/(k−1)) (thesis nomenclature; 0.5283 for k = 1.4).
+
+    Examples
+    --------
+    Air (k = 1.4) and a monatomic gas such as helium (k = 5/3):
+
+    >>> round(critical_pressure_ratio(), 4), round(critical_pressure_ratio(5 / 3), 4)
+    (0.5283, 0.4871)
+    """
     k = check_number("adiabatic_exponent k", adiabatic_exponent, low=1.0, low_open=True)
     return (2.0 / (k + 1.0)) ** (k / (k - 1.0))
 
@@ -71,6 +79,13 @@ def choked_flow(discharge_coefficient: float = 1.0, adiabatic_exponent: float = 
         The choked-flow hypothesis about the thesis' program (the book's page on
         the thesis program): the choked value written without √k, C_D (2/(k+1))^((k+1)/(2(k−1))) = 0.5787 C_D.
         Not physical (M is then discontinuous at r*); never the default.
+
+    Examples
+    --------
+    >>> round(choked_flow(), 4), round(choked_flow(discharge_coefficient=0.8), 4)
+    (0.6847, 0.5478)
+    >>> round(choked_flow(without_sqrt_k=True), 4)
+    0.5787
     """
     cd = check_positive("discharge_coefficient C_D", discharge_coefficient)
     k = check_number("adiabatic_exponent k", adiabatic_exponent, low=1.0, low_open=True)
@@ -154,6 +169,16 @@ def flow_function(pressure_ratio, discharge_coefficient: float = 1.0, adiabatic_
     Returns
     -------
     float or ndarray, the shape of ``pressure_ratio``.
+
+    Examples
+    --------
+    No flow without a pressure drop; constant (choked) flow below r* = 0.5283:
+
+    >>> import numpy as np
+    >>> flow_function(1.0)
+    0.0
+    >>> np.round(flow_function([0.2, 0.5, 0.6, 0.95]), 4)
+    array([0.6847, 0.6847, 0.6769, 0.3076])
     """
     r = check_array("pressure_ratio r = p_d/p_s", pressure_ratio, low=0.0, high=1.0)
     cd = check_positive("discharge_coefficient C_D", discharge_coefficient)
@@ -175,6 +200,12 @@ def flow_function_slope(pressure_ratio, discharge_coefficient: float = 1.0,
     Returns
     -------
     float or ndarray (≤ 0), the shape of ``pressure_ratio``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> np.round(flow_function_slope([0.3, 0.6, 0.9, 1.0]), 4)
+    array([ 0.    , -0.2198, -1.8595,    -inf])
     """
     r = check_array("pressure_ratio r = p_d/p_s", pressure_ratio, low=0.0, high=1.0)
     cd = check_positive("discharge_coefficient C_D", discharge_coefficient)
@@ -217,6 +248,17 @@ def line_feed_factor(number_of_holes: int, hole_radius_to_journal_radius: float,
     float
         λ (> 1 for small holes).  For the rig (N = 8, d = 0.0135 in, R = 0.5 in,
         L/D = 1) this gives 1.556 against the thesis' 1.46.
+
+    Examples
+    --------
+    The rig's eight holes of diameter 0.0135 in in a journal of radius 0.5 in (a/R = 0.0135):
+
+    >>> round(line_feed_factor(8, 0.0135, 1.0), 4)
+    1.5563
+    >>> line_feed_factor(2, 3.0, 0.2)
+    Traceback (most recent call last):
+    ...
+    ValueError: line-feed factor λ = -13.99 <= 0 for N = 2, a/R = 3.0, L/D = 0.2: holes too large for the source/sink model
     """
     check_integer("number_of_holes N", number_of_holes)
     a = check_positive("hole_radius_to_journal_radius a/R", hole_radius_to_journal_radius)
@@ -257,6 +299,19 @@ class FeedPlaneSolution:
         q' = λ (P_0c/P_d0) q, the q of the first-order conditions (2.3.20-2.3.22).
     feed : str
         "orifice" or "inherent".
+
+    Examples
+    --------
+    A sub-critical orifice feed, its boundary constants and the concentric pressure along the half-length:
+
+    >>> import numpy as np
+    >>> f = feed_plane_solution(supply_pressure=2.0, length_to_diameter=1.0, feeding_parameter=0.5)
+    >>> f.choked, round(f.feed_plane_pressure, 4), round(f.restrictor_stiffness, 4)
+    (False, 1.2899, 0.0915)
+    >>> np.round(f.boundary_constants(), 4)
+    array([0.2138, 0.071 ])
+    >>> np.round(f.concentric_pressure([0.0, 0.5, 1.0], length_to_diameter=1.0), 4)
+    array([1.2899, 1.1541, 1.    ])
     """
 
     feed_plane_pressure: float
@@ -324,6 +379,19 @@ def feed_plane_solution(supply_pressure: float, length_to_diameter: float, feedi
     Returns
     -------
     FeedPlaneSolution
+
+    Examples
+    --------
+    A high supply pressure chokes the orifice; a low one does not, and the restrictor then has a stiffness:
+
+    >>> hi = feed_plane_solution(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> hi.choked, round(hi.feed_plane_pressure, 4), round(hi.pressure_ratio, 4)
+    (True, 2.1032, 0.4206)
+    >>> lo = feed_plane_solution(supply_pressure=2.0, length_to_diameter=1.0, feeding_parameter=0.5)
+    >>> lo.choked, round(lo.feed_plane_pressure, 4), round(lo.restrictor_stiffness, 4)
+    (False, 1.2899, 0.0915)
+    >>> feed_plane_solution(1.0, 1.0, 1.0).feed_plane_pressure    # hydrodynamic: no flow
+    1.0
     """
     ps = check_number("supply_pressure P̄_s (absolute, ratio to ambient)", supply_pressure, low=1.0)
     d = check_positive("length_to_diameter L/D", length_to_diameter)

@@ -114,6 +114,17 @@ class FilmModel:
         printout with no physical derivation.
     name : str
         Short label for tables and legends.
+
+    Examples
+    --------
+    Choked flow without √k recovers the thesis' hydrostatic stiffness 1.43 at P̄_s = 5 (reference: 1.60):
+
+    >>> m = FilmModel(choked_flow_without_sqrt_k=True, name="choked M* without √k")
+    >>> m.is_reference, REFERENCE.is_reference
+    (False, True)
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0, film_model=m)
+    >>> round(hydrostatic_stiffness(p), 4)
+    1.4282
     """
 
     choked_flow_without_sqrt_k: bool = False
@@ -180,8 +191,14 @@ def check_lambda_range(lambda_range) -> tuple[float, float]:
     The ratio hi/lo is at most :data:`MAX_WINDOW_RATIO`: a search's geometric grid grows as log(hi/lo), and a
     window down to Λ = 1e-300 (17,000 lines) would take minutes to say nothing more than one from 1e-12.
 
+    Examples
+    --------
     >>> check_lambda_range((0.2, 8))
     (0.2, 8.0)
+    >>> check_lambda_range((1e-300, 8))
+    Traceback (most recent call last):
+    ...
+    ValueError: lambda_range must be a pair (LO, HI) with 0 < LO < HI <= 10000, HI/LO <= 1e+13, both finite; got (1e-300, 8)
     """
     return check_range("lambda_range", lambda_range, high=MAX_COMPRESSIBILITY, max_ratio=MAX_WINDOW_RATIO)
 
@@ -219,6 +236,20 @@ class FilmParameters:
         m, axial steps of the G-function integration (the thesis: 10).
     film_model : FilmModel
         :data:`REFERENCE` (default) or a documented hypothesis.
+
+    Examples
+    --------
+    An orifice-fed bearing at five times ambient supply pressure, and a self-acting one:
+
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> p.hydrodynamic, p.increments, round(p.feed_solution().feed_plane_pressure, 4)
+    (False, 10, 2.1032)
+    >>> FilmParameters(supply_pressure=1.0, length_to_diameter=0.5, feeding_parameter=0.0).hydrodynamic
+    True
+    >>> FilmParameters(supply_pressure=0.5, length_to_diameter=1.0, feeding_parameter=1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: supply_pressure P̄_s (p_s/p_a, absolute; 1 = hydrodynamic) must be a number in [1, 10000]; got 0.5
     """
 
     supply_pressure: float
@@ -310,6 +341,16 @@ class SteadyState:
         NaN where the film carries no force at all (P̄_s = 1 at Λ = 0): there is no load line.
     attitude_deg : ndarray
         φ_0 in degrees.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> s = steady_state(p, compressibility=1.0, eps0=[0.05, 0.1, 0.2])
+    >>> s.load.shape, np.round(s.load, 4)
+    ((3,), array([0.0812, 0.1634, 0.3344]))
+    >>> np.round(s.attitude_deg, 2)
+    array([3.91, 3.9 , 3.84])
     """
 
     compressibility: np.ndarray
@@ -363,6 +404,16 @@ def steady_state(params: FilmParameters, compressibility, eps0, *, engine: str =
     Returns
     -------
     SteadyState (dimensionless; forces ÷ p_aLD, angles in rad and deg)
+
+    Examples
+    --------
+    A self-acting bearing (P̄_s = 1) at ε_0 = 0.3: the load grows and the attitude angle falls with Λ.
+
+    >>> import numpy as np
+    >>> p = FilmParameters(supply_pressure=1.0, length_to_diameter=1.0, feeding_parameter=0.0)
+    >>> s = steady_state(p, compressibility=[1.0, 4.0], eps0=0.3)
+    >>> np.round(s.load, 4), np.round(s.attitude_deg, 2)
+    (array([0.1108, 0.3103]), array([73.51, 40.72]))
     """
     p = _check_params(params)
     kernel = _use_kernel(engine)
@@ -407,6 +458,19 @@ def eccentricity_for_load(params: FilmParameters, compressibility, load, *, engi
     ValueError
         If the film cannot carry the load (ε_0 would reach 1, e.g. a
         hydrodynamic bearing at Λ = 0), naming the (Λ, W̄) concerned.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> s = eccentricity_for_load(p, compressibility=[0.5, 1.0, 2.0], load=0.2)
+    >>> np.round(s.eccentricity, 4)
+    array([0.1231, 0.1219, 0.118 ])
+    >>> hydrodynamic = FilmParameters(supply_pressure=1.0, length_to_diameter=1.0, feeding_parameter=0.0)
+    >>> eccentricity_for_load(hydrodynamic, compressibility=0.0, load=0.1)
+    Traceback (most recent call last):
+    ...
+    ValueError: the film cannot carry load W̄ = 0.1 at Λ = 0 (ε_0 would reach 1; P̄_s = 1)
     """
     p = _check_params(params)
     kernel = _use_kernel(engine)
@@ -526,7 +590,18 @@ def _impedance_parts(p: FilmParameters, compressibility, eps0, gamma):
 
 
 def check_film_window(compressibility, gamma=None) -> None:
-    """Refuse Λ beyond ``MAX_COMPRESSIBILITY`` or γ beyond ``MAX_GAMMA`` (the march does not resolve them)."""
+    """Refuse Λ beyond ``MAX_COMPRESSIBILITY`` or γ beyond ``MAX_GAMMA`` (the march does not resolve them).
+
+    Examples
+    --------
+    A window inside the limits passes silently:
+
+    >>> check_film_window([1.0, 10.0], gamma=0.5)
+    >>> check_film_window(2e4)
+    Traceback (most recent call last):
+    ...
+    ValueError: compressibility Λ must be a number or an array of numbers in [0, 10000]; got 20000.0
+    """
     lam = np.asarray(compressibility, dtype=float)
     if lam.size and not np.all(lam <= MAX_COMPRESSIBILITY):      # NaN fails the comparison too
         check_array("compressibility Λ", lam, high=MAX_COMPRESSIBILITY)
@@ -590,6 +665,16 @@ def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma, *
     (K, C) : real ndarrays of shape (..., 2, 2)
         K̄ = kC/(p_aLD) and C̄ = cCω/(p_aLD), index [..., row, col] with rows
         and columns (x, y): K[..., 0, 1] is K̄_xy.
+
+    Examples
+    --------
+    Two frequency ratios at once; K̄_xx and C̄_xx of each:
+
+    >>> import numpy as np
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> K, C = dynamic_coefficients(p, compressibility=1.0, eps0=0.1, gamma=[0.0, 1.0])
+    >>> K.shape, np.round(K[:, 0, 0], 4), np.round(C[:, 0, 0], 4)
+    ((2, 2, 2), array([1.655 , 1.7111]), array([0.2125, 0.1965]))
     """
     p = _check_params(params)
     if _use_kernel(engine):
@@ -606,6 +691,14 @@ def film_impedance(params: FilmParameters, compressibility, eps0, gamma, *, engi
     spatial unit i of the G functions never appears in it.  Arguments and axes
     as for :func:`dynamic_coefficients` (eqs 2.3.29-2.3.36); ``engine="numpy"``
     runs the numpy reference instead of the compiled kernel.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> np.round(film_impedance(p, compressibility=1.0, eps0=0.1, gamma=0.5), 4)
+    array([[ 1.6698+0.1042j,  0.1036-0.0321j],
+           [-0.1042+0.0319j,  1.6451+0.1036j]])
     """
     if _use_kernel(engine):
         return _kernel_impedance(_check_params(params), compressibility, eps0, gamma)[2]
@@ -620,6 +713,15 @@ def hydrostatic_stiffness(params: FilmParameters) -> float:
     At Λ = 0 the film is isotropic and has no cross-coupling;
     K̄ = (π/(2δ)) ∫_0^δ (P_0 − G_0) dζ (2.3.33 with η = 1, γ = 0).
     Zero for a hydrodynamic bearing.
+
+    Examples
+    --------
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> round(hydrostatic_stiffness(p), 4)
+    1.601
+    >>> self_acting = FilmParameters(supply_pressure=1.0, length_to_diameter=1.0, feeding_parameter=0.0)
+    >>> round(abs(hydrostatic_stiffness(self_acting)), 12)
+    0.0
     """
     k, _ = dynamic_coefficients(_check_params(params), 0.0, 0.0, 0.0)
     return float(k[0, 0])

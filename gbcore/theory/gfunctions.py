@@ -68,6 +68,11 @@ def ill_conditioned_error(growth: float) -> ValueError:
     """The ValueError of a shooting march whose homogeneous solution grows by ``growth`` (> 1e10 or not finite).
 
     Shared by :func:`march` and the compiled kernel (:mod:`gbcore.theory.film_kernel`), so both say the same.
+
+    Examples
+    --------
+    >>> print(ill_conditioned_error(3.2e11))
+    the step-by-step (shooting) scheme is ill-conditioned here: the homogeneous solution grows by 3.2e+11 over the bearing half-length (limit 1e+10); this happens for very long bearings (large L/D) or very large Λ
     """
     return ValueError(
         f"the step-by-step (shooting) scheme is ill-conditioned here: the homogeneous solution grows "
@@ -119,6 +124,17 @@ def ode_coefficients(n, p0, compressibility, gamma, g0=None, *, i_unit=1j, j_uni
     (E, F)
         E = 1 + iΛ/P_0 for n = 0, E = 1 + (iΛ + κ jγΛ)/P_0 for n = 1, 2;
         F = −P_0² for n = 0, 1 and F = −κ i j γΛ G_0 for n = 2.
+
+    Examples
+    --------
+    At P_0 = 2, Λ = 4: G_0 has no channel axis; G_1 has one, and at γ = 1/2 its forward (+) channel loses
+    its shear term:
+
+    >>> ode_coefficients(0, 2.0, 4.0, 0.5)
+    ((1+2j), -4.0)
+    >>> e, f = ode_coefficients(1, 2.0, 4.0, 0.5)
+    >>> e
+    array([1.+0.j, 1.+4.j])
     """
     if n not in (0, 1, 2):
         raise ValueError(f"n must be 0, 1 or 2 (G_0, G_1, G_2); got {n!r}")
@@ -143,6 +159,13 @@ def march_start(a, a1):
     a_1 is at most :data:`SLOPE_UNKNOWN_ABOVE` in size, else t = u'(0), u(0) = (t − a)/a_1 (α_0 = −a/a_1, α'_0 = 0,
     β_0 = 1/a_1, β'_0 = 1): the same solution, without the cancellation of a large a_1.  Scalars or
     broadcastable arrays.
+
+    Examples
+    --------
+    >>> [float(x) for x in march_start(0.5, 2.0)]           # unknown u(0)
+    [0.0, 0.5, 1.0, 2.0]
+    >>> [float(x) for x in march_start(0.5, 1e4)]           # a stiff feed plane: unknown u'(0)
+    [-5e-05, 0.0, 0.0001, 1.0]
     """
     a, a1 = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(a1, dtype=float))
     big = np.abs(a1) > SLOPE_UNKNOWN_ABOVE
@@ -181,6 +204,16 @@ def march(e, f, a, a1, step: float, u_end):
     Returns
     -------
     ndarray, complex, shape (..., m+1): u at the nodes.
+
+    Examples
+    --------
+    u'' = u with u'(0) = 0 and u(1) = 1 on ten steps, against the exact cosh ζ / cosh 1:
+
+    >>> import numpy as np
+    >>> zeta = np.linspace(0.0, 1.0, 11)
+    >>> u = march(np.ones(11), np.zeros(11), a=0.0, a1=0.0, step=0.1, u_end=1.0)
+    >>> np.round(u.real[[0, 5, 10]], 4), np.round(np.cosh(zeta[[0, 5, 10]]) / np.cosh(1.0), 4)
+    (array([0.6476, 0.7304, 1.    ]), array([0.6481, 0.7308, 1.    ]))
     """
     e, f = np.broadcast_arrays(np.asarray(e, dtype=complex), np.asarray(f, dtype=complex))
     m = e.shape[-1] - 1
@@ -220,6 +253,12 @@ def bicomplex_parts(channels):
 
     ``channels`` has the channel axis first (w_+, w_−), as returned by
     :func:`g_functions`.  Inverse of :func:`from_bicomplex_parts`.
+
+    Examples
+    --------
+    >>> w = from_bicomplex_parts(1.0, 2.0, 3.0, 4.0)       # 1 + 2i + 3j + 4ij
+    >>> tuple(float(x) for x in bicomplex_parts(w))
+    (1.0, 2.0, 3.0, 4.0)
     """
     wp, wm = channels[0], channels[1]
     s, d = 0.5 * (wp + wm), 0.5 * (wp - wm)
@@ -227,7 +266,17 @@ def bicomplex_parts(channels):
 
 
 def from_bicomplex_parts(x0, x1, x2, x3):
-    """Channels (w_+, w_−) (stacked on a leading axis) of w = x0 + i x1 + j x2 + ij x3."""
+    """Channels (w_+, w_−) (stacked on a leading axis) of w = x0 + i x1 + j x2 + ij x3.
+
+    Examples
+    --------
+    The time unit j itself is −i in the forward channel and +i in the backward one (:data:`CHANNEL_J`):
+
+    >>> from_bicomplex_parts(0.0, 0.0, 1.0, 0.0)
+    array([0.-1.j, 0.+1.j])
+    >>> from_bicomplex_parts(1.0, 2.0, 3.0, 4.0)
+    array([ 5.-1.j, -3.+5.j])
+    """
     x0, x1, x2, x3 = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (x0, x1, x2, x3)))
     return np.stack([(x0 + x3) + 1j * (x1 - x2), (x0 - x3) + 1j * (x1 + x2)])
 
@@ -249,6 +298,17 @@ class GFunctions:
         module docstring and :func:`bicomplex_parts`.
     step : float
         Δ = δ/m.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.feeding import feed_plane_solution
+    >>> feed = feed_plane_solution(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> g = g_functions(feed, length_to_diameter=1.0, compressibility=1.0, gamma=0.5, increments=4)
+    >>> g.zeta, g.g0.shape, g.g1.shape
+    (array([0.  , 0.25, 0.5 , 0.75, 1.  ]), (5,), (2, 5))
+    >>> round(float(g.integral(g.p0)), 4)
+    1.6124
     """
 
     zeta: np.ndarray
@@ -284,6 +344,19 @@ def g_functions(feed: FeedPlaneSolution, length_to_diameter: float, compressibil
     Returns
     -------
     GFunctions
+
+    Examples
+    --------
+    Three compressibility numbers at once; G_0 is 1 at the bearing end (ζ = δ):
+
+    >>> import numpy as np
+    >>> from gbcore.theory.feeding import feed_plane_solution
+    >>> feed = feed_plane_solution(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> g = g_functions(feed, length_to_diameter=1.0, compressibility=[0.5, 1.0, 2.0], gamma=0.5)
+    >>> g.g0.shape, g.g1.shape
+    ((3, 11), (2, 3, 11))
+    >>> np.round(g.g0[:, -1], 4)
+    array([1.+0.j, 1.+0.j, 1.+0.j])
     """
     delta = check_positive("length_to_diameter L/D", length_to_diameter)
     m = check_integer("increments m", increments)

@@ -119,6 +119,26 @@ class RigTable:
         them, section 4.2.1; not in Table I itself).
     source : str
         Where the data are stated.
+
+    Examples
+    --------
+    The thesis' table (:data:`TABLE_I`), the numbers derived from it, and one rig bearing at 45 psig in groups
+    (section 6.1 prints Λ_s = 0.82, W̄ = 0.195, Q = 1920 from rounder data):
+
+    >>> round(TABLE_I.mean_clearance_in, 6), TABLE_I.rotor_weight_per_bearing_lbf
+    (0.0013, 2.85)
+    >>> round(TABLE_I.conical_weight_per_bearing_lbf(), 4)
+    0.8688
+    >>> TABLE_I.rows()[0]["description"], len(TABLE_I.rows())
+    ('bearing diameter D', 16)
+    >>> g = TABLE_I.bearing(gauge_psi=45.0).groups()
+    >>> round(g.feeding_parameter, 3), round(g.load, 3), round(g.rotor_mass)
+    (0.78, 0.194, 1878)
+    >>> import dataclasses
+    >>> dataclasses.replace(TABLE_I, feed_holes=0)
+    Traceback (most recent call last):
+    ...
+    ValueError: RigTable.feed_holes must be a whole number >= 1; got 0
     """
 
     bearing_diameter_in: float

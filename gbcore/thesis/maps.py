@@ -66,7 +66,16 @@ def loaded_film(supply_pressure: float, film_model: _film.FilmModel = _film.REFE
 @lru_cache(maxsize=16)
 @renamed_keyword("variant")
 def impedance_grid(supply_pressure: float, film_model: _film.FilmModel = _film.REFERENCE) -> _st.ImpedanceGrid:
-    """The film impedance on the map's (Λ, γ) grid, computed once per pressure."""
+    """The film impedance on the map's (Λ, γ) grid, computed once per pressure.
+
+    Examples
+    --------
+    At P̄s = 5 the grid spans the map's window Λ = 0.1-10, γ = 0.02-1.5, with no undefined node:
+
+    >>> g = impedance_grid(5.0)
+    >>> g.compressibility[[0, -1]], g.gamma[[0, -1]], g.impedance.shape[-1], int(g.undefined.sum())
+    (array([ 0.1, 10. ]), array([0.02, 1.5 ]), 2, 0)
+    """
     return _st.ImpedanceGrid.build(loaded_film(supply_pressure, film_model), lambda_window(supply_pressure),
                                    GAMMA_RANGE)
 
@@ -86,7 +95,17 @@ def rotor(kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO) -> _st.Su
 @renamed_keyword("variant")
 def boundaries(supply_pressure: float, support_damping: float, mass_ratio: float = DESIGN_MASS_RATIO,
                film_model: _film.FilmModel = _film.REFERENCE) -> _st.BoundaryMap:
-    """Traced stability boundaries at one C̄_p (one curve family of Figs 3.4.6-3.4.10), with any unresolved places."""
+    """Traced stability boundaries at one C̄_p (one curve family of Figs 3.4.6-3.4.10), with any unresolved places.
+
+    Examples
+    --------
+    At P̄s = 5, C̄p = 1: the bearing mode's upper boundary and the rotor mode's lower one, which folds back
+    at K̄p = 0.475, all resolved:
+
+    >>> b = boundaries(5.0, 1.0)
+    >>> [(c.label, str(c.mode[0]), round(float(c.support_stiffness.min()), 3)) for c in b], b.unresolved
+    ([('upper', 'bearing', 0.093), ('lower', 'rotor', 0.475)], ())
+    """
     lf = loaded_film(supply_pressure, film_model)
     return _st.trace_boundaries(lf, DESIGN_ROTOR_MASS, mass_ratio, support_damping, KP_RANGE,
                                 lambda_window(supply_pressure), GAMMA_RANGE,
@@ -146,7 +165,16 @@ def fold_stiffness(supply_pressure: float, support_damping: float, label: str = 
 
 @dataclass(frozen=True)
 class SynchronousCurves:
-    """Rigid-body synchronous whirl speeds against K̄_p (Figs 3.4.15-3.4.16)."""
+    """Rigid-body synchronous whirl speeds against K̄_p (Figs 3.4.15-3.4.16).
+
+    Examples
+    --------
+    :func:`synchronous_curves` returns one; at 3 K̄p from 0.1 to 100 (P̄s = 5):
+
+    >>> s = synchronous_curves(5.0, n=3)
+    >>> s.support_stiffness.round(2), s.lower.round(3), s.upper.round(2)
+    (array([  0.1 ,   3.16, 100.  ]), array([0.109, 0.383, 0.473]), array([ 1.68,  2.66, 11.84]))
+    """
 
     support_stiffness: np.ndarray
     lower: np.ndarray
@@ -182,6 +210,16 @@ def lund_check(supply_pressure: float, eps0: float, n: int = 30,
     """Fig. 3.3.3: Lund's threshold parameter M C ω²/((p_s − p_a)LD) against Λ on a rigid support, fixed ε₀.
 
     Returns (Λ, γ, parameter) arrays; NaN where the rigid system has no threshold.
+
+    Examples
+    --------
+    At P̄s = 2, ε₀ = 0.1 on 5 Λ from 0.25 to 10: half-frequency whirl, and a parameter near 2.05 throughout.
+
+    >>> lam, gamma, parameter = lund_check(2.0, 0.1, n=5)
+    >>> lam
+    array([ 0.25  ,  2.6875,  5.125 ,  7.5625, 10.    ])
+    >>> gamma.round(3), parameter.round(3)
+    (array([0.499, 0.5  , 0.5  , 0.5  , 0.5  ]), array([2.046, 2.044, 2.057, 2.066, 2.072]))
     """
     lf = _st.LoadedFilm(design_groups(supply_pressure).film_parameters(film_model), eps0=eps0)
     lam = np.linspace(0.25, 10.0, n)

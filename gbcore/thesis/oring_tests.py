@@ -57,6 +57,16 @@ def oring_table_rows(bearing: Bearing = RIG_BEARING) -> list[dict]:
 
     Returns one dict per material with the printed and recomputed values and the
     loss factor η = cω/k at the tabulated frequency (inch-lbf-s inputs).
+
+    Examples
+    --------
+    The recomputed K̄_p and C̄_p of the rig bearing against the values the thesis prints:
+
+    >>> rows = oring_table_rows()
+    >>> [(r["material"], round(r["kp"], 2), r["thesis_kp"], round(r["cp"], 1), r["thesis_cp"]) for r in rows[1:3]]
+    [('nitrile 60', 3.06, 3.06, 72.5, 72.4), ('nitrile 75', 2.79, 2.8, 83.2, 83.3)]
+    >>> rows[-1]["material"], round(rows[-1]["loss_factor"], 2)
+    ('viton 60', 1.15)
     """
     rows = []
     for p in (*ORING_TABLE.values(), VITON_60):
@@ -106,6 +116,17 @@ class LeverApparatus:
         drive (1.55 lb in section 5.1.3), lbf.
     force_lbf : float
         Amplitude P₀ of the drive force, held constant in a test, lbf.
+
+    Examples
+    --------
+    The apparatus of the worked example, and the same beam with the 4 lbf loading weight:
+
+    >>> a = THESIS_APPARATUS
+    >>> a.weight_lbf, round(a.equivalent_mass(), 5), a.equivalent_force()
+    (11.55, 0.05056, 0.915)
+    >>> light = a.with_weight(4.0)
+    >>> light.weight_lbf, round(light.equivalent_mass(), 5)
+    (5.55, 0.02429)
     """
 
     oring_arm_in: float
@@ -185,6 +206,13 @@ def damping_from_bandwidth(equivalent_mass: float, bandwidth_hz: float) -> float
     float
         c, lbf s/in.  Exact for the half-power bandwidth of the *velocity* response of a
         viscous oscillator; for the displacement response it is correct to O(ζ²).
+
+    Examples
+    --------
+    The worked example of section 5.1.3: a bandwidth of 21.5 c/s on the apparatus (thesis: 6.8 lbf s/in):
+
+    >>> round(damping_from_bandwidth(THESIS_APPARATUS.equivalent_mass(), 21.5), 2)
+    6.83
     """
     return check_positive("equivalent_mass", equivalent_mass, "lbf s²/in") * _TWO_PI * check_positive(
         "bandwidth_hz", bandwidth_hz, "c/s")
@@ -204,13 +232,28 @@ def damping_from_energy(equivalent_force: float, oring_amplitude_in: float, reso
         Displacement amplitude (half the peak-to-peak) of the O-ring at resonance, in.
     resonance_hz : float
         f₀ (ω₀ = 2π f₀), c/s.
+
+    Examples
+    --------
+    The worked example of section 5.1.3: 0.915 lbf, half the 8.1e-4 in peak-to-peak reading, 80 c/s:
+
+    >>> round(damping_from_energy(0.915, 8.1e-4 / 2, 80.0), 2)
+    4.49
     """
     return check_positive("equivalent_force", equivalent_force, "lbf") / (
         _TWO_PI * check_positive("resonance_hz", resonance_hz, "c/s") * check_positive("oring_amplitude_in", oring_amplitude_in, "in"))
 
 
 def stiffness_from_resonance(equivalent_mass: float, resonance_hz: float) -> float:
-    """Stiffness from the natural frequency, k = M ω_n² (eq. 5.1.3); M in lbf s²/in, f in c/s, k in lbf/in."""
+    """Stiffness from the natural frequency, k = M ω_n² (eq. 5.1.3); M in lbf s²/in, f in c/s, k in lbf/in.
+
+    Examples
+    --------
+    The worked example of section 5.1.3, resonance at 80 c/s (thesis: 12,800 lbf/in):
+
+    >>> round(stiffness_from_resonance(THESIS_APPARATUS.equivalent_mass(), 80.0), -2)
+    12800.0
+    """
     return check_positive("equivalent_mass", equivalent_mass, "lbf s²/in") * (_TWO_PI * check_positive(
         "resonance_hz", resonance_hz, "c/s")) ** 2
 
@@ -228,6 +271,17 @@ class ForcedResponse:
         Displacement amplitude (half peak-to-peak), in.
     phase_rad : ndarray
         Lag of the displacement behind the force, rad, in [0, π].
+
+    Examples
+    --------
+    The 60° nitrile ring of the worked example, swept from 60 to 100 c/s: the displacement peaks a little
+    below the natural frequency (80.1 c/s), lagging the force by less than 90°:
+
+    >>> import numpy as np
+    >>> r = forced_response(np.arange(60.0, 101.0), 12800.0, 6.8, THESIS_APPARATUS.equivalent_mass(), 0.915)
+    >>> i = np.argmax(r.amplitude_in)
+    >>> float(r.frequency_hz[i]), round(float(r.amplitude_in[i]) * 1e4, 3), round(float(np.degrees(r.phase_rad[i])), 1)
+    (79.0, 2.697, 84.2)
     """
 
     frequency_hz: np.ndarray = field(repr=False)
@@ -250,6 +304,16 @@ def forced_response(frequency_hz, stiffness_lbf_in, damping_lbf_s_in, equivalent
         M, lbf s²/in.
     force_lbf : float
         Force amplitude F, lbf.
+
+    Examples
+    --------
+    Below, near and above the natural frequency of the worked example (amplitude in 1e-4 in, lag in
+    degrees):
+
+    >>> import numpy as np
+    >>> r = forced_response([50.0, 80.0, 120.0], 12800.0, 6.8, THESIS_APPARATUS.equivalent_mass(), 0.915)
+    >>> np.round(r.amplitude_in * 1e4, 3), np.round(np.degrees(r.phase_rad), 1)
+    (array([1.13 , 2.677, 0.546]), array([ 15.3,  89.6, 162.2]))
     """
     f = np.asarray(frequency_hz, dtype=float)
     if f.size == 0 or np.any(~np.isfinite(f)) or np.any(f <= 0):
@@ -272,6 +336,19 @@ def apparatus_response(frequency_hz, support: SupportModel,
     """Resonance curve of the apparatus: the amplitude read at the pickup and its phase lag.
 
     ``support`` gives k(f) and c(f) of the O-ring (lbf/in, lbf s/in); frequencies in c/s.
+
+    Examples
+    --------
+    A viscous ring with the worked example's k and c on :data:`THESIS_APPARATUS` (amplitude at the
+    pickup in 1e-4 in, lag in degrees); at the natural frequency the lag is 90°:
+
+    >>> import numpy as np
+    >>> from gbcore.model.supports import ViscousSupport
+    >>> ring = ViscousSupport(12800.0, 6.8)
+    >>> fn = resonance_frequency(ring, THESIS_APPARATUS.equivalent_mass())
+    >>> r = apparatus_response([70.0, fn, 90.0], ring)
+    >>> np.round(r.amplitude_in * 1e4, 3), np.round(np.degrees(r.phase_rad), 1)
+    (array([2.153, 2.674, 1.79 ]), array([ 44.7,  90. , 131.2]))
     """
     f = np.asarray(frequency_hz, dtype=float)
     r = forced_response(f, support.stiffness(f), support.damping(f), apparatus.equivalent_mass(),
@@ -285,6 +362,17 @@ def resonance_frequency(support: SupportModel, equivalent_mass: float,
 
     This is also the frequency of 90° phase lag.  Raises ValueError if k(f) − Mω²
     does not change sign in ``bracket_hz``.
+
+    Examples
+    --------
+    >>> from gbcore.model.supports import ViscousSupport
+    >>> m = THESIS_APPARATUS.equivalent_mass()
+    >>> round(resonance_frequency(ViscousSupport(12800.0, 6.8), m), 2)
+    80.08
+    >>> resonance_frequency(ViscousSupport(12800.0, 6.8), m, bracket_hz=(100.0, 200.0))
+    Traceback (most recent call last):
+    ...
+    ValueError: resonance_frequency: k(f) - M(2πf)² keeps one sign on (100.0, 200.0) c/s; no natural frequency there
     """
     m = check_positive("equivalent_mass", equivalent_mass, "lbf s²/in")
 
@@ -306,6 +394,16 @@ class ResonanceCurveError(ValueError):
     """A resonance curve that cannot honestly be reduced to k and c.
 
     ``reason`` is ``"too_few_points"`` or ``"no_clear_peak"``.
+
+    Examples
+    --------
+    Three readings are not a resonance curve:
+
+    >>> try:
+    ...     reduce_resonance_curve([70.0, 80.0, 90.0], [2.2e-4, 2.7e-4, 1.8e-4])
+    ... except ResonanceCurveError as exc:
+    ...     print(exc.reason, "-", exc, "-", isinstance(exc, ValueError))
+    too_few_points - a resonance curve needs at least 5 points; got 3 - True
     """
 
     def __init__(self, reason: str, message: str):
@@ -336,6 +434,15 @@ class ResonanceReduction:
     damping_energy_lbf_s_in : float
         c = F_eq/(ω₀ x₀) (eq. 5.1.2), x₀ the O-ring amplitude at the peak.
     n_points : int
+
+    Examples
+    --------
+    The reduction of the noise-free curve of a viscous ring (k = 12,800 lbf/in, c = 6.8 lbf s/in):
+
+    >>> from gbcore.model.supports import ViscousSupport
+    >>> r = reduce_model(ViscousSupport(12800.0, 6.8))
+    >>> round(r.bandwidth_hz, 2), round(r.energy_to_bandwidth, 3), r.as_dict()["status"]
+    (21.81, 0.99, 'reduced')
     """
 
     resonance_hz: float
@@ -397,6 +504,26 @@ def reduce_resonance_curve(frequency_hz, amplitude, apparatus: LeverApparatus = 
         thesis found for Viton: the response "continues to increase down to 15 c/s").
     ValueError
         For malformed input.
+
+    Examples
+    --------
+    A curve of 21 readings from 60 to 100 c/s of a viscous ring (k = 12,800 lbf/in, c = 6.8 lbf s/in) on
+    the apparatus, reduced again:
+
+    >>> import numpy as np
+    >>> from gbcore.model.supports import ViscousSupport
+    >>> f = np.linspace(60.0, 100.0, 21)
+    >>> amplitude = apparatus_response(f, ViscousSupport(12800.0, 6.8)).amplitude_in
+    >>> r = reduce_resonance_curve(f, amplitude)
+    >>> round(r.resonance_hz, 1), round(r.stiffness_lbf_in, -1), round(r.damping_bandwidth_lbf_s_in, 2)
+    (78.6, 12330.0, 6.95)
+
+    Cut off above the peak, the curve no longer falls to 1/√2 of it on both sides:
+
+    >>> reduce_resonance_curve(f[:12], amplitude[:12])
+    Traceback (most recent call last):
+    ...
+    gbcore.thesis.oring_tests.ResonanceCurveError: no clear peak: the response does not fall to 1/√2 of its peak above the maximum at 78.61 c/s
     """
     if amplitude_kind not in ("peak", "peak_to_peak"):
         raise ValueError(f"amplitude_kind must be 'peak' or 'peak_to_peak'; got {amplitude_kind!r}")
@@ -471,6 +598,14 @@ class WorkedExample:
         Peak reading 8.1 × 10⁻⁴ in; a Wayne-Kerr meter reads peak-to-peak (section
         4.4.1), and the printed arithmetic of eq. 5.1.2, 2 × 0.915 × 10⁴/(8.1 × 2π × 80),
         halves it.
+
+    Examples
+    --------
+    The three printed results of section 5.1.3 (6.8 and 4.25 lbf s/in, 12,800 lbf/in):
+
+    >>> w = WorkedExample()
+    >>> round(w.damping_bandwidth(), 2), round(w.damping_energy(), 2), round(w.stiffness(), -2)
+    (6.83, 4.49, 12800.0)
     """
 
     apparatus: LeverApparatus = THESIS_APPARATUS
@@ -500,7 +635,14 @@ WORKED_EXAMPLE = WorkedExample()
 
 @dataclass(frozen=True)
 class TrendPoint:
-    """One (frequency, k, c) point of one O-ring that the thesis prints (inch-lbf-s)."""
+    """One (frequency, k, c) point of one O-ring that the thesis prints (inch-lbf-s).
+
+    Examples
+    --------
+    >>> p = TrendPoint("nitrile 60", 80.0, 12800.0, 6.8, "section 5.1.3 worked example")
+    >>> p.material, f"{p.damping_lbf_s_in / p.stiffness_lbf_in:.2e}"     # c/k, s
+    ('nitrile 60', '5.31e-04')
+    """
 
     material: str
     frequency_hz: float
@@ -512,7 +654,16 @@ class TrendPoint:
 def fig513_points() -> list[TrendPoint]:
     """The points of Fig. 5.1.3 that the text gives: the worked example (80 c/s), the table
     of section 6.1 (128-167 c/s) and the Viton damping of section 6.3 (250 c/s; its
-    stiffness was not measured there and is left out)."""
+    stiffness was not measured there and is left out).
+
+    Examples
+    --------
+    >>> pts = fig513_points()
+    >>> len(pts), [(p.material, p.frequency_hz) for p in pts[:2]]
+    (6, [('nitrile 60', 80.0), ('silicon 75', 128.0)])
+    >>> pts[-1].material, pts[-1].stiffness_lbf_in, pts[-1].damping_lbf_s_in
+    ('viton 60', None, 11.6)
+    """
     pts = [TrendPoint("nitrile 60", 80.0, 12800.0, 6.8, "section 5.1.3 worked example")]
     pts += [TrendPoint(p.material, p.frequency_hz, p.stiffness_lbf_in, p.damping_lbf_s_in, p.source)
             for p in ORING_TABLE.values()]
@@ -527,6 +678,18 @@ def frequency_laws(material: str = "nitrile 60") -> tuple[PowerLaw, PowerLaw, in
     Only 60° nitrile has two frequencies (80 and 158 c/s), so only it can be fitted;
     with two parameters and two points the residual dof is zero.  The reference
     frequency is the geometric mean of the points.
+
+    Examples
+    --------
+    60° nitrile's stiffness rises and its damping falls with frequency between 80 and 158 c/s:
+
+    >>> k, c, dof = frequency_laws("nitrile 60")
+    >>> round(k.exponent, 3), round(c.exponent, 3), round(k.reference_hz, 1), dof
+    (0.443, -0.339, 112.4, 0)
+    >>> frequency_laws("viton 60")
+    Traceback (most recent call last):
+    ...
+    ValueError: material 'viton 60' has 0 (f, k, c) point(s) in the thesis; a frequency law needs >= 2 (only 'nitrile 60' has two)
     """
     pts = [p for p in fig513_points() if p.material == material and p.stiffness_lbf_in is not None]
     if len(pts) < 2:
@@ -544,6 +707,15 @@ def support_at(material: str) -> PowerLawSupport:
     k and c pass through the material's tabulated point with the frequency exponents
     of 60° nitrile (:func:`frequency_laws`), the only material whose trend the thesis
     gives numbers for; for the other materials the exponents are an assumption.
+
+    Examples
+    --------
+    75° nitrile through its tabulated point (155 c/s), and at 250 c/s:
+
+    >>> import numpy as np
+    >>> ring = support_at("nitrile 75")
+    >>> np.round(ring.stiffness([155.0, 250.0])), np.round(ring.damping([155.0, 250.0]), 2)
+    (array([15800., 19523.]), array([6.2 , 5.27]))
     """
     p = oring(material)
     klaw, claw, _ = frequency_laws()
@@ -565,6 +737,17 @@ class ReductionStudy:
         Reductions of each synthetic curve that could be reduced.
     n_curves, n_failed : int
         Curves synthesised, and curves reported as not reducible.
+
+    Examples
+    --------
+    A small study of a viscous ring (k = 12,800 lbf/in, c = 6.8 lbf s/in):
+
+    >>> from gbcore.model.supports import ViscousSupport
+    >>> st = reduction_error_study(ViscousSupport(12800.0, 6.8), n_curves=20, n_points=11, seed=0)
+    >>> round(st.true_resonance_hz, 2), st.true_damping_lbf_s_in, st.damping_bandwidth.shape, st.n_failed
+    (80.08, 6.8, (20,), 0)
+    >>> round(st.summary()["energy_cv"], 3)
+    0.042
     """
 
     true_resonance_hz: float
@@ -608,6 +791,20 @@ def reduction_error_study(support: SupportModel, apparatus: LeverApparatus = THE
     Only the energy method (eq. 5.1.2) uses the absolute force and amplitude.
     Curves that cannot be reduced (no clear peak) are counted in ``n_failed``.
     Units: inch-lbf-s; the random stream is ``numpy.random.default_rng(seed)``.
+
+    Examples
+    --------
+    Twenty curves of a viscous ring with 3 % reading error, then with the meter also reading 10 % high:
+    only the energy method sees the calibration error:
+
+    >>> from gbcore.model.supports import ViscousSupport
+    >>> ring = ViscousSupport(12800.0, 6.8)
+    >>> s = reduction_error_study(ring, n_curves=20, n_points=11, seed=0).summary()
+    >>> round(s["bandwidth_mean"], 2), round(s["energy_mean"], 2), s["n_reduced"]
+    (1.05, 1.02, 20)
+    >>> s = reduction_error_study(ring, n_curves=20, n_points=11, seed=0, amplitude_bias=0.1).summary()
+    >>> round(s["bandwidth_mean"], 2), round(s["energy_mean"], 2)
+    (1.05, 0.92)
     """
     if isinstance(n_curves, bool) or int(n_curves) != n_curves or n_curves < 2:
         raise ValueError(f"n_curves must be a whole number >= 2; got {n_curves!r}")
@@ -652,6 +849,23 @@ def reduce_model(support: SupportModel, apparatus: LeverApparatus = THESIS_APPAR
     :func:`resonance_frequency`; comparing the result with ``support.damping(f_n)``
     and ``support.stiffness(f_n)`` shows the intrinsic bias of eqs 5.1.1-5.1.3 for
     that model.  Raises :class:`ResonanceCurveError` if the curve has no clear peak.
+
+    Examples
+    --------
+    A viscous ring of c = 6.8 lbf s/in: both damping methods come within 2 %, the stiffness (read at the
+    displacement peak, below f_n) about 4 % low:
+
+    >>> from gbcore.model.supports import HystereticSupport, ViscousSupport
+    >>> r = reduce_model(ViscousSupport(12800.0, 6.8))
+    >>> round(r.damping_bandwidth_lbf_s_in, 2), round(r.damping_energy_lbf_s_in, 2), round(r.stiffness_lbf_in, -1)
+    (6.93, 6.86, 12340.0)
+
+    A hysteretic ring (η = 0.5, equivalent c = 12.72 lbf s/in at f_n = 80.1 c/s): the energy method gives
+    it back, the bandwidth method reads 3.5 % high:
+
+    >>> r = reduce_model(HystereticSupport(12800.0, 0.5))
+    >>> round(r.damping_energy_lbf_s_in, 2), round(r.damping_bandwidth_lbf_s_in, 2)
+    (12.72, 13.17)
     """
     if not 0.0 < span < 1.0:
         raise ValueError(f"span must be in (0, 1); got {span!r}")

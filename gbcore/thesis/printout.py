@@ -66,6 +66,16 @@ def thesis_procedure(params: _film.FilmParameters, rotor: _st.SupportedRotor, co
     (:func:`scipy.optimize.brentq`), and report ERROR = Re Δ there (negative:
     stable).  Δ is the determinant of 3.2.4 exactly as :func:`gbcore.theory.stability.determinant`.
     This can jump between branches of Im Δ = 0; :func:`gbcore.theory.stability.thresholds` does not.
+
+    Examples
+    --------
+    The clean film of the design bearing on the first block's support, at the two Λ the printout's
+    threshold falls between: ERROR changes sign from stable to unstable.
+
+    >>> rows = thesis_procedure(design_groups().film_parameters(), printout_rotor(PRINTOUT[0]),
+    ...                         [0.95, 1.0], [0.135, 0.135])
+    >>> [(r.compressibility, round(r.gamma, 3), round(r.error, 4)) for r in rows]
+    [(0.95, 0.463, -0.0696), (1.0, 0.44, 0.0201)]
     """
     from scipy.optimize import brentq
 
@@ -93,7 +103,18 @@ def thesis_procedure(params: _film.FilmParameters, rotor: _st.SupportedRotor, co
 
 @dataclass(frozen=True)
 class PrintoutBlock:
-    """One block of the printout: a support, the (Λ, ε₀) fed in, and the (γ, ERROR) printed."""
+    """One block of the printout: a support, the (Λ, ε₀) fed in, and the (γ, ERROR) printed.
+
+    Examples
+    --------
+    The first block of :data:`PRINTOUT` (K̄p = 10, C̄p = 10):
+
+    >>> b = PRINTOUT[0]
+    >>> b.support_stiffness, len(b.compressibility), b.threshold_between
+    (10.0, 9, (0.95, 1.0))
+    >>> b.compressibility[-1], b.gamma[-1], b.error[-1]         # the last row: ERROR turned positive
+    (1.0, 0.414, 0.075264)
+    """
 
     support_stiffness: float
     support_damping: float
@@ -122,18 +143,43 @@ PRINTOUT = (
 )
 
 def printout_groups(block: PrintoutBlock) -> Groups:
-    """The design bearing's groups (as printed) on the support of one printout block."""
+    """The design bearing's groups (as printed) on the support of one printout block.
+
+    Examples
+    --------
+    >>> g = printout_groups(PRINTOUT[1])
+    >>> g.supply_pressure, g.rotor_mass, g.support_stiffness, g.support_damping
+    (5.0, 524.9, 4.0, 10.0)
+    """
     return design_groups(support_stiffness=block.support_stiffness, support_damping=block.support_damping)
 
 
 def printout_rotor(block: PrintoutBlock) -> _st.SupportedRotor:
-    """The rotor and support of one printout block."""
+    """The rotor and support of one printout block.
+
+    Examples
+    --------
+    >>> printout_rotor(PRINTOUT[1])
+    SupportedRotor(rotor_mass=524.9, mass_ratio=0.1, support_stiffness=4.0, support_damping=10.0)
+    """
     return printout_groups(block).rotor()
 
 
 @dataclass(frozen=True)
 class PrintoutComparison:
-    """A film model's rows for one printout block, with the printed ε₀ fed in as the thesis did."""
+    """A film model's rows for one printout block, with the printed ε₀ fed in as the thesis did.
+
+    Examples
+    --------
+    :func:`compare` builds one; the clean film's γ runs a little above the printed column, and its ERROR
+    changes sign between the same two Λ as the printout's:
+
+    >>> c = compare(_film.REFERENCE, 0)
+    >>> c.film_model.name, c.threshold_between, c.block.threshold_between
+    ('reference', (0.95, 1.0), (0.95, 1.0))
+    >>> np.round(c.gamma_gap[[0, -1]], 3)            # model γ minus printed γ at Λ = 0.6 and 1.0
+    array([0.042, 0.026])
+    """
 
     block: PrintoutBlock
     film_model: _film.FilmModel
@@ -173,6 +219,14 @@ def compare(film_model: _film.FilmModel = _film.REFERENCE, block_index: int = 0,
     The printed ε₀ are fed in, as in the thesis; γ is stepped upwards from
     ``gamma_start`` (the thesis: "some value below the expected solution,
     say 0.4"; 0.2 lies below every printed γ).
+
+    Examples
+    --------
+    The clean theory on the first block (K̄p = 10), with the printed ε₀ fed in:
+
+    >>> c = compare()
+    >>> np.round(c.gamma[:3], 3), c.threshold_between
+    (array([0.734, 0.678, 0.629]), (0.95, 1.0))
     """
     block = PRINTOUT[block_index]
     rows = thesis_procedure(design_groups().film_parameters(film_model), printout_rotor(block), block.compressibility,
@@ -189,6 +243,14 @@ def own_threshold(film_model: _film.FilmModel = _film.REFERENCE, block_index: in
 
     The first onset of :func:`gbcore.model.analysis.analyse` for 0.4 <= Λ <= 2.5
     (a :class:`gbcore.model.analysis.ThresholdSpeed`).
+
+    Examples
+    --------
+    The clean theory's own onset for the K̄p = 10 block, near the printout's Λ = 0.967:
+
+    >>> t = own_threshold()
+    >>> round(float(t.compressibility), 4), t.mode, round(t.speed_rpm)
+    (0.9795, 'rotor', 34985)
     """
     onset = analyse(printout_groups(PRINTOUT[block_index]), film_model=film_model, lambda_range=(0.4, 2.5),
                     synchronous=False).first_onset
@@ -206,6 +268,12 @@ def fit_squeeze_factor(base: _film.FilmModel = _film.PRINTOUT_HYPOTHESIS) -> tup
     its largest printed magnitude per block.  **A fit, not an explanation:**
     the Reynolds equation gives κ = 2 and nothing in the thesis' theory gives
     another value.  Returns (κ, rms misfit).
+
+    Examples
+    --------
+    >>> kappa, rms = fit_squeeze_factor()
+    >>> round(kappa, 3), round(rms, 4)        # κ a little above the Reynolds equation's 2
+    (2.194, 0.0204)
     """
     from scipy.optimize import minimize_scalar
 
@@ -228,7 +296,22 @@ def fit_squeeze_factor(base: _film.FilmModel = _film.PRINTOUT_HYPOTHESIS) -> tup
 
 
 def fitted_film_model() -> _film.FilmModel:
-    """The film model of the printout hypothesis (H1 + H2) with the fitted κ of :func:`fit_squeeze_factor` (H3)."""
+    """The film model of the printout hypothesis (H1 + H2) with the fitted κ of :func:`fit_squeeze_factor` (H3).
+
+    Examples
+    --------
+    >>> m = fitted_film_model()
+    >>> m.name, m.choked_flow_without_sqrt_k, round(m.squeeze_factor, 3)
+    ('printout fit (H1+H2, κ = 2.194)', True, 2.194)
+
+    Its old name, ``fitted_variant``, still returns the same model, with a warning:
+
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as w:
+    ...     warnings.simplefilter("always")
+    ...     fitted_variant() == m, str(w[0].message)
+    (True, 'fitted_variant is deprecated: call fitted_film_model')
+    """
     kappa, _ = fit_squeeze_factor()
     return dataclasses.replace(_film.PRINTOUT_HYPOTHESIS, squeeze_factor=kappa,
                                name=f"printout fit (H1+H2, κ = {kappa:.3f})")
@@ -246,6 +329,15 @@ def printed_threshold(block_index: int = 0, order: int = 1) -> float:
     ``order=2``: the quadratic through them and the row before) locates it inside that
     bracket.  The last ERROR of the K̄p = 4 block is a reconstructed OCR reading (+7.1954e-03,
     module docstring).
+
+    Examples
+    --------
+    >>> round(printed_threshold(0), 4), round(printed_threshold(0, order=2), 4), round(printed_threshold(1), 4)
+    (0.967, 0.9668, 1.1725)
+    >>> printed_threshold(0, order=3)
+    Traceback (most recent call last):
+        ...
+    ValueError: order must be 1 or 2; got 3
     """
     b = PRINTOUT[block_index]
     lam, err = np.array(b.compressibility), np.array(b.error)

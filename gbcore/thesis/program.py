@@ -64,6 +64,18 @@ class Hypothesis:
         True for a fitted continuous parameter (a calibration, not part of the thesis program).
     switch : str
         The code that selects it.
+
+    Examples
+    --------
+    The hypotheses of :data:`HYPOTHESES`; only P3 is a fitted parameter:
+
+    >>> p1 = HYPOTHESES[0]
+    >>> p1.key, p1.name, p1.fitted
+    ('P1', 'choked flow without √k', False)
+    >>> p1.switch
+    'gbcore.theory.film.FilmModel(choked_flow_without_sqrt_k=True)'
+    >>> [h.key for h in HYPOTHESES if h.fitted]
+    ['P3']
     """
 
     key: str
@@ -112,7 +124,16 @@ HYPOTHESES = (
 
 
 def printout_fit() -> _film.FilmModel:
-    """P1 + P2 + P3: the program with κ fitted to Fig. 3.3.1's ERROR column (:func:`gbcore.thesis.printout.fitted_film_model`)."""
+    """P1 + P2 + P3: the program with κ fitted to Fig. 3.3.1's ERROR column (:func:`gbcore.thesis.printout.fitted_film_model`).
+
+    Examples
+    --------
+    >>> m = printout_fit()
+    >>> round(m.squeeze_factor, 3), m.choked_flow_without_sqrt_k, m.concentric_coefficients
+    (2.194, True, True)
+    >>> m.name
+    'printout fit (H1+H2, κ = 2.194)'
+    """
     from .printout import fitted_film_model
 
     return fitted_film_model()

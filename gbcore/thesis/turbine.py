@@ -34,6 +34,18 @@ def petroff_power_loss(speed_rpm, diameter_in: float, length_in: float, clearanc
     E = μπ³D³LN²/C with N in rev/s: the shear stress μωR/C on the area πDL
     at the surface speed ωR.  Inch-lbf-s units in (rpm, in, reyn); in lbf/s
     out (1 in lbf/s = 0.113 W, :func:`gbcore.model.units.watt_from_in_lbf_per_s`).
+
+    Examples
+    --------
+    A 1 in × 1 in bearing with the rig's 0.0013 in clearance: the loss grows as the speed squared.
+
+    >>> import numpy as np
+    >>> np.round(petroff_power_loss(np.array([10000.0, 20000.0]), 1.0, 1.0, 0.0013), 3)
+    array([1.736, 6.943])
+    >>> petroff_power_loss(-1.0, 1.0, 1.0, 0.0013)
+    Traceback (most recent call last):
+        ...
+    ValueError: speed_rpm must be >= 0; got -1.0
     """
     n = np.asarray(speed_rpm, dtype=float) / 60.0
     if np.any(~np.isfinite(n)) or np.any(n < 0):
@@ -73,6 +85,16 @@ class DriveTurbine:
         η.  **Assumption**: 1 (the thesis does not print the efficiency it
         assumed; section 5.4 says it was much higher than the rig achieved).
     source : str
+
+    Examples
+    --------
+    The turbine as designed runs away where the buckets reach the jet's speed; at 30,000 rpm it delivers:
+
+    >>> t = DriveTurbine()
+    >>> round(t.runaway_speed_rpm()), round(t.power(30000.0))           # rpm, in lbf/s
+    (183284, 2226)
+    >>> round(DriveTurbine(efficiency=0.5).power(30000.0))                # half the efficiency, half the power
+    1113
     """
 
     nozzles: int = 3
@@ -131,7 +153,15 @@ RIG_MAXIMUM_SPEED_RPM = 42500.0
 
 
 def bearing_friction_power(speed_rpm, table: RigTable = TABLE_I, gas: Gas = AIR, n_bearings: int = 2):
-    """Petroff friction of the rig's ``n_bearings`` bearings (mean clearance), in lbf/s."""
+    """Petroff friction of the rig's ``n_bearings`` bearings (mean clearance), in lbf/s.
+
+    Examples
+    --------
+    The rig's two bearings (Table I) at its highest speed, 42,500 rpm, and one bearing alone:
+
+    >>> round(bearing_friction_power(42500.0), 2), round(bearing_friction_power(42500.0, n_bearings=1), 2)
+    (62.71, 31.35)
+    """
     return n_bearings * petroff_power_loss(speed_rpm, table.bearing_diameter_in, table.bearing_length_in,
                                            table.mean_clearance_in, gas.viscosity / units.PASCAL_SECOND_PER_REYN)
 
@@ -143,6 +173,13 @@ def turbine_balance_speed(turbine: DriveTurbine = DRIVE_TURBINE, table: RigTable
     Above u = V_j/2 the turbine's power falls to zero at runaway while the
     friction rises as N², so there is one balance between the speed of peak
     power and runaway; found by :func:`scipy.optimize.brentq`.
+
+    Examples
+    --------
+    With the ideal turbine as designed, and with one of half its efficiency (rpm):
+
+    >>> round(turbine_balance_speed()), round(turbine_balance_speed(DriveTurbine(efficiency=0.5)))
+    (171020, 160293)
     """
     from scipy.optimize import brentq
 
@@ -167,6 +204,17 @@ def efficiency_for_speed(speed_rpm: float, turbine: DriveTurbine = DRIVE_TURBINE
     η = n E(N) / (2ṁu(V_j − u)), the thesis' argument of section 5.4 ("the
     Petroff equation ... implies a much lower turbine efficiency than that
     assumed in the design").
+
+    Examples
+    --------
+    The rig's 42,500 rpm on Petroff friction alone implies an efficiency of about 2 %:
+
+    >>> round(efficiency_for_speed(RIG_MAXIMUM_SPEED_RPM), 4)
+    0.0216
+    >>> efficiency_for_speed(1e6)
+    Traceback (most recent call last):
+        ...
+    ValueError: speed_rpm 1e+06 is at or beyond the turbine's runaway speed 183284 rpm
     """
     n = check_positive("speed_rpm", speed_rpm, "rpm")
     ideal = replace(turbine, efficiency=1.0).power(n)

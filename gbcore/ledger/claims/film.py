@@ -35,7 +35,16 @@ LUND_CURVES = ((2.0, 0.1), (2.0, 0.5), (5.0, 0.1))
 
 def design(supply_pressure: float = 5.0, film_model: film.FilmModel = film.REFERENCE,
            line_feed_factor: float = DESIGN_LINE_FEED_FACTOR, increments: int = 10) -> film.FilmParameters:
-    """The film of the design bearing (section 3.4) at a supply pressure ratio."""
+    """The film of the design bearing (section 3.4) at a supply pressure ratio.
+
+    Examples
+    --------
+    >>> p = design()
+    >>> p.supply_pressure, p.feeding_parameter, p.line_feed_factor, p.film_model.name
+    (5.0, 1.0, 1.5, 'reference')
+    >>> design(2.0, film.CHOKED_WITHOUT_SQRT_K).film_model.name
+    'choked M* without √k (H1)'
+    """
     g = design_groups(line_feed_factor=line_feed_factor).with_(supply_pressure=supply_pressure,
                                                                feeding_parameter=DESIGN_FEEDING_PARAMETER)
     return g.film_parameters(film_model, increments)
@@ -43,13 +52,31 @@ def design(supply_pressure: float = 5.0, film_model: film.FilmModel = film.REFER
 
 @lru_cache(maxsize=None)
 def hydrostatic(supply_pressure: float, film_model: str = "reference") -> float:
-    """Hydrostatic film stiffness of the design bearing (cached); ``film_model`` a key of :data:`gbcore.theory.film.FILM_MODELS`."""
+    """Hydrostatic film stiffness of the design bearing (cached); ``film_model`` a key of :data:`gbcore.theory.film.FILM_MODELS`.
+
+    Examples
+    --------
+    At P̄s = 5 the clean theory's film is stiffer than the thesis' 1.43, which the printout's film model gives:
+
+    >>> round(hydrostatic(5.0), 3), round(hydrostatic(5.0, "printout"), 3)
+    (1.601, 1.428)
+    """
     return film.hydrostatic_stiffness(design(supply_pressure, film.FILM_MODELS[film_model]))
 
 
 @lru_cache(maxsize=None)
 def printout_eccentricity(film_model: str) -> tuple[float, float]:
-    """(lowest, highest) ε0 at W̄ = 0.2, P̄s = 5 over Λ = 0.60 ... 1.00 (Fig. 3.3.1's input)."""
+    """(lowest, highest) ε0 at W̄ = 0.2, P̄s = 5 over Λ = 0.60 ... 1.00 (Fig. 3.3.1's input).
+
+    Examples
+    --------
+    The printout fed in ε0 = 0.135-0.136; the clean film, stiffer, carries the load nearer the centre:
+
+    >>> [round(e, 4) for e in printout_eccentricity("reference")]
+    [0.1219, 0.1229]
+    >>> [round(e, 4) for e in printout_eccentricity("printout")]
+    [0.1357, 0.1372]
+    """
     eps = film.eccentricity_for_load(design(5.0, film.FILM_MODELS[film_model]), _PRINTOUT_LAMBDA, 0.2).eccentricity
     return float(eps.min()), float(eps.max())
 
@@ -65,13 +92,34 @@ def load_shortfall(supply_pressure: float, eps0: float, cause: str) -> float:
     ``cause`` is ``"choked-without-sqrt-k"`` (hypothesis P1 against the reference, both with
     λ = 1.5) or ``"line-feed"`` (the reference with λ = 1.5 against the same without a
     line-feed correction, λ = 1).
+
+    Examples
+    --------
+    Choked flow without √k at P̄s = 5, and the line-feed correction at P̄s = 2, both at ε0 = 0.1:
+
+    >>> round(load_shortfall(5.0, 0.1, "choked-without-sqrt-k"), 3), round(load_shortfall(2.0, 0.1, "line-feed"), 3)
+    (0.087, 0.126)
     """
     return float(np.mean(shortfall_curve(supply_pressure, eps0, cause)))
 
 
 @lru_cache(maxsize=None)
 def shortfall_curve(supply_pressure: float, eps0: float, cause: str) -> np.ndarray:
-    """1 − W̄(guess)/W̄(Lund's stand-in) at each Λ of Fig. 3.3.2's comparison."""
+    """1 − W̄(guess)/W̄(Lund's stand-in) at each Λ of Fig. 3.3.2's comparison.
+
+    Examples
+    --------
+    Without the line-feed correction the load at P̄s = 2, ε0 = 0.1 falls short by 21 % at Λ = 0.25, but
+    only 7 % at Λ = 5:
+
+    >>> s = shortfall_curve(2.0, 0.1, "line-feed")
+    >>> len(s), s[[0, -1]].round(3)
+    (20, array([0.208, 0.07 ]))
+    >>> shortfall_curve(2.0, 0.1, "lund")
+    Traceback (most recent call last):
+        ...
+    ValueError: cause must be 'choked-without-sqrt-k', 'thesis program', 'reference' or 'line-feed'; got 'lund'
+    """
     if cause == "choked-without-sqrt-k":
         clean, guess = design(supply_pressure), design(supply_pressure, film.CHOKED_WITHOUT_SQRT_K)
     elif cause == "thesis program":

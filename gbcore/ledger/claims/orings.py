@@ -146,7 +146,17 @@ CALIBRATION_ERROR = math.hypot(DISPLACEMENT_CALIBRATION, FORCE_CALIBRATION)
 @lru_cache(maxsize=None)
 def energy_vs_bandwidth() -> dict:
     """Summaries of the Monte-Carlo reduction study with reading errors only (cached): viscous O-ring with the
-    worked example's k and c, and the frequency-dependent 60° nitrile of :func:`~gbcore.thesis.oring_tests.support_at`."""
+    worked example's k and c, and the frequency-dependent 60° nitrile of :func:`~gbcore.thesis.oring_tests.support_at`.
+
+    Examples
+    --------
+    With reading errors alone the energy method reads the rubber's damping below the bandwidth method on
+    every one of the 400 synthetic curves, about 26 % below on average:
+
+    >>> r = energy_vs_bandwidth()["rubber"]
+    >>> r["n_reduced"], r["fraction_energy_below"], round(r["ratio_mean"], 2)
+    (400, 1.0, 0.74)
+    """
     w = WORKED_EXAMPLE
     viscous = ViscousSupport(w.stiffness(), w.damping_bandwidth())
     rubber = support_at("nitrile 60")
@@ -161,6 +171,15 @@ def energy_vs_bandwidth_calibrated(calibration_error: float = CALIBRATION_ERROR)
     Both errors scale the amplitudes of one resonance curve by one factor, which the bandwidth
     method (a ratio) does not see and the energy method (absolute force over absolute
     amplitude) does; they enter as :func:`~gbcore.thesis.oring_tests.reduction_error_study`'s per-curve ``force_error``.
+
+    Examples
+    --------
+    With the calibration error the energy estimate of the rubber scatters more than the bandwidth one
+    (coefficients of variation):
+
+    >>> r = energy_vs_bandwidth_calibrated()["rubber"]
+    >>> round(r["energy_cv"], 3), round(r["bandwidth_cv"], 3)
+    (0.084, 0.072)
     """
     w = WORKED_EXAMPLE
     viscous = ViscousSupport(w.stiffness(), w.damping_bandwidth())

@@ -47,7 +47,18 @@ def _groups() -> Groups:
 
 @lru_cache(maxsize=None)
 def calibration(model: str) -> rig.DischargeCalibration:
-    """The C_D calibration of the rig under a model (Table I, room-temperature air)."""
+    """The C_D calibration of the rig under a model (Table I, room-temperature air).
+
+    Examples
+    --------
+    The clean theory needs C_D = 0.73 to meet the four synchronous frequencies measured at 65 psig:
+
+    >>> cal = calibration("reference")
+    >>> round(cal.discharge_coefficient, 3), cal.gauge_psi, round(cal.rms_log_misfit, 4)
+    (0.728, 65.0, 0.0105)
+    >>> cal.measured_hz["nitrile 60"], round(cal.computed_hz["nitrile 60"], 1)
+    (158.0, 158.4)
+    """
     return rig.calibrate_discharge_coefficient(_film_model(model))
 
 

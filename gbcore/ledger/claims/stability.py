@@ -199,7 +199,17 @@ def _cp_over_kp_rows():
 def boundary_ratios(ps: float, model: str) -> dict:
     """Threshold Λ over the same mode's synchronous whirl speed along the C̄p = 0 boundaries.
 
-    The full film's at its traced curves' thresholds on 12 K̄p (its own synchronous whirl at each)."""
+    The full film's at its traced curves' thresholds on 12 K̄p (its own synchronous whirl at each).
+
+    Examples
+    --------
+    At P̄s = 5 the clean theory's thresholds lie at about twice the synchronous whirl speed on both
+    boundaries:
+
+    >>> r = boundary_ratios(5.0, "reference")
+    >>> {label: (round(float(x.min()), 2), round(float(x.max()), 2)) for label, x in r.items()}
+    {'lower': (2.02, 2.5), 'upper': (1.91, 1.97)}
+    """
     if model == "full film":
         return {c["label"]: np.array([lam / ff.synchronous_speeds(ps, k)[c["label"]]
                                       for k, lam in zip(c["kp"], c["lambda"])]) for c in ff.design_curves(ps, 0.0)}

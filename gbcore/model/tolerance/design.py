@@ -57,14 +57,37 @@ NEWTON_ITERATIONS, NEWTON_TOL = 60, 1e-12
 @dataclass(frozen=True)
 class Start:
     """The nominal design's thresholds, from which every design's are continued: (Λ, γ, k) per threshold,
-    k the whirl sense (0 forward, 1 backward); and the nominal design's Λ window (for reference)."""
+    k the whirl sense (0 forward, 1 backward); and the nominal design's Λ window (for reference).
+
+    Examples
+    --------
+    The rig has one forward threshold near Λ = 0.59, γ = 0.25; a rough start is enough, the continuation
+    polishes it:
+
+    >>> from gbcore.model.bearing import Bearing
+    >>> rig = Bearing.from_toml("examples/rig.toml")
+    >>> start = Start(roots=((0.59, 0.25, 0),), lambda_range=(0.033, 1.66))
+    >>> r = evaluate(rig, start)
+    >>> r.path, round(r.onset_lambda, 4), round(r.onset_rpm)
+    ('continued', 0.5864, 35399)
+    """
 
     roots: tuple
     lambda_range: tuple
 
 
 def nominal_start(analysis) -> Start:
-    """The :class:`Start` of a nominal design from its :func:`~gbcore.model.analysis.analyse` result."""
+    """The :class:`Start` of a nominal design from its :func:`~gbcore.model.analysis.analyse` result.
+
+    Examples
+    --------
+    >>> import gbcore
+    >>> start = nominal_start(gbcore.analyse(gbcore.Bearing.from_toml("examples/rig.toml")))
+    >>> [(round(lam, 4), round(gam, 4), k) for lam, gam, k in start.roots]      # one forward threshold
+    [(0.5864, 0.247, 0)]
+    >>> tuple(round(x, 4) for x in start.lambda_range)
+    (0.0331, 1.6566)
+    """
     roots = tuple((float(t.compressibility), float(t.gamma), _st.WHIRL_SENSES.index(t.whirl))
                   for t in analysis.thresholds)
     return Start(roots, tuple(float(x) for x in analysis.lambda_range))
@@ -101,6 +124,17 @@ class DesignResult:
         "continued" (the fast path) or "full" (:func:`~gbcore.model.analysis.analyse`), "failed" when neither could decide.
     error : str
         Why the design failed ("" otherwise).
+
+    Examples
+    --------
+    The rig run at 40,000 rpm, above its onset at 35,399 rpm (no start given: the full search):
+
+    >>> from gbcore.model.bearing import Bearing
+    >>> r = evaluate(Bearing.from_toml("examples/rig.toml").with_(speed_rpm=40000.0))
+    >>> r.path, r.stable, r.onset_mode, round(r.margin_rpm)
+    ('full', False, 'rotor', -4601)
+    >>> dict(zip(RESULT_COLUMNS, r.row()))["thresholds"]
+    1
     """
 
     onset_rpm: float = math.nan

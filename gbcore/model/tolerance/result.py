@@ -47,7 +47,19 @@ RESAMPLES = 200
 
 
 def wilson_interval(k: int, n: int, confidence: float = CONFIDENCE) -> tuple[float, float]:
-    """Wilson's score interval for a binomial fraction k/n."""
+    """Wilson's score interval for a binomial fraction k/n.
+
+    Examples
+    --------
+    No unstable design in 100 still leaves up to 3.7 % possible (95 %); no draws, no interval:
+
+    >>> [round(x, 3) for x in wilson_interval(0, 100)]
+    [0.0, 0.037]
+    >>> [round(x, 3) for x in wilson_interval(5, 100, confidence=0.99)]
+    [0.017, 0.139]
+    >>> wilson_interval(0, 0)
+    (nan, nan)
+    """
     if n <= 0:
         return (math.nan, math.nan)
     from scipy.stats import norm
@@ -61,7 +73,20 @@ def wilson_interval(k: int, n: int, confidence: float = CONFIDENCE) -> tuple[flo
 
 def sobol_indices(problem: dict, y: np.ndarray, seed: int) -> dict:
     """S1 and ST with their confidence half-widths for each quantity of a SALib problem, from outputs ``y`` in
-    SALib's Saltelli order (second-order indices not computed): {name: {"S1", "S1_conf", "ST", "ST_conf"}}."""
+    SALib's Saltelli order (second-order indices not computed): {name: {"S1", "S1_conf", "ST", "ST_conf"}}.
+
+    Examples
+    --------
+    An output 3 x₁ + x₂ of two factors with the same spread: x₁ carries 9/10 of the variance:
+
+    >>> from gbcore.model.tolerance.spec import Tolerance
+    >>> from gbcore.model.tolerance.sampling import factors, problem
+    >>> tol = (Tolerance("clearance", "uniform", 0.1), Tolerance("support_damping", "uniform", 0.1))
+    >>> x = factors(tol, samples=64, seed=0)
+    >>> s = sobol_indices(problem(tol), 3.0 * x[:, 0] + x[:, 1], seed=0)
+    >>> {k: (round(v["S1"], 2), round(v["ST"], 2)) for k, v in s.items()}
+    {'clearance': (0.9, 0.9), 'support_damping': (0.1, 0.1)}
+    """
     from SALib.analyze import sobol
 
     res = sobol.analyze(problem, np.asarray(y, float), calc_second_order=False, num_resamples=RESAMPLES,
@@ -110,6 +135,26 @@ class StudyResult:
         The nominal design's first onset and verdict.
     frame : pandas.DataFrame
         Every design: sample index, factors and results (:func:`.study.design_frame`).
+
+    Examples
+    --------
+    A study's result formed by :func:`summarise` from made-up designs (one toleranced clearance; the
+    tightest clearances show no onset up to 100,000 rpm):
+
+    >>> import numpy as np, pandas as pd
+    >>> from gbcore.model.tolerance.spec import Tolerance
+    >>> from gbcore.model.tolerance.sampling import factors, problem
+    >>> tol = (Tolerance("clearance", "uniform", 0.1),)
+    >>> x = factors(tol, samples=4, seed=0)
+    >>> onset = np.where(x[:, 0] < 0.96, np.nan, 33000.0 / x[:, 0] ** 2)
+    >>> frame = pd.DataFrame({"sample": np.arange(12), "f_clearance": x[:, 0], "onset_rpm": onset,
+    ...                       "searched_to_rpm": 100000.0, "stable": list(~(onset < 30000.0)),
+    ...                       "path": "continued", "error": ""})
+    >>> r = summarise(frame, tol, problem(tol), 4, 0, "made-up rig", 30000.0, {})
+    >>> r.designs, r.draws, len(r.draws_frame()), r.censored
+    (12, 8, 8, 2)
+    >>> r.as_dict()["onset_quantiles"]["p95"]          # among the censored draws
+    {'rpm': None, 'at_least_rpm': 100000.0}
     """
 
     title: str
@@ -163,7 +208,33 @@ def _quantiles(onset: np.ndarray, searched: np.ndarray) -> dict:
 
 def summarise(frame, tolerances, problem: dict, samples: int, seed: int, title: str, operating_rpm: float,
               nominal: dict) -> StudyResult:
-    """The statistics of a complete study from its designs' results (a DataFrame indexed by sample, in order)."""
+    """The statistics of a complete study from its designs' results (a DataFrame indexed by sample, in order).
+
+    Examples
+    --------
+    Made-up designs of one toleranced clearance, four Saltelli groups of three (A, AB_1, B); the onset
+    falls as the clearance opens:
+
+    >>> import numpy as np, pandas as pd
+    >>> from gbcore.model.tolerance.spec import Tolerance
+    >>> from gbcore.model.tolerance.sampling import factors, problem
+    >>> tol = (Tolerance("clearance", "uniform", 0.1),)
+    >>> x = factors(tol, samples=4, seed=0)
+    >>> onset = 33000.0 / x[:, 0] ** 2
+    >>> frame = pd.DataFrame({"sample": np.arange(12), "f_clearance": x[:, 0], "onset_rpm": onset,
+    ...                       "searched_to_rpm": 100000.0, "stable": list(onset > 30000.0),
+    ...                       "path": "continued", "error": ""})
+    >>> r = summarise(frame, tol, problem(tol), 4, 0, "made-up rig", 30000.0, {})
+    >>> r.draws, r.unstable, [round(p, 3) for p in r.unstable_ci], round(r.onset_quantiles["p50"]["rpm"])
+    (8, 2, [0.071, 0.591], 31917)
+
+    A failed design is counted with its reason, and its Saltelli group is left out of the indices:
+
+    >>> frame.loc[6, ["path", "error"]] = ["failed", "ValueError: the film cannot carry the load"]
+    >>> r = summarise(frame, tol, problem(tol), 4, 0, "made-up rig", 30000.0, {})
+    >>> r.failed, r.draws, r.sobol_groups, r.failed_samples
+    (1, 7, 3, ((6, 'ValueError: the film cannot carry the load'),))
+    """
     n = len(frame)
     ok = frame["path"].to_numpy() != "failed"
     base = base_rows(n, tolerances)

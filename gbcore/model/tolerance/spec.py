@@ -78,6 +78,17 @@ class Tolerance:
         relative_sd (normal) or relative_half_width (uniform).
     truncate_sd : float or None
         The normal's truncation, in standard deviations.
+
+    Examples
+    --------
+    A clearance within 2 % (one standard deviation), truncated at three, and a damping within ±30 %:
+
+    >>> t = Tolerance("clearance", "normal", 0.02, 3.0)
+    >>> t.low, t.high, t.salib()
+    (0.94, 1.06, ('truncnorm', [0.94, 1.06, 1.0, 0.02]))
+    >>> u = Tolerance("support_damping", "uniform", 0.3)
+    >>> u.salib(), u.as_dict()
+    (('unif', [0.7, 1.3]), {'distribution': 'uniform', 'relative_half_width': 0.3})
     """
 
     key: str
@@ -120,6 +131,23 @@ def parse_tolerances(table: dict, nominal: Bearing | None = None) -> tuple[Toler
 
     With ``nominal``, the bearing at both ends of every range is built, so that a range that reaches a
     non-physical value is refused here, naming the key.
+
+    Examples
+    --------
+    >>> tol = parse_tolerances({
+    ...     "clearance": {"distribution": "normal", "relative_sd": 0.02, "truncate_sd": 3.0},
+    ...     "support_damping": {"distribution": "uniform", "relative_half_width": 0.3}})
+    >>> [(t.key, t.low, t.high) for t in tol]
+    [('clearance', 0.94, 1.06), ('support_damping', 0.7, 1.3)]
+
+    On the rig, whose C_D is 0.6, a C_D within ±80 % would reach 1.08:
+
+    >>> from gbcore import Bearing
+    >>> rig = Bearing.from_toml("examples/rig.toml")
+    >>> parse_tolerances({"discharge_coefficient": {"distribution": "uniform", "relative_half_width": 0.8}}, rig)
+    Traceback (most recent call last):
+    ...
+    ValueError: tolerances.discharge_coefficient: at 1.8 × the nominal value the bearing is non-physical: discharge_coefficient C_D must be a number in (0, 1]; got 1.08
     """
     if not isinstance(table, dict) or not table:
         raise ValueError("tolerances: the table must name at least one quantity "
@@ -168,7 +196,21 @@ def parse_tolerances(table: dict, nominal: Bearing | None = None) -> tuple[Toler
 
 
 def apply_factors(nominal: Bearing, tolerances, factors) -> Bearing:
-    """The design with each toleranced quantity of ``nominal`` multiplied by its factor (validated again)."""
+    """The design with each toleranced quantity of ``nominal`` multiplied by its factor (validated again).
+
+    Examples
+    --------
+    The rig with a clearance 5 % wide of nominal and its O-rings' damping 20 % low:
+
+    >>> from gbcore import Bearing
+    >>> rig = Bearing.from_toml("examples/rig.toml")
+    >>> tol = (Tolerance("clearance", "normal", 0.02, 3.0), Tolerance("support_damping", "uniform", 0.3))
+    >>> d = apply_factors(rig, tol, (1.05, 0.8))
+    >>> round(d.clearance / rig.clearance, 6), round(float(d.support.damping / rig.support.damping), 6)
+    (1.05, 0.8)
+    >>> bool(d.support.stiffness == rig.support.stiffness)        # not toleranced: unchanged
+    True
+    """
     kw, support = {}, {}
     for t, f in zip(tolerances, factors):
         if t.key == "feed_hole_diameter" and nominal.feed_hole_diameter is None:
@@ -188,6 +230,19 @@ def load_study_file(path) -> tuple[Bearing, tuple[Tolerance, ...]]:
 
     The bearing is read as :meth:`~gbcore.model.bearing.Bearing.from_toml` reads it (the ``[tolerances]`` table aside); it
     needs an operating speed (``[operation] speed``), at which the study gives its verdict.
+
+    Examples
+    --------
+    >>> nominal, tolerances = load_study_file("examples/rig-tolerances.toml")
+    >>> nominal.speed_rpm, [(t.key, t.distribution) for t in tolerances[:3]]
+    (30000.0, [('clearance', 'normal'), ('supply_pressure', 'normal'), ('discharge_coefficient', 'uniform')])
+
+    A design file without a ``[tolerances]`` table is not a study:
+
+    >>> load_study_file("examples/rig.toml")
+    Traceback (most recent call last):
+    ...
+    ValueError: examples/rig.toml: tolerances: the file has no [tolerances] table
     """
     p = Path(path)
     try:

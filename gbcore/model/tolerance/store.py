@@ -37,12 +37,43 @@ SPEC_FILE = "study.json"
 
 
 def study_id(spec: dict) -> str:
-    """The SHA-256 of a study's spec (canonical JSON)."""
+    """The SHA-256 of a study's spec (canonical JSON).
+
+    Examples
+    --------
+    >>> i = study_id({"samples": 8, "seed": 0})
+    >>> len(i), i == study_id({"samples": 8, "seed": 1})       # 64 hex digits; another seed, another study
+    (64, False)
+    """
     return hashlib.sha256(json.dumps(spec, sort_keys=True, ensure_ascii=True).encode()).hexdigest()
 
 
 class ChunkStore:
-    """The chunk files of one study in a directory (created if missing)."""
+    """The chunk files of one study in a directory (created if missing).
+
+    Examples
+    --------
+    A chunk of three designs written and read back; the directory then refuses another study:
+
+    >>> import pathlib, tempfile
+    >>> import numpy as np, pandas as pd
+    >>> frame = pd.DataFrame({"sample": np.arange(3), "f_clearance": [0.98, 1.01, 1.02],
+    ...                       "onset_rpm": [35900.0, 35100.0, 34800.0]})
+    >>> expected = {0: (np.arange(3), frame[["f_clearance"]].to_numpy())}
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     store = ChunkStore(d, {"samples": 2, "seed": 0})
+    ...     store.write(0, frame)
+    ...     held = ChunkStore(d, {"samples": 2, "seed": 0}).read(expected)   # a second run of the same study
+    ...     files = sorted(p.name for p in pathlib.Path(d).iterdir())
+    ...     try:
+    ...         ChunkStore(d, {"samples": 4, "seed": 0})
+    ...     except ValueError as exc:
+    ...         refused = str(exc).split(" (")[0].replace(d, "DIR")
+    >>> files, held[0]["onset_rpm"].tolist()
+    (['chunk-000000.parquet', 'study.json'], [35900.0, 35100.0, 34800.0])
+    >>> refused
+    "--out 'DIR' holds another study"
+    """
 
     def __init__(self, directory, spec: dict):
         self.dir = Path(directory)

@@ -50,7 +50,26 @@ DEFAULT_CHUNK_GROUPS = 64
 
 def design_frame(nominal, tolerances, start, first: int, x: np.ndarray):
     """The results of designs ``first`` ... ``first + len(x) − 1`` (their factors ``x``) as a DataFrame:
-    the sample index, one ``f_<quantity>`` column per factor, and :data:`.design.RESULT_COLUMNS`."""
+    the sample index, one ``f_<quantity>`` column per factor, and :data:`.design.RESULT_COLUMNS`.
+
+    This is one chunk of a study, as a Dask task runs it.
+
+    Examples
+    --------
+    The first Saltelli group's A design and its AB_1 and AB_2 (clearance, then supply pressure, taken
+    from B) on the rig under tolerance:
+
+    >>> from gbcore.model.analysis import analyse
+    >>> from gbcore.model.tolerance.design import nominal_start
+    >>> from gbcore.model.tolerance.sampling import factors
+    >>> nominal, tol = load_study_file("examples/rig-tolerances.toml")
+    >>> start = nominal_start(analyse(nominal, synchronous=False))
+    >>> frame = design_frame(nominal, tol, start, 0, factors(tol, samples=2, seed=0)[:3])
+    >>> frame[["sample", "f_clearance", "f_supply_pressure"]].round(3).to_numpy().tolist()
+    [[0.0, 1.021, 1.044], [1.0, 1.003, 1.044], [2.0, 1.021, 0.994]]
+    >>> frame["onset_rpm"].round(-1).tolist(), frame["path"].tolist()
+    ([34470.0, 35220.0, 33530.0], ['continued', 'continued', 'continued'])
+    """
     import pandas as pd
 
     rows = []

@@ -20,7 +20,16 @@ __all__ = ["WarmKernels", "warm"]
 
 
 def warm() -> bool:
-    """Load the compiled film kernel in this process (once; later calls return at once)."""
+    """Load the compiled film kernel in this process (once; later calls return at once).
+
+    Examples
+    --------
+    >>> from gbcore.theory import film
+    >>> warm()
+    True
+    >>> film._kernel().__name__          # the module of compiled kernels, now loaded in this process
+    'gbcore.theory.film_kernel'
+    """
     from ...theory import film
 
     film._kernel()
@@ -28,7 +37,24 @@ def warm() -> bool:
 
 
 class WarmKernels(WorkerPlugin):
-    """A Dask worker plugin: each worker loads the compiled kernels once, as it starts."""
+    """A Dask worker plugin: each worker loads the compiled kernels once, as it starts.
+
+    Registered with a client (``client.register_plugin(WarmKernels())``), its ``setup`` runs on every
+    worker.
+
+    Examples
+    --------
+    Called here as a worker would call it, as it starts:
+
+    >>> from distributed.diagnostics.plugin import WorkerPlugin
+    >>> from gbcore.theory import film
+    >>> plugin = WarmKernels()
+    >>> plugin.name, isinstance(plugin, WorkerPlugin)
+    ('gbcore-warm-kernels', True)
+    >>> plugin.setup(worker=None)
+    >>> film._kernel_module is not None
+    True
+    """
 
     name = "gbcore-warm-kernels"
 

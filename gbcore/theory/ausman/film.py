@@ -64,6 +64,18 @@ def film_force(eps_x, eps_y, A, B, form: str = "paper"):
     Returns
     -------
     (W_x, W_y) : tuple of float or arrays
+
+    Examples
+    --------
+    Both forms give the same force; only the regular one holds at the concentric position:
+
+    >>> from gbcore.theory.ausman.film import film_force
+    >>> wx, wy = film_force(0.3, 0.2, A=-0.1, B=0.05)
+    >>> round(float(wx), 4), round(float(wy), 4)
+    (-0.113, -0.1357)
+    >>> wx, wy = film_force(0.0, 0.0, A=-0.1, B=0.05, form="regular")
+    >>> round(float(wx), 4), round(float(wy), 4)
+    (0.05, -0.025)
     """
     ex, ey, A, B = (np.asarray(v, dtype=float) for v in (eps_x, eps_y, A, B))
     e2 = ex**2 + ey**2
@@ -91,6 +103,15 @@ def film_force_quadrature(eps_x: float, eps_y: float, A: float, B: float, n: int
     W = −(1/2π) ∮ P (cos θ, sin θ) dθ with ψ = 1 + A cos θ + B sin θ and
     h = 1 − ε_x cos θ − ε_y sin θ; the trapezium rule on a periodic integrand converges
     geometrically.  An independent check of :func:`film_force` (notes §13.1).
+
+    Examples
+    --------
+    >>> from gbcore.theory.ausman.film import film_force, film_force_quadrature
+    >>> wx, wy = film_force_quadrature(0.3, 0.2, A=-0.1, B=0.05, n=64)
+    >>> round(wx, 4), round(wy, 4)
+    (-0.113, -0.1357)
+    >>> [round(float(w), 4) for w in film_force(0.3, 0.2, -0.1, 0.05)]
+    [-0.113, -0.1357]
     """
     n = check_integer("n", n, low=8)
     th = 2.0 * np.pi * np.arange(n) / n
@@ -106,6 +127,15 @@ def load_from_eccentricity(eps, H):
 
     Closed form of (25)-(26) with A0, B0 from (21)-(22) (notes §6):
     F0 = ε0 H √(H² + E0²) / (E0 (1+E0)(1+H²)), E0 = √(1−ε0²).  Dimensionless.
+
+    Examples
+    --------
+    The load grows without bound as the journal approaches the bearing:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.ausman.film import load_from_eccentricity
+    >>> np.round(load_from_eccentricity([0.1, 0.5, 0.9], 1.0), 4)
+    array([0.0355, 0.2046, 0.7843])
     """
     eps = np.asarray(eps, dtype=float)
     H = np.asarray(H, dtype=float)
@@ -130,6 +160,13 @@ class JournalPosition:
         tan φ0 = E0/H.
     eps_x, eps_y, A0, B0 : float or ndarray
         Components of ε0 and the constant ph amplitudes of (21)-(22).
+
+    Examples
+    --------
+    >>> from gbcore.theory.ausman.film import journal_position
+    >>> j = journal_position(load_parameter=0.1, compressibility=1.0)
+    >>> round(float(j.attitude_deg), 2), round(j.eps_x, 4), round(j.eps_y, 4)
+    (43.9, 0.1961, 0.1887)
     """
 
     load_parameter: float
@@ -201,6 +238,18 @@ def journal_position(load_parameter: float, compressibility) -> JournalPosition:
     Returns
     -------
     JournalPosition
+
+    Examples
+    --------
+    As the speed rises the journal moves towards the centre and the attitude angle closes:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.ausman.film import journal_position, load_from_eccentricity
+    >>> j = journal_position(0.1, [0.5, 1.0, 4.0])
+    >>> np.round(j.eccentricity, 4), np.round(j.attitude_deg, 2)
+    (array([0.418 , 0.2721, 0.2002]), array([61.17, 43.9 , 13.76]))
+    >>> round(float(load_from_eccentricity(j.eccentricity[1], 1.0)), 6)
+    0.1
     """
     F0 = check_number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
     H = _h_array("compressibility", compressibility)
@@ -229,6 +278,14 @@ def film_partials(eps_x, eps_y, H):
     Returns
     -------
     dict with keys ``"xex", "xey", "yex", "yey", "xA", "xB", "yA", "yB"`` (x-force by ε_x, ...).
+
+    Examples
+    --------
+    >>> from gbcore.theory.ausman.film import film_partials, journal_position
+    >>> j = journal_position(0.1, 1.0)
+    >>> d = film_partials(j.eps_x, j.eps_y, 1.0)
+    >>> round(float(d["xex"]), 4), round(float(d["yey"]), 4), round(float(d["xey"]), 4)
+    (-0.5512, -0.5296, -0.0204)
     """
     ex, ey, H = (np.asarray(v, dtype=float) for v in (eps_x, eps_y, H))
     E = _E(ex**2 + ey**2)
@@ -251,6 +308,13 @@ class FilmCoefficients:
     W_xt = G1 A_t + G2 B_t + G3 A_t' + G4 B_t',  W_yt = G5 A_t + G6 B_t + G4 A_t' + G7 B_t'
     (units π D L p_a; primes d/dτ, τ = ω t).  The numbering is the reconstruction's **[interp.]**:
     compare polynomials or roots, not G's by index, against another implementation.
+
+    Examples
+    --------
+    >>> from gbcore.theory.ausman.film import perturbation_coefficients
+    >>> c = perturbation_coefficients(0.1, 1.0)
+    >>> round(c.steady.eccentricity, 4), len(c.as_tuple()), round(c.G3, 4)
+    (0.2721, 7, 1.1023)
     """
 
     steady: JournalPosition
@@ -273,6 +337,13 @@ def perturbation_coefficients(load_parameter: float, compressibility) -> FilmCoe
     G1 = W_x,A − W_x,εx + H W_x,εy,  G2 = W_x,B − H W_x,εx − W_x,εy,  G3 = −2H W_x,εx,
     G4 = −2H W_x,εy,  G5 = W_y,A − W_y,εx + H W_y,εy,  G6 = W_y,B − H W_y,εx − W_y,εy,
     G7 = −2H W_y,εy.  Dimensionless (paper groups).
+
+    Examples
+    --------
+    >>> from gbcore.theory.ausman.film import perturbation_coefficients
+    >>> c = perturbation_coefficients(load_parameter=0.1, compressibility=1.0)
+    >>> [round(g, 4) for g in c.as_tuple()]
+    [0.0108, 0.5616, 1.1023, 0.0408, -0.5192, 0.0308, 1.0592]
     """
     s = journal_position(load_parameter, compressibility)
     H = np.asarray(s.compressibility, dtype=float)
@@ -306,6 +377,14 @@ def dynamic_impedance(load_parameter: float, compressibility: float, sigma: comp
     𝒵 = 𝒢(σ) ℰ(σ)⁻¹ with 𝒢 from G1...G7 and ℰ from (23)-(24).  Units π D L p_a per unit ε.
     As ε0 → 0 it tends to the isotropic classical first-order result
     (:func:`small_eccentricity_impedance`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.ausman.film import dynamic_impedance
+    >>> np.round(dynamic_impedance(0.1, 1.0, sigma=0.5j), 4)
+    array([[-0.2372-0.108j , -0.1184+0.206j ],
+           [ 0.0895-0.2097j, -0.2201-0.0999j]])
     """
     c = perturbation_coefficients(load_parameter, compressibility)
     Gm, Em = _film_blocks(c.as_tuple(), float(compressibility), complex(sigma))
@@ -317,6 +396,18 @@ def small_eccentricity_impedance(compressibility, sigma):
 
     W_x + i W_y = z (ε_x + i ε_y) with z = −½ (2Hσ − iH)/(1 + 2Hσ − iH); units π D L p_a.
     Zero at σ = i/2: the unloaded bearing is neutral at exactly half-speed whirl.
+
+    Examples
+    --------
+    The loaded film's impedance tends to it as the load vanishes (z = Z_xx + i Z_yx):
+
+    >>> import numpy as np
+    >>> from gbcore.theory.ausman.film import dynamic_impedance, small_eccentricity_impedance
+    >>> complex(small_eccentricity_impedance(1.0, 0.25j)), complex(small_eccentricity_impedance(1.0, 0.5j))
+    ((-0.1+0.2j), 0j)
+    >>> Z = dynamic_impedance(1e-6, 1.0, 0.25j)
+    >>> complex(np.round(Z[0, 0] + 1j * Z[1, 0], 4))
+    (-0.1+0.2j)
     """
     H = np.asarray(compressibility, dtype=float)
     s = np.asarray(sigma, dtype=complex)

@@ -52,6 +52,15 @@ def bairstow(coeffs, tol: float = 1e-14, max_iter: int = 500, max_restarts: int 
     ValueError
         If a quadratic factor does not converge after ``max_restarts`` starts (the degree left
         and the last residual are named).
+
+    Examples
+    --------
+    The cube roots of unity, x³ − 1 = 0:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.ausman.roots import bairstow
+    >>> np.round(bairstow([1.0, 0.0, 0.0, -1.0]), 4)
+    array([-0.5+0.866j, -0.5-0.866j,  1. +0.j   ])
     """
     a = np.asarray(coeffs, dtype=float)
     if a.ndim != 1 or a.size < 2 or a[0] == 0 or not np.all(np.isfinite(a)):
@@ -128,6 +137,20 @@ def roots(system: WhirlSystem, compressibility, method: str = "companion") -> np
     Returns
     -------
     ndarray (complex), shape (degree,) or (nH, degree).  Dimensionless.
+
+    Examples
+    --------
+    A rigidly supported bearing at H = 1: every root is damped (stable), and the least damped
+    one whirls at about half the rotor speed; the three methods agree:
+
+    >>> from gbcore.theory.ausman.system import WhirlSystem
+    >>> from gbcore.theory.ausman.roots import roots
+    >>> s = WhirlSystem("translatory", load_parameter=0.2, inertia_parameter=0.1)
+    >>> r = roots(s, 1.0)
+    >>> r.shape, round(float(r.real.max()), 4), round(float(abs(r[r.real.argmax()].imag)), 4)
+    ((6,), -0.0451, 0.5034)
+    >>> [round(float(roots(s, 1.0, method=m).real.max()), 4) for m in ("state_space", "bairstow")]
+    [-0.0451, -0.0451]
     """
     scalar = np.ndim(compressibility) == 0
     if method == "companion":

@@ -59,6 +59,19 @@ class WhirlSystem:
         reconstruction; it stiffens forward precession.  ``"reversed"``: the opposite coupling sign,
         the one that reproduces the paper's "destabilising" statement about Fig. 8.
         Not physical for this film; a named option for the comparison only.
+
+    Examples
+    --------
+    A flexible support raises the order of the polynomial from 6 to 10; the conical problem maps
+    onto the translatory one with its groups multiplied by 12:
+
+    >>> from gbcore.theory.ausman.system import WhirlSystem
+    >>> rigid = WhirlSystem("translatory", load_parameter=0.2, inertia_parameter=0.1)
+    >>> flexible = rigid.with_(mass_ratio=1.0, stiffness=1.0, damping=0.5)
+    >>> rigid.degree, flexible.degree, flexible.rigid
+    (6, 10, False)
+    >>> [round(v, 4) for v in flexible.with_(mode="conical").equivalent_translatory()]
+    [1.2, 1.0, 12.0, 6.0, 0.0]
     """
 
     mode: str
@@ -165,6 +178,19 @@ def polynomial_matrix(system: WhirlSystem, compressibility: float, sigma: comple
 
     Columns (A1, B1, C1, D1); 4×4 for a flexible support, 2×2 (A1, B1) for a rigid one.
     Dimensionless (paper groups).
+
+    Examples
+    --------
+    The matrix is singular at a root σ of the characteristic polynomial:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.ausman import WhirlSystem, polynomial_matrix, roots
+    >>> s = WhirlSystem("translatory", load_parameter=0.2, inertia_parameter=0.1)
+    >>> polynomial_matrix(s, 1.0, 0.5j).shape
+    (2, 2)
+    >>> sigma = roots(s, 1.0)[0]
+    >>> round(float(abs(np.linalg.det(polynomial_matrix(s, 1.0, sigma)))), 8)
+    0.0
     """
     _, P, K, Q, S = _blocks(system, compressibility)
     s = complex(sigma)
@@ -191,6 +217,16 @@ def characteristic_polynomial(system: WhirlSystem, compressibility) -> np.ndarra
     Returns
     -------
     ndarray, shape (11,) or (7,) for scalar H, else (nH, 11) / (nH, 7).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.ausman.system import WhirlSystem, characteristic_polynomial
+    >>> s = WhirlSystem("translatory", load_parameter=0.2, inertia_parameter=0.1)
+    >>> np.round(characteristic_polynomial(s, 1.0), 4)
+    array([0.04  , 0.04  , 0.5524, 0.3028, 1.8835, 0.2182, 0.4403])
+    >>> characteristic_polynomial(s.with_(mass_ratio=1.0, stiffness=1.0), [1.0, 2.0]).shape
+    (2, 11)
     """
     scalar = np.ndim(compressibility) == 0
     H, P, K, Q, S = _blocks(system, compressibility)
@@ -211,6 +247,17 @@ def state_matrix(system: WhirlSystem, compressibility) -> np.ndarray:
     State (A, A', A'', B, B', B'', C, C', D, D') (the first six for a rigid support); primes are
     d/dτ.  The eigenvalues are the roots σ of the characteristic polynomial; they need no
     determinant expansion, hence an independent check.  Dimensionless.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.ausman.system import WhirlSystem, state_matrix
+    >>> s = WhirlSystem("translatory", load_parameter=0.2, inertia_parameter=0.1)
+    >>> A = state_matrix(s, 1.0)
+    >>> A.shape, round(float(np.linalg.eigvals(A).real.max()), 4)
+    ((6, 6), -0.0451)
+    >>> state_matrix(s.with_(mass_ratio=1.0, stiffness=1.0), 1.0).shape
+    (10, 10)
     """
     scalar = np.ndim(compressibility) == 0
     H, P, K, Q, S = _blocks(system, compressibility)

@@ -33,6 +33,17 @@ def track_roots(system: WhirlSystem, h_grid) -> np.ndarray:
     Successive root sets are matched by minimum total distance in the complex plane (Hungarian
     assignment, :func:`scipy.optimize.linear_sum_assignment`), so that a zone belongs to a root
     branch and not to max Re σ.  Returns a complex array of shape (len(h_grid), degree).
+
+    Examples
+    --------
+    Column 4 of the rigidly supported bearing is the branch that turns unstable as H rises:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.ausman import WhirlSystem, track_roots
+    >>> s = WhirlSystem("translatory", load_parameter=0.2, inertia_parameter=0.1)
+    >>> r = track_roots(s, np.geomspace(0.2, 16.0, 40))
+    >>> r.shape, bool(r[0, 4].real < 0.0 < r[-1, 4].real)
+    ((40, 6), True)
     """
     h = _h_array("h_grid", h_grid)
     if h.ndim != 1 or h.size < 2 or np.any(np.diff(h) <= 0):
@@ -68,6 +79,16 @@ class WhirlZone:
         Column of :func:`track_roots` the zone lives on.
     peak_growth : float
         Largest Re σ of the branch inside the zone on the scan grid.
+
+    Examples
+    --------
+    >>> from gbcore.theory.ausman import WhirlSystem, whirl_zones
+    >>> s = WhirlSystem("translatory", 0.2, 0.1, mass_ratio=1.0, stiffness=1.0, damping=0.5)
+    >>> z = whirl_zones(s, n=40)[0]
+    >>> round(z.onset, 3), round(z.cessation, 3), round(z.whirl_onset, 3), z.branch
+    (1.705, 6.245, 0.499, 8)
+    >>> round(z.as_dict()["sleeve_share_onset"], 4)
+    0.005
     """
 
     onset: float | None
@@ -117,6 +138,16 @@ def sleeve_energy_share(system: WhirlSystem, compressibility: float, sigma: comp
     (C1, D1) and the rotor's absolute motion (C1 + ε_x1, D1 + ε_y1) with ε from (23)-(24); with
     masses m' and 1 (translatory) or inertias I' and 1 (conical):
     share = :math:`m' |C, D|^2 / (m' |C, D|^2 + |C + ε_x, D + ε_y|^2)`.  None for a rigid support.  Dimensionless.
+
+    Examples
+    --------
+    At the onset of the first zone (σ = i × whirl ratio) the rotor moves and the sleeve hardly does:
+
+    >>> from gbcore.theory.ausman import WhirlSystem, sleeve_energy_share, whirl_zones
+    >>> s = WhirlSystem("conical", 0.2, 0.0858, mass_ratio=0.1, stiffness=0.0225, damping=0.0027)
+    >>> z = whirl_zones(s, n=40, energy=False)[0]
+    >>> round(sleeve_energy_share(s, z.onset, 1j * z.whirl_onset), 4)
+    0.0071
     """
     if system.rigid:
         return None
@@ -154,6 +185,15 @@ def whirl_zones(system: WhirlSystem, h_range=DEFAULT_H_RANGE, n: int = 240,
     Returns
     -------
     list of WhirlZone
+
+    Examples
+    --------
+    A flexibly supported bearing with a rotor-mode zone that closes again at higher speed:
+
+    >>> from gbcore.theory.ausman import WhirlSystem, whirl_zones
+    >>> s = WhirlSystem("translatory", 0.2, 0.1, mass_ratio=1.0, stiffness=1.0, damping=0.5)
+    >>> [(round(z.onset, 3), round(z.cessation, 3)) for z in whirl_zones(s, (0.2, 16.0), n=40)]
+    [(1.705, 6.245)]
     """
     lo, hi = check_range("h_range", h_range)
     n = check_integer("n", n, low=20)
@@ -207,6 +247,15 @@ def rigid_onset(system: WhirlSystem, h_range=DEFAULT_H_RANGE, n: int = 160) -> f
     """Lowest whirl onset H of the rigidly supported bearing (support fields ignored).
 
     Returns None if the bearing is stable over the whole range.
+
+    Examples
+    --------
+    The support of ``s`` is ignored: this is the onset of the same bearing held rigidly.
+
+    >>> from gbcore.theory.ausman import WhirlSystem, rigid_onset
+    >>> s = WhirlSystem("translatory", 0.2, 0.1, mass_ratio=1.0, stiffness=1.0, damping=0.5)
+    >>> round(rigid_onset(s, n=40), 3)
+    1.755
     """
     rig = system.with_(stiffness=None)
     zs = [z for z in whirl_zones(rig, h_range, n, energy=False) if z.onset is not None]
@@ -228,6 +277,23 @@ class StabilityMap:
     h_range : (float, float)
     zones : tuple of tuple of list[WhirlZone]
         ``zones[i][j]`` for ``damping[i]``, ``stiffness[j]``.
+
+    Examples
+    --------
+    Two support stiffnesses at one damping; :meth:`boundaries` gives the onset and cessation of the
+    lower (rotor-mode) and upper (bearing-mode) zones over stiffness, NaN where there is none:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.ausman import WhirlSystem, stability_map
+    >>> base = WhirlSystem("conical", 0.2, 0.0858, mass_ratio=0.1, stiffness=0.0225, damping=0.0027)
+    >>> m = stability_map.uncached(base, [0.0225, 1.0], [0.0027], n=40)
+    >>> m.stable_everywhere
+    array([[False, False]])
+    >>> np.round(m.boundaries(0), 3)
+    array([[ 0.532,  0.598],
+           [ 5.945,    nan],
+           [ 3.813,    nan],
+           [10.376,    nan]])
     """
 
     base: WhirlSystem
@@ -265,6 +331,16 @@ def classify_zones(zones: list[WhirlZone]):
     onset below one half), *upper* the earliest whose mode is a bearing mode (share of one half
     or more); either may be None.  Without sleeve shares (``energy=False`` or a
     rigid support) the zones are taken in order of onset.
+
+    Examples
+    --------
+    >>> from gbcore.theory.ausman import WhirlSystem, classify_zones, whirl_zones
+    >>> s = WhirlSystem("conical", 0.2, 0.0858, mass_ratio=0.1, stiffness=0.0225, damping=0.0027)
+    >>> lower, upper = classify_zones(whirl_zones(s, n=40))
+    >>> round(lower.onset, 3), round(lower.sleeve_share_onset, 3)
+    (0.532, 0.007)
+    >>> round(upper.onset, 3), round(upper.sleeve_share_onset, 3)
+    (3.813, 0.992)
     """
     if not zones:
         return None, None
@@ -291,6 +367,18 @@ def stability_map(base: WhirlSystem, stiffness_values, damping_values, h_range=D
         H grid per system (see :func:`whirl_zones`).
     energy : bool
         Compute sleeve energy shares (needed to tell the upper zone apart).
+
+    Examples
+    --------
+    ``stability_map.uncached`` computes without reading or writing the disk cache.  The soft
+    support gives a rotor-mode and a bearing-mode zone; the stiff one behaves nearly as the rigid
+    support, whose onset is at H = 0.6:
+
+    >>> from gbcore.theory.ausman import WhirlSystem, stability_map
+    >>> base = WhirlSystem("conical", 0.2, 0.0858, mass_ratio=0.1, stiffness=0.0225, damping=0.0027)
+    >>> m = stability_map.uncached(base, [0.0225, 1.0], [0.0027], n=40)
+    >>> [round(z.onset, 3) for z in m.zones[0][0]], [round(z.onset, 3) for z in m.zones[0][1]]
+    ([0.532, 3.813], [0.598, 8.896])
     """
     k = np.atleast_1d(np.asarray(stiffness_values, dtype=float))
     c = np.atleast_1d(np.asarray(damping_values, dtype=float))

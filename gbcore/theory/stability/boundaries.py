@@ -59,6 +59,19 @@ class BoundaryCurve:
         Why the trace stopped at each end: "domain" (left the K̄_p, Λ or γ
         window) or "gap" (the corrector failed; the map has a gap there, and
         plotting must not draw through it).
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> curve = trace_boundaries(film, 524.9, 0.1, support_damping=10.0, kp_range=(8.0, 12.0),
+    ...                          lambda_range=(0.8, 1.2), gamma_range=(0.3, 0.6), n_seeds=1)[0]
+    >>> curve.whirl, curve.label, curve.ends, sorted(set(curve.kind.tolist()))
+    ('forward', 'lower', ('domain', 'domain'), ['onset'])
+    >>> row = curve.as_rows()[0]
+    >>> row["cp"], row["mode"], round(row["kp"], 2), round(row["lambda"], 4)
+    (10.0, 'rotor', 12.04, 0.9637)
     """
 
     support_damping: float
@@ -107,6 +120,16 @@ class BoundaryMap:
     """The traced boundaries at one C̄_p, and the places the search could not resolve.
 
     Iterating over it (or indexing it) gives the :class:`BoundaryCurve` objects.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> found = trace_boundaries(film, 524.9, 0.1, support_damping=10.0, kp_range=(8.0, 12.0),
+    ...                          lambda_range=(0.8, 1.2), gamma_range=(0.3, 0.6), n_seeds=1)
+    >>> len(found), found.unresolved, [curve.whirl for curve in found]
+    (1, (), ['forward'])
     """
 
     curves: tuple
@@ -263,6 +286,22 @@ def trace_boundaries(film: LoadedFilm, rotor_mass: float, mass_ratio: float, sup
         Iterable over the :class:`BoundaryCurve` objects; ``.unresolved``
         lists the speed lines whose threshold search did not converge
         somewhere (where, and why), which a plot must mark.
+
+    Examples
+    --------
+    The boundary at C̄p = 10 crosses K̄p = 10 at the onset Λ = 0.979 that
+    :func:`~gbcore.theory.stability.thresholds` finds on that speed line:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> curve = trace_boundaries(film, 524.9, 0.1, support_damping=10.0, kp_range=(8.0, 12.0),
+    ...                          lambda_range=(0.8, 1.2), gamma_range=(0.3, 0.6), n_seeds=1)[0]
+    >>> round(float(curve.support_stiffness.min()), 2), round(float(curve.support_stiffness.max()), 2)
+    (7.97, 12.04)
+    >>> round(float(np.interp(10.0, curve.support_stiffness[::-1], curve.compressibility[::-1])), 3)
+    0.979
     """
     cp = _check("support_damping C̄p", support_damping)
     klo, khi = _check_range("kp_range", kp_range)

@@ -45,6 +45,23 @@ class LoadedFilm:
     numpy reference (:func:`gbcore.theory.film.eccentricity_for_load` and
     :func:`gbcore.theory.film.film_impedance` with ``engine="numpy"``); the
     numbers are the same.
+
+    Examples
+    --------
+    A hybrid bearing carrying W̄ = 0.2, and the same film held at ε₀ = 0.3:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> round(float(film.eccentricity(1.0)), 4)
+    0.1219
+    >>> np.round(film.impedance(1.0, 0.5), 4)
+    array([[ 1.6882+0.1045j,  0.1037-0.0322j],
+           [-0.1046+0.032j ,  1.6511+0.1038j]])
+    >>> fixed = LoadedFilm(film.params, eps0=0.3)
+    >>> fixed.eccentricity([0.5, 1.0]), round(float(fixed.impedance(1.0, 0.5)[0, 0].real), 4)
+    (array([0.3, 0.3]), 2.0075)
     """
 
     params: _film.FilmParameters
@@ -165,6 +182,21 @@ class LoadedFilm:
 
 def impedance_at(film, compressibility, gamma) -> np.ndarray:
     """``film.impedance_at`` where the film has that quick path (:meth:`LoadedFilm.impedance_at`), else
-    ``film.impedance``: Z̄ at one (Λ, γ) or at a few points, for the solvers that call it point by point."""
+    ``film.impedance``: Z̄ at one (Λ, γ) or at a few points, for the solvers that call it point by point.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm
+    >>> from gbcore.theory.stability.loaded_film import impedance_at
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> complex(np.round(impedance_at(film, 1.0, 0.5)[0, 0], 4))
+    (1.6882+0.1045j)
+    >>> impedance_at(film, np.array([1.0, 2.0]), np.array([0.5, 0.5])).shape
+    (2, 2, 2)
+    >>> bool(np.array_equal(impedance_at(film, 1.0, 0.5), film.impedance(1.0, 0.5)))
+    True
+    """
     at = getattr(film, "impedance_at", None)
     return at(compressibility, gamma) if at is not None else film.impedance(compressibility, gamma)

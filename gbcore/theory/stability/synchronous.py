@@ -36,6 +36,19 @@ def synchronous_whirl_speeds(film: LoadedFilm, rotor: SupportedRotor, lambda_ran
     (K_f depends on Λ) by :func:`scipy.optimize.brentq` after a scan.  A rigid
     support has only the lower mode, 𝓜 = K_f.  ``None`` when a mode has no
     synchronous speed in the range.
+
+    Examples
+    --------
+    On a rigid support there is only the lower synchronous speed:
+
+    >>> import math
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, synchronous_whirl_speeds
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rigid = SupportedRotor(524.9, 0.1, support_stiffness=math.inf, support_damping=0.0)
+    >>> speeds = synchronous_whirl_speeds(film, rigid, n=40)
+    >>> round(speeds["lower"], 3), speeds["upper"]
+    (0.477, None)
     """
     from scipy.optimize import brentq
 
@@ -85,6 +98,18 @@ def rigid_critical_mass(film: LoadedFilm, compressibility, gamma_range=(0.02, 1.
     m C ω²/(p_a LD) = Q Λ²/72.  The lowest such γ with Re z_f > 0 is taken;
     NaN where there is none (the film is then unstable for any mass, or stable
     for every mass), which a plot must show as a gap.
+
+    Examples
+    --------
+    Returns the frequency ratio γ and the critical inertia 𝓜_c at each Λ:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, rigid_critical_mass
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> gamma, inertia = rigid_critical_mass(film, [1.0, 2.0], n_gamma=40)
+    >>> np.round(gamma, 4), np.round(inertia, 4)
+    (array([0.4934, 0.4985]), array([1.6371, 1.6354]))
     """
     from scipy.optimize import brentq
 

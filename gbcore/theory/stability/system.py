@@ -62,6 +62,18 @@ class SupportedRotor:
         K̄_p = k_pC/(p_aLD) (>= 0; ``math.inf`` for a rigid support).
     support_damping : float
         C̄_p = 2c_pC³/(μR²LD) (>= 0).
+
+    Examples
+    --------
+    >>> import math
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> rotor = SupportedRotor(rotor_mass=524.9, mass_ratio=0.1, support_stiffness=10.0, support_damping=10.0)
+    >>> rotor.rigid, SupportedRotor(524.9, 0.1, math.inf, 0.0).rigid
+    (False, True)
+    >>> SupportedRotor(524.9, 0.1, -1.0, 10.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: support_stiffness K̄p must be a number >= 0 or inf; got -1.0
     """
 
     rotor_mass: float
@@ -86,18 +98,49 @@ class SupportedRotor:
 # --------------------------------------------------------------------------- the determinant
 
 def rotor_inertia(compressibility, gamma, rotor_mass):
-    """𝓜 = γ²Λ²Q/72, the rotor's inertia term in eq. 3.2.4."""
+    """𝓜 = γ²Λ²Q/72, the rotor's inertia term in eq. 3.2.4.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.stability import rotor_inertia
+    >>> round(float(rotor_inertia(1.0, 0.5, rotor_mass=524.9)), 4)
+    1.8226
+    >>> rotor_inertia(2.0, np.array([0.25, 0.5]), rotor_mass=72.0)
+    array([0.25, 1.  ])
+    """
     return np.asarray(gamma) ** 2 * np.asarray(compressibility) ** 2 * rotor_mass / 72.0
 
 
 def support_impedance(compressibility, gamma, rotor: SupportedRotor):
-    """K̄_p + jγΛC̄_p/12, the support's impedance in eq. 3.2.4 (1j = time unit j)."""
+    """K̄_p + jγΛC̄_p/12, the support's impedance in eq. 3.2.4 (1j = time unit j).
+
+    Examples
+    --------
+    >>> from gbcore.theory.stability import SupportedRotor, support_impedance
+    >>> rotor = SupportedRotor(524.9, 0.1, support_stiffness=10.0, support_damping=10.0)
+    >>> complex(support_impedance(1.2, 0.5, rotor))
+    (10+0.5j)
+    """
     return rotor.support_stiffness + 1j * np.asarray(gamma) * np.asarray(compressibility) \
         * rotor.support_damping / 12.0
 
 
 def system_matrix(Z, compressibility, gamma, rotor: SupportedRotor) -> np.ndarray:
-    """The 4×4 matrix of eq. 3.2.4 acting on (X₁, Y₁, X₂, Y₂), shape (..., 4, 4)."""
+    """The 4×4 matrix of eq. 3.2.4 acting on (X₁, Y₁, X₂, Y₂), shape (..., 4, 4).
+
+    Examples
+    --------
+    Its determinant is :func:`determinant`'s Δ:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.stability import SupportedRotor, determinant, system_matrix
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> Z = np.array([[2.0 + 1.0j, 0.5], [-0.5, 2.0 + 1.0j]])
+    >>> A = system_matrix(Z, 1.0, 0.5, rotor)
+    >>> A.shape, complex(np.round(np.linalg.det(A), 3)), complex(np.round(determinant(Z, 1.0, 0.5, rotor), 3))
+    ((4, 4), (-43.791-35.772j), (-43.791-35.772j))
+    """
     Z = np.asarray(Z)
     M = rotor_inertia(compressibility, gamma, rotor.rotor_mass)
     eye = np.eye(2)
@@ -121,6 +164,20 @@ def determinant(Z, compressibility, gamma, rotor: SupportedRotor):
 
     For a rigid support (K̄_p = ∞) the sleeve row is divided out and
     Δ_rigid = det(Z̄ − 𝓜 I) is returned instead.
+
+    Examples
+    --------
+    Δ vanishes at a threshold of the speed line:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, thresholds
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> t = thresholds(film, rotor, (0.4, 2.5))[0]
+    >>> lam, gam = t.compressibility, t.gamma
+    >>> Z = film.impedance(lam, gam)
+    >>> round(float(abs(determinant(Z, lam, gam, rotor))), 8)
+    0.0
     """
     Z = np.asarray(Z)
     tr = Z[..., 0, 0] + Z[..., 1, 1]
@@ -146,6 +203,22 @@ def required_support(Z, compressibility, gamma, rotor_mass: float, mass_ratio: f
     Returns
     -------
     (kp, cp) : real arrays of shape (..., 2), the two roots in no particular order.
+
+    Examples
+    --------
+    At a threshold found for K̄p = C̄p = 10, one of the two roots is that support:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, thresholds
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> t = thresholds(film, rotor, (0.4, 2.5))[0]
+    >>> lam, gam = t.compressibility, t.gamma
+    >>> Z = film.impedance(lam, gam)
+    >>> kp, cp = required_support(Z, lam, gam, rotor_mass=524.9, mass_ratio=0.1)
+    >>> np.round(kp, 2), np.round(cp, 2)
+    (array([10.  ,  6.24]), array([ 10.  , -86.12]))
     """
     Z = np.asarray(Z)
     lam = np.asarray(compressibility, float)
@@ -165,7 +238,24 @@ def required_support(Z, compressibility, gamma, rotor_mass: float, mass_ratio: f
 
 
 def null_vector(Z, compressibility, gamma, rotor: SupportedRotor) -> np.ndarray:
-    """Amplitudes (X₁, Y₁, X₂, Y₂) at a root of Δ (smallest singular vector), normalised."""
+    """Amplitudes (X₁, Y₁, X₂, Y₂) at a root of Δ (smallest singular vector), normalised.
+
+    Examples
+    --------
+    At a threshold the journal (X₂, Y₂) moves about seven times as far as the sleeve (X₁, Y₁):
+
+    >>> import numpy as np
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, thresholds
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> t = thresholds(film, rotor, (0.4, 2.5))[0]
+    >>> lam, gam = t.compressibility, t.gamma
+    >>> Z = film.impedance(lam, gam)
+    >>> v = null_vector(Z, lam, gam, rotor)
+    >>> np.round(np.abs(v), 3), round(float(np.abs(system_matrix(Z, lam, gam, rotor) @ v).max()), 10)
+    (array([0.097, 0.102, 0.682, 0.718]), 0.0)
+    """
     A = system_matrix(Z, compressibility, gamma, rotor)
     if rotor.rigid:
         A = A[2:, 2:]
@@ -178,7 +268,24 @@ def null_vector(Z, compressibility, gamma, rotor: SupportedRotor) -> np.ndarray:
 
 @dataclass(frozen=True)
 class ModeShape:
-    """How a neutral mode moves (from :func:`null_vector`)."""
+    """How a neutral mode moves (from :func:`null_vector`).
+
+    Examples
+    --------
+    The mode at the onset of the design bearing on K̄p = C̄p = 10 (:func:`mode_shape`):
+
+    >>> from gbcore.theory.stability import mode_shape, null_vector
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, thresholds
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> t = thresholds(film, rotor, (0.4, 2.5))[0]
+    >>> lam, gam = t.compressibility, t.gamma
+    >>> Z = film.impedance(lam, gam)
+    >>> m = mode_shape(null_vector(Z, lam, gam, rotor), mass_ratio=0.1)
+    >>> m.whirl, m.mode, m.branch
+    ('forward', 'rotor', 'lower')
+    """
 
     whirl: str          #: "forward" or "backward": sense of the journal orbit
     mode: str           #: "rotor" or "bearing": which mass carries most kinetic energy
@@ -187,7 +294,24 @@ class ModeShape:
 
 
 def mode_shape(vector: np.ndarray, mass_ratio: float) -> ModeShape:
-    """Classify a mode from its amplitudes (X₁, Y₁, X₂, Y₂) (j-complex phasors)."""
+    """Classify a mode from its amplitudes (X₁, Y₁, X₂, Y₂) (j-complex phasors).
+
+    Examples
+    --------
+    At the onset of the design bearing the sleeve carries 0.2 % of the kinetic energy: a rotor mode.
+
+    >>> from gbcore.theory.stability import mode_shape, null_vector
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, thresholds
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> t = thresholds(film, rotor, (0.4, 2.5))[0]
+    >>> lam, gam = t.compressibility, t.gamma
+    >>> Z = film.impedance(lam, gam)
+    >>> m = mode_shape(null_vector(Z, lam, gam, rotor), mass_ratio=0.1)
+    >>> m.whirl, m.mode, m.branch, round(m.sleeve_energy_share, 4)
+    ('forward', 'rotor', 'lower', 0.002)
+    """
     x1, y1, x2, y2 = vector
     # orbit x = Re(X e^{jγτ}), y = Re(Y e^{jγτ}): x ẏ − y ẋ ∝ −Im(Y X̄); forward (x → y) when > 0
     journal = x2 if abs(x2) + abs(y2) > 1e-300 else x1
@@ -209,6 +333,15 @@ def mode_impedances(Z) -> np.ndarray:
     isotropic film Z̄ = [[a, b], [−b, a]] they are a − jb (forward, v = −j) and
     a + jb (backward).  Δ of 3.2.4 factorises exactly into one factor per
     eigen-impedance (:func:`mode_functions`).
+
+    Examples
+    --------
+    An isotropic film, a = 2 + 1j and b = 0.5:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.stability import mode_impedances
+    >>> mode_impedances(np.array([[2.0 + 1.0j, 0.5], [-0.5, 2.0 + 1.0j]]))
+    array([2.+0.5j, 2.+1.5j])
     """
     Z = np.asarray(Z)
     zxx, zxy, zyx, zyy = Z[..., 0, 0], Z[..., 0, 1], Z[..., 1, 0], Z[..., 1, 1]
@@ -241,6 +374,20 @@ def mode_functions(Z, compressibility, gamma, rotor: SupportedRotor, normalise: 
     lightly damped mode leaves only a narrow valley.  With ``normalise`` the
     factors are divided by the positive scale :math:`(|S| + M)(|z_k| + M)`, which
     changes neither their zeros nor their signs.  Rigid support: h_k = z_k − 𝓜.
+
+    Examples
+    --------
+    Unnormalised, their product is the determinant Δ:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.stability import SupportedRotor, determinant, mode_functions
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> Z = np.array([[2.0 + 1.0j, 0.5], [-0.5, 2.0 + 1.0j]])
+    >>> h = mode_functions(Z, 1.0, 0.5, rotor, normalise=False)
+    >>> np.round(h, 3)
+    array([-2.112 +4.072j, -2.528+12.067j])
+    >>> complex(np.round(h.prod(), 3)), complex(np.round(determinant(Z, 1.0, 0.5, rotor), 3))
+    ((-43.791-35.772j), (-43.791-35.772j))
     """
     return mode_functions_of_eigen_impedances(mode_impedances(Z), compressibility, gamma, rotor, normalise)
 
@@ -251,6 +398,19 @@ def mode_functions_of_eigen_impedances(z, compressibility, gamma, rotor: Support
     They depend on the film alone, not on the support: a search that tries
     many supports on one grid of Z̄ computes them once
     (:attr:`gbcore.theory.stability.ImpedanceGrid.eigen_impedances`).
+
+    Examples
+    --------
+    The eigen-impedances of one film, tried with two supports:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.stability import SupportedRotor, mode_functions_of_eigen_impedances, mode_impedances
+    >>> z = mode_impedances(np.array([[2.0 + 1.0j, 0.5], [-0.5, 2.0 + 1.0j]]))
+    >>> for kp in (10.0, 100.0):
+    ...     h = mode_functions_of_eigen_impedances(z, 1.0, 0.5, SupportedRotor(524.9, 0.1, kp, 10.0))
+    ...     print(np.round(h, 4))
+    [-0.0467+0.09j   -0.0502+0.2396j]
+    [0.0351+0.1243j 0.0306+0.3347j]
     """
     M = np.asarray(rotor_inertia(compressibility, gamma, rotor.rotor_mass))[..., None]
     if rotor.rigid:
@@ -270,6 +430,24 @@ def state_matrix(K, C, compressibility: float, rotor: SupportedRotor) -> np.ndar
     Rotor:  (Λ²Q/72) X₂'' + C̄(X₂' − X₁') + K̄(X₂ − X₁) = 0;
     sleeve: m̄(Λ²Q/72) X₁'' + (ΛC̄_p/12) X₁' + K̄_p X₁ − [C̄(X₂' − X₁') + K̄(X₂ − X₁)] = 0,
     the time-domain form of 3.2.4.  Eigenvalues s: e^{sτ}; Im s is the whirl frequency ratio.
+
+    Examples
+    --------
+    With the film's K̄, C̄ frozen at a threshold, one eigenvalue lies on the imaginary axis at s = jγ:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, thresholds
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> t = thresholds(film, rotor, (0.4, 2.5))[0]
+    >>> lam, gam = t.compressibility, t.gamma
+    >>> Z = film.impedance(lam, gam)
+    >>> A = state_matrix(Z.real, Z.imag / gam, lam, rotor)
+    >>> s = np.linalg.eigvals(A)
+    >>> critical = s[np.argmin(np.abs(s.real))]
+    >>> A.shape, round(float(abs(critical.real)), 6), round(float(abs(critical.imag)), 4)
+    ((8, 8), 0.0, 0.4481)
     """
     M0 = compressibility**2 * rotor.rotor_mass / 72.0
     K = np.asarray(K, float)

@@ -174,8 +174,15 @@ def check_gamma_range(gamma_range) -> tuple[float, float]:
     The grid of the search is geometric (:func:`grid_lines`): its size grows as log(hi/lo), so the ratio is
     bounded as for Λ (:func:`gbcore.theory.film.check_lambda_range`).
 
+    Examples
+    --------
+    >>> from gbcore.theory.stability import check_gamma_range
     >>> check_gamma_range((0.02, 1.5))
     (0.02, 1.5)
+    >>> check_gamma_range((1.5, 0.02))
+    Traceback (most recent call last):
+    ...
+    ValueError: gamma_range must be a pair (LO, HI) with 0 < LO < HI <= 10000, HI/LO <= 1e+13, both finite; got (1.5, 0.02)
     """
     return _check_range("gamma_range", gamma_range, high=MAX_GAMMA, max_ratio=MAX_WINDOW_RATIO)
 
@@ -192,6 +199,15 @@ def grid_lines(lo: float, hi: float, ratio: float, fewest: int) -> np.ndarray:
 
     The resolution follows the window: a window ten times wider gets about
     log(10)/log(ratio) more lines, never a coarser spacing.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.stability import grid_lines
+    >>> np.round(grid_lines(1.0, 2.0, ratio=1.2, fewest=3), 4)
+    array([1.    , 1.1892, 1.4142, 1.6818, 2.    ])
+    >>> grid_lines(1.0, 2.0, ratio=1.04, fewest=5).size, grid_lines(1.0, 20.0, ratio=1.04, fewest=5).size
+    (19, 78)
     """
     n = max(int(fewest), int(math.ceil(math.log(hi / lo) / math.log(ratio))) + 1)
     return np.geomspace(lo, hi, n)
@@ -205,6 +221,22 @@ class ImpedanceGrid:
     cells are equally fine relative to Λ and γ over any window.  ``undefined``
     marks the nodes where the film cannot represent the state (it cannot carry
     the load, or the march is ill-conditioned); Z̄ is NaN there.
+
+    Examples
+    --------
+    One grid serves the searches for several supports:
+
+    >>> from gbcore.theory.stability import ImpedanceGrid, thresholds
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> grid = ImpedanceGrid.build(film, (0.4, 2.5))
+    >>> grid.impedance.shape, bool(grid.undefined.any()), grid.eigen_impedances.shape
+    ((48, 176, 2, 2), False, (48, 176, 2))
+    >>> [round(float(t.compressibility), 3) for kp in (10.0, 20.0)
+    ...  for t in thresholds(film, SupportedRotor(524.9, 0.1, kp, 10.0), (0.4, 2.5), grid=grid)]
+    [0.979, 0.947]
     """
 
     film: LoadedFilm
@@ -317,7 +349,24 @@ def _suspect_cells(h):
 
 
 class ThresholdSearchError(ValueError):
-    """The search could not resolve part of the window: says where, and carries the roots found elsewhere."""
+    """The search could not resolve part of the window: says where, and carries the roots found elsewhere.
+
+    Examples
+    --------
+    A self-acting bearing cannot carry the load at Λ = 10⁻⁶ (the journal would touch the bush), so no
+    threshold can be looked for there:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, ThresholdSearchError, thresholds
+    >>> self_acting = LoadedFilm(FilmParameters(1.0, 1.0, 0.0), load=0.2)
+    >>> try:
+    ...     thresholds(self_acting, SupportedRotor(524.9, 0.1, 10.0, 10.0), (1e-6, 1e-5))
+    ... except ThresholdSearchError as exc:
+    ...     print(f"{exc.compressibility:.3g}", exc.gamma, exc.found)
+    ...     print(exc)
+    5.5e-06 None []
+    threshold search: the film cannot represent the state (no load-carrying equilibrium, or the march is ill-conditioned) for Λ in [1e-06, 1e-05]: not searched there
+    """
 
     def __init__(self, message, compressibility, gamma, found=()):
         super().__init__(message)
@@ -482,6 +531,19 @@ class ThresholdSearch:
         Whether ε₀ stays where the linearized film holds on every Λ line searched, and where it does not
         (:func:`gbcore.theory.stability.validity.validity_along`): a window searched beyond it has not shown
         that the bearing is stable, whatever was found.
+
+    Examples
+    --------
+    >>> from gbcore.theory.stability import search_thresholds
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> s = search_thresholds(film, rotor, (0.4, 2.5))
+    >>> s.complete, s.problems(), s.validity.valid, s.lambda_range
+    (True, [], True, (0.4, 2.5))
+    >>> [(t.kind, t.whirl) for t in s.checked().thresholds]
+    [('onset', 'forward')]
     """
 
     thresholds: tuple
@@ -539,6 +601,17 @@ def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gam
     Returns
     -------
     ThresholdSearch
+
+    Examples
+    --------
+    A window partly outside what the film can represent is reported, not called stable:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, search_thresholds
+    >>> self_acting = LoadedFilm(FilmParameters(1.0, 1.0, 0.0), load=0.2)
+    >>> s = search_thresholds(self_acting, SupportedRotor(524.9, 0.1, 10.0, 10.0), (1e-6, 1e-5))
+    >>> s.complete, s.thresholds, s.undefined
+    (False, (), ((1e-06, 1e-05),))
     """
     lo, hi = check_lambda_range(lambda_range)
     glo, ghi = check_gamma_range(gamma_range)
@@ -608,6 +681,22 @@ def thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gamma_rang
         (a ValueError) when part of the window could not be searched (the film
         cannot represent the state there) or a candidate root did not converge:
         the message says where, and ``.found`` holds the thresholds that were resolved.
+
+    Examples
+    --------
+    On a stiffer support the onset comes a little earlier:
+
+    >>> from gbcore.theory.stability import thresholds
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> t = thresholds(film, rotor, (0.4, 2.5))[0]
+    >>> t.kind, t.mode, round(float(t.compressibility), 3), round(float(t.eccentricity), 4)
+    ('onset', 'rotor', 0.979, 0.122)
+    >>> [round(float(t.compressibility), 3) for t in thresholds(film, SupportedRotor(524.9, 0.1, 20.0, 10.0),
+    ...                                                          (0.4, 2.5))]
+    [0.947]
     """
     return list(search_thresholds(film, rotor, lambda_range, gamma_range, grid).checked().thresholds)
 
@@ -618,6 +707,19 @@ def is_stable(film: LoadedFilm, rotor: SupportedRotor, compressibility: float, f
 
     At Λ → 0 a hybrid bearing's film has positive effective damping and is
     stable; this counts onsets minus cessations of every root below Λ.
+
+    Examples
+    --------
+    The speed line of the design bearing turns unstable at its onset Λ = 0.979:
+
+    >>> from gbcore.theory.stability import is_stable, thresholds
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> found = thresholds(film, rotor, (0.05, 2.5))
+    >>> is_stable(film, rotor, 0.5, found=found), is_stable(film, rotor, 1.5, found=found)
+    (True, False)
     """
     lam = _check("compressibility Λ", compressibility, low_open=True)
     if found is None:

@@ -50,6 +50,20 @@ class SearchValidity:
         The runs of Λ lines where ε₀ exceeds VALID_ECCENTRICITY.
     warnings : tuple of str
         One sentence per run, naming its Λ interval and its ε₀.
+
+    Examples
+    --------
+    A heavy load puts ε₀ beyond the linearized film's trusted range on the whole speed line:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm
+    >>> from gbcore.theory.stability.validity import validity_along
+    >>> heavy = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=30.0)
+    >>> v = validity_along(heavy, [0.5, 1.0, 8.0])
+    >>> v.valid, v.beyond, round(v.max_eccentricity, 3), len(v.warnings)
+    (False, ((0.5, 8.0),), 0.995, 1)
+    >>> v.as_dict()["beyond_validity_lambda"]
+    [[0.5, 8.0]]
     """
 
     valid: bool
@@ -63,7 +77,16 @@ class SearchValidity:
 
 
 def runs(mask) -> list[tuple[int, int]]:
-    """(first, last) indices of the contiguous runs of ``mask``."""
+    """(first, last) indices of the contiguous runs of ``mask``.
+
+    Examples
+    --------
+    >>> from gbcore.theory.stability.validity import runs
+    >>> runs([False, True, True, False, True])
+    [(1, 2), (4, 4)]
+    >>> runs([False, False])
+    []
+    """
     out, start = [], None
     for i, m in enumerate(mask):
         if m and start is None:
@@ -77,7 +100,20 @@ def runs(mask) -> list[tuple[int, int]]:
 
 
 def eccentricity_where_defined(film, compressibility) -> np.ndarray:
-    """ε₀ of a :class:`~gbcore.theory.stability.LoadedFilm` at each Λ, NaN where the film cannot carry the load (or is undefined)."""
+    """ε₀ of a :class:`~gbcore.theory.stability.LoadedFilm` at each Λ, NaN where the film cannot carry the load (or is undefined).
+
+    Examples
+    --------
+    A self-acting bearing lifts off only above some speed:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm
+    >>> from gbcore.theory.stability.validity import eccentricity_where_defined
+    >>> self_acting = LoadedFilm(FilmParameters(1.0, 1.0, 0.0), load=0.2)
+    >>> np.round(eccentricity_where_defined(self_acting, [1e-6, 1.0, 8.0]), 4)
+    array([   nan, 0.5108, 0.163 ])
+    """
     lam = np.atleast_1d(np.asarray(compressibility, float))
     _, bad = film.impedance_where_defined(lam, np.ones_like(lam))
     eps = np.full(lam.shape, np.nan)
@@ -120,7 +156,15 @@ def validity_along(film, compressibility) -> SearchValidity:
 
 
 def load_capacity(params: _film.FilmParameters, compressibility: float) -> float:
-    """W̄ that puts ε₀ at :data:`MAX_CARRIED_ECCENTRICITY` at Λ: the most load the film carries there."""
+    """W̄ that puts ε₀ at :data:`MAX_CARRIED_ECCENTRICITY` at Λ: the most load the film carries there.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability.validity import load_capacity
+    >>> round(load_capacity(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), 1.0), 2)
+    19.9
+    """
     return float(_film.steady_state(params, compressibility, MAX_CARRIED_ECCENTRICITY).load)
 
 
