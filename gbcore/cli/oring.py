@@ -40,6 +40,19 @@ OPTIONS = {"loading_weight_lbf": "--weight", "added_weight_lbf": "--added-weight
 
 
 def register(sub) -> None:
+    """Add the ``oring`` subcommand (``show`` or ``reduce``), its options and its ``run`` and ``fmt``, to ``sub``.
+
+    Examples
+    --------
+    >>> import argparse
+    >>> parser = argparse.ArgumentParser(prog="gbcore")
+    >>> register(parser.add_subparsers(dest="command"))
+    >>> args = parser.parse_args(["oring", "reduce", "--csv", "curve.csv", "--peak-to-peak"])
+    >>> args.action, args.csv, args.peak_to_peak, args.weight
+    ('reduce', 'curve.csv', True, None)
+    >>> parser.parse_args(["oring"]).action
+    'show'
+    """
     a = orings.THESIS_APPARATUS
     p = add_subcommand(sub, "oring", description="show: tabulated O-ring properties and K̄p, C̄p (two O-rings per rig bearing). "
                     "reduce: a resonance curve (CSV: frequency c/s, amplitude in) to k and c.")
@@ -79,35 +92,69 @@ def _show(material: str | None) -> dict:
 
 def read_curve_csv(path: str) -> tuple[list[float], list[float]]:
     """Frequency and amplitude columns of a CSV (header optional; columns named frequency/amplitude
-    are used if present, else the first two)."""
+    are used if present, else the first two).
+
+    Examples
+    --------
+    Comment lines are skipped and the named columns found in any order:
+
+    >>> import os, tempfile
+    >>> path = os.path.join(tempfile.mkdtemp(), "curve.csv")
+    >>> with open(path, "w") as fh:
+    ...     _ = fh.write("# nitrile 60, peak amplitude\\namplitude (in),frequency (c/s)\\n"
+    ...                  "0.0011,70\\n0.0014,75\\n0.0012,80\\n")
+    >>> read_curve_csv(path)
+    ([70.0, 75.0, 80.0], [0.0011, 0.0014, 0.0012])
+    >>> with open(path, "w") as fh:
+    ...     _ = fh.write("frequency,amplitude\\n70,0.0011\\n75,n/a\\n")
+    >>> read_curve_csv(path)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: --csv: line 3 of '...curve.csv' is not two comma-separated numbers: ['75', 'n/a']
+
+    A row in another format is named by its line, not taken for a header:
+
+    >>> with open(path, "w") as fh:
+    ...     _ = fh.write("70;0.0011\\n75;0.0014\\n")
+    >>> read_curve_csv(path)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: --csv: line 1 of '...curve.csv' is not two comma-separated numbers: ['70;0.0011']
+    """
     try:
         with open(path, newline="", encoding="utf-8") as fh:
-            lines = [ln for ln in fh if ln.strip() and not ln.lstrip().startswith("#")]
+            # (each row with its line number in the file, which the messages name)
+            lines = [(n, ln) for n, ln in enumerate(fh, 1) if ln.strip() and not ln.lstrip().startswith("#")]
     except UnicodeDecodeError:
         raise ValueError(f"--csv: {path!r} is not a UTF-8 text file (a CSV of frequency and amplitude)") from None
     except OSError as exc:
         raise ValueError(f"--csv: cannot read {path!r}: {exc.strerror}") from None
-    rows = [r for r in csv.reader(lines) if r]
+    rows = [(n, r) for (n, _), r in zip(lines, csv.reader(ln for _, ln in lines)) if r]
     if not rows:
         raise ValueError(f"--csv: {path!r} has no data rows")
     fi, ai = 0, 1
+    first_line, first = rows[0]
     try:
-        float(rows[0][0])
+        float(first[0])
     except (ValueError, IndexError):
-        head = [h.strip().lower() for h in rows[0]]
+        if len(first) < 2:
+            # (one field that is no number: not a header of two columns but a row in another format)
+            raise ValueError(f"--csv: line {first_line} of {path!r} is not two comma-separated numbers: "
+                             f"{first!r}") from None
+        head = [h.strip().lower() for h in first]
         fi = next((i for i, h in enumerate(head) if h.startswith("freq")), 0)
         ai = next((i for i, h in enumerate(head) if h.startswith("amp")), 1)
         rows = rows[1:]
         if not rows:
             raise ValueError(f"--csv: {path!r} has no data rows (a header only)")
     f, a = [], []
-    for n, r in enumerate(rows, 1):
+    for n, r in rows:
         try:
             fv, av = float(r[fi]), float(r[ai])
         except (ValueError, IndexError):
-            raise ValueError(f"--csv: data row {n} of {path!r} is not two numbers: {r!r}") from None
+            raise ValueError(f"--csv: line {n} of {path!r} is not two comma-separated numbers: {r!r}") from None
         if not (math.isfinite(fv) and math.isfinite(av)):
-            raise ValueError(f"--csv: data row {n} of {path!r} is not finite: {r!r}")
+            raise ValueError(f"--csv: line {n} of {path!r} is not finite: {r!r}")
         f.append(fv)
         a.append(av)
     return f, a
@@ -137,6 +184,24 @@ def _reduce(args) -> dict:
 
 
 def run(args) -> dict:
+    """The ``oring`` subcommand: the tabulated O-rings (``show``) or a resonance curve reduced (``reduce``).
+
+    Examples
+    --------
+    The book's synthetic resonance curve of a 60° nitrile O-ring (``examples/``), reduced to k and c:
+
+    >>> from gbcore.cli.app import build_parser
+    >>> argv = ["oring", "reduce", "--csv", "examples/oring_resonance_nitrile60.csv"]
+    >>> out = run(build_parser("oring").parse_args(argv))
+    >>> out["status"], out["n_points"], round(out["resonance_hz"], 1)
+    ('reduced', 16, 78.3)
+    >>> round(out["stiffness_lbf_in"], -1), round(out["damping_bandwidth_lbf_s_in"], 2)
+    (12240.0, 9.49)
+    >>> show = run(build_parser("oring").parse_args(["oring", "--material", "nitrile 60"]))
+    >>> row = show["orings"][0]
+    >>> row["stiffness_lbf_in"], round(row["kp"], 2), round(row["cp"], 2)
+    (17300.0, 3.06, 72.45)
+    """
     if args.action == "reduce":
         if args.material:
             raise ValueError("--material belongs to 'oring show', not 'oring reduce'")
@@ -150,6 +215,21 @@ def run(args) -> dict:
 
 
 def fmt(out: dict) -> str:
+    """The text that ``oring`` prints for a result of :func:`run` (a table for ``show``, k and c for ``reduce``).
+
+    Examples
+    --------
+    >>> from gbcore.cli.app import build_parser
+    >>> argv = ["oring", "reduce", "--csv", "examples/oring_resonance_nitrile60.csv"]
+    >>> print(fmt(run(build_parser("oring").parse_args(argv))))
+    examples/oring_resonance_nitrile60.csv: 16 points
+      resonance f0           = 78.32 c/s
+      half-power band        = 61.35 - 91.22 c/s (bandwidth 29.86 c/s)
+      k  (eq. 5.1.3)         = 1.224e+04 lbf/in
+      c  bandwidth (5.1.1)   = 9.487 lbf s/in
+      c  energy    (5.1.2)   = 6.911 lbf s/in (ratio 0.728)
+      Kp, Cp (two O-rings, bandwidth c) = 2.165, 127.3
+    """
     if out["action"] == "show":
         lines = [f"{'material':<12} {'f c/s':>6} {'k lbf/in':>9} {'c lbf s/in':>10} "
                  f"{'Kp':>6} {'Cp':>7} {'thesis Kp':>9} {'thesis Cp':>9} {'eta':>6}  source"]

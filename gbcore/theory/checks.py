@@ -38,7 +38,17 @@ __all__ = ["describe", "check_number", "check_positive", "check_non_negative", "
 
 def describe(low: float | None = None, high: float | None = None, low_open: bool = False,
              high_open: bool = False, kind: str = "a number", unit: str = "") -> str:
-    """The valid range in words, e.g. ``"a number in [0, 1)"`` or ``"a number > 0 (rpm)"``."""
+    """The valid range in words, e.g. ``"a number in [0, 1)"`` or ``"a number > 0 (rpm)"``.
+
+    Examples
+    --------
+    >>> describe(0, 1, high_open=True)
+    'a number in [0, 1)'
+    >>> describe(low=0, low_open=True, unit="rpm")
+    'a number > 0 (rpm)'
+    >>> describe()
+    'a finite number'
+    """
     u = f" ({unit})" if unit else ""
     if low is not None and high is not None:
         return f"{kind} in {'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}{u}"
@@ -77,6 +87,17 @@ def check_number(name: str, value, *, low: float | None = 0.0, high: float | Non
     Returns
     -------
     float
+
+    Examples
+    --------
+    >>> check_number("speed N", 3000, unit="rpm")
+    3000.0
+    >>> check_number("support stiffness K", float("inf"), allow_inf=True)
+    inf
+    >>> check_number("speed N", -1, unit="rpm")
+    Traceback (most recent call last):
+    ...
+    ValueError: speed N must be a number >= 0 (rpm); got -1
     """
     rng = describe(low, high, low_open, high_open, unit=unit)
     if allow_inf:
@@ -96,22 +117,66 @@ def check_number(name: str, value, *, low: float | None = 0.0, high: float | Non
 
 
 def check_positive(name: str, value, unit: str = "") -> float:
-    """``value`` as a float, or ValueError unless it is a finite number > 0."""
+    """``value`` as a float, or ValueError unless it is a finite number > 0.
+
+    Examples
+    --------
+    >>> check_positive("clearance C", 1e-3, unit="in")
+    0.001
+    >>> check_positive("clearance C", 0, unit="in")
+    Traceback (most recent call last):
+    ...
+    ValueError: clearance C must be a number > 0 (in); got 0
+    """
     return check_number(name, value, low=0.0, low_open=True, unit=unit)
 
 
 def check_non_negative(name: str, value, unit: str = "") -> float:
-    """``value`` as a float, or ValueError unless it is a finite number >= 0."""
+    """``value`` as a float, or ValueError unless it is a finite number >= 0.
+
+    Examples
+    --------
+    >>> check_non_negative("eccentricity ε", 0)
+    0.0
+    >>> check_non_negative("eccentricity ε", -0.1)
+    Traceback (most recent call last):
+    ...
+    ValueError: eccentricity ε must be a number >= 0; got -0.1
+    """
     return check_number(name, value, low=0.0, unit=unit)
 
 
 def check_finite(name: str, value) -> float:
-    """``value`` as a float, or ValueError unless it is a finite real number (any sign)."""
+    """``value`` as a float, or ValueError unless it is a finite real number (any sign).
+
+    Examples
+    --------
+    >>> check_finite("offset x", -2)
+    -2.0
+    >>> check_finite("offset x", float("nan"))
+    Traceback (most recent call last):
+    ...
+    ValueError: offset x must be a finite number; got nan
+    """
     return check_number(name, value, low=None)
 
 
 def check_integer(name: str, value, *, low: int = 1, high: int | None = None) -> int:
-    """``value`` as an int, or ValueError unless it is a whole number (not a bool) in [low, high]."""
+    """``value`` as an int, or ValueError unless it is a whole number (not a bool) in [low, high].
+
+    Examples
+    --------
+    >>> check_integer("increments m", 10)
+    10
+    >>> check_integer("increments m", 2.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: increments m must be a whole number >= 1; got 2.0
+    >>> check_integer("increments m", 20, high=12)
+    Traceback (most recent call last):
+    ...
+    ValueError: increments m must be a whole number in [1, 12]; got 20
+    """
     rng = describe(low, high, kind="a whole number")
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (Integral, np.integer)):
         raise ValueError(f"{name} must be {rng}; got {value!r}")
@@ -122,7 +187,17 @@ def check_integer(name: str, value, *, low: int = 1, high: int | None = None) ->
 
 
 def check_choice(name: str, value, choices) -> str:
-    """``value`` unchanged, or ValueError unless it is one of ``choices``."""
+    """``value`` unchanged, or ValueError unless it is one of ``choices``.
+
+    Examples
+    --------
+    >>> check_choice("feed", "inherent", ("orifice", "inherent"))
+    'inherent'
+    >>> check_choice("feed", "jet", ("orifice", "inherent"))
+    Traceback (most recent call last):
+    ...
+    ValueError: feed must be one of ['orifice', 'inherent']; got 'jet'
+    """
     choices = tuple(choices)
     if not isinstance(value, str) or value not in choices:
         raise ValueError(f"{name} must be one of {list(choices)}; got {value!r}")
@@ -130,7 +205,17 @@ def check_choice(name: str, value, choices) -> str:
 
 
 def check_bool(name: str, value) -> bool:
-    """``value`` unchanged, or ValueError unless it is True or False."""
+    """``value`` unchanged, or ValueError unless it is True or False.
+
+    Examples
+    --------
+    >>> check_bool("choked_without_sqrt_k", np.bool_(False))
+    False
+    >>> check_bool("choked_without_sqrt_k", 1)
+    Traceback (most recent call last):
+    ...
+    ValueError: choked_without_sqrt_k must be True or False; got 1
+    """
     if not isinstance(value, (bool, np.bool_)):
         raise ValueError(f"{name} must be True or False; got {value!r}")
     return bool(value)
@@ -144,6 +229,8 @@ def check_range(name: str, rng, *, low: float = 0.0, low_open: bool = True,
     With ``max_ratio`` (for a window searched on a geometric grid, whose size grows as log(hi/lo)), hi/lo must
     not exceed it either.
 
+    Examples
+    --------
     >>> check_range("lambda_range", (0.2, 8))
     (0.2, 8.0)
     >>> check_range("lambda_range", (0.2, 1e9), high=1e4)
@@ -174,6 +261,8 @@ def check_array(name: str, value, *, low: float | None = 0.0, high: float | None
                 low_open: bool = False, high_open: bool = False) -> np.ndarray:
     """``value`` as a float ndarray, or ValueError unless every element is finite and in the range.
 
+    Examples
+    --------
     >>> check_array("compressibility Λ", [0.5, 2.0], high=1e4)
     array([0.5, 2. ])
     >>> check_array("compressibility Λ", np.geomspace(1.0, 1e5, 11), high=1e4)
@@ -196,8 +285,8 @@ def check_array(name: str, value, *, low: float | None = 0.0, high: float | None
     if np.any(bad):
         if a.ndim == 0:
             raise ValueError(f"{name} must be a number or an array of {rng}; got {float(a)!r}")
-        shown = value if a.size <= 6 else f"an array with {int(np.sum(bad))} element(s) outside, e.g. " \
-                                         f"{float(a[bad].flat[0]):g}"
-        raise ValueError(f"{name} must be a number or an array of {rng}; got {shown!r}"
-                         if a.size <= 6 else f"{name} must be a number or an array of {rng}; got {shown}")
+        # (a short array as the list of its numbers, not numpy's repr "array([5.e-01, 1.e+05])")
+        shown = (repr([float(x) for x in a.flat]) if a.size <= 6 else
+                 f"an array with {int(np.sum(bad))} element(s) outside, e.g. {float(a[bad].flat[0]):g}")
+        raise ValueError(f"{name} must be a number or an array of {rng}; got {shown}")
     return a

@@ -219,6 +219,14 @@ def test_bad_csv_files_follow_one_rule(capsys, tmp_path):
     latin.write_bytes("fréquence,amplitude\n80,0.01\n".encode("latin-1"))
     for f in (header_only, empty, latin):
         assert_refused(capsys, ("oring", "reduce", "--csv", f), "--csv")
+    # a row in another format is named by its line in the file, not taken for a header (a one-line file was
+    # reported as "a header only", a longer one as wrong from its second line on)
+    semicolons = tmp_path / "semicolons.csv"
+    semicolons.write_text("70;0.0011\n75;0.0014\n")
+    assert "line 1 of" in assert_refused(capsys, ("oring", "reduce", "--csv", semicolons), "--csv")
+    gap = tmp_path / "gap.csv"
+    gap.write_text("# a curve\nfrequency,amplitude\n\n70,0.0011\n75,n/a\n")
+    assert "line 5 of" in assert_refused(capsys, ("oring", "reduce", "--csv", gap), "--csv")
 
 
 # --------------------------------------------------------------------------- generated cases

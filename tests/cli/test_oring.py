@@ -63,7 +63,7 @@ def test_cli_bad_input_exits_2(tmp_path):
     bad = tmp_path / "bad.csv"
     bad.write_text("freq,amp\n80,abc\n")
     out = _cli("reduce", "--csv", str(bad))
-    assert out.returncode == 2 and "row 1" in out.stderr
+    assert out.returncode == 2 and "line 2 of" in out.stderr
     out = _cli("reduce", "--csv", str(bad), "--weight", "-1")
     assert out.returncode == 2 and "loading_weight_lbf" in out.stderr
 
