@@ -622,6 +622,17 @@ class FilmConstants:
         the exponent 2 of C ``pow`` (read at run time so that the compiler
         cannot turn pow(x, 2) into x·x), and the largest growth of the march
         accepted (``gbcore.theory.gfunctions._MAX_GROWTH``).
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.film_kernel import film_constants
+    >>> c = film_constants(FilmParameters(supply_pressure=5.0, length_to_diameter=1.0,
+    ...                                   feeding_parameter=1.0))
+    >>> c.profiles.shape, c.packed.shape
+    ((3, 11), (13,))
+    >>> print(c.profiles[0, [0, -1]].round(4))    # P_0 at the feed plane and at the end
+    [2.1032 1.    ]
     """
 
     profiles: np.ndarray
@@ -630,7 +641,18 @@ class FilmConstants:
 
 @lru_cache(maxsize=256)
 def film_constants(params) -> FilmConstants:
-    """The :class:`FilmConstants` of a :class:`gbcore.theory.film.FilmParameters` (cached)."""
+    """The :class:`FilmConstants` of a :class:`gbcore.theory.film.FilmParameters` (cached).
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.film_kernel import film_constants
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> c = film_constants(p)
+    >>> c.profiles.shape                          # P_0, -P_0**2, 1/P_0 at the m + 1 = 11 nodes
+    (3, 11)
+    >>> film_constants(p) is c                    # cached per film
+    True"""
     feed = params.feed_solution()
     delta = float(params.length_to_diameter)
     m = int(params.increments)
@@ -666,6 +688,20 @@ class KernelResult:
         ε_0: the one given, or the one that carries the load.
     status : int8 ndarray (n,)
         :data:`STATUS_OK`, :data:`STATUS_CANNOT_CARRY` or :data:`STATUS_NOT_CONVERGED`.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.film_kernel import evaluate
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> r = evaluate(p, [0.5, 1.0, 2.0], gamma=0.5, eps0=0.1)
+    >>> r.impedance.shape, r.eccentricity.shape
+    ((3, 2, 2), (3,))
+    >>> print(r.stiffness[0].round(4))            # K̄ at Λ = 0.5
+    [[ 1.6462  0.0555]
+     [-0.0558  1.6217]]
+    >>> print(r.steady_a.round(4))
+    [3.2106 3.2361 3.3293]
     """
 
     stiffness: np.ndarray
@@ -748,6 +784,22 @@ def evaluate(params, compressibility, gamma=0.0, eps0=None, load=None, impedance
         with the message of :func:`gbcore.theory.gfunctions.march`.  Points
         where the film cannot carry the load are *flagged* in ``status``, not
         raised: the callers word that error.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.film_kernel import evaluate
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
+    >>> r = evaluate(p, 1.0, gamma=0.5, eps0=0.1)
+    >>> print(r.impedance[0].round(4))            # Z̄ = K̄ + jγC̄ at one point
+    [[ 1.6698+0.1042j  0.1036-0.0321j]
+     [-0.1042+0.0319j  1.6451+0.1036j]]
+
+    Given a load W̄ instead of ε_0, the kernel finds the eccentricity that carries it:
+
+    >>> r = evaluate(p, 1.0, load=[0.1, 0.5], impedance=False)
+    >>> print(r.eccentricity.round(4), r.status)
+    [0.0615 0.2889] [0 0]
     """
     lam = np.asarray(compressibility, dtype=float)
     gam = np.asarray(gamma, dtype=float) if impedance else lam

@@ -74,7 +74,22 @@ SCAN_LINES = (21, 31)
 
 
 def scan_grid(film: rd.FullFilm, lambda_range, gamma_range):
-    """The full film's impedance on the geometric scan grid (:data:`SCAN_RATIOS`), as an ImpedanceGrid."""
+    """The full film's impedance on the geometric scan grid (:data:`SCAN_RATIOS`), as an ImpedanceGrid.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.full_film_search import scan_grid
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), eps0=0.12,
+    ...                 grid=ReynoldsGrid(24, 6))
+    >>> g = scan_grid(film, (0.95, 1.0), (0.4, 0.5))
+    >>> g.compressibility.shape, g.gamma.shape, g.impedance.shape     # the fewest lines
+    ((21,), (31,), (21, 31, 2, 2))
+    >>> round(float(g.compressibility[-1]), 4), bool(g.undefined.any())
+    (1.0, False)
+    """
     from .stability import ImpedanceGrid, grid_lines
 
     lam = grid_lines(*lambda_range, SCAN_RATIOS[0], SCAN_LINES[0])
@@ -99,6 +114,27 @@ class FullFilmScan:
     ``grid`` is ``coarse``'s impedance on the widened window
     (:class:`gbcore.theory.stability.ImpedanceGrid`), ``linearized`` the linearized film's on the
     same window (its thresholds seed the polish and give each root its linearized counterpart).
+
+    Examples
+    --------
+    One scan serves every support of the same bearing, load and window:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.full_film_search import FullFilmScan, search_full_film
+    >>> scan = FullFilmScan.build(p, (0.95, 1.0), (0.4, 0.5), eps0=0.12, grid=ReynoldsGrid(24, 6),
+    ...                           extrapolate=False)
+    >>> (lo, hi), _ = scan.scan_window                 # the window widened by SCAN_MARGIN
+    >>> round(lo, 4), round(hi, 4)
+    (0.8482, 1.12)
+    >>> for kp in (10.0, 40.0):
+    ...     r = search_full_film(p, SupportedRotor(524.9, 0.1, kp, 10.0), scan=scan)
+    ...     print(kp, [round(t.compressibility, 4) for t in r.thresholds])
+    10.0 [0.9549]
+    40.0 []
     """
 
     params: object
@@ -169,6 +205,24 @@ class FullFilmSearch:
         The window.
     scan_grid, grid : tuple
         (n_θ, n_ζ) of the scanned film and of the film the thresholds are polished on.
+
+    Examples
+    --------
+    Returned by :func:`search_full_film`:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.full_film_search import search_full_film
+    >>> r = search_full_film(p, rotor, (0.95, 1.0), (0.4, 0.5), eps0=0.12, grid=ReynoldsGrid(24, 6),
+    ...                      extrapolate=False)
+    >>> r.complete, r.problems(), r.seeded_only, r.grid
+    (True, [], (), (24, 6))
+    >>> t = r.thresholds[0]
+    >>> round(t.compressibility, 4), round(t.linearized_compressibility, 4), round(float(t.gap_percent), 2)
+    (0.9549, 0.9784, 2.46)
     """
 
     thresholds: tuple
@@ -340,6 +394,22 @@ class FullFilmMap:
         ``gamma``, ``kind``, ``mode`` and ``eps0``, with its ``whirl``.  A threshold at one K̄_p
         joins the curve whose last point (previous K̄_p) is of the same whirl sense and nearest in
         log Λ (within a factor 2); a fold in K̄_p shows as two thresholds of one K̄_p on two curves.
+
+    Examples
+    --------
+    Returned by :func:`full_film_map`; here two supports on one curve:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.full_film_search import full_film_map
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)
+    >>> m = full_film_map(p, 524.9, 0.1, 10.0, [10.0, 40.0], (0.9, 1.0), (0.4, 0.55), eps0=0.12,
+    ...                   grid=ReynoldsGrid(24, 6), extrapolate=False)
+    >>> m.complete, len(m.curves)
+    (True, 1)
+    >>> c = m.curves[0]
+    >>> c["whirl"], c["kp"], [round(v, 4) for v in c["lambda"]]
+    ('forward', [10.0, 40.0], [0.9549, 0.9244])
     """
 
     support_damping: float

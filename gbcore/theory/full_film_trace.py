@@ -78,6 +78,23 @@ class FullFilmFold:
     whirl : str
     grid_support_stiffness : tuple
         K̄_p of the fold on the fine grid and on the scanned one.
+
+    Examples
+    --------
+    The fold of one grid's curve as the tracer records it (see :func:`fold_on`):
+
+    >>> import math
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), eps0=0.1,
+    ...                 grid=ReynoldsGrid(24, 6))
+    >>> from gbcore.theory.full_film_trace import FullFilmFold, fold_on
+    >>> lam, gam, kp = fold_on(film, 524.9, 0.1, 1.0, "forward", (4.0, 6.5), 0.05, math.log10(0.47), "min")
+    >>> fold = FullFilmFold(kp, lam, gam, "min", "forward", (kp,))
+    >>> d = fold.as_dict()
+    >>> d["turn"], round(d["kp"], 4), round(d["lambda"], 3), round(d["gamma"], 4)
+    ('min', 0.4705, 4.849, 0.0455)
     """
 
     support_stiffness: float
@@ -125,6 +142,24 @@ class FullFilmCurve:
     unresolved : tuple of str
         Points of the curve that could not be polished onto the fine grid, or folds that could not be
         located, each in words.
+
+    Examples
+    --------
+    The curve of the design bearing at C̄p = 10, traced over K̄p = 10-40 (a coarse grid, ε₀ held at 0.12):
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.full_film_search import FullFilmScan
+    >>> from gbcore.theory.full_film_trace import trace_full_film
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> scan = FullFilmScan.build(p, (0.9, 1.0), (0.4, 0.55), eps0=0.12, grid=ReynoldsGrid(24, 6),
+    ...                           extrapolate=False)
+    >>> (curve,) = trace_full_film(scan, 524.9, 0.1, 10.0, (10.0, 40.0), [10.0, 40.0], n_seeds=1)
+    >>> curve.whirl, curve.label, curve.ends
+    ('forward', 'lower', ('domain', 'domain'))
+    >>> kp, lam = curve.line()                         # the curve as drawn
+    >>> print(kp, lam.round(4))
+    [40. 10.] [0.9244 0.9549]
     """
 
     support_damping: float
@@ -160,6 +195,21 @@ class FullFilmTrace:
     """Every traced threshold curve of the full film at one C̄_p, and the seeds' searches.
 
     Iterating over it gives the :class:`FullFilmCurve` objects.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.full_film_search import FullFilmScan
+    >>> from gbcore.theory.full_film_trace import trace_full_film
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> scan = FullFilmScan.build(p, (0.9, 1.0), (0.4, 0.55), eps0=0.12, grid=ReynoldsGrid(24, 6),
+    ...                           extrapolate=False)
+    >>> tr = trace_full_film(scan, 524.9, 0.1, 10.0, (10.0, 40.0), [10.0, 40.0], n_seeds=1)
+    >>> len(tr), tr.seeds, tr.complete, tr.problems()
+    (1, (10.0,), True, [])
+    >>> [(c.whirl, len(c.thresholds)) for c in tr]
+    [('forward', 2)]
     """
 
     support_damping: float
@@ -280,6 +330,26 @@ def fold_on(film, q, mb, cp, whirl, lam_bracket, gamma, log_kp, turn):
     K̄p(Λ) along the curve (a 2-D Newton in γ and log₁₀ K̄p at each Λ) has its extremum at the fold,
     found by bounded Brent minimization in Λ to a relative 1e-9; ``turn`` says which ("min" or "max").
     Raises ValueError when the extremum lies on the bracket's edge (no fold inside it).
+
+    Examples
+    --------
+    The design bearing on a soft support with little damping (C̄p = 1): its lower threshold curve turns
+    back at K̄p = 0.47, below which this branch has no threshold at all:
+
+    >>> import math
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), eps0=0.1,
+    ...                 grid=ReynoldsGrid(24, 6))
+    >>> from gbcore.theory.full_film_trace import fold_on
+    >>> lam, gam, kp = fold_on(film, 524.9, 0.1, 1.0, "forward", (4.0, 6.5), 0.05, math.log10(0.47), "min")
+    >>> round(lam, 3), round(float(gam), 4), round(float(kp), 4)
+    (4.849, 0.0455, 0.4705)
+    >>> fold_on(film, 524.9, 0.1, 1.0, "forward", (5.5, 6.5), 0.05, math.log10(0.47), "min")
+    Traceback (most recent call last):
+        ...
+    ValueError: no fold in K̄p of the forward curve for Λ in [5.5, 6.5]
     """
     from scipy.optimize import minimize_scalar
 
@@ -361,7 +431,22 @@ def trace_full_film(scan: ffs.FullFilmScan, rotor_mass: float, mass_ratio: float
 
     Examples
     --------
-    The module's example traces one curve of the design bearing.
+    The design bearing at C̄p = 10 on a coarse grid with ε₀ held at 0.12: one curve, reported at
+    K̄p = 10 and 40 (the module's example traces it on the book's grids at the design load):
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.full_film_search import FullFilmScan
+    >>> from gbcore.theory.full_film_trace import trace_full_film
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)
+    >>> scan = FullFilmScan.build(p, (0.9, 1.0), (0.4, 0.55), eps0=0.12, grid=ReynoldsGrid(24, 6),
+    ...                           extrapolate=False)
+    >>> (curve,) = trace_full_film(scan, 524.9, 0.1, 10.0, (10.0, 40.0), [10.0, 40.0], n_seeds=1)
+    >>> [(float(k), round(t.compressibility, 4), t.kind) for k, t in zip(curve.support_stiffness,
+    ...                                                                  curve.thresholds)]
+    [(40.0, 0.9244, 'onset'), (10.0, 0.9549, 'onset')]
+    >>> curve.folds                    # no fold in K̄p between 10 and 40
+    ()
     """
     from .stability import SupportedRotor
 

@@ -79,7 +79,21 @@ __all__ = [
 
 
 class ReynoldsConvergenceError(ValueError, RuntimeError):
-    """Newton's method did not converge; the message names the residual reached and where."""
+    """Newton's method did not converge; the message names the residual reached and where.
+
+    Examples
+    --------
+    It is a ValueError, raised for example when Newton's method is given too few iterations:
+
+    >>> from gbcore.theory.reynolds import (ReynoldsBearing, ReynoldsConvergenceError, ReynoldsGrid,
+    ...                                     solve_reynolds)
+    >>> b = ReynoldsBearing(length_to_diameter=1.0, supply_pressure=5.0, feeding_parameter=1.0)
+    >>> try:
+    ...     solve_reynolds(b, 1.0, 0.3, ReynoldsGrid(24, 6), max_iter=1, max_continuation=0)
+    ... except ReynoldsConvergenceError as exc:
+    ...     print(isinstance(exc, ValueError), str(exc).split(";")[0])
+    True Newton did not converge (ε = 0.3, Λ = 1) in 1 iterations
+    """
 
 
 # --------------------------------------------------------------------------- parameters
@@ -114,6 +128,19 @@ class ReynoldsBearing:
     line_feed_factor : float
         λ of eq. 2.3.25a (> 0): hole pressure from the line-source pressure by
         P_d² − 1 = λ (P_c² − 1).  λ = 1 is the bare line source.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsBearing
+    >>> b = ReynoldsBearing(length_to_diameter=1.0, supply_pressure=5.0, feeding_parameter=1.0)
+    >>> b.feed, b.hydrodynamic
+    ('orifice', False)
+    >>> ReynoldsBearing(length_to_diameter=1.0).hydrodynamic        # no feed: self-acting
+    True
+    >>> ReynoldsBearing(1.0, supply_pressure=0.5)
+    Traceback (most recent call last):
+        ...
+    ValueError: supply_pressure (P̄s = p_s/p_a, absolute) must be a number in [1, 10000]; got 0.5
     """
 
     length_to_diameter: float
@@ -151,6 +178,16 @@ class ReynoldsGrid:
         Intervals across 0 ≤ ζ ≤ δ, ≥ 6.  Fewer cannot resolve the pressure drop away
         from the feed plane (the feed-plane node owns a half cell of width Δζ/2, and the
         hydrostatic profile P₀ = √(P₀c² − (P₀c²−1)ζ/δ) is steepest there).
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> ReynoldsGrid()
+    ReynoldsGrid(n_theta=72, n_zeta=24)
+    >>> ReynoldsGrid(12, 6)
+    Traceback (most recent call last):
+        ...
+    ValueError: n_theta = 12: grid too coarse to resolve the film and the feed plane (valid range: whole number >= 24)
     """
 
     n_theta: int = 72
@@ -167,7 +204,17 @@ class ReynoldsGrid:
 # --------------------------------------------------------------------------- feed flow
 
 def restrictor_flow(bearing: ReynoldsBearing):
-    """Return ``f(r) -> (M, dM/dr)``: the restrictor flow function of :mod:`gbcore.theory.feeding`."""
+    """Return ``f(r) -> (M, dM/dr)``: the restrictor flow function of :mod:`gbcore.theory.feeding`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, restrictor_flow
+    >>> flow = restrictor_flow(ReynoldsBearing(1.0, 5.0, 1.0))
+    >>> M, slope = flow([0.4, 0.9])            # r = P_d/P̄_s: choked, then subcritical
+    >>> print(np.round(M, 4), np.round(slope, 4))
+    [0.6847 0.4226] [ 0.     -1.8595]
+    """
 
     cd = bearing.discharge_coefficient
 
@@ -186,6 +233,14 @@ def concentric_feed_pressure(bearing: ReynoldsBearing) -> float:
     :math:`P_{0c}^2 = 1 + (P_{d0}^2-1)/\\lambda` (the inherent restrictor has the same
     concentric equation, since H = 1).  Returns 1 for a hydrodynamic bearing.  Taken from
     :func:`gbcore.theory.feeding.feed_plane_solution`, so that both theories share one flow model.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, concentric_feed_pressure
+    >>> round(concentric_feed_pressure(ReynoldsBearing(1.0, 5.0, 1.0)), 4)
+    2.1032
+    >>> concentric_feed_pressure(ReynoldsBearing(1.0))                 # hydrodynamic
+    1.0
     """
     if bearing.hydrodynamic:
         return 1.0
@@ -197,7 +252,16 @@ def concentric_feed_pressure(bearing: ReynoldsBearing) -> float:
 
 
 def concentric_profile(bearing: ReynoldsBearing, zeta) -> np.ndarray:
-    """Closed-form concentric pressure P₀(ζ) = √(P₀c² − (P₀c² − 1) ζ/δ) (eq. 2.3.23)."""
+    """Closed-form concentric pressure P₀(ζ) = √(P₀c² − (P₀c² − 1) ζ/δ) (eq. 2.3.23).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, concentric_profile
+    >>> b = ReynoldsBearing(1.0, 5.0, 1.0)
+    >>> print(np.round(concentric_profile(b, [0.0, 0.5, 1.0]), 4))   # feed plane, middle, end
+    [2.1032 1.6468 1.    ]
+    """
     z = np.asarray(zeta, dtype=float)
     pc2 = concentric_feed_pressure(bearing) ** 2
     return np.sqrt(pc2 - (pc2 - 1.0) * z / bearing.length_to_diameter)
@@ -207,7 +271,19 @@ def concentric_profile(bearing: ReynoldsBearing, zeta) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Mesh:
-    """The finite-volume mesh of one film: nodes in θ and ζ, cell widths and the film thickness H at nodes and faces."""
+    """The finite-volume mesh of one film: nodes in θ and ζ, cell widths and the film thickness H at nodes and faces.
+
+    Examples
+    --------
+    Built by :func:`concentric_mesh`:
+
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, concentric_mesh
+    >>> m = concentric_mesh(ReynoldsBearing(1.0, 5.0, 1.0), 0.5, ReynoldsGrid(24, 6))
+    >>> m.theta.shape, m.zeta.shape, round(float(m.dzeta), 4)
+    ((24,), (7,), 0.1667)
+    >>> print(m.w[:2].round(4))                   # the feed-plane row owns a half cell
+    [0.0833 0.1667]
+    """
 
     theta: np.ndarray      # (nt,)
     zeta: np.ndarray       # (nz+1,)
@@ -219,7 +295,15 @@ class Mesh:
 
 
 def concentric_mesh(bearing: ReynoldsBearing, eps: float, grid: ReynoldsGrid) -> Mesh:
-    """The :class:`Mesh` of ``grid`` with the journal displaced by ε along the line of centres, H = 1 + ε cos θ."""
+    """The :class:`Mesh` of ``grid`` with the journal displaced by ε along the line of centres, H = 1 + ε cos θ.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, concentric_mesh
+    >>> m = concentric_mesh(ReynoldsBearing(1.0, 5.0, 1.0), 0.5, ReynoldsGrid(24, 6))
+    >>> print(m.h[[0, 6, 12]].round(4))           # H at θ = 0, π/2, π
+    [1.5 1.  0.5]
+    """
     nt, nz = grid.n_theta, grid.n_zeta
     dth = 2.0 * math.pi / nt
     theta = dth * np.arange(nt)
@@ -232,7 +316,21 @@ def concentric_mesh(bearing: ReynoldsBearing, eps: float, grid: ReynoldsGrid) ->
 
 
 def feed_source(bearing: ReynoldsBearing, m: Mesh, pc: np.ndarray, flow):
-    """Line-source flow per radian into the half bearing, s(θ), and ds/dP_c."""
+    """Line-source flow per radian into the half bearing, s(θ), and ds/dP_c.
+
+    Examples
+    --------
+    At the concentric solution the source is uniform round the feed line; its total is the feed flow:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import (ReynoldsBearing, ReynoldsGrid, concentric_feed_pressure,
+    ...                                     concentric_mesh, feed_source, restrictor_flow)
+    >>> b = ReynoldsBearing(1.0, 5.0, 1.0)
+    >>> m = concentric_mesh(b, 0.0, ReynoldsGrid(24, 6))
+    >>> s, ds, pd = feed_source(b, m, np.full(24, concentric_feed_pressure(b)), restrictor_flow(b))
+    >>> round(float(s[0]), 4), round(float(s.sum() * m.dtheta), 4)
+    (1.7118, 10.7557)
+    """
     if bearing.hydrodynamic:
         z = np.zeros_like(pc)
         return z, z, pc.copy()
@@ -258,7 +356,25 @@ def feed_source(bearing: ReynoldsBearing, m: Mesh, pc: np.ndarray, flow):
 
 
 def fluxes(P: np.ndarray, m: Mesh, lam: float):
-    """Circumferential flux through faces i+1/2 (nt, nz+1) and axial flux through j+1/2 (nt, nz)."""
+    """Circumferential flux through faces i+1/2 (nt, nz+1) and axial flux through j+1/2 (nt, nz).
+
+    Examples
+    --------
+    The concentric hydrostatic film carries the feed's flow axially, the same through every face, and
+    nothing round the bearing when the journal does not turn:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import (ReynoldsBearing, ReynoldsGrid, concentric_mesh,
+    ...                                     concentric_profile, fluxes)
+    >>> b = ReynoldsBearing(1.0, 5.0, 1.0)
+    >>> m = concentric_mesh(b, 0.0, ReynoldsGrid(24, 6))
+    >>> P = np.tile(concentric_profile(b, m.zeta), (24, 1))
+    >>> F, G = fluxes(P, m, 0.0)
+    >>> F.shape, G.shape, float(abs(F).max())
+    ((24, 7), (24, 6), 0.0)
+    >>> print(G[0].round(4))
+    [1.7118 1.7118 1.7118 1.7118 1.7118 1.7118]
+    """
     Pn = np.roll(P, -1, axis=0)
     hf = m.hf[:, None]
     F = lam * hf * 0.5 * (P + Pn) - hf ** 3 * (Pn * Pn - P * P) / (2.0 * m.dtheta)
@@ -275,6 +391,20 @@ def residual_and_jacobian(x: np.ndarray, bearing, m: Mesh, lam: float, flow, wan
     feed-plane nodes, in place of :func:`feed_source`'s (``x`` still holds P there; the Jacobian's
     feed-plane columns are then derivatives in q: the Newton solver's q is the v of
     :func:`feed_in_deficit`).
+
+    Examples
+    --------
+    The closed-form concentric profile satisfies the discrete equations (the scheme is exact for it):
+
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import (ReynoldsBearing, ReynoldsGrid, concentric_mesh,
+    ...                                     concentric_profile, residual_and_jacobian, restrictor_flow)
+    >>> b = ReynoldsBearing(1.0, 5.0, 1.0)
+    >>> m = concentric_mesh(b, 0.0, ReynoldsGrid(24, 6))
+    >>> x = np.repeat(concentric_profile(b, m.zeta[:6]), 24)     # unknown k = j*n_theta + i
+    >>> r, J = residual_and_jacobian(x, b, m, 0.0, restrictor_flow(b))
+    >>> r.shape, J.shape, bool(abs(r).max() < 1e-12)
+    ((144,), (144, 144), True)
     """
     nt, nz = m.theta.size, m.w.size
     P = np.ones((nt, nz + 1))
@@ -364,6 +494,16 @@ class ReynoldsSolution:
         Newton iterations of the last continuation step.
     residual_norm : float
         Max-norm of the scaled residual at exit.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
+    >>> s = solve_reynolds(ReynoldsBearing(1.0), compressibility=1.0, eccentricity=0.2,
+    ...                    grid=ReynoldsGrid(24, 6))              # a self-acting bearing
+    >>> s.pressure.shape, round(s.load, 4), round(s.attitude_angle, 4)
+    ((24, 7), 0.0733, 1.2617)
+    >>> s.feed_flow
+    0.0
     """
 
     bearing: ReynoldsBearing
@@ -390,6 +530,20 @@ def film_forces(pressure: np.ndarray, theta: np.ndarray, zeta: np.ndarray) -> tu
     :math:`f_r = -\\frac{1}{2\\delta}\\int_0^\\delta\\!\\int_0^{2\\pi} P\\cos\\theta`,
     :math:`f_t = -\\frac{1}{2\\delta}\\int_0^\\delta\\!\\int_0^{2\\pi} P\\sin\\theta`:
     the periodic rectangle rule in θ (spectrally accurate), the trapezoidal rule in ζ.
+
+    Examples
+    --------
+    A pressure field P = 1 − 0.1 cos θ, uniform along the bearing, pushes the journal along θ = 0 with
+    f_r = 0.05π:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import film_forces
+    >>> theta = np.linspace(0.0, 2 * np.pi, 24, endpoint=False)
+    >>> zeta = np.linspace(0.0, 1.0, 7)
+    >>> P = (1.0 - 0.1 * np.cos(theta))[:, None] * np.ones(7)
+    >>> fr, ft = film_forces(P, theta, zeta)
+    >>> round(fr, 4), round(0.05 * np.pi, 4), bool(abs(ft) < 1e-12)
+    (0.1571, 0.1571, True)
     """
     dth = 2.0 * math.pi / theta.size
     delta = float(zeta[-1])
@@ -404,6 +558,19 @@ def end_flow(pressure: np.ndarray, theta: np.ndarray, zeta: np.ndarray, eccentri
 
     The discrete flux of the last axial faces, :math:`\\sum_i -\\tfrac12 H_i^3
     (P_{i,n}^2 - P_{i,n-1}^2)/\\Delta\\zeta\\,\\Delta\\theta`, in units of p_a² C³/(12 μ ℜT).
+
+    Examples
+    --------
+    The concentric hydrostatic film lets out what the feed lets in (compare :func:`feed_source`):
+
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, concentric_profile, end_flow
+    >>> b = ReynoldsBearing(1.0, 5.0, 1.0)
+    >>> theta = np.linspace(0.0, 2 * np.pi, 24, endpoint=False)
+    >>> zeta = np.linspace(0.0, 1.0, 7)
+    >>> P = np.tile(concentric_profile(b, zeta), (24, 1))
+    >>> round(end_flow(P, theta, zeta, 0.0), 4)
+    10.7557
     """
     dth = 2.0 * math.pi / theta.size
     dz = zeta[-1] - zeta[-2]
@@ -501,7 +668,16 @@ def feed_in_deficit(bearing: ReynoldsBearing, m: Mesh, v: np.ndarray, adiabatic_
 
 
 def deficit_of(bearing: ReynoldsBearing, pc: np.ndarray) -> np.ndarray:
-    """The unknown v of :func:`feed_in_deficit` at line-source pressures P_c (its inverse, for a start)."""
+    """The unknown v of :func:`feed_in_deficit` at line-source pressures P_c (its inverse, for a start).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, deficit_of
+    >>> b = ReynoldsBearing(1.0, 5.0, 1.0)
+    >>> print(deficit_of(b, [2.1032, 5.0]).round(4))     # v = 0 where P_c reaches the supply
+    [0.5795 0.    ]
+    """
     pd = np.sqrt(1.0 + bearing.line_feed_factor * (np.asarray(pc, dtype=float) ** 2 - 1.0))
     u = 1.0 - pd / bearing.supply_pressure
     a = np.abs(u)
@@ -578,6 +754,19 @@ def roundoff_floor(J, y) -> float:
     axial terms grow as 1/Δζ² (L/D = 0.05 on 24 axial intervals: about 3e6, a floor of 1.1e-8), so that a
     fixed tolerance of 1e-10 cannot be met there however good the solution; the stopping test is the larger of
     the requested tolerance and this floor, which for L/D >= 0.5 lies far below it (about 3e-11).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import (ReynoldsBearing, ReynoldsGrid, concentric_mesh,
+    ...                                     concentric_profile, residual_and_jacobian, restrictor_flow,
+    ...                                     roundoff_floor)
+    >>> b = ReynoldsBearing(1.0, 5.0, 1.0)
+    >>> m = concentric_mesh(b, 0.0, ReynoldsGrid(24, 6))
+    >>> x = np.repeat(concentric_profile(b, m.zeta[:6]), 24)
+    >>> r, J = residual_and_jacobian(x, b, m, 0.0, restrictor_flow(b))
+    >>> f"{roundoff_floor(J, x):.1e}"             # far below the default tolerance 1e-10
+    '3.0e-12'
     """
     return ROUNDOFF_EPSILONS * float(np.finfo(float).eps) * float(np.max(abs(J) @ np.abs(y)))
 
@@ -593,6 +782,20 @@ def newton_solve(x0, bearing, m, lam, flow, tol, max_iter, where):
     is smooth where the flow through the restrictor stops.  Returns ``(x, iterations, max residual)``;
     raises :class:`ReynoldsConvergenceError` naming the residual reached and ``where`` when it does not
     converge.
+
+    Examples
+    --------
+    From the concentric profile to the film at ε = 0.3:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import (ReynoldsBearing, ReynoldsGrid, concentric_mesh,
+    ...                                     concentric_profile, newton_solve, restrictor_flow)
+    >>> b = ReynoldsBearing(1.0, 5.0, 1.0)
+    >>> m = concentric_mesh(b, 0.3, ReynoldsGrid(24, 6))
+    >>> x0 = np.repeat(concentric_profile(b, m.zeta[:6]), 24)
+    >>> x, iterations, residual = newton_solve(x0, b, m, 1.0, restrictor_flow(b), 1e-10, 30, "ε = 0.3")
+    >>> iterations, bool(residual < 1e-10), round(float(x.max()), 4)
+    (5, True, 2.9581)
     """
     x, _, its, norm = _newton(x0, bearing, m, lam, flow, tol, max_iter, where)
     return x, its, norm
@@ -639,6 +842,16 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
         Bad input (ε ≥ 1, Λ < 0, ...), naming the parameter and its valid range.
     ReynoldsConvergenceError
         (a ValueError) when Newton's method does not converge; the message gives the residual.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
+    >>> b = ReynoldsBearing(length_to_diameter=1.0, supply_pressure=5.0, feeding_parameter=1.0)
+    >>> s = solve_reynolds(b, compressibility=1.0, eccentricity=0.2, grid=ReynoldsGrid(24, 6))
+    >>> round(s.load, 4), round(s.attitude_angle, 4)
+    (0.3354, 0.0661)
+    >>> round(s.feed_flow, 4), round(s.end_flow, 4)           # the scheme conserves mass
+    (10.7557, 10.7557)
     """
     if not isinstance(bearing, ReynoldsBearing):
         raise ValueError(f"bearing must be a ReynoldsBearing; got {type(bearing).__name__}")
@@ -695,6 +908,22 @@ def solution_of(bearing: ReynoldsBearing, lam: float, eps: float, grid: Reynolds
 
     The feed flow and the hole pressure come from the unknowns Newton converged in (:func:`feed_in_deficit`),
     which the feed-line pressure P_c holds to round-off only: near ambient supply the deficit is ~1e-14.
+
+    Examples
+    --------
+    The record of the concentric film (which carries no load, so has no attitude angle):
+
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import (ReynoldsBearing, ReynoldsGrid, concentric_mesh,
+    ...                                     concentric_profile, deficit_of, solution_of)
+    >>> b, grid = ReynoldsBearing(1.0, 5.0, 1.0), ReynoldsGrid(24, 6)
+    >>> m = concentric_mesh(b, 0.0, grid)
+    >>> x = np.repeat(concentric_profile(b, m.zeta[:6]), 24)
+    >>> y = x.copy()
+    >>> y[:24] = deficit_of(b, x[:24])          # the feed line's unknown
+    >>> s = solution_of(b, 0.0, 0.0, grid, m, x, y, 0, 0.0)
+    >>> round(s.load, 4), s.attitude_angle, round(s.feed_flow, 4)
+    (0.0, nan, 10.7557)
     """
     nt, nz = grid.n_theta, grid.n_zeta
     P = np.ones((nt, nz + 1))

@@ -111,6 +111,20 @@ def bearing_of(params) -> ReynoldsBearing:
     A :class:`gbcore.theory.film.FilmParameters` has a full-equation counterpart only for
     the clean reference theory with k = 1.4 (the full solver's restrictor); anything else
     is a ValueError.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import PRINTOUT_HYPOTHESIS, FilmParameters
+    >>> from gbcore.theory.reynolds_dynamic import bearing_of
+    >>> b = bearing_of(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5))
+    >>> b.supply_pressure, b.feed, b.line_feed_factor
+    (5.0, 'orifice', 1.5)
+    >>> bearing_of(b) is b
+    True
+    >>> bearing_of(FilmParameters(5.0, 1.0, 1.0, film_model=PRINTOUT_HYPOTHESIS))
+    Traceback (most recent call last):
+        ...
+    ValueError: params.film_model = 'printout hypothesis (H1+H2)': the full Reynolds film models the clean theory only (valid: gbcore.theory.film.REFERENCE)
     """
     if isinstance(params, ReynoldsBearing):
         return params
@@ -142,6 +156,14 @@ def general_mesh(bearing: ReynoldsBearing, ex: float, ey: float, grid: ReynoldsG
 
     θ is measured from the steady maximum film (the −x direction); (e_x, e_y) is the journal
     displacement relative to the bearing in clearances, in the fixed (x, y) axes.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import general_mesh
+    >>> m = general_mesh(ReynoldsBearing(1.0, 5.0, 1.0), 0.3, 0.4, ReynoldsGrid(24, 6))
+    >>> print(m.h[[0, 6, 12, 18]].round(4))           # H at θ = 0, π/2, π, 3π/2
+    [1.3 1.4 0.7 0.6]
     """
     nt, nz = grid.n_theta, grid.n_zeta
     dth = 2.0 * math.pi / nt
@@ -162,6 +184,23 @@ def thickness_derivative(x: np.ndarray, bearing: ReynoldsBearing, m: Mesh, lam: 
     per unit cell area, unknowns ordered k = j n_θ + i).  H enters the circumferential flux
     through its face values, the axial flux and (inherent feed only) the restrictor's
     curtain area through its node values; ∂H/∂e_x = cos θ, ∂H/∂e_y = sin θ.
+
+    Examples
+    --------
+    The derivative agrees with the steady residual differenced in e_x:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import (ReynoldsBearing, ReynoldsGrid, residual_and_jacobian,
+    ...                                     restrictor_flow, solve_reynolds)
+    >>> from gbcore.theory.reynolds_dynamic import general_mesh, thickness_derivative
+    >>> b, g = ReynoldsBearing(1.0, 5.0, 1.0), ReynoldsGrid(24, 6)
+    >>> x = solve_reynolds(b, 1.0, 0.3, g).pressure[:, :6].T.ravel()
+    >>> flow = restrictor_flow(b)
+    >>> d = thickness_derivative(x, b, general_mesh(b, 0.3, 0.0, g), 1.0, flow)
+    >>> r = [residual_and_jacobian(x, b, general_mesh(b, e, 0.0, g), 1.0, flow, False)[0]
+    ...      for e in (0.3 - 1e-6, 0.3 + 1e-6)]
+    >>> d.shape, bool(abs((r[1] - r[0]) / 2e-6 - d[:, 0]).max() < 1e-6 * abs(d).max())
+    ((144, 2), True)
     """
     nt, nz = m.theta.size, m.w.size
     P = np.ones((nt, nz + 1))
@@ -195,6 +234,20 @@ def force_rows(m: Mesh) -> tuple[np.ndarray, np.ndarray]:
     F = (1/2δ)∫₀^δ∫₀^{2π} P (cos θ, sin θ) dθ dζ over the half bearing (= −(f_r, f_t) of eqs
     2.3.25b-2.3.26), with the rules of :func:`gbcore.theory.reynolds.film_forces`: periodic
     rectangle in θ, trapezoid in ζ; ``end`` is the ambient row P = 1 (zero to round-off).
+
+    Examples
+    --------
+    The rows give the film force of a steady solution, −(f_r, f_t):
+
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
+    >>> from gbcore.theory.reynolds_dynamic import force_rows, general_mesh
+    >>> b, g = ReynoldsBearing(1.0, 5.0, 1.0), ReynoldsGrid(24, 6)
+    >>> s = solve_reynolds(b, 1.0, 0.3, g)
+    >>> rows, end = force_rows(general_mesh(b, 0.3, 0.0, g))
+    >>> print((rows @ s.pressure[:, :6].T.ravel() + end).round(4))
+    [-0.5255  0.0336]
+    >>> round(s.radial_force, 4), round(s.tangential_force, 4)
+    (0.5255, -0.0336)
     """
     nz = m.w.size
     delta = float(m.zeta[-1])
@@ -214,6 +267,21 @@ def solve_general(bearing: ReynoldsBearing, compressibility: float, ex: float, e
     Used for the finite-difference checks of the dynamic coefficients: it solves the same
     discrete equations as :func:`gbcore.theory.reynolds.solve_reynolds`, on the mesh of
     :func:`general_mesh`.
+
+    Examples
+    --------
+    The bearing is round: displaced along y instead of x, the journal feels the same force turned by 90°:
+
+    >>> import math
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
+    >>> from gbcore.theory.reynolds_dynamic import force_rows, general_mesh, solve_general
+    >>> b, g = ReynoldsBearing(1.0, 5.0, 1.0), ReynoldsGrid(24, 6)
+    >>> s = solve_reynolds(b, 1.0, 0.3, g)
+    >>> x = solve_general(b, 1.0, 0.0, 0.3, g, s.pressure[:, :6].T.ravel())
+    >>> rows, end = force_rows(general_mesh(b, 0.0, 0.3, g))
+    >>> F = rows @ x + end
+    >>> print(F.round(4), round(math.hypot(*F), 4), round(s.load, 4))
+    [-0.0336 -0.5255] 0.5265 0.5265
     """
     m = general_mesh(bearing, ex, ey, grid)
     flow = None if bearing.hydrodynamic else restrictor_flow(bearing)
@@ -230,6 +298,16 @@ def steady_from(bearing: ReynoldsBearing, compressibility: float, eccentricity: 
     The same discrete equations and tolerance; ``x0`` (the pressure unknowns of a solution
     at a nearby Λ, ε₀) saves the concentric start and the ε-continuation.  Falls back to
     :func:`~gbcore.theory.reynolds.solve_reynolds` when ``x0`` is None or Newton fails from it.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
+    >>> from gbcore.theory.reynolds_dynamic import steady_from
+    >>> b, g = ReynoldsBearing(1.0, 5.0, 1.0), ReynoldsGrid(24, 6)
+    >>> near = solve_reynolds(b, 1.0, 0.3, g).pressure[:, :6].T.ravel()
+    >>> s = steady_from(b, 1.0, 0.35, g, near)          # from ε = 0.3 to 0.35
+    >>> round(s.load, 4), round(solve_reynolds(b, 1.0, 0.35, g).load, 4)
+    (0.6302, 0.6302)
     """
     if x0 is None:
         return solve_reynolds(bearing, compressibility, eccentricity, grid, tol=tol)
@@ -266,6 +344,21 @@ class FilmLinearization:
         ∂H/∂(e_x, e_y) = (cos θ, sin θ) at the unknown nodes.
     rows : ndarray (2, N)
         Force rows of :func:`force_rows`.
+
+    Examples
+    --------
+    Built by :func:`linearize`:
+
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import linearize
+    >>> lin = linearize(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, 0.3, ReynoldsGrid(24, 6))
+    >>> lin.jacobian.shape, lin.thickness.shape, lin.eccentricity
+    ((144, 144), (144, 2), 0.3)
+    >>> lin.perturbation(0.5j).shape                   # δP per unit δe_x and δe_y
+    (144, 2)
+    >>> print(lin.impedance(0.5j).round(4))            # Z̄ at γ = 0.5
+    [[ 2.0316+0.1119j  0.1029-0.0354j]
+     [-0.1128+0.0334j  1.7664+0.1015j]]
     """
 
     steady: ReynoldsSolution
@@ -398,6 +491,19 @@ def linearize(bearing, compressibility: float, eccentricity: float, grid: Reynol
     Returns
     -------
     FilmLinearization
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import linearize
+    >>> lin = linearize(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, 0.3, ReynoldsGrid(24, 6))
+    >>> K, C = lin.coefficients(0.5)
+    >>> print(K.round(4))
+    [[ 2.0316  0.1029]
+     [-0.1128  1.7664]]
+    >>> print(C.round(4))
+    [[ 0.2238 -0.0707]
+     [ 0.0668  0.2029]]
     """
     b = bearing_of(bearing)
     g = _grid(grid)
@@ -425,6 +531,21 @@ def full_dynamic_coefficients(params, compressibility: float, eps0: float, gamma
 
     Same axes (x along the steady line of centres, y 90° ahead), same normalisation
     (K̄ = kC/(p_aLD), C̄ = cCω/(p_aLD)).
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import full_dynamic_coefficients
+    >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0,
+    ...                    line_feed_factor=1.5)
+    >>> K, C = full_dynamic_coefficients(p, 1.0, 0.3, 0.5, grid=ReynoldsGrid(24, 6))
+    >>> print(K.round(4))
+    [[ 1.825   0.1112]
+     [-0.1365  1.7034]]
+    >>> K, C = full_dynamic_coefficients(p, 1.0, 0.3, [0.0, 0.5], grid=ReynoldsGrid(24, 6))
+    >>> K.shape, C.shape
+    ((2, 2, 2), (2, 2, 2))
     """
     lin = linearize(params, compressibility, eps0, grid)
     gam = np.atleast_1d(np.asarray(gamma, dtype=float))
@@ -439,7 +560,21 @@ def full_dynamic_coefficients(params, compressibility: float, eps0: float, gamma
 
 def full_film_impedance(params, compressibility: float, eps0: float, gamma,
                         grid: ReynoldsGrid = BOOK_GRID) -> np.ndarray:
-    """Z̄ = K̄ + jγC̄ of the full film (..., 2, 2), complex: **Python's 1j is the time unit j**."""
+    """Z̄ = K̄ + jγC̄ of the full film (..., 2, 2), complex: **Python's 1j is the time unit j**.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import full_film_impedance
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)
+    >>> Z = full_film_impedance(p, 1.0, 0.3, [0.0, 0.5], grid=ReynoldsGrid(24, 6))
+    >>> Z.shape
+    (2, 2, 2)
+    >>> print(Z[1].round(4))                           # K̄ + jγC̄ at γ = 0.5
+    [[ 1.825 +0.1431j  0.1112-0.0369j]
+     [-0.1365+0.041j   1.7034+0.1093j]]
+    """
     K, C = full_dynamic_coefficients(params, compressibility, eps0, gamma, grid)
     return K + 1j * np.asarray(gamma, dtype=float)[..., None, None] * C
 
@@ -467,6 +602,26 @@ class FullFilm:
         A fixed ε₀ in [0, 1) instead.
     grid : ReynoldsGrid
         Finite-volume grid (:data:`BOOK_GRID`).
+
+    Examples
+    --------
+    The design bearing at its load W̄ = 0.2: the full load balance gives ε₀ at each speed:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)
+    >>> f = FullFilm(p, load=0.2, grid=ReynoldsGrid(24, 6))
+    >>> print(f.eccentricity([0.95, 1.0]).round(4))
+    [0.1226 0.1225]
+    >>> round(f.steady(1.0).load, 6)
+    0.2
+    >>> f.impedance(1.0, [0.3, 0.5]).shape
+    (2, 2, 2)
+    >>> FullFilm(p, load=0.2, eps0=0.1)
+    Traceback (most recent call last):
+        ...
+    ValueError: FullFilm needs exactly one of load (W̄ > 0) or eps0 (ε₀ in [0, 1))
     """
 
     params: _film.FilmParameters
@@ -651,6 +806,23 @@ class FullFilmThreshold:
         extrapolated value removes the leading grid error.
     grid_compressibility : tuple
         Λ on each grid used, finest first.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm, polish_threshold
+    >>> from gbcore.theory.stability import LoadedFilm, thresholds
+    >>> (start,) = thresholds(LoadedFilm(p, load=0.2), rotor, (0.9, 1.05), (0.1, 0.8))
+    >>> t = polish_threshold(FullFilm(p, load=0.2, grid=ReynoldsGrid(24, 6)), rotor, start)
+    >>> t.kind, t.whirl, round(t.compressibility, 4), round(t.linearized_compressibility, 4)
+    ('onset', 'forward', 0.9558, 0.9795)
+    >>> d = t.as_dict()
+    >>> d["film"], d["grid"], round(d["gap_percent"], 2)
+    ('full', [24, 6], 2.48)
     """
 
     threshold: Threshold
@@ -731,6 +903,22 @@ def polish_threshold(film: FullFilm, rotor, start, tol: float = 1e-7, max_iter: 
     ------
     ValueError
         When Newton does not converge (the message gives the last iterate).
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm, polish_threshold
+    >>> from gbcore.theory.stability import LoadedFilm, thresholds
+    >>> (start,) = thresholds(LoadedFilm(p, load=0.2), rotor, (0.9, 1.05), (0.1, 0.8))
+    >>> round(float(start.compressibility), 4)         # the linearized film's onset
+    0.9795
+    >>> t = polish_threshold(FullFilm(p, load=0.2, grid=ReynoldsGrid(24, 6)), rotor, start)
+    >>> t.kind, round(t.compressibility, 4), round(t.gamma, 4), round(t.eccentricity, 4)
+    ('onset', 0.9558, 0.4579, 0.1226)
     """
     from .stability.system import WHIRL_SENSES, mode_shape, null_vector
 
@@ -783,7 +971,19 @@ def _reference(t):
 
 
 def half_grid(grid: ReynoldsGrid) -> ReynoldsGrid:
-    """The grid of twice the spacing (n_θ/2, n_ζ/2); ValueError if that is below the solver's minimum."""
+    """The grid of twice the spacing (n_θ/2, n_ζ/2); ValueError if that is below the solver's minimum.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import half_grid
+    >>> half_grid(ReynoldsGrid(48, 12))
+    ReynoldsGrid(n_theta=24, n_zeta=6)
+    >>> half_grid(ReynoldsGrid(24, 6))
+    Traceback (most recent call last):
+        ...
+    ValueError: grid 24 × 6 has no coarser grid of twice the spacing for the extrapolation (valid: even n_theta >= 48 and even n_zeta >= 12)
+    """
     g = _grid(grid)
     if g.n_theta % 2 or g.n_zeta % 2 or g.n_theta // 2 < 24 or g.n_zeta // 2 < 6:
         raise ValueError(f"grid {g.n_theta} × {g.n_zeta} has no coarser grid of twice the spacing for the "
@@ -796,6 +996,25 @@ def extrapolate(fine: FullFilmThreshold, coarse: FullFilmThreshold) -> FullFilmT
 
     Λ = Λ_h + (Λ_h − Λ_2h)/3, and the same for γ and ε₀; kind, whirl and mode are those of
     the fine grid, and the two grids must agree on them.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm, extrapolate, polish_threshold
+    >>> from gbcore.theory.stability import LoadedFilm, thresholds
+    >>> (start,) = thresholds(LoadedFilm(p, load=0.2), rotor, (0.9, 1.05), (0.1, 0.8))
+    >>> fine = polish_threshold(FullFilm(p, load=0.2, grid=ReynoldsGrid(48, 12)), rotor, start)
+    >>> coarse = polish_threshold(FullFilm(p, load=0.2, grid=ReynoldsGrid(24, 6)), rotor, fine,
+    ...                           linearized=start)
+    >>> t = extrapolate(fine, coarse)
+    >>> round(fine.compressibility, 4), round(coarse.compressibility, 4), round(t.compressibility, 4)
+    (0.97, 0.9558, 0.9747)
+    >>> t.extrapolated, t.grid
+    (True, (48, 12))
     """
     if (fine.kind, fine.whirl) != (coarse.kind, coarse.whirl):
         raise ValueError(f"the two grids disagree on the threshold ({fine.kind}/{fine.whirl} against "
@@ -815,6 +1034,22 @@ def converged_threshold(params, rotor, start, *, load: float | None = None, eps0
     """The full-film threshold on ``grid`` and on its half grid, Richardson-extrapolated (:func:`extrapolate`).
 
     ``start`` is the linearized threshold; the coarse grid starts from the fine grid's root.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.reynolds_dynamic import converged_threshold
+    >>> from gbcore.theory.stability import LoadedFilm, thresholds
+    >>> (start,) = thresholds(LoadedFilm(p, load=0.2), rotor, (0.9, 1.05), (0.1, 0.8))
+    >>> t = converged_threshold(p, rotor, start, load=0.2, grid=ReynoldsGrid(48, 12))
+    >>> round(t.compressibility, 4), [round(v, 4) for v in t.grid_compressibility]
+    (0.9747, [0.97, 0.9558])
+    >>> round(t.gap_percent, 2)          # the linearized onset is half a per cent high
+    0.48
     """
     fine = polish_threshold(FullFilm(params, load=load, eps0=eps0, grid=grid), rotor, start)
     coarse = polish_threshold(FullFilm(params, load=load, eps0=eps0, grid=half_grid(grid)), rotor, fine,
@@ -864,6 +1099,19 @@ def full_film_thresholds(params, rotor, lambda_range, gamma_range=(0.02, 1.5), *
     gbcore.theory.stability.ThresholdSearchError
         When part of the window could not be searched (no load-carrying steady state) or resolved:
         the message says where, and ``.found`` holds the thresholds that were resolved.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.reynolds_dynamic import full_film_thresholds
+    >>> (t,) = full_film_thresholds(p, rotor, (0.95, 1.0), (0.4, 0.5), eps0=0.12,
+    ...                             grid=ReynoldsGrid(24, 6), extrapolate=False)
+    >>> t.kind, t.whirl, round(t.compressibility, 4), round(t.gamma, 4)
+    ('onset', 'forward', 0.9549, 0.4582)
     """
     from .full_film_search import search_full_film
     from .stability import ThresholdSearchError
@@ -895,6 +1143,21 @@ class ModeEigenvalue:
         (X₁, Y₁, X₂, Y₂), sleeve then journal, normalised.
     residual : float
         Smallest over largest singular value of the 4 × 4 matrix at s (0 at an exact root).
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm, mode_eigenvalue
+    >>> lin = FullFilm(p, load=0.2, grid=ReynoldsGrid(24, 6)).linearization(0.9)
+    >>> me = mode_eigenvalue(lin, rotor, 0.46j)
+    >>> round(me.whirl_ratio, 4), round(me.growth_per_period, 4), me.vector.shape
+    (0.4862, -0.0107, (4,))
+    >>> bool(me.residual < 1e-12)
+    True
     """
 
     s: complex
@@ -919,6 +1182,24 @@ def mode_eigenvalue(lin: FilmLinearization, rotor, s0: complex, tol: float = 1e-
     method uses dΔ/ds from dZ̄/ds and the exact s-derivatives of the inertia and support
     terms.  The eigenvalues are exactly those of the time-domain system that
     :mod:`gbcore.theory.transient` integrates, linearized about the steady state.
+
+    Examples
+    --------
+    On this coarse grid the full film's onset lies at Λ = 0.956: the whirl mode decays just below it
+    and grows just above it.
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm, mode_eigenvalue
+    >>> f = FullFilm(p, load=0.2, grid=ReynoldsGrid(24, 6))
+    >>> for lam in (0.9, 1.0):
+    ...     s = mode_eigenvalue(f.linearization(lam), rotor, 0.46j).s
+    ...     print(lam, f"{s.real:.2e}", round(s.imag, 4))
+    0.9 -8.29e-04 0.4862
+    1.0 5.89e-04 0.4377
     """
     from .stability.system import determinant
 
@@ -962,6 +1243,19 @@ def least_stable_mode(lin: FilmLinearization, rotor) -> ModeEigenvalue | None:
     (:func:`gbcore.theory.stability.state_matrix`) with the full film's K̄, C̄ at γ = 0.5
     and 1; each is polished onto Δ(s) = 0 with the frequency-dependent Z̄(s)
     (:func:`mode_eigenvalue`).
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm, least_stable_mode
+    >>> lin = FullFilm(p, load=0.2, grid=ReynoldsGrid(24, 6)).linearization(1.0)
+    >>> me = least_stable_mode(lin, rotor)             # above this grid's onset Λ = 0.956
+    >>> bool(me.s.real > 0), round(me.whirl_ratio, 4)
+    (True, 0.4377)
     """
     from .stability.system import state_matrix
 
@@ -1013,6 +1307,23 @@ class ThresholdSweep:
         (n_θ, n_ζ).
     extrapolated : bool
         Whether the full-film values are Richardson-extrapolated from ``grid`` and its half grid.
+
+    Examples
+    --------
+    Returned by :func:`threshold_sweep`:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.reynolds_dynamic import threshold_sweep
+    >>> sw = threshold_sweep(p, rotor, [0.2], (0.9, 1.05), (0.1, 0.8), grid=ReynoldsGrid(24, 6),
+    ...                      extrapolate=False)
+    >>> print(sw.lambda_full.round(4), sw.lambda_linearized.round(4), sw.eccentricity_full.round(4))
+    [0.9558] [0.9796] [0.1226]
+    >>> sw.grid, sw.extrapolated
+    ((24, 6), False)
     """
 
     label: str
@@ -1037,6 +1348,23 @@ def threshold_sweep(params, rotor, loads, lambda_range=(0.2, 3.0), gamma_range=(
     ``increments``) is polished onto the full film (:func:`polish_threshold`), by default on
     ``grid`` and its half grid with Richardson extrapolation (:func:`converged_threshold`).
     Points where the linearized film has no onset in ``lambda_range`` are NaN.
+
+    Examples
+    --------
+    The gap between the two films grows with the load (here on a coarse grid, without extrapolation):
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.reynolds_dynamic import threshold_sweep
+    >>> sw = threshold_sweep(p, rotor, [0.1, 0.4], (0.7, 1.3), (0.1, 0.8), grid=ReynoldsGrid(24, 6),
+    ...                      extrapolate=False)
+    >>> print(sw.eccentricity_full.round(4), sw.lambda_full.round(4), sw.lambda_linearized.round(4))
+    [0.0618 0.2395] [0.9413 1.0309] [0.9578 1.1814]
+    >>> print(sw.gap_percent.round(1))
+    [ 1.8 14.6]
     """
     from .stability import LoadedFilm, thresholds
 
@@ -1060,7 +1388,20 @@ def threshold_sweep(params, rotor, loads, lambda_range=(0.2, 3.0), gamma_range=(
 
 
 def gap_crossing(sweep: ThresholdSweep, percent: float = 5.0) -> float:
-    """The full-film ε₀ at which the absolute gap first reaches ``percent`` along a sweep (linear interpolation), or inf."""
+    """The full-film ε₀ at which the absolute gap first reaches ``percent`` along a sweep (linear interpolation), or inf.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds_dynamic import ThresholdSweep, gap_crossing
+    >>> e = np.array([0.1, 0.2, 0.3])
+    >>> sw = ThresholdSweep("example", e, e, e, np.ones(3), np.ones(3), np.ones(3), np.ones(3),
+    ...                     np.array([1.0, 3.0, 7.0]), (24, 6))       # gaps of 1, 3 and 7 %
+    >>> round(gap_crossing(sw, 5.0), 4)
+    0.25
+    >>> gap_crossing(sw, 10.0)
+    inf
+    """
     p = check_number("percent", percent, low_open=True)
     e, g = sweep.eccentricity_full, np.abs(sweep.gap_percent)
     ok = np.isfinite(e) & np.isfinite(g)
