@@ -95,6 +95,16 @@ def restrictor_flow_fast(discharge_coefficient: float, k: float = 1.4):
 
     The same formulas as :func:`gbcore.theory.reynolds.restrictor_flow` without the input
     validation of the public functions (the integrator calls it at every stage).
+
+    Examples
+    --------
+    The same numbers as :func:`gbcore.theory.reynolds.restrictor_flow`:
+
+    >>> import numpy as np
+    >>> from gbcore.theory.transient import restrictor_flow_fast
+    >>> M, slope = restrictor_flow_fast(1.0)([0.4, 0.9])      # r = P_d/P̄_s: choked, then subcritical
+    >>> print(np.round(M, 4), np.round(slope, 4))
+    [0.6847 0.4226] [ 0.     -1.8595]
     """
     cd = float(discharge_coefficient)
 
@@ -113,6 +123,23 @@ class OrbitSystem:
     acts on the whirl's pressure field, not on the supply pressure), displacements in
     clearances from the steady equilibrium at ε₀ (sleeve 1, journal 2).  A rigid support
     (K̄_p = ∞) keeps the sleeve at rest.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> film = FullFilm(p, load=0.2, grid=ReynoldsGrid(24, 6))
+    >>> from gbcore.theory.transient import OrbitSystem
+    >>> system = OrbitSystem(film, rotor, 1.2)
+    >>> y = system.equilibrium()                       # 144 pressures, 4 displacements, 4 velocities
+    >>> y.shape, system.jacobian(0.0, y).shape
+    ((152,), (152, 152))
+    >>> round(system.min_film(y), 4), round(1.0 - system.eps0, 4)
+    (0.8782, 0.8782)
     """
 
     def __init__(self, film: FullFilm, rotor, compressibility: float):
@@ -291,6 +318,26 @@ class Orbit:
         Work of the integrator (``steps`` counts its LU factorisations).
     wall_time : float
         Seconds.
+
+    Examples
+    --------
+    Returned by :func:`orbit`; here below the onset, where the whirl decays:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> film = FullFilm(p, load=0.2, grid=ReynoldsGrid(24, 6))
+    >>> from gbcore.theory.transient import orbit
+    >>> o = orbit(film, rotor, compressibility=0.8, periods=4.5, rtol=1e-4)
+    >>> o.outcome, o.valid, o.whirl
+    ('decays', True, 'forward')
+    >>> f"{o.growth_per_period:.3f}", f"{o.linear_growth_per_period:.3f}"    # time run and eigenvalue
+    ('-0.030', '-0.030')
+    >>> o.time.shape, o.journal.shape
+    ((145,), (145, 2))
     """
 
     compressibility: float
@@ -409,7 +456,9 @@ def _largest_amplitude(system: OrbitSystem, mode, amplitude: float, contact_film
 def _fit(time_s, q, period, late: float):
     """Per-period RMS of (X₁, Y₁, X₂, Y₂) and the fitted log growth per period over the late part."""
     t0, t1 = time_s[0], time_s[-1]
-    nper = int(math.floor((t1 - t0) / period + 1e-9))
+    # (whole periods of the measured whirl: a run asked for n periods of the starting mode holds n of them even
+    # when the measured whirl comes out slower by a part in a million, so a short count is not rounded down)
+    nper = int(math.floor((t1 - t0) / period + 1e-4))
     amps = []
     for k in range(nper):
         sel = (time_s >= t0 + k * period - 1e-12) & (time_s < t0 + (k + 1) * period - 1e-12)
@@ -480,6 +529,24 @@ def orbit(film: FullFilm, rotor, compressibility: float, periods: float = 50.0, 
     ------
     ValueError
         For bad input, naming the parameter and its valid range.
+
+    Examples
+    --------
+    Above the onset the orbit grows at the rate of the linearized system's eigenvalue:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> film = FullFilm(p, load=0.2, grid=ReynoldsGrid(24, 6))
+    >>> from gbcore.theory.transient import orbit
+    >>> o = orbit(film, rotor, compressibility=1.2, periods=4.5, rtol=1e-4)
+    >>> o.outcome, o.valid, len(o.amplitude_history)        # four whole whirl periods fitted
+    ('grows', True, 4)
+    >>> round(o.growth_per_period, 4), round(o.linear_growth_per_period, 4)
+    (0.0471, 0.0463)
     """
     from .stability.system import SupportedRotor
 
@@ -614,7 +681,23 @@ class OrbitConvergence:
         The linear eigenvalue's growth per period on each grid.
     rtols : ndarray
     rtol_growth : ndarray
-        Growth per period at each integrator tolerance (on the first grid).
+        Growth per period at each integrator tolerance (on the middle grid of ``grids``, where
+        :func:`convergence` runs the tolerance study).
+
+    Examples
+    --------
+    Returned by :func:`convergence`:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.transient import convergence
+    >>> c = convergence(p, rotor, 1.2, 0.2, grids=((24, 6),), rtols=(1e-3,), periods=4.5)
+    >>> c.grids, c.grid_growth.round(4), c.grid_linear.round(4)
+    (((24, 6),), array([0.0487]), array([0.0463]))
     """
 
     compressibility: float
@@ -632,6 +715,22 @@ def convergence(params, rotor, compressibility: float, load: float, grids=((24, 
     The growth per period of :func:`orbit` on each grid (at the finest ``rtols`` value) and
     with each integrator tolerance (on the middle grid), with the linear eigenvalue of each
     grid beside it.
+
+    Examples
+    --------
+    The growth rate measured in time approaches the eigenvalue's as the integrator's tolerance tightens
+    (one coarse grid, to keep it short):
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> from gbcore.theory.transient import convergence
+    >>> c = convergence(p, rotor, 1.2, 0.2, grids=((24, 6),), rtols=(1e-3, 1e-4), periods=4.5)
+    >>> print(c.rtol_growth.round(4), c.grid_linear.round(4))
+    [0.0487 0.0471] [0.0463]
     """
     rt_ref = float(min(rtols))
     g_growth, g_lin = [], []

@@ -135,3 +135,18 @@ def test_grid_cap():
 def test_massless_sleeve_is_refused(design_film):
     with pytest.raises(ValueError, match="mass_ratio"):
         tr.orbit(design_film, st.SupportedRotor(524.9, 0.0, 10.0, 10.0), 1.0, periods=5.0)
+
+
+def test_a_run_of_four_periods_is_fitted_when_the_measured_whirl_is_a_little_slower():
+    """Four whirl periods asked for hold four periods of the measured whirl even when it comes out slower by a
+    part in a million (the count was rounded down to three and the orbit reported 'too few whirl periods')."""
+    from gbcore.theory.transient import _fit
+
+    period = 2.0 * np.pi / 0.5
+    t = np.linspace(0.0, 4.0 * period, 4 * 32 + 1)
+    q = np.exp(-0.01 * t / period)[:, None] * np.column_stack([np.cos(0.5 * t), np.sin(0.5 * t)] * 2)
+    amps, growth, n = _fit(t, q, period * (1.0 + 2e-7), 0.0)
+    assert n == 4 and len(amps) == 4
+    assert growth == pytest.approx(-0.01, rel=1e-2)      # (per-period RMS of 32 samples)
+    # a run that really is shorter than four periods is not counted as four
+    assert _fit(t[: 3 * 32 + 17], q[: 3 * 32 + 17], period, 0.0)[2] == 3
