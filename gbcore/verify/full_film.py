@@ -58,7 +58,23 @@ ORBIT_SPEEDS = (0.82, 1.14)
 
 @dataclass(frozen=True)
 class Case:
-    """A bearing on its support, dimensionless: film (m = 100), rotor, load and the Λ window of its search."""
+    """A bearing on its support, dimensionless: film (m = 100), rotor, load and the Λ window of its search.
+
+    Examples
+    --------
+    The design bearing's case, its linearized onset and its full film on the coarsest grid:
+
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> case = design_case()
+    >>> case.load, case.lambda_range
+    (0.2, (0.4, 3.0))
+    >>> onset = case.linearized_onset()
+    >>> round(float(onset.compressibility), 3), round(float(onset.gamma), 3)
+    (0.98, 0.448)
+    >>> film = case.full_film(grid=ReynoldsGrid(24, 6))
+    >>> round(float(film.eccentricity(1.0)), 2)
+    0.12
+    """
 
     label: str
     params: _film.FilmParameters
@@ -115,7 +131,16 @@ def _groups_case(label, groups, lambda_range, loads) -> Case:
 @lru_cache(maxsize=1)
 def design_case() -> Case:
     """The design bearing (P̄_s = 5, L/D = 1, orifice, Λ_s = 1, λ = 1.5, C_D = 1, W̄ = 0.2, Q = 524.9,
-    m̄ = 0.1) on K̄_p = C̄_p = 10: the printout's first block (linearized threshold Λ = 0.979)."""
+    m̄ = 0.1) on K̄_p = C̄_p = 10: the printout's first block (linearized threshold Λ = 0.979).
+
+    Examples
+    --------
+    >>> case = design_case()
+    >>> case.label
+    'design bearing, K̄p = C̄p = 10'
+    >>> case.params.supply_pressure, case.params.increments, case.rotor.support_stiffness
+    (5.0, 100, 10.0)
+    """
     from ..thesis.cases import design_groups
 
     return _groups_case("design bearing, K̄p = C̄p = 10", design_groups(support_stiffness=10.0,
@@ -125,7 +150,16 @@ def design_case() -> Case:
 
 @lru_cache(maxsize=1)
 def rig_case() -> Case:
-    """The chapter-6 rig (inherent feed, the groups section 6.1 prints) at 45 psig on 60° Viton O-rings."""
+    """The chapter-6 rig (inherent feed, the groups section 6.1 prints) at 45 psig on 60° Viton O-rings.
+
+    Examples
+    --------
+    >>> case = rig_case()
+    >>> case.label, case.load, case.params.feed
+    ('rig, 45 psig, Viton 60', 0.195, 'inherent')
+    >>> case.loads
+    (0.02, 0.05, 0.1, 0.15, 0.195, 0.3, 0.4)
+    """
     from ..thesis.rig import case_groups
 
     return _groups_case("rig, 45 psig, Viton 60", case_groups("viton 60", 45.0), (0.05, 3.0), RIG_LOADS)
@@ -158,13 +192,32 @@ def lund_limit_gap(grid: ReynoldsGrid = ReynoldsGrid(96, 24), compressibility: f
     discretisation of the two codes alone: second order in the grid spacing of the full
     film (:func:`lund_limit_convergence`), with m = 100 axial increments for Lund's film.
     About 4e-4 on the 96 × 24 grid.
+
+    Examples
+    --------
+    On the coarsest grid, at one whirl ratio, the gap is a few parts in a thousand:
+
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> f"{lund_limit_gap(ReynoldsGrid(24, 6), gammas=(0.45,)):.1e}"
+    '5.9e-03'
     """
     return _limit_gap(grid, increments, compressibility, gammas)
 
 
 @dataclass(frozen=True)
 class LimitConvergence:
-    """The ε₀ → 0 gap on several grids and with two m of the linearized theory."""
+    """The ε₀ → 0 gap on several grids and with two m of the linearized theory.
+
+    Examples
+    --------
+    Gaps that fall fourfold with each halving of the grid spacing are second order:
+
+    >>> import numpy as np
+    >>> conv = LimitConvergence(((24, 6), (48, 12), (96, 24)), np.array([6e-3, 1.5e-3, 3.75e-4]),
+    ...                         np.array([5e-3, 5e-4, 2e-4]))
+    >>> np.round(conv.order, 3)
+    array([2., 2.])
+    """
 
     grids: tuple
     gap_m100: np.ndarray
@@ -179,7 +232,16 @@ class LimitConvergence:
 
 def lund_limit_convergence(grids=((24, 6), (48, 12), (96, 24)), compressibility: float = 1.0,
                            gammas=(0.0, 0.45, 1.0)) -> LimitConvergence:
-    """:func:`lund_limit_gap` on each grid, with Lund's film at m = 100 and at the thesis' m = 10."""
+    """:func:`lund_limit_gap` on each grid, with Lund's film at m = 100 and at the thesis' m = 10.
+
+    Examples
+    --------
+    Two grids at one whirl ratio: the gap with m = 100 falls at second order:
+
+    >>> conv = lund_limit_convergence(grids=((24, 6), (48, 12)), gammas=(0.45,))
+    >>> [f"{g:.1e}" for g in conv.gap_m100], np.round(conv.order, 1)
+    (['5.9e-03', '1.5e-03'], array([2.]))
+    """
     g100 = [_limit_gap(ReynoldsGrid(*g), 100, compressibility, gammas) for g in grids]
     g10 = [_limit_gap(ReynoldsGrid(*g), 10, compressibility, gammas) for g in grids]
     return LimitConvergence(tuple(tuple(g) for g in grids), np.array(g100), np.array(g10))
@@ -199,6 +261,14 @@ def static_limit_gap(eps0: float = 0.3, compressibility: float = 1.0, grid: Reyn
     design bearing at ε₀ = 0.3, Λ = 1.  About 1e-10: the differencing error alone.
     The continuum form of the attitude terms, −f_t/ε₀ and f_r/ε₀, is
     :func:`attitude_identity_gap`.
+
+    Examples
+    --------
+    Even on the coarsest grid the gap is differencing error only:
+
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> static_limit_gap(grid=ReynoldsGrid(24, 6)) < 1e-8
+    True
     """
     b = rd.bearing_of(design_case().params)
     lin = rd.linearize(b, compressibility, eps0, grid)
@@ -224,6 +294,14 @@ def attitude_identity_gap(eps0: float = 0.3, compressibility: float = 1.0,
     in n_θ (round-off from 48 × 12 on); where the feed line crosses the choking pressure
     the source has a kink along θ and the gap is algebraic in the grid (the design bearing
     at ε₀ = 0.3: about 3e-5 on the 48 × 12 grid).
+
+    Examples
+    --------
+    The design bearing's gap falls as the grid is refined:
+
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> [f"{attitude_identity_gap(grid=ReynoldsGrid(n, n // 4)):.0e}" for n in (24, 48)]
+    ['2e-04', '3e-05']
     """
     b = rd.bearing_of(design_case().params)
     lin = rd.linearize(b, compressibility, eps0, grid)
@@ -247,7 +325,18 @@ def _orbit(compressibility: float, periods: float, amplitude: float, grid: Reyno
 def design_orbit(compressibility: float, periods: float = 50.0, amplitude: float = 0.01,
                  grid: ReynoldsGrid = rd.BOOK_GRID, rtol: float = 1e-5, contact_film: float = 0.02) -> tr.Orbit:
     """An orbit of the design bearing (K̄_p = C̄_p = 10, W̄ = 0.2) started on its least stable mode (cached, in memory
-    and on disk)."""
+    and on disk).
+
+    Examples
+    --------
+    Four whirl periods above the threshold, on the coarsest grid: the orbit grows at the rate of the
+    linear system's eigenvalue:
+
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> o = design_orbit(1.14, periods=4.0, grid=ReynoldsGrid(24, 6), rtol=1e-4)
+    >>> o.outcome, round(o.growth_per_period, 3), round(o.linear_growth_per_period, 3)
+    ('grows', 0.035, 0.035)
+    """
     return _orbit(float(compressibility), float(periods), float(amplitude), grid, float(rtol), float(contact_film))
 
 
@@ -258,6 +347,14 @@ def growth_rate_gap(compressibility: float = ORBIT_SPEEDS[1], periods: float = 5
     The design bearing at Λ = 1.14 (above the threshold), 50 whirl periods from a 0.01
     clearance whirl on the least stable mode, BDF at rtol = 1e-5: the integration error
     and the nonlinearity of a 0.01-0.05 whirl are what is left (a few parts in 10⁴).
+
+    Examples
+    --------
+    A short run on the coarsest grid (the orbit of :func:`design_orbit`'s example) is about 1 % off:
+
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> round(growth_rate_gap(1.14, periods=4.0, grid=ReynoldsGrid(24, 6), rtol=1e-4), 2)
+    0.01
     """
     o = design_orbit(compressibility, periods, amplitude, grid, rtol)
     return float(abs(o.growth_per_period / o.linear_growth_per_period - 1.0))
@@ -266,14 +363,35 @@ def growth_rate_gap(compressibility: float = ORBIT_SPEEDS[1], periods: float = 5
 # --------------------------------------------------------------------------- the thresholds
 
 def design_threshold(grid: ReynoldsGrid = rd.BOOK_GRID) -> rd.FullFilmThreshold:
-    """The design bearing's full-film threshold (W̄ = 0.2, K̄_p = C̄_p = 10), extrapolated from ``grid`` and its half."""
+    """The design bearing's full-film threshold (W̄ = 0.2, K̄_p = C̄_p = 10), extrapolated from ``grid`` and its half.
+
+    Examples
+    --------
+    On the default 48 × 12 grid (the coarsest with a half grid), the full film puts the threshold
+    half a percent below the linearized Λ = 0.980:
+
+    >>> t = design_threshold()
+    >>> round(t.compressibility, 3), round(t.gamma, 3), round(t.gap_percent, 1)
+    (0.975, 0.45, 0.5)
+    """
     c = design_case()
     return _converged(c, c.load, grid)
 
 
 @dataclass(frozen=True)
 class GridConvergence:
-    """The full-film threshold Λ on successively finer grids, with the Richardson value of each pair."""
+    """The full-film threshold Λ on successively finer grids, with the Richardson value of each pair.
+
+    Examples
+    --------
+    Differences of Λ that fall fourfold from grid to grid are second order:
+
+    >>> import numpy as np
+    >>> conv = GridConvergence(((24, 6), (48, 12), (96, 24)), np.array([0.956, 0.968, 0.971]),
+    ...                        np.array([0.458, 0.452, 0.450]), np.array([0.972, 0.972]), 0.980)
+    >>> np.round(conv.order, 3)
+    array([2.])
+    """
 
     grids: tuple
     compressibility: np.ndarray
@@ -289,7 +407,16 @@ class GridConvergence:
 
 
 def threshold_grid_convergence(case: Case | None = None, grids=((24, 6), (48, 12), (96, 24))) -> GridConvergence:
-    """The full-film threshold of ``case`` (default: the design bearing) on each grid."""
+    """The full-film threshold of ``case`` (default: the design bearing) on each grid.
+
+    Examples
+    --------
+    The two coarsest grids and their Richardson value, against the linearized threshold:
+
+    >>> conv = threshold_grid_convergence(grids=((24, 6), (48, 12)))
+    >>> np.round(conv.compressibility, 3), np.round(conv.extrapolated, 3), round(conv.linearized, 3)
+    (array([0.956, 0.97 ]), array([0.975]), 0.98)
+    """
     c = design_case() if case is None else case
     start = c.linearized_onset()
     lams, gams = [], []
@@ -308,6 +435,16 @@ def error_map(case: Case, loads=None, grid: ReynoldsGrid = rd.BOOK_GRID) -> rd.T
 
     The same as :func:`gbcore.theory.reynolds_dynamic.threshold_sweep`, with each point cached
     (the chapter reuses them).  Loads without a linearized onset in the case's Λ window are NaN.
+
+    Examples
+    --------
+    The design bearing at two loads: the linearized threshold's error grows with the load:
+
+    >>> sweep = error_map(design_case(), loads=(0.2, 0.3))
+    >>> np.round(sweep.lambda_full, 2), np.round(sweep.lambda_linearized, 2)
+    (array([0.97, 1.01]), array([0.98, 1.04]))
+    >>> np.round(sweep.gap_percent, 1)
+    array([0.5, 3.9])
     """
     rows = []
     for w in (case.loads if loads is None else loads):
@@ -326,7 +463,16 @@ def error_map(case: Case, loads=None, grid: ReynoldsGrid = rd.BOOK_GRID) -> rd.T
 
 @dataclass(frozen=True)
 class GapCrossing:
-    """Where the linearized threshold is ``percent`` off the full film's, along the load."""
+    """Where the linearized threshold is ``percent`` off the full film's, along the load.
+
+    Examples
+    --------
+    The record :func:`gap_eccentricity` returns; the gap it marks is that of the two Λ:
+
+    >>> crossing = GapCrossing(2.0, 0.258, 0.1564, 0.1563, 0.9906, 1.0104)
+    >>> round(100 * (crossing.lambda_linearized / crossing.lambda_full - 1), 1)
+    2.0
+    """
 
     percent: float
     load: float
@@ -343,6 +489,24 @@ def gap_eccentricity(case: Case, percent: float = 5.0, sweep: rd.ThresholdSweep 
     The sweep (:func:`error_map`) brackets the first crossing; brentq on log W̄ then solves
     log|100 (Λ_lin/Λ_full − 1)| = log(percent) with the extrapolated full-film threshold
     (``xtol`` is on log W̄, i.e. relative in W̄).
+
+    Examples
+    --------
+    The design bearing's 2 % crossing, bracketed by a two-load sweep; log|gap| is nearly straight
+    in log W̄, so one refining step with a loose ``xtol`` gives the load to two figures:
+
+    >>> case = design_case()
+    >>> sweep = error_map(case, loads=(0.2, 0.3))
+    >>> crossing = gap_eccentricity(case, 2.0, sweep=sweep, xtol=0.3)
+    >>> round(crossing.load, 2), round(crossing.eccentricity_full, 2)
+    (0.26, 0.16)
+
+    A gap the sweep never reaches is an error:
+
+    >>> gap_eccentricity(case, 10.0, sweep=sweep)
+    Traceback (most recent call last):
+    ...
+    ValueError: design bearing, K̄p = C̄p = 10: the gap does not reach 10 % over W̄ in [0.2, 0.3]
     """
     from scipy.optimize import brentq
 
@@ -389,6 +553,13 @@ class GrowthCurve:
     whirl_ratio : ndarray
         Im s = ν/ω.
     grid : tuple
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> curve = growth_curve((0.8, 1.2), ReynoldsGrid(24, 6))
+    >>> curve.grid, np.round(curve.growth_per_period, 3)
+    ((24, 6), array([-0.03 ,  0.046]))
     """
 
     compressibility: np.ndarray
@@ -399,7 +570,17 @@ class GrowthCurve:
 
 def growth_curve(lambdas=tuple(np.linspace(0.7, 1.4, 11)), grid: ReynoldsGrid = rd.BOOK_GRID,
                  case: Case | None = None) -> GrowthCurve:
-    """Growth per whirl period of the least stable mode against Λ, on the full film of ``case`` (design bearing)."""
+    """Growth per whirl period of the least stable mode against Λ, on the full film of ``case`` (design bearing).
+
+    Examples
+    --------
+    Below the threshold the least stable mode decays, above it it grows, and its whirl ratio falls:
+
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> curve = growth_curve((0.8, 1.2), ReynoldsGrid(24, 6))
+    >>> np.round(curve.growth_per_period, 3), np.round(curve.whirl_ratio, 2)
+    (array([-0.03 ,  0.046]), array([0.55, 0.36]))
+    """
     c = design_case() if case is None else case
     f = c.full_film(grid=grid)
     lam = np.asarray(lambdas, float)
@@ -416,6 +597,15 @@ def growth_curve(lambdas=tuple(np.linspace(0.7, 1.4, 11)), grid: ReynoldsGrid = 
 @disk_cached("full-film-orbit-convergence")
 def orbit_convergence(compressibility: float = ORBIT_SPEEDS[1], grids=((24, 6), (48, 12)),
                       rtols=(1e-4, 1e-5, 1e-6), periods: float = 20.0) -> tr.OrbitConvergence:
-    """Grid and time-step convergence of the design bearing's orbit growth at Λ (default 1.14; cached on disk)."""
+    """Grid and time-step convergence of the design bearing's orbit growth at Λ (default 1.14; cached on disk).
+
+    Examples
+    --------
+    One grid and one tolerance, four whirl periods: the orbit's growth beside the eigenvalue's:
+
+    >>> conv = orbit_convergence(1.14, grids=((24, 6),), rtols=(1e-4,), periods=4.0)
+    >>> np.round(conv.grid_growth, 3), np.round(conv.grid_linear, 3)
+    (array([0.035]), array([0.035]))
+    """
     c = design_case()
     return tr.convergence(c.params, c.rotor, compressibility, c.load, grids, rtols, periods)

@@ -181,6 +181,14 @@ def import_ross():
     ImportError
         When ROSS (``ross-rotordynamics``, pinned in ``environment.txt``) is not installed or does not
         import; the message says which and how to install it.
+
+    Examples
+    --------
+    The first call imports ROSS (several seconds); later calls return the same module at once:
+
+    >>> ross = import_ross()
+    >>> ross.__name__, import_ross() is ross
+    ('ross', True)
     """
     global _ROSS
     if _ROSS is None:
@@ -203,7 +211,13 @@ def import_ross():
 
 
 def ross_available() -> bool:
-    """Whether ROSS imports in this environment (never raises)."""
+    """Whether ROSS imports in this environment (never raises).
+
+    Examples
+    --------
+    >>> ross_available()
+    True
+    """
     try:
         import_ross()
     except ImportError:
@@ -229,6 +243,21 @@ class PhysicalSystem:
         m_b = m̄ m_r, kg.
     support_stiffness_n_m, support_damping_n_s_m : float
         k_p in N/m and c_p in N s/m (both O-rings of one bearing).
+
+    Examples
+    --------
+    The design case on the design bearing's scales: the speed of Λ = 1, the SI film matrices of unit
+    K̄ and C̄ there, and the groups recovered from the SI data:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> system = physical_system(design_groups().rotor())
+    >>> round(system.rotor_mass_kg, 4), round(system.angular_speed(1.0), 1)
+    (1.3414, 3740.5)
+    >>> k, c = system.film_coefficients(np.eye(2), np.eye(2), 1.0)
+    >>> f"{k[0, 0]:.4g} N/m", f"{c[0, 0]:.4g} N s/m"
+    ('2.574e+06 N/m', '688.2 N s/m')
+    >>> [round(g, 6) for g in system.groups()]
+    [524.9, 0.1, 10.0, 10.0]
     """
 
     bearing: Bearing
@@ -280,6 +309,17 @@ def physical_system(rotor: _st.SupportedRotor, bearing: Bearing = DESIGN_BEARING
     ValueError
         For a rigid support (K̄_p = ∞: the ROSS model needs a finite spring) or a
         massless sleeve (m̄ = 0: ROSS's mass matrix would be singular).
+
+    Examples
+    --------
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> system = physical_system(SupportedRotor(524.9, 0.1, 10.0, 10.0))
+    >>> round(system.sleeve_mass_kg, 4), f"{system.support_stiffness_n_m:.4g}", round(system.support_damping_n_s_m, 1)
+    (0.1341, '2.574e+07', 573.5)
+    >>> physical_system(SupportedRotor(524.9, 0.0, 10.0, 10.0))
+    Traceback (most recent call last):
+    ...
+    ValueError: rotor.mass_ratio m̄ must be > 0 for the ROSS model (a sleeve point mass); got 0.0
     """
     if not isinstance(rotor, _st.SupportedRotor):
         raise ValueError(f"rotor must be a gbcore.theory.stability.SupportedRotor; got {rotor!r}")
@@ -324,6 +364,20 @@ def build_rotor(system: PhysicalSystem, stiffness, damping, frequency=None):
     Returns
     -------
     ross.Rotor
+
+    Examples
+    --------
+    The design case with the film coefficients of Λ = 1, γ = 0.45: two journals, two sleeves and four
+    bearing elements (two films, two supports):
+
+    >>> from gbcore.theory.film import dynamic_coefficients
+    >>> from gbcore.thesis.cases import design_groups
+    >>> groups = design_groups()
+    >>> film, system = groups.loaded_film(), physical_system(groups.rotor())
+    >>> K, C = dynamic_coefficients(film.params, 1.0, film.eccentricity(1.0), 0.45)
+    >>> rotor = build_rotor(system, *system.film_coefficients(K, C, 1.0))
+    >>> rotor.ndof, len(rotor.disk_elements), len(rotor.point_mass_elements), len(rotor.bearing_elements)
+    (18, 2, 2, 4)
     """
     rs = import_ross()
     k = np.asarray(stiffness, float)
@@ -382,6 +436,16 @@ class RossMode:
     asymmetry : float
         :math:`|J_0 - J_1|`, the two journals' difference (and the sleeves'), relative to the mode's size:
         0 for a translatory mode, 2 for a conical one.
+
+    Examples
+    --------
+    A slightly growing forward rotor mode (negative log decrement), and a conical mode:
+
+    >>> m = RossMode(0.0003 + 0.439j, 0.439, -0.0039, "forward", None, "lower", "rotor", 0.002, 1e-12)
+    >>> m.translatory, m.gamma
+    (True, 0.439)
+    >>> RossMode(-0.01 + 1.7j, 1.7, 0.037, "forward", None, "lower", "rotor", 0.01, 2.0).translatory
+    False
     """
 
     eigenvalue: complex
@@ -409,7 +473,22 @@ def _dofs(rotor):
 
 
 def run_modal(rotor, angular_speed: float):
-    """ROSS's ``run_modal`` at ω (rad/s), every eigenpair (dense solver), output silenced."""
+    """ROSS's ``run_modal`` at ω (rad/s), every eigenpair (dense solver), output silenced.
+
+    Examples
+    --------
+    The design case at Λ = 1 with the film at γ = 0.45; ROSS labels the whirl of each mode shape:
+
+    >>> from gbcore.theory.film import dynamic_coefficients
+    >>> from gbcore.thesis.cases import design_groups
+    >>> groups = design_groups()
+    >>> film, system = groups.loaded_film(), physical_system(groups.rotor())
+    >>> K, C = dynamic_coefficients(film.params, 1.0, film.eccentricity(1.0), 0.45)
+    >>> rotor, omega = build_rotor(system, *system.film_coefficients(K, C, 1.0)), system.angular_speed(1.0)
+    >>> forward = select_mode(classify_modes(run_modal(rotor, omega), rotor, omega, 0.1))
+    >>> round(forward.gamma, 3), forward.ross_whirl
+    (0.439, 'Forward')
+    """
     with _silenced():
         return rotor.run_modal(float(angular_speed), num_modes=2 * rotor.ndof, sparse=False)
 
@@ -422,6 +501,23 @@ def eigenpairs(rotor, angular_speed: float):
     which costs ten times the eigenvalue problem (and its first call in an installation compiles ROSS's
     numba routine, :data:`ROSS_NUMBA_FUNCTIONS`, for several seconds).  The threshold searches need only
     the eigenpairs; the tests hold the two paths together.
+
+    Examples
+    --------
+    The design case at Λ = 1 with the film at γ = 0.45: 18 degrees of freedom give 36 eigenpairs:
+
+    >>> from gbcore.theory.film import dynamic_coefficients
+    >>> from gbcore.thesis.cases import design_groups
+    >>> groups = design_groups()
+    >>> film, system = groups.loaded_film(), physical_system(groups.rotor())
+    >>> K, C = dynamic_coefficients(film.params, 1.0, film.eccentricity(1.0), 0.45)
+    >>> rotor, omega = build_rotor(system, *system.film_coefficients(K, C, 1.0)), system.angular_speed(1.0)
+    >>> w, v = eigenpairs(rotor, omega)
+    >>> w.shape, v.shape
+    ((36,), (36, 36))
+    >>> forward = select_mode(classify_modes((w, v), rotor, omega, 0.1))
+    >>> round(forward.gamma, 3), forward.ross_whirl
+    (0.439, None)
     """
     from scipy import linalg
 
@@ -430,7 +526,15 @@ def eigenpairs(rotor, angular_speed: float):
 
 
 def log_decrement(eigenvalue: complex) -> float:
-    """ROSS's logarithmic decrement of an eigenvalue s: 2πζ/√(1 − ζ²) with ζ = −Re s / abs(s)."""
+    """ROSS's logarithmic decrement of an eigenvalue s: 2πζ/√(1 − ζ²) with ζ = −Re s / abs(s).
+
+    Examples
+    --------
+    Positive for a decaying mode, negative for a growing one:
+
+    >>> round(log_decrement(-1.0 + 100.0j), 4), round(log_decrement(0.5 + 100.0j), 4)
+    (0.0628, -0.0314)
+    """
     zeta = -eigenvalue.real / abs(eigenvalue)
     return float(2.0 * math.pi * zeta / math.sqrt(1.0 - zeta**2))
 
@@ -448,6 +552,21 @@ def classify_modes(modal, rotor, angular_speed: float, mass_ratio: float) -> lis
     carry ``ross_whirl=None`` (ROSS names the whirl only on its mode shapes).  The free rigid-body
     modes of ROSS's model (axial, torsional) have eigenvalues at zero, which round-off moves off
     the axis by up to ~1e-7 ω; a mode oscillates only if ω_d > :data:`OSCILLATING` × ω.
+
+    Examples
+    --------
+    The design case at Λ = 1 with the film at γ = 0.45: the four translatory modes are the forward and
+    backward rotor and bearing modes of eq. 3.2.4:
+
+    >>> from gbcore.theory.film import dynamic_coefficients
+    >>> from gbcore.thesis.cases import design_groups
+    >>> groups = design_groups()
+    >>> film, system = groups.loaded_film(), physical_system(groups.rotor())
+    >>> K, C = dynamic_coefficients(film.params, 1.0, film.eccentricity(1.0), 0.45)
+    >>> rotor, omega = build_rotor(system, *system.film_coefficients(K, C, 1.0)), system.angular_speed(1.0)
+    >>> modes = classify_modes(eigenpairs(rotor, omega), rotor, omega, 0.1)
+    >>> sorted((m.whirl, m.mode) for m in modes if m.translatory)
+    [('backward', 'bearing'), ('backward', 'rotor'), ('forward', 'bearing'), ('forward', 'rotor')]
     """
     floor = OSCILLATING * float(angular_speed)
     if isinstance(modal, tuple):
@@ -504,6 +623,20 @@ def select_mode(modes: list[RossMode], whirl: str = "forward", mode: str = "roto
     ------
     ValueError
         For an unknown whirl or mode, or when the modes found cannot be told apart.
+
+    Examples
+    --------
+    Two forward translatory modes told apart by the sleeve's share of the kinetic energy:
+
+    >>> modes = [RossMode(0.0003 + 0.44j, 0.44, -0.004, "forward", None, "lower", "rotor", 0.002, 0.0),
+    ...          RossMode(-0.2 + 1.9j, 1.9, 0.66, "forward", None, "upper", "bearing", 0.93, 0.0),
+    ...          RossMode(-0.02 + 0.45j, 0.45, 0.28, "backward", None, "lower", "rotor", 0.002, 0.0)]
+    >>> select_mode(modes, "forward", "rotor").gamma, select_mode(modes, "forward", "bearing").gamma
+    (0.44, 1.9)
+    >>> select_mode(modes, "sideways")
+    Traceback (most recent call last):
+    ...
+    ValueError: whirl must be one of ('forward', 'backward'); got 'sideways'
     """
     if whirl not in _st.WHIRL_SENSES:
         raise ValueError(f"whirl must be one of {_st.WHIRL_SENSES}; got {whirl!r}")
@@ -528,6 +661,20 @@ def ross_modes(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
 
     The translatory modes' eigenvalues must equal those of
     :func:`gbcore.theory.stability.state_matrix` with the same K̄, C̄.
+
+    Examples
+    --------
+    The design case at Λ = 1 with the film frozen at γ = 0.45: the forward rotor mode grows slightly
+    (Λ = 1 is above the threshold 0.979):
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> groups = design_groups()
+    >>> modes = ross_modes(groups.loaded_film(), groups.rotor(), 1.0, 0.45)
+    >>> sum(m.translatory for m in modes)
+    4
+    >>> forward = select_mode(modes, "forward", "rotor")
+    >>> round(forward.gamma, 3), round(forward.log_dec, 4), forward.ross_whirl
+    (0.439, -0.0035, 'Forward')
     """
     _check_film(film)
     lam = check_number("compressibility Λ", compressibility, low_open=True)
@@ -561,6 +708,17 @@ def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
     ------
     ValueError
         When the iteration does not settle in ``max_iter`` steps (saying at which Λ) or no such mode exists.
+
+    Examples
+    --------
+    The design case at Λ = 1, started near the fixed point: the returned mode's γ is the one its film
+    was evaluated at:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> groups = design_groups()
+    >>> m = whirl_mode(groups.loaded_film(), groups.rotor(), 1.0, gamma_guess=0.44, tol=1e-6)
+    >>> round(m.gamma, 4), round(m.log_dec, 4), m.whirl, m.mode
+    (0.4389, -0.0039, 'forward', 'rotor')
     """
     _check_film(film)
     lam = check_number("compressibility Λ", compressibility, low_open=True)
@@ -675,6 +833,17 @@ def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_brack
     ------
     ValueError
         When the log decrement has the same sign at both ends of the bracket.
+
+    Examples
+    --------
+    The design case: ROSS finds the onset that :func:`gbcore.theory.stability.thresholds` puts at
+    Λ = 0.979:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> groups = design_groups()
+    >>> t = ross_threshold(groups.loaded_film(), groups.rotor(), (0.97, 0.99), gamma_guess=0.448, xtol=1e-3)
+    >>> round(t.compressibility, 3), round(t.gamma, 3), t.kind, t.keyed
+    (0.979, 0.448, 'onset', 'frequency')
     """
     from scipy.optimize import brentq
 
@@ -713,7 +882,20 @@ def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_brack
 # --------------------------------------------------------------------------- speed-keyed: the ROSS default
 
 def synchronous_table(film: _st.LoadedFilm, lambda_grid):
-    """The film's K̄, C̄ at γ = 1 (synchronous) along the speed line, shape (n, 2, 2) each."""
+    """The film's K̄, C̄ at γ = 1 (synchronous) along the speed line, shape (n, 2, 2) each.
+
+    Examples
+    --------
+    >>> from gbcore.thesis.cases import design_groups
+    >>> film = design_groups().loaded_film()
+    >>> K, C = synchronous_table(film, [0.5, 1.0, 2.0, 4.0])
+    >>> K.shape, C.shape
+    ((4, 2, 2), (4, 2, 2))
+    >>> synchronous_table(film, [1.0, 2.0])
+    Traceback (most recent call last):
+    ...
+    ValueError: lambda_grid must be an increasing 1-D array of >= 4 positive Λ; got [1.0, 2.0]
+    """
     _check_film(film)
     lam = np.asarray(lambda_grid, float)
     if lam.ndim != 1 or len(lam) < 4 or np.any(np.diff(lam) <= 0) or lam[0] <= 0:
@@ -729,6 +911,17 @@ def speed_keyed_rotor(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_gr
     :class:`ross.BearingElement` as arrays over ``frequency``; ``run_modal(ω)``
     then evaluates them at the shaft speed, whatever the whirl frequency.
     Returns (ross.Rotor, PhysicalSystem).
+
+    Examples
+    --------
+    The design case, tabulated at six speeds:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> groups = design_groups()
+    >>> rotor, system = speed_keyed_rotor(groups.loaded_film(), groups.rotor(), np.geomspace(0.5, 4.0, 6))
+    >>> film_bearing = rotor.bearing_elements[0]
+    >>> film_bearing.tag, len(film_bearing.frequency), round(float(film_bearing.frequency[0] / system.angular_speed(0.5)), 6)
+    ('gas_film_0', 6, 1.0)
     """
     lam = np.asarray(lambda_grid, float)
     K, C = synchronous_table(film, lam)
@@ -753,6 +946,17 @@ def speed_keyed_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lamb
     The forward ``mode`` is picked by eigenvector at every speed of
     the grid, and each sign change of its log decrement is refined by
     :func:`scipy.optimize.brentq`.  Returns the crossings in order of Λ.
+
+    Examples
+    --------
+    The design case keyed to shaft speed: an onset well above the true one (Λ = 0.979) and a
+    cessation that the frequency-keyed model does not have:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> groups = design_groups()
+    >>> found = speed_keyed_thresholds(groups.loaded_film(), groups.rotor(), np.geomspace(0.5, 4.0, 6))
+    >>> [(round(t.compressibility, 2), t.kind, t.keyed) for t in found]
+    [(1.4, 'onset', 'speed'), (1.98, 'cessation', 'speed')]
     """
     from scipy.optimize import brentq
 
@@ -802,6 +1006,17 @@ def fixed_gamma_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lamb
     Returns
     -------
     list of (Λ, γ of the mode, "onset" | "cessation")
+
+    Examples
+    --------
+    The design case with its film frozen at γ = 1, without ROSS (ROSS's tabulated run,
+    :func:`speed_keyed_thresholds`, differs from it by its spline through the table):
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> groups = design_groups()
+    >>> found = fixed_gamma_thresholds(groups.loaded_film(), groups.rotor(), np.geomspace(0.5, 4.0, 6))
+    >>> [(round(lam, 2), round(gam, 2), kind) for lam, gam, kind in found]
+    [(1.39, 0.32, 'onset'), (2.0, 0.23, 'cessation')]
     """
     from scipy.optimize import brentq
 
@@ -884,7 +1099,20 @@ class KeyingComparison:
 
 
 def keying_comparison(film: _st.LoadedFilm, compressibility: float, gamma: float) -> KeyingComparison:
-    """The film a forward whirl at (Λ, γ) meets, evaluated at γ and keyed to γ = 1 (see :class:`KeyingComparison`)."""
+    """The film a forward whirl at (Λ, γ) meets, evaluated at γ and keyed to γ = 1 (see :class:`KeyingComparison`).
+
+    Examples
+    --------
+    The design film at Λ = 1 and the onset's γ = 0.45: the effective stiffness Re z_f the whirl meets
+    hardly depends on the keying, but the sign of its damping Im z_f does:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> k = keying_comparison(design_groups().loaded_film(), 1.0, 0.45)
+    >>> round(k.forward_impedance_own.real, 2), round(k.forward_impedance_keyed.real, 2)
+    (1.64, 1.69)
+    >>> k.forward_impedance_own.imag < 0 < k.forward_impedance_keyed.imag
+    True
+    """
     _check_film(film)
     lam = check_number("compressibility Λ", compressibility, low_open=True)
     gam = check_number("gamma γ", gamma, low_open=True)
@@ -926,6 +1154,17 @@ def speed_keyed_map(film: _st.LoadedFilm, rotor_mass: float, mass_ratio: float, 
     (``solver="ross"``, :func:`speed_keyed_thresholds`, the ROSS default use) or
     by gbcore's state matrix with the coefficients frozen at γ = 1
     (``solver="gbcore"``, :func:`fixed_gamma_thresholds`, no interpolation).
+
+    Examples
+    --------
+    The design film (Q = 524.9, m̄ = 0.1, C̄_p = 10) at two support stiffnesses, by gbcore's solver:
+    the band between onset and cessation widens on the stiffer support:
+
+    >>> from gbcore.thesis.cases import design_groups
+    >>> points = speed_keyed_map(design_groups().loaded_film(), 524.9, 0.1, 10.0, [10.0, 20.0],
+    ...                          np.geomspace(0.5, 4.0, 6), solver="gbcore")
+    >>> [(p.support_stiffness, round(p.compressibility, 2), p.kind) for p in points]
+    [(10.0, 1.39, 'onset'), (10.0, 2.0, 'cessation'), (20.0, 1.21, 'onset'), (20.0, 2.34, 'cessation')]
     """
     if solver not in ("ross", "gbcore"):
         raise ValueError(f"solver must be 'ross' or 'gbcore'; got {solver!r}")

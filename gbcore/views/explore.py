@@ -76,7 +76,16 @@ class _View:
 
 
 def parse_summary(text: str) -> dict:
-    """Inverse of ``summary()``: ``{label: value text}`` (for tests and the browser checks)."""
+    """Inverse of ``summary()``: ``{label: value text}`` (for tests and the browser checks).
+
+    Examples
+    --------
+    >>> parse_summary("Kxx at Λ = 1.00, γ = 1: 1.7111")
+    {'Kxx at Λ = 1.00, γ = 1': '1.7111'}
+    >>> numbers = parse_summary(film_view(compressibility=1.0).summary())
+    >>> numbers["load W at Λ = 1.00"], len(numbers)
+    ('0.1634', 11)
+    """
     out = {}
     for line in text.strip().splitlines():
         if ": " in line:
@@ -99,6 +108,14 @@ class FilmView(_View):
     Dimensionless (thesis groups, see :mod:`gbcore.theory.film`).  ``stiffness_*`` and
     ``damping_*`` have shape (n, 2, 2); the point values are at
     (``compressibility``, γ = 1).
+
+    Examples
+    --------
+    >>> v = film_view(supply_pressure=5.0, eccentricity=0.1, compressibility=1.0)
+    >>> v.stiffness_lambda.shape, v.damping_gamma.shape
+    ((51, 2, 2), (41, 2, 2))
+    >>> v.key_numbers()["Kxx at Λ = 1.00, γ = 1"], v.message
+    ('1.7111', '')
     """
 
     params: _film.FilmParameters
@@ -132,7 +149,14 @@ class FilmView(_View):
 
 def design_bearing_film(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
                     feeding_parameter: float = DESIGN_FEEDING_PARAMETER) -> _film.FilmParameters:
-    """The design bearing of section 3.4 (orifice, λ = 1.5, C_D = 1, m = 10) with three of its groups changed."""
+    """The design bearing of section 3.4 (orifice, λ = 1.5, C_D = 1, m = 10) with three of its groups changed.
+
+    Examples
+    --------
+    >>> p = design_bearing_film(supply_pressure=2.0)
+    >>> p.supply_pressure, p.length_to_diameter, p.feed, p.line_feed_factor, p.increments
+    (2.0, 1.0, 'orifice', 1.5, 10)
+    """
     g = design_groups().with_(supply_pressure=supply_pressure, length_to_diameter=length_to_diameter,
                               feeding_parameter=feeding_parameter)
     return g.film_parameters(increments=DESIGN_AXIAL_INCREMENTS)
@@ -162,6 +186,20 @@ def film_view(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
     -----
     Every number is :func:`gbcore.theory.film.dynamic_coefficients`,
     :func:`gbcore.theory.film.steady_state` and :func:`gbcore.theory.film.hydrostatic_stiffness`.
+
+    Examples
+    --------
+    The design bearing at ε₀ = 0.1 and Λ = 1, and the self-acting bearing (no hydrostatic stiffness):
+
+    >>> v = film_view(supply_pressure=5.0, eccentricity=0.1, compressibility=1.0)
+    >>> round(v.load, 4), round(v.attitude_deg, 2)
+    (0.1634, 3.9)
+    >>> film_view(supply_pressure=1.0).key_numbers()["hydrostatic stiffness K(Λ = 0, ε0 → 0)"]
+    'none (self-acting)'
+    >>> film_view(eccentricity=0.95)
+    Traceback (most recent call last):
+    ...
+    ValueError: eccentricity ε0 must be a number in (0, 0.9]; got 0.95
     """
     ps = _check_range("supply_pressure P̄s", supply_pressure, 1.0, 20.0)
     ld = _check_range("length_to_diameter L/D", length_to_diameter, 0.25, 4.0)
@@ -215,6 +253,14 @@ class StabilityView(_View):
     drawn doubled); ``onset`` the first onset on the speed line of the
     operating support (None: stable over the window), ``stable`` whether the
     operating point (K̄_p, Λ) is stable.
+
+    Examples
+    --------
+    The design bearing on K̄_p = C̄_p = 10, run at Λ = 2, above its onset:
+
+    >>> v = stability_view(support_damping=10.0, support_stiffness=10.0, compressibility=2.0)
+    >>> v.lambda_window, round(float(v.onset.compressibility), 4), v.stable
+    ((0.1, 10.0), 0.9795, False)
     """
 
     supply_pressure: float
@@ -285,6 +331,15 @@ def stability_view(supply_pressure: float = 5.0, support_damping: float = 1.0,
     :func:`gbcore.theory.stability.synchronous_whirl_speeds`.  When the threshold
     search does not converge at the operating support, the view carries the
     solver's message (where it failed) instead of a threshold.
+
+    Examples
+    --------
+    >>> v = stability_view(support_damping=10.0, support_stiffness=10.0, compressibility=2.0)
+    >>> numbers = v.key_numbers()
+    >>> numbers["threshold Λ at K̄p = 10"], numbers["threshold mode at K̄p = 10"]
+    ('0.9795', 'rotor (forward whirl)')
+    >>> numbers["operating point (K̄p = 10, Λ = 2.000)"]
+    'UNSTABLE'
     """
     ps = _check_range("supply_pressure P̄s", supply_pressure, 1.0, 10.0)
     cp = _check_range("support_damping C̄p", support_damping, 0.0, 1000.0)
@@ -322,6 +377,14 @@ class ORingTestView(_View):
     ``curve_frequency_hz``/``curve_in`` the noise-free response; ``reduction``
     is the :class:`gbcore.thesis.oring_tests.ResonanceReduction` of the readings (None,
     with ``message``, when the curve cannot honestly be reduced).
+
+    Examples
+    --------
+    >>> v = oring_test_view("nitrile 60", loading_weight_lbf=10.0, noise=0.03, seed=0)
+    >>> v.frequency_hz.shape, v.curve_in.shape, round(v.natural_frequency_hz, 2)
+    ((15,), (400,), 80.11)
+    >>> round(v.reduction.resonance_hz, 2)
+    77.92
     """
 
     material: str
@@ -368,6 +431,17 @@ def oring_test_view(material: str = "nitrile 60", loading_weight_lbf: float = 10
     :func:`gbcore.thesis.oring_tests.reduce_resonance_curve` (eqs 5.1.1-5.1.3); a curve
     with no clear peak is reported in ``message``, as the thesis reported
     Viton's.
+
+    Examples
+    --------
+    Nitrile's stiffness recovered from 3 % reading errors, and Viton's curve, which has no peak:
+
+    >>> v = oring_test_view("nitrile 60", loading_weight_lbf=10.0, noise=0.03, seed=0)
+    >>> round(v.true_stiffness_lbf_in), round(v.reduction.stiffness_lbf_in)
+    (12807, 12118)
+    >>> viton = oring_test_view("viton 60")
+    >>> viton.reduction is None, viton.key_numbers()["k by eq. 5.1.3 (lbf/in)"]
+    (True, 'not reduced')
     """
     support = _orings.support_at(material)
     w = _check_range("loading_weight_lbf", loading_weight_lbf, 1.0, 50.0)
@@ -391,7 +465,13 @@ def oring_test_view(material: str = "nitrile 60", loading_weight_lbf: float = 10
 
 
 def support_name(material: str) -> str:
-    """The table's spelling of an O-ring material (``"Nitrile 60"`` -> ``"nitrile 60"``)."""
+    """The table's spelling of an O-ring material (``"Nitrile 60"`` -> ``"nitrile 60"``).
+
+    Examples
+    --------
+    >>> support_name("Nitrile 60"), support_name("VITON 60")
+    ('nitrile 60', 'viton 60')
+    """
     return _supports.oring(material).material
 
 
@@ -405,6 +485,17 @@ class ZonesView(_View):
     (shape (n, branches)); ``lower``/``upper`` the rotor- and bearing-mode
     zones of :func:`gbcore.theory.ausman.classify_zones`; ``map_stiffness`` and
     ``map_boundaries`` the four zone ends against τ' at the same ν', I'.
+
+    Examples
+    --------
+    The fitted Fig. 4 system (its first use fits τ' and ν', a few seconds): two zones, the rotor
+    mode's first:
+
+    >>> v = zones_view(n_map=5)
+    >>> len(v.zones), v.h_grid.shape, v.map_stiffness.shape
+    (2, (240,), (5,))
+    >>> round(v.lower.onset, 2), round(v.lower.cessation, 2)
+    (0.53, 5.91)
     """
 
     system: _ausman.WhirlSystem
@@ -454,6 +545,16 @@ def zones_view(stiffness: float | None = None, damping: float | None = None,
     :func:`gbcore.theory.ausman.classify_zones`; the map beside them is
     :func:`gbcore.theory.ausman.stability_map` over ``n_map`` log-spaced τ' in
     [1e-3, 1].
+
+    Examples
+    --------
+    >>> numbers = zones_view(n_map=5).key_numbers()
+    >>> numbers["upper (bearing-mode) zone onset H"], numbers["rigid-support onset H"]
+    ('3.8136', '0.6000')
+    >>> zones_view(inertia_ratio=0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: inertia_ratio I' must be a number in [0.005, 2]; got 0.0
     """
     base = _appendix2.fig4_system()
     tau = base.stiffness if stiffness is None else _check_range("stiffness τ'", stiffness, 1e-4, 10.0)
@@ -491,6 +592,12 @@ class RigView(_View):
 
     ``curve`` and ``rigid_curve`` are lists of :class:`gbcore.thesis.rig.RigThreshold`
     at ``RIG_PRESSURES_PSIG``; ``point`` the threshold at ``gauge_psi``.
+
+    Examples
+    --------
+    >>> v = rig_view("rigid", 30.0)
+    >>> v.support.name, len(v.curve), round(v.point.speed_rpm)
+    ('rigid (Araldite)', 17, 21511)
     """
 
     support: object
@@ -528,6 +635,16 @@ def rig_view(material: str = "nitrile 60", gauge_psi: float = 60.0, values: str 
     operating pressure whose threshold is printed.  Every threshold is
     :func:`gbcore.thesis.rig.threshold_at` (reference theory, C_D = 0.6, the thesis'
     groups; cached).
+
+    Examples
+    --------
+    >>> numbers = rig_view("rigid", 30.0).key_numbers()
+    >>> numbers["threshold speed at 30 psig (rpm)"], numbers["unstable mode at 30 psig"]
+    ('21511', 'rotor (forward whirl)')
+    >>> rig_view(gauge_psi=5.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: gauge_psi must be a number in [20, 100]; got 5.0
     """
     from ..thesis import rig as _rig
 

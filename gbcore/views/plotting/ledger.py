@@ -74,6 +74,20 @@ def plot_overview(entries, numbers: dict, chapters: dict, models, kind: str = "p
     Returns
     -------
     matplotlib.figure.Figure
+
+    Examples
+    --------
+    Two rows under two models; only the prediction (numbered 7) gets a column, one cell per model:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.ledger.registry import entry
+    >>> rows = [entry("design.Q"), entry("film.below_lund")]
+    >>> fig = plot_overview(rows, {"film.below_lund": 7}, {"design": "Design", "film": "The gas film"},
+    ...                     ["reference", "thesis program"])
+    >>> ax = fig.axes[0]
+    >>> len(ax.patches), [t.get_text() for t in ax.texts]
+    (2, ['clean theory', 'program', 'Ch. 3, film (1)', '7'])
+    >>> plt.close(fig)
     """
     import matplotlib.pyplot as plt
     from matplotlib.patches import Patch, Rectangle

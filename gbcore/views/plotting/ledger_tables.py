@@ -80,6 +80,16 @@ def chapter_tables(entries, numbers: dict | None = None) -> str:
         The ledger's rows (``gbcore.ledger.registry.ledger``).
     numbers : dict, optional
         Each row's number in the heat map, by id (default: its place in ``entries``, from 1).
+
+    Examples
+    --------
+    >>> import re
+    >>> from gbcore.ledger.registry import entry
+    >>> page = chapter_tables([entry("design.Q"), entry("film.below_lund")])
+    >>> re.findall(r"<h3 id='([^']+)'>", page)
+    ['ledger-design', 'ledger-film']
+    >>> re.findall(r"<p>(.*?)</p>", page)[1]
+    'The clean theory reproduces 0 of its 1 prediction.'
     """
     from ...ledger import CHAPTERS, JUDGES, chapter_anchor
 

@@ -42,7 +42,15 @@ BOOK_STYLE = {
 
 
 def apply_style() -> None:
-    """Set :data:`BOOK_STYLE` in matplotlib's rcParams (idempotent; every :func:`new_axes` calls it)."""
+    """Set :data:`BOOK_STYLE` in matplotlib's rcParams (idempotent; every :func:`new_axes` calls it).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> apply_style()
+    >>> matplotlib.rcParams["figure.dpi"], matplotlib.rcParams["xtick.labelsize"]
+    (180.0, 9.5)
+    """
     import matplotlib
 
     matplotlib.rcParams.update(BOOK_STYLE)
@@ -54,6 +62,18 @@ def new_axes(ncols: int = 1, nrows: int = 1, width: float | None = None, height:
     ``width`` and ``height`` are the whole figure's, in inches; by default the
     column width and a height that gives each panel about a 3:2 shape.  One
     panel is returned as an Axes, several as a 2-D array of them.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = new_axes()
+    >>> fig.get_size_inches().tolist(), type(ax).__name__
+    ([7.0, 4.6], 'Axes')
+    >>> plt.close(fig)
+    >>> fig, axes = new_axes(ncols=3, nrows=2)
+    >>> axes.shape, fig.get_size_inches().tolist()
+    ((2, 3), [7.0, 5.2])
+    >>> plt.close(fig)
     """
     import matplotlib.pyplot as plt
 
@@ -71,7 +91,13 @@ def new_axes(ncols: int = 1, nrows: int = 1, width: float | None = None, height:
 
 
 def tick_label(v: float, _pos=None) -> str:
-    """A tick label as a plain number (0.1, 2, 50, 1000) or, far from 1, a power of ten."""
+    """A tick label as a plain number (0.1, 2, 50, 1000) or, far from 1, a power of ten.
+
+    Examples
+    --------
+    >>> [tick_label(v) for v in (0.1, 2.0, 1000.0, 1e6, 2.5e-5)]
+    ['0.1', '2', '1000', '$10^{6}$', '2.5e-05']
+    """
     if v == 0 or 1e-3 <= abs(v) < 1e5:
         return f"{v:g}"
     exp = int(round(__import__("math").log10(abs(v))))
@@ -86,6 +112,20 @@ def plain_log_axis(ax, axis: str = "y") -> None:
 
     Call it after the data and the limits are set.  (matplotlib's default labels a
     short log axis with minor ticks such as "4×10⁰".)
+
+    Examples
+    --------
+    A log axis over less than one decade is labelled at 1, 2, 3 (and 5):
+
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = new_axes()
+    >>> _ = ax.semilogx([1.0, 4.0], [0.0, 1.0])
+    >>> ax.set_xlim(1.0, 4.0)
+    (1.0, 4.0)
+    >>> plain_log_axis(ax, "x")
+    >>> [tick_label(v) for v in ax.get_xticks() if 1.0 <= v <= 4.0]
+    ['1', '2', '3']
+    >>> plt.close(fig)
     """
     import math
 
@@ -126,6 +166,8 @@ def reader_label(text: str) -> str:
 
     A spelling already in maths, or inside a longer word, is left as it is.
 
+    Examples
+    --------
     >>> reader_label("viton 60, the thesis' printed groups and C_D = 0.6 ($C_D$ again)")
     "Viton 60, the thesis' printed groups and $C_D$ = 0.6 ($C_D$ again)"
     >>> print(reader_label("I_P/I_R = 0.2 at ε0 = 0.3"))
@@ -139,7 +181,17 @@ def reader_label(text: str) -> str:
 
 
 def proxy(label: str, color="k", ls="-", marker=None, **kw):
-    """A legend entry that draws nothing on the axes (for 'solid: rotor mode' and the like)."""
+    """A legend entry that draws nothing on the axes (for 'solid: rotor mode' and the like).
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = new_axes()
+    >>> legend = ax.legend(handles=[proxy("solid: rotor mode"), proxy("dashed: bearing mode", ls="--")])
+    >>> [t.get_text() for t in legend.get_texts()], len(ax.lines)
+    (['solid: rotor mode', 'dashed: bearing mode'], 0)
+    >>> plt.close(fig)
+    """
     from matplotlib.lines import Line2D
 
     return Line2D([], [], color=color, ls=ls, marker=marker, label=label, **kw)
@@ -157,7 +209,13 @@ MODE_LABELS = {"rotor": "solid: lower boundary, rotor mode", "bearing": "dashed:
 
 
 def colour(palette: dict, value, default=None):
-    """The colour of ``value`` in one of the palettes above (None: matplotlib's next colour)."""
+    """The colour of ``value`` in one of the palettes above (None: matplotlib's next colour).
+
+    Examples
+    --------
+    >>> colour(DAMPING_COLOURS, 10), colour(DAMPING_COLOURS, 3.0), colour(PRESSURE_COLOURS, "high", "k")
+    ('#d62728', None, 'k')
+    """
     try:
         return palette.get(float(value), default)
     except (TypeError, ValueError):
@@ -165,7 +223,22 @@ def colour(palette: dict, value, default=None):
 
 
 def film_model_label(film_model) -> str:
-    """A reader's name for a film model (:class:`gbcore.theory.film.FilmModel`), as the book's pages use it."""
+    """A reader's name for a film model (:class:`gbcore.theory.film.FilmModel`), as the book's pages use it.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FILM_MODELS
+    >>> film_model_label(FILM_MODELS["reference"]), film_model_label(FILM_MODELS["choked-without-sqrt-k"])
+    ('clean theory', 'choked flow without √k')
+
+    The old name ``variant_label`` still answers, with a DeprecationWarning:
+
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     variant_label(FILM_MODELS["reference"]), str(caught[0].message)
+    ('clean theory', 'variant_label is deprecated: call film_model_label')
+    """
     choked = getattr(film_model, "choked_flow_without_sqrt_k", False)
     concentric = getattr(film_model, "concentric_coefficients", False)
     kappa = getattr(film_model, "squeeze_factor", 2.0)

@@ -51,6 +51,8 @@ _GREEK_DIGIT = re.compile(r"(?<![\w\\.-])([α-ω])(\d)\b")
 def subscripted(text: str) -> str:
     """HTML-escaped ``text`` with each plain-text subscript written as one (``C_D`` → C<sub>D</sub>).
 
+    Examples
+    --------
     >>> subscripted("C_D = 0.6, P_d/P_s < 0.528, ε0 = 0.1, Λ_lin, case ps2_kp3_cp1")
     'C<sub>D</sub> = 0.6, P<sub>d</sub>/P<sub>s</sub> &lt; 0.528, ε<sub>0</sub> = 0.1, Λ<sub>lin</sub>, case ps2_kp3_cp1'
     """
@@ -61,6 +63,8 @@ def subscripted(text: str) -> str:
 def capitalised(text: str) -> str:
     """``text`` with its first letter a capital, unless that letter is a symbol (a Greek γ stays γ, not Γ).
 
+    Examples
+    --------
     >>> capitalised("threshold speed"), capitalised("γ at the threshold")
     ('Threshold speed', 'γ at the threshold')
     """
@@ -83,6 +87,25 @@ class Table:
         One letter per column, ``l`` or ``r`` (default: first column left, the others right).
     note : str, optional
         A line below the table (plain text), e.g. what "—" means.
+
+    Examples
+    --------
+    Cells may be numbers; a material key's "viton" is shown as the trade name:
+
+    >>> t = Table(("material", "k (lbf/in)"), [("viton 60", "—"), ("nitrile 60", 12807)],
+    ...           note="—: no clear resonance peak")
+    >>> print(t.text())
+    material    k (lbf/in)
+    ----------  ----------
+    Viton 60             —
+    nitrile 60       12807
+    —: no clear resonance peak
+    >>> "<table" in t._repr_html_()
+    True
+    >>> Table(("Λ", "ε0"), [(0.5,)])
+    Traceback (most recent call last):
+    ...
+    ValueError: every row needs 2 cells, one per column; got 1: ['0.5']
     """
 
     columns: tuple
@@ -142,7 +165,16 @@ class Table:
 
 
 class markdown(str):
-    """A Markdown string that a notebook shows rendered (``text/markdown``) and nbval reads as text."""
+    """A Markdown string that a notebook shows rendered (``text/markdown``) and nbval reads as text.
+
+    Examples
+    --------
+    >>> m = markdown("The onset speed " + status_word("agrees") + ".")
+    >>> m
+    The onset speed **agrees**.
+    >>> m._repr_markdown_(), isinstance(m, str)
+    ('The onset speed **agrees**.', True)
+    """
 
     def _repr_markdown_(self) -> str:
         return str(self)
@@ -152,7 +184,13 @@ class markdown(str):
 
 
 def status_word(status: str) -> str:
-    """The ledger status as the book prints it: **agrees**, **differs**, **not checkable**."""
+    """The ledger status as the book prints it: **agrees**, **differs**, **not checkable**.
+
+    Examples
+    --------
+    >>> status_word("agrees"), status_word("not checkable")
+    ('**agrees**', '**not checkable**')
+    """
     return f"**{status}**"
 
 
@@ -164,7 +202,15 @@ def _value(v, unit: str = "", digits: int = 4) -> str:
 
 
 def ledger_link(chapter: str, text: str = "the ledger") -> str:
-    """A link (raw HTML, for Markdown) to one chapter's group of rows on the ledger page."""
+    """A link (raw HTML, for Markdown) to one chapter's group of rows on the ledger page.
+
+    Examples
+    --------
+    >>> ledger_link("film")
+    "<a href='ledger.html#ledger-film'>the ledger</a>"
+    >>> ledger_link("rig", "the rig's rows")
+    "<a href='ledger.html#ledger-rig'>the rig&#x27;s rows</a>"
+    """
     from ... import ledger
 
     anchor = getattr(ledger, "chapter_anchor", lambda c: f"ledger-{c}")(chapter)
@@ -182,6 +228,18 @@ def comparison(rows, digits: int = 4) -> markdown:
         book's solvers (kind ``identity``) with no thesis value shows the book's value alone.
     digits : int
         Significant digits of the numbers.
+
+    Examples
+    --------
+    Any object with the entry's fields will do; here a prediction and a check of the book's solvers:
+
+    >>> from types import SimpleNamespace as E
+    >>> onset = E(thesis=0.53, book=0.5319, unit="", status="agrees", note="read off Fig. 4",
+    ...           id="ausman.lower_onset", kind="prediction")
+    >>> check = E(thesis=None, book=3e-11, unit="", status="agrees", note="", id="verify.static", kind="identity")
+    >>> print(comparison([("the lower onset H", onset), ("static limit gap", check)]))
+    - <span title="ledger row ausman.lower_onset">**Lower onset H.**</span> Thesis: 0.53; this book: 0.5319 — **agrees**. Read off Fig. 4.
+    - <span title="ledger row verify.static">**Static limit gap.**</span> The book's check: 3 × 10⁻¹¹ — **agrees**.
     """
     out = []
     for label, e in rows:
@@ -251,6 +309,8 @@ def verdict(rows) -> markdown:
     ``SENTENCES_AT_MOST`` predictions get a sentence each (with the numbers, for a quantitative one); more
     are summarised by their counts, the ones that do not agree named.
 
+    Examples
+    --------
     >>> from types import SimpleNamespace as E
     >>> print(verdict([("onset speed", E(status="agrees", kind="prediction", thesis=0.53, book=0.5319, unit="")),
     ...                ("viton curve", E(status="differs", kind="prediction", thesis="it flattens", book="")),
@@ -313,6 +373,16 @@ def count_phrase(entries, whom: str = "the thesis") -> markdown:
 
     Only a row of kind ``prediction`` is evidence; inputs, calibrations and identities are counted apart and never
     as agreement.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as E
+    >>> rows = [E(kind="prediction", status="agrees", form="quantitative"),
+    ...         E(kind="prediction", status="agrees", form="qualitative"),
+    ...         E(kind="prediction", status="differs", form="quantitative"),
+    ...         E(kind="input", status="agrees")]
+    >>> print(count_phrase(rows))
+    3 are predictions: 2 agree with the thesis (1 of them quantitative) and 1 differs; the other row is not evidence (an input)
     """
     entries = list(entries)
     pred = [e for e in entries if getattr(e, "kind", "prediction") == "prediction"]

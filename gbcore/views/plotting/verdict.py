@@ -80,6 +80,14 @@ def chapter_verdict_markdown(chapter: str) -> Markdown:
         "**Verdict:** <word> — N of M predictions reproduce (q quantitative, k qualitative) …" (the word of
         :func:`gbcore.ledger.counts.chapter_verdict`) and a link to the chapter's key figure; a chapter with no
         prediction of the thesis says so and what its rows are instead.
+
+    Examples
+    --------
+    >>> md = chapter_verdict_markdown("orings")
+    >>> md.data.split("**Verdict:** ")[1].split(" — ")[0]
+    'does not reproduce'
+    >>> "ch5_orings.html#fig-5-1-2" in md.data
+    True
     """
     from ...ledger import counts
     from ...ledger.compute import ledger
