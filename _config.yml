@@ -36,11 +36,13 @@ sphinx:
   extra_extensions: [sphinx.ext.autodoc, sphinx.ext.autosummary, numpydoc]
   # (numfig off for good: Jupyter Book's LaTeX extension turns it on again on every build; glue_figure: a figure
   # pasted from another page's glued image, the introduction's heat map; module_sections: a module docstring's
-  # Examples (and other numpydoc sections) drawn as numpydoc draws a function's, a rubric; see each file)
+  # Examples (and other numpydoc sections) drawn as numpydoc draws a function's, a rubric; skip_deprecated: an old
+  # name kept for old code is no entry of the API reference; see each file)
   local_extensions:
     numfig_off: book/_ext
     glue_figure: book/_ext
     module_sections: book/api
+    skip_deprecated: book/api
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true

@@ -89,3 +89,19 @@ def test_a_module_docstrings_examples_section_is_drawn_as_a_rubric():
     lines = ["Text.", "", "Discretisation", "--------------", "A grid.", "", "Examples", "--------", ">>> 1", "1"]
     assert module.rubrics(lines) == ["Text.", "", "Discretisation", "--------------", "A grid.", "",
                                      ".. rubric:: Examples", "", ">>> 1", "1"]
+
+
+def test_a_deprecated_alias_is_no_entry_of_the_reference():
+    """An old name kept for old code is skipped by the reference's extension (one name per concept); the new
+    name and every other member are left to autodoc."""
+    spec = importlib.util.spec_from_file_location("skip_deprecated", ROOT / "book" / "api" / "skip_deprecated.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    from gbcore.thesis import printout, program
+    from gbcore.views.plotting import film, style
+
+    for old, new in ((style.variant_label, style.film_model_label), (printout.fitted_variant, printout.fitted_film_model),
+                     (program.variant, program.film_model_of),
+                     (film.plot_variant_eccentricity, film.plot_film_model_eccentricity)):
+        assert module.skip_deprecated(None, "function", old.__name__, old, False, {}) is True
+        assert module.skip_deprecated(None, "function", new.__name__, new, False, {}) is None

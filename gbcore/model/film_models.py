@@ -150,4 +150,6 @@ def deprecated_alias(func, old: str):
 
     alias.__name__ = alias.__qualname__ = old
     alias.__doc__ = f"Deprecated: the old name of :func:`{func.__module__}.{func.__name__}`."
+    # (marked as PEP 702 marks a deprecated object: the API reference documents only the new name)
+    alias.__deprecated__ = f"{old} is deprecated: call {func.__name__}"
     return alias
