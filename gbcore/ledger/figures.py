@@ -7,8 +7,8 @@ ledger's rows (each row names the figures its source cites, :attr:`gbcore.ledger
 Examples
 --------
 >>> from gbcore.ledger.figures import figure_label
->>> figure_label("3.4.8"), figure_label("II.4")
-('Fig. 3.4.8', 'Fig. II.4')
+>>> figure_label("3.4.8"), figure_label("II-4")
+('Fig. 3.4.8', 'App. II Fig. 4')
 """
 from __future__ import annotations
 

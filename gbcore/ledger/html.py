@@ -47,8 +47,9 @@ def html_contents(entries: list[Entry]) -> str:
         if rows:
             p = [e for e in rows if e.kind == "prediction"]
             n = sum(e.status == "agrees" for e in p)
-            items.append(f"<li><a href='#{chapter_anchor(chap)}'>{html.escape(title)}</a> — {len(rows)} rows, "
-                         f"{len(p)} predictions ({n} reproduced by the clean theory)</li>")
+            items.append(f"<li><a href='#{chapter_anchor(chap)}'>{html.escape(title)}</a> — "
+                         f"{len(rows)} {'row' if len(rows) == 1 else 'rows'}, {len(p)} "
+                         f"{'prediction' if len(p) == 1 else 'predictions'} ({n} reproduced by the clean theory)</li>")
     return "<ul class='ledger-contents'>" + "".join(items) + "</ul>"
 
 
@@ -92,10 +93,11 @@ def html_table(entries: list[Entry], numbers: dict | None = None) -> str:
             continue
         preds = [e for e in rows if e.kind == "prediction"]
         kinds = {k: sum(e.kind == k for e in rows) for k in KINDS}
-        parts.append(f"<h3 id='{chapter_anchor(chap)}'>{html.escape(title)}</h3><p>{len(rows)} rows: "
+        parts.append(f"<h3 id='{chapter_anchor(chap)}'>{html.escape(title)}</h3><p>{len(rows)} {'row' if len(rows) == 1 else 'rows'}: "
                      + ", ".join(f"{n} {k}{'s' if n != 1 else ''}" for k, n in kinds.items() if n)
-                     + f". Of the {len(preds)} predictions the clean theory reproduces "
-                     f"{sum(e.status == 'agrees' for e in preds)}.</p>")
+                     + (f". Of the {len(preds)} {'prediction' if len(preds) == 1 else 'predictions'} the clean "
+                        f"theory reproduces {sum(e.status == 'agrees' for e in preds)}.</p>" if preds
+                        else ". No prediction of the thesis.</p>"))
         parts.append("<table class='ledger'><colgroup><col class='n'><col class='id'>"
                      + "<col class='st'>" * len(JUDGES)
                      + "<col class='kind'><col class='val'><col class='val'><col class='tol'></colgroup><thead><tr><th>#</th><th>id</th>"

@@ -255,11 +255,14 @@ def summarise(frame, tolerances, problem: dict, samples: int, seed: int, title: 
         sobol = sobol_indices(problem, y, seed)
         censored_all = int(np.isnan(onset)[np.repeat(groups_ok, group_size(tolerances))].sum())
         if censored_all:
-            note = (f"{censored_all} designs had no onset in their search and enter as the top of it "
+            note = (f"{censored_all} {'design' if censored_all == 1 else 'designs'} had no onset in "
+                    f"{'its' if censored_all == 1 else 'their'} search and "
+                    f"{'enters' if censored_all == 1 else 'enter'} as the top of it "
                     "(the indices are those of the onset capped there)")
-    if int(groups_ok.sum()) < len(groups_ok):
-        note = (note + "; " if note else "") + (f"{len(groups_ok) - int(groups_ok.sum())} Saltelli groups with a "
-                                                "failed design left out")
+    left_out = len(groups_ok) - int(groups_ok.sum())
+    if left_out:
+        note = (note + "; " if note else "") + (f"{left_out} Saltelli {'group' if left_out == 1 else 'groups'} "
+                                                "with a failed design left out")
     failures = Counter(frame["error"].to_numpy()[~ok].tolist())
     paths = Counter(frame["path"].tolist())
     return StudyResult(

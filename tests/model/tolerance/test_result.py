@@ -42,7 +42,7 @@ def test_failed_designs_are_counted_with_their_reason_and_their_groups_left_out_
     r = summarise(_frame(onset, stable, [1e5] * 12, path, error), tol, sampling.problem(tol), 4, 0, "t", 2e4, {})
     assert r.failed == 1 and r.failures == {"ValueError: threshold search: did not converge": 1}
     assert r.failed_samples == ((3, "ValueError: threshold search: did not converge"),)
-    assert r.sobol_groups == 3 and "1 Saltelli groups with a failed design left out" in r.sobol_note
+    assert r.sobol_groups == 3 and "1 Saltelli group with a failed design left out" in r.sobol_note
     assert r.draws == 7                                      # rows A and B of four groups, less the failed A of the second
 
 
