@@ -62,6 +62,14 @@ class Calibration:
     n_data, n_parameters : int
     method : str
         What was done, in one line.
+
+    Examples
+    --------
+    >>> c = calibrate_rigid_conical_parameter()
+    >>> c.n_data, c.n_parameters, list(c.parameters)
+    (1, 1, ['Y_over_H2'])
+    >>> c.method
+    'Brent root of rigid-support conical onset(Y/H²) − target'
     """
 
     parameters: dict
@@ -81,6 +89,15 @@ def calibrate_rigid_conical_parameter(load_parameter: float = PAPER_LOAD_PARAMET
     Y/H² is illegible in the OCR ("YIN2 = ", blank).  One number (the rigid onset) fixes one
     parameter: Brent's method on log(Y/H²) over [1e-3, 10] (the onset falls monotonically as the
     rotor inertia grows).  Deterministic; cached.  Dimensionless.
+
+    Examples
+    --------
+    >>> c = calibrate_rigid_conical_parameter()            # the paper's "approximately H = 0.6"
+    >>> round(c.parameters["Y_over_H2"], 4), round(c.fitted["rigid_onset"], 6)
+    (0.0858, 0.6)
+    >>> # a later rigid onset needs a lighter rotor
+    >>> round(calibrate_rigid_conical_parameter(target_onset=0.8).parameters["Y_over_H2"], 4)
+    0.0439
     """
     F0 = check_number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
     tgt = check_number("target_onset", target_onset, low=DEFAULT_H_RANGE[0], low_open=True,
@@ -109,6 +126,14 @@ def fig4_system(stiffness: float | None = None, damping: float | None = None,
 
     Any field can be overridden (e.g. ``mass_ratio=0.05`` for Fig. 7, ``gyroscopic_ratio`` for
     Fig. 8).  Dimensionless (paper groups).
+
+    Examples
+    --------
+    >>> s = fig4_system()                                  # the calibrated τ', ν' and Y/H²
+    >>> s.mode, round(s.stiffness, 4), round(s.damping, 4), round(s.inertia_parameter, 4)
+    ('conical', 0.0225, 0.0027, 0.0858)
+    >>> fig4_system(mass_ratio=0.05).mass_ratio             # the lighter bush of Fig. 7
+    0.05
     """
     if stiffness is None or damping is None or inertia_parameter is None:
         cal = calibrate_conical_fig4()
@@ -149,6 +174,15 @@ def calibrate_conical_fig4(load_parameter: float = PAPER_LOAD_PARAMETER,
     -------
     Calibration with parameters ``Y_over_H2``, ``tau``, ``nu`` (paper units) and ``tau12``,
     ``nu12`` (the translatory equivalents 12τ', 12ν').
+
+    Examples
+    --------
+    >>> c = calibrate_conical_fig4()
+    >>> round(c.parameters["tau"], 4), round(c.parameters["nu"], 4)
+    (0.0225, 0.0027)
+    >>> # the four numbers of the narrative against the fitted model
+    >>> [(c.data[k], round(c.fitted[k], 2)) for k in c.data]
+    [(0.53, 0.53), (6.0, 5.91), (3.7, 3.81), (10.0, 10.35)]
     """
     F0 = check_number("load_parameter (F0)", load_parameter, low=0.0, low_open=True)
     tg = np.asarray(targets, dtype=float)
@@ -187,6 +221,15 @@ def fig4_sensitivity(rel: float = 0.1, n: int = 240) -> list[dict]:
     Rows for Y/H², τ', ν' (calibrated) and F0 (read from a blurred OCR) each give the four
     H values at (1 − rel) and (1 + rel) times the parameter, others at their calibrated values,
     and the logarithmic sensitivity d ln H / d ln p by central difference.  Dimensionless.
+
+    Examples
+    --------
+    >>> rows = fig4_sensitivity(rel=0.1, n=40)               # a coarse H scan is enough here
+    >>> [r["parameter"] for r in rows]
+    ['Y/H²', "τ'", "ν'", 'F0']
+    >>> # the lower cessation is the number most sensitive to τ'
+    >>> {k: round(v, 2) for k, v in rows[1]["dlnH_dlnp"].items()}
+    {'lower_onset': 0.1, 'lower_cessation': 0.92, 'upper_onset': 0.39, 'upper_cessation': 0.03}
     """
     rel = check_number("rel", rel, low=0.0, low_open=True, high=0.5)
     cal = calibrate_conical_fig4()

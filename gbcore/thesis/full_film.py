@@ -84,7 +84,14 @@ def design_first_onset(support_stiffness: float, support_damping: float) -> tupl
 
 @disk_cached("thesis-full-film-rig")
 def rig_first_onset(material: str, gauge_psi: float) -> tuple:
-    """(speed in rpm, γ, ε₀) of the first onset of the rig at the thesis' own inputs on a support, full film."""
+    """(speed in rpm, γ, ε₀) of the first onset of the rig at the thesis' own inputs on a support, full film.
+
+    Examples
+    --------
+    >>> rpm, gam, eps = rig_first_onset("viton 60", 45.0)      # doctest: +SKIP
+    >>> round(rpm), round(gam, 3), round(eps, 3)                # doctest: +SKIP
+    (33614, 0.256, 0.314)
+    """
     g = rig.case_groups(material, float(gauge_psi), RIG_GROUPS)
     lam, gam, eps = _first_onset(g, RIG_WINDOW)
     return g.speed_rpm_at(lam), gam, eps
@@ -97,6 +104,12 @@ def design_onsets(supply_pressure: float, support_stiffness: float, support_damp
 
     ``mode`` is ``"rotor"`` or ``"bearing"`` (:class:`gbcore.theory.stability.Threshold`); a mode with no onset
     in the window is absent.
+
+    Examples
+    --------
+    >>> onsets = design_onsets(5.0, 10.0, 10.0)                 # doctest: +SKIP
+    >>> {m: (round(lam, 4), round(gam, 4)) for m, (lam, gam) in onsets.items()}  # doctest: +SKIP
+    {'rotor': (0.9747, 0.45)}
     """
     g = design_groups(supply_pressure=float(supply_pressure), support_stiffness=float(support_stiffness),
                       support_damping=float(support_damping), mass_ratio=float(mass_ratio))
@@ -164,6 +177,11 @@ def fold_stiffness(supply_pressure: float, support_damping: float, label: str = 
 
     None when that boundary has no fold in the window.  ``kp_count`` = 0 traces the curves without polishing
     thresholds on them (the fold alone).
+
+    Examples
+    --------
+    >>> round(fold_stiffness(5.0, 10.0, kp_count=0), 3)        # doctest: +SKIP
+    1.826
     """
     folds = [f["kp"] for c in design_curves(supply_pressure, support_damping, kp_count) if c["label"] == label
              for f in c["folds"] if f["turn"] == "min"]
@@ -178,6 +196,12 @@ def synchronous_speeds(supply_pressure: float, support_stiffness: float) -> dict
     m̄ = 0.1), on both grids of the scan and Richardson-extrapolated, searched over
     :data:`SYNCHRONOUS_WINDOW` (below the maps' window: the lower mode of a soft support whirls synchronously
     below Λ = 0.1 at P̄s = 2); None for a mode with no synchronous whirl there.
+
+    Examples
+    --------
+    >>> speeds = synchronous_speeds(5.0, 10.0)                  # doctest: +SKIP
+    >>> {m: round(lam, 3) for m, lam in speeds.items()}         # doctest: +SKIP
+    {'lower': 0.441, 'upper': 4.066}
     """
     from ..theory import stability as st
     from .maps import rotor

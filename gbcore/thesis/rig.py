@@ -82,7 +82,16 @@ def table_groups(table: RigTable = TABLE_I, gas: Gas = AIR, discharge_coefficien
 
 @dataclass(frozen=True)
 class GapClosers:
-    """What would make Table I give the groups section 6.1 prints (each one assumption alone)."""
+    """What would make Table I give the groups section 6.1 prints (each one assumption alone).
+
+    Examples
+    --------
+    >>> from gbcore.thesis.cases import TABLE_I
+    >>> g = gap_closers()
+    >>> # Q = 1920 would need a rotor a little heavier than the 5.7 lb of Table I
+    >>> TABLE_I.rotor_weight_lbf, round(g.rotor_weight_for_q_lbf, 2)
+    (5.7, 5.83)
+    """
 
     #: supply temperature (°C) giving Λ_s = 0.82 with μ held at 2.62e-9 reyn
     temperature_fixed_viscosity_c: float
@@ -110,6 +119,13 @@ def gap_closers(table: RigTable = TABLE_I, thesis: Groups = RIG_GROUPS) -> GapCl
     Λ_s ∝ μ√T/C², Q ∝ m_r C⁵/μ², W̄ ∝ m_r and m̄ ∝ 1/m_r are scaled in closed
     form; the Sutherland temperature and the hole diameter for λ are roots
     found by :func:`scipy.optimize.brentq`.
+
+    Examples
+    --------
+    >>> g = gap_closers()
+    >>> # supply air at about 31 °C (Sutherland viscosity) would give the printed Λ_s = 0.82
+    >>> round(g.temperature_sutherland_c, 1), round(g.hole_diameter_for_line_feed_in, 4)
+    (30.7, 0.0198)
     """
     from scipy.optimize import brentq
 
@@ -151,6 +167,15 @@ class RigSupport:
     """The support of one rig bearing, dimensionless (K̄_p = k_pC/(p_aLD), C̄_p = 2c_pC³/(μR²LD)).
 
     ``support_stiffness`` is ``math.inf`` for the bearing fixed with Araldite.
+
+    Examples
+    --------
+    >>> s = RigSupport("soft O-rings", 1.5, 80.0)          # K̄p, C̄p of a support of one's own
+    >>> g = case_groups(s, 45.0)                            # usable wherever a material name is
+    >>> g.support_stiffness, g.support_damping
+    (1.5, 80.0)
+    >>> RIGID.support_stiffness
+    inf
     """
 
     name: str
@@ -290,6 +315,14 @@ class RigThreshold:
         Every threshold in the window (onsets and cessations).
     synchronous_rpm : dict
         Translational synchronous whirl speeds {"lower", "upper"}, rpm (None if none).
+
+    Examples
+    --------
+    >>> t = threshold_at("viton 60", 45.0)
+    >>> t.gauge_psi, t.support, round(t.max_speed_rpm)
+    (45.0, 'viton 60', 150912)
+    >>> [(th.kind, th.mode, round(th.speed_rpm)) for th in t.thresholds]
+    [('onset', 'rotor', 36658)]
     """
 
     gauge_psi: float
@@ -385,6 +418,16 @@ def discharge_coefficient_for_speed(rig_support, gauge_psi: float, target_rpm: f
 
     :func:`scipy.optimize.brentq` on C_D within ``bracket``; raises ValueError
     if the target is not bracketed there or the root finder does not converge.
+
+    Examples
+    --------
+    >>> # the C_D that would put the Viton threshold at 45 psig at 40,000 rpm (36,658 at C_D = 0.6)
+    >>> round(discharge_coefficient_for_speed("viton 60", 45.0, 40000.0), 2)
+    0.66
+    >>> discharge_coefficient_for_speed("viton 60", 45.0, 90000.0, bracket=(0.6, 1.0))
+    Traceback (most recent call last):
+    ...
+    ValueError: discharge_coefficient_for_speed: 90000 rpm is not reached for C_D in [0.6, 1] at 45 psig (threshold 36658 to 63603 rpm)
     """
     from scipy.optimize import brentq
 
@@ -417,6 +460,13 @@ def conical_rotor(groups: Groups, rig_support, table: RigTable = TABLE_I,
     Q_c = Q · m_c/m_r and m̄_c = m_b/m_c, m_c from
     :meth:`RigTable.conical_weight_per_bearing_lbf` (translatory film and
     support per bearing are the same as in the cylindrical mode).
+
+    Examples
+    --------
+    >>> from gbcore.thesis.cases import RIG_GROUPS
+    >>> r = conical_rotor(RIG_GROUPS, "viton 60")
+    >>> RIG_GROUPS.rotor_mass, round(r.rotor_mass, 1), round(r.mass_ratio, 3)
+    (1920.0, 585.3, 1.263)
     """
     s = _check_support(rig_support)
     mc = table.conical_weight_per_bearing_lbf(polar_inertia_lb_in2)
@@ -487,6 +537,14 @@ class DischargeCalibration:
         The groups with the fitted C_D (the calibrated rig).
     gauge_psi : float
         The supply pressure of the table, psig.
+
+    Examples
+    --------
+    >>> c = calibrate_discharge_coefficient()
+    >>> c.measured_hz["silicon 75"], round(c.computed_hz["silicon 75"], 1), c.gauge_psi
+    (128.0, 125.7, 65.0)
+    >>> round(c.rms_log_misfit, 4), c.film_model
+    (0.0105, 'reference')
     """
 
     discharge_coefficient: float
@@ -589,6 +647,12 @@ def frequency_dependent_support(material: str, gauge_psi: float, groups: Groups 
     nitrile exponents) and f is the translational synchronous whirl frequency at
     ``gauge_psi`` with that support, found by fixed-point iteration (to 1e-6 relative).
     Two O-rings per bearing, as :func:`support` with ``values="computed"``.
+
+    Examples
+    --------
+    >>> s = frequency_dependent_support("viton 60", 45.0)
+    >>> s.name, round(s.support_stiffness, 2), round(s.support_damping, 1)
+    ('viton 60 at 136.5 c/s', 2.14, 191.0)
     """
     from ..model.supports import support_parameters
     from .oring_tests import support_at

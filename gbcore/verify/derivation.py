@@ -82,7 +82,16 @@ delta = sp.Symbol("delta", positive=True)            # L/D
 
 @dataclass(frozen=True)
 class Step:
-    """One displayed step of the derivation: a label, the thesis equation number, a sympy object."""
+    """One displayed step of the derivation: a label, the thesis equation number, a sympy object.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> c = concentric_solution()
+    >>> s = Step("concentric solution", "2.3.23", sp.Eq(sp.Symbol("P_0")**2, c["P0_squared"]))
+    >>> s.equation, str(s.expr.rhs)
+    ('2.3.23', 'P_0c**2 - P_0c**2*zeta/delta + zeta/delta')
+    """
 
     title: str
     equation: str
@@ -95,6 +104,14 @@ def reduce_units(expr, units=(I_SPACE, J_TIME)):
 
     The units commute with each other and with everything else; no rule relates them to
     each other (ij stays ij).
+
+    Examples
+    --------
+    >>> i, j = I_SPACE, J_TIME
+    >>> reduce_units(i**2), reduce_units(j**3), reduce_units((1 + i)**2)
+    (-1, -j, 2*i)
+    >>> reduce_units((i * j)**2), reduce_units(i * j)          # ij is not −1
+    (1, i*j)
     """
     expr = sp.expand(expr)
 
@@ -125,6 +142,16 @@ def thin_film_momentum() -> dict:
     dict with keys ``"x_scaled"``, ``"y_scaled"`` (the scaled equations, as expressions
     equal to zero), ``"x_reduced"``, ``"y_reduced"`` (their limits c → 0, Re* → 0) and
     ``"small"`` (the tuple (c, Re*)).
+
+    Examples
+    --------
+    >>> m = thin_film_momentum()
+    >>> m["small"]
+    (c, Re^*)
+    >>> m["x_reduced"]        # ∂p/∂x = ∂²u/∂y² (scaled)
+    Derivative(pbar(X, Y, Z, T), X) - Derivative(ubar(X, Y, Z, T), (Y, 2))
+    >>> m["y_reduced"]        # no pressure gradient across the film
+    Derivative(pbar(X, Y, Z, T), Y)
     """
     X, Y, Z, T = sp.symbols("X Y Z T", real=True)
     c, Re = sp.symbols("c Re^*", positive=True)
@@ -165,6 +192,15 @@ def velocity_profiles() -> dict:
     -------
     dict with ``"u"``, ``"w"`` (expressions in y), ``"px"``, ``"pz"`` (symbols for the
     pressure gradients) and ``"h"``.
+
+    Examples
+    --------
+    >>> v = velocity_profiles()
+    >>> v["w"]                # Poiseuille flow alone in the axial direction
+    -h*p_z*y/(2*mu) + p_z*y**2/(2*mu)
+    >>> from gbcore.verify.derivation import y
+    >>> v["w"].subs(y, v["h"])                  # no slip at the wall y = h
+    0
     """
     h, px, pz = sp.symbols("h p_x p_z", real=True)
     uf, wf = sp.Function("u"), sp.Function("w")
@@ -193,6 +229,12 @@ def integrated_continuity() -> dict:
     the profile (2.1.3)), ``"integrated"`` (the film-integrated continuity equation, an
     expression equal to zero, in p(x, z, t), h(x, t)), ``"reynolds"`` (2.1.6 as
     LHS − RHS) and ``"difference"`` (−12μℜT × integrated − reynolds, which simplifies to 0).
+
+    Examples
+    --------
+    >>> d = integrated_continuity()
+    >>> d["leibniz_check"], d["difference"]      # both identities close
+    (0, 0)
     """
     prof = velocity_profiles()
     p = sp.Function("p")(x, z, t)
@@ -237,6 +279,14 @@ def dimensionless_reynolds() -> dict:
     -------
     dict with ``"equation"`` (the left side above, derived), ``"expected"`` (the same
     written out) and ``"difference"`` (0).
+
+    Examples
+    --------
+    >>> r = dimensionless_reynolds()
+    >>> r["difference"]
+    0
+    >>> r["compressibility_number"]
+    Eq(Lambda, 6*R**2*mu*omega/(C**2*p_a))
     """
     Pf, Hf = sp.Function("P"), sp.Function("H")
     X, Zs, Ts = sp.symbols("X_d Z_d T_d", real=True)  # dummies for the substitution
@@ -271,6 +321,12 @@ def rotating_frame_reynolds() -> dict:
     Returns
     -------
     dict with ``"equation"``, ``"expected"``, ``"difference"`` (0) and the functions used.
+
+    Examples
+    --------
+    >>> r = rotating_frame_reynolds()
+    >>> r["difference"], r["H"]
+    (0, varepsilon(tau)*cos(theta) + 1)
     """
     Pf, Hf = sp.Function("P"), sp.Function("H")
     Pr = sp.Function("P")  # same name: the rotating-frame pressure, displayed as P(θ, ζ, τ)
@@ -301,6 +357,12 @@ def ph_form() -> dict:
     -------
     dict with ``"equation"`` (2.1.11 with P = ψ/H, multiplied out), ``"expected"`` (2.3.1),
     ``"difference"`` (0), ``"flux_identity"`` (0) and the symbols used.
+
+    Examples
+    --------
+    >>> d = ph_form()
+    >>> d["difference"], d["flux_identity"]
+    (0, 0)
     """
     d = rotating_frame_reynolds()
     psi = sp.Function("psi")(theta, zeta, tau)
@@ -342,6 +404,14 @@ def perturbation() -> dict:
     ``"g_equations"`` ({0: ..., 1: ..., 2: ...}, each an expression in G_n(ζ) equal to 0),
     ``"coefficients"`` ({n: (E, F)}, in terms of the symbols P₀, Λ, γ, G₀ and the units
     i, j), and the symbols used (``"symbols"``).
+
+    Examples
+    --------
+    >>> p = perturbation()
+    >>> p["zeroth"]                   # (P₀²)'' = 0, divided by 2
+    P_0(zeta)*Derivative(P_0(zeta), (zeta, 2)) + Derivative(P_0(zeta), zeta)**2
+    >>> p["coefficients"][1]          # (E, F) of u'' = E u + F for G₁
+    ((2*Lambda*gamma*j + Lambda*i + P_0)/P_0, -P_0**2)
     """
     ph = ph_form()
     psi, eps, phi = ph["psi"], ph["eps"], ph["phi"]
@@ -423,6 +493,14 @@ def feed_plane_conditions() -> dict:
     -------
     dict: ``"zeroth"`` (2.3.19 as LHS − RHS), ``"constants"`` ({"orifice": (a, a₁),
     "inherent": (a, a₁)} for G₀, G₁) and the symbols used.
+
+    Examples
+    --------
+    >>> f = feed_plane_conditions()
+    >>> f["checks"]                   # a and a₁ against S_o − q'P₀c and q'/P₀c
+    {'orifice': (0, 0), 'inherent': (0, 0)}
+    >>> f["constants"]["inherent"][1]
+    -Lambda_s*M_0'*lambda/(2*sqrt(P_0c**2*lambda - lambda + 1))
     """
     eps, Psi0, dPsi0 = sp.symbols("varepsilon Psi_0 Psi_0'")      # Ψ(0), Ψ'(0) (cos-part amplitudes)
     P0c, dP0, Lams, Ps, lam = sp.symbols("P_0c P_0c' Lambda_s Pbar_s lambda", real=True)
@@ -481,6 +559,14 @@ def concentric_solution() -> dict:
     -------
     dict with ``"P0_squared"`` (the solution for P₀²), ``"balance"`` (2.3.24 as
     LHS − RHS) and the symbols.
+
+    Examples
+    --------
+    >>> c = concentric_solution()
+    >>> c["P0_squared"]               # linear in ζ from P₀c² at the feed plane to 1 at the end
+    P_0c**2 - P_0c**2*zeta/delta + zeta/delta
+    >>> c["balance"]
+    (-Lambda_s*M_0*Pbar_s*delta + P_0c**2 - 1)/delta
     """
     P0c, Lams, Ps, M0 = sp.symbols("P_0c Lambda_s Pbar_s M_0", positive=True)
     Q = sp.Function("Q")  # Q = P₀²
@@ -498,6 +584,15 @@ def steady_reynolds_operator(pressure_expr, eccentricity, compressibility=Lam):
     symbols ``theta``, ``zeta``); the result is the operator that :mod:`gbcore.theory.reynolds`
     discretises (its residual is −L[P] per unit area), used by the manufactured-solution
     test of the solver.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> eps = sp.Symbol("epsilon")
+    >>> steady_reynolds_operator(sp.Integer(1), eps)      # uniform ambient pressure, eccentric film
+    Lambda*epsilon*sin(theta)
+    >>> steady_reynolds_operator(sp.Integer(1), eps, compressibility=0)
+    0
     """
     H = 1 + eccentricity * sp.cos(theta)
     P = pressure_expr
@@ -522,6 +617,14 @@ def compare_with_gbcore() -> dict:
     -------
     dict mapping a label to the simplified difference (derived − gbcore); all are 0 when
     gbcore integrates the equations derived here.
+
+    Examples
+    --------
+    >>> diffs = compare_with_gbcore()
+    >>> len(diffs), set(diffs.values())
+    (10, {0})
+    >>> list(diffs)[:2]
+    ['E (G_0)', 'F (G_0)']
     """
     from ..theory import feeding, gfunctions
 
@@ -553,7 +656,16 @@ def compare_with_gbcore() -> dict:
 @disk_cached("derivation-steps")
 def derivation_steps() -> list[Step]:
     """The derivation in display order, each step computed here (for the chapter-2 notebook; cached on disk, once
-    per version of gbcore and of sympy)."""
+    per version of gbcore and of sympy).
+
+    Examples
+    --------
+    >>> steps = derivation_steps()
+    >>> len(steps), steps[3].title, steps[3].equation
+    (31, 'velocity profile u(y)', '2.1.3')
+    >>> [s.expr for s in steps if s.title.endswith("(must be 0)")]
+    [0, 0, 0, 0, 0]
+    """
     mom = thin_film_momentum()
     prof = velocity_profiles()
     cont = integrated_continuity()

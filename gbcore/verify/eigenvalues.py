@@ -34,6 +34,23 @@ def modal_threshold(film: LoadedFilm, rotor: SupportedRotor, lambda_bracket, gam
     the threshold is where that eigenvalue's real part crosses zero
     (:func:`scipy.optimize.brentq` on Λ).  The mode is tracked by nearness to
     ``gamma_guess`` among the eigenvalues of the requested whirl sense.
+
+    Examples
+    --------
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, SupportedRotor, thresholds
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> lam, gam = modal_threshold(film, rotor, (0.9, 1.1), 0.45)
+    >>> t, = thresholds(film, rotor, (0.9, 1.1))            # the determinant's threshold
+    >>> round(float(lam), 6), round(float(t.compressibility), 6)     # the same Λ by both methods
+    (0.979457, 0.979457)
+    >>> round(float(gam), 6), round(float(t.gamma), 6)
+    (0.448124, 0.448124)
+    >>> modal_threshold(film, SupportedRotor(524.9, 0.1, float("inf"), 0.0), (0.9, 1.1), 0.45)
+    Traceback (most recent call last):
+    ...
+    ValueError: modal_threshold needs a finite support_stiffness K̄p
     """
     from scipy.optimize import brentq
 

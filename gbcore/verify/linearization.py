@@ -59,6 +59,17 @@ class LinearizedComparison:
         100 (W̄_lin/W̄_full − 1): positive when the linearized theory overstates the load.
     attitude_gap_deg : ndarray
         φ₀,lin − φ₀,full in degrees.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
+    >>> c = compare_with_linearized(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, [0.1, 0.3],
+    ...                             grid=ReynoldsGrid(24, 6), increments=20, label="P̄s = 5, Λ = 1")
+    >>> c.label, c.compressibility, c.eccentricity.tolist()
+    ('P̄s = 5, Λ = 1', 1.0, [0.1, 0.3])
+    >>> np.round(c.load_full, 4).tolist(), np.round(c.load_linearized, 4).tolist()
+    ([0.163, 0.5265], [0.1635, 0.5224])
     """
 
     label: str
@@ -74,7 +85,15 @@ class LinearizedComparison:
 
 
 def linearized_parameters(bearing: ReynoldsBearing, increments: int = COMPARISON_INCREMENTS) -> film.FilmParameters:
-    """The :class:`gbcore.theory.film.FilmParameters` (clean theory) of the same bearing, m = ``increments``."""
+    """The :class:`gbcore.theory.film.FilmParameters` (clean theory) of the same bearing, m = ``increments``.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsBearing
+    >>> p = linearized_parameters(ReynoldsBearing(1.0, 5.0, 1.0), increments=20)
+    >>> p.supply_pressure, p.feed, p.increments, p.film_model.name
+    (5.0, 'orifice', 20, 'reference')
+    """
     return film.FilmParameters(bearing.supply_pressure, bearing.length_to_diameter,
                                bearing.feeding_parameter, bearing.feed,
                                bearing.line_feed_factor, bearing.discharge_coefficient,
@@ -83,7 +102,18 @@ def linearized_parameters(bearing: ReynoldsBearing, increments: int = COMPARISON
 
 def reynolds_bearing(params):
     """Deprecated: the old name of :func:`gbcore.theory.reynolds_dynamic.bearing_of`, the one home of a film's
-    full-equation counterpart (imported when called: the full film's module loads scipy's sparse solvers)."""
+    full-equation counterpart (imported when called: the full film's module loads scipy's sparse solvers).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from gbcore.theory.film import FilmParameters
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     b = reynolds_bearing(FilmParameters(5.0, 1.0, 1.0))
+    >>> b.supply_pressure, b.feed, caught[0].category.__name__
+    (5.0, 'orifice', 'DeprecationWarning')
+    """
     import warnings
 
     from ..theory.reynolds_dynamic import bearing_of
@@ -121,6 +151,18 @@ def compare_with_linearized(bearing: ReynoldsBearing, compressibility: float, ec
     Returns
     -------
     LinearizedComparison
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
+    >>> c = compare_with_linearized(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, [0.1, 0.3, 0.5],
+    ...                             grid=ReynoldsGrid(24, 6), increments=20)     # a coarse grid
+    >>> # % gap of the linearized load: within 1 % up to ε0 = 0.3
+    >>> np.round(c.load_gap_percent, 2).tolist()
+    [0.35, -0.79, 3.49]
+    >>> np.round(c.attitude_gap_deg, 3).tolist()
+    [0.008, 0.085, -0.519]
     """
     eps = np.asarray(eccentricities, dtype=float)
     if eps.ndim != 1 or eps.size == 0 or np.any(~np.isfinite(eps)) or np.any(eps <= 0) or np.any(eps >= 1):
@@ -139,7 +181,17 @@ def compare_with_linearized(bearing: ReynoldsBearing, compressibility: float, ec
 def comparison_cases(line_feed_factor: float = 1.0) -> dict[str, tuple[ReynoldsBearing, float]]:
     """The cases of the chapter-2 comparison: L/D = 1, hydrodynamic (Λ = 1, 5) and hybrid
     (P̄_s = 2 and 5, Λ = 0, 1, 5) with an orifice line feed, Λ_s = 1, C_D = 1 (Fig. 3.3.2's
-    bearing), and the given line-feed factor λ (1: the bare line source)."""
+    bearing), and the given line-feed factor λ (1: the bare line source).
+
+    Examples
+    --------
+    >>> cases = comparison_cases()
+    >>> list(cases)[:3]
+    ['hydrodynamic, Λ = 1', 'hydrodynamic, Λ = 5', 'P̄s = 2, Λ = 0']
+    >>> b, lam = cases["P̄s = 5, Λ = 1"]
+    >>> b.supply_pressure, b.feed, lam
+    (5.0, 'orifice', 1.0)
+    """
     out = {}
     hyd = ReynoldsBearing(1.0)
     for lam in (1.0, 5.0):
@@ -156,7 +208,15 @@ def comparison_cases(line_feed_factor: float = 1.0) -> dict[str, tuple[ReynoldsB
 def comparison_table(line_feed_factor: float = 1.0,
                      eccentricities: tuple = COMPARISON_ECCENTRICITIES,
                      grid: ReynoldsGrid = COMPARISON_GRID) -> tuple[LinearizedComparison, ...]:
-    """Every case of :func:`comparison_cases` at the given ε (cached, in memory and on disk): the chapter-2 table."""
+    """Every case of :func:`comparison_cases` at the given ε (cached, in memory and on disk): the chapter-2 table.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> table = comparison_table(1.0, (0.1,), ReynoldsGrid(24, 6))       # one ε, a coarse grid
+    >>> [(c.label, round(float(c.load_gap_percent[0]), 2)) for c in table][:3]
+    [('hydrodynamic, Λ = 1', 0.58), ('hydrodynamic, Λ = 5', 0.34), ('P̄s = 2, Λ = 0', 1.11)]
+    """
     return tuple(compare_with_linearized(b, lam, eccentricities, grid, label=label)
                  for label, (b, lam) in comparison_cases(line_feed_factor).items())
 
@@ -170,6 +230,15 @@ def validity_limit(bearing: ReynoldsBearing, compressibility: float, threshold_p
     Scans ε₀ = 0.05, 0.10, ... up to ``eps_max`` for the first sign change of
     the absolute gap minus the threshold and refines it with :func:`scipy.optimize.brentq` (to 1e-4 in ε).
     Returns ``math.inf`` when the gap stays below the threshold up to ``eps_max``.
+
+    Examples
+    --------
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
+    >>> b, grid = ReynoldsBearing(1.0, 5.0, 1.0), ReynoldsGrid(24, 6)      # a coarse grid
+    >>> round(validity_limit(b, 1.0, 2.0, grid=grid, increments=20, eps_max=0.6), 2)
+    0.47
+    >>> validity_limit(b, 1.0, 5.0, grid=grid, increments=20, eps_max=0.5)  # never 5 % up to ε0 = 0.5
+    inf
     """
     from scipy.optimize import brentq
 

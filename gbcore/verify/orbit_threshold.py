@@ -66,6 +66,17 @@ class OrbitThreshold:
         (n_θ, n_ζ).
     periods : float
         Whirl periods per orbit.
+
+    Examples
+    --------
+    Returned by :func:`orbit_threshold`; here from one decaying and one growing orbit:
+
+    >>> t = orbit_threshold(design_case(), bracket=(0.95, 1.02), width=0.5)
+    >>> t.grid, t.periods, len(t.orbits)
+    ((24, 6), 8.0, 2)
+    >>> d = t.as_dict()
+    >>> round(d["lambda_full_film"], 4), round(d["lambda_linearized"], 4), round(d["eps0"], 3)
+    (0.9558, 0.9796, 0.123)
     """
 
     label: str
@@ -145,6 +156,19 @@ def orbit_threshold(case: Case, grid: ReynoldsGrid = ORBIT_GRID, periods: float 
         lower end and grow at the upper one (ValueError otherwise).
     width : float
         Bisection (geometric) stops when the bracket's ratio is below 1 + ``width``.
+
+    Examples
+    --------
+    >>> t = orbit_threshold(design_case(), bracket=(0.95, 1.02), width=0.5)   # two orbits, no bisection
+    >>> [(round(lam, 3), growth > 0) for lam, growth in t.orbits]              # decaying, then growing
+    [(0.931, False), (0.999, True)]
+    >>> # the orbits' threshold is the full film's, 2.4 % below the linearized one
+    >>> round(t.compressibility, 3), round(t.full_film, 3), round(float(t.linearized_gap_percent), 1)
+    (0.956, 0.956, -2.4)
+    >>> orbit_threshold(design_case(), bracket=(1.1, 1.2))
+    Traceback (most recent call last):
+    ...
+    ValueError: bracket = (1.1, 1.2): must hold the linearized threshold (valid: lo < 1 < hi)
     """
     per = check_number("periods", periods, low=8.0, high=float(tr.MAX_PERIODS))
     w = check_number("width", width, low=1e-4, high=0.5)
@@ -155,5 +179,15 @@ def orbit_threshold(case: Case, grid: ReynoldsGrid = ORBIT_GRID, periods: float 
 
 
 def orbit_cross_check(grid: ReynoldsGrid = ORBIT_GRID, periods: float = 8.0) -> tuple:
-    """:func:`orbit_threshold` of the design bearing (ε₀ ≈ 0.12) and of the rig at 45 psig (ε₀ ≈ 0.31)."""
+    """:func:`orbit_threshold` of the design bearing (ε₀ ≈ 0.12) and of the rig at 45 psig (ε₀ ≈ 0.31).
+
+    Examples
+    --------
+    >>> design, rig = orbit_cross_check()                                   # doctest: +SKIP
+    >>> [(round(t.compressibility, 3), round(t.full_film, 3)) for t in (design, rig)]  # doctest: +SKIP
+    [(0.956, 0.956), (0.555, 0.555)]
+    >>> # the linearized threshold is 2.4 % high for the design bearing, 8.4 % for the rig
+    >>> [round(float(t.linearized_gap_percent), 1) for t in (design, rig)]  # doctest: +SKIP
+    [-2.4, -8.4]
+    """
     return tuple(orbit_threshold(c, grid, periods) for c in (design_case(), rig_case()))

@@ -51,6 +51,14 @@ class CrossCheckCase:
 
     ``lambda_bracket`` is an input — a Λ interval, read off the map, in which
     the log decrement of the chosen mode changes sign once — not an answer.
+
+    Examples
+    --------
+    >>> c = CASES_BY_ID["ps10_kp5_cp1_rotor_onset"]
+    >>> c.label()
+    'P̄s = 10, K̄p = 5, C̄p = 1, rotor mode onset'
+    >>> c.lambda_bracket, c.rotor().support_stiffness, c.film().load
+    ((1.0, 1.3), 5.0, 0.2)
     """
 
     id: str
@@ -86,14 +94,30 @@ CASES_BY_ID = {c.id: c for c in CASES}
 
 @lru_cache(maxsize=None)
 def design_film(supply_pressure: float) -> stability.LoadedFilm:
-    """The design bearing's film along a speed line (W̄ = 0.2) at a supply pressure ratio."""
+    """The design bearing's film along a speed line (W̄ = 0.2) at a supply pressure ratio.
+
+    Examples
+    --------
+    >>> film = design_film(5.0)
+    >>> film.params.supply_pressure, film.load
+    (5.0, 0.2)
+    >>> round(float(film.eccentricity(1.0)), 4)       # ε₀ carrying W̄ = 0.2 at Λ = 1
+    0.1219
+    """
     return design_groups(supply_pressure).loaded_film()
 
 
 @lru_cache(maxsize=None)
 @disk_cached("ross-gbcore-threshold")
 def gbcore_threshold(case_id: str) -> stability.Threshold:
-    """The case's threshold by gbcore's determinant solver (the forward whirl of its mode and kind in the bracket)."""
+    """The case's threshold by gbcore's determinant solver (the forward whirl of its mode and kind in the bracket).
+
+    Examples
+    --------
+    >>> t = gbcore_threshold("ps10_kp5_cp1_rotor_onset")
+    >>> round(float(t.compressibility), 4), round(float(t.gamma), 4), t.kind, t.mode, t.whirl
+    (1.1421, 0.4171, 'onset', 'rotor', 'forward')
+    """
     c = CASES_BY_ID[case_id]
     found = [t for t in stability.thresholds(c.film(), c.rotor(), c.lambda_bracket)
              if t.whirl == "forward" and t.mode == c.mode and t.kind == c.kind]
@@ -106,7 +130,14 @@ def gbcore_threshold(case_id: str) -> stability.Threshold:
 @lru_cache(maxsize=None)
 @disk_cached("ross-threshold")
 def ross_threshold(case_id: str):
-    """The case's threshold by ROSS, film at the mode's own whirl frequency (:func:`gbcore.verify.ross_bridge.ross_threshold`)."""
+    """The case's threshold by ROSS, film at the mode's own whirl frequency (:func:`gbcore.verify.ross_bridge.ross_threshold`).
+
+    Examples
+    --------
+    >>> r = ross_threshold("ps10_kp5_cp1_rotor_onset")       # imports ROSS on first use
+    >>> round(r.compressibility, 4), round(r.gamma, 4), r.kind, r.keyed, round(r.speed_rpm)
+    (1.1421, 0.4171, 'onset', 'frequency', 40793)
+    """
     from . import ross_bridge
 
     c = CASES_BY_ID[case_id]
@@ -121,7 +152,14 @@ def _gap(g, r) -> float:
 
 
 def relative_gap(case_id: str) -> float:
-    """``max(|ΔΛ|/Λ, |Δγ|/γ)`` between ROSS and gbcore; infinite if ROSS finds the other kind of crossing."""
+    """``max(|ΔΛ|/Λ, |Δγ|/γ)`` between ROSS and gbcore; infinite if ROSS finds the other kind of crossing.
+
+    Examples
+    --------
+    >>> gap = relative_gap("ps10_kp5_cp1_rotor_onset")     # ROSS searches the map-read bracket
+    >>> float(gap) < AGREEMENT                             # the two solvers agree to 1e-4
+    True
+    """
     return _gap(gbcore_threshold(case_id), ross_threshold(case_id))
 
 
@@ -134,6 +172,13 @@ def bracketed_gap(case_id: str) -> float:
     Λ_g(1 ± 1e-3) from γ_g; if its log decrement does not change sign there (a gap above
     1e-3) the computation fails and the entry says so.  Infinite if ROSS finds the other kind
     of crossing.
+
+    Examples
+    --------
+    >>> BRACKET, AGREEMENT
+    (0.001, 0.0001)
+    >>> float(bracketed_gap("ps10_kp5_cp1_rotor_onset")) < AGREEMENT     # imports ROSS on first use
+    True
     """
     from . import ross_bridge
 
@@ -149,7 +194,17 @@ def bracketed_gap(case_id: str) -> float:
 
 @disk_cached("ross-modes")
 def modes_at(case_id: str, compressibility: float, gamma: float) -> list:
-    """ROSS's modes of a case with the film frozen at (Λ, γ) (:func:`gbcore.verify.ross_bridge.ross_modes`)."""
+    """ROSS's modes of a case with the film frozen at (Λ, γ) (:func:`gbcore.verify.ross_bridge.ross_modes`).
+
+    Examples
+    --------
+    >>> t = gbcore_threshold("ps10_kp5_cp1_rotor_onset")
+    >>> modes = modes_at("ps10_kp5_cp1_rotor_onset", t.compressibility, t.gamma)
+    >>> fwd = next(m for m in modes if m.whirl == "forward" and m.mode == "rotor")
+    >>> # at gbcore's threshold ROSS's forward rotor mode whirls at γ with zero log decrement
+    >>> round(fwd.gamma, 4), abs(fwd.log_dec) < 1e-8
+    (0.4171, True)
+    """
     from . import ross_bridge
 
     c = CASES_BY_ID[case_id]
@@ -170,6 +225,14 @@ def keyed_map_study(supply_pressure: float = 5.0, support_damping: float = 10.0)
     :func:`gbcore.theory.stability.trace_boundaries`, K̄p 0.5-100), ``exact`` (the speed-keyed
     map by gbcore, :data:`KEYED_MAP_KP`), ``in_ross`` (by ROSS with its coefficient table,
     :data:`KEYED_MAP_KP_ROSS`) and ``flat`` (ROSS's threshold at K̄p = 30).
+
+    Examples
+    --------
+    >>> study = keyed_map_study(5.0, 10.0)                                # doctest: +SKIP
+    >>> len(study["boundaries"]), len(study["exact"]), len(study["in_ross"])  # doctest: +SKIP
+    (1, 36, 16)
+    >>> round(study["flat"].compressibility, 3), study["flat"].keyed        # doctest: +SKIP
+    (0.947, 'frequency')
     """
     from . import ross_bridge
 
@@ -188,7 +251,16 @@ def keyed_map_study(supply_pressure: float = 5.0, support_damping: float = 10.0)
 
 @disk_cached("ross-keyed-thresholds")
 def keyed_thresholds(case_id: str) -> tuple:
-    """Every threshold of a case's speed line with the film keyed to shaft speed: (exact by gbcore, by ROSS's table)."""
+    """Every threshold of a case's speed line with the film keyed to shaft speed: (exact by gbcore, by ROSS's table).
+
+    Examples
+    --------
+    >>> exact, in_ross = keyed_thresholds("ps10_kp5_cp1_rotor_onset")
+    >>> [(round(lam, 3), kind) for lam, gamma, kind in exact]     # keyed to γ = 1: onset moved, a cessation
+    [(1.417, 'onset'), (3.131, 'cessation')]
+    >>> [(round(t.compressibility, 3), t.kind, t.keyed) for t in in_ross]
+    [(1.381, 'onset', 'speed'), (3.071, 'cessation', 'speed')]
+    """
     from . import ross_bridge
 
     c = CASES_BY_ID[case_id]
@@ -198,7 +270,17 @@ def keyed_thresholds(case_id: str) -> tuple:
 
 @disk_cached("ross-keying")
 def keying(case_id: str):
-    """The film the case's forward whirl meets at its threshold, at its own γ and keyed to γ = 1."""
+    """The film the case's forward whirl meets at its threshold, at its own γ and keyed to γ = 1.
+
+    Examples
+    --------
+    >>> k = keying("ps10_kp5_cp1_rotor_onset")
+    >>> round(k.point.compressibility, 4), round(k.point.gamma, 4)
+    (1.1421, 0.4171)
+    >>> # the forward impedance at the whirl's own γ and keyed to shaft speed
+    >>> round(k.forward_impedance_own.real, 4), round(k.forward_impedance_keyed.real, 4)
+    (2.5147, 2.5423)
+    """
     from . import ross_bridge
 
     c = CASES_BY_ID[case_id]
@@ -212,6 +294,13 @@ def spline_check(case_id: str, nodes: tuple = (0, 5, 10, 20, 30, 40)) -> list:
 
     Returns one ``(Λ, max |k_ROSS/k − 1|, max |c_ROSS/c − 1|)`` per node: the stiffness and damping ROSS
     evaluates at the node's speed against the table entry it was given.
+
+    Examples
+    --------
+    >>> out = spline_check("ps10_kp5_cp1_rotor_onset", nodes=(0, 20))
+    >>> # the spline keeps the stiffness but misses the damping at the lowest speed by 20 %
+    >>> [(round(lam, 3), dk < 1e-4, round(dc, 3)) for lam, dk, dc in out]
+    [(0.2, True, 0.198), (1.414, True, 0.06)]
     """
     from . import ross_bridge
 

@@ -57,6 +57,17 @@ class ValidityPoint:
 
     ``lambda_full`` etc. are NaN when that film has no onset in the window; ``complete`` is False
     when part of the full film's window could not be searched or resolved (``problems`` says where).
+
+    Examples
+    --------
+    Returned by :func:`bearing_points`; a point whose full film has no onset in the window keeps NaN,
+    which :meth:`as_dict` writes as None:
+
+    >>> nan = math.nan
+    >>> p = ValidityPoint(5.0, 0.2, 10.0, 10.0, nan, 0.98, nan, 0.448, nan, 0.122, nan, True)
+    >>> d = p.as_dict()
+    >>> d["lambda_full"], d["lambda_linearized"], d["gap_percent"], d["complete"]
+    (None, 0.98, None, True)
     """
 
     supply_pressure: float
@@ -87,7 +98,22 @@ class ValidityPoint:
 
 @dataclass(frozen=True)
 class ValidityMap:
-    """Every :class:`ValidityPoint` of the map, with where the gap passes a given size."""
+    """Every :class:`ValidityPoint` of the map, with where the gap passes a given size.
+
+    Examples
+    --------
+    Returned by :func:`validity_map`; here three points (P̄s, W̄, Λ_full, Λ_lin, ε₀) of the design bearing on
+    K̄p = C̄p = 10, as the full film's search finds them:
+
+    >>> def point(ps, w, lam_full, lam_lin, eps):
+    ...     return ValidityPoint(ps, w, 10.0, 10.0, lam_full, lam_lin, 0.45, 0.45, eps, eps,
+    ...                          100.0 * (lam_lin / lam_full - 1.0), True)
+    >>> m = ValidityMap((point(5.0, 0.2, 0.975, 0.980, 0.122), point(2.0, 0.1, 0.508, 0.531, 0.196),
+    ...                  point(2.0, 0.2, 0.515, 0.613, 0.436)), (48, 12))
+    >>> # ε₀ where the gap reaches 5 % and 10 % (linear between neighbours in ε₀)
+    >>> round(m.crossing(5.0), 3), round(m.crossing(10.0), 3), round(m.largest_agreeing(5.0), 3)
+    (0.204, 0.287, 0.196)
+    """
 
     points: tuple
     grid: tuple
@@ -143,7 +169,17 @@ def _first_onset(found):
 @disk_cached("validity-map-bearing")
 def bearing_points(supply_pressure: float, load: float, supports: tuple = SUPPORTS,
                    grid: ReynoldsGrid = rd.BOOK_GRID) -> tuple:
-    """The :class:`ValidityPoint` of each support for one bearing (P̄s, W̄): one full-film scan shared (cached on disk)."""
+    """The :class:`ValidityPoint` of each support for one bearing (P̄s, W̄): one full-film scan shared (cached on disk).
+
+    Examples
+    --------
+    >>> p, = bearing_points(2.0, 0.2, supports=((1.0, 1.0),))   # P̄s = 2: a more eccentric film
+    >>> round(p.lambda_full, 3), round(p.lambda_linearized, 3), round(p.eccentricity_full, 3)
+    (0.471, 0.544, 0.443)
+    >>> # the linearized onset is 16 % high at ε0 = 0.44
+    >>> round(p.gap_percent, 1), p.complete
+    (15.7, True)
+    """
     from ..thesis.cases import DESIGN_MASS_RATIO, DESIGN_ROTOR_MASS, design_groups
 
     p = design_groups(float(supply_pressure)).film_parameters(increments=100)
@@ -197,6 +233,16 @@ def figure_map(supply_pressure: float = 5.0, dampings: tuple | None = None, kp_c
     γ 0.02-1.5) and dampings (:data:`gbcore.thesis.maps.MAP_DAMPINGS` by default), ``kp_count``
     speed lines log-spaced over K̄p; one scan of the full film serves every C̄p and K̄p
     (:func:`gbcore.theory.full_film_search.full_film_map`).
+
+    Examples
+    --------
+    >>> maps = figure_map(5.0, dampings=(10.0,), kp_count=2)      # doctest: +SKIP
+    >>> m = maps[10.0]                                             # doctest: +SKIP
+    >>> m.support_stiffness.tolist(), m.complete, len(m.curves)    # doctest: +SKIP
+    ([0.1, 100.0], True, 1)
+    >>> c = m.curves[0]                                            # doctest: +SKIP
+    >>> c["kp"], [round(v, 3) for v in c["lambda"]], c["kind"]     # doctest: +SKIP
+    ([100.0], [0.951], ['onset'])
     """
     from ..theory.full_film_search import full_film_map
     from ..thesis import maps as ds
