@@ -35,3 +35,14 @@ def test_first_edition_ids_still_find_their_row():
     assert ledger.entry("rig.silicon_gamma_45psig_predicted").id == "rig.silicon_gamma_45psig"
     assert ledger.entry("stability.printout.kp10.L0.60.gamma").id == "stability.printout.gamma"
     assert [c.id for c in ledger.declared("ross")] == [c.id for c in CLAIMS if c.id.startswith("ross.")]
+
+
+def test_a_thesis_statement_reads_as_a_clause():
+    """A caption quotes a statement of the thesis after "The thesis says that": each statement is one clause (no
+    colon or semicolon joining fragments, as "rigid support: a single onset" did) with its numbers as a reader
+    writes them (no e-notation)."""
+    import re
+
+    bad = [(c.id, c.thesis) for c in CLAIMS if isinstance(c.thesis, str)
+           and (re.search(r"[:;]", c.thesis) or re.search(r"\d[eE][-+]?\d", c.thesis))]
+    assert not bad, bad

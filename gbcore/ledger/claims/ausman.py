@@ -229,7 +229,7 @@ declare((
         replaces=("ausman.base.Y_over_H2",)),
     row("ausman.fig4.rigid_always_unstable", _rigid_always, kind="prediction", source=f"{_SRC}, Fig. 4 discussion",
         quote="a single onset speed at approximately H = 0.6, beyond which the bearing is always unstable, when the "
-              "support is rigid", thesis="rigid support: a single onset, beyond which the bearing is always unstable",
+              "support is rigid", thesis="on a rigid support there is a single onset, beyond which the bearing is always unstable",
         note="the half-speed zone of the rigid bearing has no cessation up to H = 16"),
     *(row(f"ausman.fig4.{_key}", lambda model, i=_i, e=_end: getattr(_fig4()[i], e), source=f"{_SRC}, Fig. 4",
         thesis=_val, quote=_FIG4, tolerance=_tol, why=_why, note=_FIT,
@@ -241,7 +241,7 @@ declare((
         **_CALIBRATION),
     row("ausman.fig4.zones_overlap", _overlap, source=f"{_SRC}, Fig. 4",
         quote="This shows the existence of two quite distinct whirl zones which partly overlap in this example.",
-        thesis="two distinct zones that partly overlap; the upper zone starts inside the lower one",
+        thesis="there are two distinct zones that partly overlap, the upper zone starting inside the lower one",
         note="implied by the four calibrated numbers (0.53 < 3.7 < 6.0 < 10.0) and by the rotor/bearing split the "
              "fit uses, so a consequence of the calibration, not a prediction; found by tracking the roots per branch",
         **_CALIBRATION),
@@ -265,7 +265,7 @@ declare((
              "tenth'; the whirl ratio at this tangential crossing moves with τ' (Fig. 4 calibration)"),
     row("ausman.fig5.lower_cessation_ill_defined", _ill_defined, kind="prediction",
         source=f"{_SRC}, Figs 4-5 discussion", quote=_CESS,
-        thesis="the lower zone's cessation is ill-defined: the root crosses the imaginary axis at a "
+        thesis="the lower zone's cessation is ill-defined, as the root crosses the imaginary axis at a "
                "shallow angle",
         why="'not very clearly defined, as indicated by the slope of the curve' read as the shallowest crossing of "
             "the four of Fig. 4 (angle between the root locus and the imaginary axis)",
@@ -281,7 +281,7 @@ declare((
     row("ausman.fig7.upper_onset_rises_as_inertia_falls", _inertia, kind="prediction", source=f"{_SRC}, Fig. 7",
         quote="The boundary of the lower whirl zone is not significantly affected, whereas the whirl onset speed of "
               "the upper zone shows a marked increase with decrease in inertia ratio.",
-        thesis="the upper-zone onset increases markedly as the inertia ratio decreases; the lower "
+        thesis="the upper-zone onset increases markedly as the inertia ratio decreases, while the lower "
                "boundary is not significantly affected",
         why="I' = 0.2, 0.1, 0.05 at the Fig. 4 support; 'not significantly' taken as the lower onset "
             "moving < 2 % and the lower cessation < 1/3 as much (in log) as the upper onset",
@@ -321,8 +321,8 @@ declare((
     row("ausman.fig11.marsh_experiments", _marsh, kind="prediction", source=f"{_SRC}, Fig. 11",
         quote="The whirl onset speeds are shown to be theoretically predictable to within quite close limits but there "
               "is some discrepancy between the cessation speeds of the lower whirl zone.",
-        thesis="onset speeds of Marsh's experiments predicted within close limits; lower cessation "
-               "less well", ocr="lost", ocr_note="neither Marsh's data nor his rig's parameters are in the OCR text",
+        thesis="the onset speeds of Marsh's experiments are predicted within close limits, the lower "
+               "cessation less well", ocr="lost", ocr_note="neither Marsh's data nor his rig's parameters are in the OCR text",
         expect="not checkable", note="cannot be rebuilt without Marsh's data",
         models={"thesis program": Judge("not checkable", "Marsh's data are not in the thesis")}),
 ), chapter="ausman")

@@ -274,7 +274,7 @@ declare((
     row("film.axial_steps_10_to_100", _axial_steps, kind="method", source="section 3.3",
         quote="The division of bearing length in the numerical computation was increased from 10 to 100 with no "
               "significant effect.",
-        thesis="10 → 100 axial steps: no significant effect on the load",
+        thesis="going from 10 to 100 axial steps has no significant effect on the load",
         why="'no significant effect' read as a load change below 1 % (a tenth of the 10 % gap it was looking for), "
             "at the three conditions of Fig. 3.3.2, Λ = 0.25-5",
         note="the trapezoidal G-function march converges fast: m = 10 is within 0.2 % of m = 100",
@@ -283,8 +283,8 @@ declare((
     row("film.hydrostatic_stiffness_linear_above_ps5", _linearity, source="section 3.4.1, Fig. 3.4.1",
         quote="At Λ = 0, the hydrostatic stiffness is found to be fairly linear with P̄s above a value of about 5, "
               "but below this the stiffness falls progressively faster as P̄s is reduced.",
-        thesis="hydrostatic stiffness fairly linear in P̄s above about 5; below, it falls progressively "
-               "faster as P̄s is reduced",
+        thesis="the hydrostatic stiffness is fairly linear in P̄s above about 5, and below it falls "
+               "progressively faster as P̄s is reduced",
         why="'fairly linear' read as within 3 % of the 5-10 chord; 'progressively faster' as a slope that "
             "rises monotonically as P̄s falls from 5 to 2 and ends above 1.5 times the 5-10 slope",
         note="clean theory, design bearing (Λs = 1, λ = 1.5, CD = 1), Λ = 0, ε0 → 0",
@@ -296,7 +296,7 @@ declare((
     row("film.eps0_curves_close_together", _closing, source="section 3.4.1, Fig. 3.4.1",
         quote="As Λ increases the hydrodynamic effects begin to assert themselves, which is apparent from the "
               "closing together of the ε0 curves.",
-        thesis="the ε0 curves of the hydrodynamic bearing and P̄s = 2, 5, 10 close together as Λ rises",
+        thesis="the ε0 curves of the hydrodynamic bearing and of P̄s = 2, 5 and 10 close together as Λ rises",
         why="'closing together' read as a spread (largest minus smallest ε0 at W̄ = 0.2) that falls at every step "
             "from Λ = 0.3 to 10 and ends below a third of its start",
         note="the steady locus of the design bearing at W̄ = 0.2",
@@ -314,8 +314,8 @@ declare((
         quote="agreement between the direct stiffness and damping coefficients was generally to within 10 percent "
               "over the range of Λ from 0 to 5. However, major discrepancies were found to exist between the cross "
               "stiffness and damping coefficients, which could not be accounted for",
-        thesis="against the 1969 NTI design manual (γ = 1, ε0 = 0.1, L/D = 1, self-acting): direct coefficients "
-               "within 10 %, cross coefficients discrepant",
+        thesis="against the 1969 NTI design manual (γ = 1, ε0 = 0.1, L/D = 1, self-acting) the direct "
+               "coefficients agree within 10 % and the cross coefficients are discrepant",
         expect="not checkable", note="the manual's curves are not in the thesis, so neither half can be checked",
         models={"thesis program": Judge("not checkable", "the manual's curves are not in the thesis")}),
 ), chapter="film", kind="prediction")

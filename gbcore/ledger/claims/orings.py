@@ -253,7 +253,7 @@ declare((
         measured=True, source="section 5.1.3 (Viton, static test)",
         quote="A static stiffness test was also carried out and the material was found to be quite anelastic. ... The "
               "stiffness of the 60° and 75° O-rings on this basis are estimated to be about 3 and 6 × 10³ lbf/in "
-              "respectively.", thesis="static stiffness of about 3 × 10³ lbf/in (60° Viton) and 6 × 10³ lbf/in (75°)",
+              "respectively.", thesis="the static stiffness is about 3 × 10³ lbf/in (60° Viton) and 6 × 10³ lbf/in (75°)",
         ocr="reconstructed",
         ocr_note="the OCR prints 'about 3 and 6 x 10 lbf/in': the exponent is lost; read as 10³, below the dynamic "
                  "stiffnesses of the section 6.1 table (5,400-29,000 lbf/in), as a rubber's static stiffness is",
@@ -290,13 +290,13 @@ declare((
     row("orings.natural_and_peak_frequency", _peak, kind="method", source="section 5.1.1",
         quote="x0 may be taken as the peak amplitude, since the natural frequency and frequency of maximum amplitude "
               "are very close for damping rates up to 0.2 of critical",
-        thesis="natural frequency and frequency of maximum amplitude very close up to 0.2 of critical damping",
+        thesis="the natural frequency and the frequency of maximum amplitude are very close up to 0.2 of critical damping",
         why="'very close' read as within 5 % in frequency, and the peak amplitude within 5 % of the response at the "
             "natural frequency, at 0.2 of critical",
         note="the single-degree-of-freedom response of the apparatus"),
     row("orings.kerr_fraction_of_critical", _kerr, kind="prediction", source="section 4.1 (Kerr [22])",
         quote="The results indicated rates between 3.6 per cent (30° shore hardness) and 12.8 per cent (70°) of "
-              "critical.", thesis="Kerr's decay tests: 3.6-12.8 per cent of critical damping", expect="not checkable",
+              "critical.", thesis="Kerr's decay tests gave 3.6-12.8 per cent of critical damping", expect="not checkable",
         note="Kerr's rings and measurements are not in the thesis; the thesis' own O-rings at their resonance "
              "(ζ = cω/2k) are of the same order, 6-19 %",
         models={"thesis program": ("not checkable", "Kerr's measurements are not in the thesis")}),
@@ -305,15 +305,15 @@ declare((
         kind="arithmetic", source="section 4.1",
         quote="The actual damping/stiffness ratios varied between 1.07 - 1.7 × 10⁻⁴ sec, which were within the range "
               "required.",
-        thesis="the O-rings' damping/stiffness ratios (Kerr: 1.07-1.7e-4 s) lie within the range "
-               "required, 0.9-5.6e-4 s",
+        thesis="the O-rings' damping/stiffness ratios (Kerr's, 1.07-1.7 × 10⁻⁴ s) lie within the range "
+               "required, 0.9-5.6 × 10⁻⁴ s",
         note="required range from C̄p/K̄p = 4 and 25 on the design bearing; checked for Kerr's "
              "printed ratios and for the thesis' own O-rings (worked example, 6.1 table)"),
     row("orings.sub_bearings_comparable", _sub_bearings, kind="prediction", source="section 4.1 (reference [33])",
         quote="Estimates of dimensionless damping/stiffness from these curves gave values of approximately 10 and 4 "
               "for supply pressure P̄s of 2 and 3 respectively, which were comparable with the values for the rubber "
               "O-rings.",
-        thesis="pressurized sub-bearings: damping/stiffness about 10 (P̄s = 2) and 4 (P̄s = 3), comparable with the "
+        thesis="pressurized sub-bearings have a damping/stiffness ratio of about 10 (P̄s = 2) and 4 (P̄s = 3), comparable with the "
                "rubber O-rings'", expect="not checkable",
         note="the curves of reference [33] are not in the thesis, nor the normalisation of its damping/stiffness; "
              "the rig's O-rings have C̄p/K̄p of 12-56 in the thesis' own groups (book value)",

@@ -531,8 +531,8 @@ declare((
         quote="Estimates for the test rig showed that the bearing power loss was very small and that the turbine speed "
               "was close to the 'runaway' speed i.e. u → Vj, indicating a probable maximum speed in excess of "
               "100,000 r.p.m.",
-        thesis="bearing power loss very small, turbine close to its runaway speed (u → Vj), "
-               "probable maximum speed in excess of 100,000 rpm",
+        thesis="the bearing power loss is very small and the turbine runs close to its runaway speed "
+               "(u → Vj), with a probable maximum speed in excess of 100,000 rpm",
         note="Petroff's friction of two bearings against 2ηṁu(Vj − u) with η = 1, 6.8 cu ft/min of free air "
              "expanded from a pressure ratio of 6.1 at 20 °C, buckets on the 2 in diameter"),
     row("rig.max_speed_low_efficiency", _efficiency, kind="arithmetic", source="section 5.4",

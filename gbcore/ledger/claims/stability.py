@@ -341,7 +341,7 @@ declare((
     *_printout_thresholds(),
     row("stability.always_stable_low_speed", _low_speed, source="section 3.3",
         quote="if the journal speed (Λ in this case) is sufficiently low, then the system will always be stable",
-        thesis="stable at sufficiently low speed, whatever the support",
+        thesis="the bearing is stable at sufficiently low speed, whatever the support",
         why="read on the maps of Figs 3.4.7-3.4.9 (P̄s = 2, 5, 10) for K̄p = 0.3, 1, 3, 10 and C̄p = 0, 1, 10: the "
             "lowest threshold on every speed line from Λ = 0.1 is an onset", note="every speed line starts stable",
         models={"thesis program": Judge("agrees", "every speed line starts stable"),
@@ -349,8 +349,8 @@ declare((
     row("stability.lund_check_fig333", _lund, source="section 3.3, Fig. 3.3.3",
         quote="The curves for P̄s = 2 and 5 at ε0 = 0.1 are generally in satisfactory agreement, whereas the curves "
               "for P̄s = 2 at ε0 = 0.5 differ considerably at lower compressibility numbers.",
-        thesis="Lund's threshold parameter MCω²/((ps − pa)LD), rigid support: agreement at ε0 = 0.1 (P̄s = 2, 5); "
-               "a considerable difference at P̄s = 2, ε0 = 0.5, at lower Λ",
+        thesis="on a rigid support its threshold parameter MCω²/((pₛ − pₐ)LD) agrees with Lund's at ε0 = 0.1 "
+               "(P̄s = 2 and 5) and differs considerably at P̄s = 2, ε0 = 0.5, at the lower Λ",
         why="Lund's curves are not in the thesis; the clean theory stands in for them. 'Satisfactory' read as a median "
             "gap over Λ = 0.25-10 within 10 % (the thesis' own yardstick for 'satisfactory for design'); 'differ "
             "considerably at lower Λ' as a gap of 25 % or more at Λ ≤ 2, larger than at the top of the range",
@@ -461,7 +461,7 @@ declare((
         models=_SAME_ELSEWHERE),
     row("stability.ch7.two_thresholds", _two, source="chapter 7 (i)",
         quote="There are two threshold speeds in translational whirl, which are related to the corresponding rigid "
-              "body synchronous whirl speeds of the system.", thesis="two threshold speeds in translational whirl",
+              "body synchronous whirl speeds of the system.", thesis="there are two threshold speeds in translational whirl",
         note="P̄s = 5, K̄p = 1, C̄p = 0: onsets of the rotor mode and of the bearing mode on one speed line",
         models={"thesis program": Judge("agrees", "out of sample: the same two onsets"),
                 "printout fit": Judge("agrees", "out of sample: the same two onsets"),
