@@ -41,6 +41,25 @@ def format_number(x: float, digits: int = 4) -> str:
     return f"{mantissa} × 10{str(int(exponent)).translate(_SUPERSCRIPTS)}".replace("-", "−", 1)
 
 
+def format_complex(z: complex, decimals: int = 8) -> str:
+    """A complex number as a reader writes it: ``a + bi`` with ``decimals`` decimals and a true minus sign (not
+    Python's ``(-0.0033+0.1765j)``).
+
+    Examples
+    --------
+    An eigenvalue s/ω of the whirl system (a slowly decaying forward whirl):
+
+    >>> format_complex(-0.00334889 + 0.17651697j)
+    '−0.00334889 + 0.17651697i'
+    >>> format_complex(complex(0.5, -2.0), decimals=2)
+    '0.50 − 2.00i'
+    """
+    z = complex(z)
+    real = f"{z.real:.{decimals}f}".replace("-", "−")
+    sign = "−" if z.imag < 0 else "+"
+    return f"{real} {sign} {abs(z.imag):.{decimals}f}i"
+
+
 def format_value(v: Any, digits: int = 4) -> str:
     """Short text form of a thesis or book value for tables and sentences: a number by ``format_number``,
     a two-value range as "lo to hi", a short column comma-separated.

@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import html
 
+from .tables import KIND_PHRASES
+
 __all__ = ["chapter_tables", "CLAIM_CHARS"]
 
 #: a claim's words are cut to this many characters in the table (the whole in its tooltip)
@@ -110,7 +112,10 @@ def chapter_tables(entries, numbers: dict | None = None) -> str:
                  f"{'prediction' if len(preds) == 1 else 'predictions'}"
                  if preds else "No prediction of the thesis")
         kinds = sorted({e.kind for e in others}, key=[e.kind for e in rows].index)
-        count += (f"; {len(others)} other {'row' if len(others) == 1 else 'rows'} ({', '.join(kinds)}) "
+        # (each kind named as a reader reads it: "calculations on the thesis' own inputs", not "arithmetic")
+        named = ", ".join(KIND_PHRASES.get(k, (k, k + "s"))[0 if sum(e.kind == k for e in others) == 1 else 1]
+                          for k in kinds)
+        count += (f"; {len(others)} other {'row' if len(others) == 1 else 'rows'} ({named}) "
                   f"{'is' if len(others) == 1 else 'are'} not evidence, in the fold below the table." if others
                   else ".")
 
@@ -122,6 +127,6 @@ def chapter_tables(entries, numbers: dict | None = None) -> str:
         parts.append(f"<h3 id='{chapter_anchor(chap)}'>{html.escape(title)}</h3><p>{count}</p>"
                      + (table(preds) if preds else "")
                      + (f"<details><summary>The {len(others)} {'row' if len(others) == 1 else 'rows'} that "
-                        f"{'is' if len(others) == 1 else 'are'} not evidence ({', '.join(kinds)})</summary>"
+                        f"{'is' if len(others) == 1 else 'are'} not evidence ({named})</summary>"
                         + table(others) + "</details>" if others else ""))
     return "\n".join(parts)

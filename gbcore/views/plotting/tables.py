@@ -318,6 +318,14 @@ def verdict(rows) -> markdown:
     Onset speed: the thesis gives 0.53, the book 0.5319; they agree. The thesis says that it flattens; the book does not agree. The fitted onset is a calibration, shown but not counted as evidence.
     >>> print(verdict([("load W̄", E(status="agrees", kind="input")), ("mass ratio m̄", E(status="agrees", kind="input"))]))
     This figure tests no prediction of the thesis. The load W̄ and the mass ratio m̄ are inputs, shown but not counted as evidence.
+
+    More predictions than ``SENTENCES_AT_MOST`` are counted ("none" when the book reproduces none), and so are more
+    values of one kind that is not evidence:
+
+    >>> differs = E(status="differs", kind="prediction", thesis=1.0, book=2.0, unit="")
+    >>> fits = [(f"zone edge {i}", E(status="agrees", kind="calibration")) for i in range(5)]
+    >>> print(verdict([(f"speed {i}", differs) for i in range(4)] + fits))
+    Of the 4 predictions of the thesis this figure tests, the book reproduces none; the comparison with the thesis sets out each one. 5 other values shown are calibrations, not counted as evidence.
     """
     rows = [(_proper(lab), e) for lab, e in rows]
     predictions = [(lab, e) for lab, e in rows if getattr(e, "kind", "prediction") == "prediction"]
@@ -330,7 +338,7 @@ def verdict(rows) -> markdown:
         n = len(predictions)
         agree = sum(e.status == "agrees" for _, e in predictions)
         lost = sum(e.status == "not checkable" for _, e in predictions)
-        sentences = [f"Of the {n} predictions of the thesis this figure tests, the book reproduces {agree}"
+        sentences = [f"Of the {n} predictions of the thesis this figure tests, the book reproduces {agree or 'none'}"
                      + (f" and {lost} cannot be checked" if lost else "")
                      + "; the comparison with the thesis sets out each one."]
     if others:
@@ -339,6 +347,10 @@ def verdict(rows) -> markdown:
             groups.setdefault(e.kind, []).append(lab)
         for kind, labels in groups.items():
             one, several = KIND_PHRASES.get(kind, (kind, kind + "s"))
+            if len(labels) > SENTENCES_AT_MOST:
+                # (a list of more labels than that is no sentence a reader follows: the box names each one)
+                sentences.append(f"{len(labels)} other values shown are {several}, not counted as evidence.")
+                continue
             subject = "the " + _join(labels, " the ")
             sentences.append(f"{capitalised(subject)} {'is ' + one if len(labels) == 1 else 'are ' + several}, shown but not "
                              "counted as evidence.")
@@ -388,8 +400,9 @@ def count_phrase(entries, whom: str = "the thesis") -> markdown:
     pred = [e for e in entries if getattr(e, "kind", "prediction") == "prediction"]
     n = {s: sum(e.status == s for e in pred) for s in ("agrees", "differs", "not checkable")}
     q = {s: sum(e.status == s and getattr(e, "form", None) == "quantitative" for e in pred) for s in n}
-    parts = [f"{n['agrees']} {'agrees' if n['agrees'] == 1 else 'agree'} with {whom} ({q['agrees']} of them "
-             f"quantitative)", f"{n['differs']} {'differs' if n['differs'] == 1 else 'differ'}"]
+    parts = [f"{n['agrees']} {'agrees' if n['agrees'] == 1 else 'agree'} with {whom}"
+             + (f" ({q['agrees'] or 'none'} of them quantitative)" if n["agrees"] else ""),
+             f"{n['differs']} {'differs' if n['differs'] == 1 else 'differ'}"]
     if n["not checkable"]:
         parts.append(f"{n['not checkable']} cannot be judged")
     head = f"{len(pred)} {'is a prediction' if len(pred) == 1 else 'are predictions'}"
