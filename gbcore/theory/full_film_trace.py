@@ -157,9 +157,9 @@ class FullFilmCurve:
     >>> (curve,) = trace_full_film(scan, 524.9, 0.1, 10.0, (10.0, 40.0), [10.0, 40.0], n_seeds=1)
     >>> curve.whirl, curve.label, curve.ends
     ('forward', 'lower', ('domain', 'domain'))
-    >>> kp, lam = curve.line()                         # the curve as drawn
-    >>> print(kp, lam.round(4))
-    [40. 10.] [0.9244 0.9549]
+    >>> kp, lam = curve.line()         # the curve as drawn: through both thresholds, along the traced path between
+    >>> len(kp) > 10, float(kp[0]), float(kp[-1]), float(lam[0].round(4)), float(lam[-1].round(4))
+    (True, 40.0, 10.0, 0.9244, 0.9549)
     """
 
     support_damping: float
@@ -176,12 +176,34 @@ class FullFilmCurve:
     unresolved: tuple = ()
 
     def line(self) -> tuple:
-        """(K̄p, Λ) of the thresholds and folds in order along the curve: the curve as drawn."""
+        """(K̄p, Λ) of the curve as drawn: through its thresholds, folds and edges in order along it, and between
+        them along the traced path.
+
+        The path is traced on the scanned (coarse) film, the thresholds and folds are polished onto the fine grid
+        and extrapolated: between two of them the line follows the path's shape, shifted (in log K̄p and Λ)
+        by the polished points' offsets from the path, interpolated along it, so that it passes through every
+        polished point exactly and bends as the traced curve bends, not in straight segments.
+        """
         pts = sorted([(p, t.compressibility, k) for p, t, k in zip(self.positions, self.thresholds,
                                                                       self.support_stiffness)]
                      + [(p, f.compressibility, f.support_stiffness) for p, f in zip(self.fold_positions, self.folds)]
                      + [(p, lam, k) for p, k, lam in self.edges])
-        return np.array([k for _, _, k in pts]), np.array([lam for _, lam, _ in pts])
+        pos = np.array([p for p, _, _ in pts], dtype=float)
+        lam = np.array([v for _, v, _ in pts], dtype=float)
+        kp = np.array([k for _, _, k in pts], dtype=float)
+        path = np.asarray(self.path, dtype=float)
+        if len(pts) >= 2 and len(path) >= 2 and np.all(np.diff(pos) > 0):
+            index = np.arange(len(path), dtype=float)
+            path_lam, path_logk = path[:, 0], np.log10(path[:, 2])
+            inner = index[(index > pos[0]) & (index < pos[-1]) & ~np.isin(index, pos)]
+            shift_lam = lam - np.interp(pos, index, path_lam)
+            shift_logk = np.log10(kp) - np.interp(pos, index, path_logk)
+            inner_lam = path_lam[inner.astype(int)] + np.interp(inner, pos, shift_lam)
+            inner_kp = 10.0 ** (path_logk[inner.astype(int)] + np.interp(inner, pos, shift_logk))
+            order = np.argsort(np.concatenate([pos, inner]), kind="stable")
+            lam = np.concatenate([lam, inner_lam])[order]
+            kp = np.concatenate([kp, inner_kp])[order]
+        return kp, lam
 
     @property
     def label(self) -> str:

@@ -89,3 +89,26 @@ def test_bad_input(traced):
         ft.trace_full_film(scan, 524.9, 0.1, 1.0, (2.0, 1.0))
     with pytest.raises(ValueError, match="support_damping"):
         ft.trace_full_film(scan, 524.9, 0.1, -1.0, (1.0, 2.0))
+
+
+def test_the_drawn_line_passes_every_polished_point_and_follows_the_path_between(traced):
+    """The line a map draws holds each threshold, fold and edge exactly, in order along the curve, with the traced
+    path's points between them (not straight segments), each within the coarse film's offset of the path."""
+    import numpy as np
+
+    _, _, curves = traced
+    for curve in curves:
+        kp, lam = curve.line()
+        anchors = ([(t.compressibility, k) for t, k in zip(curve.thresholds, curve.support_stiffness)]
+                   + [(f.compressibility, f.support_stiffness) for f in curve.folds]
+                   + [(l, k) for _, k, l in curve.edges])
+        for a_lam, a_kp in anchors:
+            assert np.any((lam == a_lam) & (kp == a_kp)), (a_lam, a_kp)
+        positions = sorted(list(curve.positions) + list(curve.fold_positions) + [p for p, _, _ in curve.edges])
+        between = sum(1 for i in range(len(curve.path)) if positions[0] < i < positions[-1] and i not in positions)
+        assert len(kp) == len(anchors) + between and between > 0
+        # every drawn point lies near the traced path (the shift is the coarse film's offset from the fine one: a
+        # few per cent in Λ)
+        path_lam, path_kp = curve.path[:, 0], curve.path[:, 2]
+        near = [np.min(np.hypot(path_lam / l - 1.0, np.log10(path_kp / k))) for l, k in zip(lam, kp)]
+        assert max(near) < 0.05, max(near)
