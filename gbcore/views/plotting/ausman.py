@@ -19,7 +19,19 @@ from . import new_axes, plain_log_axis
 
 
 def plot_locus(load_parameters=(0.05, 0.1, 0.2, 0.4, 0.8), h_values=None, ax=None):
-    """Fig. 3: steady locus of the journal centre, (ε0 sin φ0, ε0 cos φ0) as H varies, per F0."""
+    """Fig. 3: steady locus of the journal centre, (ε0 sin φ0, ε0 cos φ0) as H varies, per F0.
+
+    Examples
+    --------
+    One load parameter over three values of H: the clearance circle, the locus and its three dots:
+
+    >>> import matplotlib.pyplot as plt
+    >>> fig = plot_locus(load_parameters=(0.2,), h_values=[0.1, 1.0, 10.0])
+    >>> ax = fig.axes[0]
+    >>> len(ax.lines), [t.get_text() for t in ax.get_legend().get_texts()]
+    (5, ['$F_0$ = 0.2'])
+    >>> plt.close(fig)
+    """
     if ax is None:
         fig, ax = new_axes(height=4.6)
     fig = ax.figure
@@ -59,6 +71,22 @@ def plot_zone_boundaries(curves, ax=None, title="", xlabel="stiffness ratio τ'"
     bearing mode); each zone is unstable between its onset and its cessation.  Squares
     at the bottom mark supports stable at every H scanned.  A zone whose boundary
     leaves the H window simply stops at the frame.
+
+    Examples
+    --------
+    The zone ends of a conical system at three support stiffnesses (a coarse H grid):
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.ausman import WhirlSystem, stability_map
+    >>> base = WhirlSystem("conical", 0.2, 0.0858, mass_ratio=0.1, stiffness=0.0225, damping=0.0027)
+    >>> m = stability_map.uncached(base, [0.005, 0.02, 0.1], [0.0027], n=40)
+    >>> fig = plot_zone_boundaries([("ν′ = 0.0027", m, 0)])
+    >>> ax = fig.axes[0]
+    >>> len(ax.lines), ax.get_ylabel()
+    (4, 'compressibility number H')
+    >>> [t.get_text() for t in ax.get_legend().get_texts()]
+    ['ν′ = 0.0027', 'solid: lower zone (rotor mode)', 'dashed: upper zone (bearing mode)']
+    >>> plt.close(fig)
     """
     from . import proxy
 
@@ -97,7 +125,23 @@ def plot_zone_boundaries(curves, ax=None, title="", xlabel="stiffness ratio τ'"
 
 def plot_argand(system, h_grid, branches, ax=None, marks=(0.53, 1.0, 2.0, 3.7, 6.0, 10.0), xlim=None, ylim=None):
     """Fig. 5: Argand diagram of the critical roots σ along H (tracked branches), each branch's points labelled
-    by their H in ``marks``; ``xlim``/``ylim`` the window (set before the labels are kept apart)."""
+    by their H in ``marks``; ``xlim``/``ylim`` the window (set before the labels are kept apart).
+
+    Examples
+    --------
+    The roots of the two zones of a conical system, each marked at H = 1 and 10:
+
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.ausman import WhirlSystem, classify_zones, whirl_zones
+    >>> base = WhirlSystem("conical", 0.2, 0.0858, mass_ratio=0.1, stiffness=0.0225, damping=0.0027)
+    >>> lower, upper = classify_zones(whirl_zones(base, n=40))
+    >>> fig = plot_argand(base, np.geomspace(0.2, 16, 40), [(lower.branch, "rotor"), (upper.branch, "bearing")],
+    ...                   marks=(1.0, 10.0))
+    >>> [t.get_text() for t in fig.axes[0].texts]
+    ['1', '10', '1', '10']
+    >>> plt.close(fig)
+    """
     if ax is None:
         fig, ax = new_axes(height=4.6)
     fig = ax.figure
@@ -152,6 +196,19 @@ def plot_zones_explorer(view):
     (unstable where > 0), the lower (rotor-mode) zone shaded blue, the upper
     (bearing-mode) zone orange.  Right: the zone ends against τ' at the same ν'
     and I', the chosen τ' as a vertical line.
+
+    Examples
+    --------
+    The Fig. 4 system on a stiffer, more damped support, its zone map on three values of τ':
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.views.explore import zones_view
+    >>> fig = plot_zones_explorer(zones_view(stiffness=0.05, damping=0.003, n_map=3))
+    >>> [ax.get_xlabel() for ax in fig.axes]
+    ['compressibility number H', "stiffness ratio τ'"]
+    >>> fig.axes[0].get_title()
+    "τ' = 0.05, ν' = 0.003, I' = 0.1"
+    >>> plt.close(fig)
     """
     fig, axs = new_axes(ncols=2, height=3.8)
     ax, axm = axs[0, 0], axs[0, 1]

@@ -45,6 +45,22 @@ def error_map(sweeps, crossings=(), percent: float = 5.0):
     ``sweeps`` are :class:`gbcore.theory.reynolds_dynamic.ThresholdSweep`; ``crossings`` the
     matching :class:`gbcore.verify.full_film.GapCrossing` (marked where the gap reaches
     ``percent``).
+
+    Examples
+    --------
+    The design bearing at two loads, and where its gap reaches 2 % (as
+    :func:`gbcore.verify.full_film.gap_eccentricity` finds it, typed in):
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.verify import full_film
+    >>> case = full_film.design_case()
+    >>> sweep = full_film.error_map(case, loads=(0.2, 0.3))
+    >>> crossing = full_film.GapCrossing(2.0, 0.258, 0.1564, 0.1563, 0.9906, 1.0104)
+    >>> fig = error_map([sweep], [crossing], percent=2.0)
+    >>> left, right = fig.axes
+    >>> len(left.lines), [t.get_text() for t in right.texts]
+    (2, ['ε₀ = 0.16', '2 %'])
+    >>> plt.close(fig)
     """
     fig, axes = new_axes(ncols=2, height=3.7)
     a0, a1 = axes[0]
@@ -100,6 +116,25 @@ def orbits(below, above):
     ``below`` and ``above`` are :class:`gbcore.theory.transient.Orbit`; the right panel shows
     the RMS amplitude over each whirl period (log scale) with the slope of the linear
     eigenvalue drawn through the first period.
+
+    Examples
+    --------
+    The design bearing's whirl decaying at Λ = 0.8 and growing at Λ = 1.2 (four whirl periods each,
+    a coarse grid):
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> from gbcore.theory.transient import orbit
+    >>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2, grid=ReynoldsGrid(24, 6))
+    >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
+    >>> below, above = (orbit(film, rotor, lam, periods=4.0, rtol=1e-4) for lam in (0.8, 1.2))
+    >>> fig = orbits(below, above)
+    >>> [ax.get_title() for ax in fig.axes[:2]]
+    ['Λ = 0.8: decays', 'Λ = 1.2: grows']
+    >>> plt.close(fig)
     """
     fig, axes = new_axes(ncols=2, nrows=2, height=7.0)
     a0, a1, a2 = _span_bottom(fig, axes)
@@ -126,6 +161,19 @@ def growth_against_speed(curve, orbit_points=(), linearized_threshold=None, full
 
     ``curve`` is a :class:`gbcore.verify.full_film.GrowthCurve`; ``orbit_points`` are
     :class:`gbcore.theory.transient.Orbit`; the thresholds are drawn as vertical lines.
+
+    Examples
+    --------
+    The least stable mode at two speeds on a coarse grid, with the linearized threshold:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.verify.full_film import growth_curve
+    >>> curve = growth_curve((0.8, 1.2), ReynoldsGrid(24, 6))
+    >>> fig = growth_against_speed(curve, linearized_threshold=0.9796)
+    >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    ['eigenvalue, full film (24×6)', 'linearized threshold Λ = 0.9796']
+    >>> plt.close(fig)
     """
     fig, ax = new_axes(height=4.2)
     ax.plot(curve.compressibility, curve.growth_per_period, "-", color="C0",
@@ -149,6 +197,23 @@ def contact(o, eps0: float | None = None):
 
     Left: the journal centre relative to the sleeve, e = (ε₀ + X₂ − X₁, Y₂ − Y₁), inside
     the clearance circle :math:`|e| = 1`; right: the RMS amplitude per whirl period (log scale).
+
+    Examples
+    --------
+    A whirl growing above the threshold, over four whirl periods on a coarse grid:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.reynolds import ReynoldsGrid
+    >>> from gbcore.theory.reynolds_dynamic import FullFilm
+    >>> from gbcore.theory.stability import SupportedRotor
+    >>> from gbcore.theory.transient import orbit
+    >>> film = FullFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2, grid=ReynoldsGrid(24, 6))
+    >>> o = orbit(film, SupportedRotor(524.9, 0.1, 10.0, 10.0), 1.2, periods=4.0, rtol=1e-4)
+    >>> fig = contact(o)
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]
+    ['|e| = 1', 'journal centre', 'steady, ε₀ = 0.122', 'orbit', 'linear: +0.046/period']
+    >>> plt.close(fig)
     """
     fig, axes = new_axes(ncols=2, height=4.0)
     a0, a1 = axes[0]
@@ -183,6 +248,24 @@ def convergence(grid_conv, limit_conv, rtols, rtol_growth, linear_growth):
     ``grid_conv`` is :class:`gbcore.verify.full_film.GridConvergence`, ``limit_conv``
     :class:`gbcore.verify.full_film.LimitConvergence`; ``rtols``/``rtol_growth`` the
     integrator tolerances and the fitted growth, ``linear_growth`` the eigenvalue's.
+
+    Examples
+    --------
+    The three studies' results, typed in here (:func:`gbcore.verify.full_film.threshold_grid_convergence`,
+    :func:`gbcore.verify.full_film.lund_limit_convergence` and
+    :func:`gbcore.verify.full_film.orbit_convergence` compute them):
+
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.verify.full_film import GridConvergence, LimitConvergence
+    >>> grids = ((24, 6), (48, 12), (96, 24))
+    >>> grid_conv = GridConvergence(grids, np.array([0.956, 0.970, 0.974]), np.array([0.458, 0.451, 0.450]),
+    ...                             np.array([0.975, 0.975]), 0.980)
+    >>> limit_conv = LimitConvergence(grids, np.array([5.9e-3, 1.5e-3, 3.7e-4]), np.array([6e-3, 2e-3, 1e-3]))
+    >>> fig = convergence(grid_conv, limit_conv, [1e-4, 1e-5, 1e-6], [0.0351, 0.0352, 0.0352], 0.0352)
+    >>> [ax.get_ylabel() for ax in (fig.axes[0], fig.axes[2])]
+    ['threshold Λ', 'growth per whirl period']
+    >>> plt.close(fig)
     """
     fig, axes = new_axes(ncols=2, nrows=2, height=6.6)
     a0, a1, a2 = _span_bottom(fig, axes)

@@ -37,6 +37,22 @@ def validity_map(vmap, percents=(5.0, 10.0)):
 
     Colour: P̄s; marker: W̄; each point one support.  Dotted lines at ``percents``, and a star where
     the gap first reaches each (:meth:`gbcore.verify.validity_map.ValidityMap.crossing`).
+
+    Examples
+    --------
+    The design bearing on K̄p = C̄p = 10 at two loads, with the values
+    :func:`gbcore.verify.validity_map.bearing_points` computes for them (rounded):
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.verify.validity_map import ValidityMap, ValidityPoint
+    >>> points = (ValidityPoint(5.0, 0.2, 10.0, 10.0, 0.975, 0.980, 0.450, 0.448, 0.122, 0.122, 0.5, True),
+    ...           ValidityPoint(5.0, 0.4, 10.0, 10.0, 1.051, 1.181, 0.424, 0.381, 0.238, 0.235, 12.4, True))
+    >>> fig = validity_map(ValidityMap(points, (48, 12)))
+    >>> [t.get_text() for t in fig.axes[0].texts]
+    ['5 %', 'ε₀ = 0.17', '10 %', 'ε₀ = 0.21']
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]
+    ['P̄s = 5', 'W̄ = 0.2', 'W̄ = 0.4']
+    >>> plt.close(fig)
     """
     fig, ax = new_axes(height=4.0)
     pressures = sorted({p.supply_pressure for p in vmap.points})
@@ -82,6 +98,24 @@ def map_against_linearized(linearized_maps: dict, full_curves: dict, kp_range, l
     {C̄p: traced curves} (:func:`gbcore.thesis.full_film.design_curves`): circles are the thresholds
     polished on the full film, open diamonds its folds in K̄p.  On the right the linearized curves are
     repeated in thin grey for comparison.
+
+    Examples
+    --------
+    The design bearing's linearized boundaries at C̄p = 10 over a small window, beside a full-film curve
+    of two polished thresholds (typed in here; :func:`gbcore.thesis.full_film.design_curves` traces them):
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> curves = trace_boundaries(film, 524.9, 0.1, 10.0, kp_range=(5.0, 20.0), lambda_range=(0.5, 2.0),
+    ...                           n_seeds=2)
+    >>> full = [{"mode": ["rotor", "rotor"], "kp": [5.0, 20.0], "lambda": [0.93, 1.0], "folds": [],
+    ...          "line": [[5.0, 20.0], [0.93, 1.0]]}]
+    >>> fig = map_against_linearized({10.0: curves}, {10.0: full}, (5.0, 20.0), (0.5, 2.0))
+    >>> [ax.get_title() for ax in fig.axes]
+    ['linearized film', 'full film (grey: linearized)']
+    >>> plt.close(fig)
     """
     from .stability import plot_stability_map
 
@@ -110,6 +144,22 @@ def orbit_cross_check(results):
     """Growth per whirl period of each orbit against Λ, one panel per case, with the three thresholds marked.
 
     ``results``: :class:`gbcore.verify.orbit_threshold.OrbitThreshold` objects.
+
+    Examples
+    --------
+    The design bearing's orbit threshold from three orbits of eight whirl periods, as
+    :func:`gbcore.verify.orbit_threshold.orbit_threshold` finds it (rounded):
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.verify.orbit_threshold import OrbitThreshold
+    >>> orbits = ((0.882, -0.0143), (1.029, 0.0139), (0.952, -0.0007))      # (Λ, growth per whirl period)
+    >>> r = OrbitThreshold("design bearing", 0.956, (0.952, 1.029), orbits, 0.956, 0.980, 0.123, 0.01, -2.42,
+    ...                    (24, 6), 8.0)
+    >>> fig = orbit_cross_check([r])
+    >>> ax = fig.axes[0]
+    >>> ax.get_title(), len(ax.lines[0].get_xdata())
+    ('design bearing (ε₀ = 0.12)', 3)
+    >>> plt.close(fig)
     """
     fig, axes = new_axes(ncols=len(results), height=3.6)
     axes = np.atleast_2d(axes)

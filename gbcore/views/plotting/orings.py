@@ -24,6 +24,21 @@ def plot_resonance_curves(curves, ax=None, phase_ax=None):
 
     ``curves`` is a list of ``(label, ForcedResponse)``; amplitudes are drawn in
     units of 10⁻⁴ in, phase lags in degrees on ``phase_ax`` if given.
+
+    Examples
+    --------
+    Two tabulated O-rings on the thesis' apparatus, five frequencies each:
+
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.thesis.oring_tests import apparatus_response, support_at
+    >>> f = np.linspace(50.0, 250.0, 5)
+    >>> curves = [(m, apparatus_response(f, support_at(m))) for m in ("nitrile 60", "silicon 75")]
+    >>> fig = plot_resonance_curves(curves)
+    >>> amplitude, phase = fig.axes
+    >>> [line.get_label() for line in amplitude.lines], phase.get_title()
+    (['nitrile 60', 'silicon 75'], 'phase')
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, axs = new_axes(ncols=2, height=3.6)
@@ -52,7 +67,15 @@ MATERIAL_COLOURS = {"silicon 75": "tab:green", "nitrile 60": "tab:blue", "nitril
 
 
 def material_of(label: str) -> str:
-    """The O-ring material a label starts with ("nitrile 60, 10 lbf" → "nitrile 60"), or the label."""
+    """The O-ring material a label starts with ("nitrile 60, 10 lbf" → "nitrile 60"), or the label.
+
+    Examples
+    --------
+    >>> material_of("nitrile 60, 10 lbf"), material_of("steel spring")
+    ('nitrile 60', 'steel spring')
+    >>> MATERIAL_COLOURS[material_of("viton 60, 4 lbf")]
+    'tab:red'
+    """
     for m in MATERIAL_COLOURS:
         if label.startswith(m):
             return m
@@ -65,6 +88,18 @@ def plot_frequency_trend(points, laws=None, ax=None):
     ``points``: :class:`gbcore.thesis.oring_tests.TrendPoint` list; ``laws``: optional
     ``(k_law, c_law)`` :class:`gbcore.model.supports.PowerLaw` pair drawn over 50-300 c/s.
     Returns the figure (two panels: k and c, log-log).
+
+    Examples
+    --------
+    The points of Fig. 5.1.3 with 60° nitrile's fitted laws:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.thesis.oring_tests import fig513_points, frequency_laws
+    >>> k_law, c_law, _ = frequency_laws("nitrile 60")
+    >>> fig = plot_frequency_trend(fig513_points(), laws=(k_law, c_law))
+    >>> [ax.get_title() for ax in fig.axes], fig.axes[0].get_xscale()
+    (['stiffness', 'damping'], 'log')
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, axs = new_axes(ncols=2, height=3.6)
@@ -112,6 +147,20 @@ def plot_reduction_study(studies, ax=None):
 
     ``studies`` is a list of ``(label, ReductionStudy)``; the diagonal is where the two
     methods agree.
+
+    Examples
+    --------
+    Twenty synthetic curves of a viscous ring with the worked example's k and c:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.model.supports import ViscousSupport
+    >>> from gbcore.thesis.oring_tests import reduction_error_study
+    >>> study = reduction_error_study(ViscousSupport(12800.0, 6.8), n_curves=20, n_points=11, seed=0)
+    >>> fig = plot_reduction_study([("viscous ring", study)])
+    >>> ax = fig.axes[0]
+    >>> len(ax.lines[0].get_xdata()), [t.get_text() for t in ax.get_legend().get_texts()]
+    (20, ['viscous ring', 'energy = bandwidth'])
+    >>> plt.close(fig)
     """
     fig, ax = new_axes(height=4.6) if ax is None else (ax.figure, ax)
     lo, hi = np.inf, -np.inf
@@ -130,7 +179,20 @@ def plot_reduction_study(studies, ax=None):
 
 def show(fig) -> None:
     """Display ``fig`` once in a notebook and close it, whatever the matplotlib backend
-    (so stored outputs are the same under ``inline`` and ``Agg``)."""
+    (so stored outputs are the same under ``inline`` and ``Agg``).
+
+    Examples
+    --------
+    Outside a notebook the figure is displayed as its text form; either way it is closed:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.views.explore import oring_test_view
+    >>> fig = plot_oring_test(oring_test_view())
+    >>> show(fig)  # doctest: +ELLIPSIS
+    Figure(...)
+    >>> plt.fignum_exists(fig.number)
+    False
+    """
     import matplotlib.pyplot as plt
     from IPython.display import display
 
@@ -144,6 +206,18 @@ def plot_oring_test(view, ax=None):
     ``view`` is a :class:`gbcore.views.explore.ORingTestView` (inch-lbf-s; amplitudes drawn
     in 10⁻⁴ in).  The half-power level and band of the bandwidth method (5.1.1) are
     drawn when the readings could be reduced.
+
+    Examples
+    --------
+    A simulated test of 60° nitrile under a 10 lbf loading weight, the readings 3 % noisy:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.views.explore import oring_test_view
+    >>> view = oring_test_view("nitrile 60", loading_weight_lbf=10.0, noise=0.03, seed=0)
+    >>> fig = plot_oring_test(view)
+    >>> fig.axes[0].get_title().splitlines()[0]
+    'Resonance test: nitrile 60, 10 lbf loading weight'
+    >>> plt.close(fig)
     """
     fig, ax = new_axes(height=4.6) if ax is None else (ax.figure, ax)
     ax.plot(view.curve_frequency_hz, view.curve_in * 1e4, "-", color="0.45", lw=1.2, label="model response")

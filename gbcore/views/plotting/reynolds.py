@@ -21,7 +21,21 @@ from . import new_axes, proxy
 
 
 def pressure_field(solution, ax=None):
-    """Contour map of P(θ, ζ) of a :class:`gbcore.theory.reynolds.ReynoldsSolution` over the half bearing."""
+    """Contour map of P(θ, ζ) of a :class:`gbcore.theory.reynolds.ReynoldsSolution` over the half bearing.
+
+    Examples
+    --------
+    A bearing with P̄s = 5, L/D = 1, Λs = 1 at Λ = 1, ε = 0.2, on a coarse grid; the colour bar is an axes
+    of its own:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
+    >>> solution = solve_reynolds(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, 0.2, grid=ReynoldsGrid(24, 6))
+    >>> fig = pressure_field(solution)
+    >>> len(fig.axes), fig.axes[0].get_title()
+    (2, 'full Reynolds solution: P̄s = 5, Λ = 1, ε = 0.2')
+    >>> plt.close(fig)
+    """
     import matplotlib.pyplot as plt
 
     if ax is None:
@@ -49,6 +63,22 @@ def comparison(table, axes=None):
     :func:`gbcore.verify.linearization.comparison_table`.  Top left: W̄; top right: the
     load gap in per cent (grey band ±10 %); bottom left: φ₀ in degrees; bottom right:
     the legend (colour: the case).
+
+    Examples
+    --------
+    One case at two eccentricities, on a coarse grid:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid
+    >>> from gbcore.verify.linearization import compare_with_linearized
+    >>> case = compare_with_linearized(ReynoldsBearing(1.0, 5.0, 1.0), 1.0, [0.1, 0.3], grid=ReynoldsGrid(24, 6),
+    ...                                increments=20, label="P̄s = 5, Λ = 1")
+    >>> fig = comparison([case])
+    >>> fig.axes[0].get_ylabel(), fig.axes[2].get_ylabel()
+    ('load W̄ = W/($p_a$ L D)', 'attitude φ₀, deg')
+    >>> [t.get_text() for t in fig.axes[3].get_legend().get_texts()][:2]
+    ['P̄s = 5, Λ = 1', 'solid, dots: full Reynolds equation']
+    >>> plt.close(fig)
     """
     if axes is None:
         fig, grid = new_axes(ncols=2, nrows=2, height=6.2)

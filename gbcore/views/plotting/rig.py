@@ -29,7 +29,19 @@ _STYLE = {"silicon 75": ("tab:green", "D"), "nitrile 60": ("tab:blue", "o"), "ni
 
 
 def show(fig) -> None:
-    """Display ``fig`` once and close it, whatever the matplotlib backend (stable stored outputs)."""
+    """Display ``fig`` once and close it, whatever the matplotlib backend (stable stored outputs).
+
+    Examples
+    --------
+    Outside a notebook the figure is displayed as its text form; either way it is closed:
+
+    >>> import matplotlib.pyplot as plt
+    >>> fig = plot_film_stiffness([30.0, 60.0], {0.6: [9000.0, 16000.0]})
+    >>> show(fig)  # doctest: +ELLIPSIS
+    Figure(...)
+    >>> plt.fignum_exists(fig.number)
+    False
+    """
     import matplotlib.pyplot as plt
     from IPython.display import display
 
@@ -41,6 +53,18 @@ def plot_film_stiffness(pressures_psig, curves: dict, ax=None):
     """Hydrostatic film stiffness against supply pressure (cf. Fig. 6.2.1).
 
     ``curves`` maps a discharge coefficient C_D to the stiffness (lbf/in) at ``pressures_psig``.
+
+    Examples
+    --------
+    The rig's film at three pressures for two discharge coefficients:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.thesis.rig import film_stiffness_lbf_in
+    >>> psig = [30.0, 45.0, 60.0]
+    >>> fig = plot_film_stiffness(psig, {cd: film_stiffness_lbf_in(psig, cd) for cd in (1.0, 0.6)})
+    >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    ['$C_D$ = 1.0', '$C_D$ = 0.6 (adopted by the thesis)']
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, ax = new_axes(height=4.0)
@@ -75,6 +99,19 @@ def plot_threshold_speeds(curves: dict, thesis_points=(), bounds=(), dashed: dic
     synchronous : bool
         Also draw the lower translational synchronous whirl speed of each support (dotted, open markers),
         in a second panel below ``ax`` (made only when ``ax`` is None).
+
+    Examples
+    --------
+    60° Viton at two pressures, with a bound measured on the rig:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.thesis.rig import threshold_curve
+    >>> curves = {"viton 60": threshold_curve("viton 60", [45.0, 55.0])}
+    >>> fig = plot_threshold_speeds(curves, bounds=[(45.0, 42500.0, "measured: stable")])
+    >>> upper, lower = fig.axes
+    >>> upper.get_ylabel(), lower.get_ylabel().split(",")[0]
+    ('threshold speed, 10³ rpm', 'synchronous whirl')
+    >>> plt.close(fig)
     """
     sync_ax = None
     if ax is None:
@@ -125,6 +162,23 @@ def plot_turbine_balance(speeds_rpm, turbine_powers: dict, friction_w, marks=(),
 
     ``turbine_powers`` maps a label (e.g. an efficiency) to the turbine power (W) at ``speeds_rpm``;
     ``friction_w`` is the Petroff loss of the bearings; ``marks`` are (rpm, label) vertical lines.
+
+    Examples
+    --------
+    The drive turbine as designed against the friction of the rig's two bearings:
+
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.model.units import WATT_PER_IN_LBF_PER_S
+    >>> from gbcore.thesis.turbine import DRIVE_TURBINE, bearing_friction_power
+    >>> rpm = np.linspace(1000.0, 180000.0, 5)
+    >>> fig = plot_turbine_balance(rpm, {"η = 1": DRIVE_TURBINE.power(rpm) * WATT_PER_IN_LBF_PER_S},
+    ...                            bearing_friction_power(rpm) * WATT_PER_IN_LBF_PER_S,
+    ...                            marks=[(42500.0, "42,500 rpm")])
+    >>> ax = fig.axes[0]
+    >>> ax.get_yscale(), [t.get_text() for t in ax.texts]
+    ('log', ['42,500 rpm'])
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, ax = new_axes(height=4.2)
@@ -158,6 +212,22 @@ def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = Non
     has no threshold in its window the window's top is marked with an upward
     arrow (stable at least up to there).  ``logx`` puts x on a log scale (x must
     then be > 0); ``label`` prefixes the legend entries (to draw two families on one axes).
+
+    Examples
+    --------
+    The example rig bearing on two support dampings:
+
+    >>> import matplotlib.pyplot as plt
+    >>> import gbcore
+    >>> dampings = [2000.0, 8000.0]                    # N s/m
+    >>> s = gbcore.sweep(gbcore.Bearing.from_toml("examples/rig.toml"), speed_rpm=30000, support_damping=dampings)
+    >>> fig = plot_design_sweep(dampings, s.analyses, "support damping, N s/m", operating_rpm=30000.0)
+    >>> ax = fig.axes[0]
+    >>> [round(float(y), 2) for y in ax.lines[0].get_ydata()]        # first onsets, 10³ rpm
+    [29.55, 35.65]
+    >>> [t.get_text() for t in ax.get_legend().get_texts()][:2]
+    ['first onset of whirl', 'onset']
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, ax = new_axes(height=4.4)
@@ -197,13 +267,32 @@ def plot_design_sweep(x, results, xlabel: str, operating_rpm: float | None = Non
 
 
 def finite_or_nan(v):
-    """``v`` as a float, or NaN for None/inf (for tables and plots)."""
+    """``v`` as a float, or NaN for None/inf (for tables and plots).
+
+    Examples
+    --------
+    >>> finite_or_nan(36658), finite_or_nan(None), finite_or_nan(float("inf"))
+    (36658.0, nan, nan)
+    """
     return math.nan if v is None or (isinstance(v, float) and math.isinf(v)) else float(v)
 
 
 def plot_rig_explorer(view, ax=None):
     """The rig explorer's figure: threshold speed against supply pressure for one support, the rigid bearing
-    for comparison, and the operating pressure marked (rpm, psig; ``view`` a :class:`gbcore.views.explore.RigView`)."""
+    for comparison, and the operating pressure marked (rpm, psig; ``view`` a :class:`gbcore.views.explore.RigView`).
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.views.explore import rig_view
+    >>> fig = plot_rig_explorer(rig_view("viton 60", gauge_psi=45.0))
+    >>> ax = fig.axes[0]
+    >>> ax.get_title()
+    'Rig threshold of whirl on Viton 60 (clean theory, $C_D$ = 0.6)'
+    >>> [t.get_text() for t in fig.legends[0].get_texts()][-1]
+    '45 psig: 36,658 rpm'
+    >>> plt.close(fig)
+    """
     if ax is None:
         fig, ax = new_axes(height=4.8)
     fig = ax.figure

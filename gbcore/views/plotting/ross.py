@@ -48,6 +48,25 @@ def plot_keyed_thresholds(boundaries, speed_keyed: dict, ross_points, title: str
         (γ = 1) map; drawn dashed, onset and cessation joined round the fold.
     ross_points : list of (K̄p, RossThreshold)
         ROSS's frequency-keyed thresholds, drawn as markers.
+
+    Examples
+    --------
+    The design film at C̄p = 10 over 10 <= K̄p <= 20: the traced map beside the map keyed to speed
+    (gbcore's solver, no ROSS needed):
+
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.stability import trace_boundaries
+    >>> from gbcore.thesis.cases import design_groups
+    >>> from gbcore.verify.ross_bridge import speed_keyed_map
+    >>> film = design_groups().loaded_film()
+    >>> curves = trace_boundaries(film, 524.9, 0.1, 10.0, kp_range=(10.0, 20.0), lambda_range=(0.5, 4.0),
+    ...                           n_seeds=2)
+    >>> keyed = speed_keyed_map(film, 524.9, 0.1, 10.0, [10.0, 20.0], np.geomspace(0.5, 4.0, 6), solver="gbcore")
+    >>> fig = plot_keyed_thresholds(curves, {"film keyed to speed (γ = 1)": keyed}, [])
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]
+    ['film at the whirl frequency (gbcore)', 'film keyed to speed (γ = 1)']
+    >>> plt.close(fig)
     """
     fig, axes = new_axes(ncols=2, height=3.8)
     ax1, ax2 = axes[0, 0], axes[0, 1]
@@ -83,7 +102,20 @@ def plot_keyed_thresholds(boundaries, speed_keyed: dict, ross_points, title: str
 
 
 def show(fig) -> None:
-    """Display ``fig`` once in a notebook and close it, whatever the matplotlib backend."""
+    """Display ``fig`` once in a notebook and close it, whatever the matplotlib backend.
+
+    Examples
+    --------
+    Outside a notebook the figure is displayed as its text form; either way it is closed:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.views.plotting import new_axes
+    >>> fig, ax = new_axes()
+    >>> show(fig)  # doctest: +ELLIPSIS
+    Figure(...)
+    >>> plt.fignum_exists(fig.number)
+    False
+    """
     import matplotlib.pyplot as plt
     from IPython.display import display
 

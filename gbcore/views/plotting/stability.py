@@ -49,6 +49,18 @@ def end_reasons(curve, kp_range, lambda_range, gamma_range) -> list:
 
     ``reason`` is "kp" (the K̄p edge of the window), "lambda" (the Λ edge), "gamma"
     (the whirl ratio left the searched γ range) or "gap" (the tracer's corrector failed).
+
+    Examples
+    --------
+    The design bearing's lower boundary at C̄p = 10 crosses the whole K̄p window: both ends are on its edges:
+
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> (curve,) = trace_boundaries(film, 524.9, 0.1, 10.0, kp_range=(5.0, 20.0), lambda_range=(0.5, 2.0),
+    ...                             n_seeds=2)
+    >>> end_reasons(curve, (5.0, 20.0), (0.5, 2.0), (0.02, 1.5))
+    [(0, 'kp'), (-1, 'kp')]
     """
     out = []
     for end, i in zip(curve.ends, (0, -1)):
@@ -81,6 +93,21 @@ def plot_stability_map(curves_by_cp: dict, ax=None, synchronous=None, title: str
     :class:`gbcore.thesis.maps.SynchronousCurves`) adds twice the rigid-body
     synchronous whirl speeds, black, dotted with dots (the thesis' correlation).  ``legend`` is
     "outside" (colours above the axes, line styles below), "inside" or None.
+
+    Examples
+    --------
+    The design bearing at C̄p = 10 over a small window:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> curves = trace_boundaries(film, 524.9, 0.1, 10.0, kp_range=(5.0, 20.0), lambda_range=(0.5, 2.0),
+    ...                           n_seeds=2)
+    >>> fig = plot_stability_map({10.0: curves}, kp_range=(5.0, 20.0), lambda_range=(0.5, 2.0))
+    >>> [[t.get_text() for t in legend.get_texts()] for legend in fig.legends]
+    [['C̄p = 10'], ['solid: lower boundary, rotor mode']]
+    >>> plt.close(fig)
     """
     kp_range, lambda_range, gamma_range = _windows(kp_range, lambda_range, gamma_range)
     if ax is None:
@@ -153,7 +180,23 @@ def _legend(ax, handles, where):
 
 
 def plot_mass_effect(boundaries_by_mass: dict, ax=None, kp_range=None, lambda_range=None):
-    """Fig. 3.4.10: the boundaries at one P̄s and C̄p for several mass ratios m̄ (colour: m̄; style: mode)."""
+    """Fig. 3.4.10: the boundaries at one P̄s and C̄p for several mass ratios m̄ (colour: m̄; style: mode).
+
+    Examples
+    --------
+    The design bearing at C̄p = 10 with two bearing-to-rotor mass ratios:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.theory.film import FilmParameters
+    >>> from gbcore.theory.stability import LoadedFilm, trace_boundaries
+    >>> film = LoadedFilm(FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5), load=0.2)
+    >>> maps = {mb: trace_boundaries(film, 524.9, mb, 10.0, kp_range=(5.0, 20.0), lambda_range=(0.5, 2.0),
+    ...                              n_seeds=2) for mb in (0.1, 0.2)}
+    >>> fig = plot_mass_effect(maps, kp_range=(5.0, 20.0), lambda_range=(0.5, 2.0))
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]
+    ['m̄ = 0.1', 'm̄ = 0.2']
+    >>> plt.close(fig)
+    """
     kp_range, lambda_range, gamma_range = _windows(kp_range, lambda_range, None)
     if ax is None:
         fig, ax = new_axes(height=4.3)
@@ -195,6 +238,17 @@ def plot_printout(comparisons, ax=None):
     ``comparisons`` are :class:`gbcore.thesis.printout.PrintoutComparison`; the printout's
     rows are open markers (circles K̄p = 10, squares K̄p = 4), each model a line
     (colour: the model; solid K̄p = 10, dashed K̄p = 4).
+
+    Examples
+    --------
+    The clean theory on both printout blocks, the printed ε₀ fed in:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.thesis.printout import compare
+    >>> fig = plot_printout([compare(block_index=0), compare(block_index=1)])
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]
+    ['printout, K̄p = 10', 'clean theory, K̄p = 10', 'printout, K̄p = 4', 'clean theory, K̄p = 4']
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, ax = new_axes(height=4.2)
@@ -225,6 +279,16 @@ def plot_lund_check(cases, ax=None, colours=None):
 
     ``cases`` maps a label to the (Λ, γ, parameter) arrays of
     :func:`gbcore.thesis.maps.lund_check`; ``colours`` optionally maps the labels to colours.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.thesis.maps import lund_check
+    >>> fig = plot_lund_check({"P̄s = 2, ε₀ = 0.1": lund_check(2.0, 0.1, n=5)})
+    >>> ax = fig.axes[0]
+    >>> ax.get_yscale(), [round(float(y), 2) for y in ax.lines[0].get_ydata()]
+    ('log', [2.05, 2.04, 2.06, 2.07, 2.07])
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, ax = new_axes(height=4.0)
@@ -246,6 +310,18 @@ def plot_synchronous(curves_by_label: dict, ax=None, colours: dict | None = None
     ``colours`` maps the same labels to colours (the chapter's palette).  Solid: the
     lower synchronous whirl (journal and sleeve in phase); dashed: the upper one
     (anti-phase).
+
+    Examples
+    --------
+    Two supply pressures, each at three support stiffnesses, in the chapter's colours:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.thesis.maps import synchronous_curves
+    >>> curves = {pressure_label(ps): synchronous_curves(ps, n=3) for ps in (2.0, 5.0)}
+    >>> fig = plot_synchronous(curves, colours=pressure_colours([2.0, 5.0]))
+    >>> [t.get_text() for t in fig.legends[0].get_texts()]
+    ['P̄s = 2', 'P̄s = 5']
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, ax = new_axes(height=4.2)
@@ -269,17 +345,37 @@ def plot_synchronous(curves_by_label: dict, ax=None, colours: dict | None = None
 
 
 def pressure_colours(pressures) -> dict:
-    """``{"P̄s = 2": colour, ...}`` in the chapter's palette (1 is the hydrodynamic bearing)."""
+    """``{"P̄s = 2": colour, ...}`` in the chapter's palette (1 is the hydrodynamic bearing).
+
+    Examples
+    --------
+    >>> list(pressure_colours([1.0, 5.0]))
+    ['hydrodynamic', 'P̄s = 5']
+    """
     return {pressure_label(p): colour(PRESSURE_COLOURS, p) for p in pressures}
 
 
 def pressure_label(ps: float) -> str:
-    """"hydrodynamic" for P̄s = 1, else "P̄s = 2" and so on."""
+    """"hydrodynamic" for P̄s = 1, else "P̄s = 2" and so on.
+
+    Examples
+    --------
+    >>> pressure_label(1.0), pressure_label(2.5)
+    ('hydrodynamic', 'P̄s = 2.5')
+    """
     return "hydrodynamic" if float(ps) == 1.0 else f"P̄s = {ps:g}"
 
 
 def mass_colours(masses) -> dict:
-    """``{"m̄ = 0.1": colour, ...}`` in the chapter's palette."""
+    """``{"m̄ = 0.1": colour, ...}`` in the chapter's palette.
+
+    Examples
+    --------
+    >>> from gbcore.views.plotting import MASS_COLOURS
+    >>> colours = mass_colours([0.1, 0.5])
+    >>> list(colours), colours["m̄ = 0.1"] == MASS_COLOURS[0.1]
+    (['m̄ = 0.1', 'm̄ = 0.5'], True)
+    """
     return {f"m̄ = {m:g}": colour(MASS_COLOURS, m) for m in masses}
 
 
@@ -289,6 +385,20 @@ def plot_stability_explorer(view, ax=None):
     ``view`` is a :class:`gbcore.views.explore.StabilityView`.  The operating point is a
     filled circle (green: stable, red: unstable), the first onset on its speed line
     a diamond on the vertical line of its support.
+
+    Examples
+    --------
+    The design bearing's map at C̄p = 1, operated at K̄p = 1 and Λ = 2 (above the first onset):
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.views.explore import stability_view
+    >>> view = stability_view(support_damping=1.0, support_stiffness=1.0, compressibility=2.0)
+    >>> fig = plot_stability_explorer(view)
+    >>> fig.axes[0].get_title()
+    'P̄s = 5, C̄p = 1, m̄ = 0.1, Q = 524.9'
+    >>> [t.get_text() for t in fig.legends[0].get_texts()][-2:]
+    ['first onset at K̄p = 1', 'operating point (unstable)']
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, ax = new_axes(height=4.6)

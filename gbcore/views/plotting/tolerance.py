@@ -29,6 +29,20 @@ def plot_onset_histogram(study, bins: int = 40, ax=None):
 
     Draws without an onset in their search (censored) are counted in one bar at the top of the search,
     labelled as such; the nominal design's onset is a dotted line.
+
+    Examples
+    --------
+    The example rig's tolerances on two base samples (the book's study takes 256):
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.model.tolerance.study import tolerance_study
+    >>> study = tolerance_study("examples/rig-tolerances.toml", samples=2, seed=0, scheduler="synchronous",
+    ...                         progress=False)
+    >>> fig = plot_onset_histogram(study, bins=4)
+    >>> ax = fig.axes[0]
+    >>> len(ax.patches), [t.get_text() for t in ax.get_legend().get_texts()]
+    (4, ['first onset of whirl', 'operating speed', 'nominal design'])
+    >>> plt.close(fig)
     """
     if ax is None:
         fig, ax = new_axes(height=3.8)
@@ -51,7 +65,22 @@ def plot_onset_histogram(study, bins: int = 40, ax=None):
 
 def plot_sobol(study, ax=None):
     """First-order (S1) and total (ST) Sobol indices of the onset speed per toleranced quantity, with their
-    95 % intervals, largest total index first."""
+    95 % intervals, largest total index first.
+
+    Examples
+    --------
+    The example rig's tolerances on two base samples (far too few for the indices to mean much; the
+    book's study takes 256):
+
+    >>> import matplotlib.pyplot as plt
+    >>> from gbcore.model.tolerance.study import tolerance_study
+    >>> study = tolerance_study("examples/rig-tolerances.toml", samples=2, seed=0, scheduler="synchronous",
+    ...                         progress=False)
+    >>> fig = plot_sobol(study)
+    >>> [t.get_text() for t in fig.axes[0].get_yticklabels()]
+    ['support damping', 'support stiffness', 'supply pressure', 'clearance', 'discharge coefficient']
+    >>> plt.close(fig)
+    """
     if ax is None:
         fig, ax = new_axes(height=3.6)
     fig = ax.figure

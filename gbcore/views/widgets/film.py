@@ -30,6 +30,16 @@ def film_explorer(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
     :func:`gbcore.views.plotting.film.plot_film_explorer`; prints the eight
     coefficients, the load and attitude at (Λ, γ = 1) and the hydrostatic
     stiffness.  All inputs are the thesis' dimensionless groups.
+
+    Examples
+    --------
+    >>> from gbcore.views import explore
+    >>> ex = film_explorer(eccentricity=0.2)
+    >>> ex.values()["eccentricity"], explore.parse_summary(ex.summary)["Kxx at Λ = 1.00, γ = 1"]
+    (0.2, '1.8297')
+    >>> ex.controls["compressibility"].value = 2.0          # the γ sweep and the printed point move to Λ = 2
+    >>> explore.parse_summary(ex.summary)["Kxx at Λ = 2.00, γ = 1"]
+    '1.9612'
     """
     controls = {
         "supply_pressure": slider("supply pressure P̄s", supply_pressure, 1.0, 10.0, 0.5, ".1f"),
@@ -51,6 +61,22 @@ def film_explorer_static(supply_pressure: float = 5.0, length_to_diameter: float
     must be one of the axis' values); the other parameters are held at the
     given values.  Every state is :func:`gbcore.views.explore.film_view` drawn by
     :func:`gbcore.views.plotting.film.plot_film_explorer`.
+
+    Examples
+    --------
+    Its 35 states (7 values of P̄s × 5 of ε₀) are each computed and drawn by gbcore, which takes a while
+    (the book's build does it once per code version; the disk cache keeps them):
+
+    >>> ex = film_explorer_static(length_to_diameter=0.5)  # doctest: +SKIP
+    >>> ex.n_states                                        # doctest: +SKIP
+    35
+
+    It opens only at a value it holds:
+
+    >>> film_explorer_static(supply_pressure=6.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: supply_pressure = 6.0 is not among the precomputed values (1.0, 2.0, 3.0, 4.0, 5.0, 7.0, 10.0)
     """
     fixed = {"length_to_diameter": length_to_diameter, "feeding_parameter": feeding_parameter,
              "compressibility": compressibility}
@@ -66,5 +92,17 @@ def film_explorer_static(supply_pressure: float = 5.0, length_to_diameter: float
 
 def film_explorer_for_page(**kw):
     """:func:`film_explorer` in a kernel with a reader behind it, else :func:`film_explorer_static` (see
-    :func:`gbcore.views.widgets.live_kernel`); keywords go to either."""
+    :func:`gbcore.views.widgets.live_kernel`); keywords go to either.
+
+    Examples
+    --------
+    In a kernel with a reader behind it (here forced by ``$GBCORE_EXPLORERS``) it is the live form:
+
+    >>> import os
+    >>> from unittest import mock
+    >>> with mock.patch.dict(os.environ, {"GBCORE_EXPLORERS": "live"}):
+    ...     ex = film_explorer_for_page(eccentricity=0.2)
+    >>> type(ex).__name__, ex.values()["eccentricity"]
+    ('Explorer', 0.2)
+    """
     return for_page(film_explorer, film_explorer_static, **kw)

@@ -31,7 +31,16 @@ _BUSY_HTML = (
 
 
 def figure_png(fig, dpi: int = 100) -> bytes:
-    """The figure as PNG bytes (and closed, so a notebook does not display it a second time)."""
+    """The figure as PNG bytes (and closed, so a notebook does not display it a second time).
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots(figsize=(2, 1))
+    >>> png = figure_png(fig, dpi=50)
+    >>> png[:8], plt.fignum_exists(fig.number)
+    (b'\\x89PNG\\r\\n\\x1a\\n', False)
+    """
     import matplotlib.pyplot as plt
 
     buf = io.BytesIO()
@@ -70,6 +79,20 @@ class Explorer(w.VBox):
         The last message shown ("" if none).
     elapsed_s : float
         Wall time of the last recomputation (not displayed).
+
+    Examples
+    --------
+    A one-control explorer of the O-ring test: moving the control recomputes the view and redraws:
+
+    >>> from gbcore.views import explore
+    >>> from gbcore.views.plotting.orings import plot_oring_test
+    >>> ex = Explorer({"noise": slider("reading noise", 0.03, 0.0, 0.2, 0.01)}, explore.oring_test_view,
+    ...               plot_oring_test, "O-ring test")
+    >>> ex.values(), explore.parse_summary(ex.summary)["c by energy, eq. 5.1.2 (lbf s/in)"]
+    ({'noise': 0.03}, '6.693')
+    >>> ex.controls["noise"].value = 0.2
+    >>> ex.n_updates, explore.parse_summary(ex.summary)["c by energy, eq. 5.1.2 (lbf s/in)"], ex.message
+    (2, '5.597', '')
     """
 
     def __init__(self, controls: dict, view, draw, title: str = "", note: str | None = None):
@@ -149,7 +172,16 @@ _STYLE = {"description_width": "initial"}
 
 def slider(description: str, value: float, low: float, high: float, step: float, fmt: str = ".2f",
            costly: bool = True) -> w.FloatSlider:
-    """A float slider in the explorers' style; ``costly`` sliders update only on release."""
+    """A float slider in the explorers' style; ``costly`` sliders update only on release.
+
+    Examples
+    --------
+    >>> s = slider("L/D", 1.0, 0.5, 2.0, 0.25, ".2f")
+    >>> s.value, (s.min, s.max), s.readout_format, s.continuous_update
+    (1.0, (0.5, 2.0), '.2f', False)
+    >>> slider("ε₀", 0.1, 0.05, 0.8, 0.05, costly=False).continuous_update
+    True
+    """
     return w.FloatSlider(value=value, min=low, max=high, step=step, description=description,
                          readout_format=fmt, continuous_update=not costly, style=_STYLE,
                          layout=w.Layout(width="320px"))
@@ -157,20 +189,43 @@ def slider(description: str, value: float, low: float, high: float, step: float,
 
 def log_slider(description: str, value: float, low_exp: float, high_exp: float, step: float = 0.05,
                fmt: str = ".4g", costly: bool = True) -> w.FloatLogSlider:
-    """A base-10 log slider (exponents ``low_exp`` to ``high_exp``); ``costly`` ones update only on release."""
+    """A base-10 log slider (exponents ``low_exp`` to ``high_exp``); ``costly`` ones update only on release.
+
+    Examples
+    --------
+    K̄p from 0.1 to 100, opening at 10:
+
+    >>> s = log_slider("K̄p", 10.0, -1.0, 2.0)
+    >>> s.value, (s.min, s.max), s.base, s.readout_format
+    (10.0, (-1.0, 2.0), 10.0, '.4g')
+    """
     return w.FloatLogSlider(value=value, base=10.0, min=low_exp, max=high_exp, step=step,
                             description=description, readout_format=fmt, continuous_update=not costly,
                             style=_STYLE, layout=w.Layout(width="320px"))
 
 
 def selection(description: str, options, value, costly: bool = True) -> w.SelectionSlider:
-    """A slider over a few listed values; ``costly`` ones update only on release."""
+    """A slider over a few listed values; ``costly`` ones update only on release.
+
+    Examples
+    --------
+    >>> s = selection("supply pressure P̄s", (1.0, 2.0, 5.0), 2.0)
+    >>> s.options, s.value, s.index
+    ((1.0, 2.0, 5.0), 2.0, 1)
+    """
     return w.SelectionSlider(options=list(options), value=value, description=description,
                              continuous_update=not costly, style=_STYLE, layout=w.Layout(width="320px"))
 
 
 def dropdown(description: str, options, value) -> w.Dropdown:
-    """A drop-down list (changes once per choice, so never continuous); a name shows as a reader spells it."""
+    """A drop-down list (changes once per choice, so never continuous); a name shows as a reader spells it.
+
+    Examples
+    --------
+    >>> d = dropdown("support", ["viton 60", "nitrile 60"], "viton 60")
+    >>> d.options, d.value, d.label
+    ((('Viton 60', 'viton 60'), ('nitrile 60', 'nitrile 60')), 'viton 60', 'Viton 60')
+    """
     from ..plotting.style import reader_label
 
     labelled = [(reader_label(o), o) if isinstance(o, str) else o for o in options]

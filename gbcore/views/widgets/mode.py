@@ -42,6 +42,19 @@ def live_kernel() -> bool:
     -------
     bool
         True for the live form (:class:`Explorer`), False for the precomputed one (:class:`StaticExplorer`).
+
+    Examples
+    --------
+    ``$GBCORE_EXPLORERS`` forces either form (``make live`` sets it to ``live``):
+
+    >>> import os
+    >>> from unittest import mock
+    >>> with mock.patch.dict(os.environ, {MODE_ENV: "live"}):
+    ...     live_kernel()
+    True
+    >>> with mock.patch.dict(os.environ, {MODE_ENV: "static", "VOILA_SERVER_URL": "http://localhost:8866/"}):
+    ...     live_kernel()
+    False
     """
     forced = os.environ.get(MODE_ENV, "").strip().lower()
     if forced in ("live", "static"):
@@ -52,5 +65,18 @@ def live_kernel() -> bool:
 
 
 def for_page(live, static, **kw):
-    """``live(**kw)`` if :func:`live_kernel`, else ``static(**kw)``: the explorer a chapter's cell shows."""
+    """``live(**kw)`` if :func:`live_kernel`, else ``static(**kw)``: the explorer a chapter's cell shows.
+
+    Examples
+    --------
+    >>> import os
+    >>> from unittest import mock
+    >>> def live(**kw):
+    ...     return f"live explorer at {kw}"
+    >>> def static(**kw):
+    ...     return f"precomputed explorer at {kw}"
+    >>> with mock.patch.dict(os.environ, {MODE_ENV: "live"}):
+    ...     for_page(live, static, material="viton 60")
+    "live explorer at {'material': 'viton 60'}"
+    """
     return live(**kw) if live_kernel() else static(**kw)

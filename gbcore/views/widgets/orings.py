@@ -36,6 +36,20 @@ def oring_explorer(material: str = "nitrile 60", loading_weight_lbf: float = 10.
     k, c there, and what the readings give by eq. 5.1.3 (k), 5.1.1 (bandwidth)
     and 5.1.2 (energy).  Readings with no clear peak give a message, not
     numbers.  Weights in lbf, k in lbf/in, c in lbf s/in.
+
+    Examples
+    --------
+    >>> from gbcore.views import explore
+    >>> ex = oring_explorer("nitrile 60", loading_weight_lbf=10.0)
+    >>> numbers = explore.parse_summary(ex.summary)
+    >>> numbers["model c at fₙ (lbf s/in)"], numbers["c by energy, eq. 5.1.2 (lbf s/in)"]
+    ('6.797', '6.693')
+
+    Viton's curve has no clear peak in the range read: a message, not numbers:
+
+    >>> ex.controls["material"].value = "viton 60"
+    >>> ex.message.split(":")[0], explore.parse_summary(ex.summary)["c by energy, eq. 5.1.2 (lbf s/in)"]
+    ('these readings cannot be reduced', 'not reduced')
     """
     controls = {
         "material": dropdown("O-ring", MATERIALS, explore.support_name(material)),
@@ -57,6 +71,22 @@ def oring_explorer_static(material: str = "nitrile 60", loading_weight_lbf: floa
     readings are held at the given values.  Every state is
     :func:`gbcore.views.explore.oring_test_view` drawn by
     :func:`gbcore.views.plotting.orings.plot_oring_test`.
+
+    Examples
+    --------
+    Its 35 states (5 O-rings × 7 loading weights) are each computed and drawn by gbcore, which takes a while
+    (the book's build does it once per code version; the disk cache keeps them):
+
+    >>> ex = oring_explorer_static(noise=0.05)  # doctest: +SKIP
+    >>> ex.n_states                             # doctest: +SKIP
+    35
+
+    It opens only at a value it holds:
+
+    >>> oring_explorer_static(loading_weight_lbf=12.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: loading_weight_lbf = 12.0 is not among the precomputed values (2.0, 4.0, 6.0, 8.0, 10.0, 14.0, 20.0)
     """
     fixed = {"noise": noise, "seed": seed}
     labels = {"noise": f"reading noise {noise:g} (relative)", "seed": f"set of readings {seed:d}"}
@@ -69,5 +99,17 @@ def oring_explorer_static(material: str = "nitrile 60", loading_weight_lbf: floa
 
 def oring_explorer_for_page(**kw):
     """:func:`oring_explorer` in a kernel with a reader behind it, else :func:`oring_explorer_static`
-    (see :func:`gbcore.views.widgets.live_kernel`); keywords go to either."""
+    (see :func:`gbcore.views.widgets.live_kernel`); keywords go to either.
+
+    Examples
+    --------
+    In a kernel with a reader behind it (here forced by ``$GBCORE_EXPLORERS``) it is the live form:
+
+    >>> import os
+    >>> from unittest import mock
+    >>> with mock.patch.dict(os.environ, {"GBCORE_EXPLORERS": "live"}):
+    ...     ex = oring_explorer_for_page(material="silicon 75")
+    >>> type(ex).__name__, ex.values()["material"]
+    ('Explorer', 'silicon 75')
+    """
     return for_page(oring_explorer, oring_explorer_static, **kw)

@@ -38,6 +38,22 @@ def stability_explorer(supply_pressure: float = 5.0, support_damping: float = 1.
     operating point is stable, and twice its synchronous speeds.  A new
     (P̄s, C̄p, m̄, Q) retraces the map (1-3 s: the busy indicator shows);
     moving only the operating point reuses it.  Dimensionless groups.
+
+    Examples
+    --------
+    The design bearing at C̄p = 1, operated at K̄p = 1 and Λ = 2:
+
+    >>> from gbcore.views import explore
+    >>> ex = stability_explorer(support_damping=1.0, support_stiffness=1.0, compressibility=2.0)
+    >>> numbers = explore.parse_summary(ex.summary)
+    >>> numbers["threshold Λ at K̄p = 1"], numbers["operating point (K̄p = 1, Λ = 2.000)"]
+    ('1.2312', 'UNSTABLE')
+
+    A stiffer operating support moves along the same map (not retraced):
+
+    >>> ex.controls["support_stiffness"].value = 10.0
+    >>> explore.parse_summary(ex.summary)["threshold Λ at K̄p = 10"]
+    '0.9012'
     """
     controls = {
         "supply_pressure": selection("supply pressure P̄s", PRESSURES, supply_pressure),
@@ -61,6 +77,22 @@ def stability_explorer_static(supply_pressure: float = 5.0, support_damping: flo
     held at the given values.  Every state is
     :func:`gbcore.views.explore.stability_view` drawn by
     :func:`gbcore.views.plotting.stability.plot_stability_explorer`.
+
+    Examples
+    --------
+    Its 35 states (5 support dampings × 7 operating K̄p) are each computed and drawn by gbcore, which takes
+    a while (the book's build does it once per code version; the disk cache keeps them):
+
+    >>> ex = stability_explorer_static(supply_pressure=2.0)  # doctest: +SKIP
+    >>> ex.n_states                                          # doctest: +SKIP
+    35
+
+    It opens only at a value it holds:
+
+    >>> stability_explorer_static(support_stiffness=2.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: support_stiffness = 2.0 is not among the precomputed values (0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0)
     """
     fixed = {"supply_pressure": supply_pressure, "mass_ratio": mass_ratio, "rotor_mass": rotor_mass,
              "compressibility": compressibility}
@@ -75,5 +107,17 @@ def stability_explorer_static(supply_pressure: float = 5.0, support_damping: flo
 
 def stability_explorer_for_page(**kw):
     """:func:`stability_explorer` in a kernel with a reader behind it, else :func:`stability_explorer_static`
-    (see :func:`gbcore.views.widgets.live_kernel`); keywords go to either."""
+    (see :func:`gbcore.views.widgets.live_kernel`); keywords go to either.
+
+    Examples
+    --------
+    In a kernel with a reader behind it (here forced by ``$GBCORE_EXPLORERS``) it is the live form:
+
+    >>> import os
+    >>> from unittest import mock
+    >>> with mock.patch.dict(os.environ, {"GBCORE_EXPLORERS": "live"}):
+    ...     ex = stability_explorer_for_page(support_stiffness=10.0)
+    >>> type(ex).__name__, ex.values()["support_stiffness"]
+    ('Explorer', 10.0)
+    """
     return for_page(stability_explorer, stability_explorer_static, **kw)

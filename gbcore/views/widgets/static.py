@@ -47,6 +47,21 @@ class Axis:
         The readout of each value (default: formatted by ``fmt``).
     kind : str
         ``"slider"`` (an ``ipywidgets.SelectionSlider``) or ``"dropdown"``.
+
+    Examples
+    --------
+    >>> a = Axis("eccentricity", "eccentricity ε₀", (0.05, 0.1, 0.2), ".2f")
+    >>> a.readouts(), a.index(0.1)
+    (('0.05', '0.10', '0.20'), 1)
+    >>> Axis("material", "O-ring", ("viton 60", "nitrile 60"), kind="dropdown").readouts()
+    ('Viton 60', 'nitrile 60')
+
+    A value the page does not hold is refused:
+
+    >>> a.index(0.3)
+    Traceback (most recent call last):
+    ...
+    ValueError: eccentricity = 0.3 is not among the precomputed values (0.05, 0.1, 0.2)
     """
 
     keyword: str
@@ -95,6 +110,19 @@ class State:
         The view's ``summary()`` (what the explorer prints); empty when the setting has no solution.
     message : str
         The view's ``message``, or why the setting has no solution, or "".
+
+    Examples
+    --------
+    :func:`compute_state` makes one; a setting with no solution has a message and no figure:
+
+    >>> from gbcore.views import explore
+    >>> from gbcore.views.plotting.stability import plot_stability_explorer
+    >>> state = compute_state(explore.stability_view, plot_stability_explorer,
+    ...                       {"supply_pressure": 1.0, "compressibility": 0.2})
+    >>> state.png, state.summary, state.values
+    (b'', '', {'compressibility': 0.2, 'supply_pressure': 1.0})
+    >>> state.message
+    'No solution for this setting: compressibility Λ must be a number in [0.3, 10]; got 0.2'
     """
 
     values: dict
@@ -139,6 +167,17 @@ def quantised_png(fig, dpi: int = STATIC_DPI, colours: int = STATIC_COLOURS) -> 
     The canvas draws on a renderer shared by every figure of the same size
     drawn in the process, which keeps the measured extents of their texts
     (the same pixels again, in about 90 % of the time of a new renderer per figure).
+
+    Examples
+    --------
+    >>> import io
+    >>> import matplotlib.pyplot as plt
+    >>> from PIL import Image
+    >>> fig, ax = plt.subplots(figsize=(2, 1))
+    >>> png = quantised_png(fig, dpi=50)
+    >>> image = Image.open(io.BytesIO(png))
+    >>> image.mode, image.size, plt.fignum_exists(fig.number)
+    ('P', (100, 50), False)
     """
     import matplotlib.pyplot as plt
     import numpy as np
@@ -152,7 +191,21 @@ def quantised_png(fig, dpi: int = STATIC_DPI, colours: int = STATIC_COLOURS) -> 
 
 
 def palette_png(image, colours: int = STATIC_COLOURS) -> bytes:
-    """An RGB ``PIL.Image`` as a palette PNG of ``colours`` colours (maximum-coverage palette, no dithering)."""
+    """An RGB ``PIL.Image`` as a palette PNG of ``colours`` colours (maximum-coverage palette, no dithering).
+
+    Examples
+    --------
+    A white image with a red half: two colours, one palette entry each:
+
+    >>> import io
+    >>> from PIL import Image
+    >>> image = Image.new("RGB", (4, 2), "white")
+    >>> image.paste((255, 0, 0), (0, 0, 2, 2))
+    >>> png = palette_png(image, colours=4)
+    >>> out = Image.open(io.BytesIO(png))
+    >>> out.mode, sorted(count for count, _ in out.getcolors())
+    ('P', [4, 4])
+    """
     from PIL import Image
 
     palette = image.quantize(colors=colours, method=Image.Quantize.MAXCOVERAGE, dither=Image.Dither.NONE)
@@ -199,6 +252,17 @@ def compute_state(view, draw, values: dict, dpi: int = STATIC_DPI, colours: int 
     Returns
     -------
     State
+
+    Examples
+    --------
+    One setting of the O-ring explorer:
+
+    >>> from gbcore.views import explore
+    >>> from gbcore.views.plotting.orings import plot_oring_test
+    >>> state = compute_state(explore.oring_test_view, plot_oring_test,
+    ...                       {"material": "nitrile 60", "loading_weight_lbf": 10.0})
+    >>> state.png[:4], state.summary.splitlines()[0], state.message
+    (b'\\x89PNG', 'natural frequency fₙ (c/s): 80.11', '')
     """
     return _cached_state(view, draw, tuple(sorted(values.items())), int(dpi), int(colours), _versions())
 
@@ -244,6 +308,24 @@ class StaticExplorer(w.VBox):
         The ``jsdlink`` objects (control ``index`` -> stack ``selected_index``).
     note : ipywidgets.HTML
         The line saying how many states the page holds and that ``make live`` or Jupyter gives any value.
+
+    Examples
+    --------
+    The O-ring explorer at two loading weights, the O-ring held:
+
+    >>> from gbcore.views import explore
+    >>> from gbcore.views.plotting.orings import plot_oring_test
+    >>> axis = Axis("loading_weight_lbf", "loading weight, lbf", (5.0, 10.0), ".1f")
+    >>> ex = StaticExplorer([axis], explore.oring_test_view, plot_oring_test, "O-ring test",
+    ...                     fixed={"material": "nitrile 60"}, start={"loading_weight_lbf": 10.0})
+    >>> ex.n_states, ex.controls["loading_weight_lbf"].options
+    (2, (('5.0', 0), ('10.0', 1)))
+
+    Moving the control selects the other precomputed state (in the page, the links do it):
+
+    >>> ex.controls["loading_weight_lbf"].index = 0
+    >>> ex.shown().values, explore.parse_summary(ex.summary)["natural frequency fₙ (c/s)"]
+    ({'loading_weight_lbf': 5.0, 'material': 'nitrile 60'}, '115.30')
     """
 
     def __init__(self, axes, view, draw, title: str = "", fixed: dict | None = None,
