@@ -96,7 +96,7 @@ def format_table(entries: list[Entry], models=None) -> str:
 
     Examples
     --------
-    A row built by hand (:func:`gbcore.ledger.registry.entry` computes real ones), with the clean theory's
+    A row built by hand (:func:`gbcore.ledger.entry` computes real ones), with the clean theory's
     column only: the chapter's title, then the row (id, kind, status, thesis and book values, tolerance,
     source) and its note.
 

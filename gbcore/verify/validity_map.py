@@ -61,7 +61,7 @@ class ValidityPoint:
     Examples
     --------
     Returned by :func:`bearing_points`; a point whose full film has no onset in the window keeps NaN,
-    which :meth:`as_dict` writes as None:
+    which ``as_dict()`` writes as None:
 
     >>> nan = math.nan
     >>> p = ValidityPoint(5.0, 0.2, 10.0, 10.0, nan, 0.98, nan, 0.448, nan, 0.122, nan, True)
