@@ -5,7 +5,7 @@ raw TeX is left in its prose, every figure has a caption and every image a real 
 table or display equation is wider than its column unless it scrolls with every column reachable,
 each chapter's explorer is visible from its saved widget state, MathJax reports no error, no caption is
 a list of ledger labels or carries a book-wide figure number, every chapter's Overview ends with its
-verdict and no page is taller than its limit at 1280 px.  Under ``make screenshots``
+verdict, every entry of the API reference shows its own example and no page is taller than its limit at 1280 px.  Under ``make screenshots``
 (``GBCORE_SCREENSHOTS=1``) a screenshot of each whole page is saved under _build/screenshots/ with the
 theme's sticky header released (so that it is not pasted over the page where the test scrolled to).
 """
@@ -37,6 +37,8 @@ MAX_LEDGER_PX = 15_000
 MAX_PAGE_PX = 20_000
 #: the part of the table of contents whose chapters each open with an Overview ending in the verdict line
 CHAPTERS_PART = "The thesis, chapter by chapter"
+#: the pages of the API reference (one per module and per layer), each of whose entries shows its example
+API_PAGES = "book/api/"
 
 #: MathJax 3's error nodes (e.g. "\\tag not allowed in split environment"), with their messages
 MATHJAX_ERRORS_JS = """() => [...document.querySelectorAll('mjx-merror, [data-mjx-error]')]
@@ -72,6 +74,18 @@ VERDICT_JS = """() => {
 #: the numbers Sphinx writes in front of a caption ("Fig. 15"): a book-wide numbering beside the caption's own
 SPHINX_NUMBERS_JS = """() => [...document.querySelectorAll('article.bd-article .caption-number')]
   .map(e => e.textContent.trim()).slice(0, 5)"""
+
+#: the API reference's entries (classes, functions, exceptions; their methods apart) that show no example of their
+#: own: an Examples rubric of the entry itself followed by a doctest block
+ENTRIES_WITHOUT_EXAMPLE_JS = """() => {
+  const article = document.querySelector('article.bd-article');
+  return [...article.querySelectorAll('dl.py.class, dl.py.function, dl.py.exception')].filter(dl => {
+    const own = [...dl.querySelectorAll(':scope > dd p.rubric, :scope > dd div.doctest')]
+      .filter(e => e.closest('dl') === dl);
+    const at = own.findIndex(e => e.matches('p.rubric') && e.textContent.trim() === 'Examples');
+    return at < 0 || !own.slice(at + 1).some(e => e.matches('div.doctest'));
+  }).map(dl => { const dt = dl.querySelector(':scope > dt'); return (dt.id || dt.textContent.trim()).slice(0, 80); });
+}"""
 
 #: the page's height as a reader scrolls it
 HEIGHT_JS = "() => document.documentElement.scrollHeight"
@@ -282,6 +296,9 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
         figures = pg.evaluate(FIGURES_JS)
         assert not figures["uncaptioned"], f"figures without a caption: {figures['uncaptioned'][:5]}"
         assert not figures["bad_alt"], f"images whose alternative text is a file name or empty: {figures['bad_alt'][:5]}"
+        if page.startswith(API_PAGES):
+            bare = pg.evaluate(ENTRIES_WITHOUT_EXAMPLE_JS)
+            assert not bare, f"{len(bare)} API entries show no example of their own: {bare[:5]}"
         too_wide = pg.evaluate(OVERFLOW_JS)
         assert not too_wide, f"wider than the column and not scrollable to every column: {too_wide[:5]}"
         if FULL_PAGE_SCREENSHOTS:
@@ -312,7 +329,7 @@ def test_chapter_prose_has_no_typed_symbols(browser, book_url, page):
 def test_the_checks_catch_what_they_must(browser, book_url):
     """The checks above fail on a page with raw TeX, an uncaptioned figure, a table or a display equation cut off
     by the column, a MathJax error, a caption that lists ledger labels, a chapter without its verdict, a page
-    taller than its limit and typed symbols or ledger ids in the prose."""
+    taller than its limit, typed symbols or ledger ids in the prose and an API entry without its example."""
     ctx = browser.new_context(viewport=VIEWPORT)
     pg = ctx.new_page()
     try:
@@ -366,5 +383,15 @@ def test_the_checks_catch_what_they_must(browser, book_url):
             + '<div class="chapter-verdict"><p>Verdict: reproduces</p></div></section>');
         }""")
         assert not pg.evaluate(VERDICT_JS), f"a verdict in the Overview not found: {pg.evaluate(VERDICT_JS)}"
+        # an API entry whose only example is its method's, or whose Examples rubric has no doctest, is bare; an
+        # entry with its own Examples and doctest is not
+        pg.evaluate("""() => document.querySelector('article.bd-article').insertAdjacentHTML('beforeend',
+          '<dl class="py class"><dt id="m.Bare">Bare</dt><dd><p>A class.</p>'
+          + '<dl class="py method"><dt id="m.Bare.f">f</dt><dd><p class="rubric">Examples</p>'
+          + '<div class="doctest"><pre>&gt;&gt;&gt; 1</pre></div></dd></dl></dd></dl>'
+          + '<dl class="py function"><dt id="m.prose">prose</dt><dd><p class="rubric">Examples</p><p>Text.</p></dd></dl>'
+          + '<dl class="py exception"><dt id="m.Shown">Shown</dt><dd><p class="rubric">Examples</p>'
+          + '<div class="doctest"><pre>&gt;&gt;&gt; 1</pre></div></dd></dl>')""")
+        assert pg.evaluate(ENTRIES_WITHOUT_EXAMPLE_JS) == ["m.Bare", "m.prose"], "entries without an example not caught"
     finally:
         ctx.close()
