@@ -48,7 +48,9 @@ sphinx:
     nb_execution_show_tb: true
     nb_merge_streams: true
     # Everything the pages load comes from _vendor/ (npm registry), never a CDN.
-    html_static_path: [_vendor]
+    html_static_path: [_vendor, book/_static]
+    # (the API reference's spacing and code size: book/_static/api.css)
+    html_css_files: [api.css]
     mathjax_path: mathjax/tex-mml-chtml.js
     # The widget renderer's standalone bundle (embed.js: 1.8 MB, against 3.5 MB for require.js and embed-amd.js),
     # after a small shim (js/widgets-compat.js) that lets it typeset labels with MathJax 3.  Both deferred (run in
