@@ -10,7 +10,6 @@ from __future__ import annotations
 import contextlib
 import io
 import json
-import time
 
 import pytest
 from hypothesis import HealthCheck, example, given, settings
@@ -33,19 +32,18 @@ def _kernels_compiled():
 
 
 def run(capsys, *args):
-    """(exit status, stdout, stderr) of ``gbcore.cli.main(args)``, and the time it took."""
-    t0 = time.perf_counter()
+    """(exit status, stdout, stderr) of ``gbcore.cli.main(args)``."""
     try:
         code = main([str(a) for a in args])
     except SystemExit as exc:                       # argparse's usage errors
         code = exc.code
     out = capsys.readouterr()
-    return code, out.out, out.err, time.perf_counter() - t0
+    return code, out.out, out.err
 
 
 def assert_refused(capsys, args, option):
     """Assert one clear error line naming ``option`` and exit status 2; the line."""
-    code, out, err, _ = run(capsys, *args)
+    code, out, err = run(capsys, *args)
     lines = [ln for ln in err.splitlines() if ln.strip()]
     assert code == 2, (args, code, out, err)
     assert len(lines) == 1, (args, err)
@@ -252,7 +250,7 @@ BAD_VALUE_CASES = [(sub, option, value) for sub, (_, options) in sorted(TARGETS.
 def test_every_bad_value_is_refused_or_answered_strictly(capsys, sub, option, value):
     base, _ = TARGETS[sub]
     args = [sub, *base, option, value, "--json"]
-    code, out, err, _ = run(capsys, *args)
+    code, out, err = run(capsys, *args)
     assert "Traceback" not in err
     if code == 0:                                    # a bad-looking value that is in fact valid (e.g. --speed inf?)
         json.loads(out, parse_constant=lambda c: pytest.fail(f"{args}: non-strict JSON constant {c}"))
@@ -266,7 +264,7 @@ def test_every_bad_value_is_refused_or_answered_strictly(capsys, sub, option, va
 @given(st.floats(1.0, 12.0), st.floats(0.3, 3.0), st.floats(0.05, 0.5), st.floats(0.0, 0.8))
 @example(1.0000000000000002, 1.0, 0.5, 0.0)     # one ulp above ambient (the restrictor stiffness was infinite)
 def test_valid_film_commands_print_strict_json(capsys, ps, ld, lam, eps):
-    code, out, err, _ = run(capsys, "film", "--ps", ps, "--ld", ld, "--lambda", lam, "--eps", eps, "--json")
+    code, out, err = run(capsys, "film", "--ps", ps, "--ld", ld, "--lambda", lam, "--eps", eps, "--json")
     assert code == 0, err
     d = json.loads(out, parse_constant=lambda c: pytest.fail(f"non-strict JSON constant {c}"))
     assert d["valid"] == (eps <= 0.3)
@@ -365,7 +363,7 @@ _FILE_VALUES = ["1e308", "1e300", "1e30", "1e9", "1e6", "1000", "3", "1", "0.01"
 def test_any_design_file_is_answered_strictly_or_refused_naming_a_key_it_changed(capsys, tmp_path_factory, edits):
     edits = dict(edits)
     path = design_file(tmp_path_factory.mktemp("fuzz") / "d.toml", edits)
-    code, out, err, _ = run(capsys, "design", path, "--json")
+    code, out, err = run(capsys, "design", path, "--json")
     assert "Traceback" not in err, (edits, err)
     if code == 0:
         json.loads(out, parse_constant=lambda c: pytest.fail(f"{edits}: non-strict JSON constant {c}"))
@@ -378,8 +376,8 @@ def test_any_design_file_is_answered_strictly_or_refused_naming_a_key_it_changed
 
 
 def test_the_old_film_model_option_still_works_and_says_it_is_old(capsys):
-    code, out, err, _ = run(capsys, "film", "--variant", "printout", "--eps", "0.1", "--json")
+    code, out, err = run(capsys, "film", "--variant", "printout", "--eps", "0.1", "--json")
     assert code == 0, err
     assert "--variant is deprecated" in err and "--film-model" in err
-    new_code, new_out, _, _ = run(capsys, "film", "--film-model", "printout", "--eps", "0.1", "--json")
+    new_code, new_out, _ = run(capsys, "film", "--film-model", "printout", "--eps", "0.1", "--json")
     assert new_code == 0 and new_out == out and '"film_model": "printout"' in out
