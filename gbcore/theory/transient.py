@@ -25,7 +25,7 @@ the same system is integrated in time, nonlinearly:
       \\frac{\\Lambda^2 Q}{72}X_2'' &= F(P) - F_0,\\\\
       \\bar m\\frac{\\Lambda^2 Q}{72}X_1'' + \\frac{\\Lambda\\bar C_p}{12}X_1' + \\bar K_p X_1 &= -(F(P) - F_0),
 
-  with F the film force on the journal ÷ p_aLD (the pressure integral) and F₀ its
+  with F the film force on the journal ÷ :math:`p_a LD` (the pressure integral) and F₀ its
   steady value, which the static load balances; e = (ε₀ + X₂ − X₁, Y₂ − Y₁).
 
 The state (pressures, displacements, velocities) is integrated with scipy's stiff BDF
@@ -122,7 +122,7 @@ class OrbitSystem:
     its departure from the steady solution P₀ (so that the integrator's relative tolerance
     acts on the whirl's pressure field, not on the supply pressure), displacements in
     clearances from the steady equilibrium at ε₀ (sleeve 1, journal 2).  A rigid support
-    (K̄_p = ∞) keeps the sleeve at rest.
+    (K̄p = ∞) keeps the sleeve at rest.
 
     Examples
     --------
@@ -297,7 +297,7 @@ class Orbit:
     sleeve_amplitude : float
         The same for the sleeve.
     min_film : float
-        Smallest film thickness :math:`1 - |e|` reached (H_min in clearances).
+        Smallest film thickness :math:`1 - |e|` reached (:math:`H_{min}` in clearances).
     outcome : str
         "decays", "grows", "limit cycle", "contact" or "failed".
     valid : bool
@@ -422,7 +422,7 @@ def _start_vector(system: OrbitSystem, amplitude: float, start: str):
 def _largest_amplitude(system: OrbitSystem, mode, amplitude: float, contact_film: float) -> float:
     """The largest initial journal amplitude whose linear orbit keeps the film above ``contact_film``.
 
-    The starting orbit of amplitude a is e(φ) = (ε₀, 0) + a·Re(d e^{jφ}) with d the relative
+    The starting orbit of amplitude a is e(φ) = (ε₀, 0) + a·Re(d :math:`e^{jφ}`) with d the relative
     displacement of the mode per unit journal amplitude (a circular whirl of the journal
     for ``start="circular"``); the film is :math:`1 - |e|` at its thinnest.
     """
@@ -493,7 +493,7 @@ def orbit(film: FullFilm, rotor, compressibility: float, periods: float = 50.0, 
     film : gbcore.theory.reynolds_dynamic.FullFilm
         The bearing, its load (ε₀ from the full load balance) and the grid.
     rotor : gbcore.theory.stability.SupportedRotor
-        Q, m̄, K̄_p, C̄_p (eqs 3.2.1-3.2.4); m̄ > 0 unless the support is rigid.
+        Q, m̄, K̄p, C̄p (eqs 3.2.1-3.2.4); m̄ > 0 unless the support is rigid.
     compressibility : float
         Λ (the speed), > 0.
     periods : float
@@ -695,9 +695,9 @@ class OrbitConvergence:
     >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
     >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
     >>> from gbcore.theory.transient import convergence
-    >>> c = convergence(p, rotor, 1.2, 0.2, grids=((24, 6),), rtols=(1e-3,), periods=4.5)
+    >>> c = convergence(p, rotor, 1.2, 0.2, grids=((24, 6),), rtols=(1e-5,), periods=4.5)
     >>> c.grids, c.grid_growth.round(4), c.grid_linear.round(4)
-    (((24, 6),), array([0.0487]), array([0.0463]))
+    (((24, 6),), array([0.0467]), array([0.0463]))
     """
 
     compressibility: float
@@ -728,9 +728,9 @@ def convergence(params, rotor, compressibility: float, load: float, grids=((24, 
     >>> p = FilmParameters(5.0, 1.0, 1.0, line_feed_factor=1.5)      # the design bearing
     >>> rotor = SupportedRotor(524.9, 0.1, 10.0, 10.0)
     >>> from gbcore.theory.transient import convergence
-    >>> c = convergence(p, rotor, 1.2, 0.2, grids=((24, 6),), rtols=(1e-3, 1e-4), periods=4.5)
+    >>> c = convergence(p, rotor, 1.2, 0.2, grids=((24, 6),), rtols=(1e-4, 1e-5), periods=4.5)
     >>> print(c.rtol_growth.round(4), c.grid_linear.round(4))
-    [0.0487 0.0471] [0.0463]
+    [0.0471 0.0467] [0.0463]
     """
     rt_ref = float(min(rtols))
     g_growth, g_lin = [], []
