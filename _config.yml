@@ -37,20 +37,22 @@ sphinx:
   # (numfig off for good: Jupyter Book's LaTeX extension turns it on again on every build; glue_figure: a figure
   # pasted from another page's glued image, the introduction's heat map; module_sections: a module docstring's
   # Examples (and other numpydoc sections) drawn as numpydoc draws a function's, a rubric; skip_deprecated: an old
-  # name kept for old code is no entry of the API reference; see each file)
+  # name kept for old code is no entry of the API reference; signatures: no private parameter, no long value dump;
+  # see each file)
   local_extensions:
     numfig_off: book/_ext
     glue_figure: book/_ext
     module_sections: book/api
     skip_deprecated: book/api
+    signatures: book/api
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true
     # Everything the pages load comes from _vendor/ (npm registry), never a CDN.
     html_static_path: [_vendor, book/_static]
-    # (the API reference's spacing and code size: book/_static/api.css)
-    html_css_files: [api.css]
+    # (the API reference's spacing and code size, printed output wrapped: book/_static/book.css)
+    html_css_files: [book.css]
     mathjax_path: mathjax/tex-mml-chtml.js
     # The widget renderer's standalone bundle (embed.js: 1.8 MB, against 3.5 MB for require.js and embed-amd.js),
     # after a small shim (js/widgets-compat.js) that lets it typeset labels with MathJax 3.  Both deferred (run in
@@ -77,6 +79,8 @@ sphinx:
     # numpydoc sections carry the types), members in source order, no member tables of their own.
     autosummary_generate: false
     autodoc_typehints: none
+    # (a default as written in the source: bearing=DESIGN_BEARING, not the repr of the design bearing)
+    autodoc_preserve_defaults: true
     autodoc_member_order: bysource
     numpydoc_show_class_members: false
     numpydoc_class_members_toctree: false

@@ -105,3 +105,14 @@ def test_a_deprecated_alias_is_no_entry_of_the_reference():
                      (film.plot_variant_eccentricity, film.plot_film_model_eccentricity)):
         assert module.skip_deprecated(None, "function", old.__name__, old, False, {}) is True
         assert module.skip_deprecated(None, "function", new.__name__, new, False, {}) is None
+
+
+def test_signatures_leave_out_private_parameters_and_long_values():
+    """The reference draws no private parameter (``_cache=<factory>``) and no value dump of a long constant."""
+    spec = importlib.util.spec_from_file_location("signatures", ROOT / "book" / "api" / "signatures.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    assert module.public_signature("(params, load=None, grid=ReynoldsGrid(n_theta=48, n_zeta=12), _eps=<factory>, "
+                                   "_lin=<factory>)") == "(params, load=None, grid=ReynoldsGrid(n_theta=48, n_zeta=12))"
+    assert module.public_signature("(a, b='x, _y', *, _c=1)") == "(a, b='x, _y')"
+    assert module.parameters("(f=g(1, (2, 3)), h=[4, 5], s=')')") == ["f=g(1, (2, 3))", "h=[4, 5]", "s=')'"]
