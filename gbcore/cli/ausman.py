@@ -1,8 +1,8 @@
 """``python -m gbcore ausman {steady,zones}``: Appendix II, the 1969 paper (dimensionless groups).
 
 All inputs are the paper's dimensionless groups (nomenclature page of Appendix II; see
-:mod:`gbcore.theory.ausman`): loading parameter F0, Ω/H² (translatory) or Y/H² (conical), mass
-ratio m' or inertia ratio I', stiffness k' or τ', damping c' or ν', gyroscopic ratio I_P/I_R.
+:mod:`gbcore.theory.ausman`): loading parameter F₀, Ω/H² (translatory) or Y/H² (conical), mass
+ratio m' or inertia ratio I', stiffness k' or τ', damping c' or ν', gyroscopic ratio :math:`I_P/I_R`.
 
 Examples
 --------

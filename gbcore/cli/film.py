@@ -1,8 +1,8 @@
 """``python -m gbcore film``: steady load, attitude and the K̄, C̄ matrices of one gas film (dimensionless).
 
-Defaults are the design bearing of section 3.4 (P̄_s = 5, L/D = 1, Λ_s = 1,
-orifice, λ = 1.5, C_D = 1, 10 increments).  ``--eps`` gives ε_0; ``--load``
-instead solves the journal-centre locus for ε_0 at that W̄.  Axes: x along the
+Defaults are the design bearing of section 3.4 (P̄s = 5, L/D = 1, :math:`Λ_s` = 1,
+orifice, λ = 1.5, :math:`C_D` = 1, 10 increments).  ``--eps`` gives ε₀; ``--load``
+instead solves the journal-centre locus for ε₀ at that W̄.  Axes: x along the
 steady line of centres, y 90° ahead in the sense of rotation.  The answer
 carries ``valid`` and ``warnings``: beyond the eccentricity where the
 linearized film is known to be off (:data:`gbcore.theory.film.VALID_ECCENTRICITY`)
@@ -150,11 +150,11 @@ def film_from_options(args):
 
 
 def run(args) -> dict:
-    """The ``film`` subcommand: the steady state and K̄, C̄ of the film at the options' Λ, γ and ε0 (or load).
+    """The ``film`` subcommand: the steady state and K̄, C̄ of the film at the options' Λ, γ and ε₀ (or load).
 
     Examples
     --------
-    With ``--load``, ε0 is solved for:
+    With ``--load``, ε₀ is solved for:
 
     >>> from gbcore.cli.app import build_parser
     >>> out = run(build_parser("film").parse_args(["film", "--lambda", "1", "--load", "0.2"]))

@@ -5,7 +5,7 @@ the rotor, sleeve and support of eqs 3.2.1-3.2.3 (:func:`gbcore.theory.transient
 started on the least stable mode of the linearized system at ``--amplitude`` clearances.
 Film options as for ``film``, rotor and support as for ``threshold`` (defaults: the
 design bearing of section 3.4 on K̄p = C̄p = 10, whose linearized threshold is Λ = 0.979);
-ε0 follows the load ``--load`` by the full steady load balance.  ``--gamma-range`` is
+ε₀ follows the load ``--load`` by the full steady load balance.  ``--gamma-range`` is
 accepted for symmetry with ``threshold`` and not used.  Reports the growth per whirl
 period (positive: the whirl grows), the whirl ratio ν/ω, the final amplitude and whether
 the run is valid; contact of the journal with the bearing ends the run and is reported.

@@ -2,7 +2,7 @@
 
 Film options as for ``film`` (defaults: the design bearing of section 3.4);
 the rotor and support by ``--Q --mass-ratio --kp --cp`` (defaults: Q = 524.9,
-m̄ = 0.1, the printout's K̄p = C̄p = 10); ε0 follows the load ``--load`` at each Λ.
+m̄ = 0.1, the printout's K̄p = C̄p = 10); ε₀ follows the load ``--load`` at each Λ.
 The search resolves every threshold in the window however wide
 (:func:`gbcore.theory.stability.search_thresholds`); a part of the window it
 cannot search or resolve is an error that says where, never "no threshold".
@@ -66,7 +66,7 @@ def add_rotor_arguments(p, with_kp: bool = True) -> None:
 def loaded_film(args, params, lambda_range=None):
     """The film along the speed line at the load of ``--load`` (checked as load W̄ > 0).
 
-    With ``lambda_range``, a load that the film cannot carry anywhere in it (ε0 would exceed
+    With ``lambda_range``, a load that the film cannot carry anywhere in it (ε₀ would exceed
     :data:`gbcore.theory.stability.validity.MAX_CARRIED_ECCENTRICITY` at each of nine speeds spread
     over the window) is refused as a bad ``--load``, naming the film's capacity at the window's top
     speed, instead of a search that finds nothing it can represent.

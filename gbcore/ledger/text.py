@@ -20,7 +20,7 @@ def format_number(x: float, digits: int = 4) -> str:
     """A number as a reader reads it: ``digits`` significant digits, never in e-notation.
 
     A number of 1,000 or more up to a billion is written whole with thousands separators (a speed of
-    36,658 rpm, not 3.666e+04 rpm: rounding it to ``digits`` would only hide digits); a very small or very
+    36,658 rpm, not ``3.666e+04`` rpm: rounding it to ``digits`` would only hide digits); a very small or very
     large one as a power of ten.
 
     Examples

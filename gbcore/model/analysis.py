@@ -2,7 +2,7 @@
 
 :func:`analyse` takes a :class:`gbcore.model.bearing.Bearing` (physical units)
 or its :class:`gbcore.model.bearing.Groups`, forms the film along the speed
-line (ε_0 from the static load at each Λ), finds **every** threshold of
+line (ε₀ from the static load at each Λ), finds **every** threshold of
 translatory whirl in the search window (:func:`gbcore.theory.stability.thresholds`),
 the rigid-body synchronous whirl speeds, and, for an operating speed, whether
 the bearing is stable there and by what margin.  The design calculator, the
@@ -107,7 +107,7 @@ class OperatingVerdict:
     Attributes
     ----------
     speed_rpm, compressibility, eccentricity : float
-        The operating point (rpm, Λ, ε_0).
+        The operating point (rpm, Λ, ε₀).
     stable : bool
         Whether the bearing is stable there (the onsets below it cancelled by as many cessations).
     nearest_threshold_rpm : float or None

@@ -18,15 +18,15 @@ frozen :class:`Groups`, which builds the theory's objects
 =================================  ================================================  ==========
 group (thesis symbol)              definition (SI)                                    source
 =================================  ================================================  ==========
-compressibility number Λ           6 μ ω / p_a (R/C)²                                 nomenclature
-supply pressure ratio P̄_s          p_s / p_a (absolute)                               section 6
-feeding parameter Λ_s              orifice 6 μ N a² √(ℜT)/(p_a C³);                   section 6.1
-                                   inherent 6 μ N d √(ℜT)/(p_a C²)
-load W̄                             W / (p_a L D)                                      section 3.4
-rotor mass Q                       2 m_r p_a C⁵ / (μ² R⁴ L D)                         section 3.4
-mass ratio m̄                       m_b / m_r                                          section 3.4
-support stiffness K̄_p              k_p C / (p_a L D)                                  section 4.1
-support damping C̄_p                2 c_p C³ / (μ R² L D)                              section 4.1
+compressibility number Λ           6 μ ω / :math:`p_a` (R/C)²                        nomenclature
+supply pressure ratio P̄s           :math:`p_s` / :math:`p_a` (absolute)              section 6
+feeding parameter :math:`Λ_s`      orifice 6 μ N a² √(ℜT)/(:math:`p_a` C³);          section 6.1
+                                   inherent 6 μ N d √(ℜT)/(:math:`p_a` C²)
+load W̄                             W / (:math:`p_a` L D)                             section 3.4
+rotor mass Q                       2 :math:`m_r` :math:`p_a` C⁵ / (μ² R⁴ L D)        section 3.4
+mass ratio m̄                       :math:`m_b` / :math:`m_r`                         section 3.4
+support stiffness K̄p               :math:`k_p` C / (:math:`p_a` L D)                 section 4.1
+support damping C̄p                 2 :math:`c_p` C³ / (μ R² L D)                     section 4.1
 =================================  ================================================  ==========
 
 Examples
@@ -113,7 +113,7 @@ class Gas:
     temperature : float
         Supply temperature T, K (> 0); it enters the feeding parameter through √(ℜT).
     ambient_pressure : float
-        p_a, Pa absolute (> 0).
+        :math:`p_a`, Pa absolute (> 0).
     gas_constant : float
         Specific gas constant ℜ, J/(kg K) (287.05 for air).
     name : str
@@ -154,7 +154,7 @@ class Gas:
         return self.temperature - units.ZERO_CELSIUS_K
 
 
-#: the thesis' air: μ = 2.62e-9 reyn (what its printout, O-ring table and section 4.1 imply), 20 °C, 14.7 psi
+#: the thesis' air: μ = 2.62 × 10⁻⁹ reyn (what its printout, O-ring table and section 4.1 imply), 20 °C, 14.7 psi
 AIR = Gas(units.AIR_VISCOSITY_REYN * units.PASCAL_SECOND_PER_REYN, 20.0 + units.ZERO_CELSIUS_K,
           units.AMBIENT_PSI * units.PASCAL_PER_PSI, units.AIR_GAS_CONSTANT_SI,
           "air at 20 °C, μ = 2.62e-9 reyn (the thesis' own viscosity)")
@@ -170,9 +170,9 @@ class Support:
     Attributes
     ----------
     stiffness : float
-        k_p, N/m (>= 0; ``math.inf`` for a rigid support: the sleeve fixed to the housing).
+        :math:`k_p`, N/m (≥ 0; ``math.inf`` for a rigid support: the sleeve fixed to the housing).
     damping : float
-        c_p, N s/m (>= 0).
+        :math:`c_p`, N s/m (≥ 0).
     label : str
         Where the values came from (default: the values themselves).
 
@@ -244,11 +244,11 @@ class Bearing:
     diameter, length, clearance : float
         Journal diameter D, bearing length L and radial clearance C, m (C < D/2).
     rotor_mass : float
-        Rotor mass carried by this bearing m_r, kg (> 0).
+        Rotor mass carried by this bearing :math:`m_r`, kg (> 0).
     sleeve_mass : float
-        Mass of the bearing sleeve (bush) m_b, kg (> 0).
+        Mass of the bearing sleeve (bush) :math:`m_b`, kg (> 0).
     supply_gauge_pressure : float
-        Supply pressure above ambient, Pa (>= 0; 0 is the self-acting bearing).
+        Supply pressure above ambient, Pa (≥ 0; 0 is the self-acting bearing).
     feed : {"orifice", "inherent"}
         Restrictor type: orifice (area π a²) or inherent (curtain area π d h).
     feed_holes : int or None
@@ -256,9 +256,9 @@ class Bearing:
     feed_hole_diameter : float or None
         d, m.
     feeding_parameter : float or None
-        Λ_s given directly (as section 3.4 gives it) instead of from the holes.
+        :math:`Λ_s` given directly (as section 3.4 gives it) instead of from the holes.
     discharge_coefficient : float
-        C_D in (0, 1]; default 1.0 (the ideal restrictor of the design study of section 3.4).  The thesis'
+        :math:`C_D` in (0, 1]; default 1.0 (the ideal restrictor of the design study of section 3.4).  The thesis'
         rig (chapter 6) uses 0.6: give it explicitly for a real restrictor.
     line_feed_factor : float or None
         λ of eq. 2.3.25a; None: the source/sink value from the holes.
@@ -267,7 +267,7 @@ class Bearing:
     gas : Gas
         The gas (default :data:`AIR`, the thesis' air).
     load : float or None
-        Static load per bearing, N (>= 0; None: the rotor's weight m_r g).
+        Static load per bearing, N (≥ 0; None: the rotor's weight :math:`m_r` g).
     speed_rpm, max_speed_rpm : float or None
         Operating speed and top of the threshold search, rpm (the defaults of an analysis).
     film_model : str
@@ -379,7 +379,7 @@ class Bearing:
                   load: float | None = None, viscosity: float | None = None, temperature_c: float = 20.0,
                   ambient_psi: float = units.AMBIENT_PSI, support: Support | None = None, **kw) -> "Bearing":
         """A bearing in the thesis' units: lengths in in, masses in lb, load in lbf, pressures in psi (gauge for
-        the supply, absolute for ambient), viscosity in reyn (default 2.62e-9), temperature in °C.
+        the supply, absolute for ambient), viscosity in reyn (default 2.62 × 10⁻⁹), temperature in °C.
 
         Other keyword arguments (``feed``, ``feed_holes``, ``feeding_parameter``, ``discharge_coefficient``,
         ``line_feed_factor``, ``speed_rpm``, ``film_model``, ``title``, ...) are those of :class:`Bearing`.
@@ -449,11 +449,11 @@ class Bearing:
 
     @property
     def static_load(self) -> float:
-        """The static load per bearing W, N: ``load``, or the rotor's weight m_r g."""
+        """The static load per bearing W, N: ``load``, or the rotor's weight :math:`m_r` g."""
         return self.rotor_mass * units.GRAVITY_SI if self.load is None else self.load
 
     def angular_speed(self, compressibility: float) -> float:
-        """ω in rad/s at compressibility number Λ: ω = Λ p_a C²/(6 μ R²)."""
+        """ω in rad/s at compressibility number Λ: ω = Λ :math:`p_a` C²/(6 μ R²)."""
         lam = check_number("compressibility Λ", compressibility)
         g = self.gas
         return _si.angular_speed(lam, self.radius, self.clearance, g.viscosity, g.ambient_pressure)
@@ -463,7 +463,7 @@ class Bearing:
         return self.angular_speed(compressibility) * 60.0 / (2.0 * math.pi)
 
     def compressibility(self, speed_rpm: float) -> float:
-        """Compressibility number Λ = 6 μ ω/p_a (R/C)² at a speed in rpm (>= 0)."""
+        """Compressibility number Λ = 6 μ ω/:math:`p_a` (R/C)² at a speed in rpm (≥ 0)."""
         omega = check_number("speed_rpm", speed_rpm, high=MAX_SPEED_RPM, unit="rpm") * 2.0 * math.pi / 60.0
         g = self.gas
         return _si.compressibility(omega, self.radius, self.clearance, g.viscosity, g.ambient_pressure)
@@ -471,39 +471,42 @@ class Bearing:
     # ------------------------------------------------------------------ groups
 
     def support_stiffness_parameter(self, stiffness: float) -> float:
-        """K̄_p = k_p C/(p_a L D) for a stiffness in N/m (inf stays inf)."""
+        """K̄p = :math:`k_p` C/(:math:`p_a` L D) for a stiffness in N/m (inf stays inf)."""
         k = check_number("support stiffness k_p", stiffness, allow_inf=True, unit="N/m")
         return _si.support_stiffness(k, self.length, self.diameter, self.clearance, self.gas.ambient_pressure)
 
     def support_damping_parameter(self, damping: float) -> float:
-        """C̄_p = 2 c_p C³/(μ R² L D) for a damping in N s/m."""
+        """C̄p = 2 :math:`c_p` C³/(μ R² L D) for a damping in N s/m."""
         c = check_number("support damping c_p", damping, unit="N s/m")
         return _si.support_damping(c, self.length, self.diameter, self.clearance, self.gas.viscosity)
 
     def support_stiffness_from_parameter(self, kp: float) -> float:
-        """k_p in N/m from K̄_p (the inverse of :meth:`support_stiffness_parameter`)."""
+        """:math:`k_p` in N/m from K̄p (the inverse of :meth:`support_stiffness_parameter`)."""
         return _si.support_stiffness_from_group(check_number("K̄p", kp, allow_inf=True), self.length, self.diameter,
                                                 self.clearance, self.gas.ambient_pressure)
 
     def support_damping_from_parameter(self, cp: float) -> float:
-        """c_p in N s/m from C̄_p (the inverse of :meth:`support_damping_parameter`)."""
+        """:math:`c_p` in N s/m from C̄p (the inverse of :meth:`support_damping_parameter`)."""
         return _si.support_damping_from_group(check_number("C̄p", cp), self.length, self.diameter, self.clearance,
                                               self.gas.viscosity)
 
     def damping_to_stiffness_time(self, cp_over_kp: float) -> float:
-        """The dimensional ratio c_p/k_p in seconds from C̄_p/K̄_p (section 4.1): (C̄_p/K̄_p) μ R²/(2 C² p_a)."""
+        """The dimensional ratio :math:`c_p/k_p` in seconds from C̄p/K̄p (section 4.1):
+        (C̄p/K̄p) μ R²/(2 C² :math:`p_a`).
+        """
         r = check_number("cp_over_kp C̄p/K̄p", cp_over_kp)
         return _si.damping_to_stiffness_time(r, self.radius, self.clearance, self.gas.viscosity,
                                              self.gas.ambient_pressure)
 
     def rotor_mass_from_parameter(self, q: float) -> float:
-        """m_r in kg from Q (the inverse of the rotor-mass group)."""
+        """:math:`m_r` in kg from Q (the inverse of the rotor-mass group)."""
         g = self.gas
         return _si.rotor_mass_from_group(check_positive("Q", q), self.length, self.diameter, self.clearance,
                                          g.viscosity, g.ambient_pressure)
 
     def feeding_parameter_value(self) -> float:
-        """Λ_s: as given, or from the holes (orifice 6μNa²√(ℜT)/(p_aC³), inherent 6μNd√(ℜT)/(p_aC²))."""
+        """:math:`Λ_s`: as given, or from the holes (orifice 6μNa²√(ℜT)/(:math:`p_a` C³),
+        inherent 6μNd√(ℜT)/(:math:`p_a` C²))."""
         if self.feeding_parameter is not None:
             return float(self.feeding_parameter)
         if self.feed_holes is None or self.feed_hole_diameter is None:
@@ -552,26 +555,26 @@ class Groups:
     Attributes
     ----------
     supply_pressure : float
-        P̄_s = p_s/p_a, absolute (>= 1; 1 is the self-acting bearing).
+        P̄s = :math:`p_s`/:math:`p_a`, absolute (≥ 1; 1 is the self-acting bearing).
     length_to_diameter : float
         δ = L/D.
     feeding_parameter : float
-        Λ_s (>= 0).
+        :math:`Λ_s` (≥ 0).
     feed : {"orifice", "inherent"}
     line_feed_factor : float
         λ (eq. 2.3.25a).
     discharge_coefficient : float
-        C_D.
+        :math:`C_D`.
     load : float
-        W̄ = W/(p_a L D) (>= 0; 0 gives ε_0 = 0 at every speed).
+        W̄ = W/(:math:`p_a` L D) (≥ 0; 0 gives ε₀ = 0 at every speed).
     rotor_mass : float
-        Q = 2 m_r p_a C⁵/(μ² R⁴ L D) (> 0).
+        Q = 2 :math:`m_r` :math:`p_a` C⁵/(μ² R⁴ L D) (> 0).
     mass_ratio : float
-        m̄ = m_b/m_r (>= 0).
+        m̄ = :math:`m_b`/:math:`m_r` (≥ 0).
     support_stiffness : float
-        K̄_p (>= 0, inf for a rigid support).
+        K̄p (≥ 0, inf for a rigid support).
     support_damping : float
-        C̄_p (>= 0).
+        C̄p (≥ 0).
     rpm_per_compressibility : float or None
         The speed in rpm at Λ = 1 (N = Λ × this): the one physical number that turns Λ into rpm; None
         for a case given in groups only.
@@ -628,7 +631,7 @@ class Groups:
 
     @property
     def rigid(self) -> bool:
-        """True for a rigid support (K̄_p = ∞)."""
+        """True for a rigid support (K̄p = ∞)."""
         return math.isinf(self.support_stiffness)
 
     def film_parameters(self, film_model="reference", increments: int = 10) -> _film.FilmParameters:
@@ -643,7 +646,7 @@ class Groups:
         return _st.SupportedRotor(self.rotor_mass, self.mass_ratio, self.support_stiffness, self.support_damping)
 
     def loaded_film(self, film_model="reference", increments: int = 10) -> _st.LoadedFilm:
-        """The film along a speed line, ε_0 from the load W̄ at each Λ (ε_0 = 0 for W̄ = 0)."""
+        """The film along a speed line, ε₀ from the load W̄ at each Λ (ε₀ = 0 for W̄ = 0)."""
         params = self.film_parameters(film_model, increments)
         return _st.LoadedFilm(params, load=self.load) if self.load > 0 else _st.LoadedFilm(params, eps0=0.0)
 
@@ -662,7 +665,7 @@ class Groups:
         return self.rpm_per_compressibility
 
     def as_dict(self) -> dict:
-        """The groups by name (K̄_p = ∞ as None), for JSON."""
+        """The groups by name (K̄p = ∞ as None), for JSON."""
         out = {k: getattr(self, k) for k in ("supply_pressure", "feeding_parameter", "line_feed_factor",
                                                "length_to_diameter", "load", "rotor_mass", "mass_ratio",
                                                "support_stiffness", "support_damping", "discharge_coefficient")}

@@ -199,7 +199,7 @@ def parse_bearing(doc: dict, source: str = "") -> Bearing:
     Parameters
     ----------
     doc : dict
-        The document (see the module docstring for the fields).
+        The document (see the module's introduction for the fields).
     source : str
         Name of the file, for the title when the document has none.
 

@@ -5,21 +5,21 @@ with these functions; the inch-lbf functions of :mod:`gbcore.model.units` conver
 their arguments to SI and call them (they compute nothing of their own).  Inputs
 are SI (m, kg, N, Pa, Pa s, rad/s, N/m, N s/m) and already checked by the caller.
 
-=================================  ================================================  ==========
-group (thesis symbol)              definition (SI)                                    source
-=================================  ================================================  ==========
-compressibility number Λ           6 μ ω / p_a (R/C)²                                 nomenclature
-feeding parameter Λ_s              orifice 6 μ N a² √(ℜT)/(p_a C³);                   section 6.1
-                                   inherent 6 μ N d √(ℜT)/(p_a C²)
-load W̄                             W / (p_a L D)                                      section 3.4
-rotor mass Q                       2 m_r p_a C⁵ / (μ² R⁴ L D)                         section 3.4
-support stiffness K̄_p              k_p C / (p_a L D)                                  section 4.1
-support damping C̄_p                2 c_p C³ / (μ R² L D)                              section 4.1
-=================================  ================================================  ==========
+=================================  ================================================  ============
+group (thesis symbol)              definition (SI)                                   source
+=================================  ================================================  ============
+compressibility number Λ           :math:`6 μ ω / p_a (R/C)^2`                       nomenclature
+feeding parameter :math:`Λ_s`      orifice :math:`6 μ N a^2 √(ℜT)/(p_a C^3)`;        section 6.1
+                                   inherent :math:`6 μ N d √(ℜT)/(p_a C^2)`
+load W̄                             :math:`W / (p_a L D)`                             section 3.4
+rotor mass Q                       :math:`2 m_r p_a C^5 / (μ^2 R^4 L D)`             section 3.4
+support stiffness K̄p               :math:`k_p C / (p_a L D)`                         section 4.1
+support damping C̄p                 :math:`2 c_p C^3 / (μ R^2 L D)`                   section 4.1
+=================================  ================================================  ============
 
 For example:
 
-The thesis' rig (R = 0.5 in, C = 0.0013 in, μ = 2.62e-9 reyn, p_a = 14.7 psi) at 60,365 rpm is Λ = 1:
+The thesis' rig (R = 0.5 in, C = 0.0013 in, μ = 2.62 × 10⁻⁹ reyn, :math:`p_a` = 14.7 psi) at 60,365 rpm is Λ = 1:
 
 >>> import math
 >>> R, C, mu, pa = 0.0127, 3.302e-5, 1.8064e-5, 101352.9
@@ -46,7 +46,7 @@ __all__ = ["compressibility", "angular_speed", "load", "rotor_mass", "rotor_mass
 
 
 def compressibility(omega, radius, clearance, viscosity, ambient_pressure):
-    """Λ = 6 μ ω/p_a (R/C)² (nomenclature) at the journal speed ω, rad/s.
+    """:math:`Λ = 6 μ ω/p_a (R/C)^2` (nomenclature) at the journal speed ω, rad/s.
 
     Examples
     --------
@@ -57,7 +57,7 @@ def compressibility(omega, radius, clearance, viscosity, ambient_pressure):
 
 
 def angular_speed(lam, radius, clearance, viscosity, ambient_pressure):
-    """ω in rad/s at Λ: ω = Λ p_a C²/(6 μ R²), the inverse of :func:`compressibility`.
+    """ω in rad/s at Λ: :math:`ω = Λ p_a C^2/(6 μ R^2)`, the inverse of :func:`compressibility`.
 
     Examples
     --------
@@ -68,7 +68,7 @@ def angular_speed(lam, radius, clearance, viscosity, ambient_pressure):
 
 
 def load(force, length, diameter, ambient_pressure):
-    """W̄ = W/(p_a L D) (section 3.4).
+    """W̄ = :math:`W/(p_a L D)` (section 3.4).
 
     Examples
     --------
@@ -79,8 +79,8 @@ def load(force, length, diameter, ambient_pressure):
 
 
 def rotor_mass(mass, length, diameter, clearance, viscosity, ambient_pressure):
-    """Q = 2 m_r p_a C⁵/(μ² R⁴ L D) (section 3.4); equivalently 72 m_r C ω²/(Λ² p_a L D), the mass term
-    γ²Λ²Q/72 of eq. 3.2.4.
+    """Q = :math:`2 m_r p_a C^5/(μ^2 R^4 L D)` (section 3.4); equivalently :math:`72 m_r C ω^2/(Λ^2 p_a L D)`, the
+    mass term γ²Λ²Q/72 of eq. 3.2.4.
 
     Examples
     --------
@@ -92,7 +92,7 @@ def rotor_mass(mass, length, diameter, clearance, viscosity, ambient_pressure):
 
 
 def rotor_mass_from_group(q, length, diameter, clearance, viscosity, ambient_pressure):
-    """m_r from Q, the inverse of :func:`rotor_mass`.
+    """:math:`m_r` from Q, the inverse of :func:`rotor_mass`.
 
     Examples
     --------
@@ -104,7 +104,7 @@ def rotor_mass_from_group(q, length, diameter, clearance, viscosity, ambient_pre
 
 
 def support_stiffness(stiffness, length, diameter, clearance, ambient_pressure):
-    """K̄_p = k_p C/(p_a L D) (section 4.1); infinity (a rigid support) stays infinity.
+    """K̄p = :math:`k_p C/(p_a L D)` (section 4.1); infinity (a rigid support) stays infinity.
 
     Examples
     --------
@@ -117,7 +117,7 @@ def support_stiffness(stiffness, length, diameter, clearance, ambient_pressure):
 
 
 def support_stiffness_from_group(kp, length, diameter, clearance, ambient_pressure):
-    """k_p from K̄_p, the inverse of :func:`support_stiffness`.
+    """:math:`k_p` from K̄p, the inverse of :func:`support_stiffness`.
 
     Examples
     --------
@@ -128,8 +128,8 @@ def support_stiffness_from_group(kp, length, diameter, clearance, ambient_pressu
 
 
 def support_damping(damping, length, diameter, clearance, viscosity):
-    """C̄_p = 2 c_p C³/(μ R² L D) (section 4.1); equivalently 12 c_p C ω/(Λ p_a L D), the term jγΛC̄_p/12
-    of eq. 3.2.4.
+    """C̄p = :math:`2 c_p C^3/(μ R^2 L D)` (section 4.1); equivalently :math:`12 c_p C ω/(Λ p_a L D)`, the term
+    jγΛC̄p/12 of eq. 3.2.4.
 
     Examples
     --------
@@ -141,7 +141,7 @@ def support_damping(damping, length, diameter, clearance, viscosity):
 
 
 def support_damping_from_group(cp, length, diameter, clearance, viscosity):
-    """c_p from C̄_p, the inverse of :func:`support_damping`.
+    """:math:`c_p` from C̄p, the inverse of :func:`support_damping`.
 
     Examples
     --------
@@ -153,7 +153,7 @@ def support_damping_from_group(cp, length, diameter, clearance, viscosity):
 
 
 def damping_to_stiffness_time(cp_over_kp, radius, clearance, viscosity, ambient_pressure):
-    """c_p/k_p in seconds from C̄_p/K̄_p (section 4.1): (C̄_p/K̄_p) μ R²/(2 C² p_a).
+    """:math:`c_p/k_p` in seconds from C̄p/K̄p (section 4.1): (C̄p/K̄p) :math:`μ R^2/(2 C^2 p_a)`.
 
     Examples
     --------
@@ -164,8 +164,8 @@ def damping_to_stiffness_time(cp_over_kp, radius, clearance, viscosity, ambient_
 
 
 def feeding_parameter(kind, holes, hole_diameter, clearance, viscosity, ambient_pressure, sqrt_rt):
-    """Λ_s (nomenclature, section 6.1): orifice 6 μ N a² √(ℜT)/(p_a C³) (a the hole radius), inherent
-    6 μ N d √(ℜT)/(p_a C²) (curtain area π d h); ``sqrt_rt`` is √(ℜT), m/s.
+    """:math:`Λ_s` (nomenclature, section 6.1): orifice :math:`6 μ N a^2 √(ℜT)/(p_a C^3)` (a the hole radius),
+    inherent :math:`6 μ N d √(ℜT)/(p_a C^2)` (curtain area π d h); ``sqrt_rt`` is √(ℜT), m/s.
 
     Examples
     --------
@@ -178,7 +178,7 @@ def feeding_parameter(kind, holes, hole_diameter, clearance, viscosity, ambient_
 
 
 def film_stiffness(coefficient, length, diameter, clearance, ambient_pressure):
-    """Film stiffness k from the dimensionless K̄ = k C/(p_a L D) (eqs 2.3.29-2.3.36).
+    """Film stiffness k from the dimensionless K̄ = :math:`k C/(p_a L D)` (eqs 2.3.29-2.3.36).
 
     Examples
     --------
@@ -189,7 +189,7 @@ def film_stiffness(coefficient, length, diameter, clearance, ambient_pressure):
 
 
 def film_damping(coefficient, lam, length, diameter, clearance, viscosity):
-    """Film damping c from C̄ = c C ω/(p_a L D) at Λ: c = 6 μ R² L D C̄/(Λ C³).
+    """Film damping c from C̄ = :math:`c C ω/(p_a L D)` at Λ: c = 6 μ R² L D C̄/(Λ C³).
 
     Examples
     --------

@@ -3,7 +3,7 @@
 * the O-ring properties the thesis measured (:class:`ORingProperties`): the table
   of section 6.1 (:data:`ORING_TABLE`) and the 60° Viton values of section 6.3
   (:data:`VITON_60`), looked up by :func:`oring`; each gives the dimensionless
-  support K̄_p, C̄_p of a bearing through :mod:`gbcore.model.units`;
+  support K̄p, C̄p of a bearing through :mod:`gbcore.model.units`;
 * support models as functions of frequency (:class:`ViscousSupport`,
   :class:`HystereticSupport`, :class:`PowerLawSupport`) and the frequency law
   :class:`PowerLaw` (:func:`fit_power_law`).
@@ -86,12 +86,12 @@ class ORingProperties:
 
     def support_stiffness(self, bearing: "Bearing",
                           n_rings: int = ORINGS_PER_BEARING) -> float:
-        """Dimensionless support stiffness K̄_p of ``n_rings`` O-rings in parallel."""
+        """Dimensionless support stiffness K̄p of ``n_rings`` O-rings in parallel."""
         return bearing.support_stiffness_parameter(units.si_from_lbf_per_in(n_rings * self.stiffness_lbf_in))
 
     def support_damping(self, bearing: "Bearing",
                         n_rings: int = ORINGS_PER_BEARING) -> float:
-        """Dimensionless support damping C̄_p of ``n_rings`` O-rings in parallel."""
+        """Dimensionless support damping C̄p of ``n_rings`` O-rings in parallel."""
         return bearing.support_damping_parameter(units.si_from_lbf_s_per_in(n_rings * self.damping_lbf_s_in))
 
     def loss_factor(self) -> float:
@@ -99,7 +99,7 @@ class ORingProperties:
         return loss_factor(self.stiffness_lbf_in, self.damping_lbf_s_in, self.frequency_hz)
 
     def damping_to_stiffness_s(self) -> float:
-        """Ratio c/k in seconds (the quantity section 4.1 compares with 0.9-5.6e-4 s)."""
+        """Ratio c/k in seconds (the quantity section 4.1 compares with 0.9 × 10⁻⁴ to 5.6 × 10⁻⁴ s)."""
         return self.damping_lbf_s_in / self.stiffness_lbf_in
 
 
@@ -114,7 +114,7 @@ ORING_TABLE: dict[str, ORingProperties] = {
 }
 
 #: 60° Viton, section 6.3: stiffness "clearly comparable with that of the 75° Nitrile"
-#: (so 15,800 lbf/in, K̄_p = 2.80), damping 11.6 lbf s/in at 250 c/s, C̄_p = 156.
+#: (so 15,800 lbf/in, K̄p = 2.80), damping 11.6 lbf s/in at 250 c/s, C̄p = 156.
 VITON_60 = ORingProperties("viton 60", 250.0, 15800.0, 11.6, 2.80, 156.0, "thesis section 6.3")
 
 
@@ -144,9 +144,9 @@ def oring(material: str) -> ORingProperties:
 def support_parameters(stiffness_lbf_in: float, damping_lbf_s_in: float,
                        bearing: "Bearing",
                        n_rings: int = ORINGS_PER_BEARING) -> tuple[float, float]:
-    """Dimensionless support (K̄_p, C̄_p) of ``n_rings`` identical O-rings in parallel.
+    """Dimensionless support (K̄p, C̄p) of ``n_rings`` identical O-rings in parallel.
 
-    K̄_p = n k C/(p_a L D) and C̄_p = 2 n c C³/(μ R² L D) (section 4.1), formed by
+    K̄p = n k C/(:math:`p_a` L D) and C̄p = 2 n c C³/(μ R² L D) (section 4.1), formed by
     :func:`gbcore.model.units.support_stiffness_parameter` and
     :func:`gbcore.model.units.support_damping_parameter` with the bearing's data
     (the rig's is :data:`gbcore.thesis.cases.RIG_BEARING`).
@@ -205,7 +205,7 @@ def springpot_exponent(loss_factor_value: float) -> float:
 
     Examples
     --------
-    The 75° Nitrile ring's loss factor, 0.382 at 155 c/s, allows a stiffness rising about as f^0.23:
+    The 75° Nitrile ring's loss factor, 0.382 at 155 c/s, allows a stiffness rising about as :math:`f^{0.23}`:
 
     >>> round(springpot_exponent(0.382), 3)
     0.232
@@ -241,11 +241,11 @@ class SupportModel(Protocol):
 
 @dataclass(frozen=True)
 class PowerLaw:
-    """A power law y(f) = value (f/reference_hz)^exponent (units of ``value``; f in c/s).
+    """A power law y(f) = ``value`` × (f/``reference_hz``) to the power ``exponent`` (units of ``value``; f in c/s).
 
     Examples
     --------
-    A stiffness of 15,000 lbf/in at 200 c/s, rising as f^0.3:
+    A stiffness of 15,000 lbf/in at 200 c/s, rising as :math:`f^{0.3}`:
 
     >>> import numpy as np
     >>> law = PowerLaw(200.0, 15000.0, 0.3)
@@ -328,7 +328,7 @@ class PowerLawSupport:
 
     Examples
     --------
-    Stiffness rising as f^0.3 and damping falling as f^-0.5 about 200 c/s:
+    Stiffness rising as :math:`f^{0.3}` and damping falling as :math:`f^{-0.5}` about 200 c/s:
 
     >>> import numpy as np
     >>> s = PowerLawSupport(PowerLaw(200.0, 15000.0, 0.3), PowerLaw(200.0, 10.0, -0.5))
@@ -347,14 +347,14 @@ class PowerLawSupport:
 
 
 def fit_power_law(frequency_hz, values, reference_hz: float | None = None) -> tuple[PowerLaw, int]:
-    """Least-squares fit of ln y = ln y_ref + n ln(f/f_ref); returns the law and its residual dof.
+    """Least-squares fit of ln y = ln :math:`y_{ref}` + n ln(f/:math:`f_{ref}`); returns the law and its residual dof.
 
     Parameters
     ----------
     frequency_hz, values : array_like
         At least two points at two distinct frequencies (c/s); values > 0.
     reference_hz : float, optional
-        f_ref (default: geometric mean of the frequencies).
+        :math:`f_{ref}` (default: geometric mean of the frequencies).
 
     Returns
     -------
@@ -364,7 +364,7 @@ def fit_power_law(frequency_hz, values, reference_hz: float | None = None) -> tu
 
     Examples
     --------
-    Three stiffnesses that follow f^0.3 exactly:
+    Three stiffnesses that follow :math:`f^{0.3}` exactly:
 
     >>> import numpy as np
     >>> f = np.array([100.0, 200.0, 400.0])

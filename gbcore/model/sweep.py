@@ -125,7 +125,7 @@ def _point(bearing: Bearing, quantity: str, value) -> Bearing:
 
 
 def sweep(bearing: Bearing, speed_rpm: float | None = None, **quantity) -> Sweep:
-    """The bearing analysed at each value of one quantity (see the module docstring).
+    """The bearing analysed at each value of one quantity (see the module's introduction).
 
     Parameters
     ----------

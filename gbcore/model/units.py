@@ -1,7 +1,8 @@
 """The thesis' inch-lbf-s units: conversions to SI, and the groups from inch data (through SI).
 
 The groups are computed in one place, in SI (:mod:`gbcore.model.groups_si`); the
-functions here check their inch arguments, convert them and call it.  Everything else in ``gbcore`` is dimensionless.  The thesis works in the
+functions here check their inch arguments, convert them and call it.  Everything else
+in ``gbcore`` is dimensionless.  The thesis works in the
 inch-pound-force-second system, and so do the functions here unless their name
 ends in ``_si``: lengths in inches (in), forces in pound-force (lbf), masses
 given as *weights* in lbf (converted with standard gravity), pressures in
@@ -13,19 +14,19 @@ thesis prints (see the book's chapter 2 and the nomenclature page):
 ================================  ======================================================
 group (thesis symbol)             definition
 ================================  ======================================================
-compressibility number (Λ)        Λ = 6 μ ω / p_a · (R/C)²                     (nomenclature)
-rotor mass parameter (Q)          Q = 2 m_r p_a C⁵ / (μ² R⁴ L D)               (section 3.4)
-load parameter (W̄)                W̄ = W / (p_a L D)                             (section 3.4)
-support stiffness (K̄_p)           K̄_p = k_p C / (p_a L D)                       (section 4.1)
-support damping (C̄_p)             C̄_p = 2 c_p C³ / (μ R² L D)                   (section 4.1)
-supply pressure ratio (P̄_s)       P̄_s = p_s / p_a = (p_gauge + p_a) / p_a       (section 6)
-feeding parameter (Λ_s)           orifice: 6 μ N a² √(ℜT) / (p_a C³);
-                                  inherent: 6 μ N d √(ℜT) / (p_a C²)           (section 6.1)
+compressibility number (Λ)        Λ = 6 μ ω / :math:`p_a` · (R/C)²                (nomenclature)
+rotor mass parameter (Q)          Q = 2 :math:`m_r p_a` C⁵ / (μ² R⁴ L D)          (section 3.4)
+load parameter (W̄)                W̄ = W / (:math:`p_a` L D)                       (section 3.4)
+support stiffness (K̄p)            K̄p = :math:`k_p` C / (:math:`p_a` L D)          (section 4.1)
+support damping (C̄p)              C̄p = 2 :math:`c_p` C³ / (μ R² L D)              (section 4.1)
+supply pressure ratio (P̄s)        P̄s = :math:`p_s/p_a = (p_{gauge} + p_a)/p_a`    (section 6)
+feeding parameter (:math:`Λ_s`)   orifice: 6 μ N a² √(ℜT) / (:math:`p_a` C³);
+                                  inherent: 6 μ N d √(ℜT) / (:math:`p_a` C²)      (section 6.1)
 ================================  ======================================================
 
 Four independent thesis numbers (Q = 524.9 of the printout, the O-ring table,
 "15 per cent of critical" and the c/k ratios of section 4.1) agree on one air
-viscosity, :data:`AIR_VISCOSITY_REYN` = 2.62e-9 reyn, which is the default.
+viscosity, :data:`AIR_VISCOSITY_REYN` = 2.62 × 10⁻⁹ reyn, which is the default.
 
 Examples
 --------
@@ -87,7 +88,7 @@ def _finite_values(name: str, value):
 # --------------------------------------------------------------------------- speed
 
 def angular_speed_from_rpm(speed_rpm: float) -> float:
-    """Angular speed ω in rad/s from a speed in rev/min (rpm >= 0).
+    """Angular speed ω in rad/s from a speed in rev/min (rpm ≥ 0).
 
     Examples
     --------
@@ -100,18 +101,18 @@ def angular_speed_from_rpm(speed_rpm: float) -> float:
 def compressibility_number(speed_rpm: float, radius_in: float, clearance_in: float,
                            viscosity_reyn: float = AIR_VISCOSITY_REYN,
                            ambient_psi: float = AMBIENT_PSI) -> float:
-    """Compressibility (bearing) number Λ = 6 μ ω / p_a (R/C)² (thesis nomenclature).
+    """Compressibility (bearing) number Λ = 6 μ ω / :math:`p_a` (R/C)² (thesis nomenclature).
 
     Parameters
     ----------
     speed_rpm : float
-        Journal speed, rpm (>= 0).
+        Journal speed, rpm (≥ 0).
     radius_in, clearance_in : float
         Journal radius R and radial clearance C, in.
     viscosity_reyn : float
         Gas viscosity μ, reyn (lbf s/in²).
     ambient_psi : float
-        Ambient pressure p_a, psi (absolute).
+        Ambient pressure :math:`p_a`, psi (absolute).
 
     Examples
     --------
@@ -132,7 +133,7 @@ def speed_rpm_from_compressibility(compressibility: float, radius_in: float, cle
                                    ambient_psi: float = AMBIENT_PSI) -> float:
     """Speed in rpm at compressibility number Λ; the inverse of :func:`compressibility_number`.
 
-    N = (60 / 2π) Λ p_a C² / (6 μ R²)   (thesis chapter 6).
+    N = (60 / 2π) Λ :math:`p_a` C² / (6 μ R²)   (thesis chapter 6).
 
     Examples
     --------
@@ -165,11 +166,11 @@ def mass_from_weight(weight_lbf: float) -> float:
 def rotor_mass_parameter(rotor_weight_lbf: float, length_in: float, diameter_in: float,
                          clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN,
                          ambient_psi: float = AMBIENT_PSI) -> float:
-    """Dimensionless rotor mass per bearing, Q = 2 m_r p_a C⁵ / (μ² R⁴ L D) (thesis Q, section 3.4).
+    """Dimensionless rotor mass per bearing, Q = 2 :math:`m_r p_a` C⁵ / (μ² R⁴ L D) (thesis Q, section 3.4).
 
-    Equivalently Q = 72 m_r C ω² / (Λ² p_a L D), which is how the mass term
+    Equivalently Q = 72 :math:`m_r` C ω² / (Λ² :math:`p_a` L D), which is how the mass term
     γ²Λ²Q/72 of eq. 3.2.4 arises.  ``rotor_weight_lbf`` is the rotor weight
-    carried by one bearing, lbf; lengths in in; viscosity in reyn; p_a in psi.
+    carried by one bearing, lbf; lengths in in; viscosity in reyn; :math:`p_a` in psi.
 
     Examples
     --------
@@ -188,7 +189,7 @@ def rotor_mass_parameter(rotor_weight_lbf: float, length_in: float, diameter_in:
 
 def load_parameter(load_lbf: float, length_in: float, diameter_in: float,
                    ambient_psi: float = AMBIENT_PSI) -> float:
-    """Dimensionless load per bearing W̄ = W / (p_a L D) (thesis W̄, section 3.4). Load in lbf, lengths in in.
+    """Dimensionless load per bearing W̄ = W / (:math:`p_a` L D) (thesis W̄, section 3.4). Load in lbf, lengths in in.
 
     Examples
     --------
@@ -203,7 +204,7 @@ def load_parameter(load_lbf: float, length_in: float, diameter_in: float,
 
 
 def mass_ratio(bearing_weight_lbf: float, rotor_weight_lbf: float) -> float:
-    """Mass ratio m_b / m_r (thesis m̄), both weights per bearing in lbf.
+    """Mass ratio :math:`m_b/m_r` (thesis m̄), both weights per bearing in lbf.
 
     Examples
     --------
@@ -218,7 +219,7 @@ def mass_ratio(bearing_weight_lbf: float, rotor_weight_lbf: float) -> float:
 
 def support_stiffness_parameter(stiffness_lbf_in: float, length_in: float, diameter_in: float,
                                 clearance_in: float, ambient_psi: float = AMBIENT_PSI) -> float:
-    """Dimensionless support stiffness K̄_p = k_p C / (p_a L D) (thesis K̄_p, section 4.1).
+    """Dimensionless support stiffness K̄p = :math:`k_p` C / (:math:`p_a` L D) (thesis K̄p, section 4.1).
 
     ``stiffness_lbf_in`` is the total radial stiffness of the support of one
     bearing (both O-rings), lbf/in.
@@ -239,10 +240,10 @@ def support_stiffness_parameter(stiffness_lbf_in: float, length_in: float, diame
 
 def support_damping_parameter(damping_lbf_s_in: float, length_in: float, diameter_in: float,
                               clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN) -> float:
-    """Dimensionless support damping C̄_p = 2 c_p C³ / (μ R² L D) (thesis C̄_p, section 4.1).
+    """Dimensionless support damping C̄p = 2 :math:`c_p` C³ / (μ R² L D) (thesis C̄p, section 4.1).
 
-    Equivalently C̄_p = 12 c_p C ω / (Λ p_a L D), which gives the term
-    jγΛC̄_p/12 of eq. 3.2.4.  ``damping_lbf_s_in`` is the total viscous damping of
+    Equivalently C̄p = 12 :math:`c_p` C ω / (Λ :math:`p_a` L D), which gives the term
+    jγΛC̄p/12 of eq. 3.2.4.  ``damping_lbf_s_in`` is the total viscous damping of
     the support of one bearing, lbf s/in.
 
     Examples
@@ -261,7 +262,7 @@ def support_damping_parameter(damping_lbf_s_in: float, length_in: float, diamete
 
 def support_stiffness_from_parameter(kp: float, length_in: float, diameter_in: float,
                                      clearance_in: float, ambient_psi: float = AMBIENT_PSI) -> float:
-    """Support stiffness in lbf/in from K̄_p; inverse of :func:`support_stiffness_parameter`.
+    """Support stiffness in lbf/in from K̄p; inverse of :func:`support_stiffness_parameter`.
 
     Examples
     --------
@@ -279,7 +280,7 @@ def support_stiffness_from_parameter(kp: float, length_in: float, diameter_in: f
 
 def support_damping_from_parameter(cp: float, length_in: float, diameter_in: float,
                                    clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN) -> float:
-    """Support damping in lbf s/in from C̄_p; inverse of :func:`support_damping_parameter`.
+    """Support damping in lbf s/in from C̄p; inverse of :func:`support_damping_parameter`.
 
     Examples
     --------
@@ -298,9 +299,9 @@ def support_damping_from_parameter(cp: float, length_in: float, diameter_in: flo
 def damping_to_stiffness_time(cp_over_kp: float, radius_in: float, clearance_in: float,
                               viscosity_reyn: float = AIR_VISCOSITY_REYN,
                               ambient_psi: float = AMBIENT_PSI) -> float:
-    """Dimensional ratio c_p/k_p in seconds from the dimensionless ratio C̄_p/K̄_p (section 4.1).
+    """Dimensional ratio :math:`c_p/k_p` in seconds from the dimensionless ratio C̄p/K̄p (section 4.1).
 
-    c/k = (C̄_p/K̄_p) μ R² / (2 C² p_a).
+    c/k = (C̄p/K̄p) μ R² / (2 C² :math:`p_a`).
 
     Examples
     --------
@@ -320,8 +321,8 @@ def support_damping_fraction_of_critical(kp: float, cp: float, rotor_mass_param:
     """Support damping as a fraction of the critical rate of the rotor mass on the support (section 4.1).
 
     In the dimensionless equations of motion (3.2.4) the support contributes
-    K̄_p + jγΛC̄_p/12 and the rotor inertia γ²Λ²Q/72; the critical damping of
-    that oscillator gives ζ = (C̄_p/12) / (2 √(K̄_p Q / 72)).
+    K̄p + jγΛC̄p/12 and the rotor inertia γ²Λ²Q/72; the critical damping of
+    that oscillator gives ζ = (C̄p/12) / (2 √(K̄p Q / 72)).
 
     Examples
     --------
@@ -339,11 +340,11 @@ def support_damping_fraction_of_critical(kp: float, cp: float, rotor_mass_param:
 def angular_speed_from_compressibility(compressibility: float, radius_in: float, clearance_in: float,
                                        viscosity_reyn: float = AIR_VISCOSITY_REYN,
                                        ambient_psi: float = AMBIENT_PSI) -> float:
-    """Journal angular speed ω in rad/s at compressibility number Λ: ω = Λ p_a C² / (6 μ R²).
+    """Journal angular speed ω in rad/s at compressibility number Λ: ω = Λ :math:`p_a` C² / (6 μ R²).
 
     The inverse of :func:`compressibility_number` in rad/s (not rpm).  This is the
     time scale of Λ: the dimensionless time of eq. 3.2.4 is τ = ωt.  Lengths in in,
-    viscosity in reyn, p_a in psi.
+    viscosity in reyn, :math:`p_a` in psi.
 
     Examples
     --------
@@ -362,10 +363,10 @@ def angular_speed_from_compressibility(compressibility: float, radius_in: float,
 def rotor_mass_from_parameter(rotor_mass_param: float, length_in: float, diameter_in: float,
                               clearance_in: float, viscosity_reyn: float = AIR_VISCOSITY_REYN,
                               ambient_psi: float = AMBIENT_PSI) -> float:
-    """Rotor mass per bearing m_r in lbf s²/in from Q; inverse of :func:`rotor_mass_parameter`.
+    """Rotor mass per bearing :math:`m_r` in lbf s²/in from Q; inverse of :func:`rotor_mass_parameter`.
 
-    m_r = Q μ² R⁴ L D / (2 p_a C⁵)  (section 3.4).  Lengths in in, viscosity in
-    reyn, p_a in psi.
+    :math:`m_r` = Q μ² R⁴ L D / (2 :math:`p_a` C⁵)  (section 3.4).  Lengths in in, viscosity in
+    reyn, :math:`p_a` in psi.
 
     Examples
     --------
@@ -384,11 +385,11 @@ def rotor_mass_from_parameter(rotor_mass_param: float, length_in: float, diamete
 
 def film_stiffness_from_coefficient(stiffness_coefficient, length_in: float, diameter_in: float,
                                     clearance_in: float, ambient_psi: float = AMBIENT_PSI):
-    """Film stiffness k in lbf/in from the dimensionless K̄ = k C/(p_a L D) (eqs 2.3.29-2.3.36).
+    """Film stiffness k in lbf/in from the dimensionless K̄ = k C/(:math:`p_a` L D) (eqs 2.3.29-2.3.36).
 
     Any sign (cross-coupled terms are negative as often as not); a float or a
     numpy array (e.g. the 2×2 matrix of :func:`gbcore.theory.film.dynamic_coefficients`).
-    Lengths in in, p_a in psi.
+    Lengths in in, :math:`p_a` in psi.
 
     Examples
     --------
@@ -407,12 +408,12 @@ def film_stiffness_from_coefficient(stiffness_coefficient, length_in: float, dia
 def film_damping_from_coefficient(damping_coefficient, compressibility: float, length_in: float,
                                   diameter_in: float, clearance_in: float,
                                   viscosity_reyn: float = AIR_VISCOSITY_REYN):
-    """Film damping c in lbf s/in from the dimensionless C̄ = c C ω/(p_a L D) at compressibility number Λ.
+    """Film damping c in lbf s/in from the dimensionless C̄ = c C ω/(:math:`p_a` L D) at compressibility number Λ.
 
     With ω from :func:`angular_speed_from_compressibility`,
-    c = C̄ p_a L D/(C ω) = 6 μ R² L D C̄ / (Λ C³): the same C̄ means less damping
-    at a higher speed.  (The support's C̄_p is normalised without ω; a film C̄
-    acts like a support C̄_p = 12 C̄/Λ, cf. eq. 3.2.4.)  Any sign; a float or a
+    c = C̄ :math:`p_a` L D/(C ω) = 6 μ R² L D C̄ / (Λ C³): the same C̄ means less damping
+    at a higher speed.  (The support's C̄p is normalised without ω; a film C̄
+    acts like a support C̄p = 12 C̄/Λ, cf. eq. 3.2.4.)  Any sign; a float or a
     numpy array.  Lengths in in, viscosity in reyn; Λ > 0.
 
     Examples
@@ -466,7 +467,7 @@ def kg_from_lbf_s2_per_in(mass_lbf_s2_in: float) -> float:
 # --------------------------------------------------------------------------- pressures and feeding
 
 def supply_pressure_ratio(gauge_psi: float, ambient_psi: float = AMBIENT_PSI) -> float:
-    """Supply pressure ratio P̄_s = (p_gauge + p_a) / p_a from a gauge pressure in psig (chapter 6).
+    """Supply pressure ratio P̄s = :math:`(p_{gauge} + p_a)/p_a` from a gauge pressure in psig (chapter 6).
 
     Examples
     --------
@@ -479,7 +480,7 @@ def supply_pressure_ratio(gauge_psi: float, ambient_psi: float = AMBIENT_PSI) ->
 
 
 def gauge_psi_from_ratio(ratio: float, ambient_psi: float = AMBIENT_PSI) -> float:
-    """Gauge pressure in psig from the supply pressure ratio P̄_s (>= 1).
+    """Gauge pressure in psig from the supply pressure ratio P̄s (≥ 1).
 
     Examples
     --------
@@ -509,12 +510,12 @@ def sqrt_gas_constant_temperature(temperature_c: float = 20.0,
 def feeding_parameter(kind: str, n_holes: int, hole_diameter_in: float, clearance_in: float,
                       temperature_c: float = 20.0, viscosity_reyn: float = AIR_VISCOSITY_REYN,
                       ambient_psi: float = AMBIENT_PSI) -> float:
-    """Feeding parameter Λ_s of the restrictors (thesis nomenclature and section 6.1).
+    """Feeding parameter :math:`Λ_s` of the restrictors (thesis nomenclature and section 6.1).
 
-    orifice:  Λ_s = 6 μ N a² √(ℜT) / (p_a C³), a = hole radius;
-    inherent: Λ_s = 6 μ N d √(ℜT) / (p_a C²), d = hole diameter (curtain area π d h).
+    orifice:  :math:`Λ_s` = 6 μ N a² √(ℜT) / (:math:`p_a` C³), a = hole radius;
+    inherent: :math:`Λ_s` = 6 μ N d √(ℜT) / (:math:`p_a` C²), d = hole diameter (curtain area π d h).
 
-    ``kind`` is ``"orifice"`` or ``"inherent"``; lengths in in, viscosity in reyn, p_a in psi.
+    ``kind`` is ``"orifice"`` or ``"inherent"``; lengths in in, viscosity in reyn, :math:`p_a` in psi.
 
     Examples
     --------
@@ -639,8 +640,8 @@ WATT_PER_IN_LBF_PER_S = NEWTON_PER_LBF * METRE_PER_INCH
 def air_viscosity_reyn(temperature_c: float) -> float:
     """Viscosity of air in reyn (lbf s/in²) at ``temperature_c`` °C, by Sutherland's law.
 
-    μ = μ_ref (T/T_ref)^{3/2} (T_ref + S)/(T + S) with μ_ref = 1.716e-5 Pa s at
-    T_ref = 273.15 K and S = 110.4 K.  At 20 °C this gives 2.63e-9 reyn, within
+    :math:`μ = μ_{ref} (T/T_{ref})^{3/2} (T_{ref} + S)/(T + S)` with :math:`μ_{ref}` = 1.716 × 10⁻⁵ Pa s
+    at :math:`T_{ref}` = 273.15 K and S = 110.4 K.  At 20 °C this gives 2.63 × 10⁻⁹ reyn, within
     0.4 % of :data:`AIR_VISCOSITY_REYN`, the value the thesis' own numbers imply.
 
     Examples
@@ -656,7 +657,7 @@ def air_viscosity_reyn(temperature_c: float) -> float:
 
 
 def frequency_hz_from_rpm(speed_rpm: float) -> float:
-    """Frequency in Hz (c/s) of a speed in rev/min (>= 0).
+    """Frequency in Hz (c/s) of a speed in rev/min (≥ 0).
 
     Examples
     --------
@@ -667,7 +668,7 @@ def frequency_hz_from_rpm(speed_rpm: float) -> float:
 
 
 def gauge_psi_from_bar(gauge_bar: float) -> float:
-    """Gauge pressure in psig from a gauge pressure in bar (>= 0).
+    """Gauge pressure in psig from a gauge pressure in bar (≥ 0).
 
     Examples
     --------
@@ -678,7 +679,7 @@ def gauge_psi_from_bar(gauge_bar: float) -> float:
 
 
 def cubic_in_per_s_from_cfm(flow_cfm: float) -> float:
-    """Volumetric flow in in³/s from cubic feet per minute (>= 0).
+    """Volumetric flow in in³/s from cubic feet per minute (≥ 0).
 
     Examples
     --------

@@ -281,7 +281,7 @@ def is_cached(name: str, args: tuple = (), kwargs: dict | None = None) -> bool:
 def disk_cached(name: str):
     """Decorator: store the function's result on disk, once per code version and arguments.
 
-    An entry that fails its checks (see the module docstring) is ignored, recomputed and replaced, with one
+    An entry that fails its checks (see the module's introduction) is ignored, recomputed and replaced, with one
     :class:`CacheWarning`.
 
     Parameters

@@ -132,7 +132,7 @@ def check_positive(name: str, value, unit: str = "") -> float:
 
 
 def check_non_negative(name: str, value, unit: str = "") -> float:
-    """``value`` as a float, or ValueError unless it is a finite number >= 0.
+    """``value`` as a float, or ValueError unless it is a finite number ≥ 0.
 
     Examples
     --------
@@ -223,7 +223,7 @@ def check_bool(name: str, value) -> bool:
 
 def check_range(name: str, rng, *, low: float = 0.0, low_open: bool = True,
                 high: float | None = None, max_ratio: float | None = None) -> tuple[float, float]:
-    """A window ``(lo, hi)`` of finite numbers with low < lo < hi (default: 0 < lo < hi), and hi <= ``high`` if given,
+    """A window ``(lo, hi)`` of finite numbers with low < lo < hi (default: 0 < lo < hi), and hi ≤ ``high`` if given,
     or ValueError.
 
     With ``max_ratio`` (for a window searched on a geometric grid, whose size grows as log(hi/lo)), hi/lo must

@@ -2,11 +2,11 @@
 
 Thesis section 2.3.2-2.3.3 (eqs 2.3.16-2.3.25a) and the nomenclature's orifice
 flow function.  Everything here is dimensionless in the thesis' groups:
-pressures are ratios to ambient (P = p/p_a), the supply pressure ratio is
-P̄_s = p_s/p_a (absolute pressures), and the feeding parameter Λ_s is
+pressures are ratios to ambient (P = p/:math:`p_a`), the supply pressure ratio is
+P̄s = :math:`p_s/p_a` (absolute pressures), and the feeding parameter :math:`Λ_s` is
 
-* orifice compensation:  Λ_s = 6 μ N a² √(ℜT) / (p_a C³),
-* inherent compensation: Λ_s = 6 μ N d √(ℜT) / (p_a C²),
+* orifice compensation:  :math:`Λ_s` = 6 μ N a² √(ℜT) / (:math:`p_a` C³),
+* inherent compensation: :math:`Λ_s` = 6 μ N d √(ℜT) / (:math:`p_a` C²),
 
 (see :mod:`gbcore.model.units`).  The N discrete feed holes in the central plane
 are replaced by a line source at ζ = 0 (the thesis' "line feed"), with a
@@ -17,13 +17,13 @@ Flow balance at the feed plane (2.3.16, 2.3.19, 2.3.24)::
     -[H³ ∂(P²)/∂ζ]_(ζ=0+) = Λ_s P̄_s M(P_d/P̄_s) × (1 for an orifice, H for inherent)
 
 with M the orifice flow function (isentropic nozzle; sub-critical and
-super-critical, i.e. choked, branches), P_d the pressure just downstream of
+super-critical, i.e. choked, branches), :math:`P_d` the pressure just downstream of
 the restrictor (at the hole) and H = h/C.  The concentric solution is
-P_0² = P_0c² − (P_0c² − 1) ζ/δ (2.3.23) with δ = L/D the dimensionless
+P₀² = P₀c² − (P₀c² − 1) ζ/δ (2.3.23) with δ = L/D the dimensionless
 half-length (ζ = z/R runs from the feed plane ζ = 0 to the end ζ = δ).
 
-The hydrodynamic (self-acting) bearing is the case P̄_s = 1: there is no flow
-and P_0 ≡ 1.
+The hydrodynamic (self-acting) bearing is the case P̄s = 1: there is no flow
+and P₀ ≡ 1.
 
 Examples
 --------
@@ -49,7 +49,7 @@ FEED_TYPES = ("orifice", "inherent")
 # --------------------------------------------------------------------------- orifice flow function
 
 def critical_pressure_ratio(adiabatic_exponent: float = 1.4) -> float:
-    """Critical (choking) pressure ratio r* = (2/(k+1))^(k/(k−1)) (thesis nomenclature; 0.5283 for k = 1.4).
+    """Critical (choking) pressure ratio r* = :math:`(2/(k+1))^{k/(k−1)}` (thesis nomenclature; 0.5283 for k = 1.4).
 
     Examples
     --------
@@ -66,18 +66,19 @@ def choked_flow(discharge_coefficient: float = 1.0, adiabatic_exponent: float = 
                 without_sqrt_k: bool = False) -> float:
     """Super-critical (choked) value of the flow function, M* (thesis nomenclature).
 
-    M* = C_D √(k (2/(k+1))^((k+1)/(k−1))) = 0.6847 C_D for k = 1.4: the
+    M* = :math:`C_D √(k (2/(k+1))^{(k+1)/(k−1)})` = 0.6847 :math:`C_D` for k = 1.4: the
     maximum of the sub-critical formula, so M is continuous at r*.
 
     Parameters
     ----------
     discharge_coefficient : float
-        Orifice discharge coefficient C_D (> 0).
+        Orifice discharge coefficient :math:`C_D` (> 0).
     adiabatic_exponent : float
         k (> 1); 1.4 for air.
     without_sqrt_k : bool
         The choked-flow hypothesis about the thesis' program (the book's page on
-        the thesis program): the choked value written without √k, C_D (2/(k+1))^((k+1)/(2(k−1))) = 0.5787 C_D.
+        the thesis program): the choked value written without √k,
+        :math:`C_D (2/(k+1))^{(k+1)/(2(k−1))}` = 0.5787 :math:`C_D`.
         Not physical (M is then discontinuous at r*); never the default.
 
     Examples
@@ -96,9 +97,9 @@ def choked_flow(discharge_coefficient: float = 1.0, adiabatic_exponent: float = 
 def subcritical_flow(deficit, discharge_coefficient: float, adiabatic_exponent: float):
     """M and dM/dr of the sub-critical branch of :func:`flow_function` at r = 1 − ``deficit``, unchecked.
 
-    r^(2/k) − r^((k+1)/k) = r^(2/k) (1 − r^((k−1)/k)) is computed from log(1 − u) with
+    :math:`r^{2/k} − r^{(k+1)/k} = r^{2/k} (1 − r^{(k−1)/k})` is computed from log(1 − u) with
     ``log1p`` and ``expm1``, so that it does not cancel as r → 1 (the supply pressure just
-    above ambient), where M ≈ C_D √(2u) → 0 and dM/dr → −∞.  The public functions call it
+    above ambient), where M ≈ :math:`C_D` √(2u) → 0 and dM/dr → −∞.  The public functions call it
     after checking their arguments; :func:`flow_of_deficit` adds the choked branch.
 
     Parameters
@@ -106,7 +107,7 @@ def subcritical_flow(deficit, discharge_coefficient: float, adiabatic_exponent: 
     deficit : float or array
         u = 1 − r, in [0, 1 − r*] (not checked).
     discharge_coefficient, adiabatic_exponent : float
-        C_D (> 0) and k (> 1), not checked.
+        :math:`C_D` (> 0) and k (> 1), not checked.
 
     Returns
     -------
@@ -152,17 +153,17 @@ def flow_of_deficit(deficit, discharge_coefficient: float, adiabatic_exponent: f
 
 def flow_function(pressure_ratio, discharge_coefficient: float = 1.0, adiabatic_exponent: float = 1.4,
                   without_sqrt_k: bool = False):
-    """Dimensionless orifice flow M(r), r = p_d/p_s (thesis nomenclature, "orifice flow factor").
+    """Dimensionless orifice flow M(r), r = :math:`p_d/p_s` (thesis nomenclature, "orifice flow factor").
 
-    Sub-critical (r > r*): M = C_D √(2k/(k−1) (r^(2/k) − r^((k+1)/k)));
+    Sub-critical (r > r*): M = :math:`C_D √(2k/(k−1) (r^{2/k} − r^{(k+1)/k}))`;
     super-critical (choked, r ≤ r*): M = M* (see :func:`choked_flow`).
-    The mass flow through one restrictor is C_D A p_s M/√(ℜT) with A the
+    The mass flow through one restrictor is :math:`C_D A p_s` M/√(ℜT) with A the
     restrictor area; M(1) = 0.
 
     Parameters
     ----------
     pressure_ratio : float or array
-        r = P_d / P̄_s, in [0, 1].
+        r = :math:`P_d` / P̄s, in [0, 1].
     discharge_coefficient, adiabatic_exponent, without_sqrt_k
         See :func:`choked_flow`.
 
@@ -192,9 +193,9 @@ def flow_function(pressure_ratio, discharge_coefficient: float = 1.0, adiabatic_
 
 def flow_function_slope(pressure_ratio, discharge_coefficient: float = 1.0,
                         adiabatic_exponent: float = 1.4):
-    """dM/dr of :func:`flow_function` (zero when choked, r ≤ r*; thesis eq. 2.3.17's M_0').
+    """dM/dr of :func:`flow_function` (zero when choked, r ≤ r*; thesis eq. 2.3.17's M₀').
 
-    Sub-critical: dM/dr = C_D² k/(k−1) ((2/k) r^(2/k−1) − ((k+1)/k) r^(1/k)) / M,
+    Sub-critical: dM/dr = :math:`C_D^2 k/(k−1) ((2/k) r^{2/k−1} − ((k+1)/k) r^{1/k}) / M`,
     which is 0 at r = r* (the maximum of M) and −∞ at r = 1.
 
     Returns
@@ -228,16 +229,16 @@ def line_feed_factor(number_of_holes: int, hole_radius_to_journal_radius: float,
     far from the row the two fields coincide, and at the edge of a hole of
     radius a the point sources give
 
-        P_d² − 1 = λ (P_c² − 1),   λ = 1 − (2/(N δ)) ln[2 sinh(N a/(2R))],
+        :math:`P_d^2` − 1 = λ (:math:`P_c^2` − 1),   λ = 1 − (2/(N δ)) ln[2 sinh(N a/(2R))],
 
-    with P_c the line-source pressure at ζ = 0 and δ = L/D.  The thesis prints
+    with :math:`P_c` the line-source pressure at ζ = 0 and δ = L/D.  The thesis prints
     only the fragment "λ = … ln … sinh"; this closed form is derived in the book
     (image sources beyond the bearing ends are exponentially small and omitted).
 
     Parameters
     ----------
     number_of_holes : int
-        N (>= 1).
+        N (≥ 1).
     hole_radius_to_journal_radius : float
         a/R (> 0; for an inherent restrictor a is half the hole diameter d).
     length_to_diameter : float
@@ -280,23 +281,23 @@ class FeedPlaneSolution:
     Attributes
     ----------
     feed_plane_pressure : float
-        P_0c, line-source pressure at ζ = 0 (ratio to ambient).
+        P₀c, line-source pressure at ζ = 0 (ratio to ambient).
     hole_pressure : float
-        P_d0, pressure just downstream of the restrictor, P_d0² − 1 = λ (P_0c² − 1).
+        :math:`P_{d0}`, pressure just downstream of the restrictor, :math:`P_{d0}^2` − 1 = λ (P₀c² − 1).
     pressure_ratio : float
-        r_0 = P_d0 / P̄_s.
+        r₀ = :math:`P_{d0}` / P̄s.
     choked : bool
-        Whether r_0 ≤ r* (super-critical flow).
+        Whether r₀ ≤ r* (super-critical flow).
     flow : float
-        M_0 = M(r_0).
+        M₀ = M(r₀).
     flow_slope : float
-        M_0' = dM/dr at r_0 (0 when choked).
+        M₀' = dM/dr at r₀ (0 when choked).
     source_strength : float
-        S = ½ Λ_s P̄_s M_0 = −P_0 P_0'(0) = (P_0c² − 1)/(2δ).
+        S = ½ :math:`Λ_s` P̄s M₀ = −P₀ P₀'(0) = (P₀c² − 1)/(2δ).
     restrictor_stiffness : float
-        q = −½ Λ_s M_0' (>= 0; 0 when choked or without feed).
+        q = −½ :math:`Λ_s` M₀' (≥ 0; 0 when choked or without feed).
     corrected_restrictor_stiffness : float
-        q' = λ (P_0c/P_d0) q, the q of the first-order conditions (2.3.20-2.3.22).
+        q' = λ (P₀c/:math:`P_{d0}`) q, the q of the first-order conditions (2.3.20-2.3.22).
     feed : str
         "orifice" or "inherent".
 
@@ -326,18 +327,18 @@ class FeedPlaneSolution:
     feed: str
 
     def boundary_constants(self) -> tuple[float, float]:
-        """(a, a_1) of the feed-plane condition u'(0) = a + a_1 u(0) for u = P_0 G_0, P_0 G_1 (2.3.39).
+        """(a, a₁) of the feed-plane condition u'(0) = a + a₁ u(0) for u = P₀ G₀, P₀ G₁ (2.3.39).
 
-        a = S_o − q' P_0c with S_o = S for an orifice and 0 for inherent
+        a = :math:`S_o` − q' P₀c with :math:`S_o` = S for an orifice and 0 for inherent
         compensation (the H of the curtain area cancels the H of the outflow),
-        a_1 = q'/P_0c.  For G_2 the constant a is 0 and a_1 is the same.
+        a₁ = q'/P₀c.  For G₂ the constant a is 0 and a₁ is the same.
         """
         s_o = self.source_strength if self.feed == "orifice" else 0.0
         qq = self.corrected_restrictor_stiffness
         return s_o - qq * self.feed_plane_pressure, qq / self.feed_plane_pressure
 
     def concentric_pressure(self, zeta, length_to_diameter: float):
-        """P_0(ζ) = √(P_0c² − (P_0c² − 1) ζ/δ) (2.3.23), for 0 <= ζ <= δ."""
+        """P₀(ζ) = √(P₀c² − (P₀c² − 1) ζ/δ) (2.3.23), for 0 ≤ ζ ≤ δ."""
         d = check_positive("length_to_diameter L/D", length_to_diameter)
         z = np.asarray(zeta, dtype=float)
         p0c2 = self.feed_plane_pressure ** 2
@@ -348,28 +349,28 @@ def feed_plane_solution(supply_pressure: float, length_to_diameter: float, feedi
                         feed: str = "orifice", line_feed_factor: float = 1.0,
                         discharge_coefficient: float = 1.0, adiabatic_exponent: float = 1.4,
                         choked_without_sqrt_k: bool = False) -> FeedPlaneSolution:
-    """Concentric feed-plane pressure P_0c and hole pressure P_d0 from the flow balance (2.3.24, 2.3.25a).
+    """Concentric feed-plane pressure P₀c and hole pressure :math:`P_{d0}` from the flow balance (2.3.24, 2.3.25a).
 
-    Solves (P_d0² − 1)/(λ δ) = Λ_s P̄_s M(P_d0/P̄_s) with P_0c² = 1 + (P_d0² − 1)/λ
-    (λ = 1: no line-feed correction, P_d0 = P_0c, eq. 2.3.24).  The thesis did
+    Solves (:math:`P_{d0}^2` − 1)/(λ δ) = :math:`Λ_s` P̄s M(:math:`P_{d0}`/P̄s) with P₀c² = 1 + (:math:`P_{d0}^2` − 1)/λ
+    (λ = 1: no line-feed correction, :math:`P_{d0}` = P₀c, eq. 2.3.24).  The thesis did
     this "by trial and error"; here the choked branch is closed-form and the
     sub-critical branch is bracketed and solved with :func:`scipy.optimize.brentq`.
-    The left side increases and the right side decreases with P_d0, so the root
+    The left side increases and the right side decreases with :math:`P_{d0}`, so the root
     is unique (with the clean flow function).
 
     Parameters
     ----------
     supply_pressure : float
-        P̄_s = p_s/p_a (>= 1).  P̄_s = 1 is the hydrodynamic bearing: no flow, P_0c = 1.
+        P̄s = :math:`p_s/p_a` (≥ 1).  P̄s = 1 is the hydrodynamic bearing: no flow, P₀c = 1.
     length_to_diameter : float
         δ = L/D (> 0).
     feeding_parameter : float
-        Λ_s (>= 0), see the module docstring.
+        :math:`Λ_s` (≥ 0), see the module's introduction.
     feed : {"orifice", "inherent"}
     line_feed_factor : float
         λ (> 0), see :func:`line_feed_factor`.
     discharge_coefficient : float
-        C_D (> 0).
+        :math:`C_D` (> 0).
     adiabatic_exponent : float
         k (> 1).
     choked_without_sqrt_k : bool

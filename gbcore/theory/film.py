@@ -2,9 +2,9 @@
 
 Lund's "linearized ph" theory as used by the thesis (sections 2.3.1-2.3.5,
 eqs 2.3.25b-2.3.36, Appendix I).  Dimensionless throughout, in the thesis'
-groups: Λ = 6μω/p_a (R/C)² (compressibility number), ε_0 = e/C (steady
-eccentricity ratio), γ = ν/ω (frequency ratio), forces ÷ p_a L D, stiffness
-K̄ = k C/(p_a L D), damping C̄ = c C ω/(p_a L D).  Physical units only via
+groups: Λ = 6μω/:math:`p_a` (R/C)² (compressibility number), ε₀ = e/C (steady
+eccentricity ratio), γ = ν/ω (frequency ratio), forces ÷ :math:`p_a L D`, stiffness
+K̄ = k C/(:math:`p_a L D`), damping C̄ = c C ω/(:math:`p_a L D`).  Physical units only via
 :mod:`gbcore.model.units`.
 
 Axes (thesis section 3.2, Fig. 3.1.1(b))
@@ -13,15 +13,15 @@ Fixed axes through the steady journal position: **x along the steady line of
 centres**, pointing from the bearing centre towards the journal centre (the
 direction of the journal's displacement, towards the minimum film), and
 **y 90° ahead of x in the sense of rotation**.  With the journal displaced
-relative to the bearing by C(ε_1, ε_0 φ_1) e^{jγτ} in (x, y), the dynamic
-film force on the journal is −(p_a L D)·Z̄·(ε_1, ε_0 φ_1)ᵀ e^{jγτ} with
-Z̄ = K̄ + jγC̄.  The steady load line lies φ_0 (the attitude angle) behind x.
+relative to the bearing by C(ε₁, ε₀ φ₁) :math:`e^{jγτ}` in (x, y), the dynamic
+film force on the journal is −(:math:`p_a L D`)·Z̄·(ε₁, ε₀ φ₁)ᵀ :math:`e^{jγτ}` with
+Z̄ = K̄ + jγC̄.  The steady load line lies φ₀ (the attitude angle) behind x.
 
 The time unit j
 ---------------
 :func:`film_impedance` returns Z̄ = K̄ + jγC̄ as a numpy complex array in which
 **Python's ``1j`` stands for the TIME unit j** (a 90° phase lag in time,
-e^{jγτ}), not for the spatial unit i of :mod:`gbcore.theory.gfunctions`.  This is
+:math:`e^{jγτ}`), not for the spatial unit i of :mod:`gbcore.theory.gfunctions`.  This is
 what the rotor-bearing determinant (3.2.4) needs.  The real arrays K̄ and C̄
 come from :func:`dynamic_coefficients`.
 
@@ -37,11 +37,11 @@ Two engines, one set of numbers
 :func:`steady_state`, :func:`eccentricity_for_load`,
 :func:`dynamic_coefficients` and :func:`film_impedance` run by default on the
 compiled kernel of :mod:`gbcore.theory.film_kernel` (``engine="kernel"``): one
-pass per point marches G_0 once and gives the steady integrals, ε_0 for a
+pass per point marches G₀ once and gives the steady integrals, ε₀ for a
 load and Z̄ together.  ``engine="numpy"`` runs the vectorised numpy
 implementation the kernel was written from (:func:`gbcore.theory.gfunctions.g_functions`
 and the formulas of this module), kept as the reference; the two agree to
-the last bit on the machines this was built on, and the tests hold them to 1e-12.
+the last bit on the machines this was built on, and the tests hold them to 10⁻¹².
 
 Examples
 --------
@@ -95,21 +95,21 @@ class FilmModel:
     Attributes
     ----------
     choked_flow_without_sqrt_k : bool
-        Choked flow without √k: choked orifice flow M* = C_D (2/(k+1))^((k+1)/(2(k−1)))
-        = 0.5787 C_D, i.e. the isentropic value without its √k (0.6847 C_D).
+        Choked flow without √k: choked orifice flow M* = :math:`C_D (2/(k+1))^{(k+1)/(2(k−1))}`
+        = 0.5787 :math:`C_D`, i.e. the isentropic value without its √k (0.6847 :math:`C_D`).
         Acts only when the restrictor is choked; it recovers the thesis'
-        hydrostatic film stiffness 1.43 at P̄_s = 5 (section 3.4.3).
+        hydrostatic film stiffness 1.43 at P̄s = 5 (section 3.4.3).
     concentric_coefficients : bool
         Coefficients at ε₀ → 0: the dynamic coefficients 2.3.33-2.3.36 evaluated as if
-        ε_0 → 0 (η = 1), i.e. without their ε_0 dependence; the G functions
+        ε₀ → 0 (η = 1), i.e. without their ε₀ dependence; the G functions
         and the steady force are unchanged.  Suggested by the printout's γ.
     frozen_film : bool
-        Drop the H_0^{-2} term of the dynamic pressure, i.e. take
-        P_dyn = ψ_dyn/H_0 as if the film thickness did not change with ε_1.
-        Not physical (Z̄_xx then loses its P_0 term and no longer equals
-        ∂f_r0/∂ε_0 at γ = 0); kept to show how much that term carries.
+        Drop the H₀⁻² term of the dynamic pressure, i.e. take
+        :math:`P_{dyn} = ψ_{dyn}/H_0` as if the film thickness did not change with ε₁.
+        Not physical (Z̄xx then loses its P₀ term and no longer equals
+        :math:`∂f_{r0}/∂ε_0` at γ = 0); kept to show how much that term carries.
     squeeze_factor : float
-        κ in the squeeze term κγΛ of the G_1, G_2 equations (2 from the
+        κ in the squeeze term κγΛ of the G₁, G₂ equations (2 from the
         Reynolds equation).  The printout fit: κ somewhat above 2, fitted to the
         printout with no physical derivation.
     name : str
@@ -117,7 +117,7 @@ class FilmModel:
 
     Examples
     --------
-    Choked flow without √k recovers the thesis' hydrostatic stiffness 1.43 at P̄_s = 5 (reference: 1.60):
+    Choked flow without √k recovers the thesis' hydrostatic stiffness 1.43 at P̄s = 5 (reference: 1.60):
 
     >>> m = FilmModel(choked_flow_without_sqrt_k=True, name="choked M* without √k")
     >>> m.is_reference, REFERENCE.is_reference
@@ -149,7 +149,7 @@ class FilmModel:
 REFERENCE = FilmModel()
 #: choked flow without √k alone
 CHOKED_WITHOUT_SQRT_K = FilmModel(choked_flow_without_sqrt_k=True, name="choked M* without √k (H1)")
-#: the coefficients without their ε_0 dependence (at ε₀ → 0) alone
+#: the coefficients without their ε₀ dependence (at ε₀ → 0) alone
 CONCENTRIC_COEFFICIENTS = FilmModel(concentric_coefficients=True, name="concentric coefficients (H2)")
 #: the frozen-film simplification (not a hypothesis the printout supports)
 FROZEN_FILM = FilmModel(frozen_film=True, name="frozen film")
@@ -169,7 +169,7 @@ FILM_MODELS = {"reference": REFERENCE, "choked-without-sqrt-k": CHOKED_WITHOUT_S
 MAX_SUPPLY_PRESSURE = 1.0e4
 #: the longest bearing accepted, L/D (beyond about 20 the thesis' shooting scheme is ill-conditioned)
 MAX_LENGTH_TO_DIAMETER = 20.0
-#: the largest feeding parameter Λ_s and line-feed factor λ accepted (far beyond any bearing's)
+#: the largest feeding parameter :math:`Λ_s` and line-feed factor λ accepted (far beyond any bearing's)
 MAX_FEEDING_PARAMETER = 1.0e4
 MAX_LINE_FEED_FACTOR = 100.0
 #: the largest compressibility number Λ and frequency ratio γ the film functions accept: the m-step
@@ -181,15 +181,15 @@ MAX_WINDOW_RATIO = 1.0e13
 #: the most axial increments of the G-function march (the thesis used 10; 100 converges; a long bearing of
 #: L/D = 16 needs about 6,400 to reach its long-bearing limit; a march of 20,000 takes well under a second)
 MAX_INCREMENTS = 20000
-#: a steady film force below this (in units of p_aLD) is no force: the attitude angle is undefined
+#: a steady film force below this (in units of :math:`p_a L D`) is no force: the attitude angle is undefined
 ZERO_FORCE = 1e-12
 
 
 def check_lambda_range(lambda_range) -> tuple[float, float]:
-    """A window of Λ for a search, ``(lo, hi)`` with 0 < lo < hi <= :data:`MAX_COMPRESSIBILITY`, or ValueError.
+    """A window of Λ for a search, ``(lo, hi)`` with 0 < lo < hi ≤ :data:`MAX_COMPRESSIBILITY`, or ValueError.
 
     The ratio hi/lo is at most :data:`MAX_WINDOW_RATIO`: a search's geometric grid grows as log(hi/lo), and a
-    window down to Λ = 1e-300 (17,000 lines) would take minutes to say nothing more than one from 1e-12.
+    window down to Λ = 10⁻³⁰⁰ (17,000 lines) would take minutes to say nothing more than one from 10⁻¹².
 
     Examples
     --------
@@ -209,27 +209,27 @@ class FilmParameters:
     Attributes
     ----------
     supply_pressure : float
-        P̄_s = p_s/p_a, absolute (>= 1).  P̄_s = 1 is the hydrodynamic
+        P̄s = :math:`p_s/p_a`, absolute (≥ 1).  P̄s = 1 is the hydrodynamic
         (self-acting) bearing: no feed, whatever the feeding parameter.  Just
-        above 1 it is not: the restrictors' stiffness grows as 1/(P̄_s − 1)
+        above 1 it is not: the restrictors' stiffness grows as 1/(P̄s − 1)
         (:func:`gbcore.theory.feeding.feed_plane_solution`), the feed plane is
         held at ambient pressure (the holes vent the film), and the film tends
         to that of two hydrodynamic bearings of half the length.  That limit is
-        the linearization's (perturbations small against P̄_s − 1): the full
+        the linearization's (perturbations small against P̄s − 1): the full
         Reynolds film (:func:`gbcore.theory.reynolds.solve_reynolds`) reaches it
-        only as Λ_s grows (a gap falling as 1/Λ_s²); at Λ_s = 1 (L/D = 0.5,
+        only as :math:`Λ_s` grows (a gap falling as :math:`1/Λ_s^2`); at :math:`Λ_s` = 1 (L/D = 0.5,
         Λ = 3, ε = 0.3) its load is 1.8 times that of the two half bearings.
     length_to_diameter : float
         δ = L/D (> 0), also the dimensionless half-length.
     feeding_parameter : float
-        Λ_s (>= 0); orifice 6μNa²√(ℜT)/(p_aC³), inherent 6μNd√(ℜT)/(p_aC²).
+        :math:`Λ_s` (≥ 0); orifice 6μNa²√(ℜT)/(:math:`p_a C^3`), inherent 6μNd√(ℜT)/(:math:`p_a C^2`).
     feed : {"orifice", "inherent"}
         Restrictor type (2.3.16).
     line_feed_factor : float
         λ (> 0), 2.3.25a; 1 means no correction.  See
         :func:`gbcore.theory.feeding.line_feed_factor` for the source/sink value.
     discharge_coefficient : float
-        C_D in (0, 1].
+        :math:`C_D` in (0, 1].
     adiabatic_exponent : float
         k (> 1); 1.4 for air.
     increments : int
@@ -286,11 +286,11 @@ class FilmParameters:
 
     @property
     def hydrodynamic(self) -> bool:
-        """True for the self-acting bearing (P̄_s = 1 or Λ_s = 0): no feed."""
+        """True for the self-acting bearing (P̄s = 1 or :math:`Λ_s` = 0): no feed."""
         return self.supply_pressure == 1.0 or self.feeding_parameter == 0.0
 
     def feed_solution(self) -> FeedPlaneSolution:
-        """The concentric feed-plane state (P_0c, P_d0, q', ...), eqs 2.3.23-2.3.25a (cached)."""
+        """The concentric feed-plane state (:math:`P_{0c}`, :math:`P_{d0}`, q', ...), eqs 2.3.23-2.3.25a (cached)."""
         return _feed_solution(self)
 
 
@@ -319,28 +319,28 @@ def _floats(name: str, value, **bounds) -> np.ndarray:
 
 @dataclass(frozen=True)
 class SteadyState:
-    """Steady film force for given (Λ, ε_0) (eqs 2.3.27-2.3.28, 2.3.31-2.3.32); arrays broadcast.
+    """Steady film force for given (Λ, ε₀) (eqs 2.3.27-2.3.28, 2.3.31-2.3.32); arrays broadcast.
 
     Attributes
     ----------
     compressibility : ndarray
         Λ.
     eccentricity : ndarray
-        ε_0.
+        ε₀.
     radial_force : ndarray
-        f_r0, film force on the journal ÷ p_aLD, component along the line of
+        :math:`f_{r0}`, film force on the journal ÷ :math:`p_a L D`, component along the line of
         centres towards the maximum film (i.e. restoring: −x); > 0.
     tangential_force : ndarray
-        f_t0, component 90° ahead of the maximum film in the sense of rotation
+        :math:`f_{t0}`, component 90° ahead of the maximum film in the sense of rotation
         (i.e. along −y); < 0 for Λ > 0.
     load : ndarray
-        W̄ = √(f_r0² + f_t0²) = W/(p_aLD).
+        W̄ = √(:math:`f_{r0}^2 + f_{t0}^2`) = W/(:math:`p_a L D`).
     attitude : ndarray
-        φ_0 = atan(−f_t0/f_r0), radians: the line of centres lies φ_0 ahead of
-        the load line (in the sense of rotation).  Defined by its limit at ε_0 = 0;
-        NaN where the film carries no force at all (P̄_s = 1 at Λ = 0): there is no load line.
+        φ₀ = atan(:math:`−f_{t0}/f_{r0}`), radians: the line of centres lies φ₀ ahead of
+        the load line (in the sense of rotation).  Defined by its limit at ε₀ = 0;
+        NaN where the film carries no force at all (P̄s = 1 at Λ = 0): there is no load line.
     attitude_deg : ndarray
-        φ_0 in degrees.
+        φ₀ in degrees.
 
     Examples
     --------
@@ -363,7 +363,10 @@ class SteadyState:
 
 
 def _steady_integrals(params: FilmParameters, compressibility: np.ndarray):
-    """(π/δ)∫(P_0 − G_0^r) dζ and (π/δ)∫G_0^i dζ: f_r0 = ε/(η(1+η))·A, f_t0 = ε/(1+η)·B."""
+    """A = :math:`(π/δ)∫(P_0 − G_0^r) dζ` and B = :math:`(π/δ)∫G_0^i dζ`.
+
+    :math:`f_{r0} = ε/(η(1+η))·A`, :math:`f_{t0} = ε/(1+η)·B`.
+    """
     delta = params.length_to_diameter
     g = g_functions(params.feed_solution(), delta, compressibility, 0.0, params.increments,
                     params.film_model.squeeze_factor)
@@ -385,29 +388,30 @@ def _steady_from_integrals(lam, eps, a, b) -> SteadyState:
 
 
 def steady_state(params: FilmParameters, compressibility, eps0, *, engine: str = "kernel") -> SteadyState:
-    """Steady load and attitude angle for given Λ and ε_0 (eqs 2.3.27-2.3.28, 2.3.31-2.3.32).
+    """Steady load and attitude angle for given Λ and ε₀ (eqs 2.3.27-2.3.28, 2.3.31-2.3.32).
 
-    f_r0 = πε_0/(δη(1+η)) ∫_0^δ (P_0 − G_0^r) dζ,  f_t0 = πε_0/(δ(1+η)) ∫_0^δ G_0^i dζ,
-    η = √(1 − ε_0²), with the trapezoidal rule on the m increments.  The
+    :math:`f_{r0} = πε_0/(δη(1+η)) ∫_0^δ (P_0 − G_0^r) dζ`,  :math:`f_{t0} = πε_0/(δ(1+η)) ∫_0^δ G_0^i dζ`,
+    η = √(1 − ε₀²), with the trapezoidal rule on the m increments.  The
     first-order film keeps the nonlinear 1/H in the force integral (Appendix I).
 
     Parameters
     ----------
     params : FilmParameters
     compressibility : float or array
-        Λ (>= 0).
+        Λ (≥ 0).
     eps0 : float or array
-        ε_0 in [0, 1); broadcast against ``compressibility``.
+        ε₀ in [0, 1); broadcast against ``compressibility``.
     engine : {"kernel", "numpy"}
-        The compiled kernel (default) or the numpy reference (module docstring).
+        The compiled kernel (default) or the numpy reference (see the module's introduction).
 
     Returns
     -------
-    SteadyState (dimensionless; forces ÷ p_aLD, angles in rad and deg)
+    SteadyState
+        Dimensionless: forces ÷ :math:`p_a L D`, angles in rad and deg.
 
     Examples
     --------
-    A self-acting bearing (P̄_s = 1) at ε_0 = 0.3: the load grows and the attitude angle falls with Λ.
+    A self-acting bearing (P̄s = 1) at ε₀ = 0.3: the load grows and the attitude angle falls with Λ.
 
     >>> import numpy as np
     >>> p = FilmParameters(supply_pressure=1.0, length_to_diameter=1.0, feeding_parameter=0.0)
@@ -429,34 +433,35 @@ def steady_state(params: FilmParameters, compressibility, eps0, *, engine: str =
 
 
 def eccentricity_for_load(params: FilmParameters, compressibility, load, *, engine: str = "kernel") -> SteadyState:
-    """ε_0 and attitude for a given load W̄ (the journal-centre locus, Fig. 3.4.1).
+    """ε₀ and attitude for a given load W̄ (the journal-centre locus, Fig. 3.4.1).
 
-    In the linearized-ph theory the G functions do not depend on ε_0, so
-    W̄(ε_0) = ε_0/(1+η) √((A/η)² + B²) with A, B from :func:`steady_state`'s
-    integrals; W̄ grows monotonically from 0 to ∞ as ε_0 goes from 0 to 1, and
+    In the linearized-ph theory the G functions do not depend on ε₀, so
+    W̄(ε₀) = ε₀/(1+η) √((A/η)² + B²) with A, B from :func:`steady_state`'s
+    integrals; W̄ grows monotonically from 0 to ∞ as ε₀ goes from 0 to 1, and
     with x = η the balance is the cubic (B² + W̄²)x³ − (B² − W̄²)x² + A²x − A² = 0,
     solved for its unique root in (0, 1] with :func:`scipy.optimize.brentq`
     (``engine="numpy"``) or with the same Brent iteration inside the compiled
-    kernel (default), from the same G_0 march as the integrals.
+    kernel (default), from the same G₀ march as the integrals.
 
     Parameters
     ----------
     params : FilmParameters
     compressibility : float or array
-        Λ (>= 0).
+        Λ (≥ 0).
     load : float or array
-        W̄ = W/(p_aLD) (>= 0), broadcast against ``compressibility``.
+        W̄ = W/(:math:`p_a L D`) (≥ 0), broadcast against ``compressibility``.
     engine : {"kernel", "numpy"}
-        The compiled kernel (default) or the numpy reference (module docstring).
+        The compiled kernel (default) or the numpy reference (see the module's introduction).
 
     Returns
     -------
-    SteadyState at the solution (``eccentricity`` is ε_0, ``attitude_deg`` φ_0).
+    SteadyState
+        The state at the solution (``eccentricity`` is ε₀, ``attitude_deg`` φ₀).
 
     Raises
     ------
     ValueError
-        If the film cannot carry the load (ε_0 would reach 1, e.g. a
+        If the film cannot carry the load (ε₀ would reach 1, e.g. a
         hydrodynamic bearing at Λ = 0), naming the (Λ, W̄) concerned.
 
     Examples
@@ -632,7 +637,7 @@ def _kernel_impedance(p: FilmParameters, compressibility, eps0, gamma):
 def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma, *, engine: str = "kernel"):
     """Frequency-dependent film stiffness K̄ and damping C̄ (eqs 2.3.29-2.3.36), vectorised.
 
-    Z̄ = K̄ + jγC̄ with (η = √(1 − ε_0²), integrals ∫_0^δ dζ by the trapezoidal rule)::
+    Z̄ = K̄ + jγC̄ with (η = √(1 − ε₀²), integrals :math:`∫_0^δ dζ` by the trapezoidal rule)::
 
         Z̄_xx =  π/(δη(1+η)) ∫ [(1+η−η²)/η² P_0 − G_1^r − ε_0²(1+2η)/(η²(1+η)) G_0^r]
         Z̄_xy = −π/(δ(1+η))  ∫ [G_2^r/η + G_0^i]
@@ -641,34 +646,34 @@ def dynamic_coefficients(params: FilmParameters, compressibility, eps0, gamma, *
 
     where G^r, G^i are the i-real and i-imaginary parts (each j-complex).  At
     γ = 0 they reduce exactly to the derivatives of the steady force
-    (Z̄_xx = ∂f_r0/∂ε_0, Z̄_yx = ∂f_t0/∂ε_0, Z̄_xy = −f_t0/ε_0, Z̄_yy = f_r0/ε_0); at
-    ε_0 → 0 they are isotropic.  At γ = 0 the damping is the exact γ → 0 limit
+    (Z̄xx = :math:`∂f_{r0}/∂ε_0`, Z̄yx = :math:`∂f_{t0}/∂ε_0`, Z̄xy = :math:`−f_{t0}/ε_0`, Z̄yy = :math:`f_{r0}/ε_0`);
+    at ε₀ → 0 they are isotropic.  At γ = 0 the damping is the exact γ → 0 limit
     (from the γ-derivative of the G equations, no small-γ differencing).
 
     Axes: x along the steady line of centres (towards the journal
-    displacement), y 90° ahead in the sense of rotation (module docstring).
+    displacement), y 90° ahead in the sense of rotation (see the module's introduction).
 
     Parameters
     ----------
     params : FilmParameters
     compressibility : float or array
-        Λ (>= 0).
+        Λ (≥ 0).
     eps0 : float or array
-        ε_0 in [0, 1).
+        ε₀ in [0, 1).
     gamma : float or array
-        γ = ν/ω (>= 0).  All three broadcast.
+        γ = ν/ω (≥ 0).  All three broadcast.
     engine : {"kernel", "numpy"}
-        The compiled kernel (default) or the numpy reference (module docstring).
+        The compiled kernel (default) or the numpy reference (see the module's introduction).
 
     Returns
     -------
     (K, C) : real ndarrays of shape (..., 2, 2)
-        K̄ = kC/(p_aLD) and C̄ = cCω/(p_aLD), index [..., row, col] with rows
-        and columns (x, y): K[..., 0, 1] is K̄_xy.
+        K̄ = kC/(:math:`p_a L D`) and C̄ = cCω/(:math:`p_a L D`), index [..., row, col] with rows
+        and columns (x, y): K[..., 0, 1] is K̄xy.
 
     Examples
     --------
-    Two frequency ratios at once; K̄_xx and C̄_xx of each:
+    Two frequency ratios at once; K̄xx and C̄xx of each:
 
     >>> import numpy as np
     >>> p = FilmParameters(supply_pressure=5.0, length_to_diameter=1.0, feeding_parameter=1.0)
@@ -708,10 +713,10 @@ def film_impedance(params: FilmParameters, compressibility, eps0, gamma, *, engi
 
 
 def hydrostatic_stiffness(params: FilmParameters) -> float:
-    """Hydrostatic film stiffness K̄ = kC/(p_aLD) at Λ = 0, ε_0 → 0 (section 3.4.1; section 3.4.3's 1.43).
+    """Hydrostatic film stiffness K̄ = kC/(:math:`p_a L D`) at Λ = 0, ε₀ → 0 (section 3.4.1; section 3.4.3's 1.43).
 
     At Λ = 0 the film is isotropic and has no cross-coupling;
-    K̄ = (π/(2δ)) ∫_0^δ (P_0 − G_0) dζ (2.3.33 with η = 1, γ = 0).
+    K̄ = :math:`(π/(2δ)) ∫_0^δ (P_0 − G_0) dζ` (2.3.33 with η = 1, γ = 0).
     Zero for a hydrodynamic bearing.
 
     Examples

@@ -2,22 +2,22 @@
 
 The numpy implementation in :mod:`gbcore.theory.film` and
 :mod:`gbcore.theory.gfunctions` marches the three profiles of the
-linearized-ph film (G_0, and G_1, G_2 in two channels, eqs 2.3.37-2.3.41)
+linearized-ph film (G₀, and G₁, G₂ in two channels, eqs 2.3.37-2.3.41)
 as whole arrays, and the load inversion marches them again only to keep
-G_0.  This module does the same arithmetic point by point in one
+G₀.  This module does the same arithmetic point by point in one
 :func:`numba.njit` kernel (compiled once per machine, ``cache=True``):
 
-* one march of G_0 per distinct Λ (consecutive points with the same Λ reuse
-  it), giving the steady integrals A = (π/δ)∫(P_0 − G_0^r) dζ and
-  B = (π/δ)∫G_0^i dζ (2.3.27-2.3.28, 2.3.31-2.3.32);
-* when a load W̄ is given, ε_0 from the cubic in η = √(1 − ε_0²)
+* one march of G₀ per distinct Λ (consecutive points with the same Λ reuse
+  it), giving the steady integrals :math:`A = (π/δ)∫(P_0 − G_0^r) dζ` and
+  :math:`B = (π/δ)∫G_0^i dζ` (2.3.27-2.3.28, 2.3.31-2.3.32);
+* when a load W̄ is given, ε₀ from the cubic in η = √(1 − ε₀²)
   (B² + W̄²)η³ − (B² − W̄²)η² + A²η − A² = 0 on (0, 1], solved in the
   kernel by Brent's method with the very steps, tolerances and iteration
   limit of :func:`scipy.optimize.brentq` (so it returns the same root);
-* G_1 and G_2 in the forward and backward channels (they share one E, so
+* G₁ and G₂ in the forward and backward channels (they share one E, so
   one homogeneous solution β and one set of divisions serve both), the
   exact γ = 0 limit of the damping from the γ-derivative profile
-  (P_0Y)'' = E_0 (P_0Y) + G_0 (it shares β with G_0), and the 2 × 2
+  (P₀Y)'' = E₀ (P₀Y) + G₀ (it shares β with G₀), and the 2 × 2
   impedance Z̄ = K̄ + jγC̄ of eqs 2.3.29-2.3.36.
 
 Same numbers as the numpy reference, bit for bit
@@ -27,9 +27,8 @@ order: numpy's complex division (Smith's method with a reciprocal), numpy's
 complex multiplication (fused multiply-add where this machine's numpy uses
 it, detected once at import by :data:`NUMPY_FUSES_COMPLEX_MULTIPLY`), numpy's
 pairwise summation of the trapezoidal rule, C ``pow`` where the reference
-squares numpy scalars, and scipy's Brent iteration.  The tests
-(``tests/theory/test_film_kernel.py``) hold the two to 1e-12 over a wide
-sweep; on the machines this was built on they agree exactly.
+squares numpy scalars, and scipy's Brent iteration.  The tests hold the two
+to 10⁻¹² over a wide sweep; on the machines this was built on they agree exactly.
 
 The time unit j is Python's ``1j`` in Z̄, as in :func:`gbcore.theory.film.film_impedance`.
 
@@ -111,7 +110,7 @@ _JIT = dict(cache=True, error_model="numpy")
 
 @njit(inline="always", **_JIT)
 def _cmul(ar, ai, br, bi, fused):
-    """(a_r + i a_i)(b_r + i b_i) as numpy's loop rounds it (fused or not)."""
+    """:math:`(a_r + i a_i)(b_r + i b_i)` as numpy's loop rounds it (fused or not)."""
     if fused:
         return _fma(ar, br, -(ai * bi)), _fma(ar, bi, ai * br)
     return ar * br - ai * bi, ar * bi + ai * br
@@ -119,7 +118,7 @@ def _cmul(ar, ai, br, bi, fused):
 
 @njit(inline="always", **_JIT)
 def _cdiv(xr, xi, yr, yi):
-    """(x_r + i x_i)/(y_r + i y_i) as numpy's loop rounds it (Smith's method with a reciprocal)."""
+    """:math:`(x_r + i x_i)/(y_r + i y_i)` as numpy's loop rounds it (Smith's method with a reciprocal)."""
     ar, ai = abs(yr), abs(yi)
     if ar >= ai:
         if ar == 0.0 and ai == 0.0:
@@ -134,7 +133,7 @@ def _cdiv(xr, xi, yr, yi):
 
 @njit(inline="always", **_JIT)
 def _pairwise_block(vr, vi, lo, n):
-    """numpy's pairwise sum of (vr + i vi)[lo : lo + n/2] for n <= 128 doubles (one unrolled block)."""
+    """numpy's pairwise sum of (vr + i vi)[lo : lo + n/2] for n ≤ 128 doubles (one unrolled block)."""
     if n < 8:
         rr = -0.0
         ri = -0.0
@@ -226,12 +225,13 @@ def _integral(vr, vi, step):
 
 @njit(**_JIT)
 def _prepare(lam_eff, rp0, b0, db0, h, q, hh, fused, er, ei, dcode, drat, dscl, br, bi):
-    """E_n = 1 + iΛ_eff/P_0 at the nodes, the divisions by 1 − Δ²/4 E_n, and β_n (the homogeneous part).
+    """:math:`E_n = 1 + iΛ_{eff}/P_0` at the nodes, the divisions by :math:`1 − Δ^2 E_n/4`, and :math:`β_n`
+    (the homogeneous part).
 
-    u_n = α_n + β_n t (2.3.40-2.3.41), t = u(0) or u'(0) (β_0 = ``b0``, β'_0 = ``db0``:
+    :math:`u_n = α_n + β_n t` (2.3.40-2.3.41), t = u(0) or u'(0) (β₀ = ``b0``, β₀′ = ``db0``:
     :func:`gbcore.theory.gfunctions.march_start`); β does not depend on the forcing F
     nor on the constant a, so every profile with the same E shares it.
-    Returns |β_m|, the growth the ill-conditioning check looks at.
+    Returns :math:`|β_m|`, the growth the ill-conditioning check looks at.
     """
     n = rp0.shape[0]
     for k in range(n):
@@ -281,9 +281,9 @@ def _prepare(lam_eff, rp0, b0, db0, h, q, hh, fused, er, ei, dcode, drat, dscl, 
 
 @njit(**_JIT)
 def _profile(fr, fi, a0, da0, u_end, rp0, h, q, hh, fused, er, ei, dcode, drat, dscl, br, bi, ar_, ai_, gr, gi):
-    """G = u/P_0 at the nodes for u'' = E u + F, u'(0) = a + a_1 u(0), u(δ) = u_end (2.3.37-2.3.41).
+    """G = u/P₀ at the nodes for u'' = E u + F, u'(0) = a + a₁ u(0), :math:`u(δ) = u_{end}` (2.3.37-2.3.41).
 
-    Marches α_n (the particular part, from α_0 = ``a0``, α'_0 = ``da0``) with the
+    Marches :math:`α_n` (the particular part, from α₀ = ``a0``, α₀′ = ``da0``) with the
     prepared E, divisions and β, fixes the unknown from the end condition and
     back-substitutes; writes G into (gr, gi).
     """
@@ -393,17 +393,17 @@ def _brent(aa, bb, ww, xa, xb, xtol, rtol, maxiter):
 
 @njit(**_JIT)
 def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts):
-    """Steady integrals, ε_0 and (optionally) Z̄ at every point; see :func:`evaluate`.
+    """Steady integrals, ε₀ and (optionally) Z̄ at every point; see :func:`evaluate`.
 
     ``lam``, ``gam``, ``ecc`` hold ``npt`` values or one (broadcast to every
-    point); ``ecc`` is ε_0 (load_mode False) or W̄ (load_mode True).
-    prof = (P_0, −P_0², 1/P_0) at the nodes; consts = (α_0, α'_0, Δ, ∫P_0 dζ, κ,
-    π/δ, concentric, frozen, fused, 2.0, growth limit, β_0, β'_0) (see :class:`FilmConstants`).
+    point); ``ecc`` is ε₀ (``load_mode`` False) or W̄ (``load_mode`` True).
+    ``prof`` = (P₀, −P₀², 1/P₀) at the nodes; ``consts`` = (α₀, α₀′, Δ, ∫P₀ dζ, κ,
+    π/δ, concentric, frozen, fused, 2.0, growth limit, β₀, β₀′) (see :class:`FilmConstants`).
 
-    Returns (K̄ and C̄ stacked (2, n, 2, 2), Z̄ (n, 2, 2), (A, B, ε_0) (3, npt),
-    status (npt,), largest growth of the G_0 march, of the G_1/G_2 march, a
-    bit mask of invalid inputs (1 Λ, 2 ε_0 or W̄, 4 γ), the largest status,
-    the largest ε_0, and whether each point's march was ill-conditioned (npt,)).
+    Returns (K̄ and C̄ stacked (2, n, 2, 2), Z̄ (n, 2, 2), (A, B, ε₀) (3, npt),
+    status (npt,), largest growth of the G₀ march, of the G₁/G₂ march, a
+    bit mask of invalid inputs (1 Λ, 2 ε₀ or W̄, 4 γ), the largest status,
+    the largest ε₀, and whether each point's march was ill-conditioned (npt,)).
     """
     a0, da0, h, ip0, kappa, kpd = consts[0], consts[1], consts[2], consts[3], consts[4], consts[5]
     max_growth = consts[10]
@@ -602,21 +602,21 @@ def _film_points(lam, gam, ecc, npt, load_mode, want_z, pow_square, prof, consts
 
 @dataclass(frozen=True, eq=False)
 class FilmConstants:
-    """What the kernel needs of one film (everything that does not depend on Λ, γ, ε_0).
+    """What the kernel needs of one film (everything that does not depend on Λ, γ, ε₀).
 
     Attributes
     ----------
     profiles : ndarray (3, m+1)
-        P_0 at the nodes ζ_n = nδ/m (2.3.23, exactly as
-        :func:`gbcore.theory.gfunctions.g_functions` computes it), −P_0² (the
-        forcing F of G_0 and G_1, 2.3.37) and 1/P_0 (numpy's complex division
-        by a real P_0 multiplies by it).
+        P₀ at the nodes :math:`ζ_n = nδ/m` (2.3.23, exactly as
+        :func:`gbcore.theory.gfunctions.g_functions` computes it), −P₀² (the
+        forcing F of G₀ and G₁, 2.3.37) and 1/P₀ (numpy's complex division
+        by a real P₀ multiplies by it).
     packed : ndarray (13,)
-        (α_0, α'_0, Δ, ∫P_0 dζ, κ, π/δ, concentric, frozen, fused, 2.0, growth limit, β_0, β'_0): the
-        start of the march for the feed-plane condition u'(0) = a + a_1 u(0) (2.3.39; α of the
+        (α₀, α₀′, Δ, ∫P₀ dζ, κ, π/δ, concentric, frozen, fused, 2.0, growth limit, β₀, β₀′): the
+        start of the march for the feed-plane condition u'(0) = a + a₁ u(0) (2.3.39; α of the
         profiles forced with the constant a, β of every profile, from
         :func:`gbcore.theory.gfunctions.march_start`), the step, the trapezoidal
-        ∫_0^δ P_0 dζ, the squeeze factor, π/δ, the film model's switches
+        :math:`∫_0^δ P_0 dζ`, the squeeze factor, π/δ, the film model's switches
         (:class:`gbcore.theory.film.FilmModel`; the choked-flow hypothesis only
         changes the feed solution), whether numpy fuses complex products here,
         the exponent 2 of C ``pow`` (read at run time so that the compiler
@@ -682,10 +682,10 @@ class KernelResult:
     impedance : complex ndarray (n, 2, 2) or (0, 2, 2)
         Z̄ = K̄ + jγC̄, Python's 1j the time unit j.
     steady_a, steady_b : ndarray (n,)
-        A = (π/δ)∫(P_0 − G_0^r) dζ and B = (π/δ)∫G_0^i dζ, so that
-        f_r0 = ε_0 A/(η(1+η)) and f_t0 = ε_0 B/(1+η) (2.3.27-2.3.28).
+        :math:`A = (π/δ)∫(P_0 − G_0^r) dζ` and :math:`B = (π/δ)∫G_0^i dζ`, so that
+        :math:`f_{r0} = ε_0 A/(η(1+η))` and :math:`f_{t0} = ε_0 B/(1+η)` (2.3.27-2.3.28).
     eccentricity : ndarray (n,)
-        ε_0: the one given, or the one that carries the load.
+        ε₀: the one given, or the one that carries the load.
     status : int8 ndarray (n,)
         :data:`STATUS_OK`, :data:`STATUS_CANNOT_CARRY` or :data:`STATUS_NOT_CONVERGED`.
 
@@ -751,7 +751,7 @@ def _run(c: FilmConstants, lam, gam, ecc, load_mode: bool, impedance: bool, on_i
 
 def evaluate(params, compressibility, gamma=0.0, eps0=None, load=None, impedance: bool = True,
              on_invalid=None) -> KernelResult:
-    """One kernel pass over broadcast (Λ, γ, ε_0 or W̄) points, flattened.
+    """One kernel pass over broadcast (Λ, γ, ε₀ or W̄) points, flattened.
 
     The engine of :mod:`gbcore.theory.film` (``engine="kernel"``) and of
     :class:`gbcore.theory.stability.LoadedFilm`.
@@ -760,16 +760,16 @@ def evaluate(params, compressibility, gamma=0.0, eps0=None, load=None, impedance
     ----------
     params : gbcore.theory.film.FilmParameters
     compressibility, gamma : float or arrays
-        Λ >= 0 and γ >= 0 (γ is ignored unless ``impedance``).
+        Λ ≥ 0 and γ ≥ 0 (γ is ignored unless ``impedance``).
     eps0 : float or array, optional
-        ε_0 in [0, 1).
+        ε₀ in [0, 1).
     load : float or array, optional
-        W̄ >= 0 instead: ε_0 solves the load cubic at each point.
+        W̄ ≥ 0 instead: ε₀ solves the load cubic at each point.
     impedance : bool
-        Compute K̄, C̄ and Z̄ (otherwise only the steady integrals and ε_0).
+        Compute K̄, C̄ and Z̄ (otherwise only the steady integrals and ε₀).
     on_invalid : callable, optional
         Called with no argument when some input is out of range (negative or
-        not finite, ε_0 >= 1), before anything else is reported; it should
+        not finite, ε₀ ≥ 1), before anything else is reported; it should
         raise the caller's own message.  Without it a generic ValueError is raised.
 
     Returns
@@ -780,7 +780,7 @@ def evaluate(params, compressibility, gamma=0.0, eps0=None, load=None, impedance
     ------
     ValueError
         For invalid inputs (see ``on_invalid``) and for the shooting scheme's
-        ill-conditioning (growth of the homogeneous solution beyond 1e10),
+        ill-conditioning (growth of the homogeneous solution beyond 10¹⁰),
         with the message of :func:`gbcore.theory.gfunctions.march`.  Points
         where the film cannot carry the load are *flagged* in ``status``, not
         raised: the callers word that error.
@@ -795,7 +795,7 @@ def evaluate(params, compressibility, gamma=0.0, eps0=None, load=None, impedance
     [[ 1.6698+0.1042j  0.1036-0.0321j]
      [-0.1042+0.0319j  1.6451+0.1036j]]
 
-    Given a load W̄ instead of ε_0, the kernel finds the eccentricity that carries it:
+    Given a load W̄ instead of ε₀, the kernel finds the eccentricity that carries it:
 
     >>> r = evaluate(p, 1.0, load=[0.1, 0.5], impedance=False)
     >>> print(r.eccentricity.round(4), r.status)

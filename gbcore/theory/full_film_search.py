@@ -3,7 +3,7 @@
 The linearized film (Lund's ph theory) is exact only as ε₀ → 0, so its thresholds may
 start a Newton search of the full film but cannot say where the full film's thresholds
 are: a window may hold a full-film threshold and no linearized one.  Here the full film's
-characteristic function — the mode functions h_k(Λ, γ) of the 4 × 4 system (3.2.4) with
+characteristic function — the mode functions :math:`h_k(Λ, γ)` of the 4 × 4 system (3.2.4) with
 the full film's impedance Z̄(Λ, γ) (:class:`gbcore.theory.reynolds_dynamic.FullFilm`) — is
 searched in its own right, with the machinery of
 :func:`gbcore.theory.stability.search_thresholds`: h on a geometric (Λ, γ) grid, marching
@@ -197,14 +197,14 @@ class FullFilmSearch:
     unresolved : tuple of str
         Parts of the scanned window that could not be resolved, each in words (a cell no solver
         converged in and round which h winds, or a scanned root whose polish onto the fine grid failed).
-    undefined : tuple of (Λ_lo, Λ_hi)
+    undefined : tuple of (:math:`Λ_{lo}`, :math:`Λ_{hi}`)
         Λ intervals inside the window where the full film has no load-carrying steady state: not searched.
     seeded_only : tuple of float
         Λ of thresholds found only by polishing a linearized threshold (the scan missed them).
     lambda_range, gamma_range : tuple
         The window.
     scan_grid, grid : tuple
-        (n_θ, n_ζ) of the scanned film and of the film the thresholds are polished on.
+        :math:`(n_θ, n_ζ)` of the scanned film and of the film the thresholds are polished on.
 
     Examples
     --------
@@ -379,21 +379,21 @@ def search_full_film(params, rotor, lambda_range=None, gamma_range=(0.02, 1.5), 
 
 @dataclass(frozen=True)
 class FullFilmMap:
-    """Thresholds of the full film over the support stiffness at one C̄_p (a full-film Fig. 3.4.6-3.4.9).
+    """Thresholds of the full film over the support stiffness at one C̄p (a full-film Fig. 3.4.6-3.4.9).
 
     Attributes
     ----------
     support_damping : float
-        C̄_p.
+        C̄p.
     support_stiffness : ndarray
-        The K̄_p of the speed lines searched.
+        The K̄p of the speed lines searched.
     searches : tuple of FullFilmSearch
         The search of each speed line (same order).
     curves : tuple of dict
         The thresholds joined into curves: each a dict of equal-length lists ``kp``, ``lambda``,
-        ``gamma``, ``kind``, ``mode`` and ``eps0``, with its ``whirl``.  A threshold at one K̄_p
-        joins the curve whose last point (previous K̄_p) is of the same whirl sense and nearest in
-        log Λ (within a factor 2); a fold in K̄_p shows as two thresholds of one K̄_p on two curves.
+        ``gamma``, ``kind``, ``mode`` and ``eps0``, with its ``whirl``.  A threshold at one K̄p
+        joins the curve whose last point (previous K̄p) is of the same whirl sense and nearest in
+        log Λ (within a factor 2); a fold in K̄p shows as two thresholds of one K̄p on two curves.
 
     Examples
     --------
@@ -454,12 +454,12 @@ def full_film_map(params, rotor_mass: float, mass_ratio: float, support_damping:
                   lambda_range, gamma_range=(0.02, 1.5), *, load: float | None = None, eps0: float | None = None,
                   grid: ReynoldsGrid = rd.BOOK_GRID, extrapolate: bool = True,
                   scan: FullFilmScan | None = None) -> FullFilmMap:
-    """The full film's thresholds on the speed line of each K̄_p at one C̄_p, sharing the film across the supports.
+    """The full film's thresholds on the speed line of each K̄p at one C̄p, sharing the film across the supports.
 
     One :class:`FullFilmScan` (the scanned impedance grid and the fine and coarse films with
-    their load balances and linearizations, cached by Λ) serves every K̄_p: only the polish of
+    their load balances and linearizations, cached by Λ) serves every K̄p: only the polish of
     each root is support-specific.  Each speed line's thresholds are those of
-    :func:`search_full_film` — the same numbers as a separate call at that K̄_p.
+    :func:`search_full_film` — the same numbers as a separate call at that K̄p.
 
     Examples
     --------

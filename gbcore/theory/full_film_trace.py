@@ -1,11 +1,11 @@
-"""Threshold curves of the full film traced through the (K̄_p, Λ, γ) space, and their folds in K̄_p located exactly.
+"""Threshold curves of the full film traced through the (K̄p, Λ, γ) space, and their folds in K̄p located exactly.
 
-The full film's thresholds at fixed C̄_p lie on curves h_k(Λ, γ; K̄_p) = 0 (the mode
+The full film's thresholds at fixed C̄p lie on curves :math:`h_k` (Λ, γ; K̄p) = 0 (the mode
 functions of the 4 × 4 system (3.2.4), :func:`gbcore.theory.stability.mode_functions`,
 with the full film's impedance Z̄(Λ, γ) of :class:`gbcore.theory.reynolds_dynamic.FullFilm`).
 As for the linearized film (:func:`gbcore.theory.stability.trace_boundaries`) each curve is
-followed by pseudo-arclength continuation in (Λ, γ, log₁₀ K̄_p), so that it passes a fold in
-K̄_p — a boundary turning back, such as the crossover of section 3.4.3 or the K̄_p below which a
+followed by pseudo-arclength continuation in (Λ, γ, log₁₀ K̄p), so that it passes a fold in
+K̄p — a boundary turning back, such as the crossover of section 3.4.3 or the K̄p below which a
 damped support is stable at all speeds — as an ordinary point.  The support enters the system
 analytically; only the film costs (a load balance per new Λ, cached by Λ on the films of the
 shared :class:`gbcore.theory.full_film_search.FullFilmScan`).
@@ -16,14 +16,14 @@ Three steps:
    on a few speed lines; each root not on a curve already traced starts one.
 2. Trace: each curve is followed on the scanned (coarse) film both ways until it leaves the
    window.
-3. Report: at every requested K̄_p where the traced curve passes, the threshold is polished at
-   that K̄_p onto the fine grid and Richardson-extrapolated exactly as the search does (so the
-   numbers are those of a separate search at that K̄_p); at every fold in K̄_p the fold is
-   located on each grid as the extremum of K̄_p(Λ) along the curve (dK̄_p/ds = 0, a 1-D
-   optimization in Λ, each Λ a 2-D Newton in (γ, log K̄_p)) and the two grids' folds are
+3. Report: at every requested K̄p where the traced curve passes, the threshold is polished at
+   that K̄p onto the fine grid and Richardson-extrapolated exactly as the search does (so the
+   numbers are those of a separate search at that K̄p); at every fold in K̄p the fold is
+   located on each grid as the extremum of K̄p(Λ) along the curve (dK̄p/ds = 0, a 1-D
+   optimization in Λ, each Λ a 2-D Newton in (γ, log K̄p)) and the two grids' folds are
    Richardson-extrapolated.  The fold is a value of the curve, not of one speed line: between the
    coarse and fine grids' folds one grid has two roots and the other none, so the extrapolation
-   of thresholds at fixed K̄_p is not defined there.
+   of thresholds at fixed K̄p is not defined there.
 
 Everything is dimensionless in the thesis' groups.
 
@@ -66,18 +66,18 @@ ON_CURVE = 2e-3
 
 @dataclass(frozen=True)
 class FullFilmFold:
-    """A fold in K̄_p of a full-film threshold curve: where dK̄_p/ds = 0 and two thresholds of one speed line meet.
+    """A fold in K̄p of a full-film threshold curve: where dK̄p/ds = 0 and two thresholds of one speed line meet.
 
     Attributes
     ----------
     support_stiffness, compressibility, gamma : float
-        K̄_p, Λ and γ of the fold, Richardson-extrapolated from the two grids' folds.
+        K̄p, Λ and γ of the fold, Richardson-extrapolated from the two grids' folds.
     turn : str
-        "min" when the curve reaches its smallest K̄_p there (it turns back to stiffer supports), "max"
+        "min" when the curve reaches its smallest K̄p there (it turns back to stiffer supports), "max"
         when its largest.
     whirl : str
     grid_support_stiffness : tuple
-        K̄_p of the fold on the fine grid and on the scanned one.
+        K̄p of the fold on the fine grid and on the scanned one.
 
     Examples
     --------
@@ -113,30 +113,30 @@ class FullFilmFold:
 
 @dataclass(frozen=True)
 class FullFilmCurve:
-    """One threshold curve of the full film at fixed C̄_p.
+    """One threshold curve of the full film at fixed C̄p.
 
     Attributes
     ----------
     support_damping : float
     whirl : str
     path : ndarray, shape (n, 3)
-        The traced points (Λ, γ, K̄_p) on the scanned film, in tracing order.
+        The traced points (Λ, γ, K̄p) on the scanned film, in tracing order.
     path_modes : tuple of str
         "rotor" or "bearing" at each traced point (kinetic-energy share of the sleeve, on the scanned film).
     support_stiffness : ndarray
-        The requested K̄_p at which the curve's thresholds were polished, in order along the curve
-        (a K̄_p appears twice on a curve that folds between them).
+        The requested K̄p at which the curve's thresholds were polished, in order along the curve
+        (a K̄p appears twice on a curve that folds between them).
     thresholds : tuple of FullFilmThreshold
-        The threshold at each of those K̄_p (fine grid, Richardson-extrapolated as by the search; with no
+        The threshold at each of those K̄p (fine grid, Richardson-extrapolated as by the search; with no
         linearized counterpart: a linearized search at every K̄p would cost more than the polish).
     folds : tuple of FullFilmFold
-        Its folds in K̄_p, in order along the curve.
+        Its folds in K̄p, in order along the curve.
     ends : tuple of str
         Why the trace stopped at each end: "domain" (left the window) or "gap" (the corrector failed).
     positions, fold_positions : ndarray
         Where each threshold and each fold lies along ``path`` (a fractional index: 2.5 is halfway from
         point 2 to point 3), to draw the curve through both in order.
-    edges : tuple of (position, K̄_p, Λ)
+    edges : tuple of (position, K̄p, Λ)
         Where the curve leaves the window through one of its Λ bounds (on the fine grid at that Λ,
         extrapolated as the folds): the ends of the curve as drawn.
     unresolved : tuple of str
@@ -214,7 +214,7 @@ class FullFilmCurve:
 
 @dataclass(frozen=True)
 class FullFilmTrace:
-    """Every traced threshold curve of the full film at one C̄_p, and the seeds' searches.
+    """Every traced threshold curve of the full film at one C̄p, and the seeds' searches.
 
     Iterating over it gives the :class:`FullFilmCurve` objects.
 
@@ -280,7 +280,7 @@ class _FullFilmTracer:
 
     The residual is one film evaluation; the Jacobian takes Z̄ and dZ̄/ds at the point (one
     factorization: γ exactly), a forward difference in Λ (one more load balance) and differences in
-    log K̄_p (no film cost).
+    log K̄p (no film cost).
     """
 
     def __init__(self, film, q, mb, cp, k, box):
@@ -350,7 +350,7 @@ def fold_on(film, q, mb, cp, whirl, lam_bracket, gamma, log_kp, turn):
     """(Λ, γ, K̄p) of a fold in K̄p of one full film's threshold curve, in a Λ bracket containing it.
 
     K̄p(Λ) along the curve (a 2-D Newton in γ and log₁₀ K̄p at each Λ) has its extremum at the fold,
-    found by bounded Brent minimization in Λ to a relative 1e-9; ``turn`` says which ("min" or "max").
+    found by bounded Brent minimization in Λ to a relative 10⁻⁹; ``turn`` says which ("min" or "max").
     Raises ValueError when the extremum lies on the bracket's edge (no fold inside it).
 
     Examples
@@ -429,19 +429,19 @@ def _distance(y, pts, w) -> float:
 
 def trace_full_film(scan: ffs.FullFilmScan, rotor_mass: float, mass_ratio: float, support_damping: float,
                     kp_range=(0.1, 100.0), support_stiffness=None, *, n_seeds: int = N_SEEDS) -> FullFilmTrace:
-    """Every threshold curve of the full film at fixed C̄_p in the scan's window, traced through its folds.
+    """Every threshold curve of the full film at fixed C̄p in the scan's window, traced through its folds.
 
     Parameters
     ----------
     scan : gbcore.theory.full_film_search.FullFilmScan
         The bearing, load and (Λ, γ) window, with its films and scanned impedance grid (shared by
-        every C̄_p and K̄_p).
+        every C̄p and K̄p).
     rotor_mass, mass_ratio, support_damping : float
-        Q, m̄ and C̄_p.
+        Q, m̄ and C̄p.
     kp_range : (float, float)
-        The K̄_p window the curves are traced in.
+        The K̄p window the curves are traced in.
     support_stiffness : array_like, optional
-        The K̄_p at which each curve's thresholds are reported (polished and extrapolated as by
+        The K̄p at which each curve's thresholds are reported (polished and extrapolated as by
         :func:`gbcore.theory.full_film_search.search_full_film`); default 12 log-spaced over ``kp_range``;
         empty for the curves and their folds alone.
     n_seeds : int

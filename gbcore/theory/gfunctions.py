@@ -2,34 +2,34 @@
 
 Dimensionless throughout (thesis groups; ζ = z/R from the feed plane, δ = L/D).
 
-The first-order film ψ = PH = P_0(ζ) + ε ψ_1 is harmonic in θ,
-g_n = Re_i(G_n(ζ) e^{iθ}), and with u = P_0 G the three profiles obey
+The first-order film ψ = PH = P₀(ζ) + ε ψ₁ is harmonic in θ,
+:math:`g_n = Re_i(G_n(ζ) e^{iθ})`, and with u = P₀ G the three profiles obey::
 
     u'' = E u + F                                                       (2.3.37)
 
-    G_0:  E = 1 + iΛ/P_0,                F = −P_0²
-    G_1:  E = 1 + (iΛ + κ jγΛ)/P_0,      F = −P_0²
-    G_2:  E = 1 + (iΛ + κ jγΛ)/P_0,      F = −κ i j γΛ G_0
+    G₀:  E = 1 + iΛ/P₀,                 F = −P₀²
+    G₁:  E = 1 + (iΛ + κ jγΛ)/P₀,       F = −P₀²
+    G₂:  E = 1 + (iΛ + κ jγΛ)/P₀,       F = −κ i j γΛ G₀
 
 with Λ the compressibility number, γ = ν/ω the frequency ratio and κ the
 squeeze factor (κ = 2 in the Reynolds equation: σ = 2γΛ is the squeeze
-number).  Boundary conditions: u(δ) = 1 (G_0, G_1) or 0 (G_2) (2.3.38) and
-u'(0) = a + a_1 u(0) at the feed plane (2.3.39), with a = S_o − q' P_0c for
-G_0, G_1, a = 0 for G_2 and a_1 = q'/P_0c (see :mod:`gbcore.theory.feeding`).
+number).  Boundary conditions: u(δ) = 1 (G₀, G₁) or 0 (G₂) (2.3.38) and
+u'(0) = a + a₁ u(0) at the feed plane (2.3.39), with a = :math:`S_o` − q' P₀c for
+G₀, G₁, a = 0 for G₂ and a₁ = q'/P₀c (see :mod:`gbcore.theory.feeding`).
 
 Two imaginary units
 -------------------
 The thesis uses two commuting imaginary units: i (a 90° rotation in space,
-e^{iθ}) and j (a 90° phase lag in time, e^{jγτ}); i² = j² = −1 but ij ≠ −1.
-Such "bicomplex" numbers w = x0 + i x1 + j x2 + ij x3 are computed here in
+:math:`e^{iθ}`) and j (a 90° phase lag in time, :math:`e^{jγτ}`); i² = j² = −1 but ij ≠ −1.
+Such "bicomplex" numbers w = x₀ + i x₁ + j x₂ + ij x₃ are computed here in
 their two *idempotent channels*: in channel "+" j acts as −i, in channel "−" j
 acts as +i, so each channel is an ordinary complex number (in i):
 
-    w_+ = (x0 + x3) + i (x1 − x2),   w_− = (x0 − x3) + i (x1 + x2).
+    :math:`w_+` = (x₀ + x₃) + i (x₁ − x₂),   :math:`w_−` = (x₀ − x₃) + i (x₁ + x₂).
 
-Channel "+" is the forward-whirl channel (E = 1 + iΛ(1 − κγ)/P_0 loses its
-shear term at γ = 1/κ = 1/2), channel "−" the backward one.  Arrays of G_1
-and G_2 carry the channel as their *leading* axis of length 2, in the order
+Channel "+" is the forward-whirl channel (E = 1 + iΛ(1 − κγ)/P₀ loses its
+shear term at γ = 1/κ = 1/2), channel "−" the backward one.  Arrays of G₁
+and G₂ carry the channel as their *leading* axis of length 2, in the order
 (+, −); :data:`CHANNEL_J` holds the value j takes in each.
 
 Examples
@@ -52,12 +52,12 @@ from .checks import check_array, check_integer, check_positive
 from .feeding import FeedPlaneSolution
 
 #: largest growth of the homogeneous solution over 0..δ that the shooting scheme accepts
-#: (about that many parts in 1e16 of precision are lost)
+#: (about that many parts in 10¹⁶ of precision are lost)
 _MAX_GROWTH = 1e10
 
-#: the size of a_1 (feed-plane stiffness, u'(0) = a + a_1 u(0)) beyond which the march carries u'(0), not u(0), as its
-#: unknown: carrying u(0) loses about log10(a_1) digits (both parts of u grow like a_1 ζ and cancel), and a_1 grows
-#: without bound as the supply pressure approaches ambient (the restrictor stiffness goes as 1/(P̄_s − 1))
+#: the size of a₁ (feed-plane stiffness, u'(0) = a + a₁ u(0)) beyond which the march carries u'(0), not u(0), as its
+#: unknown: carrying u(0) loses about log₁₀ a₁ digits (both parts of u grow like a₁ ζ and cancel), and a₁ grows
+#: without bound as the supply pressure approaches ambient (the restrictor stiffness goes as 1/(P̄s − 1))
 SLOPE_UNKNOWN_ABOVE = 1e3
 
 #: value of the time unit j in the forward (+) and backward (−) channels, in that order
@@ -65,7 +65,7 @@ CHANNEL_J = np.array([-1j, 1j])
 
 
 def ill_conditioned_error(growth: float) -> ValueError:
-    """The ValueError of a shooting march whose homogeneous solution grows by ``growth`` (> 1e10 or not finite).
+    """The ValueError of a shooting march whose homogeneous solution grows by ``growth`` (> 10¹⁰ or not finite).
 
     Shared by :func:`march` and the compiled kernel (:mod:`gbcore.theory.film_kernel`), so both say the same.
 
@@ -88,7 +88,7 @@ def _channel_j(*arrays) -> np.ndarray:
 
 def ode_coefficients(n, p0, compressibility, gamma, g0=None, *, i_unit=1j, j_unit=None,
                      squeeze_factor=2):
-    """Coefficients (E, F) of u'' = E u + F with u = P_0 G_n (thesis eq. 2.3.37).
+    """Coefficients (E, F) of u'' = E u + F with u = P₀ :math:`G_n` (thesis eq. 2.3.37).
 
     Pure arithmetic, so that it works on numbers, numpy arrays and sympy
     symbols alike; the numerical solver :func:`g_functions` uses exactly this
@@ -100,13 +100,13 @@ def ode_coefficients(n, p0, compressibility, gamma, g0=None, *, i_unit=1j, j_uni
     n : {0, 1, 2}
         Which G function.
     p0 : number, array or symbol
-        Concentric pressure P_0(ζ) (ratio to ambient).
+        Concentric pressure P₀(ζ) (ratio to ambient).
     compressibility : number, array or symbol
-        Λ = 6μω/p_a (R/C)².
+        Λ = 6μω/:math:`p_a` (R/C)².
     gamma : number, array or symbol
         Frequency ratio γ = ν/ω (unused for n = 0).
     g0 : number, array or symbol, optional
-        G_0 at the same points; required for n = 2 (its forcing).
+        G₀ at the same points; required for n = 2 (its forcing).
     i_unit : default ``1j``
         The spatial imaginary unit i.
     j_unit : optional
@@ -122,12 +122,12 @@ def ode_coefficients(n, p0, compressibility, gamma, g0=None, *, i_unit=1j, j_uni
     Returns
     -------
     (E, F)
-        E = 1 + iΛ/P_0 for n = 0, E = 1 + (iΛ + κ jγΛ)/P_0 for n = 1, 2;
-        F = −P_0² for n = 0, 1 and F = −κ i j γΛ G_0 for n = 2.
+        E = 1 + iΛ/P₀ for n = 0, E = 1 + (iΛ + κ jγΛ)/P₀ for n = 1, 2;
+        F = −P₀² for n = 0, 1 and F = −κ i j γΛ G₀ for n = 2.
 
     Examples
     --------
-    At P_0 = 2, Λ = 4: G_0 has no channel axis; G_1 has one, and at γ = 1/2 its forward (+) channel loses
+    At P₀ = 2, Λ = 4: G₀ has no channel axis; G₁ has one, and at γ = 1/2 its forward (+) channel loses
     its shear term:
 
     >>> ode_coefficients(0, 2.0, 4.0, 0.5)
@@ -153,11 +153,11 @@ def ode_coefficients(n, p0, compressibility, gamma, g0=None, *, i_unit=1j, j_uni
 
 
 def march_start(a, a1):
-    """Where the shooting march starts: (α_0, α'_0, β_0, β'_0) with u_n = α_n + β_n t, t its one unknown.
+    """Where the shooting march starts: (α₀, α'₀, β₀, β'₀) with :math:`u_n = α_n + β_n t`, t its one unknown.
 
-    For u'(0) = a + a_1 u(0) the unknown is t = u(0) (α_0 = 0, α'_0 = a, β_0 = 1, β'_0 = a_1) while
-    a_1 is at most :data:`SLOPE_UNKNOWN_ABOVE` in size, else t = u'(0), u(0) = (t − a)/a_1 (α_0 = −a/a_1, α'_0 = 0,
-    β_0 = 1/a_1, β'_0 = 1): the same solution, without the cancellation of a large a_1.  Scalars or
+    For u'(0) = a + a₁ u(0) the unknown is t = u(0) (α₀ = 0, α'₀ = a, β₀ = 1, β'₀ = a₁) while
+    a₁ is at most :data:`SLOPE_UNKNOWN_ABOVE` in size, else t = u'(0), u(0) = (t − a)/a₁ (α₀ = −a/a₁, α'₀ = 0,
+    β₀ = 1/a₁, β'₀ = 1): the same solution, without the cancellation of a large a₁.  Scalars or
     broadcastable arrays.
 
     Examples
@@ -177,25 +177,25 @@ def march_start(a, a1):
 def march(e, f, a, a1, step: float, u_end):
     """Solve u'' = E u + F on m equal steps by the thesis' trapezoidal scheme (2.3.40-2.3.41).
 
-    u'(ζ) = a + a_1 u(0) + ∫_0^ζ (E u + F) dζ is integrated with the trapezoidal
+    :math:`u'(ζ) = a + a_1 u(0) + ∫_0^ζ (E u + F) dζ` is integrated with the trapezoidal
     rule twice::
 
         u'_{n+1} = u'_n + Δ/2 (H_n + H_{n+1}),
         u_{n+1}  = [u_n + Δ u'_n + Δ²/4 (H_n + F_{n+1})] / (1 − Δ²/4 E_{n+1}),   H = E u + F,
 
-    carrying u_n = α_n + β_n u(0) with u(0) unknown (or u'(0), for a large a_1: see
-    :func:`march_start`); the end condition u_m = u_end fixes it and the profile
+    carrying :math:`u_n = α_n + β_n u(0)` with u(0) unknown (or u'(0), for a large a₁: see
+    :func:`march_start`); the end condition :math:`u_m` = ``u_end`` fixes it and the profile
     follows by back-substitution.
-    Like any shooting method it loses precision as β_m grows (about
-    e^{δ Re√E}); it raises ValueError beyond a growth of 1e10, which only very
+    Like any shooting method it loses precision as :math:`β_m` grows (about
+    :math:`e^{δ Re√E}`); it raises ValueError beyond a growth of 10¹⁰, which only very
     long bearings (L/D of order 20) or very large Λ reach.
 
     Parameters
     ----------
     e, f : complex arrays, shape (..., m+1)
-        E and F at the nodes ζ_n = nΔ (broadcastable against each other).
+        E and F at the nodes :math:`ζ_n = nΔ` (broadcastable against each other).
     a, a1 : float or arrays broadcastable to (...)
-        Feed-plane constants of u'(0) = a + a_1 u(0).
+        Feed-plane constants of u'(0) = a + a₁ u(0).
     step : float
         Δ = δ/m.
     u_end : float
@@ -203,7 +203,8 @@ def march(e, f, a, a1, step: float, u_end):
 
     Returns
     -------
-    ndarray, complex, shape (..., m+1): u at the nodes.
+    ndarray, complex, shape (..., m+1)
+        u at the nodes.
 
     Examples
     --------
@@ -249,9 +250,9 @@ def march(e, f, a, a1, step: float, u_end):
 
 
 def bicomplex_parts(channels):
-    """Real components (x0, x1, x2, x3) of w = x0 + i x1 + j x2 + ij x3 from its channels.
+    """Real components (x₀, x₁, x₂, x₃) of w = x₀ + i x₁ + j x₂ + ij x₃ from its channels.
 
-    ``channels`` has the channel axis first (w_+, w_−), as returned by
+    ``channels`` has the channel axis first (:math:`w_+`, :math:`w_−`), as returned by
     :func:`g_functions`.  Inverse of :func:`from_bicomplex_parts`.
 
     Examples
@@ -266,7 +267,7 @@ def bicomplex_parts(channels):
 
 
 def from_bicomplex_parts(x0, x1, x2, x3):
-    """Channels (w_+, w_−) (stacked on a leading axis) of w = x0 + i x1 + j x2 + ij x3.
+    """Channels (:math:`w_+`, :math:`w_−`) (stacked on a leading axis) of w = x₀ + i x₁ + j x₂ + ij x₃.
 
     Examples
     --------
@@ -283,19 +284,19 @@ def from_bicomplex_parts(x0, x1, x2, x3):
 
 @dataclass(frozen=True)
 class GFunctions:
-    """G_0, G_1, G_2 at the axial nodes, for a batch of (Λ, γ) (eqs 2.3.12-2.3.14).
+    """G₀, G₁, G₂ at the axial nodes, for a batch of (Λ, γ) (eqs 2.3.12-2.3.14).
 
     Attributes
     ----------
     zeta : ndarray (m+1,)
-        Nodes ζ_n = nδ/m, feed plane (ζ = 0) to bearing end (ζ = δ).
+        Nodes :math:`ζ_n = nδ/m`, feed plane (ζ = 0) to bearing end (ζ = δ).
     p0 : ndarray (m+1,)
-        Concentric pressure P_0 at the nodes (2.3.23).
+        Concentric pressure P₀ at the nodes (2.3.23).
     g0 : complex ndarray (..., m+1)
-        G_0 (complex in i only; ... is the broadcast shape of Λ and γ).
+        G₀ (complex in i only; ... is the broadcast shape of Λ and γ).
     g1, g2 : complex ndarrays (2, ..., m+1)
-        G_1, G_2 in the channel representation (leading axis: +, −); see the
-        module docstring and :func:`bicomplex_parts`.
+        G₁, G₂ in the channel representation (leading axis: +, −); see the
+        module's introduction and :func:`bicomplex_parts`.
     step : float
         Δ = δ/m.
 
@@ -319,14 +320,14 @@ class GFunctions:
     step: float
 
     def integral(self, values):
-        """Trapezoidal ∫_0^δ (·) dζ over the last axis, the rule of the thesis' programme."""
+        """Trapezoidal :math:`∫_0^δ (·) dζ` over the last axis, the rule of the thesis' programme."""
         v = np.asarray(values)
         return self.step * (v.sum(axis=-1) - 0.5 * (v[..., 0] + v[..., -1]))
 
 
 def g_functions(feed: FeedPlaneSolution, length_to_diameter: float, compressibility, gamma,
                 increments: int = 10, squeeze_factor: float = 2.0) -> GFunctions:
-    """G_0, G_1, G_2 by the thesis' step-by-step trapezoidal scheme (2.3.37-2.3.41), vectorised.
+    """G₀, G₁, G₂ by the thesis' step-by-step trapezoidal scheme (2.3.37-2.3.41), vectorised.
 
     Parameters
     ----------
@@ -335,7 +336,7 @@ def g_functions(feed: FeedPlaneSolution, length_to_diameter: float, compressibil
     length_to_diameter : float
         δ = L/D (the dimensionless half-length).
     compressibility, gamma : float or arrays
-        Λ (>= 0) and γ (>= 0), broadcast against each other.
+        Λ (≥ 0) and γ (≥ 0), broadcast against each other.
     increments : int
         m, the number of axial steps (the thesis: 10).
     squeeze_factor : float
@@ -347,7 +348,7 @@ def g_functions(feed: FeedPlaneSolution, length_to_diameter: float, compressibil
 
     Examples
     --------
-    Three compressibility numbers at once; G_0 is 1 at the bearing end (ζ = δ):
+    Three compressibility numbers at once; G₀ is 1 at the bearing end (ζ = δ):
 
     >>> import numpy as np
     >>> from gbcore.theory.feeding import feed_plane_solution

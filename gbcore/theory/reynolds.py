@@ -29,16 +29,17 @@ replaced by a continuous line source, exactly the idealisation of the linearized
 (section 2.3.2), so that the two can be compared on equal terms: the gap between them is the
 linearization alone.  Discrete holes are *not* modelled here.
 
-Everything is dimensionless in the thesis' groups (P = p/p_a, H = h/C, Λ, Λ_s, P̄_s, δ);
+Everything is dimensionless in the thesis' groups (:math:`P = p/p_a`, H = h/C, Λ, :math:`Λ_s`, P̄s, δ);
 θ is measured from the line of centres at the maximum film, positive in the direction of
-rotation.  Flow rates are in units of p_a² C³ / (12 μ ℜT) (mass flow per unit time).
+rotation.  Flow rates are in units of :math:`p_a^2 C^3 / (12 μ ℜT)` (mass flow per unit time).
 
 Discretisation
 --------------
 Finite volumes on a uniform (θ, ζ) node grid: ``n_theta`` nodes around the (periodic)
 circumference, ``n_zeta`` intervals across 0 ≤ ζ ≤ δ; the feed-plane nodes own half
-cells.  The mass flux is :math:`\\mathbf q = (\\Lambda PH - \\tfrac12H^3\\partial_\\theta P^2,\\;
--\\tfrac12H^3\\partial_\\zeta P^2)`; the diffusive parts are central differences of
+cells.  The mass flux is
+:math:`\\mathbf q = (\\Lambda PH - \\tfrac12H^3\\partial_\\theta P^2,\\; -\\tfrac12H^3\\partial_\\zeta P^2)`;
+the diffusive parts are central differences of
 :math:`P^2` (exact for the concentric hydrostatic solution, whose :math:`P^2` is linear
 in ζ), the Couette part :math:`\\Lambda PH` is central (face average of P, H exact at the
 face).  The scheme is conservative, so the feed flow equals the end flow to the Newton
@@ -98,7 +99,7 @@ class ReynoldsConvergenceError(ValueError, RuntimeError):
 
 # --------------------------------------------------------------------------- parameters
 
-#: the ranges the solver accepts (far beyond any bearing's: the thesis' P̄s <= 10, Λ <= 40, L/D = 1)
+#: the ranges the solver accepts (far beyond any bearing's: the thesis' P̄s ≤ 10, Λ ≤ 40, L/D = 1)
 MAX_SUPPLY_PRESSURE = 1.0e4
 MAX_FEEDING_PARAMETER = 1.0e4
 MAX_LINE_FEED_FACTOR = 100.0
@@ -116,18 +117,18 @@ class ReynoldsBearing:
     length_to_diameter : float
         δ = L/D (> 0); the half bearing spans 0 ≤ ζ ≤ δ (ζ = z/R).
     supply_pressure : float
-        P̄_s = p_s/p_a (absolute), ≥ 1.
+        P̄s = :math:`p_s/p_a` (absolute), ≥ 1.
     feeding_parameter : float
-        Λ_s (≥ 0), orifice: 6 μ N a² √(ℜT)/(p_a C³); inherent: 6 μ N d √(ℜT)/(p_a C²).
-        Λ_s = 0 (or P̄_s = 1) is the hydrodynamic (self-acting) bearing: the feed plane is
+        :math:`Λ_s` (≥ 0), orifice: :math:`6 μ N a^2 √(ℜT)/(p_a C^3)`; inherent: :math:`6 μ N d √(ℜT)/(p_a C^2)`.
+        :math:`Λ_s` = 0 (or P̄s = 1) is the hydrodynamic (self-acting) bearing: the feed plane is
         then a plane of symmetry without flow.
     feed : {"orifice", "inherent"}
         Orifice (flow area fixed) or inherent compensation (curtain area π d h ∝ H).
     discharge_coefficient : float
-        C_D of the restrictor, 0 < C_D ≤ 1.
+        :math:`C_D` of the restrictor, :math:`0 < C_D ≤ 1`.
     line_feed_factor : float
         λ of eq. 2.3.25a (> 0): hole pressure from the line-source pressure by
-        P_d² − 1 = λ (P_c² − 1).  λ = 1 is the bare line source.
+        :math:`P_d^2 − 1 = λ (P_c^2 − 1)`.  λ = 1 is the bare line source.
 
     Examples
     --------
@@ -162,7 +163,7 @@ class ReynoldsBearing:
 
     @property
     def hydrodynamic(self) -> bool:
-        """True when there is no feed flow (Λ_s = 0 or P̄_s = 1)."""
+        """True when there is no feed flow (:math:`Λ_s` = 0 or P̄s = 1)."""
         return self.feeding_parameter == 0.0 or self.supply_pressure == 1.0
 
 
@@ -474,22 +475,22 @@ class ReynoldsSolution:
     theta, zeta : ndarray
         Node coordinates (θ from the maximum film in the direction of rotation; ζ = z/R
         from the feed plane to the end ζ = δ).
-    pressure : ndarray, shape (n_theta, n_zeta + 1)
-        P = p/p_a at the nodes; the last column is the ambient end, P = 1.
+    pressure : ndarray, shape (``n_theta``, ``n_zeta`` + 1)
+        :math:`P = p/p_a` at the nodes; the last column is the ambient end, P = 1.
     radial_force, tangential_force : float
-        f_r, f_t of eqs 2.3.25b-2.3.26: film force on the journal ÷ p_a L D along θ = 0
+        :math:`f_r`, :math:`f_t` of eqs 2.3.25b-2.3.26: film force on the journal ÷ :math:`p_a` L D along θ = 0
         (restoring, positive) and along θ = π/2.
     load : float
-        W̄ = √(f_r² + f_t²) (load per bearing ÷ p_a L D).
+        W̄ = √(:math:`f_r^2 + f_t^2`) (load per bearing ÷ :math:`p_a` L D).
     attitude_angle : float
-        φ₀ = atan2(−f_t, f_r), radians: the angle by which the line of centres lags the
+        φ₀ = atan2(:math:`−f_t`, :math:`f_r`), radians: the angle by which the line of centres lags the
         load line in the direction of rotation (positive for a hydrodynamic film).
         Undefined, and NaN, for the concentric bearing (ε = 0), which carries no load.
     feed_flow, end_flow : float
         Mass flow into the half bearing from the line source and out through its end,
-        in units of p_a² C³/(12 μ ℜT).
+        in units of :math:`p_a^2 C^3/(12 μ ℜT)`.
     hole_pressure : ndarray
-        P_d(θ) downstream of the restrictor (equal to P_c when λ = 1).
+        :math:`P_d(θ)` downstream of the restrictor (equal to :math:`P_c` when λ = 1).
     iterations : int
         Newton iterations of the last continuation step.
     residual_norm : float
@@ -525,7 +526,7 @@ class ReynoldsSolution:
 
 
 def film_forces(pressure: np.ndarray, theta: np.ndarray, zeta: np.ndarray) -> tuple[float, float]:
-    """f_r, f_t of eqs 2.3.25b-2.3.26 from a nodal pressure field on the half bearing.
+    """:math:`f_r`, :math:`f_t` of eqs 2.3.25b-2.3.26 from a nodal pressure field on the half bearing.
 
     :math:`f_r = -\\frac{1}{2\\delta}\\int_0^\\delta\\!\\int_0^{2\\pi} P\\cos\\theta`,
     :math:`f_t = -\\frac{1}{2\\delta}\\int_0^\\delta\\!\\int_0^{2\\pi} P\\sin\\theta`:
@@ -534,7 +535,7 @@ def film_forces(pressure: np.ndarray, theta: np.ndarray, zeta: np.ndarray) -> tu
     Examples
     --------
     A pressure field P = 1 − 0.1 cos θ, uniform along the bearing, pushes the journal along θ = 0 with
-    f_r = 0.05π:
+    :math:`f_r = 0.05π`:
 
     >>> import numpy as np
     >>> from gbcore.theory.reynolds import film_forces
@@ -556,8 +557,9 @@ def film_forces(pressure: np.ndarray, theta: np.ndarray, zeta: np.ndarray) -> tu
 def end_flow(pressure: np.ndarray, theta: np.ndarray, zeta: np.ndarray, eccentricity: float) -> float:
     """Mass flow out through the end ζ = δ of the half bearing, from the nodal pressure field.
 
-    The discrete flux of the last axial faces, :math:`\\sum_i -\\tfrac12 H_i^3
-    (P_{i,n}^2 - P_{i,n-1}^2)/\\Delta\\zeta\\,\\Delta\\theta`, in units of p_a² C³/(12 μ ℜT).
+    The discrete flux of the last axial faces,
+    :math:`\\sum_i -\\tfrac12 H_i^3 (P_{i,n}^2 - P_{i,n-1}^2)/\\Delta\\zeta\\,\\Delta\\theta`, in units of
+    :math:`p_a^2 C^3/(12 μ ℜT)`.
 
     Examples
     --------
@@ -585,13 +587,13 @@ DEFICIT_SCALE = 1e-4
 def feed_in_deficit(bearing: ReynoldsBearing, m: Mesh, v: np.ndarray, adiabatic_exponent: float = 1.4):
     r"""The feed plane of a fed bearing as functions of the unknown v that Newton's method iterates there.
 
-    The pressure deficit across the restrictor is u = 1 − P_d/P̄_s, negative where the film
+    The pressure deficit across the restrictor is u = 1 − :math:`P_d`/P̄s, negative where the film
     pressure exceeds the supply and the flow reverses.  Near u = 0 the flow function goes as
-    M ≈ C_D √(2u) (:func:`gbcore.theory.feeding.subcritical_flow`): in P its slope is infinite
+    M ≈ :math:`C_D` √(2u) (:func:`gbcore.theory.feeding.subcritical_flow`): in P its slope is infinite
     where the flow stops, and Newton's method on P steps past that point and back without end.
-    That is where the film settles when P̄_s is near ambient: at ε = 0 the hole pressure is
-    2e-14 below P̄_s = 1 + 1e-7 (L/D = 1, Λ_s = 1), and at ε > 0 the flow reverses round part of
-    the feed line.  The unknown is v with (d = :data:`DEFICIT_SCALE` = 1e-4)
+    That is where the film settles when P̄s is near ambient: at ε = 0 the hole pressure is
+    2 × 10⁻¹⁴ below P̄s = 1 + 10⁻⁷ (L/D = 1, :math:`Λ_s` = 1), and at ε > 0 the flow reverses round part of
+    the feed line.  The unknown is v with (d = :data:`DEFICIT_SCALE` = 10⁻⁴)
 
     .. math:: u = \frac{v|v|}{|v| + d}:
 
@@ -605,21 +607,22 @@ def feed_in_deficit(bearing: ReynoldsBearing, m: Mesh, v: np.ndarray, adiabatic_
         A fed bearing (not :attr:`~ReynoldsBearing.hydrodynamic`).
     m : Mesh
         The mesh (H at the feed-plane nodes, for the inherent restrictor).
-    v : ndarray, shape (n_theta,)
-        The unknown at the feed-plane nodes (u < 1: P_d > 0).
+    v : ndarray, shape (``n_theta``,)
+        The unknown at the feed-plane nodes (u < 1: :math:`P_d` > 0).
     adiabatic_exponent : float
         k of the restrictor flow (1.4, as :func:`restrictor_flow`).
 
     Returns
     -------
-    (P_c, dP_c/dv, s, ds/dv, P_d) : ndarrays of shape (n_theta,)
-        The line-source pressure (the film's pressure at the feed plane), the source per radian
-        into the half bearing (as :func:`feed_source`) and the hole pressure.
+    tuple of ndarray
+        (:math:`P_c`, :math:`dP_c/dv`, s, ds/dv, :math:`P_d`), each of shape (``n_theta``,): the line-source
+        pressure (the film's pressure at the feed plane), the source per radian into the half bearing
+        (as :func:`feed_source`) and the hole pressure.
 
     Raises
     ------
     ReynoldsConvergenceError
-        If P_d ≤ 0 or P_c² ≤ 0 (a Newton step beyond the physical range).
+        If :math:`P_d ≤ 0` or :math:`P_c^2 ≤ 0` (a Newton step beyond the physical range).
 
     Examples
     --------
@@ -668,7 +671,7 @@ def feed_in_deficit(bearing: ReynoldsBearing, m: Mesh, v: np.ndarray, adiabatic_
 
 
 def deficit_of(bearing: ReynoldsBearing, pc: np.ndarray) -> np.ndarray:
-    """The unknown v of :func:`feed_in_deficit` at line-source pressures P_c (its inverse, for a start).
+    """The unknown v of :func:`feed_in_deficit` at line-source pressures :math:`P_c` (its inverse, for a start).
 
     Examples
     --------
@@ -749,11 +752,11 @@ ROUNDOFF_EPSILONS = 16.0
 def roundoff_floor(J, y) -> float:
     """The smallest residual Newton can resolve at the iterate ``y``: the round-off of the residual's own terms.
 
-    Each entry of the residual is a sum of flux terms (about Σ_j abs(J_ij y_j) in size) that nearly cancel;
+    Each entry of the residual is a sum of flux terms (about :math:`Σ_j |J_{ij} y_j|` in size) that nearly cancel;
     round-off leaves ``ROUNDOFF_EPSILONS`` machine epsilons of that size in the sum.  On a short bearing the
-    axial terms grow as 1/Δζ² (L/D = 0.05 on 24 axial intervals: about 3e6, a floor of 1.1e-8), so that a
-    fixed tolerance of 1e-10 cannot be met there however good the solution; the stopping test is the larger of
-    the requested tolerance and this floor, which for L/D >= 0.5 lies far below it (about 3e-11).
+    axial terms grow as 1/Δζ² (L/D = 0.05 on 24 axial intervals: about 3 × 10⁶, a floor of 1.1 × 10⁻⁸), so
+    that a fixed tolerance of 10⁻¹⁰ cannot be met there however good the solution; the stopping test is the larger
+    of the requested tolerance and this floor, which for L/D ≥ 0.5 lies far below it (about 3 × 10⁻¹¹).
 
     Examples
     --------
@@ -778,7 +781,7 @@ def newton_solve(x0, bearing, m, lam, flow, tol, max_iter, where):
     iteration stops when the residual's largest entry is within ``tol``.  (A line search on that
     largest entry stalled in steps of a few per cent where the flow through the feed line reverses
     with the supply just above ambient.)  ``x0`` and the result hold P at the unknown nodes.  For a fed bearing the feed-plane nodes are
-    iterated in the unknown v of :func:`feed_in_deficit` instead of P_c, in which the feed's source
+    iterated in the unknown v of :func:`feed_in_deficit` instead of :math:`P_c`, in which the feed's source
     is smooth where the flow through the restrictor stops.  Returns ``(x, iterations, max residual)``;
     raises :class:`ReynoldsConvergenceError` naming the residual reached and ``where`` when it does not
     converge.
@@ -817,16 +820,16 @@ def solve_reynolds(bearing: ReynoldsBearing, compressibility: float, eccentricit
     bearing : ReynoldsBearing
         Geometry and feeding (dimensionless).
     compressibility : float
-        Λ = 6 μ ω/p_a (R/C)² ≥ 0.
+        Λ = 6 μ ω/:math:`p_a` (R/C)² ≥ 0.
     eccentricity : float
         ε = e/C, 0 ≤ ε < 1.
     grid : ReynoldsGrid
         Finite-volume grid.
     tol : float
         Newton tolerance on the max-norm of the residual (the PDE's flux divergence per
-        unit area, times max(1, P̄_s², Λ)), relative to the residual's scale: never below the
+        unit area, times max(1, P̄s², Λ)), relative to the residual's scale: never below the
         round-off of the residual's own terms (:func:`roundoff_floor`), which on a short bearing
-        (its axial terms grow as 1/Δζ²) exceeds 1e-10.
+        (its axial terms grow as 1/Δζ²) exceeds 10⁻¹⁰.
     max_iter : int
         Newton iterations per continuation step.
     max_continuation : int
@@ -907,7 +910,7 @@ def solution_of(bearing: ReynoldsBearing, lam: float, eps: float, grid: Reynolds
     """The :class:`ReynoldsSolution` of a converged Newton state (P at the unknown nodes ``x``, its unknowns ``y``).
 
     The feed flow and the hole pressure come from the unknowns Newton converged in (:func:`feed_in_deficit`),
-    which the feed-line pressure P_c holds to round-off only: near ambient supply the deficit is ~1e-14.
+    which the feed-line pressure :math:`P_c` holds to round-off only: near ambient supply the deficit is ~10⁻¹⁴.
 
     Examples
     --------

@@ -20,7 +20,7 @@ isothermal, compressible Reynolds equation (thesis eq. 2.1.11, fixed axes, τ = 
     + 2\\Lambda\\,\\frac{\\partial (PH)}{\\partial\\tau},\\qquad
     H = 1 + e_x\\cos\\theta + e_y\\sin\\theta ,
 
-with (e_x, e_y) the journal displacement relative to the bearing in clearances
+with (:math:`e_x`, :math:`e_y`) the journal displacement relative to the bearing in clearances
 (steady state: e = (ε₀, 0)), P = 1 at the end ζ = δ and the line-source feed of
 eq. 2.3.16 at ζ = 0 (orifice: flow area fixed; inherent: curtain area ∝ H).  On the
 finite-volume grid of :func:`gbcore.theory.reynolds.solve_reynolds` this is, per unit
@@ -28,7 +28,7 @@ cell area, R(P; e) + 2Λ d(P H)/dτ = 0 with R the steady residual.
 
 The perturbation problem
 ------------------------
-With e = (ε₀, 0) + δe e^{sτ}, P = P₀ + δP e^{sτ} and first order in δ,
+With e = (ε₀, 0) + δe :math:`e^{sτ}`, P = P₀ + δP :math:`e^{sτ}` and first order in δ,
 
 .. math::
 
@@ -36,21 +36,22 @@ With e = (ε₀, 0) + δe e^{sτ}, P = P₀ + δP e^{sτ} and first order in δ,
     = -\\Big(\\frac{\\partial R}{\\partial e} + 2\\Lambda s\\,\\mathrm{diag}(P_0)\\,
     \\frac{\\partial H}{\\partial e}\\Big)\\,\\delta e ,
 
-where J_P is the steady solver's analytic Jacobian (it already holds the feed's
+where :math:`J_P` is the steady solver's analytic Jacobian (it already holds the feed's
 dependence on the hole pressure, choked or not, forward or reverse flow) and ∂R/∂e holds
 the film thickness in the Couette and Poiseuille fluxes and, for inherent feed, in the
-restrictor's curtain area.  The film force on the journal, ÷ p_aLD, is
-F = (1/2δ)∫∫P(cos θ, sin θ) dθ dζ (eqs 2.3.25b-2.3.26: F = −(f_r, f_t)), so that
+restrictor's curtain area.  The film force on the journal, ÷ :math:`p_a` LD, is
+F = (1/2δ)∫∫P(cos θ, sin θ) dθ dζ (eqs 2.3.25b-2.3.26: F = −(:math:`f_r`, :math:`f_t`)), so that
 
 .. math::
 
     \\bar Z(s) = -\\frac{\\partial F}{\\partial e},\\qquad \\bar Z(j\\gamma) = \\bar K + j\\gamma\\bar C .
 
-**Python's 1j is the time unit j** (e^{jγτ}), as in :mod:`gbcore.theory.film`.  s is the
-Laplace exponent of e^{sτ}: s = jγ is steady whirl, a complex s off the imaginary axis
+**Python's 1j is the time unit j** (:math:`e^{jγτ}`), as in :mod:`gbcore.theory.film`.  s is the
+Laplace exponent of :math:`e^{sτ}`: s = jγ is steady whirl, a complex s off the imaginary axis
 is a growing or decaying whirl (used for the eigenvalues of the rotor system,
 :func:`mode_eigenvalue`).  At γ = 0, K̄ is the derivative of the discrete steady force
-(∂f_r/∂ε₀, ∂f_t/∂ε₀ in the first column, the rotation terms −f_t/ε₀, f_r/ε₀ in the second)
+(:math:`∂f_r/∂ε_0`, :math:`∂f_t/∂ε_0` in the first column, the rotation terms :math:`−f_t/ε_0`, :math:`f_r/ε_0`
+in the second)
 and C̄ is the exact limit dZ̄/ds at s = 0.
 
 Everything is dimensionless in the thesis' groups.
@@ -152,9 +153,9 @@ def _grid(grid) -> ReynoldsGrid:
 # --------------------------------------------------------------------------- the discrete operators
 
 def general_mesh(bearing: ReynoldsBearing, ex: float, ey: float, grid: ReynoldsGrid) -> Mesh:
-    """The finite-volume mesh of :mod:`gbcore.theory.reynolds` with H = 1 + e_x cos θ + e_y sin θ.
+    """The finite-volume mesh of :mod:`gbcore.theory.reynolds` with H = 1 + :math:`e_x` cos θ + :math:`e_y` sin θ.
 
-    θ is measured from the steady maximum film (the −x direction); (e_x, e_y) is the journal
+    θ is measured from the steady maximum film (the −x direction); (:math:`e_x`, :math:`e_y`) is the journal
     displacement relative to the bearing in clearances, in the fixed (x, y) axes.
 
     Examples
@@ -178,16 +179,16 @@ def general_mesh(bearing: ReynoldsBearing, ex: float, ey: float, grid: ReynoldsG
 
 
 def thickness_derivative(x: np.ndarray, bearing: ReynoldsBearing, m: Mesh, lam: float, flow) -> np.ndarray:
-    """∂R/∂(e_x, e_y), shape (N, 2): the steady residual's dependence on the film thickness.
+    """∂R/∂(:math:`e_x`, :math:`e_y`), shape (N, 2): the steady residual's dependence on the film thickness.
 
     R is the residual of :func:`gbcore.theory.reynolds.residual_and_jacobian` (flux divergence
-    per unit cell area, unknowns ordered k = j n_θ + i).  H enters the circumferential flux
+    per unit cell area, unknowns ordered :math:`k = j n_θ + i`).  H enters the circumferential flux
     through its face values, the axial flux and (inherent feed only) the restrictor's
-    curtain area through its node values; ∂H/∂e_x = cos θ, ∂H/∂e_y = sin θ.
+    curtain area through its node values; :math:`∂H/∂e_x` = cos θ, :math:`∂H/∂e_y` = sin θ.
 
     Examples
     --------
-    The derivative agrees with the steady residual differenced in e_x:
+    The derivative agrees with the steady residual differenced in :math:`e_x`:
 
     >>> import numpy as np
     >>> from gbcore.theory.reynolds import (ReynoldsBearing, ReynoldsGrid, residual_and_jacobian,
@@ -229,15 +230,15 @@ def thickness_derivative(x: np.ndarray, bearing: ReynoldsBearing, m: Mesh, lam: 
 
 
 def force_rows(m: Mesh) -> tuple[np.ndarray, np.ndarray]:
-    """(rows (2, N), end (2,)): the film force on the journal ÷ p_aLD is F = rows @ x + end.
+    """(rows (2, N), end (2,)): the film force on the journal ÷ :math:`p_a` LD is F = rows @ x + end.
 
-    F = (1/2δ)∫₀^δ∫₀^{2π} P (cos θ, sin θ) dθ dζ over the half bearing (= −(f_r, f_t) of eqs
+    F = (1/2δ) :math:`∫_0^δ ∫_0^{2π}` P (cos θ, sin θ) dθ dζ over the half bearing (= −(:math:`f_r`, :math:`f_t`) of eqs
     2.3.25b-2.3.26), with the rules of :func:`gbcore.theory.reynolds.film_forces`: periodic
     rectangle in θ, trapezoid in ζ; ``end`` is the ambient row P = 1 (zero to round-off).
 
     Examples
     --------
-    The rows give the film force of a steady solution, −(f_r, f_t):
+    The rows give the film force of a steady solution, −(:math:`f_r`, :math:`f_t`):
 
     >>> from gbcore.theory.reynolds import ReynoldsBearing, ReynoldsGrid, solve_reynolds
     >>> from gbcore.theory.reynolds_dynamic import force_rows, general_mesh
@@ -262,7 +263,8 @@ def force_rows(m: Mesh) -> tuple[np.ndarray, np.ndarray]:
 
 def solve_general(bearing: ReynoldsBearing, compressibility: float, ex: float, ey: float, grid: ReynoldsGrid,
                   x0: np.ndarray, tol: float = 1e-12, max_iter: int = 30) -> np.ndarray:
-    """Steady pressure unknowns (N,) at the displacement (e_x, e_y), by Newton from ``x0`` (a nearby solution).
+    """Steady pressure unknowns (N,) at the displacement (:math:`e_x`, :math:`e_y`), by Newton from ``x0`` (a nearby
+    solution).
 
     Used for the finite-difference checks of the dynamic coefficients: it solves the same
     discrete equations as :func:`gbcore.theory.reynolds.solve_reynolds`, on the mesh of
@@ -333,15 +335,15 @@ class FilmLinearization:
     steady : ReynoldsSolution
         The steady full solution (e = (ε₀, 0)).
     jacobian : scipy.sparse.csc_matrix
-        J_P = ∂R/∂P (N × N) of the steady solver.
+        :math:`J_P` = ∂R/∂P (N × N) of the steady solver.
     thickness : ndarray (N, 2)
-        ∂R/∂(e_x, e_y) (:func:`thickness_derivative`).
+        ∂R/∂(:math:`e_x`, :math:`e_y`) (:func:`thickness_derivative`).
     film : ndarray (N,)
         H₀ at the unknown nodes.
     pressure : ndarray (N,)
         P₀ at the unknown nodes.
     modes : ndarray (N, 2)
-        ∂H/∂(e_x, e_y) = (cos θ, sin θ) at the unknown nodes.
+        ∂H/∂(:math:`e_x`, :math:`e_y`) = (cos θ, sin θ) at the unknown nodes.
     rows : ndarray (2, N)
         Force rows of :func:`force_rows`.
 
@@ -393,7 +395,8 @@ class FilmLinearization:
         return A, b
 
     def _diagonal(self):
-        """(J_P in sorted CSC, the positions of its diagonal in ``data``), or None if a diagonal entry is not stored."""
+        """(:math:`J_P` in sorted CSC, the positions of its diagonal in ``data``), or None if a diagonal entry is not
+        stored."""
         if not self._pattern:
             J = self.jacobian.tocsc(copy=True)
             J.sort_indices()
@@ -425,7 +428,7 @@ class FilmLinearization:
         return splu(A.tocsc()).solve(b.astype(complex))
 
     def impedance(self, s) -> np.ndarray:
-        """Z̄(s) = −∂F/∂e (2 × 2, complex) for the motion δe e^{sτ}; s = jγ (Python 1j) is whirl at γ."""
+        """Z̄(s) = −∂F/∂e (2 × 2, complex) for the motion δe :math:`e^{sτ}`; s = jγ (Python 1j) is whirl at γ."""
         return -(self.rows @ self.perturbation(complex(s)))
 
     def impedance_and_derivative(self, s) -> tuple[np.ndarray, np.ndarray]:
@@ -530,7 +533,7 @@ def full_dynamic_coefficients(params, compressibility: float, eps0: float, gamma
     """K̄ and C̄ of the full film (..., 2, 2) at (Λ, ε₀) for each γ, as :func:`gbcore.theory.film.dynamic_coefficients`.
 
     Same axes (x along the steady line of centres, y 90° ahead), same normalisation
-    (K̄ = kC/(p_aLD), C̄ = cCω/(p_aLD)).
+    (K̄ = kC/(:math:`p_a` LD), C̄ = cCω/(:math:`p_a` LD)).
 
     Examples
     --------
@@ -585,7 +588,7 @@ def full_film_impedance(params, compressibility: float, eps0: float, gamma,
 class FullFilm:
     """The full film along a speed line, with the interface of :class:`gbcore.theory.stability.LoadedFilm`.
 
-    ε₀(Λ) comes from the full steady load balance W̄_full(ε₀; Λ) = W̄ (or is held fixed),
+    ε₀(Λ) comes from the full steady load balance, the full film's W̄(ε₀; Λ) = W̄ (or is held fixed),
     and Z̄(Λ, γ) from :class:`FilmLinearization` at that ε₀, so that
     :func:`gbcore.theory.stability.thresholds` and everything built on it accept it.  Each
     new Λ costs a few steady solves and each (Λ, γ) a sparse complex solve: use it for
@@ -597,7 +600,7 @@ class FullFilm:
         The film (the clean film model); its ``increments`` only set the linearized
         starting guess of the load balance.
     load : float, optional
-        W̄ = W/(p_aLD) > 0.
+        W̄ = W/(:math:`p_a` LD) > 0.
     eps0 : float, optional
         A fixed ε₀ in [0, 1) instead.
     grid : ReynoldsGrid
@@ -668,9 +671,10 @@ class FullFilm:
         return self._lin[near].pressure
 
     def _balance(self, lam: float) -> float:
-        """ε₀ with W̄_full(ε₀; Λ) = W̄: Newton's first step with dW̄/dε₀ from the γ = 0 coefficients, then secant.
+        """ε₀ with the full film's W̄(ε₀; Λ) = W̄: Newton's first step with dW̄/dε₀ from the γ = 0 coefficients, then
+        secant.
 
-        dW̄/dε₀ = (f_r Z̄_xx(0) + f_t Z̄_yx(0))/W̄ at the starting ε₀; later steps update it by
+        dW̄/dε₀ = (:math:`f_r` Z̄xx(0) + :math:`f_t` Z̄yx(0))/W̄ at the starting ε₀; later steps update it by
         the secant through the last two points (while the step is large enough for it to
         be meaningful).  The linearization at the final ε₀ is kept for :meth:`impedance`.
         """
@@ -795,11 +799,11 @@ class FullFilmThreshold:
         found by the full film's own search the nearest linearized one of its whirl sense and kind;
         NaN when there is none).
     gap_percent : float
-        100 (Λ_lin/Λ_full − 1): positive when the linearized theory puts the threshold too high.
+        100 (:math:`Λ_{lin}/Λ_{full}` − 1): positive when the linearized theory puts the threshold too high.
     iterations : int
         Newton iterations.
     grid : tuple
-        (n_θ, n_ζ) of the full film (of the finer grid when extrapolated).
+        (:math:`n_θ`, :math:`n_ζ`) of the full film (of the finer grid when extrapolated).
     extrapolated : bool
         True when Λ, γ and ε₀ are Richardson-extrapolated from this grid and the grid of
         half the spacing (:func:`extrapolate`): the scheme is second order, so the
@@ -863,7 +867,8 @@ def _finite_or_none(v):
 
 
 def _mode_values(film, rotor, k, lam, gam, hl, hg):
-    """h_k at (Λ, γ), (Λ + hl, γ), (Λ, γ ± hg); Z̄(γ ± hg) = Z̄ ± j hg dZ̄/ds, exact to O(hg²) (Z̄ is analytic in s)."""
+    """:math:`h_k` at (Λ, γ), (Λ + hl, γ), (Λ, γ ± hg); Z̄(γ ± hg) = Z̄ ± j hg dZ̄/ds, exact to O(hg²) (Z̄ is analytic
+    in s)."""
     from .stability.system import mode_functions
 
     z, dz = film.linearization(lam).impedance_and_derivative(1j * gam)
@@ -878,7 +883,7 @@ def polish_threshold(film: FullFilm, rotor, start, tol: float = 1e-7, max_iter: 
                      step_lambda: float = 1e-4, step_gamma: float = 1e-5, linearized=None) -> FullFilmThreshold:
     """A threshold of the full film, by 2-D Newton in (Λ, γ) from a linearized threshold.
 
-    Solves h_k(Λ, γ) = 0 for the mode function h_k of
+    Solves :math:`h_k(Λ, γ) = 0` for the mode function :math:`h_k` of
     :func:`gbcore.theory.stability.mode_functions` (k the whirl sense of ``start``) with the
     full film's impedance (ε₀ from the full load balance at each Λ); the Jacobian of
     (Re h, Im h) is by differences: forward in Λ (each Λ costs a load balance; relative
@@ -971,7 +976,7 @@ def _reference(t):
 
 
 def half_grid(grid: ReynoldsGrid) -> ReynoldsGrid:
-    """The grid of twice the spacing (n_θ/2, n_ζ/2); ValueError if that is below the solver's minimum.
+    """The grid of twice the spacing (:math:`n_θ/2`, :math:`n_ζ/2`); ValueError if that is below the solver's minimum.
 
     Examples
     --------
@@ -994,7 +999,7 @@ def half_grid(grid: ReynoldsGrid) -> ReynoldsGrid:
 def extrapolate(fine: FullFilmThreshold, coarse: FullFilmThreshold) -> FullFilmThreshold:
     """Richardson extrapolation of a threshold from two grids of spacing h and 2h (second-order scheme).
 
-    Λ = Λ_h + (Λ_h − Λ_2h)/3, and the same for γ and ε₀; kind, whirl and mode are those of
+    :math:`Λ = Λ_h + (Λ_h − Λ_{2h})/3`, and the same for γ and ε₀; kind, whirl and mode are those of
     the fine grid, and the two grids must agree on them.
 
     Examples
@@ -1134,7 +1139,7 @@ class ModeEigenvalue:
     Attributes
     ----------
     s : complex
-        e^{sτ} (τ = ωt); Python's 1j is the time unit j.  Re s > 0 grows.
+        :math:`e^{sτ}` (τ = ωt); Python's 1j is the time unit j.  Re s > 0 grows.
     whirl_ratio : float
         Im s = ν/ω (γ of the mode).
     growth_per_period : float
@@ -1302,9 +1307,9 @@ class ThresholdSweep:
     gamma_full, gamma_linearized : ndarray
         Threshold γ.
     gap_percent : ndarray
-        100 (Λ_lin/Λ_full − 1).
+        100 (:math:`Λ_{lin}/Λ_{full}` − 1).
     grid : tuple
-        (n_θ, n_ζ).
+        (:math:`n_θ`, :math:`n_ζ`).
     extrapolated : bool
         Whether the full-film values are Richardson-extrapolated from ``grid`` and its half grid.
 

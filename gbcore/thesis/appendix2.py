@@ -1,6 +1,6 @@
 """Appendix II, the 1969 paper: its base case and the open calibrations of parameters the OCR lost.
 
-The paper's computations fix F0 = 0.2, Ω/H² = 0.454, m' = 0.1 and I' = 0.1
+The paper's computations fix F₀ = 0.2, Ω/H² = 0.454, m' = 0.1 and I' = 0.1
 (its nomenclature page, as far as the OCR keeps it).  Two parameters the OCR
 lost are *calibrated openly*, never typed in: the rigid-support conical
 inertia parameter from "approximately H = 0.6"
@@ -28,13 +28,13 @@ from ..theory.ausman import DEFAULT_H_RANGE, WhirlSystem, classify_zones, rigid_
 from ..theory.checks import check_number
 
 # --------------------------------------------------------------------------- the paper's base case
-#: loading parameter F0 of the paper's computations (OCR "• = O2", read as F0 = 0.2)
+#: loading parameter F₀ of the paper's computations (OCR "• = O2", read as F₀ = 0.2)
 PAPER_LOAD_PARAMETER = 0.2
 #: Ω/H² of the paper's computations (OCR "Si/H2 = 0.454")
 PAPER_CYLINDRICAL_PARAMETER = 0.454
-#: mass ratio m' = m_B/m_R of the paper's computations (OCR "Wi1 = 0.1")
+#: mass ratio m' = :math:`m_B/m_R` of the paper's computations (OCR "Wi1 = 0.1")
 PAPER_MASS_RATIO = 0.1
-#: inertia ratio I' = I_B/I_R of the paper's computations (OCR "7:' = 0.1")
+#: inertia ratio I' = :math:`I_B/I_R` of the paper's computations (OCR "7:' = 0.1")
 PAPER_INERTIA_RATIO = 0.1
 
 #: the four numbers of the Fig. 4 narrative: lower onset, lower cessation, upper onset, upper cessation
@@ -42,7 +42,7 @@ FIG4_TARGETS = (0.53, 6.0, 3.7, 10.0)
 #: the rigid-support conical onset of the paper ("approximately H = 0.6")
 RIGID_CONICAL_ONSET = 0.6
 
-#: H range scanned for Fig. 4 and the maps (the locus is formal below it: ε0 → 1 as H → 0)
+#: H range scanned for Fig. 4 and the maps (the locus is formal below it: ε₀ → 1 as H → 0)
 
 
 # --------------------------------------------------------------------------- calibrations (open)
@@ -87,7 +87,7 @@ def calibrate_rigid_conical_parameter(load_parameter: float = PAPER_LOAD_PARAMET
     """Y/H² such that the rigid-support conical onset is ``target_onset`` (paper: "approximately H = 0.6").
 
     Y/H² is illegible in the OCR ("YIN2 = ", blank).  One number (the rigid onset) fixes one
-    parameter: Brent's method on log(Y/H²) over [1e-3, 10] (the onset falls monotonically as the
+    parameter: Brent's method on log(Y/H²) over [10⁻³, 10] (the onset falls monotonically as the
     rotor inertia grows).  Deterministic; cached.  Dimensionless.
 
     Examples
@@ -122,7 +122,7 @@ def calibrate_rigid_conical_parameter(load_parameter: float = PAPER_LOAD_PARAMET
 
 def fig4_system(stiffness: float | None = None, damping: float | None = None,
                 inertia_parameter: float | None = None, **changes) -> WhirlSystem:
-    """The conical system of Fig. 4: F0 = 0.2, I' = 0.1, calibrated Y/H², fitted τ', ν' by default.
+    """The conical system of Fig. 4: F₀ = 0.2, I' = 0.1, calibrated Y/H², fitted τ', ν' by default.
 
     Any field can be overridden (e.g. ``mass_ratio=0.05`` for Fig. 7, ``gyroscopic_ratio`` for
     Fig. 8).  Dimensionless (paper groups).
@@ -218,7 +218,7 @@ def calibrate_conical_fig4(load_parameter: float = PAPER_LOAD_PARAMETER,
 def fig4_sensitivity(rel: float = 0.1, n: int = 240) -> list[dict]:
     """How the Fig. 4 numbers move when each calibrated or read parameter moves by ±``rel``.
 
-    Rows for Y/H², τ', ν' (calibrated) and F0 (read from a blurred OCR) each give the four
+    Rows for Y/H², τ', ν' (calibrated) and F₀ (read from a blurred OCR) each give the four
     H values at (1 − rel) and (1 + rel) times the parameter, others at their calibrated values,
     and the logarithmic sensitivity d ln H / d ln p by central difference.  Dimensionless.
 

@@ -2,13 +2,13 @@
 
 * :data:`DESIGN_BEARING` — the design bearing of section 3.4 in physical units
   (L = D = 1 in, C = 0.001 in, 2.96 lb of rotor and a 0.296 lb sleeve per bearing),
-  and :func:`design_groups` — its groups **as the thesis prints them** (P̄_s, Λ_s = 1,
-  λ = 1.5, C_D = 1, W̄ = 0.2, m̄ = 0.1, Q = 524.9; Fig. 3.3.1 and section 3.4) on a
+  and :func:`design_groups` — its groups **as the thesis prints them** (P̄s, :math:`Λ_s` = 1,
+  λ = 1.5, :math:`C_D` = 1, W̄ = 0.2, m̄ = 0.1, Q = 524.9; Fig. 3.3.1 and section 3.4) on a
   given support: the inputs of every chapter-3 computation;
 * :data:`TABLE_I` — Table I of the thesis, the test rig, with the unit of every field;
   :data:`RIG_BEARING` — one rig bearing in physical units; :data:`RIG_GROUPS` — its
-  groups as section 6.1 prints them (Λ_s = 0.82, W̄ = 0.195, λ = 1.46, Q = 1920,
-  m̄ = 0.385, C_D = 0.6 of section 6.2), the inputs of the thesis' chapter-6 curves.
+  groups as section 6.1 prints them (:math:`Λ_s` = 0.82, W̄ = 0.195, λ = 1.46, Q = 1920,
+  m̄ = 0.385, :math:`C_D` = 0.6 of section 6.2), the inputs of the thesis' chapter-6 curves.
 
 Nothing here is computed: these are the thesis' data.  Groups computed from the
 physical data (``DESIGN_BEARING.groups()``) are compared with the printed ones in
@@ -34,8 +34,8 @@ from ..theory.checks import check_non_negative, check_positive
 # =========================================================================== the design bearing (section 3.4)
 
 #: The design bearing of section 3.4 (and the printout of Fig. 3.3.1): L = D = 1 in, C = 0.001 in,
-#: rotor 2.96 lb per bearing, sleeve 0.296 lb, orifice feed with Λ_s = 1 (given dimensionlessly),
-#: λ = 1.5, C_D = 1, supplied at P̄_s = 5 (58.8 psig).
+#: rotor 2.96 lb per bearing, sleeve 0.296 lb, orifice feed with :math:`Λ_s` = 1 (given dimensionlessly),
+#: λ = 1.5, :math:`C_D` = 1, supplied at P̄s = 5 (58.8 psig).
 DESIGN_BEARING = Bearing.from_inch(
     diameter=1.0, length=1.0, clearance=0.001, rotor_mass=2.96, sleeve_mass=0.296, supply_gauge_psi=58.8,
     feed="orifice", feeding_parameter=1.0, line_feed_factor=1.5, discharge_coefficient=1.0,
@@ -47,7 +47,7 @@ DESIGN_SUPPLY_PRESSURE = 5.0
 DESIGN_LOAD = 0.20
 DESIGN_MASS_RATIO = 0.10
 DESIGN_ROTOR_MASS = 524.9
-#: Film and feeding data of the design bearing stated in section 3.4: Λ_s = 1.0, λ = 1.5, C_D = 1.0,
+#: Film and feeding data of the design bearing stated in section 3.4: :math:`Λ_s` = 1.0, λ = 1.5, :math:`C_D` = 1.0,
 #: 10 axial increments.
 DESIGN_FEEDING_PARAMETER = 1.0
 DESIGN_LINE_FEED_FACTOR = 1.5
@@ -58,9 +58,9 @@ DESIGN_AXIAL_INCREMENTS = 10
 def design_groups(supply_pressure: float = DESIGN_SUPPLY_PRESSURE, support_stiffness: float = 10.0,
                   support_damping: float = 10.0, mass_ratio: float = DESIGN_MASS_RATIO,
                   line_feed_factor: float = DESIGN_LINE_FEED_FACTOR) -> Groups:
-    """The design bearing's groups as printed, at a supply pressure ratio P̄_s, on a support (K̄_p, C̄_p).
+    """The design bearing's groups as printed, at a supply pressure ratio P̄s, on a support (K̄p, C̄p).
 
-    P̄_s = 1 is the self-acting bearing of the maps (no feed: Λ_s = 0).  The
+    P̄s = 1 is the self-acting bearing of the maps (no feed: :math:`Λ_s` = 0).  The
     speed scale (rpm per unit Λ) is that of :data:`DESIGN_BEARING`.
 
     Examples
@@ -123,7 +123,7 @@ class RigTable:
     Examples
     --------
     The thesis' table (:data:`TABLE_I`), the numbers derived from it, and one rig bearing at 45 psig in groups
-    (section 6.1 prints Λ_s = 0.82, W̄ = 0.195, Q = 1920 from rounder data):
+    (section 6.1 prints :math:`Λ_s` = 0.82, W̄ = 0.195, Q = 1920 from rounder data):
 
     >>> round(TABLE_I.mean_clearance_in, 6), TABLE_I.rotor_weight_per_bearing_lbf
     (0.0013, 2.85)
@@ -212,9 +212,9 @@ class RigTable:
 
         A rigid rotor rocking by θ about its centre moves each journal by
         (l/2)θ, l the bearing spacing; with the film force k(l/2)θ at each
-        bearing, (I_t − I_p) θ̈ = −2k(l/2)²θ for synchronous forward whirl, so
-        each bearing sees the mass (I_t − I_p)/(2(l/2)²).  Table I gives no
-        polar moment I_p; ``polar_inertia_lb_in2`` = 0 (the default) neglects the
+        bearing, (:math:`I_t` − :math:`I_p`) θ̈ = −2k(l/2)²θ for synchronous forward whirl, so
+        each bearing sees the mass (:math:`I_t` − :math:`I_p`)/(2(l/2)²).  Table I gives no
+        polar moment :math:`I_p`; ``polar_inertia_lb_in2`` = 0 (the default) neglects the
         gyroscopic stiffening.
         """
         ip = check_non_negative("polar_inertia_lb_in2", polar_inertia_lb_in2, "lb in²")
@@ -228,7 +228,7 @@ class RigTable:
     def bearing(self, gas: Gas = AIR, gauge_psi: float = 0.0, support: Support | None = None,
                 discharge_coefficient: float = 0.6, line_feed_factor: float | None = None) -> Bearing:
         """One rig bearing as a :class:`gbcore.model.bearing.Bearing`: the mean clearance, half the rotor,
-        the feed holes of the table, C_D = 0.6 (section 6.2), at a supply pressure (psig) on a support."""
+        the feed holes of the table, :math:`C_D` = 0.6 (section 6.2), at a supply pressure (psig) on a support."""
         return Bearing.from_inch(
             diameter=self.bearing_diameter_in, length=self.bearing_length_in, clearance=self.mean_clearance_in,
             rotor_mass=self.rotor_weight_per_bearing_lbf, sleeve_mass=self.bearing_weight_lbf,
@@ -255,12 +255,12 @@ TABLE_I = RigTable(
 # =========================================================================== gas and groups
 
 
-#: One rig bearing in physical units (Table I; mean clearance; C_D = 0.6), on a rigid support, unpressurised:
+#: One rig bearing in physical units (Table I; mean clearance; :math:`C_D` = 0.6), on a rigid support, unpressurised:
 #: use ``TABLE_I.bearing(...)`` or :meth:`~gbcore.model.bearing.Bearing.with_` for a supply pressure and a support.
 RIG_BEARING = TABLE_I.bearing()
 
-#: The groups of one rig bearing as section 6.1 prints them (Λ_s = 0.82, W̄ = 0.195, λ = 1.46, Q = 1920,
-#: m̄ = 0.385), with C_D = 0.6 of section 6.2, inherent feed, L/D = 1: the inputs of the thesis' own
+#: The groups of one rig bearing as section 6.1 prints them (:math:`Λ_s` = 0.82, W̄ = 0.195, λ = 1.46, Q = 1920,
+#: m̄ = 0.385), with :math:`C_D` = 0.6 of section 6.2, inherent feed, L/D = 1: the inputs of the thesis' own
 #: chapter-6 computations.  Supply pressure (here 45 psig) and support (here rigid) are set per case
 #: with :meth:`~gbcore.model.bearing.Groups.with_`; the speed scale is that of :data:`RIG_BEARING`.
 RIG_GROUPS = Groups(supply_pressure=units.supply_pressure_ratio(45.0), length_to_diameter=1.0,

@@ -2,7 +2,7 @@
 
 Section 3.4's design bearing (P̄s = 5, W̄ = 0.2, Q = 524.9, m̄ = 0.1; its maps' threshold curves and their
 folds in K̄p traced on the full film, :func:`design_curves`) and the chapter-6 rig at the
-thesis' own inputs (the groups section 6.1 prints, C_D = 0.6) searched on the full Reynolds
+thesis' own inputs (the groups section 6.1 prints, :math:`C_D` = 0.6) searched on the full Reynolds
 equation's film by its own characteristic function
 (:func:`gbcore.theory.full_film_search.search_full_film`: no linearization in ε₀, the book's
 48 × 12 grid, Richardson-extrapolated from the 24 × 6 one), with no fitted parameter.  One scan

@@ -1,7 +1,7 @@
 """The parameter studies of section 3.4 on the design bearing, cached so the book, the ledger and the CLI share them.
 
-Design bearing (section 3.4): L = D = 1 in, C = 0.001 in, Λ_s = 1, λ = 1.5,
-C_D = 1, orifice feed, 10 axial increments, W̄ = 0.2, Q = 524.9, m̄ = 0.1.
+Design bearing (section 3.4): L = D = 1 in, C = 0.001 in, :math:`Λ_s` = 1, λ = 1.5,
+:math:`C_D` = 1, orifice feed, 10 axial increments, W̄ = 0.2, Q = 524.9, m̄ = 0.1.
 Everything is dimensionless.  Each function takes the film model (``film_model``, a
 :class:`~gbcore.theory.film.FilmModel`; the clean reference theory by default) so the book can show both.
 
@@ -33,7 +33,7 @@ MAP_DAMPINGS = (0.0, 0.1, 1.0, 10.0, 100.0)
 #: the windows of the maps
 KP_RANGE = (0.1, 100.0)
 LAMBDA_RANGE = (0.1, 10.0)
-#: the hydrodynamic bearing carries W̄ = 0.2 only at ε0 > 0.95 below Λ ≈ 0.3, where the linearized theory
+#: the hydrodynamic bearing carries W̄ = 0.2 only at ε₀ > 0.95 below Λ ≈ 0.3, where the linearized theory
 #: means nothing and the coefficients diverge like η⁻³: its map starts there
 LAMBDA_RANGE_HYDRODYNAMIC = (0.3, 10.0)
 GAMMA_RANGE = (0.02, 1.5)
@@ -95,7 +95,7 @@ def rotor(kp: float, cp: float, mass_ratio: float = DESIGN_MASS_RATIO) -> _st.Su
 @renamed_keyword("variant")
 def boundaries(supply_pressure: float, support_damping: float, mass_ratio: float = DESIGN_MASS_RATIO,
                film_model: _film.FilmModel = _film.REFERENCE) -> _st.BoundaryMap:
-    """Traced stability boundaries at one C̄_p (one curve family of Figs 3.4.6-3.4.10), with any unresolved places.
+    """Traced stability boundaries at one C̄p (one curve family of Figs 3.4.6-3.4.10), with any unresolved places.
 
     Examples
     --------
@@ -148,7 +148,7 @@ def first_onset(supply_pressure: float, kp: float, cp: float, mass_ratio: float 
 @renamed_keyword("variant")
 def fold_stiffness(supply_pressure: float, support_damping: float, label: str = "lower",
                    mass_ratio: float = DESIGN_MASS_RATIO, film_model: _film.FilmModel = _film.REFERENCE):
-    """Smallest K̄_p reached by a boundary (where it folds back), or None if it leaves the window first.
+    """Smallest K̄p reached by a boundary (where it folds back), or None if it leaves the window first.
 
     Examples
     --------
@@ -165,7 +165,7 @@ def fold_stiffness(supply_pressure: float, support_damping: float, label: str = 
 
 @dataclass(frozen=True)
 class SynchronousCurves:
-    """Rigid-body synchronous whirl speeds against K̄_p (Figs 3.4.15-3.4.16).
+    """Rigid-body synchronous whirl speeds against K̄p (Figs 3.4.15-3.4.16).
 
     Examples
     --------
@@ -185,7 +185,7 @@ class SynchronousCurves:
 @renamed_keyword("variant")
 def synchronous_curves(supply_pressure: float, mass_ratio: float = DESIGN_MASS_RATIO, n: int = 25,
                        film_model: _film.FilmModel = _film.REFERENCE) -> SynchronousCurves:
-    """Synchronous whirl speeds Λ of both modes at n log-spaced K̄_p (NaN where a mode has none in range).
+    """Synchronous whirl speeds Λ of both modes at n log-spaced K̄p (NaN where a mode has none in range).
 
     Examples
     --------
@@ -207,7 +207,7 @@ def synchronous_curves(supply_pressure: float, mass_ratio: float = DESIGN_MASS_R
 @renamed_keyword("variant")
 def lund_check(supply_pressure: float, eps0: float, n: int = 30,
                film_model: _film.FilmModel = _film.REFERENCE):
-    """Fig. 3.3.3: Lund's threshold parameter M C ω²/((p_s − p_a)LD) against Λ on a rigid support, fixed ε₀.
+    """Fig. 3.3.3: Lund's threshold parameter M C ω²/((:math:`p_s − p_a`) LD) against Λ on a rigid support, fixed ε₀.
 
     Returns (Λ, γ, parameter) arrays; NaN where the rigid system has no threshold.
 

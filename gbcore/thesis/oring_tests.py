@@ -53,14 +53,14 @@ _TWO_PI = 2.0 * math.pi
 
 
 def oring_table_rows(bearing: Bearing = RIG_BEARING) -> list[dict]:
-    """The section 6.1 table (and the 6.3 Viton row) recomputed: K̄_p, C̄_p from k and c.
+    """The section 6.1 table (and the 6.3 Viton row) recomputed: K̄p, C̄p from k and c.
 
     Returns one dict per material with the printed and recomputed values and the
     loss factor η = cω/k at the tabulated frequency (inch-lbf-s inputs).
 
     Examples
     --------
-    The recomputed K̄_p and C̄_p of the rig bearing against the values the thesis prints:
+    The recomputed K̄p and C̄p of the rig bearing against the values the thesis prints:
 
     >>> rows = oring_table_rows()
     >>> [(r["material"], round(r["kp"], 2), r["thesis_kp"], round(r["cp"], 1), r["thesis_cp"]) for r in rows[1:3]]
@@ -93,11 +93,12 @@ class LeverApparatus:
     rotations θ the beam is one degree of freedom; taking the O-ring deflection
     x = aθ as coordinate,
 
-        M_eq ẍ + c ẋ + k x = F_eq sin ωt,
-        M_eq = (W/g)(l_m/a)²,   F_eq = P₀ l_d/a,   x_pickup = x l_p/a
+        :math:`M_{eq}` ẍ + c ẋ + k x = :math:`F_{eq}` sin ωt,
+        :math:`M_{eq}` = (W/g)(:math:`l_m`/a)²,   :math:`F_{eq}` = P₀ :math:`l_d`/a,
+        :math:`x_{pickup}` = x :math:`l_p`/a
 
-    (Lagrange's equations with kinetic energy ½(W/g)(l_m θ̇)² and virtual work
-    P₀ l_d δθ).
+    (Lagrange's equations with kinetic energy ½(W/g)(:math:`l_m` θ̇)² and virtual work
+    P₀ :math:`l_d` δθ).
 
     Attributes
     ----------
@@ -149,19 +150,19 @@ class LeverApparatus:
         return self.loading_weight_lbf + self.added_weight_lbf
 
     def equivalent_mass(self) -> float:
-        """Mass at the O-ring M_eq = (M/g)(l_m/a)², lbf s²/in."""
+        """Mass at the O-ring :math:`M_{eq}` = (M/g)(:math:`l_m`/a)², lbf s²/in."""
         return units.mass_from_weight(self.weight_lbf) * (self.mass_arm_in / self.oring_arm_in) ** 2
 
     def equivalent_force(self) -> float:
-        """Drive force referred to the O-ring F_eq = P₀ l_d/a, lbf."""
+        """Drive force referred to the O-ring :math:`F_{eq}` = P₀ :math:`l_d`/a, lbf."""
         return self.force_lbf * self.drive_arm_in / self.oring_arm_in
 
     def oring_displacement(self, pickup_amplitude_in):
-        """O-ring deflection amplitude x = x_pickup a/l_p from the reading at the pickup, in."""
+        """O-ring deflection amplitude x = :math:`x_{pickup}` a/:math:`l_p` from the reading at the pickup, in."""
         return np.asarray(pickup_amplitude_in, dtype=float) * self.oring_arm_in / self.pickup_arm_in
 
     def pickup_displacement(self, oring_amplitude_in):
-        """Reading at the pickup x_pickup = x l_p/a from the O-ring deflection, in."""
+        """Reading at the pickup :math:`x_{pickup}` = x :math:`l_p`/a from the O-ring deflection, in."""
         return np.asarray(oring_amplitude_in, dtype=float) * self.pickup_arm_in / self.oring_arm_in
 
     def with_weight(self, loading_weight_lbf: float, force_lbf: float | None = None) -> "LeverApparatus":
@@ -196,7 +197,7 @@ def damping_from_bandwidth(equivalent_mass: float, bandwidth_hz: float) -> float
     Parameters
     ----------
     equivalent_mass : float
-        Mass at the O-ring M_eq, lbf s²/in.
+        Mass at the O-ring :math:`M_{eq}`, lbf s²/in.
     bandwidth_hz : float
         Δf between the two frequencies where the amplitude is 1/√2 of its peak, c/s
         (Δω = 2π Δf).
@@ -235,7 +236,7 @@ def damping_from_energy(equivalent_force: float, oring_amplitude_in: float, reso
 
     Examples
     --------
-    The worked example of section 5.1.3: 0.915 lbf, half the 8.1e-4 in peak-to-peak reading, 80 c/s:
+    The worked example of section 5.1.3: 0.915 lbf, half the 8.1 × 10⁻⁴ in peak-to-peak reading, 80 c/s:
 
     >>> round(damping_from_energy(0.915, 8.1e-4 / 2, 80.0), 2)
     4.49
@@ -245,7 +246,7 @@ def damping_from_energy(equivalent_force: float, oring_amplitude_in: float, reso
 
 
 def stiffness_from_resonance(equivalent_mass: float, resonance_hz: float) -> float:
-    """Stiffness from the natural frequency, k = M ω_n² (eq. 5.1.3); M in lbf s²/in, f in c/s, k in lbf/in.
+    """Stiffness from the natural frequency, k = M :math:`ω_n^2` (eq. 5.1.3); M in lbf s²/in, f in c/s, k in lbf/in.
 
     Examples
     --------
@@ -307,7 +308,7 @@ def forced_response(frequency_hz, stiffness_lbf_in, damping_lbf_s_in, equivalent
 
     Examples
     --------
-    Below, near and above the natural frequency of the worked example (amplitude in 1e-4 in, lag in
+    Below, near and above the natural frequency of the worked example (amplitude in 10⁻⁴ in, lag in
     degrees):
 
     >>> import numpy as np
@@ -340,7 +341,7 @@ def apparatus_response(frequency_hz, support: SupportModel,
     Examples
     --------
     A viscous ring with the worked example's k and c on :data:`THESIS_APPARATUS` (amplitude at the
-    pickup in 1e-4 in, lag in degrees); at the natural frequency the lag is 90°:
+    pickup in 10⁻⁴ in, lag in degrees); at the natural frequency the lag is 90°:
 
     >>> import numpy as np
     >>> from gbcore.model.supports import ViscousSupport
@@ -358,7 +359,7 @@ def apparatus_response(frequency_hz, support: SupportModel,
 
 def resonance_frequency(support: SupportModel, equivalent_mass: float,
                         bracket_hz: tuple[float, float] = (0.1, 1.0e5)) -> float:
-    """Undamped natural frequency f_n: the root of k(f) = M (2π f)² (c/s).
+    """Undamped natural frequency :math:`f_n`: the root of k(f) = M (2π f)² (c/s).
 
     This is also the frequency of 90° phase lag.  Raises ValueError if k(f) − Mω²
     does not change sign in ``bracket_hz``.
@@ -428,11 +429,11 @@ class ResonanceReduction:
     lower_hz, upper_hz, bandwidth_hz : float
         Half-power frequencies (amplitude = peak/√2) and Δf, c/s.
     stiffness_lbf_in : float
-        k = M_eq ω₀² (eq. 5.1.3).
+        k = :math:`M_{eq}` ω₀² (eq. 5.1.3).
     damping_bandwidth_lbf_s_in : float
-        c = M_eq Δω (eq. 5.1.1).
+        c = :math:`M_{eq}` Δω (eq. 5.1.1).
     damping_energy_lbf_s_in : float
-        c = F_eq/(ω₀ x₀) (eq. 5.1.2), x₀ the O-ring amplitude at the peak.
+        c = :math:`F_{eq}`/(ω₀ x₀) (eq. 5.1.2), x₀ the O-ring amplitude at the peak.
     n_points : int
 
     Examples
@@ -484,7 +485,7 @@ def reduce_resonance_curve(frequency_hz, amplitude, apparatus: LeverApparatus = 
     frequency_hz : array_like
         Drive frequencies, c/s (any order; distinct, > 0).
     amplitude : array_like
-        Displacement readings at the pickup, in (>= 0).
+        Displacement readings at the pickup, in (≥ 0).
     apparatus : LeverApparatus
         Geometry, weights and force of the test.
     amplitude_kind : {"peak", "peak_to_peak"}
@@ -779,7 +780,7 @@ def reduction_error_study(support: SupportModel, apparatus: LeverApparatus = THE
     """Synthesise noisy resonance curves and reduce each by eqs 5.1.1-5.1.3.
 
     Each curve samples the apparatus response at ``n_points`` equally spaced
-    frequencies over f_n(1 ± span), f_n the natural frequency of the model on the
+    frequencies over :math:`f_n` (1 ± span), :math:`f_n` the natural frequency of the model on the
     apparatus.  Readings are corrupted as an experimenter's would be:
 
     * each amplitude reading by an independent relative error N(0, ``amplitude_error``)
@@ -845,7 +846,7 @@ def reduce_model(support: SupportModel, apparatus: LeverApparatus = THESIS_APPAR
                  n_points: int = 801, span: float = 0.6) -> ResonanceReduction:
     """Reduce the noise-free resonance curve of a support model (inch-lbf-s).
 
-    The curve is sampled at ``n_points`` frequencies over f_n(1 ± span), f_n from
+    The curve is sampled at ``n_points`` frequencies over :math:`f_n` (1 ± span), :math:`f_n` from
     :func:`resonance_frequency`; comparing the result with ``support.damping(f_n)``
     and ``support.stiffness(f_n)`` shows the intrinsic bias of eqs 5.1.1-5.1.3 for
     that model.  Raises :class:`ResonanceCurveError` if the curve has no clear peak.
@@ -853,14 +854,14 @@ def reduce_model(support: SupportModel, apparatus: LeverApparatus = THESIS_APPAR
     Examples
     --------
     A viscous ring of c = 6.8 lbf s/in: both damping methods come within 2 %, the stiffness (read at the
-    displacement peak, below f_n) about 4 % low:
+    displacement peak, below :math:`f_n`) about 4 % low:
 
     >>> from gbcore.model.supports import HystereticSupport, ViscousSupport
     >>> r = reduce_model(ViscousSupport(12800.0, 6.8))
     >>> round(r.damping_bandwidth_lbf_s_in, 2), round(r.damping_energy_lbf_s_in, 2), round(r.stiffness_lbf_in, -1)
     (6.93, 6.86, 12340.0)
 
-    A hysteretic ring (η = 0.5, equivalent c = 12.72 lbf s/in at f_n = 80.1 c/s): the energy method gives
+    A hysteretic ring (η = 0.5, equivalent c = 12.72 lbf s/in at :math:`f_n` = 80.1 c/s): the energy method gives
     it back, the bandwidth method reads 3.5 % high:
 
     >>> r = reduce_model(HystereticSupport(12800.0, 0.5))

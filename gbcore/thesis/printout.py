@@ -1,14 +1,14 @@
 """The sample printout of Fig. 3.3.1, as printed, and the book's comparisons with it.
 
 The thesis ran its stability program on the design bearing of section 3.4
-(P̄_s = 5, L/D = 1, Λ_s = 1, W̄ = 0.2, m̄ = 0.1, Q = 524.9, λ = 1.5, C_D = 1) with
-C̄_p = 10 and two support stiffnesses, feeding in (Λ, ε₀) pairs read off its
+(P̄s = 5, L/D = 1, :math:`Λ_s` = 1, W̄ = 0.2, m̄ = 0.1, Q = 524.9, λ = 1.5, :math:`C_D` = 1) with
+C̄p = 10 and two support stiffnesses, feeding in (Λ, ε₀) pairs read off its
 load curve, and printed the frequency ratio γ at which Im Δ first changed
 sign and ERROR = Re Δ there; the threshold lies where ERROR changes sign.
 
-Reading the OCR (notes §10): the rows are taken in the order printed; the
-exponents are those printed ("-6.5947 -1" is −6.5947e−01); the last entry
-"7.1954aJ" has lost its exponent and is read as +7.1954e−03, the only reading
+Reading the OCR: the rows are taken in the order printed; the
+exponents are those printed ("-6.5947 -1" is −6.5947 × 10⁻¹); the last entry
+"7.1954aJ" has lost its exponent and is read as +7.1954 × 10⁻³, the only reading
 that continues the steady rise of the column.
 
 Everything here is dimensionless (thesis groups).
@@ -241,7 +241,7 @@ def compare(film_model: _film.FilmModel = _film.REFERENCE, block_index: int = 0,
 def own_threshold(film_model: _film.FilmModel = _film.REFERENCE, block_index: int = 0):
     """The film model's own threshold for a printout block, with ε₀ from the load W̄ = 0.2 (not fed in).
 
-    The first onset of :func:`gbcore.model.analysis.analyse` for 0.4 <= Λ <= 2.5
+    The first onset of :func:`gbcore.model.analysis.analyse` for 0.4 ≤ Λ ≤ 2.5
     (a :class:`gbcore.model.analysis.ThresholdSpeed`).
 
     Examples
@@ -261,7 +261,7 @@ def own_threshold(film_model: _film.FilmModel = _film.REFERENCE, block_index: in
 
 @lru_cache(maxsize=4)
 def fit_squeeze_factor(base: _film.FilmModel = _film.PRINTOUT_HYPOTHESIS) -> tuple[float, float]:
-    """Hypothesis 3 of the notes (§9): the squeeze factor κ that best fits the 14 printed ERROR values.
+    """Hypothesis P3 of :mod:`gbcore.thesis.program`: the squeeze factor κ that best fits the 14 printed ERROR values.
 
     A one-parameter least-squares fit (:func:`scipy.optimize.minimize_scalar`,
     bounded to 2 ≤ κ ≤ 3) on top of ``base``, of the ERROR column relative to
@@ -327,8 +327,8 @@ def printed_threshold(block_index: int = 0, order: int = 1) -> float:
     The printout marks "THRESHOLD" between the two fed-in Λ where ERROR changes sign;
     interpolating the printed ERROR there (``order=1``: linearly between those two rows;
     ``order=2``: the quadratic through them and the row before) locates it inside that
-    bracket.  The last ERROR of the K̄p = 4 block is a reconstructed OCR reading (+7.1954e-03,
-    module docstring).
+    bracket.  The last ERROR of the K̄p = 4 block is a reconstructed OCR reading (+7.1954 × 10⁻³,
+    see the module's introduction).
 
     Examples
     --------

@@ -6,12 +6,12 @@ slightly different.  Each difference the evidence supports is a named hypothesis
 (:data:`HYPOTHESES`), and the hypotheses together make one model, **the thesis
 program** (:data:`PROGRAM`), with no fitted continuous parameter:
 
-* **P1, choked flow without √k** — the choked orifice flow M* = C_D (2/(k+1))^((k+1)/(2(k−1)))
-  = 0.5787 C_D instead of 0.6847 C_D (:attr:`~gbcore.theory.film.FilmModel.choked_flow_without_sqrt_k`);
+* **P1, choked flow without √k** — the choked orifice flow M* = :math:`C_D (2/(k+1))^{(k+1)/(2(k−1))}`
+  = 0.5787 :math:`C_D` instead of 0.6847 :math:`C_D` (:attr:`~gbcore.theory.film.FilmModel.choked_flow_without_sqrt_k`);
 * **P2, coefficients at ε₀ → 0** — the dynamic coefficients 2.3.33-2.3.36 evaluated as if ε₀ → 0
   (:attr:`~gbcore.theory.film.FilmModel.concentric_coefficients`);
 * **A1, the gyroscopic sign of Appendix II** — the 1969 paper's conical equations (5)-(6) with
-  the I_P ω terms of the opposite sign (``gyroscopic_sign="reversed"`` of :mod:`gbcore.theory.ausman`).
+  the :math:`I_P` ω terms of the opposite sign (``gyroscopic_sign="reversed"`` of :mod:`gbcore.theory.ausman`).
 
 A third change, **P3, a squeeze factor κ** in place of the Reynolds equation's 2, has
 no physical derivation; κ is *fitted* to the ERROR column of Fig. 3.3.1

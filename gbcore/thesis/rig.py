@@ -24,10 +24,10 @@ Film model
 ----------
 Every function takes ``film_model`` (a :class:`gbcore.theory.film.FilmModel`) and
 defaults to :data:`gbcore.theory.film.REFERENCE`, the clean theory: isentropic
-choked flow with √k, the ε_0-dependent coefficients 2.3.33-2.3.36 and the
+choked flow with √k, the ε₀-dependent coefficients 2.3.33-2.3.36 and the
 Reynolds squeeze term 2γΛ, with **inherent** compensation (curtain area
 π d h ∝ H, so the source term S cancels from the first-order feed
-condition) and C_D = 0.6 (section 6.2).  With the thesis' λ = 1.46 the
+condition) and :math:`C_D` = 0.6 (section 6.2).  With the thesis' λ = 1.46 the
 restrictors are choked over the whole range 30-80 psig, so λ has no effect on
 the chapter-6 results (the source/sink λ = 1.556 just unchokes them at 30 psig).
 
@@ -63,7 +63,7 @@ from .cases import RIG_GROUPS, TABLE_I, RigTable
 def table_groups(table: RigTable = TABLE_I, gas: Gas = AIR, discharge_coefficient: float = 0.6) -> Groups:
     """The groups of section 6.1 computed from Table I and ``gas`` (the rig's :class:`~gbcore.model.bearing.Bearing`).
 
-    Λ_s for inherent feed (N holes of diameter d, mean clearance); W̄, Q and m̄
+    :math:`Λ_s` for inherent feed (N holes of diameter d, mean clearance); W̄, Q and m̄
     with the rotor weight per bearing (half of 5.7 lb); λ by the source/sink
     formula :func:`gbcore.theory.feeding.line_feed_factor` with a = d/2.  The
     supply pressure and support are those of :data:`~gbcore.thesis.cases.RIG_GROUPS`
@@ -93,13 +93,13 @@ class GapClosers:
     (5.7, 5.83)
     """
 
-    #: supply temperature (°C) giving Λ_s = 0.82 with μ held at 2.62e-9 reyn
+    #: supply temperature (°C) giving :math:`Λ_s` = 0.82 with μ held at 2.62 × 10⁻⁹ reyn
     temperature_fixed_viscosity_c: float
-    #: supply temperature (°C) giving Λ_s = 0.82 with μ(T) by Sutherland's law
+    #: supply temperature (°C) giving :math:`Λ_s` = 0.82 with μ(T) by Sutherland's law
     temperature_sutherland_c: float
-    #: viscosity (reyn) giving Λ_s = 0.82 at 20 °C
+    #: viscosity (reyn) giving :math:`Λ_s` = 0.82 at 20 °C
     viscosity_for_feeding_reyn: float
-    #: mean clearance (in) giving Λ_s = 0.82
+    #: mean clearance (in) giving :math:`Λ_s` = 0.82
     clearance_for_feeding_in: float
     #: viscosity (reyn) giving Q = 1920 (Q ∝ 1/μ²)
     viscosity_for_q_reyn: float
@@ -116,7 +116,7 @@ class GapClosers:
 def gap_closers(table: RigTable = TABLE_I, thesis: Groups = RIG_GROUPS) -> GapClosers:
     """For each group that Table I does not reproduce, the single assumption that closes the gap.
 
-    Λ_s ∝ μ√T/C², Q ∝ m_r C⁵/μ², W̄ ∝ m_r and m̄ ∝ 1/m_r are scaled in closed
+    :math:`Λ_s` ∝ μ√T/C², Q ∝ :math:`m_r C^5/μ^2`, W̄ ∝ :math:`m_r` and m̄ ∝ :math:`1/m_r` are scaled in closed
     form; the Sutherland temperature and the hole diameter for λ are roots
     found by :func:`scipy.optimize.brentq`.
 
@@ -164,7 +164,7 @@ def gap_closers(table: RigTable = TABLE_I, thesis: Groups = RIG_GROUPS) -> GapCl
 
 @dataclass(frozen=True)
 class RigSupport:
-    """The support of one rig bearing, dimensionless (K̄_p = k_pC/(p_aLD), C̄_p = 2c_pC³/(μR²LD)).
+    """The support of one rig bearing, dimensionless (K̄p = :math:`k_pC/(p_aLD)`, C̄p = :math:`2c_pC^3/(μR^2LD)`).
 
     ``support_stiffness`` is ``math.inf`` for the bearing fixed with Araldite.
 
@@ -199,7 +199,7 @@ def support(material: str, values: str = "thesis", table: RigTable = TABLE_I, ga
     material : str
         A material of the section 6.1 table, ``"viton 60"`` (section 6.3) or ``"rigid"``.
     values : {"thesis", "computed"}
-        ``"thesis"``: the K̄_p, C̄_p the thesis prints (the inputs of its own
+        ``"thesis"``: the K̄p, C̄p the thesis prints (the inputs of its own
         Fig. 6.3.1); ``"computed"``: from the tabulated k and c of one O-ring,
         times the O-rings per bearing, through :mod:`gbcore.model.units` with the
         rig's mean clearance and ``gas`` (they agree within 1 %, see the
@@ -233,7 +233,7 @@ def film_stiffness_lbf_in(gauge_psi, discharge_coefficient: float = 0.6, groups:
                           film_model: _film.FilmModel = _film.REFERENCE, table: RigTable = TABLE_I, gas: Gas = AIR):
     """Hydrostatic film stiffness of one rig bearing in lbf/in against supply pressure (Fig. 6.2.1).
 
-    K̄ = kC/(p_aLD) at Λ = 0, ε_0 → 0 (:func:`gbcore.theory.film.hydrostatic_stiffness`),
+    K̄ = :math:`k C/(p_a L D)` at Λ = 0, ε₀ → 0 (:func:`gbcore.theory.film.hydrostatic_stiffness`),
     converted with the rig's mean clearance (the same normalisation as the
     support stiffness).
 
@@ -242,11 +242,12 @@ def film_stiffness_lbf_in(gauge_psi, discharge_coefficient: float = 0.6, groups:
     gauge_psi : float or array
         Supply pressure, psig.
     discharge_coefficient : float
-        C_D of the inherent restrictor (the thesis tries 1.0, 0.8 and 0.6).
+        :math:`C_D` of the inherent restrictor (the thesis tries 1.0, 0.8 and 0.6).
 
     Returns
     -------
-    float or ndarray, lbf/in.
+    float or ndarray
+        The film stiffness, lbf/in.
 
     Examples
     --------
@@ -372,7 +373,7 @@ def threshold_at(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
     """Threshold speed (rpm) of a rig bearing at one supply pressure (psig): one point of Fig. 6.3.1.
 
     The groups of the case (:func:`case_groups`) go through
-    :func:`gbcore.model.analysis.analyse` (ε_0 from the load at each Λ, every
+    :func:`gbcore.model.analysis.analyse` (ε₀ from the load at each Λ, every
     threshold in the window; the film impedance on the (Λ, γ) grid is built
     once per pressure and reused for every support), and the first onset is
     reported in rpm with the rig's mean clearance and ``gas``.  Cached.
@@ -382,7 +383,7 @@ def threshold_at(rig_support, gauge_psi: float, groups: Groups = RIG_GROUPS,
     rig_support : RigSupport or str
         The support (a material name is passed to :func:`support`).
     gauge_psi : float
-        Supply pressure, psig (>= 0).
+        Supply pressure, psig (≥ 0).
     groups : Groups
         :data:`gbcore.thesis.cases.RIG_GROUPS` (default) or :func:`table_groups`.
     film_model : gbcore.theory.film.FilmModel
@@ -414,9 +415,9 @@ def threshold_curve(rig_support, pressures_psig, **kw) -> list[RigThreshold]:
 
 def discharge_coefficient_for_speed(rig_support, gauge_psi: float, target_rpm: float,
                                     bracket=(0.4, 1.0), groups: Groups = RIG_GROUPS, **kw) -> float:
-    """The C_D at which the threshold speed equals ``target_rpm`` (to show what would close a gap).
+    """The :math:`C_D` at which the threshold speed equals ``target_rpm`` (to show what would close a gap).
 
-    :func:`scipy.optimize.brentq` on C_D within ``bracket``; raises ValueError
+    :func:`scipy.optimize.brentq` on :math:`C_D` within ``bracket``; raises ValueError
     if the target is not bracketed there or the root finder does not converge.
 
     Examples
@@ -457,7 +458,7 @@ def conical_rotor(groups: Groups, rig_support, table: RigTable = TABLE_I,
                   polar_inertia_lb_in2: float = 0.0) -> _st.SupportedRotor:
     """The per-bearing system of the conical (rocking) mode: Q and m̄ scaled by the rotor's inertia.
 
-    Q_c = Q · m_c/m_r and m̄_c = m_b/m_c, m_c from
+    :math:`Q_c = Q · m_c/m_r` and, for m̄, :math:`m_b/m_c`, with :math:`m_c` from
     :meth:`RigTable.conical_weight_per_bearing_lbf` (translatory film and
     support per bearing are the same as in the cylindrical mode).
 
@@ -521,20 +522,20 @@ SYNCHRONOUS_TABLE_PSIG = 65.0
 
 @dataclass(frozen=True)
 class DischargeCalibration:
-    """C_D fitted to the synchronous whirl frequencies the section 6.1 table gives (measured, Fig. 5.4.1).
+    """:math:`C_D` fitted to the synchronous whirl frequencies the section 6.1 table gives (measured, Fig. 5.4.1).
 
     Attributes
     ----------
     discharge_coefficient : float
-        The fitted C_D.
+        The fitted :math:`C_D`.
     rms_log_misfit : float
-        Root mean square of ln(f_model/f_measured) over the materials at the fit.
+        Root mean square of ln(:math:`f_{model}/f_{measured}`) over the materials at the fit.
     measured_hz, computed_hz : dict
-        Material -> translational synchronous whirl frequency (Hz), measured and at the fitted C_D.
+        Material -> translational synchronous whirl frequency (Hz), measured and at the fitted :math:`C_D`.
     film_model : str
         Name of the film model the fit was made with.
     groups : Groups
-        The groups with the fitted C_D (the calibrated rig).
+        The groups with the fitted :math:`C_D` (the calibrated rig).
     gauge_psi : float
         The supply pressure of the table, psig.
 
@@ -567,14 +568,14 @@ def _table_synchronous_hz(groups: Groups, film_model: _film.FilmModel, table: Ri
 def calibrate_discharge_coefficient(film_model: _film.FilmModel = _film.REFERENCE, groups: Groups | None = None,
                                     table: RigTable = TABLE_I, gas: Gas = AIR,
                                     bounds: tuple = (0.3, 1.2)) -> DischargeCalibration:
-    """The C_D at which the rig's translational synchronous whirl matches the section 6.1 table (a calibration).
+    """The :math:`C_D` at which the rig's translational synchronous whirl matches the section 6.1 table (a calibration).
 
     Section 6.1 read the synchronous whirl frequencies of four O-ring materials off its
     measurements at 65 psig (128, 158, 155 and 167 c/s) to pick their k and c.  Those
     frequencies are set by the film stiffness in series with the O-rings, and so measure the
     film; this fits the one parameter of the film the thesis itself calibrated (section 6.2),
-    C_D, to them: :func:`scipy.optimize.minimize_scalar` (bounded) on the mean square of
-    ln(f_model/f_measured), each material on its printed support (:func:`support`).
+    :math:`C_D`, to them: :func:`scipy.optimize.minimize_scalar` (bounded) on the mean square of
+    ln(:math:`f_{model}/f_{measured}`), each material on its printed support (:func:`support`).
 
     Parameters
     ----------
@@ -585,7 +586,7 @@ def calibrate_discharge_coefficient(film_model: _film.FilmModel = _film.REFERENC
         (:func:`table_groups`), i.e. room-temperature air: section 4.3 says the supply air
         passes along 50 ft of pipe and is not cooled.
     bounds : (float, float)
-        The C_D interval searched.
+        The :math:`C_D` interval searched.
 
     Returns
     -------
@@ -621,7 +622,7 @@ def calibrate_discharge_coefficient(film_model: _film.FilmModel = _film.REFERENC
 
 def calibrated_groups(film_model: _film.FilmModel = _film.REFERENCE, table: RigTable = TABLE_I,
                       gas: Gas = AIR) -> Groups:
-    """The rig's groups from Table I with room-temperature air and the C_D of :func:`calibrate_discharge_coefficient`.
+    """The rig's groups: Table I, room-temperature air and the :math:`C_D` of :func:`calibrate_discharge_coefficient`.
 
     Examples
     --------
@@ -645,7 +646,7 @@ def frequency_dependent_support(material: str, gauge_psi: float, groups: Groups 
     that allowing for their variation would steepen the threshold curves.  Here k(f) and c(f)
     follow :func:`gbcore.thesis.oring_tests.support_at` (the tabulated point with the 60°
     nitrile exponents) and f is the translational synchronous whirl frequency at
-    ``gauge_psi`` with that support, found by fixed-point iteration (to 1e-6 relative).
+    ``gauge_psi`` with that support, found by fixed-point iteration (to 10⁻⁶ relative).
     Two O-rings per bearing, as :func:`support` with ``values="computed"``.
 
     Examples

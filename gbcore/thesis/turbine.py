@@ -64,9 +64,9 @@ class DriveTurbine:
 
     Three convergent-divergent nozzles direct air tangentially into 180°
     buckets milled in the rotor's surface.  The ideal power of an impulse
-    turbine with 180° buckets is P = 2ηṁu(V_j − u): the relative velocity
-    V_j − u is turned back, so the force is 2ṁ(V_j − u) at the bucket speed u;
-    P vanishes at rest and at the "runaway" speed u = V_j.
+    turbine with 180° buckets is P = 2ηṁu(:math:`V_j` − u): the relative velocity
+    :math:`V_j` − u is turned back, so the force is 2ṁ(:math:`V_j` − u) at the bucket speed u;
+    P vanishes at rest and at the "runaway" speed u = :math:`V_j`.
 
     Attributes
     ----------
@@ -119,13 +119,13 @@ class DriveTurbine:
             raise ValueError(f"DriveTurbine.efficiency must be in (0, 1]; got {self.efficiency!r}")
 
     def jet_velocity_in_s(self, adiabatic_exponent: float = units.AIR_ADIABATIC_EXPONENT) -> float:
-        """Fully expanded isentropic jet velocity V_j = √(2k/(k−1) ℜT_0 (1 − r^{−(k−1)/k})), in/s."""
+        """Fully expanded isentropic jet velocity :math:`V_j` = √(2k/(k−1) ℜT₀ (1 − :math:`r^{−(k−1)/k}`)), in/s."""
         k = adiabatic_exponent
         rt = units.sqrt_gas_constant_temperature(self.supply_temperature_c) ** 2
         return math.sqrt(2.0 * k / (k - 1.0) * rt * (1.0 - self.nozzle_pressure_ratio ** (-(k - 1.0) / k)))
 
     def mass_flow(self) -> float:
-        """Total mass flow ṁ = ρ_a Q_free, lbf s/in (the inch-lbf-s mass flow unit)."""
+        """Total mass flow ṁ = :math:`ρ_a Q_{free}`, lbf s/in (the inch-lbf-s mass flow unit)."""
         rho = units.gas_density(self.ambient_psi, 20.0)
         return rho * units.cubic_in_per_s_from_cfm(self.free_air_cfm)
 
@@ -134,14 +134,14 @@ class DriveTurbine:
         return math.pi * self.bucket_diameter_in * np.asarray(speed_rpm, dtype=float) / 60.0
 
     def power(self, speed_rpm):
-        """Power delivered to the rotor, in lbf/s: P = 2ηṁu(V_j − u), zero at and beyond runaway."""
+        """Power delivered to the rotor, in lbf/s: P = 2ηṁu(:math:`V_j` − u), zero at and beyond runaway."""
         u = self.bucket_speed_in_s(speed_rpm)
         v = self.jet_velocity_in_s()
         out = np.maximum(2.0 * self.efficiency * self.mass_flow() * u * (v - u), 0.0)
         return out if out.ndim else float(out)
 
     def runaway_speed_rpm(self) -> float:
-        """Speed at which the bucket speed equals the jet velocity (u = V_j), rpm."""
+        """Speed at which the bucket speed equals the jet velocity (u = :math:`V_j`), rpm."""
         return self.jet_velocity_in_s() * 60.0 / (math.pi * self.bucket_diameter_in)
 
 
@@ -170,7 +170,7 @@ def turbine_balance_speed(turbine: DriveTurbine = DRIVE_TURBINE, table: RigTable
                           gas: Gas = AIR, n_bearings: int = 2) -> float:
     """The speed (rpm) at which the turbine's power equals the bearings' Petroff friction (section 4.2.2).
 
-    Above u = V_j/2 the turbine's power falls to zero at runaway while the
+    Above u = :math:`V_j`/2 the turbine's power falls to zero at runaway while the
     friction rises as N², so there is one balance between the speed of peak
     power and runaway; found by :func:`scipy.optimize.brentq`.
 
@@ -201,7 +201,7 @@ def efficiency_for_speed(speed_rpm: float, turbine: DriveTurbine = DRIVE_TURBINE
                          gas: Gas = AIR, n_bearings: int = 2) -> float:
     """The turbine efficiency η for which the rotor would balance at ``speed_rpm`` on Petroff friction alone.
 
-    η = n E(N) / (2ṁu(V_j − u)), the thesis' argument of section 5.4 ("the
+    η = n E(N) / (2ṁu(:math:`V_j` − u)), the thesis' argument of section 5.4 ("the
     Petroff equation ... implies a much lower turbine efficiency than that
     assumed in the design").
 

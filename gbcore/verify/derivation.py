@@ -14,14 +14,14 @@ it:
    (2.1.4), integrated across the film with Leibniz' rule and the kinematic condition
    at the moving wall, gives the time-dependent, isothermal, compressible Reynolds
    equation (2.1.6).
-4. :func:`dimensionless_reynolds` — p = p_a P, h = C H, x = RΘ, z = Rζ, t = τ/ω and the
+4. :func:`dimensionless_reynolds` — p = :math:`p_a` P, h = C H, x = RΘ, z = Rζ, t = τ/ω and the
    journal's surface speed U = Rω make (2.1.6) dimensionless with the compressibility
-   number Λ = 6μω/p_a (R/C)² and the squeeze coefficient 2Λ.
+   number Λ = :math:`6μω/p_a (R/C)^2` and the squeeze coefficient 2Λ.
 5. :func:`rotating_frame_reynolds` — axes rotating with the line of centres,
    θ = Θ − φ(τ) (2.1.9), and H = 1 + ε(τ) cos θ (2.1.7) give (2.1.11).
 6. :func:`ph_form` — with ψ = PH, (2.1.11) becomes (2.3.1).
-7. :func:`perturbation` — ψ = P₀(ζ) + εψ₁, harmonic whirl ε = ε₀ + ε₁e^{sτ},
-   φ = φ₀ + φ₁e^{sτ}, s = jγ, and g_n = Re_i(G_n e^{iθ}) give (2.3.4), (2.3.5) and the
+7. :func:`perturbation` — ψ = P₀(ζ) + εψ₁, harmonic whirl ε = ε₀ + ε₁ :math:`e^{sτ}`,
+   φ = φ₀ + φ₁ :math:`e^{sτ}`, s = jγ, and :math:`g_n = Re_i(G_n e^{iθ})` give (2.3.4), (2.3.5) and the
    three ODEs (2.3.12-2.3.14), written as u'' = E u + F with u = P₀G (2.3.37).
 8. :func:`feed_plane_conditions` — the line-source mass balance (2.3.16), expanded to
    first order, gives the feed-plane conditions (2.3.19-2.3.22), u'(0) = a + a₁u(0)
@@ -33,7 +33,7 @@ feed-plane constants that gbcore's numerical code uses
 :meth:`gbcore.theory.feeding.FeedPlaneSolution.boundary_constants`) are the ones derived here.
 
 The two imaginary units of the thesis are the sympy symbols :data:`I_SPACE` (i, a 90°
-rotation in space, e^{iθ}) and :data:`J_TIME` (j, a 90° phase lag in time, e^{jγτ});
+rotation in space, :math:`e^{iθ}`) and :data:`J_TIME` (j, a 90° phase lag in time, :math:`e^{jγτ}`);
 they commute, i² = j² = −1, and ij is *not* −1.  :func:`reduce_units` applies the
 reduction rules.
 
@@ -64,9 +64,9 @@ __all__ = [
     "compare_with_gbcore", "derivation_steps",
 ]
 
-#: the spatial imaginary unit i of the thesis (e^{iθ}); i² = −1
+#: the spatial imaginary unit i of the thesis (:math:`e^{iθ}`); i² = −1
 I_SPACE = sp.Symbol("i")
-#: the temporal imaginary unit j of the thesis (e^{jγτ}); j² = −1, ij ≠ −1
+#: the temporal imaginary unit j of the thesis (:math:`e^{jγτ}`); j² = −1, ij ≠ −1
 J_TIME = sp.Symbol("j")
 
 # dimensional symbols
@@ -132,16 +132,17 @@ def thin_film_momentum() -> dict:
 
     The compressible Navier-Stokes equations with constant viscosity and Stokes'
     hypothesis are written in the scaled variables x = RX, z = RZ, y = CY,
-    t = (R/U)T, u = Uū, w = Uw̄, v = (C/R)Uv̄, p = (μUR/C²)p̄, ρ = ρ_r ρ̄; the x equation
+    t = (R/U)T, u = Uū, w = Uw̄, v = (C/R)Uv̄, p = (μUR/C²)p̄, ρ = :math:`ρ_r` ρ̄; the x equation
     is divided by μU/C² and the y equation by μUR/C³ (the scale of its pressure gradient).
     Two small groups appear: the clearance ratio c = C/R and the reduced Reynolds number
-    Re* = ρ_r U C²/(μR).
+    Re* = :math:`ρ_r U C^2/(μR)`.
 
     Returns
     -------
-    dict with keys ``"x_scaled"``, ``"y_scaled"`` (the scaled equations, as expressions
-    equal to zero), ``"x_reduced"``, ``"y_reduced"`` (their limits c → 0, Re* → 0) and
-    ``"small"`` (the tuple (c, Re*)).
+    dict
+        The scaled equations and their limits, keyed ``"x_scaled"``, ``"y_scaled"`` (the scaled
+        equations, as expressions equal to zero), ``"x_reduced"``, ``"y_reduced"`` (their limits
+        c → 0, Re* → 0) and ``"small"`` (the tuple (c, Re*)).
 
     Examples
     --------
@@ -186,12 +187,13 @@ def velocity_profiles() -> dict:
     """Velocity profiles across the film (2.1.3) from the reduced momentum equations (2.1.2).
 
     Solves μ ∂²u/∂y² = ∂p/∂x, μ ∂²w/∂y² = ∂p/∂z (p independent of y) with no slip,
-    u = U₀, w = 0 at y = 0 and u = U_h, w = 0 at y = h, by :func:`sympy.dsolve`.
+    u = U₀, w = 0 at y = 0 and u = :math:`U_h`, w = 0 at y = h, by :func:`sympy.dsolve`.
 
     Returns
     -------
-    dict with ``"u"``, ``"w"`` (expressions in y), ``"px"``, ``"pz"`` (symbols for the
-    pressure gradients) and ``"h"``.
+    dict
+        The profiles, keyed ``"u"``, ``"w"`` (expressions in y), ``"px"``, ``"pz"`` (symbols for
+        the pressure gradients) and ``"h"``.
 
     Examples
     --------
@@ -217,18 +219,19 @@ def integrated_continuity() -> dict:
 
     Continuity (2.1.5), ∂ρ/∂t + ∂(ρu)/∂x + ∂(ρv)/∂y + ∂(ρw)/∂z = 0, is integrated from
     y = 0 to y = h(x, t).  Leibniz' rule moves ∂/∂x outside the integral at the cost of
-    −ρ u(h) ∂h/∂x; the kinematic condition at the wall y = h, v(h) = ∂h/∂t + U_h ∂h/∂x,
+    −ρ u(h) ∂h/∂x; the kinematic condition at the wall y = h, v(h) = ∂h/∂t + :math:`U_h` ∂h/∂x,
     and v(0) = 0 (the wall y = 0 moves only tangentially) cancel that term.  The
     result, with the profiles (2.1.3) and the isothermal gas law ρ = p/(ℜT) (2.1.4), is
 
-        ∂/∂x(p h³ ∂p/∂x) + ∂/∂z(p h³ ∂p/∂z) = 6μ(U₀+U_h) ∂(ph)/∂x + 12μ ∂(ph)/∂t.
+        ∂/∂x(p h³ ∂p/∂x) + ∂/∂z(p h³ ∂p/∂z) = 6μ(U₀ + :math:`U_h`) ∂(ph)/∂x + 12μ ∂(ph)/∂t.
 
     Returns
     -------
-    dict with ``"leibniz_check"`` (0 when Leibniz' rule with the boundary term holds for
-    the profile (2.1.3)), ``"integrated"`` (the film-integrated continuity equation, an
-    expression equal to zero, in p(x, z, t), h(x, t)), ``"reynolds"`` (2.1.6 as
-    LHS − RHS) and ``"difference"`` (−12μℜT × integrated − reynolds, which simplifies to 0).
+    dict
+        The steps, keyed ``"leibniz_check"`` (0 when Leibniz' rule with the boundary term holds
+        for the profile (2.1.3)), ``"integrated"`` (the film-integrated continuity equation, an
+        expression equal to zero, in p(x, z, t), h(x, t)), ``"reynolds"`` (2.1.6 as LHS − RHS)
+        and ``"difference"`` (−12μℜT × integrated − reynolds, which simplifies to 0).
 
     Examples
     --------
@@ -268,17 +271,18 @@ def integrated_continuity() -> dict:
 def dimensionless_reynolds() -> dict:
     """Dimensionless Reynolds equation in fixed axes, from (2.1.6) by the chain rule (2.1.8, 2.1.10).
 
-    Substitutes p = p_a P(x/R, z/R, ωt), h = C H(x/R, ωt), U₀ = 0, U_h = Rω (the journal
+    Substitutes p = :math:`p_a` P(x/R, z/R, ωt), h = C H(x/R, ωt), U₀ = 0, :math:`U_h` = Rω (the journal
     surface speed; the thesis sets the other surface velocities to zero) into the
     dimensional equation of :func:`integrated_continuity`, lets sympy apply the chain rule,
-    and divides by p_a² C³/R².  With Λ = 6μω/p_a (R/C)² the result is
+    and divides by :math:`p_a^2 C^3/R^2`.  With Λ = :math:`6μω/p_a (R/C)^2` the result is
 
-        ∂_Θ(P H³ ∂_Θ P) + ∂_ζ(P H³ ∂_ζ P) − Λ ∂_Θ(PH) − 2Λ ∂_τ(PH) = 0.
+        :math:`∂_Θ(P H^3 ∂_Θ P) + ∂_ζ(P H^3 ∂_ζ P) − Λ ∂_Θ(PH) − 2Λ ∂_τ(PH) = 0`.
 
     Returns
     -------
-    dict with ``"equation"`` (the left side above, derived), ``"expected"`` (the same
-    written out) and ``"difference"`` (0).
+    dict
+        Keyed ``"equation"`` (the left side above, derived), ``"expected"`` (the same written
+        out) and ``"difference"`` (0).
 
     Examples
     --------
@@ -310,17 +314,18 @@ def dimensionless_reynolds() -> dict:
 def rotating_frame_reynolds() -> dict:
     """Reynolds equation in axes rotating with the line of centres (2.1.7, 2.1.9, 2.1.11).
 
-    Writes the fixed-frame pressure as P(Θ, ζ, τ) = P_r(Θ − φ(τ), ζ, τ) and the film as
+    Writes the fixed-frame pressure as P(Θ, ζ, τ) = :math:`P_r(Θ − φ(τ), ζ, τ)` and the film as
     H = 1 + ε(τ) cos(Θ − φ(τ)), substitutes into :func:`dimensionless_reynolds`, lets sympy
     apply the chain rule and then sets Θ = θ + φ(τ).  The result is
 
-        ∂_θ(P H³ ∂_θ P) + ∂_ζ(P H³ ∂_ζ P) − Λ(1 − 2φ̇) ∂_θ(PH) − 2Λ ∂_τ(PH) = 0,
+        :math:`∂_θ(P H^3 ∂_θ P) + ∂_ζ(P H^3 ∂_ζ P)` − Λ(1 − 2φ̇) :math:`∂_θ(PH)` − 2Λ :math:`∂_τ(PH)` = 0,
 
-    with ∂_τ now at fixed θ and H = 1 + ε(τ) cos θ.
+    with :math:`∂_τ` now at fixed θ and H = 1 + ε(τ) cos θ.
 
     Returns
     -------
-    dict with ``"equation"``, ``"expected"``, ``"difference"`` (0) and the functions used.
+    dict
+        Keyed ``"equation"``, ``"expected"``, ``"difference"`` (0) and the functions used.
 
     Examples
     --------
@@ -351,12 +356,13 @@ def rotating_frame_reynolds() -> dict:
 def ph_form() -> dict:
     """The Reynolds equation in ψ = PH (2.3.1), derived from (2.1.11) by P = ψ/H.
 
-    Uses the exact identities P H³ ∂_θP = Hψψ_θ − ψ²H_θ and P H³ ∂_ζP = Hψψ_ζ.
+    Uses the exact identities :math:`P H^3 ∂_θ P = Hψψ_θ − ψ^2 H_θ` and :math:`P H^3 ∂_ζ P = Hψψ_ζ`.
 
     Returns
     -------
-    dict with ``"equation"`` (2.1.11 with P = ψ/H, multiplied out), ``"expected"`` (2.3.1),
-    ``"difference"`` (0), ``"flux_identity"`` (0) and the symbols used.
+    dict
+        Keyed ``"equation"`` (2.1.11 with P = ψ/H, multiplied out), ``"expected"`` (2.3.1),
+        ``"difference"`` (0), ``"flux_identity"`` (0) and the symbols used.
 
     Examples
     --------
@@ -389,21 +395,22 @@ def perturbation() -> dict:
     (the steady ε₀ and the whirl amplitude ε₁ are both O(κ)) and η counts powers of the
     whirl amplitude (ε₁ and φ₁ are O(η)):
 
-        ε = κ(ε₀ + η ε₁ e^{sτ}),   φ = φ₀ + η φ₁ e^{sτ},
-        ψ = P₀(ζ) + κ[ε₀ g₀ + η e^{sτ}(ε₁ g₁ + ε₀ φ₁ g₂)]                (2.3.3, 2.3.6-2.3.8)
+        ε = κ(ε₀ + η ε₁ :math:`e^{sτ}`),   φ = φ₀ + η φ₁ :math:`e^{sτ}`,
+        ψ = P₀(ζ) + κ[ε₀ g₀ + η :math:`e^{sτ}` (ε₁ g₁ + ε₀ φ₁ g₂)]                (2.3.3, 2.3.6-2.3.8)
 
     Order κ⁰ gives (2.3.4); order κ¹ gives (2.3.5), split into its η⁰ part (g₀) and its
     η¹ part, whose ε₁ and ε₀φ₁ coefficients give g₁ and g₂.  Then s = jγ (2.3.9),
-    g_n = G_n(ζ) e^{iθ} (2.3.10-2.3.11; εcos θ = Re_i(εe^{iθ})) and G_n = u/P₀ turn each
+    :math:`g_n = G_n(ζ) e^{iθ}` (2.3.10-2.3.11; εcos θ = :math:`Re_i(εe^{iθ})`) and :math:`G_n` = u/P₀ turn each
     into u'' = E u + F (2.3.37).  The coefficient of u' vanishes identically because
     (P₀²)'' = 0 — the derivation checks it.
 
     Returns
     -------
-    dict with ``"zeroth"`` (2.3.4), ``"first"`` (the order-κ equation),
-    ``"g_equations"`` ({0: ..., 1: ..., 2: ...}, each an expression in G_n(ζ) equal to 0),
-    ``"coefficients"`` ({n: (E, F)}, in terms of the symbols P₀, Λ, γ, G₀ and the units
-    i, j), and the symbols used (``"symbols"``).
+    dict
+        Keyed ``"zeroth"`` (2.3.4), ``"first"`` (the order-κ equation), ``"g_equations"``
+        (``{0: ..., 1: ..., 2: ...}``, each an expression in :math:`G_n(ζ)` equal to 0),
+        ``"coefficients"`` (``{n: (E, F)}``, in terms of the symbols P₀, Λ, γ, G₀ and the units
+        i, j), and the symbols used (``"symbols"``).
 
     Examples
     --------
@@ -477,22 +484,23 @@ def feed_plane_conditions() -> dict:
 
     The mass balance of the line source (2.3.16),
 
-        −[H³ ∂(P²)/∂ζ]_{ζ=0} = Λ_s P̄_s M(P_d/P̄_s) × A,   A = 1 (orifice) or H (inherent),
+        :math:`−[H^3 ∂(P^2)/∂ζ]_{ζ=0}` = :math:`Λ_s` P̄s M(:math:`P_d`/P̄s) × A,   A = 1 (orifice) or H (inherent),
 
-    with P = ψ/H, ψ = P₀ + εΨ, H = 1 + εcos θ, the Taylor series M = M₀ + M₀'(P_d − P_d0)/P̄_s
-    (2.3.17) and the line-feed relation P_d² − 1 = λ(P_c² − 1) (2.3.25a), is expanded in ε.
-    Order ε⁰ is (2.3.19); the order-ε part, with Ψ = G e^{iθ}, u = P₀G and
-    S = ½Λ_sP̄_sM₀ = −P₀P₀'(0), q = −½Λ_sM₀', q' = λ(P₀c/P_d0)q, is
+    with P = ψ/H, ψ = P₀ + εΨ, H = 1 + εcos θ, the Taylor series M = M₀ + M₀'(:math:`P_d − P_{d0}`)/P̄s
+    (2.3.17) and the line-feed relation :math:`P_d^2` − 1 = λ(:math:`P_c^2` − 1) (2.3.25a), is expanded in ε.
+    Order ε⁰ is (2.3.19); the order-ε part, with Ψ = G :math:`e^{iθ}`, u = P₀G and
+    S = ½ :math:`Λ_s` P̄s M₀ = −P₀P₀'(0), q = −½ :math:`Λ_s` M₀', q' = λ(P₀c/:math:`P_{d0}`) q, is
 
-        u'(0) = a + a₁ u(0),   a = S_o − q'P₀c,   a₁ = q'/P₀c               (2.3.20-2.3.22, 2.3.39)
+        u'(0) = a + a₁ u(0),   a = :math:`S_o` − q'P₀c,   a₁ = q'/P₀c               (2.3.20-2.3.22, 2.3.39)
 
-    with S_o = S for the orifice and 0 for inherent compensation; a = 0 for G₂ (no εcos θ
+    with :math:`S_o` = S for the orifice and 0 for inherent compensation; a = 0 for G₂ (no εcos θ
     forcing in the ε₀φ₁ terms).
 
     Returns
     -------
-    dict: ``"zeroth"`` (2.3.19 as LHS − RHS), ``"constants"`` ({"orifice": (a, a₁),
-    "inherent": (a, a₁)} for G₀, G₁) and the symbols used.
+    dict
+        Keyed ``"zeroth"`` (2.3.19 as LHS − RHS),
+        ``"constants"`` (``{"orifice": (a, a₁), "inherent": (a, a₁)}`` for G₀, G₁) and the symbols used.
 
     Examples
     --------
@@ -553,12 +561,13 @@ def concentric_solution() -> dict:
     """Concentric pressure (2.3.23) and feed-plane balance (2.3.24) from (2.3.4) and (2.3.19).
 
     Solves (P₀²)'' = 0 with P₀(δ) = 1 and P₀(0) = P₀c by :func:`sympy.dsolve`; the
-    zeroth-order feed balance −(P₀²)'(0) = Λ_sP̄_sM₀ then reads (P₀c² − 1)/δ = Λ_sP̄_sM₀.
+    zeroth-order feed balance −(P₀²)'(0) = :math:`Λ_s` P̄s M₀ then reads (P₀c² − 1)/δ = :math:`Λ_s` P̄s M₀.
 
     Returns
     -------
-    dict with ``"P0_squared"`` (the solution for P₀²), ``"balance"`` (2.3.24 as
-    LHS − RHS) and the symbols.
+    dict
+        Keyed ``"P0_squared"`` (the solution for P₀²), ``"balance"`` (2.3.24 as LHS − RHS) and
+        the symbols.
 
     Examples
     --------
@@ -578,7 +587,7 @@ def concentric_solution() -> dict:
 
 
 def steady_reynolds_operator(pressure_expr, eccentricity, compressibility=Lam):
-    """L[P] = ∂_θ(PH³P_θ) + ∂_ζ(PH³P_ζ) − Λ∂_θ(PH), H = 1 + εcos θ: the steady (2.1.11).
+    """:math:`L[P] = ∂_θ(PH^3 P_θ) + ∂_ζ(PH^3 P_ζ) − Λ∂_θ(PH)`, H = 1 + εcos θ: the steady (2.1.11).
 
     ``pressure_expr`` is a sympy expression in ``theta`` and ``zeta`` (module
     symbols ``theta``, ``zeta``); the result is the operator that :mod:`gbcore.theory.reynolds`
@@ -615,8 +624,9 @@ def compare_with_gbcore() -> dict:
 
     Returns
     -------
-    dict mapping a label to the simplified difference (derived − gbcore); all are 0 when
-    gbcore integrates the equations derived here.
+    dict
+        The simplified difference (derived − gbcore) for each label; all are 0 when gbcore
+        integrates the equations derived here.
 
     Examples
     --------

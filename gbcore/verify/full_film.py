@@ -6,7 +6,7 @@ returns one number (for the reproducibility ledger):
 * :func:`lund_limit_gap` — at ε₀ = 0 the full film's Z̄ is Lund's first-order film
   (:func:`gbcore.theory.film.film_impedance`), to the grid error;
 * :func:`static_limit_gap` — at γ = 0 the full film's K̄ is the derivative of its own
-  steady force (∂f_r/∂ε₀, ∂f_t/∂ε₀) and the rotation of it (−f_t/ε₀, f_r/ε₀);
+  steady force :math:`(∂f_r/∂ε_0, ∂f_t/∂ε_0)` and the rotation of it :math:`(−f_t/ε_0, f_r/ε_0)`;
 * :func:`growth_rate_gap` — the growth of a small orbit integrated in time
   (:mod:`gbcore.theory.transient`) is the eigenvalue of the linear system built on the
   full film (:func:`gbcore.theory.reynolds_dynamic.mode_eigenvalue`).
@@ -17,8 +17,8 @@ linearized threshold is 5 % off (:func:`gap_eccentricity`), and grid convergence
 (:func:`threshold_grid_convergence`, :func:`lund_limit_convergence`,
 :func:`orbit_convergence`).
 
-The two cases are the design bearing of section 3.4 on the printout's support (K̄_p =
-C̄_p = 10) and the chapter-6 rig at 45 psig on 60° Viton O-rings, both with their own
+The two cases are the design bearing of section 3.4 on the printout's support (K̄p =
+C̄p = 10) and the chapter-6 rig at 45 psig on 60° Viton O-rings, both with their own
 loads; everything is dimensionless.
 
 Examples
@@ -130,8 +130,8 @@ def _groups_case(label, groups, lambda_range, loads) -> Case:
 
 @lru_cache(maxsize=1)
 def design_case() -> Case:
-    """The design bearing (P̄_s = 5, L/D = 1, orifice, Λ_s = 1, λ = 1.5, C_D = 1, W̄ = 0.2, Q = 524.9,
-    m̄ = 0.1) on K̄_p = C̄_p = 10: the printout's first block (linearized threshold Λ = 0.979).
+    """The design bearing (P̄s = 5, L/D = 1, orifice, :math:`Λ_s` = 1, λ = 1.5, :math:`C_D` = 1, W̄ = 0.2, Q = 524.9,
+    m̄ = 0.1) on K̄p = C̄p = 10: the printout's first block (linearized threshold Λ = 0.979).
 
     Examples
     --------
@@ -191,7 +191,7 @@ def lund_limit_gap(grid: ReynoldsGrid = ReynoldsGrid(96, 24), compressibility: f
     Lund's linearized ph film is the exact first-order theory as ε₀ → 0, so the gap is the
     discretisation of the two codes alone: second order in the grid spacing of the full
     film (:func:`lund_limit_convergence`), with m = 100 axial increments for Lund's film.
-    About 4e-4 on the 96 × 24 grid.
+    About 4 × 10⁻⁴ on the 96 × 24 grid.
 
     Examples
     --------
@@ -254,12 +254,12 @@ def static_limit_gap(eps0: float = 0.3, compressibility: float = 1.0, grid: Reyn
     """Largest relative gap between the full film's K̄(γ = 0) and finite differences of its steady force.
 
     K̄(0) = −∂F/∂e with F the film force on the journal: the first column is
-    (∂f_r/∂ε₀, ∂f_t/∂ε₀), the second the response to a displacement across the line of
+    :math:`(∂f_r/∂ε_0, ∂f_t/∂ε_0)`, the second the response to a displacement across the line of
     centres (the attitude terms).  Both columns are differenced (central, step ``step``)
     from steady solutions of the same discrete equations at e = (ε₀ ± step, 0) and
-    (ε₀, ± step) (:func:`gbcore.theory.reynolds_dynamic.solve_general`, tolerance 1e-13);
-    design bearing at ε₀ = 0.3, Λ = 1.  About 1e-10: the differencing error alone.
-    The continuum form of the attitude terms, −f_t/ε₀ and f_r/ε₀, is
+    (ε₀, ± step) (:func:`gbcore.theory.reynolds_dynamic.solve_general`, tolerance 10⁻¹³);
+    design bearing at ε₀ = 0.3, Λ = 1.  About 10⁻¹⁰: the differencing error alone.
+    The continuum form of the attitude terms, :math:`−f_t/ε_0` and :math:`f_r/ε_0`, is
     :func:`attitude_identity_gap`.
 
     Examples
@@ -287,13 +287,14 @@ def static_limit_gap(eps0: float = 0.3, compressibility: float = 1.0, grid: Reyn
 
 def attitude_identity_gap(eps0: float = 0.3, compressibility: float = 1.0,
                           grid: ReynoldsGrid = rd.BOOK_GRID) -> float:
-    """Largest relative gap of the attitude terms K̄_xy(0) = −f_t/ε₀, K̄_yy(0) = f_r/ε₀ (a rotation of the steady force).
+    """Largest relative gap of the attitude terms K̄xy(0) = :math:`−f_t/ε_0`, K̄yy(0) = :math:`f_r/ε_0`.
 
-    Exact in the continuum.  On the grid the rotation symmetry is broken only by aliasing,
-    so for a smooth feed (unchoked or hydrodynamic) the identity holds to spectral accuracy
-    in n_θ (round-off from 48 × 12 on); where the feed line crosses the choking pressure
-    the source has a kink along θ and the gap is algebraic in the grid (the design bearing
-    at ε₀ = 0.3: about 3e-5 on the 48 × 12 grid).
+    The attitude terms are a rotation of the steady force, exact in the continuum.  On the grid
+    the rotation symmetry is broken only by aliasing, so for a smooth feed (unchoked or
+    hydrodynamic) the identity holds to spectral accuracy in :math:`n_θ` (round-off from 48 × 12
+    on); where the feed line crosses the choking pressure the source has a kink along θ and the
+    gap is algebraic in the grid (the design bearing at ε₀ = 0.3: about 3 × 10⁻⁵ on the 48 × 12
+    grid).
 
     Examples
     --------
@@ -324,7 +325,7 @@ def _orbit(compressibility: float, periods: float, amplitude: float, grid: Reyno
 
 def design_orbit(compressibility: float, periods: float = 50.0, amplitude: float = 0.01,
                  grid: ReynoldsGrid = rd.BOOK_GRID, rtol: float = 1e-5, contact_film: float = 0.02) -> tr.Orbit:
-    """An orbit of the design bearing (K̄_p = C̄_p = 10, W̄ = 0.2) started on its least stable mode (cached, in memory
+    """An orbit of the design bearing (K̄p = C̄p = 10, W̄ = 0.2) started on its least stable mode (cached, in memory
     and on disk).
 
     Examples
@@ -345,7 +346,7 @@ def growth_rate_gap(compressibility: float = ORBIT_SPEEDS[1], periods: float = 5
     """:math:`|g_{orbit}/g_{linear} - 1|`: the orbit's growth per period against the eigenvalue of the linear system.
 
     The design bearing at Λ = 1.14 (above the threshold), 50 whirl periods from a 0.01
-    clearance whirl on the least stable mode, BDF at rtol = 1e-5: the integration error
+    clearance whirl on the least stable mode, BDF at ``rtol`` = 10⁻⁵: the integration error
     and the nonlinearity of a 0.01-0.05 whirl are what is left (a few parts in 10⁴).
 
     Examples
@@ -363,7 +364,7 @@ def growth_rate_gap(compressibility: float = ORBIT_SPEEDS[1], periods: float = 5
 # --------------------------------------------------------------------------- the thresholds
 
 def design_threshold(grid: ReynoldsGrid = rd.BOOK_GRID) -> rd.FullFilmThreshold:
-    """The design bearing's full-film threshold (W̄ = 0.2, K̄_p = C̄_p = 10), extrapolated from ``grid`` and its half.
+    """The design bearing's full-film threshold (W̄ = 0.2, K̄p = C̄p = 10), extrapolated from ``grid`` and its half.
 
     Examples
     --------
@@ -487,7 +488,7 @@ def gap_eccentricity(case: Case, percent: float = 5.0, sweep: rd.ThresholdSweep 
     """The load (and ε₀) at which the absolute gap first reaches ``percent``, refined by :func:`scipy.optimize.brentq`.
 
     The sweep (:func:`error_map`) brackets the first crossing; brentq on log W̄ then solves
-    log|100 (Λ_lin/Λ_full − 1)| = log(percent) with the extrapolated full-film threshold
+    log|100 (:math:`Λ_{lin}/Λ_{full}` − 1)| = log(percent) with the extrapolated full-film threshold
     (``xtol`` is on log W̄, i.e. relative in W̄).
 
     Examples

@@ -30,7 +30,7 @@ from ..theory.reynolds import ReynoldsBearing, ReynoldsGrid, ReynoldsSolution, s
 
 # --------------------------------------------------------------------------- against the linearized theory
 
-#: grid of the comparison with the linearized ph theory: load converged to about 3e-4 relative
+#: grid of the comparison with the linearized ph theory: load converged to about 3 × 10⁻⁴ relative
 COMPARISON_GRID = ReynoldsGrid(96, 24)
 #: axial increments of the linearized theory in the comparison (the thesis used 10; 100 removes
 #: the G-function discretisation from the gap, which is then the linearization alone)
@@ -54,9 +54,9 @@ class LinearizedComparison:
     load_full, load_linearized : ndarray
         W̄ of :func:`gbcore.theory.reynolds.solve_reynolds` and of :func:`gbcore.theory.film.steady_state`.
     attitude_full_deg, attitude_linearized_deg : ndarray
-        φ₀ in degrees, both as atan2(−f_t, f_r).
+        φ₀ in degrees, both as atan2(:math:`−f_t`, :math:`f_r`).
     load_gap_percent : ndarray
-        100 (W̄_lin/W̄_full − 1): positive when the linearized theory overstates the load.
+        100 (linearized W̄ / full W̄ − 1): positive when the linearized theory overstates the load.
     attitude_gap_deg : ndarray
         φ₀,lin − φ₀,full in degrees.
 
@@ -180,7 +180,7 @@ def compare_with_linearized(bearing: ReynoldsBearing, compressibility: float, ec
 
 def comparison_cases(line_feed_factor: float = 1.0) -> dict[str, tuple[ReynoldsBearing, float]]:
     """The cases of the chapter-2 comparison: L/D = 1, hydrodynamic (Λ = 1, 5) and hybrid
-    (P̄_s = 2 and 5, Λ = 0, 1, 5) with an orifice line feed, Λ_s = 1, C_D = 1 (Fig. 3.3.2's
+    (P̄s = 2 and 5, Λ = 0, 1, 5) with an orifice line feed, :math:`Λ_s` = 1, :math:`C_D` = 1 (Fig. 3.3.2's
     bearing), and the given line-feed factor λ (1: the bare line source).
 
     Examples
@@ -228,7 +228,7 @@ def validity_limit(bearing: ReynoldsBearing, compressibility: float, threshold_p
     """Smallest ε₀ at which the linearized load departs from the full one by ``threshold_percent`` (cached on disk).
 
     Scans ε₀ = 0.05, 0.10, ... up to ``eps_max`` for the first sign change of
-    the absolute gap minus the threshold and refines it with :func:`scipy.optimize.brentq` (to 1e-4 in ε).
+    the absolute gap minus the threshold and refines it with :func:`scipy.optimize.brentq` (to 10⁻⁴ in ε).
     Returns ``math.inf`` when the gap stays below the threshold up to ``eps_max``.
 
     Examples

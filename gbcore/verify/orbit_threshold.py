@@ -59,11 +59,11 @@ class OrbitThreshold:
     eccentricity : float
         ε₀ of the full film at its threshold.
     gap_percent : float
-        100 (Λ_orbit/Λ_full − 1).
+        100 (:math:`Λ_{orbit}/Λ_{full}` − 1).
     linearized_gap_percent : float
-        100 (Λ_orbit/Λ_linearized − 1).
+        100 (:math:`Λ_{orbit}/Λ_{linearized}` − 1).
     grid : tuple
-        (n_θ, n_ζ).
+        (:math:`n_θ`, :math:`n_ζ`).
     periods : float
         Whirl periods per orbit.
 

@@ -4,7 +4,7 @@ ROSS (PyPI ``ross-rotordynamics``) has no gas-bearing model, but it carries
 any linear bearing as a :class:`ross.BearingElement` with 2×2 stiffness and
 damping matrices.  This module builds, in SI units, the ROSS model whose
 translatory modes are *exactly* the system of eq. 3.2.4 for one dimensionless
-case (Q, m̄, K̄_p, C̄_p, film at W̄), runs ROSS's own eigen-solver
+case (Q, m̄, K̄p, C̄p, film at W̄), runs ROSS's own eigen-solver
 (``Rotor.run_modal``) and finds where the log decrement of the forward rotor
 mode crosses zero — an independent judge of :func:`gbcore.theory.stability.thresholds`.
 
@@ -12,33 +12,33 @@ The ROSS model (symmetric, two bearings; SI)
 --------------------------------------------
 * one :class:`ross.ShaftElement` (nodes 0 and 1) of length ``4 D``, massless
   (ρ = 0) and stiff (E = 1000 × steel); it only ties the two journals together;
-* a :class:`ross.DiskElement` of mass m_r at each node (m_r from Q by
+* a :class:`ross.DiskElement` of mass :math:`m_r` at each node (:math:`m_r` from Q by
   :func:`gbcore.model.units.rotor_mass_from_parameter`), transverse inertia
-  I_d = m_r (ℓ/2)² and polar inertia I_p = I_d (these only move the conical
+  :math:`I_d` = :math:`m_r` (ℓ/2)² and polar inertia :math:`I_p` = :math:`I_d` (these only move the conical
   modes, which the selection below discards);
 * at each node a :class:`ross.BearingElement` *linked* (``n_link``) to a sleeve
-  node that carries a :class:`ross.PointMass` m_b = m̄ m_r: it carries the gas
-  film's k_ij = K̄_ij p_a L D/C and c_ij = C̄_ij p_a L D/(C ω)
+  node that carries a :class:`ross.PointMass` :math:`m_b` = m̄ :math:`m_r`: it carries the gas
+  film's :math:`k_{ij}` = K̄ij :math:`p_a` L D/C and :math:`c_{ij}` = C̄ij :math:`p_a` L D/(C ω)
   (:func:`gbcore.model.units.film_stiffness_from_coefficient`,
   :func:`gbcore.model.units.film_damping_from_coefficient`) and acts on the
   journal-minus-sleeve displacement;
 * from each sleeve node a :class:`ross.BearingElement` to ground with the
-  support's k_p and c_p (:func:`gbcore.model.units.support_stiffness_from_parameter`,
+  support's :math:`k_p` and :math:`c_p` (:func:`gbcore.model.units.support_stiffness_from_parameter`,
   :func:`gbcore.model.units.support_damping_from_parameter`).
 
 Axes: ROSS's x and y are the thesis' x (along the steady line of centres) and
 y (90° ahead in the sense of rotation); ROSS rotates from x to y, so its
 "Forward" label means the same as :func:`gbcore.theory.stability.mode_shape`'s
 "forward" (checked for every mode).  ROSS writes M q̈ + (C + ΩG) q̇ + K q = 0
-in seconds; dividing by ω (τ = ωt) and by p_a L D/C per unit of clearance gives
+in seconds; dividing by ω (τ = ωt) and by :math:`p_a` L D/C per unit of clearance gives
 term by term the time-domain form of 3.2.4 that
 :func:`gbcore.theory.stability.state_matrix` writes, since
-m_r C ω²/(p_a L D) = Λ²Q/72 and c_p C ω/(p_a L D) = Λ C̄_p/12.
+:math:`m_r` C ω²/(:math:`p_a` L D) = Λ²Q/72 and :math:`c_p` C ω/(:math:`p_a` L D) = Λ C̄p/12.
 
 The symmetric translatory motion (both journals, and both sleeves, moving
 alike) is an exact invariant subspace of this model: a rigid translation
 strains no beam element, the massless shaft adds no inertia and the gyroscopic
-terms act on rotations only.  On it each half of the rotor is one mass m_r on
+terms act on rotations only.  On it each half of the rotor is one mass :math:`m_r` on
 one bearing, i.e. eq. 3.2.4; the conical and shaft-bending modes live in the
 complementary subspace.  A mode is therefore picked by its **eigenvector**:
 translatory (journal 0 = journal 1), forward (journal orbit in the sense of
@@ -51,7 +51,7 @@ Frequency-keyed against speed-keyed coefficients
 ------------------------------------------------
 A gas film's K̄, C̄ depend on the whirl frequency ratio γ = ν/ω as well as on
 Λ.  :func:`whirl_mode` evaluates them at the mode's own γ (iterate: film at
-γ, ``run_modal`` at the speed ω of Λ, γ ← ω_d/ω); this is what 3.2.4 means,
+γ, ``run_modal`` at the speed ω of Λ, γ ← :math:`ω_d`/ω); this is what 3.2.4 means,
 and what the thresholds of chapter 3 are.  A ROSS user's default is to
 tabulate the coefficients against shaft speed — for a gas film the
 synchronous ones, γ = 1 — and let ``run_modal(speed)`` interpolate them
@@ -236,13 +236,13 @@ class PhysicalSystem:
     bearing : gbcore.model.bearing.Bearing
         Geometry, gas viscosity and ambient pressure that fix the scales (SI).
     rotor : SupportedRotor
-        The dimensionless case (Q, m̄, K̄_p, C̄_p) it maps.
+        The dimensionless case (Q, m̄, K̄p, C̄p) it maps.
     rotor_mass_kg : float
-        m_r, the rotor mass per bearing, kg.
+        :math:`m_r`, the rotor mass per bearing, kg.
     sleeve_mass_kg : float
-        m_b = m̄ m_r, kg.
+        :math:`m_b` = m̄ :math:`m_r`, kg.
     support_stiffness_n_m, support_damping_n_s_m : float
-        k_p in N/m and c_p in N s/m (both O-rings of one bearing).
+        :math:`k_p` in N/m and :math:`c_p` in N s/m (both O-rings of one bearing).
 
     Examples
     --------
@@ -278,7 +278,7 @@ class PhysicalSystem:
     def film_coefficients(self, stiffness, damping, compressibility: float):
         """SI film matrices (k in N/m, c in N s/m) from the dimensionless K̄, C̄ (..., 2, 2) at Λ.
 
-        k = K̄ p_a L D/C and c = C̄ p_a L D/(C ω) = 6 μ R² L D C̄/(Λ C³): the same C̄ means less
+        k = K̄ :math:`p_a` L D/C and c = C̄ :math:`p_a` L D/(C ω) = 6 μ R² L D C̄/(Λ C³): the same C̄ means less
         damping at a higher speed (eqs 2.3.29-2.3.36 normalisation).
         """
         b = self.bearing
@@ -289,7 +289,7 @@ class PhysicalSystem:
         return k, c
 
     def groups(self) -> tuple[float, float, float, float]:
-        """(Q, m̄, K̄_p, C̄_p) recomputed from the SI data (a round trip through the model layer)."""
+        """(Q, m̄, K̄p, C̄p) recomputed from the SI data (a round trip through the model layer)."""
         b = self.bearing.with_(rotor_mass=self.rotor_mass_kg, sleeve_mass=self.sleeve_mass_kg)
         g = b.groups()
         return (g.rotor_mass, g.mass_ratio, b.support_stiffness_parameter(self.support_stiffness_n_m),
@@ -297,17 +297,17 @@ class PhysicalSystem:
 
 
 def physical_system(rotor: _st.SupportedRotor, bearing: Bearing = DESIGN_BEARING) -> PhysicalSystem:
-    """Map a dimensionless case (Q, m̄, K̄_p, C̄_p) onto SI data with the scales of ``bearing``.
+    """Map a dimensionless case (Q, m̄, K̄p, C̄p) onto SI data with the scales of ``bearing``.
 
     The rotor mass follows from Q (not from the bearing's stated mass), so the
-    groups map exactly: m_r = Qμ²R⁴LD/(2p_aC⁵), m_b = m̄ m_r,
-    k_p = K̄_p p_a L D/C, c_p = C̄_p μ R² L D/(2 C³) (sections 3.4 and 4.1),
+    groups map exactly: :math:`m_r` = Qμ²R⁴LD/(2 :math:`p_a` C⁵), :math:`m_b` = m̄ :math:`m_r`,
+    :math:`k_p` = K̄p :math:`p_a` L D/C, :math:`c_p` = C̄p μ R² L D/(2 C³) (sections 3.4 and 4.1),
     through the inverse group methods of :class:`gbcore.model.bearing.Bearing`.
 
     Raises
     ------
     ValueError
-        For a rigid support (K̄_p = ∞: the ROSS model needs a finite spring) or a
+        For a rigid support (K̄p = ∞: the ROSS model needs a finite spring) or a
         massless sleeve (m̄ = 0: ROSS's mass matrix would be singular).
 
     Examples
@@ -347,7 +347,7 @@ def _bearing_kwargs(k, c):
 
 
 def build_rotor(system: PhysicalSystem, stiffness, damping, frequency=None):
-    """The ROSS :class:`ross.Rotor` of the module docstring, with the given SI film matrices.
+    """The ROSS :class:`ross.Rotor` of the module's introduction, with the given SI film matrices.
 
     Parameters
     ----------
@@ -420,7 +420,7 @@ class RossMode:
         s/ω, the ROSS eigenvalue (rad/s) divided by the journal speed: the
         eigenvalue of eq. 3.2.4 in τ = ωt (Python's 1j = the time unit j).
     gamma : float
-        ω_d/ω, the whirl frequency ratio γ.
+        :math:`ω_d`/ω, the whirl frequency ratio γ.
     log_dec : float
         ROSS's logarithmic decrement (negative: growing, i.e. unstable).
     whirl : str
@@ -539,19 +539,19 @@ def log_decrement(eigenvalue: complex) -> float:
     return float(2.0 * math.pi * zeta / math.sqrt(1.0 - zeta**2))
 
 
-#: the smallest whirl ratio ω_d/ω of a mode counted as oscillating: the free rigid-body modes give a
-#: defective double eigenvalue at zero, which round-off splits by about sqrt(machine epsilon) ≈ 1.5e-8
-#: (seen: 3e-8 and 8e-8), while the smallest whirl ratio of a physical mode here is above 1e-3
+#: the smallest whirl ratio :math:`ω_d`/ω of a mode counted as oscillating: the free rigid-body modes give a
+#: defective double eigenvalue at zero, which round-off splits by about sqrt(machine epsilon) ≈ 1.5 × 10⁻⁸
+#: (seen: 3 × 10⁻⁸ and 8 × 10⁻⁸), while the smallest whirl ratio of a physical mode here is above 10⁻³
 OSCILLATING = 1e-6
 
 
 def classify_modes(modal, rotor, angular_speed: float, mass_ratio: float) -> list[RossMode]:
-    """Every oscillating mode (ω_d > 0) of a ``run_modal`` result, classified by its eigenvector.
+    """Every oscillating mode (:math:`ω_d` > 0) of a ``run_modal`` result, classified by its eigenvector.
 
     ``modal`` may also be the (eigenvalues, eigenvectors) pair of :func:`eigenpairs`; the modes then
     carry ``ross_whirl=None`` (ROSS names the whirl only on its mode shapes).  The free rigid-body
     modes of ROSS's model (axial, torsional) have eigenvalues at zero, which round-off moves off
-    the axis by up to ~1e-7 ω; a mode oscillates only if ω_d > :data:`OSCILLATING` × ω.
+    the axis by up to ~10⁻⁷ ω; a mode oscillates only if :math:`ω_d` > :data:`OSCILLATING` × ω.
 
     Examples
     --------
@@ -694,7 +694,7 @@ def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
                tol: float = 1e-12, max_iter: int = 50) -> RossMode:
     """The forward translatory mode at Λ with the film coefficients at the mode's own whirl frequency.
 
-    Solves γ = f(γ), where f(γ) is the ω_d/ω of the forward mode (``mode`` "rotor" or "bearing", picked
+    Solves γ = f(γ), where f(γ) is the :math:`ω_d`/ω of the forward mode (``mode`` "rotor" or "bearing", picked
     by its eigenvector, :func:`select_mode`) of a ROSS rotor whose film has the K̄, C̄ of (Λ, γ)
     (:func:`gbcore.theory.film.dynamic_coefficients`), from its eigenpairs at the speed ω of Λ
     (:func:`eigenpairs`).  The first step is the plain one, γ₁ = f(γ₀); the next are secant steps on the
@@ -702,7 +702,7 @@ def whirl_mode(film: _st.LoadedFilm, rotor: _st.SupportedRotor, compressibility:
     at the first γ whose residual is within ``tol``·γ in size and returns the mode found there (whose γ
     is f(γ)).  Each step costs one ROSS rotor (about 0.1 s).  The film responds weakly to the whirl
     frequency (f′ is 0.02 or less in size at the thresholds of chapter 3), so the returned γ is within
-    about ``tol`` of the fixed point, and a start within 1e-7 of it settles in two or three rotors.
+    about ``tol`` of the fixed point, and a start within 10⁻⁷ of it settles in two or three rotors.
 
     Raises
     ------
@@ -759,7 +759,7 @@ class RossThreshold:
     Attributes
     ----------
     threshold : gbcore.theory.stability.Threshold
-        The threshold's own record: Λ, γ = ω_d/ω of the mode, kind ("onset": the log decrement falls
+        The threshold's own record: Λ, γ = :math:`ω_d`/ω of the mode, kind ("onset": the log decrement falls
         through zero as Λ rises, or "cessation"), the mode's whirl, mode ("rotor" or "bearing", which forward
         mode, :func:`select_mode`), branch and sleeve energy share from its eigenvector, ε₀ there, and as
         residual the magnitude of ROSS's log decrement at the root (zero to the solver's precision).  Its
@@ -816,7 +816,7 @@ def ross_threshold(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lambda_brack
     frequency; :func:`scipy.optimize.brentq` then finds the Λ where its ROSS log
     decrement is zero (to ``xtol`` relative).  At each new Λ the iteration starts
     from the γ of the line through the two settled Λ nearest to it (a start, not an
-    answer: :func:`whirl_mode` settles γ to 1e-11 from wherever it starts).  The
+    answer: :func:`whirl_mode` settles γ to 10⁻¹¹ from wherever it starts).  The
     kind follows from the signs at the ends of the bracket: positive (stable) below
     and negative above is an onset.
 
@@ -1054,9 +1054,9 @@ def fixed_gamma_thresholds(film: _st.LoadedFilm, rotor: _st.SupportedRotor, lamb
 class KeyingComparison:
     """What the forward mode's film looks like at its own whirl frequency and when keyed to γ = 1.
 
-    The forward eigen-impedance z_f of the film (:func:`gbcore.theory.stability.mode_impedances`)
-    at the mode's γ is the film as the whirling journal meets it: Re z_f its
-    effective stiffness, Im z_f/γ its effective damping (negative: it feeds the
+    The forward eigen-impedance :math:`z_f` of the film (:func:`gbcore.theory.stability.mode_impedances`)
+    at the mode's γ is the film as the whirling journal meets it: Re :math:`z_f` its
+    effective stiffness, Im :math:`z_f`/γ its effective damping (negative: it feeds the
     whirl).  With the coefficients keyed to shaft speed the mode meets
     K̄(1) + jγC̄(1) instead.  Dimensionless (thesis groups).
 
@@ -1067,7 +1067,7 @@ class KeyingComparison:
     stiffness_own, damping_own, stiffness_synchronous, damping_synchronous : ndarray (2, 2)
         K̄, C̄ at γ and at γ = 1.
     forward_impedance_own, forward_impedance_keyed : complex
-        z_f of K̄(γ) + jγC̄(γ) and of K̄(1) + jγC̄(1) (1j = time unit j).
+        :math:`z_f` of K̄(γ) + jγC̄(γ) and of K̄(1) + jγC̄(1) (1j = time unit j).
 
     Examples
     --------
@@ -1089,12 +1089,12 @@ class KeyingComparison:
 
     @property
     def effective_damping_own(self) -> float:
-        """Im z_f/γ with the film at the mode's own frequency."""
+        """Im :math:`z_f`/γ with the film at the mode's own frequency."""
         return self.forward_impedance_own.imag / self.gamma
 
     @property
     def effective_damping_keyed(self) -> float:
-        """Im z_f/γ with the film keyed to γ = 1."""
+        """Im :math:`z_f`/γ with the film keyed to γ = 1."""
         return self.forward_impedance_keyed.imag / self.gamma
 
 
@@ -1103,8 +1103,8 @@ def keying_comparison(film: _st.LoadedFilm, compressibility: float, gamma: float
 
     Examples
     --------
-    The design film at Λ = 1 and the onset's γ = 0.45: the effective stiffness Re z_f the whirl meets
-    hardly depends on the keying, but the sign of its damping Im z_f does:
+    The design film at Λ = 1 and the onset's γ = 0.45: the effective stiffness Re :math:`z_f` the whirl meets
+    hardly depends on the keying, but the sign of its damping Im :math:`z_f` does:
 
     >>> from gbcore.thesis.cases import design_groups
     >>> k = keying_comparison(design_groups().loaded_film(), 1.0, 0.45)
@@ -1129,7 +1129,7 @@ def keying_comparison(film: _st.LoadedFilm, compressibility: float, gamma: float
 @_st.composes("point", _st.PlanePoint)
 @dataclass(frozen=True)
 class MapPoint:
-    """One threshold of a speed-keyed stability map at fixed C̄_p (dimensionless): Λ and the mode's γ there
+    """One threshold of a speed-keyed stability map at fixed C̄p (dimensionless): Λ and the mode's γ there
     (``point``, read as ``compressibility`` and ``gamma``), of a ``kind``.
 
     Examples
@@ -1139,7 +1139,7 @@ class MapPoint:
     (1.1, 0.48, 'onset')
     """
 
-    support_stiffness: float   #: K̄_p
+    support_stiffness: float   #: K̄p
     point: _st.PlanePoint      #: Λ at the threshold and the mode's γ there
     kind: str                  #: "onset" or "cessation"
 
@@ -1147,9 +1147,9 @@ class MapPoint:
 def speed_keyed_map(film: _st.LoadedFilm, rotor_mass: float, mass_ratio: float, support_damping: float,
                     kp_grid, lambda_grid, solver: str = "ross", mode: str = "rotor",
                     bearing: Bearing = DESIGN_BEARING) -> list[MapPoint]:
-    """The stability map at fixed C̄_p that the film keyed to shaft speed (γ = 1) predicts.
+    """The stability map at fixed C̄p that the film keyed to shaft speed (γ = 1) predicts.
 
-    For each K̄_p of ``kp_grid``, every threshold of the forward ``mode`` on the
+    For each K̄p of ``kp_grid``, every threshold of the forward ``mode`` on the
     speed line ``lambda_grid``: by ROSS with the tabulated coefficients
     (``solver="ross"``, :func:`speed_keyed_thresholds`, the ROSS default use) or
     by gbcore's state matrix with the coefficients frozen at γ = 1
@@ -1157,7 +1157,7 @@ def speed_keyed_map(film: _st.LoadedFilm, rotor_mass: float, mass_ratio: float, 
 
     Examples
     --------
-    The design film (Q = 524.9, m̄ = 0.1, C̄_p = 10) at two support stiffnesses, by gbcore's solver:
+    The design film (Q = 524.9, m̄ = 0.1, C̄p = 10) at two support stiffnesses, by gbcore's solver:
     the band between onset and cessation widens on the stiffer support:
 
     >>> from gbcore.thesis.cases import design_groups

@@ -5,7 +5,7 @@ found twice: by gbcore's determinant solver (:func:`gbcore.theory.stability.thre
 and by ROSS's eigen-solver on the SI model of :mod:`gbcore.verify.ross_bridge`, with the
 same film, its coefficients at the mode's own whirl frequency.  It checks the solver, not
 the thesis: the ledger (``gbcore.ledger.claims.ross``) holds each case as an
-``identity`` row with the relative gap, against a tolerance of 1e-4.
+``identity`` row with the relative gap, against a tolerance of 10⁻⁴.
 
 In the ledger ROSS looks for its root in a bracket of ±0.1 % about gbcore's threshold
 (:func:`bracketed_gap`): a ROSS root outside it fails the entry, and inside it the
@@ -169,8 +169,8 @@ def bracketed_gap(case_id: str) -> float:
 
     ROSS's own root finder (:func:`gbcore.verify.ross_bridge.ross_threshold`, Brent on its log
     decrement with the film at the mode's own whirl frequency) runs in the bracket
-    Λ_g(1 ± 1e-3) from γ_g; if its log decrement does not change sign there (a gap above
-    1e-3) the computation fails and the entry says so.  Infinite if ROSS finds the other kind
+    :math:`Λ_g(1 ± 10^{-3})` from :math:`γ_g`; if its log decrement does not change sign there (a gap above
+    10⁻³) the computation fails and the entry says so.  Infinite if ROSS finds the other kind
     of crossing.
 
     Examples

@@ -1,12 +1,12 @@
 """Where does the thesis' linearized theory decide the answer?  The full film's first onset against the linearized one.
 
 Over the supply pressures P̄s ∈ {2, 5, 10} and loads W̄ ∈ {0.1, 0.2, 0.4} of the design
-bearing (section 3.4: L/D = 1, orifice, Λ_s = 1, λ = 1.5, Q = 524.9, m̄ = 0.1) and four
+bearing (section 3.4: L/D = 1, orifice, :math:`Λ_s` = 1, λ = 1.5, Q = 524.9, m̄ = 0.1) and four
 supports inside the window and among the dampings of Figs 3.4.6-3.4.9 (:data:`SUPPORTS`), the
 first onset of whirl of the full film (found by the full film's own search,
 :func:`gbcore.theory.full_film_search.search_full_film`, on the book's grid and its half,
 Richardson-extrapolated) is set against the first onset of Lund's linearized film (m = 100).
-The relative gap, 100 (Λ_lin/Λ_full − 1), is plotted against ε₀ at the full film's
+The relative gap, :math:`100 (Λ_{lin}/Λ_{full} − 1)`, is plotted against ε₀ at the full film's
 threshold; :meth:`ValidityMap.crossing` says where it passes 5 % and 10 %.
 
 Each bearing (P̄s, W̄) is one :class:`~gbcore.theory.full_film_search.FullFilmScan` shared by its
@@ -102,8 +102,8 @@ class ValidityMap:
 
     Examples
     --------
-    Returned by :func:`validity_map`; here three points (P̄s, W̄, Λ_full, Λ_lin, ε₀) of the design bearing on
-    K̄p = C̄p = 10, as the full film's search finds them:
+    Returned by :func:`validity_map`; here three points (P̄s, W̄, :math:`Λ_{full}`, :math:`Λ_{lin}`, ε₀) of the
+    design bearing on K̄p = C̄p = 10, as the full film's search finds them:
 
     >>> def point(ps, w, lam_full, lam_lin, eps):
     ...     return ValidityPoint(ps, w, 10.0, 10.0, lam_full, lam_lin, 0.45, 0.45, eps, eps,

@@ -8,7 +8,7 @@ Each explorer of :mod:`gbcore.views.widgets` is three layers:
    solution, or ``""``);
 2. a plain plotting function in :mod:`gbcore.views.plotting` that draws a view
    (called on its own in each chapter notebook, so the figure is always drawn
-   and its numbers checked by nbval without a kernel);
+   and its numbers checked by the book's checks without a kernel);
 3. the widget, which maps its sliders to the parameters of the view function.
 
 Every view has ``key_numbers()`` (ordered ``label -> formatted value``) and
@@ -149,7 +149,7 @@ class FilmView(_View):
 
 def design_bearing_film(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
                     feeding_parameter: float = DESIGN_FEEDING_PARAMETER) -> _film.FilmParameters:
-    """The design bearing of section 3.4 (orifice, λ = 1.5, C_D = 1, m = 10) with three of its groups changed.
+    """The design bearing of section 3.4 (orifice, λ = 1.5, :math:`C_D` = 1, m = 10) with three of its groups changed.
 
     Examples
     --------
@@ -172,13 +172,13 @@ def film_view(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
     Parameters
     ----------
     supply_pressure : float
-        P̄_s = p_s/p_a (1 = self-acting, up to 20).
+        P̄s = :math:`p_s/p_a` (1 = self-acting, up to 20).
     length_to_diameter : float
         L/D, in [0.25, 4].
     feeding_parameter : float
-        Λ_s, in [0, 20].
+        :math:`Λ_s`, in [0, 20].
     eccentricity : float
-        ε_0, in (0, 0.9] (the linearized theory's coefficients at the steady eccentricity).
+        ε₀, in (0, 0.9] (the linearized theory's coefficients at the steady eccentricity).
     compressibility : float
         Λ of the frequency sweep and of the printed point values, in (0, 50].
 
@@ -246,17 +246,17 @@ def _synchronous(supply_pressure: float, mass_ratio: float, rotor_mass: float, n
 
 @dataclass(frozen=True)
 class StabilityView(_View):
-    """A stability map at one C̄_p (threshold Λ against K̄_p) with an operating point (dimensionless).
+    """A stability map at one C̄p (threshold Λ against K̄p) with an operating point (dimensionless).
 
     ``boundaries`` is the :class:`gbcore.theory.stability.BoundaryMap`, ``synchronous``
     the rigid-body synchronous speeds (:class:`gbcore.thesis.maps.SynchronousCurves`,
     drawn doubled); ``onset`` the first onset on the speed line of the
     operating support (None: stable over the window), ``stable`` whether the
-    operating point (K̄_p, Λ) is stable.
+    operating point (K̄p, Λ) is stable.
 
     Examples
     --------
-    The design bearing on K̄_p = C̄_p = 10, run at Λ = 2, above its onset:
+    The design bearing on K̄p = C̄p = 10, run at Λ = 2, above its onset:
 
     >>> v = stability_view(support_damping=10.0, support_stiffness=10.0, compressibility=2.0)
     >>> v.lambda_window, round(float(v.onset.compressibility), 4), v.stable
@@ -305,27 +305,27 @@ class StabilityView(_View):
 def stability_view(supply_pressure: float = 5.0, support_damping: float = 1.0,
                    mass_ratio: float = DESIGN_MASS_RATIO, rotor_mass: float = DESIGN_ROTOR_MASS,
                    support_stiffness: float = 1.0, compressibility: float = 2.0) -> StabilityView:
-    """The stability map of the design bearing (Figs 3.4.6-3.4.10) at one C̄_p, and one operating point.
+    """The stability map of the design bearing (Figs 3.4.6-3.4.10) at one C̄p, and one operating point.
 
     All parameters are dimensionless, in the thesis' groups.
 
     Parameters
     ----------
     supply_pressure : float
-        P̄_s in [1, 10] (1: the self-acting bearing).
+        P̄s in [1, 10] (1: the self-acting bearing).
     support_damping : float
-        C̄_p in [0, 1000].
+        C̄p in [0, 1000].
     mass_ratio : float
-        m̄ = m_b/m_r in [0.01, 1].
+        m̄ = :math:`m_b/m_r` in [0.01, 1].
     rotor_mass : float
         Q in [10, 20000] (the design rotor: 524.9).
     support_stiffness, compressibility : float
-        The operating point: K̄_p in [0.1, 100] and Λ inside the map's window.
+        The operating point: K̄p in [0.1, 100] and Λ inside the map's window.
 
     Notes
     -----
     The boundaries are :func:`gbcore.theory.stability.trace_boundaries` (cached per
-    (P̄_s, C̄_p, m̄, Q)); the threshold at the operating support is
+    (P̄s, C̄p, m̄, Q)); the threshold at the operating support is
     :func:`gbcore.theory.stability.thresholds` on its speed line, its stability
     :func:`gbcore.theory.stability.is_stable`, and the synchronous speeds
     :func:`gbcore.theory.stability.synchronous_whirl_speeds`.  When the threshold
@@ -424,7 +424,7 @@ def oring_test_view(material: str = "nitrile 60", loading_weight_lbf: float = 10
     tabulated point with 60° nitrile's frequency exponents); the apparatus is
     :data:`gbcore.thesis.oring_tests.THESIS_APPARATUS` with ``loading_weight_lbf`` (lbf, in
     [1, 50]) and drive force ``force_lbf``.  ``n_points`` readings are taken at
-    equal steps over f_n(1 ± ``span``), each amplitude with an independent
+    equal steps over (1 ± ``span``) :math:`f_n`, each amplitude with an independent
     relative error N(0, ``noise``) (``noise`` in [0, 0.5]; the meter-reading
     error of :func:`gbcore.thesis.oring_tests.reduction_error_study`), drawn from
     ``numpy.random.default_rng(seed)``.  The readings are reduced by
@@ -481,7 +481,7 @@ def support_name(material: str) -> str:
 class ZonesView(_View):
     """Whirl zones of the conical system of Fig. 4 at one support (the paper's groups).
 
-    ``h_grid``/``growth`` are Re σ of every tracked root branch with Im σ >= 0
+    ``h_grid``/``growth`` are Re σ of every tracked root branch with Im σ ≥ 0
     (shape (n, branches)); ``lower``/``upper`` the rotor- and bearing-mode
     zones of :func:`gbcore.theory.ausman.classify_zones`; ``map_stiffness`` and
     ``map_boundaries`` the four zone ends against τ' at the same ν', I'.
@@ -533,18 +533,18 @@ def zones_view(stiffness: float | None = None, damping: float | None = None,
     Parameters
     ----------
     stiffness : float, optional
-        τ' in [1e-4, 10]; default the value fitted to Fig. 4 (:func:`gbcore.thesis.appendix2.calibrate_conical_fig4`).
+        τ' in [10⁻⁴, 10]; default the value fitted to Fig. 4 (:func:`gbcore.thesis.appendix2.calibrate_conical_fig4`).
     damping : float, optional
         ν' in [0, 1]; default the fitted value.
     inertia_ratio : float
-        I' = I_B/I_R in [0.005, 2] (paper: 0.1).
+        I' = :math:`I_B/I_R` in [0.005, 2] (paper: 0.1).
 
     Notes
     -----
-    Zones are :func:`gbcore.theory.ausman.whirl_zones` over 0.2 <= H <= 16, split by
+    Zones are :func:`gbcore.theory.ausman.whirl_zones` over 0.2 ≤ H ≤ 16, split by
     :func:`gbcore.theory.ausman.classify_zones`; the map beside them is
     :func:`gbcore.theory.ausman.stability_map` over ``n_map`` log-spaced τ' in
-    [1e-3, 1].
+    [10⁻³, 1].
 
     Examples
     --------
@@ -630,10 +630,10 @@ def rig_view(material: str = "nitrile 60", gauge_psi: float = 60.0, values: str 
 
     ``material`` is one of :data:`gbcore.thesis.rig.FIG_631_SUPPORTS` (an O-ring of
     the section 6.1 table, ``"viton 60"`` or ``"rigid"``); ``values`` selects
-    the thesis' printed K̄_p, C̄_p or those computed from the O-ring table
+    the thesis' printed K̄p, C̄p or those computed from the O-ring table
     (:func:`gbcore.thesis.rig.support`); ``gauge_psi`` in [20, 100] psig is the
     operating pressure whose threshold is printed.  Every threshold is
-    :func:`gbcore.thesis.rig.threshold_at` (reference theory, C_D = 0.6, the thesis'
+    :func:`gbcore.thesis.rig.threshold_at` (reference theory, :math:`C_D` = 0.6, the thesis'
     groups; cached).
 
     Examples

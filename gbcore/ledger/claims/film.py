@@ -1,4 +1,4 @@
-"""Ledger: the gas film (chapter 3, sections 3.3-3.4; Fig. 3.3.1's input ε0).
+"""Ledger: the gas film (chapter 3, sections 3.3-3.4; Fig. 3.3.1's input ε₀).
 
 Each number is computed live from :mod:`gbcore.theory.film` for each model: the clean
 theory, and the reconstructed thesis program (:mod:`gbcore.thesis.program`: choked flow
@@ -25,11 +25,11 @@ from ...thesis import program
 from ...thesis.cases import DESIGN_FEEDING_PARAMETER, DESIGN_LINE_FEED_FACTOR, design_groups
 from ..registry import Judge, declare, row
 
-#: the printout's λ grid for K̄p = 10 (Fig. 3.3.1), where ε0 = 0.136 ... 0.135 is fed in
+#: the printout's λ grid for K̄p = 10 (Fig. 3.3.1), where ε₀ = 0.136 ... 0.135 is fed in
 _PRINTOUT_LAMBDA = np.round(np.arange(0.60, 1.0001, 0.05), 2)
 #: compressibility numbers over which Fig. 3.3.2's load comparison is made
 _LUND_LAMBDA = np.linspace(0.25, 5.0, 20)
-#: the three curves of Fig. 3.3.2 (and 3.3.3): (P̄s, ε0)
+#: the three curves of Fig. 3.3.2 (and 3.3.3): (P̄s, ε₀)
 LUND_CURVES = ((2.0, 0.1), (2.0, 0.5), (5.0, 0.1))
 
 
@@ -66,11 +66,11 @@ def hydrostatic(supply_pressure: float, film_model: str = "reference") -> float:
 
 @lru_cache(maxsize=None)
 def printout_eccentricity(film_model: str) -> tuple[float, float]:
-    """(lowest, highest) ε0 at W̄ = 0.2, P̄s = 5 over Λ = 0.60 ... 1.00 (Fig. 3.3.1's input).
+    """(lowest, highest) ε₀ at W̄ = 0.2, P̄s = 5 over Λ = 0.60 ... 1.00 (Fig. 3.3.1's input).
 
     Examples
     --------
-    The printout fed in ε0 = 0.135-0.136; the clean film, stiffer, carries the load nearer the centre:
+    The printout fed in ε₀ = 0.135-0.136; the clean film, stiffer, carries the load nearer the centre:
 
     >>> [round(e, 4) for e in printout_eccentricity("reference")]
     [0.1219, 0.1229]
@@ -95,7 +95,7 @@ def load_shortfall(supply_pressure: float, eps0: float, cause: str) -> float:
 
     Examples
     --------
-    Choked flow without √k at P̄s = 5, and the line-feed correction at P̄s = 2, both at ε0 = 0.1:
+    Choked flow without √k at P̄s = 5, and the line-feed correction at P̄s = 2, both at ε₀ = 0.1:
 
     >>> round(load_shortfall(5.0, 0.1, "choked-without-sqrt-k"), 3), round(load_shortfall(2.0, 0.1, "line-feed"), 3)
     (0.087, 0.126)
@@ -109,7 +109,7 @@ def shortfall_curve(supply_pressure: float, eps0: float, cause: str) -> np.ndarr
 
     Examples
     --------
-    Without the line-feed correction the load at P̄s = 2, ε0 = 0.1 falls short by 21 % at Λ = 0.25, but
+    Without the line-feed correction the load at P̄s = 2, ε₀ = 0.1 falls short by 21 % at Λ = 0.25, but
     only 7 % at Λ = 5:
 
     >>> s = shortfall_curve(2.0, 0.1, "line-feed")
@@ -198,7 +198,7 @@ def _linearity(model: str) -> tuple[str, bool]:
 
 
 def _closing(model: str) -> tuple[str, bool]:
-    """Spread of ε0 at W̄ = 0.2 across the hydrodynamic bearing and P̄s = 2, 5, 10 against Λ (Fig. 3.4.1)."""
+    """Spread of ε₀ at W̄ = 0.2 across the hydrodynamic bearing and P̄s = 2, 5, 10 against Λ (Fig. 3.4.1)."""
     v = program.film_model_of(model)
     lam = np.linspace(0.3, 10.0, 40)
     curves = [film.eccentricity_for_load(design_groups(1.0).film_parameters(v), lam, 0.2).eccentricity]
@@ -210,7 +210,7 @@ def _closing(model: str) -> tuple[str, bool]:
 
 
 def _frequency_dependence(model: str) -> tuple[str, bool]:
-    """Change of the direct coefficients over 0 ≤ γ ≤ 2 at P̄s = 2, ε0 = 0.2, Λ = 5 and 10 (Fig. 3.4.5)."""
+    """Change of the direct coefficients over 0 ≤ γ ≤ 2 at P̄s = 2, ε₀ = 0.2, Λ = 5 and 10 (Fig. 3.4.5)."""
     p = design(2.0, program.film_model_of(model))
     g = np.linspace(0.0, 2.0, 41)
     parts, worst = [], np.inf

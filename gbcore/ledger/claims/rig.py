@@ -1,13 +1,13 @@
 """Ledger: the test rig (chapter 4, Table I) and theory against experiment (chapters 5 and 6).
 
 Every prediction is judged where the thesis made it: at the thesis' own inputs, the groups
-section 6.1 prints (Λs = 0.82, W̄ = 0.195, λ = 1.46, Q = 1920, m̄ = 0.385) with C_D = 0.6
+section 6.1 prints (:math:`Λ_s` = 0.82, W̄ = 0.195, λ = 1.46, Q = 1920, m̄ = 0.385) with :math:`C_D` = 0.6
 (section 6.2), :data:`gbcore.thesis.cases.RIG_GROUPS`, for every judge.  The groups recomputed
 from Table I (air at room temperature: section 4.3, the supply air passes along 50 ft of pipe
-and is not cooled) are arithmetic rows.  A C_D fitted to the synchronous whirl frequencies
+and is not cooled) are arithmetic rows.  A :math:`C_D` fitted to the synchronous whirl frequencies
 measured at 65 psig (the section 6.1 table), for each judge separately
 (:func:`gbcore.thesis.rig.calibrate_discharge_coefficient`), is a calibration row holding the
-fitted C_D; what the calibrated rig then gives for the Viton thresholds is shown in rows of
+fitted :math:`C_D`; what the calibrated rig then gives for the Viton thresholds is shown in rows of
 kind ``calibrated``, never counted.  Fig. 5.4.1's and Fig. 6.3.1's measured points are not in
 the OCR text as numbers: the experiment enters through the statements and the few measured
 numbers of sections 5.3, 5.4, 6.1 and 6.3 that survive, and the statements that need the lost
@@ -47,11 +47,11 @@ def _groups() -> Groups:
 
 @lru_cache(maxsize=None)
 def calibration(model: str) -> rig.DischargeCalibration:
-    """The C_D calibration of the rig under a model (Table I, room-temperature air).
+    """The :math:`C_D` calibration of the rig under a model (Table I, room-temperature air).
 
     Examples
     --------
-    The clean theory needs C_D = 0.73 to meet the four synchronous frequencies measured at 65 psig:
+    The clean theory needs :math:`C_D` = 0.73 to meet the four synchronous frequencies measured at 65 psig:
 
     >>> cal = calibration("reference")
     >>> round(cal.discharge_coefficient, 3), cal.gauge_psi, round(cal.rms_log_misfit, 4)
@@ -63,12 +63,12 @@ def calibration(model: str) -> rig.DischargeCalibration:
 
 
 def _threshold(model: str, support, psig: float) -> rig.RigThreshold:
-    """A judge's threshold at the thesis' own inputs (the printed groups, C_D = 0.6)."""
+    """A judge's threshold at the thesis' own inputs (the printed groups, :math:`C_D` = 0.6)."""
     return rig.threshold_at(support, psig, RIG_GROUPS, _film_model(model))
 
 
 def _threshold_calibrated(model: str, support, psig: float) -> rig.RigThreshold:
-    """A judge's threshold on the rig calibrated for it (Table I groups, C_D fitted)."""
+    """A judge's threshold on the rig calibrated for it (Table I groups, :math:`C_D` fitted)."""
     return rig.threshold_at(support, psig, calibration(model).groups, _film_model(model))
 
 

@@ -2,7 +2,7 @@
 
 One ``identity`` row per case of :mod:`gbcore.verify.ross_cases`: the relative gap between
 gbcore's determinant solver and ROSS's eigen-solver, with ROSS's root sought within ±0.1 %
-of gbcore's (:func:`gbcore.verify.ross_cases.bracketed_gap`), against a tolerance of 1e-4.
+of gbcore's (:func:`gbcore.verify.ross_cases.bracketed_gap`), against a tolerance of 10⁻⁴.
 ROSS is imported only when a row is computed; if it cannot be, the row reports the
 ImportError (status "differs"), never an agreement.  It checks the solver, not the thesis.
 

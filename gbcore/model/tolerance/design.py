@@ -9,7 +9,7 @@ nominal ones.  :func:`evaluate` therefore
 1. **continues** each threshold of the nominal design (eq. 3.2.4's mode
    function :math:`h_k(Λ, γ) = 0`, Lund's linearized film) to the design by a
    damped 2-D Newton solve from the nominal root, polished to the same
-   tolerance as the full search (1e-12 relative);
+   tolerance as the full search (10⁻¹² relative);
 2. **checks** that nothing else lies in the window: by the argument principle,
    the winding number of :math:`h_k` round the boundary of the window equals
    the sum over the roots inside of sign(det J) (−1 an onset, +1 a cessation);
@@ -21,7 +21,7 @@ nominal ones.  :func:`evaluate` therefore
 
 A pair of an onset and a cessation born inside the window leaves the winding
 number unchanged and is the one thing step 2 cannot see; the tests hold this
-path to :func:`~gbcore.model.analysis.analyse` on every design of a sample (1e-6 relative).
+path to :func:`~gbcore.model.analysis.analyse` on every design of a sample (10⁻⁶ relative).
 
 The verdict at the operating speed counts onsets minus cessations below it,
 as :func:`gbcore.theory.stability.is_stable` does for the full search.
@@ -166,10 +166,11 @@ def _h(film, rotor, lam, gam):
 
 
 def _newton(film, rotor, k, lam, gam):
-    """Λ, γ and the Jacobian J of (Re h_k, Im h_k) at the root of h_k reached from (Λ, γ) by damped Newton.
+    """Λ, γ and the Jacobian J of (Re :math:`h_k`, Im :math:`h_k`) at the root of :math:`h_k` reached from (Λ, γ) by
+    damped Newton.
 
     Each step takes Z̄ at the point and the four of a central-difference Jacobian in one call of the film's
-    quick path (:meth:`gbcore.theory.stability.LoadedFilm.impedance_at`) and h_k there in plain complex
+    quick path (:meth:`gbcore.theory.stability.LoadedFilm.impedance_at`) and :math:`h_k` there in plain complex
     arithmetic (:func:`gbcore.theory.stability.mode_kernel.mode_function_point`), as the full search polishes.
     """
     span = (0.25 * lam, 0.25 * gam)
@@ -210,7 +211,7 @@ def _boundary(window, t):
 
 
 def _window_windings(film, rotor, window) -> tuple[int, int]:
-    """The winding numbers of h_forward and h_backward round the window (counter-clockwise in (Λ, γ))."""
+    """The winding numbers of the forward and backward mode functions round the window (counter-clockwise in (Λ, γ))."""
     t = np.linspace(0.0, 4.0, 4 * BOUNDARY_POINTS[0], endpoint=False)
     new_t, h = t, np.empty((0, 2), complex)
     while True:

@@ -10,11 +10,11 @@ distribution, relative to the nominal value of the file (a factor f on it)::
 * ``distribution = "normal"``: f ~ N(1, relative_sd²), truncated at
   ±``truncate_sd`` standard deviations.  Every quantity here is positive, and an
   untruncated normal reaches f ≤ 0 with a finite probability, so
-  ``truncate_sd`` is required (and 1 − truncate_sd × relative_sd must stay > 0).
+  ``truncate_sd`` is required (and 1 − ``truncate_sd`` × ``relative_sd`` must stay > 0).
 * ``distribution = "uniform"``: f uniform on 1 ± ``relative_half_width``
   (below 1).
 
-The quantity at both ends of its range must make a valid bearing (C_D ≤ 1, a
+The quantity at both ends of its range must make a valid bearing (:math:`C_D` ≤ 1, a
 clearance below the radius, ...): that is checked when the table is read, so
 that no design of a study can be non-physical.  Every error names the key.
 
@@ -140,7 +140,7 @@ def parse_tolerances(table: dict, nominal: Bearing | None = None) -> tuple[Toler
     >>> [(t.key, t.low, t.high) for t in tol]
     [('clearance', 0.94, 1.06), ('support_damping', 0.7, 1.3)]
 
-    On the rig, whose C_D is 0.6, a C_D within ±80 % would reach 1.08:
+    On the rig, whose :math:`C_D` is 0.6, a :math:`C_D` within ±80 % would reach 1.08:
 
     >>> from gbcore import Bearing
     >>> rig = Bearing.from_toml("examples/rig.toml")
@@ -228,8 +228,8 @@ def apply_factors(nominal: Bearing, tolerances, factors) -> Bearing:
 def load_study_file(path) -> tuple[Bearing, tuple[Tolerance, ...]]:
     """The nominal bearing and its tolerances from a design file with a ``[tolerances]`` table.
 
-    The bearing is read as :meth:`~gbcore.model.bearing.Bearing.from_toml` reads it (the ``[tolerances]`` table aside); it
-    needs an operating speed (``[operation] speed``), at which the study gives its verdict.
+    The bearing is read as :meth:`~gbcore.model.bearing.Bearing.from_toml` reads it (the ``[tolerances]`` table
+    aside); it needs an operating speed (``[operation] speed``), at which the study gives its verdict.
 
     Examples
     --------

@@ -3,8 +3,8 @@
 The thesis reprints, as Appendix II, the paper *"The stability of a rigid rotor in a flexibly
 supported self-acting gas journal bearing"* (Southampton Gas Bearing Symposium, April 1969,
 paper 12).  An infinitely long self-acting bearing is described by Ausman's linearized-ph
-solution of the time-dependent Reynolds equation; the bearing sleeve (mass m_B, transverse
-inertia I_B) sits on an isoelastic, viscously damped support; translatory and conical whirl
+solution of the time-dependent Reynolds equation; the bearing sleeve (mass :math:`m_B`, transverse
+inertia :math:`I_B`) sits on an isoelastic, viscously damped support; translatory and conical whirl
 are treated separately, each leading to a 10th-order characteristic polynomial.
 
 Everything here is **dimensionless**, in the paper's groups (nomenclature page of the paper;
@@ -13,21 +13,21 @@ the book's Appendix II chapter for the reconstruction):
 =====================================  ====================================================
 group (paper symbol)                   definition
 =====================================  ====================================================
-compressibility number H               H = 6 μ ω / p_a (R/C)²
-loading parameter F0                   F0 = m_R g / (π D L p_a)
-cylindrical stability parameter Ω      Ω = m_R ω² C / (π D L p_a)     (OCR "Si", held as Ω/H²)
-conical stability parameter Y          Y = I_R ω² C / (π D L³ p_a)    (held as Y/H²)
-mass ratio m'                          m_B / m_R
-inertia ratio I'                       I_B / I_R
-stiffness ratio k'                     k C / (π D L p_a)
-damping ratio c'                       c / (12 π μ L (R/C)³)   (so c C ω/(π D L p_a) = c' H)
-angular stiffness ratio τ'             τ C / (π D L³ p_a)
+compressibility number H               H = 6 μ ω / :math:`p_a` (R/C)²
+loading parameter F₀                   F₀ = :math:`m_R` g / (π D L :math:`p_a`)
+cylindrical stability parameter Ω      Ω = :math:`m_R` ω² C / (π D L :math:`p_a`)     (OCR "Si", held as Ω/H²)
+conical stability parameter Y          Y = :math:`I_R` ω² C / (π D L³ :math:`p_a`)    (held as Y/H²)
+mass ratio m'                          :math:`m_B` / :math:`m_R`
+inertia ratio I'                       :math:`I_B` / :math:`I_R`
+stiffness ratio k'                     k C / (π D L :math:`p_a`)
+damping ratio c'                       c / (12 π μ L (R/C)³)   (so c C ω/(π D L :math:`p_a`) = c' H)
+angular stiffness ratio τ'             τ C / (π D L³ :math:`p_a`)
 angular damping ratio ν'               ν / (12 π μ L³ (R/C)³)
-gyroscopic ratio γ                     I_P / I_R
+gyroscopic ratio γ                     :math:`I_P` / :math:`I_R`
 complex exponent σ                     σ = λ/ω (Im σ is the whirl ratio)
 =====================================  ====================================================
 
-Because H ∝ ω, "varying H (speed only)" holds Ω/H², Y/H², F0 and all the support ratios
+Because H ∝ ω, "varying H (speed only)" holds Ω/H², Y/H², F₀ and all the support ratios
 fixed; the support damping enters as c' H (ν' H).
 
 Equation numbers in the docstrings are those of the paper (Appendix II).  The OCR keeps the

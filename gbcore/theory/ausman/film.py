@@ -1,7 +1,7 @@
 """Ausman's linearized-ph film of an infinitely long self-acting bearing (Appendix II, eqs (9)-(26)).
 
 Dimensionless, in the paper's groups (see :mod:`gbcore.theory.ausman`): the
-steady journal position for a load F0 at compressibility number H, the film's
+steady journal position for a load F₀ at compressibility number H, the film's
 partial derivatives and its perturbation (impedance) coefficients at a complex
 exponent σ.
 
@@ -23,13 +23,13 @@ from ..checks import check_array, check_integer, check_number
 
 # --------------------------------------------------------------------------- validation helpers
 
-#: largest compressibility number H accepted (the paper's figures end at H = 10; beyond 1e6 the closed forms
+#: largest compressibility number H accepted (the paper's figures end at H = 10; beyond 10⁶ the closed forms
 #: lose their digits and overflow)
 MAX_COMPRESSIBILITY = 1.0e6
 
 
 def _h_array(name: str, H) -> np.ndarray:
-    """Compressibility numbers H in (0, 1e6] as an array, through :func:`gbcore.theory.checks.check_array`."""
+    """Compressibility numbers H in (0, 10⁶] as an array, through :func:`gbcore.theory.checks.check_array`."""
     return check_array(f"{name} (compressibility number H)", H, low=0.0, low_open=True, high=MAX_COMPRESSIBILITY)
 
 
@@ -40,13 +40,13 @@ def _E(eps2):
 
 
 def film_force(eps_x, eps_y, A, B, form: str = "paper"):
-    """Film force on the journal, eqs (9)-(10), in units of π D L p_a.
+    """Film force on the journal, eqs (9)-(10), in units of π D L :math:`p_a`.
 
-    Ausman's linearized-ph solution ψ = p h/(p_a C) = 1 + A cos θ + B sin θ with
-    h/C = 1 − ε_x cos θ − ε_y sin θ; the force is the exact integral of P = ψ/h:
+    Ausman's linearized-ph solution ψ = p h/(:math:`p_a` C) = 1 + A cos θ + B sin θ with
+    h/C = 1 − :math:`ε_x` cos θ − :math:`ε_y` sin θ; the force is the exact integral of P = ψ/h:
 
-    W_x = −[ε_x/(E(1+E)) + (A(ε_x² + E ε_y²) + B(1−E) ε_x ε_y)/(E(1+E) ε²)]   (9)
-    W_y = −[ε_y/(E(1+E)) + (A(1−E) ε_x ε_y + B(ε_y² + E ε_x²))/(E(1+E) ε²)]   (10)
+    | :math:`W_x = −[ε_x/(E(1+E)) + (A(ε_x^2 + E ε_y^2) + B(1−E) ε_x ε_y)/(E(1+E) ε^2)]`   (9)
+    | :math:`W_y = −[ε_y/(E(1+E)) + (A(1−E) ε_x ε_y + B(ε_y^2 + E ε_x^2))/(E(1+E) ε^2)]`   (10)
 
     with E = √(1−ε²).  Dimensionless throughout.
 
@@ -58,12 +58,13 @@ def film_force(eps_x, eps_y, A, B, form: str = "paper"):
         The ph amplitudes.
     form : {"paper", "regular"}
         ``"paper"`` is (9)-(10) as printed (singular at ε = 0); ``"regular"`` the equivalent form
-        W_x = −f[ε_x + A − g ε_y q], W_y = −f[ε_y + B + g ε_x q] with f = 1/(E(1+E)),
-        g = 1/(1+E), q = A ε_y − B ε_x, which holds down to ε = 0 (notes §3).
+        :math:`W_x = −f[ε_x + A − g ε_y q]`, :math:`W_y = −f[ε_y + B + g ε_x q]` with f = 1/(E(1+E)),
+        g = 1/(1+E), :math:`q = A ε_y − B ε_x`, which holds down to ε = 0.
 
     Returns
     -------
-    (W_x, W_y) : tuple of float or arrays
+    tuple of float or arrays
+        The force components :math:`(W_x, W_y)`.
 
     Examples
     --------
@@ -98,11 +99,11 @@ def film_force(eps_x, eps_y, A, B, form: str = "paper"):
 
 
 def film_force_quadrature(eps_x: float, eps_y: float, A: float, B: float, n: int = 256):
-    """Film force on the journal by direct quadrature of P = ψ/h (units π D L p_a).
+    """Film force on the journal by direct quadrature of P = ψ/h (units π D L :math:`p_a`).
 
     W = −(1/2π) ∮ P (cos θ, sin θ) dθ with ψ = 1 + A cos θ + B sin θ and
-    h = 1 − ε_x cos θ − ε_y sin θ; the trapezium rule on a periodic integrand converges
-    geometrically.  An independent check of :func:`film_force` (notes §13.1).
+    h = 1 − :math:`ε_x` cos θ − :math:`ε_y` sin θ; the trapezium rule on a periodic integrand converges
+    geometrically.  An independent check of :func:`film_force`.
 
     Examples
     --------
@@ -123,10 +124,10 @@ def film_force_quadrature(eps_x: float, eps_y: float, A: float, B: float, n: int
 
 
 def load_from_eccentricity(eps, H):
-    """Loading parameter F0 on the steady locus at eccentricity ε0 and compressibility H, eqs (25)-(26).
+    """Loading parameter F₀ on the steady locus at eccentricity ε₀ and compressibility H, eqs (25)-(26).
 
-    Closed form of (25)-(26) with A0, B0 from (21)-(22) (notes §6):
-    F0 = ε0 H √(H² + E0²) / (E0 (1+E0)(1+H²)), E0 = √(1−ε0²).  Dimensionless.
+    Closed form of (25)-(26) with A₀, B₀ from (21)-(22):
+    F₀ = ε₀ H √(H² + E₀²) / (E₀ (1+E₀)(1+H²)), E₀ = √(1−ε₀²).  Dimensionless.
 
     Examples
     --------
@@ -150,16 +151,16 @@ class JournalPosition:
     Attributes
     ----------
     load_parameter : float
-        F0 = m_R g/(π D L p_a).
+        F₀ = :math:`m_R g/(π D L p_a)`.
     compressibility : float or ndarray
         H.
     eccentricity : float or ndarray
-        ε0.
+        ε₀.
     attitude : float or ndarray
-        φ0 in radians, from the load line (x) towards the direction of rotation (y):
-        tan φ0 = E0/H.
+        φ₀ in radians, from the load line (x) towards the direction of rotation (y):
+        tan φ₀ = E₀/H.
     eps_x, eps_y, A0, B0 : float or ndarray
-        Components of ε0 and the constant ph amplitudes of (21)-(22).
+        Components of ε₀ and the constant ph amplitudes of (21)-(22).
 
     Examples
     --------
@@ -180,12 +181,12 @@ class JournalPosition:
 
     @property
     def attitude_deg(self):
-        """Attitude angle φ0 in degrees."""
+        """Attitude angle φ₀ in degrees."""
         return np.degrees(self.attitude)
 
 
 def _eps_from_load_scalar(F0: float, H: float) -> float:
-    """ε0 on the locus of F0 at one H (Brent's method on the closed form)."""
+    """ε₀ on the locus of F₀ at one H (Brent's method on the closed form)."""
     from scipy.optimize import brentq             # imported where used: the command line starts without scipy
 
     def f(e):
@@ -196,7 +197,7 @@ def _eps_from_load_scalar(F0: float, H: float) -> float:
     return brentq(f, 0.0, _EPS_TOP, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
 
 
-#: the largest ε0 the closed form is evaluated at (1 − 1e-16: the journal touching the bearing)
+#: the largest ε₀ the closed form is evaluated at (1 − 10⁻¹⁶: the journal touching the bearing)
 _EPS_TOP = 1.0 - 1e-16
 
 
@@ -206,7 +207,7 @@ def _cannot_carry(F0: float, H) -> ValueError:
 
 
 def _eps_from_load(F0: float, H: np.ndarray) -> np.ndarray:
-    """ε0 solving F0 = load_from_eccentricity(ε0, H), vectorised bisection (H array)."""
+    """ε₀ solving F₀ = ``load_from_eccentricity(ε₀, H)``, vectorised bisection (H array)."""
     if H.size <= 4:
         return np.array([_eps_from_load_scalar(F0, float(h)) for h in H])
     if np.any(~(load_from_eccentricity(_EPS_TOP, H) > F0)):
@@ -223,15 +224,15 @@ def _eps_from_load(F0: float, H: np.ndarray) -> np.ndarray:
 
 
 def journal_position(load_parameter: float, compressibility) -> JournalPosition:
-    """Steady-state journal position for loading parameter F0 at compressibility H (Fig. 3).
+    """Steady-state journal position for loading parameter F₀ at compressibility H (Fig. 3).
 
-    Solves (25)-(26) through their closed form (notes §6): tan φ0 = E0/H and
-    F0 = ε0 H √(H²+E0²)/(E0(1+E0)(1+H²)).  Dimensionless (paper groups).
+    Solves (25)-(26) through their closed form: tan φ₀ = E₀/H and
+    F₀ = ε₀ H √(H²+E₀²)/(E₀(1+E₀)(1+H²)).  Dimensionless (paper groups).
 
     Parameters
     ----------
     load_parameter : float
-        F0 = m_R g/(π D L p_a) > 0.
+        F₀ = :math:`m_R g/(π D L p_a)` > 0.
     compressibility : float or array
         H > 0.
 
@@ -268,16 +269,18 @@ def journal_position(load_parameter: float, compressibility) -> JournalPosition:
 
 
 def film_partials(eps_x, eps_y, H):
-    """Partial derivatives of the film force (9)-(10) at the quasi-static A0, B0 (notes §7).
+    """Partial derivatives of the film force (9)-(10) at the quasi-static A₀, B₀.
 
-    E is differentiated (∂E/∂ε_x = −ε_x/E); A0, B0 are those of (21)-(22) at (ε_x, ε_y, H).
-    Units π D L p_a per unit ε (or per unit A, B).  With Δ = E³(1+E)²(1+H²):
+    E is differentiated (:math:`∂E/∂ε_x = −ε_x/E`); A₀, B₀ are those of (21)-(22) at :math:`(ε_x, ε_y, H)`.
+    Units π D L :math:`p_a` per unit ε (or per unit A, B).  With Δ = E³(1+E)²(1+H²):
 
-    W_x,εx = −[E²(1+E)(1+H²) − E²ε_y² + 2HE²ε_xε_y + (1+2E)H²ε_x²]/Δ, and so on.
+    :math:`W_{x,ε_x} = −[E^2(1+E)(1+H^2) − E^2 ε_y^2 + 2H E^2 ε_x ε_y + (1+2E) H^2 ε_x^2]/Δ`, and so on.
 
     Returns
     -------
-    dict with keys ``"xex", "xey", "yex", "yey", "xA", "xB", "yA", "yB"`` (x-force by ε_x, ...).
+    dict
+        The partials, keyed ``"xex"``, ``"xey"``, ``"yex"``, ``"yey"``, ``"xA"``, ``"xB"``, ``"yA"``, ``"yB"``
+        (``"xex"`` the x-force by :math:`ε_x`, and so on).
 
     Examples
     --------
@@ -303,10 +306,10 @@ def film_partials(eps_x, eps_y, H):
 
 @dataclass(frozen=True)
 class FilmCoefficients:
-    """The seven constant coefficients G1...G7 of the linear film terms (notes §7); dimensionless.
+    """The seven constant coefficients G₁...G₇ of the linear film terms; dimensionless.
 
-    W_xt = G1 A_t + G2 B_t + G3 A_t' + G4 B_t',  W_yt = G5 A_t + G6 B_t + G4 A_t' + G7 B_t'
-    (units π D L p_a; primes d/dτ, τ = ω t).  The numbering is the reconstruction's **[interp.]**:
+    :math:`W_{xt} = G_1 A_t + G_2 B_t + G_3 A_t' + G_4 B_t'`,  :math:`W_{yt} = G_5 A_t + G_6 B_t + G_4 A_t' + G_7 B_t'`
+    (units π D L :math:`p_a`; primes d/dτ, τ = ω t).  The numbering is the reconstruction's **[interp.]**:
     compare polynomials or roots, not G's by index, against another implementation.
 
     Examples
@@ -331,12 +334,12 @@ class FilmCoefficients:
 
 
 def perturbation_coefficients(load_parameter: float, compressibility) -> FilmCoefficients:
-    """G1...G7 at a point of the steady locus of F0 (Ausman's constant coefficients; paper after eq. 30).
+    """G₁...G₇ at a point of the steady locus of F₀ (Ausman's constant coefficients; paper after eq. 30).
 
-    Linearise (9)-(10) about the steady state and eliminate ε_xt, ε_yt with (23)-(24):
-    G1 = W_x,A − W_x,εx + H W_x,εy,  G2 = W_x,B − H W_x,εx − W_x,εy,  G3 = −2H W_x,εx,
-    G4 = −2H W_x,εy,  G5 = W_y,A − W_y,εx + H W_y,εy,  G6 = W_y,B − H W_y,εx − W_y,εy,
-    G7 = −2H W_y,εy.  Dimensionless (paper groups).
+    Linearise (9)-(10) about the steady state and eliminate :math:`ε_{xt}`, :math:`ε_{yt}` with (23)-(24):
+    :math:`G_1 = W_{x,A} − W_{x,ε_x} + H W_{x,ε_y}`,  :math:`G_2 = W_{x,B} − H W_{x,ε_x} − W_{x,ε_y}`,
+    :math:`G_3 = −2H W_{x,ε_x}`,  :math:`G_4 = −2H W_{x,ε_y}`,  :math:`G_5 = W_{y,A} − W_{y,ε_x} + H W_{y,ε_y}`,
+    :math:`G_6 = W_{y,B} − H W_{y,ε_x} − W_{y,ε_y}`,  :math:`G_7 = −2H W_{y,ε_y}`.  Dimensionless (paper groups).
 
     Examples
     --------
@@ -358,12 +361,12 @@ def perturbation_coefficients(load_parameter: float, compressibility) -> FilmCoe
 
 @functools.lru_cache(maxsize=64)
 def _coefficients_cached(F0: float, h_bytes: bytes):
-    """G1...G7 on an H grid, cached (a map re-uses one grid for every support)."""
+    """G₁...G₇ on an H grid, cached (a map re-uses one grid for every support)."""
     return perturbation_coefficients(F0, np.frombuffer(h_bytes, dtype=float)).as_tuple()
 
 
 def _film_blocks(G, H, sigma):
-    """2×2 film matrix W_t = 𝒢(σ)·(A, B) and ε_t = ℰ(σ)·(A, B), at complex σ (broadcasting)."""
+    """2×2 film matrix :math:`W_t` = 𝒢(σ)·(A, B) and :math:`ε_t` = ℰ(σ)·(A, B), at complex σ (broadcasting)."""
     G1, G2, G3, G4, G5, G6, G7 = G
     s = sigma
     Gm = np.array([[G1 + G3 * s, G2 + G4 * s], [G5 + G4 * s, G6 + G7 * s]])
@@ -372,10 +375,10 @@ def _film_blocks(G, H, sigma):
 
 
 def dynamic_impedance(load_parameter: float, compressibility: float, sigma: complex) -> np.ndarray:
-    """2×2 dynamic film impedance 𝒵(σ): (W_xt, W_yt) = 𝒵 (ε_xt, ε_yt) for motion ∝ e^{σ τ}.
+    """2×2 dynamic film impedance 𝒵(σ): :math:`(W_{xt}, W_{yt}) = 𝒵 (ε_{xt}, ε_{yt})` for motion ∝ :math:`e^{στ}`.
 
-    𝒵 = 𝒢(σ) ℰ(σ)⁻¹ with 𝒢 from G1...G7 and ℰ from (23)-(24).  Units π D L p_a per unit ε.
-    As ε0 → 0 it tends to the isotropic classical first-order result
+    𝒵 = 𝒢(σ) ℰ(σ)⁻¹ with 𝒢 from G₁...G₇ and ℰ from (23)-(24).  Units π D L :math:`p_a` per unit ε.
+    As ε₀ → 0 it tends to the isotropic classical first-order result
     (:func:`small_eccentricity_impedance`).
 
     Examples
@@ -392,14 +395,14 @@ def dynamic_impedance(load_parameter: float, compressibility: float, sigma: comp
 
 
 def small_eccentricity_impedance(compressibility, sigma):
-    """Classical first-order perturbation impedance of the unloaded long bearing (notes §9).
+    """Classical first-order perturbation impedance of the unloaded long bearing.
 
-    W_x + i W_y = z (ε_x + i ε_y) with z = −½ (2Hσ − iH)/(1 + 2Hσ − iH); units π D L p_a.
+    :math:`W_x + i W_y = z (ε_x + i ε_y)` with z = −½ (2Hσ − iH)/(1 + 2Hσ − iH); units π D L :math:`p_a`.
     Zero at σ = i/2: the unloaded bearing is neutral at exactly half-speed whirl.
 
     Examples
     --------
-    The loaded film's impedance tends to it as the load vanishes (z = Z_xx + i Z_yx):
+    The loaded film's impedance tends to it as the load vanishes (:math:`z = Z_{xx} + i Z_{yx}`):
 
     >>> import numpy as np
     >>> from gbcore.theory.ausman.film import dynamic_impedance, small_eccentricity_impedance

@@ -40,20 +40,20 @@ class WhirlSystem:
         Translatory (cylindrical) whirl, eqs (1)-(4) and (27)-(30), or conical whirl,
         eqs (5)-(8) and (45)-(48).
     load_parameter : float
-        F0 = m_R g/(π D L p_a) > 0; fixes the steady locus for both modes.
+        F₀ = :math:`m_R` g/(π D L :math:`p_a`) > 0; fixes the steady locus for both modes.
     inertia_parameter : float
-        Translatory: Ω/H² with Ω = m_R ω² C/(π D L p_a) (OCR "Si/H2").
-        Conical: Y/H² with Y = I_R ω² C/(π D L³ p_a).  > 0.
+        Translatory: Ω/H² with Ω = :math:`m_R` ω² C/(π D L :math:`p_a`) (OCR "Si/H2").
+        Conical: Y/H² with Y = :math:`I_R` ω² C/(π D L³ :math:`p_a`).  > 0.
     mass_ratio : float
-        Translatory: m' = m_B/m_R.  Conical: the inertia ratio I' = I_B/I_R.  > 0, required for a
+        Translatory: m' = :math:`m_B/m_R`.  Conical: the inertia ratio I' = :math:`I_B/I_R`.  > 0, required for a
         flexible support; ignored (and may be None) when ``stiffness`` is None.
     stiffness : float or None
-        Translatory: k' = k C/(π D L p_a).  Conical: τ' = τ C/(π D L³ p_a).  >= 0;
+        Translatory: k' = k C/(π D L :math:`p_a`).  Conical: τ' = τ C/(π D L³ :math:`p_a`).  ≥ 0;
         ``None`` is the rigid support (the polynomial drops from order 10 to 6).
     damping : float
-        Translatory: c' = c/(12 π μ L (R/C)³).  Conical: ν' = ν/(12 π μ L³ (R/C)³).  >= 0.
+        Translatory: c' = c/(12 π μ L (R/C)³).  Conical: ν' = ν/(12 π μ L³ (R/C)³).  ≥ 0.
     gyroscopic_ratio : float
-        γ = I_P/I_R (conical only; the paper neglects it except in Fig. 8).  >= 0.
+        γ = :math:`I_P/I_R` (conical only; the paper neglects it except in Fig. 8).  ≥ 0.
     gyroscopic_sign : {"physical", "reversed"}
         ``"physical"`` (default): spin +ω ẑ, the sense of the film's rotation, as in (5)-(6) of the
         reconstruction; it stiffens forward precession.  ``"reversed"``: the opposite coupling sign,
@@ -103,7 +103,7 @@ class WhirlSystem:
 
     @property
     def rigid(self) -> bool:
-        """True for the rigidly supported bearing (C_t = D_t = 0)."""
+        """True for the rigidly supported bearing (:math:`C_t = D_t = 0`)."""
         return self.stiffness is None
 
     @property
@@ -131,7 +131,8 @@ class WhirlSystem:
 
 @functools.lru_cache(maxsize=None)
 def _products(n_a: int, n_b: int) -> np.ndarray:
-    """The 0/1 matrix that sums the outer product of two coefficient vectors (lengths n_a, n_b) into their product."""
+    """The 0/1 matrix that sums the outer product of two coefficient vectors (lengths ``n_a``, ``n_b``) into
+    their product."""
     m = np.zeros((n_a * n_b, n_a + n_b - 1))
     m[np.arange(n_a * n_b), np.add.outer(np.arange(n_a), np.arange(n_b)).ravel()] = 1.0
     m.flags.writeable = False

@@ -22,7 +22,7 @@ from .film import _h_array
 from .roots import roots
 from .system import WhirlSystem, polynomial_matrix
 
-#: H range scanned for Fig. 4 and the maps (the locus is formal below it: ε0 → 1 as H → 0)
+#: H range scanned for Fig. 4 and the maps (the locus is formal below it: ε₀ → 1 as H → 0)
 DEFAULT_H_RANGE = (0.2, 16.0)
 
 # --------------------------------------------------------------------------- root tracking and zones
@@ -32,7 +32,7 @@ def track_roots(system: WhirlSystem, h_grid) -> np.ndarray:
 
     Successive root sets are matched by minimum total distance in the complex plane (Hungarian
     assignment, :func:`scipy.optimize.linear_sum_assignment`), so that a zone belongs to a root
-    branch and not to max Re σ.  Returns a complex array of shape (len(h_grid), degree).
+    branch and not to max Re σ.  Returns a complex array of shape (``len(h_grid)``, degree).
 
     Examples
     --------
@@ -114,7 +114,7 @@ def _nearest_root(system, H, target):
 
 
 def _bisect_crossing(system, h_a, h_b, r_a, r_b, xtol=1e-10):
-    """H in (h_a, h_b) where the branch through r_a, r_b has Re σ = 0; returns (H, σ)."""
+    """H in (``h_a``, ``h_b``) where the branch through ``r_a``, ``r_b`` has Re σ = 0; returns (H, σ)."""
     from scipy.optimize import brentq
 
     la, lb = math.log(h_a), math.log(h_b)
@@ -134,8 +134,8 @@ def _bisect_crossing(system, h_a, h_b, r_a, r_b, xtol=1e-10):
 def sleeve_energy_share(system: WhirlSystem, compressibility: float, sigma: complex) -> float:
     """Share of the kinetic energy carried by the bearing sleeve in the mode of root σ.
 
-    The null vector (A1, B1, C1, D1) of :func:`polynomial_matrix` gives the sleeve motion
-    (C1, D1) and the rotor's absolute motion (C1 + ε_x1, D1 + ε_y1) with ε from (23)-(24); with
+    The null vector (A₁, B₁, C₁, D₁) of :func:`polynomial_matrix` gives the sleeve motion
+    (C₁, D₁) and the rotor's absolute motion (C₁ + :math:`ε_{x1}`, D₁ + :math:`ε_{y1}`) with ε from (23)-(24); with
     masses m' and 1 (translatory) or inertias I' and 1 (conical):
     share = :math:`m' |C, D|^2 / (m' |C, D|^2 + |C + ε_x, D + ε_y|^2)`.  None for a rigid support.  Dimensionless.
 
@@ -175,9 +175,9 @@ def whirl_zones(system: WhirlSystem, h_range=DEFAULT_H_RANGE, n: int = 240,
     ----------
     system : WhirlSystem
     h_range : (float, float)
-        0 < LO < HI.  Do not scan down towards H = 0: ε0 → 1 there.
+        0 < LO < HI.  Do not scan down towards H = 0: ε₀ → 1 there.
     n : int
-        Number of grid values of H (>= 20).  The lower-zone cessation is nearly tangential;
+        Number of grid values of H (≥ 20).  The lower-zone cessation is nearly tangential;
         the crossing itself is bisected, so ``n`` only has to resolve the sign pattern.
     energy : bool
         Compute the sleeve's kinetic-energy share at each crossing.
@@ -361,7 +361,7 @@ def stability_map(base: WhirlSystem, stiffness_values, damping_values, h_range=D
     base : WhirlSystem
         Flexible-support system (its stiffness and damping are replaced).
     stiffness_values, damping_values : array_like
-        k', c' (translatory) or τ', ν' (conical); each >= 0.
+        k', c' (translatory) or τ', ν' (conical); each ≥ 0.
     h_range : (float, float)
     n : int
         H grid per system (see :func:`whirl_zones`).

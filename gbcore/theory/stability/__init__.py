@@ -13,7 +13,7 @@ Modules, one job each:
 * ``thresholds`` (the module) — every threshold on a speed line (:func:`thresholds`,
   :func:`is_stable`);
 * :mod:`gbcore.theory.stability.synchronous` — synchronous whirl speeds and the rigid-support critical mass;
-* :mod:`gbcore.theory.stability.boundaries` — stability boundaries at fixed C̄_p traced through folds;
+* :mod:`gbcore.theory.stability.boundaries` — stability boundaries at fixed C̄p traced through folds;
 * :mod:`gbcore.theory.stability.records` — a point of the (Λ, γ) plane, and records composing a record.
 
 The names below are the public interface; each lives in exactly one of those modules.

@@ -1,9 +1,9 @@
-"""Stability boundaries at fixed C̄_p, traced through folds (Figs 3.4.6-3.4.14).
+"""Stability boundaries at fixed C̄p, traced through folds (Figs 3.4.6-3.4.14).
 
 Required support: Δ is a quadratic in S, so for any (Λ, γ) the support
 impedances that make the system neutral are explicit
 (:func:`gbcore.theory.stability.required_support`).  A stability
-boundary at fixed C̄_p is a curve in (Λ, γ, K̄_p); it is followed here by
+boundary at fixed C̄p is a curve in (Λ, γ, K̄p); it is followed here by
 pseudo-arclength continuation, through folds, as the thesis' program "locked
 on" to a boundary.
 
@@ -39,24 +39,24 @@ from .thresholds import ImpedanceGrid, ThresholdSearchError, thresholds
 
 @dataclass(frozen=True)
 class BoundaryCurve:
-    """A stability boundary at fixed C̄_p, followed through the (K̄_p, Λ) plane (Figs 3.4.6-3.4.14).
+    """A stability boundary at fixed C̄p, followed through the (K̄p, Λ) plane (Figs 3.4.6-3.4.14).
 
     Attributes
     ----------
     support_damping : float
-        C̄_p of the curve.
+        C̄p of the curve.
     whirl : str
         "forward" or "backward".
     support_stiffness, compressibility, gamma : ndarray
-        K̄_p, threshold Λ and threshold frequency ratio γ at each traced point,
-        in tracing order (a fold in Λ appears as K̄_p turning back).
+        K̄p, threshold Λ and threshold frequency ratio γ at each traced point,
+        in tracing order (a fold in Λ appears as K̄p turning back).
     kind : ndarray of str
         "onset" or "cessation" at each point (whether the speed line at that
-        K̄_p becomes unstable or stable as Λ rises through the boundary).
+        K̄p becomes unstable or stable as Λ rises through the boundary).
     mode : ndarray of str
         "rotor" or "bearing" at each point (kinetic-energy share of the sleeve).
     ends : tuple of str
-        Why the trace stopped at each end: "domain" (left the K̄_p, Λ or γ
+        Why the trace stopped at each end: "domain" (left the K̄p, Λ or γ
         window) or "gap" (the corrector failed; the map has a gap there, and
         plotting must not draw through it).
 
@@ -117,7 +117,7 @@ class Unresolved:
 
 @dataclass(frozen=True)
 class BoundaryMap:
-    """The traced boundaries at one C̄_p, and the places the search could not resolve.
+    """The traced boundaries at one C̄p, and the places the search could not resolve.
 
     Iterating over it (or indexing it) gives the :class:`BoundaryCurve` objects.
 
@@ -146,7 +146,7 @@ class BoundaryMap:
 
 
 class _Tracer:
-    """Pseudo-arclength continuation of h_k(Λ, γ; K̄_p) = 0 in y = (Λ, γ, log₁₀ K̄_p)."""
+    """Pseudo-arclength continuation of the curve :math:`h_k = 0` in y = (Λ, γ, log₁₀ K̄p)."""
 
     def __init__(self, film, rotor_mass, mass_ratio, cp, k, box, ds=0.01, ds_min=1e-4, ds_max=0.025):
         self.film, self.q, self.mb, self.cp, self.k = film, rotor_mass, mass_ratio, cp, k
@@ -163,7 +163,7 @@ class _Tracer:
         return r
 
     def residual(self, y):
-        """(Re h_k, Im h_k) at y = (Λ, γ, log₁₀ K̄_p): one film evaluation."""
+        """(Re :math:`h_k`, Im :math:`h_k`) at y = (Λ, γ, log₁₀ K̄p): one film evaluation."""
         lam, gam, u = float(y[0]), float(y[1]), float(y[2])
         Z = impedance_at(self.film, lam, gam)
         h = mode_function_point(Z, lam, gam, self._rotor(u), self.k)
@@ -271,13 +271,13 @@ class _Tracer:
 def trace_boundaries(film: LoadedFilm, rotor_mass: float, mass_ratio: float, support_damping: float,
                      kp_range=(0.1, 100.0), lambda_range=(0.1, 10.0), gamma_range=(0.02, 1.5),
                      n_seeds: int = 6, grid: ImpedanceGrid | None = None) -> list[BoundaryCurve]:
-    """Every stability boundary at fixed C̄_p in the window, traced through folds (Figs 3.4.6-3.4.9).
+    """Every stability boundary at fixed C̄p in the window, traced through folds (Figs 3.4.6-3.4.9).
 
     Seeds are the thresholds (:func:`thresholds`) on ``n_seeds`` speed lines
-    at log-spaced K̄_p; from each seed not already on a traced curve the curve
-    h_k(Λ, γ; K̄_p) = 0 is followed both ways by pseudo-arclength continuation
-    in (Λ, γ, log₁₀ K̄_p) until it leaves the window or the corrector fails
-    (recorded as a gap).  A fold — the boundary turning back in K̄_p — is an
+    at log-spaced K̄p; from each seed not already on a traced curve the curve
+    :math:`h_k = 0` is followed both ways by pseudo-arclength continuation
+    in (Λ, γ, log₁₀ K̄p) until it leaves the window or the corrector fails
+    (recorded as a gap).  A fold — the boundary turning back in K̄p — is an
     ordinary point of the curve; the band it encloses is stable at all speeds.
 
     Returns

@@ -35,7 +35,7 @@ class LoadedFilm:
     ----------
     params : gbcore.theory.film.FilmParameters
     load : float, optional
-        W̄ = W/(p_aLD): ε₀(Λ) as :func:`gbcore.theory.film.eccentricity_for_load` gives it.
+        W̄ = W/(:math:`p_a` LD): ε₀(Λ) as :func:`gbcore.theory.film.eccentricity_for_load` gives it.
     eps0 : float, optional
         A fixed ε₀ instead (the printout of Fig. 3.3.1 feeds ε₀ in).
 

@@ -28,7 +28,7 @@ import math
 
 
 def mode_function_point(Z, compressibility: float, gamma: float, rotor, k: int, normalise: bool = True) -> complex:
-    """h_k at one point (pure Python complex arithmetic: the boundary tracer's corrector calls it thousands of
+    """:math:`h_k` at one point (pure Python complex arithmetic: the boundary tracer's corrector calls it thousands of
     times, where numpy's per-call overhead would dominate)."""
     (a, b), (c, d) = Z.tolist()
     half = (a + d) / 2.0

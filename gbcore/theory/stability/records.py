@@ -41,7 +41,7 @@ class PlanePoint:
     Attributes
     ----------
     compressibility : float
-        Λ = 6μω/p_a (R/C)² (nomenclature).
+        Λ = :math:`6μω/p_a (R/C)^2` (nomenclature).
     gamma : float or None
         γ = ν/ω, the whirl frequency ratio (None where it is not known).
 

@@ -30,11 +30,11 @@ def synchronous_whirl_speeds(film: LoadedFilm, rotor: SupportedRotor, lambda_ran
                              n: int = 200) -> dict[str, float | None]:
     """Rigid-body synchronous whirl speeds Λ of the two translatory modes (Fig. 3.4.15).
 
-    γ = 1, damping dropped, isotropic film stiffness K_f = Re(Z̄_xx + Z̄_yy)/2 at
+    γ = 1, damping dropped, isotropic film stiffness :math:`K_f` = Re(Z̄xx + Z̄yy)/2 at
     γ = 1; the in-phase ("lower") and anti-phase ("upper") modes satisfy
-    m̄𝓜² − 𝓜[K_f(1 + m̄) + K̄_p] + K_f K̄_p = 0 with 𝓜 = Λ²Q/72, solved for Λ
-    (K_f depends on Λ) by :func:`scipy.optimize.brentq` after a scan.  A rigid
-    support has only the lower mode, 𝓜 = K_f.  ``None`` when a mode has no
+    m̄𝓜² − 𝓜[:math:`K_f` (1 + m̄) + K̄p] + :math:`K_f` K̄p = 0 with 𝓜 = Λ²Q/72, solved for Λ
+    (:math:`K_f` depends on Λ) by :func:`scipy.optimize.brentq` after a scan.  A rigid
+    support has only the lower mode, 𝓜 = :math:`K_f`.  ``None`` when a mode has no
     synchronous speed in the range.
 
     Examples
@@ -89,13 +89,13 @@ def synchronous_whirl_speeds(film: LoadedFilm, rotor: SupportedRotor, lambda_ran
 # --------------------------------------------------------------------------- rigid-support check (Lund)
 
 def rigid_critical_mass(film: LoadedFilm, compressibility, gamma_range=(0.02, 1.5), n_gamma: int = 300):
-    """Critical rotor inertia on a rigid support at each Λ: (γ, 𝓜_c) with 𝓜_c = Λ²Q_c/72 (Fig. 3.3.3).
+    """Critical rotor inertia on a rigid support at each Λ: (γ, :math:`𝓜_c`) with :math:`𝓜_c = Λ^2 Q_c/72` (Fig. 3.3.3).
 
-    On a rigid support the threshold is z_f(γ) = 𝓜 for the forward
-    eigen-impedance: Im z_f(γ) = 0 fixes γ (zero effective damping) and
-    𝓜_c = Re z_f there; a heavier rotor is unstable.  Lund's threshold
-    parameter M C ω²/((p_s − p_a)LD) equals 𝓜_c/(γ²(P̄_s − 1)), since
-    m C ω²/(p_a LD) = Q Λ²/72.  The lowest such γ with Re z_f > 0 is taken;
+    On a rigid support the threshold is :math:`z_f(γ) = 𝓜` for the forward
+    eigen-impedance: Im :math:`z_f(γ)` = 0 fixes γ (zero effective damping) and
+    :math:`𝓜_c` = Re :math:`z_f` there; a heavier rotor is unstable.  Lund's threshold
+    parameter :math:`M C ω^2/((p_s − p_a) LD)` equals :math:`𝓜_c`/(γ²(P̄s − 1)), since
+    m C ω²/(:math:`p_a` LD) = Q Λ²/72.  The lowest such γ with Re :math:`z_f` > 0 is taken;
     NaN where there is none (the film is then unstable for any mass, or stable
     for every mass), which a plot must show as a gap.
 

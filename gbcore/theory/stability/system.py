@@ -1,12 +1,12 @@
 """The rotor–sleeve–support system of chapter 3 (eqs 3.2.1-3.2.4), dimensionless.
 
 A rigid, symmetric rotor of dimensionless mass Q per bearing (journal amplitudes
-X₂, Y₂), a bearing sleeve of mass ratio m̄ = m_b/m_r (amplitudes X₁, Y₁) on an
-isoelastic support of stiffness K̄_p and viscous damping C̄_p, coupled by the
+X₂, Y₂), a bearing sleeve of mass ratio m̄ = :math:`m_b/m_r` (amplitudes X₁, Y₁) on an
+isoelastic support of stiffness K̄p and viscous damping C̄p, coupled by the
 gas film's impedance Z̄ = K̄ + jγC̄ at the whirl frequency.
 
 With the rotor inertia 𝓜 = γ²Λ²Q/72 and the sleeve-plus-support impedance
-S = K̄_p + jγΛC̄_p/12 − m̄𝓜, the amplitudes satisfy (3.2.4)::
+S = K̄p + jγΛC̄p/12 − m̄𝓜, the amplitudes satisfy (3.2.4)::
 
     [ S·I + Z̄     −Z̄      ] [X₁ Y₁]ᵀ
     [  −Z̄      −𝓜·I + Z̄ ] [X₂ Y₂]ᵀ = 0.
@@ -55,13 +55,13 @@ class SupportedRotor:
     Attributes
     ----------
     rotor_mass : float
-        Q = 2m_r p_a C⁵/(μ²R⁴LD), rotor mass per bearing (> 0).
+        Q = :math:`2m_r p_a C^5/(μ^2 R^4 L D)`, rotor mass per bearing (> 0).
     mass_ratio : float
-        m̄ = m_b/m_r (>= 0).
+        m̄ = :math:`m_b/m_r` (≥ 0).
     support_stiffness : float
-        K̄_p = k_pC/(p_aLD) (>= 0; ``math.inf`` for a rigid support).
+        K̄p = :math:`k_p C/(p_a L D)` (≥ 0; ``math.inf`` for a rigid support).
     support_damping : float
-        C̄_p = 2c_pC³/(μR²LD) (>= 0).
+        C̄p = :math:`2c_p C^3/(μ R^2 L D)` (≥ 0).
 
     Examples
     --------
@@ -91,7 +91,7 @@ class SupportedRotor:
 
     @property
     def rigid(self) -> bool:
-        """True for a rigid support (K̄_p = ∞)."""
+        """True for a rigid support (K̄p = ∞)."""
         return math.isinf(self.support_stiffness)
 
 
@@ -113,7 +113,7 @@ def rotor_inertia(compressibility, gamma, rotor_mass):
 
 
 def support_impedance(compressibility, gamma, rotor: SupportedRotor):
-    """K̄_p + jγΛC̄_p/12, the support's impedance in eq. 3.2.4 (1j = time unit j).
+    """K̄p + jγΛC̄p/12, the support's impedance in eq. 3.2.4 (1j = time unit j).
 
     Examples
     --------
@@ -162,8 +162,8 @@ def system_matrix(Z, compressibility, gamma, rotor: SupportedRotor) -> np.ndarra
 def determinant(Z, compressibility, gamma, rotor: SupportedRotor):
     """Δ(Λ, γ) of eq. 3.2.4, j-complex (Python complex), by the commuting-block formula.
 
-    For a rigid support (K̄_p = ∞) the sleeve row is divided out and
-    Δ_rigid = det(Z̄ − 𝓜 I) is returned instead.
+    For a rigid support (K̄p = ∞) the sleeve row is divided out and
+    :math:`Δ_{rigid}` = det(Z̄ − 𝓜 I) is returned instead.
 
     Examples
     --------
@@ -192,13 +192,13 @@ def determinant(Z, compressibility, gamma, rotor: SupportedRotor):
 
 
 def required_support(Z, compressibility, gamma, rotor_mass: float, mass_ratio: float):
-    """The support (K̄_p, C̄_p) pairs that make the system neutral at (Λ, γ).
+    """The support (K̄p, C̄p) pairs that make the system neutral at (Λ, γ).
 
-    Δ = 0 is a quadratic in S = K̄_p + jγΛC̄_p/12 − m̄𝓜::
+    Δ = 0 is a quadratic in S = K̄p + jγΛC̄p/12 − m̄𝓜::
 
         S²(𝓜² − 𝓜 tr Z̄ + det Z̄) + S(𝓜² tr Z̄ − 2𝓜 det Z̄) + 𝓜² det Z̄ = 0,
 
-    whose two roots give K̄_p = Re S + m̄𝓜 and C̄_p = 12 Im S/(γΛ).
+    whose two roots give K̄p = Re S + m̄𝓜 and C̄p = 12 Im S/(γΛ).
 
     Returns
     -------
@@ -325,10 +325,10 @@ def mode_shape(vector: np.ndarray, mass_ratio: float) -> ModeShape:
 
 
 def mode_impedances(Z) -> np.ndarray:
-    """The film's two eigen-impedances (z_forward, z_backward), shape (..., 2).
+    """The film's two eigen-impedances (:math:`z_{forward}`, :math:`z_{backward}`), shape (..., 2).
 
     Z̄ (2×2, j-complex) has eigenvalues z with eigenvectors (X, Y) = (1, v);
-    the journal orbit x = Re(X e^{jγτ}), y = Re(Y e^{jγτ}) turns forward (in
+    the journal orbit x = Re(X :math:`e^{jγτ}`), y = Re(Y :math:`e^{jγτ}`) turns forward (in
     the sense of rotation, x → y) when Im v < 0, since x ẏ − y ẋ ∝ −Im v.  For an
     isotropic film Z̄ = [[a, b], [−b, a]] they are a − jb (forward, v = −j) and
     a + jb (backward).  Δ of 3.2.4 factorises exactly into one factor per
@@ -366,14 +366,14 @@ WHIRL_SENSES = ("forward", "backward")
 def mode_functions(Z, compressibility, gamma, rotor: SupportedRotor, normalise: bool = True):
     """One neutral-stability function per whirl sense, :math:`h_k = (S - M) z_k - S M`, shape (..., 2).
 
-    Δ = h_forward · h_backward exactly (with 𝓜 = γ²Λ²Q/72,
-    S = K̄_p + jγΛC̄_p/12 − m̄𝓜 and z_k the film eigen-impedances), so the
+    Δ = :math:`h_{forward}` · :math:`h_{backward}` exactly (with 𝓜 = γ²Λ²Q/72,
+    S = K̄p + jγΛC̄p/12 − m̄𝓜 and :math:`z_k` the film eigen-impedances), so the
     thresholds are the zeros of the factors; each factor is a smooth function
-    of (Λ, γ) whose zero lines Re h_k = 0 (natural frequency) and Im h_k = 0
+    of (Λ, γ) whose zero lines Re :math:`h_k` = 0 (natural frequency) and Im :math:`h_k` = 0
     (zero effective damping) cross transversally, whereas in Δ itself a
     lightly damped mode leaves only a narrow valley.  With ``normalise`` the
     factors are divided by the positive scale :math:`(|S| + M)(|z_k| + M)`, which
-    changes neither their zeros nor their signs.  Rigid support: h_k = z_k − 𝓜.
+    changes neither their zeros nor their signs.  Rigid support: :math:`h_k` = :math:`z_k` − 𝓜.
 
     Examples
     --------
@@ -428,8 +428,8 @@ def state_matrix(K, C, compressibility: float, rotor: SupportedRotor) -> np.ndar
     """First-order (8×8) matrix of the linear system with constant film K̄, C̄, in τ = ωt.
 
     Rotor:  (Λ²Q/72) X₂'' + C̄(X₂' − X₁') + K̄(X₂ − X₁) = 0;
-    sleeve: m̄(Λ²Q/72) X₁'' + (ΛC̄_p/12) X₁' + K̄_p X₁ − [C̄(X₂' − X₁') + K̄(X₂ − X₁)] = 0,
-    the time-domain form of 3.2.4.  Eigenvalues s: e^{sτ}; Im s is the whirl frequency ratio.
+    sleeve: m̄(Λ²Q/72) X₁'' + (ΛC̄p/12) X₁' + K̄p X₁ − [C̄(X₂' − X₁') + K̄(X₂ − X₁)] = 0,
+    the time-domain form of 3.2.4.  Eigenvalues s: :math:`e^{sτ}`; Im s is the whirl frequency ratio.
 
     Examples
     --------

@@ -8,9 +8,9 @@ A threshold is an *onset* (unstable above) when det J < 0, a *cessation*
 when det J > 0.  No sign convention for Δ has to be guessed.
 
 Every root: thresholds for a given support are zeros of the mode functions
-h_k in the (Λ, γ) plane.  The zero set of Im h_k is found by marching squares
+:math:`h_k` in the (Λ, γ) plane.  The zero set of Im :math:`h_k` is found by marching squares
 on a grid (the film impedance on that grid is computed once, vectorised, and
-reused for every support), every cell where Re h_k changes sign along it is
+reused for every support), every cell where Re :math:`h_k` changes sign along it is
 polished by a 2-D Newton solve, and duplicates are merged.  Cells where both
 zero lines pass but no solver converges are refined, and a finest cell is
 reported as unresolved only if the winding number of h round it (the argument
@@ -104,7 +104,8 @@ class Threshold:
 
 def _polish(film: LoadedFilm, rotor: SupportedRotor, k: int, lam0: float, gam0: float, scale,
             tol: float = 1e-12, max_iter: int = 40):
-    """2-D Newton on (Re h_k, Im h_k) = 0 from (Λ₀, γ₀); returns (Λ, γ, J) or None if it does not converge.
+    """2-D Newton on (Re :math:`h_k`, Im :math:`h_k`) = 0 from (Λ₀, γ₀); returns (Λ, γ, J) or None if it does not
+    converge.
 
     A step longer than ``scale`` (ΔΛ, Δγ: a few grid cells) is shortened, so that Newton stays near
     the root its cell holds.
@@ -169,7 +170,7 @@ def _zero_crossings(values, axis):
 
 
 def check_gamma_range(gamma_range) -> tuple[float, float]:
-    """A window of γ for a search, ``(lo, hi)`` with 0 < lo < hi <= MAX_GAMMA and hi/lo <= MAX_WINDOW_RATIO.
+    """A window of γ for a search, ``(lo, hi)`` with 0 < lo < hi ≤ ``MAX_GAMMA`` and hi/lo ≤ ``MAX_WINDOW_RATIO``.
 
     The grid of the search is geometric (:func:`grid_lines`): its size grows as log(hi/lo), so the ratio is
     bounded as for Λ (:func:`gbcore.theory.film.check_lambda_range`).
@@ -247,7 +248,7 @@ class ImpedanceGrid:
 
     @cached_property
     def eigen_impedances(self) -> np.ndarray:
-        """The film's eigen-impedances (z_forward, z_backward) on the grid, (nΛ, nγ, 2)
+        """The film's eigen-impedances (forward, backward) on the grid, (nΛ, nγ, 2)
         (:func:`gbcore.theory.stability.mode_impedances`): computed on first use, shared by every support."""
         with np.errstate(invalid="ignore"):      # NaN where the film is undefined stays NaN, silently
             return mode_impedances(self.impedance)
@@ -395,7 +396,7 @@ def _candidates(h, lam, gam):
 
 
 def _resolve_cells(film, rotor, k, cells, depth: int = MAX_DEPTH):
-    """The roots of h_k in some cells: Newton from each guess, and where that fails a finer look inside.
+    """The roots of :math:`h_k` in some cells: Newton from each guess, and where that fails a finer look inside.
 
     ``cells`` holds (Λ cell, γ cell, guess, newton_first, strong) tuples.  A
     cell the marching squares mark is polished first (``newton_first``); a cell
@@ -461,7 +462,8 @@ WINDING_POINTS = (32, 4096)
 
 
 def _boundary(lam_cell, gam_cell, t):
-    """Points of a cell's boundary, counter-clockwise in (Λ, γ) from (Λ_lo, γ_lo), at parameter t in [0, 4)."""
+    """Points of a cell's boundary, counter-clockwise in (Λ, γ) from (:math:`Λ_{lo}`, :math:`γ_{lo}`), at parameter t
+    in [0, 4)."""
     (l0, l1), (g0, g1) = lam_cell, gam_cell
     side, u = np.divmod(t, 1.0)
     L = np.select([side == 0, side == 1, side == 2], [l0 + (l1 - l0) * u, np.full_like(u, l1), l1 - (l1 - l0) * u],
@@ -472,7 +474,7 @@ def _boundary(lam_cell, gam_cell, t):
 
 
 def _windings(film, rotor, k, cells) -> list:
-    """The winding number of h_k round each cell's boundary (counter-clockwise in (Λ, γ)), or None.
+    """The winding number of :math:`h_k` round each cell's boundary (counter-clockwise in (Λ, γ)), or None.
 
     By the argument principle for maps of the plane it is the sum, over the
     roots inside, of sign(det J): +1 for a cessation, −1 for an onset.  A cell
@@ -519,10 +521,10 @@ class ThresholdSearch:
     ----------
     thresholds : tuple of Threshold
         Every threshold resolved, by Λ.
-    unresolved : tuple of ((Λ_lo, Λ_hi), (γ_lo, γ_hi))
+    unresolved : tuple of ((:math:`Λ_{lo}`, :math:`Λ_{hi}`), (:math:`γ_{lo}`, :math:`γ_{hi}`))
         Cells where, after every refinement, h winds round the boundary (a root is inside) but no
         solver converged to it, or where the winding number could not be determined.
-    undefined : tuple of (Λ_lo, Λ_hi)
+    undefined : tuple of (:math:`Λ_{lo}`, :math:`Λ_{hi}`)
         Λ intervals of grid nodes where the film cannot represent the state (it cannot carry the load,
         or the thesis' march is ill-conditioned): not searched.
     lambda_range, gamma_range : tuple
@@ -588,14 +590,14 @@ def search_thresholds(film: LoadedFilm, rotor: SupportedRotor, lambda_range, gam
     The film impedance is computed on a geometric grid whose resolution follows
     the window (:class:`ImpedanceGrid`; pass ``grid`` to reuse one that covers
     the window).  For each whirl sense k the candidate cells are those where
-    marching squares find the zero line of Im h_k crossed by Re h_k = 0
+    marching squares find the zero line of Im :math:`h_k` crossed by Re :math:`h_k` = 0
     (``_root_cells``), and those where both zero lines pass or pass close to
     a corner (``_suspect_cells``).  Each candidate is polished by 2-D Newton;
     one that does not converge is looked at again on a 5 × 5 finer grid of its
     cell, up to ``MAX_DEPTH`` times, and a finest cell that still defeats the
     solvers is reported unless the winding number of h round it is zero (no
     root inside, by the argument principle).  Roots are classified (onset or
-    cessation from det J, see the module docstring; mode from the null vector)
+    cessation from det J, see the module's introduction; mode from the null vector)
     and de-duplicated.
 
     Returns

@@ -31,8 +31,8 @@ import numpy as np
 from .. import film as _film
 
 #: the largest ε₀ at which a load counts as carried: beyond it the journal runs within 1 % of the clearance
-#: of the bush, and the linearized film's load grows without bound as ε₀ → 1 (a load of 68,000 p_aLD has an
-#: "equilibrium" at ε₀ = 1 − 1e-9), which is no bearing
+#: of the bush, and the linearized film's load grows without bound as ε₀ → 1 (a load of 68,000 :math:`p_a LD` has an
+#: "equilibrium" at ε₀ = 1 − 10⁻⁹), which is no bearing
 MAX_CARRIED_ECCENTRICITY = 0.99
 
 
@@ -43,11 +43,11 @@ class SearchValidity:
     Attributes
     ----------
     valid : bool
-        True when ε₀ <= VALID_ECCENTRICITY at every Λ looked at.
+        True when ε₀ ≤ :data:`~gbcore.theory.film.VALID_ECCENTRICITY` at every Λ looked at.
     max_eccentricity : float or None
         The largest ε₀ met (None: no Λ where the film is defined).
-    beyond : tuple of (Λ_lo, Λ_hi)
-        The runs of Λ lines where ε₀ exceeds VALID_ECCENTRICITY.
+    beyond : tuple of (:math:`Λ_{lo}`, :math:`Λ_{hi}`)
+        The runs of Λ lines where ε₀ exceeds :data:`~gbcore.theory.film.VALID_ECCENTRICITY`.
     warnings : tuple of str
         One sentence per run, naming its Λ interval and its ε₀.
 
@@ -172,7 +172,7 @@ def check_load_carried(film, compressibility, *, name: str = "load W̄", where: 
                        unit: tuple[float, str] | None = None) -> None:
     """Refuse a load the film cannot carry at any Λ of ``compressibility``: ValueError naming it and the capacity.
 
-    The load is carried at a Λ when an equilibrium exists there with ε₀ <= :data:`MAX_CARRIED_ECCENTRICITY`.
+    The load is carried at a Λ when an equilibrium exists there with ε₀ ≤ :data:`MAX_CARRIED_ECCENTRICITY`.
     Nothing is refused when it is carried at one Λ at least (a self-acting bearing lifts off only above some
     speed: the search says where it could not look), or when the film is given by ε₀ instead of a load.
     ``where`` describes the Λ asked about (default: "Λ in [lo, hi]"); ``unit`` = (what one W̄ is in it, its

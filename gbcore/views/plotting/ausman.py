@@ -19,7 +19,7 @@ from . import new_axes, plain_log_axis
 
 
 def plot_locus(load_parameters=(0.05, 0.1, 0.2, 0.4, 0.8), h_values=None, ax=None):
-    """Fig. 3: steady locus of the journal centre, (ε0 sin φ0, ε0 cos φ0) as H varies, per F0.
+    """Fig. 3: steady locus of the journal centre, (ε₀ sin φ₀, ε₀ cos φ₀) as H varies, per F₀.
 
     Examples
     --------

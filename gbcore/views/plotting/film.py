@@ -68,9 +68,9 @@ def plot_load_curves(compressibility, curves: dict, ax=None, title: str = "", co
 
 def plot_locus(compressibility: dict, eccentricity: dict, attitude_deg: dict, load: float,
                colours: dict | None = None):
-    """Fig. 3.4.1: steady ε0 and attitude angle φ0 (deg) against Λ at a fixed load, one line per case.
+    """Fig. 3.4.1: steady ε₀ and attitude angle φ₀ (deg) against Λ at a fixed load, one line per case.
 
-    The three dicts map the same labels to arrays (Λ, ε0, φ0); ``colours`` maps labels to colours.
+    The three dicts map the same labels to arrays (Λ, ε₀, φ₀); ``colours`` maps labels to colours.
 
     Examples
     --------
@@ -195,7 +195,7 @@ def plot_frequency_dependence(gamma, cases: dict, title: str):
 
 
 def plot_hydrostatic_stiffness(supply_pressure, curves: dict, thesis_point=None):
-    """Hydrostatic film stiffness (Λ = 0, ε0 → 0) against P̄s, one line per labelled film model.
+    """Hydrostatic film stiffness (Λ = 0, ε₀ → 0) against P̄s, one line per labelled film model.
 
     Examples
     --------
@@ -224,7 +224,7 @@ def plot_hydrostatic_stiffness(supply_pressure, curves: dict, thesis_point=None)
 
 
 def plot_film_model_eccentricity(compressibility, curves: dict, printout=None):
-    """ε0 at the design load against Λ for each film model, with the printout's input ε0 as points.
+    """ε₀ at the design load against Λ for each film model, with the printout's input ε₀ as points.
 
     Examples
     --------
@@ -269,7 +269,7 @@ plot_variant_eccentricity = deprecated_alias(plot_film_model_eccentricity, "plot
 
 
 def coefficient_rows(abscissa, stiffness, damping, name: str = "Λ", digits: int = 4) -> str:
-    """A fixed-format text table of K̄ and C̄ entries (for nbval-compared notebook output).
+    """A fixed-format text table of K̄ and C̄ entries (for notebook output compared by the book's checks).
 
     Examples
     --------

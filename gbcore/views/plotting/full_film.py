@@ -2,7 +2,7 @@
 
 Every function takes results already computed (:mod:`gbcore.verify.validity_map`,
 :mod:`gbcore.verify.orbit_threshold`, :mod:`gbcore.thesis.maps`), draws them and returns the
-figure.  Text is 9 pt or larger.
+figure.
 
 Examples
 --------
@@ -33,7 +33,7 @@ _LOAD_MARKERS = {0.1: "o", 0.2: "s", 0.4: "^"}
 
 
 def validity_map(vmap, percents=(5.0, 10.0)):
-    """The gap 100 (Λ_lin/Λ_full − 1) of the first onset against ε₀ at the full film's threshold.
+    """The gap :math:`100 (Λ_{lin}/Λ_{full} − 1)` of the first onset against ε₀ at the full film's threshold.
 
     Colour: P̄s; marker: W̄; each point one support.  Dotted lines at ``percents``, and a star where
     the gap first reaches each (:meth:`gbcore.verify.validity_map.ValidityMap.crossing`).

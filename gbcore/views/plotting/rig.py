@@ -52,7 +52,7 @@ def show(fig) -> None:
 def plot_film_stiffness(pressures_psig, curves: dict, ax=None):
     """Hydrostatic film stiffness against supply pressure (cf. Fig. 6.2.1).
 
-    ``curves`` maps a discharge coefficient C_D to the stiffness (lbf/in) at ``pressures_psig``.
+    ``curves`` maps a discharge coefficient :math:`C_D` to the stiffness (lbf/in) at ``pressures_psig``.
 
     Examples
     --------

@@ -51,7 +51,7 @@ def plot_keyed_thresholds(boundaries, speed_keyed: dict, ross_points, title: str
 
     Examples
     --------
-    The design film at C̄p = 10 over 10 <= K̄p <= 20: the traced map beside the map keyed to speed
+    The design film at C̄p = 10 over 10 ≤ K̄p ≤ 20: the traced map beside the map keyed to speed
     (gbcore's solver, no ROSS needed):
 
     >>> import numpy as np

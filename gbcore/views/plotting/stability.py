@@ -275,7 +275,7 @@ def plot_printout(comparisons, ax=None):
 
 
 def plot_lund_check(cases, ax=None, colours=None):
-    """Lund's threshold parameter M C ω²/((p_s − p_a)LD) against Λ (Fig. 3.3.3); NaN points are gaps.
+    """Lund's threshold parameter :math:`M C ω^2/((p_s − p_a) LD)` against Λ (Fig. 3.3.3); NaN points are gaps.
 
     ``cases`` maps a label to the (Λ, γ, parameter) arrays of
     :func:`gbcore.thesis.maps.lund_check`; ``colours`` optionally maps the labels to colours.

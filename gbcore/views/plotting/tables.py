@@ -1,8 +1,8 @@
-"""Tables and comparisons for the book's pages: HTML for the reader, plain text for nbval.
+"""Tables and comparisons for the book's pages: HTML for the reader, plain text for the book's checks.
 
 :class:`Table` shows as a compact HTML table that fits the text column (and scrolls
 sideways, every column reachable, if it cannot), and as an aligned plain-text table
-in its ``text/plain`` form, which is what nbval compares when the notebooks are
+in its ``text/plain`` form, which is what the book's checks compare when the notebooks are
 re-executed; so a table's numbers are checked on every build even when the page
 folds it away.  :func:`comparison` and :func:`verdict` turn ledger entries into the
 Markdown of the book's "against the thesis" boxes and figure captions, so that no
@@ -165,7 +165,7 @@ class Table:
 
 
 class markdown(str):
-    """A Markdown string that a notebook shows rendered (``text/markdown``) and nbval reads as text.
+    """A Markdown string that a notebook shows rendered (``text/markdown``) and the book's checks read as text.
 
     Examples
     --------

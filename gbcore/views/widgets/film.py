@@ -24,7 +24,7 @@ STATIC_AXES = (Axis("supply_pressure", "supply pressure P̄s", (1.0, 2.0, 3.0, 4
 
 def film_explorer(supply_pressure: float = 5.0, length_to_diameter: float = 1.0, feeding_parameter: float = 1.0,
                   eccentricity: float = 0.1, compressibility: float = 1.0) -> Explorer:
-    """K̄ and C̄ of the design bearing's film against Λ (γ = 1) and γ, for chosen P̄s, L/D, Λs, ε0.
+    """K̄ and C̄ of the design bearing's film against Λ (γ = 1) and γ, for chosen P̄s, L/D, :math:`Λ_s`, ε₀.
 
     Built on :func:`gbcore.views.explore.film_view` and
     :func:`gbcore.views.plotting.film.plot_film_explorer`; prints the eight
@@ -55,7 +55,7 @@ def film_explorer(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
 def film_explorer_static(supply_pressure: float = 5.0, length_to_diameter: float = 1.0,
                          feeding_parameter: float = 1.0, eccentricity: float = 0.1,
                          compressibility: float = 1.0) -> StaticExplorer:
-    """The precomputed form of :func:`film_explorer`: P̄s × ε0 over :data:`STATIC_AXES`, the rest held fixed.
+    """The precomputed form of :func:`film_explorer`: P̄s × ε₀ over :data:`STATIC_AXES`, the rest held fixed.
 
     ``supply_pressure`` and ``eccentricity`` are the values it opens at (each
     must be one of the axis' values); the other parameters are held at the

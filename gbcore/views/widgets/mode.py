@@ -36,7 +36,7 @@ def live_kernel() -> bool:
     Jupyter server started for a notebook session (``JPY_SESSION_NAME``:
     JupyterLab, Notebook 7), unless ``jupyter nbconvert --execute`` started it
     (nbconvert sets that variable too; the launching process is read from
-    ``/proc``).  Jupyter Book and nbval set neither: their kernels execute a page.
+    ``/proc``).  Jupyter Book and the book's checks set neither: their kernels execute a page.
 
     Returns
     -------

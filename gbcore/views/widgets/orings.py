@@ -32,7 +32,7 @@ def oring_explorer(material: str = "nitrile 60", loading_weight_lbf: float = 10.
     """A simulated resonance test (section 5.1) of a chosen O-ring, loading weight and reading noise.
 
     Built on :func:`gbcore.views.explore.oring_test_view` and
-    :func:`gbcore.views.plotting.orings.plot_oring_test`; prints f_n and the model's
+    :func:`gbcore.views.plotting.orings.plot_oring_test`; prints :math:`f_n` and the model's
     k, c there, and what the readings give by eq. 5.1.3 (k), 5.1.1 (bandwidth)
     and 5.1.2 (energy).  Readings with no clear peak give a message, not
     numbers.  Weights in lbf, k in lbf/in, c in lbf s/in.
