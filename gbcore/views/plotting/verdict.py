@@ -12,7 +12,7 @@ Examples
 >>> md = chapter_verdict_markdown("design")
 >>> md.data.startswith('<div class="chapter-verdict">')
 True
->>> "makes no prediction" in md.data
+>>> "nothing of the thesis' theory to test" in md.data
 True
 """
 from __future__ import annotations
@@ -39,19 +39,42 @@ KEY_FIGURES = {
 
 
 class _Verdict(Markdown):
-    """Markdown whose plain-text form is its text (so nbval compares the verdict itself)."""
+    """Markdown whose plain-text form is its text (so the book's checks compare the verdict itself)."""
 
     def __repr__(self) -> str:
         return self.data
 
 
-def _count(d: dict) -> str:
-    return f"{d['quantitative']} quantitative, {d['qualitative']} qualitative"
+def _of_form(rep: dict, every: dict, form: str) -> str:
+    """"2 of the 3 quantitative" (the reproduced ones of one form, out of that form's predictions); "" if none."""
+    n = every[form]
+    if not n:
+        return ""
+    return f"{rep[form]} of the {n} {form}" if n > 1 else f"{'the' if rep[form] else 'not the'} {form} one"
+
+
+def _reproduced(head: dict) -> str:
+    """The predictions' outcomes as a sentence: "8 of its 12 predictions reproduce (2 of the 3 quantitative, 6 of
+    the 9 qualitative), 2 differ and 2 cannot be checked, as the thesis' data are lost"."""
+    every, rep, lost = head["predictions"], head["clean theory"], head["not checkable"]["total"]
+    m, n = every["total"], rep["total"]
+    differ = m - n - lost
+    forms = ", ".join(x for x in (_of_form(rep, every, "quantitative"), _of_form(rep, every, "qualitative")) if x)
+    rest = ([f"{differ} {'differs' if differ == 1 else 'differ'}"] if differ else []) + \
+           ([f"{lost} cannot be checked, as the thesis' data are lost"] if lost else [])
+    if not n:
+        return f"none of its {m} predictions reproduces" + (": " + " and ".join(rest) if rest else "")
+    if n == m:
+        return "its one prediction reproduces" if m == 1 else f"all {m} of its predictions reproduce"
+    text = f"{n} of its {m} predictions {'reproduces' if n == 1 else 'reproduce'}" + (f" ({forms})" if forms else "")
+    if len(rest) == 2:
+        return f"{text}, {rest[0]} and {rest[1]}"
+    return f"{text} and {rest[0]}" if rest else text
 
 
 def _others(entries) -> str:
-    """What a chapter's rows that are not predictions are, counted by kind ("12 arithmetic on the thesis'
-    own inputs (10 agree), 2 checks of the method")."""
+    """What a chapter's rows that are not predictions are, counted by kind ("three calculations on the thesis'
+    own inputs and two inputs")."""
     from .tables import KIND_PHRASES
 
     parts = []
@@ -59,10 +82,8 @@ def _others(entries) -> str:
         rows = [e for e in entries if e.kind == kind]
         if rows:
             one, several = KIND_PHRASES[kind]
-            agree = sum(e.status == "agrees" for e in rows)
-            parts.append(f"{len(rows)} {several if len(rows) > 1 else one.removeprefix('a ').removeprefix('an ')}"
-                         f" ({agree} agree)")
-    return ", ".join(parts)
+            parts.append(one if len(rows) == 1 else f"{len(rows)} {several}")
+    return parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
 
 
 def chapter_verdict_markdown(chapter: str) -> Markdown:
@@ -77,7 +98,7 @@ def chapter_verdict_markdown(chapter: str) -> Markdown:
     Returns
     -------
     IPython.display.Markdown
-        "**Verdict:** <word> — N of M predictions reproduce (q quantitative, k qualitative) …" (the word of
+        "**Verdict:** <word> — N of its M predictions reproduce (q of the Q quantitative, …), d differ and …" (the word of
         :func:`gbcore.ledger.counts.chapter_verdict`) and a link to the chapter's key figure; a chapter with no
         prediction of the thesis says so and what its rows are instead.
 
@@ -104,14 +125,10 @@ def chapter_verdict_markdown(chapter: str) -> Markdown:
     word = counts.chapter_verdict(entries)
     m = head["predictions"]["total"]
     if m:
-        rep, lost = head["clean theory"], head["not checkable"]
-        text = (f"**Verdict:** {word} — {rep['total']} of {m} predictions reproduce ({_count(rep)}; of all "
-                f"{m}: {_count(head['predictions'])})")
-        if lost["total"]:
-            text += f"; {lost['total']} cannot be checked (the thesis' data are lost)"
+        text = f"**Verdict:** {word} — {_reproduced(head)}"
     else:
-        text = (f"**Verdict:** the chapter {word} of the thesis' theory to test — its rows are {_others(entries)}, "
-                "none of them evidence")
+        text = (f"**Verdict:** nothing of the thesis' theory to test here — what the ledger holds for this "
+                f"chapter is {_others(entries)}, none of them evidence")
     href, label = KEY_FIGURES.get(chapter, ("", ""))
     link = f" — key figure: <a href=\"{html.escape(href)}\">{html.escape(label)}</a>" if href else ""
     return _Verdict(f'<div class="chapter-verdict">\n\n{text}{link}.\n\n</div>')
