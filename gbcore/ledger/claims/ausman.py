@@ -52,7 +52,7 @@ def _inertia_scan():
 
 @functools.lru_cache(maxsize=2)
 def _gyro_scan(sign: str):
-    """Rigid-support onset and Fig. 4 lower-zone onset for I_P/I_R = 0, 0.2, 0.4."""
+    """Rigid-support onset and Fig. 4 lower-zone onset for :math:`I_P/I_R` = 0, 0.2, 0.4."""
     rows = []
     for g in (0.0, 0.2, 0.4):
         s = a2.fig4_system(gyroscopic_ratio=g, gyroscopic_sign=sign)
@@ -77,7 +77,8 @@ def _rigid_onset(model) -> float:
 def _rigid_always(model) -> tuple:
     zs = a.whirl_zones(a2.fig4_system().with_(stiffness=None), energy=False)
     first = zs[0]
-    return (f"onset H = {first.onset:.3f}, cessation {first.cessation}", first.cessation is None)
+    cessation = "no cessation" if first.cessation is None else f"cessation H = {first.cessation:.3f}"
+    return (f"onset H = {first.onset:.3f}, {cessation}", first.cessation is None)
 
 
 def _upper_cess(model) -> float:
@@ -146,7 +147,7 @@ def _inertia(model) -> tuple:
 
 def _gyro_text(sign: str) -> tuple:
     rows = _gyro_scan(sign)
-    txt = "; ".join(f"I_P/I_R = {g:g}: rigid onset {'none' if r is None else f'{r:.3f}'}, "
+    txt = "; ".join(f"Iₚ/Iᵣ = {g:g}: rigid onset {'none' if r is None else f'{r:.3f}'}, "
                     f"lower onset {'none' if lo is None else f'{lo:.3f}'}" for g, r, lo in rows)
     r0, lo0 = rows[0][1], rows[0][2]
     destab = all(r is not None and r < r0 and lo is not None and lo < lo0 for _, r, lo in rows[1:]) and \

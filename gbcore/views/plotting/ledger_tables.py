@@ -28,15 +28,13 @@ _COLOURS = {"agrees": "#1a7f37", "differs": "#b35900", "not checkable": "#6e7781
 _HEADERS = {"reference": "clean theory", "thesis program": "program", "printout fit": "fit"}
 _STYLE = ("<style>table.ledger-short{font-size:0.78em;line-height:1.3;border-collapse:collapse;width:100%;"
           "margin-bottom:1em;table-layout:fixed}"
-          "table.ledger-short col.n{width:4%}table.ledger-short col.claim{width:40%}"
-          "table.ledger-short col.val{width:11%}table.ledger-short col.v{width:8.5%}"
-          "table.ledger-short col.id{width:17%}"
+          "table.ledger-short col.n{width:4%}table.ledger-short col.claim{width:52%}"
+          "table.ledger-short col.val{width:12.5%}table.ledger-short col.v{width:6%}"
           "table.ledger-short th{white-space:nowrap;text-align:left;padding:2px 5px;border-bottom:1.5px solid #444;"
           "word-break:keep-all;hyphens:none}"
           "table.ledger-short td{padding:2px 4px;vertical-align:top;border-bottom:1px solid #e4e4e4;"
           "overflow-wrap:break-word}"
           "table.ledger-short td.v{white-space:nowrap;font-weight:600}"
-          "table.ledger-short td.id{font-size:0.85em;color:#666;overflow-wrap:anywhere}"
           "table.ledger-short td.n{color:#666}</style>")
 
 
@@ -58,7 +56,8 @@ def _line(e, number, models) -> str:
     esc = html.escape
     tip = [e.source, e.quote] + [f"{m}: {v.note}" for m, v in e.verdicts.items() if v.note]
     claim = e.quote or (e.thesis if isinstance(e.thesis, str) else e.source)
-    cells = [f"<td class='n'>{number}</td>",
+    # (the row's ledger id in the number's tooltip: a column of ids broke them mid-word in a narrow column)
+    cells = [f"<td class='n' title=\"ledger row {esc(e.id, quote=True)}\">{number}</td>",
              f"<td title=\"{esc(' — '.join(t for t in tip if t), quote=True)}\">{esc(_short(claim))}"
              + (f" <i>({esc(e.kind)})</i>" if e.kind != "prediction" else "") + "</td>",
              f"<td>{esc(_value(e.thesis, e.unit))}</td>", f"<td>{esc(_value(e.book, e.unit))}</td>"]
@@ -69,7 +68,6 @@ def _line(e, number, models) -> str:
         else:
             word = "evidence" if v.sample == "in" else _WORDS[v.status]
             cells.append(f"<td class='v' style='color:{_COLOURS[v.status]}'>{word}</td>")
-    cells.append(f"<td class='id'>{esc(e.id)}</td>")
     return "<tr>" + "".join(cells) + "</tr>"
 
 
@@ -97,9 +95,9 @@ def chapter_tables(entries, numbers: dict | None = None) -> str:
 
     numbers = numbers or {e.id: i + 1 for i, e in enumerate(entries)}
     cols = ("<colgroup><col class='n'><col class='claim'><col class='val'><col class='val'>"
-            + "<col class='v'>" * len(JUDGES) + "<col class='id'></colgroup>")
+            + "<col class='v'>" * len(JUDGES) + "</colgroup>")
     head = ("<tr><th>#</th><th>the thesis says</th><th>thesis</th><th>book</th>"
-            + "".join(f"<th>{_HEADERS.get(m, m)}</th>" for m in JUDGES) + "<th>ledger id</th></tr>")
+            + "".join(f"<th>{_HEADERS.get(m, m)}</th>" for m in JUDGES) + "</tr>")
     parts = [_STYLE]
     for chap, title in CHAPTERS.items():
         rows = [e for e in entries if e.chapter == chap]
