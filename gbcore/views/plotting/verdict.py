@@ -127,8 +127,9 @@ def chapter_verdict_markdown(chapter: str) -> Markdown:
     if m:
         text = f"**Verdict:** {word} — {_reproduced(head)}"
     else:
-        text = (f"**Verdict:** nothing of the thesis' theory to test here — what the ledger holds for this "
-                f"chapter is {_others(entries)}, none of them evidence")
+        text = (f"**Verdict:** nothing of the thesis' theory to test here — "
+                + (f"the chapter's one ledger row is {_others(entries)}, which is not evidence" if len(entries) == 1
+                   else f"the chapter's ledger rows are {_others(entries)}, none of them evidence"))
     href, label = KEY_FIGURES.get(chapter, ("", ""))
     link = f" — key figure: <a href=\"{html.escape(href)}\">{html.escape(label)}</a>" if href else ""
     return _Verdict(f'<div class="chapter-verdict">\n\n{text}{link}.\n\n</div>')

@@ -30,7 +30,8 @@ def test_the_counts_are_the_ledgers(chapter):
     word = counts.chapter_verdict(rows)
     if not preds:
         assert word == "makes no prediction"
-        assert "nothing of the thesis' theory to test" in text and "none of them evidence" in text
+        assert "nothing of the thesis' theory to test" in text
+        assert ("which is not evidence" if len(rows) == 1 else "none of them evidence") in text
         return
     assert f"**Verdict:** {word} — " in text
     m = len(preds)
