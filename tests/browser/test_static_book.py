@@ -5,7 +5,8 @@ raw TeX is left in its prose, every figure has a caption and every image a real 
 table or display equation is wider than its column unless it scrolls with every column reachable,
 each chapter's explorer is visible from its saved widget state, MathJax reports no error, no caption is
 a list of ledger labels or carries a book-wide figure number, every chapter's Overview ends with its
-verdict, every entry of the API reference shows its own example and no page is taller than its limit at 1280 px.  Under ``make screenshots``
+verdict, every entry of the API reference shows its own example, no page scrolls sideways and no page is taller
+than its limit at 1280 px.  Under ``make screenshots``
 (``GBCORE_SCREENSHOTS=1``) a screenshot of each whole page is saved under _build/screenshots/ with the
 theme's sticky header released (so that it is not pasted over the page where the test scrolled to).
 """
@@ -89,6 +90,9 @@ ENTRIES_WITHOUT_EXAMPLE_JS = """() => {
 
 #: the page's height as a reader scrolls it
 HEIGHT_JS = "() => document.documentElement.scrollHeight"
+#: how far the page scrolls sideways at 1280 px (a signature or a table wider than the page shifts every column,
+#: the navigation too; what is wider than its column must scroll in its own box)
+WIDTH_JS = "() => document.documentElement.scrollWidth - document.documentElement.clientWidth"
 
 #: TeX that means maths was not typeset: a dollar sign or a TeX command, in text a reader sees
 RAW_TEX = r"\$|\\(frac|pi|bar|mathrm|varepsilon|Lambda|gamma|partial|left|right|begin|end|sqrt|qquad|cdot)\b"
@@ -301,6 +305,8 @@ def test_page_as_a_reader_sees_it(browser, book_url, page):
             assert not bare, f"{len(bare)} API entries show no example of their own: {bare[:5]}"
         too_wide = pg.evaluate(OVERFLOW_JS)
         assert not too_wide, f"wider than the column and not scrollable to every column: {too_wide[:5]}"
+        sideways = pg.evaluate(WIDTH_JS)
+        assert sideways <= 0, f"the page scrolls {sideways} px sideways at 1280 px"
         if FULL_PAGE_SCREENSHOTS:
             screenshot(pg, page)
         height, limit = pg.evaluate(HEIGHT_JS), height_limit(page)
@@ -329,7 +335,8 @@ def test_chapter_prose_has_no_typed_symbols(browser, book_url, page):
 def test_the_checks_catch_what_they_must(browser, book_url):
     """The checks above fail on a page with raw TeX, an uncaptioned figure, a table or a display equation cut off
     by the column, a MathJax error, a caption that lists ledger labels, a chapter without its verdict, a page
-    taller than its limit, typed symbols or ledger ids in the prose and an API entry without its example."""
+    taller than its limit or wider than the window, typed symbols or ledger ids in the prose and an API entry without
+    its example."""
     ctx = browser.new_context(viewport=VIEWPORT)
     pg = ctx.new_page()
     try:
@@ -374,6 +381,10 @@ def test_the_checks_catch_what_they_must(browser, book_url):
         assert ledger_label_captions(pg.evaluate(CAPTIONS_JS)), "a caption listing ledger labels not caught"
         assert pg.evaluate(SPHINX_NUMBERS_JS) == ["Fig. 15"], "a book-wide figure number not caught"
         assert pg.evaluate(HEIGHT_JS) > height_limit(PAGES[0]), "a page taller than its limit not caught"
+        assert pg.evaluate(WIDTH_JS) <= 0, "the introduction scrolls sideways before anything is added"
+        pg.evaluate("""() => document.querySelector('article.bd-article').insertAdjacentHTML('beforeend',
+          '<div style="width:1600px">a signature wider than the page</div>')""")
+        assert pg.evaluate(WIDTH_JS) > 0, "a page that scrolls sideways not caught"
         # a sentence caption passes, and so does a verdict line in an Overview
         assert not ledger_label_captions(["Fig. 3.4.8 rebuilt: the thesis' threshold speeds, which the book's "
                                           "reproduce within 5 per cent."])
