@@ -18,6 +18,7 @@ import numpy as np
 
 from ...thesis.cases import DESIGN_BEARING, RIG_BEARING
 from ..registry import declare, row
+from ..text import format_number
 from ...model.supports import ORING_TABLE, VITON_60, ViscousSupport, loss_factor
 from ...thesis.oring_tests import (THESIS_APPARATUS, WORKED_EXAMPLE, fig513_points, forced_response, frequency_laws,
                                    reduction_error_study, resonance_frequency, support_at)
@@ -114,8 +115,11 @@ def _c_over_k(model) -> tuple[str, bool]:
     own = [p.damping_lbf_s_in / p.stiffness_lbf_in for p in fig513_points() if p.stiffness_lbf_in]
     kerr = [1.07e-4, 1.7e-4]
     holds = all(lo <= x <= hi for x in kerr + own)
-    return (f"required {lo:.2e}-{hi:.2e} s; Kerr 1.07e-4-1.7e-4 s; thesis' O-rings "
-            f"{min(own):.2e}-{max(own):.2e} s: {'all within' if holds else 'not all within'}", holds)
+    def span(a, b):
+        return f"{format_number(a, 2)} to {format_number(b, 2)}"
+
+    return (f"required {span(lo, hi)} s; Kerr {span(*kerr)} s; thesis' O-rings "
+            f"{span(min(own), max(own))} s: {'all within' if holds else 'not all within'}", holds)
 
 
 def _sub_bearings(model) -> tuple[str, None]:
