@@ -18,7 +18,7 @@ from ...model import units
 from ...thesis.cases import DESIGN_BEARING
 from ..registry import declare, row
 
-_MU_WHY = ("μ = 2.62e-9 reyn is known to 3 significant figures (±0.2 %), and Q ∝ 1/μ², "
+_MU_WHY = ("μ = 2.62 × 10⁻⁹ reyn is known to 3 significant figures (±0.2 %), and Q ∝ 1/μ², "
            "so ±0.5 % covers the viscosity the thesis used")
 _SRC = "section 3.4 ('Calculated from the above')"
 #: the design bearing's dimensionless groups (section 3.4)

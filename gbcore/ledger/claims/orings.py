@@ -140,7 +140,7 @@ def _trend(model) -> tuple[str, bool]:
 #: reading errors of the study: 3 % per amplitude reading (meter), 0.2 c/s per frequency reading
 READING_ERRORS = {"amplitude_error": 0.03, "frequency_error_hz": 0.2}
 #: the per-test calibration error of force and displacement the thesis blames (section 5.1.3): the probe's stated
-#: accuracy, 1e-4 in, on the worked example's 8.1e-4 in peak-to-peak reading, uniform (σ = 12.3 %/√3 = 7.1 %),
+#: accuracy, 10⁻⁴ in, on the worked example's 8.1 × 10⁻⁴ in peak-to-peak reading, uniform (σ = 12.3 %/√3 = 7.1 %),
 #: and the force held constant on an oscilloscope trace, read to 3 %: σ = √(7.1² + 3²) = 7.7 % per test
 DISPLACEMENT_CALIBRATION = 1e-4 / 8.1e-4 / math.sqrt(3.0)
 FORCE_CALIBRATION = 0.03
@@ -195,7 +195,7 @@ def energy_vs_bandwidth_calibrated(calibration_error: float = CALIBRATION_ERROR)
 
 _STUDY = ("a Monte-Carlo reduction of 400 synthetic resonance curves of the frequency-dependent 60° nitrile: reading "
           "errors 3 % per amplitude and 0.2 c/s per frequency, and per test a calibration error of force and "
-          f"displacement of {100 * CALIBRATION_ERROR:.1f} % (the probe's stated 1e-4 in on an 8.1e-4 in reading, "
+          f"displacement of {100 * CALIBRATION_ERROR:.1f} % (the probe's stated 10⁻⁴ in on an 8.1 × 10⁻⁴ in reading, "
           "uniform, with 3 % on the force)")
 _QUOTE = ("The estimate of the damping rate by the latter method is found to give results which are less consistent "
           "and always below those of the former. Since the bandwidth method is an averaging process and does not "
@@ -283,7 +283,7 @@ declare((
         kind="arithmetic", source=f"{_WE}, eq. 5.1.2",
         quote="From equation 5.1.2 c = 2 × 0.915 × 10⁴/(8.1 × 2π × 80) = 4.25 lbf s/in", thesis=4.25, unit="lbf s/in",
         tolerance=0.005, tolerance_kind="absolute", why="printed to 3 significant figures", expect="differs",
-        note="the printed arithmetic 2 × 0.915 × 10⁴/(8.1 × 2π × 80) (P₀ over ω₀ times half the 8.1e-4 in "
+        note="the printed arithmetic 2 × 0.915 × 10⁴/(8.1 × 2π × 80) (P₀ over ω₀ times half the 8.1 × 10⁻⁴ in "
              "peak-to-peak reading) is 4.49, not 4.25; no lever ratio of a, b, c gives 4.25"),
     row("orings.worked_example.k", _k, ocr="reconstructed",
         ocr_note="the OCR prints 'It = (2n 180)2 x 11.55 x(H)2/386 = 12,800': read as k = (2π × 80)² × 11.55 × (7.8/6.0)²/386, the lever ratio reconstructed as for eq. 5.1.1",

@@ -316,7 +316,7 @@ declare((
         quote="The feeding parameter becomes Λs = 6μNd√(ℜT)/(paC²) = 0.82 based on the average radial clearance of "
               "0.0013 in.", thesis=0.82, tolerance=0.005, tolerance_kind="absolute", why="printed to 2 decimals",
         expect="differs",
-        note="Table I (8 holes of 0.0135 in, C = 0.0013 in) with room-temperature air (20 °C, μ = 2.62e-9 reyn; "
+        note="Table I (8 holes of 0.0135 in, C = 0.0013 in) with room-temperature air (20 °C, μ = 2.62 × 10⁻⁹ reyn; "
              "section 4.3: the air was not cooled after 50 ft of pipe) gives 0.780, 4.8 % low; 0.82 needs μ√T 5.1 % "
              "larger than room-temperature air has, or C = 0.00127 in"),
     row("rig.load", lambda model: _groups().load, ocr="reconstructed",
@@ -333,8 +333,8 @@ declare((
     row("rig.Q", lambda model: _groups().rotor_mass, ocr="reconstructed",
         ocr_note="the OCR prints 'Q = = 1920' with the fraction garbled; the formula Q = 2 m_r p_a C⁵/(μ² R⁴ L D) is the book's reading of the nomenclature, not printed here",
         kind="arithmetic", source="section 6.1", quote="Q = 1920", thesis=1920.0, tolerance=0.01,
-        why="Table I's 5.7 lb carries ±0.9 % and μ = 2.62e-9 reyn ±0.2 %", expect="differs",
-        note="Q from Table I is 1878, 2.2 % low; 1920 needs a 5.83 lb rotor, or μ = 2.59e-9 reyn (1.1 % lower, "
+        why="Table I's 5.7 lb carries ±0.9 % and μ = 2.62 × 10⁻⁹ reyn ±0.2 %", expect="differs",
+        note="Q from Table I is 1878, 2.2 % low; 1920 needs a 5.83 lb rotor, or μ = 2.59 × 10⁻⁹ reyn (1.1 % lower, "
              "the opposite of what Λs asks)"),
     row("rig.mass_ratio", lambda model: _groups().mass_ratio, ocr="reconstructed",
         ocr_note="the OCR prints 'mb = •= 0.385': the symbol m̄ and '/mr' are lost; read from the sentence ('bearing/rotor mass')",
